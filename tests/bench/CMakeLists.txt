@@ -1,0 +1,9 @@
+# Google Benchmark programs, one per bench_*.cpp: timings are printed, never
+# asserted in tests.
+find_package(benchmark REQUIRED)
+file(GLOB mrnav_benches CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp")
+foreach(bench_source IN LISTS mrnav_benches)
+  get_filename_component(bench_name "${bench_source}" NAME_WE)
+  add_executable(${bench_name} "${bench_source}")
+  target_link_libraries(${bench_name} PRIVATE MRNav::Core benchmark::benchmark benchmark::benchmark_main)
+endforeach()
