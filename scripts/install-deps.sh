@@ -8,7 +8,7 @@ PACKAGES="
   build-essential cmake make git pkg-config clang-format
   paraview paraview-dev python3-paraview python3-mpi4py python3-numpy python3-scipy
   libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
-  qtbase5-dev qttools5-dev libqt5svg5-dev qtxmlpatterns5-dev-tools libqt5x11extras5-dev
+  qtbase5-dev libqt5opengl5-dev qttools5-dev libqt5svg5-dev qtxmlpatterns5-dev-tools libqt5x11extras5-dev
   libhdf5-openmpi-dev libopenmpi-dev openmpi-bin libutfcpp-dev libdouble-conversion-dev
   libogg-dev libtheora-dev libboost-dev libexpat1-dev libfreetype-dev
   libgdal-dev libgl2ps-dev libglew-dev libjpeg-dev liblz4-dev liblzma-dev

@@ -1,0 +1,12 @@
+set(classes
+  vtkMRNavLumenSurface
+  vtkMRNavVesselPhantom)
+
+vtk_module_add_module(MRNav::Filters
+  CLASSES ${classes})
+# The VTK-free core is a plain static library linked privately, as
+# ParaView's GeodesicMeasurement plugin does with its base code.
+vtk_module_link(MRNav::Filters PRIVATE MRNav::Core)
+
+paraview_add_server_manager_xmls(
+  XMLS MRNavFilters.xml)

@@ -1,0 +1,8 @@
+set(classes
+  vtkMRNavImageReader)
+
+vtk_module_add_module(MRNav::Readers
+  CLASSES ${classes})
+
+paraview_add_server_manager_xmls(
+  XMLS MRNavReaders.xml)

@@ -1,0 +1,36 @@
+"""Loading the MRNav plugin into paraview.simple."""
+
+import os
+
+
+class MRNavError(RuntimeError):
+    """A problem with the user's input or environment, reported in one line."""
+
+
+def plugin_path():
+    """The built MRNav.so: $MRNAV_PLUGIN (set by ./mrnav), else the build tree."""
+    path = os.environ.get("MRNAV_PLUGIN")
+    if not path:
+        root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+        path = os.path.join(root, "build", "lib", "paraview-plugins", "MRNav", "MRNav.so")
+    return path
+
+
+def load_plugin(ns=None):
+    """Makes the MRNav proxies available in paraview.simple (and in ``ns``).
+
+    PV_PLUGIN_PATH may already have loaded the plugin; loading twice fails in
+    ParaView 5.11, so it is loaded only when its proxies are missing.
+    """
+    from paraview import simple
+
+    if not hasattr(simple, "MRNavVesselPhantom"):
+        path = plugin_path()
+        if not os.path.isfile(path):
+            raise MRNavError("the MRNav plugin is not built (%s is missing): run 'make build'" % path)
+        simple.LoadPlugin(path, remote=False, ns=vars(simple))
+    if ns is not None:
+        for name in dir(simple):
+            if name.startswith("MRNav"):
+                ns[name] = getattr(simple, name)
+    return simple
