@@ -1,0 +1,176 @@
+#include "ModelParameters.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace mrnav {
+
+double SphereParameters::volume_m3() const
+{
+  return 4.0 / 3.0 * constants::pi * radius_m * radius_m * radius_m;
+}
+
+double SphereParameters::moment_A_m2() const
+{
+  return magnetisation_A_per_m * volume_m3();
+}
+
+double SphereParameters::mass_kg() const
+{
+  return density_kg_per_m3 * volume_m3();
+}
+
+namespace {
+
+void requirePositive(double value, const char* name)
+{
+  if (!(std::isfinite(value) && value > 0.0)) {
+    throw std::invalid_argument(std::string(name) + " must be positive and finite, got " +
+                                std::to_string(value));
+  }
+}
+
+void requireNonNegative(double value, const char* name)
+{
+  if (!(std::isfinite(value) && value >= 0.0)) {
+    throw std::invalid_argument(std::string(name) + " must be non-negative and finite, got " +
+                                std::to_string(value));
+  }
+}
+
+} // namespace
+
+void ModelParameters::validate() const
+{
+  requirePositive(sphere.radius_m, "sphere.radius_m");
+  requirePositive(sphere.magnetisation_A_per_m, "sphere.magnetisation_A_per_m");
+  requirePositive(sphere.density_kg_per_m3, "sphere.density_kg_per_m3");
+
+  requirePositive(blood.density_kg_per_m3, "blood.density_kg_per_m3");
+  requirePositive(blood.viscosity_Pa_s, "blood.viscosity_Pa_s");
+
+  requirePositive(drag.paperDragCoefficient, "drag.paperDragCoefficient");
+
+  requirePositive(scanner.maxGradient_T_per_m, "scanner.maxGradient_T_per_m");
+  requirePositive(scanner.maxSlewRate_T_per_m_per_s, "scanner.maxSlewRate_T_per_m_per_s");
+  requirePositive(scanner.dbdtEvaluationRadius_m, "scanner.dbdtEvaluationRadius_m");
+  requirePositive(scanner.pnsRheobase_T_per_s, "scanner.pnsRheobase_T_per_s");
+  requirePositive(scanner.pnsChronaxie_s, "scanner.pnsChronaxie_s");
+
+  requireNonNegative(gains.kp, "gains.kp");
+  requireNonNegative(gains.ki, "gains.ki");
+  requireNonNegative(gains.kd, "gains.kd");
+  requireNonNegative(gains.positionWeight_per_s, "gains.positionWeight_per_s");
+
+  requireNonNegative(setpoint.baseSpeed_m_per_s, "setpoint.baseSpeed_m_per_s");
+  requirePositive(setpoint.curvatureScale_per_m, "setpoint.curvatureScale_per_m");
+  requirePositive(setpoint.clearanceScale_m, "setpoint.clearanceScale_m");
+  requireNonNegative(setpoint.additiveRadiusSpeed_m_per_s, "setpoint.additiveRadiusSpeed_m_per_s");
+
+  requirePositive(timing.samplePeriod_s, "timing.samplePeriod_s");
+  requirePositive(timing.gradientUpdatePeriod_s, "timing.gradientUpdatePeriod_s");
+  requirePositive(timing.integrationStep_s, "timing.integrationStep_s");
+  if (timing.integrationStep_s > timing.gradientUpdatePeriod_s ||
+      timing.integrationStep_s > timing.samplePeriod_s) {
+    throw std::invalid_argument("timing.integrationStep_s must not exceed timing.samplePeriod_s or "
+                                "timing.gradientUpdatePeriod_s");
+  }
+
+  if (!gravity.acceleration_m_per_s2.allFinite()) {
+    throw std::invalid_argument("gravity.acceleration_m_per_s2 must be finite");
+  }
+}
+
+ModelParameters makeModelParameters(Preset preset)
+{
+  ModelParameters parameters; // the defaults are the physical preset
+  parameters.preset = preset;
+  if (preset == Preset::Paper) {
+    // The paper prints 1.025 kg/m³, a slip for 1.025 g/cm³.
+    parameters.blood.density_kg_per_m3 = 1025.0;
+    parameters.drag.law = DragLaw::Paper;
+    parameters.drag.paperDragCoefficient = 0.47;
+    parameters.drag.wallEffect = false;
+    parameters.gravity.enabled = false;
+    parameters.setpoint.form = SetpointForm::PaperAdditive;
+  }
+  return parameters;
+}
+
+namespace {
+
+[[noreturn]] void throwUnknownName(const char* what, const std::string& name, const char* choices)
+{
+  throw std::invalid_argument(std::string("unknown ") + what + " '" + name + "' (expected " +
+                              choices + ")");
+}
+
+} // namespace
+
+Preset parsePreset(const std::string& name)
+{
+  if (name == "paper")
+    return Preset::Paper;
+  if (name == "physical")
+    return Preset::Physical;
+  throwUnknownName("preset", name, "paper, physical");
+}
+
+std::string presetName(Preset preset)
+{
+  return preset == Preset::Paper ? "paper" : "physical";
+}
+
+DragLaw parseDragLaw(const std::string& name)
+{
+  if (name == "paper")
+    return DragLaw::Paper;
+  if (name == "stokes")
+    return DragLaw::Stokes;
+  if (name == "schiller-naumann")
+    return DragLaw::SchillerNaumann;
+  throwUnknownName("drag law", name, "paper, stokes, schiller-naumann");
+}
+
+std::string dragLawName(DragLaw law)
+{
+  switch (law) {
+    case DragLaw::Paper:
+      return "paper";
+    case DragLaw::Stokes:
+      return "stokes";
+    case DragLaw::SchillerNaumann:
+      return "schiller-naumann";
+  }
+  throw std::invalid_argument("dragLawName: invalid DragLaw value");
+}
+
+SetpointForm parseSetpointForm(const std::string& name)
+{
+  if (name == "paper-additive")
+    return SetpointForm::PaperAdditive;
+  if (name == "product-capped")
+    return SetpointForm::ProductCapped;
+  throwUnknownName("setpoint form", name, "paper-additive, product-capped");
+}
+
+std::string setpointFormName(SetpointForm form)
+{
+  return form == SetpointForm::PaperAdditive ? "paper-additive" : "product-capped";
+}
+
+PnsMode parsePnsMode(const std::string& name)
+{
+  if (name == "normal")
+    return PnsMode::Normal;
+  if (name == "first-level")
+    return PnsMode::FirstLevel;
+  throwUnknownName("PNS mode", name, "normal, first-level");
+}
+
+std::string pnsModeName(PnsMode mode)
+{
+  return mode == PnsMode::Normal ? "normal" : "first-level";
+}
+
+} // namespace mrnav

@@ -1,0 +1,165 @@
+#pragma once
+
+// Every tunable number of the navigation model, grouped by what it describes,
+// each with its unit and default. Two presets (PHYSICS.md) fill the whole set:
+//   Paper    – the originating paper's model, to reproduce its figures;
+//   Physical – the corrected model (the default).
+// The structs are plain data so that filters can expose each field as a
+// property; validate() is the single place where bad values are rejected.
+
+#include "PhysicalConstants.h"
+
+#include <Eigen/Core>
+
+#include <string>
+
+namespace mrnav {
+
+/// The navigated ferromagnetic sphere (permendur, saturated by B0).
+struct SphereParameters
+{
+  double radius_m = 0.3e-3;                ///< sphere radius r_s [m]; default 0.3 mm
+  double magnetisation_A_per_m = 1.9496e6; ///< saturation magnetisation M [A/m]
+  double density_kg_per_m3 = 8120.0;       ///< ρ_s [kg/m³]; permendur
+
+  /// V = 4/3 π r_s³ [m³] (1.131e-10 m³ for the default sphere).
+  double volume_m3() const;
+  /// Magnetic moment m = M·V [A·m²] (2.205e-4 A·m² for the default sphere).
+  double moment_A_m2() const;
+  /// Mass ρ_s·V [kg] (9.18e-7 kg for the default sphere).
+  double mass_kg() const;
+};
+
+/// Blood as a Newtonian fluid.
+struct BloodParameters
+{
+  double density_kg_per_m3 = 1060.0; ///< ρ_b [kg/m³]; the paper preset uses 1025
+  double viscosity_Pa_s = 3.5e-3;    ///< dynamic viscosity μ [Pa·s]
+};
+
+/// Drag coefficient law (see Drag.h).
+enum class DragLaw
+{
+  Paper,          ///< constant C_d (0.47) in the quadratic law, as the paper
+  Stokes,         ///< creeping flow, F = 6πμ r_s w
+  SchillerNaumann ///< C_d = 24/Re (1 + 0.15 Re^0.687) below Re 1000, 0.44 above
+};
+
+struct DragParameters
+{
+  DragLaw law = DragLaw::SchillerNaumann;
+  double paperDragCoefficient = 0.47; ///< C_d of the Paper law [1]
+  bool wallEffect = true;             ///< multiply drag by the Haberman–Sayre factor
+};
+
+/// IEC 60601-2-33 operating mode for peripheral nerve stimulation.
+enum class PnsMode
+{
+  Normal,    ///< 80 % of the PNS threshold
+  FirstLevel ///< 100 % of the PNS threshold
+};
+
+/// How the gradient command is held inside G_max.
+enum class GradientClampMode
+{
+  PerAxis, ///< each axis clamped to ±G_max: each coil has its own amplifier
+  Norm     ///< the vector is scaled down to |G| ≤ G_max, keeping its direction
+};
+
+struct ScannerLimits
+{
+  double maxGradient_T_per_m = 40e-3;       ///< G_max [T/m]; default 40 mT/m
+  double maxSlewRate_T_per_m_per_s = 200.0; ///< hardware slew limit [T/m/s]
+  GradientClampMode clampMode = GradientClampMode::PerAxis;
+  PnsMode pnsMode = PnsMode::Normal;
+  double dbdtEvaluationRadius_m = 0.5; ///< distance from isocentre for dB/dt [m]
+  double pnsRheobase_T_per_s = 20.0;   ///< hyperbolic-law rheobase r_b [T/s]
+  double pnsChronaxie_s = 0.36e-3;     ///< hyperbolic-law chronaxie c [s]
+};
+
+/// The paper's PID gains. The paper gives no units; this core reads the PID
+/// sum as an acceleration command in m/s² that is multiplied by the sphere's
+/// mass (see PidController.h), which fixes the units given here.
+struct ControllerGains
+{
+  double kp = 2.0;                   ///< proportional gain [1/s]
+  double ki = 1.0;                   ///< integral gain [1/s²]
+  double kd = 0.01;                  ///< derivative gain [1]
+  double positionWeight_per_s = 0.7; ///< K_r: weight of position error in e [1/s]
+};
+
+/// Which form of the velocity setpoint V(s) (see VelocitySetpoint.h).
+enum class SetpointForm
+{
+  PaperAdditive, ///< V0/(1 + K/K0) + (R_s − R_GC)/R0 · v_R, as printed
+  ProductCapped  ///< V0/(1 + K/K0) · min(1, (R_GC − R_s)/R0)
+};
+
+struct SetpointParameters
+{
+  SetpointForm form = SetpointForm::ProductCapped;
+  double baseSpeed_m_per_s = 10e-3;    ///< V0 [m/s]; default 10 mm/s
+  double curvatureScale_per_m = 100.0; ///< K0 [1/m]; default 100 1/m = 0.1 1/mm
+  double clearanceScale_m = 1e-3;      ///< R0 [m]; default 1 mm
+  /// Additive form only: the speed that one R0 of (R_s − R_GC) is worth [m/s].
+  /// Default 1 mm/s, i.e. the paper's ratio read as millimetres per second.
+  double additiveRadiusSpeed_m_per_s = 1e-3;
+};
+
+struct TimingParameters
+{
+  double samplePeriod_s = 0.1;         ///< T_p: position measured, PID δ [s]
+  double gradientUpdatePeriod_s = 0.1; ///< gradients change this often [s]
+  double integrationStep_s = 1e-4;     ///< physics step [s]
+};
+
+struct GravityParameters
+{
+  bool enabled = true; ///< gravity and buoyancy on (the preset decides)
+  /// Gravitational acceleration in patient LPS [m/s²]; default +Y (posterior),
+  /// i.e. a supine patient.
+  Eigen::Vector3d acceleration_m_per_s2 =
+    Eigen::Vector3d(0.0, constants::standardGravity_m_per_s2, 0.0);
+};
+
+enum class Preset
+{
+  Paper,
+  Physical
+};
+
+/// The complete parameter set of one run.
+struct ModelParameters
+{
+  Preset preset = Preset::Physical; ///< recorded with every run
+  SphereParameters sphere;
+  BloodParameters blood;
+  DragParameters drag;
+  ScannerLimits scanner;
+  ControllerGains gains;
+  SetpointParameters setpoint;
+  TimingParameters timing;
+  GravityParameters gravity;
+  /// Add the added (virtual) mass ½ρ_b V to the sphere's inertia. Off in both
+  /// presets because PHYSICS.md does not define it; it changes the inertia by
+  /// ½ρ_b/ρ_s ≈ 6.5 % and no steady force.
+  bool addedMass = false;
+
+  /// Throws std::invalid_argument naming the first bad parameter.
+  void validate() const;
+};
+
+/// The full parameter set of a preset, exactly as PHYSICS.md defines it.
+ModelParameters makeModelParameters(Preset preset);
+
+// Names as used on the command line, in properties and in reports.
+Preset parsePreset(const std::string& name); ///< "paper" | "physical"
+std::string presetName(Preset preset);
+DragLaw parseDragLaw(const std::string& name); ///< "paper" | "stokes" | "schiller-naumann"
+std::string dragLawName(DragLaw law);
+SetpointForm parseSetpointForm(const std::string& name); ///< "paper-additive" | "product-capped"
+std::string setpointFormName(SetpointForm form);
+PnsMode parsePnsMode(const std::string& name); ///< "normal" | "first-level"
+std::string pnsModeName(PnsMode mode);
+
+} // namespace mrnav

@@ -1,0 +1,346 @@
+#include "ScannerSafety.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace mrnav {
+
+namespace {
+
+void requirePositive(double value, const char* name)
+{
+  if (!(std::isfinite(value) && value > 0.0)) {
+    throw std::invalid_argument(std::string(name) + " must be positive and finite, got " +
+                                std::to_string(value));
+  }
+}
+
+void requireValidPnsLimits(const ScannerLimits& limits)
+{
+  requirePositive(limits.dbdtEvaluationRadius_m, "limits.dbdtEvaluationRadius_m");
+  requirePositive(limits.pnsRheobase_T_per_s, "limits.pnsRheobase_T_per_s");
+  requirePositive(limits.pnsChronaxie_s, "limits.pnsChronaxie_s");
+}
+
+// Slews below this fraction of the waveform's largest are rounding noise of
+// a flat segment, not a ramp.
+constexpr double kRelativeSlewNoise = 1e-12;
+
+double slewNoiseFloor(const std::vector<Eigen::Vector3d>& slews)
+{
+  double largest = 0.0;
+  for (const Eigen::Vector3d& s : slews)
+    largest = std::max(largest, s.cwiseAbs().maxCoeff());
+  return kRelativeSlewNoise * largest;
+}
+
+int signOf(double value, double noise)
+{
+  return value > noise ? 1 : (value < -noise ? -1 : 0);
+}
+
+Eigen::Vector3d peakDbdt(const std::vector<Eigen::Vector3d>& slews, double radius_m)
+{
+  Eigen::Vector3d peak = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& s : slews)
+    peak = peak.cwiseMax(s.cwiseAbs());
+  return peak * radius_m;
+}
+
+} // namespace
+
+void GradientWaveform::validate() const
+{
+  if (time_s.size() != gradient_T_per_m.size()) {
+    throw std::invalid_argument("GradientWaveform: time_s and gradient_T_per_m differ in size");
+  }
+  if (time_s.size() < 2) {
+    throw std::invalid_argument("GradientWaveform: needs at least 2 samples");
+  }
+  for (std::size_t i = 0; i < time_s.size(); ++i) {
+    if (!std::isfinite(time_s[i]) || !gradient_T_per_m[i].allFinite()) {
+      throw std::invalid_argument("GradientWaveform: sample " + std::to_string(i) +
+                                  " is not finite");
+    }
+    if (i > 0 && !(time_s[i] > time_s[i - 1])) {
+      throw std::invalid_argument("GradientWaveform: time_s must be strictly increasing at " +
+                                  std::to_string(i));
+    }
+  }
+}
+
+double pnsModeFraction(PnsMode mode)
+{
+  return mode == PnsMode::Normal ? 0.8 : 1.0;
+}
+
+double dbdt_T_per_s(double slewRate_T_per_m_per_s, double radius_m)
+{
+  requirePositive(radius_m, "radius_m");
+  return std::abs(slewRate_T_per_m_per_s) * radius_m;
+}
+
+double paperDbdt_T_per_s(double gradientStep_T_per_m, double riseTime_s, double radius_m)
+{
+  requirePositive(riseTime_s, "riseTime_s");
+  return dbdt_T_per_s(gradientStep_T_per_m / riseTime_s, radius_m);
+}
+
+double pnsThreshold_T_per_s(double effectiveDuration_s, double rheobase_T_per_s, double chronaxie_s)
+{
+  requirePositive(effectiveDuration_s, "effectiveDuration_s");
+  requirePositive(rheobase_T_per_s, "rheobase_T_per_s");
+  requirePositive(chronaxie_s, "chronaxie_s");
+  return rheobase_T_per_s * (1.0 + chronaxie_s / effectiveDuration_s);
+}
+
+double pnsLimit_T_per_s(double effectiveDuration_s, const ScannerLimits& limits)
+{
+  return pnsModeFraction(limits.pnsMode) * pnsThreshold_T_per_s(effectiveDuration_s,
+                                                                limits.pnsRheobase_T_per_s,
+                                                                limits.pnsChronaxie_s);
+}
+
+std::vector<Eigen::Vector3d> slewRates_T_per_m_per_s(const GradientWaveform& waveform)
+{
+  waveform.validate();
+  std::vector<Eigen::Vector3d> slews;
+  slews.reserve(waveform.time_s.size() - 1);
+  for (std::size_t k = 0; k + 1 < waveform.time_s.size(); ++k) {
+    slews.emplace_back((waveform.gradient_T_per_m[k + 1] - waveform.gradient_T_per_m[k]) /
+                       (waveform.time_s[k + 1] - waveform.time_s[k]));
+  }
+  return slews;
+}
+
+GradientLimitsReport checkGradientLimits(const GradientWaveform& waveform,
+                                         const ScannerLimits& limits)
+{
+  requirePositive(limits.maxGradient_T_per_m, "limits.maxGradient_T_per_m");
+  requirePositive(limits.maxSlewRate_T_per_m_per_s, "limits.maxSlewRate_T_per_m_per_s");
+  const std::vector<Eigen::Vector3d> slews = slewRates_T_per_m_per_s(waveform);
+
+  GradientLimitsReport report;
+  double maxNorm = 0.0;
+  for (const Eigen::Vector3d& g : waveform.gradient_T_per_m) {
+    report.maxAbsGradient_T_per_m = report.maxAbsGradient_T_per_m.cwiseMax(g.cwiseAbs());
+    maxNorm = std::max(maxNorm, g.norm());
+  }
+  for (const Eigen::Vector3d& s : slews) {
+    report.maxAbsSlewRate_T_per_m_per_s =
+      report.maxAbsSlewRate_T_per_m_per_s.cwiseMax(s.cwiseAbs());
+  }
+  // A hair of tolerance: commands clamped exactly at the limit must pass.
+  const double slack = 1.0 + 1e-12;
+  const double gmax = limits.maxGradient_T_per_m * slack;
+  report.amplitudeWithinLimit = limits.clampMode == GradientClampMode::PerAxis
+                                  ? report.maxAbsGradient_T_per_m.maxCoeff() <= gmax
+                                  : maxNorm <= gmax;
+  report.slewWithinLimit =
+    report.maxAbsSlewRate_T_per_m_per_s.maxCoeff() <= limits.maxSlewRate_T_per_m_per_s * slack;
+  return report;
+}
+
+PnsReport hyperbolicPnsReport(const GradientWaveform& waveform, const ScannerLimits& limits)
+{
+  requireValidPnsLimits(limits);
+  const std::vector<Eigen::Vector3d> slews = slewRates_T_per_m_per_s(waveform);
+  const double noise = slewNoiseFloor(slews);
+  const double r = limits.dbdtEvaluationRadius_m;
+  const std::size_t intervals = slews.size();
+
+  // percent[k] per axis on interval k, each ramp judged by its own τ_eff.
+  std::vector<Eigen::Vector3d> percent(intervals, Eigen::Vector3d::Zero());
+  for (int a = 0; a < 3; ++a) {
+    std::size_t k = 0;
+    while (k < intervals) {
+      const int sign = signOf(slews[k][a], noise);
+      if (sign == 0) {
+        ++k;
+        continue;
+      }
+      std::size_t end = k;
+      double peakSlew = 0.0;
+      while (end < intervals && signOf(slews[end][a], noise) == sign) {
+        peakSlew = std::max(peakSlew, std::abs(slews[end][a]));
+        ++end;
+      }
+      const double rampStep =
+        std::abs(waveform.gradient_T_per_m[end][a] - waveform.gradient_T_per_m[k][a]);
+      const double limit = pnsLimit_T_per_s(rampStep / peakSlew, limits);
+      for (std::size_t i = k; i < end; ++i)
+        percent[i][a] = 100.0 * std::abs(slews[i][a]) * r / limit;
+      k = end;
+    }
+  }
+
+  PnsReport report;
+  report.peakDbdt_T_per_s = peakDbdt(slews, r);
+  for (std::size_t k = 0; k < intervals; ++k) {
+    report.percentOfLimitPerAxis = report.percentOfLimitPerAxis.cwiseMax(percent[k]);
+    const double total = percent[k].norm();
+    if (total > report.percentOfLimitTotal) {
+      report.percentOfLimitTotal = total;
+      report.worstTime_s = waveform.time_s[k + 1];
+    }
+  }
+  report.withinLimit = report.percentOfLimitTotal <= 100.0;
+  return report;
+}
+
+namespace {
+
+// A run of intervals with one slew vector; its nerve response is exact.
+struct SlewSegment
+{
+  double start_s;
+  double end_s;
+  Eigen::Vector3d weightedDbdt_T_per_s;
+};
+
+std::vector<SlewSegment> weightedSlewSegments(const GradientWaveform& waveform,
+                                              const std::vector<Eigen::Vector3d>& slews,
+                                              const Eigen::Vector3d& weightedRadius)
+{
+  const double noise = slewNoiseFloor(slews);
+  std::vector<SlewSegment> segments;
+  for (std::size_t k = 0; k < slews.size(); ++k) {
+    if (slews[k].cwiseAbs().maxCoeff() <= noise)
+      continue; // flat: no stimulus
+    const double start = waveform.time_s[k];
+    const double end = waveform.time_s[k + 1];
+    const bool continuesPrevious = !segments.empty() && segments.back().end_s == start && k > 0 &&
+                                   (slews[k] - slews[k - 1]).cwiseAbs().maxCoeff() <= noise;
+    if (continuesPrevious)
+      segments.back().end_s = end;
+    else
+      segments.push_back({ start, end, slews[k].cwiseProduct(weightedRadius) });
+  }
+  return segments;
+}
+
+} // namespace
+
+std::vector<Eigen::Vector3d> nerveResponse_T_per_s(const GradientWaveform& waveform,
+                                                   const ScannerLimits& limits,
+                                                   const NerveResponseOptions& options)
+{
+  requireValidPnsLimits(limits);
+  requirePositive(options.memory_s, "options.memory_s");
+  if (!options.axisWeights.allFinite() || options.axisWeights.minCoeff() < 0.0) {
+    throw std::invalid_argument("options.axisWeights must be non-negative and finite");
+  }
+  const std::vector<Eigen::Vector3d> slews = slewRates_T_per_m_per_s(waveform);
+  const std::vector<SlewSegment> segments =
+    weightedSlewSegments(waveform, slews, options.axisWeights * limits.dbdtEvaluationRadius_m);
+  const double c = limits.pnsChronaxie_s;
+  // ∫ over [t − u_far, t − u_near] of c/(c + u)² du = f(u_near) − f(u_far).
+  const auto kernelTail = [c](double u) { return c / (c + u); };
+
+  std::vector<Eigen::Vector3d> response(waveform.time_s.size(), Eigen::Vector3d::Zero());
+  std::size_t first = 0;
+  for (std::size_t n = 0; n < waveform.time_s.size(); ++n) {
+    const double t = waveform.time_s[n];
+    while (first < segments.size() && segments[first].end_s < t - options.memory_s)
+      ++first;
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (std::size_t j = first; j < segments.size() && segments[j].start_s < t; ++j) {
+      const SlewSegment& s = segments[j];
+      const double weight = kernelTail(std::max(0.0, t - s.end_s)) - kernelTail(t - s.start_s);
+      sum += weight * s.weightedDbdt_T_per_s;
+    }
+    response[n] = sum;
+  }
+  return response;
+}
+
+PnsReport nerveResponsePnsReport(const GradientWaveform& waveform,
+                                 const ScannerLimits& limits,
+                                 const NerveResponseOptions& options)
+{
+  const std::vector<Eigen::Vector3d> response = nerveResponse_T_per_s(waveform, limits, options);
+  const double limit = pnsModeFraction(limits.pnsMode) * limits.pnsRheobase_T_per_s;
+
+  PnsReport report;
+  report.peakDbdt_T_per_s =
+    peakDbdt(slewRates_T_per_m_per_s(waveform), limits.dbdtEvaluationRadius_m);
+  for (std::size_t n = 0; n < response.size(); ++n) {
+    const Eigen::Vector3d percent = 100.0 * response[n].cwiseAbs() / limit;
+    report.percentOfLimitPerAxis = report.percentOfLimitPerAxis.cwiseMax(percent);
+    const double total = percent.norm();
+    if (total > report.percentOfLimitTotal) {
+      report.percentOfLimitTotal = total;
+      report.worstTime_s = waveform.time_s[n];
+    }
+  }
+  report.withinLimit = report.percentOfLimitTotal <= 100.0;
+  return report;
+}
+
+Eigen::Vector3d rampedGradient_T_per_m(const Eigen::Vector3d& from,
+                                       const Eigen::Vector3d& to,
+                                       double maxSlewRate_T_per_m_per_s,
+                                       double elapsed_s)
+{
+  requirePositive(maxSlewRate_T_per_m_per_s, "maxSlewRate_T_per_m_per_s");
+  if (!(elapsed_s >= 0.0)) {
+    throw std::invalid_argument("elapsed_s must be non-negative, got " + std::to_string(elapsed_s));
+  }
+  const double largestStep = (to - from).cwiseAbs().maxCoeff();
+  const double rampTime = largestStep / maxSlewRate_T_per_m_per_s;
+  if (elapsed_s >= rampTime)
+    return to;
+  return from + (elapsed_s / rampTime) * (to - from);
+}
+
+GradientWaveform commandWaveform(const std::vector<double>& commandTime_s,
+                                 const std::vector<Eigen::Vector3d>& command_T_per_m,
+                                 double maxSlewRate_T_per_m_per_s,
+                                 double endTime_s,
+                                 const Eigen::Vector3d& initial_T_per_m)
+{
+  requirePositive(maxSlewRate_T_per_m_per_s, "maxSlewRate_T_per_m_per_s");
+  if (commandTime_s.size() != command_T_per_m.size() || commandTime_s.empty()) {
+    throw std::invalid_argument("commandTime_s and command_T_per_m must be non-empty and match");
+  }
+  for (std::size_t i = 0; i < commandTime_s.size(); ++i) {
+    if (!std::isfinite(commandTime_s[i]) || !command_T_per_m[i].allFinite() ||
+        (i > 0 && !(commandTime_s[i] > commandTime_s[i - 1]))) {
+      throw std::invalid_argument("commandTime_s must be finite and strictly increasing, "
+                                  "commands finite (index " +
+                                  std::to_string(i) + ")");
+    }
+  }
+  if (!(endTime_s > commandTime_s.back()) || !initial_T_per_m.allFinite()) {
+    throw std::invalid_argument("endTime_s must follow the last command; initial must be finite");
+  }
+
+  GradientWaveform waveform;
+  const auto add = [&waveform](double t, const Eigen::Vector3d& g) {
+    if (waveform.time_s.empty() || t > waveform.time_s.back()) {
+      waveform.time_s.push_back(t);
+      waveform.gradient_T_per_m.push_back(g);
+    }
+  };
+  Eigen::Vector3d current = initial_T_per_m;
+  for (std::size_t i = 0; i < commandTime_s.size(); ++i) {
+    const double start = commandTime_s[i];
+    const double next = i + 1 < commandTime_s.size() ? commandTime_s[i + 1] : endTime_s;
+    add(start, current);
+    const Eigen::Vector3d& target = command_T_per_m[i];
+    const double rampTime = (target - current).cwiseAbs().maxCoeff() / maxSlewRate_T_per_m_per_s;
+    if (start + rampTime < next) {
+      add(start + rampTime, target);
+      current = target;
+    } else {
+      current = rampedGradient_T_per_m(current, target, maxSlewRate_T_per_m_per_s, next - start);
+    }
+  }
+  add(endTime_s, current);
+  waveform.validate();
+  return waveform;
+}
+
+} // namespace mrnav

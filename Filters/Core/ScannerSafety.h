@@ -1,0 +1,130 @@
+#pragma once
+
+// Scanner-side checks of a gradient waveform (PHYSICS.md, "Scanner limits
+// and safety"): amplitude and slew against the hardware, dB/dt at a distance
+// from isocentre, and peripheral nerve stimulation (PNS) by two models.
+//
+// Waveforms are piecewise linear between samples (as gradient hardware and
+// Pulseq shapes are), so the slew rate is constant on each interval.
+//
+// dB/dt of a linear gradient at distance r: |dB/dt| = |dG/dt| · r.
+//
+// Hyperbolic model (IEC 60601-2-33): threshold dB/dt_thr(τ) = r_b (1 + c/τ),
+// τ the effective stimulus duration; the normal mode allows 80 % of it, the
+// first-level mode 100 %. τ of each ramp (a run of intervals whose slew keeps
+// one sign on an axis) is the IEC effective duration ΔG_ramp / max|slew| —
+// the ramp time for a constant-slew ramp. Percent of limit is evaluated on
+// each interval per axis; the total is the root-sum-square of the axes'
+// percentages (equal to |dB/dt| against the limit when the axes share τ).
+//
+// Nerve-response model (the 2022 convolution form): per axis
+//   R_a(t) = w_a ∫ dB_a/dt(t') · c/(c + t − t')² dt',
+// weights w = (x 0.8, y 1.0, z 0.7), total R = √(Σ R_a²). The kernel
+// integrates to 1 over [0, ∞), so a long ramp at constant dB/dt = D gives
+// R → D: a long ramp at the rheobase gives 100 % of the threshold r_b (i.e.
+// 100 % in first-level mode, 125 % of the normal-mode limit). Percent of
+// limit = 100 R / (mode fraction · r_b). A single ramp of duration τ peaks at
+// D τ/(c + τ), so on the y axis this model reproduces the hyperbolic law
+// exactly. The convolution is exact for piecewise-linear waveforms, evaluated
+// at the samples; past ramps older than a memory (default 1 s ≈ 2800 c,
+// whose tails are below 0.04 % of their dB/dt) are dropped.
+//
+// The paper's measure: S = (G_p / T_r) · r, G_p the step between two
+// consecutive gradient commands, T_r the rise time.
+
+#include "ModelParameters.h"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace mrnav {
+
+/// Samples of G(t), linear in between.
+struct GradientWaveform
+{
+  std::vector<double> time_s;                    ///< strictly increasing
+  std::vector<Eigen::Vector3d> gradient_T_per_m; ///< one per time
+
+  /// Throws std::invalid_argument when sizes differ, fewer than 2 samples,
+  /// time not strictly increasing, or any value is not finite.
+  void validate() const;
+};
+
+/// 0.8 (normal) or 1.0 (first level).
+double pnsModeFraction(PnsMode mode);
+
+/// |dB/dt| = slew · r [T/s].
+double dbdt_T_per_s(double slewRate_T_per_m_per_s, double radius_m);
+
+/// The paper's S = (G_p / T_r) · r [T/s].
+double paperDbdt_T_per_s(double gradientStep_T_per_m, double riseTime_s, double radius_m);
+
+/// Hyperbolic strength–duration threshold r_b (1 + c/τ) [T/s].
+double pnsThreshold_T_per_s(double effectiveDuration_s,
+                            double rheobase_T_per_s,
+                            double chronaxie_s);
+
+/// The operating mode's share of the threshold for the scanner's r_b and c [T/s].
+double pnsLimit_T_per_s(double effectiveDuration_s, const ScannerLimits& limits);
+
+/// Slew on each interval, (G_{k+1} − G_k)/(t_{k+1} − t_k) [T/m/s]; N − 1 values.
+std::vector<Eigen::Vector3d> slewRates_T_per_m_per_s(const GradientWaveform& waveform);
+
+struct GradientLimitsReport
+{
+  Eigen::Vector3d maxAbsGradient_T_per_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d maxAbsSlewRate_T_per_m_per_s = Eigen::Vector3d::Zero();
+  bool amplitudeWithinLimit = true; ///< per axis |G| ≤ G_max (or |G| ≤ G_max in Norm mode)
+  bool slewWithinLimit = true;      ///< per axis |dG/dt| ≤ slew limit
+};
+
+/// Amplitude and slew of a waveform against the hardware limits.
+GradientLimitsReport checkGradientLimits(const GradientWaveform& waveform,
+                                         const ScannerLimits& limits);
+
+struct PnsReport
+{
+  Eigen::Vector3d percentOfLimitPerAxis = Eigen::Vector3d::Zero(); ///< worst over time
+  double percentOfLimitTotal = 0.0;                                ///< worst over time
+  double worstTime_s = 0.0;                                        ///< where the total is worst
+  Eigen::Vector3d peakDbdt_T_per_s = Eigen::Vector3d::Zero();      ///< max |dB/dt| per axis at r
+  bool withinLimit = true;                                         ///< total ≤ 100 %
+};
+
+/// IEC hyperbolic-threshold evaluation at the scanner's r, mode, r_b and c.
+PnsReport hyperbolicPnsReport(const GradientWaveform& waveform, const ScannerLimits& limits);
+
+struct NerveResponseOptions
+{
+  Eigen::Vector3d axisWeights = Eigen::Vector3d(0.8, 1.0, 0.7); ///< x, y, z [1]
+  double memory_s = 1.0; ///< ramps that ended longer ago are dropped [s]
+};
+
+/// Weighted nerve response R_a at each sample [T/s] (zero at the first).
+std::vector<Eigen::Vector3d> nerveResponse_T_per_s(const GradientWaveform& waveform,
+                                                   const ScannerLimits& limits,
+                                                   const NerveResponseOptions& options = {});
+
+/// Convolution-model evaluation; peakDbdt as in hyperbolicPnsReport.
+PnsReport nerveResponsePnsReport(const GradientWaveform& waveform,
+                                 const ScannerLimits& limits,
+                                 const NerveResponseOptions& options = {});
+
+/// The gradient elapsed_s after a command change from `from` to `to`, every
+/// axis ramping at up to maxSlew so that all reach `to` together.
+Eigen::Vector3d rampedGradient_T_per_m(const Eigen::Vector3d& from,
+                                       const Eigen::Vector3d& to,
+                                       double maxSlewRate_T_per_m_per_s,
+                                       double elapsed_s);
+
+/// The waveform the coils play for commands sent at commandTime_s: each
+/// command is ramped to (as rampedGradient_T_per_m) from the value the coils
+/// carry when it arrives, then held. Starts from initial at the first time.
+GradientWaveform commandWaveform(const std::vector<double>& commandTime_s,
+                                 const std::vector<Eigen::Vector3d>& command_T_per_m,
+                                 double maxSlewRate_T_per_m_per_s,
+                                 double endTime_s,
+                                 const Eigen::Vector3d& initial_T_per_m = Eigen::Vector3d::Zero());
+
+} // namespace mrnav
