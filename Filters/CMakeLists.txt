@@ -1,9 +1,12 @@
 set(classes
   vtkMRNavLumenSurface
+  vtkMRNavVesselCenterline
   vtkMRNavVesselPhantom)
 
 vtk_module_add_module(MRNav::Filters
-  CLASSES ${classes})
+  CLASSES ${classes}
+  SOURCES MRNavSurfaceVoxels.cxx
+  PRIVATE_HEADERS MRNavSurfaceVoxels.h)
 # The VTK-free core is a plain static library linked privately, as
 # ParaView's GeodesicMeasurement plugin does with its base code.
 vtk_module_link(MRNav::Filters PRIVATE MRNav::Core)

@@ -1,5 +1,159 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="filters">
+    <SourceProxy name="MRNavVesselCenterline" class="vtkMRNavVesselCenterline" label="MRNav Vessel Centerline">
+      <Documentation
+        long_help="Centerline of the vessels between an injection site and one or more targets, with the lumen radius."
+        short_help="Vessel centerline between injection site and targets.">
+        From an MR angiogram (bright lumen; DICOM series, NIfTI or MetaImage through the MRNav
+        Image Reader, so that the orientation is honoured) or a closed lumen surface: multi-scale
+        Frangi vesselness and an intensity threshold (automatic: Otsu on the vesselness-weighted
+        histogram) give the vascular bed; the connected lumen holding the injection site is kept;
+        a minimal path runs from the injection site to each target on a cost that is low deep in
+        the lumen (Euclidean distance transform), is centred sub-voxel by circle fits to the wall
+        and resampled by pchip. Output 0 is one polyline per target in patient LPS mm with
+        MaximumInscribedSphereRadius, Abscissas, Curvature, Torsion and the Frenet frame; field
+        data hold the length, tortuosity, radius range, threshold and stage timings. Output 1 is
+        the lumen surface, output 2 the label image of the lumen used.
+      </Documentation>
+      <OutputPort name="Centerline" index="0" id="port0" />
+      <OutputPort name="LumenSurface" index="1" id="port1" />
+      <OutputPort name="VesselLabel" index="2" id="port2" />
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>An MR angiogram with a bright lumen, or a closed lumen surface.</Documentation>
+      </InputProperty>
+
+      <DoubleVectorProperty name="SourcePoint" command="SetSourcePoint" number_of_elements="3" default_values="0 0 0">
+        <BoundsDomain name="range" mode="normal" default_mode="mid">
+          <RequiredProperties>
+            <Property function="Input" name="Input" />
+          </RequiredProperties>
+        </BoundsDomain>
+        <Documentation>Injection site, patient LPS mm (RAS when Use RAS is on). It may lie up to Seed Tolerance outside the lumen.</Documentation>
+      </DoubleVectorProperty>
+      <PropertyGroup label="Injection site" panel_widget="InteractiveHandle">
+        <Property function="WorldPosition" name="SourcePoint" />
+      </PropertyGroup>
+      <DoubleVectorProperty name="TargetPoint" command="SetTargetPoint" number_of_elements="3" default_values="0 0 0">
+        <BoundsDomain name="range" mode="normal" default_mode="max">
+          <RequiredProperties>
+            <Property function="Input" name="Input" />
+          </RequiredProperties>
+        </BoundsDomain>
+        <Documentation>The target, patient LPS mm.</Documentation>
+      </DoubleVectorProperty>
+      <PropertyGroup label="Target" panel_widget="InteractiveHandle">
+        <Property function="WorldPosition" name="TargetPoint" />
+      </PropertyGroup>
+      <DoubleVectorProperty name="AdditionalTargetPoints" command="AddAdditionalTargetPoint" clean_command="RemoveAllAdditionalTargetPoints" repeat_command="1" number_of_elements_per_command="3" number_of_elements="0" panel_visibility="advanced">
+        <Documentation>More targets (x y z per target, mm): one path from the injection site to each.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="UseRAS" command="SetUseRAS" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Seeds and outputs in RAS (3D Slicer, VMTK) instead of patient LPS (DICOM, ITK).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SeedTolerance" command="SetSeedTolerance" number_of_elements="1" default_values="3.0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="50" />
+        <Documentation>How far (mm) a seed may lie outside the lumen; it is moved to the nearest lumen voxel. Farther seeds are an error that says how far the lumen is.</Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="UseManualThreshold" command="SetUseManualThreshold" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Use the Threshold below instead of the automatic one (Otsu on the vesselness-weighted histogram).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Threshold" command="SetThreshold" number_of_elements="1" default_values="0">
+        <Documentation>Lumen intensity threshold (voxels at or above it are lumen).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="UseManualThreshold" value="1" />
+        </Hints>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="UseVesselness" command="SetUseVesselness" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Weight the automatic threshold's histogram by Frangi vesselness.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MinimumScale" command="SetMinimumScale" number_of_elements="1" default_values="1.0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.1" max="20" />
+        <Documentation>Smallest Gaussian scale of the vesselness, mm (about half the smallest vessel radius of interest).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumScale" command="SetMaximumScale" number_of_elements="1" default_values="3.0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.1" max="40" />
+        <Documentation>Largest Gaussian scale of the vesselness, mm.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="NumberOfScales" command="SetNumberOfScales" number_of_elements="1" default_values="3" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="10" />
+        <Documentation>Number of scales between the smallest and the largest (geometric spacing).</Documentation>
+      </IntVectorProperty>
+      <PropertyGroup label="Vascular bed">
+        <Property name="UseManualThreshold" />
+        <Property name="Threshold" />
+        <Property name="UseVesselness" />
+        <Property name="MinimumScale" />
+        <Property name="MaximumScale" />
+        <Property name="NumberOfScales" />
+      </PropertyGroup>
+
+      <DoubleVectorProperty name="ResampleSpacing" command="SetResampleSpacing" number_of_elements="1" default_values="0.5">
+        <DoubleRangeDomain name="range" min="0.01" max="20" />
+        <Documentation>Distance between centerline points along the path, mm.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="UnitScale" command="SetUnitScale" number_of_elements="1" default_values="1.0">
+        <Documentation>Surface input only: factor from the surface's coordinates to mm (10 for centimetres).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="VoxelSize" command="SetVoxelSize" number_of_elements="1" default_values="0.5">
+        <DoubleRangeDomain name="range" min="0.05" max="10" />
+        <Documentation>Surface input only: voxel size of the voxelisation, mm.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="GenerateSurface" command="SetGenerateSurface" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Produce the lumen surface on output 1.</Documentation>
+      </IntVectorProperty>
+      <PropertyGroup label="Output">
+        <Property name="ResampleSpacing" />
+        <Property name="UnitScale" />
+        <Property name="VoxelSize" />
+        <Property name="GenerateSurface" />
+      </PropertyGroup>
+      <StringVectorProperty name="RadiusArrayName" command="SetRadiusArrayName" number_of_elements="1" default_values="MaximumInscribedSphereRadius" panel_visibility="advanced">
+        <Documentation>Name of the lumen radius (mm) array (VMTK's name by default).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="AbscissaArrayName" command="SetAbscissaArrayName" number_of_elements="1" default_values="Abscissas" panel_visibility="advanced">
+        <Documentation>Name of the arc length from the injection site (mm) array (VMTK's name by default).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="CurvatureArrayName" command="SetCurvatureArrayName" number_of_elements="1" default_values="Curvature" panel_visibility="advanced">
+        <Documentation>Name of the curvature (1/mm) array (VMTK's name by default).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="TorsionArrayName" command="SetTorsionArrayName" number_of_elements="1" default_values="Torsion" panel_visibility="advanced">
+        <Documentation>Name of the torsion (1/mm) array (VMTK's name by default).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="FrenetTangentArrayName" command="SetFrenetTangentArrayName" number_of_elements="1" default_values="FrenetTangent" panel_visibility="advanced">
+        <Documentation>Name of the unit tangent array (VMTK's name by default).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="FrenetNormalArrayName" command="SetFrenetNormalArrayName" number_of_elements="1" default_values="FrenetNormal" panel_visibility="advanced">
+        <Documentation>Name of the unit principal normal array (VMTK's name by default).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="FrenetBinormalArrayName" command="SetFrenetBinormalArrayName" number_of_elements="1" default_values="FrenetBinormal" panel_visibility="advanced">
+        <Documentation>Name of the unit binormal array (VMTK's name by default).</Documentation>
+      </StringVectorProperty>
+      <PropertyGroup label="Output arrays">
+        <Property name="RadiusArrayName" />
+        <Property name="AbscissaArrayName" />
+        <Property name="CurvatureArrayName" />
+        <Property name="TorsionArrayName" />
+        <Property name="FrenetTangentArrayName" />
+        <Property name="FrenetNormalArrayName" />
+        <Property name="FrenetBinormalArrayName" />
+      </PropertyGroup>
+      <Hints>
+        <ShowInMenu category="MRNav" />
+      </Hints>
+    </SourceProxy>
     <SourceProxy name="MRNavLumenSurface" class="vtkMRNavLumenSurface" label="MRNav Lumen Surface">
       <Documentation
         long_help="Lumen isosurface of an MR angiogram, placed in patient coordinates."

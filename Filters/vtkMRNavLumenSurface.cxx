@@ -20,8 +20,9 @@ int vtkMRNavLumenSurface::FillInputPortInformation(int, vtkInformation* info)
   return 1;
 }
 
-int vtkMRNavLumenSurface::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkMRNavLumenSurface::RequestData(vtkInformation*,
+                                      vtkInformationVector** inputVector,
+                                      vtkInformationVector* outputVector)
 {
   vtkImageData* image = vtkImageData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);

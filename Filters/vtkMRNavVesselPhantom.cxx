@@ -31,8 +31,15 @@ vtkMRNavVesselPhantom::vtkMRNavVesselPhantom()
   this->SetNumberOfOutputPorts(2);
 }
 
-void vtkMRNavVesselPhantom::SetDirection(double e00, double e01, double e02, double e10,
-  double e11, double e12, double e20, double e21, double e22)
+void vtkMRNavVesselPhantom::SetDirection(double e00,
+                                         double e01,
+                                         double e02,
+                                         double e10,
+                                         double e11,
+                                         double e12,
+                                         double e20,
+                                         double e21,
+                                         double e22)
 {
   const double elements[9] = { e00, e01, e02, e10, e11, e12, e20, e21, e22 };
   this->SetDirection(elements);
@@ -53,12 +60,13 @@ int vtkMRNavVesselPhantom::FillOutputPortInformation(int port, vtkInformation* i
   return 1;
 }
 
-int vtkMRNavVesselPhantom::RequestInformation(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkMRNavVesselPhantom::RequestInformation(vtkInformation*,
+                                              vtkInformationVector**,
+                                              vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  const int extent[6] = { 0, this->Dimensions[0] - 1, 0, this->Dimensions[1] - 1, 0,
-    this->Dimensions[2] - 1 };
+  const int extent[6] = { 0, this->Dimensions[0] - 1, 0, this->Dimensions[1] - 1,
+                          0, this->Dimensions[2] - 1 };
   outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
   outInfo->Set(vtkDataObject::SPACING(), this->Spacing, 3);
   outInfo->Set(vtkDataObject::ORIGIN(), this->Origin, 3);
@@ -67,8 +75,9 @@ int vtkMRNavVesselPhantom::RequestInformation(
   return 1;
 }
 
-int vtkMRNavVesselPhantom::RequestData(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkMRNavVesselPhantom::RequestData(vtkInformation*,
+                                       vtkInformationVector**,
+                                       vtkInformationVector* outputVector)
 {
   vtkImageData* image = vtkImageData::GetData(outputVector, 0);
   vtkPolyData* centerline = vtkPolyData::GetData(outputVector, 1);
@@ -103,16 +112,16 @@ int vtkMRNavVesselPhantom::RequestData(
     return 0;
   }
 
-  image->SetExtent(0, this->Dimensions[0] - 1, 0, this->Dimensions[1] - 1, 0,
-    this->Dimensions[2] - 1);
+  image->SetExtent(
+    0, this->Dimensions[0] - 1, 0, this->Dimensions[1] - 1, 0, this->Dimensions[2] - 1);
   image->SetSpacing(this->Spacing);
   image->SetOrigin(this->Origin);
   image->SetDirectionMatrix(this->Direction);
   vtkNew<vtkFloatArray> scalars;
   scalars->SetName(this->ScalarArrayName.c_str());
   scalars->SetNumberOfValues(static_cast<vtkIdType>(phantom.intensities.size()));
-  std::memcpy(scalars->GetPointer(0), phantom.intensities.data(),
-    phantom.intensities.size() * sizeof(float));
+  std::memcpy(
+    scalars->GetPointer(0), phantom.intensities.data(), phantom.intensities.size() * sizeof(float));
   image->GetPointData()->SetScalars(scalars);
 
   vtkNew<vtkPoints> points;
@@ -146,8 +155,8 @@ int vtkMRNavVesselPhantom::RequestData(
 void vtkMRNavVesselPhantom::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Shape: " << mrnav::PhantomShapeName(static_cast<mrnav::PhantomShape>(this->Shape))
-     << "\n";
+  os << indent
+     << "Shape: " << mrnav::PhantomShapeName(static_cast<mrnav::PhantomShape>(this->Shape)) << "\n";
   os << indent << "Dimensions: " << this->Dimensions[0] << " " << this->Dimensions[1] << " "
      << this->Dimensions[2] << "\n";
   os << indent << "Spacing (mm): " << this->Spacing[0] << " " << this->Spacing[1] << " "

@@ -45,8 +45,15 @@ public:
   vtkSetVector3Macro(Origin, double);
   vtkGetVector3Macro(Origin, double);
   /// Row-major 3x3 matrix whose columns are the patient directions of the index axes.
-  void SetDirection(double e00, double e01, double e02, double e10, double e11, double e12,
-    double e20, double e21, double e22);
+  void SetDirection(double e00,
+                    double e01,
+                    double e02,
+                    double e10,
+                    double e11,
+                    double e12,
+                    double e20,
+                    double e21,
+                    double e22);
   void SetDirection(const double elements[9]);
   const double* GetDirection() const { return this->Direction; }
 

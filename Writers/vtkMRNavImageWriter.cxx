@@ -32,7 +32,7 @@ bool EndsWith(const std::string& text, const std::string& suffix)
 {
   const std::string lower = Lower(text);
   return lower.size() >= suffix.size() &&
-    lower.compare(lower.size() - suffix.size(), suffix.size(), suffix) == 0;
+         lower.compare(lower.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 const char* MetaElementType(int vtkType)
@@ -102,8 +102,8 @@ void vtkMRNavImageWriter::WriteData()
     return;
   }
   const std::string partial = TemporaryPath(this->FileName);
-  const bool written = metaImage ? this->WriteMetaImage(image, partial)
-                                 : this->WriteNIFTI(image, partial);
+  const bool written =
+    metaImage ? this->WriteMetaImage(image, partial) : this->WriteNIFTI(image, partial);
   if (!written || std::rename(partial.c_str(), this->FileName.c_str()) != 0) {
     std::remove(partial.c_str());
     vtkErrorMacro(<< "could not write '" << this->FileName << "'");
@@ -147,8 +147,9 @@ bool vtkMRNavImageWriter::WriteMetaImage(vtkImageData* image, const std::string&
   }
   file << "ElementType = " << elementType << "\nElementDataFile = LOCAL\n";
   const std::size_t bytes = static_cast<std::size_t>(scalars->GetNumberOfValues()) *
-    static_cast<std::size_t>(scalars->GetDataTypeSize());
-  file.write(static_cast<const char*>(scalars->GetVoidPointer(0)), static_cast<std::streamsize>(bytes));
+                            static_cast<std::size_t>(scalars->GetDataTypeSize());
+  file.write(static_cast<const char*>(scalars->GetVoidPointer(0)),
+             static_cast<std::streamsize>(bytes));
   return static_cast<bool>(file.flush());
 }
 

@@ -16,7 +16,7 @@ PACKAGES="
   libxt-dev zlib1g-dev
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libavdevice-dev libswresample-dev
   libprotobuf-dev protobuf-compiler libpugixml-dev libjsoncpp-dev libcgns-dev libsqlite3-dev libproj-dev
-  xvfb xauth x11-apps imagemagick
+  xvfb xauth x11-apps x11-utils imagemagick
 "
 
 missing=""

@@ -91,33 +91,35 @@ std::vector<LocalPath> MakeLocalPaths(const VesselPhantomParameters& p,
     case PhantomShape::SCurve: {
       const double swing = p.helixRadius_m;
       return { { [=](double u) {
-                  return Eigen::Vector3d(cx + swing * std::sin(2.0 * kPi * u), cy,
-                                         z0 + u * (z1 - z0));
+                  return Eigen::Vector3d(
+                    cx + swing * std::sin(2.0 * kPi * u), cy, z0 + u * (z1 - z0));
                 },
                  [=](double u) { return r0 + (r1 - r0) * SmoothStep(u); } } };
     }
     case PhantomShape::Bifurcation: {
-      // Trunk up to zb, then each daughter bends away with a slope that grows
-      // to tan(angle) at the far end; Murray's law sets the daughter radius.
+      // Trunk up to zb, then each daughter bends away on a hyperbola whose
+      // slope tends to tan(angle) within about a trunk radius, so the
+      // daughters soon part; Murray's law sets the daughter radius.
       const double zb = z0 + 0.45 * (z1 - z0);
       const double trunk = zb - z0;
       const double branch = z1 - zb;
       const double total = trunk + branch;
       const double slope = std::tan(p.branchAngle_rad);
+      const double bend = 0.5 * r0;
       const double daughterRadius = r0 / std::cbrt(2.0);
       std::vector<LocalPath> paths;
       for (double side : { -1.0, 1.0 }) {
-        paths.push_back(
-          { [=](double u) {
-             const double z = z0 + u * total;
-             const double dz = std::max(0.0, z - zb);
-             return Eigen::Vector3d(cx + side * 0.5 * slope * dz * dz / branch, cy, z);
-           },
-            [=](double u) {
-              const double z = z0 + u * total;
-              const double blend = SmoothStep((z - zb) / (0.25 * branch));
-              return r0 + (daughterRadius - r0) * blend;
-            } });
+        paths.push_back({ [=](double u) {
+                           const double z = z0 + u * total;
+                           const double dz = std::max(0.0, z - zb);
+                           return Eigen::Vector3d(
+                             cx + side * slope * (std::hypot(dz, bend) - bend), cy, z);
+                         },
+                          [=](double u) {
+                            const double z = z0 + u * total;
+                            const double blend = SmoothStep((z - zb) / (0.25 * branch));
+                            return r0 + (daughterRadius - r0) * blend;
+                          } });
       }
       return paths;
     }
@@ -171,16 +173,21 @@ struct DistanceField
   std::vector<Eigen::Vector3d> normal;
 };
 
-void RasterizeSegment(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double ra, double rb,
-                      const VesselPhantomParameters& p, double pad, DistanceField& field)
+void RasterizeSegment(const Eigen::Vector3d& a,
+                      const Eigen::Vector3d& b,
+                      double ra,
+                      double rb,
+                      const VesselPhantomParameters& p,
+                      double pad,
+                      DistanceField& field)
 {
   const Eigen::Vector3d lo = a.cwiseMin(b).array() - (std::max(ra, rb) + pad);
   const Eigen::Vector3d hi = a.cwiseMax(b).array() + (std::max(ra, rb) + pad);
   std::array<int, 3> first{}, last{};
   for (int axis = 0; axis < 3; ++axis) {
     first[axis] = std::max(0, static_cast<int>(std::floor(lo[axis] / p.spacing_m[axis])));
-    last[axis] = std::min(p.dimensions[axis] - 1,
-                          static_cast<int>(std::ceil(hi[axis] / p.spacing_m[axis])));
+    last[axis] =
+      std::min(p.dimensions[axis] - 1, static_cast<int>(std::ceil(hi[axis] / p.spacing_m[axis])));
   }
   const Eigen::Vector3d ab = b - a;
   const double ab2 = ab.squaredNorm();
@@ -249,9 +256,9 @@ Eigen::Vector3d VesselPhantomResult::PatientToIndex(const Eigen::Vector3d& point
 VesselPhantomResult MakeVesselPhantom(const VesselPhantomParameters& p)
 {
   Validate(p);
-  const Eigen::Vector3d extent(
-    (p.dimensions[0] - 1) * p.spacing_m[0], (p.dimensions[1] - 1) * p.spacing_m[1],
-    (p.dimensions[2] - 1) * p.spacing_m[2]);
+  const Eigen::Vector3d extent((p.dimensions[0] - 1) * p.spacing_m[0],
+                               (p.dimensions[1] - 1) * p.spacing_m[1],
+                               (p.dimensions[2] - 1) * p.spacing_m[2]);
 
   std::vector<PhantomCenterlinePath> localPaths;
   for (const LocalPath& path : MakeLocalPaths(p, extent)) {
@@ -275,8 +282,13 @@ VesselPhantomResult MakeVesselPhantom(const VesselPhantomParameters& p)
   const double pad = p.spacing_m.sum();
   for (const PhantomCenterlinePath& path : localPaths) {
     for (std::size_t n = 0; n + 1 < path.points_m.size(); ++n) {
-      RasterizeSegment(path.points_m[n], path.points_m[n + 1], path.radius_m[n],
-                       path.radius_m[n + 1], p, pad, field);
+      RasterizeSegment(path.points_m[n],
+                       path.points_m[n + 1],
+                       path.radius_m[n],
+                       path.radius_m[n + 1],
+                       p,
+                       pad,
+                       field);
     }
   }
 
@@ -292,8 +304,8 @@ VesselPhantomResult MakeVesselPhantom(const VesselPhantomParameters& p)
   const long nx = p.dimensions[0];
   const long nxy = nx * p.dimensions[1];
   for (long index = 0; index < voxelCount; ++index) {
-    const Eigen::Vector3d q((index % nx) * p.spacing_m[0], ((index / nx) % p.dimensions[1]) *
-                                                             p.spacing_m[1],
+    const Eigen::Vector3d q((index % nx) * p.spacing_m[0],
+                            ((index / nx) % p.dimensions[1]) * p.spacing_m[1],
                             (index / nxy) * p.spacing_m[2]);
     // Partial volume: the lumen fraction of a box voxel cut by a plane is
     // close to a linear ramp across the voxel's width along the wall normal.

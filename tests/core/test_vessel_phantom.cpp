@@ -41,8 +41,11 @@ double SamplePatient(const VesselPhantomResult& image, const Eigen::Vector3d& po
 }
 
 // Distance from the centre to the half-intensity crossing along a ray.
-double MeasureRadiusAlong(const VesselPhantomResult& image, const Eigen::Vector3d& centre,
-                          const Eigen::Vector3d& ray, double halfLevel, double maxRadius)
+double MeasureRadiusAlong(const VesselPhantomResult& image,
+                          const Eigen::Vector3d& centre,
+                          const Eigen::Vector3d& ray,
+                          double halfLevel,
+                          double maxRadius)
 {
   const double step = 0.01e-3;
   double previous = SamplePatient(image, centre);
@@ -95,16 +98,18 @@ TEST_P(PhantomGeometry, CenterlineLiesInLumenAndRadiusMatchesImage)
     }
     // Away from the caps and the branch point: cast rays normal to the path.
     for (std::size_t n = path.points_m.size() / 10; n < path.points_m.size() * 9 / 10; n += 7) {
-      const Eigen::Vector3d tangent =
-        (path.points_m[n + 1] - path.points_m[n - 1]).normalized();
+      const Eigen::Vector3d tangent = (path.points_m[n + 1] - path.points_m[n - 1]).normalized();
       const Eigen::Vector3d u = tangent.unitOrthogonal();
       const Eigen::Vector3d v = tangent.cross(u);
       double sum = 0.0;
       const int rays = 16;
       for (int r = 0; r < rays; ++r) {
         const double angle = 2.0 * M_PI * r / rays;
-        sum += MeasureRadiusAlong(image, path.points_m[n], std::cos(angle) * u + std::sin(angle) * v,
-                                  halfLevel, 3.0 * path.radius_m[n]);
+        sum += MeasureRadiusAlong(image,
+                                  path.points_m[n],
+                                  std::cos(angle) * u + std::sin(angle) * v,
+                                  halfLevel,
+                                  3.0 * path.radius_m[n]);
       }
       const double radius = sum / rays;
       if (parameters.shape == PhantomShape::Bifurcation &&
@@ -119,7 +124,8 @@ TEST_P(PhantomGeometry, CenterlineLiesInLumenAndRadiusMatchesImage)
   EXPECT_GT(measured, 10);
 }
 
-INSTANTIATE_TEST_SUITE_P(Shapes, PhantomGeometry,
+INSTANTIATE_TEST_SUITE_P(Shapes,
+                         PhantomGeometry,
                          ::testing::Values(PhantomCase{ PhantomShape::Straight, 0.0, false },
                                            PhantomCase{ PhantomShape::Straight, 20.0, true },
                                            PhantomCase{ PhantomShape::Helix, 20.0, false },
@@ -153,7 +159,8 @@ TEST(VesselPhantom, CenterlineIsSampledAtTheRequestedArcLength)
   const VesselPhantomResult image = MakeVesselPhantom(parameters);
   const auto& points = image.centerline.front().points_m;
   for (std::size_t n = 1; n < points.size(); ++n) {
-    EXPECT_NEAR((points[n] - points[n - 1]).norm(), parameters.centerlineSpacing_m,
+    EXPECT_NEAR((points[n] - points[n - 1]).norm(),
+                parameters.centerlineSpacing_m,
                 0.05 * parameters.centerlineSpacing_m);
   }
 }
@@ -188,8 +195,9 @@ TEST(VesselPhantom, BackgroundNoiseIsRicianWithTheRequestedSigma)
   for (int k = 0; k < image.dimensions[2]; ++k) {
     for (int j = 0; j < 10; ++j) {
       for (int i = 0; i < 10; ++i) {
-        const double value = image.intensities[i + image.dimensions[0] *
-                                                     (j + static_cast<long>(image.dimensions[1]) * k)];
+        const double value =
+          image.intensities[i +
+                            image.dimensions[0] * (j + static_cast<long>(image.dimensions[1]) * k)];
         sum += value;
         sum2 += value * value;
         ++count;

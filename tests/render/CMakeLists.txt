@@ -8,6 +8,9 @@ foreach(test_script IN LISTS mrnav_render_tests)
   set_tests_properties(render_${test_name} PROPERTIES
     LABELS render
     SKIP_RETURN_CODE 77
+    # Alone: under some concurrent loads the X connection to a fresh Xvfb
+    # fails (seen with ctest -j2 beside the surface voxelisation test).
+    RUN_SERIAL TRUE
     ENVIRONMENT "MRNAV_BUILD_DIR=${PROJECT_BINARY_DIR};MRNAV_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp;MRNAV_SHARED_DATA_DIR=${PROJECT_SOURCE_DIR}/../shared/data")
 endforeach()
 file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/tmp")

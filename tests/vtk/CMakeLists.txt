@@ -7,12 +7,18 @@ foreach(test_source IN LISTS mrnav_vtk_tests)
   add_executable(vtk_${test_name} "${test_source}")
   target_link_libraries(vtk_${test_name} PRIVATE
     MRNav::Filters MRNav::Readers MRNav::Writers MRNav::Core
-    VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOImage VTK::IOXML
+    VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonMath
+    VTK::FiltersCore VTK::IOImage VTK::IOXML
     GTest::gtest GTest::gtest_main)
   target_compile_definitions(vtk_${test_name} PRIVATE
-    MRNAV_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+    MRNAV_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+    MRNAV_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+  add_dependencies(vtk_${test_name} mrnav_expat_fix)
   gtest_discover_tests(vtk_${test_name}
-    PROPERTIES LABELS vtk ENVIRONMENT "MRNAV_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp"
+    PROPERTIES LABELS vtk
+    # The expat fix of the ./mrnav launcher, for raw appended VTK XML files
+    # (one variable only: gtest_discover_tests splits lists).
+    ENVIRONMENT "LD_PRELOAD=${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/libmrnav_expat_fix.so"
     DISCOVERY_TIMEOUT 60)
 endforeach()
 file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/tmp")

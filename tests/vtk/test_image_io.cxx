@@ -5,10 +5,10 @@
 #include "vtkMRNavImageWriter.h"
 #include "vtkMRNavVesselPhantom.h"
 
-#include "vtkDataArray.h"
-#include "vtkImageData.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
 #include "vtkMetaImageReader.h"
@@ -28,8 +28,7 @@ namespace {
 
 std::string TempPath(const std::string& name)
 {
-  const char* folder = std::getenv("MRNAV_TEST_TMP");
-  return std::string(folder ? folder : "/tmp") + "/" + name;
+  return std::string(MRNAV_TEST_TMP_DIR) + "/" + name;
 }
 
 bool Exists(const std::string& path)
@@ -49,8 +48,9 @@ void MakeDirection(bool leftHanded, double direction[9])
   }
   const double c = std::cos(angle), s = std::sin(angle), t = 1.0 - c;
   const double x = axis[0], y = axis[1], z = axis[2];
-  const double r[9] = { t * x * x + c, t * x * y - s * z, t * x * z + s * y, t * x * y + s * z,
-    t * y * y + c, t * y * z - s * x, t * x * z - s * y, t * y * z + s * x, t * z * z + c };
+  const double r[9] = { t * x * x + c,     t * x * y - s * z, t * x * z + s * y,
+                        t * x * y + s * z, t * y * y + c,     t * y * z - s * x,
+                        t * x * z - s * y, t * y * z + s * x, t * z * z + c };
   for (int n = 0; n < 9; ++n) {
     direction[n] = r[n];
   }
@@ -91,8 +91,8 @@ void ExpectSameVoxelsInSpace(vtkImageData* a, vtkImageData* b)
   ASSERT_EQ(da[2], db[2]);
   for (int corner = 0; corner < 9; ++corner) {
     const int ijk[3] = { corner == 8 ? da[0] / 2 : (corner & 1) * (da[0] - 1),
-      corner == 8 ? da[1] / 2 : ((corner >> 1) & 1) * (da[1] - 1),
-      corner == 8 ? da[2] / 2 : ((corner >> 2) & 1) * (da[2] - 1) };
+                         corner == 8 ? da[1] / 2 : ((corner >> 1) & 1) * (da[1] - 1),
+                         corner == 8 ? da[2] / 2 : ((corner >> 2) & 1) * (da[2] - 1) };
     double point[3];
     a->TransformContinuousIndexToPhysicalPoint(ijk[0], ijk[1], ijk[2], point);
     double index[3];
@@ -104,7 +104,7 @@ void ExpectSameVoxelsInSpace(vtkImageData* a, vtkImageData* b)
       EXPECT_NEAR(index[axis], rounded[axis], 1e-4) << "corner " << corner;
     }
     EXPECT_FLOAT_EQ(a->GetScalarComponentAsFloat(ijk[0], ijk[1], ijk[2], 0),
-      b->GetScalarComponentAsFloat(rounded[0], rounded[1], rounded[2], 0))
+                    b->GetScalarComponentAsFloat(rounded[0], rounded[1], rounded[2], 0))
       << "corner " << corner;
   }
 }
@@ -144,14 +144,16 @@ TEST_P(ImageRoundTrip, KeepsTheGeometryInPatientCoordinates)
       EXPECT_NEAR(read->GetSpacing()[axis], image->GetSpacing()[axis], 1e-6);
     }
     for (int n = 0; n < 9; ++n) {
-      EXPECT_NEAR(read->GetDirectionMatrix()->GetData()[n],
-        image->GetDirectionMatrix()->GetData()[n], 1e-6);
+      EXPECT_NEAR(
+        read->GetDirectionMatrix()->GetData()[n], image->GetDirectionMatrix()->GetData()[n], 1e-6);
     }
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Formats, ImageRoundTrip,
-  ::testing::Combine(::testing::Values(".mha", ".nii", ".nii.gz"), ::testing::Bool()));
+INSTANTIATE_TEST_SUITE_P(Formats,
+                         ImageRoundTrip,
+                         ::testing::Combine(::testing::Values(".mha", ".nii", ".nii.gz"),
+                                            ::testing::Bool()));
 
 TEST(ImageIO, StockReadersSeeTheSameVoxelsAndSpacing)
 {

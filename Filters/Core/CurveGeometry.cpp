@@ -1,0 +1,122 @@
+#include "CurveGeometry.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace mrnav {
+
+namespace {
+
+void requireRegular(const Eigen::Vector3d& first, const Eigen::Vector3d& second)
+{
+  if (!first.allFinite() || !second.allFinite()) {
+    throw std::invalid_argument("CurveGeometry: derivatives are not finite");
+  }
+  if (!(first.squaredNorm() > 0.0)) {
+    throw std::invalid_argument(
+      "CurveGeometry: first derivative is zero (the parameterisation is not regular)");
+  }
+}
+
+bool isStraight(const Eigen::Vector3d& first,
+                const Eigen::Vector3d& second,
+                const Eigen::Vector3d& cross)
+{
+  const double scale = first.norm() * second.norm();
+  return !(scale > 0.0) || cross.norm() <= kStraightTolerance * scale;
+}
+
+} // namespace
+
+double curvature(const Eigen::Vector3d& first, const Eigen::Vector3d& second)
+{
+  requireRegular(first, second);
+  const double speed = first.norm();
+  return first.cross(second).norm() / (speed * speed * speed);
+}
+
+double torsion(const Eigen::Vector3d& first,
+               const Eigen::Vector3d& second,
+               const Eigen::Vector3d& third)
+{
+  requireRegular(first, second);
+  if (!third.allFinite()) {
+    throw std::invalid_argument("CurveGeometry: third derivative is not finite");
+  }
+  const Eigen::Vector3d cross = first.cross(second);
+  if (isStraight(first, second, cross)) {
+    return 0.0;
+  }
+  return cross.dot(third) / cross.squaredNorm();
+}
+
+FrenetFrame frenetFrame(const Eigen::Vector3d& first,
+                        const Eigen::Vector3d& second,
+                        const Eigen::Vector3d& previousNormal)
+{
+  requireRegular(first, second);
+  FrenetFrame frame;
+  frame.tangent = first.normalized();
+  const Eigen::Vector3d cross = first.cross(second);
+  if (!isStraight(first, second, cross)) {
+    frame.binormal = cross.normalized();
+    frame.normal = frame.binormal.cross(frame.tangent);
+    return frame;
+  }
+  const Eigen::Vector3d& t = frame.tangent;
+  Eigen::Vector3d n = previousNormal - previousNormal.dot(t) * t;
+  if (!(n.norm() > 1e-6 * previousNormal.norm()) || !n.allFinite()) {
+    Eigen::Index axis = 0;
+    t.cwiseAbs().minCoeff(&axis);
+    const Eigen::Vector3d e = Eigen::Vector3d::Unit(axis);
+    n = e - e.dot(t) * t;
+  }
+  frame.normal = n.normalized();
+  frame.binormal = frame.tangent.cross(frame.normal);
+  return frame;
+}
+
+double tortuosity(double length_m, double chord_m)
+{
+  if (!std::isfinite(length_m) || !std::isfinite(chord_m) || chord_m < 0.0) {
+    throw std::invalid_argument("tortuosity: length and chord must be finite, chord >= 0");
+  }
+  // Rounding in an integrated length may put a straight path a hair below its chord.
+  if (length_m < chord_m * (1.0 - 1e-12)) {
+    throw std::invalid_argument("tortuosity: length " + std::to_string(length_m) +
+                                " m is shorter than the chord " + std::to_string(chord_m) + " m");
+  }
+  if (chord_m == 0.0) {
+    return std::numeric_limits<double>::infinity();
+  }
+  return std::max(0.0, length_m / chord_m - 1.0);
+}
+
+double tortuosity(const PathInterpolant& path)
+{
+  const double chord = (path.position(path.length_m()) - path.position(0.0)).norm();
+  return tortuosity(path.length_m(), chord);
+}
+
+std::vector<CurveGeometrySample> sampleCurveGeometry(const PathInterpolant& path,
+                                                     const std::vector<double>& abscissas_m)
+{
+  std::vector<CurveGeometrySample> out;
+  out.reserve(abscissas_m.size());
+  Eigen::Vector3d previousNormal = Eigen::Vector3d::Zero();
+  for (double s : abscissas_m) {
+    const CurveDerivatives d = path.derivatives(s);
+    CurveGeometrySample sample;
+    sample.abscissa_m = s;
+    sample.curvature_per_m = curvature(d.first, d.second);
+    sample.torsion_per_m = torsion(d.first, d.second, d.third);
+    sample.frame = frenetFrame(d.first, d.second, previousNormal);
+    previousNormal = sample.frame.normal;
+    out.push_back(sample);
+  }
+  return out;
+}
+
+} // namespace mrnav

@@ -1,0 +1,17 @@
+// Otsu's threshold on a weighted histogram: the level that maximises the
+// between-class variance of the two classes it separates.
+#pragma once
+
+#include <vector>
+
+namespace mrnav {
+
+/// `weights` may be empty (all ones) or hold one non-negative weight per
+/// value; weighting by vesselness makes the histogram describe the vessels
+/// and their immediate surroundings rather than the whole field of view.
+/// Throws std::invalid_argument when the values are empty or constant.
+double OtsuThreshold(const std::vector<float>& values,
+                     const std::vector<float>& weights,
+                     int bins = 256);
+
+} // namespace mrnav

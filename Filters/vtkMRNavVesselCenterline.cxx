@@ -1,0 +1,667 @@
+#include "vtkMRNavVesselCenterline.h"
+
+#include "MRNavSurfaceVoxels.h"
+
+#include "CurveGeometry.h"
+#include "LumenCentering.h"
+#include "LumenComponent.h"
+#include "LumenSeeds.h"
+#include "MinimalPath.h"
+#include "OtsuThreshold.h"
+#include "PathInterpolant.h"
+#include "Vesselness.h"
+
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkFlyingEdges3D.h"
+#include "vtkImageData.h"
+#include "vtkImageEuclideanDistance.h"
+#include "vtkImageGaussianSmooth.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkMatrix3x3.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkTransform.h"
+#include "vtkTransformPolyDataFilter.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <sstream>
+
+vtkStandardNewMacro(vtkMRNavVesselCenterline);
+
+namespace {
+
+constexpr double kMetresPerMillimetre = 1e-3;
+// How far to look for the nearest lumen when reporting a seed off the vessel.
+constexpr double kReportSearchRadius_mm = 50.0;
+
+using Clock = std::chrono::steady_clock;
+double MillisecondsSince(Clock::time_point start)
+{
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+std::string FormatPoint(const double p[3])
+{
+  std::ostringstream text;
+  text.precision(4);
+  text << "(" << p[0] << ", " << p[1] << ", " << p[2] << ") mm";
+  return text.str();
+}
+
+// The image's own frame: index (i, j, k) at (i, j, k) * spacing, in mm. All
+// image computations run there; outputs are mapped to patient space once.
+struct ImageFrame
+{
+  vtkImageData* image = nullptr;
+  mrnav::VoxelGrid grid;
+  int extentMin[3] = { 0, 0, 0 };
+
+  Eigen::Vector3d ToFrame(const double patient[3]) const
+  {
+    double ijk[3];
+    image->TransformPhysicalPointToContinuousIndex(patient, ijk);
+    return Eigen::Vector3d(ijk[0] - extentMin[0], ijk[1] - extentMin[1], ijk[2] - extentMin[2])
+      .cwiseProduct(grid.spacing);
+  }
+  bool Inside(const Eigen::Vector3d& q) const
+  {
+    for (int axis = 0; axis < 3; ++axis) {
+      const double index = q[axis] / grid.spacing[axis];
+      if (index < -0.5 || index > grid.dimensions[axis] - 0.5) {
+        return false;
+      }
+    }
+    return true;
+  }
+  Eigen::Vector3d ToPatient(const Eigen::Vector3d& q) const
+  {
+    double patient[3];
+    image->TransformContinuousIndexToPhysicalPoint(q.x() / grid.spacing[0] + extentMin[0],
+                                                   q.y() / grid.spacing[1] + extentMin[1],
+                                                   q.z() / grid.spacing[2] + extentMin[2],
+                                                   patient);
+    return Eigen::Vector3d(patient[0], patient[1], patient[2]);
+  }
+  Eigen::Vector3d DirectionToPatient(const Eigen::Vector3d& v) const
+  {
+    const double* m = image->GetDirectionMatrix()->GetData();
+    return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(m) * v;
+  }
+};
+
+// An image with the same geometry as `like` and the given scalars.
+template<typename ArrayType, typename ValueType>
+vtkSmartPointer<vtkImageData> ImageLike(vtkImageData* like,
+                                        const std::vector<ValueType>& values,
+                                        const char* name)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->CopyStructure(like);
+  vtkNew<ArrayType> scalars;
+  scalars->SetName(name);
+  scalars->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
+  std::copy(values.begin(), values.end(), scalars->GetPointer(0));
+  image->GetPointData()->SetScalars(scalars);
+  return image;
+}
+
+std::vector<float> GaussianSmoothed(vtkImageData* like,
+                                    const std::vector<float>& values,
+                                    double sigma_mm)
+{
+  auto image = ImageLike<vtkFloatArray>(like, values, "values");
+  vtkNew<vtkImageGaussianSmooth> smooth;
+  smooth->SetInputData(image);
+  smooth->SetDimensionality(3);
+  const double* spacing = like->GetSpacing();
+  smooth->SetStandardDeviations(
+    sigma_mm / spacing[0], sigma_mm / spacing[1], sigma_mm / spacing[2]);
+  smooth->SetRadiusFactors(3.0, 3.0, 3.0);
+  smooth->Update();
+  auto* out = vtkFloatArray::SafeDownCast(smooth->GetOutput()->GetPointData()->GetScalars());
+  return std::vector<float>(out->GetPointer(0), out->GetPointer(0) + values.size());
+}
+
+} // namespace
+
+vtkMRNavVesselCenterline::vtkMRNavVesselCenterline()
+{
+  this->SetNumberOfInputPorts(1);
+  this->SetNumberOfOutputPorts(3);
+}
+
+void vtkMRNavVesselCenterline::SetNumberOfTargetPoints(int count)
+{
+  if (count >= 0 && static_cast<std::size_t>(3 * count) != this->TargetPoints.size()) {
+    this->TargetPoints.resize(3 * count, 0.0);
+    this->Modified();
+  }
+}
+
+void vtkMRNavVesselCenterline::SetTargetPoint(int index, double x, double y, double z)
+{
+  if (index >= this->GetNumberOfTargetPoints()) {
+    this->SetNumberOfTargetPoints(index + 1);
+  }
+  double* p = &this->TargetPoints[3 * index];
+  if (p[0] != x || p[1] != y || p[2] != z) {
+    p[0] = x;
+    p[1] = y;
+    p[2] = z;
+    this->Modified();
+  }
+}
+
+void vtkMRNavVesselCenterline::AddTargetPoint(double x, double y, double z)
+{
+  this->SetTargetPoint(this->GetNumberOfTargetPoints(), x, y, z);
+}
+
+void vtkMRNavVesselCenterline::RemoveAllTargetPoints()
+{
+  if (!this->TargetPoints.empty()) {
+    this->TargetPoints.clear();
+    this->Modified();
+  }
+}
+
+void vtkMRNavVesselCenterline::AddAdditionalTargetPoint(double x, double y, double z)
+{
+  if (this->TargetPoints.empty()) {
+    this->SetTargetPoint(0, 0.0, 0.0, 0.0);
+  }
+  this->AddTargetPoint(x, y, z);
+}
+
+void vtkMRNavVesselCenterline::RemoveAllAdditionalTargetPoints()
+{
+  this->SetNumberOfTargetPoints(std::min(1, this->GetNumberOfTargetPoints()));
+}
+
+int vtkMRNavVesselCenterline::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+int vtkMRNavVesselCenterline::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 2 ? "vtkImageData" : "vtkPolyData");
+  return 1;
+}
+
+int vtkMRNavVesselCenterline::Fail(const std::string& message)
+{
+  this->LastErrorMessage = message;
+  vtkErrorMacro(<< message);
+  return 0;
+}
+
+int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
+                                          vtkInformationVector** inputVector,
+                                          vtkInformationVector* outputVector)
+{
+  this->LastErrorMessage.clear();
+  const Clock::time_point started = Clock::now();
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* surfaceOutput = vtkPolyData::GetData(outputVector, 1);
+  vtkImageData* labelOutput = vtkImageData::GetData(outputVector, 2);
+
+  if (this->GetNumberOfTargetPoints() == 0) {
+    return this->Fail("no target point: give at least one target");
+  }
+  if (!(this->ResampleSpacing > 0.0) || !(this->SeedTolerance >= 0.0)) {
+    return this->Fail("the resample spacing must be positive and the seed tolerance >= 0");
+  }
+
+  // Seeds in patient LPS.
+  const double toLPS = this->UseRAS ? -1.0 : 1.0;
+  std::vector<std::array<double, 3>> seeds;
+  seeds.push_back(
+    { toLPS * this->SourcePoint[0], toLPS * this->SourcePoint[1], this->SourcePoint[2] });
+  for (int t = 0; t < this->GetNumberOfTargetPoints(); ++t) {
+    const double* p = &this->TargetPoints[3 * t];
+    seeds.push_back({ toLPS * p[0], toLPS * p[1], p[2] });
+  }
+
+  // A surface becomes a binary image of its inside.
+  vtkSmartPointer<vtkImageData> image = vtkImageData::SafeDownCast(input);
+  bool binary = false;
+  if (auto* surface = vtkPolyData::SafeDownCast(input)) {
+    if (surface->GetNumberOfPolys() == 0) {
+      return this->Fail("the input surface has no polygons: a closed lumen surface is needed");
+    }
+    if (!(this->UnitScale > 0.0) || !(this->VoxelSize > 0.0)) {
+      return this->Fail("the unit scale and the voxel size must be positive");
+    }
+    vtkNew<vtkTransform> scale;
+    scale->Scale(this->UnitScale, this->UnitScale, this->UnitScale);
+    vtkNew<vtkTransformPolyDataFilter> scaled;
+    scaled->SetInputData(surface);
+    scaled->SetTransform(scale);
+    scaled->Update();
+    std::string error;
+    image = mrnav::VoxeliseClosedSurface(scaled->GetOutput(), this->VoxelSize, error);
+    if (!image) {
+      return this->Fail(error);
+    }
+    binary = true;
+  }
+  if (!image) {
+    return this->Fail("the input is neither an image nor a surface");
+  }
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  int dimensions[3];
+  image->GetDimensions(dimensions);
+  if (!scalars || scalars->GetNumberOfTuples() == 0) {
+    return this->Fail("the input image is empty (no point scalars)");
+  }
+  if (dimensions[0] < 3 || dimensions[1] < 3 || dimensions[2] < 3) {
+    std::ostringstream text;
+    text << "the input image is not 3D (" << dimensions[0] << " x " << dimensions[1] << " x "
+         << dimensions[2] << " voxels): a multi-slice volume is needed";
+    return this->Fail(text.str());
+  }
+
+  ImageFrame frame;
+  frame.image = image;
+  frame.grid.dimensions = { dimensions[0], dimensions[1], dimensions[2] };
+  frame.grid.spacing = Eigen::Vector3d(image->GetSpacing());
+  const int* extent = image->GetExtent();
+  for (int axis = 0; axis < 3; ++axis) {
+    frame.extentMin[axis] = extent[2 * axis];
+  }
+  const std::int64_t count = frame.grid.VoxelCount();
+  std::vector<float> values(count);
+  for (std::int64_t v = 0; v < count; ++v) {
+    values[v] = static_cast<float>(scalars->GetComponent(v, 0));
+  }
+  const auto [lowest, highest] = std::minmax_element(values.begin(), values.end());
+  if (!(*highest > *lowest)) {
+    std::ostringstream text;
+    text << "the input image is constant (" << *lowest << "): no vessel to find";
+    return this->Fail(text.str());
+  }
+
+  std::vector<Eigen::Vector3d> seedsInFrame;
+  for (std::size_t n = 0; n < seeds.size(); ++n) {
+    seedsInFrame.push_back(frame.ToFrame(seeds[n].data()));
+    if (!frame.Inside(seedsInFrame.back())) {
+      double bounds[6];
+      image->GetBounds(bounds);
+      std::ostringstream text;
+      text << (n == 0 ? "the source" : "target " + std::to_string(n)) << " "
+           << FormatPoint(seeds[n].data()) << " lies outside the image (bounds " << bounds[0]
+           << ".." << bounds[1] << ", " << bounds[2] << ".." << bounds[3] << ", " << bounds[4]
+           << ".." << bounds[5] << " mm)";
+      return this->Fail(text.str());
+    }
+  }
+  this->UpdateProgress(0.05);
+
+  // Vascular bed: vesselness, threshold, the component of the source.
+  Clock::time_point stage = Clock::now();
+  std::vector<float> vesselness;
+  if (this->UseVesselness && !binary) {
+    vesselness.assign(count, 0.0f);
+    // Only voxels brighter than the plain Otsu level can be a bright tube's
+    // centre; the rest (most of the volume) need no Hessian.
+    const double candidateLevel = mrnav::OtsuThreshold(values, {});
+    std::vector<std::int64_t> candidates;
+    for (std::int64_t v = 0; v < count; ++v) {
+      if (values[v] >= candidateLevel) {
+        candidates.push_back(v);
+      }
+    }
+    const vtkIdType candidateCount = static_cast<vtkIdType>(candidates.size());
+    const mrnav::FrangiParameters frangi;
+    for (int s = 0; s < this->NumberOfScales; ++s) {
+      const double sigma =
+        this->NumberOfScales == 1
+          ? this->MinimumScale
+          : this->MinimumScale *
+              std::pow(this->MaximumScale / this->MinimumScale, s / (this->NumberOfScales - 1.0));
+      const std::vector<float> smoothed = GaussianSmoothed(image, values, sigma);
+      vtkSMPThreadLocal<double> largest(0.0);
+      // Every 7th candidate is enough to find the largest structure response.
+      vtkSMPTools::For(0, (candidateCount + 6) / 7, [&](vtkIdType begin, vtkIdType end) {
+        for (vtkIdType n = begin; n < end; ++n) {
+          const std::int64_t v = candidates[7 * n];
+          largest.Local() = std::max(
+            largest.Local(), mrnav::LargestHessianNorm(frame.grid, smoothed, sigma, v, v + 1));
+        }
+      });
+      double c = 0.0;
+      for (double value : largest) {
+        c = std::max(c, 0.5 * value);
+      }
+      vtkSMPTools::For(0, candidateCount, [&](vtkIdType begin, vtkIdType end) {
+        mrnav::AccumulateFrangiVesselness(
+          frame.grid, smoothed, sigma, frangi, c, candidates, begin, end, vesselness);
+      });
+      this->UpdateProgress(0.05 + 0.35 * (s + 1) / this->NumberOfScales);
+    }
+  }
+  const double vesselnessTime = MillisecondsSince(stage);
+
+  stage = Clock::now();
+  double threshold = this->Threshold;
+  if (binary) {
+    threshold = 0.0;
+  } else if (!this->UseManualThreshold) {
+    // The vesselness, spread over about a vessel radius, weights the lumen
+    // and the tissue right around it: Otsu then splits those two.
+    std::vector<float> weights;
+    if (!vesselness.empty()) {
+      weights = GaussianSmoothed(image, vesselness, this->MaximumScale);
+      const double total = std::accumulate(weights.begin(), weights.end(), 0.0);
+      if (!(total > 0.0)) {
+        weights.clear();
+      }
+    }
+    threshold = mrnav::OtsuThreshold(values, weights);
+  }
+  std::vector<unsigned char> lumen(count);
+  for (std::int64_t v = 0; v < count; ++v) {
+    lumen[v] = values[v] >= threshold ? 1 : 0;
+  }
+
+  const double tolerance = this->SeedTolerance;
+  auto describeSeed = [&](std::size_t n) {
+    return (n == 0 ? std::string("the source") : "target " + std::to_string(n)) + " " +
+           FormatPoint(seeds[n].data());
+  };
+  const mrnav::SeedOnLumen source =
+    mrnav::NearestLumenVoxel(frame.grid, lumen, seedsInFrame[0], tolerance);
+  if (source.voxel < 0) {
+    const mrnav::SeedOnLumen nearest =
+      mrnav::NearestLumenVoxel(frame.grid, lumen, seedsInFrame[0], kReportSearchRadius_mm);
+    std::ostringstream text;
+    text << describeSeed(0) << " is not in a vessel (threshold " << threshold << "): ";
+    if (nearest.voxel >= 0) {
+      text << "the nearest lumen is " << nearest.distance << " mm away";
+    } else {
+      text << "no lumen within " << kReportSearchRadius_mm << " mm";
+    }
+    return this->Fail(text.str());
+  }
+
+  const std::vector<unsigned char> component =
+    mrnav::ConnectedComponent(frame.grid, lumen, source.voxel);
+  if (!component[source.voxel]) {
+    return this->Fail("internal error: the source voxel is not in its own lumen component");
+  }
+
+  std::vector<std::int64_t> targetVoxels;
+  for (std::size_t n = 1; n < seeds.size(); ++n) {
+    const mrnav::SeedOnLumen target =
+      mrnav::NearestLumenVoxel(frame.grid, component, seedsInFrame[n], tolerance);
+    if (target.voxel >= 0) {
+      targetVoxels.push_back(target.voxel);
+      continue;
+    }
+    const mrnav::SeedOnLumen anyLumen =
+      mrnav::NearestLumenVoxel(frame.grid, lumen, seedsInFrame[n], tolerance);
+    std::ostringstream text;
+    if (anyLumen.voxel >= 0) {
+      text << describeSeed(n) << " is not connected to the source: it lies in a vessel that "
+           << "the lumen (threshold " << threshold << ") does not join to the source's";
+    } else {
+      const mrnav::SeedOnLumen nearest =
+        mrnav::NearestLumenVoxel(frame.grid, component, seedsInFrame[n], kReportSearchRadius_mm);
+      text << describeSeed(n) << " is not in a vessel (threshold " << threshold << "): ";
+      if (nearest.voxel >= 0) {
+        text << "the nearest lumen connected to the source is " << nearest.distance << " mm away";
+      } else {
+        text << "no lumen connected to the source within " << kReportSearchRadius_mm << " mm";
+      }
+    }
+    return this->Fail(text.str());
+  }
+  const double thresholdTime = MillisecondsSince(stage);
+  this->UpdateProgress(0.5);
+
+  // Cost low deep inside the lumen, from the distance to the wall.
+  stage = Clock::now();
+  auto componentImage = ImageLike<vtkUnsignedCharArray>(image, component, "Component");
+  vtkNew<vtkImageEuclideanDistance> distanceTransform;
+  distanceTransform->SetInputData(componentImage);
+  distanceTransform->ConsiderAnisotropyOn();
+  distanceTransform->InitializeOn();
+  distanceTransform->SetAlgorithmToSaitoCached();
+  distanceTransform->Update();
+  vtkDataArray* squared = distanceTransform->GetOutput()->GetPointData()->GetScalars();
+  std::vector<double> wallDistance(count, 0.0);
+  double deepest = 0.0;
+  for (std::int64_t v = 0; v < count; ++v) {
+    if (component[v]) {
+      wallDistance[v] = std::sqrt(squared->GetComponent(v, 0));
+      deepest = std::max(deepest, wallDistance[v]);
+    }
+  }
+  std::vector<float> cost(count, std::numeric_limits<float>::infinity());
+  for (std::int64_t v = 0; v < count; ++v) {
+    if (component[v]) {
+      const double depth = wallDistance[v] / deepest;
+      cost[v] = static_cast<float>(1.0 / (1e-2 + depth * depth));
+    }
+  }
+  const double distanceTime = MillisecondsSince(stage);
+  this->UpdateProgress(0.6);
+
+  stage = Clock::now();
+  const mrnav::MinimalPathResult minimal =
+    mrnav::FindMinimalPaths(frame.grid, cost, source.voxel, targetVoxels);
+  const double pathTime = MillisecondsSince(stage);
+  this->UpdateProgress(0.7);
+
+  // Centre, smooth and resample each path; map to patient space.
+  stage = Clock::now();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  auto makeArray = [](const std::string& name, int components) {
+    auto array = vtkSmartPointer<vtkDoubleArray>::New();
+    array->SetName(name.c_str());
+    array->SetNumberOfComponents(components);
+    return array;
+  };
+  auto radiusArray = makeArray(this->RadiusArrayName, 1);
+  auto abscissaArray = makeArray(this->AbscissaArrayName, 1);
+  auto curvatureArray = makeArray(this->CurvatureArrayName, 1);
+  auto torsionArray = makeArray(this->TorsionArrayName, 1);
+  auto tangentArray = makeArray(this->FrenetTangentArrayName, 3);
+  auto normalArray = makeArray(this->FrenetNormalArrayName, 3);
+  auto binormalArray = makeArray(this->FrenetBinormalArrayName, 3);
+  auto lengthArray = makeArray("Length", 1);
+  auto tortuosityArray = makeArray("Tortuosity", 1);
+  auto minRadiusArray = makeArray("MinimumRadius", 1);
+  auto maxRadiusArray = makeArray("MaximumRadius", 1);
+  const double flip = this->UseRAS ? -1.0 : 1.0;
+  auto toOutput = [&](const Eigen::Vector3d& lps) {
+    return Eigen::Vector3d(flip * lps.x(), flip * lps.y(), lps.z());
+  };
+
+  for (std::size_t t = 0; t < minimal.paths.size(); ++t) {
+    const std::vector<std::int64_t>& voxels = minimal.paths[t];
+    if (voxels.empty()) {
+      return this->Fail(describeSeed(t + 1) + " could not be reached from the source");
+    }
+    std::vector<Eigen::Vector3d> framePoints;
+    std::vector<double> guess;
+    for (std::int64_t v : voxels) {
+      framePoints.push_back(frame.grid.Position(v));
+      guess.push_back(std::max(wallDistance[v], 0.5 * frame.grid.spacing.minCoeff()));
+    }
+    mrnav::CenteredPath centred =
+      mrnav::CenterPathInLumen(frame.grid, values, threshold, framePoints, guess);
+    // Where no circle could be fitted (the end caps, a seed at the wall),
+    // the nearest fitted radius is a better estimate than the voxel distance.
+    for (std::size_t n = 0; n < centred.points.size(); ++n) {
+      if (centred.fitted[n]) {
+        continue;
+      }
+      for (std::size_t offset = 1; offset < centred.points.size(); ++offset) {
+        if (n >= offset && centred.fitted[n - offset]) {
+          centred.radius[n] = centred.radius[n - offset];
+          break;
+        }
+        if (n + offset < centred.points.size() && centred.fitted[n + offset]) {
+          centred.radius[n] = centred.radius[n + offset];
+          break;
+        }
+      }
+    }
+
+    // Patient space in metres for the interpolant; drop repeated points.
+    std::vector<Eigen::Vector3d> patient_m;
+    std::vector<double> radius_m;
+    for (std::size_t n = 0; n < centred.points.size(); ++n) {
+      const Eigen::Vector3d p = frame.ToPatient(centred.points[n]) * kMetresPerMillimetre;
+      if (!patient_m.empty() && (p - patient_m.back()).norm() < 1e-7) {
+        continue;
+      }
+      patient_m.push_back(p);
+      radius_m.push_back(centred.radius[n] * kMetresPerMillimetre);
+    }
+    if (patient_m.size() < 2) {
+      return this->Fail(describeSeed(t + 1) + " is too close to the source for a path");
+    }
+    const mrnav::PathInterpolant path(patient_m, radius_m);
+    const mrnav::PathSamples samples = path.resample(this->ResampleSpacing * kMetresPerMillimetre);
+    const std::vector<mrnav::CurveGeometrySample> geometry =
+      mrnav::sampleCurveGeometry(path, samples.abscissa_m);
+
+    lines->InsertNextCell(static_cast<vtkIdType>(samples.position_m.size()));
+    double minRadius = std::numeric_limits<double>::infinity(), maxRadius = 0.0;
+    for (std::size_t n = 0; n < samples.position_m.size(); ++n) {
+      const Eigen::Vector3d p = toOutput(samples.position_m[n] / kMetresPerMillimetre);
+      lines->InsertCellPoint(points->InsertNextPoint(p.data()));
+      const double r = samples.radius_m[n] / kMetresPerMillimetre;
+      minRadius = std::min(minRadius, r);
+      maxRadius = std::max(maxRadius, r);
+      radiusArray->InsertNextValue(r);
+      abscissaArray->InsertNextValue(samples.abscissa_m[n] / kMetresPerMillimetre);
+      curvatureArray->InsertNextValue(geometry[n].curvature_per_m * kMetresPerMillimetre);
+      torsionArray->InsertNextValue(geometry[n].torsion_per_m * kMetresPerMillimetre);
+      tangentArray->InsertNextTuple(toOutput(geometry[n].frame.tangent).data());
+      normalArray->InsertNextTuple(toOutput(geometry[n].frame.normal).data());
+      binormalArray->InsertNextTuple(toOutput(geometry[n].frame.binormal).data());
+    }
+    lengthArray->InsertNextValue(path.length_m() / kMetresPerMillimetre);
+    tortuosityArray->InsertNextValue(mrnav::tortuosity(path));
+    minRadiusArray->InsertNextValue(minRadius);
+    maxRadiusArray->InsertNextValue(maxRadius);
+  }
+  const double centeringTime = MillisecondsSince(stage);
+
+  output->SetPoints(points);
+  output->SetLines(lines);
+  for (vtkDoubleArray* array : { radiusArray.Get(),
+                                 abscissaArray.Get(),
+                                 curvatureArray.Get(),
+                                 torsionArray.Get(),
+                                 tangentArray.Get(),
+                                 normalArray.Get(),
+                                 binormalArray.Get() }) {
+    output->GetPointData()->AddArray(array);
+  }
+  output->GetPointData()->SetActiveScalars(this->RadiusArrayName.c_str());
+  vtkFieldData* field = output->GetFieldData();
+  for (vtkDoubleArray* array :
+       { lengthArray.Get(), tortuosityArray.Get(), minRadiusArray.Get(), maxRadiusArray.Get() }) {
+    field->AddArray(array);
+  }
+  auto addScalar = [field](const char* name, double value) {
+    vtkNew<vtkDoubleArray> array;
+    array->SetName(name);
+    array->InsertNextValue(value);
+    field->AddArray(array);
+  };
+  addScalar("Threshold", threshold);
+  addScalar("TimeVesselnessMs", vesselnessTime);
+  addScalar("TimeThresholdMs", thresholdTime);
+  addScalar("TimeDistanceMs", distanceTime);
+  addScalar("TimeMinimalPathMs", pathTime);
+  addScalar("TimeCenteringMs", centeringTime);
+  vtkNew<vtkIntArray> coordinates;
+  coordinates->SetName("CoordinateSystemIsRAS");
+  coordinates->InsertNextValue(this->UseRAS ? 1 : 0);
+  field->AddArray(coordinates);
+  this->UpdateProgress(0.9);
+
+  // The lumen of the seeds' component, and its wall as a surface.
+  labelOutput->ShallowCopy(componentImage);
+  labelOutput->GetPointData()->GetScalars()->SetName("VesselLabel");
+  if (this->GenerateSurface) {
+    std::vector<float> masked(count);
+    const float floor = *lowest;
+    for (std::int64_t v = 0; v < count; ++v) {
+      // Keep one voxel around the component so the wall crossing survives.
+      const auto ijk = frame.grid.Ijk(v);
+      bool near = component[v];
+      for (int axis = 0; axis < 3 && !near; ++axis) {
+        for (int step : { -1, 1 }) {
+          int n[3] = { ijk[0], ijk[1], ijk[2] };
+          n[axis] += step;
+          if (frame.grid.Contains(n[0], n[1], n[2]) &&
+              component[frame.grid.Index(n[0], n[1], n[2])]) {
+            near = true;
+          }
+        }
+      }
+      masked[v] = near ? values[v] : floor;
+    }
+    vtkNew<vtkFlyingEdges3D> contour;
+    contour->SetInputData(ImageLike<vtkFloatArray>(image, masked, "Masked"));
+    contour->SetValue(0, threshold);
+    contour->ComputeNormalsOn();
+    contour->ComputeScalarsOff();
+    contour->Update();
+    surfaceOutput->ShallowCopy(contour->GetOutput());
+    if (this->UseRAS) {
+      vtkNew<vtkTransform> toRAS;
+      toRAS->Scale(-1.0, -1.0, 1.0);
+      vtkNew<vtkTransformPolyDataFilter> transform;
+      transform->SetInputData(contour->GetOutput());
+      transform->SetTransform(toRAS);
+      transform->Update();
+      surfaceOutput->ShallowCopy(transform->GetOutput());
+    }
+  }
+  addScalar("TimeTotalMs", MillisecondsSince(started));
+  return 1;
+}
+
+void vtkMRNavVesselCenterline::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SourcePoint: " << FormatPoint(this->SourcePoint) << "\n";
+  os << indent << "NumberOfTargetPoints: " << this->GetNumberOfTargetPoints() << "\n";
+  os << indent << "UseRAS: " << this->UseRAS << "\n";
+  os << indent << "Threshold: " << (this->UseManualThreshold ? "manual " : "automatic ")
+     << this->Threshold << "\n";
+  os << indent << "Scales (mm): " << this->MinimumScale << " .. " << this->MaximumScale << " in "
+     << this->NumberOfScales << "\n";
+  os << indent << "ResampleSpacing (mm): " << this->ResampleSpacing << "\n";
+}

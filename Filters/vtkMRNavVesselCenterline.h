@@ -1,0 +1,153 @@
+/**
+ * @class vtkMRNavVesselCenterline
+ * @brief Centerline of the vessels between an injection site and targets,
+ * from an MR angiogram or a closed lumen surface.
+ *
+ * Input: a vtkImageData of any scalar type with a bright lumen (its origin,
+ * spacing and direction matrix are honoured), or a closed lumen surface
+ * (vtkPolyData), which is voxelised first.
+ *
+ * Steps: multi-scale Frangi vesselness (Hessian eigenvalues with Eigen, in
+ * parallel with vtkSMPTools); an intensity threshold, automatic (Otsu on the
+ * vesselness-weighted histogram) or given; the connected lumen component
+ * that holds the injection site (vtkImageConnectivityFilter); a cost low deep
+ * in the lumen from VTK's Euclidean distance transform; the minimal path
+ * (Dijkstra, 26-neighbourhood) to each target; sub-voxel centering by circle
+ * fits to the wall in planes normal to the path; pchip resampling.
+ *
+ * Output 0: one polyline per target in patient LPS mm (RAS on request), with
+ * point data MaximumInscribedSphereRadius (mm), Abscissas (mm), Curvature
+ * (1/mm), Torsion (1/mm), FrenetTangent, FrenetNormal, FrenetBinormal, and
+ * field data Length, Tortuosity, MinimumRadius, MaximumRadius (mm),
+ * Threshold and the stage timings (ms). Output 1: the lumen surface.
+ * Output 2: the label image (1 in the lumen component of the seeds).
+ */
+#ifndef vtkMRNavVesselCenterline_h
+#define vtkMRNavVesselCenterline_h
+
+#include "MRNavFiltersModule.h"
+#include "vtkPolyDataAlgorithm.h"
+
+#include <string>
+#include <vector>
+
+class vtkImageData;
+class vtkPolyData;
+
+class MRNAVFILTERS_EXPORT vtkMRNavVesselCenterline : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkMRNavVesselCenterline* New();
+  vtkTypeMacro(vtkMRNavVesselCenterline, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Injection site, patient LPS mm (RAS when InputRAS is on).
+  vtkSetVector3Macro(SourcePoint, double);
+  vtkGetVector3Macro(SourcePoint, double);
+  /// Targets, patient LPS mm; one path is made for each.
+  void SetNumberOfTargetPoints(int count);
+  void SetTargetPoint(int index, double x, double y, double z);
+  void AddTargetPoint(double x, double y, double z);
+  void RemoveAllTargetPoints();
+  /// The first target (the one the GUI's point widget moves).
+  void SetTargetPoint(double x, double y, double z) { this->SetTargetPoint(0, x, y, z); }
+  /// Targets after the first (GUI list); RemoveAllAdditionalTargetPoints keeps the first.
+  void AddAdditionalTargetPoint(double x, double y, double z);
+  void RemoveAllAdditionalTargetPoints();
+  int GetNumberOfTargetPoints() const { return static_cast<int>(this->TargetPoints.size() / 3); }
+
+  /// Seeds and outputs in RAS instead of LPS (3D Slicer, VMTK).
+  vtkSetMacro(UseRAS, bool);
+  vtkGetMacro(UseRAS, bool);
+
+  /// 0: automatic threshold (Otsu on the vesselness-weighted histogram); 1: Threshold.
+  vtkSetMacro(UseManualThreshold, bool);
+  vtkGetMacro(UseManualThreshold, bool);
+  vtkSetMacro(Threshold, double);
+  vtkGetMacro(Threshold, double);
+  /// Vesselness scales (Gaussian sigma, mm) from MinimumScale to MaximumScale.
+  vtkSetMacro(UseVesselness, bool);
+  vtkGetMacro(UseVesselness, bool);
+  vtkSetMacro(MinimumScale, double);
+  vtkGetMacro(MinimumScale, double);
+  vtkSetMacro(MaximumScale, double);
+  vtkGetMacro(MaximumScale, double);
+  vtkSetClampMacro(NumberOfScales, int, 1, 10);
+  vtkGetMacro(NumberOfScales, int);
+
+  /// A seed may lie at most this far (mm) outside the lumen; it is moved to
+  /// the nearest lumen voxel.
+  vtkSetMacro(SeedTolerance, double);
+  vtkGetMacro(SeedTolerance, double);
+  /// Distance between output points along the path, mm.
+  vtkSetMacro(ResampleSpacing, double);
+  vtkGetMacro(ResampleSpacing, double);
+
+  /// Surface input: coordinates times UnitScale are mm (10 for cm);
+  /// voxel size of the voxelisation, mm.
+  vtkSetMacro(UnitScale, double);
+  vtkGetMacro(UnitScale, double);
+  vtkSetMacro(VoxelSize, double);
+  vtkGetMacro(VoxelSize, double);
+
+  vtkSetMacro(GenerateSurface, bool);
+  vtkGetMacro(GenerateSurface, bool);
+
+  vtkSetStdStringFromCharMacro(RadiusArrayName);
+  vtkGetCharFromStdStringMacro(RadiusArrayName);
+  vtkSetStdStringFromCharMacro(AbscissaArrayName);
+  vtkGetCharFromStdStringMacro(AbscissaArrayName);
+  vtkSetStdStringFromCharMacro(CurvatureArrayName);
+  vtkGetCharFromStdStringMacro(CurvatureArrayName);
+  vtkSetStdStringFromCharMacro(TorsionArrayName);
+  vtkGetCharFromStdStringMacro(TorsionArrayName);
+  vtkSetStdStringFromCharMacro(FrenetTangentArrayName);
+  vtkGetCharFromStdStringMacro(FrenetTangentArrayName);
+  vtkSetStdStringFromCharMacro(FrenetNormalArrayName);
+  vtkGetCharFromStdStringMacro(FrenetNormalArrayName);
+  vtkSetStdStringFromCharMacro(FrenetBinormalArrayName);
+  vtkGetCharFromStdStringMacro(FrenetBinormalArrayName);
+
+  /// The last error message (empty after a successful run): what a CLI prints.
+  const char* GetLastErrorMessage() const { return this->LastErrorMessage.c_str(); }
+
+protected:
+  vtkMRNavVesselCenterline();
+  ~vtkMRNavVesselCenterline() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+  vtkMRNavVesselCenterline(const vtkMRNavVesselCenterline&) = delete;
+  void operator=(const vtkMRNavVesselCenterline&) = delete;
+
+  /// Records and reports the error; returns 0 for RequestData.
+  int Fail(const std::string& message);
+
+  double SourcePoint[3] = { 0, 0, 0 };
+  std::vector<double> TargetPoints;
+  bool UseRAS = false;
+  bool UseManualThreshold = false;
+  double Threshold = 0.0;
+  bool UseVesselness = true;
+  double MinimumScale = 1.0;
+  double MaximumScale = 3.0;
+  int NumberOfScales = 3;
+  double SeedTolerance = 3.0;
+  double ResampleSpacing = 0.5;
+  double UnitScale = 1.0;
+  double VoxelSize = 0.5;
+  bool GenerateSurface = true;
+  std::string RadiusArrayName = "MaximumInscribedSphereRadius";
+  std::string AbscissaArrayName = "Abscissas";
+  std::string CurvatureArrayName = "Curvature";
+  std::string TorsionArrayName = "Torsion";
+  std::string FrenetTangentArrayName = "FrenetTangent";
+  std::string FrenetNormalArrayName = "FrenetNormal";
+  std::string FrenetBinormalArrayName = "FrenetBinormal";
+  std::string LastErrorMessage;
+};
+
+#endif

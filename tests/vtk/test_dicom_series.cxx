@@ -1,0 +1,313 @@
+// A folder of DICOM slices reads as one oriented volume: the real aorta
+// series lands voxel for voxel on the MetaImage it was made from, slices are
+// stacked by position whatever their file names, PixelSpacing goes to the
+// right axes, and broken folders are errors rather than crashes.
+#include "vtkMRNavImageReader.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkDICOMImageReader.h"
+#include "vtkImageData.h"
+#include "vtkMatrix3x3.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkSmartPointer.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string SeriesFolder = std::string(MRNAV_SHARED_DATA_DIR) + "/dicom/aorta-mra";
+const std::string MetaImage = std::string(MRNAV_SHARED_DATA_DIR) + "/vmtk/aorta.mha";
+
+// A fresh, empty folder for one test.
+std::string TempFolder(const std::string& name)
+{
+  const fs::path folder = fs::path(MRNAV_TEST_TMP_DIR) / ("dicom-" + name);
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  return folder.string();
+}
+
+std::string ReadBytes(const std::string& path)
+{
+  std::ifstream file(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
+}
+
+// Copies a slice, replacing one byte sequence of its header by another of the
+// same length (a PixelSpacing or orientation string, a binary Rows value).
+void CopyPatched(const std::string& from,
+                 const std::string& to,
+                 const std::string& find,
+                 const std::string& replace)
+{
+  std::string bytes = ReadBytes(from);
+  ASSERT_EQ(find.size(), replace.size());
+  const auto at = bytes.find(find);
+  ASSERT_NE(at, std::string::npos) << "'" << find << "' not in " << from;
+  ASSERT_EQ(bytes.find(find, at + 1), std::string::npos) << "'" << find << "' twice in " << from;
+  bytes.replace(at, find.size(), replace);
+  std::ofstream(to, std::ios::binary) << bytes;
+}
+
+void Copy(const std::string& from, const std::string& to)
+{
+  std::ofstream(to, std::ios::binary) << ReadBytes(from);
+}
+
+// What the reader reported: the number of ErrorEvents and the last message.
+struct Errors
+{
+  int Count = 0;
+  std::string Last;
+};
+
+// Reads `path`, collecting the ErrorEvents of the reader.
+vtkSmartPointer<vtkImageData> Read(const std::string& path,
+                                   Errors* errors = nullptr,
+                                   vtkMRNavImageReader* reader = nullptr)
+{
+  vtkNew<vtkMRNavImageReader> own;
+  if (!reader) {
+    reader = own;
+  }
+  Errors seen;
+  vtkNew<vtkCallbackCommand> collect;
+  collect->SetClientData(&seen);
+  collect->SetCallback([](vtkObject*, unsigned long, void* client, void* message) {
+    auto* errors = static_cast<Errors*>(client);
+    ++errors->Count;
+    errors->Last = message ? static_cast<const char*>(message) : "";
+  });
+  reader->AddObserver(vtkCommand::ErrorEvent, collect);
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  reader->RemoveObservers(vtkCommand::ErrorEvent);
+  if (errors) {
+    *errors = seen;
+  }
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->ShallowCopy(reader->GetOutput());
+  return image;
+}
+
+vtkIdType VoxelCount(vtkImageData* image)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  return static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2];
+}
+
+#define SKIP_WITHOUT_REAL_DATA()                                                                   \
+  if (!fs::is_directory(SeriesFolder) || !fs::exists(MetaImage)) {                                 \
+    GTEST_SKIP() << "real data not available: " << SeriesFolder << " and " << MetaImage;           \
+  }
+
+TEST(DICOMSeries, LandsVoxelForVoxelOnTheMetaImageInPatientSpace)
+{
+  SKIP_WITHOUT_REAL_DATA();
+  Errors errors;
+  vtkSmartPointer<vtkImageData> dicom = Read(SeriesFolder, &errors);
+  EXPECT_EQ(errors.Count, 0) << errors.Last;
+  vtkSmartPointer<vtkImageData> meta = Read(MetaImage);
+  int dd[3], dm[3];
+  dicom->GetDimensions(dd);
+  meta->GetDimensions(dm);
+  ASSERT_EQ(dd[0], 157);
+  ASSERT_EQ(dd[1], 393);
+  ASSERT_EQ(dd[2], 34);
+  for (int axis = 0; axis < 3; ++axis) {
+    ASSERT_EQ(dd[axis], dm[axis]);
+    EXPECT_NEAR(dicom->GetSpacing()[axis], meta->GetSpacing()[axis], 1e-3);
+  }
+  // A proper rotation: orthonormal columns (the DICOM frame row, column,
+  // normal is right-handed).
+  const double* m = dicom->GetDirectionMatrix()->GetData();
+  EXPECT_NEAR(dicom->GetDirectionMatrix()->Determinant(), 1.0, 1e-9);
+  for (int a = 0; a < 3; ++a) {
+    for (int b = 0; b < 3; ++b) {
+      const double dot = m[a] * m[b] + m[3 + a] * m[3 + b] + m[6 + a] * m[6 + b];
+      EXPECT_NEAR(dot, a == b ? 1.0 : 0.0, 1e-9);
+    }
+  }
+
+  // The series was written from the float MetaImage rounded to uint16
+  // (RescaleSlope 1, intercept 0): every voxel differs by at most 1/2.
+  std::vector<std::array<int, 3>> voxels;
+  for (int corner = 0; corner < 8; ++corner) {
+    voxels.push_back({ (corner & 1) * (dd[0] - 1),
+                       ((corner >> 1) & 1) * (dd[1] - 1),
+                       ((corner >> 2) & 1) * (dd[2] - 1) });
+  }
+  voxels.push_back({ dd[0] / 2, dd[1] / 2, dd[2] / 2 });
+  std::mt19937 random(20240613);
+  for (int n = 0; n < 5000; ++n) {
+    voxels.push_back({ static_cast<int>(random() % dd[0]),
+                       static_cast<int>(random() % dd[1]),
+                       static_cast<int>(random() % dd[2]) });
+  }
+  double brightest = 0;
+  for (const auto& ijk : voxels) {
+    double point[3], index[3];
+    dicom->TransformContinuousIndexToPhysicalPoint(ijk[0], ijk[1], ijk[2], point);
+    meta->TransformPhysicalPointToContinuousIndex(point, index);
+    int other[3];
+    for (int axis = 0; axis < 3; ++axis) {
+      other[axis] = static_cast<int>(std::lround(index[axis]));
+      ASSERT_NEAR(index[axis], other[axis], 1e-3)
+        << "voxel " << ijk[0] << " " << ijk[1] << " " << ijk[2] << " axis " << axis;
+      ASSERT_GE(other[axis], 0);
+      ASSERT_LT(other[axis], dm[axis]);
+    }
+    const double a = dicom->GetScalarComponentAsDouble(ijk[0], ijk[1], ijk[2], 0);
+    const double b = meta->GetScalarComponentAsDouble(other[0], other[1], other[2], 0);
+    ASSERT_NEAR(a, b, 0.5 + 1e-3) << "voxel " << ijk[0] << " " << ijk[1] << " " << ijk[2];
+    brightest = std::max(brightest, a);
+  }
+  // The sample reaches the contrast-filled lumen, not only the background.
+  EXPECT_GT(brightest, 1500.0);
+}
+
+TEST(DICOMSeries, StacksSlicesByPositionAlongTheNormalNotByFileName)
+{
+  SKIP_WITHOUT_REAL_DATA();
+  vtkNew<vtkMRNavImageReader> reader;
+  vtkSmartPointer<vtkImageData> image = Read(SeriesFolder, nullptr, reader);
+  ASSERT_EQ(reader->GetNumberOfSliceFiles(), 34);
+  std::vector<std::string> names;
+  double previous = -HUGE_VAL;
+  for (int k = 0; k < reader->GetNumberOfSliceFiles(); ++k) {
+    names.push_back(reader->GetSliceFileName(k));
+    // Each file's own header, read by VTK's stock reader.
+    vtkNew<vtkDICOMImageReader> header;
+    header->SetFileName(reader->GetSliceFileName(k));
+    header->UpdateInformation();
+    const float* ipp = header->GetImagePositionPatient();
+    const float* iop = header->GetImageOrientationPatient();
+    const double normal[3] = { iop[1] * iop[5] - iop[2] * iop[4],
+                               iop[2] * iop[3] - iop[0] * iop[5],
+                               iop[0] * iop[4] - iop[1] * iop[3] };
+    const double along = ipp[0] * normal[0] + ipp[1] * normal[1] + ipp[2] * normal[2];
+    EXPECT_GT(along, previous + 1.0) << names.back();
+    previous = along;
+    // Voxel (0, 0, k) is the first pixel of that file, at its position.
+    double point[3];
+    image->TransformIndexToPhysicalPoint(0, 0, k, point);
+    for (int axis = 0; axis < 3; ++axis) {
+      EXPECT_NEAR(point[axis], ipp[axis], 1e-3) << names.back() << " axis " << axis;
+    }
+  }
+  // The test data are shuffled: name order is not the stacking order.
+  EXPECT_FALSE(std::is_sorted(names.begin(), names.end()));
+  EXPECT_EQ(vtkMRNavImageReader::CanReadFile(SeriesFolder.c_str()), 1);
+}
+
+TEST(DICOMSeries, ReadsOneSliceWithRectangularPixelsAndSkipsOtherFiles)
+{
+  SKIP_WITHOUT_REAL_DATA();
+  // One slice whose rows are 0.5 mm apart and whose columns are 0.7 mm apart
+  // (PixelSpacing is "between rows \ between columns"), next to a text file.
+  const std::string folder = TempFolder("one-slice");
+  const std::string slice = folder + "/slice.dcm";
+  CopyPatched(SeriesFolder + "/IM0000.dcm", slice, "0.878906\\0.878906", "0.500000\\0.700000");
+  std::ofstream(folder + "/notes.txt") << "not a DICOM file\n";
+  vtkSmartPointer<vtkImageData> meta = Read(MetaImage);
+
+  for (const std::string& path : { folder, slice }) {
+    Errors errors;
+    vtkSmartPointer<vtkImageData> image = Read(path, &errors);
+    EXPECT_EQ(errors.Count, 0) << path << ": " << errors.Last;
+    int dims[3];
+    image->GetDimensions(dims);
+    ASSERT_EQ(dims[0], 157) << path;
+    ASSERT_EQ(dims[1], 393) << path;
+    ASSERT_EQ(dims[2], 1) << path;
+    EXPECT_NEAR(image->GetSpacing()[0], 0.7, 1e-9);
+    EXPECT_NEAR(image->GetSpacing()[1], 0.5, 1e-9);
+    EXPECT_NEAR(image->GetSpacing()[2], 1.50009, 1e-9); // SliceThickness
+    // ImagePositionPatient -156.445\-24.6094\0, rows along -x, columns
+    // along -y: pixel (column c, row r) lies at IPP + 0.7 c (-x) + 0.5 r (-y).
+    for (const int c : { 0, 156 }) {
+      for (const int r : { 0, 100, 392 }) {
+        double point[3];
+        image->TransformIndexToPhysicalPoint(c, r, 0, point);
+        EXPECT_NEAR(point[0], -156.445 - 0.7 * c, 1e-6);
+        EXPECT_NEAR(point[1], -24.6094 - 0.5 * r, 1e-6);
+        EXPECT_NEAR(point[2], 0.0, 1e-9);
+        // The pixels are the MetaImage's first slice, row for row.
+        EXPECT_NEAR(image->GetScalarComponentAsDouble(c, r, 0, 0),
+                    meta->GetScalarComponentAsDouble(c, r, 0, 0),
+                    0.5 + 1e-3);
+      }
+    }
+  }
+}
+
+TEST(DICOMSeries, EmptyFolderIsAnErrorAndNoImage)
+{
+  const std::string folder = TempFolder("empty");
+  Errors errors;
+  vtkSmartPointer<vtkImageData> image = Read(folder, &errors);
+  EXPECT_EQ(errors.Count, 1);
+  EXPECT_NE(errors.Last.find("no DICOM files"), std::string::npos) << errors.Last;
+  EXPECT_EQ(VoxelCount(image), 0);
+  EXPECT_EQ(vtkMRNavImageReader::CanReadFile(folder.c_str()), 0);
+
+  // Only files that are not DICOM: the same error.
+  std::ofstream(folder + "/readme.txt") << "no slices here\n";
+  image = Read(folder, &errors);
+  EXPECT_EQ(errors.Count, 1);
+  EXPECT_NE(errors.Last.find("no DICOM files"), std::string::npos) << errors.Last;
+  EXPECT_EQ(VoxelCount(image), 0);
+}
+
+// Two slices that cannot belong to one volume: one error that says why.
+void ExpectRejected(const std::string& name,
+                    const std::string& find,
+                    const std::string& replace,
+                    const std::string& reason)
+{
+  const std::string folder = TempFolder(name);
+  Copy(SeriesFolder + "/IM0000.dcm", folder + "/a.dcm");
+  if (find.empty()) {
+    Copy(SeriesFolder + "/IM0000.dcm", folder + "/b.dcm");
+  } else {
+    CopyPatched(SeriesFolder + "/IM0007.dcm", folder + "/b.dcm", find, replace);
+  }
+  Errors errors;
+  vtkSmartPointer<vtkImageData> image = Read(folder, &errors);
+  EXPECT_EQ(errors.Count, 1) << name;
+  EXPECT_NE(errors.Last.find(reason), std::string::npos) << name << ": " << errors.Last;
+  EXPECT_EQ(VoxelCount(image), 0) << name;
+}
+
+TEST(DICOMSeries, SlicesOfDifferentSizeOrOrientationOrAtOnePlaceAreErrors)
+{
+  SKIP_WITHOUT_REAL_DATA();
+  // Rows (0028,0010) = 393 in implicit little-endian: tag, length 2, value.
+  ExpectRejected("size",
+                 std::string("\x28\x00\x10\x00\x02\x00\x00\x00\x89\x01", 10),
+                 std::string("\x28\x00\x10\x00\x02\x00\x00\x00\x88\x01", 10),
+                 "one size");
+  ExpectRejected("orientation",
+                 "-1.0\\0.0\\0.0\\0.0\\-1.0\\0.0",
+                 "-1.0\\0.0\\0.0\\0.0\\0.0\\-1.0",
+                 "ImageOrientationPatient");
+  ExpectRejected("same-position", "", "", "same position");
+}
+
+} // namespace
