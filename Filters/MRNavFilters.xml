@@ -141,6 +141,9 @@
       <StringVectorProperty name="FrenetBinormalArrayName" command="SetFrenetBinormalArrayName" number_of_elements="1" default_values="FrenetBinormal" panel_visibility="advanced">
         <Documentation>Name of the unit binormal array (VMTK's name by default).</Documentation>
       </StringVectorProperty>
+      <StringVectorProperty name="LastErrorMessage" command="GetLastErrorMessage" information_only="1" number_of_elements="1">
+        <Documentation>Why the last run failed (empty after success), for scripts.</Documentation>
+      </StringVectorProperty>
       <PropertyGroup label="Output arrays">
         <Property name="RadiusArrayName" />
         <Property name="AbscissaArrayName" />

@@ -15,7 +15,7 @@ COMMANDS = [
     ("bench", "timing of the standard scenarios"),
     ("navigate", "closed loop against the built-in scanner simulator"),
 ]
-NOT_BUILT_YET = {"centerline", "plan", "sweep", "paper-figures", "bench", "navigate"}
+NOT_BUILT_YET = {"plan", "sweep", "paper-figures", "bench", "navigate"}
 
 
 def _parser():
@@ -34,6 +34,22 @@ def _parser():
             sub.add_argument("--shape", default="s-curve",
                              choices=["straight", "helix", "s-curve", "bifurcation"],
                              help="phantom shape (default: s-curve)")
+        elif name == "centerline":
+            sub.add_argument("--image", metavar="PATH",
+                             help="MR angiogram: .mha/.mhd, .nii/.nii.gz, .vti, or a DICOM folder")
+            sub.add_argument("--surface", metavar="FILE",
+                             help="closed lumen surface: .vtp, .stl or .vtk")
+            sub.add_argument("--unit-scale", type=float, default=1.0, metavar="S",
+                             help="surface coordinates times S are mm (10 for cm; default 1)")
+            sub.add_argument("--source", required=True, metavar="X,Y,Z",
+                             help="injection site, patient LPS mm")
+            sub.add_argument("--target", action="append", metavar="X,Y,Z",
+                             help="target, patient LPS mm; repeat for several paths")
+            sub.add_argument("--spacing", type=float, default=0.5, metavar="MM",
+                             help="distance between output points (default 0.5 mm)")
+            sub.add_argument("--ras", action="store_true",
+                             help="seeds and output in RAS (3D Slicer, VMTK) instead of LPS")
+            sub.add_argument("--out", required=True, metavar="FILE.vtp", help="output polyline")
         elif name == "gui":
             sub.add_argument("--state", metavar="FILE.pvsm", help="state file to load")
         else:
@@ -41,7 +57,27 @@ def _parser():
     return parser
 
 
+POINT_OPTIONS = ("--source", "--target", "--gravity-direction")
+
+
+def _join_negative_points(argv):
+    """argparse takes '-12.5,3,4' for an option; glue such values to their
+    option ('--source=-12.5,3,4') so negative coordinates work unquoted."""
+    joined, n = [], 0
+    while n < len(argv):
+        if argv[n] in POINT_OPTIONS and n + 1 < len(argv) and argv[n + 1][:1] == "-" \
+                and argv[n + 1][1:2].isdigit() or (argv[n] in POINT_OPTIONS and n + 1 < len(argv)
+                                                   and argv[n + 1][:2] == "-."):
+            joined.append(argv[n] + "=" + argv[n + 1])
+            n += 2
+        else:
+            joined.append(argv[n])
+            n += 1
+    return joined
+
+
 def main(argv):
+    argv = _join_negative_points(list(argv))
     parser = _parser()
     if not argv:
         parser.print_help()
@@ -53,12 +89,18 @@ def main(argv):
 
             run_demo(args.out, args.shape)
             return 0
+        if args.command == "centerline":
+            from .centerline import run_centerline
+
+            run_centerline(args)
+            return 0
         if args.command == "gui":
             raise MRNavError("'gui' is started by the ./mrnav launcher, not inside pvbatch")
         if args.command in NOT_BUILT_YET:
             raise MRNavError("'%s' is not built yet in this version" % args.command)
     except MRNavError as error:
-        print("mrnav: %s" % error, file=sys.stderr)
+        # pvbatch routes sys.stderr through VTK's output window, which is quiet here.
+        print("mrnav: %s" % error, file=sys.__stderr__, flush=True)
         return 2
     parser.print_help()
     return 2

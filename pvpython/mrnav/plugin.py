@@ -34,3 +34,14 @@ def load_plugin(ns=None):
             if name.startswith("MRNav"):
                 ns[name] = getattr(simple, name)
     return simple
+
+
+def quiet_vtk_errors():
+    """VTK's own error output (with pipeline dumps) is off: the command line
+    reports each problem once, in one line. Called after the session exists,
+    which turns the display back on."""
+    from vtkmodules.vtkCommonCore import vtkLogger, vtkObject, vtkOutputWindow
+
+    vtkObject.GlobalWarningDisplayOff()
+    vtkOutputWindow.GetInstance().SetDisplayModeToNever()
+    vtkLogger.SetStderrVerbosity(vtkLogger.VERBOSITY_OFF)

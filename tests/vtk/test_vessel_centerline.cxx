@@ -542,6 +542,101 @@ TEST(VesselCenterlineRealData, AortaFromAboveTheRenalsIntoEachIliac)
             << FieldValue(found, "TimeTotalMs") << " ms\n";
 }
 
+TEST(VesselCenterlineRealData, DicomSeriesAndMetaImageGiveTheSameAortaCenterline)
+{
+  const std::string mha = SharedData("vmtk/aorta.mha");
+  const std::string dicom = SharedData("dicom/aorta-mra");
+  if (!Exists(mha) || !Exists(dicom + "/IM0000.dcm")) {
+    GTEST_SKIP() << "real data not available: " << mha << " and " << dicom;
+  }
+  std::vector<vtkSmartPointer<vtkPolyData>> results;
+  for (const std::string& path : { mha, dicom }) {
+    vtkNew<vtkMRNavImageReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    vtkImageData* image = reader->GetOutput();
+    results.push_back(RunCenterline(
+      reader->GetOutputPort(), AortaPoint(image, 70, 290, 16), { AortaPoint(image, 127, 25, 28) }));
+  }
+  ASSERT_GT(results[0]->GetNumberOfPoints(), 100);
+  ASSERT_GT(results[1]->GetNumberOfPoints(), 100);
+  double worst = 0.0, sum = 0.0, worstAt = 0.0;
+  vtkDataArray* abscissa = results[1]->GetPointData()->GetArray("Abscissas");
+  const double length = FieldValue(results[1], "Length");
+  int count = 0;
+  for (vtkIdType n = 0; n < results[1]->GetNumberOfPoints(); ++n) {
+    const double s = abscissa->GetTuple1(n);
+    if (s < 5.0 || s > length - 5.0) {
+      continue; // the seeds snap to the nearest lumen voxel, which rounding can change
+    }
+    const double d =
+      DistanceToPolyline(results[0], 0, GetPoint(results[1], n), "MaximumInscribedSphereRadius")
+        .first;
+    if (d > worst) {
+      worst = d;
+      worstAt = s;
+    }
+    sum += d;
+    ++count;
+  }
+  std::cout << "DICOM vs MetaImage: mean " << sum / count << " mm, largest " << worst << " mm at "
+            << worstAt << " of " << length << " mm\n";
+  // The DICOM pixels are the MetaImage's rounded to integers.
+  EXPECT_LT(sum / count, 0.1) << "mean distance (mm)";
+  EXPECT_LT(worst, 0.879) << "largest distance (mm), one voxel";
+}
+
+TEST(VesselCenterlineRealData, CarotidSiphonIntoTheMiddleCerebralArtery)
+{
+  const std::string path = SharedData("niivue/chris_MRA.nii.gz");
+  if (!Exists(path)) {
+    GTEST_SKIP() << "real data not available: " << path;
+  }
+  vtkNew<vtkMRNavImageReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkImageData* image = reader->GetOutput();
+  // Seeds from inspecting the time-of-flight volume: an internal carotid
+  // artery low in the field of view (slice 8), and the middle cerebral
+  // artery on the same side, lateral of the carotid terminus (slice 56).
+  Point source, target;
+  image->TransformContinuousIndexToPhysicalPoint(36, 118, 8, source.data());
+  image->TransformContinuousIndexToPhysicalPoint(40, 171, 56, target.data());
+  vtkNew<vtkMRNavVesselCenterline> filter;
+  filter->SetMinimumScale(0.5);
+  filter->SetMaximumScale(1.5);
+  vtkSmartPointer<vtkPolyData> found =
+    RunCenterline(reader->GetOutputPort(), source, { target }, filter);
+  ASSERT_EQ(found->GetNumberOfCells(), 1) << filter->GetLastErrorMessage();
+  const double threshold = FieldValue(found, "Threshold");
+  ExpectPathStaysInLumen(image, found, threshold);
+  const double length = FieldValue(found, "Length");
+  const double chord = Distance(source, target);
+  // The siphon: the path is much longer than the chord, and it reaches the
+  // carotid terminus, medial of both seeds, before turning out into the MCA.
+  EXPECT_GT(length, 1.5 * chord);
+  EXPECT_LT(length, 4.0 * chord);
+  double medial = 0.0;
+  for (vtkIdType n = 0; n < found->GetNumberOfPoints(); ++n) {
+    double index[3];
+    image->TransformPhysicalPointToContinuousIndex(found->GetPoint(n), index);
+    medial = std::max(medial, index[0]);
+  }
+  EXPECT_GT(medial, 65.0) << "the path should pass the carotid terminus near i ~ 75";
+  vtkDataArray* radius = found->GetPointData()->GetArray("MaximumInscribedSphereRadius");
+  std::vector<double> r;
+  for (vtkIdType n = 0; n < radius->GetNumberOfTuples(); ++n) {
+    r.push_back(radius->GetTuple1(n));
+  }
+  std::sort(r.begin(), r.end());
+  EXPECT_GT(r[r.size() / 2], 1.0) << "median radius (mm): ICA and MCA are 1-3 mm";
+  EXPECT_LT(r[r.size() / 2], 3.5);
+  EXPECT_GT(r.front(), 0.5);
+  std::cout << "carotid: chord " << chord << " mm, path " << length << " mm, median radius "
+            << r[r.size() / 2] << " mm, threshold " << threshold << ", "
+            << FieldValue(found, "TimeTotalMs") << " ms\n";
+}
+
 TEST(VesselCenterlineRealData, SurfaceFromTheAorticInletIntoAnIliac)
 {
   const std::string path = SharedData("simvascular/model_surface.vtp");

@@ -1,0 +1,116 @@
+"""``mrnav centerline``: the vessel centerline between an injection site and
+targets, from an image (MetaImage, NIfTI, VTK image, DICOM folder) or a closed
+lumen surface (.vtp, .stl, .vtk)."""
+
+import os
+import time
+
+from .files import write_polydata
+from .plugin import MRNavError, load_plugin, quiet_vtk_errors
+
+IMAGE_SUFFIXES = (".mha", ".mhd", ".nii", ".nii.gz", ".vti", ".dcm")
+SURFACE_SUFFIXES = (".vtp", ".stl", ".vtk")
+
+
+def parse_point(text, what):
+    """'X,Y,Z' in mm to three floats, or a clear error."""
+    try:
+        values = [float(v) for v in text.split(",")]
+    except ValueError:
+        values = []
+    if len(values) != 3 or any(v != v for v in values):
+        raise MRNavError("%s must be X,Y,Z in mm (got '%s')" % (what, text))
+    return values
+
+
+def open_image(path):
+    simple = load_plugin()
+    if not os.path.exists(path):
+        raise MRNavError("image '%s' does not exist" % path)
+    if os.path.isdir(path):
+        return simple.MRNavDICOMSeriesReader(FileName=path)
+    lower = path.lower()
+    if lower.endswith((".mha", ".mhd", ".nii", ".nii.gz")):
+        return simple.MRNavImageReader(FileName=path)
+    if lower.endswith(".vti"):
+        return simple.XMLImageDataReader(FileName=[path])
+    raise MRNavError("image '%s': unknown format (expected .mha, .mhd, .nii, .nii.gz, .vti "
+                     "or a DICOM folder)" % path)
+
+
+def open_surface(path):
+    simple = load_plugin()
+    if not os.path.isfile(path):
+        raise MRNavError("surface '%s' does not exist" % path)
+    lower = path.lower()
+    if lower.endswith(".vtp"):
+        return simple.XMLPolyDataReader(FileName=[path])
+    if lower.endswith(".stl"):
+        return simple.STLReader(FileNames=[path])
+    if lower.endswith(".vtk"):
+        return simple.LegacyVTKReader(FileNames=[path])
+    raise MRNavError("surface '%s': unknown format (expected .vtp, .stl or .vtk)" % path)
+
+
+def extract_centerline(source_proxy, source, targets, spacing=0.5, ras=False, unit_scale=1.0,
+                       voxel_size=None):
+    """Runs MRNavVesselCenterline; returns the proxy, or raises MRNavError
+    with the filter's own message."""
+    simple = load_plugin()
+    options = dict(Input=source_proxy, SourcePoint=source, TargetPoint=targets[0],
+                   ResampleSpacing=spacing, UseRAS=int(ras), UnitScale=unit_scale)
+    if len(targets) > 1:
+        options["AdditionalTargetPoints"] = [c for t in targets[1:] for c in t]
+    if voxel_size:
+        options["VoxelSize"] = voxel_size
+    centerline = simple.MRNavVesselCenterline(**options)
+    quiet_vtk_errors()
+    centerline.UpdatePipeline()
+    centerline.UpdatePropertyInformation()
+    message = centerline.GetProperty("LastErrorMessage").GetData()
+    if message or centerline.GetDataInformation().GetNumberOfPoints() == 0:
+        raise MRNavError(message or "no centerline was found")
+    return centerline
+
+
+def run_centerline(args):
+    if bool(args.image) == bool(args.surface):
+        raise MRNavError("give exactly one of --image and --surface")
+    if not args.target:
+        raise MRNavError("give at least one --target X,Y,Z")
+    if not args.out.lower().endswith(".vtp"):
+        raise MRNavError("--out must name a .vtp file (got '%s')" % args.out)
+    if args.spacing <= 0:
+        raise MRNavError("--spacing must be positive (got %g)" % args.spacing)
+    source = parse_point(args.source, "--source")
+    targets = [parse_point(t, "--target") for t in args.target]
+    started = time.time()
+    if args.image:
+        data = open_image(args.image)
+    else:
+        if args.unit_scale <= 0:
+            raise MRNavError("--unit-scale must be positive (got %g)" % args.unit_scale)
+        data = open_surface(args.surface)
+    print("mrnav centerline: extracting %d path(s) ..." % len(targets), flush=True)
+    centerline = extract_centerline(data, source, targets, spacing=args.spacing, ras=args.ras,
+                                    unit_scale=args.unit_scale)
+    out_dir = os.path.dirname(os.path.abspath(args.out))
+    if not os.path.isdir(out_dir):
+        raise MRNavError("output folder '%s' does not exist" % out_dir)
+    write_polydata(centerline, args.out)
+    summarise(centerline, time.time() - started)
+    print("mrnav centerline: wrote %s" % args.out, flush=True)
+    return centerline
+
+
+def summarise(centerline, seconds):
+    from paraview import servermanager
+
+    data = servermanager.Fetch(centerline)
+    field = data.GetFieldData()
+    lengths = field.GetArray("Length")
+    radius_min, radius_max = field.GetArray("MinimumRadius"), field.GetArray("MaximumRadius")
+    for n in range(lengths.GetNumberOfTuples()):
+        print("mrnav centerline: path %d: %.1f mm, lumen radius %.2f..%.2f mm"
+              % (n + 1, lengths.GetValue(n), radius_min.GetValue(n), radius_max.GetValue(n)))
+    print("mrnav centerline: threshold %.4g, %.2f s" % (field.GetArray("Threshold").GetValue(0), seconds))
