@@ -25,7 +25,26 @@ def solid_color(display, rgb, opacity=1.0):
 
 
 def render_vessel_scene(phantom, path, size=(1200, 900)):
-    """Lumen surface (translucent), centerline tube (red) and image outline."""
+    """The phantom: lumen surface, exact centerline and image outline."""
+    # ParaView's Contour ignores the direction matrix; MRNavLumenSurface
+    # (flying edges) honours it, so the wall lines up with the centerline.
+    lumen = simple.MRNavLumenSurface(Input=phantom, UseIsovalue=1,
+                                     Isovalue=lumen_isovalue(phantom))
+    return render_scene(lumen, simple.OutputPort(phantom, 1), path, outline=phantom, size=size)
+
+
+def render_centerline_scene(centerline_filter, path, image=None, size=(1200, 900),
+                            camera_position=(1.0, -1.2, 0.6), view_up=(0.0, 0.0, 1.0)):
+    """An MRNavVesselCenterline result: its lumen surface and its paths."""
+    return render_scene(simple.OutputPort(centerline_filter, 1),
+                        simple.OutputPort(centerline_filter, 0), path, outline=image, size=size,
+                        camera_position=camera_position, view_up=view_up)
+
+
+def render_scene(lumen, centerline, path, outline=None, size=(1200, 900), tube_radius=None,
+                 camera_position=(1.0, -1.2, 0.6), view_up=(0.0, 0.0, 1.0)):
+    """Lumen surface (translucent), centerline tube (red) and, optionally, the
+    outline of the image, on white."""
     view = simple.CreateRenderView()
     view.ViewSize = list(size)
     view.OrientationAxesVisibility = 1
@@ -34,21 +53,21 @@ def render_vessel_scene(phantom, path, size=(1200, 900)):
         view.UseColorPaletteForBackground = 0
     except AttributeError:
         pass
-
-    solid_color(simple.Show(phantom, view, Representation="Outline"), [0.3, 0.3, 0.3])
-
-    # ParaView's Contour ignores the direction matrix; MRNavLumenSurface
-    # (flying edges) honours it, so the wall lines up with the centerline.
-    lumen = simple.MRNavLumenSurface(Input=phantom, UseIsovalue=1,
-                                     Isovalue=lumen_isovalue(phantom))
-    solid_color(simple.Show(lumen, view), VESSEL_COLOR, opacity=0.35)
-
-    tube = simple.Tube(Input=simple.OutputPort(phantom, 1), Radius=0.4, NumberofSides=16)
+    if outline is not None:
+        # The Outline filter takes the image's patient-space bounds; the
+        # Outline representation of ParaView 5.11 ignores the direction matrix.
+        solid_color(simple.Show(simple.Outline(Input=outline), view), [0.3, 0.3, 0.3])
+    solid_color(simple.Show(lumen, view), VESSEL_COLOR, opacity=0.3)
+    if tube_radius is None:
+        bounds = centerline.GetDataInformation().GetBounds()
+        extent = max(bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4])
+        tube_radius = max(0.2, extent / 120.0)
+    tube = simple.Tube(Input=centerline, Radius=tube_radius, NumberofSides=16)
     solid_color(simple.Show(tube, view), PATH_COLOR)
 
-    view.CameraPosition = [1.0, -1.2, 0.6]
+    view.CameraPosition = list(camera_position)
     view.CameraFocalPoint = [0.0, 0.0, 0.0]
-    view.CameraViewUp = [0.0, 0.0, 1.0]
+    view.CameraViewUp = list(view_up)
     view.ResetCamera()
     simple.Render(view)
     simple.SaveScreenshot(path, view, ImageResolution=list(size))
