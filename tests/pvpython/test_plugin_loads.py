@@ -8,8 +8,8 @@ import mrnav
 simple = mrnav.load_plugin()
 
 EXPECTED = {
-    "sources": ["MRNavVesselPhantom", "MRNavImageReader"],
-    "filters": ["MRNavLumenSurface"],
+    "sources": ["MRNavVesselPhantom", "MRNavImageReader", "MRNavDICOMSeriesReader"],
+    "filters": ["MRNavLumenSurface", "MRNavVesselCenterline"],
     "writers": ["MRNavImageWriter"],
 }
 failures = []
@@ -22,7 +22,8 @@ for group, names in EXPECTED.items():
         doc = prototype.GetDocumentation()
         if doc is None or not (doc.GetLongHelp() or "").strip():
             failures.append("%s/%s has no documentation" % (group, name))
-for name in ("MRNavVesselPhantom", "MRNavLumenSurface", "MRNavImageReader"):
+for name in ("MRNavVesselPhantom", "MRNavLumenSurface", "MRNavImageReader",
+             "MRNavVesselCenterline"):
     if not hasattr(simple, name):
         failures.append("paraview.simple has no %s()" % name)
 
