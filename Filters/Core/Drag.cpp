@@ -1,5 +1,7 @@
 #include "Drag.h"
 
+#include "ParameterChecks.h"
+
 #include "PhysicalConstants.h"
 
 #include <algorithm>
@@ -14,14 +16,6 @@ namespace {
 // Schiller–Naumann is used below this Re; above it C_d is the Newton value.
 constexpr double kSchillerNaumannUpperReynolds = 1000.0;
 constexpr double kNewtonDragCoefficient = 0.44;
-
-void requirePositive(double value, const char* name)
-{
-  if (!(std::isfinite(value) && value > 0.0)) {
-    throw std::invalid_argument(std::string(name) + " must be positive and finite, got " +
-                                std::to_string(value));
-  }
-}
 
 double radiusRatio(const DragModel& model, double vesselRadius_m)
 {

@@ -1,5 +1,7 @@
 #include "ModelParameters.h"
 
+#include "ParameterChecks.h"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -19,26 +21,6 @@ double SphereParameters::mass_kg() const
 {
   return density_kg_per_m3 * volume_m3();
 }
-
-namespace {
-
-void requirePositive(double value, const char* name)
-{
-  if (!(std::isfinite(value) && value > 0.0)) {
-    throw std::invalid_argument(std::string(name) + " must be positive and finite, got " +
-                                std::to_string(value));
-  }
-}
-
-void requireNonNegative(double value, const char* name)
-{
-  if (!(std::isfinite(value) && value >= 0.0)) {
-    throw std::invalid_argument(std::string(name) + " must be non-negative and finite, got " +
-                                std::to_string(value));
-  }
-}
-
-} // namespace
 
 void ModelParameters::validate() const
 {

@@ -1,5 +1,7 @@
 #include "PidController.h"
 
+#include "ParameterChecks.h"
+
 #include "Forces.h"
 
 #include <algorithm>
@@ -10,22 +12,6 @@
 namespace mrnav {
 
 namespace {
-
-void requirePositive(double value, const char* name)
-{
-  if (!(std::isfinite(value) && value > 0.0)) {
-    throw std::invalid_argument(std::string(name) + " must be positive and finite, got " +
-                                std::to_string(value));
-  }
-}
-
-void requireNonNegative(double value, const char* name)
-{
-  if (!(std::isfinite(value) && value >= 0.0)) {
-    throw std::invalid_argument(std::string(name) + " must be non-negative and finite, got " +
-                                std::to_string(value));
-  }
-}
 
 bool inputIsFinite(const ControllerInput& input)
 {

@@ -1,5 +1,7 @@
 #include "ScannerSafety.h"
 
+#include "ParameterChecks.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -8,14 +10,6 @@
 namespace mrnav {
 
 namespace {
-
-void requirePositive(double value, const char* name)
-{
-  if (!(std::isfinite(value) && value > 0.0)) {
-    throw std::invalid_argument(std::string(name) + " must be positive and finite, got " +
-                                std::to_string(value));
-  }
-}
 
 void requireValidPnsLimits(const ScannerLimits& limits)
 {
