@@ -10,7 +10,8 @@
  * Steps: multi-scale Frangi vesselness (Hessian eigenvalues with Eigen, in
  * parallel with vtkSMPTools); an intensity threshold, automatic (Otsu on the
  * vesselness-weighted histogram) or given; the connected lumen component
- * that holds the injection site (vtkImageConnectivityFilter); a cost low deep
+ * that holds the injection site (a flood fill in the core: this ParaView lacks
+ * vtkImageConnectivityFilter); a cost low deep
  * in the lumen from VTK's Euclidean distance transform; the minimal path
  * (Dijkstra, 26-neighbourhood) to each target; sub-voxel centering by circle
  * fits to the wall in planes normal to the path; pchip resampling.
