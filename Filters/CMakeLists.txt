@@ -1,4 +1,5 @@
 set(classes
+  vtkMRNavCorridorTube
   vtkMRNavLumenSurface
   vtkMRNavVesselCenterline
   vtkMRNavVesselPhantom)

@@ -9,7 +9,7 @@ simple = mrnav.load_plugin()
 
 EXPECTED = {
     "sources": ["MRNavVesselPhantom", "MRNavImageReader", "MRNavDICOMSeriesReader"],
-    "filters": ["MRNavLumenSurface", "MRNavVesselCenterline"],
+    "filters": ["MRNavLumenSurface", "MRNavVesselCenterline", "MRNavCorridorTube"],
     "writers": ["MRNavImageWriter"],
 }
 failures = []

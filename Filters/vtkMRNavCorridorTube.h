@@ -1,0 +1,71 @@
+/**
+ * @class vtkMRNavCorridorTube
+ * @brief The virtual fixture: the corridor the sphere's centre must stay in.
+ *
+ * Input: a centerline (polylines, patient mm) with the lumen radius as point
+ * data (MaximumInscribedSphereRadius by default, as VMTK and
+ * vtkMRNavVesselCenterline write it). Corridor radius = lumen radius −
+ * sphere radius − safety margin (never below zero).
+ *
+ * Output 0: the corridor surface, a capped tube of that varying radius
+ * (white in the paper's figures). Output 1: the centerline with point data
+ * CorridorRadius, Clearance (lumen radius − sphere radius) and Navigable
+ * (0/1). Output 2: a table of the abscissa ranges where the corridor closes
+ * (the sphere plus margin does not fit), with the worst shortfall.
+ * All lengths in mm.
+ */
+#ifndef vtkMRNavCorridorTube_h
+#define vtkMRNavCorridorTube_h
+
+#include "MRNavFiltersModule.h"
+#include "vtkPolyDataAlgorithm.h"
+
+#include <string>
+
+class MRNAVFILTERS_EXPORT vtkMRNavCorridorTube : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkMRNavCorridorTube* New();
+  vtkTypeMacro(vtkMRNavCorridorTube, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Radius of the ferromagnetic sphere, mm.
+  vtkSetMacro(SphereRadius, double);
+  vtkGetMacro(SphereRadius, double);
+  /// Distance kept from the wall on top of the sphere's radius, mm.
+  vtkSetMacro(SafetyMargin, double);
+  vtkGetMacro(SafetyMargin, double);
+  /// Sides of the drawn tube.
+  vtkSetClampMacro(NumberOfSides, int, 3, 256);
+  vtkGetMacro(NumberOfSides, int);
+
+  vtkSetStdStringFromCharMacro(RadiusArrayName);
+  vtkGetCharFromStdStringMacro(RadiusArrayName);
+  vtkSetStdStringFromCharMacro(AbscissaArrayName);
+  vtkGetCharFromStdStringMacro(AbscissaArrayName);
+
+  /// Why the last run failed (empty after success).
+  const char* GetLastErrorMessage() const { return this->LastErrorMessage.c_str(); }
+
+protected:
+  vtkMRNavCorridorTube();
+  ~vtkMRNavCorridorTube() override = default;
+
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+  vtkMRNavCorridorTube(const vtkMRNavCorridorTube&) = delete;
+  void operator=(const vtkMRNavCorridorTube&) = delete;
+
+  int Fail(const std::string& message);
+
+  double SphereRadius = 0.3;
+  double SafetyMargin = 0.1;
+  int NumberOfSides = 24;
+  std::string RadiusArrayName = "MaximumInscribedSphereRadius";
+  std::string AbscissaArrayName = "Abscissas";
+  std::string LastErrorMessage;
+};
+
+#endif
