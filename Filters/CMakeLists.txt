@@ -1,6 +1,7 @@
 set(classes
   vtkMRNavCorridorTube
   vtkMRNavLumenSurface
+  vtkMRNavTrajectorySimulator
   vtkMRNavVesselCenterline
   vtkMRNavVesselPhantom)
 

@@ -1,5 +1,243 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="filters">
+    <SourceProxy name="MRNavTrajectorySimulator" class="vtkMRNavTrajectorySimulator" label="MRNav Trajectory Simulator">
+      <Documentation
+        long_help="Closed-loop navigation of the ferromagnetic sphere along a centerline under blood flow: PID with feed-forward drag compensation, sphere dynamics, vessel wall."
+        short_help="Simulate the sphere's navigation along a path.">
+        The sphere is released at the first point of the centerline and steered along it by
+        gradient commands: positions are measured every Tp, the paper's PID on the combined
+        velocity and position error plus feed-forward drag (and gravity) compensation gives a
+        gradient every update period, clamped to the scanner's maximum with anti-windup and
+        ramped at its slew limit; the physics is integrated at a small step with the chosen
+        drag law and wall effect, in constant or pulsatile flow with a plug, Poiseuille or
+        Womersley profile; the sphere cannot leave the lumen. Output 0 is the simulated path
+        with Time, Velocity, Deviation, Gradient, MagneticForce, DragForce, Reynolds and
+        InsideCorridor, its field data the summary; output 1 the time series (one row per
+        controller sample) for the chart views.
+      </Documentation>
+      <OutputPort name="Trajectory" index="0" id="port0" />
+      <OutputPort name="TimeSeries" index="1" id="port1" />
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>The centerline (or the corridor's centerline output) with the lumen radius in mm.</Documentation>
+      </InputProperty>
+      <InputProperty name="FlowWaveform" port_index="1" command="SetInputConnection" null_on_empty="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkTable" />
+        </DataTypeDomain>
+        <Documentation>Optional flow waveform table (Time in s, Flow in ml/s), used when Flow Profile is "table".</Documentation>
+        <Hints>
+          <Optional />
+        </Hints>
+      </InputProperty>
+      <IntVectorProperty name="Preset" command="SetPreset" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum"><Entry value="0" text="paper" /><Entry value="1" text="physical" /></EnumerationDomain>
+        <Documentation>Model preset: paper (Cd 0.47, blood 1025 kg/m³, no gravity, no wall effect, additive setpoint, as the originating paper) or physical (Schiller–Naumann drag, wall effect, gravity and buoyancy, blood 1060 kg/m³, capped product setpoint).</Documentation>
+        
+      </IntVectorProperty>
+      <IntVectorProperty name="FlowProfile" command="SetFlowProfile" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum"><Entry value="0" text="constant" /><Entry value="1" text="normal" /><Entry value="2" text="high" /><Entry value="3" text="table (input 1)" /></EnumerationDomain>
+        <Documentation>Blood flow: constant, normal (70 bpm) or high (120 bpm) heart-rate pulsatile template, or the waveform table on input 1.</Documentation>
+        
+      </IntVectorProperty>
+      <DoubleVectorProperty name="FlowRate" command="SetFlowRate" number_of_elements="1" default_values="1.0">
+        <DoubleRangeDomain name="range" min="0" max="100" />
+        <Documentation>Constant flow, or the mean of a pulsatile one, ml/s (the paper's constant case: 1 ml/s; common carotid about 6.5 ml/s).</Documentation>
+        
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="HeartRate" command="SetHeartRate" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="220" />
+        <Documentation>Heart rate of the pulsatile profiles, bpm; 0 uses 70 (normal) or 120 (high). Systole stays nearly fixed (Weissler) as the rate rises.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="FlowProfile" values="1 2" /></Hints>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="FlowWithTravel" command="SetFlowWithTravel" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Blood flows from the injection site towards the target (on) or against the sphere (off).</Documentation>
+        
+      </IntVectorProperty>
+      <IntVectorProperty name="RadialProfile" command="SetRadialProfile" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum"><Entry value="0" text="plug" /><Entry value="1" text="Poiseuille" /><Entry value="2" text="Womersley" /></EnumerationDomain>
+        <Documentation>Blood velocity across the lumen: plug, Poiseuille (quasi-steady parabola) or Womersley (pulsatile, from the waveform's harmonics).</Documentation>
+        
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SamplePeriod" command="SetSamplePeriod" number_of_elements="1" default_values="0.1">
+        <DoubleRangeDomain name="range" min="0.001" max="10" />
+        <Documentation>Tp: the sphere's position is measured every Tp seconds (the paper compares 0.1 and 0.2 s).</Documentation>
+        
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="UpdatePeriod" command="SetUpdatePeriod" number_of_elements="1" default_values="0.1">
+        <DoubleRangeDomain name="range" min="0.001" max="10" />
+        <Documentation>Gradients are updated every this many seconds (the paper: 0.1 s).</Documentation>
+        
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="IntegrationStep" command="SetIntegrationStep" number_of_elements="1" default_values="0.0001">
+        <DoubleRangeDomain name="range" min="1e-6" max="0.01" />
+        <Documentation>Physics step, s (the paper: 1e-4). Tp and the update period must be multiples of it.</Documentation>
+        
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SphereRadius" command="SetSphereRadius" number_of_elements="1" default_values="0.3">
+        <DoubleRangeDomain name="range" min="0.01" max="10" />
+        <Documentation>Sphere radius, mm.</Documentation>
+        
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Magnetisation" command="SetMagnetisation" number_of_elements="1" default_values="1949600" panel_visibility="advanced">
+        
+        <Documentation>Saturation magnetisation of the sphere, A/m (permendur).</Documentation>
+        
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SphereDensity" command="SetSphereDensity" number_of_elements="1" default_values="8120" panel_visibility="advanced">
+        
+        <Documentation>Sphere density, kg/m³ (permendur).</Documentation>
+        
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="BloodDensity" command="SetBloodDensity" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        
+        <Documentation>Blood density, kg/m³; 0 uses the preset's (paper 1025, physical 1060).</Documentation>
+        
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="BloodViscosity" command="SetBloodViscosity" number_of_elements="1" default_values="3.5" panel_visibility="advanced">
+        
+        <Documentation>Blood dynamic viscosity, mPa·s.</Documentation>
+        
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Kp" command="SetKp" number_of_elements="1" default_values="2" panel_visibility="advanced">
+        
+        <Documentation>Proportional gain, 1/s (the PID sum is an acceleration times the sphere's mass).</Documentation>
+        
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Ki" command="SetKi" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        
+        <Documentation>Integral gain, 1/s².</Documentation>
+        
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Kd" command="SetKd" number_of_elements="1" default_values="0.01" panel_visibility="advanced">
+        
+        <Documentation>Derivative gain.</Documentation>
+        
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Kr" command="SetKr" number_of_elements="1" default_values="0.7" panel_visibility="advanced">
+        
+        <Documentation>K_r: weight of the position error in the combined error, 1/s.</Documentation>
+        
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="BaseSpeed" command="SetBaseSpeed" number_of_elements="1" default_values="10" panel_visibility="advanced">
+        
+        <Documentation>V0 of the velocity setpoint, mm/s.</Documentation>
+        
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CurvatureScale" command="SetCurvatureScale" number_of_elements="1" default_values="0.1" panel_visibility="advanced">
+        
+        <Documentation>K0 of the velocity setpoint, 1/mm: the sphere slows to half speed where the curvature is K0.</Documentation>
+        
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ClearanceScale" command="SetClearanceScale" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        
+        <Documentation>R0 of the velocity setpoint, mm.</Documentation>
+        
+      </DoubleVectorProperty>
+      <IntVectorProperty name="SetpointForm" command="SetSetpointForm" number_of_elements="1" default_values="-1" panel_visibility="advanced">
+        <EnumerationDomain name="enum"><Entry value="-1" text="preset" /><Entry value="0" text="paper additive" /><Entry value="1" text="product, capped" /></EnumerationDomain>
+        <Documentation>Velocity setpoint form: as the preset, the paper's additive form, or the capped product form.</Documentation>
+        
+      </IntVectorProperty>
+      <IntVectorProperty name="DragLaw" command="SetDragLaw" number_of_elements="1" default_values="-1">
+        <EnumerationDomain name="enum"><Entry value="-1" text="preset" /><Entry value="0" text="paper" /><Entry value="1" text="Stokes" /><Entry value="2" text="Schiller-Naumann" /></EnumerationDomain>
+        <Documentation>Drag law: as the preset, paper (Cd 0.47, quadratic), Stokes, or Schiller–Naumann.</Documentation>
+        
+      </IntVectorProperty>
+      <IntVectorProperty name="WallEffect" command="SetWallEffect" number_of_elements="1" default_values="-1">
+        <EnumerationDomain name="enum"><Entry value="-1" text="preset" /><Entry value="0" text="off" /><Entry value="1" text="on" /></EnumerationDomain>
+        <Documentation>Haberman–Sayre wall factor on the drag: as the preset, off or on.</Documentation>
+        
+      </IntVectorProperty>
+      <IntVectorProperty name="Gravity" command="SetGravity" number_of_elements="1" default_values="-1">
+        <EnumerationDomain name="enum"><Entry value="-1" text="preset" /><Entry value="0" text="off" /><Entry value="1" text="on" /></EnumerationDomain>
+        <Documentation>Gravity and buoyancy: as the preset, off or on.</Documentation>
+        
+      </IntVectorProperty>
+      <DoubleVectorProperty name="GravityDirection" command="SetGravityDirection" number_of_elements="3" default_values="0 1 0">
+        
+        <Documentation>Direction of gravity in patient LPS (+Y posterior: a supine patient).</Documentation>
+        
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumGradient" command="SetMaximumGradient" number_of_elements="1" default_values="40">
+        <DoubleRangeDomain name="range" min="0.1" max="1000" />
+        <Documentation>Scanner's maximum gradient per axis, mT/m.</Documentation>
+        
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumSlewRate" command="SetMaximumSlewRate" number_of_elements="1" default_values="200">
+        <DoubleRangeDomain name="range" min="1" max="1000" />
+        <Documentation>Scanner's slew-rate limit, T/m/s.</Documentation>
+        
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SafetyMargin" command="SetSafetyMargin" number_of_elements="1" default_values="0.1">
+        <DoubleRangeDomain name="range" min="0" max="10" />
+        <Documentation>Corridor: distance kept from the wall beyond the sphere's radius, mm.</Documentation>
+        
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TrackingNoise" command="SetTrackingNoise" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="5" />
+        <Documentation>Standard deviation of the position measurement per axis, mm.</Documentation>
+        
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TrackingLatency" command="SetTrackingLatency" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Age of each position measurement when the controller gets it, s.</Documentation>
+        
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Seed" command="SetSeed" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        
+        <Documentation>Seed of the measurement noise: the same seed gives the same run.</Documentation>
+        
+      </IntVectorProperty>
+      <DoubleVectorProperty name="TimeLimit" command="SetTimeLimit" number_of_elements="1" default_values="120">
+        <DoubleRangeDomain name="range" min="0.1" max="3600" />
+        <Documentation>Simulated time at most, s.</Documentation>
+        
+      </DoubleVectorProperty>
+      <IntVectorProperty name="PathIndex" command="SetPathIndex" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        
+        <Documentation>Which polyline of the input centerline to follow (one per target).</Documentation>
+        
+      </IntVectorProperty>
+      <StringVectorProperty name="RadiusArrayName" command="SetRadiusArrayName" number_of_elements="1" default_values="MaximumInscribedSphereRadius" panel_visibility="advanced">
+        <Documentation>Point array of the centerline holding the lumen radius (mm).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="LastErrorMessage" command="GetLastErrorMessage" information_only="1" number_of_elements="1">
+        <Documentation>Why the last run failed (empty after success), for scripts.</Documentation>
+      </StringVectorProperty>
+      <PropertyGroup label="Blood flow">
+        <Property name="FlowProfile" /><Property name="FlowRate" /><Property name="HeartRate" /><Property name="FlowWithTravel" /><Property name="RadialProfile" /><Property name="BloodDensity" /><Property name="BloodViscosity" />
+      </PropertyGroup>
+      <PropertyGroup label="Timing">
+        <Property name="SamplePeriod" /><Property name="UpdatePeriod" /><Property name="IntegrationStep" /><Property name="TimeLimit" />
+      </PropertyGroup>
+      <PropertyGroup label="Sphere">
+        <Property name="SphereRadius" /><Property name="Magnetisation" /><Property name="SphereDensity" />
+      </PropertyGroup>
+      <PropertyGroup label="Controller">
+        <Property name="Kp" /><Property name="Ki" /><Property name="Kd" /><Property name="Kr" /><Property name="BaseSpeed" /><Property name="CurvatureScale" /><Property name="ClearanceScale" /><Property name="SetpointForm" />
+      </PropertyGroup>
+      <PropertyGroup label="Physics">
+        <Property name="DragLaw" /><Property name="WallEffect" /><Property name="Gravity" /><Property name="GravityDirection" />
+      </PropertyGroup>
+      <PropertyGroup label="Scanner and tracking">
+        <Property name="MaximumGradient" /><Property name="MaximumSlewRate" /><Property name="SafetyMargin" /><Property name="TrackingNoise" /><Property name="TrackingLatency" /><Property name="Seed" />
+      </PropertyGroup>
+      <Hints>
+        <ShowInMenu category="MRNav" />
+      </Hints>
+    </SourceProxy>
     <SourceProxy name="MRNavCorridorTube" class="vtkMRNavCorridorTube" label="MRNav Corridor Tube">
       <Documentation
         long_help="The virtual fixture: the corridor the sphere's centre must stay in so that the sphere never touches the wall."

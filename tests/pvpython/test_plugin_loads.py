@@ -9,7 +9,8 @@ simple = mrnav.load_plugin()
 
 EXPECTED = {
     "sources": ["MRNavVesselPhantom", "MRNavImageReader", "MRNavDICOMSeriesReader"],
-    "filters": ["MRNavLumenSurface", "MRNavVesselCenterline", "MRNavCorridorTube"],
+    "filters": ["MRNavLumenSurface", "MRNavVesselCenterline", "MRNavCorridorTube",
+                "MRNavTrajectorySimulator"],
     "writers": ["MRNavImageWriter"],
 }
 failures = []

@@ -1,0 +1,367 @@
+#include "vtkMRNavTrajectorySimulator.h"
+
+#include "FlowWaveform.h"
+#include "ModelParameters.h"
+#include "NavigationSimulator.h"
+#include "PathInterpolant.h"
+
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdList.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+vtkStandardNewMacro(vtkMRNavTrajectorySimulator);
+
+namespace {
+
+constexpr double kMillimetresPerMetre = 1e3;
+constexpr double kMillilitresPerCubicMetre = 1e6;
+constexpr double kMilliteslaPerTesla = 1e3;
+constexpr double kMicronewtonsPerNewton = 1e6;
+
+vtkSmartPointer<vtkDoubleArray> NamedArray(const char* name, int components = 1)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  return array;
+}
+
+void AddFieldValue(vtkFieldData* field, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  array->InsertNextValue(value);
+  field->AddArray(array);
+}
+
+} // namespace
+
+vtkMRNavTrajectorySimulator::vtkMRNavTrajectorySimulator()
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfOutputPorts(2);
+}
+
+int vtkMRNavTrajectorySimulator::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 1) {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkTable");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+    return 1;
+  }
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+int vtkMRNavTrajectorySimulator::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 1 ? "vtkTable" : "vtkPolyData");
+  return 1;
+}
+
+int vtkMRNavTrajectorySimulator::Fail(const std::string& message)
+{
+  this->LastErrorMessage = message;
+  vtkErrorMacro(<< message);
+  return 0;
+}
+
+int vtkMRNavTrajectorySimulator::RequestData(vtkInformation*,
+                                             vtkInformationVector** inputVector,
+                                             vtkInformationVector* outputVector)
+{
+  this->LastErrorMessage.clear();
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkTable* flowTable = vtkTable::GetData(inputVector[1], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkTable* series = vtkTable::GetData(outputVector, 1);
+
+  // The path: one polyline of the input, in metres, with the lumen radius.
+  if (!input || input->GetNumberOfLines() <= this->PathIndex || this->PathIndex < 0) {
+    return this->Fail("the input has no polyline number " + std::to_string(this->PathIndex) +
+                      ": a centerline is needed");
+  }
+  vtkDataArray* radius = input->GetPointData()->GetArray(this->RadiusArrayName.c_str());
+  if (!radius) {
+    return this->Fail("the centerline has no '" + this->RadiusArrayName +
+                      "' point array (the lumen radius in mm)");
+  }
+  vtkNew<vtkIdList> ids;
+  input->GetLines()->InitTraversal();
+  for (int n = 0; n <= this->PathIndex; ++n) {
+    input->GetLines()->GetNextCell(ids);
+  }
+  std::vector<Eigen::Vector3d> points_m;
+  std::vector<double> radius_m;
+  for (vtkIdType n = 0; n < ids->GetNumberOfIds(); ++n) {
+    const Eigen::Vector3d p =
+      Eigen::Vector3d(input->GetPoint(ids->GetId(n))) / kMillimetresPerMetre;
+    if (!points_m.empty() && (p - points_m.back()).norm() < 1e-9) {
+      continue;
+    }
+    points_m.push_back(p);
+    radius_m.push_back(radius->GetTuple1(ids->GetId(n)) / kMillimetresPerMetre);
+  }
+
+  try {
+    const mrnav::PathInterpolant path(points_m, radius_m);
+
+    mrnav::ModelParameters parameters = mrnav::makeModelParameters(
+      this->Preset == PAPER ? mrnav::Preset::Paper : mrnav::Preset::Physical);
+    parameters.sphere.radius_m = this->SphereRadius / kMillimetresPerMetre;
+    parameters.sphere.magnetisation_A_per_m = this->Magnetisation;
+    parameters.sphere.density_kg_per_m3 = this->SphereDensity;
+    if (this->BloodDensity != 0.0) {
+      parameters.blood.density_kg_per_m3 = this->BloodDensity;
+    }
+    parameters.blood.viscosity_Pa_s = this->BloodViscosity * 1e-3;
+    parameters.timing.samplePeriod_s = this->SamplePeriod;
+    parameters.timing.gradientUpdatePeriod_s = this->UpdatePeriod;
+    parameters.timing.integrationStep_s = this->IntegrationStep;
+    parameters.gains = { this->Kp, this->Ki, this->Kd, this->Kr };
+    parameters.setpoint.baseSpeed_m_per_s = this->BaseSpeed / kMillimetresPerMetre;
+    parameters.setpoint.curvatureScale_per_m = this->CurvatureScale * kMillimetresPerMetre;
+    parameters.setpoint.clearanceScale_m = this->ClearanceScale / kMillimetresPerMetre;
+    if (this->SetpointForm != FROM_PRESET) {
+      parameters.setpoint.form = this->SetpointForm == 0 ? mrnav::SetpointForm::PaperAdditive
+                                                         : mrnav::SetpointForm::ProductCapped;
+    }
+    if (this->DragLaw != FROM_PRESET) {
+      const mrnav::DragLaw laws[] = { mrnav::DragLaw::Paper,
+                                      mrnav::DragLaw::Stokes,
+                                      mrnav::DragLaw::SchillerNaumann };
+      parameters.drag.law = laws[this->DragLaw];
+    }
+    if (this->WallEffect != FROM_PRESET) {
+      parameters.drag.wallEffect = this->WallEffect == 1;
+    }
+    if (this->Gravity != FROM_PRESET) {
+      parameters.gravity.enabled = this->Gravity == 1;
+    }
+    parameters.scanner.maxGradient_T_per_m = this->MaximumGradient / kMilliteslaPerTesla;
+    parameters.scanner.maxSlewRate_T_per_m_per_s = this->MaximumSlewRate;
+    parameters.validate();
+
+    mrnav::NavigationOptions options;
+    const double flow_m3_per_s = this->FlowRate / kMillilitresPerCubicMetre;
+    switch (this->FlowProfile) {
+      case CONSTANT:
+        options.flow.waveform = mrnav::FlowWaveform::constant(flow_m3_per_s);
+        break;
+      case NORMAL:
+        options.flow.waveform = this->HeartRate > 0.0
+                                  ? mrnav::FlowWaveform::normal(flow_m3_per_s, this->HeartRate)
+                                  : mrnav::FlowWaveform::normal(flow_m3_per_s);
+        break;
+      case HIGH:
+        options.flow.waveform = this->HeartRate > 0.0
+                                  ? mrnav::FlowWaveform::high(flow_m3_per_s, this->HeartRate)
+                                  : mrnav::FlowWaveform::high(flow_m3_per_s);
+        break;
+      case TABLE: {
+        vtkDataArray* time =
+          flowTable ? vtkDataArray::SafeDownCast(flowTable->GetColumnByName("Time")) : nullptr;
+        vtkDataArray* flow =
+          flowTable ? vtkDataArray::SafeDownCast(flowTable->GetColumnByName("Flow")) : nullptr;
+        if (!time || !flow || time->GetNumberOfTuples() < 2) {
+          return this->Fail("the flow profile is a table, but input 1 has no 'Time' and "
+                            "'Flow' columns with at least two rows");
+        }
+        std::vector<double> t, q;
+        for (vtkIdType n = 0; n < time->GetNumberOfTuples(); ++n) {
+          t.push_back(time->GetTuple1(n));
+          q.push_back(flow->GetTuple1(n) / kMillilitresPerCubicMetre);
+        }
+        options.flow.waveform = mrnav::FlowWaveform::fromSamples(t, q);
+        break;
+      }
+    }
+    const mrnav::RadialProfileKind profiles[] = { mrnav::RadialProfileKind::Plug,
+                                                  mrnav::RadialProfileKind::Poiseuille,
+                                                  mrnav::RadialProfileKind::Womersley };
+    options.flow.profile = profiles[this->RadialProfile];
+    options.flow.direction =
+      this->FlowWithTravel ? mrnav::FlowDirection::WithTravel : mrnav::FlowDirection::AgainstTravel;
+    options.safetyMargin_m = this->SafetyMargin / kMillimetresPerMetre;
+    options.gravityDirection = Eigen::Vector3d(this->GravityDirection);
+    options.tracking.noise_m = this->TrackingNoise / kMillimetresPerMetre;
+    options.tracking.latency_s = this->TrackingLatency;
+    options.tracking.seed = static_cast<std::uint64_t>(this->Seed);
+    options.timeLimit_s = this->TimeLimit;
+
+    const mrnav::NavigationSimulator simulator(path, parameters, options);
+    if (!(simulator.corridorRadius_m(0.0) > 0.0)) {
+      std::ostringstream text;
+      text << "the corridor is closed at the injection site: the lumen radius there ("
+           << radius_m.front() * kMillimetresPerMetre << " mm) leaves no room for the sphere ("
+           << this->SphereRadius << " mm) and the safety margin (" << this->SafetyMargin << " mm)";
+      return this->Fail(text.str());
+    }
+    const mrnav::NavigationResult result = simulator.run();
+
+    // Output 0: the dense trajectory.
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    vtkNew<vtkCellArray> lines;
+    auto time = NamedArray("Time");
+    auto velocity = NamedArray("Velocity", 3);
+    auto deviation = NamedArray("Deviation");
+    auto abscissa = NamedArray("Abscissas");
+    auto gradient = NamedArray("Gradient", 3);
+    auto magnetic = NamedArray("MagneticForce", 3);
+    auto drag = NamedArray("DragForce", 3);
+    auto reynolds = NamedArray("Reynolds");
+    vtkNew<vtkUnsignedCharArray> inside;
+    inside->SetName("InsideCorridor");
+    lines->InsertNextCell(static_cast<vtkIdType>(result.trajectory.size()));
+    for (const mrnav::TrajectoryPoint& p : result.trajectory) {
+      const Eigen::Vector3d x = p.position_m * kMillimetresPerMetre;
+      lines->InsertCellPoint(points->InsertNextPoint(x.data()));
+      time->InsertNextValue(p.time_s);
+      velocity->InsertNextTuple(Eigen::Vector3d(p.velocity_m_per_s * kMillimetresPerMetre).data());
+      deviation->InsertNextValue(p.deviation_m * kMillimetresPerMetre);
+      abscissa->InsertNextValue(p.abscissa_m * kMillimetresPerMetre);
+      gradient->InsertNextTuple(Eigen::Vector3d(p.gradient_T_per_m * kMilliteslaPerTesla).data());
+      magnetic->InsertNextTuple(Eigen::Vector3d(p.magneticForce_N * kMicronewtonsPerNewton).data());
+      drag->InsertNextTuple(Eigen::Vector3d(p.dragForce_N * kMicronewtonsPerNewton).data());
+      reynolds->InsertNextValue(p.reynolds);
+      inside->InsertNextValue(p.insideCorridor ? 1 : 0);
+    }
+    output->SetPoints(points);
+    output->SetLines(lines);
+    for (vtkDataArray* array : { static_cast<vtkDataArray*>(time),
+                                 static_cast<vtkDataArray*>(velocity),
+                                 static_cast<vtkDataArray*>(deviation),
+                                 static_cast<vtkDataArray*>(abscissa),
+                                 static_cast<vtkDataArray*>(gradient),
+                                 static_cast<vtkDataArray*>(magnetic),
+                                 static_cast<vtkDataArray*>(drag),
+                                 static_cast<vtkDataArray*>(reynolds),
+                                 static_cast<vtkDataArray*>(inside) }) {
+      output->GetPointData()->AddArray(array);
+    }
+    output->GetPointData()->SetActiveScalars("Deviation");
+
+    // Field data: the summary.
+    const mrnav::NavigationSummary& summary = result.summary;
+    vtkFieldData* field = output->GetFieldData();
+    AddFieldValue(field, "ReachedTarget", summary.reachedTarget ? 1.0 : 0.0);
+    AddFieldValue(
+      field, "TransitTime", summary.transitTime_s ? *summary.transitTime_s : std::nan(""));
+    AddFieldValue(field, "MaxDeviation", summary.maxDeviation_m * kMillimetresPerMetre);
+    AddFieldValue(field, "RmsDeviation", summary.rmsDeviation_m * kMillimetresPerMetre);
+    AddFieldValue(field, "CorridorViolations", summary.corridorViolations);
+    AddFieldValue(field,
+                  "FirstViolationTime",
+                  summary.firstViolationTime_s ? *summary.firstViolationTime_s : std::nan(""));
+    AddFieldValue(field,
+                  "FirstViolationAbscissa",
+                  summary.firstViolationAbscissa_m
+                    ? *summary.firstViolationAbscissa_m * kMillimetresPerMetre
+                    : std::nan(""));
+    AddFieldValue(field, "WallContacts", summary.wallContacts);
+    AddFieldValue(field, "MaxGradientNorm", summary.maxGradientNorm_T_per_m * kMilliteslaPerTesla);
+    AddFieldValue(field, "SaturationFraction", summary.saturationFraction);
+    AddFieldValue(field, "SimulatedTime", summary.simulatedTime_s);
+    AddFieldValue(field, "PathLength", summary.pathLength_m * kMillimetresPerMetre);
+    auto maxGradient = NamedArray("MaxAbsGradient", 3);
+    maxGradient->InsertNextTuple(
+      Eigen::Vector3d(summary.maxAbsGradient_T_per_m * kMilliteslaPerTesla).data());
+    field->AddArray(maxGradient);
+    vtkNew<vtkStringArray> termination;
+    termination->SetName("Termination");
+    termination->InsertNextValue(mrnav::terminationReasonName(summary.termination));
+    termination->InsertNextValue(summary.message);
+    field->AddArray(termination);
+    vtkNew<vtkStringArray> preset;
+    preset->SetName("Preset");
+    preset->InsertNextValue(mrnav::presetName(parameters.preset));
+    field->AddArray(preset);
+
+    // Output 1: one row per controller sample (timeseries.csv columns).
+    const char* columns[] = { "time_s",
+                              "abscissa_mm",
+                              "x_mm",
+                              "y_mm",
+                              "z_mm",
+                              "speed_m_per_s",
+                              "setpoint_speed_m_per_s",
+                              "blood_speed_m_per_s",
+                              "deviation_mm",
+                              "curvature_per_mm",
+                              "flow_ml_per_s",
+                              "gx_mT_per_m",
+                              "gy_mT_per_m",
+                              "gz_mT_per_m",
+                              "vessel_radius_mm",
+                              "corridor_radius_mm",
+                              "reynolds",
+                              "inside_corridor",
+                              "saturated" };
+    std::vector<vtkSmartPointer<vtkDoubleArray>> table;
+    for (const char* name : columns) {
+      table.push_back(NamedArray(name));
+      table.back()->SetNumberOfValues(static_cast<vtkIdType>(result.samples.size()));
+    }
+    for (std::size_t n = 0; n < result.samples.size(); ++n) {
+      const mrnav::NavigationSample& s = result.samples[n];
+      const double row[] = { s.time_s,
+                             s.abscissa_m * kMillimetresPerMetre,
+                             s.position_m.x() * kMillimetresPerMetre,
+                             s.position_m.y() * kMillimetresPerMetre,
+                             s.position_m.z() * kMillimetresPerMetre,
+                             s.speed_m_per_s,
+                             s.setpointSpeed_m_per_s,
+                             s.bloodSpeed_m_per_s,
+                             s.deviation_m * kMillimetresPerMetre,
+                             s.curvature_per_m / kMillimetresPerMetre,
+                             s.flowRate_m3_per_s * kMillilitresPerCubicMetre,
+                             s.gradient_T_per_m.x() * kMilliteslaPerTesla,
+                             s.gradient_T_per_m.y() * kMilliteslaPerTesla,
+                             s.gradient_T_per_m.z() * kMilliteslaPerTesla,
+                             s.vesselRadius_m * kMillimetresPerMetre,
+                             s.corridorRadius_m * kMillimetresPerMetre,
+                             s.reynolds,
+                             s.insideCorridor ? 1.0 : 0.0,
+                             s.saturated ? 1.0 : 0.0 };
+      for (std::size_t c = 0; c < table.size(); ++c) {
+        table[c]->SetValue(static_cast<vtkIdType>(n), row[c]);
+      }
+    }
+    for (auto& column : table) {
+      series->AddColumn(column);
+    }
+  } catch (const std::exception& error) {
+    output->Initialize();
+    series->Initialize();
+    return this->Fail(error.what());
+  }
+  return 1;
+}
+
+void vtkMRNavTrajectorySimulator::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Preset: " << (this->Preset == PAPER ? "paper" : "physical") << "\n";
+  os << indent << "FlowProfile: " << this->FlowProfile << ", FlowRate (ml/s): " << this->FlowRate
+     << "\n";
+  os << indent << "SamplePeriod (s): " << this->SamplePeriod << "\n";
+}

@@ -1,0 +1,216 @@
+/**
+ * @class vtkMRNavTrajectorySimulator
+ * @brief Closed-loop navigation of the sphere along a centerline: PID with
+ * feed-forward drag compensation, sphere dynamics, blood flow, vessel wall.
+ *
+ * Input 0: a centerline (patient mm) with the lumen radius point array
+ * (MaximumInscribedSphereRadius); the first point is the injection site.
+ * Optional input 1: a flow waveform table (columns Time in s and Flow in
+ * ml/s, as vtkMRNavFlowWaveformReader gives) used when FlowProfile is TABLE.
+ *
+ * Output 0: the simulated path (the dense physics trajectory, decimated) as a
+ * polyline with point data Time (s), Velocity (mm/s), Deviation (mm),
+ * Gradient (mT/m), MagneticForce and DragForce (µN), Reynolds and
+ * InsideCorridor; field data with the summary (ReachedTarget, TransitTime,
+ * MaxDeviation, RmsDeviation, CorridorViolations, FirstViolationTime and
+ * -Abscissa, WallContacts, MaxAbsGradient per axis, MaxGradientNorm,
+ * SaturationFraction, Termination). Output 1: the time series, one row per
+ * controller sample, with the columns of timeseries.csv (CLI.md).
+ *
+ * The physics is the core's NavigationSimulator (SI); this filter converts
+ * mm, mT/m, ml/s and µN at its boundary. Choices that the presets make
+ * (drag law, wall effect, gravity, setpoint form) follow the preset unless
+ * overridden.
+ */
+#ifndef vtkMRNavTrajectorySimulator_h
+#define vtkMRNavTrajectorySimulator_h
+
+#include "MRNavFiltersModule.h"
+#include "vtkPolyDataAlgorithm.h"
+
+#include <string>
+
+class MRNAVFILTERS_EXPORT vtkMRNavTrajectorySimulator : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkMRNavTrajectorySimulator* New();
+  vtkTypeMacro(vtkMRNavTrajectorySimulator, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum PresetType
+  {
+    PAPER = 0,
+    PHYSICAL = 1
+  };
+  enum FlowProfileType
+  {
+    CONSTANT = 0,
+    NORMAL = 1,
+    HIGH = 2,
+    TABLE = 3
+  };
+  enum RadialProfileType
+  {
+    PLUG = 0,
+    POISEUILLE = 1,
+    WOMERSLEY = 2
+  };
+  /// For choices the preset makes: -1 follows the preset.
+  enum
+  {
+    FROM_PRESET = -1
+  };
+
+  vtkSetClampMacro(Preset, int, PAPER, PHYSICAL);
+  vtkGetMacro(Preset, int);
+
+  /// Sphere radius (mm), magnetisation (A/m) and density (kg/m³).
+  vtkSetMacro(SphereRadius, double);
+  vtkGetMacro(SphereRadius, double);
+  vtkSetMacro(Magnetisation, double);
+  vtkGetMacro(Magnetisation, double);
+  vtkSetMacro(SphereDensity, double);
+  vtkGetMacro(SphereDensity, double);
+  /// Blood density (kg/m³; 0: the preset's) and viscosity (mPa·s).
+  vtkSetMacro(BloodDensity, double);
+  vtkGetMacro(BloodDensity, double);
+  vtkSetMacro(BloodViscosity, double);
+  vtkGetMacro(BloodViscosity, double);
+
+  vtkSetClampMacro(FlowProfile, int, CONSTANT, TABLE);
+  vtkGetMacro(FlowProfile, int);
+  /// Constant flow, or the mean of a pulsatile one, ml/s.
+  vtkSetMacro(FlowRate, double);
+  vtkGetMacro(FlowRate, double);
+  /// Heart rate (bpm) of the pulsatile profiles; 0: 70 (normal) or 120 (high).
+  vtkSetMacro(HeartRate, double);
+  vtkGetMacro(HeartRate, double);
+  /// 1: blood flows from the injection site towards the target; 0: against.
+  vtkSetMacro(FlowWithTravel, bool);
+  vtkGetMacro(FlowWithTravel, bool);
+  vtkSetClampMacro(RadialProfile, int, PLUG, WOMERSLEY);
+  vtkGetMacro(RadialProfile, int);
+
+  /// Position sample period Tp, gradient update period and physics step, s.
+  vtkSetMacro(SamplePeriod, double);
+  vtkGetMacro(SamplePeriod, double);
+  vtkSetMacro(UpdatePeriod, double);
+  vtkGetMacro(UpdatePeriod, double);
+  vtkSetMacro(IntegrationStep, double);
+  vtkGetMacro(IntegrationStep, double);
+
+  /// The paper's gains (units of PidController.h: 1/s, 1/s², 1, 1/s).
+  vtkSetMacro(Kp, double);
+  vtkGetMacro(Kp, double);
+  vtkSetMacro(Ki, double);
+  vtkGetMacro(Ki, double);
+  vtkSetMacro(Kd, double);
+  vtkGetMacro(Kd, double);
+  vtkSetMacro(Kr, double);
+  vtkGetMacro(Kr, double);
+
+  /// Setpoint V(s): V0 (mm/s), K0 (1/mm), R0 (mm); form -1 preset, 0 the
+  /// paper's additive form, 1 the capped product form.
+  vtkSetMacro(BaseSpeed, double);
+  vtkGetMacro(BaseSpeed, double);
+  vtkSetMacro(CurvatureScale, double);
+  vtkGetMacro(CurvatureScale, double);
+  vtkSetMacro(ClearanceScale, double);
+  vtkGetMacro(ClearanceScale, double);
+  vtkSetClampMacro(SetpointForm, int, FROM_PRESET, 1);
+  vtkGetMacro(SetpointForm, int);
+
+  /// Drag law -1 preset, 0 paper (Cd 0.47), 1 Stokes, 2 Schiller–Naumann;
+  /// wall effect and gravity -1 preset, 0 off, 1 on.
+  vtkSetClampMacro(DragLaw, int, FROM_PRESET, 2);
+  vtkGetMacro(DragLaw, int);
+  vtkSetClampMacro(WallEffect, int, FROM_PRESET, 1);
+  vtkGetMacro(WallEffect, int);
+  vtkSetClampMacro(Gravity, int, FROM_PRESET, 1);
+  vtkGetMacro(Gravity, int);
+  /// Direction of gravity in patient LPS (+Y: supine patient).
+  vtkSetVector3Macro(GravityDirection, double);
+  vtkGetVector3Macro(GravityDirection, double);
+
+  /// Scanner: G_max (mT/m) and slew limit (T/m/s).
+  vtkSetMacro(MaximumGradient, double);
+  vtkGetMacro(MaximumGradient, double);
+  vtkSetMacro(MaximumSlewRate, double);
+  vtkGetMacro(MaximumSlewRate, double);
+
+  /// Corridor: safety margin (mm) kept from the wall beyond the sphere.
+  vtkSetMacro(SafetyMargin, double);
+  vtkGetMacro(SafetyMargin, double);
+
+  /// Tracking: noise sigma per axis (mm), latency (s), random seed.
+  vtkSetMacro(TrackingNoise, double);
+  vtkGetMacro(TrackingNoise, double);
+  vtkSetMacro(TrackingLatency, double);
+  vtkGetMacro(TrackingLatency, double);
+  vtkSetMacro(Seed, int);
+  vtkGetMacro(Seed, int);
+  /// Simulated time at most, s.
+  vtkSetMacro(TimeLimit, double);
+  vtkGetMacro(TimeLimit, double);
+  /// Which polyline of the input to follow.
+  vtkSetMacro(PathIndex, int);
+  vtkGetMacro(PathIndex, int);
+
+  vtkSetStdStringFromCharMacro(RadiusArrayName);
+  vtkGetCharFromStdStringMacro(RadiusArrayName);
+
+  const char* GetLastErrorMessage() const { return this->LastErrorMessage.c_str(); }
+
+protected:
+  vtkMRNavTrajectorySimulator();
+  ~vtkMRNavTrajectorySimulator() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+  vtkMRNavTrajectorySimulator(const vtkMRNavTrajectorySimulator&) = delete;
+  void operator=(const vtkMRNavTrajectorySimulator&) = delete;
+
+  int Fail(const std::string& message);
+
+  int Preset = PHYSICAL;
+  double SphereRadius = 0.3;
+  double Magnetisation = 1.9496e6;
+  double SphereDensity = 8120.0;
+  double BloodDensity = 0.0;
+  double BloodViscosity = 3.5;
+  int FlowProfile = CONSTANT;
+  double FlowRate = 1.0;
+  double HeartRate = 0.0;
+  bool FlowWithTravel = true;
+  int RadialProfile = POISEUILLE;
+  double SamplePeriod = 0.1;
+  double UpdatePeriod = 0.1;
+  double IntegrationStep = 1e-4;
+  double Kp = 2.0;
+  double Ki = 1.0;
+  double Kd = 0.01;
+  double Kr = 0.7;
+  double BaseSpeed = 10.0;
+  double CurvatureScale = 0.1;
+  double ClearanceScale = 1.0;
+  int SetpointForm = FROM_PRESET;
+  int DragLaw = FROM_PRESET;
+  int WallEffect = FROM_PRESET;
+  int Gravity = FROM_PRESET;
+  double GravityDirection[3] = { 0.0, 1.0, 0.0 };
+  double MaximumGradient = 40.0;
+  double MaximumSlewRate = 200.0;
+  double SafetyMargin = 0.1;
+  double TrackingNoise = 0.0;
+  double TrackingLatency = 0.0;
+  int Seed = 0;
+  double TimeLimit = 120.0;
+  int PathIndex = 0;
+  std::string RadiusArrayName = "MaximumInscribedSphereRadius";
+  std::string LastErrorMessage;
+};
+
+#endif

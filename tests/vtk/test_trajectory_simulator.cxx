@@ -1,0 +1,171 @@
+// vtkMRNavTrajectorySimulator through the VTK interface: units at the
+// boundary (mm, mT/m), the physics of gravity compensation, reproducibility,
+// and refusal of bad input without output.
+#include "vtkMRNavTrajectorySimulator.h"
+#include "vtkMRNavVesselPhantom.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkTable.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+namespace {
+
+vtkSmartPointer<vtkPolyData> StraightVessel()
+{
+  // Along patient z, 3 mm lumen radius, 39 mm long.
+  vtkNew<vtkMRNavVesselPhantom> phantom;
+  phantom->SetShape(vtkMRNavVesselPhantom::STRAIGHT);
+  phantom->Update();
+  auto centerline = vtkSmartPointer<vtkPolyData>::New();
+  centerline->DeepCopy(phantom->GetOutputDataObject(1));
+  return centerline;
+}
+
+double Field(vtkPolyData* data, const char* name, int component = 0)
+{
+  vtkDataArray* array = data->GetFieldData()->GetArray(name);
+  return array ? array->GetComponent(0, component) : std::nan("");
+}
+
+double ColumnMean(vtkTable* table, const char* name, double fromTime)
+{
+  vtkDataArray* time = vtkDataArray::SafeDownCast(table->GetColumnByName("time_s"));
+  vtkDataArray* column = vtkDataArray::SafeDownCast(table->GetColumnByName(name));
+  double sum = 0.0;
+  int count = 0;
+  for (vtkIdType n = 0; n < table->GetNumberOfRows(); ++n) {
+    if (time->GetTuple1(n) >= fromTime) {
+      sum += column->GetTuple1(n);
+      ++count;
+    }
+  }
+  return count ? sum / count : std::nan("");
+}
+
+TEST(TrajectorySimulator, PaperPresetReachesTheTargetWithPaperSizedGradients)
+{
+  vtkNew<vtkMRNavTrajectorySimulator> simulator;
+  simulator->SetInputData(StraightVessel());
+  simulator->SetPreset(vtkMRNavTrajectorySimulator::PAPER);
+  simulator->Update();
+  vtkPolyData* path = simulator->GetOutput();
+  vtkTable* series = vtkTable::SafeDownCast(simulator->GetOutputDataObject(1));
+  ASSERT_GT(path->GetNumberOfPoints(), 100) << simulator->GetLastErrorMessage();
+  EXPECT_EQ(Field(path, "ReachedTarget"), 1.0);
+  EXPECT_NEAR(Field(path, "PathLength"), 39.3, 0.5);
+  // The paper reports 0.93-3.84 mT/m per axis.
+  EXPECT_GT(Field(path, "MaxGradientNorm"), 0.5);
+  EXPECT_LT(Field(path, "MaxGradientNorm"), 4.0);
+  for (const char* column : { "time_s",
+                              "abscissa_mm",
+                              "x_mm",
+                              "y_mm",
+                              "z_mm",
+                              "speed_m_per_s",
+                              "setpoint_speed_m_per_s",
+                              "blood_speed_m_per_s",
+                              "deviation_mm",
+                              "curvature_per_mm",
+                              "flow_ml_per_s",
+                              "gx_mT_per_m",
+                              "gy_mT_per_m",
+                              "gz_mT_per_m" }) {
+    EXPECT_NE(series->GetColumnByName(column), nullptr) << column;
+  }
+  // Constant 1 ml/s throughout, in ml/s.
+  EXPECT_NEAR(ColumnMean(series, "flow_ml_per_s", 0.0), 1.0, 1e-9);
+  for (const char* array : { "Time",
+                             "Velocity",
+                             "Deviation",
+                             "Gradient",
+                             "MagneticForce",
+                             "DragForce",
+                             "Reynolds",
+                             "InsideCorridor" }) {
+    EXPECT_NE(path->GetPointData()->GetArray(array), nullptr) << array;
+  }
+}
+
+TEST(TrajectorySimulator, PhysicalPresetHoldsTheSphereAgainstGravity)
+{
+  vtkNew<vtkMRNavTrajectorySimulator> simulator;
+  simulator->SetInputData(StraightVessel());
+  simulator->SetPreset(vtkMRNavTrajectorySimulator::PHYSICAL);
+  simulator->SetGravityDirection(0.0, 1.0, 0.0);
+  simulator->Update();
+  vtkTable* series = vtkTable::SafeDownCast(simulator->GetOutputDataObject(1));
+  ASSERT_GT(series->GetNumberOfRows(), 10) << simulator->GetLastErrorMessage();
+  // (rho_s - rho_b) g / M = (8120 - 1060) 9.80665 / 1.9496e6 = 35.51 mT/m, upwards (-y).
+  const double expected = (8120.0 - 1060.0) * 9.80665 / 1.9496e6 * 1e3;
+  EXPECT_NEAR(ColumnMean(series, "gy_mT_per_m", 1.0), -expected, 0.2);
+  EXPECT_NEAR(ColumnMean(series, "gx_mT_per_m", 1.0), 0.0, 0.2);
+  EXPECT_EQ(Field(simulator->GetOutput(), "ReachedTarget"), 1.0);
+}
+
+TEST(TrajectorySimulator, SameSeedSameRunOtherSeedOtherNoise)
+{
+  auto run = [](int seed) {
+    vtkNew<vtkMRNavTrajectorySimulator> simulator;
+    simulator->SetInputData(StraightVessel());
+    simulator->SetPreset(vtkMRNavTrajectorySimulator::PAPER);
+    simulator->SetTrackingNoise(0.05);
+    simulator->SetSeed(seed);
+    simulator->Update();
+    return Field(simulator->GetOutput(), "RmsDeviation");
+  };
+  EXPECT_EQ(run(7), run(7));
+  EXPECT_NE(run(7), run(8));
+}
+
+TEST(TrajectorySimulator, RefusesBadInputWithoutOutput)
+{
+  int errors = 0;
+  vtkNew<vtkCallbackCommand> count;
+  count->SetClientData(&errors);
+  count->SetCallback([](vtkObject*, unsigned long, void* n, void*) { ++*static_cast<int*>(n); });
+  auto expectRefused = [&](vtkMRNavTrajectorySimulator* simulator, const char* words) {
+    const int before = errors;
+    simulator->Update();
+    EXPECT_EQ(errors, before + 1);
+    EXPECT_NE(std::string(simulator->GetLastErrorMessage()).find(words), std::string::npos)
+      << simulator->GetLastErrorMessage();
+    EXPECT_EQ(simulator->GetOutput()->GetNumberOfPoints(), 0);
+  };
+
+  vtkSmartPointer<vtkPolyData> noRadius = StraightVessel();
+  noRadius->GetPointData()->RemoveArray("MaximumInscribedSphereRadius");
+  vtkNew<vtkMRNavTrajectorySimulator> a;
+  a->AddObserver(vtkCommand::ErrorEvent, count);
+  a->SetInputData(noRadius);
+  expectRefused(a, "MaximumInscribedSphereRadius");
+
+  vtkNew<vtkMRNavTrajectorySimulator> b;
+  b->AddObserver(vtkCommand::ErrorEvent, count);
+  b->SetInputData(StraightVessel());
+  b->SetSphereRadius(3.5);
+  expectRefused(b, "corridor is closed at the injection site");
+
+  vtkNew<vtkMRNavTrajectorySimulator> c;
+  c->AddObserver(vtkCommand::ErrorEvent, count);
+  c->SetInputData(StraightVessel());
+  c->SetIntegrationStep(std::nan(""));
+  expectRefused(c, "");
+
+  vtkNew<vtkMRNavTrajectorySimulator> d;
+  d->AddObserver(vtkCommand::ErrorEvent, count);
+  d->SetInputData(StraightVessel());
+  d->SetFlowProfile(vtkMRNavTrajectorySimulator::TABLE);
+  expectRefused(d, "input 1");
+}
+
+} // namespace
