@@ -1,0 +1,187 @@
+#include "WaveformCues.h"
+
+#include "ParameterChecks.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <stdexcept>
+
+namespace mrnav {
+namespace {
+
+constexpr double kMilli = 1e3;
+
+std::string Format(const char* format, double a, double b = 0.0, double c = 0.0, double d = 0.0)
+{
+  char text[256];
+  std::snprintf(text, sizeof(text), format, a, b, c, d);
+  return text;
+}
+
+// Consecutive samples where `flagged` holds, as abscissa ranges.
+template<class Predicate>
+std::vector<std::pair<std::size_t, std::size_t>> Runs(const std::vector<CommandSample>& samples,
+                                                      Predicate flagged)
+{
+  std::vector<std::pair<std::size_t, std::size_t>> runs;
+  for (std::size_t n = 0; n < samples.size(); ++n) {
+    if (!flagged(samples[n])) {
+      continue;
+    }
+    if (!runs.empty() && runs.back().second + 1 == n) {
+      runs.back().second = n;
+    } else {
+      runs.push_back({ n, n });
+    }
+  }
+  return runs;
+}
+
+const char* AxisName(int axis)
+{
+  return axis == 0 ? "x" : axis == 1 ? "y" : "z";
+}
+
+} // namespace
+
+const char* cueSeverityName(CueSeverity severity)
+{
+  switch (severity) {
+    case CueSeverity::Info:
+      return "info";
+    case CueSeverity::Warning:
+      return "warning";
+    case CueSeverity::Error:
+      return "error";
+  }
+  return "info";
+}
+
+GradientWaveform rasteriseWaveform(const GradientWaveform& waveform, double raster_s)
+{
+  requirePositive(raster_s, "gradient raster time");
+  waveform.validate();
+  GradientWaveform out;
+  for (std::size_t n = 0; n < waveform.time_s.size(); ++n) {
+    // Tolerance: a time already on the raster must stay there.
+    double t = std::ceil(waveform.time_s[n] / raster_s - 1e-9) * raster_s;
+    if (!out.time_s.empty() && t <= out.time_s.back() + 0.5 * raster_s) {
+      t = out.time_s.back() + raster_s;
+    }
+    out.time_s.push_back(t);
+    out.gradient_T_per_m.push_back(waveform.gradient_T_per_m[n]);
+  }
+  return out;
+}
+
+WaveformAssessment assessCommands(const std::vector<CommandSample>& samples,
+                                  const ScannerLimits& limits,
+                                  double raster_s,
+                                  double controlMargin)
+{
+  if (samples.size() < 2) {
+    throw std::invalid_argument("gradient waveform: at least two commands are needed");
+  }
+  requireNonNegative(controlMargin, "control margin");
+  std::vector<double> times;
+  std::vector<Eigen::Vector3d> commands;
+  for (const CommandSample& s : samples) {
+    if (!std::isfinite(s.time_s) || !s.gradient_T_per_m.allFinite()) {
+      throw std::invalid_argument("gradient waveform: a command is not finite");
+    }
+    times.push_back(s.time_s);
+    commands.push_back(s.gradient_T_per_m);
+  }
+  const double end = times.back() + (times.back() - times[times.size() - 2]);
+  WaveformAssessment result;
+  result.waveform = rasteriseWaveform(
+    commandWaveform(times, commands, limits.maxSlewRate_T_per_m_per_s, end, commands.front()),
+    raster_s);
+  result.limits = checkGradientLimits(result.waveform, limits);
+  result.hyperbolicPns = hyperbolicPnsReport(result.waveform, limits);
+  result.nerveResponsePns = nerveResponsePnsReport(result.waveform, limits);
+
+  const double gmax = limits.maxGradient_T_per_m;
+  auto addRuns = [&](CueSeverity severity, const char* kind, auto flagged,
+                     const std::function<std::string(std::size_t, std::size_t)>& describe) {
+    for (const auto& [first, last] : Runs(samples, flagged)) {
+      result.cues.push_back({ severity, kind, samples[first].abscissa_m, samples[last].abscissa_m,
+                              describe(first, last) });
+    }
+  };
+  auto peak = [&](std::size_t first, std::size_t last, int& axis) {
+    double worst = 0.0;
+    for (std::size_t n = first; n <= last; ++n) {
+      for (int a = 0; a < 3; ++a) {
+        if (std::abs(samples[n].gradient_T_per_m[a]) > worst) {
+          worst = std::abs(samples[n].gradient_T_per_m[a]);
+          axis = a;
+        }
+      }
+    }
+    return worst;
+  };
+  addRuns(CueSeverity::Error, "amplitude", [](const CommandSample& s) { return s.saturated; },
+          [&](std::size_t first, std::size_t last) {
+            int axis = 0;
+            peak(first, last, axis);
+            return Format("segment %.0f-%.0f mm: the controller asks for more than G_max %.0f mT/m "
+                          "(clamped on ",
+                          samples[first].abscissa_m * kMilli, samples[last].abscissa_m * kMilli,
+                          gmax * kMilli) +
+                   AxisName(axis) + "); the sphere cannot be held on its path there";
+          });
+  addRuns(
+    CueSeverity::Warning, "amplitude",
+    [&](const CommandSample& s) {
+      return !s.saturated && s.gradient_T_per_m.cwiseAbs().maxCoeff() > (1.0 - controlMargin) * gmax;
+    },
+    [&](std::size_t first, std::size_t last) {
+      int axis = 0;
+      const double worst = peak(first, last, axis);
+      return Format("segment %.0f-%.0f mm: needs %.1f mT/m, above G_max %.0f mT/m minus control "
+                    "margin (axis ",
+                    samples[first].abscissa_m * kMilli, samples[last].abscissa_m * kMilli,
+                    worst * kMilli, gmax * kMilli) +
+             AxisName(axis) + ")";
+    });
+  addRuns(CueSeverity::Error, "corridor", [](const CommandSample& s) { return !s.insideCorridor; },
+          [&](std::size_t first, std::size_t last) {
+            return Format("segment %.0f-%.0f mm: the sphere leaves the corridor (t = %.1f s)",
+                          samples[first].abscissa_m * kMilli, samples[last].abscissa_m * kMilli,
+                          samples[first].time_s);
+          });
+
+  auto abscissaAt = [&](double time_s) {
+    auto it = std::lower_bound(times.begin(), times.end(), time_s);
+    const std::size_t n = std::min<std::size_t>(it - times.begin(), samples.size() - 1);
+    return samples[n].abscissa_m;
+  };
+  if (!result.limits.slewWithinLimit) {
+    result.cues.push_back({ CueSeverity::Error, "slew", 0.0, samples.back().abscissa_m,
+                            Format("slew %.0f T/m/s exceeds the limit %.0f T/m/s",
+                                   result.limits.maxAbsSlewRate_T_per_m_per_s.maxCoeff(),
+                                   limits.maxSlewRate_T_per_m_per_s) });
+  }
+  const char* mode = limits.pnsMode == PnsMode::Normal ? "normal" : "first-level";
+  for (const PnsReport* report : { &result.hyperbolicPns, &result.nerveResponsePns }) {
+    const bool hyperbolic = report == &result.hyperbolicPns;
+    const double percent = report->percentOfLimitTotal;
+    const double at = abscissaAt(report->worstTime_s);
+    const CueSeverity severity = percent > 100.0  ? CueSeverity::Error
+                                 : percent > 80.0 ? CueSeverity::Warning
+                                                  : CueSeverity::Info;
+    result.cues.push_back(
+      { severity, "pns", at, at,
+        Format("PNS %.0f %% of the ", percent) + mode + "-mode limit at t = " +
+          Format("%.2f s (", report->worstTime_s) +
+          (hyperbolic ? "IEC hyperbolic law" : "nerve-response model") + ")" });
+  }
+  result.feasible = std::none_of(result.cues.begin(), result.cues.end(),
+                                 [](const Cue& c) { return c.severity == CueSeverity::Error; });
+  return result;
+}
+
+} // namespace mrnav

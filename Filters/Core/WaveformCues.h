@@ -1,0 +1,67 @@
+// What the scanner would play, and whether it may: the commanded gradients
+// turned into coil waveforms on the gradient raster, checked against the
+// amplitude, slew and nerve-stimulation limits, with cues that say where
+// along the path a limit is reached.
+#pragma once
+
+#include "ModelParameters.h"
+#include "ScannerSafety.h"
+
+#include <string>
+#include <vector>
+
+namespace mrnav {
+
+/// Moves every breakpoint of a piecewise-linear waveform up to the next
+/// multiple of `raster_s` (keeping them strictly increasing), so that ramps
+/// start and end on the raster and never get steeper.
+GradientWaveform rasteriseWaveform(const GradientWaveform& waveform, double raster_s);
+
+enum class CueSeverity
+{
+  Info,
+  Warning,
+  Error
+};
+const char* cueSeverityName(CueSeverity severity); ///< "info" | "warning" | "error"
+
+/// One finding about the plan, located along the path where it applies.
+struct Cue
+{
+  CueSeverity severity = CueSeverity::Info;
+  std::string kind;   ///< "amplitude", "slew", "pns", "corridor", ...
+  double from_m = 0.0; ///< abscissa range
+  double to_m = 0.0;
+  std::string message;
+};
+
+/// Per controller sample, what the cues need from a simulated run.
+struct CommandSample
+{
+  double time_s = 0.0;
+  double abscissa_m = 0.0;
+  Eigen::Vector3d gradient_T_per_m = Eigen::Vector3d::Zero();
+  bool saturated = false;
+  bool insideCorridor = true;
+};
+
+struct WaveformAssessment
+{
+  GradientWaveform waveform; ///< on the raster, what the coils play
+  GradientLimitsReport limits;
+  PnsReport hyperbolicPns;
+  PnsReport nerveResponsePns;
+  std::vector<Cue> cues;
+  bool feasible = true; ///< no error cue
+};
+
+/// Builds the coil waveform of the commands (ramped at the slew limit, held,
+/// rasterised) and assesses it. `controlMargin` is the fraction of G_max kept
+/// for control: commands above (1 − margin) G_max are flagged as warnings,
+/// clamped ones (saturated) as errors.
+WaveformAssessment assessCommands(const std::vector<CommandSample>& samples,
+                                  const ScannerLimits& limits,
+                                  double raster_s = 1e-5,
+                                  double controlMargin = 0.1);
+
+} // namespace mrnav

@@ -1,0 +1,112 @@
+// Coil waveforms on the raster and the cues that say whether, and where, the
+// scanner can play them.
+#include "WaveformCues.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace {
+
+using mrnav::assessCommands;
+using mrnav::CommandSample;
+using mrnav::CueSeverity;
+
+std::vector<CommandSample> Steps(const std::vector<double>& gy_mT, double period = 0.1)
+{
+  std::vector<CommandSample> samples;
+  for (std::size_t n = 0; n < gy_mT.size(); ++n) {
+    CommandSample s;
+    s.time_s = n * period;
+    s.abscissa_m = n * 1e-3; // 1 mm per sample
+    s.gradient_T_per_m = Eigen::Vector3d(0.0, gy_mT[n] * 1e-3, 0.0);
+    samples.push_back(s);
+  }
+  return samples;
+}
+
+int CountCues(const mrnav::WaveformAssessment& a, const char* kind, CueSeverity severity)
+{
+  int count = 0;
+  for (const auto& cue : a.cues) {
+    count += cue.kind == kind && cue.severity == severity ? 1 : 0;
+  }
+  return count;
+}
+
+TEST(WaveformCues, RasterisedBreakpointsLieOnTheRasterAndRampsDoNotSteepen)
+{
+  mrnav::GradientWaveform w;
+  w.time_s = { 0.0, 0.1, 0.100013, 0.2, 0.2000049 };
+  for (double g : { 0.0, 0.0, 2.6e-3, 2.6e-3, 1.6e-3 }) {
+    w.gradient_T_per_m.push_back(Eigen::Vector3d(g, 0.0, 0.0));
+  }
+  const auto r = mrnav::rasteriseWaveform(w, 1e-5);
+  ASSERT_EQ(r.time_s.size(), w.time_s.size());
+  for (std::size_t n = 0; n < r.time_s.size(); ++n) {
+    EXPECT_NEAR(std::remainder(r.time_s[n], 1e-5), 0.0, 1e-12) << n;
+    EXPECT_GE(r.time_s[n], w.time_s[n] - 1e-12);
+    if (n > 0) {
+      EXPECT_GT(r.time_s[n], r.time_s[n - 1]);
+    }
+  }
+  const auto before = mrnav::slewRates_T_per_m_per_s(w);
+  const auto after = mrnav::slewRates_T_per_m_per_s(r);
+  for (std::size_t n = 0; n < before.size(); ++n) {
+    EXPECT_LE(after[n].cwiseAbs().maxCoeff(), before[n].cwiseAbs().maxCoeff() + 1e-9);
+  }
+}
+
+TEST(WaveformCues, FastRampsFailNerveStimulationSlowOnesPass)
+{
+  mrnav::ScannerLimits limits;
+  // 40 mT/m in 0.2 ms: 200 T/m/s, 100 T/s at 0.5 m (PHYSICS.md: fails).
+  limits.maxGradient_T_per_m = 80e-3;
+  limits.maxSlewRate_T_per_m_per_s = 200.0;
+  const auto fast = assessCommands(Steps({ 0, 40, 40, 40 }), limits);
+  EXPECT_NEAR(fast.hyperbolicPns.peakDbdt_T_per_s.y(), 100.0, 1.0);
+  EXPECT_GT(fast.hyperbolicPns.percentOfLimitTotal, 100.0);
+  EXPECT_FALSE(fast.feasible);
+  EXPECT_GE(CountCues(fast, "pns", CueSeverity::Error), 1);
+  // Ramped in 1 ms: 20 T/s against 21.8 T/s (passes).
+  limits.maxSlewRate_T_per_m_per_s = 40.0;
+  const auto slow = assessCommands(Steps({ 0, 40, 40, 40 }), limits);
+  EXPECT_NEAR(slow.hyperbolicPns.peakDbdt_T_per_s.y(), 20.0, 0.5);
+  EXPECT_LT(slow.hyperbolicPns.percentOfLimitTotal, 100.0);
+  EXPECT_EQ(CountCues(slow, "pns", CueSeverity::Error), 0);
+}
+
+TEST(WaveformCues, ClampedCommandsAreErrorsNearLimitOnesWarningsWithTheirRange)
+{
+  mrnav::ScannerLimits limits;
+  limits.maxSlewRate_T_per_m_per_s = 10.0; // gentle ramps: no PNS finding
+  auto samples = Steps({ 10, 38, 38, 10, 40, 40, 40, 10 });
+  for (std::size_t n = 4; n <= 6; ++n) {
+    samples[n].saturated = true;
+  }
+  const auto a = assessCommands(samples, limits);
+  ASSERT_EQ(CountCues(a, "amplitude", CueSeverity::Error), 1);
+  ASSERT_EQ(CountCues(a, "amplitude", CueSeverity::Warning), 1);
+  for (const auto& cue : a.cues) {
+    if (cue.kind == "amplitude" && cue.severity == CueSeverity::Error) {
+      EXPECT_DOUBLE_EQ(cue.from_m, 4e-3);
+      EXPECT_DOUBLE_EQ(cue.to_m, 6e-3);
+      EXPECT_NE(cue.message.find("4-6 mm"), std::string::npos) << cue.message;
+    }
+    if (cue.kind == "amplitude" && cue.severity == CueSeverity::Warning) {
+      EXPECT_NE(cue.message.find("38.0 mT/m"), std::string::npos) << cue.message;
+    }
+  }
+  EXPECT_FALSE(a.feasible);
+}
+
+TEST(WaveformCues, RejectsTooFewOrNonFiniteCommands)
+{
+  mrnav::ScannerLimits limits;
+  EXPECT_THROW(assessCommands(Steps({ 1 }), limits), std::invalid_argument);
+  auto samples = Steps({ 1, 2 });
+  samples[1].gradient_T_per_m.x() = std::nan("");
+  EXPECT_THROW(assessCommands(samples, limits), std::invalid_argument);
+}
+
+} // namespace
