@@ -1,5 +1,6 @@
 set(classes
   vtkMRNavCorridorTube
+  vtkMRNavGradientWaveform
   vtkMRNavLumenSurface
   vtkMRNavTrajectorySimulator
   vtkMRNavVesselCenterline

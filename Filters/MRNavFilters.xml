@@ -1,5 +1,64 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="filters">
+    <SourceProxy name="MRNavGradientWaveform" class="vtkMRNavGradientWaveform" label="MRNav Gradient Waveform">
+      <Documentation
+        long_help="The gradient waveform the scanner would play for a simulated run, checked against G_max, the slew limit and nerve stimulation, with cues that say where a limit is reached."
+        short_help="Scanner waveform, safety limits and cues.">
+        From the time series of MRNav Trajectory Simulator: each gradient command is ramped at
+        the slew limit from what the coils carry and then held, with breakpoints on the gradient
+        raster. Output 0 is the waveform (breakpoints of G(t) per axis in mT/m, with the slew in
+        T/m/s and dB/dt at the evaluation radius in T/s of the segment starting there); its field
+        data say whether the run is feasible and give the peaks and the PNS percentages (IEC
+        60601-2-33 hyperbolic law, and the nerve-response model). Output 1 lists the cues:
+        where the controller asks for more than G_max, where it comes within the control margin,
+        where the sphere leaves the corridor, and the PNS margin.
+      </Documentation>
+      <OutputPort name="Waveform" index="0" id="port0" />
+      <OutputPort name="Cues" index="1" id="port1" />
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkTable" />
+        </DataTypeDomain>
+        <Documentation>The time series (output 1) of MRNav Trajectory Simulator.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="MaximumGradient" command="SetMaximumGradient" number_of_elements="1" default_values="40">
+        <DoubleRangeDomain name="range" min="0.1" max="1000" />
+        <Documentation>Scanner's maximum gradient per axis, mT/m.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumSlewRate" command="SetMaximumSlewRate" number_of_elements="1" default_values="200">
+        <DoubleRangeDomain name="range" min="1" max="1000" />
+        <Documentation>Scanner's slew-rate limit, T/m/s.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="PnsMode" command="SetPnsMode" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="normal (80 %)" />
+          <Entry value="1" text="first level (100 %)" />
+        </EnumerationDomain>
+        <Documentation>IEC 60601-2-33 operating mode: the share of the nerve-stimulation threshold allowed.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="EvaluationRadius" command="SetEvaluationRadius" number_of_elements="1" default_values="0.5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.01" max="2" />
+        <Documentation>Distance from isocentre at which dB/dt is evaluated, m (the paper: 0.5 m).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="RasterTime" command="SetRasterTime" number_of_elements="1" default_values="1e-5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1e-7" max="1e-3" />
+        <Documentation>Gradient raster time, s (Pulseq default 10 µs).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ControlMargin" command="SetControlMargin" number_of_elements="1" default_values="0.1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="0.9" />
+        <Documentation>Fraction of G_max kept for control; commands above the rest are warned of.</Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="LastErrorMessage" command="GetLastErrorMessage" information_only="1" number_of_elements="1">
+        <Documentation>Why the last run failed (empty after success), for scripts.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ShowInMenu category="MRNav" />
+      </Hints>
+    </SourceProxy>
     <SourceProxy name="MRNavTrajectorySimulator" class="vtkMRNavTrajectorySimulator" label="MRNav Trajectory Simulator">
       <Documentation
         long_help="Closed-loop navigation of the ferromagnetic sphere along a centerline under blood flow: PID with feed-forward drag compensation, sphere dynamics, vessel wall."

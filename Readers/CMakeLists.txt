@@ -1,4 +1,5 @@
 set(classes
+  vtkMRNavFlowWaveformReader
   vtkMRNavImageReader)
 
 vtk_module_add_module(MRNav::Readers

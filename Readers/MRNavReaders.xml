@@ -55,5 +55,88 @@
         <ReaderFactory extensions="dcm DCM" file_description="DICOM series folder with orientation (MRNav)" />
       </Hints>
     </SourceProxy>
+    <SourceProxy name="MRNavFlowWaveformReader" class="vtkMRNavFlowWaveformReader" label="MRNav Flow Waveform Reader">
+      <Documentation
+        long_help="Reads a flow-rate waveform (time and flow columns) into a table with Time (s) and Flow (ml/s)."
+        short_help="Flow waveform reader (time, flow in ml/s).">
+        Reads a blood flow-rate waveform from a text file with a time column and a flow
+        column, such as SimVascular's .flow (s, cm3/s), openBF's .dat (s, m3/s) or a
+        normalised Q/Qmean file, and converts it once to MRNav's units: a table with the
+        columns Time (s) and Flow (ml/s = cm3/s), shown as a line chart. Lines starting
+        with '#' (and anything after a '#') and blank lines are skipped, and so is a first
+        row that is not numeric (a header row). Other columns are ignored. The field data
+        record what was read: FileName, SourceFlowUnit, SourceHeader, NumberOfSamples,
+        Period (s), MeanFlow, MinimumFlow and MaximumFlow (ml/s; the mean is the trapezoid
+        mean over the samples) and SourceMeanValue (the same mean in the file's own unit).
+        Fewer than two numeric rows, a non-numeric value after the header, NaN or infinite
+        values, time that does not strictly increase, or a column index beyond a row's
+        columns is an error, with a message naming the line, and no output. The table
+        feeds MRNav Trajectory Simulator's flow waveform input.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" animateable="0" number_of_elements="1" panel_visibility="never">
+        <FileListDomain name="files" />
+        <Documentation>The waveform file (.csv, .flow, .dat or any delimited text).</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="DelimiterMode" command="SetDelimiterMode" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Auto" />
+          <Entry value="1" text="Whitespace" />
+          <Entry value="2" text="Comma" />
+          <Entry value="3" text="Semicolon" />
+        </EnumerationDomain>
+        <Documentation>
+          How the fields of a line are separated. Auto uses ';' if the first data line
+          holds one, else ',' if it holds one, else runs of blanks and tabs. Blanks around
+          comma or semicolon separated fields are ignored; the decimal mark is always '.'.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="TimeColumn" command="SetTimeColumn" number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0" />
+        <Documentation>Index of the time column, counted from 0.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="FlowColumn" command="SetFlowColumn" number_of_elements="1" default_values="1">
+        <IntRangeDomain name="range" min="0" />
+        <Documentation>Index of the flow column, counted from 0.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="TimeScale" command="SetTimeScale" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Factor from the file's time unit to seconds: 1 for s, 0.001 for ms. Must be
+          positive.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="FlowUnit" command="SetFlowUnit" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="m3/s" />
+          <Entry value="1" text="ml/s" />
+          <Entry value="2" text="l/min" />
+          <Entry value="3" text="normalised" />
+        </EnumerationDomain>
+        <Documentation>
+          The unit of the flow column: m3/s (multiplied by 1e6), ml/s = cm3/s (as is),
+          l/min (multiplied by 1000/60), or normalised, a waveform divided by its mean,
+          which is multiplied by Mean Flow.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MeanFlow" command="SetMeanFlow" number_of_elements="1" default_values="6.5">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Mean flow (ml/s) that a normalised waveform is scaled to: Flow = Q/Qmean x Mean
+          Flow. Used only when Flow Unit is normalised, and then must be positive. The
+          default, 6.5 ml/s, is typical of a common carotid artery (415 ml/min); a common
+          femoral artery carries about 6 ml/s.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="FlowUnit" value="3" />
+        </Hints>
+      </DoubleVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="csv flow dat" file_description="Flow waveform, time and flow columns (MRNav)" />
+        <!-- A vtkTable would open in a spreadsheet view; the waveform is a line chart.
+             The "Time" column is one of the names ParaView's chart representation takes
+             for the X axis. -->
+        <View type="XYChartView" />
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

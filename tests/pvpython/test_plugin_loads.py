@@ -8,9 +8,10 @@ import mrnav
 simple = mrnav.load_plugin()
 
 EXPECTED = {
-    "sources": ["MRNavVesselPhantom", "MRNavImageReader", "MRNavDICOMSeriesReader"],
+    "sources": ["MRNavVesselPhantom", "MRNavImageReader", "MRNavDICOMSeriesReader",
+                "MRNavFlowWaveformReader"],
     "filters": ["MRNavLumenSurface", "MRNavVesselCenterline", "MRNavCorridorTube",
-                "MRNavTrajectorySimulator"],
+                "MRNavTrajectorySimulator", "MRNavGradientWaveform"],
     "writers": ["MRNavImageWriter"],
 }
 failures = []

@@ -1,0 +1,186 @@
+#include "vtkMRNavGradientWaveform.h"
+
+#include "WaveformCues.h"
+
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+
+#include <stdexcept>
+#include <vector>
+
+vtkStandardNewMacro(vtkMRNavGradientWaveform);
+
+namespace {
+
+constexpr double kMilli = 1e3;
+
+vtkSmartPointer<vtkDoubleArray> Column(const char* name, vtkIdType rows, int components = 1)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  array->SetNumberOfTuples(rows);
+  return array;
+}
+
+} // namespace
+
+vtkMRNavGradientWaveform::vtkMRNavGradientWaveform()
+{
+  this->SetNumberOfOutputPorts(2);
+}
+
+int vtkMRNavGradientWaveform::Fail(const std::string& message)
+{
+  this->LastErrorMessage = message;
+  vtkErrorMacro(<< message);
+  return 0;
+}
+
+int vtkMRNavGradientWaveform::RequestData(vtkInformation*,
+                                          vtkInformationVector** inputVector,
+                                          vtkInformationVector* outputVector)
+{
+  this->LastErrorMessage.clear();
+  vtkTable* input = vtkTable::GetData(inputVector[0], 0);
+  vtkTable* waveformOut = vtkTable::GetData(outputVector, 0);
+  vtkTable* cuesOut = vtkTable::GetData(outputVector, 1);
+  if (!input || input->GetNumberOfRows() == 0) {
+    return this->Fail("the input table has no rows: a simulated time series is needed");
+  }
+  const char* required[] = { "time_s", "abscissa_mm", "gx_mT_per_m", "gy_mT_per_m", "gz_mT_per_m" };
+  std::vector<vtkDataArray*> columns;
+  for (const char* name : required) {
+    columns.push_back(vtkDataArray::SafeDownCast(input->GetColumnByName(name)));
+    if (!columns.back()) {
+      return this->Fail(std::string("the input table has no '") + name +
+                        "' column: connect the time series of MRNav Trajectory Simulator");
+    }
+  }
+  vtkDataArray* saturated = vtkDataArray::SafeDownCast(input->GetColumnByName("saturated"));
+  vtkDataArray* inside = vtkDataArray::SafeDownCast(input->GetColumnByName("inside_corridor"));
+
+  std::vector<mrnav::CommandSample> samples;
+  for (vtkIdType n = 0; n < input->GetNumberOfRows(); ++n) {
+    mrnav::CommandSample s;
+    s.time_s = columns[0]->GetTuple1(n);
+    s.abscissa_m = columns[1]->GetTuple1(n) / kMilli;
+    s.gradient_T_per_m = Eigen::Vector3d(columns[2]->GetTuple1(n),
+                                         columns[3]->GetTuple1(n),
+                                         columns[4]->GetTuple1(n)) /
+                         kMilli;
+    s.saturated = saturated && saturated->GetTuple1(n) > 0.5;
+    s.insideCorridor = !inside || inside->GetTuple1(n) > 0.5;
+    samples.push_back(s);
+  }
+
+  mrnav::ScannerLimits limits;
+  limits.maxGradient_T_per_m = this->MaximumGradient / kMilli;
+  limits.maxSlewRate_T_per_m_per_s = this->MaximumSlewRate;
+  limits.pnsMode = this->PnsMode == 0 ? mrnav::PnsMode::Normal : mrnav::PnsMode::FirstLevel;
+  limits.dbdtEvaluationRadius_m = this->EvaluationRadius;
+  mrnav::WaveformAssessment assessment;
+  try {
+    if (!(this->MaximumGradient > 0.0) || !(this->MaximumSlewRate > 0.0) ||
+        !(this->EvaluationRadius > 0.0)) {
+      throw std::invalid_argument(
+        "G_max, the slew limit and the evaluation radius must be positive");
+    }
+    assessment = mrnav::assessCommands(samples, limits, this->RasterTime, this->ControlMargin);
+  } catch (const std::exception& error) {
+    return this->Fail(error.what());
+  }
+
+  const mrnav::GradientWaveform& w = assessment.waveform;
+  const vtkIdType rows = static_cast<vtkIdType>(w.time_s.size());
+  const std::vector<Eigen::Vector3d> slew = mrnav::slewRates_T_per_m_per_s(w);
+  auto time = Column("time_s", rows);
+  const char* gradientNames[] = { "gx_mT_per_m", "gy_mT_per_m", "gz_mT_per_m" };
+  const char* slewNames[] = { "slew_x_T_per_m_per_s",
+                              "slew_y_T_per_m_per_s",
+                              "slew_z_T_per_m_per_s" };
+  const char* dbdtNames[] = { "dbdt_x_T_per_s", "dbdt_y_T_per_s", "dbdt_z_T_per_s" };
+  std::vector<vtkSmartPointer<vtkDoubleArray>> gradient, slewColumns, dbdt;
+  for (int axis = 0; axis < 3; ++axis) {
+    gradient.push_back(Column(gradientNames[axis], rows));
+    slewColumns.push_back(Column(slewNames[axis], rows));
+    dbdt.push_back(Column(dbdtNames[axis], rows));
+  }
+  for (vtkIdType n = 0; n < rows; ++n) {
+    time->SetValue(n, w.time_s[n]);
+    for (int axis = 0; axis < 3; ++axis) {
+      gradient[axis]->SetValue(n, w.gradient_T_per_m[n][axis] * kMilli);
+      // The slew of the segment that starts at this breakpoint (0 after the last).
+      const double rate = n < static_cast<vtkIdType>(slew.size()) ? slew[n][axis] : 0.0;
+      slewColumns[axis]->SetValue(n, rate);
+      dbdt[axis]->SetValue(n, mrnav::dbdt_T_per_s(rate, this->EvaluationRadius));
+    }
+  }
+  waveformOut->AddColumn(time);
+  for (int axis = 0; axis < 3; ++axis) {
+    waveformOut->AddColumn(gradient[axis]);
+  }
+  for (int axis = 0; axis < 3; ++axis) {
+    waveformOut->AddColumn(slewColumns[axis]);
+  }
+  for (int axis = 0; axis < 3; ++axis) {
+    waveformOut->AddColumn(dbdt[axis]);
+  }
+
+  vtkFieldData* field = waveformOut->GetFieldData();
+  auto addVector = [field](const char* name, const Eigen::Vector3d& v) {
+    vtkNew<vtkDoubleArray> array;
+    array->SetName(name);
+    array->SetNumberOfComponents(3);
+    array->InsertNextTuple(v.data());
+    field->AddArray(array);
+  };
+  auto addScalar = [field](const char* name, double value) {
+    vtkNew<vtkDoubleArray> array;
+    array->SetName(name);
+    array->InsertNextValue(value);
+    field->AddArray(array);
+  };
+  addScalar("Feasible", assessment.feasible ? 1.0 : 0.0);
+  addVector("MaxAbsGradient", assessment.limits.maxAbsGradient_T_per_m * kMilli);
+  addVector("MaxSlewRate", assessment.limits.maxAbsSlewRate_T_per_m_per_s);
+  addVector("MaxDbdt", assessment.hyperbolicPns.peakDbdt_T_per_s);
+  addVector("PnsPercent", assessment.hyperbolicPns.percentOfLimitPerAxis);
+  addScalar("PnsPercentTotal", assessment.hyperbolicPns.percentOfLimitTotal);
+  addScalar("NerveResponsePnsPercent", assessment.nerveResponsePns.percentOfLimitTotal);
+
+  vtkNew<vtkStringArray> severity, kind, message;
+  severity->SetName("severity");
+  kind->SetName("kind");
+  message->SetName("message");
+  auto from = Column("from_mm", 0);
+  auto to = Column("to_mm", 0);
+  for (const mrnav::Cue& cue : assessment.cues) {
+    severity->InsertNextValue(mrnav::cueSeverityName(cue.severity));
+    kind->InsertNextValue(cue.kind);
+    from->InsertNextValue(cue.from_m * kMilli);
+    to->InsertNextValue(cue.to_m * kMilli);
+    message->InsertNextValue(cue.message);
+  }
+  cuesOut->AddColumn(severity);
+  cuesOut->AddColumn(kind);
+  cuesOut->AddColumn(from);
+  cuesOut->AddColumn(to);
+  cuesOut->AddColumn(message);
+  return 1;
+}
+
+void vtkMRNavGradientWaveform::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "MaximumGradient (mT/m): " << this->MaximumGradient << "\n";
+  os << indent << "MaximumSlewRate (T/m/s): " << this->MaximumSlewRate << "\n";
+  os << indent << "PnsMode: " << (this->PnsMode == 0 ? "normal" : "first-level") << "\n";
+}

@@ -1,0 +1,76 @@
+/**
+ * @class vtkMRNavGradientWaveform
+ * @brief The gradient waveform the scanner would play for a simulated run,
+ * with its safety assessment and cues.
+ *
+ * Input: the time series of vtkMRNavTrajectorySimulator (output 1: columns
+ * time_s, abscissa_mm, gx/gy/gz_mT_per_m, saturated, inside_corridor). Each
+ * command is ramped at the slew limit from what the coils carry, then held;
+ * breakpoints lie on the gradient raster (10 µs by default).
+ *
+ * Output 0: the waveform as breakpoints of a piecewise-linear G(t) (time_s,
+ * gx/gy/gz_mT_per_m) with, per segment starting there, the slew per axis
+ * (T/m/s) and dB/dt per axis at the evaluation radius (T/s); field data:
+ * Feasible, MaxAbsGradient, MaxSlewRate, MaxDbdt (per axis), PnsPercent
+ * (IEC hyperbolic law, per axis and total), NerveResponsePnsPercent (total).
+ * Output 1: the cues (severity, kind, from_mm, to_mm, message), e.g. where
+ * the controller asks for more than G_max, where the sphere leaves the
+ * corridor, and the PNS margin.
+ */
+#ifndef vtkMRNavGradientWaveform_h
+#define vtkMRNavGradientWaveform_h
+
+#include "MRNavFiltersModule.h"
+#include "vtkTableAlgorithm.h"
+
+#include <string>
+
+class MRNAVFILTERS_EXPORT vtkMRNavGradientWaveform : public vtkTableAlgorithm
+{
+public:
+  static vtkMRNavGradientWaveform* New();
+  vtkTypeMacro(vtkMRNavGradientWaveform, vtkTableAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// G_max per axis (mT/m) and slew limit (T/m/s).
+  vtkSetMacro(MaximumGradient, double);
+  vtkGetMacro(MaximumGradient, double);
+  vtkSetMacro(MaximumSlewRate, double);
+  vtkGetMacro(MaximumSlewRate, double);
+  /// 0: normal operating mode (80 % of the PNS threshold); 1: first level (100 %).
+  vtkSetClampMacro(PnsMode, int, 0, 1);
+  vtkGetMacro(PnsMode, int);
+  /// Distance from isocentre at which dB/dt is evaluated, m.
+  vtkSetMacro(EvaluationRadius, double);
+  vtkGetMacro(EvaluationRadius, double);
+  /// Gradient raster time, s.
+  vtkSetMacro(RasterTime, double);
+  vtkGetMacro(RasterTime, double);
+  /// Fraction of G_max kept for control: commands above it are warned of.
+  vtkSetMacro(ControlMargin, double);
+  vtkGetMacro(ControlMargin, double);
+
+  const char* GetLastErrorMessage() const { return this->LastErrorMessage.c_str(); }
+
+protected:
+  vtkMRNavGradientWaveform();
+  ~vtkMRNavGradientWaveform() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+  vtkMRNavGradientWaveform(const vtkMRNavGradientWaveform&) = delete;
+  void operator=(const vtkMRNavGradientWaveform&) = delete;
+
+  int Fail(const std::string& message);
+
+  double MaximumGradient = 40.0;
+  double MaximumSlewRate = 200.0;
+  int PnsMode = 0;
+  double EvaluationRadius = 0.5;
+  double RasterTime = 1e-5;
+  double ControlMargin = 0.1;
+  std::string LastErrorMessage;
+};
+
+#endif
