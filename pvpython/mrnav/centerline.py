@@ -6,7 +6,7 @@ import os
 import time
 
 from .files import write_polydata
-from .plugin import MRNavError, load_plugin, quiet_vtk_errors
+from .plugin import MRNavError, load_plugin, quiet_vtk_errors, say
 
 IMAGE_SUFFIXES = (".mha", ".mhd", ".nii", ".nii.gz", ".vti", ".dcm")
 SURFACE_SUFFIXES = (".vtp", ".stl", ".vtk")
@@ -91,7 +91,7 @@ def run_centerline(args):
         if args.unit_scale <= 0:
             raise MRNavError("--unit-scale must be positive (got %g)" % args.unit_scale)
         data = open_surface(args.surface)
-    print("mrnav centerline: extracting %d path(s) ..." % len(targets), flush=True)
+    say("mrnav centerline: extracting %d path(s) ..." % len(targets))
     centerline = extract_centerline(data, source, targets, spacing=args.spacing, ras=args.ras,
                                     unit_scale=args.unit_scale)
     out_dir = os.path.dirname(os.path.abspath(args.out))
@@ -99,7 +99,7 @@ def run_centerline(args):
         raise MRNavError("output folder '%s' does not exist" % out_dir)
     write_polydata(centerline, args.out)
     summarise(centerline, time.time() - started)
-    print("mrnav centerline: wrote %s" % args.out, flush=True)
+    say("mrnav centerline: wrote %s" % args.out)
     return centerline
 
 
@@ -111,6 +111,6 @@ def summarise(centerline, seconds):
     lengths = field.GetArray("Length")
     radius_min, radius_max = field.GetArray("MinimumRadius"), field.GetArray("MaximumRadius")
     for n in range(lengths.GetNumberOfTuples()):
-        print("mrnav centerline: path %d: %.1f mm, lumen radius %.2f..%.2f mm"
+        say("mrnav centerline: path %d: %.1f mm, lumen radius %.2f..%.2f mm"
               % (n + 1, lengths.GetValue(n), radius_min.GetValue(n), radius_max.GetValue(n)))
-    print("mrnav centerline: threshold %.4g, %.2f s" % (field.GetArray("Threshold").GetValue(0), seconds))
+    say("mrnav centerline: threshold %.4g, %.2f s" % (field.GetArray("Threshold").GetValue(0), seconds))

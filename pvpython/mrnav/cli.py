@@ -15,7 +15,7 @@ COMMANDS = [
     ("bench", "timing of the standard scenarios"),
     ("navigate", "closed loop against the built-in scanner simulator"),
 ]
-NOT_BUILT_YET = {"plan", "sweep", "paper-figures", "bench", "navigate"}
+NOT_BUILT_YET = {"sweep", "paper-figures", "bench", "navigate"}
 
 
 def _parser():
@@ -50,6 +50,10 @@ def _parser():
             sub.add_argument("--ras", action="store_true",
                              help="seeds and output in RAS (3D Slicer, VMTK) instead of LPS")
             sub.add_argument("--out", required=True, metavar="FILE.vtp", help="output polyline")
+        elif name == "plan":
+            from .plan import add_plan_arguments
+
+            add_plan_arguments(sub)
         elif name == "gui":
             sub.add_argument("--state", metavar="FILE.pvsm", help="state file to load")
         else:
@@ -93,6 +97,11 @@ def main(argv):
             from .centerline import run_centerline
 
             run_centerline(args)
+            return 0
+        if args.command == "plan":
+            from .plan import run_plan
+
+            run_plan(args)
             return 0
         if args.command == "gui":
             raise MRNavError("'gui' is started by the ./mrnav launcher, not inside pvbatch")

@@ -1,13 +1,11 @@
-"""``mrnav demo``: the built-in synthetic phantom, written and rendered.
-
-For now the demo stops after the phantom: it writes the image (MetaImage and
-NIfTI, orientation in the headers), the exact centerline and a 3D picture.
-"""
+"""``mrnav demo``: the built-in synthetic phantom, written and rendered, and
+the whole plan on it (corridor, closed-loop simulation, gradient waveforms,
+report and pictures, as ``mrnav plan`` writes them)."""
 
 import math
 import os
 
-from .plugin import MRNavError, load_plugin
+from .plugin import MRNavError, load_plugin, say
 from .scene import render_vessel_scene
 from .files import write_image, write_polydata
 
@@ -20,7 +18,7 @@ DEMO_DIRECTION = [math.cos(_ANGLE), -math.sin(_ANGLE), 0.0,
 DEMO_ORIGIN = [-40.0, -25.0, 10.0]
 
 
-def run_demo(out_dir, shape="s-curve"):
+def run_demo(out_dir, shape="s-curve", plan=True):
     simple = load_plugin()
     shapes = {"straight": 0, "helix": 1, "s-curve": 2, "bifurcation": 3}
     if shape not in shapes:
@@ -31,8 +29,8 @@ def run_demo(out_dir, shape="s-curve"):
         Shape=shapes[shape], Direction=DEMO_DIRECTION, Origin=DEMO_ORIGIN)
     phantom.UpdatePipeline()
     dims = phantom.Dimensions
-    print("mrnav demo: %s phantom, %d x %d x %d voxels of %.2f x %.2f x %.2f mm"
-          % ((shape,) + tuple(dims) + tuple(phantom.Spacing)), flush=True)
+    say("mrnav demo: %s phantom, %d x %d x %d voxels of %.2f x %.2f x %.2f mm"
+        % ((shape,) + tuple(dims) + tuple(phantom.Spacing)))
 
     written = []
     for name in ("phantom.mha", "phantom.nii.gz"):
@@ -47,5 +45,13 @@ def run_demo(out_dir, shape="s-curve"):
     render_vessel_scene(phantom, path)
     written.append(path)
     for path in written:
-        print("mrnav demo: wrote %s" % path, flush=True)
+        say("mrnav demo: wrote %s" % path)
+    if plan:
+        import argparse
+
+        from .plan import add_plan_arguments, run_plan
+
+        parser = argparse.ArgumentParser()
+        add_plan_arguments(parser)
+        run_plan(parser.parse_args(["--out", out_dir]), phantom=phantom)
     return written

@@ -45,3 +45,11 @@ def quiet_vtk_errors():
     vtkObject.GlobalWarningDisplayOff()
     vtkOutputWindow.GetInstance().SetDisplayModeToNever()
     vtkLogger.SetStderrVerbosity(vtkLogger.VERBOSITY_OFF)
+
+
+def say(text):
+    """A progress line on the real standard output: pvbatch routes Python's
+    sys.stdout through VTK's output window, which quiet_vtk_errors silences."""
+    import sys
+
+    print(text, file=sys.__stdout__, flush=True)

@@ -4,6 +4,7 @@ from paraview import simple
 
 VESSEL_COLOR = [0.85, 0.55, 0.5]
 PATH_COLOR = [0.85, 0.1, 0.1]
+CORRIDOR_COLOR = [0.92, 0.92, 0.92]
 
 
 def lumen_isovalue(image_source):
@@ -42,13 +43,14 @@ def render_centerline_scene(centerline_filter, path, image=None, size=(1200, 900
 
 
 def render_scene(lumen, centerline, path, outline=None, size=(1200, 900), tube_radius=None,
-                 camera_position=(1.0, -1.2, 0.6), view_up=(0.0, 0.0, 1.0)):
-    """Lumen surface (translucent), centerline tube (red) and, optionally, the
-    outline of the image, on white."""
+                 camera_position=(1.0, -1.2, 0.6), view_up=(0.0, 0.0, 1.0), corridor=None):
+    """Lumen surface (translucent, when given), the path as a red tube, and,
+    optionally, the corridor (white) and the outline of the image, on white."""
     view = simple.CreateRenderView()
     view.ViewSize = list(size)
     view.OrientationAxesVisibility = 1
-    view.Background = [1.0, 1.0, 1.0]
+    # Light grey, so the white corridor stands out.
+    view.Background = [0.82, 0.84, 0.88] if corridor is not None else [1.0, 1.0, 1.0]
     try:
         view.UseColorPaletteForBackground = 0
     except AttributeError:
@@ -57,7 +59,10 @@ def render_scene(lumen, centerline, path, outline=None, size=(1200, 900), tube_r
         # The Outline filter takes the image's patient-space bounds; the
         # Outline representation of ParaView 5.11 ignores the direction matrix.
         solid_color(simple.Show(simple.Outline(Input=outline), view), [0.3, 0.3, 0.3])
-    solid_color(simple.Show(lumen, view), VESSEL_COLOR, opacity=0.3)
+    if lumen is not None:
+        solid_color(simple.Show(lumen, view), VESSEL_COLOR, opacity=0.3)
+    if corridor is not None:
+        solid_color(simple.Show(corridor, view), CORRIDOR_COLOR, opacity=0.45)
     if tube_radius is None:
         bounds = centerline.GetDataInformation().GetBounds()
         extent = max(bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4])

@@ -10,7 +10,7 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 from mrnav.demo import run_demo
 
 out = os.path.join(os.environ.get("MRNAV_TEST_TMP", "/tmp"), "demo-render")
-written = run_demo(out, "bifurcation")
+written = run_demo(out, "bifurcation", plan=False)
 expected = {"phantom.mha", "phantom.nii.gz", "phantom-centerline.vtp", "phantom.png"}
 names = {os.path.basename(p) for p in written}
 failures = []

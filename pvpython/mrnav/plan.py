@@ -1,0 +1,295 @@
+"""``mrnav plan``: corridor, closed-loop simulation and gradient waveforms for a
+path, with the report, the data files and the pictures of CLI.md."""
+
+import csv
+import json
+import os
+import shutil
+import tempfile
+import time
+
+from . import __version__
+from .centerline import extract_centerline, open_image, parse_point
+from .charts import save_line_chart
+from .files import write_polydata
+from .plugin import MRNavError, load_plugin, quiet_vtk_errors, say
+from .scene import render_scene
+
+PRESETS = {"paper": 0, "physical": 1}
+FLOWS = {"constant": 0, "normal": 1, "high": 2}
+DRAG_LAWS = {"paper": 0, "stokes": 1, "schiller-naumann": 2}
+
+
+def add_plan_arguments(sub):
+    sub.add_argument("--image", metavar="PATH", help="MR angiogram (with --source and --target)")
+    sub.add_argument("--source", metavar="X,Y,Z", help="injection site, patient LPS mm")
+    sub.add_argument("--target", metavar="X,Y,Z", help="target, patient LPS mm")
+    sub.add_argument("--centerline", metavar="FILE.vtp",
+                     help="VMTK-style centerline with MaximumInscribedSphereRadius (mm)")
+    sub.add_argument("--preset", choices=sorted(PRESETS), default="physical")
+    sub.add_argument("--flow", default="constant", metavar="constant|normal|high|FILE.csv")
+    sub.add_argument("--flow-rate", type=float, default=1.0, metavar="ML_PER_S")
+    sub.add_argument("--heart-rate", type=float, default=0.0, metavar="BPM",
+                     help="pulsatile heart rate (default 70 normal, 120 high)")
+    sub.add_argument("--tp", type=float, default=0.1, metavar="S", help="position sample period")
+    sub.add_argument("--sphere-radius", type=float, default=0.3, metavar="MM")
+    sub.add_argument("--gmax", type=float, default=40.0, metavar="MT_PER_M")
+    sub.add_argument("--slew", type=float, default=200.0, metavar="T_PER_M_PER_S")
+    sub.add_argument("--drag", choices=sorted(DRAG_LAWS), help="drag law (default: the preset's)")
+    sub.add_argument("--wall-effect", choices=["on", "off"], help="(default: the preset's)")
+    sub.add_argument("--gravity-direction", metavar="X,Y,Z", default="0,1,0",
+                     help="LPS direction of gravity (default +Y, supine)")
+    sub.add_argument("--no-gravity", action="store_true")
+    sub.add_argument("--seed", type=int, default=0)
+    sub.add_argument("--out", required=True, metavar="DIR")
+
+
+def _check(proxy, what):
+    proxy.UpdatePipeline()
+    proxy.UpdatePropertyInformation()
+    message = proxy.GetProperty("LastErrorMessage").GetData()
+    if message:
+        raise MRNavError("%s: %s" % (what, message))
+
+
+def _fetch(proxy, port=0):
+    from paraview import servermanager
+
+    return servermanager.Fetch(proxy, idx=port) if port else servermanager.Fetch(proxy)
+
+
+def _table_columns(table):
+    return {table.GetColumnName(c): table.GetColumn(c) for c in range(table.GetNumberOfColumns())}
+
+
+def _write_csv(path, header, rows):
+    with open(path, "w", newline="") as f:
+        writer = csv.writer(f)
+        writer.writerow(header)
+        writer.writerows(rows)
+
+
+def run_plan(args, phantom=None):
+    """Runs the plan; `phantom` (a MRNavVesselPhantom proxy) replaces the
+    centerline input for the demo."""
+    simple = load_plugin()
+    if args.tp <= 0 or args.sphere_radius <= 0 or args.gmax <= 0 or args.slew <= 0:
+        raise MRNavError("--tp, --sphere-radius, --gmax and --slew must be positive")
+    if args.flow_rate < 0 or args.heart_rate < 0:
+        raise MRNavError("--flow-rate and --heart-rate must not be negative")
+    gravity = parse_point(args.gravity_direction, "--gravity-direction")
+    started = time.time()
+    timing = {}
+
+    image = None
+    if phantom is not None:
+        centerline = simple.OutputPort(phantom, 1)
+        lumen = simple.MRNavLumenSurface(Input=phantom, UseIsovalue=1, Isovalue=0.5 * (
+            phantom.LumenIntensity + phantom.TissueIntensity))
+        image = phantom
+        centerline_proxy = phantom
+    elif args.centerline:
+        if args.image:
+            raise MRNavError("give either --centerline or --image, not both")
+        if not os.path.isfile(args.centerline):
+            raise MRNavError("centerline '%s' does not exist" % args.centerline)
+        centerline_proxy = simple.XMLPolyDataReader(FileName=[args.centerline])
+        centerline_proxy.UpdatePipeline()
+        info = centerline_proxy.GetDataInformation()
+        if info.GetNumberOfPoints() < 2:
+            raise MRNavError("centerline '%s' has no points" % args.centerline)
+        if centerline_proxy.PointData.GetArray("MaximumInscribedSphereRadius") is None:
+            raise MRNavError("centerline '%s' has no MaximumInscribedSphereRadius point array "
+                             "(the lumen radius in mm)" % args.centerline)
+        centerline = centerline_proxy
+        lumen = None
+    else:
+        if not (args.image and args.source and args.target):
+            raise MRNavError("give --centerline FILE.vtp, or --image with --source and --target")
+        image = open_image(args.image)
+        centerline_proxy = extract_centerline(image, parse_point(args.source, "--source"),
+                                              [parse_point(args.target, "--target")])
+        centerline = centerline_proxy
+        lumen = simple.OutputPort(centerline_proxy, 1)
+    timing["centerline"] = 1000.0 * (time.time() - started)
+    quiet_vtk_errors()
+
+    stage = time.time()
+    corridor = simple.MRNavCorridorTube(Input=centerline, SphereRadius=args.sphere_radius)
+    _check(corridor, "corridor")
+    options = dict(Input=simple.OutputPort(corridor, 1), Preset=PRESETS[args.preset],
+                   FlowRate=args.flow_rate, HeartRate=args.heart_rate, SamplePeriod=args.tp,
+                   SphereRadius=args.sphere_radius, MaximumGradient=args.gmax,
+                   MaximumSlewRate=args.slew, GravityDirection=gravity, Seed=args.seed)
+    if args.flow in FLOWS:
+        options["FlowProfile"] = FLOWS[args.flow]
+    else:
+        if not os.path.isfile(args.flow):
+            raise MRNavError("--flow must be constant, normal, high or an existing CSV file "
+                             "(got '%s')" % args.flow)
+        waveform_file = simple.MRNavFlowWaveformReader(FileName=args.flow)
+        waveform_file.UpdatePipeline()
+        if waveform_file.GetDataInformation().GetNumberOfRows() < 2:
+            raise MRNavError("flow file '%s' could not be read as time, flow (ml/s)" % args.flow)
+        options["FlowProfile"] = 3
+        options["FlowWaveform"] = waveform_file
+    if args.drag:
+        options["DragLaw"] = DRAG_LAWS[args.drag]
+    if args.wall_effect:
+        options["WallEffect"] = 1 if args.wall_effect == "on" else 0
+    if args.no_gravity:
+        options["Gravity"] = 0
+    simulator = simple.MRNavTrajectorySimulator(**options)
+    say("mrnav plan: simulating the navigation ...")
+    _check(simulator, "simulation")
+    timing["simulation"] = 1000.0 * (time.time() - stage)
+    if simulator.GetDataInformation(1).GetNumberOfRows() < 2:
+        summary = _fetch(simulator).GetFieldData().GetAbstractArray("Termination")
+        raise MRNavError("the navigation stopped at once: %s" % summary.GetValue(1))
+
+    stage = time.time()
+    waveform = simple.MRNavGradientWaveform(Input=simple.OutputPort(simulator, 1),
+                                            MaximumGradient=args.gmax, MaximumSlewRate=args.slew)
+    _check(waveform, "gradient waveform")
+    timing["waveform"] = 1000.0 * (time.time() - stage)
+
+    out = args.out
+    os.makedirs(out, exist_ok=True)
+    # Everything is written into a scratch folder first and moved into place
+    # at the end, so a failure leaves no half-written set.
+    scratch = tempfile.mkdtemp(prefix=".partial-", dir=out)
+    try:
+        write_polydata(centerline, os.path.join(scratch, "centerline.vtp"))
+        write_polydata(corridor, os.path.join(scratch, "corridor.vtp"))
+        write_polydata(simulator, os.path.join(scratch, "trajectory.vtp"))
+        series = _table_columns(_fetch(simulator, 1))
+        wave_table = _fetch(waveform, 0)
+        wave = _table_columns(wave_table)
+        cues_table = _table_columns(_fetch(waveform, 1))
+        trajectory = _fetch(simulator, 0)
+        centerline_data = _fetch(centerline_proxy, 1 if phantom is not None else 0)
+
+        # dB/dt per controller sample: the largest of the coil segments in it.
+        sample_times = [series["time_s"].GetValue(n) for n in range(series["time_s"].GetNumberOfTuples())]
+        wave_times = [wave["time_s"].GetValue(n) for n in range(wave["time_s"].GetNumberOfTuples())]
+        dbdt = {axis: [0.0] * len(sample_times) for axis in "xyz"}
+        k = 0
+        for n, t in enumerate(sample_times):
+            end = sample_times[n + 1] if n + 1 < len(sample_times) else float("inf")
+            while k < len(wave_times) and wave_times[k] < end:
+                if wave_times[k] >= t - 1e-12:
+                    for axis in "xyz":
+                        dbdt[axis][n] = max(dbdt[axis][n], abs(wave["dbdt_%s_T_per_s" % axis].GetValue(k)))
+                k += 1
+        columns = ["time_s", "abscissa_mm", "x_mm", "y_mm", "z_mm", "speed_m_per_s",
+                   "setpoint_speed_m_per_s", "blood_speed_m_per_s", "deviation_mm",
+                   "curvature_per_mm", "flow_ml_per_s", "gx_mT_per_m", "gy_mT_per_m", "gz_mT_per_m"]
+        rows = []
+        for n in range(len(sample_times)):
+            rows.append([series[c].GetValue(n) for c in columns] +
+                        [dbdt["x"][n], dbdt["y"][n], dbdt["z"][n]])
+        _write_csv(os.path.join(scratch, "timeseries.csv"),
+                   columns + ["dbdt_x_T_per_s", "dbdt_y_T_per_s", "dbdt_z_T_per_s"], rows)
+        wave_columns = [wave_table.GetColumnName(c) for c in range(wave_table.GetNumberOfColumns())]
+        _write_csv(os.path.join(scratch, "waveform.csv"), wave_columns,
+                   [[wave[c].GetValue(n) for c in wave_columns] for n in range(len(wave_times))])
+
+        field = trajectory.GetFieldData()
+        value = lambda name, c=0: field.GetArray(name).GetComponent(0, c)
+        wfield = wave_table.GetFieldData()
+        wvalue = lambda name, c=0: wfield.GetArray(name).GetComponent(0, c)
+        cfield = centerline_data.GetFieldData()
+        radius = centerline_data.GetPointData().GetArray("MaximumInscribedSphereRadius")
+        curvature = centerline_data.GetPointData().GetArray("Curvature")
+        corridor_data = _fetch(corridor, 1)
+        corridor_radius = corridor_data.GetPointData().GetArray("CorridorRadius")
+        length = value("PathLength")
+        cues = []
+        for n in range(cues_table["severity"].GetNumberOfValues()):
+            cues.append({"severity": cues_table["severity"].GetValue(n),
+                         "kind": cues_table["kind"].GetValue(n),
+                         "from_mm": cues_table["from_mm"].GetValue(n),
+                         "to_mm": cues_table["to_mm"].GetValue(n),
+                         "message": cues_table["message"].GetValue(n)})
+        reached = bool(value("ReachedTarget"))
+        termination = field.GetAbstractArray("Termination")
+        if not reached:
+            cues.insert(0, {"severity": "error", "kind": "navigation",
+                            "from_mm": value("PathLength") * 0.0, "to_mm": length,
+                            "message": termination.GetValue(1)})
+        transit = value("TransitTime")
+        report = {
+            "version": __version__,
+            "preset": args.preset,
+            "inputs": {
+                "image": args.image, "centerline": args.centerline,
+                "source_mm": args.source, "target_mm": args.target,
+                "flow": args.flow, "flow_rate_ml_per_s": args.flow_rate,
+                "heart_rate_bpm": args.heart_rate, "tp_s": args.tp, "update_period_s": 0.1,
+                "integration_step_s": 1e-4, "sphere_radius_mm": args.sphere_radius,
+                "gmax_mT_per_m": args.gmax, "slew_T_per_m_per_s": args.slew,
+                "drag": args.drag or "preset", "wall_effect": args.wall_effect or "preset",
+                "gravity_direction": None if args.no_gravity else gravity, "seed": args.seed,
+                "safety_margin_mm": 0.1,
+            },
+            "path": {
+                "length_mm": length,
+                "max_curvature_per_mm": curvature.GetRange()[1] if curvature else None,
+                "min_vessel_radius_mm": radius.GetRange()[0],
+                "min_corridor_radius_mm": corridor_radius.GetRange()[0],
+            },
+            "outcome": {
+                "reached_target": reached,
+                "transit_time_s": None if transit != transit else transit,
+                "max_deviation_mm": value("MaxDeviation"),
+                "rms_deviation_mm": value("RmsDeviation"),
+                "corridor_violations": int(value("CorridorViolations")),
+                "termination": termination.GetValue(0),
+            },
+            "gradients": {
+                "max_abs_mT_per_m": [wvalue("MaxAbsGradient", c) for c in range(3)],
+                "max_norm_mT_per_m": value("MaxGradientNorm"),
+                "max_slew_T_per_m_per_s": [wvalue("MaxSlewRate", c) for c in range(3)],
+                "max_dbdt_T_per_s": [wvalue("MaxDbdt", c) for c in range(3)],
+                "pns_max_percent": wvalue("PnsPercentTotal"),
+                "pns_nerve_response_percent": wvalue("NerveResponsePnsPercent"),
+            },
+            "limits": {"gmax_mT_per_m": args.gmax, "slew_T_per_m_per_s": args.slew,
+                       "pns_mode": "normal", "dbdt_radius_m": 0.5, "raster_s": 1e-5},
+            "feasible": bool(wvalue("Feasible")) and reached,
+            "cues": cues,
+        }
+
+        say("mrnav plan: drawing the pictures ...")
+        pictures = [
+            ("curvature.png", "abscissa_mm", ["curvature_per_mm"], "Curvature along the path",
+             "path distance (mm)", "curvature (1/mm)"),
+            ("flow.png", "time_s", ["flow_ml_per_s"], "Blood flow", "time (s)", "flow (ml/s)"),
+            ("gradients.png", "time_s", ["gx_mT_per_m", "gy_mT_per_m", "gz_mT_per_m"],
+             "Gradient commands", "time (s)", "gradient (mT/m)"),
+        ]
+        for name, x, ys, title, xt, yt in pictures:
+            save_line_chart(simulator, os.path.join(scratch, name), x, ys, title, xt, yt, port=1)
+        save_line_chart(waveform, os.path.join(scratch, "dbdt.png"), "time_s",
+                        ["dbdt_x_T_per_s", "dbdt_y_T_per_s", "dbdt_z_T_per_s"],
+                        "dB/dt at 0.5 m per axis", "time (s)", "dB/dt (T/s)")
+        render_scene(lumen, simulator, os.path.join(scratch, "scene.png"), outline=image,
+                     corridor=corridor)
+        timing["total"] = 1000.0 * (time.time() - started)
+        report["timing_ms"] = timing
+        with open(os.path.join(scratch, "report.json"), "w") as f:
+            json.dump(report, f, indent=2)
+        for name in sorted(os.listdir(scratch)):
+            os.replace(os.path.join(scratch, name), os.path.join(out, name))
+    finally:
+        shutil.rmtree(scratch, ignore_errors=True)
+
+    verdict = "can be navigated safely" if report["feasible"] else "is NOT safely navigable"
+    say("mrnav plan: the path (%.1f mm) %s; max |G| %.2f mT/m, PNS %.0f %% of the limit"
+          % (length, verdict, report["gradients"]["max_norm_mT_per_m"],
+           report["gradients"]["pns_max_percent"]))
+    for cue in cues:
+        if cue["severity"] != "info":
+            say("mrnav plan: %s: %s" % (cue["severity"], cue["message"]))
+    say("mrnav plan: wrote %s" % out)
+    return report

@@ -1,0 +1,88 @@
+"""`mrnav plan` on a phantom centerline file: every file of CLI.md (but the
+Pulseq file, which comes with the writers), report.json in its schema, the
+timeseries columns, and refusal of bad input without output."""
+
+import csv
+import json
+import os
+import shutil
+import sys
+
+import mrnav
+from mrnav.cli import main
+from mrnav.files import write_polydata
+
+simple = mrnav.load_plugin()
+tmp = os.environ.get("MRNAV_TEST_TMP", "/tmp")
+failures = []
+
+phantom = simple.MRNavVesselPhantom(Shape=0)
+centerline = os.path.join(tmp, "plan-straight.vtp")
+write_polydata(simple.OutputPort(phantom, 1), centerline)
+
+out = os.path.join(tmp, "plan-out")
+shutil.rmtree(out, ignore_errors=True)
+status = main(["plan", "--centerline", centerline, "--preset", "paper", "--out", out])
+if status != 0:
+    failures.append("plan on the straight phantom failed with status %s" % status)
+expected = ["report.json", "centerline.vtp", "corridor.vtp", "trajectory.vtp", "timeseries.csv",
+            "waveform.csv", "scene.png", "curvature.png", "flow.png", "gradients.png", "dbdt.png"]
+for name in expected:
+    if not os.path.isfile(os.path.join(out, name)):
+        failures.append("plan did not write %s" % name)
+if not failures:
+    report = json.load(open(os.path.join(out, "report.json")))
+    for key in ("version", "preset", "inputs", "path", "outcome", "gradients", "limits",
+                "feasible", "cues", "timing_ms"):
+        if key not in report:
+            failures.append("report.json has no '%s'" % key)
+    for section, keys in (("path", ["length_mm", "max_curvature_per_mm", "min_vessel_radius_mm",
+                                    "min_corridor_radius_mm"]),
+                          ("outcome", ["reached_target", "transit_time_s", "max_deviation_mm",
+                                       "rms_deviation_mm", "corridor_violations"]),
+                          ("gradients", ["max_abs_mT_per_m", "max_norm_mT_per_m",
+                                         "max_slew_T_per_m_per_s", "max_dbdt_T_per_s",
+                                         "pns_max_percent"]),
+                          ("timing_ms", ["centerline", "simulation", "waveform", "total"])):
+        for key in keys:
+            if key not in report.get(section, {}):
+                failures.append("report.json %s has no '%s'" % (section, key))
+    if report.get("preset") != "paper":
+        failures.append("report.json records preset %s" % report.get("preset"))
+    if not report["outcome"]["reached_target"] or not report["feasible"]:
+        failures.append("the paper preset should navigate the straight phantom: %s" % report["cues"])
+    if abs(report["path"]["min_vessel_radius_mm"] - 3.0) > 1e-6:
+        failures.append("min vessel radius %s, the phantom has 3 mm" % report["path"]["min_vessel_radius_mm"])
+    if abs(report["path"]["min_corridor_radius_mm"] - 2.6) > 1e-6:
+        failures.append("min corridor radius %s, expected 3 - 0.3 - 0.1 mm" % report["path"]["min_corridor_radius_mm"])
+    if not 0.5 < report["gradients"]["max_norm_mT_per_m"] < 4.0:
+        failures.append("paper-preset gradients %s mT/m, the paper reports 0.9-3.9"
+                        % report["gradients"]["max_norm_mT_per_m"])
+    header = next(csv.reader(open(os.path.join(out, "timeseries.csv"))))
+    for column in ("time_s", "abscissa_mm", "x_mm", "y_mm", "z_mm", "speed_m_per_s",
+                   "setpoint_speed_m_per_s", "blood_speed_m_per_s", "deviation_mm",
+                   "curvature_per_mm", "flow_ml_per_s", "gx_mT_per_m", "gy_mT_per_m",
+                   "gz_mT_per_m", "dbdt_x_T_per_s", "dbdt_y_T_per_s", "dbdt_z_T_per_s"):
+        if column not in header:
+            failures.append("timeseries.csv has no %s column" % column)
+    if any(name.startswith(".partial") for name in os.listdir(out)):
+        failures.append("a scratch folder was left behind")
+
+# Bad input: a centerline without radius, a negative Tp, an unknown flow file.
+noradius = os.path.join(tmp, "plan-noradius.vtp")
+bare = simple.PassArrays(Input=simple.OutputPort(phantom, 1), PointDataArrays=["Abscissas"])
+write_polydata(bare, noradius)
+for arguments, why in ((["--centerline", noradius], "centerline without radius"),
+                       (["--centerline", centerline, "--tp", "-1"], "negative Tp"),
+                       (["--centerline", centerline, "--flow", "nosuch.csv"], "missing flow file")):
+    bad = os.path.join(tmp, "plan-bad")
+    shutil.rmtree(bad, ignore_errors=True)
+    status = main(["plan", "--out", bad] + arguments)
+    if status != 2:
+        failures.append("%s: exit status %s, expected 2" % (why, status))
+    if os.path.isdir(bad) and os.listdir(bad):
+        failures.append("%s: files were written: %s" % (why, os.listdir(bad)))
+
+for failure in failures:
+    print("FAIL:", failure, file=sys.__stdout__)
+sys.exit(1 if failures else 0)
