@@ -448,6 +448,10 @@
         <DoubleRangeDomain name="range" min="0.01" max="20" />
         <Documentation>Distance between centerline points along the path, mm.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="SmoothingLength" command="SetSmoothingLength" number_of_elements="1" default_values="0.75" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="20" />
+        <Documentation>Gaussian smoothing of the centred path along its length (sigma, mm; 0 for none). Curvature is a second derivative: without it voxel-scale jitter of the centre points dominates the curvature.</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="UnitScale" command="SetUnitScale" number_of_elements="1" default_values="1.0">
         <Documentation>Surface input only: factor from the surface's coordinates to mm (10 for centimetres).</Documentation>
       </DoubleVectorProperty>
@@ -461,6 +465,7 @@
       </IntVectorProperty>
       <PropertyGroup label="Output">
         <Property name="ResampleSpacing" />
+        <Property name="SmoothingLength" />
         <Property name="UnitScale" />
         <Property name="VoxelSize" />
         <Property name="GenerateSurface" />

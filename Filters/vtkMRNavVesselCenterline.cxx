@@ -533,6 +533,8 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
       }
     }
 
+    mrnav::SmoothAlongPath(centred, this->SmoothingLength);
+
     // Patient space in metres for the interpolant; drop repeated points.
     std::vector<Eigen::Vector3d> patient_m;
     std::vector<double> radius_m;

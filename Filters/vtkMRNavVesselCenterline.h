@@ -80,6 +80,10 @@ public:
   /// the nearest lumen voxel.
   vtkSetMacro(SeedTolerance, double);
   vtkGetMacro(SeedTolerance, double);
+  /// Gaussian smoothing of the centred path along its length (sigma, mm; 0:
+  /// none), against voxel-scale jitter in the curvature.
+  vtkSetMacro(SmoothingLength, double);
+  vtkGetMacro(SmoothingLength, double);
   /// Distance between output points along the path, mm.
   vtkSetMacro(ResampleSpacing, double);
   vtkGetMacro(ResampleSpacing, double);
@@ -138,6 +142,7 @@ private:
   int NumberOfScales = 3;
   double SeedTolerance = 3.0;
   double ResampleSpacing = 0.5;
+  double SmoothingLength = 0.75;
   double UnitScale = 1.0;
   double VoxelSize = 0.5;
   bool GenerateSurface = true;

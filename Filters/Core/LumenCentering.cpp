@@ -149,4 +149,39 @@ CenteredPath CenterPathInLumen(const VoxelGrid& grid,
   return result;
 }
 
+void SmoothAlongPath(CenteredPath& path, double sigma)
+{
+  const std::size_t n = path.points.size();
+  if (!(sigma > 0.0) || n < 3) {
+    return;
+  }
+  std::vector<double> arc(n, 0.0);
+  for (std::size_t k = 1; k < n; ++k) {
+    arc[k] = arc[k - 1] + (path.points[k] - path.points[k - 1]).norm();
+  }
+  std::vector<Eigen::Vector3d> points(n);
+  std::vector<double> radius(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double half = std::min({ 3.0 * sigma, arc[k], arc.back() - arc[k] });
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    double radiusSum = 0.0, weights = 0.0;
+    for (std::size_t m = k; m-- > 0 && arc[k] - arc[m] <= half;) {
+      const double w = std::exp(-0.5 * std::pow((arc[k] - arc[m]) / sigma, 2));
+      sum += w * path.points[m];
+      radiusSum += w * path.radius[m];
+      weights += w;
+    }
+    for (std::size_t m = k; m < n && arc[m] - arc[k] <= half; ++m) {
+      const double w = std::exp(-0.5 * std::pow((arc[m] - arc[k]) / sigma, 2));
+      sum += w * path.points[m];
+      radiusSum += w * path.radius[m];
+      weights += w;
+    }
+    points[k] = sum / weights;
+    radius[k] = radiusSum / weights;
+  }
+  path.points = std::move(points);
+  path.radius = std::move(radius);
+}
+
 } // namespace mrnav

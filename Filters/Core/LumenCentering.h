@@ -45,4 +45,11 @@ CenteredPath CenterPathInLumen(const VoxelGrid& grid,
                                const std::vector<double>& radiusGuess,
                                const LumenCenteringParameters& parameters = {});
 
+/// Gaussian smoothing of the points and radii along the path, with a kernel of
+/// `sigma` in arc length (grid units). Near the ends the window shrinks
+/// symmetrically, so the end points stay and the path does not shorten.
+/// Curvature is a second derivative: voxel-scale jitter of the centred
+/// points would otherwise dominate it.
+void SmoothAlongPath(CenteredPath& path, double sigma);
+
 } // namespace mrnav
