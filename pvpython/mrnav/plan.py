@@ -215,7 +215,7 @@ def run_plan(args, phantom=None):
         termination = field.GetAbstractArray("Termination")
         if not reached:
             cues.insert(0, {"severity": "error", "kind": "navigation",
-                            "from_mm": value("PathLength") * 0.0, "to_mm": length,
+                            "from_mm": 0.0, "to_mm": length,
                             "message": termination.GetValue(1)})
         transit = value("TransitTime")
         report = {
@@ -225,12 +225,16 @@ def run_plan(args, phantom=None):
                 "image": args.image, "centerline": args.centerline,
                 "source_mm": args.source, "target_mm": args.target,
                 "flow": args.flow, "flow_rate_ml_per_s": args.flow_rate,
-                "heart_rate_bpm": args.heart_rate, "tp_s": args.tp, "update_period_s": 0.1,
-                "integration_step_s": 1e-4, "sphere_radius_mm": args.sphere_radius,
+                "heart_rate_bpm": args.heart_rate, "tp_s": args.tp,
+                "update_period_s": simulator.UpdatePeriod,
+                "integration_step_s": simulator.IntegrationStep, "sphere_radius_mm": args.sphere_radius,
                 "gmax_mT_per_m": args.gmax, "slew_T_per_m_per_s": args.slew,
                 "drag": args.drag or "preset", "wall_effect": args.wall_effect or "preset",
                 "gravity_direction": None if args.no_gravity else gravity, "seed": args.seed,
-                "safety_margin_mm": 0.1,
+                "kp": simulator.Kp, "ki": simulator.Ki, "kd": simulator.Kd, "kr": simulator.Kr,
+                "v0_mm_per_s": simulator.BaseSpeed, "k0_per_mm": simulator.CurvatureScale,
+                "r0_mm": simulator.ClearanceScale,
+                "safety_margin_mm": corridor.SafetyMargin,
             },
             "path": {
                 "length_mm": length,
