@@ -104,10 +104,15 @@ WaveformAssessment assessCommands(const std::vector<CommandSample>& samples,
   result.nerveResponsePns = nerveResponsePnsReport(result.waveform, limits);
 
   const double gmax = limits.maxGradient_T_per_m;
-  auto addRuns = [&](CueSeverity severity, const char* kind, auto flagged,
+  auto addRuns = [&](CueSeverity severity,
+                     const char* kind,
+                     auto flagged,
                      const std::function<std::string(std::size_t, std::size_t)>& describe) {
     for (const auto& [first, last] : Runs(samples, flagged)) {
-      result.cues.push_back({ severity, kind, samples[first].abscissa_m, samples[last].abscissa_m,
+      result.cues.push_back({ severity,
+                              kind,
+                              samples[first].abscissa_m,
+                              samples[last].abscissa_m,
                               describe(first, last) });
     }
   };
@@ -123,36 +128,48 @@ WaveformAssessment assessCommands(const std::vector<CommandSample>& samples,
     }
     return worst;
   };
-  addRuns(CueSeverity::Error, "amplitude", [](const CommandSample& s) { return s.saturated; },
-          [&](std::size_t first, std::size_t last) {
-            int axis = 0;
-            peak(first, last, axis);
-            return Format("segment %.0f-%.0f mm: the controller asks for more than G_max %.0f mT/m "
-                          "(clamped on ",
-                          samples[first].abscissa_m * kMilli, samples[last].abscissa_m * kMilli,
-                          gmax * kMilli) +
-                   AxisName(axis) + "); the sphere cannot be held on its path there";
-          });
   addRuns(
-    CueSeverity::Warning, "amplitude",
+    CueSeverity::Error,
+    "amplitude",
+    [](const CommandSample& s) { return s.saturated; },
+    [&](std::size_t first, std::size_t last) {
+      int axis = 0;
+      peak(first, last, axis);
+      return Format("segment %.0f-%.0f mm: the controller asks for more than G_max %.0f mT/m "
+                    "(clamped on ",
+                    samples[first].abscissa_m * kMilli,
+                    samples[last].abscissa_m * kMilli,
+                    gmax * kMilli) +
+             AxisName(axis) + "); the sphere cannot be held on its path there";
+    });
+  addRuns(
+    CueSeverity::Warning,
+    "amplitude",
     [&](const CommandSample& s) {
-      return !s.saturated && s.gradient_T_per_m.cwiseAbs().maxCoeff() > (1.0 - controlMargin) * gmax;
+      return !s.saturated &&
+             s.gradient_T_per_m.cwiseAbs().maxCoeff() > (1.0 - controlMargin) * gmax;
     },
     [&](std::size_t first, std::size_t last) {
       int axis = 0;
       const double worst = peak(first, last, axis);
       return Format("segment %.0f-%.0f mm: needs %.1f mT/m, above G_max %.0f mT/m minus control "
                     "margin (axis ",
-                    samples[first].abscissa_m * kMilli, samples[last].abscissa_m * kMilli,
-                    worst * kMilli, gmax * kMilli) +
+                    samples[first].abscissa_m * kMilli,
+                    samples[last].abscissa_m * kMilli,
+                    worst * kMilli,
+                    gmax * kMilli) +
              AxisName(axis) + ")";
     });
-  addRuns(CueSeverity::Error, "corridor", [](const CommandSample& s) { return !s.insideCorridor; },
-          [&](std::size_t first, std::size_t last) {
-            return Format("segment %.0f-%.0f mm: the sphere leaves the corridor (t = %.1f s)",
-                          samples[first].abscissa_m * kMilli, samples[last].abscissa_m * kMilli,
-                          samples[first].time_s);
-          });
+  addRuns(
+    CueSeverity::Error,
+    "corridor",
+    [](const CommandSample& s) { return !s.insideCorridor; },
+    [&](std::size_t first, std::size_t last) {
+      return Format("segment %.0f-%.0f mm: the sphere leaves the corridor (t = %.1f s)",
+                    samples[first].abscissa_m * kMilli,
+                    samples[last].abscissa_m * kMilli,
+                    samples[first].time_s);
+    });
 
   auto abscissaAt = [&](double time_s) {
     auto it = std::lower_bound(times.begin(), times.end(), time_s);
@@ -160,7 +177,10 @@ WaveformAssessment assessCommands(const std::vector<CommandSample>& samples,
     return samples[n].abscissa_m;
   };
   if (!result.limits.slewWithinLimit) {
-    result.cues.push_back({ CueSeverity::Error, "slew", 0.0, samples.back().abscissa_m,
+    result.cues.push_back({ CueSeverity::Error,
+                            "slew",
+                            0.0,
+                            samples.back().abscissa_m,
                             Format("slew %.0f T/m/s exceeds the limit %.0f T/m/s",
                                    result.limits.maxAbsSlewRate_T_per_m_per_s.maxCoeff(),
                                    limits.maxSlewRate_T_per_m_per_s) });
@@ -173,14 +193,17 @@ WaveformAssessment assessCommands(const std::vector<CommandSample>& samples,
     const CueSeverity severity = percent > 100.0  ? CueSeverity::Error
                                  : percent > 80.0 ? CueSeverity::Warning
                                                   : CueSeverity::Info;
-    result.cues.push_back(
-      { severity, "pns", at, at,
-        Format("PNS %.0f %% of the ", percent) + mode + "-mode limit at t = " +
-          Format("%.2f s (", report->worstTime_s) +
-          (hyperbolic ? "IEC hyperbolic law" : "nerve-response model") + ")" });
+    result.cues.push_back({ severity,
+                            "pns",
+                            at,
+                            at,
+                            Format("PNS %.0f %% of the ", percent) + mode +
+                              "-mode limit at t = " + Format("%.2f s (", report->worstTime_s) +
+                              (hyperbolic ? "IEC hyperbolic law" : "nerve-response model") + ")" });
   }
-  result.feasible = std::none_of(result.cues.begin(), result.cues.end(),
-                                 [](const Cue& c) { return c.severity == CueSeverity::Error; });
+  result.feasible = std::none_of(result.cues.begin(), result.cues.end(), [](const Cue& c) {
+    return c.severity == CueSeverity::Error;
+  });
   return result;
 }
 

@@ -29,7 +29,7 @@ const char* cueSeverityName(CueSeverity severity); ///< "info" | "warning" | "er
 struct Cue
 {
   CueSeverity severity = CueSeverity::Info;
-  std::string kind;   ///< "amplitude", "slew", "pns", "corridor", ...
+  std::string kind;    ///< "amplitude", "slew", "pns", "corridor", ...
   double from_m = 0.0; ///< abscissa range
   double to_m = 0.0;
   std::string message;
