@@ -15,7 +15,7 @@ COMMANDS = [
     ("bench", "timing of the standard scenarios"),
     ("navigate", "closed loop against the built-in scanner simulator"),
 ]
-NOT_BUILT_YET = {"sweep", "paper-figures", "bench", "navigate"}
+NOT_BUILT_YET = {"sweep", "bench", "navigate"}
 
 
 def _parser():
@@ -54,6 +54,12 @@ def _parser():
             from .plan import add_plan_arguments
 
             add_plan_arguments(sub)
+        elif name == "paper-figures":
+            sub.add_argument("--out", required=True, metavar="DIR")
+            sub.add_argument("--centerline", metavar="FILE.vtp",
+                             help="also draw the figures on this centerline")
+            sub.add_argument("--flow-rate", type=float, default=1.0, metavar="ML_PER_S",
+                             help="constant flow, and mean of the pulsatile ones (default 1)")
         elif name == "gui":
             sub.add_argument("--state", metavar="FILE.pvsm", help="state file to load")
         else:
@@ -102,6 +108,11 @@ def main(argv):
             from .plan import run_plan
 
             run_plan(args)
+            return 0
+        if args.command == "paper-figures":
+            from .paper_figures import run_paper_figures
+
+            run_paper_figures(args)
             return 0
         if args.command == "gui":
             raise MRNavError("'gui' is started by the ./mrnav launcher, not inside pvbatch")
