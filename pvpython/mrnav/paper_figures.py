@@ -35,6 +35,12 @@ def _figures_for(name, centerline, out_dir, flow_rate, lumen=None, outline=None)
             message = simulator.GetProperty("LastErrorMessage").GetData()
             if message:
                 raise MRNavError("%s, %s flow, Tp %g s: %s" % (name, flow, tp, message))
+            if simulator.GetDataInformation(1).GetNumberOfRows() < 2:
+                from paraview import servermanager
+
+                why = servermanager.Fetch(simulator).GetFieldData().GetAbstractArray("Termination")
+                raise MRNavError("%s, %s flow, Tp %g s: the navigation stopped at once: %s"
+                                 % (name, flow, tp, why.GetValue(1)))
             waveform = simple.MRNavGradientWaveform(Input=simple.OutputPort(simulator, 1))
             waveform.UpdatePipeline()
             runs[(flow, tp)] = (simulator, waveform)

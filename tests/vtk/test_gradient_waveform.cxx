@@ -55,14 +55,17 @@ struct PlannedRun
   }
 };
 
+// The same 30 mT/m scanner: the paper's model (no gravity) finds the path
+// feasible, the physical one does not, and says why.
 TEST(GradientWaveform, PaperRunIsFeasibleAndOnTheRaster)
 {
-  PlannedRun run(vtkMRNavTrajectorySimulator::PAPER, 40.0);
+  PlannedRun run(vtkMRNavTrajectorySimulator::PAPER, 30.0);
   vtkTable* w = run.Waveform();
   ASSERT_GT(w->GetNumberOfRows(), 10) << run.waveform->GetLastErrorMessage();
   EXPECT_EQ(run.Field("Feasible"), 1.0);
   EXPECT_LT(run.Field("MaxAbsGradient", 2), 4.0);
   EXPECT_LE(run.Field("MaxSlewRate", 2), 200.0 + 1e-6);
+  EXPECT_EQ(run.CountCues("warning", "amplitude"), 0);
   vtkDataArray* time = vtkDataArray::SafeDownCast(w->GetColumnByName("time_s"));
   for (vtkIdType n = 0; n < w->GetNumberOfRows(); ++n) {
     const double ticks = time->GetTuple1(n) / 1e-5;
