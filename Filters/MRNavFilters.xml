@@ -56,6 +56,8 @@
         <Documentation>Why the last run failed (empty after success), for scripts.</Documentation>
       </StringVectorProperty>
       <Hints>
+        <View type="XYChartView" port="0" />
+        <View type="SpreadSheetView" port="1" />
         <ShowInMenu category="MRNav" />
       </Hints>
     </SourceProxy>
@@ -294,6 +296,7 @@
         <Property name="MaximumGradient" /><Property name="MaximumSlewRate" /><Property name="SafetyMargin" /><Property name="TrackingNoise" /><Property name="TrackingLatency" /><Property name="Seed" />
       </PropertyGroup>
       <Hints>
+        <View type="XYChartView" port="1" />
         <ShowInMenu category="MRNav" />
       </Hints>
     </SourceProxy>
@@ -342,6 +345,7 @@
         <Documentation>Why the last run failed (empty after success), for scripts.</Documentation>
       </StringVectorProperty>
       <Hints>
+        <View type="SpreadSheetView" port="2" />
         <ShowInMenu category="MRNav" />
       </Hints>
     </SourceProxy>
