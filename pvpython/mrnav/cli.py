@@ -60,6 +60,8 @@ def _parser():
                              help="also draw the figures on this centerline")
             sub.add_argument("--flow-rate", type=float, default=1.0, metavar="ML_PER_S",
                              help="constant flow, and mean of the pulsatile ones (default 1)")
+            sub.add_argument("--preset", choices=["paper", "physical"], default="paper",
+                             help="model preset (default: the paper's)")
         elif name == "gui":
             sub.add_argument("--state", metavar="FILE.pvsm", help="state file to load")
         else:

@@ -20,7 +20,7 @@ FLOWS = [("constant", 0), ("normal", 1), ("high", 2)]
 BLUE, RED, GREEN = (0.1, 0.3, 0.85), (0.85, 0.1, 0.1), (0.1, 0.6, 0.2)
 
 
-def _figures_for(name, centerline, out_dir, flow_rate, lumen=None, outline=None):
+def _figures_for(name, centerline, out_dir, flow_rate, lumen=None, outline=None, preset=0):
     simple = load_plugin()
     corridor = simple.MRNavCorridorTube(Input=centerline)
     runs = {}
@@ -28,7 +28,7 @@ def _figures_for(name, centerline, out_dir, flow_rate, lumen=None, outline=None)
     for flow, profile in FLOWS:
         for tp in (0.1, 0.2):
             simulator = simple.MRNavTrajectorySimulator(
-                Input=simple.OutputPort(corridor, 1), Preset=0, FlowProfile=profile,
+                Input=simple.OutputPort(corridor, 1), Preset=preset, FlowProfile=profile,
                 FlowRate=flow_rate, SamplePeriod=tp, TimeLimit=120.0)
             simulator.UpdatePipeline()
             simulator.UpdatePropertyInformation()
@@ -98,15 +98,16 @@ def run_paper_figures(args):
     say("mrnav paper-figures: the helix phantom ...")
     phantom = simple.MRNavVesselPhantom(Shape=1)
     lumen = simple.MRNavLumenSurface(Input=phantom, UseIsovalue=1, Isovalue=600.0)
+    preset = 0 if args.preset == "paper" else 1
     written, summary = _figures_for("phantom", simple.OutputPort(phantom, 1), args.out,
-                                    args.flow_rate, lumen=lumen, outline=phantom)
+                                    args.flow_rate, lumen=lumen, outline=phantom, preset=preset)
     if args.centerline:
         if not os.path.isfile(args.centerline):
             raise MRNavError("centerline '%s' does not exist" % args.centerline)
         say("mrnav paper-figures: %s ..." % args.centerline)
         reader = simple.XMLPolyDataReader(FileName=[args.centerline])
         more, _ = _figures_for(os.path.splitext(os.path.basename(args.centerline))[0], reader,
-                               args.out, args.flow_rate)
+                               args.out, args.flow_rate, preset=preset)
         written += more
     for key, values in summary.items():
         say("mrnav paper-figures: phantom, %s: max |G| %s mT/m, slew %.0f T/m/s, dB/dt %.0f T/s"
