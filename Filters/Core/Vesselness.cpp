@@ -84,25 +84,6 @@ void AccumulateFrangiVesselness(const VoxelGrid& grid,
                                 double sigma,
                                 const FrangiParameters& p,
                                 double c,
-                                std::int64_t begin,
-                                std::int64_t end,
-                                std::vector<float>& out)
-{
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
-  for (std::int64_t v = begin; v < end; ++v) {
-    const auto ijk = grid.Ijk(v);
-    const Eigen::Matrix3d H = sigma * sigma * Hessian(grid, smoothed, ijk[0], ijk[1], ijk[2]);
-    out[v] = std::max(
-      out[v],
-      FrangiResponse(solver, H, 2.0 * p.alpha * p.alpha, 2.0 * p.beta * p.beta, 2.0 * c * c));
-  }
-}
-
-void AccumulateFrangiVesselness(const VoxelGrid& grid,
-                                const std::vector<float>& smoothed,
-                                double sigma,
-                                const FrangiParameters& p,
-                                double c,
                                 const std::vector<std::int64_t>& candidates,
                                 std::int64_t begin,
                                 std::int64_t end,

@@ -28,20 +28,10 @@ double LargestHessianNorm(const VoxelGrid& grid,
                           std::int64_t begin,
                           std::int64_t end);
 
-/// Writes max(out, vesselness) for voxels [begin, end) at one scale. The
-/// Hessian comes from central differences in physical units (anisotropic
-/// voxels), normalised by sigma^2 so that scales compare.
-void AccumulateFrangiVesselness(const VoxelGrid& grid,
-                                const std::vector<float>& smoothed,
-                                double sigma,
-                                const FrangiParameters& parameters,
-                                double c,
-                                std::int64_t begin,
-                                std::int64_t end,
-                                std::vector<float>& out);
-
-/// The same for the listed voxels only (candidates[begin..end)): bright
-/// voxels are the only ones where a bright tube can respond.
+/// Writes max(out, vesselness) at one scale for the listed voxels
+/// candidates[begin..end) (bright voxels: the only ones where a bright tube
+/// can respond). The Hessian comes from central differences in physical
+/// units (anisotropic voxels), normalised by sigma^2 so that scales compare.
 void AccumulateFrangiVesselness(const VoxelGrid& grid,
                                 const std::vector<float>& smoothed,
                                 double sigma,

@@ -90,6 +90,22 @@ TEST_P(PhantomGeometry, CenterlineLiesInLumenAndRadiusMatchesImage)
   const double halfLevel = 0.5 * (parameters.lumenIntensity + parameters.tissueIntensity);
 
   ASSERT_FALSE(image.centerline.empty());
+  // Where the two daughters of a bifurcation part (their paths share the
+  // trunk up to there), the lumen is not a tube: 2.5 trunk radii around it
+  // are left out.
+  std::vector<Eigen::Vector3d> carina;
+  if (image.centerline.size() == 2) {
+    const auto& a = image.centerline[0].points_m;
+    const auto& b = image.centerline[1].points_m;
+    std::size_t n = 0;
+    while (n < a.size() && (a[n] - b[n]).norm() < 1e-9) {
+      ++n;
+    }
+    carina.push_back(a[std::min(n, a.size() - 1)]);
+  }
+  auto nearCarina = [&](const Eigen::Vector3d& p) {
+    return !carina.empty() && (p - carina.front()).norm() < 2.5 * parameters.radius_m;
+  };
   int measured = 0;
   for (const auto& path : image.centerline) {
     ASSERT_EQ(path.points_m.size(), path.radius_m.size());
@@ -98,6 +114,9 @@ TEST_P(PhantomGeometry, CenterlineLiesInLumenAndRadiusMatchesImage)
     }
     // Away from the caps and the branch point: cast rays normal to the path.
     for (std::size_t n = path.points_m.size() / 10; n < path.points_m.size() * 9 / 10; n += 7) {
+      if (nearCarina(path.points_m[n])) {
+        continue; // the sister branch is within reach of some rays there
+      }
       const Eigen::Vector3d tangent = (path.points_m[n + 1] - path.points_m[n - 1]).normalized();
       const Eigen::Vector3d u = tangent.unitOrthogonal();
       const Eigen::Vector3d v = tangent.cross(u);
@@ -112,11 +131,6 @@ TEST_P(PhantomGeometry, CenterlineLiesInLumenAndRadiusMatchesImage)
                                   3.0 * path.radius_m[n]);
       }
       const double radius = sum / rays;
-      if (parameters.shape == PhantomShape::Bifurcation &&
-          std::abs(radius - path.radius_m[n]) > 0.1 * path.radius_m[n]) {
-        // Near the carina the sister branch is within reach of some rays.
-        continue;
-      }
       EXPECT_NEAR(radius, path.radius_m[n], 0.1 * path.radius_m[n]) << "point " << n;
       ++measured;
     }
