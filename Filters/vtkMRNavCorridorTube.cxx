@@ -1,5 +1,7 @@
 #include "vtkMRNavCorridorTube.h"
 
+#include "MRNavFailure.h"
+
 #include "Corridor.h"
 
 #include "vtkCellArray.h"
@@ -41,13 +43,6 @@ int vtkMRNavCorridorTube::FillOutputPortInformation(int port, vtkInformation* in
   return 1;
 }
 
-int vtkMRNavCorridorTube::Fail(const std::string& message)
-{
-  this->LastErrorMessage = message;
-  vtkErrorMacro(<< message);
-  return 0;
-}
-
 int vtkMRNavCorridorTube::RequestData(vtkInformation*,
                                       vtkInformationVector** inputVector,
                                       vtkInformationVector* outputVector)
@@ -59,17 +54,22 @@ int vtkMRNavCorridorTube::RequestData(vtkInformation*,
   vtkTable* closed = vtkTable::GetData(outputVector, 2);
 
   if (!input || input->GetNumberOfLines() == 0) {
-    return this->Fail("the input has no polyline: a centerline is needed");
+    return mrnav::ReportFailure(
+      this, this->LastErrorMessage, "the input has no polyline: a centerline is needed");
   }
   vtkDataArray* radius = input->GetPointData()->GetArray(this->RadiusArrayName.c_str());
   if (!radius) {
-    return this->Fail(
+    return mrnav::ReportFailure(
+      this,
+      this->LastErrorMessage,
       "the centerline has no '" + this->RadiusArrayName +
-      "' point array (the lumen radius in mm): run MRNav Vessel Centerline or name the array");
+        "' point array (the lumen radius in mm): run MRNav Vessel Centerline or name the array");
   }
   if (!(this->SphereRadius > 0.0) || !std::isfinite(this->SphereRadius) ||
       !(this->SafetyMargin >= 0.0) || !std::isfinite(this->SafetyMargin)) {
-    return this->Fail("the sphere radius must be positive and the safety margin >= 0");
+    return mrnav::ReportFailure(this,
+                                this->LastErrorMessage,
+                                "the sphere radius must be positive and the safety margin >= 0");
   }
   vtkDataArray* abscissaIn = input->GetPointData()->GetArray(this->AbscissaArrayName.c_str());
 
@@ -115,7 +115,7 @@ int vtkMRNavCorridorTube::RequestData(vtkInformation*,
     } catch (const std::exception& error) {
       std::ostringstream text;
       text << "path " << cell << ": " << error.what();
-      return this->Fail(text.str());
+      return mrnav::ReportFailure(this, this->LastErrorMessage, text.str());
     }
     for (vtkIdType n = 0; n < ids->GetNumberOfIds(); ++n) {
       const vtkIdType id = ids->GetId(n);

@@ -58,8 +58,6 @@ private:
   vtkMRNavCorridorTube(const vtkMRNavCorridorTube&) = delete;
   void operator=(const vtkMRNavCorridorTube&) = delete;
 
-  int Fail(const std::string& message);
-
   double SphereRadius = 0.3;
   double SafetyMargin = 0.1;
   int NumberOfSides = 24;

@@ -1,5 +1,7 @@
 #include "vtkMRNavGradientWaveform.h"
 
+#include "MRNavFailure.h"
+
 #include "WaveformCues.h"
 
 #include "vtkDataArray.h"
@@ -37,13 +39,6 @@ vtkMRNavGradientWaveform::vtkMRNavGradientWaveform()
   this->SetNumberOfOutputPorts(2);
 }
 
-int vtkMRNavGradientWaveform::Fail(const std::string& message)
-{
-  this->LastErrorMessage = message;
-  vtkErrorMacro(<< message);
-  return 0;
-}
-
 int vtkMRNavGradientWaveform::RequestData(vtkInformation*,
                                           vtkInformationVector** inputVector,
                                           vtkInformationVector* outputVector)
@@ -53,15 +48,20 @@ int vtkMRNavGradientWaveform::RequestData(vtkInformation*,
   vtkTable* waveformOut = vtkTable::GetData(outputVector, 0);
   vtkTable* cuesOut = vtkTable::GetData(outputVector, 1);
   if (!input || input->GetNumberOfRows() == 0) {
-    return this->Fail("the input table has no rows: a simulated time series is needed");
+    return mrnav::ReportFailure(this,
+                                this->LastErrorMessage,
+                                "the input table has no rows: a simulated time series is needed");
   }
   const char* required[] = { "time_s", "abscissa_mm", "gx_mT_per_m", "gy_mT_per_m", "gz_mT_per_m" };
   std::vector<vtkDataArray*> columns;
   for (const char* name : required) {
     columns.push_back(vtkDataArray::SafeDownCast(input->GetColumnByName(name)));
     if (!columns.back()) {
-      return this->Fail(std::string("the input table has no '") + name +
-                        "' column: connect the time series of MRNav Trajectory Simulator");
+      return mrnav::ReportFailure(
+        this,
+        this->LastErrorMessage,
+        std::string("the input table has no '") + name +
+          "' column: connect the time series of MRNav Trajectory Simulator");
     }
   }
   vtkDataArray* saturated = vtkDataArray::SafeDownCast(input->GetColumnByName("saturated"));
@@ -95,7 +95,7 @@ int vtkMRNavGradientWaveform::RequestData(vtkInformation*,
     }
     assessment = mrnav::assessCommands(samples, limits, this->RasterTime, this->ControlMargin);
   } catch (const std::exception& error) {
-    return this->Fail(error.what());
+    return mrnav::ReportFailure(this, this->LastErrorMessage, error.what());
   }
 
   const mrnav::GradientWaveform& w = assessment.waveform;

@@ -62,8 +62,6 @@ private:
   vtkMRNavGradientWaveform(const vtkMRNavGradientWaveform&) = delete;
   void operator=(const vtkMRNavGradientWaveform&) = delete;
 
-  int Fail(const std::string& message);
-
   double MaximumGradient = 40.0;
   double MaximumSlewRate = 200.0;
   int PnsMode = 0;

@@ -1,5 +1,7 @@
 #include "vtkMRNavTrajectorySimulator.h"
 
+#include "MRNavFailure.h"
+
 #include "FlowWaveform.h"
 #include "ModelParameters.h"
 #include "NavigationSimulator.h"
@@ -77,13 +79,6 @@ int vtkMRNavTrajectorySimulator::FillOutputPortInformation(int port, vtkInformat
   return 1;
 }
 
-int vtkMRNavTrajectorySimulator::Fail(const std::string& message)
-{
-  this->LastErrorMessage = message;
-  vtkErrorMacro(<< message);
-  return 0;
-}
-
 int vtkMRNavTrajectorySimulator::RequestData(vtkInformation*,
                                              vtkInformationVector** inputVector,
                                              vtkInformationVector* outputVector)
@@ -96,13 +91,17 @@ int vtkMRNavTrajectorySimulator::RequestData(vtkInformation*,
 
   // The path: one polyline of the input, in metres, with the lumen radius.
   if (!input || input->GetNumberOfLines() <= this->PathIndex || this->PathIndex < 0) {
-    return this->Fail("the input has no polyline number " + std::to_string(this->PathIndex) +
-                      ": a centerline is needed");
+    return mrnav::ReportFailure(this,
+                                this->LastErrorMessage,
+                                "the input has no polyline number " +
+                                  std::to_string(this->PathIndex) + ": a centerline is needed");
   }
   vtkDataArray* radius = input->GetPointData()->GetArray(this->RadiusArrayName.c_str());
   if (!radius) {
-    return this->Fail("the centerline has no '" + this->RadiusArrayName +
-                      "' point array (the lumen radius in mm)");
+    return mrnav::ReportFailure(this,
+                                this->LastErrorMessage,
+                                "the centerline has no '" + this->RadiusArrayName +
+                                  "' point array (the lumen radius in mm)");
   }
   vtkNew<vtkIdList> ids;
   input->GetLines()->InitTraversal();
@@ -182,8 +181,10 @@ int vtkMRNavTrajectorySimulator::RequestData(vtkInformation*,
         vtkDataArray* flow =
           flowTable ? vtkDataArray::SafeDownCast(flowTable->GetColumnByName("Flow")) : nullptr;
         if (!time || !flow || time->GetNumberOfTuples() < 2) {
-          return this->Fail("the flow profile is a table, but input 1 has no 'Time' and "
-                            "'Flow' columns with at least two rows");
+          return mrnav::ReportFailure(this,
+                                      this->LastErrorMessage,
+                                      "the flow profile is a table, but input 1 has no 'Time' and "
+                                      "'Flow' columns with at least two rows");
         }
         std::vector<double> t, q;
         for (vtkIdType n = 0; n < time->GetNumberOfTuples(); ++n) {
@@ -213,7 +214,7 @@ int vtkMRNavTrajectorySimulator::RequestData(vtkInformation*,
       text << "the corridor is closed at the injection site: the lumen radius there ("
            << radius_m.front() * kMillimetresPerMetre << " mm) leaves no room for the sphere ("
            << this->SphereRadius << " mm) and the safety margin (" << this->SafetyMargin << " mm)";
-      return this->Fail(text.str());
+      return mrnav::ReportFailure(this, this->LastErrorMessage, text.str());
     }
     const mrnav::NavigationResult result = simulator.run();
 
@@ -352,7 +353,7 @@ int vtkMRNavTrajectorySimulator::RequestData(vtkInformation*,
   } catch (const std::exception& error) {
     output->Initialize();
     series->Initialize();
-    return this->Fail(error.what());
+    return mrnav::ReportFailure(this, this->LastErrorMessage, error.what());
   }
   return 1;
 }

@@ -173,8 +173,6 @@ private:
   vtkMRNavTrajectorySimulator(const vtkMRNavTrajectorySimulator&) = delete;
   void operator=(const vtkMRNavTrajectorySimulator&) = delete;
 
-  int Fail(const std::string& message);
-
   int Preset = PHYSICAL;
   double SphereRadius = 0.3;
   double Magnetisation = 1.9496e6;

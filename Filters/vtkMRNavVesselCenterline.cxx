@@ -1,5 +1,7 @@
 #include "vtkMRNavVesselCenterline.h"
 
+#include "MRNavFailure.h"
+
 #include "MRNavSurfaceVoxels.h"
 
 #include "CurveGeometry.h"
@@ -209,13 +211,6 @@ int vtkMRNavVesselCenterline::FillOutputPortInformation(int port, vtkInformation
   return 1;
 }
 
-int vtkMRNavVesselCenterline::Fail(const std::string& message)
-{
-  this->LastErrorMessage = message;
-  vtkErrorMacro(<< message);
-  return 0;
-}
-
 int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
                                           vtkInformationVector** inputVector,
                                           vtkInformationVector* outputVector)
@@ -228,10 +223,14 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
   vtkImageData* labelOutput = vtkImageData::GetData(outputVector, 2);
 
   if (this->GetNumberOfTargetPoints() == 0) {
-    return this->Fail("no target point: give at least one target");
+    return mrnav::ReportFailure(
+      this, this->LastErrorMessage, "no target point: give at least one target");
   }
   if (!(this->ResampleSpacing > 0.0) || !(this->SeedTolerance >= 0.0)) {
-    return this->Fail("the resample spacing must be positive and the seed tolerance >= 0");
+    return mrnav::ReportFailure(
+      this,
+      this->LastErrorMessage,
+      "the resample spacing must be positive and the seed tolerance >= 0");
   }
 
   // Seeds in patient LPS.
@@ -249,10 +248,14 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
   bool binary = false;
   if (auto* surface = vtkPolyData::SafeDownCast(input)) {
     if (surface->GetNumberOfPolys() == 0) {
-      return this->Fail("the input surface has no polygons: a closed lumen surface is needed");
+      return mrnav::ReportFailure(
+        this,
+        this->LastErrorMessage,
+        "the input surface has no polygons: a closed lumen surface is needed");
     }
     if (!(this->UnitScale > 0.0) || !(this->VoxelSize > 0.0)) {
-      return this->Fail("the unit scale and the voxel size must be positive");
+      return mrnav::ReportFailure(
+        this, this->LastErrorMessage, "the unit scale and the voxel size must be positive");
     }
     vtkNew<vtkTransform> scale;
     scale->Scale(this->UnitScale, this->UnitScale, this->UnitScale);
@@ -263,24 +266,26 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
     std::string error;
     image = mrnav::VoxeliseClosedSurface(scaled->GetOutput(), this->VoxelSize, error);
     if (!image) {
-      return this->Fail(error);
+      return mrnav::ReportFailure(this, this->LastErrorMessage, error);
     }
     binary = true;
   }
   if (!image) {
-    return this->Fail("the input is neither an image nor a surface");
+    return mrnav::ReportFailure(
+      this, this->LastErrorMessage, "the input is neither an image nor a surface");
   }
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
   int dimensions[3];
   image->GetDimensions(dimensions);
   if (!scalars || scalars->GetNumberOfTuples() == 0) {
-    return this->Fail("the input image is empty (no point scalars)");
+    return mrnav::ReportFailure(
+      this, this->LastErrorMessage, "the input image is empty (no point scalars)");
   }
   if (dimensions[0] < 3 || dimensions[1] < 3 || dimensions[2] < 3) {
     std::ostringstream text;
     text << "the input image is not 3D (" << dimensions[0] << " x " << dimensions[1] << " x "
          << dimensions[2] << " voxels): a multi-slice volume is needed";
-    return this->Fail(text.str());
+    return mrnav::ReportFailure(this, this->LastErrorMessage, text.str());
   }
 
   ImageFrame frame;
@@ -300,7 +305,7 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
   if (!(*highest > *lowest)) {
     std::ostringstream text;
     text << "the input image is constant (" << *lowest << "): no vessel to find";
-    return this->Fail(text.str());
+    return mrnav::ReportFailure(this, this->LastErrorMessage, text.str());
   }
 
   std::vector<Eigen::Vector3d> seedsInFrame;
@@ -314,7 +319,7 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
            << FormatPoint(seeds[n].data()) << " lies outside the image (bounds " << bounds[0]
            << ".." << bounds[1] << ", " << bounds[2] << ".." << bounds[3] << ", " << bounds[4]
            << ".." << bounds[5] << " mm)";
-      return this->Fail(text.str());
+      return mrnav::ReportFailure(this, this->LastErrorMessage, text.str());
     }
   }
   this->UpdateProgress(0.05);
@@ -403,13 +408,16 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
     } else {
       text << "no lumen within " << kReportSearchRadius_mm << " mm";
     }
-    return this->Fail(text.str());
+    return mrnav::ReportFailure(this, this->LastErrorMessage, text.str());
   }
 
   const std::vector<unsigned char> component =
     mrnav::ConnectedComponent(frame.grid, lumen, source.voxel);
   if (!component[source.voxel]) {
-    return this->Fail("internal error: the source voxel is not in its own lumen component");
+    return mrnav::ReportFailure(
+      this,
+      this->LastErrorMessage,
+      "internal error: the source voxel is not in its own lumen component");
   }
 
   std::vector<std::int64_t> targetVoxels;
@@ -436,7 +444,7 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
         text << "no lumen connected to the source within " << kReportSearchRadius_mm << " mm";
       }
     }
-    return this->Fail(text.str());
+    return mrnav::ReportFailure(this, this->LastErrorMessage, text.str());
   }
   const double thresholdTime = MillisecondsSince(stage);
   this->UpdateProgress(0.5);
@@ -505,7 +513,9 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
   for (std::size_t t = 0; t < minimal.paths.size(); ++t) {
     const std::vector<std::int64_t>& voxels = minimal.paths[t];
     if (voxels.empty()) {
-      return this->Fail(describeSeed(t + 1) + " could not be reached from the source");
+      return mrnav::ReportFailure(this,
+                                  this->LastErrorMessage,
+                                  describeSeed(t + 1) + " could not be reached from the source");
     }
     std::vector<Eigen::Vector3d> framePoints;
     std::vector<double> guess;
@@ -547,7 +557,9 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
       radius_m.push_back(centred.radius[n] * kMetresPerMillimetre);
     }
     if (patient_m.size() < 2) {
-      return this->Fail(describeSeed(t + 1) + " is too close to the source for a path");
+      return mrnav::ReportFailure(this,
+                                  this->LastErrorMessage,
+                                  describeSeed(t + 1) + " is too close to the source for a path");
     }
     const mrnav::PathInterpolant path(patient_m, radius_m);
     const mrnav::PathSamples samples = path.resample(this->ResampleSpacing * kMetresPerMillimetre);

@@ -128,9 +128,6 @@ private:
   vtkMRNavVesselCenterline(const vtkMRNavVesselCenterline&) = delete;
   void operator=(const vtkMRNavVesselCenterline&) = delete;
 
-  /// Records and reports the error; returns 0 for RequestData.
-  int Fail(const std::string& message);
-
   double SourcePoint[3] = { 0, 0, 0 };
   std::vector<double> TargetPoints;
   bool UseRAS = false;
