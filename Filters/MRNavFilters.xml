@@ -74,7 +74,9 @@
         Womersley profile; the sphere cannot leave the lumen. Output 0 is the simulated path
         with Time, Velocity, Deviation, Gradient, MagneticForce, DragForce, Reynolds and
         InsideCorridor, its field data the summary; output 1 the time series (one row per
-        controller sample) for the chart views.
+        controller sample) for the chart views. The output is time-aware: its time steps are
+        the controller samples, and at each time output 0 is the path travelled so far, so the
+        animation toolbar plays the run (go to the last time step for the whole path).
       </Documentation>
       <OutputPort name="Trajectory" index="0" id="port0" />
       <OutputPort name="TimeSeries" index="1" id="port1" />
@@ -277,6 +279,10 @@
       <StringVectorProperty name="LastErrorMessage" command="GetLastErrorMessage" information_only="1" number_of_elements="1">
         <Documentation>Why the last run failed (empty after success), for scripts.</Documentation>
       </StringVectorProperty>
+      <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
+        <TimeStepsInformationHelper />
+        <Documentation>The controller sample times of the run: the animation plays the path as the sphere advances.</Documentation>
+      </DoubleVectorProperty>
       <PropertyGroup label="Blood flow">
         <Property name="FlowProfile" /><Property name="FlowRate" /><Property name="HeartRate" /><Property name="FlowWithTravel" /><Property name="RadialProfile" /><Property name="BloodDensity" /><Property name="BloodViscosity" />
       </PropertyGroup>

@@ -1,6 +1,7 @@
 #include "vtkMRNavGradientWaveform.h"
 
 #include "MRNavFailure.h"
+#include "MRNavFieldData.h"
 
 #include "WaveformCues.h"
 
@@ -134,7 +135,10 @@ int vtkMRNavGradientWaveform::RequestData(vtkInformation*,
     waveformOut->AddColumn(dbdt[axis]);
   }
 
+  // The run's summary and parameters come along, so that output 0 holds
+  // all a report needs (vtkMRNavReportWriter).
   vtkFieldData* field = waveformOut->GetFieldData();
+  field->PassData(input->GetFieldData());
   auto addVector = [field](const char* name, const Eigen::Vector3d& v) {
     vtkNew<vtkDoubleArray> array;
     array->SetName(name);
@@ -156,6 +160,15 @@ int vtkMRNavGradientWaveform::RequestData(vtkInformation*,
   addScalar("PnsPercentTotal", assessment.hyperbolicPns.percentOfLimitTotal);
   addScalar("NerveResponsePnsPercent", assessment.nerveResponsePns.percentOfLimitTotal);
 
+  addScalar("Limit.gmax_mT_per_m", this->MaximumGradient);
+  addScalar("Limit.slew_T_per_m_per_s", this->MaximumSlewRate);
+  mrnav::AddFieldString(field, "Limit.pns_mode", this->PnsMode == 0 ? "normal" : "first-level");
+  addScalar("Limit.dbdt_radius_m", this->EvaluationRadius);
+  addScalar("Limit.pns_rheobase_T_per_s", limits.pnsRheobase_T_per_s);
+  addScalar("Limit.pns_chronaxie_s", limits.pnsChronaxie_s);
+  addScalar("Limit.raster_s", this->RasterTime);
+  addScalar("Limit.control_margin", this->ControlMargin);
+
   vtkNew<vtkStringArray> severity, kind, message;
   severity->SetName("severity");
   kind->SetName("kind");
@@ -168,6 +181,18 @@ int vtkMRNavGradientWaveform::RequestData(vtkInformation*,
     from->InsertNextValue(cue.from_m * kMilli);
     to->InsertNextValue(cue.to_m * kMilli);
     message->InsertNextValue(cue.message);
+  }
+  // The cues also travel as field data of output 0 (same names, one tuple
+  // per cue), for writers and panels that see only that output.
+  for (vtkAbstractArray* column : { static_cast<vtkAbstractArray*>(severity),
+                                    static_cast<vtkAbstractArray*>(kind),
+                                    static_cast<vtkAbstractArray*>(from),
+                                    static_cast<vtkAbstractArray*>(to),
+                                    static_cast<vtkAbstractArray*>(message) }) {
+    vtkSmartPointer<vtkAbstractArray> copy = vtk::TakeSmartPointer(column->NewInstance());
+    copy->DeepCopy(column);
+    copy->SetName((std::string("Cue.") + column->GetName()).c_str());
+    field->AddArray(copy);
   }
   cuesOut->AddColumn(severity);
   cuesOut->AddColumn(kind);

@@ -1,16 +1,20 @@
 #include "vtkMRNavTrajectorySimulator.h"
 
 #include "MRNavFailure.h"
+#include "MRNavFieldData.h"
 
+#include "CurveGeometry.h"
 #include "FlowWaveform.h"
 #include "ModelParameters.h"
 #include "NavigationSimulator.h"
 #include "PathInterpolant.h"
 
+#include "vtkAlgorithmOutput.h"
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkIdList.h"
 #include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -20,16 +24,32 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
 
 vtkStandardNewMacro(vtkMRNavTrajectorySimulator);
+
+// The last run, kept so that playing the run through time (one RequestData
+// per time step) does not simulate it again.
+struct vtkMRNavTrajectorySimulator::Run
+{
+  vtkMTimeType madeFrom = 0; ///< the filter's and inputs' MTime it was made for
+  std::string error;         ///< why there is no run; empty when there is one
+  mrnav::ModelParameters parameters;
+  mrnav::NavigationResult result;
+  double maxPathCurvature_per_mm = 0.0;
+  double minVesselRadius_mm = 0.0;
+  double minCorridorRadius_mm = 0.0;
+};
 
 namespace {
 
@@ -46,12 +66,17 @@ vtkSmartPointer<vtkDoubleArray> NamedArray(const char* name, int components = 1)
   return array;
 }
 
-void AddFieldValue(vtkFieldData* field, const char* name, double value)
+const char* DragLawName(mrnav::DragLaw law)
 {
-  vtkNew<vtkDoubleArray> array;
-  array->SetName(name);
-  array->InsertNextValue(value);
-  field->AddArray(array);
+  switch (law) {
+    case mrnav::DragLaw::Paper:
+      return "paper";
+    case mrnav::DragLaw::Stokes:
+      return "stokes";
+    case mrnav::DragLaw::SchillerNaumann:
+      return "schiller-naumann";
+  }
+  return "unknown";
 }
 
 } // namespace
@@ -61,6 +86,8 @@ vtkMRNavTrajectorySimulator::vtkMRNavTrajectorySimulator()
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(2);
 }
+
+vtkMRNavTrajectorySimulator::~vtkMRNavTrajectorySimulator() = default;
 
 int vtkMRNavTrajectorySimulator::FillInputPortInformation(int port, vtkInformation* info)
 {
@@ -79,29 +106,34 @@ int vtkMRNavTrajectorySimulator::FillOutputPortInformation(int port, vtkInformat
   return 1;
 }
 
-int vtkMRNavTrajectorySimulator::RequestData(vtkInformation*,
-                                             vtkInformationVector** inputVector,
-                                             vtkInformationVector* outputVector)
+std::shared_ptr<const vtkMRNavTrajectorySimulator::Run> vtkMRNavTrajectorySimulator::Simulate(
+  vtkPolyData* input,
+  vtkTable* flowTable)
 {
-  this->LastErrorMessage.clear();
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkTable* flowTable = vtkTable::GetData(inputVector[1], 0);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  vtkTable* series = vtkTable::GetData(outputVector, 1);
+  vtkMTimeType madeFrom = this->GetMTime();
+  for (vtkDataObject* data : { static_cast<vtkDataObject*>(input), static_cast<vtkDataObject*>(flowTable) }) {
+    if (data) {
+      madeFrom = std::max(madeFrom, data->GetMTime());
+    }
+  }
+  if (this->LastRun && this->LastRun->madeFrom == madeFrom) {
+    return this->LastRun;
+  }
+  auto run = std::make_shared<Run>();
+  run->madeFrom = madeFrom;
+  this->LastRun = run;
 
   // The path: one polyline of the input, in metres, with the lumen radius.
   if (!input || input->GetNumberOfLines() <= this->PathIndex || this->PathIndex < 0) {
-    return mrnav::ReportFailure(this,
-                                this->LastErrorMessage,
-                                "the input has no polyline number " +
-                                  std::to_string(this->PathIndex) + ": a centerline is needed");
+    run->error = "the input has no polyline number " + std::to_string(this->PathIndex) +
+                 ": a centerline is needed";
+    return run;
   }
   vtkDataArray* radius = input->GetPointData()->GetArray(this->RadiusArrayName.c_str());
   if (!radius) {
-    return mrnav::ReportFailure(this,
-                                this->LastErrorMessage,
-                                "the centerline has no '" + this->RadiusArrayName +
-                                  "' point array (the lumen radius in mm)");
+    run->error = "the centerline has no '" + this->RadiusArrayName +
+                 "' point array (the lumen radius in mm)";
+    return run;
   }
   vtkNew<vtkIdList> ids;
   input->GetLines()->InitTraversal();
@@ -123,7 +155,8 @@ int vtkMRNavTrajectorySimulator::RequestData(vtkInformation*,
   try {
     const mrnav::PathInterpolant path(points_m, radius_m);
 
-    mrnav::ModelParameters parameters = mrnav::makeModelParameters(
+    mrnav::ModelParameters& parameters = run->parameters;
+    parameters = mrnav::makeModelParameters(
       this->Preset == PAPER ? mrnav::Preset::Paper : mrnav::Preset::Physical);
     parameters.sphere.radius_m = this->SphereRadius / kMillimetresPerMetre;
     parameters.sphere.magnetisation_A_per_m = this->Magnetisation;
@@ -181,10 +214,8 @@ int vtkMRNavTrajectorySimulator::RequestData(vtkInformation*,
         vtkDataArray* flow =
           flowTable ? vtkDataArray::SafeDownCast(flowTable->GetColumnByName("Flow")) : nullptr;
         if (!time || !flow || time->GetNumberOfTuples() < 2) {
-          return mrnav::ReportFailure(this,
-                                      this->LastErrorMessage,
-                                      "the flow profile is a table, but input 1 has no 'Time' and "
-                                      "'Flow' columns with at least two rows");
+          throw std::invalid_argument("the flow profile is a table, but input 1 has no 'Time' "
+                                      "and 'Flow' columns with at least two rows");
         }
         std::vector<double> t, q;
         for (vtkIdType n = 0; n < time->GetNumberOfTuples(); ++n) {
@@ -214,10 +245,91 @@ int vtkMRNavTrajectorySimulator::RequestData(vtkInformation*,
       text << "the corridor is closed at the injection site: the lumen radius there ("
            << radius_m.front() * kMillimetresPerMetre << " mm) leaves no room for the sphere ("
            << this->SphereRadius << " mm) and the safety margin (" << this->SafetyMargin << " mm)";
-      return mrnav::ReportFailure(this, this->LastErrorMessage, text.str());
+      run->error = text.str();
+      return run;
     }
-    const mrnav::NavigationResult result = simulator.run();
+    run->result = simulator.run();
 
+    // The path's figures for the report, on a 0.1 mm grid.
+    const double length = path.length_m();
+    const int steps = std::max(2, static_cast<int>(length * 1e4));
+    run->minVesselRadius_mm = std::numeric_limits<double>::infinity();
+    run->minCorridorRadius_mm = std::numeric_limits<double>::infinity();
+    for (int n = 0; n <= steps; ++n) {
+      const double s = length * n / steps;
+      const mrnav::CurveDerivatives d = path.derivatives(s);
+      run->maxPathCurvature_per_mm = std::max(run->maxPathCurvature_per_mm,
+                                              mrnav::curvature(d.first, d.second) / kMillimetresPerMetre);
+      run->minVesselRadius_mm = std::min(run->minVesselRadius_mm, path.radius_m(s) * kMillimetresPerMetre);
+      run->minCorridorRadius_mm =
+        std::min(run->minCorridorRadius_mm, simulator.corridorRadius_m(s) * kMillimetresPerMetre);
+    }
+  } catch (const std::exception& error) {
+    run->error = error.what();
+  }
+  return run;
+}
+
+int vtkMRNavTrajectorySimulator::RequestInformation(vtkInformation*,
+                                                    vtkInformationVector** inputVector,
+                                                    vtkInformationVector* outputVector)
+{
+  // The run's time steps are known only once it is made, and input data is
+  // not produced before RequestData: so the inputs are brought up to date
+  // here and the run is made (and kept) now, for the animation to play it.
+  for (int port = 0; port < 2; ++port) {
+    if (this->GetNumberOfInputConnections(port) > 0) {
+      this->GetInputAlgorithm(port, 0)->Update(this->GetInputConnection(port, 0)->GetIndex());
+    }
+  }
+  const std::shared_ptr<const Run> run =
+    this->Simulate(vtkPolyData::GetData(inputVector[0], 0), vtkTable::GetData(inputVector[1], 0));
+
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+  outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+  const std::vector<mrnav::NavigationSample>& samples = run->result.samples;
+  if (run->error.empty() && !samples.empty()) {
+    std::vector<double> times;
+    times.reserve(samples.size());
+    for (const mrnav::NavigationSample& sample : samples) {
+      times.push_back(sample.time_s);
+    }
+    outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(),
+                 times.data(),
+                 static_cast<int>(times.size()));
+    const double range[2] = { times.front(), times.back() };
+    outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
+  }
+  return 1;
+}
+
+int vtkMRNavTrajectorySimulator::RequestData(vtkInformation*,
+                                             vtkInformationVector** inputVector,
+                                             vtkInformationVector* outputVector)
+{
+  this->LastErrorMessage.clear();
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkTable* series = vtkTable::GetData(outputVector, 1);
+  const std::shared_ptr<const Run> run =
+    this->Simulate(vtkPolyData::GetData(inputVector[0], 0), vtkTable::GetData(inputVector[1], 0));
+  if (!run->error.empty()) {
+    output->Initialize();
+    series->Initialize();
+    return mrnav::ReportFailure(this, this->LastErrorMessage, run->error);
+  }
+  const mrnav::NavigationResult& result = run->result;
+  const mrnav::ModelParameters& parameters = run->parameters;
+
+  // Played through time, output 0 is the path travelled so far.
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  double until = std::numeric_limits<double>::infinity();
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())) {
+    until = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+    output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), until);
+  }
+
+  {
     // Output 0: the dense trajectory.
     vtkNew<vtkPoints> points;
     points->SetDataTypeToDouble();
@@ -232,8 +344,16 @@ int vtkMRNavTrajectorySimulator::RequestData(vtkInformation*,
     auto reynolds = NamedArray("Reynolds");
     vtkNew<vtkUnsignedCharArray> inside;
     inside->SetName("InsideCorridor");
-    lines->InsertNextCell(static_cast<vtkIdType>(result.trajectory.size()));
-    for (const mrnav::TrajectoryPoint& p : result.trajectory) {
+    const auto travelled = static_cast<vtkIdType>(std::max<std::ptrdiff_t>(
+      1,
+      std::upper_bound(result.trajectory.begin(),
+                       result.trajectory.end(),
+                       until + 1e-9,
+                       [](double t, const mrnav::TrajectoryPoint& p) { return t < p.time_s; }) -
+        result.trajectory.begin()));
+    lines->InsertNextCell(travelled);
+    for (vtkIdType n = 0; n < travelled; ++n) {
+      const mrnav::TrajectoryPoint& p = result.trajectory[n];
       const Eigen::Vector3d x = p.position_m * kMillimetresPerMetre;
       lines->InsertCellPoint(points->InsertNextPoint(x.data()));
       time->InsertNextValue(p.time_s);
@@ -264,25 +384,25 @@ int vtkMRNavTrajectorySimulator::RequestData(vtkInformation*,
     // Field data: the summary.
     const mrnav::NavigationSummary& summary = result.summary;
     vtkFieldData* field = output->GetFieldData();
-    AddFieldValue(field, "ReachedTarget", summary.reachedTarget ? 1.0 : 0.0);
-    AddFieldValue(
+    mrnav::AddFieldValue(field, "ReachedTarget", summary.reachedTarget ? 1.0 : 0.0);
+    mrnav::AddFieldValue(
       field, "TransitTime", summary.transitTime_s ? *summary.transitTime_s : std::nan(""));
-    AddFieldValue(field, "MaxDeviation", summary.maxDeviation_m * kMillimetresPerMetre);
-    AddFieldValue(field, "RmsDeviation", summary.rmsDeviation_m * kMillimetresPerMetre);
-    AddFieldValue(field, "CorridorViolations", summary.corridorViolations);
-    AddFieldValue(field,
+    mrnav::AddFieldValue(field, "MaxDeviation", summary.maxDeviation_m * kMillimetresPerMetre);
+    mrnav::AddFieldValue(field, "RmsDeviation", summary.rmsDeviation_m * kMillimetresPerMetre);
+    mrnav::AddFieldValue(field, "CorridorViolations", summary.corridorViolations);
+    mrnav::AddFieldValue(field,
                   "FirstViolationTime",
                   summary.firstViolationTime_s ? *summary.firstViolationTime_s : std::nan(""));
-    AddFieldValue(field,
+    mrnav::AddFieldValue(field,
                   "FirstViolationAbscissa",
                   summary.firstViolationAbscissa_m
                     ? *summary.firstViolationAbscissa_m * kMillimetresPerMetre
                     : std::nan(""));
-    AddFieldValue(field, "WallContacts", summary.wallContacts);
-    AddFieldValue(field, "MaxGradientNorm", summary.maxGradientNorm_T_per_m * kMilliteslaPerTesla);
-    AddFieldValue(field, "SaturationFraction", summary.saturationFraction);
-    AddFieldValue(field, "SimulatedTime", summary.simulatedTime_s);
-    AddFieldValue(field, "PathLength", summary.pathLength_m * kMillimetresPerMetre);
+    mrnav::AddFieldValue(field, "WallContacts", summary.wallContacts);
+    mrnav::AddFieldValue(field, "MaxGradientNorm", summary.maxGradientNorm_T_per_m * kMilliteslaPerTesla);
+    mrnav::AddFieldValue(field, "SaturationFraction", summary.saturationFraction);
+    mrnav::AddFieldValue(field, "SimulatedTime", summary.simulatedTime_s);
+    mrnav::AddFieldValue(field, "PathLength", summary.pathLength_m * kMillimetresPerMetre);
     auto maxGradient = NamedArray("MaxAbsGradient", 3);
     maxGradient->InsertNextTuple(
       Eigen::Vector3d(summary.maxAbsGradient_T_per_m * kMilliteslaPerTesla).data());
@@ -296,6 +416,12 @@ int vtkMRNavTrajectorySimulator::RequestData(vtkInformation*,
     preset->SetName("Preset");
     preset->InsertNextValue(mrnav::presetName(parameters.preset));
     field->AddArray(preset);
+
+
+    mrnav::AddFieldValue(field, "MaxPathCurvature", run->maxPathCurvature_per_mm);
+    mrnav::AddFieldValue(field, "MinVesselRadius", run->minVesselRadius_mm);
+    mrnav::AddFieldValue(field, "MinCorridorRadius", run->minCorridorRadius_mm);
+    this->AddParameterRecords(field, parameters);
 
     // Output 1: one row per controller sample (timeseries.csv columns).
     const char* columns[] = { "time_s",
@@ -350,12 +476,65 @@ int vtkMRNavTrajectorySimulator::RequestData(vtkInformation*,
     for (auto& column : table) {
       series->AddColumn(column);
     }
-  } catch (const std::exception& error) {
-    output->Initialize();
-    series->Initialize();
-    return mrnav::ReportFailure(this, this->LastErrorMessage, error.what());
+    series->GetFieldData()->PassData(field);
   }
   return 1;
+}
+
+void vtkMRNavTrajectorySimulator::AddParameterRecords(vtkFieldData* field,
+                                                      const mrnav::ModelParameters& parameters) const
+{
+  using mrnav::ParameterName;
+  const char* flows[] = { "constant", "normal", "high", "table" };
+  const char* profiles[] = { "plug", "poiseuille", "womersley" };
+  double heartRate = this->HeartRate;
+  if (heartRate <= 0.0 && this->FlowProfile == NORMAL) {
+    heartRate = mrnav::FlowWaveform::kNormalHeartRate_bpm;
+  } else if (heartRate <= 0.0 && this->FlowProfile == HIGH) {
+    heartRate = mrnav::FlowWaveform::kHighHeartRate_bpm;
+  }
+  mrnav::AddFieldString(field, ParameterName("flow"), flows[this->FlowProfile]);
+  mrnav::AddFieldValue(field, ParameterName("flow_rate_ml_per_s"), this->FlowRate);
+  mrnav::AddFieldValue(field, ParameterName("heart_rate_bpm"), heartRate);
+  mrnav::AddFieldString(
+    field, ParameterName("flow_direction"), this->FlowWithTravel ? "with travel" : "against travel");
+  mrnav::AddFieldString(field, ParameterName("radial_profile"), profiles[this->RadialProfile]);
+  mrnav::AddFieldValue(field, ParameterName("tp_s"), parameters.timing.samplePeriod_s);
+  mrnav::AddFieldValue(
+    field, ParameterName("update_period_s"), parameters.timing.gradientUpdatePeriod_s);
+  mrnav::AddFieldValue(field, ParameterName("integration_step_s"), parameters.timing.integrationStep_s);
+  mrnav::AddFieldValue(field, ParameterName("sphere_radius_mm"), this->SphereRadius);
+  mrnav::AddFieldValue(
+    field, ParameterName("magnetisation_A_per_m"), parameters.sphere.magnetisation_A_per_m);
+  mrnav::AddFieldValue(
+    field, ParameterName("sphere_density_kg_per_m3"), parameters.sphere.density_kg_per_m3);
+  mrnav::AddFieldValue(
+    field, ParameterName("blood_density_kg_per_m3"), parameters.blood.density_kg_per_m3);
+  mrnav::AddFieldValue(
+    field, ParameterName("blood_viscosity_mPa_s"), parameters.blood.viscosity_Pa_s * 1e3);
+  mrnav::AddFieldString(field, ParameterName("drag"), DragLawName(parameters.drag.law));
+  mrnav::AddFieldValue(field, ParameterName("wall_effect"), parameters.drag.wallEffect ? 1 : 0);
+  mrnav::AddFieldValue(field, ParameterName("gravity"), parameters.gravity.enabled ? 1 : 0);
+  mrnav::AddFieldVector(field, ParameterName("gravity_direction"), this->GravityDirection);
+  mrnav::AddFieldString(field,
+                        ParameterName("setpoint_form"),
+                        parameters.setpoint.form == mrnav::SetpointForm::PaperAdditive
+                          ? "paper additive"
+                          : "product capped");
+  mrnav::AddFieldValue(field, ParameterName("kp"), this->Kp);
+  mrnav::AddFieldValue(field, ParameterName("ki"), this->Ki);
+  mrnav::AddFieldValue(field, ParameterName("kd"), this->Kd);
+  mrnav::AddFieldValue(field, ParameterName("kr"), this->Kr);
+  mrnav::AddFieldValue(field, ParameterName("v0_mm_per_s"), this->BaseSpeed);
+  mrnav::AddFieldValue(field, ParameterName("k0_per_mm"), this->CurvatureScale);
+  mrnav::AddFieldValue(field, ParameterName("r0_mm"), this->ClearanceScale);
+  mrnav::AddFieldValue(field, ParameterName("gmax_mT_per_m"), this->MaximumGradient);
+  mrnav::AddFieldValue(field, ParameterName("slew_T_per_m_per_s"), this->MaximumSlewRate);
+  mrnav::AddFieldValue(field, ParameterName("safety_margin_mm"), this->SafetyMargin);
+  mrnav::AddFieldValue(field, ParameterName("tracking_noise_mm"), this->TrackingNoise);
+  mrnav::AddFieldValue(field, ParameterName("tracking_latency_s"), this->TrackingLatency);
+  mrnav::AddFieldValue(field, ParameterName("seed"), this->Seed);
+  mrnav::AddFieldValue(field, ParameterName("time_limit_s"), this->TimeLimit);
 }
 
 void vtkMRNavTrajectorySimulator::PrintSelf(ostream& os, vtkIndent indent)

@@ -15,7 +15,15 @@
  * MaxDeviation, RmsDeviation, CorridorViolations, FirstViolationTime and
  * -Abscissa, WallContacts, MaxAbsGradient per axis, MaxGradientNorm,
  * SaturationFraction, Termination). Output 1: the time series, one row per
- * controller sample, with the columns of timeseries.csv (CLI.md).
+ * controller sample, with the columns of timeseries.csv (CLI.md). Both
+ * carry, besides the summary, MaxPathCurvature (1/mm), MinVesselRadius and
+ * MinCorridorRadius (mm) and what the run was made with as
+ * "Parameter.<key>" values (report.json's inputs).
+ *
+ * The output is time-aware: its time steps are the controller samples, and
+ * at a time t output 0 is the path travelled until t (the whole path when no
+ * time is asked for), so ParaView's animation plays the run; the time series
+ * is always the whole run.
  *
  * The physics is the core's NavigationSimulator (SI); this filter converts
  * mm, mT/m, ml/s and µN at its boundary. Choices that the presets make
@@ -28,7 +36,14 @@
 #include "MRNavFiltersModule.h"
 #include "vtkPolyDataAlgorithm.h"
 
+#include <memory>
 #include <string>
+
+class vtkFieldData;
+class vtkTable;
+namespace mrnav {
+struct ModelParameters;
+}
 
 class MRNAVFILTERS_EXPORT vtkMRNavTrajectorySimulator : public vtkPolyDataAlgorithm
 {
@@ -163,15 +178,22 @@ public:
 
 protected:
   vtkMRNavTrajectorySimulator();
-  ~vtkMRNavTrajectorySimulator() override = default;
+  ~vtkMRNavTrajectorySimulator() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 private:
   vtkMRNavTrajectorySimulator(const vtkMRNavTrajectorySimulator&) = delete;
   void operator=(const vtkMRNavTrajectorySimulator&) = delete;
+
+  struct Run;
+  /// The run for these inputs and settings: the last one if none changed.
+  std::shared_ptr<const Run> Simulate(vtkPolyData* input, vtkTable* flowTable);
+  void AddParameterRecords(vtkFieldData* field, const mrnav::ModelParameters& parameters) const;
+  std::shared_ptr<const Run> LastRun;
 
   int Preset = PHYSICAL;
   double SphereRadius = 0.3;

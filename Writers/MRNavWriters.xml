@@ -22,5 +22,103 @@
         <WriterFactory extensions="mha nii nii.gz" file_description="MR image with orientation (MRNav)" />
       </Hints>
     </WriterProxy>
+    <WriterProxy name="MRNavGradientWaveformWriter" class="vtkMRNavGradientWaveformWriter" label="MRNav Gradient Waveform Writer">
+      <Documentation
+        long_help="Exports the coil waveform as Pulseq 1.4.1 (.seq) or CSV, behind a safety interlock."
+        short_help="Pulseq / CSV gradient export with safety interlock.">
+        Writes output 0 of MRNav Gradient Waveform, ramped from and to zero at the slew limit
+        where needed. A .seq file is a Pulseq 1.4.1 sequence for the scanner's interpreter:
+        amplitudes in Hz/m, one block per linear piece with extended-trapezoid gradient events,
+        the raster times in [DEFINITIONS] and an MD5 [SIGNATURE]. Any other name gives CSV:
+        time_s and gx/gy/gz in mT/m at each breakpoint, linear in between. Before writing, the
+        waveform is checked against the limits below (G_max and slew per axis, PNS by the IEC
+        hyperbolic law); if one is exceeded nothing is written and the error lists the
+        violations, unless Override Safety Interlock is on, which a .seq file then records.
+        The file is written under a temporary name and renamed when complete.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" panel_visibility="never">
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkTable" />
+        </DataTypeDomain>
+        <Documentation>Output 0 of MRNav Gradient Waveform.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" panel_visibility="never">
+        <Documentation>The file to write: .seq for Pulseq, .csv for CSV.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="MaximumGradient" command="SetMaximumGradient" number_of_elements="1" default_values="40">
+        <DoubleRangeDomain name="range" min="0.1" max="500" />
+        <Documentation>G_max per axis the interlock allows, mT/m.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumSlewRate" command="SetMaximumSlewRate" number_of_elements="1" default_values="200">
+        <DoubleRangeDomain name="range" min="1" max="1000" />
+        <Documentation>Slew limit per axis the interlock allows, T/m/s; also the rate of the ramps to and from zero.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="PnsMode" command="SetPnsMode" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="normal (80 %)" />
+          <Entry value="1" text="first level (100 %)" />
+        </EnumerationDomain>
+        <Documentation>IEC 60601-2-33 operating mode: the share of the nerve-stimulation threshold allowed.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="EvaluationRadius" command="SetEvaluationRadius" number_of_elements="1" default_values="0.5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.01" max="2" />
+        <Documentation>Distance from isocentre at which dB/dt is evaluated, m.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="PnsRheobase" command="SetPnsRheobase" number_of_elements="1" default_values="20" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" max="200" />
+        <Documentation>Rheobase of the hyperbolic PNS law, T/s.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="PnsChronaxie" command="SetPnsChronaxie" number_of_elements="1" default_values="0.00036" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1e-5" max="0.01" />
+        <Documentation>Chronaxie of the hyperbolic PNS law, s.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="RasterTime" command="SetRasterTime" number_of_elements="1" default_values="1e-5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1e-7" max="1e-3" />
+        <Documentation>Gradient and block-duration raster of the sequence, s (must match the waveform's).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="OverrideSafetyInterlock" command="SetOverrideSafetyInterlock" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Writes a waveform that breaks the limits. The Pulseq file records the override and the violations.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="LastErrorMessage" command="GetLastErrorMessage" information_only="1" panel_visibility="never">
+        <Documentation>Why the last write failed (the interlock's violations among them); empty after success.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <WriterFactory extensions="seq csv" file_description="Gradient waveform, Pulseq or CSV (MRNav)" />
+      </Hints>
+    </WriterProxy>
+    <WriterProxy name="MRNavReportWriter" class="vtkMRNavReportWriter" label="MRNav Report Writer">
+      <Documentation
+        long_help="Writes the plan report (report.json) from MRNav Gradient Waveform output 0."
+        short_help="Plan report as JSON.">
+        Writes report.json in the schema of the MRNav command line: version, preset, inputs
+        (every parameter of the simulation, with units in the key names), path (length,
+        maximum curvature, minimum vessel and corridor radius), outcome, gradients (maxima per
+        axis, slew, dB/dt, PNS), limits, the feasibility verdict and the cues. It reads all of
+        it from the field data of MRNav Gradient Waveform output 0. The file is written under a
+        temporary name and renamed when complete.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" panel_visibility="never">
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkTable" />
+        </DataTypeDomain>
+        <Documentation>Output 0 of MRNav Gradient Waveform.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" panel_visibility="never">
+        <Documentation>The .json file to write.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="InputsJson" command="SetInputsJson" number_of_elements="1" default_values="" panel_visibility="advanced">
+        <Documentation>A JSON object merged into "inputs" (e.g. the image file and the seeds); empty for none.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="TimingJson" command="SetTimingJson" number_of_elements="1" default_values="" panel_visibility="advanced">
+        <Documentation>A JSON object of stage timings in ms, written as "timing_ms"; empty for none.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="LastErrorMessage" command="GetLastErrorMessage" information_only="1" panel_visibility="never">
+        <Documentation>Why the last write failed; empty after success.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <WriterFactory extensions="json" file_description="Navigation plan report (MRNav)" />
+      </Hints>
+    </WriterProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

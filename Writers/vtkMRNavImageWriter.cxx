@@ -1,5 +1,7 @@
 #include "vtkMRNavImageWriter.h"
 
+#include "MRNavAtomicFile.h"
+
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkImageFlip.h"
@@ -60,16 +62,6 @@ const char* MetaElementType(int vtkType)
   }
 }
 
-// A hidden sibling that keeps the extension, so that format detection by
-// extension (NIfTI compression) sees the real one.
-std::string TemporaryPath(const std::string& path)
-{
-  const auto slash = path.find_last_of('/');
-  const std::string folder = slash == std::string::npos ? "" : path.substr(0, slash + 1);
-  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
-  return folder + ".partial-" + std::to_string(::getpid()) + "-" + name;
-}
-
 } // namespace
 
 vtkMRNavImageWriter::vtkMRNavImageWriter() = default;
@@ -101,7 +93,7 @@ void vtkMRNavImageWriter::WriteData()
     this->SetErrorCode(1);
     return;
   }
-  const std::string partial = TemporaryPath(this->FileName);
+  const std::string partial = mrnav::TemporaryPath(this->FileName);
   const bool written =
     metaImage ? this->WriteMetaImage(image, partial) : this->WriteNIFTI(image, partial);
   if (!written || std::rename(partial.c_str(), this->FileName.c_str()) != 0) {

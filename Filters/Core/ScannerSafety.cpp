@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 #include <string>
 
@@ -289,13 +290,15 @@ Eigen::Vector3d rampedGradient_T_per_m(const Eigen::Vector3d& from,
   return from + (elapsed_s / rampTime) * (to - from);
 }
 
-GradientWaveform commandWaveform(const std::vector<double>& commandTime_s,
-                                 const std::vector<Eigen::Vector3d>& command_T_per_m,
-                                 double maxSlewRate_T_per_m_per_s,
-                                 double endTime_s,
-                                 const Eigen::Vector3d& initial_T_per_m)
+namespace {
+
+/// commandWaveform with the ramp time of each step given by rampTime(step).
+GradientWaveform rampedCommands(const std::vector<double>& commandTime_s,
+                                const std::vector<Eigen::Vector3d>& command_T_per_m,
+                                const std::function<double(const Eigen::Vector3d&)>& rampTime,
+                                double endTime_s,
+                                const Eigen::Vector3d& initial_T_per_m)
 {
-  requirePositive(maxSlewRate_T_per_m_per_s, "maxSlewRate_T_per_m_per_s");
   if (commandTime_s.size() != command_T_per_m.size() || commandTime_s.empty()) {
     throw std::invalid_argument("commandTime_s and command_T_per_m must be non-empty and match");
   }
@@ -324,17 +327,62 @@ GradientWaveform commandWaveform(const std::vector<double>& commandTime_s,
     const double next = i + 1 < commandTime_s.size() ? commandTime_s[i + 1] : endTime_s;
     add(start, current);
     const Eigen::Vector3d& target = command_T_per_m[i];
-    const double rampTime = (target - current).cwiseAbs().maxCoeff() / maxSlewRate_T_per_m_per_s;
-    if (start + rampTime < next) {
-      add(start + rampTime, target);
+    const double ramp = rampTime(target - current);
+    if (start + ramp < next) {
+      add(start + ramp, target);
       current = target;
     } else {
-      current = rampedGradient_T_per_m(current, target, maxSlewRate_T_per_m_per_s, next - start);
+      // The next command arrives mid-ramp: the coils carry what they reached.
+      current += ((next - start) / ramp) * (target - current);
     }
   }
   add(endTime_s, current);
   waveform.validate();
   return waveform;
+}
+
+} // namespace
+
+GradientWaveform commandWaveform(const std::vector<double>& commandTime_s,
+                                 const std::vector<Eigen::Vector3d>& command_T_per_m,
+                                 double maxSlewRate_T_per_m_per_s,
+                                 double endTime_s,
+                                 const Eigen::Vector3d& initial_T_per_m)
+{
+  requirePositive(maxSlewRate_T_per_m_per_s, "maxSlewRate_T_per_m_per_s");
+  return rampedCommands(
+    commandTime_s,
+    command_T_per_m,
+    [=](const Eigen::Vector3d& step) { return step.cwiseAbs().maxCoeff() / maxSlewRate_T_per_m_per_s; },
+    endTime_s,
+    initial_T_per_m);
+}
+
+double pnsSafeRampTime_s(const Eigen::Vector3d& step_T_per_m, const ScannerLimits& limits, double share)
+{
+  requirePositive(share, "share");
+  requirePositive(limits.pnsRheobase_T_per_s, "pnsRheobase_T_per_s");
+  const double allowed = share * pnsModeFraction(limits.pnsMode) * limits.pnsRheobase_T_per_s;
+  return std::max(0.0,
+                  step_T_per_m.norm() * limits.dbdtEvaluationRadius_m / allowed - limits.pnsChronaxie_s);
+}
+
+GradientWaveform pnsSafeCommandWaveform(const std::vector<double>& commandTime_s,
+                                        const std::vector<Eigen::Vector3d>& command_T_per_m,
+                                        const ScannerLimits& limits,
+                                        double endTime_s,
+                                        const Eigen::Vector3d& initial_T_per_m)
+{
+  const double slew = limits.maxSlewRate_T_per_m_per_s;
+  requirePositive(slew, "maxSlewRate_T_per_m_per_s");
+  return rampedCommands(
+    commandTime_s,
+    command_T_per_m,
+    [&](const Eigen::Vector3d& step) {
+      return std::max(step.cwiseAbs().maxCoeff() / slew, pnsSafeRampTime_s(step, limits));
+    },
+    endTime_s,
+    initial_T_per_m);
 }
 
 } // namespace mrnav

@@ -127,4 +127,21 @@ GradientWaveform commandWaveform(const std::vector<double>& commandTime_s,
                                  double endTime_s,
                                  const Eigen::Vector3d& initial_T_per_m = Eigen::Vector3d::Zero());
 
+/// The shortest ramp of a step `step_T_per_m` (all axes together) whose
+/// dB/dt at the scanner's evaluation radius stays within `share` of the PNS
+/// limit by the hyperbolic law: |ΔG| r / τ ≤ share · f r_b (1 + c/τ), i.e.
+/// τ ≥ |ΔG| r / (share f r_b) − c. Zero when any ramp time passes [s].
+double pnsSafeRampTime_s(const Eigen::Vector3d& step_T_per_m,
+                         const ScannerLimits& limits,
+                         double share = 0.95);
+
+/// As commandWaveform, but each ramp also lasts at least
+/// pnsSafeRampTime_s: large steps are ramped below the slew limit so that
+/// they do not stimulate nerves (small ones still ramp at the slew limit).
+GradientWaveform pnsSafeCommandWaveform(const std::vector<double>& commandTime_s,
+                                        const std::vector<Eigen::Vector3d>& command_T_per_m,
+                                        const ScannerLimits& limits,
+                                        double endTime_s,
+                                        const Eigen::Vector3d& initial_T_per_m = Eigen::Vector3d::Zero());
+
 } // namespace mrnav

@@ -97,7 +97,7 @@ WaveformAssessment assessCommands(const std::vector<CommandSample>& samples,
   const double end = times.back() + (times.back() - times[times.size() - 2]);
   WaveformAssessment result;
   result.waveform = rasteriseWaveform(
-    commandWaveform(times, commands, limits.maxSlewRate_T_per_m_per_s, end, commands.front()),
+    pnsSafeCommandWaveform(times, commands, limits, end, commands.front()),
     raster_s);
   result.limits = checkGradientLimits(result.waveform, limits);
   result.hyperbolicPns = hyperbolicPnsReport(result.waveform, limits);

@@ -1,6 +1,31 @@
+# The GUI part: the plan dock panel. pvbatch and pvpython load the same plugin
+# and never ask for its interfaces.
+set(mrnav_ui_interfaces)
+set(mrnav_ui_sources)
+if(PARAVIEW_USE_QT)
+  paraview_plugin_add_dock_window(
+    CLASS_NAME pqMRNavPlanPanel
+    DOCK_AREA Right
+    INTERFACES mrnav_dock_interfaces
+    SOURCES mrnav_dock_sources)
+  set(mrnav_ui_interfaces ${mrnav_dock_interfaces})
+  set(mrnav_ui_sources
+    ${mrnav_dock_sources}
+    pqMRNavCueHighlighter.cxx
+    pqMRNavCueHighlighter.h
+    pqMRNavPlanLocator.cxx
+    pqMRNavPlanLocator.h
+    pqMRNavPlanPanel.cxx
+    pqMRNavPlanPanel.h
+    pqMRNavPlanResults.cxx
+    pqMRNavPlanResults.h)
+endif()
+
 paraview_add_plugin(MRNav
   REQUIRED_ON_SERVER
   VERSION "${PROJECT_VERSION}"
+  UI_INTERFACES ${mrnav_ui_interfaces}
+  SOURCES ${mrnav_ui_sources}
   MODULES
     MRNav::Filters
     MRNav::Readers
@@ -9,6 +34,10 @@ paraview_add_plugin(MRNav
     "${PROJECT_SOURCE_DIR}/Filters/vtk.module"
     "${PROJECT_SOURCE_DIR}/Readers/vtk.module"
     "${PROJECT_SOURCE_DIR}/Writers/vtk.module")
+if(PARAVIEW_USE_QT)
+  # vtkSMSelectionHelper, for selections the GUI's selection tools understand.
+  target_link_libraries(MRNav PRIVATE ParaView::RemotingViews)
+endif()
 
 # Platform fix preloaded by the ./mrnav launcher (see ExpatReparseFix.c).
 add_library(mrnav_expat_fix SHARED ExpatReparseFix.c)

@@ -27,3 +27,45 @@ def write_polydata(source, path):
         raise MRNavError("could not write %s" % path)
     os.replace(partial, path)
     return path
+
+
+def _last_error(writer):
+    writer.UpdatePropertyInformation()
+    return writer.GetProperty("LastErrorMessage").GetData()
+
+
+def write_waveform(waveform, path, limits, override=False):
+    """The coil waveform of an MRNavGradientWaveform as Pulseq (.seq) or CSV,
+    checked by the writer's safety interlock against `limits` (an object
+    with gmax and slew). Returns None when written, or the interlock's
+    refusal (nothing is written then); other failures raise."""
+    from paraview import servermanager
+
+    writer = servermanager.writers.MRNavGradientWaveformWriter(
+        Input=waveform, FileName=path, MaximumGradient=limits.gmax,
+        MaximumSlewRate=limits.slew, OverrideSafetyInterlock=1 if override else 0)
+    writer.UpdatePipeline()
+    message = _last_error(writer)
+    if message.startswith("safety interlock"):
+        return message
+    if message or not os.path.isfile(path):
+        raise MRNavError("could not write %s: %s" % (path, message or "unknown error"))
+    return None
+
+
+def write_report(waveform, path, inputs=None, timing_ms=None):
+    """report.json (CLI.md) from MRNavGradientWaveform output 0; `inputs`
+    adds what the pipeline cannot know (files, seeds). Returns the report."""
+    import json
+
+    from paraview import servermanager
+
+    writer = servermanager.writers.MRNavReportWriter(
+        Input=waveform, FileName=path, InputsJson=json.dumps(inputs or {}),
+        TimingJson=json.dumps(timing_ms or {}))
+    writer.UpdatePipeline()
+    message = _last_error(writer)
+    if message or not os.path.isfile(path):
+        raise MRNavError("could not write %s: %s" % (path, message or "unknown error"))
+    with open(path) as f:
+        return json.load(f)

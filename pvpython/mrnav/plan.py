@@ -2,16 +2,14 @@
 path, with the report, the data files and the pictures of CLI.md."""
 
 import csv
-import json
 import os
 import shutil
 import tempfile
 import time
 
-from . import __version__
 from .centerline import extract_centerline, open_image, parse_point
 from .charts import save_line_chart
-from .files import write_polydata
+from .files import write_polydata, write_report, write_waveform
 from .plugin import MRNavError, load_plugin, quiet_vtk_errors, say
 from .scene import render_scene
 
@@ -41,6 +39,9 @@ def add_plan_arguments(sub):
                      help="LPS direction of gravity (default +Y, supine)")
     sub.add_argument("--no-gravity", action="store_true")
     sub.add_argument("--seed", type=int, default=0)
+    sub.add_argument("--override-safety", action="store_true",
+                     help="write gradients.seq even when it breaks G_max, slew or PNS limits "
+                          "(recorded in the file)")
     sub.add_argument("--out", required=True, metavar="DIR")
 
 
@@ -146,6 +147,9 @@ def run_plan(args, phantom=None):
     if simulator.GetDataInformation(1).GetNumberOfRows() < 2:
         summary = _fetch(simulator).GetFieldData().GetAbstractArray("Termination")
         raise MRNavError("the navigation stopped at once: %s" % summary.GetValue(1))
+    # The simulator is time-aware (the animation plays the run); everything
+    # below is of the whole run, its last time step.
+    simulator.UpdatePipeline(time=simulator.TimestepValues[-1])
 
     stage = time.time()
     waveform = simple.MRNavGradientWaveform(Input=simple.OutputPort(simulator, 1),
@@ -165,9 +169,6 @@ def run_plan(args, phantom=None):
         series = _table_columns(_fetch(simulator, 1))
         wave_table = _fetch(waveform, 0)
         wave = _table_columns(wave_table)
-        cues_table = _table_columns(_fetch(waveform, 1))
-        trajectory = _fetch(simulator, 0)
-        centerline_data = _fetch(centerline_proxy, 1 if phantom is not None else 0)
 
         # dB/dt per controller sample: the largest of the coil segments in it.
         sample_times = [series["time_s"].GetValue(n) for n in range(series["time_s"].GetNumberOfTuples())]
@@ -190,80 +191,9 @@ def run_plan(args, phantom=None):
                         [dbdt["x"][n], dbdt["y"][n], dbdt["z"][n]])
         _write_csv(os.path.join(scratch, "timeseries.csv"),
                    columns + ["dbdt_x_T_per_s", "dbdt_y_T_per_s", "dbdt_z_T_per_s"], rows)
-        wave_columns = [wave_table.GetColumnName(c) for c in range(wave_table.GetNumberOfColumns())]
-        _write_csv(os.path.join(scratch, "waveform.csv"), wave_columns,
-                   [[wave[c].GetValue(n) for c in wave_columns] for n in range(len(wave_times))])
-
-        field = trajectory.GetFieldData()
-        value = lambda name, c=0: field.GetArray(name).GetComponent(0, c)
-        wfield = wave_table.GetFieldData()
-        wvalue = lambda name, c=0: wfield.GetArray(name).GetComponent(0, c)
-        cfield = centerline_data.GetFieldData()
-        radius = centerline_data.GetPointData().GetArray("MaximumInscribedSphereRadius")
-        curvature = centerline_data.GetPointData().GetArray("Curvature")
-        corridor_data = _fetch(corridor, 1)
-        corridor_radius = corridor_data.GetPointData().GetArray("CorridorRadius")
-        length = value("PathLength")
-        cues = []
-        for n in range(cues_table["severity"].GetNumberOfValues()):
-            cues.append({"severity": cues_table["severity"].GetValue(n),
-                         "kind": cues_table["kind"].GetValue(n),
-                         "from_mm": cues_table["from_mm"].GetValue(n),
-                         "to_mm": cues_table["to_mm"].GetValue(n),
-                         "message": cues_table["message"].GetValue(n)})
-        reached = bool(value("ReachedTarget"))
-        termination = field.GetAbstractArray("Termination")
-        if not reached:
-            cues.insert(0, {"severity": "error", "kind": "navigation",
-                            "from_mm": 0.0, "to_mm": length,
-                            "message": termination.GetValue(1)})
-        transit = value("TransitTime")
-        report = {
-            "version": __version__,
-            "preset": args.preset,
-            "inputs": {
-                "image": args.image, "centerline": args.centerline,
-                "source_mm": args.source, "target_mm": args.target,
-                "flow": args.flow, "flow_rate_ml_per_s": args.flow_rate,
-                "heart_rate_bpm": args.heart_rate, "tp_s": args.tp,
-                "update_period_s": simulator.UpdatePeriod,
-                "integration_step_s": simulator.IntegrationStep, "sphere_radius_mm": args.sphere_radius,
-                "gmax_mT_per_m": args.gmax, "slew_T_per_m_per_s": args.slew,
-                "drag": args.drag or "preset", "wall_effect": args.wall_effect or "preset",
-                "gravity_direction": None if args.no_gravity else gravity, "seed": args.seed,
-                "kp": simulator.Kp, "ki": simulator.Ki, "kd": simulator.Kd, "kr": simulator.Kr,
-                "v0_mm_per_s": simulator.BaseSpeed, "k0_per_mm": simulator.CurvatureScale,
-                "r0_mm": simulator.ClearanceScale,
-                "safety_margin_mm": corridor.SafetyMargin,
-            },
-            "path": {
-                "length_mm": length,
-                "max_curvature_per_mm": curvature.GetRange()[1] if curvature else None,
-                "min_vessel_radius_mm": radius.GetRange()[0],
-                "min_corridor_radius_mm": corridor_radius.GetRange()[0],
-            },
-            "outcome": {
-                "reached_target": reached,
-                "transit_time_s": None if transit != transit else transit,
-                "max_deviation_mm": value("MaxDeviation"),
-                "rms_deviation_mm": value("RmsDeviation"),
-                "corridor_violations": int(value("CorridorViolations")),
-                "termination": termination.GetValue(0),
-            },
-            "gradients": {
-                "max_abs_mT_per_m": [wvalue("MaxAbsGradient", c) for c in range(3)],
-                "max_norm_mT_per_m": value("MaxGradientNorm"),
-                "max_slew_T_per_m_per_s": [wvalue("MaxSlewRate", c) for c in range(3)],
-                "max_dbdt_T_per_s": [wvalue("MaxDbdt", c) for c in range(3)],
-                "pns_max_percent": wvalue("PnsPercentTotal"),
-                "pns_nerve_response_percent": wvalue("NerveResponsePnsPercent"),
-            },
-            "limits": {"gmax_mT_per_m": args.gmax, "slew_T_per_m_per_s": args.slew,
-                       "pns_mode": "normal", "dbdt_radius_m": 0.5, "raster_s": 1e-5},
-            "feasible": bool(wvalue("Feasible")) and reached,
-            "cues": cues,
-        }
-
+        write_waveform(waveform, os.path.join(scratch, "waveform.csv"), args, override=True)
+        refusal = write_waveform(waveform, os.path.join(scratch, "gradients.seq"), args,
+                                 override=args.override_safety)
         say("mrnav plan: drawing the pictures ...")
         pictures = [
             ("curvature.png", "abscissa_mm", ["curvature_per_mm"], "Curvature along the path",
@@ -280,9 +210,11 @@ def run_plan(args, phantom=None):
         render_scene(lumen, simulator, os.path.join(scratch, "scene.png"), outline=image,
                      corridor=corridor)
         timing["total"] = 1000.0 * (time.time() - started)
-        report["timing_ms"] = timing
-        with open(os.path.join(scratch, "report.json"), "w") as f:
-            json.dump(report, f, indent=2)
+        extra_inputs = {"image": args.image, "centerline": args.centerline,
+                        "source_mm": args.source, "target_mm": args.target,
+                        "flow_file": None if args.flow in FLOWS else args.flow,
+                        "corridor_margin_mm": corridor.SafetyMargin}
+        report = write_report(waveform, os.path.join(scratch, "report.json"), extra_inputs, timing)
         for name in sorted(os.listdir(scratch)):
             os.replace(os.path.join(scratch, name), os.path.join(out, name))
     finally:
@@ -290,9 +222,11 @@ def run_plan(args, phantom=None):
 
     verdict = "can be navigated safely" if report["feasible"] else "is NOT safely navigable"
     say("mrnav plan: the path (%.1f mm) %s; max |G| %.2f mT/m, PNS %.0f %% of the limit"
-          % (length, verdict, report["gradients"]["max_norm_mT_per_m"],
+          % (report["path"]["length_mm"], verdict, report["gradients"]["max_norm_mT_per_m"],
            report["gradients"]["pns_max_percent"]))
-    for cue in cues:
+    if refusal:
+        say("mrnav plan: gradients.seq not written: %s" % refusal)
+    for cue in report["cues"]:
         if cue["severity"] != "info":
             say("mrnav plan: %s: %s" % (cue["severity"], cue["message"]))
     say("mrnav plan: wrote %s" % out)

@@ -9,6 +9,10 @@
 namespace {
 
 using mrnav::assessCommands;
+using mrnav::commandWaveform;
+using mrnav::GradientWaveform;
+using mrnav::hyperbolicPnsReport;
+using mrnav::pnsSafeRampTime_s;
 using mrnav::CommandSample;
 using mrnav::CueSeverity;
 
@@ -57,23 +61,31 @@ TEST(WaveformCues, RasterisedBreakpointsLieOnTheRasterAndRampsDoNotSteepen)
   }
 }
 
-TEST(WaveformCues, FastRampsFailNerveStimulationSlowOnesPass)
+TEST(WaveformCues, LargeStepsAreRampedBelowTheSlewLimitToStayWithinThePnsLimit)
 {
   mrnav::ScannerLimits limits;
-  // 40 mT/m in 0.2 ms: 200 T/m/s, 100 T/s at 0.5 m (PHYSICS.md: fails).
   limits.maxGradient_T_per_m = 80e-3;
   limits.maxSlewRate_T_per_m_per_s = 200.0;
-  const auto fast = assessCommands(Steps({ 0, 40, 40, 40 }), limits);
-  EXPECT_NEAR(fast.hyperbolicPns.peakDbdt_T_per_s.y(), 100.0, 1.0);
-  EXPECT_GT(fast.hyperbolicPns.percentOfLimitTotal, 100.0);
-  EXPECT_FALSE(fast.feasible);
-  EXPECT_GE(CountCues(fast, "pns", CueSeverity::Error), 1);
-  // Ramped in 1 ms: 20 T/s against 21.8 T/s (passes).
-  limits.maxSlewRate_T_per_m_per_s = 40.0;
-  const auto slow = assessCommands(Steps({ 0, 40, 40, 40 }), limits);
-  EXPECT_NEAR(slow.hyperbolicPns.peakDbdt_T_per_s.y(), 20.0, 0.5);
-  EXPECT_LT(slow.hyperbolicPns.percentOfLimitTotal, 100.0);
-  EXPECT_EQ(CountCues(slow, "pns", CueSeverity::Error), 0);
+  // At full slew, 40 mT/m in 0.2 ms gives 100 T/s at 0.5 m: 223 % (PHYSICS.md).
+  const GradientWaveform fullSlew = commandWaveform({ 0.0 }, { Eigen::Vector3d(0, 40e-3, 0) }, 200.0, 0.1);
+  EXPECT_GT(hyperbolicPnsReport(fullSlew, limits).percentOfLimitTotal, 200.0);
+  // The assessed coil waveform ramps it in |ΔG| r / (0.95 · 0.8 r_b) − c
+  // = 0.02 / 15.2 − 0.36 ms = 0.956 ms instead, at 95 % of the limit.
+  const double tau = 0.02 / 15.2 - 0.36e-3;
+  EXPECT_NEAR(pnsSafeRampTime_s(Eigen::Vector3d(0, 40e-3, 0), limits), tau, 1e-12);
+  const auto large = assessCommands(Steps({ 0, 40, 40, 40 }), limits);
+  EXPECT_NEAR(large.hyperbolicPns.percentOfLimitTotal, 95.0, 1.0);
+  EXPECT_NEAR(large.hyperbolicPns.peakDbdt_T_per_s.y(), 0.5 * 40e-3 / tau, 0.5);
+  EXPECT_EQ(CountCues(large, "pns", CueSeverity::Error), 0);
+  // A step the PNS law allows at any speed still ramps at the slew limit:
+  // 5 mT/m in 25 µs, stretched to whole 10 µs raster steps.
+  EXPECT_EQ(pnsSafeRampTime_s(Eigen::Vector3d(0, 5e-3, 0), limits), 0.0);
+  const auto small = assessCommands(Steps({ 0, 5, 5, 5 }), limits);
+  EXPECT_LE(small.limits.maxAbsSlewRate_T_per_m_per_s.y(), 200.0 + 1e-9);
+  EXPECT_GE(small.limits.maxAbsSlewRate_T_per_m_per_s.y(), 5e-3 / 40e-6 - 1e-9);
+  // First-level mode allows 100 % instead of 80 %: shorter ramps.
+  limits.pnsMode = mrnav::PnsMode::FirstLevel;
+  EXPECT_NEAR(pnsSafeRampTime_s(Eigen::Vector3d(0, 40e-3, 0), limits), 0.02 / 19.0 - 0.36e-3, 1e-12);
 }
 
 TEST(WaveformCues, ClampedCommandsAreErrorsNearLimitOnesWarningsWithTheirRange)

@@ -1,0 +1,220 @@
+#include "pqMRNavPlanResults.h"
+
+#include "pqMRNavPlanLocator.h"
+#include "pqServer.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkDataArray.h"
+#include "vtkDataObject.h"
+#include "vtkFieldData.h"
+#include "vtkSMPropertyHelper.h"
+#include "vtkSMProxy.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+
+#include <QCoreApplication>
+
+#include <cmath>
+#include <limits>
+
+namespace {
+QString tr(const char* text)
+{
+  return QCoreApplication::translate("pqMRNavPlanResults", text);
+}
+
+// In a builtin session the client-side object of a source proxy is its VTK
+// algorithm, so the outputs are read in place, without a copy. In a remote
+// session the data stay on the server and there is no such object.
+vtkDataObject* clientSideOutput(pqPipelineSource* source, int port)
+{
+  auto* algorithm = vtkAlgorithm::SafeDownCast(source->getProxy()->GetClientSideObject());
+  return algorithm ? algorithm->GetOutputDataObject(port) : nullptr;
+}
+
+// The filters leave their output empty on bad input and say why here.
+QString lastError(pqPipelineSource* source)
+{
+  vtkSMProxy* proxy = source->getProxy();
+  vtkSMProperty* property = proxy->GetProperty("LastErrorMessage");
+  if (!property) {
+    return QString();
+  }
+  proxy->UpdatePropertyInformation(property);
+  return QString::fromUtf8(vtkSMPropertyHelper(property).GetAsString());
+}
+
+/// Single-tuple field arrays of a summary, missing ones as NaN.
+class Summary
+{
+public:
+  explicit Summary(vtkDataObject* data) : Field(data ? data->GetFieldData() : nullptr) {}
+
+  bool has(const char* name) const { return this->Field && this->Field->GetArray(name); }
+
+  double value(const char* name, int component = 0) const
+  {
+    vtkDataArray* array = this->Field ? this->Field->GetArray(name) : nullptr;
+    return array && array->GetNumberOfTuples() > 0 && component < array->GetNumberOfComponents()
+             ? array->GetComponent(0, component)
+             : std::numeric_limits<double>::quiet_NaN();
+  }
+
+  QString text(const char* name, vtkIdType index = 0) const
+  {
+    auto* array =
+      this->Field ? vtkStringArray::SafeDownCast(this->Field->GetAbstractArray(name)) : nullptr;
+    return array && index < array->GetNumberOfValues()
+             ? QString::fromStdString(array->GetValue(index))
+             : QString();
+  }
+
+  QString number(const char* name, int decimals, const QString& unit) const
+  {
+    const double v = this->value(name);
+    return std::isnan(v) ? QStringLiteral("–")
+                         : QStringLiteral("%1 %2").arg(v, 0, 'f', decimals).arg(unit).trimmed();
+  }
+
+  QString percent(const char* name, int decimals) const
+  {
+    const double v = this->value(name);
+    return std::isnan(v) ? QStringLiteral("–")
+                         : QStringLiteral("%1 %").arg(100.0 * v, 0, 'f', decimals);
+  }
+
+  QString axes(const char* name, int decimals, const QString& unit) const
+  {
+    QStringList parts;
+    for (int c = 0; c < 3; ++c) {
+      parts << QString::number(this->value(name, c), 'f', decimals);
+    }
+    return QStringLiteral("%1 %2").arg(parts.join(QStringLiteral(" / ")), unit);
+  }
+
+  QString yesNo(const char* name) const { return this->value(name) == 1.0 ? tr("yes") : tr("no"); }
+
+private:
+  vtkFieldData* Field;
+};
+
+QString unavailable(pqPipelineSource* source, const QString& what)
+{
+  const QString error = lastError(source);
+  return error.isEmpty() ? tr("No %1 yet: press Apply.").arg(what)
+                         : tr("%1 failed: %2").arg(what, error);
+}
+
+/// Whether a check could be made, and whether it passed.
+struct Outcome
+{
+  bool Known = false;
+  bool Passed = false;
+};
+
+Outcome readNavigation(pqPipelineSource* simulator, pqMRNavPlanResults& results)
+{
+  const Summary s(clientSideOutput(simulator, 0));
+  if (!s.has("ReachedTarget")) {
+    results.Notes << unavailable(simulator, tr("simulation"));
+    return {};
+  }
+  const bool reached = s.value("ReachedTarget") == 1.0;
+  const QString why = s.text("Termination", 1);
+  if (!why.isEmpty()) {
+    results.Notes << why.left(1).toUpper() + why.mid(1) + QLatin1Char('.');
+  }
+  results.Navigation = {
+    { tr("Reached target"), s.yesNo("ReachedTarget") },
+    { tr("Transit time"), s.number("TransitTime", 2, QStringLiteral("s")) },
+    { tr("Path length"), s.number("PathLength", 1, QStringLiteral("mm")) },
+    { tr("Max deviation"), s.number("MaxDeviation", 2, QStringLiteral("mm")) },
+    { tr("RMS deviation"), s.number("RmsDeviation", 2, QStringLiteral("mm")) },
+    { tr("Corridor violations"), s.number("CorridorViolations", 0, QString()) },
+    { tr("Wall contacts"), s.number("WallContacts", 0, QString()) },
+    { tr("Max |G|"), s.number("MaxGradientNorm", 1, QStringLiteral("mT/m")) },
+    { tr("Max |G| per axis"), s.axes("MaxAbsGradient", 1, QStringLiteral("mT/m")) },
+    { tr("Time at G_max"), s.percent("SaturationFraction", 1) },
+    { tr("Termination"), s.text("Termination", 0) },
+    { tr("Preset"), s.text("Preset") },
+  };
+  if (!reached) {
+    // As in report.json: a run that stops short is an error over the whole path.
+    results.Cues << pqMRNavCue{
+      QStringLiteral("error"), QStringLiteral("navigation"), 0.0, s.value("PathLength"), why
+    };
+  }
+  return { true, reached };
+}
+
+Outcome readScanner(pqPipelineSource* waveform, pqMRNavPlanResults& results)
+{
+  const Summary s(clientSideOutput(waveform, 0));
+  if (!s.has("Feasible")) {
+    results.Notes << unavailable(waveform, tr("waveform"));
+    return {};
+  }
+  const Outcome outcome{ true, s.value("Feasible") == 1.0 };
+  results.Scanner = {
+    { tr("Within the scanner's limits"), s.yesNo("Feasible") },
+    { tr("Max |G| per axis"), s.axes("MaxAbsGradient", 1, QStringLiteral("mT/m")) },
+    { tr("Max slew rate per axis"), s.axes("MaxSlewRate", 1, QStringLiteral("T/m/s")) },
+    { tr("Max dB/dt per axis"), s.axes("MaxDbdt", 1, QStringLiteral("T/s")) },
+    { tr("PNS per axis"), s.axes("PnsPercent", 0, QStringLiteral("%")) },
+    { tr("PNS (IEC hyperbolic)"), s.number("PnsPercentTotal", 0, QStringLiteral("%")) },
+    { tr("PNS (nerve response)"), s.number("NerveResponsePnsPercent", 0, QStringLiteral("%")) },
+  };
+
+  vtkTable* cues = vtkTable::SafeDownCast(clientSideOutput(waveform, 1));
+  const char* columns[] = { "severity", "kind", "from_mm", "to_mm", "message" };
+  for (const char* column : columns) {
+    if (!cues || !cues->GetColumnByName(column)) {
+      return outcome;
+    }
+  }
+  for (vtkIdType row = 0; row < cues->GetNumberOfRows(); ++row) {
+    pqMRNavCue cue;
+    cue.Severity = QString::fromStdString(cues->GetValueByName(row, "severity").ToString());
+    cue.Kind = QString::fromStdString(cues->GetValueByName(row, "kind").ToString());
+    cue.FromMillimetres = cues->GetValueByName(row, "from_mm").ToDouble();
+    cue.ToMillimetres = cues->GetValueByName(row, "to_mm").ToDouble();
+    cue.Message = QString::fromStdString(cues->GetValueByName(row, "message").ToString());
+    results.Cues << cue;
+  }
+  return outcome;
+}
+} // namespace
+
+pqMRNavPlanResults pqMRNavReadResults(const pqMRNavPlan& plan)
+{
+  pqMRNavPlanResults results;
+  pqPipelineSource* any = plan.Simulator ? plan.Simulator : plan.Waveform;
+  if (!any) {
+    return results;
+  }
+  if (any->getServer() && any->getServer()->isRemote()) {
+    results.Notes << tr("Connected to a remote server: the results stay there, and this panel "
+                        "reads them in a builtin session only. Use the Information panel and a "
+                        "spreadsheet view of the Cues output instead.");
+    return results;
+  }
+
+  Outcome navigation, scanner;
+  if (plan.Simulator) {
+    navigation = readNavigation(plan.Simulator, results);
+  } else {
+    results.Notes << tr("No MRNav Trajectory Simulator upstream of the waveform.");
+  }
+  if (plan.Waveform) {
+    scanner = readScanner(plan.Waveform, results);
+  } else {
+    results.Notes << tr("The MRNav Gradient Waveform filter is missing: apply it to the "
+                        "simulator's TimeSeries output to check the scanner's limits.");
+  }
+  if ((navigation.Known && !navigation.Passed) || (scanner.Known && !scanner.Passed)) {
+    results.Verdict = pqMRNavPlanResults::NotNavigable;
+  } else if (navigation.Known && scanner.Known) {
+    results.Verdict = pqMRNavPlanResults::Navigable;
+  }
+  return results;
+}

@@ -1,0 +1,226 @@
+#include "vtkMRNavReportWriter.h"
+
+#include "MRNavAtomicFile.h"
+
+#include "vtkAbstractArray.h"
+#include "vtkDataArray.h"
+#include "vtkErrorCode.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkObjectFactory.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+
+#include "vtk_nlohmannjson.h"
+#include VTK_NLOHMANN_JSON(json.hpp)
+
+#include <cmath>
+#include <stdexcept>
+
+vtkStandardNewMacro(vtkMRNavReportWriter);
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+const std::string kParameterPrefix = "Parameter.";
+const std::string kLimitPrefix = "Limit.";
+
+/// Reads the named field values; a missing one is an error that names it.
+class FieldReader
+{
+public:
+  explicit FieldReader(vtkFieldData* field)
+    : field_(field)
+  {
+  }
+
+  vtkAbstractArray* array(const std::string& name) const
+  {
+    vtkAbstractArray* found = field_->GetAbstractArray(name.c_str());
+    if (!found || found->GetNumberOfTuples() < 1) {
+      throw std::invalid_argument("the input has no '" + name +
+                                  "' field value: connect output 0 of MRNav Gradient Waveform "
+                                  "fed by MRNav Trajectory Simulator");
+    }
+    return found;
+  }
+
+  double number(const std::string& name, int component = 0) const
+  {
+    vtkDataArray* values = vtkDataArray::SafeDownCast(this->array(name));
+    if (!values) {
+      throw std::invalid_argument("the field value '" + name + "' is not a number");
+    }
+    return values->GetComponent(0, component);
+  }
+
+  Json vector(const std::string& name) const
+  {
+    return Json::array({ number(name, 0), number(name, 1), number(name, 2) });
+  }
+
+  std::string text(const std::string& name, vtkIdType index = 0) const
+  {
+    vtkAbstractArray* values = this->array(name);
+    if (index >= values->GetNumberOfValues()) {
+      throw std::invalid_argument("the field value '" + name + "' has too few entries");
+    }
+    return values->GetVariantValue(index).ToString();
+  }
+
+  /// Every array named prefix + key, as key: value (numbers, vectors, text).
+  Json withPrefix(const std::string& prefix) const
+  {
+    Json values = Json::object();
+    for (int n = 0; n < field_->GetNumberOfArrays(); ++n) {
+      vtkAbstractArray* a = field_->GetAbstractArray(n);
+      const std::string name = a && a->GetName() ? a->GetName() : "";
+      if (name.compare(0, prefix.size(), prefix) != 0 || a->GetNumberOfTuples() < 1) {
+        continue;
+      }
+      const std::string key = name.substr(prefix.size());
+      vtkDataArray* numbers = vtkDataArray::SafeDownCast(a);
+      if (!numbers) {
+        values[key] = a->GetVariantValue(0).ToString();
+      } else if (numbers->GetNumberOfComponents() == 1) {
+        values[key] = numbers->GetComponent(0, 0);
+      } else {
+        Json list = Json::array();
+        for (int c = 0; c < numbers->GetNumberOfComponents(); ++c) {
+          list.push_back(numbers->GetComponent(0, c));
+        }
+        values[key] = list;
+      }
+    }
+    return values;
+  }
+
+private:
+  vtkFieldData* field_;
+};
+
+/// NaN (no transit, no violation) is null in JSON.
+Json numberOrNull(double value)
+{
+  return std::isfinite(value) ? Json(value) : Json(nullptr);
+}
+
+Json parseObject(const std::string& text, const char* what)
+{
+  if (text.empty()) {
+    return Json::object();
+  }
+  Json parsed = Json::parse(text, nullptr, false);
+  if (parsed.is_discarded() || !parsed.is_object()) {
+    throw std::invalid_argument(std::string(what) + " is not a JSON object: " + text);
+  }
+  return parsed;
+}
+
+} // namespace
+
+vtkMRNavReportWriter::vtkMRNavReportWriter() = default;
+
+int vtkMRNavReportWriter::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkTable");
+  return 1;
+}
+
+void vtkMRNavReportWriter::Fail(const std::string& message)
+{
+  this->LastErrorMessage = message;
+  this->SetErrorCode(vtkErrorCode::UnknownError);
+  vtkErrorMacro(<< message);
+}
+
+void vtkMRNavReportWriter::WriteData()
+{
+  this->LastErrorMessage.clear();
+  if (this->FileName.empty()) {
+    this->Fail("no file name is set");
+    return;
+  }
+  vtkTable* table = vtkTable::SafeDownCast(this->GetInput());
+  if (!table) {
+    this->Fail("the input is not a table: connect output 0 of MRNav Gradient Waveform");
+    return;
+  }
+  std::string text;
+  try {
+    const FieldReader field(table->GetFieldData());
+    Json inputs = field.withPrefix(kParameterPrefix);
+    inputs.update(parseObject(this->InputsJson, "InputsJson"));
+    const Json timing = parseObject(this->TimingJson, "TimingJson");
+
+    const bool reached = field.number("ReachedTarget") > 0.5;
+    const double length = field.number("PathLength");
+    Json cues = Json::array();
+    if (!reached) {
+      cues.push_back({ { "severity", "error" },
+                       { "kind", "navigation" },
+                       { "from_mm", 0.0 },
+                       { "to_mm", length },
+                       { "message", field.text("Termination", 1) } });
+    }
+    vtkAbstractArray* severities = table->GetFieldData()->GetAbstractArray("Cue.severity");
+    const vtkIdType cueCount = severities ? severities->GetNumberOfValues() : 0;
+    vtkDataArray* from = vtkDataArray::SafeDownCast(field.array("Cue.from_mm"));
+    vtkDataArray* to = vtkDataArray::SafeDownCast(field.array("Cue.to_mm"));
+    for (vtkIdType n = 0; n < cueCount; ++n) {
+      cues.push_back({ { "severity", field.text("Cue.severity", n) },
+                       { "kind", field.text("Cue.kind", n) },
+                       { "from_mm", from->GetTuple1(n) },
+                       { "to_mm", to->GetTuple1(n) },
+                       { "message", field.text("Cue.message", n) } });
+    }
+
+    Json report;
+    report["version"] = MRNAV_VERSION;
+    report["preset"] = field.text("Preset");
+    report["inputs"] = inputs;
+    report["path"] = { { "length_mm", length },
+                       { "max_curvature_per_mm", field.number("MaxPathCurvature") },
+                       { "min_vessel_radius_mm", field.number("MinVesselRadius") },
+                       { "min_corridor_radius_mm", field.number("MinCorridorRadius") } };
+    report["outcome"] = {
+      { "reached_target", reached },
+      { "transit_time_s", numberOrNull(field.number("TransitTime")) },
+      { "max_deviation_mm", field.number("MaxDeviation") },
+      { "rms_deviation_mm", field.number("RmsDeviation") },
+      { "corridor_violations", static_cast<int>(field.number("CorridorViolations")) },
+      { "first_violation_time_s", numberOrNull(field.number("FirstViolationTime")) },
+      { "first_violation_abscissa_mm", numberOrNull(field.number("FirstViolationAbscissa")) },
+      { "wall_contacts", static_cast<int>(field.number("WallContacts")) },
+      { "saturation_fraction", field.number("SaturationFraction") },
+      { "termination", field.text("Termination", 0) }
+    };
+    report["gradients"] = {
+      { "max_abs_mT_per_m", field.vector("MaxAbsGradient") },
+      { "max_norm_mT_per_m", field.number("MaxGradientNorm") },
+      { "max_slew_T_per_m_per_s", field.vector("MaxSlewRate") },
+      { "max_dbdt_T_per_s", field.vector("MaxDbdt") },
+      { "pns_max_percent", field.number("PnsPercentTotal") },
+      { "pns_percent_per_axis", field.vector("PnsPercent") },
+      { "pns_nerve_response_percent", field.number("NerveResponsePnsPercent") }
+    };
+    report["limits"] = field.withPrefix(kLimitPrefix);
+    report["feasible"] = reached && field.number("Feasible") > 0.5;
+    report["cues"] = cues;
+    report["timing_ms"] = timing;
+    text = report.dump(2) + "\n";
+  } catch (const std::exception& error) {
+    this->Fail(error.what());
+    return;
+  }
+  if (!mrnav::WriteTextAtomically(this->FileName, text)) {
+    this->Fail("cannot write '" + this->FileName + "'");
+  }
+}
+
+void vtkMRNavReportWriter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << this->FileName << "\n";
+}

@@ -1,0 +1,46 @@
+"""Run by the ParaView GUI (paraview --script=...) for the GUI test: builds the
+plan pipeline of `mrnav plan` on the S-curve phantom, shows the corridor
+(translucent white) and the simulated path (red), makes the gradient waveform
+the active source so the MRNav Plan panel fills, renders, and then writes the
+marker file named by MRNAV_GUI_MARKER (JSON: this process, its display and
+the verdict the panel should show) for the driver to take the picture."""
+
+import json
+import os
+
+from paraview import servermanager
+from paraview import simple
+
+phantom = simple.MRNavVesselPhantom(Shape=2)
+corridor = simple.MRNavCorridorTube(Input=simple.OutputPort(phantom, 1), SphereRadius=0.3)
+simulator = simple.MRNavTrajectorySimulator(Input=simple.OutputPort(corridor, 1), SphereRadius=0.3,
+                                            GravityDirection=[0.0, 1.0, 0.0])
+waveform = simple.MRNavGradientWaveform(Input=simple.OutputPort(simulator, 1))
+waveform.UpdatePipeline()
+
+view = simple.GetActiveViewOrCreate("RenderView")
+for source, rgb, opacity in ((corridor, [1.0, 1.0, 1.0], 0.35), (simulator, [0.85, 0.1, 0.1], 1.0)):
+    display = simple.Show(source, view)
+    display.ColorArrayName = ["POINTS", ""]
+    display.AmbientColor = display.DiffuseColor = rgb
+    display.Opacity = opacity
+simple.GetDisplayProperties(simulator, view).LineWidth = 4.0
+# The simulator plays the run through time; its last step shows the whole path.
+scene = simple.GetAnimationScene()
+scene.UpdateAnimationUsingDataTimeSteps()
+scene.GoToLast()
+view.CameraPosition = [1.0, -1.2, 0.6]
+view.CameraFocalPoint = [0.0, 0.0, 0.0]
+view.CameraViewUp = [0.0, 0.0, 1.0]
+view.ResetCamera()
+simple.SetActiveSource(waveform)
+simple.Render(view)
+
+reached = servermanager.Fetch(simulator).GetFieldData().GetArray("ReachedTarget").GetValue(0)
+feasible = servermanager.Fetch(waveform).GetFieldData().GetArray("Feasible").GetValue(0)
+marker = os.environ.get("MRNAV_GUI_MARKER")
+if marker:
+    with open(marker + ".partial", "w") as f:
+        json.dump({"pid": os.getpid(), "display": os.environ.get("DISPLAY", ""),
+                   "navigable": bool(reached and feasible)}, f)
+    os.replace(marker + ".partial", marker)
