@@ -1,0 +1,157 @@
+"""The scanner-side writers on a simulated plan (helix phantom, paper
+preset): the Pulseq file read back by an independent reader (signature,
+sections, waveform at every breakpoint), the CSV, the safety interlock
+(refusal writes nothing and names each violation; the override is recorded)
+and report.json against the pipeline's own figures."""
+
+import csv
+import json
+import os
+import sys
+
+import mrnav
+from paraview import servermanager
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from pulseq_reader import PulseqFile  # noqa: E402
+
+simple = mrnav.load_plugin()
+mrnav.plugin.quiet_vtk_errors()
+tmp = os.path.join(os.environ.get("MRNAV_TEST_TMP", "/tmp"), "waveform-writers")
+os.makedirs(tmp, exist_ok=True)
+for name in os.listdir(tmp):
+    os.remove(os.path.join(tmp, name))
+failures = []
+
+
+def check(condition, message):
+    if not condition:
+        failures.append(message)
+
+
+def last_error(writer):
+    writer.UpdatePropertyInformation()
+    return writer.GetProperty("LastErrorMessage").GetData()
+
+
+phantom = simple.MRNavVesselPhantom(Shape=1)
+corridor = simple.MRNavCorridorTube(Input=simple.OutputPort(phantom, 1))
+simulator = simple.MRNavTrajectorySimulator(Input=simple.OutputPort(corridor, 1), Preset=0)
+simulator.UpdatePipeline(time=simulator.TimestepValues[-1])
+waveform = simple.MRNavGradientWaveform(Input=simple.OutputPort(simulator, 1))
+waveform.UpdatePipeline()
+table = servermanager.Fetch(waveform)
+times = [table.GetColumnByName("time_s").GetValue(n) for n in range(table.GetNumberOfRows())]
+grads = [[table.GetColumnByName("g%s_mT_per_m" % a).GetValue(n) * 1e-3 for a in "xyz"]
+         for n in range(table.GetNumberOfRows())]
+peak = max(abs(g) for row in grads for g in row) * 1e3
+check(peak > 0.5, "the paper preset should command some gradient (max %.3f mT/m)" % peak)
+
+# Pulseq, within the limits.
+seq_path = os.path.join(tmp, "gradients.seq")
+writer = servermanager.writers.MRNavGradientWaveformWriter(Input=waveform, FileName=seq_path)
+writer.UpdatePipeline()
+check(last_error(writer) == "", "writing the .seq failed: %s" % last_error(writer))
+seq = PulseqFile(seq_path)
+check(seq.version == (1, 4, 1), "version %s, expected 1.4.1" % (seq.version,))
+check(seq.signature_valid(), "the MD5 signature does not match the file")
+for key, value in (("GradientRasterTime", 1e-5), ("BlockDurationRaster", 1e-5),
+                   ("AdcRasterTime", 1e-7), ("RadiofrequencyRasterTime", 1e-6)):
+    check(abs(float(seq.definitions.get(key, "nan")) - value) < 1e-15,
+          "definition %s = %s, expected %g" % (key, seq.definitions.get(key), value))
+check(seq.definitions.get("MRNavSafetyInterlock") == "passed",
+      "interlock recorded as %s" % seq.definitions.get("MRNavSafetyInterlock"))
+check(all(b[2] == 0 and b[6] == 0 for b in seq.blocks), "a gradient-only file has no RF or ADC")
+read_times, read_grads = seq.waveform()
+offset = float(seq.definitions["MRNavTimeOffset"])
+check(abs(read_times[-1] - float(seq.definitions["TotalDuration"])) < 1e-9,
+      "blocks last %.6f s, TotalDuration says %s" % (read_times[-1], seq.definitions["TotalDuration"]))
+# Every breakpoint of the filter's waveform is a breakpoint of the file, at
+# the same amplitude (Hz/m written to 9 digits).
+lookup = {round(t / 1e-5): g for t, g in zip(read_times, read_grads)}
+worst = 0.0
+for t, g in zip(times, grads):
+    key = round((t - offset) / 1e-5)
+    if key not in lookup:
+        failures.append("breakpoint t = %.5f s is missing from the .seq" % t)
+        break
+    worst = max(worst, max(abs(a - b) for a, b in zip(g, lookup[key])))
+check(worst < 1e-9 * max(1.0, peak), "largest amplitude difference %.3g T/m" % worst)
+check(all(abs(g) < 1e-15 for g in read_grads[0] + read_grads[-1]),
+      "the sequence must start and end at zero")
+
+# CSV: the same breakpoints in mT/m.
+csv_path = os.path.join(tmp, "waveform.csv")
+writer = servermanager.writers.MRNavGradientWaveformWriter(Input=waveform, FileName=csv_path)
+writer.UpdatePipeline()
+with open(csv_path) as f:
+    rows = list(csv.DictReader(f))
+check(list(rows[0]) == ["time_s", "gx_mT_per_m", "gy_mT_per_m", "gz_mT_per_m"],
+      "CSV columns %s" % list(rows[0]))
+by_time = {round(float(r["time_s"]) / 1e-5): [float(r["g%s_mT_per_m" % a]) for a in "xyz"]
+           for r in rows}
+csv_worst = max(max(abs(a * 1e3 - b) for a, b in zip(g, by_time[round(t / 1e-5)]))
+                for t, g in zip(times, grads))
+check(csv_worst < 1e-9, "CSV amplitudes differ by %.3g mT/m" % csv_worst)
+
+# The interlock: G_max below the waveform's peak and a slew limit below its
+# ramps. Nothing is written; each violation is named.
+refused = os.path.join(tmp, "refused.seq")
+writer = servermanager.writers.MRNavGradientWaveformWriter(
+    Input=waveform, FileName=refused, MaximumGradient=0.5 * peak, MaximumSlewRate=1.0)
+writer.UpdatePipeline()
+message = last_error(writer)
+check(not os.path.exists(refused), "the interlock let a file be written")
+check(not [n for n in os.listdir(tmp) if n.startswith(".partial")], "a partial file was left")
+check(message.startswith("safety interlock") and "above G_max" in message and
+      "slew reaches" in message, "refusal message: %r" % message)
+writer.OverrideSafetyInterlock = 1
+writer.UpdatePipeline()
+check(os.path.isfile(refused), "the override did not write the file")
+if os.path.isfile(refused):
+    overridden = PulseqFile(refused)
+    check(overridden.definitions.get("MRNavSafetyInterlock") == "overridden",
+          "override recorded as %s" % overridden.definitions.get("MRNavSafetyInterlock"))
+    check("above G_max" in overridden.definitions.get("MRNavSafetyViolations", ""),
+          "violations not recorded: %s" % overridden.definitions.get("MRNavSafetyViolations"))
+    check(overridden.signature_valid(), "the overridden file's signature does not match")
+
+# report.json from the same table.
+report_path = os.path.join(tmp, "report.json")
+writer = servermanager.writers.MRNavReportWriter(
+    Input=waveform, FileName=report_path, InputsJson='{"image": "none", "tp_s": 0.1}',
+    TimingJson='{"total": 12.5}')
+writer.UpdatePipeline()
+check(last_error(writer) == "", "report failed: %s" % last_error(writer))
+with open(report_path) as f:
+    report = json.load(f)
+for key in ("version", "preset", "inputs", "path", "outcome", "gradients", "limits",
+            "feasible", "cues", "timing_ms"):
+    check(key in report, "report.json lacks '%s'" % key)
+field = table.GetFieldData()
+check(report["preset"] == "paper", "preset %s" % report["preset"])
+check(report["inputs"]["image"] == "none" and report["inputs"]["tp_s"] == 0.1 and
+      report["inputs"]["drag"] == "paper", "inputs %s" % report["inputs"])
+check(report["timing_ms"] == {"total": 12.5}, "timing %s" % report["timing_ms"])
+check(abs(report["gradients"]["max_abs_mT_per_m"][1] - field.GetArray("MaxAbsGradient").GetComponent(0, 1)) < 1e-12,
+      "max |Gy| differs from the waveform's field data")
+check(report["feasible"] == bool(field.GetArray("Feasible").GetValue(0)) and
+      report["outcome"]["reached_target"], "verdict %s" % report["feasible"])
+check(report["limits"]["gmax_mT_per_m"] == 40.0 and report["limits"]["pns_mode"] == "normal",
+      "limits %s" % report["limits"])
+check(0.0 < report["path"]["min_corridor_radius_mm"] < report["path"]["min_vessel_radius_mm"],
+      "path %s" % report["path"])
+
+# A table without the columns is refused by name.
+bad = servermanager.writers.MRNavGradientWaveformWriter(
+    Input=simple.OutputPort(waveform, 1), FileName=os.path.join(tmp, "bad.seq"))
+bad.UpdatePipeline()
+check("no 'time_s' column" in last_error(bad), "bad input message: %r" % last_error(bad))
+check(not os.path.exists(os.path.join(tmp, "bad.seq")), "bad input left a file")
+
+if failures:
+    for f in failures:
+        print("FAIL:", f, file=sys.__stderr__)
+    sys.exit(1)
+print("waveform writers: %d breakpoints round-trip (worst %.2g T/m), interlock and report checked"
+      % (len(times), worst), file=sys.__stdout__)
