@@ -42,6 +42,16 @@ def render_centerline_scene(centerline_filter, path, image=None, size=(1200, 900
                         camera_position=camera_position, view_up=view_up)
 
 
+def whole_run_time(source):
+    """The last time step of a time-aware source (the simulator), or None."""
+    proxy = getattr(source, "Proxy", source)
+    times = getattr(proxy, "TimestepValues", None)
+    if times is None:
+        return None
+    times = list(times) if hasattr(times, "__len__") else [times]
+    return times[-1] if times else None
+
+
 def render_scene(lumen, centerline, path, outline=None, size=(1200, 900), tube_radius=None,
                  camera_position=(1.0, -1.2, 0.6), view_up=(0.0, 0.0, 1.0), corridor=None):
     """Lumen surface (translucent, when given), the path as a red tube, and,
@@ -70,6 +80,9 @@ def render_scene(lumen, centerline, path, outline=None, size=(1200, 900), tube_r
     tube = simple.Tube(Input=centerline, Radius=tube_radius, NumberofSides=16)
     solid_color(simple.Show(tube, view), PATH_COLOR)
 
+    end = whole_run_time(centerline)
+    if end is not None:
+        view.ViewTime = end  # the whole path, not the first step of the run
     view.CameraPosition = list(camera_position)
     view.CameraFocalPoint = [0.0, 0.0, 0.0]
     view.CameraViewUp = list(view_up)

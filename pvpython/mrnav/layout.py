@@ -1,0 +1,104 @@
+"""The plan laid out as the paper's figures: the 3D view (vessel, white
+corridor, red path) beside the charts of curvature, flow, the gradients and
+dB/dt per axis. The same layout is saved in the states/ files, shown by the
+GUI and rendered offscreen by pvbatch."""
+
+from paraview import simple
+
+from .scene import CORRIDOR_COLOR, PATH_COLOR, VESSEL_COLOR, solid_color, whole_run_time
+
+AXIS_COLORS = {"x": (0.85, 0.1, 0.1), "y": (0.1, 0.6, 0.2), "z": (0.1, 0.3, 0.85)}
+LABELS = {"curvature_per_mm": "curvature", "flow_ml_per_s": "flow",
+          "gx_mT_per_m": "Gx", "gy_mT_per_m": "Gy", "gz_mT_per_m": "Gz",
+          "dbdt_x_T_per_s": "dB/dt x", "dbdt_y_T_per_s": "dB/dt y", "dbdt_z_T_per_s": "dB/dt z"}
+FONT_SIZE = 11
+
+
+def _axis_of(series_name):
+    if series_name in ("gx_mT_per_m", "gy_mT_per_m", "gz_mT_per_m"):
+        return series_name[1]
+    if series_name.startswith("dbdt_"):
+        return series_name[5]
+    return None
+
+
+def _chart(layout, cell, source, port, x_array, series, title, x_title, y_title):
+    view = simple.CreateView("XYChartView")
+    layout.AssignView(cell, view)
+    view.ChartTitle = title
+    view.BottomAxisTitle = x_title
+    view.LeftAxisTitle = y_title
+    view.ShowLegend = 1
+    for prefix in ("ChartTitle", "LeftAxisTitle", "BottomAxisTitle", "LeftAxisLabel",
+                   "BottomAxisLabel", "Legend"):
+        setattr(view, prefix + "FontSize", FONT_SIZE + (3 if prefix == "ChartTitle" else 0))
+    display = simple.Show(simple.OutputPort(source, port), view)
+    display.UseIndexForXAxis = 0
+    display.XArrayName = x_array
+    display.SeriesVisibility = list(series)
+    colors, labels, thickness = [], [], []
+    for name in series:
+        axis = _axis_of(name)
+        if axis:
+            colors += [name] + [str(c) for c in AXIS_COLORS[axis]]
+        labels += [name, LABELS.get(name, name)]
+        thickness += [name, "2"]
+    if colors:
+        display.SeriesColor = colors
+    display.SeriesLabel = labels
+    display.SeriesLineThickness = thickness
+    return view
+
+
+def build_plan_layout(name, lumen, corridor, simulator, waveform, outline=None,
+                      camera_position=(1.0, -1.2, 0.6), view_up=(0.0, 0.0, 1.0)):
+    """A layout named `name`: the 3D view on the left half, four charts on
+    the right. Returns (layout, render view)."""
+    layout = simple.CreateLayout(name)
+    view = simple.CreateView("RenderView")
+    layout.AssignView(0, view)
+    view.OrientationAxesVisibility = 1
+    view.Background = [0.82, 0.84, 0.88]
+    try:
+        view.UseColorPaletteForBackground = 0
+    except AttributeError:
+        pass
+    if outline is not None:
+        solid_color(simple.Show(simple.Outline(Input=outline), view), [0.3, 0.3, 0.3])
+    if lumen is not None:
+        solid_color(simple.Show(lumen, view), VESSEL_COLOR, opacity=0.25)
+    solid_color(simple.Show(simple.OutputPort(corridor, 0), view), CORRIDOR_COLOR, opacity=0.35)
+    bounds = simulator.GetDataInformation().GetBounds()
+    extent = max(bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4])
+    tube = simple.Tube(registrationName="Path tube", Input=simulator,
+                       Radius=max(0.2, extent / 120.0), NumberofSides=16)
+    solid_color(simple.Show(tube, view), PATH_COLOR)
+    view.CameraPosition = list(camera_position)
+    view.CameraFocalPoint = [0.0, 0.0, 0.0]
+    view.CameraViewUp = list(view_up)
+    view.ResetCamera()
+
+    # Cell 0 is split into the 3D view (1) and the charts (2); the charts
+    # into two rows of two.
+    layout.SplitHorizontal(0, 0.5)
+    layout.SplitVertical(2, 0.5)
+    layout.SplitHorizontal(5, 0.5)
+    layout.SplitHorizontal(6, 0.5)
+    _chart(layout, 11, simulator, 1, "abscissa_mm", ["curvature_per_mm"],
+           "Curvature along the path", "path distance (mm)", "curvature (1/mm)")
+    _chart(layout, 12, simulator, 1, "time_s", ["flow_ml_per_s"],
+           "Blood flow", "time (s)", "flow (ml/s)")
+    _chart(layout, 13, simulator, 1, "time_s", ["gx_mT_per_m", "gy_mT_per_m", "gz_mT_per_m"],
+           "Gradient commands", "time (s)", "gradient (mT/m)")
+    _chart(layout, 14, waveform, 0, "time_s",
+           ["dbdt_x_T_per_s", "dbdt_y_T_per_s", "dbdt_z_T_per_s"],
+           "dB/dt at 0.5 m per axis", "time (s)", "dB/dt (T/s)")
+
+    end = whole_run_time(simulator)
+    if end is not None:
+        scene = simple.GetAnimationScene()
+        scene.UpdateAnimationUsingDataTimeSteps()
+        scene.AnimationTime = end
+    simple.SetActiveView(view)
+    simple.SetActiveSource(waveform)
+    return layout, view
