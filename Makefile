@@ -4,7 +4,7 @@ BUILD_DIR ?= build
 JOBS ?= 2
 BUILD_TYPE ?= Release
 
-.PHONY: all deps configure build demo test test-core bench format clean
+.PHONY: all deps configure build demo test test-core bench baselines states format clean
 
 all: build
 
@@ -22,6 +22,15 @@ demo: build
 
 test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j$(JOBS)
+
+# After an intended change of the pictures: rewrite tests/baselines/*.png
+# from this machine's renders (then look at each one before committing).
+baselines: build
+	MRNAV_UPDATE_BASELINES=1 ctest --test-dir $(BUILD_DIR) --output-on-failure -L 'render|states'
+
+# Rewrite states/*.pvsm (plan-aorta needs ../shared/data).
+states: build
+	./mrnav exec --render states/make_states.py
 
 # The VTK-free core alone: no ParaView needed.
 test-core: deps

@@ -1,6 +1,52 @@
-"""Line charts of tables rendered offscreen with ParaView's XY chart view."""
+"""Line charts of tables with ParaView's XY chart view, styled once for the
+GUI layouts and the offscreen pictures alike: axis titles with units, one
+colour per gradient axis (x red, y green, z blue), short legend labels."""
 
 from paraview import simple
+
+AXIS_COLORS = {"x": (0.85, 0.1, 0.1), "y": (0.1, 0.6, 0.2), "z": (0.1, 0.3, 0.85)}
+LABELS = {"curvature_per_mm": "curvature", "flow_ml_per_s": "flow",
+          "gx_mT_per_m": "Gx", "gy_mT_per_m": "Gy", "gz_mT_per_m": "Gz",
+          "dbdt_x_T_per_s": "dB/dt x", "dbdt_y_T_per_s": "dB/dt y", "dbdt_z_T_per_s": "dB/dt z"}
+
+
+def _axis_of(series_name):
+    if series_name in ("gx_mT_per_m", "gy_mT_per_m", "gz_mT_per_m"):
+        return series_name[1]
+    if series_name.startswith("dbdt_"):
+        return series_name[5]
+    return None
+
+
+def style_chart(view, title, x_title, y_title, font_size=None):
+    view.ChartTitle = title
+    view.BottomAxisTitle = x_title
+    view.LeftAxisTitle = y_title
+    view.ShowLegend = 1
+    if font_size:
+        for prefix in ("ChartTitle", "LeftAxisTitle", "BottomAxisTitle", "LeftAxisLabel",
+                       "BottomAxisLabel", "Legend"):
+            setattr(view, prefix + "FontSize", font_size + (3 if prefix == "ChartTitle" else 0))
+
+
+def show_series(view, source, port, x_array, series):
+    """`series` (column names) of output `port` against `x_array`."""
+    display = simple.Show(simple.OutputPort(source, port), view)
+    display.UseIndexForXAxis = 0
+    display.XArrayName = x_array
+    display.SeriesVisibility = list(series)
+    colors, labels, thickness = [], [], []
+    for name in series:
+        axis = _axis_of(name)
+        if axis:
+            colors += [name] + [str(c) for c in AXIS_COLORS[axis]]
+        labels += [name, LABELS.get(name, name)]
+        thickness += [name, "2"]
+    if colors:
+        display.SeriesColor = colors
+    display.SeriesLabel = labels
+    display.SeriesLineThickness = thickness
+    return display
 
 
 def save_line_chart(table_source, path, x_array, series, title, x_title, y_title,
@@ -8,14 +54,8 @@ def save_line_chart(table_source, path, x_array, series, title, x_title, y_title
     """One chart: `series` (column names) against `x_array`, axis titles with units."""
     view = simple.CreateView("XYChartView")
     view.ViewSize = list(size)
-    view.ChartTitle = title
-    view.BottomAxisTitle = x_title
-    view.LeftAxisTitle = y_title
-    view.ShowLegend = 1
-    display = simple.Show(simple.OutputPort(table_source, port), view)
-    display.UseIndexForXAxis = 0
-    display.XArrayName = x_array
-    display.SeriesVisibility = list(series)
+    style_chart(view, title, x_title, y_title)
+    show_series(view, table_source, port, x_array, series)
     simple.Render(view)
     simple.SaveScreenshot(path, view, ImageResolution=list(size))
     simple.Delete(view)
@@ -27,10 +67,7 @@ def save_comparison_chart(curves, path, title, x_title, y_title, size=(1000, 600
     rgb, label), e.g. the same gradient axis for Tp = 100 ms and 200 ms."""
     view = simple.CreateView("XYChartView")
     view.ViewSize = list(size)
-    view.ChartTitle = title
-    view.BottomAxisTitle = x_title
-    view.LeftAxisTitle = y_title
-    view.ShowLegend = 1
+    style_chart(view, title, x_title, y_title)
     for source, port, x_array, y_array, rgb, label in curves:
         display = simple.Show(simple.OutputPort(source, port), view)
         display.UseIndexForXAxis = 0

@@ -124,5 +124,12 @@ def main(argv):
         # pvbatch routes sys.stderr through VTK's output window, which is quiet here.
         print("mrnav: %s" % error, file=sys.__stderr__, flush=True)
         return 2
+    except Exception:  # a defect, not bad input: say where, on the real stderr
+        import traceback
+
+        print("mrnav: internal error (please report):", file=sys.__stderr__)
+        traceback.print_exc(file=sys.__stderr__)
+        sys.__stderr__.flush()
+        return 1
     parser.print_help()
     return 2

@@ -5,48 +5,17 @@ GUI and rendered offscreen by pvbatch."""
 
 from paraview import simple
 
+from .charts import show_series, style_chart
 from .scene import CORRIDOR_COLOR, PATH_COLOR, VESSEL_COLOR, solid_color, whole_run_time
 
-AXIS_COLORS = {"x": (0.85, 0.1, 0.1), "y": (0.1, 0.6, 0.2), "z": (0.1, 0.3, 0.85)}
-LABELS = {"curvature_per_mm": "curvature", "flow_ml_per_s": "flow",
-          "gx_mT_per_m": "Gx", "gy_mT_per_m": "Gy", "gz_mT_per_m": "Gz",
-          "dbdt_x_T_per_s": "dB/dt x", "dbdt_y_T_per_s": "dB/dt y", "dbdt_z_T_per_s": "dB/dt z"}
 FONT_SIZE = 11
-
-
-def _axis_of(series_name):
-    if series_name in ("gx_mT_per_m", "gy_mT_per_m", "gz_mT_per_m"):
-        return series_name[1]
-    if series_name.startswith("dbdt_"):
-        return series_name[5]
-    return None
 
 
 def _chart(layout, cell, source, port, x_array, series, title, x_title, y_title):
     view = simple.CreateView("XYChartView")
     layout.AssignView(cell, view)
-    view.ChartTitle = title
-    view.BottomAxisTitle = x_title
-    view.LeftAxisTitle = y_title
-    view.ShowLegend = 1
-    for prefix in ("ChartTitle", "LeftAxisTitle", "BottomAxisTitle", "LeftAxisLabel",
-                   "BottomAxisLabel", "Legend"):
-        setattr(view, prefix + "FontSize", FONT_SIZE + (3 if prefix == "ChartTitle" else 0))
-    display = simple.Show(simple.OutputPort(source, port), view)
-    display.UseIndexForXAxis = 0
-    display.XArrayName = x_array
-    display.SeriesVisibility = list(series)
-    colors, labels, thickness = [], [], []
-    for name in series:
-        axis = _axis_of(name)
-        if axis:
-            colors += [name] + [str(c) for c in AXIS_COLORS[axis]]
-        labels += [name, LABELS.get(name, name)]
-        thickness += [name, "2"]
-    if colors:
-        display.SeriesColor = colors
-    display.SeriesLabel = labels
-    display.SeriesLineThickness = thickness
+    style_chart(view, title, x_title, y_title, font_size=FONT_SIZE)
+    show_series(view, source, port, x_array, series)
     return view
 
 
@@ -67,7 +36,7 @@ def build_plan_layout(name, lumen, corridor, simulator, waveform, outline=None,
         solid_color(simple.Show(simple.Outline(Input=outline), view), [0.3, 0.3, 0.3])
     if lumen is not None:
         solid_color(simple.Show(lumen, view), VESSEL_COLOR, opacity=0.25)
-    solid_color(simple.Show(simple.OutputPort(corridor, 0), view), CORRIDOR_COLOR, opacity=0.35)
+    solid_color(simple.Show(simple.OutputPort(corridor, 0), view), CORRIDOR_COLOR, opacity=0.35, ambient=0.4)
     bounds = simulator.GetDataInformation().GetBounds()
     extent = max(bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4])
     tube = simple.Tube(registrationName="Path tube", Input=simulator,

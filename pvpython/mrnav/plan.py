@@ -11,7 +11,7 @@ from .centerline import extract_centerline, open_image, parse_point
 from .charts import save_line_chart
 from .files import write_polydata, write_report, write_waveform
 from .plugin import MRNavError, load_plugin, quiet_vtk_errors, say
-from .scene import render_scene
+from .scene import render_scene, render_steps
 
 PRESETS = {"paper": 0, "physical": 1}
 FLOWS = {"constant": 0, "normal": 1, "high": 2}
@@ -209,6 +209,7 @@ def run_plan(args, phantom=None):
                         "dB/dt at 0.5 m per axis", "time (s)", "dB/dt (T/s)")
         render_scene(lumen, simulator, os.path.join(scratch, "scene.png"), outline=image,
                      corridor=corridor)
+        render_steps(lumen, simulator, os.path.join(scratch, "steps.png"), corridor=corridor)
         timing["total"] = 1000.0 * (time.time() - started)
         extra_inputs = {"image": args.image, "centerline": args.centerline,
                         "source_mm": args.source, "target_mm": args.target,

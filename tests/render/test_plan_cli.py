@@ -1,8 +1,10 @@
-"""`mrnav plan` on a phantom centerline file: every file of CLI.md (but the
-Pulseq file, which comes with the writers), report.json in its schema, the
-timeseries columns, and refusal of bad input without output."""
+"""`mrnav plan` on a phantom centerline file: every file of CLI.md,
+report.json in its schema, the timeseries columns, the whole run in
+trajectory.vtp (the simulator is time-aware), a signed Pulseq file, the
+pictures against their baselines, and refusal of bad input without output."""
 
 import csv
+import hashlib
 import json
 import os
 import shutil
@@ -11,6 +13,9 @@ import sys
 import mrnav
 from mrnav.cli import main
 from mrnav.files import write_polydata
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "baselines"))
+from compare import compare_to_baseline  # noqa: E402
 
 simple = mrnav.load_plugin()
 tmp = os.environ.get("MRNAV_TEST_TMP", "/tmp")
@@ -26,7 +31,7 @@ status = main(["plan", "--centerline", centerline, "--preset", "paper", "--out",
 if status != 0:
     failures.append("plan on the straight phantom failed with status %s" % status)
 expected = ["report.json", "centerline.vtp", "corridor.vtp", "trajectory.vtp", "timeseries.csv",
-            "waveform.csv", "scene.png", "curvature.png", "flow.png", "gradients.png", "dbdt.png"]
+            "waveform.csv", "gradients.seq", "scene.png", "curvature.png", "flow.png", "gradients.png", "dbdt.png"]
 for name in expected:
     if not os.path.isfile(os.path.join(out, name)):
         failures.append("plan did not write %s" % name)
@@ -65,6 +70,21 @@ if not failures:
                    "gz_mT_per_m", "dbdt_x_T_per_s", "dbdt_y_T_per_s", "dbdt_z_T_per_s"):
         if column not in header:
             failures.append("timeseries.csv has no %s column" % column)
+    with open(os.path.join(out, "gradients.seq"), "rb") as f:
+        seq = f.read()
+    signed, _, signature = seq.partition(b"\n[SIGNATURE]")
+    if b"Hash " + hashlib.md5(signed).hexdigest().encode() not in signature:
+        failures.append("gradients.seq: the MD5 signature does not match")
+    trajectory = simple.XMLPolyDataReader(FileName=[os.path.join(out, "trajectory.vtp")])
+    trajectory.UpdatePipeline()
+    last_time = trajectory.PointData["Time"].GetRange()[1]
+    if abs(last_time - report["outcome"]["transit_time_s"]) > 0.05:
+        failures.append("trajectory.vtp ends at t = %.2f s, the run at %.2f s"
+                        % (last_time, report["outcome"]["transit_time_s"]))
+    for name in ("scene.png", "curvature.png", "flow.png", "gradients.png", "dbdt.png"):
+        problem = compare_to_baseline(os.path.join(out, name), "plan-straight-" + name)
+        if problem:
+            failures.append(problem)
     if any(name.startswith(".partial") for name in os.listdir(out)):
         failures.append("a scratch folder was left behind")
 
