@@ -1,5 +1,10 @@
 """The demo renders offscreen: the picture shows the red centerline inside the
-translucent lumen, not a blank or error window."""
+translucent lumen, not a blank or error window. The demo's plan (the
+S-curve, as `make demo` runs it) writes every file of CLI.md, the Pulseq
+file and the nine-step picture among them, and finds that the sphere leaves
+the corridor in the second bend."""
+
+import json
 
 import os
 import sys
@@ -34,6 +39,23 @@ if background < 0.5 * total:
     failures.append("the background is not the white of the scene")
 if vessel < 0.01 * total:
     failures.append("the translucent lumen surface is missing from the picture")
+
+plan_out = os.path.join(os.environ.get("MRNAV_TEST_TMP", "/tmp"), "demo-plan")
+run_demo(plan_out)
+for name in ("report.json", "centerline.vtp", "corridor.vtp", "trajectory.vtp", "timeseries.csv",
+             "waveform.csv", "gradients.seq", "scene.png", "steps.png", "curvature.png",
+             "flow.png", "gradients.png", "dbdt.png"):
+    if not os.path.isfile(os.path.join(plan_out, name)):
+        failures.append("the demo plan did not write %s" % name)
+with open(os.path.join(plan_out, "report.json")) as f:
+    report = json.load(f)
+corridor_errors = [c for c in report["cues"] if c["kind"] == "corridor" and c["severity"] == "error"]
+if report["feasible"] or not corridor_errors:
+    failures.append("the S-curve should not be navigable (the sphere leaves the corridor): %s"
+                    % report["cues"])
+elif not 25.0 < corridor_errors[0]["from_mm"] < corridor_errors[0]["to_mm"] <= report["path"]["length_mm"] + 1:
+    failures.append("corridor exit at %s-%s mm, expected in the second bend"
+                    % (corridor_errors[0]["from_mm"], corridor_errors[0]["to_mm"]))
 
 for failure in failures:
     print("FAIL:", failure)
