@@ -64,6 +64,9 @@ def _parser():
                              help="model preset (default: the paper's)")
         elif name == "gui":
             sub.add_argument("--state", metavar="FILE.pvsm", help="state file to load")
+            sub.add_argument("--data", metavar="DIR",
+                             help="look the state's data files up under DIR "
+                                  "(e.g. ../shared/data/vmtk for states/plan-aorta.pvsm)")
         else:
             sub.add_argument("options", nargs=argparse.REMAINDER, help=argparse.SUPPRESS)
     return parser
