@@ -15,7 +15,6 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdList.h"
-#include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
@@ -111,7 +110,8 @@ std::shared_ptr<const vtkMRNavTrajectorySimulator::Run> vtkMRNavTrajectorySimula
   vtkTable* flowTable)
 {
   vtkMTimeType madeFrom = this->GetMTime();
-  for (vtkDataObject* data : { static_cast<vtkDataObject*>(input), static_cast<vtkDataObject*>(flowTable) }) {
+  for (vtkDataObject* data :
+       { static_cast<vtkDataObject*>(input), static_cast<vtkDataObject*>(flowTable) }) {
     if (data) {
       madeFrom = std::max(madeFrom, data->GetMTime());
     }
@@ -131,8 +131,8 @@ std::shared_ptr<const vtkMRNavTrajectorySimulator::Run> vtkMRNavTrajectorySimula
   }
   vtkDataArray* radius = input->GetPointData()->GetArray(this->RadiusArrayName.c_str());
   if (!radius) {
-    run->error = "the centerline has no '" + this->RadiusArrayName +
-                 "' point array (the lumen radius in mm)";
+    run->error =
+      "the centerline has no '" + this->RadiusArrayName + "' point array (the lumen radius in mm)";
     return run;
   }
   vtkNew<vtkIdList> ids;
@@ -156,8 +156,8 @@ std::shared_ptr<const vtkMRNavTrajectorySimulator::Run> vtkMRNavTrajectorySimula
     const mrnav::PathInterpolant path(points_m, radius_m);
 
     mrnav::ModelParameters& parameters = run->parameters;
-    parameters = mrnav::makeModelParameters(
-      this->Preset == PAPER ? mrnav::Preset::Paper : mrnav::Preset::Physical);
+    parameters = mrnav::makeModelParameters(this->Preset == PAPER ? mrnav::Preset::Paper
+                                                                  : mrnav::Preset::Physical);
     parameters.sphere.radius_m = this->SphereRadius / kMillimetresPerMetre;
     parameters.sphere.magnetisation_A_per_m = this->Magnetisation;
     parameters.sphere.density_kg_per_m3 = this->SphereDensity;
@@ -258,9 +258,10 @@ std::shared_ptr<const vtkMRNavTrajectorySimulator::Run> vtkMRNavTrajectorySimula
     for (int n = 0; n <= steps; ++n) {
       const double s = length * n / steps;
       const mrnav::CurveDerivatives d = path.derivatives(s);
-      run->maxPathCurvature_per_mm = std::max(run->maxPathCurvature_per_mm,
-                                              mrnav::curvature(d.first, d.second) / kMillimetresPerMetre);
-      run->minVesselRadius_mm = std::min(run->minVesselRadius_mm, path.radius_m(s) * kMillimetresPerMetre);
+      run->maxPathCurvature_per_mm = std::max(
+        run->maxPathCurvature_per_mm, mrnav::curvature(d.first, d.second) / kMillimetresPerMetre);
+      run->minVesselRadius_mm =
+        std::min(run->minVesselRadius_mm, path.radius_m(s) * kMillimetresPerMetre);
       run->minCorridorRadius_mm =
         std::min(run->minCorridorRadius_mm, simulator.corridorRadius_m(s) * kMillimetresPerMetre);
     }
@@ -295,9 +296,8 @@ int vtkMRNavTrajectorySimulator::RequestInformation(vtkInformation*,
     for (const mrnav::NavigationSample& sample : samples) {
       times.push_back(sample.time_s);
     }
-    outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(),
-                 times.data(),
-                 static_cast<int>(times.size()));
+    outInfo->Set(
+      vtkStreamingDemandDrivenPipeline::TIME_STEPS(), times.data(), static_cast<int>(times.size()));
     const double range[2] = { times.front(), times.back() };
     outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
   }
@@ -391,15 +391,17 @@ int vtkMRNavTrajectorySimulator::RequestData(vtkInformation*,
     mrnav::AddFieldValue(field, "RmsDeviation", summary.rmsDeviation_m * kMillimetresPerMetre);
     mrnav::AddFieldValue(field, "CorridorViolations", summary.corridorViolations);
     mrnav::AddFieldValue(field,
-                  "FirstViolationTime",
-                  summary.firstViolationTime_s ? *summary.firstViolationTime_s : std::nan(""));
+                         "FirstViolationTime",
+                         summary.firstViolationTime_s ? *summary.firstViolationTime_s
+                                                      : std::nan(""));
     mrnav::AddFieldValue(field,
-                  "FirstViolationAbscissa",
-                  summary.firstViolationAbscissa_m
-                    ? *summary.firstViolationAbscissa_m * kMillimetresPerMetre
-                    : std::nan(""));
+                         "FirstViolationAbscissa",
+                         summary.firstViolationAbscissa_m
+                           ? *summary.firstViolationAbscissa_m * kMillimetresPerMetre
+                           : std::nan(""));
     mrnav::AddFieldValue(field, "WallContacts", summary.wallContacts);
-    mrnav::AddFieldValue(field, "MaxGradientNorm", summary.maxGradientNorm_T_per_m * kMilliteslaPerTesla);
+    mrnav::AddFieldValue(
+      field, "MaxGradientNorm", summary.maxGradientNorm_T_per_m * kMilliteslaPerTesla);
     mrnav::AddFieldValue(field, "SaturationFraction", summary.saturationFraction);
     mrnav::AddFieldValue(field, "SimulatedTime", summary.simulatedTime_s);
     mrnav::AddFieldValue(field, "PathLength", summary.pathLength_m * kMillimetresPerMetre);
@@ -416,7 +418,6 @@ int vtkMRNavTrajectorySimulator::RequestData(vtkInformation*,
     preset->SetName("Preset");
     preset->InsertNextValue(mrnav::presetName(parameters.preset));
     field->AddArray(preset);
-
 
     mrnav::AddFieldValue(field, "MaxPathCurvature", run->maxPathCurvature_per_mm);
     mrnav::AddFieldValue(field, "MinVesselRadius", run->minVesselRadius_mm);
@@ -481,8 +482,9 @@ int vtkMRNavTrajectorySimulator::RequestData(vtkInformation*,
   return 1;
 }
 
-void vtkMRNavTrajectorySimulator::AddParameterRecords(vtkFieldData* field,
-                                                      const mrnav::ModelParameters& parameters) const
+void vtkMRNavTrajectorySimulator::AddParameterRecords(
+  vtkFieldData* field,
+  const mrnav::ModelParameters& parameters) const
 {
   using mrnav::ParameterName;
   const char* flows[] = { "constant", "normal", "high", "table" };
@@ -496,13 +498,15 @@ void vtkMRNavTrajectorySimulator::AddParameterRecords(vtkFieldData* field,
   mrnav::AddFieldString(field, ParameterName("flow"), flows[this->FlowProfile]);
   mrnav::AddFieldValue(field, ParameterName("flow_rate_ml_per_s"), this->FlowRate);
   mrnav::AddFieldValue(field, ParameterName("heart_rate_bpm"), heartRate);
-  mrnav::AddFieldString(
-    field, ParameterName("flow_direction"), this->FlowWithTravel ? "with travel" : "against travel");
+  mrnav::AddFieldString(field,
+                        ParameterName("flow_direction"),
+                        this->FlowWithTravel ? "with travel" : "against travel");
   mrnav::AddFieldString(field, ParameterName("radial_profile"), profiles[this->RadialProfile]);
   mrnav::AddFieldValue(field, ParameterName("tp_s"), parameters.timing.samplePeriod_s);
   mrnav::AddFieldValue(
     field, ParameterName("update_period_s"), parameters.timing.gradientUpdatePeriod_s);
-  mrnav::AddFieldValue(field, ParameterName("integration_step_s"), parameters.timing.integrationStep_s);
+  mrnav::AddFieldValue(
+    field, ParameterName("integration_step_s"), parameters.timing.integrationStep_s);
   mrnav::AddFieldValue(field, ParameterName("sphere_radius_mm"), this->SphereRadius);
   mrnav::AddFieldValue(
     field, ParameterName("magnetisation_A_per_m"), parameters.sphere.magnetisation_A_per_m);

@@ -33,7 +33,8 @@ std::string Md5Hex(const std::string& text)
 {
   vtksysMD5* md5 = vtksysMD5_New();
   vtksysMD5_Initialize(md5);
-  vtksysMD5_Append(md5, reinterpret_cast<const unsigned char*>(text.data()), static_cast<int>(text.size()));
+  vtksysMD5_Append(
+    md5, reinterpret_cast<const unsigned char*>(text.data()), static_cast<int>(text.size()));
   char hex[33];
   vtksysMD5_FinalizeHex(md5, hex);
   vtksysMD5_Delete(md5);
@@ -106,8 +107,7 @@ void vtkMRNavGradientWaveformWriter::WriteData()
                                           columns[2]->GetTuple1(n) / kMilli,
                                           columns[3]->GetTuple1(n) / kMilli);
     }
-    const mrnav::GradientWaveform played =
-      mrnav::withZeroEnds(given, limits, this->RasterTime);
+    const mrnav::GradientWaveform played = mrnav::withZeroEnds(given, limits, this->RasterTime);
 
     // The interlock. A hair of tolerance: ramps made at exactly the slew
     // limit must pass.
@@ -117,21 +117,22 @@ void vtkMRNavGradientWaveformWriter::WriteData()
     for (int a = 0; a < 3; ++a) {
       const double g = hardware.maxAbsGradient_T_per_m[a] * kMilli;
       if (g > this->MaximumGradient * (1 + 1e-9)) {
-        this->Violations.push_back(
-          Format("|G| reaches %.2f mT/m on ", g, 0) + axes[a] +
-          Format(", above G_max %.2f mT/m", this->MaximumGradient, 0));
+        this->Violations.push_back(Format("|G| reaches %.2f mT/m on ", g, 0) + axes[a] +
+                                   Format(", above G_max %.2f mT/m", this->MaximumGradient, 0));
       }
       const double slew = hardware.maxAbsSlewRate_T_per_m_per_s[a];
       if (slew > this->MaximumSlewRate * (1 + 1e-6)) {
-        this->Violations.push_back(Format("slew reaches %.1f T/m/s on ", slew, 0) + axes[a] +
-                                   Format(", above the limit %.1f T/m/s", this->MaximumSlewRate, 0));
+        this->Violations.push_back(
+          Format("slew reaches %.1f T/m/s on ", slew, 0) + axes[a] +
+          Format(", above the limit %.1f T/m/s", this->MaximumSlewRate, 0));
       }
     }
     if (pns.percentOfLimitTotal > 100.0 * (1 + 1e-9)) {
-      this->Violations.push_back(
-        Format("PNS reaches %.0f %% of the limit at t = %.3f s", pns.percentOfLimitTotal, pns.worstTime_s) +
-        (this->PnsMode == 0 ? " (normal mode, IEC hyperbolic law)"
-                            : " (first-level mode, IEC hyperbolic law)"));
+      this->Violations.push_back(Format("PNS reaches %.0f %% of the limit at t = %.3f s",
+                                        pns.percentOfLimitTotal,
+                                        pns.worstTime_s) +
+                                 (this->PnsMode == 0 ? " (normal mode, IEC hyperbolic law)"
+                                                     : " (first-level mode, IEC hyperbolic law)"));
     }
     if (!this->Violations.empty() && !this->OverrideSafetyInterlock) {
       std::string message = "safety interlock: nothing written to '" + this->FileName + "':";
@@ -151,11 +152,14 @@ void vtkMRNavGradientWaveformWriter::WriteData()
       options.gradientRaster_s = this->RasterTime;
       options.blockDurationRaster_s = this->RasterTime;
       options.createdBy = "MRNav " MRNAV_VERSION;
-      options.definitions.emplace_back("MRNavGMax_mT_per_m", Format("%.9g", this->MaximumGradient, 0));
+      options.definitions.emplace_back("MRNavGMax_mT_per_m",
+                                       Format("%.9g", this->MaximumGradient, 0));
       options.definitions.emplace_back("MRNavSlewLimit_T_per_m_per_s",
                                        Format("%.9g", this->MaximumSlewRate, 0));
-      options.definitions.emplace_back("MRNavPnsMode", this->PnsMode == 0 ? "normal" : "first-level");
-      options.definitions.emplace_back("MRNavPnsPercent", Format("%.4g", pns.percentOfLimitTotal, 0));
+      options.definitions.emplace_back("MRNavPnsMode",
+                                       this->PnsMode == 0 ? "normal" : "first-level");
+      options.definitions.emplace_back("MRNavPnsPercent",
+                                       Format("%.4g", pns.percentOfLimitTotal, 0));
       options.definitions.emplace_back("MRNavTimeOffset", Format("%.9g", played.time_s.front(), 0));
       if (this->Violations.empty()) {
         options.definitions.emplace_back("MRNavSafetyInterlock", "passed");

@@ -30,10 +30,7 @@ const std::string kLimitPrefix = "Limit.";
 class FieldReader
 {
 public:
-  explicit FieldReader(vtkFieldData* field)
-    : field_(field)
-  {
-  }
+  explicit FieldReader(vtkFieldData* field) : field_(field) {}
 
   vtkAbstractArray* array(const std::string& name) const
   {
@@ -196,15 +193,14 @@ void vtkMRNavReportWriter::WriteData()
       { "saturation_fraction", field.number("SaturationFraction") },
       { "termination", field.text("Termination", 0) }
     };
-    report["gradients"] = {
-      { "max_abs_mT_per_m", field.vector("MaxAbsGradient") },
-      { "max_norm_mT_per_m", field.number("MaxGradientNorm") },
-      { "max_slew_T_per_m_per_s", field.vector("MaxSlewRate") },
-      { "max_dbdt_T_per_s", field.vector("MaxDbdt") },
-      { "pns_max_percent", field.number("PnsPercentTotal") },
-      { "pns_percent_per_axis", field.vector("PnsPercent") },
-      { "pns_nerve_response_percent", field.number("NerveResponsePnsPercent") }
-    };
+    report["gradients"] = { { "max_abs_mT_per_m", field.vector("MaxAbsGradient") },
+                            { "max_norm_mT_per_m", field.number("MaxGradientNorm") },
+                            { "max_slew_T_per_m_per_s", field.vector("MaxSlewRate") },
+                            { "max_dbdt_T_per_s", field.vector("MaxDbdt") },
+                            { "pns_max_percent", field.number("PnsPercentTotal") },
+                            { "pns_percent_per_axis", field.vector("PnsPercent") },
+                            { "pns_nerve_response_percent",
+                              field.number("NerveResponsePnsPercent") } };
     report["limits"] = field.withPrefix(kLimitPrefix);
     report["feasible"] = reached && field.number("Feasible") > 0.5;
     report["cues"] = cues;

@@ -62,8 +62,8 @@ GradientWaveform withZeroEnds(const GradientWaveform& waveform,
     throw std::invalid_argument("withZeroEnds: the slew rate and the raster must be positive");
   }
   const auto rampTime = [&](const Eigen::Vector3d& g) {
-    const double ramp =
-      std::max(g.cwiseAbs().maxCoeff() / limits.maxSlewRate_T_per_m_per_s, pnsSafeRampTime_s(g, limits));
+    const double ramp = std::max(g.cwiseAbs().maxCoeff() / limits.maxSlewRate_T_per_m_per_s,
+                                 pnsSafeRampTime_s(g, limits));
     return std::max(1.0, std::ceil(ramp / raster_s - 1e-9)) * raster_s;
   };
   GradientWaveform closed;
@@ -101,8 +101,7 @@ std::string formatPulseq(const GradientWaveform& waveform, const PulseqOptions& 
   for (std::size_t k = 0; k < pieces; ++k) {
     const double duration = waveform.time_s[k + 1] - waveform.time_s[k];
     const long long units = rasterUnits(duration, raster, "a waveform piece of");
-    const long long blockUnits =
-      rasterUnits(duration, options.blockDurationRaster_s, "a block of");
+    const long long blockUnits = rasterUnits(duration, options.blockDurationRaster_s, "a block of");
     int ids[3] = { 0, 0, 0 };
     for (int axis = 0; axis < 3; ++axis) {
       const double from = waveform.gradient_T_per_m[k][axis] * kPulseqGamma_Hz_per_T;

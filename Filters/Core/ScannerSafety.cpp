@@ -353,18 +353,22 @@ GradientWaveform commandWaveform(const std::vector<double>& commandTime_s,
   return rampedCommands(
     commandTime_s,
     command_T_per_m,
-    [=](const Eigen::Vector3d& step) { return step.cwiseAbs().maxCoeff() / maxSlewRate_T_per_m_per_s; },
+    [=](const Eigen::Vector3d& step) {
+      return step.cwiseAbs().maxCoeff() / maxSlewRate_T_per_m_per_s;
+    },
     endTime_s,
     initial_T_per_m);
 }
 
-double pnsSafeRampTime_s(const Eigen::Vector3d& step_T_per_m, const ScannerLimits& limits, double share)
+double pnsSafeRampTime_s(const Eigen::Vector3d& step_T_per_m,
+                         const ScannerLimits& limits,
+                         double share)
 {
   requirePositive(share, "share");
   requirePositive(limits.pnsRheobase_T_per_s, "pnsRheobase_T_per_s");
   const double allowed = share * pnsModeFraction(limits.pnsMode) * limits.pnsRheobase_T_per_s;
-  return std::max(0.0,
-                  step_T_per_m.norm() * limits.dbdtEvaluationRadius_m / allowed - limits.pnsChronaxie_s);
+  return std::max(
+    0.0, step_T_per_m.norm() * limits.dbdtEvaluationRadius_m / allowed - limits.pnsChronaxie_s);
 }
 
 GradientWaveform pnsSafeCommandWaveform(const std::vector<double>& commandTime_s,

@@ -138,10 +138,11 @@ double pnsSafeRampTime_s(const Eigen::Vector3d& step_T_per_m,
 /// As commandWaveform, but each ramp also lasts at least
 /// pnsSafeRampTime_s: large steps are ramped below the slew limit so that
 /// they do not stimulate nerves (small ones still ramp at the slew limit).
-GradientWaveform pnsSafeCommandWaveform(const std::vector<double>& commandTime_s,
-                                        const std::vector<Eigen::Vector3d>& command_T_per_m,
-                                        const ScannerLimits& limits,
-                                        double endTime_s,
-                                        const Eigen::Vector3d& initial_T_per_m = Eigen::Vector3d::Zero());
+GradientWaveform pnsSafeCommandWaveform(
+  const std::vector<double>& commandTime_s,
+  const std::vector<Eigen::Vector3d>& command_T_per_m,
+  const ScannerLimits& limits,
+  double endTime_s,
+  const Eigen::Vector3d& initial_T_per_m = Eigen::Vector3d::Zero());
 
 } // namespace mrnav

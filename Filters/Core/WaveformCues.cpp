@@ -97,8 +97,7 @@ WaveformAssessment assessCommands(const std::vector<CommandSample>& samples,
   const double end = times.back() + (times.back() - times[times.size() - 2]);
   WaveformAssessment result;
   result.waveform = rasteriseWaveform(
-    pnsSafeCommandWaveform(times, commands, limits, end, commands.front()),
-    raster_s);
+    pnsSafeCommandWaveform(times, commands, limits, end, commands.front()), raster_s);
   result.limits = checkGradientLimits(result.waveform, limits);
   result.hyperbolicPns = hyperbolicPnsReport(result.waveform, limits);
   result.nerveResponsePns = nerveResponsePnsReport(result.waveform, limits);

@@ -1,5 +1,6 @@
-# The GUI part: the plan dock panel. pvbatch and pvpython load the same plugin
-# and never ask for its interfaces.
+# The GUI part: the plan dock panel and the display defaults of MRNav
+# outputs. pvbatch and pvpython load the same plugin and never ask for its
+# interfaces.
 set(mrnav_ui_interfaces)
 set(mrnav_ui_sources)
 if(PARAVIEW_USE_QT)
@@ -8,9 +9,16 @@ if(PARAVIEW_USE_QT)
     DOCK_AREA Right
     INTERFACES mrnav_dock_interfaces
     SOURCES mrnav_dock_sources)
-  set(mrnav_ui_interfaces ${mrnav_dock_interfaces})
+  paraview_plugin_add_auto_start(
+    CLASS_NAME pqMRNavDisplayDefaults
+    INTERFACES mrnav_defaults_interfaces
+    SOURCES mrnav_defaults_sources)
+  set(mrnav_ui_interfaces ${mrnav_dock_interfaces} ${mrnav_defaults_interfaces})
   set(mrnav_ui_sources
     ${mrnav_dock_sources}
+    ${mrnav_defaults_sources}
+    pqMRNavDisplayDefaults.cxx
+    pqMRNavDisplayDefaults.h
     pqMRNavCueHighlighter.cxx
     pqMRNavCueHighlighter.h
     pqMRNavPlanLocator.cxx

@@ -4,6 +4,7 @@
 #include "pqOutputPort.h"
 #include "pqSelectionManager.h"
 #include "pqServer.h"
+#include "pqUndoStack.h"
 
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMSelectionHelper.h"
@@ -45,6 +46,8 @@ void pqMRNavCueHighlighter::highlight(pqOutputPort* trajectory,
                                       double fromMillimetres,
                                       double toMillimetres)
 {
+  // A highlight is a view of the results, not an edit of the pipeline.
+  SCOPED_UNDO_EXCLUDE();
   vtkSMSourceProxy* source = trajectory->getSourceProxy();
   if (!this->Threshold || this->Threshold->GetSession() != source->GetSession()) {
     vtkSMSessionProxyManager* pxm = trajectory->getServer()->proxyManager();
@@ -85,6 +88,7 @@ bool pqMRNavCueHighlighter::isShown() const
 
 void pqMRNavCueHighlighter::clear()
 {
+  SCOPED_UNDO_EXCLUDE();
   const QScopedValueRollback<bool> changing(this->Changing, true);
   if (this->isShown()) {
     if (pqSelectionManager* manager = selectionManager()) {

@@ -6,6 +6,7 @@
 
 #include "pqActiveObjects.h"
 #include "pqApplicationCore.h"
+#include "pqDataRepresentation.h"
 #include "pqOutputPort.h"
 #include "pqPipelineSource.h"
 #include "pqServerManagerModel.h"
@@ -64,6 +65,17 @@ QTreeWidgetItem* cueItem(const pqMRNavCue& cue, const QStyle* style)
   item->setIcon(0, style->standardIcon(icon));
   item->setToolTip(3, cue.Message);
   return item;
+}
+// The selection is drawn on the trajectory itself, not on what is made of it
+// (a tube, say).
+bool shownInAView(pqOutputPort* port)
+{
+  for (pqDataRepresentation* representation : port->getRepresentations(nullptr)) {
+    if (representation->isVisible()) {
+      return true;
+    }
+  }
+  return false;
 }
 } // namespace
 
@@ -125,7 +137,7 @@ pqMRNavPlanPanel::pqMRNavPlanPanel(QWidget* parent)
   auto* plan = new QWidget;
   plan->setObjectName(QStringLiteral("Plan"));
   // Wide enough for a figure and its value side by side.
-  plan->setMinimumWidth(48 * plan->fontMetrics().averageCharWidth());
+  plan->setMinimumWidth(56 * plan->fontMetrics().averageCharWidth());
   auto* layout = new QVBoxLayout(plan);
   layout->addWidget(internals.Verdict);
   layout->addWidget(internals.Notes);
@@ -277,18 +289,22 @@ void pqMRNavPlanPanel::display(const pqMRNavPlanResults& results)
 void pqMRNavPlanPanel::highlightChosenCue()
 {
   pqInternals& internals = *this->Internals;
-  const int row = internals.Cues->currentIndex().row();
-  const bool chosen =
-    !internals.Cues->selectedItems().isEmpty() && row >= 0 && row < internals.ShownCues.size();
-  if (!chosen || !internals.Plan.Simulator) {
+  const QList<QTreeWidgetItem*> chosen = internals.Cues->selectedItems();
+  const int row = chosen.isEmpty() ? -1 : internals.Cues->indexOfTopLevelItem(chosen.first());
+  if (row < 0 || row >= internals.ShownCues.size() || !internals.Plan.Simulator) {
     internals.Highlighter.clear();
     internals.CueMessage->clear();
     return;
   }
   const pqMRNavCue& cue = internals.ShownCues[row];
-  internals.CueMessage->setText(cue.Message);
-  internals.Highlighter.highlight(
-    internals.Plan.Simulator->getOutputPort(0), cue.FromMillimetres, cue.ToMillimetres);
+  pqOutputPort* trajectory = internals.Plan.Simulator->getOutputPort(0);
+  QString message = cue.Message;
+  if (!shownInAView(trajectory)) {
+    message += QLatin1Char('\n') +
+               tr("Show the simulator's Trajectory output to see this stretch highlighted.");
+  }
+  internals.CueMessage->setText(message);
+  internals.Highlighter.highlight(trajectory, cue.FromMillimetres, cue.ToMillimetres);
 }
 
 void pqMRNavPlanPanel::dropChoice()

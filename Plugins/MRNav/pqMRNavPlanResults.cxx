@@ -98,11 +98,11 @@ private:
   vtkFieldData* Field;
 };
 
-QString unavailable(pqPipelineSource* source, const QString& what)
+QString unavailable(pqPipelineSource* source)
 {
   const QString error = lastError(source);
-  return error.isEmpty() ? tr("No %1 yet: press Apply.").arg(what)
-                         : tr("%1 failed: %2").arg(what, error);
+  return error.isEmpty() ? tr("%1 has no results yet: press Apply.").arg(source->getSMName())
+                         : tr("%1 failed: %2").arg(source->getSMName(), error);
 }
 
 /// Whether a check could be made, and whether it passed.
@@ -116,7 +116,7 @@ Outcome readNavigation(pqPipelineSource* simulator, pqMRNavPlanResults& results)
 {
   const Summary s(clientSideOutput(simulator, 0));
   if (!s.has("ReachedTarget")) {
-    results.Notes << unavailable(simulator, tr("simulation"));
+    results.Notes << unavailable(simulator);
     return {};
   }
   const bool reached = s.value("ReachedTarget") == 1.0;
@@ -151,12 +151,12 @@ Outcome readScanner(pqPipelineSource* waveform, pqMRNavPlanResults& results)
 {
   const Summary s(clientSideOutput(waveform, 0));
   if (!s.has("Feasible")) {
-    results.Notes << unavailable(waveform, tr("waveform"));
+    results.Notes << unavailable(waveform);
     return {};
   }
   const Outcome outcome{ true, s.value("Feasible") == 1.0 };
   results.Scanner = {
-    { tr("Within the scanner's limits"), s.yesNo("Feasible") },
+    { tr("Feasible"), s.yesNo("Feasible") },
     { tr("Max |G| per axis"), s.axes("MaxAbsGradient", 1, QStringLiteral("mT/m")) },
     { tr("Max slew rate per axis"), s.axes("MaxSlewRate", 1, QStringLiteral("T/m/s")) },
     { tr("Max dB/dt per axis"), s.axes("MaxDbdt", 1, QStringLiteral("T/s")) },

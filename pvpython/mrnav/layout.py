@@ -37,11 +37,11 @@ def build_plan_layout(name, lumen, corridor, simulator, waveform, outline=None,
     if lumen is not None:
         solid_color(simple.Show(lumen, view), VESSEL_COLOR, opacity=0.25)
     solid_color(simple.Show(simple.OutputPort(corridor, 0), view), CORRIDOR_COLOR, opacity=0.35, ambient=0.4)
-    bounds = simulator.GetDataInformation().GetBounds()
-    extent = max(bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4])
-    tube = simple.Tube(registrationName="Path tube", Input=simulator,
-                       Radius=max(0.2, extent / 120.0), NumberofSides=16)
-    solid_color(simple.Show(tube, view), PATH_COLOR)
+    # The path itself, drawn as a thick tube, so that the GUI's selections
+    # (the MRNav Plan panel's cue highlight) show on it.
+    path = solid_color(simple.Show(simulator, view), PATH_COLOR)
+    path.LineWidth = 5.0
+    path.RenderLinesAsTubes = 1
     view.CameraPosition = list(camera_position)
     view.CameraFocalPoint = [0.0, 0.0, 0.0]
     view.CameraViewUp = list(view_up)

@@ -22,7 +22,7 @@ from vtkmodules.vtkIOImage import vtkPNGReader
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 THRESHOLD = 24
-MAX_ERROR = 20.0
+MAX_ERROR = 10.0
 
 
 def _read(path):

@@ -9,12 +9,12 @@
 namespace {
 
 using mrnav::assessCommands;
+using mrnav::CommandSample;
 using mrnav::commandWaveform;
+using mrnav::CueSeverity;
 using mrnav::GradientWaveform;
 using mrnav::hyperbolicPnsReport;
 using mrnav::pnsSafeRampTime_s;
-using mrnav::CommandSample;
-using mrnav::CueSeverity;
 
 std::vector<CommandSample> Steps(const std::vector<double>& gy_mT, double period = 0.1)
 {
@@ -67,7 +67,8 @@ TEST(WaveformCues, LargeStepsAreRampedBelowTheSlewLimitToStayWithinThePnsLimit)
   limits.maxGradient_T_per_m = 80e-3;
   limits.maxSlewRate_T_per_m_per_s = 200.0;
   // At full slew, 40 mT/m in 0.2 ms gives 100 T/s at 0.5 m: 223 % (PHYSICS.md).
-  const GradientWaveform fullSlew = commandWaveform({ 0.0 }, { Eigen::Vector3d(0, 40e-3, 0) }, 200.0, 0.1);
+  const GradientWaveform fullSlew =
+    commandWaveform({ 0.0 }, { Eigen::Vector3d(0, 40e-3, 0) }, 200.0, 0.1);
   EXPECT_GT(hyperbolicPnsReport(fullSlew, limits).percentOfLimitTotal, 200.0);
   // The assessed coil waveform ramps it in |ΔG| r / (0.95 · 0.8 r_b) − c
   // = 0.02 / 15.2 − 0.36 ms = 0.956 ms instead, at 95 % of the limit.
@@ -85,7 +86,8 @@ TEST(WaveformCues, LargeStepsAreRampedBelowTheSlewLimitToStayWithinThePnsLimit)
   EXPECT_GE(small.limits.maxAbsSlewRate_T_per_m_per_s.y(), 5e-3 / 40e-6 - 1e-9);
   // First-level mode allows 100 % instead of 80 %: shorter ramps.
   limits.pnsMode = mrnav::PnsMode::FirstLevel;
-  EXPECT_NEAR(pnsSafeRampTime_s(Eigen::Vector3d(0, 40e-3, 0), limits), 0.02 / 19.0 - 0.36e-3, 1e-12);
+  EXPECT_NEAR(
+    pnsSafeRampTime_s(Eigen::Vector3d(0, 40e-3, 0), limits), 0.02 / 19.0 - 0.36e-3, 1e-12);
 }
 
 TEST(WaveformCues, ClampedCommandsAreErrorsNearLimitOnesWarningsWithTheirRange)

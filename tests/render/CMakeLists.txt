@@ -14,3 +14,22 @@ foreach(test_script IN LISTS mrnav_render_tests)
     ENVIRONMENT "MRNAV_BUILD_DIR=${PROJECT_BINARY_DIR};MRNAV_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp;MRNAV_SHARED_DATA_DIR=${PROJECT_SOURCE_DIR}/../shared/data")
 endforeach()
 file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/tmp")
+
+# The ParaView GUI itself with the MRNav Plan panel, captured from its own
+# virtual screen: gui_phantom.py drives ./mrnav gui (numpy: Debian's python).
+add_test(NAME render_gui_phantom
+  COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/gui_phantom.py")
+# The same with the states of states/, as a user opens them.
+add_test(NAME render_gui_state_phantom
+  COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/gui_phantom.py"
+          --state "${PROJECT_SOURCE_DIR}/states/plan-phantom.pvsm")
+add_test(NAME render_gui_state_aorta
+  COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/gui_phantom.py"
+          --state "${PROJECT_SOURCE_DIR}/states/plan-aorta.pvsm"
+          --data "${PROJECT_SOURCE_DIR}/../shared/data/vmtk")
+set_tests_properties(render_gui_phantom render_gui_state_phantom render_gui_state_aorta PROPERTIES
+  LABELS render
+  SKIP_RETURN_CODE 77
+  RUN_SERIAL TRUE
+  TIMEOUT 180
+  ENVIRONMENT "MRNAV_BUILD_DIR=${PROJECT_BINARY_DIR};MRNAV_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp")

@@ -1,6 +1,8 @@
 """Run by the ParaView GUI (paraview --script=...) for the GUI test: builds the
 plan pipeline of `mrnav plan` on the S-curve phantom, shows the corridor
-(translucent white) and the simulated path (red), makes the gradient waveform
+and the simulated path — with the looks the plugin gives them (translucent
+white, red: pqMRNavDisplayDefaults), which the marker reports —, makes the
+gradient waveform
 the active source so the MRNav Plan panel fills, renders, and then writes the
 marker file named by MRNAV_GUI_MARKER (JSON: this process, its display and
 the verdict the panel should show) for the driver to take the picture."""
@@ -19,12 +21,15 @@ waveform = simple.MRNavGradientWaveform(Input=simple.OutputPort(simulator, 1))
 waveform.UpdatePipeline()
 
 view = simple.GetActiveViewOrCreate("RenderView")
-for source, rgb, opacity in ((corridor, [1.0, 1.0, 1.0], 0.35), (simulator, [0.85, 0.1, 0.1], 1.0)):
-    display = simple.Show(source, view)
-    display.ColorArrayName = ["POINTS", ""]
-    display.AmbientColor = display.DiffuseColor = rgb
-    display.Opacity = opacity
-simple.GetDisplayProperties(simulator, view).LineWidth = 4.0
+shown_corridor = simple.Show(corridor, view)
+shown_path = simple.Show(simulator, view)
+defaults = {
+    "corridor white and translucent": (min(shown_corridor.DiffuseColor) > 0.9 and
+                                       0.0 < shown_corridor.Opacity < 1.0 and
+                                       shown_corridor.ColorArrayName[1] == ""),
+    "path red": (shown_path.DiffuseColor[0] > 0.8 and max(shown_path.DiffuseColor[1:]) < 0.2 and
+                 shown_path.ColorArrayName[1] == ""),
+}
 # The simulator plays the run through time; its last step shows the whole path.
 scene = simple.GetAnimationScene()
 scene.UpdateAnimationUsingDataTimeSteps()
@@ -42,5 +47,6 @@ marker = os.environ.get("MRNAV_GUI_MARKER")
 if marker:
     with open(marker + ".partial", "w") as f:
         json.dump({"pid": os.getpid(), "display": os.environ.get("DISPLAY", ""),
-                   "navigable": bool(reached and feasible)}, f)
+                   "navigable": bool(reached and feasible),
+                   "missing_defaults": [name for name, ok in defaults.items() if not ok]}, f)
     os.replace(marker + ".partial", marker)
