@@ -22,6 +22,9 @@ std::string Format(const char* format, double a, double b = 0.0, double c = 0.0,
 
 // Consecutive samples where `flagged` holds, as abscissa ranges.
 template<class Predicate>
+/// Flagged samples as runs [first, last]; runs closer than kCueMergeGap_m
+/// along the path are one: a clinician reads stretches of the path, not
+/// controller samples.
 std::vector<std::pair<std::size_t, std::size_t>> Runs(const std::vector<CommandSample>& samples,
                                                       Predicate flagged)
 {
@@ -30,7 +33,10 @@ std::vector<std::pair<std::size_t, std::size_t>> Runs(const std::vector<CommandS
     if (!flagged(samples[n])) {
       continue;
     }
-    if (!runs.empty() && runs.back().second + 1 == n) {
+    if (!runs.empty() &&
+        (runs.back().second + 1 == n ||
+         std::abs(samples[n].abscissa_m - samples[runs.back().second].abscissa_m) <=
+           kCueMergeGap_m)) {
       runs.back().second = n;
     } else {
       runs.push_back({ n, n });

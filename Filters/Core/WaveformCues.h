@@ -25,6 +25,9 @@ enum class CueSeverity
 };
 const char* cueSeverityName(CueSeverity severity); ///< "info" | "warning" | "error"
 
+/// Findings of one kind closer than this along the path are one cue [m].
+constexpr double kCueMergeGap_m = 2e-3;
+
 /// One finding about the plan, located along the path where it applies.
 struct Cue
 {

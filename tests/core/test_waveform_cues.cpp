@@ -90,6 +90,26 @@ TEST(WaveformCues, LargeStepsAreRampedBelowTheSlewLimitToStayWithinThePnsLimit)
     pnsSafeRampTime_s(Eigen::Vector3d(0, 40e-3, 0), limits), 0.02 / 19.0 - 0.36e-3, 1e-12);
 }
 
+TEST(WaveformCues, FindingsLessThanTwoMillimetresApartAreOneStretch)
+{
+  mrnav::ScannerLimits limits;
+  limits.maxSlewRate_T_per_m_per_s = 10.0; // gentle ramps: no PNS finding
+  // Near-limit commands at 1, 3 mm (2 mm apart: one stretch) and at 7 mm
+  // (4 mm further: its own).
+  const auto a = assessCommands(Steps({ 10, 38, 10, 38, 10, 10, 10, 38, 10 }), limits);
+  std::vector<std::pair<double, double>> stretches;
+  for (const auto& cue : a.cues) {
+    if (cue.kind == "amplitude") {
+      stretches.emplace_back(cue.from_m, cue.to_m);
+    }
+  }
+  ASSERT_EQ(stretches.size(), 2u);
+  EXPECT_DOUBLE_EQ(stretches[0].first, 1e-3);
+  EXPECT_DOUBLE_EQ(stretches[0].second, 3e-3);
+  EXPECT_DOUBLE_EQ(stretches[1].first, 7e-3);
+  EXPECT_DOUBLE_EQ(stretches[1].second, 7e-3);
+}
+
 TEST(WaveformCues, ClampedCommandsAreErrorsNearLimitOnesWarningsWithTheirRange)
 {
   mrnav::ScannerLimits limits;
