@@ -58,7 +58,7 @@
       <Hints>
         <View type="XYChartView" port="0" />
         <View type="SpreadSheetView" port="1" />
-        <ShowInMenu category="MRNav" />
+        <ShowInMenu category="MRNav" icon=":/MRNav/Icons/waveform.svg" />
       </Hints>
     </SourceProxy>
     <SourceProxy name="MRNavTrajectorySimulator" class="vtkMRNavTrajectorySimulator" label="MRNav Trajectory Simulator">
@@ -303,7 +303,7 @@
       </PropertyGroup>
       <Hints>
         <View type="XYChartView" port="1" />
-        <ShowInMenu category="MRNav" />
+        <ShowInMenu category="MRNav" icon=":/MRNav/Icons/simulator.svg" />
       </Hints>
     </SourceProxy>
     <SourceProxy name="MRNavCorridorTube" class="vtkMRNavCorridorTube" label="MRNav Corridor Tube">
@@ -352,7 +352,7 @@
       </StringVectorProperty>
       <Hints>
         <View type="SpreadSheetView" port="2" />
-        <ShowInMenu category="MRNav" />
+        <ShowInMenu category="MRNav" icon=":/MRNav/Icons/corridor.svg" />
       </Hints>
     </SourceProxy>
     <SourceProxy name="MRNavVesselCenterline" class="vtkMRNavVesselCenterline" label="MRNav Vessel Centerline">
@@ -514,7 +514,7 @@
         <Property name="FrenetBinormalArrayName" />
       </PropertyGroup>
       <Hints>
-        <ShowInMenu category="MRNav" />
+        <ShowInMenu category="MRNav" icon=":/MRNav/Icons/centerline.svg" />
       </Hints>
     </SourceProxy>
     <SourceProxy name="MRNavLumenSurface" class="vtkMRNavLumenSurface" label="MRNav Lumen Surface">
@@ -548,7 +548,7 @@
         </Hints>
       </DoubleVectorProperty>
       <Hints>
-        <ShowInMenu category="MRNav" />
+        <ShowInMenu category="MRNav" icon=":/MRNav/Icons/lumen.svg" />
       </Hints>
     </SourceProxy>
   </ProxyGroup>
@@ -694,7 +694,7 @@
       </PropertyGroup>
 
       <Hints>
-        <ShowInMenu category="MRNav" />
+        <ShowInMenu category="MRNav" icon=":/MRNav/Icons/phantom.svg" />
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -3,7 +3,10 @@
 # interfaces.
 set(mrnav_ui_interfaces)
 set(mrnav_ui_sources)
+set(mrnav_ui_resources)
 if(PARAVIEW_USE_QT)
+  # The menu and toolbar icons of the proxies (ShowInMenu icon=":/MRNav/...").
+  set(mrnav_ui_resources MRNavIcons.qrc)
   paraview_plugin_add_dock_window(
     CLASS_NAME pqMRNavPlanPanel
     DOCK_AREA Right
@@ -33,6 +36,7 @@ paraview_add_plugin(MRNav
   REQUIRED_ON_SERVER
   VERSION "${PROJECT_VERSION}"
   UI_INTERFACES ${mrnav_ui_interfaces}
+  UI_RESOURCES ${mrnav_ui_resources}
   SOURCES ${mrnav_ui_sources}
   MODULES
     MRNav::Filters
