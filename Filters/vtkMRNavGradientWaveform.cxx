@@ -140,17 +140,10 @@ int vtkMRNavGradientWaveform::RequestData(vtkInformation*,
   vtkFieldData* field = waveformOut->GetFieldData();
   field->PassData(input->GetFieldData());
   auto addVector = [field](const char* name, const Eigen::Vector3d& v) {
-    vtkNew<vtkDoubleArray> array;
-    array->SetName(name);
-    array->SetNumberOfComponents(3);
-    array->InsertNextTuple(v.data());
-    field->AddArray(array);
+    mrnav::AddFieldVector(field, name, v.data());
   };
   auto addScalar = [field](const char* name, double value) {
-    vtkNew<vtkDoubleArray> array;
-    array->SetName(name);
-    array->InsertNextValue(value);
-    field->AddArray(array);
+    mrnav::AddFieldValue(field, name, value);
   };
   addScalar("Feasible", assessment.feasible ? 1.0 : 0.0);
   addVector("MaxAbsGradient", assessment.limits.maxAbsGradient_T_per_m * kMilli);

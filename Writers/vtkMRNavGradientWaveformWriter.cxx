@@ -41,10 +41,11 @@ std::string Md5Hex(const std::string& text)
   return std::string(hex, 32);
 }
 
-std::string Format(const char* pattern, double a, double b)
+template<typename... Values>
+std::string Format(const char* pattern, Values... values)
 {
   char text[160];
-  std::snprintf(text, sizeof text, pattern, a, b);
+  std::snprintf(text, sizeof text, pattern, values...);
   return text;
 }
 
@@ -117,14 +118,13 @@ void vtkMRNavGradientWaveformWriter::WriteData()
     for (int a = 0; a < 3; ++a) {
       const double g = hardware.maxAbsGradient_T_per_m[a] * kMilli;
       if (g > this->MaximumGradient * (1 + 1e-9)) {
-        this->Violations.push_back(Format("|G| reaches %.2f mT/m on ", g, 0) + axes[a] +
-                                   Format(", above G_max %.2f mT/m", this->MaximumGradient, 0));
+        this->Violations.push_back(Format("|G| reaches %.2f mT/m on ", g) + axes[a] +
+                                   Format(", above G_max %.2f mT/m", this->MaximumGradient));
       }
       const double slew = hardware.maxAbsSlewRate_T_per_m_per_s[a];
       if (slew > this->MaximumSlewRate * (1 + 1e-6)) {
-        this->Violations.push_back(
-          Format("slew reaches %.1f T/m/s on ", slew, 0) + axes[a] +
-          Format(", above the limit %.1f T/m/s", this->MaximumSlewRate, 0));
+        this->Violations.push_back(Format("slew reaches %.1f T/m/s on ", slew) + axes[a] +
+                                   Format(", above the limit %.1f T/m/s", this->MaximumSlewRate));
       }
     }
     if (pns.percentOfLimitTotal > 100.0 * (1 + 1e-9)) {
@@ -152,15 +152,13 @@ void vtkMRNavGradientWaveformWriter::WriteData()
       options.gradientRaster_s = this->RasterTime;
       options.blockDurationRaster_s = this->RasterTime;
       options.createdBy = "MRNav " MRNAV_VERSION;
-      options.definitions.emplace_back("MRNavGMax_mT_per_m",
-                                       Format("%.9g", this->MaximumGradient, 0));
+      options.definitions.emplace_back("MRNavGMax_mT_per_m", Format("%.9g", this->MaximumGradient));
       options.definitions.emplace_back("MRNavSlewLimit_T_per_m_per_s",
-                                       Format("%.9g", this->MaximumSlewRate, 0));
+                                       Format("%.9g", this->MaximumSlewRate));
       options.definitions.emplace_back("MRNavPnsMode",
                                        this->PnsMode == 0 ? "normal" : "first-level");
-      options.definitions.emplace_back("MRNavPnsPercent",
-                                       Format("%.4g", pns.percentOfLimitTotal, 0));
-      options.definitions.emplace_back("MRNavTimeOffset", Format("%.9g", played.time_s.front(), 0));
+      options.definitions.emplace_back("MRNavPnsPercent", Format("%.4g", pns.percentOfLimitTotal));
+      options.definitions.emplace_back("MRNavTimeOffset", Format("%.9g", played.time_s.front()));
       if (this->Violations.empty()) {
         options.definitions.emplace_back("MRNavSafetyInterlock", "passed");
       } else {
