@@ -1,7 +1,8 @@
 """``mrnav paper-figures``: the analogues of the originating paper's figures
 with its model (``paper`` preset): curvature, flow, Gx, Gy, Gz for
 Tp = 100 ms (blue) and 200 ms (red) under constant, normal and high
-heart-rate flow, dB/dt per axis, and the 3D view of corridor and path; on the
+heart-rate flow, dB/dt per axis, the 3D view of corridor and path, and the
+path at nine controller steps as the sphere advances; on the
 helix phantom and, when given, on a centerline of the user's.
 
 The helix, not the S-curve: at the S-curve's tightest bend the paper's
@@ -14,7 +15,7 @@ import os
 
 from .charts import save_comparison_chart
 from .plugin import MRNavError, load_plugin, quiet_vtk_errors, say
-from .scene import render_scene
+from .scene import render_scene, render_steps
 
 FLOWS = [("constant", 0), ("normal", 1), ("high", 2)]
 BLUE, RED, GREEN = (0.1, 0.3, 0.85), (0.85, 0.1, 0.1), (0.1, 0.6, 0.2)
@@ -85,6 +86,8 @@ def _figures_for(name, centerline, out_dir, flow_rate, lumen=None, outline=None,
             "time (s)", "dB/dt (T/s)"))
     written.append(render_scene(lumen, runs[("constant", 0.1)][0], prefix + "scene.png",
                                 outline=outline, corridor=corridor))
+    written.append(render_steps(lumen, runs[("constant", 0.1)][0], prefix + "steps.png",
+                                corridor=corridor))
     with open(prefix + "summary.json", "w") as f:
         json.dump(summary, f, indent=2)
     written.append(prefix + "summary.json")

@@ -14,7 +14,8 @@ failures = []
 status = main(["paper-figures", "--out", out])
 if status != 0:
     failures.append("paper-figures failed with status %s" % status)
-expected = ["phantom-curvature.png", "phantom-flow.png", "phantom-scene.png", "phantom-summary.json"]
+expected = ["phantom-curvature.png", "phantom-flow.png", "phantom-scene.png", "phantom-steps.png",
+            "phantom-summary.json"]
 expected += ["phantom-g%s-%s.png" % (a, f) for a in "xyz" for f in ("constant", "normal", "high")]
 expected += ["phantom-dbdt-%s.png" % f for f in ("constant", "normal", "high")]
 for name in expected:
