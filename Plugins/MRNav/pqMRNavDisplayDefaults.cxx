@@ -4,17 +4,25 @@
 #include "pqDataRepresentation.h"
 #include "pqOutputPort.h"
 #include "pqPipelineSource.h"
+#include "pqServer.h"
 #include "pqServerManagerModel.h"
 #include "pqView.h"
 
+#include "vtkNew.h"
 #include "vtkPVArrayInformation.h"
 #include "vtkPVDataInformation.h"
 #include "vtkPVDataSetAttributesInformation.h"
+#include "vtkSMAnimationScene.h"
+#include "vtkSMAnimationSceneProxy.h"
 #include "vtkSMPVRepresentationProxy.h"
+#include "vtkSMParaViewPipelineController.h"
 #include "vtkSMProperty.h"
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMProxy.h"
 #include "vtkSMStringVectorProperty.h"
+
+#include <QPointer>
+#include <QTimer>
 
 #include <map>
 #include <string>
@@ -199,6 +207,24 @@ void pqMRNavDisplayDefaults::apply(pqView* view, pqRepresentation* representatio
       return;
     }
     ApplySurface(proxy, look->second);
+    if (key.first == "MRNavTrajectorySimulator") {
+      // The run is time-aware: ParaView would show its first step, a single
+      // point. Show the whole path; the animation toolbar plays it from the
+      // start. Deferred until Apply has given the scene the run's steps.
+      QPointer<pqServer> server = representation->getServer();
+      QTimer::singleShot(0, this, [server]() {
+        if (!server) {
+          return;
+        }
+        vtkNew<vtkSMParaViewPipelineController> controller;
+        vtkSMProxy* scene = controller->FindAnimationScene(server->session());
+        vtkSMAnimationSceneProxy::UpdateAnimationUsingDataTimeSteps(scene); // snap to the steps
+        if (auto* animation =
+              vtkSMAnimationScene::SafeDownCast(scene ? scene->GetClientSideObject() : nullptr)) {
+          animation->GoToLast();
+        }
+      });
+    }
   } else if (viewType == "XYChartView") {
     const auto look = ChartLooks().find(key);
     if (look == ChartLooks().end() || !ChartUntouched(view->getProxy())) {

@@ -30,10 +30,8 @@ defaults = {
     "path red": (shown_path.DiffuseColor[0] > 0.8 and max(shown_path.DiffuseColor[1:]) < 0.2 and
                  shown_path.ColorArrayName[1] == ""),
 }
-# The simulator plays the run through time; its last step shows the whole path.
-scene = simple.GetAnimationScene()
-scene.UpdateAnimationUsingDataTimeSteps()
-scene.GoToLast()
+# The simulator plays the run through time; the plugin goes to its last
+# step (the whole path) once shown, which the picture's red path checks.
 view.CameraPosition = [1.0, -1.2, 0.6]
 view.CameraFocalPoint = [0.0, 0.0, 0.0]
 view.CameraViewUp = [0.0, 0.0, 1.0]
