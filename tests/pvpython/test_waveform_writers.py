@@ -149,6 +149,14 @@ bad.UpdatePipeline()
 check("no 'time_s' column" in last_error(bad), "bad input message: %r" % last_error(bad))
 check(not os.path.exists(os.path.join(tmp, "bad.seq")), "bad input left a file")
 
+# A folder that does not exist: an error that names the file, nothing left.
+missing = os.path.join(tmp, "no-such-folder", "gradients.seq")
+writer = servermanager.writers.MRNavGradientWaveformWriter(Input=waveform, FileName=missing)
+writer.UpdatePipeline()
+check("cannot write" in last_error(writer) and missing in last_error(writer),
+      "unwritable target message: %r" % last_error(writer))
+check(not os.path.exists(os.path.dirname(missing)), "the writer created the missing folder")
+
 if failures:
     for f in failures:
         print("FAIL:", f, file=sys.__stderr__)
