@@ -33,10 +33,9 @@ std::vector<std::pair<std::size_t, std::size_t>> Runs(const std::vector<CommandS
     if (!flagged(samples[n])) {
       continue;
     }
-    if (!runs.empty() &&
-        (runs.back().second + 1 == n ||
-         std::abs(samples[n].abscissa_m - samples[runs.back().second].abscissa_m) <=
-           kCueMergeGap_m)) {
+    if (!runs.empty() && (runs.back().second + 1 == n ||
+                          std::abs(samples[n].abscissa_m -
+                                   samples[runs.back().second].abscissa_m) <= kCueMergeGap_m)) {
       runs.back().second = n;
     } else {
       runs.push_back({ n, n });

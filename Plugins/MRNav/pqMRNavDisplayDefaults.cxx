@@ -38,6 +38,7 @@ struct SurfaceLook
   bool lineTubes; ///< polylines drawn as thick tubes
 };
 
+// The colours of pvpython/mrnav/scene.py: the GUI and the offscreen pictures agree.
 const SurfaceLook kCorridor = { { 0.92, 0.92, 0.92 }, 0.35, 0.4, false };
 const SurfaceLook kPath = { { 0.85, 0.1, 0.1 }, 1.0, 0.0, true };
 const SurfaceLook kVessel = { { 0.85, 0.55, 0.5 }, 0.3, 0.0, false };

@@ -6,7 +6,8 @@ GUI and rendered offscreen by pvbatch."""
 from paraview import simple
 
 from .charts import show_series, style_chart
-from .scene import CORRIDOR_COLOR, PATH_COLOR, VESSEL_COLOR, solid_color, whole_run_time
+from .scene import (PATH_COLOR, SCENE_BACKGROUND, set_background, show_vessel_context, solid_color,
+                    whole_run_time)
 
 FONT_SIZE = 11
 
@@ -27,16 +28,8 @@ def build_plan_layout(name, lumen, corridor, simulator, waveform, outline=None,
     view = simple.CreateView("RenderView")
     layout.AssignView(0, view)
     view.OrientationAxesVisibility = 1
-    view.Background = [0.82, 0.84, 0.88]
-    try:
-        view.UseColorPaletteForBackground = 0
-    except AttributeError:
-        pass
-    if outline is not None:
-        solid_color(simple.Show(simple.Outline(Input=outline), view), [0.3, 0.3, 0.3])
-    if lumen is not None:
-        solid_color(simple.Show(lumen, view), VESSEL_COLOR, opacity=0.25)
-    solid_color(simple.Show(simple.OutputPort(corridor, 0), view), CORRIDOR_COLOR, opacity=0.35, ambient=0.4)
+    set_background(view, SCENE_BACKGROUND)
+    show_vessel_context(view, lumen, simple.OutputPort(corridor, 0), outline)
     # The path itself, drawn as a thick tube, so that the GUI's selections
     # (the MRNav Plan panel's cue highlight) show on it.
     path = solid_color(simple.Show(simulator, view), PATH_COLOR)

@@ -5,6 +5,7 @@ from paraview import simple
 VESSEL_COLOR = [0.85, 0.55, 0.5]
 PATH_COLOR = [0.85, 0.1, 0.1]
 CORRIDOR_COLOR = [0.92, 0.92, 0.92]
+SCENE_BACKGROUND = [0.82, 0.84, 0.88]  # light grey: the white corridor stands out
 
 
 def lumen_isovalue(image_source):
@@ -27,6 +28,34 @@ def solid_color(display, rgb, opacity=1.0, ambient=0.0):
         display.Ambient = ambient
         display.Diffuse = 1.0 - ambient
     return display
+
+
+def set_background(view, rgb):
+    """One background colour, not the palette's."""
+    view.Background = list(rgb)
+    try:
+        view.UseColorPaletteForBackground = 0
+    except AttributeError:
+        pass
+
+
+def show_vessel_context(view, lumen=None, corridor=None, outline=None):
+    """What surrounds the path: the image's outline, the translucent lumen
+    and the white corridor (each when given)."""
+    if outline is not None:
+        # The Outline filter takes the image's patient-space bounds; the
+        # Outline representation of ParaView 5.11 ignores the direction matrix.
+        solid_color(simple.Show(simple.Outline(Input=outline), view), [0.3, 0.3, 0.3])
+    if lumen is not None:
+        solid_color(simple.Show(lumen, view), VESSEL_COLOR, opacity=0.25)
+    if corridor is not None:
+        solid_color(simple.Show(corridor, view), CORRIDOR_COLOR, opacity=0.35, ambient=0.4)
+
+
+def extent_of(source):
+    """The largest side of the source's bounding box (mm)."""
+    bounds = source.GetDataInformation().GetBounds()
+    return max(bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4])
 
 
 def render_vessel_scene(phantom, path, size=(1200, 900)):
@@ -64,23 +93,10 @@ def render_scene(lumen, centerline, path, outline=None, size=(1200, 900), tube_r
     view.ViewSize = list(size)
     view.OrientationAxesVisibility = 1
     # Light grey, so the white corridor stands out.
-    view.Background = [0.82, 0.84, 0.88] if corridor is not None else [1.0, 1.0, 1.0]
-    try:
-        view.UseColorPaletteForBackground = 0
-    except AttributeError:
-        pass
-    if outline is not None:
-        # The Outline filter takes the image's patient-space bounds; the
-        # Outline representation of ParaView 5.11 ignores the direction matrix.
-        solid_color(simple.Show(simple.Outline(Input=outline), view), [0.3, 0.3, 0.3])
-    if lumen is not None:
-        solid_color(simple.Show(lumen, view), VESSEL_COLOR, opacity=0.25)
-    if corridor is not None:
-        solid_color(simple.Show(corridor, view), CORRIDOR_COLOR, opacity=0.35, ambient=0.4)
+    set_background(view, SCENE_BACKGROUND if corridor is not None else [1.0, 1.0, 1.0])
+    show_vessel_context(view, lumen, corridor, outline)
     if tube_radius is None:
-        bounds = centerline.GetDataInformation().GetBounds()
-        extent = max(bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4])
-        tube_radius = max(0.2, extent / 120.0)
+        tube_radius = max(0.2, extent_of(centerline) / 120.0)
     tube = simple.Tube(Input=centerline, Radius=tube_radius, NumberofSides=16)
     solid_color(simple.Show(tube, view), PATH_COLOR)
 
@@ -114,18 +130,10 @@ def render_steps(lumen, simulator, path, corridor=None, steps=9,
     view = simple.CreateRenderView()
     view.ViewSize = list(tile)
     view.OrientationAxesVisibility = 0
-    view.Background = [0.82, 0.84, 0.88]
-    try:
-        view.UseColorPaletteForBackground = 0
-    except AttributeError:
-        pass
+    set_background(view, SCENE_BACKGROUND)
     # No image outline here: the tiles are small, the vessel fills them.
-    if lumen is not None:
-        solid_color(simple.Show(lumen, view), VESSEL_COLOR, opacity=0.25)
-    if corridor is not None:
-        solid_color(simple.Show(corridor, view), CORRIDOR_COLOR, opacity=0.35, ambient=0.4)
-    bounds = simulator.GetDataInformation().GetBounds()
-    extent = max(bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4])
+    show_vessel_context(view, lumen, corridor)
+    extent = extent_of(simulator)
     tube = simple.Tube(Input=simulator, Radius=max(0.25, extent / 90.0), NumberofSides=16)
     solid_color(simple.Show(tube, view), PATH_COLOR)
     sphere = simple.Sphere(Radius=max(0.8, extent / 30.0), ThetaResolution=24, PhiResolution=24)
