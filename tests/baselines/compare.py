@@ -5,8 +5,8 @@ VTK's own regression tests do) and ignoring per-pixel colour differences up
 to THRESHOLD (anti-aliasing, noise of ±10 levels everywhere gives 0), finds
 a thresholded error of at most MAX_ERROR. Measured on the phantom state
 (1600 x 900): the path drawn blue instead of red gives 3150, blank charts
-30000, another state 40000; the same picture 0; the path drawn as lines
-instead of a tube filter 25. MAX_ERROR leaves room for another CPU's
+30000, another state 40000; the same picture 0; on the aorta state, the path
+drawn as lines instead of a tube filter, 25. MAX_ERROR leaves room for another CPU's
 software rasteriser while a wrong colour, camera or chart stays far above.
 
 Regenerate the baselines after an intended change of the pictures with
