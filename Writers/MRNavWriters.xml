@@ -83,6 +83,9 @@
       <StringVectorProperty name="LastErrorMessage" command="GetLastErrorMessage" information_only="1" panel_visibility="never">
         <Documentation>Why the last write failed (the interlock's violations among them); empty after success.</Documentation>
       </StringVectorProperty>
+      <IntVectorProperty name="RefusedBySafetyInterlock" command="GetRefusedBySafetyInterlock" information_only="1" panel_visibility="never">
+        <Documentation>1 when the last write was refused by the safety interlock (nothing was written).</Documentation>
+      </IntVectorProperty>
       <Hints>
         <WriterFactory extensions="seq csv" file_description="Gradient waveform, Pulseq or CSV (MRNav)" />
       </Hints>

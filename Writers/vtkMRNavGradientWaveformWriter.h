@@ -67,6 +67,11 @@ public:
 
   /// The violations the last Write found (empty when within the limits).
   const std::vector<std::string>& GetViolations() const { return this->Violations; }
+  /// Whether the last Write was refused by the interlock (and wrote nothing).
+  int GetRefusedBySafetyInterlock() const
+  {
+    return !this->Violations.empty() && !this->OverrideSafetyInterlock;
+  }
   const char* GetLastErrorMessage() const { return this->LastErrorMessage.c_str(); }
 
 protected:

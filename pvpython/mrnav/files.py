@@ -46,7 +46,7 @@ def write_waveform(waveform, path, limits, override=False):
         MaximumSlewRate=limits.slew, OverrideSafetyInterlock=1 if override else 0)
     writer.UpdatePipeline()
     message = _last_error(writer)
-    if message.startswith("safety interlock"):
+    if writer.GetProperty("RefusedBySafetyInterlock").GetData():
         return message
     if message or not os.path.isfile(path):
         raise MRNavError("could not write %s: %s" % (path, message or "unknown error"))

@@ -103,6 +103,9 @@ writer.UpdatePipeline()
 message = last_error(writer)
 check(not os.path.exists(refused), "the interlock let a file be written")
 check(not [n for n in os.listdir(tmp) if n.startswith(".partial")], "a partial file was left")
+writer.UpdatePropertyInformation()
+check(writer.GetProperty("RefusedBySafetyInterlock").GetData() == 1,
+      "the writer does not report the refusal")
 check(message.startswith("safety interlock") and "above G_max" in message and
       "slew reaches" in message, "refusal message: %r" % message)
 writer.OverrideSafetyInterlock = 1

@@ -52,6 +52,10 @@ if not failures:
         for key in keys:
             if key not in report.get(section, {}):
                 failures.append("report.json %s has no '%s'" % (section, key))
+    if report.get("version") != mrnav.__version__:
+        failures.append("report.json version %s, the package is %s (CMake's project "
+                        "version and pvpython/mrnav/__init__.py must agree)"
+                        % (report.get("version"), mrnav.__version__))
     if report.get("preset") != "paper":
         failures.append("report.json records preset %s" % report.get("preset"))
     if not report["outcome"]["reached_target"] or not report["feasible"]:
