@@ -3,6 +3,7 @@
 #include "CurveGeometry.h"
 #include "Drag.h"
 #include "PhysicalConstants.h"
+#include "ScannerSafety.h"
 #include "SphereDynamics.h"
 
 #include <algorithm>
@@ -115,8 +116,9 @@ private:
   bool hasSpare_ = false;
 };
 
-// The coils: ramp from `from` to `to` starting at `start`, every axis at up
-// to the slew limit so that all arrive together, then hold.
+// The coils: ramp from `from` to `to` starting at `start` in coilRampTime_s
+// (the slew limit, slower for steps that would stimulate nerves; all axes
+// arrive together), then hold: the waveform that is assessed and exported.
 struct CoilRamp
 {
   Eigen::Vector3d from = Eigen::Vector3d::Zero();
@@ -153,12 +155,12 @@ struct CoilRamp
     return from + (to - from) * fraction;
   }
 
-  void restart(const Eigen::Vector3d& target, double t, double slew_T_per_m_per_s)
+  void restart(const Eigen::Vector3d& target, double t, const ScannerLimits& limits)
   {
     from = valueAt(t);
     to = target;
     start_s = t;
-    duration_s = (to - from).cwiseAbs().maxCoeff() / slew_T_per_m_per_s;
+    duration_s = coilRampTime_s(to - from, limits);
   }
 };
 
@@ -373,7 +375,6 @@ private:
   double margin_m_ = 0.0;
   double flowSign_ = 1.0;
   double moment_A_m2_ = 0.0;
-  double slew_T_per_m_per_s_ = 0.0;
   bool customCorridor_ = false;
   bool steady_ = true;
   bool womersley_ = false;
@@ -454,7 +455,6 @@ NavigationRun::NavigationRun(const NavigationSimulator& simulator, std::uint64_t
   margin_m_ = o_.safetyMargin_m;
   flowSign_ = o_.flow.direction == FlowDirection::WithTravel ? 1.0 : -1.0;
   moment_A_m2_ = p_.sphere.moment_A_m2();
-  slew_T_per_m_per_s_ = p_.scanner.maxSlewRate_T_per_m_per_s;
   customCorridor_ = static_cast<bool>(o_.corridorRadius_m);
   steady_ = profile_.waveform().isSteady();
   // With steady flow the Womersley profile is Poiseuille's.
@@ -1077,7 +1077,7 @@ NavigationResult NavigationRun::execute()
     if (toUpdate == 0) {
       toUpdate = stepsPerUpdate;
       if (hasPendingCommand_) {
-        coils_.restart(pendingCommand_, t, slew_T_per_m_per_s_);
+        coils_.restart(pendingCommand_, t, p_.scanner);
         hasPendingCommand_ = false;
       }
     }

@@ -53,8 +53,9 @@
 // physics steps) plus independent Gaussian noise of σ per axis; the
 // controller updates at each measurement; its command reaches the coils at
 // the next gradient update tick (multiples of the update period) and the
-// coils ramp to it at the slew limit (all axes arriving together, as
-// ScannerSafety's rampedGradient_T_per_m), then hold. Each physics step uses
+// coils ramp to it in ScannerSafety's coilRampTime_s (the slew limit, slower
+// for steps that would stimulate nerves; all axes arriving together), then
+// hold. Each physics step uses
 // the exact mean of the coil waveform over the step. T_p and the update
 // period must be integer multiples of dt.
 //

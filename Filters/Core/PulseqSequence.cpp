@@ -62,9 +62,7 @@ GradientWaveform withZeroEnds(const GradientWaveform& waveform,
     throw std::invalid_argument("withZeroEnds: the slew rate and the raster must be positive");
   }
   const auto rampTime = [&](const Eigen::Vector3d& g) {
-    const double ramp = std::max(g.cwiseAbs().maxCoeff() / limits.maxSlewRate_T_per_m_per_s,
-                                 pnsSafeRampTime_s(g, limits));
-    return std::max(1.0, std::ceil(ramp / raster_s - 1e-9)) * raster_s;
+    return std::max(1.0, std::ceil(coilRampTime_s(g, limits) / raster_s - 1e-9)) * raster_s;
   };
   GradientWaveform closed;
   if (!waveform.gradient_T_per_m.front().isZero(0.0)) {

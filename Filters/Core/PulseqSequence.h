@@ -36,8 +36,7 @@ struct PulseqOptions
 
 /// The waveform ramped up from zero before its first sample and down to zero
 /// after its last one where it does not start or end there — a sequence must
-/// leave the coils at rest — at the slew limit, or slower where that would
-/// stimulate nerves (pnsSafeRampTime_s), rounded up to the raster.
+/// leave the coils at rest — in coilRampTime_s, rounded up to the raster.
 GradientWaveform withZeroEnds(const GradientWaveform& waveform,
                               const ScannerLimits& limits,
                               double raster_s);

@@ -371,20 +371,24 @@ double pnsSafeRampTime_s(const Eigen::Vector3d& step_T_per_m,
     0.0, step_T_per_m.norm() * limits.dbdtEvaluationRadius_m / allowed - limits.pnsChronaxie_s);
 }
 
+double coilRampTime_s(const Eigen::Vector3d& step_T_per_m, const ScannerLimits& limits)
+{
+  requirePositive(limits.maxSlewRate_T_per_m_per_s, "maxSlewRate_T_per_m_per_s");
+  return std::max(step_T_per_m.cwiseAbs().maxCoeff() / limits.maxSlewRate_T_per_m_per_s,
+                  pnsSafeRampTime_s(step_T_per_m, limits));
+}
+
 GradientWaveform pnsSafeCommandWaveform(const std::vector<double>& commandTime_s,
                                         const std::vector<Eigen::Vector3d>& command_T_per_m,
                                         const ScannerLimits& limits,
                                         double endTime_s,
                                         const Eigen::Vector3d& initial_T_per_m)
 {
-  const double slew = limits.maxSlewRate_T_per_m_per_s;
-  requirePositive(slew, "maxSlewRate_T_per_m_per_s");
+  requirePositive(limits.maxSlewRate_T_per_m_per_s, "maxSlewRate_T_per_m_per_s");
   return rampedCommands(
     commandTime_s,
     command_T_per_m,
-    [&](const Eigen::Vector3d& step) {
-      return std::max(step.cwiseAbs().maxCoeff() / slew, pnsSafeRampTime_s(step, limits));
-    },
+    [&](const Eigen::Vector3d& step) { return coilRampTime_s(step, limits); },
     endTime_s,
     initial_T_per_m);
 }

@@ -135,9 +135,15 @@ double pnsSafeRampTime_s(const Eigen::Vector3d& step_T_per_m,
                          const ScannerLimits& limits,
                          double share = 0.95);
 
-/// As commandWaveform, but each ramp also lasts at least
-/// pnsSafeRampTime_s: large steps are ramped below the slew limit so that
-/// they do not stimulate nerves (small ones still ramp at the slew limit).
+/// How long the coils take for a step: at the slew limit, all axes arriving
+/// together, or longer where that would stimulate nerves (pnsSafeRampTime_s)
+/// [s]. The simulator's coils, the assessed waveform and the exported
+/// sequence all ramp so.
+double coilRampTime_s(const Eigen::Vector3d& step_T_per_m, const ScannerLimits& limits);
+
+/// As commandWaveform, but each ramp lasts coilRampTime_s: large steps are
+/// ramped below the slew limit so that they do not stimulate nerves (small
+/// ones still ramp at the slew limit).
 GradientWaveform pnsSafeCommandWaveform(
   const std::vector<double>& commandTime_s,
   const std::vector<Eigen::Vector3d>& command_T_per_m,

@@ -81,6 +81,9 @@ TEST(WaveformCues, LargeStepsAreRampedBelowTheSlewLimitToStayWithinThePnsLimit)
   // A step the PNS law allows at any speed still ramps at the slew limit:
   // 5 mT/m in 25 µs, stretched to whole 10 µs raster steps.
   EXPECT_EQ(pnsSafeRampTime_s(Eigen::Vector3d(0, 5e-3, 0), limits), 0.0);
+  // The coils (simulator, assessment, export) take the longer of the two.
+  EXPECT_NEAR(mrnav::coilRampTime_s(Eigen::Vector3d(0, 5e-3, 0), limits), 25e-6, 1e-15);
+  EXPECT_NEAR(mrnav::coilRampTime_s(Eigen::Vector3d(0, 40e-3, 0), limits), tau, 1e-15);
   const auto small = assessCommands(Steps({ 0, 5, 5, 5 }), limits);
   EXPECT_LE(small.limits.maxAbsSlewRate_T_per_m_per_s.y(), 200.0 + 1e-9);
   EXPECT_GE(small.limits.maxAbsSlewRate_T_per_m_per_s.y(), 5e-3 / 40e-6 - 1e-9);
