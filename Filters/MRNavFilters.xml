@@ -55,6 +55,12 @@
       <StringVectorProperty name="LastErrorMessage" command="GetLastErrorMessage" information_only="1" number_of_elements="1">
         <Documentation>Why the last run failed (empty after success), for scripts.</Documentation>
       </StringVectorProperty>
+      <PropertyGroup label="Scanner limits">
+        <Property name="MaximumGradient" /><Property name="MaximumSlewRate" /><Property name="PnsMode" /><Property name="ControlMargin" />
+      </PropertyGroup>
+      <PropertyGroup label="Evaluation">
+        <Property name="EvaluationRadius" /><Property name="RasterTime" />
+      </PropertyGroup>
       <Hints>
         <View type="XYChartView" port="0" />
         <View type="SpreadSheetView" port="1" />

@@ -86,6 +86,15 @@
       <IntVectorProperty name="RefusedBySafetyInterlock" command="GetRefusedBySafetyInterlock" information_only="1" panel_visibility="never">
         <Documentation>1 when the last write was refused by the safety interlock (nothing was written).</Documentation>
       </IntVectorProperty>
+      <PropertyGroup label="Safety interlock">
+        <Property name="MaximumGradient" /><Property name="MaximumSlewRate" /><Property name="PnsMode" /><Property name="OverrideSafetyInterlock" />
+      </PropertyGroup>
+      <PropertyGroup label="Nerve stimulation model">
+        <Property name="EvaluationRadius" /><Property name="PnsRheobase" /><Property name="PnsChronaxie" />
+      </PropertyGroup>
+      <PropertyGroup label="Sequence">
+        <Property name="RasterTime" />
+      </PropertyGroup>
       <Hints>
         <WriterFactory extensions="seq csv" file_description="Gradient waveform, Pulseq or CSV (MRNav)" />
       </Hints>

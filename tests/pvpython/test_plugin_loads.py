@@ -1,4 +1,6 @@
-"""The plugin loads in pvbatch and exposes its documented proxies."""
+"""The plugin loads in pvbatch and exposes its documented proxies: every proxy
+and every property a user sees has documentation (the panel's "?" help), the
+filters with many properties group them, and every menu item has an icon."""
 
 import sys
 
@@ -12,8 +14,34 @@ EXPECTED = {
                 "MRNavFlowWaveformReader"],
     "filters": ["MRNavLumenSurface", "MRNavVesselCenterline", "MRNavCorridorTube",
                 "MRNavTrajectorySimulator", "MRNavGradientWaveform"],
-    "writers": ["MRNavImageWriter"],
+    "writers": ["MRNavImageWriter", "MRNavGradientWaveformWriter", "MRNavReportWriter"],
 }
+# Filters whose panels would be a long flat list without groups.
+GROUPED = ["MRNavTrajectorySimulator", "MRNavVesselCenterline", "MRNavGradientWaveform",
+           "MRNavVesselPhantom", "MRNavGradientWaveformWriter"]
+
+
+def check_properties(group, name, prototype):
+    """Every property shown in the panel explains itself."""
+    iterator = prototype.NewPropertyIterator()
+    iterator.Begin()
+    while not iterator.IsAtEnd():
+        prop = iterator.GetProperty()
+        key = iterator.GetKey()
+        visible = prop.GetPanelVisibility() != "never" and not prop.GetInformationOnly()
+        doc = prop.GetDocumentation()
+        if visible and (doc is None or not (doc.GetDescription() or "").strip()):
+            failures.append("%s/%s: property %s has no documentation" % (group, name, key))
+        iterator.Next()
+
+
+def menu_icon(prototype):
+    hints = prototype.GetHints()
+    menu = hints.FindNestedElementByName("ShowInMenu") if hints else None
+    return menu.GetAttribute("icon") if menu else None
+
+
+
 failures = []
 for group, names in EXPECTED.items():
     for name in names:
@@ -24,6 +52,20 @@ for group, names in EXPECTED.items():
         doc = prototype.GetDocumentation()
         if doc is None or not (doc.GetLongHelp() or "").strip():
             failures.append("%s/%s has no documentation" % (group, name))
+        check_properties(group, name, prototype)
+        if name in GROUPED and prototype.GetNumberOfPropertyGroups() < 2:
+            failures.append("%s/%s does not group its properties" % (group, name))
+        if group == "filters" or name == "MRNavVesselPhantom":
+            icon = menu_icon(prototype)
+            if not icon or not icon.startswith(":/MRNav/Icons/"):
+                failures.append("%s/%s has no MRNav menu icon (%s)" % (group, name, icon))
+# What does not apply is hidden: the heart rate only for pulsatile flow.
+simulator = servermanager.ProxyManager().GetPrototypeProxy("filters", "MRNavTrajectorySimulator")
+hints = simulator.GetProperty("HeartRate").GetHints() if simulator else None
+decorator = hints.FindNestedElementByName("PropertyWidgetDecorator") if hints else None
+if decorator is None or decorator.GetAttribute("property") != "FlowProfile":
+    failures.append("the simulator's HeartRate is not hidden for constant flow")
+
 for name in ("MRNavVesselPhantom", "MRNavLumenSurface", "MRNavImageReader",
              "MRNavVesselCenterline"):
     if not hasattr(simple, name):
