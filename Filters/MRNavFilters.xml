@@ -468,6 +468,10 @@
         <DoubleRangeDomain name="range" min="0" max="20" />
         <Documentation>Gaussian smoothing of the centred path along its length (sigma, mm; 0 for none). Curvature is a second derivative: without it voxel-scale jitter of the centre points dominates the curvature.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="SmoothingRadiusFraction" command="SetSmoothingRadiusFraction" number_of_elements="1" default_values="0.75" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="4" />
+        <Documentation>The points' smoothing length grows to this fraction of the local lumen radius (0: Smoothing Length everywhere). The centre of a wide vessel with an irregular wall and thick slices is defined only to a fraction of its radius; without this the aorta's curvature is mostly noise. Each radius is reduced by how far its point moved, so the smoothing never widens the corridor.</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="UnitScale" command="SetUnitScale" number_of_elements="1" default_values="1.0">
         <Documentation>Surface input only: factor from the surface's coordinates to mm (10 for centimetres).</Documentation>
       </DoubleVectorProperty>
@@ -482,6 +486,7 @@
       <PropertyGroup label="Output">
         <Property name="ResampleSpacing" />
         <Property name="SmoothingLength" />
+        <Property name="SmoothingRadiusFraction" />
         <Property name="UnitScale" />
         <Property name="VoxelSize" />
         <Property name="GenerateSurface" />

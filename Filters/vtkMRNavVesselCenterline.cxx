@@ -543,7 +543,7 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
       }
     }
 
-    mrnav::SmoothAlongPath(centred, this->SmoothingLength);
+    mrnav::SmoothAlongPath(centred, this->SmoothingLength, this->SmoothingRadiusFraction);
 
     // Patient space in metres for the interpolant; drop repeated points.
     std::vector<Eigen::Vector3d> patient_m;

@@ -84,6 +84,12 @@ public:
   /// none), against voxel-scale jitter in the curvature.
   vtkSetMacro(SmoothingLength, double);
   vtkGetMacro(SmoothingLength, double);
+  /// The points' smoothing grows to this fraction of the local lumen radius
+  /// (0: SmoothingLength everywhere): the centre of a wide vessel is defined
+  /// only to a fraction of its radius. Radii are reduced by how far their
+  /// points move, so the corridor never widens.
+  vtkSetClampMacro(SmoothingRadiusFraction, double, 0.0, 4.0);
+  vtkGetMacro(SmoothingRadiusFraction, double);
   /// Distance between output points along the path, mm.
   vtkSetMacro(ResampleSpacing, double);
   vtkGetMacro(ResampleSpacing, double);
@@ -140,6 +146,7 @@ private:
   double SeedTolerance = 3.0;
   double ResampleSpacing = 0.5;
   double SmoothingLength = 0.75;
+  double SmoothingRadiusFraction = 0.75;
   double UnitScale = 1.0;
   double VoxelSize = 0.5;
   bool GenerateSurface = true;

@@ -149,7 +149,71 @@ CenteredPath CenterPathInLumen(const VoxelGrid& grid,
   return result;
 }
 
-void SmoothAlongPath(CenteredPath& path, double sigma)
+namespace {
+
+/// Gaussian average of `values` about index k, kernel `sigma` in arc length,
+/// over the neighbours within `half` of it.
+template<typename T>
+T averageAlongPath(const std::vector<T>& values,
+                   const std::vector<double>& arc,
+                   std::size_t k,
+                   double sigma,
+                   double half)
+{
+  T sum = values[k];
+  double weights = 1.0;
+  for (std::size_t m = k; m-- > 0 && arc[k] - arc[m] <= half;) {
+    const double w = std::exp(-0.5 * std::pow((arc[k] - arc[m]) / sigma, 2));
+    sum += w * values[m];
+    weights += w;
+  }
+  for (std::size_t m = k + 1; m < values.size() && arc[m] - arc[k] <= half; ++m) {
+    const double w = std::exp(-0.5 * std::pow((arc[m] - arc[k]) / sigma, 2));
+    sum += w * values[m];
+    weights += w;
+  }
+  return sum / weights;
+}
+
+} // namespace
+
+namespace {
+
+/// One pass of the points' smoothing. The points are reflected through each
+/// end point, p(-s) = 2 p(0) - p(s): every point gets its whole window, the
+/// pairs about an end point average to it (it stays), and the jitter next to
+/// the ends is smoothed as well.
+std::vector<Eigen::Vector3d> smoothPoints(const std::vector<Eigen::Vector3d>& points,
+                                          const std::vector<double>& arc,
+                                          const std::vector<double>& sigma)
+{
+  const std::size_t n = points.size();
+  const double reach = 3.0 * *std::max_element(sigma.begin(), sigma.end());
+  std::vector<Eigen::Vector3d> extended;
+  std::vector<double> extendedArc;
+  for (std::size_t m = n - 1; m > 0; --m) {
+    if (arc[m] <= reach) {
+      extended.push_back(2.0 * points.front() - points[m]);
+      extendedArc.push_back(-arc[m]);
+    }
+  }
+  const std::size_t first = extended.size();
+  extended.insert(extended.end(), points.begin(), points.end());
+  extendedArc.insert(extendedArc.end(), arc.begin(), arc.end());
+  for (std::size_t m = n - 1; m-- > 0 && arc.back() - arc[m] <= reach;) {
+    extended.push_back(2.0 * points.back() - points[m]);
+    extendedArc.push_back(2.0 * arc.back() - arc[m]);
+  }
+  std::vector<Eigen::Vector3d> smoothed(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    smoothed[k] = averageAlongPath(extended, extendedArc, first + k, sigma[k], 3.0 * sigma[k]);
+  }
+  return smoothed;
+}
+
+} // namespace
+
+void SmoothAlongPath(CenteredPath& path, double sigma, double radiusFraction)
 {
   const std::size_t n = path.points.size();
   if (!(sigma > 0.0) || n < 3) {
@@ -159,28 +223,32 @@ void SmoothAlongPath(CenteredPath& path, double sigma)
   for (std::size_t k = 1; k < n; ++k) {
     arc[k] = arc[k - 1] + (path.points[k] - path.points[k - 1]).norm();
   }
-  std::vector<Eigen::Vector3d> points(n);
+  // The kernel must itself vary slowly along the path: a kernel that jumps
+  // with a noisy radius would move neighbouring points by different amounts
+  // and put kinks into the path. It follows the radius averaged over twice
+  // its own length.
+  std::vector<double> pointSigma(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double local = std::max(sigma, radiusFraction * path.radius[k]);
+    const double half = std::min({ 6.0 * local, arc[k], arc.back() - arc[k] });
+    pointSigma[k] =
+      std::max(sigma, radiusFraction * averageAlongPath(path.radius, arc, k, 2.0 * local, half));
+  }
+  // Twicing (Tukey), 2 S(p) - S(S(p)): a Gaussian S alone pulls a bend of
+  // curvature k inwards by about k sigma^2 / 2, which wide kernels make
+  // larger than the tolerance of the centre line; twicing leaves the bend
+  // (its error falls to the square of S's) and removes the jitter as well.
+  const std::vector<Eigen::Vector3d> once = smoothPoints(path.points, arc, pointSigma);
+  const std::vector<Eigen::Vector3d> twice = smoothPoints(once, arc, pointSigma);
   std::vector<double> radius(n);
   for (std::size_t k = 0; k < n; ++k) {
+    const Eigen::Vector3d point = 2.0 * once[k] - twice[k];
+    // Radii are not reflected: the window shrinks symmetrically at the ends.
     const double half = std::min({ 3.0 * sigma, arc[k], arc.back() - arc[k] });
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    double radiusSum = 0.0, weights = 0.0;
-    for (std::size_t m = k; m-- > 0 && arc[k] - arc[m] <= half;) {
-      const double w = std::exp(-0.5 * std::pow((arc[k] - arc[m]) / sigma, 2));
-      sum += w * path.points[m];
-      radiusSum += w * path.radius[m];
-      weights += w;
-    }
-    for (std::size_t m = k; m < n && arc[m] - arc[k] <= half; ++m) {
-      const double w = std::exp(-0.5 * std::pow((arc[m] - arc[k]) / sigma, 2));
-      sum += w * path.points[m];
-      radiusSum += w * path.radius[m];
-      weights += w;
-    }
-    points[k] = sum / weights;
-    radius[k] = radiusSum / weights;
+    const double shift = (point - path.points[k]).norm();
+    radius[k] = std::max(averageAlongPath(path.radius, arc, k, sigma, half) - shift, 0.0);
+    path.points[k] = point;
   }
-  path.points = std::move(points);
   path.radius = std::move(radius);
 }
 

@@ -45,11 +45,18 @@ CenteredPath CenterPathInLumen(const VoxelGrid& grid,
                                const std::vector<double>& radiusGuess,
                                const LumenCenteringParameters& parameters = {});
 
-/// Gaussian smoothing of the points and radii along the path, with a kernel of
-/// `sigma` in arc length (grid units). Near the ends the window shrinks
-/// symmetrically, so the end points stay and the path does not shorten.
-/// Curvature is a second derivative: voxel-scale jitter of the centred
-/// points would otherwise dominate it.
-void SmoothAlongPath(CenteredPath& path, double sigma);
+/// Gaussian smoothing of the points and radii along the path, in arc length
+/// (grid units). The points' kernel is max(sigma, radiusFraction · radius):
+/// a centre line is only defined to a fraction of the lumen radius (the wall
+/// is irregular, slices are thick), and curvature, a second derivative, would
+/// otherwise be dominated by that jitter — in a 16 mm aorta by a factor of
+/// ten. The radii keep the kernel `sigma`, so a narrowing is not averaged
+/// away, and each radius is then reduced by how far its point moved: a
+/// sphere inscribed at the old centre with radius r holds one of radius
+/// r − |shift| at the new one, so the smoothing never widens the corridor.
+/// The points are reflected through the end points, so these stay put and
+/// their neighbours are smoothed with the whole window; the radii's window
+/// shrinks symmetrically there instead.
+void SmoothAlongPath(CenteredPath& path, double sigma, double radiusFraction = 0.0);
 
 } // namespace mrnav

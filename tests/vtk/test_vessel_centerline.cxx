@@ -515,11 +515,24 @@ TEST(VesselCenterlineRealData, AortaFromAboveTheRenalsIntoEachIliac)
   const double bifurcation = abscissa->GetTuple1(left->GetId(parting));
   EXPECT_GT(bifurcation, 100.0);
   EXPECT_LT(bifurcation, 200.0);
+  vtkDataArray* curvature = found->GetPointData()->GetArray("Curvature");
   for (vtkIdList* ids : { left.Get(), right.Get() }) {
     std::vector<double> aorta, iliac;
+    // A tube of radius r cannot bend tighter than 1/r without folding on
+    // itself, so K r < 1 along a centerline except where the lumen is not a
+    // tube (the bifurcation). Centre points jittering by a fraction of a
+    // voxel break that at one point in five; the smoothing on the scale of
+    // the radius must not.
+    std::vector<double> pathCurvature;
+    int folded = 0;
+    const double length = abscissa->GetTuple1(ids->GetId(ids->GetNumberOfIds() - 1));
     for (vtkIdType n = 0; n < ids->GetNumberOfIds(); ++n) {
       const double s = abscissa->GetTuple1(ids->GetId(n));
       const double r = radius->GetTuple1(ids->GetId(n));
+      if (s > 10.0 && s < length - 10.0) {
+        pathCurvature.push_back(curvature->GetTuple1(ids->GetId(n)));
+        folded += pathCurvature.back() * r > 1.0 ? 1 : 0;
+      }
       if (s > 10.0 && s < bifurcation - 30.0) {
         aorta.push_back(r);
       } else if (s > bifurcation + 15.0 && s < bifurcation + 55.0) {
@@ -536,6 +549,13 @@ TEST(VesselCenterlineRealData, AortaFromAboveTheRenalsIntoEachIliac)
     EXPECT_GE(iliacMedian, 3.0);
     EXPECT_LE(iliacMedian, 6.0);
     std::cout << "aorta radius median " << aortaMedian << " mm, iliac " << iliacMedian << " mm\n";
+    std::sort(pathCurvature.begin(), pathCurvature.end());
+    const double medianCurvature = pathCurvature[pathCurvature.size() / 2];
+    const double foldedShare = static_cast<double>(folded) / pathCurvature.size();
+    EXPECT_LT(medianCurvature, 0.02) << "1/mm: a radius of curvature under 50 mm is noise";
+    EXPECT_LT(foldedShare, 0.03);
+    std::cout << "curvature median " << medianCurvature << " /mm, K r > 1 at "
+              << 100.0 * foldedShare << " % of the path\n";
   }
   std::cout << "aorta: threshold " << threshold << ", lengths " << FieldValue(found, "Length", 0)
             << " and " << FieldValue(found, "Length", 1) << " mm, total "
