@@ -15,7 +15,7 @@ COMMANDS = [
     ("bench", "timing of the standard scenarios"),
     ("navigate", "closed loop against the built-in scanner simulator"),
 ]
-NOT_BUILT_YET = {"sweep", "bench", "navigate"}
+NOT_BUILT_YET = {"bench", "navigate"}
 
 
 def _parser():
@@ -54,6 +54,10 @@ def _parser():
             from .plan import add_plan_arguments
 
             add_plan_arguments(sub)
+        elif name == "sweep":
+            from .sweep import add_sweep_arguments
+
+            add_sweep_arguments(sub)
         elif name == "paper-figures":
             sub.add_argument("--out", required=True, metavar="DIR")
             sub.add_argument("--centerline", metavar="FILE.vtp",
@@ -113,6 +117,11 @@ def main(argv):
             from .plan import run_plan
 
             run_plan(args)
+            return 0
+        if args.command == "sweep":
+            from .sweep import run_sweep
+
+            run_sweep(args, argv[argv.index("sweep") + 1:])
             return 0
         if args.command == "paper-figures":
             from .paper_figures import run_paper_figures

@@ -38,7 +38,11 @@ def add_plan_arguments(sub):
     sub.add_argument("--gravity-direction", metavar="X,Y,Z", default="0,1,0",
                      help="LPS direction of gravity (default +Y, supine)")
     sub.add_argument("--no-gravity", action="store_true")
-    sub.add_argument("--seed", type=int, default=0)
+    sub.add_argument("--tracking-noise", type=float, default=0.0, metavar="MM",
+                     help="standard deviation of the tracked position per axis (default 0)")
+    sub.add_argument("--tracking-latency", type=float, default=0.0, metavar="S",
+                     help="age of each tracked position when the controller gets it (default 0)")
+    sub.add_argument("--seed", type=int, default=0, help="seed of the tracking noise")
     sub.add_argument("--override-safety", action="store_true",
                      help="write gradients.seq even when it breaks G_max, slew or PNS limits "
                           "(recorded in the file)")
@@ -70,77 +74,102 @@ def _write_csv(path, header, rows):
         writer.writerows(rows)
 
 
-def run_plan(args, phantom=None):
-    """Runs the plan; `phantom` (a MRNavVesselPhantom proxy) replaces the
-    centerline input for the demo."""
-    simple = load_plugin()
+def check_plan_values(args):
+    """The plan options' values, checked before anything runs."""
     if args.tp <= 0 or args.sphere_radius <= 0 or args.gmax <= 0 or args.slew <= 0:
         raise MRNavError("--tp, --sphere-radius, --gmax and --slew must be positive")
     if args.flow_rate < 0 or args.heart_rate < 0:
         raise MRNavError("--flow-rate and --heart-rate must not be negative")
-    gravity = parse_point(args.gravity_direction, "--gravity-direction")
-    started = time.time()
-    timing = {}
+    if args.tracking_noise < 0 or args.tracking_latency < 0:
+        raise MRNavError("--tracking-noise and --tracking-latency must not be negative")
+    if args.flow not in FLOWS and not os.path.isfile(args.flow):
+        raise MRNavError("--flow must be constant, normal, high or an existing CSV file "
+                         "(got '%s')" % args.flow)
+    parse_point(args.gravity_direction, "--gravity-direction")
 
-    image = None
+
+def open_centerline(args, phantom=None):
+    """The path the plan runs on: (centerline output, lumen surface or None,
+    image or None). `phantom` (a MRNavVesselPhantom proxy) replaces the
+    --centerline / --image input for the demo."""
+    simple = load_plugin()
     if phantom is not None:
-        centerline = simple.OutputPort(phantom, 1)
         lumen = simple.MRNavLumenSurface(Input=phantom, UseIsovalue=1, Isovalue=0.5 * (
             phantom.LumenIntensity + phantom.TissueIntensity))
-        image = phantom
-        centerline_proxy = phantom
-    elif args.centerline:
+        return simple.OutputPort(phantom, 1), lumen, phantom
+    if args.centerline:
         if args.image:
             raise MRNavError("give either --centerline or --image, not both")
         if not os.path.isfile(args.centerline):
             raise MRNavError("centerline '%s' does not exist" % args.centerline)
-        centerline_proxy = simple.XMLPolyDataReader(FileName=[args.centerline])
-        centerline_proxy.UpdatePipeline()
-        info = centerline_proxy.GetDataInformation()
-        if info.GetNumberOfPoints() < 2:
+        reader = simple.XMLPolyDataReader(FileName=[args.centerline])
+        reader.UpdatePipeline()
+        if reader.GetDataInformation().GetNumberOfPoints() < 2:
             raise MRNavError("centerline '%s' has no points" % args.centerline)
-        if centerline_proxy.PointData.GetArray("MaximumInscribedSphereRadius") is None:
+        if reader.PointData.GetArray("MaximumInscribedSphereRadius") is None:
             raise MRNavError("centerline '%s' has no MaximumInscribedSphereRadius point array "
                              "(the lumen radius in mm)" % args.centerline)
-        centerline = centerline_proxy
-        lumen = None
+        return reader, None, None
+    if not (args.image and args.source and args.target):
+        raise MRNavError("give --centerline FILE.vtp, or --image with --source and --target")
+    image = open_image(args.image)
+    centerline = extract_centerline(image, parse_point(args.source, "--source"),
+                                    [parse_point(args.target, "--target")])
+    return centerline, simple.OutputPort(centerline, 1), image
+
+
+class FlowFiles:
+    """One MRNavFlowWaveformReader per flow file, read once."""
+
+    def __init__(self):
+        self._readers = {}
+
+    def reader(self, path):
+        if path not in self._readers:
+            reader = load_plugin().MRNavFlowWaveformReader(FileName=path)
+            reader.UpdatePipeline()
+            if reader.GetDataInformation().GetNumberOfRows() < 2:
+                raise MRNavError("flow file '%s' could not be read as time, flow (ml/s)" % path)
+            self._readers[path] = reader
+        return self._readers[path]
+
+
+def simulator_properties(args, flow_files):
+    """The MRNavTrajectorySimulator properties of the plan options."""
+    options = dict(Preset=PRESETS[args.preset], FlowRate=args.flow_rate,
+                   HeartRate=args.heart_rate, SamplePeriod=args.tp,
+                   SphereRadius=args.sphere_radius, MaximumGradient=args.gmax,
+                   MaximumSlewRate=args.slew,
+                   GravityDirection=parse_point(args.gravity_direction, "--gravity-direction"),
+                   TrackingNoise=args.tracking_noise, TrackingLatency=args.tracking_latency,
+                   Seed=args.seed, DragLaw=DRAG_LAWS[args.drag] if args.drag else -1,
+                   WallEffect={"on": 1, "off": 0}.get(args.wall_effect, -1),
+                   Gravity=0 if args.no_gravity else -1)
+    if args.flow in FLOWS:
+        options["FlowProfile"] = FLOWS[args.flow]
     else:
-        if not (args.image and args.source and args.target):
-            raise MRNavError("give --centerline FILE.vtp, or --image with --source and --target")
-        image = open_image(args.image)
-        centerline_proxy = extract_centerline(image, parse_point(args.source, "--source"),
-                                              [parse_point(args.target, "--target")])
-        centerline = centerline_proxy
-        lumen = simple.OutputPort(centerline_proxy, 1)
+        options["FlowProfile"] = 3
+        options["FlowWaveform"] = flow_files.reader(args.flow)
+    return options
+
+
+def run_plan(args, phantom=None):
+    """Runs the plan; `phantom` (a MRNavVesselPhantom proxy) replaces the
+    centerline input for the demo."""
+    simple = load_plugin()
+    check_plan_values(args)
+    started = time.time()
+    timing = {}
+
+    centerline, lumen, image = open_centerline(args, phantom)
     timing["centerline"] = 1000.0 * (time.time() - started)
     quiet_vtk_errors()
 
     stage = time.time()
     corridor = simple.MRNavCorridorTube(Input=centerline, SphereRadius=args.sphere_radius)
     _check(corridor, "corridor")
-    options = dict(Input=simple.OutputPort(corridor, 1), Preset=PRESETS[args.preset],
-                   FlowRate=args.flow_rate, HeartRate=args.heart_rate, SamplePeriod=args.tp,
-                   SphereRadius=args.sphere_radius, MaximumGradient=args.gmax,
-                   MaximumSlewRate=args.slew, GravityDirection=gravity, Seed=args.seed)
-    if args.flow in FLOWS:
-        options["FlowProfile"] = FLOWS[args.flow]
-    else:
-        if not os.path.isfile(args.flow):
-            raise MRNavError("--flow must be constant, normal, high or an existing CSV file "
-                             "(got '%s')" % args.flow)
-        waveform_file = simple.MRNavFlowWaveformReader(FileName=args.flow)
-        waveform_file.UpdatePipeline()
-        if waveform_file.GetDataInformation().GetNumberOfRows() < 2:
-            raise MRNavError("flow file '%s' could not be read as time, flow (ml/s)" % args.flow)
-        options["FlowProfile"] = 3
-        options["FlowWaveform"] = waveform_file
-    if args.drag:
-        options["DragLaw"] = DRAG_LAWS[args.drag]
-    if args.wall_effect:
-        options["WallEffect"] = 1 if args.wall_effect == "on" else 0
-    if args.no_gravity:
-        options["Gravity"] = 0
-    simulator = simple.MRNavTrajectorySimulator(**options)
+    simulator = simple.MRNavTrajectorySimulator(Input=simple.OutputPort(corridor, 1),
+                                                **simulator_properties(args, FlowFiles()))
     say("mrnav plan: simulating the navigation ...")
     _check(simulator, "simulation")
     timing["simulation"] = 1000.0 * (time.time() - stage)

@@ -1,0 +1,333 @@
+"""``mrnav sweep``: the plan over a grid of parameter values, with Monte Carlo
+members (tracking-noise seeds) per grid point, serially or on MPI ranks.
+
+The grid is the product of the --param lists, in the order given (the last
+one varies fastest); each grid point has --members members with seeds
+--seed, --seed + 1, ... Member k runs on rank k mod N. Each rank builds the
+pipeline once and runs its members one after another through it. In pvbatch's
+symmetric mode every rank runs this script. Each member runs on the rank's
+own VTK objects and never asks ParaView to gather data across ranks, so the
+ranks need not run in step. One collective at the end brings the rows to
+rank 0, which writes sweep.csv in member order. The file is therefore the
+same whatever N is.
+"""
+
+import argparse
+import copy
+import csv
+import itertools
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+from .plan import (FLOWS, FlowFiles, add_plan_arguments, check_plan_values, open_centerline,
+                   simulator_properties)
+from .plugin import MRNavError, load_plugin, quiet_vtk_errors, say
+
+# Plan options a sweep may vary (NAME is the option without its dashes).
+# Seeds are the members' business; the inputs and the output stay fixed.
+SWEEPABLE = ["preset", "flow", "flow-rate", "heart-rate", "tp", "sphere-radius", "gmax",
+             "slew", "drag", "wall-effect", "tracking-noise", "tracking-latency"]
+RESULTS = ["feasible", "reached_target", "max_deviation_mm", "max_norm_mT_per_m",
+           "pns_max_percent", "transit_time_s", "corridor_violations"]
+PROGRESS_EVERY_S = 5.0
+
+
+def add_sweep_arguments(sub):
+    add_plan_arguments(sub)
+    sub.add_argument("--param", action="append", required=True, metavar="NAME=V1,V2,...",
+                     help="a plan option to vary (%s); repeat for a grid" % ", ".join(SWEEPABLE))
+    sub.add_argument("--members", type=int, default=1, metavar="N",
+                     help="Monte Carlo members per grid point: tracking-noise seeds "
+                          "--seed, --seed + 1, ... (default 1)")
+    sub.add_argument("--np", type=int, default=1, metavar="N",
+                     help="MPI ranks (mpirun pvbatch); default 1, this process")
+
+
+def _plan_parser():
+    parser = argparse.ArgumentParser(prog="mrnav sweep", add_help=False, exit_on_error=False)
+    add_plan_arguments(parser)
+    return parser
+
+
+def sweep_members(args, argv):
+    """[(grid values, namespace of plan options)] in member order, every
+    value checked as plan checks it. `argv` holds the fixed plan options as
+    given; each swept value is appended to it and parsed again, so a later
+    value wins and goes through the plan options' own types and choices."""
+    names, lists = [], []
+    for spec in args.param:
+        name, _, values = spec.partition("=")
+        name = name.strip().lstrip("-")
+        if name not in SWEEPABLE:
+            raise MRNavError("--param %s: not a plan option a sweep can vary (one of %s)"
+                             % (name or spec, ", ".join(SWEEPABLE)))
+        if name in names:
+            raise MRNavError("--param %s is given twice" % name)
+        items = [v.strip() for v in values.split(",") if v.strip()]
+        if not items:
+            raise MRNavError("--param %s has no values (NAME=V1,V2,...)" % name)
+        names.append(name)
+        lists.append(items)
+    if args.members < 1:
+        raise MRNavError("--members must be at least 1")
+    parser = _plan_parser()
+    grid = []
+    for values in itertools.product(*lists):
+        extra = []
+        for name, value in zip(names, values):
+            extra += ["--" + name, value]
+        where = ", ".join("%s=%s" % pair for pair in zip(names, values))
+        try:
+            plan = parser.parse_args(argv + extra)
+            check_plan_values(plan)
+        except (argparse.ArgumentError, SystemExit, MRNavError) as error:
+            raise MRNavError("--param %s: %s" % (where, error))
+        grid.append((values, plan))
+    members = []
+    for values, plan in grid:
+        for m in range(args.members):
+            member = copy.copy(plan)
+            member.seed = plan.seed + m
+            members.append((values, member))
+    return names, members
+
+
+def _field_number(field, name, component=0):
+    array = field.GetArray(name)
+    if array is None:
+        raise MRNavError("internal: the waveform's field data lacks %s" % name)
+    return array.GetComponent(0, component)
+
+
+def _local_field_data(proxy):
+    """The field data of this rank's own VTK object: no gathering across ranks."""
+    return proxy.GetClientSideObject().GetOutputDataObject(0).GetFieldData()
+
+
+def _last_error(proxy):
+    proxy.UpdatePropertyInformation()
+    return proxy.GetProperty("LastErrorMessage").GetData()
+
+
+def _read_whole_centerline(path):
+    """This process's own copy of the whole path. Under MPI a ParaView reader
+    gives each rank only its piece of the file, and every member needs the
+    whole path."""
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(path)
+    reader.Update()
+    polydata = reader.GetOutput()
+    if polydata.GetNumberOfPoints() < 2:
+        raise MRNavError("centerline '%s' has no points" % path)
+    if polydata.GetPointData().GetArray("MaximumInscribedSphereRadius") is None:
+        raise MRNavError("centerline '%s' has no MaximumInscribedSphereRadius point array "
+                         "(the lumen radius in mm)" % path)
+    return polydata
+
+
+class MemberRunner:
+    """The plan's pipeline, built once and re-run for each member."""
+
+    def __init__(self, args, on_ranks):
+        simple = load_plugin()
+        self.flow_files = FlowFiles()
+        if on_ranks:
+            # The launching process has put the path into a .vtp already.
+            self.path = _read_whole_centerline(args.centerline)
+            centerline = simple.PVTrivialProducer()
+            centerline.GetClientSideObject().SetOutput(self.path)
+        else:
+            centerline, _, _ = open_centerline(args)
+        quiet_vtk_errors()
+        self.corridor = simple.MRNavCorridorTube(Input=centerline)
+        self.simulator = simple.MRNavTrajectorySimulator(Input=simple.OutputPort(self.corridor, 1))
+        self.waveform = simple.MRNavGradientWaveform(Input=simple.OutputPort(self.simulator, 1))
+
+    def run(self, plan):
+        self.corridor.SphereRadius = plan.sphere_radius
+        for name, value in simulator_properties(plan, self.flow_files).items():
+            setattr(self.simulator, name, value)
+        if plan.flow in FLOWS:
+            self.simulator.FlowWaveform = None
+        self.waveform.MaximumGradient = plan.gmax
+        self.waveform.MaximumSlewRate = plan.slew
+        self.waveform.UpdatePipeline()
+        for proxy, what in ((self.corridor, "corridor"), (self.simulator, "simulation"),
+                            (self.waveform, "gradient waveform")):
+            message = _last_error(proxy)
+            if message:
+                raise MRNavError("%s: %s" % (what, message))
+        field = _local_field_data(self.waveform)
+        reached = _field_number(field, "ReachedTarget") > 0.5
+        transit = _field_number(field, "TransitTime")
+        return [1 if reached and _field_number(field, "Feasible") > 0.5 else 0,
+                1 if reached else 0,
+                _field_number(field, "MaxDeviation"),
+                _field_number(field, "MaxGradientNorm"),
+                _field_number(field, "PnsPercentTotal"),
+                transit if transit == transit else float("nan"),
+                int(_field_number(field, "CorridorViolations"))]
+
+
+def _controller():
+    from vtkmodules.vtkParallelCore import vtkMultiProcessController
+
+    return vtkMultiProcessController.GetGlobalController()
+
+
+def _gather_rows(controller, indexed_rows, width):
+    """All ranks' (member index, row) on rank 0, through one GatherV."""
+    from vtkmodules.vtkCommonCore import vtkDoubleArray
+
+    send = vtkDoubleArray()
+    for index, row in indexed_rows:
+        for value in [index] + row:
+            send.InsertNextValue(float(value))
+    receive = vtkDoubleArray()
+    controller.GatherV(send, receive, 0)
+    if controller.GetLocalProcessId() != 0:
+        return []
+    values = [receive.GetValue(n) for n in range(receive.GetNumberOfTuples())]
+    step = width + 1
+    return [(int(values[n]), values[n + 1:n + step]) for n in range(0, len(values), step)]
+
+
+def _format(value, name):
+    if name in ("feasible", "reached_target", "corridor_violations"):
+        return str(int(value))
+    if value != value:
+        return ""
+    return "%.9g" % value
+
+
+def _write_sweep_csv(path, names, members, rows):
+    directory = os.path.dirname(os.path.abspath(path))
+    handle, partial = tempfile.mkstemp(prefix=".partial-", suffix=".csv", dir=directory)
+    try:
+        with os.fdopen(handle, "w", newline="") as f:
+            writer = csv.writer(f)
+            writer.writerow(["member"] + names + ["seed"] + RESULTS)
+            for index, ((values, plan), row) in enumerate(zip(members, rows)):
+                writer.writerow([index] + list(values) + [plan.seed] +
+                                [_format(v, name) for v, name in zip(row, RESULTS)])
+        os.replace(partial, path)
+    finally:
+        if os.path.exists(partial):
+            os.remove(partial)
+
+
+def _without(argv, options):
+    """argv without `options` and their values ('--opt V' or '--opt=V')."""
+    kept, n = [], 0
+    while n < len(argv):
+        option = argv[n].split("=", 1)[0]
+        if option in options:
+            n += 1 if "=" in argv[n] else 2
+            continue
+        kept.append(argv[n])
+        n += 1
+    return kept
+
+
+def _run_on_ranks(args, argv):
+    """Runs this sweep under mpirun on --np ranks (pvbatch --symmetric). The
+    path is found here, once, and handed to the ranks as a .vtp, so that an
+    image's centerline is not extracted on every rank and bad input is
+    reported before any rank starts."""
+    from .files import write_polydata
+
+    mpirun = shutil.which("mpirun") or shutil.which("mpiexec")
+    if mpirun is None:
+        raise MRNavError("--np %d needs mpirun (apt-get install openmpi-bin)" % args.np)
+    launcher = [mpirun, "-np", str(args.np)]
+    version = subprocess.run([mpirun, "--version"], capture_output=True, text=True).stdout
+    if "Open MPI" in version or "OpenRTE" in version:
+        # More ranks than cores is allowed (a laptop, a CI machine).
+        launcher.append("--oversubscribe")
+    centerline, _, _ = open_centerline(args)
+    os.makedirs(args.out, exist_ok=True)
+    handle, path_file = tempfile.mkstemp(prefix=".partial-path-", suffix=".vtp", dir=args.out)
+    os.close(handle)
+    try:
+        write_polydata(centerline, path_file)
+        inner = _without(argv, ("--np", "--image", "--source", "--target", "--centerline"))
+        script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "__main__.py")
+        command = launcher + ["pvbatch", "--symmetric", script, "sweep",
+                              "--centerline", path_file] + inner
+        say("mrnav sweep: starting %d MPI ranks" % args.np)
+        # This pvbatch is an MPI singleton itself; a child mpirun that saw its
+        # Open MPI / PMIx variables would take itself for one of its ranks.
+        env = {key: value for key, value in os.environ.items()
+               if not key.startswith(("OMPI_", "PMIX_", "OPAL_", "PRTE_"))
+               or key.startswith("OMPI_ALLOW_RUN_AS_ROOT")}
+        env["MRNAV_SWEEP_ON_RANKS"] = "1"
+        status = subprocess.call(command, env=env)
+    finally:
+        os.remove(path_file)
+    if status != 0:
+        raise MRNavError("the MPI run failed (status %d); sweep.csv not written" % status)
+
+
+def run_sweep(args, argv):
+    if args.np < 1:
+        raise MRNavError("--np must be at least 1")
+    names, members = sweep_members(args, _without(argv, ("--param", "--members", "--np")))
+    on_ranks = os.environ.get("MRNAV_SWEEP_ON_RANKS") == "1"
+    if args.np > 1 and not on_ranks:
+        _run_on_ranks(args, argv)
+        return
+    controller = _controller()
+    rank = controller.GetLocalProcessId() if controller else 0
+    size = controller.GetNumberOfProcesses() if controller else 1
+    if rank == 0:
+        noise = any(plan.tracking_noise > 0 for _, plan in members)
+        if args.members > 1 and not noise:
+            say("mrnav sweep: warning: without --tracking-noise the %d members of each grid "
+                "point are identical" % args.members)
+        say("mrnav sweep: %d members (%d grid points x %d) on %d rank%s"
+            % (len(members), len(members) // args.members, args.members, size,
+               "s" if size > 1 else ""))
+
+    runner = MemberRunner(args, on_ranks)
+    os.makedirs(args.out, exist_ok=True)
+    mine = list(range(rank, len(members), size))
+    rows, started, reported = [], time.time(), time.time()
+    failure = None
+    for done, index in enumerate(mine, 1):
+        try:
+            rows.append((index, runner.run(members[index][1])))
+        except MRNavError as error:
+            failure = "member %d (%s): %s" % (index, ", ".join(
+                "%s=%s" % nv for nv in zip(names, members[index][0])), error)
+            break
+        if rank == 0 and time.time() - reported > PROGRESS_EVERY_S:
+            reported = time.time()
+            left = (reported - started) / done * (len(mine) - done)
+            say("mrnav sweep: %d of %d members on this rank, about %.0f s left"
+                % (done, len(mine), left))
+    if size > 1:
+        # Every rank reaches the gather, failed or not, so none waits forever.
+        rows = _gather_rows(controller, rows if failure is None else [], len(RESULTS))
+        flag = _gather_rows(controller, [(rank, [1.0 if failure else 0.0])], 1)
+        if rank == 0 and failure is None and any(row[0] for _, row in flag):
+            failure = "a member failed on another rank (its message is above)"
+    if failure:
+        say("mrnav sweep: %s" % failure)
+        raise MRNavError("sweep stopped: %s; sweep.csv not written" % failure)
+    if rank != 0:
+        return
+    rows.sort()
+    if [index for index, _ in rows] != list(range(len(members))):
+        raise MRNavError("internal: %d of %d members came back" % (len(rows), len(members)))
+    path = os.path.join(args.out, "sweep.csv")
+    _write_sweep_csv(path, names, members, [row for _, row in rows])
+    feasible = sum(int(row[0]) for _, row in rows)
+    say("mrnav sweep: %d of %d members feasible; %.1f s" % (feasible, len(rows),
+                                                            time.time() - started))
+    say("mrnav sweep: wrote %s" % path)
