@@ -1,0 +1,137 @@
+"""`mrnav sweep` through the launcher, on the straight phantom's centerline:
+- the grid and its members come in a fixed order with their seeds;
+- a row equals the `mrnav plan` run of the same options;
+- tracking-noise seeds make members differ;
+- on 2 MPI ranks the file is byte-identical to the serial one;
+- bad input exits 2 with one line naming the problem, and writes no file."""
+
+import csv
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+import mrnav
+
+simple = mrnav.load_plugin()
+ROOT = os.environ["MRNAV_ROOT"]
+tmp = os.path.join(os.environ.get("MRNAV_TEST_TMP", "/tmp"), "sweep-cli")
+shutil.rmtree(tmp, ignore_errors=True)
+os.makedirs(tmp)
+failures = []
+
+
+def check(condition, message):
+    if not condition:
+        failures.append(message)
+
+
+def mrnav_cli(*args):
+    """./mrnav with this environment minus this pvbatch's own MPI singleton
+    variables (a child would take them for its own) and the launcher's
+    preload (which it adds again for ParaView, and which its X server must
+    not get)."""
+    env = {key: value for key, value in os.environ.items()
+           if not key.startswith(("OMPI_", "PMIX_", "OPAL_", "PRTE_"))
+           or key.startswith("OMPI_ALLOW_RUN_AS_ROOT")}
+    env.pop("LD_PRELOAD", None)
+    run = subprocess.run([os.path.join(ROOT, "mrnav")] + list(args), env=env,
+                         capture_output=True, text=True, timeout=300)
+    return run.returncode, run.stdout, run.stderr
+
+
+def read_rows(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+phantom = simple.MRNavVesselPhantom(Shape=0)
+centerline = os.path.join(tmp, "straight.vtp")
+simple.SaveData(centerline, proxy=simple.OutputPort(phantom, 1), DataMode="Binary")
+
+grid = ["--param", "sphere-radius=0.2,0.3", "--param", "flow=constant,normal", "--members", "2",
+        "--tracking-noise", "0.05", "--seed", "5"]
+serial = os.path.join(tmp, "serial")
+status, out, err = mrnav_cli("sweep", "--centerline", centerline, *grid, "--out", serial)
+check(status == 0, "the serial sweep failed (%s): %s" % (status, err.strip()))
+rows = read_rows(os.path.join(serial, "sweep.csv")) if status == 0 else []
+check(len(rows) == 8, "%d rows, expected 2 x 2 grid points x 2 members" % len(rows))
+if rows:
+    check(list(rows[0])[:4] == ["member", "sphere-radius", "flow", "seed"] and
+          all(key in rows[0] for key in ("feasible", "reached_target", "max_deviation_mm",
+                                         "max_norm_mT_per_m", "pns_max_percent")),
+          "columns %s" % list(rows[0]))
+    expected = [(r, f, s) for r in ("0.2", "0.3") for f in ("constant", "normal") for s in ("5", "6")]
+    found = [(row["sphere-radius"], row["flow"], row["seed"]) for row in rows]
+    check(found == expected, "grid order %s, expected the last --param fastest, then the seeds"
+          % found)
+    check([row["member"] for row in rows] == [str(n) for n in range(8)], "member numbers")
+    for row in rows:
+        check(row["feasible"] in ("0", "1") and row["reached_target"] in ("0", "1") and
+              int(row["feasible"]) <= int(row["reached_target"]),
+              "member %s: feasible %s, reached %s" % (row["member"], row["feasible"],
+                                                      row["reached_target"]))
+        check(float(row["max_deviation_mm"]) > 0.0 and float(row["max_norm_mT_per_m"]) > 0.0,
+              "member %s has no deviation or no gradient" % row["member"])
+    for first, second in zip(rows[0::2], rows[1::2]):
+        check(first["max_deviation_mm"] != second["max_deviation_mm"],
+              "members %s and %s (seeds 5 and 6, tracking noise 0.05 mm) are identical"
+              % (first["member"], second["member"]))
+
+    # The last member is the plan with its options.
+    plan_dir = os.path.join(tmp, "plan")
+    status, out, err = mrnav_cli("plan", "--centerline", centerline, "--sphere-radius", "0.3",
+                                 "--flow", "normal", "--tracking-noise", "0.05", "--seed", "6",
+                                 "--out", plan_dir)
+    check(status == 0, "the reference plan failed: %s" % err.strip())
+    if status == 0:
+        with open(os.path.join(plan_dir, "report.json")) as f:
+            report = json.load(f)
+        last = rows[-1]
+        pairs = [("max_deviation_mm", report["outcome"]["max_deviation_mm"]),
+                 ("max_norm_mT_per_m", report["gradients"]["max_norm_mT_per_m"]),
+                 ("pns_max_percent", report["gradients"]["pns_max_percent"])]
+        for key, value in pairs:
+            check(abs(float(last[key]) - value) <= 1e-8 * max(1.0, abs(value)),
+                  "member 7 %s = %s, the plan says %r" % (key, last[key], value))
+        check(last["feasible"] == str(int(report["feasible"])) and
+              last["reached_target"] == str(int(report["outcome"]["reached_target"])),
+              "member 7's verdict differs from the plan's")
+
+# On two MPI ranks: the same file, byte for byte.
+if shutil.which("mpirun") is None:
+    print("note: mpirun missing, the MPI part is not run (apt-get install openmpi-bin)",
+          file=sys.__stdout__)
+elif rows:
+    ranks = os.path.join(tmp, "ranks")
+    status, out, err = mrnav_cli("sweep", "--centerline", centerline, *grid, "--np", "2",
+                                 "--out", ranks)
+    check(status == 0, "the sweep on 2 ranks failed (%s): %s %s" % (status, out, err))
+    check("on 2 ranks" in out, "the sweep did not run on 2 ranks: %s" % out)
+    if status == 0:
+        with open(os.path.join(serial, "sweep.csv"), "rb") as a, \
+                open(os.path.join(ranks, "sweep.csv"), "rb") as b:
+            check(a.read() == b.read(), "sweep.csv on 2 ranks differs from the serial one")
+        check(sorted(os.listdir(ranks)) == ["sweep.csv"],
+              "the MPI run left %s" % sorted(os.listdir(ranks)))
+
+# Members without noise are the same run: said, not hidden.
+status, out, err = mrnav_cli("sweep", "--centerline", centerline, "--param", "gmax=40",
+                             "--members", "2", "--out", os.path.join(tmp, "no-noise"))
+check(status == 0 and "identical" in out, "no warning about noiseless members: %s" % out)
+
+# Bad input: exit 2, one line that names it, nothing written.
+for param, named in (("color=1,2", "color"), ("tp=0.1,-1", "tp=-1"), ("tp=0.1,abc", "abc"),
+                     ("flow=constant,pulsing", "pulsing")):
+    bad = os.path.join(tmp, "bad-" + param.split("=")[0])
+    status, out, err = mrnav_cli("sweep", "--centerline", centerline, "--param", param,
+                                 "--out", bad)
+    lines = [line for line in err.splitlines() if line.strip()]
+    check(status == 2 and len(lines) == 1 and named in lines[0],
+          "--param %s: status %s, message %r" % (param, status, err))
+    check(not os.path.exists(os.path.join(bad, "sweep.csv")), "--param %s wrote a file" % param)
+
+for failure in failures:
+    print("FAIL:", failure, file=sys.__stderr__)
+sys.exit(1 if failures else 0)
