@@ -15,7 +15,7 @@ COMMANDS = [
     ("bench", "timing of the standard scenarios"),
     ("navigate", "closed loop against the built-in scanner simulator"),
 ]
-NOT_BUILT_YET = {"bench", "navigate"}
+NOT_BUILT_YET = {"navigate"}
 
 
 def _parser():
@@ -54,6 +54,10 @@ def _parser():
             from .plan import add_plan_arguments
 
             add_plan_arguments(sub)
+        elif name == "bench":
+            from .bench import add_bench_arguments
+
+            add_bench_arguments(sub)
         elif name == "sweep":
             from .sweep import add_sweep_arguments
 
@@ -117,6 +121,11 @@ def main(argv):
             from .plan import run_plan
 
             run_plan(args)
+            return 0
+        if args.command == "bench":
+            from .bench import run_bench
+
+            run_bench(args)
             return 0
         if args.command == "sweep":
             from .sweep import run_sweep

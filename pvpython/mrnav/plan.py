@@ -224,6 +224,7 @@ def run_plan(args, phantom=None):
         refusal = write_waveform(waveform, os.path.join(scratch, "gradients.seq"), args,
                                  override=args.override_safety)
         say("mrnav plan: drawing the pictures ...")
+        stage = time.time()
         pictures = [
             ("curvature.png", "abscissa_mm", ["curvature_per_mm"], "Curvature along the path",
              "path distance (mm)", "curvature (1/mm)"),
@@ -239,6 +240,7 @@ def run_plan(args, phantom=None):
         render_scene(lumen, simulator, os.path.join(scratch, "scene.png"), outline=image,
                      corridor=corridor)
         render_steps(lumen, simulator, os.path.join(scratch, "steps.png"), corridor=corridor)
+        timing["pictures"] = 1000.0 * (time.time() - stage)
         timing["total"] = 1000.0 * (time.time() - started)
         extra_inputs = {"image": args.image, "centerline": args.centerline,
                         "source_mm": args.source, "target_mm": args.target,

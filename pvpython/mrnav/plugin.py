@@ -53,3 +53,19 @@ def say(text):
     import sys
 
     print(text, file=sys.__stdout__, flush=True)
+
+
+def child_environment(for_launcher):
+    """This process's environment for a child process, without this pvbatch's
+    own MPI singleton variables: a child mpirun or pvbatch would take them for
+    its own. For the ./mrnav launcher (`for_launcher`) the expat preload goes
+    too. The launcher adds it again for ParaView, and its X server must not
+    get it."""
+    import os
+
+    env = {key: value for key, value in os.environ.items()
+           if not key.startswith(("OMPI_", "PMIX_", "OPAL_", "PRTE_"))
+           or key.startswith("OMPI_ALLOW_RUN_AS_ROOT")}
+    if for_launcher:
+        env.pop("LD_PRELOAD", None)
+    return env

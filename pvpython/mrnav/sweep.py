@@ -25,7 +25,7 @@ import time
 
 from .plan import (FLOWS, FlowFiles, add_plan_arguments, check_plan_values, open_centerline,
                    simulator_properties)
-from .plugin import MRNavError, load_plugin, quiet_vtk_errors, say
+from .plugin import MRNavError, child_environment, load_plugin, quiet_vtk_errors, say
 
 # Plan options a sweep may vary (NAME is the option without its dashes).
 # Seeds are the members' business; the inputs and the output stay fixed.
@@ -261,11 +261,7 @@ def _run_on_ranks(args, argv):
         command = launcher + ["pvbatch", "--symmetric", script, "sweep",
                               "--centerline", path_file] + inner
         say("mrnav sweep: starting %d MPI ranks" % args.np)
-        # This pvbatch is an MPI singleton itself; a child mpirun that saw its
-        # Open MPI / PMIx variables would take itself for one of its ranks.
-        env = {key: value for key, value in os.environ.items()
-               if not key.startswith(("OMPI_", "PMIX_", "OPAL_", "PRTE_"))
-               or key.startswith("OMPI_ALLOW_RUN_AS_ROOT")}
+        env = child_environment(for_launcher=False)
         env["MRNAV_SWEEP_ON_RANKS"] = "1"
         status = subprocess.call(command, env=env)
     finally:

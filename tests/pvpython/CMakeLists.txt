@@ -11,3 +11,6 @@ foreach(test_script IN LISTS mrnav_pv_tests)
     ENVIRONMENT "MRNAV_BUILD_DIR=${PROJECT_BINARY_DIR};MRNAV_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp;MRNAV_SHARED_DATA_DIR=${PROJECT_SOURCE_DIR}/../shared/data")
 endforeach()
 file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/tmp")
+# These start ./mrnav commands that draw pictures on their own virtual display
+# (and time themselves): alone, not beside other tests.
+set_tests_properties(pvpython_test_bench_cli pvpython_test_sweep_cli PROPERTIES RUN_SERIAL TRUE)

@@ -13,6 +13,7 @@ import subprocess
 import sys
 
 import mrnav
+from mrnav.plugin import child_environment
 
 simple = mrnav.load_plugin()
 ROOT = os.environ["MRNAV_ROOT"]
@@ -28,14 +29,8 @@ def check(condition, message):
 
 
 def mrnav_cli(*args):
-    """./mrnav with this environment minus this pvbatch's own MPI singleton
-    variables (a child would take them for its own) and the launcher's
-    preload (which it adds again for ParaView, and which its X server must
-    not get)."""
-    env = {key: value for key, value in os.environ.items()
-           if not key.startswith(("OMPI_", "PMIX_", "OPAL_", "PRTE_"))
-           or key.startswith("OMPI_ALLOW_RUN_AS_ROOT")}
-    env.pop("LD_PRELOAD", None)
+    """./mrnav with this environment, as the launcher wants it."""
+    env = child_environment(for_launcher=True)
     run = subprocess.run([os.path.join(ROOT, "mrnav")] + list(args), env=env,
                          capture_output=True, text=True, timeout=300)
     return run.returncode, run.stdout, run.stderr

@@ -1,0 +1,185 @@
+"""``mrnav bench``: timings of the standard scenarios, printed and optionally
+written as JSON (keys of CLI.md). The timings cover:
+- the controller update and the physics step, from the Google Benchmark
+  programs;
+- the paper's whole run, and its real-time factor;
+- the plan on the VMTK aorta, by stage (when ../shared/data is there);
+- a 1000-member sweep on the straight phantom, on as many MPI ranks as there
+  are cores.
+
+Numbers, never pass/fail: the tests assert properties, this measures."""
+
+import argparse
+import json
+import os
+import platform
+import shutil
+import subprocess
+import tempfile
+import time
+
+from .plugin import MRNavError, child_environment, load_plugin, say
+
+SWEEP_MEMBERS = 1000
+# The VMTK aorta from above the renal arteries into the left iliac (LPS mm),
+# as in the README's centerline example.
+AORTA_SOURCE = "-217.97,-279.5,24"
+AORTA_TARGET = "-268.1,-46.6,42"
+
+
+def add_bench_arguments(sub):
+    sub.add_argument("--json", metavar="FILE", help="also write the numbers as JSON")
+    sub.add_argument("--members", type=int, default=SWEEP_MEMBERS, metavar="N",
+                     help="members of the sweep timing (default %d)" % SWEEP_MEMBERS)
+
+
+def _build_dir():
+    # MRNAV_PLUGIN is <build>/lib/paraview-plugins/MRNav/MRNav.so (the launcher's).
+    plugin = os.environ.get("MRNAV_PLUGIN", "")
+    return os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(plugin))))
+
+
+def _google_benchmark(program, pattern):
+    """{benchmark name: its JSON record} of one Google Benchmark program."""
+    path = os.path.join(_build_dir(), "bin", program)
+    if not os.path.isfile(path):
+        raise MRNavError("%s is not built (install libbenchmark-dev and run 'make build')" % path)
+    run = subprocess.run([path, "--benchmark_filter=" + pattern, "--benchmark_format=json"],
+                         capture_output=True, text=True, timeout=600)
+    if run.returncode != 0:
+        raise MRNavError("%s failed: %s" % (program, run.stderr.strip()[-300:]))
+    return {b["name"]: b for b in json.loads(run.stdout)["benchmarks"]}
+
+
+def _in_unit(record, unit):
+    scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
+    return record["real_time"] * scale[record["time_unit"]] / scale[unit]
+
+
+def _machine():
+    model = platform.processor() or platform.machine()
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    model = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    memory_gib = None
+    try:
+        with open("/proc/meminfo") as f:
+            memory_gib = round(int(f.readline().split()[1]) / 2**20, 1)
+    except (OSError, ValueError, IndexError):
+        pass
+    from paraview import servermanager
+
+    return {"cpu": model, "cores": os.cpu_count(), "memory_GiB": memory_gib,
+            "system": platform.platform(),
+            "paraview": servermanager.vtkSMProxyManager.GetParaViewSourceVersion()}
+
+
+def _core_numbers():
+    say("mrnav bench: controller and physics (Google Benchmark) ...")
+    controller = _google_benchmark("bench_controller", "BM_ControllerUpdate|BM_PhysicsStep/")
+    navigation = _google_benchmark("bench_navigation", "BM_PaperScenarioRun")
+    paper = navigation["BM_PaperScenarioRun"]
+    return {
+        # The physical preset's (the default): the slower of the two.
+        "controller_update_ns": _in_unit(controller["BM_ControllerUpdate/1"], "ns"),
+        "physics_step_ns": _in_unit(controller["BM_PhysicsStep/1"], "ns"),
+        "controller_update_ns_paper_preset": _in_unit(controller["BM_ControllerUpdate/0"], "ns"),
+        "physics_step_ns_paper_preset": _in_unit(controller["BM_PhysicsStep/0"], "ns"),
+        "paper_run_ms": _in_unit(paper, "ms"),
+        "paper_run_realtime_factor": paper["realtime_factor"],
+    }
+
+
+def _plan_args(**options):
+    from .plan import add_plan_arguments
+
+    parser = argparse.ArgumentParser()
+    add_plan_arguments(parser)
+    argv = []
+    for key, value in options.items():
+        argv.append("--%s=%s" % (key.replace("_", "-"), value))
+    return parser.parse_args(argv)
+
+
+def _aorta_plan(scratch):
+    data = os.environ.get("MRNAV_SHARED_DATA_DIR") or os.path.join(
+        os.environ.get("MRNAV_ROOT", "."), "..", "shared", "data")
+    image = os.path.join(data, "vmtk", "aorta.mha")
+    if not os.path.isfile(image):
+        say("mrnav bench: %s is missing: no aorta plan timing" % image)
+        return None
+    say("mrnav bench: plan on the VMTK aorta ...")
+    from .plan import run_plan
+
+    report = run_plan(_plan_args(image=image, source=AORTA_SOURCE, target=AORTA_TARGET,
+                                 out=os.path.join(scratch, "aorta")))
+    return report["timing_ms"]
+
+
+def _sweep_seconds(scratch, members):
+    """Seconds for `members` members on the straight phantom, on one rank per
+    core (one rank without mpirun)."""
+    simple = load_plugin()
+    centerline = os.path.join(scratch, "straight.vtp")
+    phantom = simple.MRNavVesselPhantom(Shape=0)
+    simple.SaveData(centerline, proxy=simple.OutputPort(phantom, 1), DataMode="Binary")
+    ranks = (os.cpu_count() or 1) if shutil.which("mpirun") else 1
+    say("mrnav bench: sweep of %d members on %d rank%s ..." % (members, ranks,
+                                                              "s" if ranks > 1 else ""))
+    env = child_environment(for_launcher=True)
+    command = [os.path.join(os.environ.get("MRNAV_ROOT", "."), "mrnav"), "sweep",
+               "--centerline", centerline, "--param", "gmax=40", "--members", str(members),
+               "--tracking-noise", "0.05", "--np", str(ranks),
+               "--out", os.path.join(scratch, "sweep")]
+    started = time.time()
+    run = subprocess.run(command, env=env, capture_output=True, text=True)
+    seconds = time.time() - started
+    if run.returncode != 0:
+        raise MRNavError("the sweep timing failed: %s" % run.stderr.strip()[-300:])
+    return seconds, ranks
+
+
+def run_bench(args):
+    if args.members < 1:
+        raise MRNavError("--members must be at least 1")
+    if args.json and not os.path.isdir(os.path.dirname(os.path.abspath(args.json))):
+        raise MRNavError("--json: the folder of '%s' does not exist" % args.json)
+    results = _core_numbers()
+    scratch = tempfile.mkdtemp(prefix="mrnav-bench-")
+    try:
+        results["plan_aorta_ms"] = _aorta_plan(scratch)
+        seconds, ranks = _sweep_seconds(scratch, args.members)
+    finally:
+        shutil.rmtree(scratch, ignore_errors=True)
+    key = "sweep_%d_members_s" % args.members
+    results[key] = seconds
+    results["sweep_ranks"] = ranks
+    results["machine"] = _machine()
+
+    say("")
+    say("controller update        %8.1f ns (paper preset %.1f ns)"
+        % (results["controller_update_ns"], results["controller_update_ns_paper_preset"]))
+    say("physics step             %8.1f ns (paper preset %.1f ns)"
+        % (results["physics_step_ns"], results["physics_step_ns_paper_preset"]))
+    say("paper run                %8.2f ms, %.0f x real time"
+        % (results["paper_run_ms"], results["paper_run_realtime_factor"]))
+    if results["plan_aorta_ms"]:
+        say("plan on the aorta        %8.0f ms (%s)" % (results["plan_aorta_ms"]["total"], ", ".join(
+            "%s %.0f" % item for item in results["plan_aorta_ms"].items() if item[0] != "total")))
+    say("sweep, %4d members      %8.1f s on %d rank%s" % (args.members, seconds, ranks,
+                                                         "s" if ranks > 1 else ""))
+    say("machine                  %s, %s cores" % (results["machine"]["cpu"],
+                                                   results["machine"]["cores"]))
+    if args.json:
+        partial = os.path.join(os.path.dirname(os.path.abspath(args.json)),
+                               ".partial-" + os.path.basename(args.json))
+        with open(partial, "w") as f:
+            json.dump(results, f, indent=2)
+        os.replace(partial, args.json)
+        say("mrnav bench: wrote %s" % args.json)
+    return results

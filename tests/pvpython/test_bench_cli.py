@@ -1,0 +1,62 @@
+"""`mrnav bench --json`: every key of CLI.md, each a measured positive number
+(no limit is asserted: timings are measured, not tested). The real-time factor
+must agree with the paper run's own duration, and the aorta plan's stages must
+add up to no more than its total. A small sweep keeps this test short."""
+
+import json
+import os
+import subprocess
+import sys
+
+from mrnav.plugin import child_environment
+
+ROOT = os.environ["MRNAV_ROOT"]
+tmp = os.environ.get("MRNAV_TEST_TMP", "/tmp")
+failures = []
+
+
+def check(condition, message):
+    if not condition:
+        failures.append(message)
+
+
+env = child_environment(for_launcher=True)
+path = os.path.join(tmp, "bench.json")
+if os.path.exists(path):
+    os.remove(path)
+run = subprocess.run([os.path.join(ROOT, "mrnav"), "bench", "--members", "20", "--json", path],
+                     env=env, capture_output=True, text=True, timeout=600)
+check(run.returncode == 0, "bench failed (%s): %s" % (run.returncode, run.stderr.strip()[-500:]))
+if run.returncode == 0:
+    with open(path) as f:
+        bench = json.load(f)
+    for key in ("controller_update_ns", "physics_step_ns", "paper_run_ms",
+                "paper_run_realtime_factor", "sweep_20_members_s"):
+        value = bench.get(key)
+        check(isinstance(value, float) and value > 0.0, "%s = %r" % (key, value))
+    check(set(bench.get("machine", {})) >= {"cpu", "cores"}, "machine %r" % bench.get("machine"))
+    check("plan_aorta_ms" in bench, "no plan_aorta_ms key")
+    stages = bench.get("plan_aorta_ms")
+    data = os.path.join(os.environ.get("MRNAV_SHARED_DATA_DIR", ""), "vmtk", "aorta.mha")
+    if os.path.isfile(data):
+        check(isinstance(stages, dict) and
+              sum(v for k, v in stages.items() if k != "total") <= stages.get("total", 0) + 1e-6,
+              "aorta stages %r do not fit in the total" % stages)
+    else:
+        check(stages is None, "plan_aorta_ms without the aorta: %r" % stages)
+    # The paper scenario simulates 0.819 s (8190 steps of 0.1 ms).
+    if bench.get("paper_run_ms"):
+        factor = 819.0 / bench["paper_run_ms"]
+        check(abs(bench["paper_run_realtime_factor"] / factor - 1.0) < 0.2,
+              "real-time factor %.0f for a %.2f ms run of 0.819 s"
+              % (bench["paper_run_realtime_factor"], bench["paper_run_ms"]))
+
+# A folder that does not exist: refused before anything runs.
+run = subprocess.run([os.path.join(ROOT, "mrnav"), "bench", "--json",
+                      os.path.join(tmp, "no-such-folder", "bench.json")],
+                     env=env, capture_output=True, text=True, timeout=120)
+check(run.returncode == 2 and "no-such-folder" in run.stderr, "bad --json: %s" % run.stderr)
+
+for failure in failures:
+    print("FAIL:", failure, file=sys.__stderr__)
+sys.exit(1 if failures else 0)
