@@ -16,6 +16,7 @@ import argparse
 import copy
 import csv
 import itertools
+import json
 import os
 import shutil
 import subprocess
@@ -32,7 +33,7 @@ from .plugin import MRNavError, child_environment, load_plugin, quiet_vtk_errors
 SWEEPABLE = ["preset", "flow", "flow-rate", "heart-rate", "tp", "sphere-radius", "gmax",
              "slew", "drag", "wall-effect", "tracking-noise", "tracking-latency"]
 RESULTS = ["feasible", "reached_target", "max_deviation_mm", "max_norm_mT_per_m",
-           "pns_max_percent", "transit_time_s", "corridor_violations"]
+           "pns_max_percent", "transit_time_s", "corridor_violations", "termination", "error"]
 PROGRESS_EVERY_S = 5.0
 
 
@@ -158,21 +159,38 @@ class MemberRunner:
         self.waveform.MaximumGradient = plan.gmax
         self.waveform.MaximumSlewRate = plan.slew
         self.waveform.UpdatePipeline()
-        for proxy, what in ((self.corridor, "corridor"), (self.simulator, "simulation"),
-                            (self.waveform, "gradient waveform")):
+        for proxy, what in ((self.corridor, "corridor"), (self.simulator, "simulation")):
             message = _last_error(proxy)
             if message:
                 raise MRNavError("%s: %s" % (what, message))
+        simulated = self.simulator.GetClientSideObject()
+        if simulated.GetOutputDataObject(1).GetNumberOfRows() < 2:
+            summary = simulated.GetOutputDataObject(0).GetFieldData()
+            raise MRNavError("the navigation stopped at once: %s"
+                             % summary.GetAbstractArray("Termination").GetValue(1))
+        message = _last_error(self.waveform)
+        if message:
+            raise MRNavError(message)
         field = _local_field_data(self.waveform)
         reached = _field_number(field, "ReachedTarget") > 0.5
-        transit = _field_number(field, "TransitTime")
-        return [1 if reached and _field_number(field, "Feasible") > 0.5 else 0,
-                1 if reached else 0,
-                _field_number(field, "MaxDeviation"),
-                _field_number(field, "MaxGradientNorm"),
-                _field_number(field, "PnsPercentTotal"),
-                transit if transit == transit else float("nan"),
-                int(_field_number(field, "CorridorViolations"))]
+        return {"feasible": int(reached and _field_number(field, "Feasible") > 0.5),
+                "reached_target": int(reached),
+                "max_deviation_mm": _field_number(field, "MaxDeviation"),
+                "max_norm_mT_per_m": _field_number(field, "MaxGradientNorm"),
+                "pns_max_percent": _field_number(field, "PnsPercentTotal"),
+                "transit_time_s": _field_number(field, "TransitTime"),
+                "corridor_violations": int(_field_number(field, "CorridorViolations")),
+                "termination": field.GetAbstractArray("Termination").GetValue(0),
+                "error": ""}
+
+
+def _failed_member(message):
+    """The row of a member that could not run (e.g. a sphere too large for
+    the vessel: the corridor is closed at the start) — a result of the
+    sweep, not a reason to stop it."""
+    return {"feasible": 0, "reached_target": 0, "max_deviation_mm": None,
+            "max_norm_mT_per_m": None, "pns_max_percent": None, "transit_time_s": None,
+            "corridor_violations": None, "termination": "not-run", "error": message}
 
 
 def _controller():
@@ -181,29 +199,34 @@ def _controller():
     return vtkMultiProcessController.GetGlobalController()
 
 
-def _gather_rows(controller, indexed_rows, width):
-    """All ranks' (member index, row) on rank 0, through one GatherV."""
-    from vtkmodules.vtkCommonCore import vtkDoubleArray
+def _gather_rows(controller, rows):
+    """All ranks' {member index: row} on rank 0 (empty elsewhere), as JSON text
+    through one GatherV of bytes."""
+    from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+    from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
+    import numpy
 
-    send = vtkDoubleArray()
-    for index, row in indexed_rows:
-        for value in [index] + row:
-            send.InsertNextValue(float(value))
-    receive = vtkDoubleArray()
+    text = json.dumps({str(index): row for index, row in rows.items()}).encode()
+    send = numpy_to_vtk(numpy.frombuffer(text, dtype=numpy.uint8), deep=1,
+                        array_type=vtkUnsignedCharArray().GetDataType())
+    receive = vtkUnsignedCharArray()
     controller.GatherV(send, receive, 0)
     if controller.GetLocalProcessId() != 0:
-        return []
-    values = [receive.GetValue(n) for n in range(receive.GetNumberOfTuples())]
-    step = width + 1
-    return [(int(values[n]), values[n + 1:n + step]) for n in range(0, len(values), step)]
+        return {}
+    # Each rank's object, one after another: '{...}{...}'.
+    gathered, decoder, data, at = {}, json.JSONDecoder(), vtk_to_numpy(receive).tobytes().decode(), 0
+    while at < len(data):
+        part, at = decoder.raw_decode(data, at)
+        gathered.update({int(index): row for index, row in part.items()})
+    return gathered
 
 
-def _format(value, name):
-    if name in ("feasible", "reached_target", "corridor_violations"):
-        return str(int(value))
-    if value != value:
+def _format(value):
+    if value is None or value != value:
         return ""
-    return "%.9g" % value
+    if isinstance(value, float):
+        return "%.9g" % value
+    return str(value)
 
 
 def _write_sweep_csv(path, names, members, rows):
@@ -213,9 +236,9 @@ def _write_sweep_csv(path, names, members, rows):
         with os.fdopen(handle, "w", newline="") as f:
             writer = csv.writer(f)
             writer.writerow(["member"] + names + ["seed"] + RESULTS)
-            for index, ((values, plan), row) in enumerate(zip(members, rows)):
+            for index, (values, plan) in enumerate(members):
                 writer.writerow([index] + list(values) + [plan.seed] +
-                                [_format(v, name) for v, name in zip(row, RESULTS)])
+                                [_format(rows[index][name]) for name in RESULTS])
         os.replace(partial, path)
     finally:
         if os.path.exists(partial):
@@ -293,37 +316,31 @@ def run_sweep(args, argv):
     runner = MemberRunner(args, on_ranks)
     os.makedirs(args.out, exist_ok=True)
     mine = list(range(rank, len(members), size))
-    rows, started, reported = [], time.time(), time.time()
-    failure = None
+    rows, started, reported = {}, time.time(), time.time()
     for done, index in enumerate(mine, 1):
         try:
-            rows.append((index, runner.run(members[index][1])))
+            rows[index] = runner.run(members[index][1])
         except MRNavError as error:
-            failure = "member %d (%s): %s" % (index, ", ".join(
-                "%s=%s" % nv for nv in zip(names, members[index][0])), error)
-            break
+            rows[index] = _failed_member(str(error))
         if rank == 0 and time.time() - reported > PROGRESS_EVERY_S:
             reported = time.time()
             left = (reported - started) / done * (len(mine) - done)
             say("mrnav sweep: %d of %d members on this rank, about %.0f s left"
                 % (done, len(mine), left))
     if size > 1:
-        # Every rank reaches the gather, failed or not, so none waits forever.
-        rows = _gather_rows(controller, rows if failure is None else [], len(RESULTS))
-        flag = _gather_rows(controller, [(rank, [1.0 if failure else 0.0])], 1)
-        if rank == 0 and failure is None and any(row[0] for _, row in flag):
-            failure = "a member failed on another rank (its message is above)"
-    if failure:
-        say("mrnav sweep: %s" % failure)
-        raise MRNavError("sweep stopped: %s; sweep.csv not written" % failure)
+        rows = _gather_rows(controller, rows)
     if rank != 0:
         return
-    rows.sort()
-    if [index for index, _ in rows] != list(range(len(members))):
+    if sorted(rows) != list(range(len(members))):
         raise MRNavError("internal: %d of %d members came back" % (len(rows), len(members)))
     path = os.path.join(args.out, "sweep.csv")
-    _write_sweep_csv(path, names, members, [row for _, row in rows])
-    feasible = sum(int(row[0]) for _, row in rows)
+    _write_sweep_csv(path, names, members, rows)
+    failed = [index for index in sorted(rows) if rows[index]["error"]]
+    if failed:
+        say("mrnav sweep: warning: %d member%s could not run (the error column says why), "
+            "e.g. member %d: %s" % (len(failed), "s" if len(failed) > 1 else "", failed[0],
+                                    rows[failed[0]]["error"]))
+    feasible = sum(row["feasible"] for row in rows.values())
     say("mrnav sweep: %d of %d members feasible; %.1f s" % (feasible, len(rows),
                                                             time.time() - started))
     say("mrnav sweep: wrote %s" % path)

@@ -111,6 +111,20 @@ elif rows:
         check(sorted(os.listdir(ranks)) == ["sweep.csv"],
               "the MPI run left %s" % sorted(os.listdir(ranks)))
 
+# A sphere too large for the vessel is a result of the sweep, not its end:
+# the row says why it could not run, and the other members still run.
+status, out, err = mrnav_cli("sweep", "--centerline", centerline, "--param",
+                             "sphere-radius=0.3,2.9", "--out", os.path.join(tmp, "too-large"))
+check(status == 0, "a member that cannot run stopped the sweep: %s" % err.strip())
+if status == 0:
+    fits, too_large = read_rows(os.path.join(tmp, "too-large", "sweep.csv"))
+    check(fits["error"] == "" and fits["termination"] == "reached-target",
+          "the 0.3 mm sphere: %s / %s" % (fits["termination"], fits["error"]))
+    check(too_large["feasible"] == "0" and too_large["termination"] == "not-run" and
+          "corridor" in too_large["error"] and too_large["max_deviation_mm"] == "",
+          "the 2.9 mm sphere in a 3 mm vessel: %s" % dict(too_large))
+    check("could not run" in out, "no warning about the member that could not run: %s" % out)
+
 # Members without noise are the same run: said, not hidden.
 status, out, err = mrnav_cli("sweep", "--centerline", centerline, "--param", "gmax=40",
                              "--members", "2", "--out", os.path.join(tmp, "no-noise"))
