@@ -300,6 +300,9 @@ def run_sweep(args, argv):
     on_ranks = os.environ.get("MRNAV_SWEEP_ON_RANKS") == "1"
     if args.np > 1 and not on_ranks:
         _run_on_ranks(args, argv)
+        path = os.path.join(args.out, "sweep.csv")
+        _draw(args.out, names, members, _read_sweep_csv(path))
+        say("mrnav sweep: wrote %s" % path)
         return
     controller = _controller()
     rank = controller.GetLocalProcessId() if controller else 0
@@ -343,4 +346,27 @@ def run_sweep(args, argv):
     feasible = sum(row["feasible"] for row in rows.values())
     say("mrnav sweep: %d of %d members feasible; %.1f s" % (feasible, len(rows),
                                                             time.time() - started))
-    say("mrnav sweep: wrote %s" % path)
+    if not on_ranks:
+        # Under mpirun the launching process draws, once the ranks are done.
+        _draw(args.out, names, members, rows)
+        say("mrnav sweep: wrote %s" % path)
+
+
+def _draw(directory, names, members, rows):
+    from .sweep_charts import draw_sweep
+
+    say("mrnav sweep: drawing the pictures ...")
+    for picture in draw_sweep(directory, names, members, rows):
+        say("mrnav sweep: wrote %s" % picture)
+
+
+def _read_sweep_csv(path):
+    """{member: row} back from sweep.csv, with the types the pictures need."""
+    rows = {}
+    with open(path, newline="") as f:
+        for row in csv.DictReader(f):
+            deviation = row["max_deviation_mm"]
+            rows[int(row["member"])] = {"feasible": int(row["feasible"]),
+                                        "max_deviation_mm": float(deviation) if deviation
+                                        else None}
+    return rows

@@ -21,6 +21,7 @@ tmp = os.path.join(os.environ.get("MRNAV_TEST_TMP", "/tmp"), "sweep-cli")
 shutil.rmtree(tmp, ignore_errors=True)
 os.makedirs(tmp)
 failures = []
+PICTURES = ["sweep-deviation.png", "sweep-feasible.png"]
 
 
 def check(condition, message):
@@ -34,6 +35,17 @@ def mrnav_cli(*args):
     run = subprocess.run([os.path.join(ROOT, "mrnav")] + list(args), env=env,
                          capture_output=True, text=True, timeout=300)
     return run.returncode, run.stdout, run.stderr
+
+
+def uniform(png):
+    from vtkmodules.vtkIOImage import vtkPNGReader
+
+    reader = vtkPNGReader()
+    reader.SetFileName(png)
+    reader.Update()
+    scalars = reader.GetOutput().GetPointData().GetScalars()
+    return all(scalars.GetRange(c)[0] == scalars.GetRange(c)[1]
+               for c in range(scalars.GetNumberOfComponents()))
 
 
 def read_rows(path):
@@ -73,6 +85,9 @@ if rows:
         check(first["max_deviation_mm"] != second["max_deviation_mm"],
               "members %s and %s (seeds 5 and 6, tracking noise 0.05 mm) are identical"
               % (first["member"], second["member"]))
+    for picture in PICTURES:
+        image = os.path.join(serial, picture)
+        check(os.path.isfile(image) and not uniform(image), "%s is missing or blank" % picture)
 
     # The last member is the plan with its options.
     plan_dir = os.path.join(tmp, "plan")
@@ -108,7 +123,7 @@ elif rows:
         with open(os.path.join(serial, "sweep.csv"), "rb") as a, \
                 open(os.path.join(ranks, "sweep.csv"), "rb") as b:
             check(a.read() == b.read(), "sweep.csv on 2 ranks differs from the serial one")
-        check(sorted(os.listdir(ranks)) == ["sweep.csv"],
+        check(sorted(os.listdir(ranks)) == PICTURES + ["sweep.csv"],
               "the MPI run left %s" % sorted(os.listdir(ranks)))
 
 # A sphere too large for the vessel is a result of the sweep, not its end:
