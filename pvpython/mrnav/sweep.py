@@ -20,7 +20,6 @@ import json
 import os
 import shutil
 import subprocess
-import sys
 import tempfile
 import time
 
@@ -78,9 +77,8 @@ def sweep_members(args, argv):
     parser = _plan_parser()
     grid = []
     for values in itertools.product(*lists):
-        extra = []
-        for name, value in zip(names, values):
-            extra += ["--" + name, value]
+        # "--name=value": a value may start with a minus sign.
+        extra = ["--%s=%s" % pair for pair in zip(names, values)]
         where = ", ".join("%s=%s" % pair for pair in zip(names, values))
         try:
             plan = parser.parse_args(argv + extra)
@@ -97,11 +95,11 @@ def sweep_members(args, argv):
     return names, members
 
 
-def _field_number(field, name, component=0):
+def _field_number(field, name):
     array = field.GetArray(name)
     if array is None:
         raise MRNavError("internal: the waveform's field data lacks %s" % name)
-    return array.GetComponent(0, component)
+    return array.GetValue(0)
 
 
 def _local_field_data(proxy):
