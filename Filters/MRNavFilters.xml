@@ -129,6 +129,11 @@
         <Documentation>Heart rate of the pulsatile profiles, bpm; 0 uses 70 (normal) or 120 (high). Systole stays nearly fixed (Weissler) as the rate rises.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="FlowProfile" values="1 2" /></Hints>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="FlowPeriod" command="SetFlowPeriod" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="10" />
+        <Documentation>Period of the table flow, s: 0 when the samples close it (the last sample repeats the first); otherwise longer than their span, for files that list one period without repeating its first sample (SimVascular's inflow files, for example).</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="FlowProfile" value="3" /></Hints>
+      </DoubleVectorProperty>
       <IntVectorProperty name="FlowWithTravel" command="SetFlowWithTravel" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool" />
         <Documentation>Blood flows from the injection site towards the target (on) or against the sphere (off).</Documentation>
@@ -290,7 +295,7 @@
         <Documentation>The controller sample times of the run: the animation plays the path as the sphere advances.</Documentation>
       </DoubleVectorProperty>
       <PropertyGroup label="Blood flow">
-        <Property name="FlowProfile" /><Property name="FlowRate" /><Property name="HeartRate" /><Property name="FlowWithTravel" /><Property name="RadialProfile" /><Property name="BloodDensity" /><Property name="BloodViscosity" />
+        <Property name="FlowProfile" /><Property name="FlowRate" /><Property name="HeartRate" /><Property name="FlowPeriod" /><Property name="FlowWithTravel" /><Property name="RadialProfile" /><Property name="BloodDensity" /><Property name="BloodViscosity" />
       </PropertyGroup>
       <PropertyGroup label="Timing">
         <Property name="SamplePeriod" /><Property name="UpdatePeriod" /><Property name="IntegrationStep" /><Property name="TimeLimit" />

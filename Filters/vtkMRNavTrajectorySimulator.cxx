@@ -222,7 +222,7 @@ std::shared_ptr<const vtkMRNavTrajectorySimulator::Run> vtkMRNavTrajectorySimula
           t.push_back(time->GetTuple1(n));
           q.push_back(flow->GetTuple1(n) / kMillilitresPerCubicMetre);
         }
-        options.flow.waveform = mrnav::FlowWaveform::fromSamples(t, q);
+        options.flow.waveform = mrnav::FlowWaveform::fromSamples(t, q, this->FlowPeriod);
         break;
       }
     }
@@ -498,6 +498,9 @@ void vtkMRNavTrajectorySimulator::AddParameterRecords(
   mrnav::AddFieldString(field, ParameterName("flow"), flows[this->FlowProfile]);
   mrnav::AddFieldValue(field, ParameterName("flow_rate_ml_per_s"), this->FlowRate);
   mrnav::AddFieldValue(field, ParameterName("heart_rate_bpm"), heartRate);
+  if (this->FlowProfile == TABLE) {
+    mrnav::AddFieldValue(field, ParameterName("flow_period_s"), this->FlowPeriod);
+  }
   mrnav::AddFieldString(field,
                         ParameterName("flow_direction"),
                         this->FlowWithTravel ? "with travel" : "against travel");

@@ -100,6 +100,11 @@ public:
   /// Heart rate (bpm) of the pulsatile profiles; 0: 70 (normal) or 120 (high).
   vtkSetMacro(HeartRate, double);
   vtkGetMacro(HeartRate, double);
+  /// Period of a table flow, s. 0 when the samples close it (the last one
+  /// repeats the first); else longer than their span, for files that list
+  /// one period without repeating its first sample (e.g. SimVascular's).
+  vtkSetMacro(FlowPeriod, double);
+  vtkGetMacro(FlowPeriod, double);
   /// 1: blood flows from the injection site towards the target; 0: against.
   vtkSetMacro(FlowWithTravel, bool);
   vtkGetMacro(FlowWithTravel, bool);
@@ -204,6 +209,7 @@ private:
   int FlowProfile = CONSTANT;
   double FlowRate = 1.0;
   double HeartRate = 0.0;
+  double FlowPeriod = 0.0;
   bool FlowWithTravel = true;
   int RadialProfile = POISEUILLE;
   double SamplePeriod = 0.1;

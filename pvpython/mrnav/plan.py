@@ -29,6 +29,9 @@ def add_plan_arguments(sub):
     sub.add_argument("--flow-rate", type=float, default=1.0, metavar="ML_PER_S")
     sub.add_argument("--heart-rate", type=float, default=0.0, metavar="BPM",
                      help="pulsatile heart rate (default 70 normal, 120 high)")
+    sub.add_argument("--flow-period", type=float, default=0.0, metavar="S",
+                     help="period of a --flow FILE.csv whose samples do not close it "
+                          "(default 0: the last sample repeats the first)")
     sub.add_argument("--tp", type=float, default=0.1, metavar="S", help="position sample period")
     sub.add_argument("--sphere-radius", type=float, default=0.3, metavar="MM")
     sub.add_argument("--gmax", type=float, default=40.0, metavar="MT_PER_M")
@@ -80,6 +83,8 @@ def check_plan_values(args):
         raise MRNavError("--tp, --sphere-radius, --gmax and --slew must be positive")
     if args.flow_rate < 0 or args.heart_rate < 0:
         raise MRNavError("--flow-rate and --heart-rate must not be negative")
+    if args.flow_period < 0:
+        raise MRNavError("--flow-period must not be negative")
     if args.tracking_noise < 0 or args.tracking_latency < 0:
         raise MRNavError("--tracking-noise and --tracking-latency must not be negative")
     if args.flow not in FLOWS and not os.path.isfile(args.flow):
@@ -119,19 +124,37 @@ def open_centerline(args, phantom=None):
 
 
 class FlowFiles:
-    """One MRNavFlowWaveformReader per flow file, read once."""
+    """One MRNavFlowWaveformReader per flow file, read once. With `whole`
+    (MPI ranks, where a reader gives each rank only its piece of the file)
+    this process reads the whole table into a producer of its own."""
 
-    def __init__(self):
+    def __init__(self, whole=False):
         self._readers = {}
+        self._whole = whole
 
     def reader(self, path):
-        if path not in self._readers:
-            reader = load_plugin().MRNavFlowWaveformReader(FileName=path)
+        if path in self._readers:
+            return self._readers[path]
+        simple = load_plugin()
+        reader = simple.MRNavFlowWaveformReader(FileName=path)
+        if self._whole:
+            from vtkmodules.vtkCommonDataModel import vtkTable
+
+            algorithm = reader.GetClientSideObject()
+            algorithm.UpdatePiece(0, 1, 0)
+            table = vtkTable()
+            table.ShallowCopy(algorithm.GetOutputDataObject(0))
+            rows = table.GetNumberOfRows()
+            source = simple.PVTrivialProducer()
+            source.GetClientSideObject().SetOutput(table)
+        else:
             reader.UpdatePipeline()
-            if reader.GetDataInformation().GetNumberOfRows() < 2:
-                raise MRNavError("flow file '%s' could not be read as time, flow (ml/s)" % path)
-            self._readers[path] = reader
-        return self._readers[path]
+            rows = reader.GetDataInformation().GetNumberOfRows()
+            source = reader
+        if rows < 2:
+            raise MRNavError("flow file '%s' could not be read as time, flow (ml/s)" % path)
+        self._readers[path] = source
+        return source
 
 
 def simulator_properties(args, flow_files):
@@ -150,6 +173,7 @@ def simulator_properties(args, flow_files):
     else:
         options["FlowProfile"] = 3
         options["FlowWaveform"] = flow_files.reader(args.flow)
+        options["FlowPeriod"] = args.flow_period
     return options
 
 
@@ -171,7 +195,12 @@ def run_plan(args, phantom=None):
     simulator = simple.MRNavTrajectorySimulator(Input=simple.OutputPort(corridor, 1),
                                                 **simulator_properties(args, FlowFiles()))
     say("mrnav plan: simulating the navigation ...")
-    _check(simulator, "simulation")
+    try:
+        _check(simulator, "simulation")
+    except MRNavError as error:
+        if args.flow not in FLOWS and "period" in str(error):
+            raise MRNavError("%s: with --flow-period S" % error)
+        raise
     timing["simulation"] = 1000.0 * (time.time() - stage)
     if simulator.GetDataInformation(1).GetNumberOfRows() < 2:
         summary = _fetch(simulator).GetFieldData().GetAbstractArray("Termination")

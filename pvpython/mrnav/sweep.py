@@ -29,7 +29,7 @@ from .plugin import MRNavError, child_environment, load_plugin, quiet_vtk_errors
 
 # Plan options a sweep may vary (NAME is the option without its dashes).
 # Seeds are the members' business; the inputs and the output stay fixed.
-SWEEPABLE = ["preset", "flow", "flow-rate", "heart-rate", "tp", "sphere-radius", "gmax",
+SWEEPABLE = ["preset", "flow", "flow-rate", "heart-rate", "flow-period", "tp", "sphere-radius", "gmax",
              "slew", "drag", "wall-effect", "tracking-noise", "tracking-latency"]
 RESULTS = ["feasible", "reached_target", "max_deviation_mm", "max_norm_mT_per_m",
            "pns_max_percent", "transit_time_s", "corridor_violations", "termination", "error"]
@@ -135,7 +135,7 @@ class MemberRunner:
 
     def __init__(self, args, on_ranks):
         simple = load_plugin()
-        self.flow_files = FlowFiles()
+        self.flow_files = FlowFiles(whole=on_ranks)
         if on_ranks:
             # The launching process has put the path into a .vtp already.
             self.path = _read_whole_centerline(args.centerline)

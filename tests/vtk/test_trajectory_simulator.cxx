@@ -7,6 +7,7 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -166,6 +167,63 @@ TEST(TrajectorySimulator, RefusesBadInputWithoutOutput)
   d->SetInputData(StraightVessel());
   d->SetFlowProfile(vtkMRNavTrajectorySimulator::TABLE);
   expectRefused(d, "input 1");
+}
+
+} // namespace
+
+namespace {
+
+// One period (1 s) of Q(t) = 1 + 0.5 sin(2πt) ml/s sampled every 50 ms,
+// without repeating the first sample at t = 1 s (as SimVascular writes it).
+vtkSmartPointer<vtkTable> OpenPeriodFlowTable()
+{
+  vtkNew<vtkDoubleArray> time, flow;
+  time->SetName("Time");
+  flow->SetName("Flow");
+  for (int k = 0; k < 20; ++k) {
+    time->InsertNextValue(0.05 * k);
+    flow->InsertNextValue(1.0 + 0.5 * std::sin(2.0 * 3.14159265358979323846 * 0.05 * k));
+  }
+  auto table = vtkSmartPointer<vtkTable>::New();
+  table->AddColumn(time);
+  table->AddColumn(flow);
+  return table;
+}
+
+TEST(TrajectorySimulator, TableFlowThatDoesNotCloseItsPeriodTakesTheGivenPeriod)
+{
+  vtkNew<vtkMRNavTrajectorySimulator> refused;
+  refused->SetInputData(StraightVessel());
+  refused->SetInputData(1, OpenPeriodFlowTable());
+  refused->SetPreset(vtkMRNavTrajectorySimulator::PAPER);
+  refused->SetFlowProfile(vtkMRNavTrajectorySimulator::TABLE);
+  refused->Update();
+  EXPECT_NE(std::string(refused->GetLastErrorMessage()).find("period"), std::string::npos)
+    << refused->GetLastErrorMessage();
+
+  vtkNew<vtkMRNavTrajectorySimulator> simulator;
+  simulator->SetInputData(StraightVessel());
+  simulator->SetInputData(1, OpenPeriodFlowTable());
+  simulator->SetPreset(vtkMRNavTrajectorySimulator::PAPER);
+  simulator->SetFlowProfile(vtkMRNavTrajectorySimulator::TABLE);
+  simulator->SetFlowPeriod(1.0);
+  simulator->Update();
+  ASSERT_STREQ(simulator->GetLastErrorMessage(), "");
+  vtkTable* series = vtkTable::SafeDownCast(simulator->GetOutputDataObject(1));
+  vtkDataArray* time = vtkDataArray::SafeDownCast(series->GetColumnByName("time_s"));
+  vtkDataArray* flow = vtkDataArray::SafeDownCast(series->GetColumnByName("flow_ml_per_s"));
+  ASSERT_GT(series->GetNumberOfRows(), 20);
+  // The flow the run saw repeats with the period and has the samples' mean.
+  const vtkIdType perPeriod = 10; // Tp = 0.1 s
+  double sum = 0.0;
+  for (vtkIdType n = 0; n < 2 * perPeriod; ++n) {
+    EXPECT_NEAR(flow->GetTuple1(n + perPeriod), flow->GetTuple1(n), 1e-9)
+      << "t = " << time->GetTuple1(n);
+    sum += flow->GetTuple1(n);
+  }
+  EXPECT_NEAR(sum / (2 * perPeriod), 1.0, 1e-9);
+  EXPECT_NEAR(flow->GetTuple1(0), 1.0, 1e-9);
+  EXPECT_NEAR(Field(simulator->GetOutput(), "Parameter.flow_period_s"), 1.0, 0.0);
 }
 
 } // namespace
