@@ -7,6 +7,7 @@
 
 import csv
 import json
+import math
 import os
 import shutil
 import subprocess
@@ -139,6 +140,28 @@ if status == 0:
           "corridor" in too_large["error"] and too_large["max_deviation_mm"] == "",
           "the 2.9 mm sphere in a 3 mm vessel: %s" % dict(too_large))
     check("could not run" in out, "no warning about the member that could not run: %s" % out)
+
+# A flow file on MPI ranks: each rank must read all of it (a ParaView reader
+# gives a rank only its piece), so the rows match the serial ones.
+flow_file = os.path.join(tmp, "flow.csv")
+with open(flow_file, "w") as f:
+    f.write("time,flow\n")
+    for k in range(21):  # one 1 s period, closed: the last sample repeats the first
+        f.write("%.2f,%.6f\n" % (0.05 * k, 1.0 + 0.5 * math.sin(2.0 * math.pi * 0.05 * k)))
+flow_grid = ["--param", "flow=constant,%s" % flow_file, "--preset", "paper"]
+outputs = []
+for ranks in ("1", "2") if shutil.which("mpirun") else ("1",):
+    folder = os.path.join(tmp, "flow-file-np" + ranks)
+    status, out, err = mrnav_cli("sweep", "--centerline", centerline, *flow_grid, "--np", ranks,
+                                 "--out", folder)
+    check(status == 0, "the flow-file sweep on %s rank(s) failed: %s" % (ranks, err.strip()))
+    if status == 0:
+        outputs.append(read_rows(os.path.join(folder, "sweep.csv")))
+for rows_of_run in outputs:
+    check(all(row["error"] == "" for row in rows_of_run),
+          "a flow-file member did not run: %s" % [row["error"] for row in rows_of_run])
+if len(outputs) == 2:
+    check(outputs[0] == outputs[1], "the flow-file sweep differs on 2 ranks")
 
 # Members without noise are the same run: said, not hidden.
 status, out, err = mrnav_cli("sweep", "--centerline", centerline, "--param", "gmax=40",
