@@ -47,14 +47,14 @@ def build_plan_layout(name, lumen, corridor, simulator, waveform, outline=None,
     layout.SplitHorizontal(5, 0.5)
     layout.SplitHorizontal(6, 0.5)
     _chart(layout, 11, simulator, 1, "abscissa_mm", ["curvature_per_mm"],
-           "Curvature along the path", "path distance (mm)", "curvature (1/mm)")
+           "Curvature", "path distance (mm)", "curvature (1/mm)")
     _chart(layout, 12, simulator, 1, "time_s", ["flow_ml_per_s"],
            "Blood flow", "time (s)", "flow (ml/s)")
     _chart(layout, 13, simulator, 1, "time_s", ["gx_mT_per_m", "gy_mT_per_m", "gz_mT_per_m"],
-           "Gradient commands", "time (s)", "gradient (mT/m)")
+           "Gradients", "time (s)", "gradient (mT/m)")
     _chart(layout, 14, waveform, 0, "time_s",
            ["dbdt_x_T_per_s", "dbdt_y_T_per_s", "dbdt_z_T_per_s"],
-           "dB/dt at 0.5 m per axis", "time (s)", "dB/dt (T/s)")
+           "dB/dt at 0.5 m", "time (s)", "dB/dt (T/s)")
 
     end = whole_run_time(simulator)
     if end is not None:
