@@ -1,4 +1,5 @@
 #include "vtkMRNavCorridorTube.h"
+#include "MRNavPieces.h"
 
 #include "MRNavFailure.h"
 
@@ -47,6 +48,9 @@ int vtkMRNavCorridorTube::RequestData(vtkInformation*,
                                       vtkInformationVector** inputVector,
                                       vtkInformationVector* outputVector)
 {
+  if (mrnav::IsLaterPiece(outputVector)) {
+    return 1; // rank 0 holds the whole result (MRNavPieces.h)
+  }
   this->LastErrorMessage.clear();
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* tube = vtkPolyData::GetData(outputVector, 0);

@@ -1,4 +1,5 @@
 #include "vtkMRNavGradientWaveform.h"
+#include "MRNavPieces.h"
 
 #include "MRNavFailure.h"
 #include "MRNavFieldData.h"
@@ -44,6 +45,9 @@ int vtkMRNavGradientWaveform::RequestData(vtkInformation*,
                                           vtkInformationVector** inputVector,
                                           vtkInformationVector* outputVector)
 {
+  if (mrnav::IsLaterPiece(outputVector)) {
+    return 1; // rank 0 holds the whole result (MRNavPieces.h)
+  }
   this->LastErrorMessage.clear();
   vtkTable* input = vtkTable::GetData(inputVector[0], 0);
   vtkTable* waveformOut = vtkTable::GetData(outputVector, 0);

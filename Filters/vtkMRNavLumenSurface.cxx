@@ -1,4 +1,5 @@
 #include "vtkMRNavLumenSurface.h"
+#include "MRNavPieces.h"
 
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -24,6 +25,9 @@ int vtkMRNavLumenSurface::RequestData(vtkInformation*,
                                       vtkInformationVector** inputVector,
                                       vtkInformationVector* outputVector)
 {
+  if (mrnav::IsLaterPiece(outputVector)) {
+    return 1; // rank 0 holds the whole result (MRNavPieces.h)
+  }
   vtkImageData* image = vtkImageData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkDataArray* scalars = image ? image->GetPointData()->GetScalars() : nullptr;

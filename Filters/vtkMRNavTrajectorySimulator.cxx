@@ -1,4 +1,5 @@
 #include "vtkMRNavTrajectorySimulator.h"
+#include "MRNavPieces.h"
 
 #include "MRNavFailure.h"
 #include "MRNavFieldData.h"
@@ -278,9 +279,19 @@ int vtkMRNavTrajectorySimulator::RequestInformation(vtkInformation*,
   // The run's time steps are known only once it is made, and input data is
   // not produced before RequestData: so the inputs are brought up to date
   // here and the run is made (and kept) now, for the animation to play it.
+  // The whole inputs (piece 0 of 1) on every rank of a parallel pipeline:
+  // all ranks must announce the same time steps.
   for (int port = 0; port < 2; ++port) {
     if (this->GetNumberOfInputConnections(port) > 0) {
-      this->GetInputAlgorithm(port, 0)->Update(this->GetInputConnection(port, 0)->GetIndex());
+      vtkAlgorithm* source = this->GetInputAlgorithm(port, 0);
+      const int sourcePort = this->GetInputConnection(port, 0)->GetIndex();
+      vtkNew<vtkInformationVector> requests;
+      requests->SetNumberOfInformationObjects(source->GetNumberOfOutputPorts());
+      vtkInformation* whole = requests->GetInformationObject(sourcePort);
+      whole->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+      whole->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+      whole->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+      source->Update(sourcePort, requests);
     }
   }
   const std::shared_ptr<const Run> run =
@@ -308,6 +319,9 @@ int vtkMRNavTrajectorySimulator::RequestData(vtkInformation*,
                                              vtkInformationVector** inputVector,
                                              vtkInformationVector* outputVector)
 {
+  if (mrnav::IsLaterPiece(outputVector)) {
+    return 1; // rank 0 holds the whole result (MRNavPieces.h)
+  }
   this->LastErrorMessage.clear();
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkTable* series = vtkTable::GetData(outputVector, 1);

@@ -1,4 +1,5 @@
 #include "vtkMRNavVesselCenterline.h"
+#include "MRNavPieces.h"
 
 #include "MRNavFailure.h"
 
@@ -215,6 +216,9 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
                                           vtkInformationVector** inputVector,
                                           vtkInformationVector* outputVector)
 {
+  if (mrnav::IsLaterPiece(outputVector)) {
+    return 1; // rank 0 holds the whole result (MRNavPieces.h)
+  }
   this->LastErrorMessage.clear();
   const Clock::time_point started = Clock::now();
   vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);

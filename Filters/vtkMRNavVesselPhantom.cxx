@@ -1,4 +1,5 @@
 #include "vtkMRNavVesselPhantom.h"
+#include "MRNavPieces.h"
 
 #include "VesselPhantom.h"
 
@@ -79,6 +80,9 @@ int vtkMRNavVesselPhantom::RequestData(vtkInformation*,
                                        vtkInformationVector**,
                                        vtkInformationVector* outputVector)
 {
+  if (mrnav::IsLaterPiece(outputVector)) {
+    return 1; // rank 0 holds the whole result (MRNavPieces.h)
+  }
   vtkImageData* image = vtkImageData::GetData(outputVector, 0);
   vtkPolyData* centerline = vtkPolyData::GetData(outputVector, 1);
 

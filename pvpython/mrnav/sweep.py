@@ -156,7 +156,12 @@ class MemberRunner:
             self.simulator.FlowWaveform = None
         self.waveform.MaximumGradient = plan.gmax
         self.waveform.MaximumSlewRate = plan.slew
-        self.waveform.UpdatePipeline()
+        # The whole run on this rank: MRNav filters give a parallel pipeline's
+        # later pieces nothing (rank 0 holds the result), and in symmetric
+        # mode a proxy's update asks for this rank's piece.
+        for proxy in (self.corridor, self.simulator, self.waveform):
+            proxy.UpdateVTKObjects()
+        self.waveform.GetClientSideObject().UpdatePiece(0, 1, 0)
         for proxy, what in ((self.corridor, "corridor"), (self.simulator, "simulation")):
             message = _last_error(proxy)
             if message:

@@ -95,4 +95,7 @@ for view in simple.GetViews():
     simple.Delete(view)
 for layout in list(simple.GetLayouts().values()):
     simple.RemoveLayout(layout)
-sys.exit(1 if failures else 0)
+# On success the script just ends: under mpirun a sys.exit would skip
+# MPI_Finalize and leave the other ranks waiting.
+if failures:
+    sys.exit(1)
