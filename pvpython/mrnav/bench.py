@@ -9,7 +9,6 @@ written as JSON (keys of CLI.md). The timings cover:
 
 Numbers, never pass/fail: the tests assert properties, this measures."""
 
-import argparse
 import json
 import os
 import platform
@@ -95,17 +94,6 @@ def _core_numbers():
     }
 
 
-def _plan_args(**options):
-    from .plan import add_plan_arguments
-
-    parser = argparse.ArgumentParser()
-    add_plan_arguments(parser)
-    argv = []
-    for key, value in options.items():
-        argv.append("--%s=%s" % (key.replace("_", "-"), value))
-    return parser.parse_args(argv)
-
-
 def _aorta_plan(scratch):
     data = os.environ.get("MRNAV_SHARED_DATA_DIR") or os.path.join(
         os.environ.get("MRNAV_ROOT", "."), "..", "shared", "data")
@@ -114,10 +102,12 @@ def _aorta_plan(scratch):
         say("mrnav bench: %s is missing: no aorta plan timing" % image)
         return None
     say("mrnav bench: plan on the VMTK aorta ...")
-    from .plan import run_plan
+    from .plan import plan_parser, run_plan
 
-    report = run_plan(_plan_args(image=image, source=AORTA_SOURCE, target=AORTA_TARGET,
-                                 out=os.path.join(scratch, "aorta")))
+    # "--option=value": the coordinates start with a minus sign.
+    report = run_plan(plan_parser().parse_args(
+        ["--image=" + image, "--source=" + AORTA_SOURCE, "--target=" + AORTA_TARGET,
+         "--out=" + os.path.join(scratch, "aorta")]))
     return report["timing_ms"]
 
 

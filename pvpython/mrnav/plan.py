@@ -52,6 +52,16 @@ def add_plan_arguments(sub):
     sub.add_argument("--out", required=True, metavar="DIR")
 
 
+def plan_parser(prog="mrnav plan"):
+    """The plan options on their own, raising argparse.ArgumentError on a bad
+    value instead of exiting (for the sweep's values and the bench's runs)."""
+    import argparse
+
+    parser = argparse.ArgumentParser(prog=prog, add_help=False, exit_on_error=False)
+    add_plan_arguments(parser)
+    return parser
+
+
 def _check(proxy, what):
     proxy.UpdatePipeline()
     proxy.UpdatePropertyInformation()

@@ -24,7 +24,7 @@ import tempfile
 import time
 
 from .plan import (FLOWS, FlowFiles, add_plan_arguments, check_plan_values, open_centerline,
-                   simulator_properties)
+                   plan_parser, simulator_properties)
 from .plugin import MRNavError, child_environment, load_plugin, quiet_vtk_errors, say
 
 # Plan options a sweep may vary (NAME is the option without its dashes).
@@ -45,12 +45,6 @@ def add_sweep_arguments(sub):
                           "--seed, --seed + 1, ... (default 1)")
     sub.add_argument("--np", type=int, default=1, metavar="N",
                      help="MPI ranks (mpirun pvbatch); default 1, this process")
-
-
-def _plan_parser():
-    parser = argparse.ArgumentParser(prog="mrnav sweep", add_help=False, exit_on_error=False)
-    add_plan_arguments(parser)
-    return parser
 
 
 def sweep_members(args, argv):
@@ -74,7 +68,7 @@ def sweep_members(args, argv):
         lists.append(items)
     if args.members < 1:
         raise MRNavError("--members must be at least 1")
-    parser = _plan_parser()
+    parser = plan_parser("mrnav sweep")
     grid = []
     for values in itertools.product(*lists):
         # "--name=value": a value may start with a minus sign.
@@ -137,7 +131,10 @@ class MemberRunner:
         simple = load_plugin()
         self.flow_files = FlowFiles(whole=on_ranks)
         if on_ranks:
-            # The launching process has put the path into a .vtp already.
+            # ./mrnav sweep --np N has put the path into a .vtp already.
+            if not args.centerline:
+                raise MRNavError("on MPI ranks the sweep reads a --centerline FILE.vtp; "
+                                 "'./mrnav sweep --np N' extracts it from --image first")
             self.path = _read_whole_centerline(args.centerline)
             centerline = simple.PVTrivialProducer()
             centerline.GetClientSideObject().SetOutput(self.path)
@@ -287,9 +284,7 @@ def _run_on_ranks(args, argv):
         command = launcher + ["pvbatch", "--symmetric", script, "sweep",
                               "--centerline", path_file] + inner
         say("mrnav sweep: starting %d MPI ranks" % args.np)
-        env = child_environment(for_launcher=False)
-        env["MRNAV_SWEEP_ON_RANKS"] = "1"
-        status = subprocess.call(command, env=env)
+        status = subprocess.call(command, env=child_environment(for_launcher=False))
     finally:
         os.remove(path_file)
     if status != 0:
@@ -300,16 +295,17 @@ def run_sweep(args, argv):
     if args.np < 1:
         raise MRNavError("--np must be at least 1")
     names, members = sweep_members(args, _without(argv, ("--param", "--members", "--np")))
-    on_ranks = os.environ.get("MRNAV_SWEEP_ON_RANKS") == "1"
+    controller = _controller()
+    rank = controller.GetLocalProcessId() if controller else 0
+    size = controller.GetNumberOfProcesses() if controller else 1
+    # This process is one of several ranks (started by mpirun), or alone.
+    on_ranks = size > 1
     if args.np > 1 and not on_ranks:
         _run_on_ranks(args, argv)
         path = os.path.join(args.out, "sweep.csv")
         _draw(args.out, names, members, _read_sweep_csv(path))
         say("mrnav sweep: wrote %s" % path)
         return
-    controller = _controller()
-    rank = controller.GetLocalProcessId() if controller else 0
-    size = controller.GetNumberOfProcesses() if controller else 1
     if rank == 0:
         noise = any(plan.tracking_noise > 0 for _, plan in members)
         if args.members > 1 and not noise:
