@@ -85,6 +85,13 @@ ImageFileLayout parseNifti1Header(const unsigned char* bytes,
                                   std::size_t size,
                                   std::uint64_t maximumBytes = MaximumImageBytes);
 
+// The bytes of a file of fileBytes that follow the data offset; throws
+// std::invalid_argument when the file ends before the offset (a MetaImage
+// cut inside its header, a .nii shorter than its vox_offset).
+std::uint64_t bytesAfterDataOffset(const ImageFileLayout& layout,
+                                   std::uint64_t fileBytes,
+                                   const std::string& fileName);
+
 // Throws std::invalid_argument unless availableBytes of voxel data (after
 // the data offset, summed over the data files) cover what the layout needs:
 // DataBytes for raw data, CompressedBytes for compressed data whose size the
@@ -96,10 +103,10 @@ void requireDataPresent(const ImageFileLayout& layout,
                         std::uint64_t availableBytes,
                         const std::string& fileName);
 
-// Throws std::invalid_argument unless compressed data inflated to exactly
-// neededBytes (the caller inflates at most one byte more than it needs).
-// streamError: what zlib reported when the stream broke off, empty when it
-// ended cleanly.
+// Throws std::invalid_argument unless compressed data inflated to at least
+// neededBytes, the bytes that `what` ("157x393x34 float32") needs; the
+// caller stops inflating there. streamError: what zlib reported when the
+// stream broke off before, empty when it ended cleanly.
 void requireInflatedSize(std::uint64_t inflatedBytes,
                          std::uint64_t neededBytes,
                          const std::string& streamError,
