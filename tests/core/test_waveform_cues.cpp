@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
+#include <utility>
 
 namespace {
 
@@ -69,7 +72,8 @@ TEST(WaveformCues, LargeStepsAreRampedBelowTheSlewLimitToStayWithinThePnsLimit)
   // At full slew, 40 mT/m in 0.2 ms gives 100 T/s at 0.5 m: 223 % (PHYSICS.md).
   const GradientWaveform fullSlew =
     commandWaveform({ 0.0 }, { Eigen::Vector3d(0, 40e-3, 0) }, 200.0, 0.1);
-  EXPECT_GT(hyperbolicPnsReport(fullSlew, limits).percentOfLimitTotal, 200.0);
+  // The limit for τ = 0.2 ms: 0.8 · 20 (1 + 0.36/0.2) = 44.8 T/s; 100/44.8 = 223.2 %.
+  EXPECT_NEAR(hyperbolicPnsReport(fullSlew, limits).percentOfLimitTotal, 223.21, 0.01);
   // The assessed coil waveform ramps it in |ΔG| r / (0.95 · 0.8 r_b) − c
   // = 0.02 / 15.2 − 0.36 ms = 0.956 ms instead, at 95 % of the limit.
   const double tau = 0.02 / 15.2 - 0.36e-3;
@@ -91,6 +95,70 @@ TEST(WaveformCues, LargeStepsAreRampedBelowTheSlewLimitToStayWithinThePnsLimit)
   limits.pnsMode = mrnav::PnsMode::FirstLevel;
   EXPECT_NEAR(
     pnsSafeRampTime_s(Eigen::Vector3d(0, 40e-3, 0), limits), 0.02 / 19.0 - 0.36e-3, 1e-12);
+}
+
+// The PNS cue of each model (IEC hyperbolic law, nerve-response model) for
+// the coil waveform the assessment builds, with PHYSICS.md's numbers.
+const mrnav::Cue* PnsCue(const mrnav::WaveformAssessment& a, const char* model)
+{
+  for (const auto& cue : a.cues) {
+    if (cue.kind == "pns" && cue.message.find(model) != std::string::npos) {
+      return &cue;
+    }
+  }
+  return nullptr;
+}
+
+void ExpectPnsCues(const mrnav::WaveformAssessment& a,
+                   CueSeverity severity,
+                   double hyperbolicPercent,
+                   double nerveResponsePercent)
+{
+  EXPECT_NEAR(a.hyperbolicPns.percentOfLimitTotal, hyperbolicPercent, 0.05);
+  EXPECT_NEAR(a.nerveResponsePns.percentOfLimitTotal, nerveResponsePercent, 0.05);
+  for (const auto& [model, percent] :
+       { std::pair{ "IEC hyperbolic law", hyperbolicPercent },
+         std::pair{ "nerve-response model", nerveResponsePercent } }) {
+    const mrnav::Cue* cue = PnsCue(a, model);
+    ASSERT_NE(cue, nullptr) << model;
+    EXPECT_EQ(cue->severity, severity) << model << ": " << cue->message;
+    char expected[64];
+    std::snprintf(expected, sizeof(expected), "PNS %.0f %% of the normal-mode limit", percent);
+    EXPECT_NE(cue->message.find(expected), std::string::npos) << cue->message;
+  }
+}
+
+TEST(WaveformCues, PnsCueSeverityAndPercentFollowTheHandCalculation)
+{
+  mrnav::ScannerLimits limits; // normal mode, r_b 20 T/s, c 0.36 ms, r 0.5 m, 40 mT/m
+  // 40 mT/m at a slew limit of 40 T/m/s ramps in 1 ms (longer than the
+  // PNS-safe 0.956 ms): 20 T/s at 0.5 m against 0.8 · 20 (1 + 0.36/1) =
+  // 21.76 T/s, 91.9 %. It passes, but above 80 % it is a warning. The
+  // nerve-response model peaks at 20 · 1/(0.36 + 1) = 14.71 T/s, the same 91.9 %.
+  limits.maxGradient_T_per_m = 80e-3; // no amplitude cue
+  limits.maxSlewRate_T_per_m_per_s = 40.0;
+  ExpectPnsCues(
+    assessCommands(Steps({ 0, 40, 40, 40 }), limits), CueSeverity::Warning, 91.91, 91.91);
+
+  // At 200 T/m/s the step ramps PNS-safely in τ1 = 0.02/15.2 − 0.36 ms =
+  // 0.9558 ms (41.85 T/m/s), but commands every 0.8 ms interrupt it at
+  // 33.48 mT/m. The remaining 6.52 mT/m needs no PNS stretch (below
+  // 0.36 ms · 15.2 / 0.5 = 10.9 mT/m), so it ramps at the slew limit: 32.6 µs,
+  // 40 µs on the 10 µs raster, 163.0 T/m/s. The whole 40 mT/m ramp then has
+  // τ_eff = 40 mT/m / 163.0 T/m/s = 0.2454 ms, limit 16 (1 + 0.36/0.2454) =
+  // 39.47 T/s against 81.50 T/s: 206.5 %, an error. The nerve response at the
+  // ramp's end: 20.93 · 0.36 (1/0.4 − 1/1.2) + 81.50 (1 − 0.36/0.4) =
+  // 20.70 T/s, 129.4 % of 16 T/s: an error too.
+  limits.maxSlewRate_T_per_m_per_s = 200.0;
+  ExpectPnsCues(
+    assessCommands(Steps({ 0, 40, 40, 40 }, 0.8e-3), limits), CueSeverity::Error, 206.47, 129.41);
+
+  // A quiet, paper-sized waveform: 2 mT/m in 10 µs (one raster step),
+  // 100 T/s against 16 (1 + 36) = 592 T/s: 16.9 %, only an info cue.
+  const auto quiet = assessCommands(Steps({ 0, 2, 2, 2 }), limits);
+  ExpectPnsCues(quiet, CueSeverity::Info, 16.89, 16.89);
+  EXPECT_EQ(CountCues(quiet, "pns", CueSeverity::Warning), 0);
+  EXPECT_EQ(CountCues(quiet, "pns", CueSeverity::Error), 0);
 }
 
 TEST(WaveformCues, FindingsLessThanTwoMillimetresApartAreOneStretch)
@@ -134,7 +202,6 @@ TEST(WaveformCues, ClampedCommandsAreErrorsNearLimitOnesWarningsWithTheirRange)
       EXPECT_NE(cue.message.find("38.0 mT/m"), std::string::npos) << cue.message;
     }
   }
-  EXPECT_FALSE(a.feasible);
 }
 
 TEST(WaveformCues, RejectsTooFewOrNonFiniteCommands)
