@@ -425,6 +425,10 @@ ImageFileLayout parseMetaImageHeader(const std::string& headerText, std::uint64_
     }
   }
 
+  if (!haveDataFile) {
+    refuse("the MetaImage header has no ElementDataFile line (the header is cut short or not a "
+           "MetaImage)");
+  }
   if (!haveNDims) {
     refuse("the MetaImage header has no NDims");
   }
@@ -433,10 +437,6 @@ ImageFileLayout parseMetaImageHeader(const std::string& headerText, std::uint64_
   }
   if (!haveType) {
     refuse("the MetaImage header has no ElementType");
-  }
-  if (!haveDataFile) {
-    refuse("the MetaImage header has no ElementDataFile line (the header is cut short or not a "
-           "MetaImage)");
   }
   const std::vector<std::string> sizes = words(dimSize);
   if (sizes.size() != static_cast<std::size_t>(ndims)) {
