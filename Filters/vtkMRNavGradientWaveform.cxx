@@ -3,6 +3,7 @@
 
 #include "MRNavFailure.h"
 #include "MRNavFieldData.h"
+#include "MRNavSafetyFields.h"
 
 #include "WaveformCues.h"
 
@@ -16,6 +17,7 @@
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -71,6 +73,7 @@ int vtkMRNavGradientWaveform::RequestData(vtkInformation*,
   }
   vtkDataArray* saturated = vtkDataArray::SafeDownCast(input->GetColumnByName("saturated"));
   vtkDataArray* inside = vtkDataArray::SafeDownCast(input->GetColumnByName("inside_corridor"));
+  const std::optional<mrnav::RunOutcome> run = mrnav::RunOutcomeOf(input->GetFieldData());
 
   std::vector<mrnav::CommandSample> samples;
   for (vtkIdType n = 0; n < input->GetNumberOfRows(); ++n) {
@@ -98,7 +101,7 @@ int vtkMRNavGradientWaveform::RequestData(vtkInformation*,
       throw std::invalid_argument(
         "G_max, the slew limit and the evaluation radius must be positive");
     }
-    assessment = mrnav::assessCommands(samples, limits, this->RasterTime, this->ControlMargin);
+    assessment = mrnav::assessCommands(samples, limits, this->RasterTime, this->ControlMargin, run);
   } catch (const std::exception& error) {
     return mrnav::ReportFailure(this, this->LastErrorMessage, error.what());
   }
@@ -149,7 +152,19 @@ int vtkMRNavGradientWaveform::RequestData(vtkInformation*,
   auto addScalar = [field](const char* name, double value) {
     mrnav::AddFieldValue(field, name, value);
   };
-  addScalar("Feasible", assessment.feasible ? 1.0 : 0.0);
+  // The one verdict (judgeSafety), and why: what the report, the panel, the
+  // sweep and the writer's interlock show.
+  const mrnav::SafetyVerdict& verdict = assessment.verdict;
+  addScalar("Feasible", verdict.safe ? 1.0 : 0.0);
+  vtkNew<vtkStringArray> reasons;
+  reasons->SetName("VerdictReasons");
+  for (const mrnav::SafetyReason& reason : verdict.reasons) {
+    reasons->InsertNextValue(reason.message);
+  }
+  field->AddArray(reasons);
+  if (run) {
+    addScalar("SaturatedCommands", mrnav::completeRunOutcome(*run, samples).saturatedCommands);
+  }
   addVector("MaxAbsGradient", assessment.limits.maxAbsGradient_T_per_m * kMilli);
   addVector("MaxSlewRate", assessment.limits.maxAbsSlewRate_T_per_m_per_s);
   addVector("MaxDbdt", assessment.hyperbolicPns.peakDbdt_T_per_s);
@@ -157,13 +172,8 @@ int vtkMRNavGradientWaveform::RequestData(vtkInformation*,
   addScalar("PnsPercentTotal", assessment.hyperbolicPns.percentOfLimitTotal);
   addScalar("NerveResponsePnsPercent", assessment.nerveResponsePns.percentOfLimitTotal);
 
-  addScalar("Limit.gmax_mT_per_m", this->MaximumGradient);
-  addScalar("Limit.slew_T_per_m_per_s", this->MaximumSlewRate);
-  mrnav::AddFieldString(field, "Limit.pns_mode", this->PnsMode == 0 ? "normal" : "first-level");
-  addScalar("Limit.dbdt_radius_m", this->EvaluationRadius);
-  addScalar("Limit.pns_rheobase_T_per_s", limits.pnsRheobase_T_per_s);
-  addScalar("Limit.pns_chronaxie_s", limits.pnsChronaxie_s);
-  addScalar("Limit.raster_s", this->RasterTime);
+  // The limits judged with, for the writer's interlock and the report.
+  mrnav::AddWaveformLimits(field, { limits, this->RasterTime });
   addScalar("Limit.control_margin", this->ControlMargin);
 
   vtkNew<vtkStringArray> severity, kind, message;

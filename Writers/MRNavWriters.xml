@@ -31,9 +31,11 @@
         amplitudes in Hz/m, one block per linear piece with extended-trapezoid gradient events,
         the raster times in [DEFINITIONS] and an MD5 [SIGNATURE]. Any other name gives CSV:
         time_s and gx/gy/gz in mT/m at each breakpoint, linear in between. Before writing, the
-        waveform is checked against the limits below (G_max and slew per axis, PNS by the IEC
-        hyperbolic law); if one is exceeded nothing is written and the error lists the
-        violations, unless Override Safety Interlock is on, which a .seq file then records.
+        plan is judged by MRNav's one safety verdict with the limits the waveform filter used
+        (G_max and slew per axis, PNS by the IEC hyperbolic law and the nerve-response model)
+        and the simulated run (reaching the target, corridor exits, commands clamped at G_max);
+        if it is not safe nothing is written and the error lists every reason, unless Override
+        Safety Interlock is on, which a .seq file then records.
         The file is written under a temporary name and renamed when complete.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection" panel_visibility="never">
@@ -45,40 +47,9 @@
       <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" panel_visibility="never">
         <Documentation>The file to write: .seq for Pulseq, .csv for CSV.</Documentation>
       </StringVectorProperty>
-      <DoubleVectorProperty name="MaximumGradient" command="SetMaximumGradient" number_of_elements="1" default_values="40">
-        <DoubleRangeDomain name="range" min="0.1" max="500" />
-        <Documentation>G_max per axis the interlock allows, mT/m.</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="MaximumSlewRate" command="SetMaximumSlewRate" number_of_elements="1" default_values="200">
-        <DoubleRangeDomain name="range" min="1" max="1000" />
-        <Documentation>Slew limit per axis the interlock allows, T/m/s; also the rate of the ramps to and from zero.</Documentation>
-      </DoubleVectorProperty>
-      <IntVectorProperty name="PnsMode" command="SetPnsMode" number_of_elements="1" default_values="0">
-        <EnumerationDomain name="enum">
-          <Entry value="0" text="normal (80 %)" />
-          <Entry value="1" text="first level (100 %)" />
-        </EnumerationDomain>
-        <Documentation>IEC 60601-2-33 operating mode: the share of the nerve-stimulation threshold allowed.</Documentation>
-      </IntVectorProperty>
-      <DoubleVectorProperty name="EvaluationRadius" command="SetEvaluationRadius" number_of_elements="1" default_values="0.5" panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0.01" max="2" />
-        <Documentation>Distance from isocentre at which dB/dt is evaluated, m.</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="PnsRheobase" command="SetPnsRheobase" number_of_elements="1" default_values="20" panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="1" max="200" />
-        <Documentation>Rheobase of the hyperbolic PNS law, T/s.</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="PnsChronaxie" command="SetPnsChronaxie" number_of_elements="1" default_values="0.00036" panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="1e-5" max="0.01" />
-        <Documentation>Chronaxie of the hyperbolic PNS law, s.</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="RasterTime" command="SetRasterTime" number_of_elements="1" default_values="1e-5" panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="1e-7" max="1e-3" />
-        <Documentation>Gradient and block-duration raster of the sequence, s (must match the waveform's).</Documentation>
-      </DoubleVectorProperty>
       <IntVectorProperty name="OverrideSafetyInterlock" command="SetOverrideSafetyInterlock" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool" />
-        <Documentation>Writes a waveform that breaks the limits. The Pulseq file records the override and the violations.</Documentation>
+        <Documentation>Writes the waveform of a plan that is not safe. The Pulseq file records the override and every reason.</Documentation>
       </IntVectorProperty>
       <StringVectorProperty name="LastErrorMessage" command="GetLastErrorMessage" information_only="1" panel_visibility="never">
         <Documentation>Why the last write failed (the interlock's violations among them); empty after success.</Documentation>
@@ -87,13 +58,7 @@
         <Documentation>1 when the last write was refused by the safety interlock (nothing was written).</Documentation>
       </IntVectorProperty>
       <PropertyGroup label="Safety interlock">
-        <Property name="MaximumGradient" /><Property name="MaximumSlewRate" /><Property name="PnsMode" /><Property name="OverrideSafetyInterlock" />
-      </PropertyGroup>
-      <PropertyGroup label="Nerve stimulation model">
-        <Property name="EvaluationRadius" /><Property name="PnsRheobase" /><Property name="PnsChronaxie" />
-      </PropertyGroup>
-      <PropertyGroup label="Sequence">
-        <Property name="RasterTime" />
+        <Property name="OverrideSafetyInterlock" />
       </PropertyGroup>
       <Hints>
         <WriterFactory extensions="seq csv" file_description="Gradient waveform, Pulseq or CSV (MRNav)" />

@@ -1,9 +1,10 @@
 #include "vtkMRNavGradientWaveformWriter.h"
 
 #include "MRNavAtomicFile.h"
+#include "MRNavSafetyFields.h"
 
 #include "PulseqSequence.h"
-#include "ScannerSafety.h"
+#include "SafetyVerdict.h"
 
 #include "vtkDataArray.h"
 #include "vtkErrorCode.h"
@@ -86,62 +87,29 @@ void vtkMRNavGradientWaveformWriter::WriteData()
     }
   }
 
-  mrnav::ScannerLimits limits;
-  limits.maxGradient_T_per_m = this->MaximumGradient / kMilli;
-  limits.maxSlewRate_T_per_m_per_s = this->MaximumSlewRate;
-  limits.pnsMode = this->PnsMode == 0 ? mrnav::PnsMode::Normal : mrnav::PnsMode::FirstLevel;
-  limits.dbdtEvaluationRadius_m = this->EvaluationRadius;
-  limits.pnsRheobase_T_per_s = this->PnsRheobase;
-  limits.pnsChronaxie_s = this->PnsChronaxie;
-
   std::string text;
   try {
-    if (!(this->MaximumGradient > 0.0) || !(this->MaximumSlewRate > 0.0) ||
-        !(this->EvaluationRadius > 0.0) || !(this->RasterTime > 0.0)) {
-      throw std::invalid_argument(
-        "G_max, the slew limit, the evaluation radius and the raster must be positive");
-    }
-    mrnav::GradientWaveform given;
+    const mrnav::WaveformLimits given = mrnav::WaveformLimitsOf(table->GetFieldData());
+    const mrnav::ScannerLimits& limits = given.limits;
+    mrnav::GradientWaveform commanded;
     for (vtkIdType n = 0; n < table->GetNumberOfRows(); ++n) {
-      given.time_s.push_back(columns[0]->GetTuple1(n));
-      given.gradient_T_per_m.emplace_back(columns[1]->GetTuple1(n) / kMilli,
-                                          columns[2]->GetTuple1(n) / kMilli,
-                                          columns[3]->GetTuple1(n) / kMilli);
+      commanded.time_s.push_back(columns[0]->GetTuple1(n));
+      commanded.gradient_T_per_m.emplace_back(columns[1]->GetTuple1(n) / kMilli,
+                                              columns[2]->GetTuple1(n) / kMilli,
+                                              columns[3]->GetTuple1(n) / kMilli);
     }
-    const mrnav::GradientWaveform played = mrnav::withZeroEnds(given, limits, this->RasterTime);
+    const mrnav::GradientWaveform played = mrnav::withZeroEnds(commanded, limits, given.raster_s);
 
-    // The interlock. A hair of tolerance: ramps made at exactly the slew
-    // limit must pass.
-    const mrnav::GradientLimitsReport hardware = mrnav::checkGradientLimits(played, limits);
-    const mrnav::PnsReport pns = mrnav::hyperbolicPnsReport(played, limits);
-    const char axes[] = { 'x', 'y', 'z' };
-    for (int a = 0; a < 3; ++a) {
-      const double g = hardware.maxAbsGradient_T_per_m[a] * kMilli;
-      if (g > this->MaximumGradient * (1 + 1e-9)) {
-        this->Violations.push_back(Format("|G| reaches %.2f mT/m on ", g) + axes[a] +
-                                   Format(", above G_max %.2f mT/m", this->MaximumGradient));
-      }
-      const double slew = hardware.maxAbsSlewRate_T_per_m_per_s[a];
-      if (slew > this->MaximumSlewRate * (1 + 1e-6)) {
-        this->Violations.push_back(Format("slew reaches %.1f T/m/s on ", slew) + axes[a] +
-                                   Format(", above the limit %.1f T/m/s", this->MaximumSlewRate));
-      }
+    // The interlock: the one verdict, on what the coils would play.
+    const mrnav::SafetyVerdict verdict =
+      mrnav::judgeSafety(played, limits, mrnav::RunOutcomeOf(table->GetFieldData()));
+    for (const mrnav::SafetyReason& reason : verdict.reasons) {
+      this->Violations.push_back(reason.message);
     }
-    if (pns.percentOfLimitTotal > 100.0 * (1 + 1e-9)) {
-      this->Violations.push_back(Format("PNS reaches %.0f %% of the limit at t = %.3f s",
-                                        pns.percentOfLimitTotal,
-                                        pns.worstTime_s) +
-                                 (this->PnsMode == 0 ? " (normal mode, IEC hyperbolic law)"
-                                                     : " (first-level mode, IEC hyperbolic law)"));
-    }
-    if (!this->Violations.empty() && !this->OverrideSafetyInterlock) {
-      std::string message = "safety interlock: nothing written to '" + this->FileName + "':";
-      for (const std::string& v : this->Violations) {
-        message += " " + v + ";";
-      }
-      message.back() = '.';
-      message += " Set OverrideSafetyInterlock to write it anyway.";
-      this->Fail(message);
+    if (!verdict.safe && !this->OverrideSafetyInterlock) {
+      this->Fail("safety interlock: nothing written to '" + this->FileName +
+                 "': the plan is not safe: " + mrnav::joinReasons(verdict) +
+                 ". Set OverrideSafetyInterlock to write it anyway.");
       return;
     }
 
@@ -149,25 +117,26 @@ void vtkMRNavGradientWaveformWriter::WriteData()
     out.precision(12);
     if (EndsWith(this->FileName, ".seq")) {
       mrnav::PulseqOptions options;
-      options.gradientRaster_s = this->RasterTime;
-      options.blockDurationRaster_s = this->RasterTime;
+      options.gradientRaster_s = given.raster_s;
+      options.blockDurationRaster_s = given.raster_s;
       options.createdBy = "MRNav " MRNAV_VERSION;
-      options.definitions.emplace_back("MRNavGMax_mT_per_m", Format("%.9g", this->MaximumGradient));
+      options.definitions.emplace_back("MRNavGMax_mT_per_m",
+                                       Format("%.9g", limits.maxGradient_T_per_m * kMilli));
       options.definitions.emplace_back("MRNavSlewLimit_T_per_m_per_s",
-                                       Format("%.9g", this->MaximumSlewRate));
-      options.definitions.emplace_back("MRNavPnsMode",
-                                       this->PnsMode == 0 ? "normal" : "first-level");
-      options.definitions.emplace_back("MRNavPnsPercent", Format("%.4g", pns.percentOfLimitTotal));
+                                       Format("%.9g", limits.maxSlewRate_T_per_m_per_s));
+      options.definitions.emplace_back(
+        "MRNavPnsMode", limits.pnsMode == mrnav::PnsMode::Normal ? "normal" : "first-level");
+      options.definitions.emplace_back("MRNavPnsPercent",
+                                       Format("%.4g", verdict.hyperbolicPns.percentOfLimitTotal));
+      options.definitions.emplace_back(
+        "MRNavNerveResponsePnsPercent",
+        Format("%.4g", verdict.nerveResponsePns.percentOfLimitTotal));
       options.definitions.emplace_back("MRNavTimeOffset", Format("%.9g", played.time_s.front()));
       if (this->Violations.empty()) {
         options.definitions.emplace_back("MRNavSafetyInterlock", "passed");
       } else {
         options.definitions.emplace_back("MRNavSafetyInterlock", "overridden");
-        std::string listed;
-        for (const std::string& v : this->Violations) {
-          listed += (listed.empty() ? "" : "; ") + v;
-        }
-        options.definitions.emplace_back("MRNavSafetyViolations", listed);
+        options.definitions.emplace_back("MRNavSafetyViolations", mrnav::joinReasons(verdict));
       }
       const std::string body = mrnav::formatPulseq(played, options);
       text = body + mrnav::pulseqSignature(Md5Hex(body));
@@ -192,7 +161,5 @@ void vtkMRNavGradientWaveformWriter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << this->FileName << "\n";
-  os << indent << "MaximumGradient (mT/m): " << this->MaximumGradient << "\n";
-  os << indent << "MaximumSlewRate (T/m/s): " << this->MaximumSlewRate << "\n";
   os << indent << "OverrideSafetyInterlock: " << this->OverrideSafetyInterlock << "\n";
 }

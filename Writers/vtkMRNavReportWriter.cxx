@@ -154,13 +154,6 @@ void vtkMRNavReportWriter::WriteData()
     const bool reached = field.number("ReachedTarget") > 0.5;
     const double length = field.number("PathLength");
     Json cues = Json::array();
-    if (!reached) {
-      cues.push_back({ { "severity", "error" },
-                       { "kind", "navigation" },
-                       { "from_mm", 0.0 },
-                       { "to_mm", length },
-                       { "message", field.text("Termination", 1) } });
-    }
     vtkAbstractArray* severities = table->GetFieldData()->GetAbstractArray("Cue.severity");
     const vtkIdType cueCount = severities ? severities->GetNumberOfValues() : 0;
     vtkDataArray* from = vtkDataArray::SafeDownCast(field.array("Cue.from_mm"));
@@ -202,7 +195,15 @@ void vtkMRNavReportWriter::WriteData()
                             { "pns_nerve_response_percent",
                               field.number("NerveResponsePnsPercent") } };
     report["limits"] = field.withPrefix(kLimitPrefix);
-    report["feasible"] = reached && field.number("Feasible") > 0.5;
+    // The waveform filter's verdict (mrnav::judgeSafety), not a new one.
+    report["feasible"] = field.number("Feasible") > 0.5;
+    Json reasons = Json::array();
+    if (vtkAbstractArray* given = table->GetFieldData()->GetAbstractArray("VerdictReasons")) {
+      for (vtkIdType n = 0; n < given->GetNumberOfValues(); ++n) {
+        reasons.push_back(given->GetVariantValue(n).ToString());
+      }
+    }
+    report["unsafe_reasons"] = reasons;
     report["cues"] = cues;
     report["timing_ms"] = timing;
     text = report.dump(2) + "\n";

@@ -1,6 +1,7 @@
 #include "WaveformCues.h"
 
 #include "ParameterChecks.h"
+#include "PulseqSequence.h"
 
 #include <algorithm>
 #include <cmath>
@@ -81,10 +82,23 @@ GradientWaveform rasteriseWaveform(const GradientWaveform& waveform, double rast
   return out;
 }
 
+RunOutcome completeRunOutcome(RunOutcome run, const std::vector<CommandSample>& samples)
+{
+  int saturated = 0, exits = 0;
+  for (std::size_t n = 0; n < samples.size(); ++n) {
+    saturated += samples[n].saturated ? 1 : 0;
+    exits += !samples[n].insideCorridor && (n == 0 || samples[n - 1].insideCorridor) ? 1 : 0;
+  }
+  run.saturatedCommands = std::max(run.saturatedCommands, saturated);
+  run.corridorViolations = std::max(run.corridorViolations, exits);
+  return run;
+}
+
 WaveformAssessment assessCommands(const std::vector<CommandSample>& samples,
                                   const ScannerLimits& limits,
                                   double raster_s,
-                                  double controlMargin)
+                                  double controlMargin,
+                                  const std::optional<RunOutcome>& run)
 {
   if (samples.size() < 2) {
     throw std::invalid_argument("gradient waveform: at least two commands are needed");
@@ -103,9 +117,14 @@ WaveformAssessment assessCommands(const std::vector<CommandSample>& samples,
   WaveformAssessment result;
   result.waveform = rasteriseWaveform(
     pnsSafeCommandWaveform(times, commands, limits, end, commands.front()), raster_s);
-  result.limits = checkGradientLimits(result.waveform, limits);
-  result.hyperbolicPns = hyperbolicPnsReport(result.waveform, limits);
-  result.nerveResponsePns = nerveResponsePnsReport(result.waveform, limits);
+  // Judged as a sequence plays it: from rest and back to rest.
+  result.verdict =
+    judgeSafety(withZeroEnds(result.waveform, limits, raster_s),
+                limits,
+                run ? std::optional<RunOutcome>(completeRunOutcome(*run, samples)) : std::nullopt);
+  result.limits = result.verdict.hardware;
+  result.hyperbolicPns = result.verdict.hyperbolicPns;
+  result.nerveResponsePns = result.verdict.nerveResponsePns;
 
   const double gmax = limits.maxGradient_T_per_m;
   auto addRuns = [&](CueSeverity severity,
@@ -180,14 +199,16 @@ WaveformAssessment assessCommands(const std::vector<CommandSample>& samples,
     const std::size_t n = std::min<std::size_t>(it - times.begin(), samples.size() - 1);
     return samples[n].abscissa_m;
   };
-  if (!result.limits.slewWithinLimit) {
-    result.cues.push_back({ CueSeverity::Error,
-                            "slew",
-                            0.0,
-                            samples.back().abscissa_m,
-                            Format("slew %.0f T/m/s exceeds the limit %.0f T/m/s",
-                                   result.limits.maxAbsSlewRate_T_per_m_per_s.maxCoeff(),
-                                   limits.maxSlewRate_T_per_m_per_s) });
+  // The verdict's reasons that no stretch of the path shows above: over the
+  // whole path.
+  for (const SafetyReason& reason : result.verdict.reasons) {
+    if (reason.kind == "slew" || reason.kind == "navigation" ||
+        (reason.kind == "amplitude" && !result.limits.amplitudeWithinLimit &&
+         std::none_of(
+           samples.begin(), samples.end(), [](const CommandSample& s) { return s.saturated; }))) {
+      result.cues.push_back(
+        { CueSeverity::Error, reason.kind, 0.0, samples.back().abscissa_m, reason.message });
+    }
   }
   const char* mode = limits.pnsMode == PnsMode::Normal ? "normal" : "first-level";
   for (const PnsReport* report : { &result.hyperbolicPns, &result.nerveResponsePns }) {
@@ -205,9 +226,6 @@ WaveformAssessment assessCommands(const std::vector<CommandSample>& samples,
                               "-mode limit at t = " + Format("%.2f s (", report->worstTime_s) +
                               (hyperbolic ? "IEC hyperbolic law" : "nerve-response model") + ")" });
   }
-  result.feasible = std::none_of(result.cues.begin(), result.cues.end(), [](const Cue& c) {
-    return c.severity == CueSeverity::Error;
-  });
   return result;
 }
 

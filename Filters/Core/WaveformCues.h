@@ -5,8 +5,10 @@
 #pragma once
 
 #include "ModelParameters.h"
+#include "SafetyVerdict.h"
 #include "ScannerSafety.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -55,16 +57,26 @@ struct WaveformAssessment
   PnsReport hyperbolicPns;
   PnsReport nerveResponsePns;
   std::vector<Cue> cues;
-  bool feasible = true; ///< no error cue
+  /// judgeSafety of the waveform as played (withZeroEnds) and of the run;
+  /// every reason it gives has an error cue.
+  SafetyVerdict verdict;
 };
 
+/// The run's outcome for the verdict, completed by what the samples show:
+/// the clamped commands are counted, and exits from the corridor are at
+/// least the stretches outside it.
+RunOutcome completeRunOutcome(RunOutcome run, const std::vector<CommandSample>& samples);
+
 /// Builds the coil waveform of the commands (ramped at the slew limit, held,
-/// rasterised) and assesses it. `controlMargin` is the fraction of G_max kept
-/// for control: commands above (1 − margin) G_max are flagged as warnings,
-/// clamped ones (saturated) as errors.
+/// rasterised), assesses it as played (ramped from and to zero) and judges it
+/// with the run (judgeSafety; see completeRunOutcome; without a run the plan
+/// is not safe). `controlMargin` is the fraction of G_max kept for control:
+/// commands above (1 − margin) G_max are flagged as warnings, clamped ones
+/// (saturated) as errors.
 WaveformAssessment assessCommands(const std::vector<CommandSample>& samples,
                                   const ScannerLimits& limits,
                                   double raster_s = 1e-5,
-                                  double controlMargin = 0.1);
+                                  double controlMargin = 0.1,
+                                  const std::optional<RunOutcome>& run = std::nullopt);
 
 } // namespace mrnav

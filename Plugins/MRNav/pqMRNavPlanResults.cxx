@@ -138,12 +138,6 @@ Outcome readNavigation(pqPipelineSource* simulator, pqMRNavPlanResults& results)
     { tr("Termination"), s.text("Termination", 0) },
     { tr("Preset"), s.text("Preset") },
   };
-  if (!reached) {
-    // As in report.json: a run that stops short is an error over the whole path.
-    results.Cues << pqMRNavCue{
-      QStringLiteral("error"), QStringLiteral("navigation"), 0.0, s.value("PathLength"), why
-    };
-  }
   return { true, reached };
 }
 
@@ -155,6 +149,14 @@ Outcome readScanner(pqPipelineSource* waveform, pqMRNavPlanResults& results)
     return {};
   }
   const Outcome outcome{ true, s.value("Feasible") == 1.0 };
+  vtkDataObject* data = clientSideOutput(waveform, 0);
+  if (auto* reasons = vtkStringArray::SafeDownCast(
+        data ? data->GetFieldData()->GetAbstractArray("VerdictReasons") : nullptr)) {
+    for (vtkIdType n = 0; n < reasons->GetNumberOfValues(); ++n) {
+      const QString reason = QString::fromStdString(reasons->GetValue(n));
+      results.Notes << tr("Not safe: %1.").arg(reason);
+    }
+  }
   results.Scanner = {
     { tr("Feasible"), s.yesNo("Feasible") },
     { tr("Max |G| per axis"), s.axes("MaxAbsGradient", 1, QStringLiteral("mT/m")) },
@@ -211,10 +213,14 @@ pqMRNavPlanResults pqMRNavReadResults(const pqMRNavPlan& plan)
     results.Notes << tr("The MRNav Gradient Waveform filter is missing: apply it to the "
                         "simulator's TimeSeries output to check the scanner's limits.");
   }
-  if ((navigation.Known && !navigation.Passed) || (scanner.Known && !scanner.Passed)) {
+  // The verdict is the waveform filter's (mrnav::judgeSafety, which also
+  // judges the run); a run that stops short of the target can only be
+  // unsafe, so it is shown as such before the waveform is applied.
+  if (scanner.Known) {
+    results.Verdict =
+      scanner.Passed ? pqMRNavPlanResults::Navigable : pqMRNavPlanResults::NotNavigable;
+  } else if (navigation.Known && !navigation.Passed) {
     results.Verdict = pqMRNavPlanResults::NotNavigable;
-  } else if (navigation.Known && scanner.Known) {
-    results.Verdict = pqMRNavPlanResults::Navigable;
   }
   return results;
 }

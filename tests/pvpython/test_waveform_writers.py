@@ -94,11 +94,22 @@ csv_worst = max(max(abs(a * 1e3 - b) for a, b in zip(g, by_time[round(t / 1e-5)]
                 for t, g in zip(times, grads))
 check(csv_worst < 1e-9, "CSV amplitudes differ by %.3g mT/m" % csv_worst)
 
-# The interlock: G_max below the waveform's peak and a slew limit below its
-# ramps. Nothing is written; each violation is named.
+# The interlock judges with the waveform filter's limits (one verdict): the
+# same run judged against a G_max below its peak is not safe, and the writer
+# refuses it. Nothing is written; each reason is named.
+strict = simple.MRNavGradientWaveform(Input=simple.OutputPort(simulator, 1),
+                                      MaximumGradient=0.5 * peak)
+strict.UpdatePipeline()
+strict_field = servermanager.Fetch(strict).GetFieldData()
+check(strict_field.GetArray("Feasible").GetValue(0) == 0,
+      "a G_max of half the peak should make the plan unsafe")
+reasons = strict_field.GetAbstractArray("VerdictReasons")
+check(reasons is not None and reasons.GetNumberOfValues() > 0 and
+      "above G_max" in reasons.GetValue(0), "the verdict's reasons are not recorded")
+check(abs(strict_field.GetArray("Limit.gmax_mT_per_m").GetValue(0) - 0.5 * peak) < 1e-12,
+      "the strict filter's G_max is not recorded")
 refused = os.path.join(tmp, "refused.seq")
-writer = servermanager.writers.MRNavGradientWaveformWriter(
-    Input=waveform, FileName=refused, MaximumGradient=0.5 * peak, MaximumSlewRate=1.0)
+writer = servermanager.writers.MRNavGradientWaveformWriter(Input=strict, FileName=refused)
 writer.UpdatePipeline()
 message = last_error(writer)
 check(not os.path.exists(refused), "the interlock let a file be written")
@@ -107,7 +118,7 @@ writer.UpdatePropertyInformation()
 check(writer.GetProperty("RefusedBySafetyInterlock").GetData() == 1,
       "the writer does not report the refusal")
 check(message.startswith("safety interlock") and "above G_max" in message and
-      "slew reaches" in message, "refusal message: %r" % message)
+      ("%.2f mT/m" % (0.5 * peak)) in message, "refusal message: %r" % message)
 writer.OverrideSafetyInterlock = 1
 writer.UpdatePipeline()
 check(os.path.isfile(refused), "the override did not write the file")
@@ -144,6 +155,35 @@ check(report["limits"]["gmax_mT_per_m"] == 40.0 and report["limits"]["pns_mode"]
       "limits %s" % report["limits"])
 check(0.0 < report["path"]["min_corridor_radius_mm"] < report["path"]["min_vessel_radius_mm"],
       "path %s" % report["path"])
+
+# A run that stops short of the target is not safe, whatever its gradients:
+# the same commands without a finished run (ReachedTarget 0) are refused.
+short = simple.MRNavTrajectorySimulator(Input=simple.OutputPort(corridor, 1), Preset=0,
+                                        TimeLimit=0.5)
+short.UpdatePipeline(time=short.TimestepValues[-1])
+short_wave = simple.MRNavGradientWaveform(Input=simple.OutputPort(short, 1))
+short_path = os.path.join(tmp, "short.seq")
+writer = servermanager.writers.MRNavGradientWaveformWriter(Input=short_wave, FileName=short_path)
+writer.UpdatePipeline()
+check(servermanager.Fetch(short_wave).GetFieldData().GetArray("Feasible").GetValue(0) == 0,
+      "a run stopped after 0.5 s is called feasible")
+check(not os.path.exists(short_path) and "does not reach the target" in last_error(writer),
+      "a run short of the target was written or not named: %r" % last_error(writer))
+
+# A waveform table without the filter's limits (a hand-made table) is
+# refused: the interlock has no limits to judge with.
+from vtkmodules.vtkCommonDataModel import vtkTable  # noqa: E402
+
+bare = vtkTable()
+for column in range(4):
+    bare.AddColumn(table.GetColumn(column))
+producer = simple.PVTrivialProducer()
+producer.GetClientSideObject().SetOutput(bare)
+bare_path = os.path.join(tmp, "bare.seq")
+writer = servermanager.writers.MRNavGradientWaveformWriter(Input=producer, FileName=bare_path)
+writer.UpdatePipeline()
+check("no scanner limit" in last_error(writer) and not os.path.exists(bare_path),
+      "a table without limits: %r" % last_error(writer))
 
 # A table without the columns is refused by name.
 bad = servermanager.writers.MRNavGradientWaveformWriter(
