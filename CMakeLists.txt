@@ -18,7 +18,38 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}"
 
 option(MRNAV_BUILD_PLUGIN "Build the ParaView plugin suite (needs ParaView)" ON)
 option(MRNAV_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(MRNAV_SANITIZE "Instrument MRNav's C++ with AddressSanitizer and UBSan (build-asan)" OFF)
+option(MRNAV_FUZZ "Build the libFuzzer targets of tests/fuzz (clang, core only)" OFF)
 include(CTest)
+
+# UBSan's "undefined" group leaves out float-cast-overflow, and an
+# out-of-range double to int conversion is the likeliest UB in code that
+# turns times into raster counts.
+set(mrnav_sanitizers "address,undefined,float-cast-overflow")
+if(MRNAV_SANITIZE AND MRNAV_FUZZ)
+  message(FATAL_ERROR "MRNAV_SANITIZE and MRNAV_FUZZ are separate builds: choose one")
+endif()
+if(MRNAV_SANITIZE)
+  # C++ only: the one C target is the expat shim, which is preloaded into
+  # processes before any sanitizer runtime and must stay uninstrumented.
+  # $<COMMA> because a literal comma would end the generator expression.
+  string(REPLACE "," "$<COMMA>" mrnav_sanitizer_list "${mrnav_sanitizers}")
+  foreach(flag IN ITEMS "-fsanitize=${mrnav_sanitizer_list}" -fno-omit-frame-pointer
+                        "-fno-sanitize-recover=all")
+    add_compile_options("$<$<COMPILE_LANGUAGE:CXX>:${flag}>")
+    add_link_options("$<$<LINK_LANGUAGE:CXX>:${flag}>")
+  endforeach()
+endif()
+if(MRNAV_FUZZ)
+  if(MRNAV_BUILD_PLUGIN OR NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "MRNAV_FUZZ needs clang (CXX=clang++) and -DMRNAV_BUILD_PLUGIN=OFF")
+  endif()
+  # The core is instrumented for coverage-guided fuzzing; only the fuzz
+  # targets link libFuzzer's main (tests/fuzz).
+  add_compile_options("-fsanitize=fuzzer-no-link,${mrnav_sanitizers}" -fno-omit-frame-pointer
+                      "-fno-sanitize-recover=all")
+  add_link_options("-fsanitize=${mrnav_sanitizers}")
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
@@ -35,6 +66,11 @@ if(MRNAV_BUILD_PLUGIN)
     PLUGINS ${mrnav_plugins}
     LIBRARY_SUBDIRECTORY "paraview-plugins"
     AUTOLOAD ${mrnav_plugins})
+  # The flow waveform reader's parsing is the core's (FlowTable.h). Linked
+  # here, on the module's real target, since vtk_module_link outside the
+  # module's folder runs under VTK's older CMP0079.
+  get_target_property(mrnav_readers_target MRNav::Readers ALIASED_TARGET)
+  target_link_libraries(${mrnav_readers_target} PRIVATE MRNav::Core)
 endif()
 
 if(BUILD_TESTING)

@@ -1,10 +1,34 @@
+if(MRNAV_FUZZ)
+  # build-fuzz: the libFuzzer targets and their corpus runs, nothing else.
+  add_subdirectory(fuzz)
+  return()
+endif()
+
 add_subdirectory(core)
-if(MRNAV_BUILD_BENCHMARKS)
+if(MRNAV_BUILD_BENCHMARKS AND NOT MRNAV_SANITIZE)
   add_subdirectory(bench)
 endif()
 if(MRNAV_BUILD_PLUGIN)
   add_subdirectory(vtk)
-  add_subdirectory(pvpython)
-  add_subdirectory(render)
-  add_subdirectory(states)
+  if(NOT MRNAV_SANITIZE)
+    add_subdirectory(pvpython)
+    add_subdirectory(render)
+    add_subdirectory(states)
+  endif()
+endif()
+
+if(MRNAV_SANITIZE)
+  # build-asan builds only what its tests run: the core and VTK-level test
+  # executables and the libraries they link (not the GUI plugin). Python
+  # and rendering tests run uninstrumented in build/.
+  set(mrnav_sanitized_dirs core)
+  if(MRNAV_BUILD_PLUGIN)
+    list(APPEND mrnav_sanitized_dirs vtk)
+  endif()
+  set(mrnav_sanitized_tests)
+  foreach(dir IN LISTS mrnav_sanitized_dirs)
+    get_property(targets DIRECTORY "${dir}" PROPERTY BUILDSYSTEM_TARGETS)
+    list(APPEND mrnav_sanitized_tests ${targets})
+  endforeach()
+  add_custom_target(mrnav_sanitized_tests DEPENDS ${mrnav_sanitized_tests})
 endif()
