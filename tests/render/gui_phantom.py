@@ -45,10 +45,12 @@ def read_ppm(data):
         int(height), int(width), 3).astype(int)
 
 
-def capture(display, png):
-    """The whole screen as PNG, and its pixels."""
+def capture(display, xauthority, png):
+    """The whole screen as PNG, and its pixels. The launcher's Xvfb admits
+    only clients with its cookie, which XAUTHORITY names."""
+    env = dict(os.environ, XAUTHORITY=xauthority) if xauthority else None
     xwd = subprocess.run(["xwd", "-root", "-silent", "-display", display],
-                         check=True, capture_output=True, timeout=30).stdout
+                         check=True, capture_output=True, timeout=30, env=env).stdout
     subprocess.run(["convert", "xwd:-", png], input=xwd, check=True, timeout=30)
     ppm = subprocess.run(["convert", png, "-strip", "-depth", "8", "ppm:-"],
                          check=True, capture_output=True, timeout=30).stdout
@@ -174,7 +176,8 @@ def main(argv):
                 time.sleep(2)
                 # A state's cue may cover a millimetre of a long path: there
                 # the highlight is not asked for (the phantom test checks it).
-                found = problems(capture(ready["display"], png), ready["navigable"],
+                shot = capture(ready["display"], ready.get("xauthority"), png)
+                found = problems(shot, ready["navigable"],
                                  need_highlight=not args.state)
                 if not found or time.time() > deadline:
                     break

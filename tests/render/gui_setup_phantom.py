@@ -45,6 +45,7 @@ marker = os.environ.get("MRNAV_GUI_MARKER")
 if marker:
     with open(marker + ".partial", "w") as f:
         json.dump({"pid": os.getpid(), "display": os.environ.get("DISPLAY", ""),
+                   "xauthority": os.environ.get("XAUTHORITY", ""),
                    "navigable": bool(reached and feasible),
                    "missing_defaults": [name for name, ok in defaults.items() if not ok]}, f)
     os.replace(marker + ".partial", marker)

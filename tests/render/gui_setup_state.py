@@ -30,5 +30,6 @@ marker = os.environ.get("MRNAV_GUI_MARKER")
 if marker:
     with open(marker + ".partial", "w") as f:
         json.dump({"pid": os.getpid(), "display": os.environ.get("DISPLAY", ""),
+                   "xauthority": os.environ.get("XAUTHORITY", ""),
                    "navigable": bool(reached and feasible)}, f)
     os.replace(marker + ".partial", marker)
