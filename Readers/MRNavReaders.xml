@@ -8,13 +8,22 @@
         (NIfTI, sform or else qform, converted from RAS to LPS) into an image whose origin
         and direction matrix place every voxel in patient LPS millimetres. ParaView's
         stock MetaImage reader drops the orientation and no stock NIfTI reader is
-        registered; choose this reader for MR angiograms. FileName may also be a folder,
-        read as one DICOM series (see MRNav DICOM Series Reader), or one DICOM file,
-        read as a single oriented slice.
+        registered; choose this reader for MR angiograms. FileName may also be a VTK
+        image (.vti, or a legacy .vtk with structured points), a folder, read as one DICOM
+        series (see MRNav DICOM Series Reader), or one DICOM file, read as a single
+        oriented slice. Corrupt files are refused with an error that names the file and
+        the numbers, and give no image: a header that is malformed or asks for absurd
+        sizes, a file that holds fewer voxel bytes than its header announces (a file cut
+        short), compressed data (MetaImage CompressedData, .nii.gz) that do not inflate to
+        them, a NIfTI vox_offset inside the header, or a VTK file whose arrays do not
+        hold one value per voxel.
       </Documentation>
       <StringVectorProperty name="FileName" command="SetFileName" animateable="0" number_of_elements="1" panel_visibility="never">
         <FileListDomain name="files" />
         <Documentation>The image file, or a folder holding one DICOM series.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="LastErrorMessage" command="GetLastErrorMessage" information_only="1" number_of_elements="1">
+        <Documentation>Why the last read failed (empty after success), naming the file and the numbers, for scripts.</Documentation>
       </StringVectorProperty>
       <Hints>
         <ReaderFactory extensions="mha mhd nii nii.gz" file_description="MR image with orientation (MRNav)" />
@@ -33,14 +42,16 @@
         ParaView's stock DICOM reader drops ImageOrientationPatient; this one keeps it.
         Slices are stacked by their ImagePositionPatient along the slice normal, not by
         file name or InstanceNumber; the slice spacing is the median distance between
-        neighbouring slices (with a warning when they are unevenly spaced). Voxel (i, j, k)
+        neighbouring slices (with a warning when they differ by more than 1 %). Voxel (i, j, k)
         is DICOM pixel (column i, row j) of the k-th slice: the origin is the first slice's
         ImagePositionPatient, the direction matrix has the row direction, the column
         direction (the two triples of ImageOrientationPatient) and their cross product as
         columns, and the spacing is (PixelSpacing[1], PixelSpacing[0], slice spacing).
         A folder with no DICOM image, or with slices of differing size, orientation or
-        pixel spacing, or two slices at one position (two series in one folder), is an
-        error. Only uncompressed transfer syntaxes are decoded. In the GUI, choose
+        pixel spacing, two slices at one position (two series in one folder), a slice
+        file cut short, a missing slice (neighbours more than 1.5 times the median
+        spacing apart) or unevenly spaced slices (a gap more than 10 % off the median),
+        is an error, with the files and the distances in the message. Only uncompressed transfer syntaxes are decoded. In the GUI, choose
         File > Open, pick any slice (.dcm) of the series and this reader; the whole folder
         is read. In Python: MRNavDICOMSeriesReader(FileName='/path/to/series/folder').
       </Documentation>
@@ -50,6 +61,9 @@
         <Hints>
           <UseDirectoryName />
         </Hints>
+      </StringVectorProperty>
+      <StringVectorProperty name="LastErrorMessage" command="GetLastErrorMessage" information_only="1" number_of_elements="1">
+        <Documentation>Why the last read failed (empty after success), naming the file and the numbers, for scripts.</Documentation>
       </StringVectorProperty>
       <Hints>
         <ReaderFactory extensions="dcm DCM" file_description="DICOM series folder with orientation (MRNav)" />
@@ -76,6 +90,9 @@
       <StringVectorProperty name="FileName" command="SetFileName" animateable="0" number_of_elements="1" panel_visibility="never">
         <FileListDomain name="files" />
         <Documentation>The waveform file (.csv, .flow, .dat or any delimited text).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="LastErrorMessage" command="GetLastErrorMessage" information_only="1" number_of_elements="1">
+        <Documentation>Why the last read failed, naming the line at fault (empty after success), for scripts.</Documentation>
       </StringVectorProperty>
       <IntVectorProperty name="DelimiterMode" command="SetDelimiterMode" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">

@@ -1,11 +1,15 @@
 #include "vtkMRNavImageReader.h"
 
-#include "vtkDICOMImageReader.h"
+#include "vtkAlgorithm.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
+#include "vtkImageReader2.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMath.h"
+#include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
 #include "vtkMetaImageReader.h"
 #include "vtkNIFTIImageReader.h"
@@ -13,24 +17,34 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStructuredPointsReader.h"
+#include "vtkXMLImageDataReader.h"
+#include "vtk_zlib.h"
 
-#include "DICOMCallback.h"
-#include "DICOMParser.h"
+#include "ImageFileChecks.h"
+#include "MRNavDICOMSeries.h"
 
 #include <algorithm>
 #include <cctype>
-#include <cmath>
-#include <cstdlib>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <sstream>
+#include <stdexcept>
 #include <utility>
 
 vtkStandardNewMacro(vtkMRNavImageReader);
 
+class vtkMRNavImageReader::vtkInternals
+{
+public:
+  mrnav::DICOMSeries Series;
+};
+
 namespace {
+
+namespace fs = std::filesystem;
 
 bool EndsWith(std::string text, const std::string& suffix)
 {
@@ -49,204 +63,331 @@ bool IsNIFTI(const std::string& name)
   return EndsWith(name, ".nii") || EndsWith(name, ".nii.gz");
 }
 
+bool IsVTKImage(const std::string& name)
+{
+  return EndsWith(name, ".vti") || EndsWith(name, ".vtk");
+}
+
 std::string Trim(const std::string& text)
 {
-  const auto first = text.find_first_not_of(" \t\r");
-  const auto last = text.find_last_not_of(" \t\r");
+  const auto first = text.find_first_not_of(" \t\r\n");
+  const auto last = text.find_last_not_of(" \t\r\n");
   return first == std::string::npos ? std::string() : text.substr(first, last - first + 1);
 }
 
 bool IsFolder(const std::string& name)
 {
   std::error_code error;
-  return std::filesystem::is_directory(name, error);
+  return fs::is_directory(name, error);
 }
 
-// DICOM Part 10 files carry "DICM" after a 128-byte preamble; VTK's parser
-// also accepts it at the very start and reads nothing else, so this is the
-// test for "a DICOM file" that matches what VTK can decode.
-bool HasDICOMMagic(const std::string& name)
+[[noreturn]] void Refuse(const std::string& message)
+{
+  throw std::invalid_argument(message);
+}
+
+std::uint64_t FileSize(const std::string& name)
+{
+  std::error_code error;
+  const std::uint64_t size = fs::file_size(name, error);
+  if (error) {
+    Refuse("cannot read '" + name + "': " + error.message());
+  }
+  return size;
+}
+
+// The first `limit` bytes of a file (the header and maybe some voxels).
+std::string ReadPrefix(const std::string& name, std::size_t limit)
 {
   std::ifstream file(name, std::ios::binary);
-  char head[132] = {};
-  file.read(head, sizeof(head));
-  const std::streamsize count = file.gcount();
-  return (count >= 4 && std::memcmp(head, "DICM", 4) == 0) ||
-         (count >= 132 && std::memcmp(head + 128, "DICM", 4) == 0);
+  if (!file) {
+    Refuse("cannot open '" + name + "'");
+  }
+  std::string bytes(limit, '\0');
+  file.read(&bytes[0], static_cast<std::streamsize>(limit));
+  bytes.resize(static_cast<std::size_t>(file.gcount()));
+  return bytes;
 }
 
-// The regular files of a folder with the DICOM magic, by name (the order is
-// only for reproducible messages: slices are sorted by position later).
-std::vector<std::string> DICOMFilesIn(const std::string& folder, std::string& problem)
+// Inflates the zlib (or gzip) stream of `compressedBytes` that starts
+// `offset` bytes into a file, stopping once `needed` bytes came out, without
+// keeping them: the test that MetaIO will find the voxels it expects.
+// Returns the bytes inflated; `error` says why the stream broke off early.
+std::uint64_t InflateFromFile(const std::string& name,
+                              std::uint64_t offset,
+                              std::uint64_t compressedBytes,
+                              std::uint64_t needed,
+                              std::string& error)
 {
-  std::vector<std::string> files;
-  std::error_code error;
-  std::filesystem::directory_iterator entry(folder, error), end;
-  if (error) {
-    problem = error.message();
-    return files;
+  std::ifstream file(name, std::ios::binary);
+  file.seekg(static_cast<std::streamoff>(offset));
+  if (!file) {
+    error = "cannot seek to the data";
+    return 0;
   }
-  for (; entry != end; entry.increment(error)) {
-    if (error) {
-      problem = error.message();
+  z_stream stream{};
+  // 15 + 32: a zlib or a gzip header, as MetaIO accepts.
+  if (inflateInit2(&stream, 15 + 32) != Z_OK) {
+    error = "cannot start inflating";
+    return 0;
+  }
+  std::vector<unsigned char> in(1 << 16), out(1 << 18);
+  std::uint64_t inflated = 0, consumed = 0;
+  int status = Z_OK;
+  while (inflated < needed && status != Z_STREAM_END) {
+    if (stream.avail_in == 0) {
+      const std::uint64_t want = std::min<std::uint64_t>(in.size(), compressedBytes - consumed);
+      file.read(reinterpret_cast<char*>(in.data()), static_cast<std::streamsize>(want));
+      const std::uint64_t got = static_cast<std::uint64_t>(file.gcount());
+      if (got == 0) {
+        error = "the stream ends early";
+        break;
+      }
+      consumed += got;
+      stream.next_in = in.data();
+      stream.avail_in = static_cast<uInt>(got);
+    }
+    stream.next_out = out.data();
+    stream.avail_out = static_cast<uInt>(std::min<std::uint64_t>(out.size(), needed - inflated));
+    status = inflate(&stream, Z_NO_FLUSH);
+    inflated += static_cast<std::uint64_t>(stream.next_out - out.data());
+    if (status != Z_OK && status != Z_STREAM_END && status != Z_BUF_ERROR) {
+      error = stream.msg ? stream.msg : "inflate error " + std::to_string(status);
       break;
     }
-    std::error_code typeError;
-    if (entry->is_regular_file(typeError) && HasDICOMMagic(entry->path().string())) {
-      files.push_back(entry->path().string());
+    if (status == Z_BUF_ERROR && stream.avail_in == 0 && consumed >= compressedBytes) {
+      error = "the stream ends early";
+      break;
     }
   }
-  std::sort(files.begin(), files.end());
-  return files;
+  inflateEnd(&stream);
+  return inflated;
 }
 
-// Collects the text of the tags the geometry needs while VTK's DICOM parser
-// walks a header. vtkDICOMImageReader keeps only float copies of them, reads
-// PixelSpacing into (x, y) in the wrong order for non-square pixels, and
-// cannot tell a missing ImagePositionPatient from a stale one.
-class TagText : public DICOMCallback
+// A legacy VTK file holding an image; the reader's complaints about other
+// files are not errors here.
+bool IsLegacyImage(const std::string& name)
 {
-public:
-  void Execute(DICOMParser*,
-               doublebyte group,
-               doublebyte element,
-               DICOMParser::VRTypes,
-               unsigned char* value,
-               quadbyte length) override
-  {
-    std::string text;
-    if (value && length > 0) {
-      text.assign(reinterpret_cast<const char*>(value), static_cast<std::size_t>(length));
+  vtkNew<vtkStructuredPointsReader> legacy;
+  vtkNew<vtkCallbackCommand> ignore;
+  legacy->AddObserver(vtkCommand::ErrorEvent, ignore);
+  legacy->SetFileName(name.c_str());
+  return legacy->IsFileStructuredPoints() != 0;
+}
+
+// A header refusal from the core, with the file it is about.
+[[noreturn]] void RefuseHeader(const std::string& fileName, const std::invalid_argument& error)
+{
+  const std::string message = error.what();
+  Refuse(message.compare(0, fileName.size() + 2, "'" + fileName + "'") == 0
+           ? message
+           : "'" + fileName + "': " + message);
+}
+
+void RequireNotEmpty(const std::string& fileName)
+{
+  if (FileSize(fileName) == 0) {
+    Refuse("'" + fileName + "' is empty (0 bytes)");
+  }
+}
+
+// A MetaImage must hold the voxel bytes its header announces, in its own
+// file (LOCAL) or the data files it names, and compressed data must inflate
+// to them: MetaIO reads past the end of a short file and crashes.
+void CheckMetaImage(const std::string& fileName)
+{
+  RequireNotEmpty(fileName);
+  const std::uint64_t fileBytes = FileSize(fileName);
+  // Headers are a few hundred bytes; a LIST of slice files may run longer.
+  const std::string text = ReadPrefix(fileName, 4 << 20);
+  mrnav::ImageFileLayout layout;
+  try {
+    layout = mrnav::parseMetaImageHeader(text);
+  } catch (const std::invalid_argument& error) {
+    RefuseHeader(fileName, error);
+  }
+  // The files that hold the data and the bytes each must yield.
+  std::vector<std::string> parts;
+  if (layout.DataFiles.empty()) {
+    parts.push_back(fileName);
+  } else {
+    const fs::path folder = fs::path(fileName).parent_path();
+    for (const std::string& name : layout.DataFiles) {
+      const fs::path path = fs::path(name).is_absolute() ? fs::path(name) : folder / name;
+      std::error_code error;
+      if (!fs::is_regular_file(path, error)) {
+        Refuse("'" + fileName + "': its ElementDataFile '" + path.string() +
+               "' does not exist or is not a file");
+      }
+      parts.push_back(path.string());
     }
-    // Values are padded to an even length with a space or a NUL.
-    const auto last = text.find_last_not_of(std::string(" \t\r\n\0", 5));
-    text.erase(last == std::string::npos ? 0 : last + 1);
-    this->Values[{ group, element }] = text;
   }
-
-  const std::string* Find(doublebyte group, doublebyte element) const
-  {
-    const auto found = this->Values.find({ group, element });
-    return found == this->Values.end() ? nullptr : &found->second;
+  if (!layout.Binary) {
+    return; // text voxels: checked by counting what was read
   }
-
-private:
-  std::map<std::pair<doublebyte, doublebyte>, std::string> Values;
-};
-
-// A DICOM decimal string with `count` backslash-separated numbers.
-bool ParseNumbers(const std::string* text, int count, double* numbers)
-{
-  if (!text) {
-    return false;
-  }
-  std::istringstream values(*text);
-  std::string item;
-  int n = 0;
-  while (n < count && std::getline(values, item, '\\')) {
-    item = Trim(item);
-    char* end = nullptr;
-    numbers[n] = std::strtod(item.c_str(), &end);
-    if (item.empty() || end != item.c_str() + item.size() || !std::isfinite(numbers[n])) {
-      return false;
+  mrnav::ImageFileLayout share = layout;
+  share.DataBytes = layout.DataBytes / parts.size();
+  for (const std::string& part : parts) {
+    const std::uint64_t partBytes = part == fileName ? fileBytes : FileSize(part);
+    std::uint64_t available = 0;
+    try {
+      available = mrnav::bytesAfterDataOffset(share, partBytes, part);
+      mrnav::requireDataPresent(share, available, part);
+      if (!layout.Compressed) {
+        continue;
+      }
+      std::uint64_t start = share.DataOffset;
+      std::uint64_t compressed = available;
+      if (parts.size() == 1 && layout.CompressedBytes > 0) {
+        compressed = layout.CompressedBytes;
+        if (layout.DataAtEndOfFile) {
+          start = partBytes - layout.CompressedBytes;
+        }
+      }
+      std::string streamError;
+      const std::uint64_t inflated =
+        InflateFromFile(part, start, compressed, share.DataBytes, streamError);
+      mrnav::requireInflatedSize(
+        inflated, share.DataBytes, streamError, "its header (" + layout.Describe() + ")", part);
+    } catch (const std::invalid_argument& error) {
+      RefuseHeader(part, error);
     }
-    ++n;
   }
-  return n == count;
 }
 
-// What one slice's header says about its geometry and pixels.
-struct DICOMSlice
+// A NIfTI file must be a sound header followed by the voxel bytes; a .gz
+// must inflate to them (VTK's reader reads past the end of short files).
+void CheckNIFTI(const std::string& fileName)
 {
-  std::string FileName;
-  int Columns = 0;
-  int Rows = 0;
-  int ScalarType = 0;
-  int Components = 1;
-  bool HasPosition = false;
-  bool HasOrientation = false;
-  bool HasPixelSpacing = false;
-  double Position[3] = { 0, 0, 0 };
-  double Orientation[6] = { 1, 0, 0, 0, 1, 0 };
-  // DICOM order: the distance between rows, then between columns (mm).
-  double PixelSpacing[2] = { 1, 1 };
-  double SliceThickness = 0;
-  double Along = 0; // dot(Position, slice normal)
-};
-
-// Reads a header with VTK's DICOM support: vtkDICOMImageReader for the
-// image size and the pixel type it will decode to, VTK's DICOMParser for the
-// geometry tags. False with an empty problem: the file holds no image (a
-// DICOMDIR, a report) and is skipped; with a problem: it cannot be read.
-bool ReadSliceHeader(const std::string& fileName, DICOMSlice& slice, std::string& problem)
-{
-  TagText tags;
-  DICOMParser parser;
-  if (!parser.OpenFile(fileName)) {
-    problem = "cannot open '" + fileName + "'";
-    return false;
+  RequireNotEmpty(fileName);
+  const bool gzipped = EndsWith(fileName, ".gz");
+  std::vector<unsigned char> header(544);
+  std::size_t got = 0;
+  std::uint64_t fileBytes = 0;
+  gzFile gz = nullptr;
+  if (gzipped) {
+    const std::string magic = ReadPrefix(fileName, 2);
+    gz = gzopen(fileName.c_str(), "rb");
+    if (!gz) {
+      Refuse("cannot open '" + fileName + "'");
+    }
+    while (got < header.size()) {
+      const int n = gzread(gz, header.data() + got, static_cast<unsigned>(header.size() - got));
+      if (n <= 0) {
+        break;
+      }
+      got += static_cast<std::size_t>(n);
+    }
+    if (magic != "\x1f\x8b") {
+      // gzread passes a file that is not gzip through unchanged, as VTK's
+      // reader does; say so if its bytes are no NIfTI header either.
+      try {
+        mrnav::parseNifti1Header(header.data(), got);
+      } catch (const std::invalid_argument& error) {
+        gzclose(gz);
+        Refuse("'" + fileName + "' is not gzip-compressed, and " + error.what());
+      }
+    }
+  } else {
+    const std::string bytes = ReadPrefix(fileName, header.size());
+    std::memcpy(header.data(), bytes.data(), bytes.size());
+    got = bytes.size();
+    fileBytes = FileSize(fileName);
   }
-  const std::pair<doublebyte, doublebyte> wanted[] = { { 0x0002, 0x0010 },
-                                                       { 0x0020, 0x0032 },
-                                                       { 0x0020, 0x0037 },
-                                                       { 0x0028, 0x0030 },
-                                                       { 0x0018, 0x0050 } };
-  for (const auto& tag : wanted) {
-    parser.AddDICOMTagCallback(
-      tag.first, tag.second, tag.first == 0x0002 ? DICOMParser::VR_UI : DICOMParser::VR_DS, &tags);
+  try {
+    const mrnav::ImageFileLayout layout = mrnav::parseNifti1Header(header.data(), got);
+    if (layout.SeparateImageFile) {
+      Refuse("'" + fileName + "' is the header of a .hdr/.img pair (magic ni1), not a " +
+             "single-file NIfTI");
+    }
+    if (!gzipped) {
+      mrnav::requireDataPresent(
+        layout, mrnav::bytesAfterDataOffset(layout, fileBytes, fileName), fileName);
+      return;
+    }
+    // Inflate the rest without keeping it, to the end of the voxels.
+    const std::uint64_t needed = layout.DataOffset + layout.DataBytes;
+    std::uint64_t inflated = got;
+    std::vector<unsigned char> buffer(1 << 20);
+    std::string streamError;
+    while (inflated < needed) {
+      const unsigned want =
+        static_cast<unsigned>(std::min<std::uint64_t>(buffer.size(), needed - inflated));
+      const int n = gzread(gz, buffer.data(), want);
+      if (n <= 0) {
+        int code = Z_OK;
+        const char* text = gzerror(gz, &code);
+        if (code != Z_OK && text) {
+          streamError = text;
+        }
+        break;
+      }
+      inflated += static_cast<std::uint64_t>(n);
+    }
+    gzclose(gz);
+    gz = nullptr;
+    std::ostringstream what;
+    what << "its header (" << layout.Describe() << " after a vox_offset of " << layout.DataOffset
+         << ")";
+    mrnav::requireInflatedSize(inflated, needed, streamError, what.str(), fileName);
+  } catch (const std::invalid_argument& error) {
+    if (gz) {
+      gzclose(gz);
+    }
+    RefuseHeader(fileName, error);
   }
-  parser.ReadHeader();
-  parser.CloseFile();
-  parser.ClearAllDICOMTagCallbacks();
-
-  const std::string* syntax = tags.Find(0x0002, 0x0010);
-  if (syntax && !syntax->empty() && *syntax != "1.2.840.10008.1.2" &&
-      *syntax != "1.2.840.10008.1.2.1" && *syntax != "1.2.840.10008.1.2.2" &&
-      *syntax != "1.2.840.113619.5.2") {
-    problem = "'" + fileName + "' uses transfer syntax " + *syntax +
-              " (compressed), which VTK's DICOM parser cannot decode; decompress the series first "
-              "(e.g. gdcmconv --raw or dcmdjpeg)";
-    return false;
-  }
-
-  vtkNew<vtkDICOMImageReader> reader;
-  reader->SetFileName(fileName.c_str());
-  reader->UpdateInformation();
-  slice.FileName = fileName;
-  slice.Columns = reader->GetWidth();
-  slice.Rows = reader->GetHeight();
-  slice.ScalarType = reader->GetDataScalarType();
-  slice.Components = reader->GetNumberOfScalarComponents();
-  if (slice.Columns <= 0 || slice.Rows <= 0) {
-    return false;
-  }
-  slice.HasPosition = ParseNumbers(tags.Find(0x0020, 0x0032), 3, slice.Position);
-  slice.HasOrientation = ParseNumbers(tags.Find(0x0020, 0x0037), 6, slice.Orientation);
-  slice.HasPixelSpacing = ParseNumbers(tags.Find(0x0028, 0x0030), 2, slice.PixelSpacing) &&
-                          slice.PixelSpacing[0] > 0 && slice.PixelSpacing[1] > 0;
-  if (!slice.HasPixelSpacing) {
-    slice.PixelSpacing[0] = slice.PixelSpacing[1] = 1.0;
-  }
-  if (!ParseNumbers(tags.Find(0x0018, 0x0050), 1, &slice.SliceThickness)) {
-    slice.SliceThickness = 0;
-  }
-  if (!slice.HasOrientation) {
-    const double axial[6] = { 1, 0, 0, 0, 1, 0 };
-    std::copy(axial, axial + 6, slice.Orientation);
-  }
-  return true;
 }
 
-double Median(std::vector<double> values)
+// The message of a VTK error event without its "ERROR: In file, line"
+// preamble and the object's address.
+std::string PlainVTKMessage(const char* text)
 {
-  std::sort(values.begin(), values.end());
-  const std::size_t middle = values.size() / 2;
-  return values.size() % 2 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
+  std::string message = text ? text : "";
+  const auto line = message.find('\n');
+  const auto start = message.find("): ", line == std::string::npos ? 0 : line);
+  if (start != std::string::npos) {
+    message = message.substr(start + 3);
+  }
+  return Trim(message);
+}
+
+// Every point data array of an image must hold one tuple per voxel: VTK's
+// readers can stop early and still deliver the image.
+void CheckVoxels(vtkImageData* image, const std::string& fileName)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  const vtkIdType voxels = static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2];
+  std::ostringstream size;
+  size << dims[0] << "x" << dims[1] << "x" << dims[2];
+  if (voxels <= 0) {
+    Refuse("'" + fileName + "' holds no voxels (dimensions " + size.str() + ")");
+  }
+  vtkPointData* pointData = image->GetPointData();
+  if (pointData->GetNumberOfArrays() == 0) {
+    Refuse("'" + fileName + "' holds a " + size.str() +
+           " image without point data (no voxel values)");
+  }
+  for (int n = 0; n < pointData->GetNumberOfArrays(); ++n) {
+    vtkDataArray* array = pointData->GetArray(n);
+    const vtkIdType tuples = array ? array->GetNumberOfTuples() : 0;
+    if (tuples != voxels) {
+      std::ostringstream text;
+      text << "'" << fileName << "': the voxel array '"
+           << (array && array->GetName() ? array->GetName() : "?") << "' holds " << tuples
+           << " values, the " << size.str() << " image needs " << voxels
+           << ": the file is cut short or corrupt";
+      Refuse(text.str());
+    }
+  }
+  if (!pointData->GetScalars()) {
+    pointData->SetActiveScalars(pointData->GetArray(0)->GetName());
+  }
 }
 
 } // namespace
 
-vtkMRNavImageReader::vtkMRNavImageReader()
+vtkMRNavImageReader::vtkMRNavImageReader() : Internals(new vtkInternals)
 {
   this->SetNumberOfInputPorts(0);
 }
@@ -258,19 +399,35 @@ int vtkMRNavImageReader::CanReadFile(const char* fileName)
   if (!fileName) {
     return 0;
   }
-  if (IsMetaImage(fileName) || IsNIFTI(fileName)) {
+  if (IsMetaImage(fileName) || IsNIFTI(fileName) || EndsWith(fileName, ".vti")) {
     return 1;
+  }
+  if (EndsWith(fileName, ".vtk")) {
+    return IsLegacyImage(fileName) ? 1 : 0;
   }
   if (IsFolder(fileName)) {
     std::string problem;
-    return DICOMFilesIn(fileName, problem).empty() ? 0 : 1;
+    return mrnav::DICOMFilesIn(fileName, problem).empty() ? 0 : 1;
   }
-  return HasDICOMMagic(fileName) ? 1 : 0;
+  return mrnav::HasDICOMMagic(fileName) ? 1 : 0;
 }
 
 const char* vtkMRNavImageReader::GetSliceFileName(int k) const
 {
   return k >= 0 && k < this->GetNumberOfSliceFiles() ? this->SliceFileNames[k].c_str() : nullptr;
+}
+
+int vtkMRNavImageReader::Fail(const std::string& message, vtkInformationVector* outputVector)
+{
+  this->LastErrorMessage = message;
+  vtkErrorMacro(<< message);
+  // Never a partly read volume, nor the one of an earlier file.
+  if (vtkDataObject* output = vtkDataObject::GetData(outputVector, 0)) {
+    output->Initialize();
+  }
+  this->SliceFileNames.clear();
+  this->VTKImage = nullptr;
+  return 0;
 }
 
 bool vtkMRNavImageReader::ReadMetaImageGeometry(const std::string& fileName)
@@ -279,7 +436,7 @@ bool vtkMRNavImageReader::ReadMetaImageGeometry(const std::string& fileName)
   // direction cosines of index axis i as the i-th triple of TransformMatrix.
   std::ifstream header(fileName, std::ios::binary);
   if (!header) {
-    vtkErrorMacro(<< "cannot open '" << fileName << "'");
+    this->LastErrorMessage = "cannot open '" + fileName + "'";
     return false;
   }
   std::string line;
@@ -294,7 +451,7 @@ bool vtkMRNavImageReader::ReadMetaImageGeometry(const std::string& fileName)
       double m[9];
       for (double& v : m) {
         if (!(values >> v)) {
-          vtkErrorMacro(<< "'" << fileName << "': " << key << " needs 9 numbers");
+          this->LastErrorMessage = "'" + fileName + "': " + key + " needs 9 numbers";
           return false;
         }
       }
@@ -314,14 +471,14 @@ bool vtkMRNavImageReader::ReadMetaImageGeometry(const std::string& fileName)
   return true;
 }
 
-bool vtkMRNavImageReader::ReadNIFTIGeometry()
+void vtkMRNavImageReader::ReadNIFTIGeometry()
 {
   // VTK's NIfTI matrices map VTK data coordinates (origin + spacing * index)
   // to RAS; patient LPS negates the first two axes.
   auto* nifti = vtkNIFTIImageReader::SafeDownCast(this->Delegate);
   vtkMatrix4x4* toRAS = nifti->GetSFormMatrix() ? nifti->GetSFormMatrix() : nifti->GetQFormMatrix();
   if (!toRAS) {
-    return true;
+    return;
   }
   const double flip[3] = { -1.0, -1.0, 1.0 };
   double dataOrigin[3];
@@ -343,59 +500,114 @@ bool vtkMRNavImageReader::ReadNIFTIGeometry()
     }
     this->FileOrigin[row] = flip[row] * value;
   }
-  return true;
+}
+
+std::string vtkMRNavImageReader::RunDelegate(bool informationOnly)
+{
+  std::string first;
+  vtkNew<vtkCallbackCommand> collect;
+  collect->SetClientData(&first);
+  collect->SetCallback([](vtkObject*, unsigned long, void* client, void* text) {
+    auto* message = static_cast<std::string*>(client);
+    if (message->empty()) {
+      *message = PlainVTKMessage(static_cast<const char*>(text));
+    }
+  });
+  const unsigned long tag = this->Delegate->AddObserver(vtkCommand::ErrorEvent, collect);
+  if (informationOnly) {
+    this->Delegate->UpdateInformation();
+  } else {
+    this->Delegate->Update();
+  }
+  this->Delegate->RemoveObserver(tag);
+  if (first.empty() && this->Delegate->GetErrorCode() != 0) {
+    first = "VTK error code " + std::to_string(this->Delegate->GetErrorCode());
+  }
+  return first;
 }
 
 int vtkMRNavImageReader::RequestInformation(vtkInformation*,
                                             vtkInformationVector**,
                                             vtkInformationVector* outputVector)
 {
+  this->LastErrorMessage.clear();
   std::fill(this->FileOrigin, this->FileOrigin + 3, 0.0);
   const double identity[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
   std::copy(identity, identity + 9, this->FileDirection);
   this->SliceFileNames.clear();
+  this->VTKImage = nullptr;
   if (this->FileName.empty()) {
-    vtkErrorMacro(<< "no file name set");
-    return 0;
+    return this->Fail("no file name set", outputVector);
   }
+  const std::string& name = this->FileName;
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  if (IsFolder(this->FileName)) {
+  const bool isFolder = IsFolder(name);
+  if (!isFolder && !std::ifstream(name)) {
+    return this->Fail("cannot open '" + name + "': no such file or not readable", outputVector);
+  }
+  if (isFolder ||
+      (!IsMetaImage(name) && !IsNIFTI(name) && !IsVTKImage(name) && mrnav::HasDICOMMagic(name))) {
     this->Delegate = nullptr;
-    return this->ReadDICOMSeriesInformation(true, outInfo) ? 1 : 0;
+    mrnav::DICOMSeries& series = this->Internals->Series;
+    std::vector<std::string> warnings;
+    const std::string problem = mrnav::ScanDICOMSeries(name, isFolder, series, warnings);
+    for (const std::string& warning : warnings) {
+      vtkWarningMacro(<< warning);
+    }
+    if (!problem.empty()) {
+      return this->Fail(problem, outputVector);
+    }
+    this->SliceFileNames = series.SliceFileNames;
+    std::copy(series.Origin, series.Origin + 3, this->FileOrigin);
+    std::copy(series.Direction, series.Direction + 9, this->FileDirection);
+    const int extent[6] = { 0, series.SliceDimensions[0] - 1,
+                            0, series.SliceDimensions[1] - 1,
+                            0, static_cast<int>(series.SliceFileNames.size()) - 1 };
+    outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+    outInfo->Set(vtkDataObject::SPACING(), series.Spacing, 3);
+    outInfo->Set(vtkDataObject::ORIGIN(), this->FileOrigin, 3);
+    outInfo->Set(vtkDataObject::DIRECTION(), this->FileDirection, 9);
+    vtkDataObject::SetPointDataActiveScalarInfo(outInfo, series.ScalarType, series.Components);
+    return 1;
   }
-  if (!std::ifstream(this->FileName)) {
-    vtkErrorMacro(<< "cannot open '" << this->FileName << "': no such file or not readable");
-    return 0;
+
+  if (IsVTKImage(name)) {
+    return this->ReadVTKImageInformation(outInfo, outputVector);
   }
-  if (!IsMetaImage(this->FileName) && !IsNIFTI(this->FileName) && HasDICOMMagic(this->FileName)) {
-    this->Delegate = nullptr;
-    return this->ReadDICOMSeriesInformation(false, outInfo) ? 1 : 0;
+  if (!IsMetaImage(name) && !IsNIFTI(name)) {
+    return this->Fail("'" + name +
+                        "': unknown image format (expected .mha, .mhd, .nii, .nii.gz, .vti, "
+                        ".vtk, a DICOM file or a folder holding a DICOM series)",
+                      outputVector);
   }
-  if (IsMetaImage(this->FileName)) {
+  // VTK's MetaImage and NIfTI readers trust the header; check the file first.
+  try {
+    if (IsMetaImage(name)) {
+      CheckMetaImage(name);
+    } else {
+      CheckNIFTI(name);
+    }
+  } catch (const std::invalid_argument& error) {
+    return this->Fail(error.what(), outputVector);
+  }
+  if (IsMetaImage(name)) {
     if (!vtkMetaImageReader::SafeDownCast(this->Delegate)) {
       this->Delegate = vtkSmartPointer<vtkMetaImageReader>::New();
     }
-  } else if (IsNIFTI(this->FileName)) {
-    if (!vtkNIFTIImageReader::SafeDownCast(this->Delegate)) {
-      this->Delegate = vtkSmartPointer<vtkNIFTIImageReader>::New();
+  } else if (!vtkNIFTIImageReader::SafeDownCast(this->Delegate)) {
+    this->Delegate = vtkSmartPointer<vtkNIFTIImageReader>::New();
+  }
+  vtkImageReader2::SafeDownCast(this->Delegate)->SetFileName(name.c_str());
+  const std::string problem = this->RunDelegate(true);
+  if (!problem.empty()) {
+    return this->Fail("'" + name + "' could not be read as an image: " + problem, outputVector);
+  }
+  if (IsMetaImage(name)) {
+    if (!this->ReadMetaImageGeometry(name)) {
+      return this->Fail(this->LastErrorMessage, outputVector);
     }
   } else {
-    vtkErrorMacro(<< "'" << this->FileName
-                  << "': unknown image format (expected .mha, .mhd, .nii, .nii.gz, a DICOM "
-                     "file or a folder holding a DICOM series)");
-    return 0;
-  }
-  this->Delegate->SetFileName(this->FileName.c_str());
-  this->Delegate->UpdateInformation();
-  if (this->Delegate->GetErrorCode() != 0) {
-    vtkErrorMacro(<< "'" << this->FileName << "' could not be read as an image");
-    return 0;
-  }
-  const bool geometryRead = IsMetaImage(this->FileName)
-                              ? this->ReadMetaImageGeometry(this->FileName)
-                              : this->ReadNIFTIGeometry();
-  if (!geometryRead) {
-    return 0;
+    this->ReadNIFTIGeometry();
   }
 
   vtkInformation* delegateInfo = this->Delegate->GetOutputInformation(0);
@@ -407,277 +619,98 @@ int vtkMRNavImageReader::RequestInformation(vtkInformation*,
   return 1;
 }
 
+int vtkMRNavImageReader::ReadVTKImageInformation(vtkInformation* outInfo,
+                                                 vtkInformationVector* outputVector)
+{
+  // Read whole here: a VTK file says whether its arrays are complete only
+  // once they are read, and a refused file must fail before RequestData.
+  const std::string& name = this->FileName;
+  try {
+    RequireNotEmpty(name);
+  } catch (const std::invalid_argument& error) {
+    return this->Fail(error.what(), outputVector);
+  }
+  if (EndsWith(name, ".vti")) {
+    vtkNew<vtkXMLImageDataReader> xml;
+    if (!xml->CanReadFile(name.c_str())) {
+      return this->Fail("'" + name + "' is not a VTK XML image file (<VTKFile type=\"ImageData\">)",
+                        outputVector);
+    }
+    xml->SetFileName(name.c_str());
+    this->Delegate = xml;
+  } else {
+    if (!IsLegacyImage(name)) {
+      return this->Fail("'" + name +
+                          "' is not a legacy VTK image (a file with DATASET STRUCTURED_POINTS)",
+                        outputVector);
+    }
+    vtkNew<vtkStructuredPointsReader> legacy;
+    legacy->SetFileName(name.c_str());
+    this->Delegate = legacy;
+  }
+  const std::string problem = this->RunDelegate(false);
+  vtkImageData* image = vtkImageData::SafeDownCast(this->Delegate->GetOutputDataObject(0));
+  if (!problem.empty() || !image) {
+    this->Delegate = nullptr;
+    return this->Fail("'" + name + "' could not be read as an image: " +
+                        (problem.empty() ? std::string("no image in the file") : problem),
+                      outputVector);
+  }
+  this->VTKImage = vtkSmartPointer<vtkImageData>::New();
+  this->VTKImage->ShallowCopy(image);
+  this->Delegate = nullptr;
+  try {
+    CheckVoxels(this->VTKImage, name);
+  } catch (const std::invalid_argument& error) {
+    return this->Fail(error.what(), outputVector);
+  }
+  std::copy(this->VTKImage->GetOrigin(), this->VTKImage->GetOrigin() + 3, this->FileOrigin);
+  std::copy(this->VTKImage->GetDirectionMatrix()->GetData(),
+            this->VTKImage->GetDirectionMatrix()->GetData() + 9,
+            this->FileDirection);
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), this->VTKImage->GetExtent(), 6);
+  outInfo->Set(vtkDataObject::SPACING(), this->VTKImage->GetSpacing(), 3);
+  outInfo->Set(vtkDataObject::ORIGIN(), this->FileOrigin, 3);
+  outInfo->Set(vtkDataObject::DIRECTION(), this->FileDirection, 9);
+  vtkDataArray* scalars = this->VTKImage->GetPointData()->GetScalars();
+  vtkDataObject::SetPointDataActiveScalarInfo(
+    outInfo, scalars->GetDataType(), scalars->GetNumberOfComponents());
+  return 1;
+}
+
 int vtkMRNavImageReader::RequestData(vtkInformation*,
                                      vtkInformationVector**,
                                      vtkInformationVector* outputVector)
 {
+  this->LastErrorMessage.clear();
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
   if (!this->SliceFileNames.empty()) {
-    return this->ReadDICOMSeriesData(output);
+    const std::string problem = mrnav::ReadDICOMSeriesVoxels(
+      this->Internals->Series, output, [this](double done) { this->UpdateProgress(done); });
+    return problem.empty() ? 1 : this->Fail(problem, outputVector);
+  }
+  if (this->VTKImage) {
+    output->ShallowCopy(this->VTKImage);
+    return 1;
   }
   if (!this->Delegate) {
-    return 0;
+    return this->Fail("'" + this->FileName + "': no image to read", outputVector);
   }
-  this->Delegate->Update();
-  if (this->Delegate->GetErrorCode() != 0) {
-    vtkErrorMacro(<< "'" << this->FileName << "': reading the voxels failed");
-    return 0;
+  const std::string problem = this->RunDelegate(false);
+  if (!problem.empty()) {
+    return this->Fail("'" + this->FileName + "': reading the voxels failed: " + problem,
+                      outputVector);
   }
-  output->ShallowCopy(this->Delegate->GetOutput());
-  output->SetOrigin(this->FileOrigin);
-  output->SetDirectionMatrix(this->FileDirection);
-  return 1;
-}
-
-bool vtkMRNavImageReader::ReadDICOMSeriesInformation(bool isFolder, vtkInformation* outInfo)
-{
-  const std::string& name = this->FileName;
-  std::vector<std::string> candidates;
-  if (isFolder) {
-    std::string problem;
-    candidates = DICOMFilesIn(name, problem);
-    if (!problem.empty()) {
-      vtkErrorMacro(<< "cannot list the folder '" << name << "': " << problem);
-      return false;
+  vtkImageData* image = vtkImageData::SafeDownCast(this->Delegate->GetOutputDataObject(0));
+  try {
+    if (!image) {
+      Refuse("'" + this->FileName + "': the reader delivered no image");
     }
-    if (candidates.empty()) {
-      vtkErrorMacro(<< "'" << name
-                    << "': no DICOM files in this folder (a folder is read as one DICOM series)");
-      return false;
-    }
-  } else {
-    candidates.push_back(name);
+    CheckVoxels(image, this->FileName);
+  } catch (const std::invalid_argument& error) {
+    return this->Fail(error.what(), outputVector);
   }
-
-  std::vector<DICOMSlice> slices;
-  for (const std::string& file : candidates) {
-    DICOMSlice slice;
-    std::string problem;
-    if (ReadSliceHeader(file, slice, problem)) {
-      slices.push_back(slice);
-    } else if (!problem.empty()) {
-      vtkErrorMacro(<< problem);
-      return false;
-    } else {
-      vtkDebugMacro(<< "skipping '" << file << "': a DICOM file without an image");
-    }
-  }
-  if (slices.empty()) {
-    vtkErrorMacro(<< "'" << name
-                  << "': no DICOM image (only DICOM files without pixel data, such as DICOMDIR)");
-    return false;
-  }
-
-  // All slices must share one frame: size, orientation, pixel spacing.
-  const DICOMSlice& first = slices.front();
-  for (const DICOMSlice& slice : slices) {
-    if (slice.Columns != first.Columns || slice.Rows != first.Rows) {
-      vtkErrorMacro(<< "'" << slice.FileName << "' is " << slice.Columns << " x " << slice.Rows
-                    << " pixels but '" << first.FileName << "' is " << first.Columns << " x "
-                    << first.Rows << ": the slices of one series must have one size");
-      return false;
-    }
-    if (slice.Components != first.Components) {
-      vtkErrorMacro(<< "'" << slice.FileName << "' has " << slice.Components
-                    << " samples per pixel but '" << first.FileName << "' has "
-                    << first.Components);
-      return false;
-    }
-    double difference = slice.HasOrientation == first.HasOrientation ? 0.0 : 1.0;
-    for (int n = 0; n < 6; ++n) {
-      difference = std::max(difference, std::abs(slice.Orientation[n] - first.Orientation[n]));
-    }
-    if (difference > 1e-4) {
-      vtkErrorMacro(<< "'" << slice.FileName << "' and '" << first.FileName
-                    << "' differ in ImageOrientationPatient: the folder holds more than one "
-                       "series or a series of differently oriented slices");
-      return false;
-    }
-    for (int n = 0; n < 2; ++n) {
-      if (std::abs(slice.PixelSpacing[n] - first.PixelSpacing[n]) > 1e-4 * first.PixelSpacing[n]) {
-        vtkErrorMacro(<< "'" << slice.FileName << "' and '" << first.FileName
-                      << "' differ in PixelSpacing: the slices of one series must have one");
-        return false;
-      }
-    }
-    if (!slice.HasPosition && slices.size() > 1) {
-      vtkErrorMacro(<< "'" << slice.FileName
-                    << "' has no ImagePositionPatient: its slice cannot be placed in the series");
-      return false;
-    }
-  }
-  if (!first.HasOrientation) {
-    vtkWarningMacro(<< "'" << name
-                    << "': no ImageOrientationPatient; assuming rows along +x and columns "
-                       "along +y (patient LPS)");
-  }
-  if (!first.HasPosition) {
-    vtkWarningMacro(<< "'" << name << "': no ImagePositionPatient; the origin is set to 0");
-  }
-  if (!first.HasPixelSpacing) {
-    vtkWarningMacro(<< "'" << name << "': no PixelSpacing; assuming 1 mm pixels");
-  }
-
-  // ImageOrientationPatient: the first triple is the direction of increasing
-  // column index (along a row), the second that of increasing row index.
-  double row[3] = { first.Orientation[0], first.Orientation[1], first.Orientation[2] };
-  double column[3] = { first.Orientation[3], first.Orientation[4], first.Orientation[5] };
-  if (std::abs(vtkMath::Norm(row) - 1.0) > 1e-3 || std::abs(vtkMath::Norm(column) - 1.0) > 1e-3 ||
-      std::abs(vtkMath::Dot(row, column)) > 1e-3) {
-    vtkErrorMacro(<< "'" << first.FileName << "': ImageOrientationPatient (" << first.Orientation[0]
-                  << ", " << first.Orientation[1] << ", " << first.Orientation[2] << ", "
-                  << first.Orientation[3] << ", " << first.Orientation[4] << ", "
-                  << first.Orientation[5] << ") is not two orthogonal unit vectors");
-    return false;
-  }
-  // Remove the rounding of the header text so that the matrix is orthonormal.
-  vtkMath::Normalize(row);
-  const double along = vtkMath::Dot(row, column);
-  for (int n = 0; n < 3; ++n) {
-    column[n] -= along * row[n];
-  }
-  vtkMath::Normalize(column);
-  double normal[3];
-  vtkMath::Cross(row, column, normal);
-
-  for (DICOMSlice& slice : slices) {
-    slice.Along = vtkMath::Dot(slice.Position, normal);
-  }
-  std::stable_sort(slices.begin(), slices.end(), [](const DICOMSlice& a, const DICOMSlice& b) {
-    return a.Along < b.Along;
-  });
-
-  double sliceSpacing = first.SliceThickness > 0 ? first.SliceThickness : 1.0;
-  if (slices.size() > 1) {
-    std::vector<double> gaps;
-    for (std::size_t k = 0; k + 1 < slices.size(); ++k) {
-      const double gap = slices[k + 1].Along - slices[k].Along;
-      if (gap < 1e-3) {
-        vtkErrorMacro(<< "'" << slices[k].FileName << "' and '" << slices[k + 1].FileName
-                      << "' lie at the same position (" << slices[k].Along
-                      << " mm along the slice normal): the folder holds more than one series "
-                         "or repeated slices");
-        return false;
-      }
-      gaps.push_back(gap);
-    }
-    sliceSpacing = Median(gaps);
-    const auto extremes = std::minmax_element(gaps.begin(), gaps.end());
-    const double tolerance = std::max(1e-3, 1e-2 * sliceSpacing);
-    if (*extremes.second - sliceSpacing > tolerance || sliceSpacing - *extremes.first > tolerance) {
-      vtkWarningMacro(<< "'" << name << "': the slices are not evenly spaced (gaps from "
-                      << *extremes.first << " to " << *extremes.second
-                      << " mm); the volume uses the median spacing " << sliceSpacing
-                      << " mm, so some slices are drawn off their true position");
-    }
-    // A stack whose origins drift within the slice plane (gantry tilt) is not
-    // a box; the volume keeps the slice normal as its third axis.
-    double drift = 0;
-    for (const DICOMSlice& slice : slices) {
-      double offset[3];
-      for (int n = 0; n < 3; ++n) {
-        offset[n] = slice.Position[n] - slices.front().Position[n] -
-                    (slice.Along - slices.front().Along) * normal[n];
-      }
-      drift = std::max(drift, vtkMath::Norm(offset));
-    }
-    if (drift > std::max(1e-3, 1e-2 * std::min(first.PixelSpacing[0], first.PixelSpacing[1]))) {
-      vtkWarningMacro(<< "'" << name << "': the slice origins drift by up to " << drift
-                      << " mm within the slice plane (tilted acquisition?); the volume stacks "
-                         "the slices along their normal and ignores the drift");
-    }
-  }
-
-  // vtkDICOMImageReader may promote a slice to float when its rescale is not
-  // integral; a series with mixed pixel types is stored as float.
-  this->SeriesScalarType = first.ScalarType;
-  for (const DICOMSlice& slice : slices) {
-    if (slice.ScalarType != first.ScalarType) {
-      this->SeriesScalarType = VTK_FLOAT;
-    }
-  }
-  this->SeriesComponents = first.Components;
-  this->SliceDimensions[0] = first.Columns;
-  this->SliceDimensions[1] = first.Rows;
-  // Index i runs along a row (column index, spacing PixelSpacing[1]), j down
-  // the rows (PixelSpacing[0]), k along the normal.
-  this->SeriesSpacing[0] = first.PixelSpacing[1];
-  this->SeriesSpacing[1] = first.PixelSpacing[0];
-  this->SeriesSpacing[2] = sliceSpacing;
-  std::copy(slices.front().Position, slices.front().Position + 3, this->FileOrigin);
-  for (int n = 0; n < 3; ++n) {
-    this->FileDirection[3 * n + 0] = row[n];
-    this->FileDirection[3 * n + 1] = column[n];
-    this->FileDirection[3 * n + 2] = normal[n];
-  }
-  for (const DICOMSlice& slice : slices) {
-    this->SliceFileNames.push_back(slice.FileName);
-  }
-
-  const int extent[6] = { 0, first.Columns - 1,
-                          0, first.Rows - 1,
-                          0, static_cast<int>(slices.size()) - 1 };
-  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
-  outInfo->Set(vtkDataObject::SPACING(), this->SeriesSpacing, 3);
-  outInfo->Set(vtkDataObject::ORIGIN(), this->FileOrigin, 3);
-  outInfo->Set(vtkDataObject::DIRECTION(), this->FileDirection, 9);
-  vtkDataObject::SetPointDataActiveScalarInfo(
-    outInfo, this->SeriesScalarType, this->SeriesComponents);
-  return true;
-}
-
-int vtkMRNavImageReader::ReadDICOMSeriesData(vtkImageData* output)
-{
-  const int columns = this->SliceDimensions[0];
-  const int rows = this->SliceDimensions[1];
-  const int components = this->SeriesComponents;
-  const int count = this->GetNumberOfSliceFiles();
-  output->SetExtent(0, columns - 1, 0, rows - 1, 0, count - 1);
-  output->AllocateScalars(this->SeriesScalarType, components);
-  vtkDataArray* voxels = output->GetPointData()->GetScalars();
-  voxels->SetName("DICOMImage");
-  const vtkIdType rowValues = static_cast<vtkIdType>(columns) * components;
-
-  for (int k = 0; k < count; ++k) {
-    const std::string& file = this->SliceFileNames[k];
-    vtkNew<vtkDICOMImageReader> reader;
-    reader->SetFileName(file.c_str());
-    reader->Update();
-    vtkImageData* slice = reader->GetOutput();
-    vtkDataArray* pixels = slice->GetPointData()->GetScalars();
-    int dims[3];
-    slice->GetDimensions(dims);
-    if (reader->GetErrorCode() != 0 || !pixels || dims[0] != columns || dims[1] != rows ||
-        dims[2] != 1 || pixels->GetNumberOfComponents() != components) {
-      vtkErrorMacro(<< "'" << file << "': reading the pixels failed or gave an image of another "
-                    << "size than its header");
-      output->Initialize();
-      return 0;
-    }
-    // vtkDICOMImageReader stores DICOM row r as VTK row rows-1-r (VTK images
-    // run bottom-up); copying the rows back makes j the DICOM row index, so
-    // that the index frame is (row, column, normal) as in the header, the
-    // way ITK reads DICOM, and right-handed.
-    const bool sameType = pixels->GetDataType() == voxels->GetDataType();
-    for (int r = 0; r < rows; ++r) {
-      const vtkIdType from = static_cast<vtkIdType>(rows - 1 - r) * rowValues;
-      const vtkIdType to = (static_cast<vtkIdType>(k) * rows + r) * rowValues;
-      if (sameType) {
-        std::memcpy(voxels->GetVoidPointer(to),
-                    pixels->GetVoidPointer(from),
-                    static_cast<std::size_t>(rowValues) * voxels->GetDataTypeSize());
-      } else {
-        for (vtkIdType v = 0; v < rowValues; ++v) {
-          voxels->SetComponent((to + v) / components,
-                               static_cast<int>((to + v) % components),
-                               pixels->GetComponent((from + v) / components,
-                                                    static_cast<int>((from + v) % components)));
-        }
-      }
-    }
-    this->UpdateProgress(static_cast<double>(k + 1) / count);
-  }
-  output->SetSpacing(this->SeriesSpacing);
+  output->ShallowCopy(image);
   output->SetOrigin(this->FileOrigin);
   output->SetDirectionMatrix(this->FileDirection);
   return 1;
@@ -688,4 +721,5 @@ void vtkMRNavImageReader::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << this->FileName << "\n";
   os << indent << "DICOM slices: " << this->SliceFileNames.size() << "\n";
+  os << indent << "LastErrorMessage: " << this->LastErrorMessage << "\n";
 }
