@@ -35,14 +35,18 @@ if reader.GetOutput().GetNumberOfPoints() != sphere.GetOutput().GetNumberOfPoint
                     % (reader.GetOutput().GetNumberOfPoints(), sphere.GetOutput().GetNumberOfPoints()))
 
 real = os.path.join(os.environ.get("MRNAV_SHARED_DATA_DIR", ""), "simvascular", "model_surface.vtp")
+skipped = False
 if os.path.isfile(real):
     surface = simple.OpenDataFile(real)
     surface.UpdatePipeline()
     if surface.GetDataInformation().GetNumberOfPoints() < 1000:
         failures.append("SimVascular model_surface.vtp did not load")
 else:
-    print("skipping the SimVascular surface: %s not available" % real)
+    print("SKIP: the SimVascular surface: %s not available" % real)
+    skipped = True
 
 for failure in failures:
     print("FAIL:", failure)
-sys.exit(1 if failures else 0)
+# A run without the real file did not check what users' files need: CTest
+# reports it as skipped (77), not passed.
+sys.exit(1 if failures else 77 if skipped else 0)

@@ -1,5 +1,7 @@
 # Offscreen images under Xvfb (label "render"). A test exits 77, which CTest
-# reports as skipped, when no display and no xvfb-run is available.
+# reports as skipped, when no display and no Xvfb is available, or when it
+# needs ../shared/data and that is absent. Each test has its own private
+# Xvfb (see with_display in ./mrnav), so they may run beside each other.
 file(GLOB mrnav_render_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.py")
 foreach(test_script IN LISTS mrnav_render_tests)
   get_filename_component(test_name "${test_script}" NAME_WE)
@@ -8,9 +10,6 @@ foreach(test_script IN LISTS mrnav_render_tests)
   set_tests_properties(render_${test_name} PROPERTIES
     LABELS render
     SKIP_RETURN_CODE 77
-    # Alone: under some concurrent loads the X connection to a fresh Xvfb
-    # fails (seen with ctest -j2 beside the surface voxelisation test).
-    RUN_SERIAL TRUE
     ENVIRONMENT "MRNAV_BUILD_DIR=${PROJECT_BINARY_DIR};MRNAV_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp;MRNAV_SHARED_DATA_DIR=${PROJECT_SOURCE_DIR}/../shared/data")
 endforeach()
 file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/tmp")
@@ -30,6 +29,5 @@ add_test(NAME render_gui_state_aorta
 set_tests_properties(render_gui_phantom render_gui_state_phantom render_gui_state_aorta PROPERTIES
   LABELS render
   SKIP_RETURN_CODE 77
-  RUN_SERIAL TRUE
   TIMEOUT 180
   ENVIRONMENT "MRNAV_BUILD_DIR=${PROJECT_BINARY_DIR};MRNAV_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp")

@@ -6,6 +6,7 @@ pictures against their baselines, and refusal of bad input without output."""
 import csv
 import hashlib
 import json
+import math
 import os
 import shutil
 import sys
@@ -64,9 +65,35 @@ if not failures:
         failures.append("min vessel radius %s, the phantom has 3 mm" % report["path"]["min_vessel_radius_mm"])
     if abs(report["path"]["min_corridor_radius_mm"] - 2.6) > 1e-6:
         failures.append("min corridor radius %s, expected 3 - 0.3 - 0.1 mm" % report["path"]["min_corridor_radius_mm"])
-    if not 0.5 < report["gradients"]["max_norm_mT_per_m"] < 4.0:
-        failures.append("paper-preset gradients %s mT/m, the paper reports 0.9-3.9"
-                        % report["gradients"]["max_norm_mT_per_m"])
+    # The analytic steady gradient (the default flow: constant, 1 ml/s): the
+    # feed-forward balances the drag of the blood passing the sphere. Paper
+    # preset (PHYSICS.md): F = 1/2 rho C_d A (u - v)^2 with rho 1025 kg/m3,
+    # C_d 0.47, A = pi r_s^2, r_s 0.3 mm, no gravity; G = F / (M V), M 1.9496e6
+    # A/m, V = 4/3 pi r_s^3. Blood at the centreline of the 3 mm vessel:
+    # u = 2 Q / (pi R^2) = 70.74 mm/s (Poiseuille); the sphere at the paper's
+    # setpoint V0 + (R_s - R_GC)/R0 v_R on a straight path = 10 + (0.3 - 2.6)
+    # = 7.7 mm/s, with the flow. G = 1.2274 mT/m, all on the vessel's axis.
+    r_s, moment = 0.3e-3, 1.9496e6
+    u = 2 * 1e-6 / (math.pi * 3e-3 ** 2)
+    v = 10e-3 + (0.3e-3 - 2.6e-3) / 1e-3 * 1e-3
+    steady = (0.5 * 1025 * 0.47 * math.pi * r_s ** 2 * (u - v) ** 2
+              / (moment * 4.0 / 3.0 * math.pi * r_s ** 3) * 1e3)
+    # The PID settles to within 0.4 % (measured 1.2242 mT/m at most, the
+    # sphere 0.1 mm/s faster than the setpoint); 1 % is the tolerance.
+    peak = report["gradients"]["max_norm_mT_per_m"]
+    if abs(peak - steady) > 0.01 * steady:
+        failures.append("paper-preset max |G| %.4f mT/m, the steady gradient is %.4f mT/m +- 1 %%"
+                        % (peak, steady))
+    if max(report["gradients"]["max_abs_mT_per_m"][:2]) > 1e-6:
+        failures.append("the straight vessel runs along z, yet Gx, Gy reach %s mT/m"
+                        % report["gradients"]["max_abs_mT_per_m"][:2])
+    rows = list(csv.DictReader(open(os.path.join(out, "timeseries.csv"))))
+    middle = rows[len(rows) // 4: 3 * len(rows) // 4]
+    norms = sorted(math.sqrt(sum(float(row["g%s_mT_per_m" % a]) ** 2 for a in "xyz"))
+                   for row in middle)
+    if not norms or abs(norms[len(norms) // 2] - steady) > 0.01 * steady:
+        failures.append("the steady middle of the run commands %s mT/m (median), expected %.4f"
+                        % (norms[len(norms) // 2] if norms else None, steady))
     header = next(csv.reader(open(os.path.join(out, "timeseries.csv"))))
     for column in ("time_s", "abscissa_mm", "x_mm", "y_mm", "z_mm", "speed_m_per_s",
                    "setpoint_speed_m_per_s", "blood_speed_m_per_s", "deviation_mm",

@@ -1,6 +1,6 @@
 # The states/ files loaded and rendered by pvbatch under Xvfb (label
-# "states"), one process per state; exit 77 (skipped) without a display or
-# the real data.
+# "states"), one process per state, each on its own private Xvfb; exit 77
+# (skipped) without a display or the real data.
 foreach(state IN ITEMS plan-phantom plan-aorta)
   add_test(NAME states_${state}
     COMMAND "${PROJECT_SOURCE_DIR}/mrnav" exec --render
@@ -8,7 +8,6 @@ foreach(state IN ITEMS plan-phantom plan-aorta)
   set_tests_properties(states_${state} PROPERTIES
     LABELS states
     SKIP_RETURN_CODE 77
-    RUN_SERIAL TRUE
     ENVIRONMENT "MRNAV_BUILD_DIR=${PROJECT_BINARY_DIR};MRNAV_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp;MRNAV_SHARED_DATA_DIR=${PROJECT_SOURCE_DIR}/../shared/data")
 endforeach()
 file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/tmp")
@@ -24,7 +23,6 @@ if(MRNAV_MPIRUN)
   set_tests_properties(states_plan-phantom_2_ranks PROPERTIES
     LABELS states
     SKIP_RETURN_CODE 77
-    RUN_SERIAL TRUE
     TIMEOUT 300
     ENVIRONMENT "MRNAV_BUILD_DIR=${PROJECT_BINARY_DIR};MRNAV_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp-mpi;MRNAV_UPDATE_BASELINES=0")
   file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/tmp-mpi")
