@@ -6,6 +6,7 @@ set -eu
 
 PACKAGES="
   build-essential cmake make git pkg-config clang-format
+  clang libclang-rt-14-dev
   paraview paraview-dev python3-paraview python3-mpi4py python3-numpy python3-scipy
   libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
   qtbase5-dev libqt5opengl5-dev qttools5-dev libqt5svg5-dev qtxmlpatterns5-dev-tools libqt5x11extras5-dev

@@ -28,6 +28,15 @@ bool isStraight(const Eigen::Vector3d& first,
   return !(scale > 0.0) || cross.norm() <= kStraightTolerance * scale;
 }
 
+// The direction of v, also when its squared norm would overflow or
+// underflow (components beyond about 1e154 or below 1e-154), where
+// normalized() returns a vector that is not a unit one. Zero stays zero.
+Eigen::Vector3d direction(const Eigen::Vector3d& v)
+{
+  const double scale = v.cwiseAbs().maxCoeff();
+  return scale > 0.0 ? Eigen::Vector3d(v / scale).normalized() : v;
+}
+
 } // namespace
 
 double curvature(const Eigen::Vector3d& first, const Eigen::Vector3d& second)
@@ -58,10 +67,13 @@ FrenetFrame frenetFrame(const Eigen::Vector3d& first,
 {
   requireRegular(first, second);
   FrenetFrame frame;
-  frame.tangent = first.normalized();
-  const Eigen::Vector3d cross = first.cross(second);
-  if (!isStraight(first, second, cross)) {
-    frame.binormal = cross.normalized();
+  // On the directions: the frame does not depend on the derivatives'
+  // scale, and their cross product cannot overflow.
+  frame.tangent = direction(first);
+  const Eigen::Vector3d secondDirection = direction(second);
+  const Eigen::Vector3d cross = frame.tangent.cross(secondDirection);
+  if (!isStraight(frame.tangent, secondDirection, cross)) {
+    frame.binormal = direction(cross);
     frame.normal = frame.binormal.cross(frame.tangent);
     return frame;
   }
@@ -73,7 +85,7 @@ FrenetFrame frenetFrame(const Eigen::Vector3d& first,
     const Eigen::Vector3d e = Eigen::Vector3d::Unit(axis);
     n = e - e.dot(t) * t;
   }
-  frame.normal = n.normalized();
+  frame.normal = direction(n);
   frame.binormal = frame.tangent.cross(frame.normal);
   return frame;
 }

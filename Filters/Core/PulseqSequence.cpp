@@ -22,6 +22,13 @@ std::string number(double value)
 long long rasterUnits(double value_s, double raster_s, const char* what)
 {
   const double units = value_s / raster_s;
+  // Beyond 2^53 rasters the count is neither exact nor, further on, a long
+  // long (converting it would be undefined): no sequence lasts that long.
+  if (!(std::abs(units) <= 9007199254740992.0)) {
+    std::ostringstream message;
+    message << what << " " << value_s << " s is too long for the raster " << raster_s << " s";
+    throw std::invalid_argument(message.str());
+  }
   const double whole = std::round(units);
   if (std::abs(units - whole) > 1e-6 * std::max(1.0, std::abs(units))) {
     std::ostringstream message;
@@ -58,8 +65,9 @@ GradientWaveform withZeroEnds(const GradientWaveform& waveform,
                               double raster_s)
 {
   waveform.validate();
-  if (!(limits.maxSlewRate_T_per_m_per_s > 0.0) || !(raster_s > 0.0)) {
-    throw std::invalid_argument("withZeroEnds: the slew rate and the raster must be positive");
+  if (!(limits.maxSlewRate_T_per_m_per_s > 0.0) || !(raster_s > 0.0) || !std::isfinite(raster_s)) {
+    throw std::invalid_argument(
+      "withZeroEnds: the slew rate and the raster must be positive (the raster finite)");
   }
   const auto rampTime = [&](const Eigen::Vector3d& g) {
     return std::max(1.0, std::ceil(coilRampTime_s(g, limits) / raster_s - 1e-9)) * raster_s;
@@ -89,8 +97,9 @@ std::string formatPulseq(const GradientWaveform& waveform, const PulseqOptions& 
       "formatPulseq: the waveform must start and end at zero (see withZeroEnds)");
   }
   const double raster = options.gradientRaster_s;
-  if (!(raster > 0.0) || !(options.blockDurationRaster_s > 0.0)) {
-    throw std::invalid_argument("formatPulseq: the raster times must be positive");
+  if (!(raster > 0.0) || !(options.blockDurationRaster_s > 0.0) || !std::isfinite(raster) ||
+      !std::isfinite(options.blockDurationRaster_s)) {
+    throw std::invalid_argument("formatPulseq: the raster times must be positive and finite");
   }
 
   Library shapes, gradients;
@@ -107,6 +116,15 @@ std::string formatPulseq(const GradientWaveform& waveform, const PulseqOptions& 
       const double peak = std::abs(from) > std::abs(to) ? from : to;
       if (peak == 0.0) {
         continue;
+      }
+      // A finite T/m value can overflow in Hz/m; "inf" is no amplitude.
+      if (!std::isfinite(peak)) {
+        std::ostringstream message;
+        message << "formatPulseq: a gradient of "
+                << (std::abs(from) > std::abs(to) ? waveform.gradient_T_per_m[k][axis]
+                                                  : waveform.gradient_T_per_m[k + 1][axis])
+                << " T/m is beyond what a sequence can hold";
+        throw std::invalid_argument(message.str());
       }
       const int amplitudeShape =
         shapes.id("num_samples 2\n" + number(from / peak) + "\n" + number(to / peak) + "\n");
