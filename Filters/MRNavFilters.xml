@@ -256,7 +256,7 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="SafetyMargin" command="SetSafetyMargin" number_of_elements="1" default_values="0.1">
         <DoubleRangeDomain name="range" min="0" max="10" />
-        <Documentation>Corridor: distance kept from the wall beyond the sphere's radius, mm.</Documentation>
+        <Documentation>Corridor: distance kept from the wall beyond the sphere's radius, mm. Used only when the input has no corridor radius array (MRNav Corridor Tube's margin applies otherwise).</Documentation>
         
       </DoubleVectorProperty>
       <DoubleVectorProperty name="TrackingNoise" command="SetTrackingNoise" number_of_elements="1" default_values="0">
@@ -286,6 +286,9 @@
       </IntVectorProperty>
       <StringVectorProperty name="RadiusArrayName" command="SetRadiusArrayName" number_of_elements="1" default_values="MaximumInscribedSphereRadius" panel_visibility="advanced">
         <Documentation>Point array of the centerline holding the lumen radius (mm).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="CorridorRadiusArrayName" command="SetCorridorRadiusArrayName" number_of_elements="1" default_values="CorridorRadius" panel_visibility="advanced">
+        <Documentation>Point array holding the corridor radius (mm), as MRNav Corridor Tube makes it. When the input has it, that corridor is simulated (and must have been made for this sphere radius); otherwise the corridor is the lumen radius minus the sphere radius and the safety margin.</Documentation>
       </StringVectorProperty>
       <StringVectorProperty name="LastErrorMessage" command="GetLastErrorMessage" information_only="1" number_of_elements="1">
         <Documentation>Why the last run failed (empty after success), for scripts.</Documentation>

@@ -2,6 +2,7 @@
 #include "MRNavPieces.h"
 
 #include "MRNavFailure.h"
+#include "MRNavFieldData.h"
 
 #include "Corridor.h"
 
@@ -20,6 +21,7 @@
 #include "vtkTubeFilter.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -104,12 +106,14 @@ int vtkMRNavCorridorTube::RequestData(vtkInformation*,
   for (vtkIdType cell = 0; lines->GetNextCell(ids); ++cell) {
     std::vector<double> s, r;
     double arc = 0.0;
+    double previous[3], here[3];
     for (vtkIdType n = 0; n < ids->GetNumberOfIds(); ++n) {
       const vtkIdType id = ids->GetId(n);
+      input->GetPoint(id, here);
       if (n > 0) {
-        arc += std::sqrt(
-          vtkMath::Distance2BetweenPoints(input->GetPoint(ids->GetId(n - 1)), input->GetPoint(id)));
+        arc += std::sqrt(vtkMath::Distance2BetweenPoints(previous, here));
       }
+      std::copy(here, here + 3, previous);
       s.push_back((abscissaIn ? abscissaIn->GetTuple1(id) : arc) * kMetresPerMillimetre);
       r.push_back(radius->GetTuple1(id) * kMetresPerMillimetre);
     }
@@ -141,6 +145,10 @@ int vtkMRNavCorridorTube::RequestData(vtkInformation*,
   centerline->GetPointData()->AddArray(corridorRadius);
   centerline->GetPointData()->AddArray(clearance);
   centerline->GetPointData()->AddArray(navigable);
+  // What the corridor was made for, so that the simulator can refuse to
+  // simulate a different sphere in it.
+  mrnav::AddFieldValue(centerline->GetFieldData(), "CorridorSphereRadius", this->SphereRadius);
+  mrnav::AddFieldValue(centerline->GetFieldData(), "CorridorSafetyMargin", this->SafetyMargin);
 
   vtkNew<vtkPolyData> scaled;
   scaled->ShallowCopy(centerline);

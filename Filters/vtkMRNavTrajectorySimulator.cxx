@@ -31,6 +31,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -49,6 +50,7 @@ struct vtkMRNavTrajectorySimulator::Run
   double maxPathCurvature_per_mm = 0.0;
   double minVesselRadius_mm = 0.0;
   double minCorridorRadius_mm = 0.0;
+  double safetyMargin_mm = 0.0; ///< the corridor's: the tube's when it made it
 };
 
 namespace {
@@ -106,6 +108,29 @@ int vtkMRNavTrajectorySimulator::FillOutputPortInformation(int port, vtkInformat
   return 1;
 }
 
+namespace {
+
+/// The corridor radius given at the path's points, linear between them over
+/// the chord parameter the path is interpolated on [m].
+std::function<double(double)> CorridorRadiusAlong(const mrnav::PathInterpolant& path,
+                                                  const std::vector<Eigen::Vector3d>& points_m,
+                                                  const std::vector<double>& corridor_m)
+{
+  std::vector<double> chord(corridor_m.size(), 0.0);
+  for (std::size_t k = 1; k < chord.size(); ++k) {
+    chord[k] = chord[k - 1] + (points_m[k] - points_m[k - 1]).norm();
+  }
+  return [path, chord, corridor_m](double abscissa_m) {
+    const double c = std::clamp(path.chordParameter(abscissa_m), chord.front(), chord.back());
+    const std::size_t k = std::min<std::size_t>(
+      std::upper_bound(chord.begin(), chord.end(), c) - chord.begin(), chord.size() - 1);
+    const double w = (c - chord[k - 1]) / (chord[k] - chord[k - 1]);
+    return (1.0 - w) * corridor_m[k - 1] + w * corridor_m[k];
+  };
+}
+
+} // namespace
+
 std::shared_ptr<const vtkMRNavTrajectorySimulator::Run> vtkMRNavTrajectorySimulator::Simulate(
   vtkPolyData* input,
   vtkTable* flowTable)
@@ -136,21 +161,44 @@ std::shared_ptr<const vtkMRNavTrajectorySimulator::Run> vtkMRNavTrajectorySimula
       "the centerline has no '" + this->RadiusArrayName + "' point array (the lumen radius in mm)";
     return run;
   }
+  // The corridor is MRNav Corridor Tube's when the input comes from it: the
+  // corridor drawn is the corridor simulated, made for this sphere.
+  vtkDataArray* corridor = input->GetPointData()->GetArray(this->CorridorRadiusArrayName.c_str());
+  run->safetyMargin_mm = this->SafetyMargin;
+  if (corridor) {
+    if (vtkDataArray* margin = input->GetFieldData()->GetArray("CorridorSafetyMargin")) {
+      run->safetyMargin_mm = margin->GetNumberOfTuples() > 0 ? margin->GetTuple1(0) : 0.0;
+    }
+    vtkDataArray* madeFor = input->GetFieldData()->GetArray("CorridorSphereRadius");
+    if (madeFor && madeFor->GetNumberOfTuples() > 0 &&
+        std::abs(madeFor->GetTuple1(0) - this->SphereRadius) > 1e-9 * this->SphereRadius) {
+      std::ostringstream text;
+      text << "the corridor was made for a sphere of radius " << madeFor->GetTuple1(0)
+           << " mm, the simulated sphere has " << this->SphereRadius
+           << " mm: give MRNav Corridor Tube and the simulator the same sphere radius";
+      run->error = text.str();
+      return run;
+    }
+  }
   vtkNew<vtkIdList> ids;
   input->GetLines()->InitTraversal();
   for (int n = 0; n <= this->PathIndex; ++n) {
     input->GetLines()->GetNextCell(ids);
   }
   std::vector<Eigen::Vector3d> points_m;
-  std::vector<double> radius_m;
+  std::vector<double> radius_m, corridor_m;
   for (vtkIdType n = 0; n < ids->GetNumberOfIds(); ++n) {
-    const Eigen::Vector3d p =
-      Eigen::Vector3d(input->GetPoint(ids->GetId(n))) / kMillimetresPerMetre;
+    double point[3];
+    input->GetPoint(ids->GetId(n), point);
+    const Eigen::Vector3d p = Eigen::Vector3d(point) / kMillimetresPerMetre;
     if (!points_m.empty() && (p - points_m.back()).norm() < 1e-9) {
       continue;
     }
     points_m.push_back(p);
     radius_m.push_back(radius->GetTuple1(ids->GetId(n)) / kMillimetresPerMetre);
+    if (corridor) {
+      corridor_m.push_back(corridor->GetTuple1(ids->GetId(n)) / kMillimetresPerMetre);
+    }
   }
 
   try {
@@ -234,6 +282,9 @@ std::shared_ptr<const vtkMRNavTrajectorySimulator::Run> vtkMRNavTrajectorySimula
     options.flow.direction =
       this->FlowWithTravel ? mrnav::FlowDirection::WithTravel : mrnav::FlowDirection::AgainstTravel;
     options.safetyMargin_m = this->SafetyMargin / kMillimetresPerMetre;
+    if (corridor) {
+      options.corridorRadius_m = CorridorRadiusAlong(path, points_m, corridor_m);
+    }
     options.gravityDirection = Eigen::Vector3d(this->GravityDirection);
     options.tracking.noise_m = this->TrackingNoise / kMillimetresPerMetre;
     options.tracking.latency_s = this->TrackingLatency;
@@ -437,6 +488,7 @@ int vtkMRNavTrajectorySimulator::RequestData(vtkInformation*,
     mrnav::AddFieldValue(field, "MinVesselRadius", run->minVesselRadius_mm);
     mrnav::AddFieldValue(field, "MinCorridorRadius", run->minCorridorRadius_mm);
     this->AddParameterRecords(field, parameters);
+    mrnav::AddFieldValue(field, mrnav::ParameterName("safety_margin_mm"), run->safetyMargin_mm);
 
     // Output 1: one row per controller sample (timeseries.csv columns).
     const char* columns[] = { "time_s",
@@ -551,7 +603,6 @@ void vtkMRNavTrajectorySimulator::AddParameterRecords(
   mrnav::AddFieldValue(field, ParameterName("r0_mm"), this->ClearanceScale);
   mrnav::AddFieldValue(field, ParameterName("gmax_mT_per_m"), this->MaximumGradient);
   mrnav::AddFieldValue(field, ParameterName("slew_T_per_m_per_s"), this->MaximumSlewRate);
-  mrnav::AddFieldValue(field, ParameterName("safety_margin_mm"), this->SafetyMargin);
   mrnav::AddFieldValue(field, ParameterName("tracking_noise_mm"), this->TrackingNoise);
   mrnav::AddFieldValue(field, ParameterName("tracking_latency_s"), this->TrackingLatency);
   mrnav::AddFieldValue(field, ParameterName("seed"), this->Seed);

@@ -178,6 +178,12 @@ public:
 
   vtkSetStdStringFromCharMacro(RadiusArrayName);
   vtkGetCharFromStdStringMacro(RadiusArrayName);
+  /// Point array with the corridor radius (mm), as MRNav Corridor Tube makes
+  /// it. When the input has it, it is the corridor simulated (and the tube's
+  /// sphere radius must be this one); without it the corridor is
+  /// R − SphereRadius − SafetyMargin.
+  vtkSetStdStringFromCharMacro(CorridorRadiusArrayName);
+  vtkGetCharFromStdStringMacro(CorridorRadiusArrayName);
 
   const char* GetLastErrorMessage() const { return this->LastErrorMessage.c_str(); }
 
@@ -236,6 +242,7 @@ private:
   double TimeLimit = 120.0;
   int PathIndex = 0;
   std::string RadiusArrayName = "MaximumInscribedSphereRadius";
+  std::string CorridorRadiusArrayName = "CorridorRadius";
   std::string LastErrorMessage;
 };
 

@@ -76,12 +76,21 @@ int vtkMRNavFlowWaveformReader::CanReadFile(const char* fileName)
 }
 
 //------------------------------------------------------------------------------
+int vtkMRNavFlowWaveformReader::Fail(const std::string& message)
+{
+  this->LastErrorMessage = message;
+  vtkErrorMacro(<< message);
+  return 0;
+}
+
+//------------------------------------------------------------------------------
 int vtkMRNavFlowWaveformReader::RequestData(vtkInformation*,
                                             vtkInformationVector**,
                                             vtkInformationVector* outputVector)
 {
   vtkTable* output = vtkTable::GetData(outputVector, 0);
   output->Initialize();
+  this->LastErrorMessage.clear();
 
   mrnav::FlowTableOptions options;
   options.delimiterMode = this->DelimiterMode;
@@ -95,17 +104,14 @@ int vtkMRNavFlowWaveformReader::RequestData(vtkInformation*,
   try {
     mrnav::validateFlowTableOptions(options);
   } catch (const std::invalid_argument& error) {
-    vtkErrorMacro(<< error.what());
-    return 0;
+    return this->Fail(error.what());
   }
   if (this->FileName.empty()) {
-    vtkErrorMacro(<< "no file name set");
-    return 0;
+    return this->Fail("no file name set");
   }
   std::ifstream file(this->FileName);
   if (!file) {
-    vtkErrorMacro(<< "cannot open '" << this->FileName << "': no such file or not readable");
-    return 0;
+    return this->Fail("cannot open '" + this->FileName + "': no such file or not readable");
   }
   // Line by line, so that a read error shows in the stream's state.
   std::string text;
@@ -117,16 +123,14 @@ int vtkMRNavFlowWaveformReader::RequestData(vtkInformation*,
     }
   }
   if (file.bad()) {
-    vtkErrorMacro(<< "'" << this->FileName << "': reading the file failed");
-    return 0;
+    return this->Fail("'" + this->FileName + "': reading the file failed");
   }
 
   mrnav::FlowTable table;
   try {
     table = mrnav::parseFlowTable(text, options, this->FileName);
   } catch (const std::invalid_argument& error) {
-    vtkErrorMacro(<< error.what());
-    return 0;
+    return this->Fail(error.what());
   }
   if (!table.warning.empty()) {
     vtkWarningMacro(<< table.warning);

@@ -100,6 +100,10 @@ public:
   /// "normalised"), or nullptr for an unknown value.
   static const char* GetFlowUnitName(int unit);
 
+  /// Why the last read failed, naming the line at fault where there is one;
+  /// empty after a successful read.
+  const char* GetLastErrorMessage() const { return this->LastErrorMessage.c_str(); }
+
 protected:
   vtkMRNavFlowWaveformReader();
   ~vtkMRNavFlowWaveformReader() override;
@@ -110,7 +114,10 @@ private:
   vtkMRNavFlowWaveformReader(const vtkMRNavFlowWaveformReader&) = delete;
   void operator=(const vtkMRNavFlowWaveformReader&) = delete;
 
+  int Fail(const std::string& message);
+
   std::string FileName;
+  std::string LastErrorMessage;
   int DelimiterMode = DELIMITER_AUTO;
   int TimeColumn = 0;
   int FlowColumn = 1;

@@ -16,22 +16,20 @@ import sys
 import mrnav
 from mrnav.centerline import extract_centerline
 from mrnav.layout import build_plan_layout
+from mrnav.pipeline import PlanPipeline
+from mrnav.plan import plan_options
 
 simple = mrnav.load_plugin()
 here = os.path.dirname(os.path.abspath(__file__))
 data = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else os.path.join(here, "..", "..", "shared", "data"))
 
 
-def plan(corridor_input, name, preset, **simulator_options):
-    corridor = simple.MRNavCorridorTube(registrationName="Corridor", Input=corridor_input)
-    simulator = simple.MRNavTrajectorySimulator(
-        registrationName="Simulator", Input=simple.OutputPort(corridor, 1), Preset=preset,
-        **simulator_options)
-    simulator.UpdatePipeline(time=simulator.TimestepValues[-1])
-    waveform = simple.MRNavGradientWaveform(registrationName="Gradient waveform",
-                                            Input=simple.OutputPort(simulator, 1))
-    waveform.UpdatePipeline()
-    return corridor, simulator, waveform
+def plan(corridor_input, preset):
+    options = plan_options("--preset", preset)
+    pipeline = PlanPipeline(corridor_input, registration={
+        "corridor": "Corridor", "simulator": "Simulator", "waveform": "Gradient waveform"})
+    pipeline.configure(options).run(options)
+    return pipeline.corridor, pipeline.simulator, pipeline.waveform
 
 
 def save(path, replace_prefix=None):
@@ -48,7 +46,7 @@ def save(path, replace_prefix=None):
 phantom = simple.MRNavVesselPhantom(registrationName="Helix phantom", Shape=1)
 lumen = simple.MRNavLumenSurface(registrationName="Lumen surface", Input=phantom, UseIsovalue=1,
                                  Isovalue=0.5 * (phantom.LumenIntensity + phantom.TissueIntensity))
-corridor, simulator, waveform = plan(simple.OutputPort(phantom, 1), "phantom", preset=0)
+corridor, simulator, waveform = plan(simple.OutputPort(phantom, 1), "paper")
 build_plan_layout("MRNav plan: helix phantom", lumen, corridor, simulator, waveform, outline=phantom)
 save(os.path.join(here, "plan-phantom.pvsm"))
 
@@ -73,7 +71,7 @@ def patient(i, j, k):
 
 centerline = extract_centerline(reader, patient(70, 290, 16), [patient(127, 25, 28)])
 simple.RenameSource("Centerline", centerline)
-corridor, simulator, waveform = plan(centerline, "aorta", preset=1)
+corridor, simulator, waveform = plan(centerline, "physical")
 build_plan_layout("MRNav plan: aorta", simple.OutputPort(centerline, 1), corridor, simulator,
                   waveform, outline=reader, camera_position=(0.0, 0.0, 1.0), view_up=(0.0, -1.0, 0.0))
 save(os.path.join(here, "plan-aorta.pvsm"), replace_prefix=os.path.join(data, "vmtk") + os.sep)

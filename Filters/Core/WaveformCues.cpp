@@ -218,13 +218,15 @@ WaveformAssessment assessCommands(const std::vector<CommandSample>& samples,
     const CueSeverity severity = percent > 100.0  ? CueSeverity::Error
                                  : percent > 80.0 ? CueSeverity::Warning
                                                   : CueSeverity::Info;
-    result.cues.push_back({ severity,
-                            "pns",
-                            at,
-                            at,
-                            Format("PNS %.0f %% of the ", percent) + mode +
-                              "-mode limit at t = " + Format("%.2f s (", report->worstTime_s) +
-                              (hyperbolic ? "IEC hyperbolic law" : "nerve-response model") + ")" });
+    result.cues.push_back(
+      { severity,
+        "pns",
+        at,
+        at,
+        Format("PNS %.0f %% of the ", percent) + mode + "-mode limit " +
+          (report->worstTime_s < 0.0 ? std::string("on the ramp up before the run (")
+                                     : Format("at t = %.2f s (", report->worstTime_s)) +
+          (hyperbolic ? "IEC hyperbolic law" : "nerve-response model") + ")" });
   }
   return result;
 }

@@ -51,8 +51,10 @@ def _google_benchmark(program, pattern):
 
 
 def _in_unit(record, unit):
+    """A benchmark's CPU time per iteration: what its rate counters (the
+    real-time factor) divide by, and what another process does not inflate."""
     scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
-    return record["real_time"] * scale[record["time_unit"]] / scale[unit]
+    return record["cpu_time"] * scale[record["time_unit"]] / scale[unit]
 
 
 def _machine():

@@ -68,14 +68,23 @@ def save_comparison_chart(curves, path, title, x_title, y_title, size=(1000, 600
     view = simple.CreateView("XYChartView")
     view.ViewSize = list(size)
     style_chart(view, title, x_title, y_title)
+    # One representation per output port in a view: the curves of one port
+    # (the three axes of one run) are its series, set together, or each
+    # would replace the one before.
+    series = {}
     for source, port, x_array, y_array, rgb, label in curves:
-        display = simple.Show(simple.OutputPort(source, port), view)
+        entry = series.setdefault((id(source), port), {"source": source, "port": port,
+                                                       "x": x_array, "curves": []})
+        entry["curves"].append((y_array, rgb, label))
+    for entry in series.values():
+        display = simple.Show(simple.OutputPort(entry["source"], entry["port"]), view)
         display.UseIndexForXAxis = 0
-        display.XArrayName = x_array
-        display.SeriesVisibility = [y_array]
-        display.SeriesColor = [y_array] + [str(c) for c in rgb]
-        display.SeriesLabel = [y_array, label]
-        display.SeriesLineThickness = [y_array, "2"]
+        display.XArrayName = entry["x"]
+        display.SeriesVisibility = [y for y, _, _ in entry["curves"]]
+        display.SeriesColor = [v for y, rgb, _ in entry["curves"]
+                               for v in [y] + [str(c) for c in rgb]]
+        display.SeriesLabel = [v for y, _, label in entry["curves"] for v in (y, label)]
+        display.SeriesLineThickness = [v for y, _, _ in entry["curves"] for v in (y, "2")]
     simple.Render(view)
     simple.SaveScreenshot(path, view, ImageResolution=list(size))
     simple.Delete(view)

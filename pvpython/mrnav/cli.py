@@ -99,6 +99,17 @@ def _join_negative_points(argv):
     return joined
 
 
+def _os_message(error):
+    """'cannot use PATH: REASON' of an OSError, without Python's errno dress."""
+    reason = error.strerror or str(error)
+    if error.filename is None:
+        return reason
+    where = "'%s'" % error.filename
+    if getattr(error, "filename2", None):
+        where += " -> '%s'" % error.filename2
+    return "cannot use %s: %s" % (where, reason)
+
+
 def main(argv):
     argv = _join_negative_points(list(argv))
     parser = _parser()
@@ -144,6 +155,11 @@ def main(argv):
     except MRNavError as error:
         # pvbatch routes sys.stderr through VTK's output window, which is quiet here.
         print("mrnav: %s" % error, file=sys.__stderr__, flush=True)
+        return 2
+    except OSError as error:
+        # A folder that cannot be written, a disk that is full: the user's
+        # problem to fix, said in one line.
+        print("mrnav: %s" % _os_message(error), file=sys.__stderr__, flush=True)
         return 2
     except Exception:  # a defect, not bad input: say where, on the real stderr
         import traceback

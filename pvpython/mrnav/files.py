@@ -34,16 +34,15 @@ def _last_error(writer):
     return writer.GetProperty("LastErrorMessage").GetData()
 
 
-def write_waveform(waveform, path, limits, override=False):
+def write_waveform(waveform, path, override=False):
     """The coil waveform of an MRNavGradientWaveform as Pulseq (.seq) or CSV,
-    checked by the writer's safety interlock against `limits` (an object
-    with gmax and slew). Returns None when written, or the interlock's
-    refusal (nothing is written then); other failures raise."""
+    behind the writer's safety interlock, which judges with the waveform
+    filter's own limits and verdict. Returns None when written, or the
+    interlock's refusal (nothing is written then); other failures raise."""
     from paraview import servermanager
 
     writer = servermanager.writers.MRNavGradientWaveformWriter(
-        Input=waveform, FileName=path, MaximumGradient=limits.gmax,
-        MaximumSlewRate=limits.slew, OverrideSafetyInterlock=1 if override else 0)
+        Input=waveform, FileName=path, OverrideSafetyInterlock=1 if override else 0)
     writer.UpdatePipeline()
     message = _last_error(writer)
     if writer.GetProperty("RefusedBySafetyInterlock").GetData():

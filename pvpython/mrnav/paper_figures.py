@@ -14,39 +14,32 @@ import json
 import os
 
 from .charts import save_comparison_chart
+from .pipeline import PlanPipeline
+from .plan import plan_options
 from .plugin import MRNavError, load_plugin, quiet_vtk_errors, say
 from .scene import render_scene, render_steps
 
-FLOWS = [("constant", 0), ("normal", 1), ("high", 2)]
+FLOWS = ["constant", "normal", "high"]
 BLUE, RED, GREEN = (0.1, 0.3, 0.85), (0.85, 0.1, 0.1), (0.1, 0.6, 0.2)
 
 
-def _figures_for(name, centerline, out_dir, flow_rate, lumen=None, outline=None, preset=0):
-    simple = load_plugin()
-    corridor = simple.MRNavCorridorTube(Input=centerline)
+def _figures_for(name, centerline, out_dir, flow_rate, lumen=None, outline=None, preset="paper"):
+    from paraview import servermanager
+
     runs = {}
     summary = {}
-    for flow, profile in FLOWS:
+    corridor = None
+    for flow in FLOWS:
         for tp in (0.1, 0.2):
-            simulator = simple.MRNavTrajectorySimulator(
-                Input=simple.OutputPort(corridor, 1), Preset=preset, FlowProfile=profile,
-                FlowRate=flow_rate, SamplePeriod=tp, TimeLimit=120.0)
-            simulator.UpdatePipeline()
-            simulator.UpdatePropertyInformation()
-            message = simulator.GetProperty("LastErrorMessage").GetData()
-            if message:
-                raise MRNavError("%s, %s flow, Tp %g s: %s" % (name, flow, tp, message))
-            if simulator.GetDataInformation(1).GetNumberOfRows() < 2:
-                from paraview import servermanager
-
-                why = servermanager.Fetch(simulator).GetFieldData().GetAbstractArray("Termination")
-                raise MRNavError("%s, %s flow, Tp %g s: the navigation stopped at once: %s"
-                                 % (name, flow, tp, why.GetValue(1)))
-            waveform = simple.MRNavGradientWaveform(Input=simple.OutputPort(simulator, 1))
-            waveform.UpdatePipeline()
+            plan = plan_options("--preset", preset, "--flow", flow, "--flow-rate",
+                                repr(flow_rate), "--tp", repr(tp))
+            try:
+                pipeline = PlanPipeline(centerline).configure(plan).run(plan)
+            except MRNavError as error:
+                raise MRNavError("%s, %s flow, Tp %g s: %s" % (name, flow, tp, error))
+            corridor = corridor or pipeline.corridor
+            simulator, waveform = pipeline.simulator, pipeline.waveform
             runs[(flow, tp)] = (simulator, waveform)
-            from paraview import servermanager
-
             field = servermanager.Fetch(simulator).GetFieldData()
             wfield = servermanager.Fetch(waveform).GetFieldData()
             summary["%s, Tp %g s" % (flow, tp)] = {
@@ -69,9 +62,9 @@ def _figures_for(name, centerline, out_dir, flow_rate, lumen=None, outline=None,
         "curvature (1/mm)"))
     written.append(save_comparison_chart(
         [(runs[(flow, 0.1)][0], 1, "time_s", "flow_ml_per_s", colour, flow)
-         for (flow, _), colour in zip(FLOWS, (GREEN, BLUE, RED))],
+         for flow, colour in zip(FLOWS, (GREEN, BLUE, RED))],
         prefix + "flow.png", "Blood flow (%s)" % name, "time (s)", "flow (ml/s)"))
-    for flow, _ in FLOWS:
+    for flow in FLOWS:
         for axis in "xyz":
             column = "g%s_mT_per_m" % axis
             written.append(save_comparison_chart(
@@ -101,7 +94,7 @@ def run_paper_figures(args):
     say("mrnav paper-figures: the helix phantom ...")
     phantom = simple.MRNavVesselPhantom(Shape=1)
     lumen = simple.MRNavLumenSurface(Input=phantom, UseIsovalue=1, Isovalue=600.0)
-    preset = 0 if args.preset == "paper" else 1
+    preset = args.preset
     written, summary = _figures_for("phantom", simple.OutputPort(phantom, 1), args.out,
                                     args.flow_rate, lumen=lumen, outline=phantom, preset=preset)
     if args.centerline:

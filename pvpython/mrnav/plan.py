@@ -2,6 +2,7 @@
 path, with the report, the data files and the pictures of CLI.md."""
 
 import csv
+import math
 import os
 import shutil
 import tempfile
@@ -10,12 +11,10 @@ import time
 from .centerline import extract_centerline, open_image, parse_point
 from .charts import save_line_chart
 from .files import write_polydata, write_report, write_waveform
+from .pipeline import (DRAG_LABELS, PRESET_LABELS, PlanPipeline, check_centerline,
+                       is_named_flow)
 from .plugin import MRNavError, load_plugin, quiet_vtk_errors, say
 from .scene import render_scene, render_steps
-
-PRESETS = {"paper": 0, "physical": 1}
-FLOWS = {"constant": 0, "normal": 1, "high": 2}
-DRAG_LAWS = {"paper": 0, "stokes": 1, "schiller-naumann": 2}
 
 
 def add_plan_arguments(sub):
@@ -24,7 +23,7 @@ def add_plan_arguments(sub):
     sub.add_argument("--target", metavar="X,Y,Z", help="target, patient LPS mm")
     sub.add_argument("--centerline", metavar="FILE.vtp",
                      help="VMTK-style centerline with MaximumInscribedSphereRadius (mm)")
-    sub.add_argument("--preset", choices=sorted(PRESETS), default="physical")
+    sub.add_argument("--preset", choices=sorted(PRESET_LABELS), default="physical")
     sub.add_argument("--flow", default="constant", metavar="constant|normal|high|FILE.csv")
     sub.add_argument("--flow-rate", type=float, default=1.0, metavar="ML_PER_S")
     sub.add_argument("--heart-rate", type=float, default=0.0, metavar="BPM",
@@ -36,7 +35,7 @@ def add_plan_arguments(sub):
     sub.add_argument("--sphere-radius", type=float, default=0.3, metavar="MM")
     sub.add_argument("--gmax", type=float, default=40.0, metavar="MT_PER_M")
     sub.add_argument("--slew", type=float, default=200.0, metavar="T_PER_M_PER_S")
-    sub.add_argument("--drag", choices=sorted(DRAG_LAWS), help="drag law (default: the preset's)")
+    sub.add_argument("--drag", choices=sorted(DRAG_LABELS), help="drag law (default: the preset's)")
     sub.add_argument("--wall-effect", choices=["on", "off"], help="(default: the preset's)")
     sub.add_argument("--gravity-direction", metavar="X,Y,Z", default="0,1,0",
                      help="LPS direction of gravity (default +Y, supine)")
@@ -47,8 +46,8 @@ def add_plan_arguments(sub):
                      help="age of each tracked position when the controller gets it (default 0)")
     sub.add_argument("--seed", type=int, default=0, help="seed of the tracking noise")
     sub.add_argument("--override-safety", action="store_true",
-                     help="write gradients.seq even when it breaks G_max, slew or PNS limits "
-                          "(recorded in the file)")
+                     help="write gradients.seq even when the plan is not safe (every reason "
+                          "is recorded in the file)")
     sub.add_argument("--out", required=True, metavar="DIR")
 
 
@@ -62,12 +61,10 @@ def plan_parser(prog="mrnav plan"):
     return parser
 
 
-def _check(proxy, what):
-    proxy.UpdatePipeline()
-    proxy.UpdatePropertyInformation()
-    message = proxy.GetProperty("LastErrorMessage").GetData()
-    if message:
-        raise MRNavError("%s: %s" % (what, message))
+def plan_options(*argv):
+    """The plan options of `argv` (e.g. "--preset", "paper"), the rest at
+    their defaults: for scripts that build the plan's pipeline themselves."""
+    return plan_parser().parse_args(list(argv) + ["--out", os.curdir])
 
 
 def _fetch(proxy, port=0):
@@ -87,20 +84,47 @@ def _write_csv(path, header, rows):
         writer.writerows(rows)
 
 
+POSITIVE_OPTIONS = ("tp", "sphere_radius", "gmax", "slew")
+NON_NEGATIVE_OPTIONS = ("flow_rate", "heart_rate", "flow_period", "tracking_noise",
+                        "tracking_latency")
+
+
+def _option(name):
+    return "--" + name.replace("_", "-")
+
+
 def check_plan_values(args):
-    """The plan options' values, checked before anything runs."""
-    if args.tp <= 0 or args.sphere_radius <= 0 or args.gmax <= 0 or args.slew <= 0:
-        raise MRNavError("--tp, --sphere-radius, --gmax and --slew must be positive")
-    if args.flow_rate < 0 or args.heart_rate < 0:
-        raise MRNavError("--flow-rate and --heart-rate must not be negative")
-    if args.flow_period < 0:
-        raise MRNavError("--flow-period must not be negative")
-    if args.tracking_noise < 0 or args.tracking_latency < 0:
-        raise MRNavError("--tracking-noise and --tracking-latency must not be negative")
-    if args.flow not in FLOWS and not os.path.isfile(args.flow):
+    """The plan options' values, checked before anything runs: each bad one
+    is named with its value."""
+    for name in POSITIVE_OPTIONS + NON_NEGATIVE_OPTIONS:
+        value = getattr(args, name)
+        if not math.isfinite(value):
+            raise MRNavError("%s must be a finite number (got %s)" % (_option(name), value))
+        if name in POSITIVE_OPTIONS and value <= 0:
+            raise MRNavError("%s must be positive (got %g)" % (_option(name), value))
+        if value < 0:
+            raise MRNavError("%s must not be negative (got %g)" % (_option(name), value))
+    if not is_named_flow(args.flow) and not os.path.isfile(args.flow):
         raise MRNavError("--flow must be constant, normal, high or an existing CSV file "
                          "(got '%s')" % args.flow)
-    parse_point(args.gravity_direction, "--gravity-direction")
+    gravity = parse_point(args.gravity_direction, "--gravity-direction")
+    if not all(math.isfinite(g) for g in gravity) or not any(gravity):
+        raise MRNavError("--gravity-direction must be a finite, non-zero direction (got '%s'); "
+                         "--no-gravity turns gravity off" % args.gravity_direction)
+
+
+def check_output_folder(out):
+    """--out, checked before any work: a folder (or one that can be made)
+    that this process may write into. Nothing is created here."""
+    if os.path.exists(out) and not os.path.isdir(out):
+        raise MRNavError("--out '%s' is a file, not a folder" % out)
+    existing = os.path.abspath(out)
+    while not os.path.exists(existing):
+        existing = os.path.dirname(existing)
+    if not os.path.isdir(existing):
+        raise MRNavError("--out '%s': '%s' is a file, not a folder" % (out, existing))
+    if not os.access(existing, os.W_OK | os.X_OK):
+        raise MRNavError("--out '%s': the folder '%s' cannot be written" % (out, existing))
 
 
 def open_centerline(args, phantom=None):
@@ -117,13 +141,11 @@ def open_centerline(args, phantom=None):
             raise MRNavError("give either --centerline or --image, not both")
         if not os.path.isfile(args.centerline):
             raise MRNavError("centerline '%s' does not exist" % args.centerline)
+        from paraview import servermanager
+
         reader = simple.XMLPolyDataReader(FileName=[args.centerline])
         reader.UpdatePipeline()
-        if reader.GetDataInformation().GetNumberOfPoints() < 2:
-            raise MRNavError("centerline '%s' has no points" % args.centerline)
-        if reader.PointData.GetArray("MaximumInscribedSphereRadius") is None:
-            raise MRNavError("centerline '%s' has no MaximumInscribedSphereRadius point array "
-                             "(the lumen radius in mm)" % args.centerline)
+        check_centerline(servermanager.Fetch(reader), args.centerline)
         return reader, None, None
     if not (args.image and args.source and args.target):
         raise MRNavError("give --centerline FILE.vtp, or --image with --source and --target")
@@ -133,65 +155,11 @@ def open_centerline(args, phantom=None):
     return centerline, simple.OutputPort(centerline, 1), image
 
 
-class FlowFiles:
-    """One MRNavFlowWaveformReader per flow file, read once. With `whole`
-    (MPI ranks, where a reader gives each rank only its piece of the file)
-    this process reads the whole table into a producer of its own."""
-
-    def __init__(self, whole=False):
-        self._readers = {}
-        self._whole = whole
-
-    def reader(self, path):
-        if path in self._readers:
-            return self._readers[path]
-        simple = load_plugin()
-        reader = simple.MRNavFlowWaveformReader(FileName=path)
-        if self._whole:
-            from vtkmodules.vtkCommonDataModel import vtkTable
-
-            algorithm = reader.GetClientSideObject()
-            algorithm.UpdatePiece(0, 1, 0)
-            table = vtkTable()
-            table.ShallowCopy(algorithm.GetOutputDataObject(0))
-            rows = table.GetNumberOfRows()
-            source = simple.PVTrivialProducer()
-            source.GetClientSideObject().SetOutput(table)
-        else:
-            reader.UpdatePipeline()
-            rows = reader.GetDataInformation().GetNumberOfRows()
-            source = reader
-        if rows < 2:
-            raise MRNavError("flow file '%s' could not be read as time, flow (ml/s)" % path)
-        self._readers[path] = source
-        return source
-
-
-def simulator_properties(args, flow_files):
-    """The MRNavTrajectorySimulator properties of the plan options."""
-    options = dict(Preset=PRESETS[args.preset], FlowRate=args.flow_rate,
-                   HeartRate=args.heart_rate, SamplePeriod=args.tp,
-                   SphereRadius=args.sphere_radius, MaximumGradient=args.gmax,
-                   MaximumSlewRate=args.slew,
-                   GravityDirection=parse_point(args.gravity_direction, "--gravity-direction"),
-                   TrackingNoise=args.tracking_noise, TrackingLatency=args.tracking_latency,
-                   Seed=args.seed, DragLaw=DRAG_LAWS[args.drag] if args.drag else -1,
-                   WallEffect={"on": 1, "off": 0}.get(args.wall_effect, -1),
-                   Gravity=0 if args.no_gravity else -1)
-    if args.flow in FLOWS:
-        options["FlowProfile"] = FLOWS[args.flow]
-    else:
-        options["FlowProfile"] = 3
-        options["FlowWaveform"] = flow_files.reader(args.flow)
-        options["FlowPeriod"] = args.flow_period
-    return options
-
-
 def run_plan(args, phantom=None):
     """Runs the plan; `phantom` (a MRNavVesselPhantom proxy) replaces the
     centerline input for the demo."""
-    simple = load_plugin()
     check_plan_values(args)
+    check_output_folder(args.out)
     started = time.time()
     timing = {}
 
@@ -200,30 +168,13 @@ def run_plan(args, phantom=None):
     quiet_vtk_errors()
 
     stage = time.time()
-    corridor = simple.MRNavCorridorTube(Input=centerline, SphereRadius=args.sphere_radius)
-    _check(corridor, "corridor")
-    simulator = simple.MRNavTrajectorySimulator(Input=simple.OutputPort(corridor, 1),
-                                                **simulator_properties(args, FlowFiles()))
     say("mrnav plan: simulating the navigation ...")
-    try:
-        _check(simulator, "simulation")
-    except MRNavError as error:
-        if args.flow not in FLOWS and "period" in str(error):
-            raise MRNavError("%s: with --flow-period S" % error)
-        raise
+    plan = PlanPipeline(centerline).configure(args).simulate(args)
     timing["simulation"] = 1000.0 * (time.time() - stage)
-    if simulator.GetDataInformation(1).GetNumberOfRows() < 2:
-        summary = _fetch(simulator).GetFieldData().GetAbstractArray("Termination")
-        raise MRNavError("the navigation stopped at once: %s" % summary.GetValue(1))
-    # The simulator is time-aware (the animation plays the run); everything
-    # below is of the whole run, its last time step.
-    simulator.UpdatePipeline(time=simulator.TimestepValues[-1])
-
     stage = time.time()
-    waveform = simple.MRNavGradientWaveform(Input=simple.OutputPort(simulator, 1),
-                                            MaximumGradient=args.gmax, MaximumSlewRate=args.slew)
-    _check(waveform, "gradient waveform")
+    plan.assess()
     timing["waveform"] = 1000.0 * (time.time() - stage)
+    corridor, simulator, waveform = plan.corridor, plan.simulator, plan.waveform
 
     out = args.out
     os.makedirs(out, exist_ok=True)
@@ -259,8 +210,10 @@ def run_plan(args, phantom=None):
                         [dbdt["x"][n], dbdt["y"][n], dbdt["z"][n]])
         _write_csv(os.path.join(scratch, "timeseries.csv"),
                    columns + ["dbdt_x_T_per_s", "dbdt_y_T_per_s", "dbdt_z_T_per_s"], rows)
-        write_waveform(waveform, os.path.join(scratch, "waveform.csv"), args, override=True)
-        refusal = write_waveform(waveform, os.path.join(scratch, "gradients.seq"), args,
+        # waveform.csv is the data for study, unsafe or not; gradients.seq is
+        # what a scanner plays: written only behind the interlock.
+        write_waveform(waveform, os.path.join(scratch, "waveform.csv"), override=True)
+        refusal = write_waveform(waveform, os.path.join(scratch, "gradients.seq"),
                                  override=args.override_safety)
         say("mrnav plan: drawing the pictures ...")
         stage = time.time()
@@ -283,9 +236,15 @@ def run_plan(args, phantom=None):
         timing["total"] = 1000.0 * (time.time() - started)
         extra_inputs = {"image": args.image, "centerline": args.centerline,
                         "source_mm": args.source, "target_mm": args.target,
-                        "flow_file": None if args.flow in FLOWS else args.flow,
+                        "flow_file": None if is_named_flow(args.flow) else args.flow,
                         "corridor_margin_mm": corridor.SafetyMargin}
         report = write_report(waveform, os.path.join(scratch, "report.json"), extra_inputs, timing)
+        # The set of files in DIR is one run's: a gradients.seq of an earlier
+        # run must not stay beside a report that calls this plan unsafe.
+        stale = os.path.join(out, "gradients.seq")
+        removed_stale = refusal is not None and os.path.exists(stale)
+        if removed_stale:
+            os.remove(stale)
         for name in sorted(os.listdir(scratch)):
             os.replace(os.path.join(scratch, name), os.path.join(out, name))
     finally:
@@ -296,7 +255,13 @@ def run_plan(args, phantom=None):
           % (report["path"]["length_mm"], verdict, report["gradients"]["max_norm_mT_per_m"],
            report["gradients"]["pns_max_percent"]))
     if refusal:
-        say("mrnav plan: gradients.seq not written: %s" % refusal)
+        say("mrnav plan: gradients.seq not written, the plan is not safe: %s "
+            "(--override-safety writes it anyway)" % "; ".join(report["unsafe_reasons"]))
+        if removed_stale:
+            say("mrnav plan: removed the gradients.seq of an earlier run from %s" % out)
+    elif args.override_safety and not report["feasible"]:
+        say("mrnav plan: warning: gradients.seq written for an unsafe plan (--override-safety); "
+            "the reasons are recorded in its [DEFINITIONS]")
     for cue in report["cues"]:
         if cue["severity"] != "info":
             say("mrnav plan: %s: %s" % (cue["severity"], cue["message"]))

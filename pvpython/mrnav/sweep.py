@@ -23,8 +23,8 @@ import subprocess
 import tempfile
 import time
 
-from .plan import (FLOWS, FlowFiles, add_plan_arguments, check_plan_values, open_centerline,
-                   plan_parser, simulator_properties)
+from .pipeline import FlowFiles, PlanPipeline, check_centerline
+from .plan import add_plan_arguments, check_plan_values, open_centerline, plan_parser
 from .plugin import MRNavError, child_environment, load_plugin, quiet_vtk_errors, say
 
 # Plan options a sweep may vary (NAME is the option without its dashes).
@@ -96,16 +96,6 @@ def _field_number(field, name):
     return array.GetValue(0)
 
 
-def _local_field_data(proxy):
-    """The field data of this rank's own VTK object: no gathering across ranks."""
-    return proxy.GetClientSideObject().GetOutputDataObject(0).GetFieldData()
-
-
-def _last_error(proxy):
-    proxy.UpdatePropertyInformation()
-    return proxy.GetProperty("LastErrorMessage").GetData()
-
-
 def _read_whole_centerline(path):
     """This process's own copy of the whole path. Under MPI a ParaView reader
     gives each rank only its piece of the file, and every member needs the
@@ -116,11 +106,7 @@ def _read_whole_centerline(path):
     reader.SetFileName(path)
     reader.Update()
     polydata = reader.GetOutput()
-    if polydata.GetNumberOfPoints() < 2:
-        raise MRNavError("centerline '%s' has no points" % path)
-    if polydata.GetPointData().GetArray("MaximumInscribedSphereRadius") is None:
-        raise MRNavError("centerline '%s' has no MaximumInscribedSphereRadius point array "
-                         "(the lumen radius in mm)" % path)
+    check_centerline(polydata, path)
     return polydata
 
 
@@ -129,7 +115,7 @@ class MemberRunner:
 
     def __init__(self, args, on_ranks):
         simple = load_plugin()
-        self.flow_files = FlowFiles(whole=on_ranks)
+        flow_files = FlowFiles(whole=on_ranks)
         if on_ranks:
             # ./mrnav sweep --np N has put the path into a .vtp already.
             if not args.centerline:
@@ -141,40 +127,12 @@ class MemberRunner:
         else:
             centerline, _, _ = open_centerline(args)
         quiet_vtk_errors()
-        self.corridor = simple.MRNavCorridorTube(Input=centerline)
-        self.simulator = simple.MRNavTrajectorySimulator(Input=simple.OutputPort(self.corridor, 1))
-        self.waveform = simple.MRNavGradientWaveform(Input=simple.OutputPort(self.simulator, 1))
+        self.pipeline = PlanPipeline(centerline, flow_files)
 
     def run(self, plan):
-        self.corridor.SphereRadius = plan.sphere_radius
-        for name, value in simulator_properties(plan, self.flow_files).items():
-            setattr(self.simulator, name, value)
-        if plan.flow in FLOWS:
-            self.simulator.FlowWaveform = None
-        self.waveform.MaximumGradient = plan.gmax
-        self.waveform.MaximumSlewRate = plan.slew
-        # The whole run on this rank: MRNav filters give a parallel pipeline's
-        # later pieces nothing (rank 0 holds the result), and in symmetric
-        # mode a proxy's update asks for this rank's piece.
-        for proxy in (self.corridor, self.simulator, self.waveform):
-            proxy.UpdateVTKObjects()
-        self.waveform.GetClientSideObject().UpdatePiece(0, 1, 0)
-        for proxy, what in ((self.corridor, "corridor"), (self.simulator, "simulation")):
-            message = _last_error(proxy)
-            if message:
-                raise MRNavError("%s: %s" % (what, message))
-        simulated = self.simulator.GetClientSideObject()
-        if simulated.GetOutputDataObject(1).GetNumberOfRows() < 2:
-            summary = simulated.GetOutputDataObject(0).GetFieldData()
-            raise MRNavError("the navigation stopped at once: %s"
-                             % summary.GetAbstractArray("Termination").GetValue(1))
-        message = _last_error(self.waveform)
-        if message:
-            raise MRNavError(message)
-        field = _local_field_data(self.waveform)
-        reached = _field_number(field, "ReachedTarget") > 0.5
-        return {"feasible": int(reached and _field_number(field, "Feasible") > 0.5),
-                "reached_target": int(reached),
+        field = self.pipeline.configure(plan).run_locally(plan)
+        return {"feasible": int(_field_number(field, "Feasible") > 0.5),
+                "reached_target": int(_field_number(field, "ReachedTarget") > 0.5),
                 "max_deviation_mm": _field_number(field, "MaxDeviation"),
                 "max_norm_mT_per_m": _field_number(field, "MaxGradientNorm"),
                 "pns_max_percent": _field_number(field, "PnsPercentTotal"),

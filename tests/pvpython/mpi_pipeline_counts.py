@@ -6,15 +6,16 @@ import json
 import sys
 
 import mrnav
+from mrnav.pipeline import PlanPipeline
+from mrnav.plan import plan_options
 from paraview import servermanager
 
 simple = mrnav.load_plugin()
 phantom = simple.MRNavVesselPhantom(Shape=1)
 lumen = simple.MRNavLumenSurface(Input=phantom, UseIsovalue=1, Isovalue=0.5 * (
     phantom.LumenIntensity + phantom.TissueIntensity))
-corridor = simple.MRNavCorridorTube(Input=simple.OutputPort(phantom, 1))
-simulator = simple.MRNavTrajectorySimulator(Input=simple.OutputPort(corridor, 1), Preset=0)
-waveform = simple.MRNavGradientWaveform(Input=simple.OutputPort(simulator, 1))
+plan = PlanPipeline(simple.OutputPort(phantom, 1)).configure(plan_options("--preset", "paper"))
+corridor, simulator, waveform = plan.corridor, plan.simulator, plan.waveform
 counts = {}
 for name, proxy in (("lumen", lumen), ("corridor", corridor), ("simulator", simulator),
                     ("waveform", waveform)):

@@ -17,8 +17,10 @@ EXPECTED = {
     "writers": ["MRNavImageWriter", "MRNavGradientWaveformWriter", "MRNavReportWriter"],
 }
 # Filters whose panels would be a long flat list without groups.
+# (The waveform writer has one setting left, the override: its limits are
+# the waveform filter's.)
 GROUPED = ["MRNavTrajectorySimulator", "MRNavVesselCenterline", "MRNavGradientWaveform",
-           "MRNavVesselPhantom", "MRNavGradientWaveformWriter"]
+           "MRNavVesselPhantom"]
 
 
 def check_properties(group, name, prototype):

@@ -43,10 +43,13 @@ if vessel < 0.01 * total:
 plan_out = os.path.join(os.environ.get("MRNAV_TEST_TMP", "/tmp"), "demo-plan")
 run_demo(plan_out)
 for name in ("report.json", "centerline.vtp", "corridor.vtp", "trajectory.vtp", "timeseries.csv",
-             "waveform.csv", "gradients.seq", "scene.png", "steps.png", "curvature.png",
+             "waveform.csv", "scene.png", "steps.png", "curvature.png",
              "flow.png", "gradients.png", "dbdt.png"):
     if not os.path.isfile(os.path.join(plan_out, name)):
         failures.append("the demo plan did not write %s" % name)
+# The S-curve is not safely navigable: no sequence for the scanner.
+if os.path.exists(os.path.join(plan_out, "gradients.seq")):
+    failures.append("the demo wrote gradients.seq for a plan that is not safe")
 with open(os.path.join(plan_out, "report.json")) as f:
     report = json.load(f)
 corridor_errors = [c for c in report["cues"] if c["kind"] == "corridor" and c["severity"] == "error"]

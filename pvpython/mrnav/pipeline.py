@@ -1,0 +1,193 @@
+"""The plan's pipeline, built in one place for every workflow (plan, sweep,
+paper-figures, the states, the tests): a centerline into MRNav Corridor
+Tube, its centerline output into MRNav Trajectory Simulator, the simulator's
+time series into MRNav Gradient Waveform.
+
+Settings come from a namespace of `mrnav plan` options (plan.plan_parser),
+and each has one owner: the tube makes the corridor (the simulator takes the
+tube's CorridorRadius array, so the corridor drawn is the corridor
+simulated), the sphere radius is given to both from the one option, and the
+waveform filter's limits are the ones the report, the sweep and the
+writer's interlock judge with. Enumerations are set by their XML labels.
+"""
+
+from .centerline import parse_point
+from .plugin import MRNavError, load_plugin
+
+# The plan options' names for the simulator's enumerations, as their labels.
+PRESET_LABELS = {"paper": "paper", "physical": "physical"}
+FLOW_LABELS = {"constant": "constant", "normal": "normal", "high": "high"}
+TABLE_FLOW_LABEL = "table (input 1)"
+DRAG_LABELS = {"paper": "paper", "stokes": "Stokes", "schiller-naumann": "Schiller-Naumann"}
+FROM_PRESET = "preset"
+RADIUS_ARRAY = "MaximumInscribedSphereRadius"
+
+
+def is_named_flow(flow):
+    """constant, normal or high; anything else is a flow file."""
+    return flow in FLOW_LABELS
+
+
+def check_centerline(polydata, path):
+    """A centerline the plan can run on: at least two points and the lumen
+    radius. Raises MRNavError naming the file and the problem."""
+    if polydata is None or polydata.GetNumberOfPoints() < 2:
+        count = polydata.GetNumberOfPoints() if polydata is not None else 0
+        raise MRNavError("centerline '%s' has %s: a path needs at least two"
+                         % (path, "no points" if count == 0 else "only one point"))
+    if polydata.GetPointData().GetArray(RADIUS_ARRAY) is None:
+        raise MRNavError("centerline '%s' has no %s point array (the lumen radius in mm)"
+                         % (path, RADIUS_ARRAY))
+
+
+class FlowFiles:
+    """One MRNavFlowWaveformReader per flow file, read once. With `whole`
+    (MPI ranks, where a reader gives each rank only its piece of the file)
+    this process reads the whole table into a producer of its own."""
+
+    def __init__(self, whole=False):
+        self._readers = {}
+        self._whole = whole
+
+    def reader(self, path):
+        if path in self._readers:
+            return self._readers[path]
+        simple = load_plugin()
+        reader = simple.MRNavFlowWaveformReader(FileName=path)
+        if self._whole:
+            from vtkmodules.vtkCommonDataModel import vtkTable
+
+            algorithm = reader.GetClientSideObject()
+            algorithm.UpdatePiece(0, 1, 0)
+            table = vtkTable()
+            table.ShallowCopy(algorithm.GetOutputDataObject(0))
+            rows = table.GetNumberOfRows()
+            source = simple.PVTrivialProducer()
+            source.GetClientSideObject().SetOutput(table)
+        else:
+            reader.UpdatePipeline()
+            rows = reader.GetDataInformation().GetNumberOfRows()
+            source = reader
+        if rows < 2:
+            reader.UpdatePropertyInformation()
+            message = reader.GetProperty("LastErrorMessage").GetData()
+            # The reader's own message names the line at fault: pass it on.
+            raise MRNavError("flow file '%s': %s" % (path, message or
+                                                     "no time, flow (ml/s) rows could be read"))
+        self._readers[path] = source
+        return source
+
+
+def _last_error(proxy):
+    proxy.UpdatePropertyInformation()
+    return proxy.GetProperty("LastErrorMessage").GetData()
+
+
+class PlanPipeline:
+    """Corridor, simulator and waveform on `centerline` (a proxy or output
+    port), with `registration` names for a saved state when given."""
+
+    def __init__(self, centerline, flow_files=None, registration=None):
+        simple = load_plugin()
+        names = registration or {}
+
+        def named(key):
+            return {"registrationName": names[key]} if key in names else {}
+
+        self.flow_files = flow_files or FlowFiles()
+        self.corridor = simple.MRNavCorridorTube(Input=centerline, **named("corridor"))
+        self.simulator = simple.MRNavTrajectorySimulator(
+            Input=simple.OutputPort(self.corridor, 1), **named("simulator"))
+        self.waveform = simple.MRNavGradientWaveform(
+            Input=simple.OutputPort(self.simulator, 1), **named("waveform"))
+
+    def configure(self, plan):
+        """Sets every filter from the plan options `plan`."""
+        self.corridor.SphereRadius = plan.sphere_radius
+        s = self.simulator
+        s.Preset = PRESET_LABELS[plan.preset]
+        s.FlowRate = plan.flow_rate
+        s.HeartRate = plan.heart_rate
+        s.SamplePeriod = plan.tp
+        s.SphereRadius = plan.sphere_radius
+        s.MaximumGradient = plan.gmax
+        s.MaximumSlewRate = plan.slew
+        s.GravityDirection = parse_point(plan.gravity_direction, "--gravity-direction")
+        s.Gravity = "off" if plan.no_gravity else FROM_PRESET
+        s.DragLaw = DRAG_LABELS[plan.drag] if plan.drag else FROM_PRESET
+        s.WallEffect = plan.wall_effect or FROM_PRESET
+        s.TrackingNoise = plan.tracking_noise
+        s.TrackingLatency = plan.tracking_latency
+        s.Seed = plan.seed
+        if is_named_flow(plan.flow):
+            s.FlowProfile = FLOW_LABELS[plan.flow]
+            s.FlowWaveform = None
+        else:
+            s.FlowProfile = TABLE_FLOW_LABEL
+            s.FlowWaveform = self.flow_files.reader(plan.flow)
+            s.FlowPeriod = plan.flow_period
+        self.waveform.MaximumGradient = plan.gmax
+        self.waveform.MaximumSlewRate = plan.slew
+        return self
+
+    def _check(self, plan):
+        for proxy, what in ((self.corridor, "corridor"), (self.simulator, "simulation")):
+            message = _last_error(proxy)
+            if message:
+                if what == "simulation" and not is_named_flow(plan.flow) and "period" in message:
+                    message += ": with --flow-period S"
+                raise MRNavError("%s: %s" % (what, message))
+
+    def _stopped_at_once(self, summary, rows):
+        if rows < 2:
+            raise MRNavError("the navigation stopped at once: %s"
+                             % summary.GetAbstractArray("Termination").GetValue(1))
+
+    def run(self, plan):
+        """Runs the plan through the proxies (this process holds the result):
+        the simulation to its last time step, then the waveform. Raises
+        MRNavError with the filter's own message."""
+        return self.simulate(plan).assess()
+
+    def simulate(self, plan):
+        """The corridor and the whole run (see run)."""
+        from paraview import servermanager
+
+        self.corridor.UpdatePipeline()
+        self._check(plan)
+        self.simulator.UpdatePipeline()
+        self._check(plan)
+        if self.simulator.GetDataInformation(1).GetNumberOfRows() < 2:
+            self._stopped_at_once(servermanager.Fetch(self.simulator).GetFieldData(), 0)
+        # The simulator is time-aware (the animation plays the run);
+        # everything below is of the whole run, its last time step.
+        self.simulator.UpdatePipeline(time=self.simulator.TimestepValues[-1])
+        return self
+
+    def assess(self):
+        """The waveform and its verdict, once simulate has run."""
+        self.waveform.UpdatePipeline()
+        message = _last_error(self.waveform)
+        if message:
+            raise MRNavError("gradient waveform: %s" % message)
+        return self
+
+    def run_locally(self, plan):
+        """Runs the plan on this process's own VTK objects, piece 0 of 1,
+        gathering nothing across MPI ranks (the sweep's members). Returns the
+        waveform's field data."""
+        for proxy in (self.corridor, self.simulator, self.waveform):
+            proxy.UpdateVTKObjects()
+        # MRNav filters give a parallel pipeline's later pieces nothing
+        # (rank 0 holds the result); in symmetric mode a proxy's update asks
+        # for this rank's piece, so the whole run is asked for here.
+        self.waveform.GetClientSideObject().UpdatePiece(0, 1, 0)
+        self._check(plan)
+        simulated = self.simulator.GetClientSideObject()
+        self._stopped_at_once(simulated.GetOutputDataObject(0).GetFieldData(),
+                              simulated.GetOutputDataObject(1).GetNumberOfRows())
+        message = _last_error(self.waveform)
+        if message:
+            raise MRNavError("gradient waveform: %s" % message)
+        return self.waveform.GetClientSideObject().GetOutputDataObject(0).GetFieldData()
+
