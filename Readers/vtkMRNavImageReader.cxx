@@ -15,6 +15,7 @@
 #include "vtkNIFTIImageReader.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkOutputWindow.h"
 #include "vtkPointData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStructuredPointsReader.h"
@@ -250,7 +251,14 @@ void CheckMetaImage(const std::string& fileName)
       mrnav::requireInflatedSize(
         inflated, share.DataBytes, streamError, "its header (" + layout.Describe() + ")", part);
     } catch (const std::invalid_argument& error) {
-      RefuseHeader(part, error);
+      if (part == fileName) {
+        RefuseHeader(part, error);
+      }
+      try {
+        RefuseHeader(part, error);
+      } catch (const std::invalid_argument& about) {
+        Refuse("'" + fileName + "': " + about.what());
+      }
     }
   }
 }
@@ -274,6 +282,14 @@ void CheckNIFTI(const std::string& fileName)
     while (got < header.size()) {
       const int n = gzread(gz, header.data() + got, static_cast<unsigned>(header.size() - got));
       if (n <= 0) {
+        int code = Z_OK;
+        const char* text = gzerror(gz, &code);
+        if (code != Z_OK && got < 348) {
+          const std::string problem = text ? text : "error " + std::to_string(code);
+          gzclose(gz);
+          Refuse("'" + fileName + "': the gzip data are corrupt or cut short (zlib: " + problem +
+                 ") after " + std::to_string(got) + " bytes, inside the NIfTI header");
+        }
         break;
       }
       got += static_cast<std::size_t>(n);
@@ -338,17 +354,25 @@ void CheckNIFTI(const std::string& fileName)
   }
 }
 
-// The message of a VTK error event without its "ERROR: In file, line"
-// preamble and the object's address.
+// The message of a VTK error or warning without its "ERROR: In file, line"
+// preamble and the object's class and address.
 std::string PlainVTKMessage(const char* text)
 {
   std::string message = text ? text : "";
   const auto line = message.find('\n');
-  const auto start = message.find("): ", line == std::string::npos ? 0 : line);
-  if (start != std::string::npos) {
+  if (message.compare(0, 4, "ERRO") == 0 || message.compare(0, 4, "Warn") == 0 ||
+      message.compare(0, 8, "Generic ") == 0) {
+    message = line == std::string::npos ? message : message.substr(line + 1);
+  }
+  const auto address = message.find(" (0x");
+  const auto start = message.find("): ");
+  if (address != std::string::npos && start != std::string::npos && address < start &&
+      message.find(' ') == address) {
     message = message.substr(start + 3);
   }
-  return Trim(message);
+  message = Trim(message);
+  std::replace(message.begin(), message.end(), '\n', ' ');
+  return message;
 }
 
 // Every point data array of an image must hold one tuple per voxel: VTK's
@@ -502,7 +526,7 @@ void vtkMRNavImageReader::ReadNIFTIGeometry()
   }
 }
 
-std::string vtkMRNavImageReader::RunDelegate(bool informationOnly)
+std::string vtkMRNavImageReader::RunDelegate(bool informationOnly, bool watchOutputWindow)
 {
   std::string first;
   vtkNew<vtkCallbackCommand> collect;
@@ -514,12 +538,24 @@ std::string vtkMRNavImageReader::RunDelegate(bool informationOnly)
     }
   });
   const unsigned long tag = this->Delegate->AddObserver(vtkCommand::ErrorEvent, collect);
+  // VTK's legacy reader only warns, through the output window, when the
+  // values stop short of the declared count, and still delivers the array.
+  vtkOutputWindow* window = watchOutputWindow ? vtkOutputWindow::GetInstance() : nullptr;
+  unsigned long windowTags[2] = { 0, 0 };
+  if (window) {
+    windowTags[0] = window->AddObserver(vtkCommand::ErrorEvent, collect);
+    windowTags[1] = window->AddObserver(vtkCommand::WarningEvent, collect);
+  }
   if (informationOnly) {
     this->Delegate->UpdateInformation();
   } else {
     this->Delegate->Update();
   }
   this->Delegate->RemoveObserver(tag);
+  if (window) {
+    window->RemoveObserver(windowTags[0]);
+    window->RemoveObserver(windowTags[1]);
+  }
   if (first.empty() && this->Delegate->GetErrorCode() != 0) {
     first = "VTK error code " + std::to_string(this->Delegate->GetErrorCode());
   }
@@ -648,7 +684,7 @@ int vtkMRNavImageReader::ReadVTKImageInformation(vtkInformation* outInfo,
     legacy->SetFileName(name.c_str());
     this->Delegate = legacy;
   }
-  const std::string problem = this->RunDelegate(false);
+  const std::string problem = this->RunDelegate(false, true);
   vtkImageData* image = vtkImageData::SafeDownCast(this->Delegate->GetOutputDataObject(0));
   if (!problem.empty() || !image) {
     this->Delegate = nullptr;

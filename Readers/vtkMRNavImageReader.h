@@ -100,8 +100,10 @@ private:
   int Fail(const std::string& message, vtkInformationVector* outputVector);
   bool ReadMetaImageGeometry(const std::string& fileName);
   void ReadNIFTIGeometry();
-  // Runs the delegate's pass, collecting its errors; "" or what went wrong.
-  std::string RunDelegate(bool informationOnly);
+  // Runs the delegate's pass, collecting its errors (and with
+  // watchOutputWindow the warnings and errors VTK reports without an object);
+  // "" or what went wrong.
+  std::string RunDelegate(bool informationOnly, bool watchOutputWindow = false);
   int ReadVTKImageInformation(vtkInformation* outInfo, vtkInformationVector* outputVector);
 
   std::string FileName;
