@@ -444,6 +444,7 @@ const char* vtkMRNavImageReader::GetSliceFileName(int k) const
 int vtkMRNavImageReader::Fail(const std::string& message, vtkInformationVector* outputVector)
 {
   this->LastErrorMessage = message;
+  this->Prepared = false;
   vtkErrorMacro(<< message);
   // Never a partly read volume, nor the one of an earlier file.
   if (vtkDataObject* output = vtkDataObject::GetData(outputVector, 0)) {
@@ -567,6 +568,7 @@ int vtkMRNavImageReader::RequestInformation(vtkInformation*,
                                             vtkInformationVector* outputVector)
 {
   this->LastErrorMessage.clear();
+  this->Prepared = false;
   std::fill(this->FileOrigin, this->FileOrigin + 3, 0.0);
   const double identity[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
   std::copy(identity, identity + 9, this->FileDirection);
@@ -604,6 +606,7 @@ int vtkMRNavImageReader::RequestInformation(vtkInformation*,
     outInfo->Set(vtkDataObject::ORIGIN(), this->FileOrigin, 3);
     outInfo->Set(vtkDataObject::DIRECTION(), this->FileDirection, 9);
     vtkDataObject::SetPointDataActiveScalarInfo(outInfo, series.ScalarType, series.Components);
+    this->Prepared = true;
     return 1;
   }
 
@@ -652,6 +655,7 @@ int vtkMRNavImageReader::RequestInformation(vtkInformation*,
   outInfo->CopyEntry(delegateInfo, vtkDataObject::POINT_DATA_VECTOR(), 1);
   outInfo->Set(vtkDataObject::ORIGIN(), this->FileOrigin, 3);
   outInfo->Set(vtkDataObject::DIRECTION(), this->FileDirection, 9);
+  this->Prepared = true;
   return 1;
 }
 
@@ -711,6 +715,7 @@ int vtkMRNavImageReader::ReadVTKImageInformation(vtkInformation* outInfo,
   vtkDataArray* scalars = this->VTKImage->GetPointData()->GetScalars();
   vtkDataObject::SetPointDataActiveScalarInfo(
     outInfo, scalars->GetDataType(), scalars->GetNumberOfComponents());
+  this->Prepared = true;
   return 1;
 }
 
@@ -718,6 +723,13 @@ int vtkMRNavImageReader::RequestData(vtkInformation*,
                                      vtkInformationVector**,
                                      vtkInformationVector* outputVector)
 {
+  // ParaView may ask for the data after a failed RequestInformation: the
+  // file stays refused, for the same reason.
+  if (!this->Prepared) {
+    return this->Fail(this->LastErrorMessage.empty() ? "'" + this->FileName + "': no image to read"
+                                                     : this->LastErrorMessage,
+                      outputVector);
+  }
   this->LastErrorMessage.clear();
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
   if (!this->SliceFileNames.empty()) {

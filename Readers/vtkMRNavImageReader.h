@@ -108,6 +108,8 @@ private:
 
   std::string FileName;
   std::string LastErrorMessage;
+  // RequestInformation accepted the file, so RequestData may read it.
+  bool Prepared = false;
   vtkSmartPointer<vtkAlgorithm> Delegate;
   // .vti/.vtk files are read whole at information time, to check them.
   vtkSmartPointer<vtkImageData> VTKImage;

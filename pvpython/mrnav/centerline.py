@@ -5,10 +5,10 @@ lumen surface (.vtp, .stl, .vtk)."""
 import os
 import time
 
-from .files import write_polydata
+from .files import read_whole, write_polydata
 from .plugin import MRNavError, load_plugin, quiet_vtk_errors, say
 
-IMAGE_SUFFIXES = (".mha", ".mhd", ".nii", ".nii.gz", ".vti", ".dcm")
+IMAGE_SUFFIXES = (".mha", ".mhd", ".nii", ".nii.gz", ".vti", ".vtk", ".dcm")
 SURFACE_SUFFIXES = (".vtp", ".stl", ".vtk")
 
 
@@ -24,18 +24,21 @@ def parse_point(text, what):
 
 
 def open_image(path):
+    """The MRNav image reader on `path`, read and checked: a corrupt or
+    truncated file raises MRNavError with the reader's message."""
     simple = load_plugin()
+    # The reader checks the file as soon as its proxy exists; its errors are
+    # reported once, below, in one line.
+    quiet_vtk_errors()
     if not os.path.exists(path):
         raise MRNavError("image '%s' does not exist" % path)
     if os.path.isdir(path):
-        return simple.MRNavDICOMSeriesReader(FileName=path)
+        return read_whole(simple.MRNavDICOMSeriesReader(FileName=path), path)
     lower = path.lower()
-    if lower.endswith((".mha", ".mhd", ".nii", ".nii.gz")):
-        return simple.MRNavImageReader(FileName=path)
-    if lower.endswith(".vti"):
-        return simple.XMLImageDataReader(FileName=[path])
-    raise MRNavError("image '%s': unknown format (expected .mha, .mhd, .nii, .nii.gz, .vti "
-                     "or a DICOM folder)" % path)
+    if lower.endswith((".mha", ".mhd", ".nii", ".nii.gz", ".vti", ".vtk", ".dcm")):
+        return read_whole(simple.MRNavImageReader(FileName=path), path)
+    raise MRNavError("image '%s': unknown format (expected .mha, .mhd, .nii, .nii.gz, .vti, "
+                     ".vtk, a DICOM file or a DICOM folder)" % path)
 
 
 def open_surface(path):

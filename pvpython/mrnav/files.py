@@ -1,4 +1,5 @@
-"""Writing pipeline outputs to files, whole or not at all."""
+"""Reading input files, whole or refused, and writing pipeline outputs to
+files, whole or not at all."""
 
 import os
 
@@ -29,9 +30,32 @@ def write_polydata(source, path):
     return path
 
 
-def _last_error(writer):
-    writer.UpdatePropertyInformation()
-    return writer.GetProperty("LastErrorMessage").GetData()
+def last_error(proxy):
+    """The LastErrorMessage of an MRNav reader, filter or writer proxy: why
+    its last run failed, or '' after success."""
+    proxy.UpdatePropertyInformation()
+    return proxy.GetProperty("LastErrorMessage").GetData() or ""
+
+
+_last_error = last_error
+
+
+def read_whole(reader, path):
+    """Updates an MRNav reader proxy: returns it once it has read `path`, or
+    raises MRNavError with the reader's own message (which names the file
+    and the problem: a file cut short, a corrupt header, a missing slice)
+    unchanged. A refused file gives no data, so nothing downstream runs on
+    a partly read volume."""
+    from .plugin import quiet_vtk_errors
+
+    quiet_vtk_errors()
+    reader.UpdatePipeline()
+    message = last_error(reader)
+    if message:
+        raise MRNavError(message)
+    if reader.GetDataInformation().GetNumberOfPoints() == 0:
+        raise MRNavError("'%s' could not be read: no data" % path)
+    return reader
 
 
 def write_waveform(waveform, path, override=False):
