@@ -1,7 +1,10 @@
 // A folder of DICOM slices reads as one oriented volume: the real aorta
 // series lands voxel for voxel on the MetaImage it was made from, slices are
 // stacked by position whatever their file names, PixelSpacing goes to the
-// right axes, and broken folders are errors rather than crashes.
+// right axes, and broken folders are errors rather than crashes: a folder
+// without DICOM files, a series with a slice missing, unevenly spaced
+// slices, a slice cut short, each with a message that names the files and
+// the distances (also in LastErrorMessage) and no image.
 #include "vtkMRNavImageReader.h"
 
 #include "vtkCallbackCommand.h"
@@ -308,6 +311,93 @@ TEST(DICOMSeries, SlicesOfDifferentSizeOrOrientationOrAtOnePlaceAreErrors)
                  "-1.0\\0.0\\0.0\\0.0\\0.0\\-1.0",
                  "ImageOrientationPatient");
   ExpectRejected("same-position", "", "", "same position");
+}
+
+// The real series copied into a fresh folder, but for the files `skip`;
+// `patch` may change the bytes of one file on the way.
+std::string CopySeries(const std::string& name,
+                       const std::vector<std::string>& skip,
+                       const std::string& patched = "",
+                       const std::string& find = "",
+                       const std::string& replace = "")
+{
+  const std::string folder = TempFolder(name);
+  for (const auto& entry : fs::directory_iterator(SeriesFolder)) {
+    const std::string file = entry.path().filename().string();
+    if (std::find(skip.begin(), skip.end(), file) != skip.end()) {
+      continue;
+    }
+    if (file == patched) {
+      CopyPatched(entry.path().string(), folder + "/" + file, find, replace);
+    } else {
+      Copy(entry.path().string(), folder + "/" + file);
+    }
+  }
+  return folder;
+}
+
+// Reading `folder` fails once, with a message holding each fragment, the
+// same in LastErrorMessage, and no image.
+void ExpectRefused(const std::string& folder, const std::vector<std::string>& fragments)
+{
+  vtkNew<vtkMRNavImageReader> reader;
+  Errors errors;
+  vtkSmartPointer<vtkImageData> image = Read(folder, &errors, reader);
+  EXPECT_EQ(errors.Count, 1) << errors.Last;
+  EXPECT_EQ(VoxelCount(image), 0);
+  const std::string message = reader->GetLastErrorMessage();
+  EXPECT_NE(errors.Last.find(message), std::string::npos) << errors.Last;
+  for (const std::string& fragment : fragments) {
+    EXPECT_NE(message.find(fragment), std::string::npos)
+      << "'" << message << "' lacks '" << fragment << "'";
+  }
+}
+
+TEST(DICOMSeries, AFolderWithoutDICOMNamesTheFolder)
+{
+  const std::string folder = TempFolder("no-dicom");
+  std::ofstream(folder + "/image.png") << "\x89PNG not a DICOM file\n";
+  ExpectRefused(folder, { folder, "no DICOM files in this folder" });
+}
+
+TEST(DICOMSeries, AMissingSliceIsAnError)
+{
+  SKIP_WITHOUT_REAL_DATA();
+  // IM0001.dcm is the sixth slice (z = 7.50045 mm); its neighbours lie
+  // 3.00018 mm apart, twice the 1.50009 mm of the others.
+  const std::string folder = CopySeries("missing-slice", { "IM0001.dcm" });
+  ExpectRefused(folder,
+                { "1 slice is missing between",
+                  "3.00018 mm apart",
+                  "the median spacing of the 33 slices is 1.50009 mm" });
+  // Without the first slice the stack is whole again, one slice shorter.
+  const std::string shorter = CopySeries("first-slice-gone", { "IM0000.dcm" });
+  Errors errors;
+  vtkSmartPointer<vtkImageData> image = Read(shorter, &errors);
+  EXPECT_EQ(errors.Count, 0) << errors.Last;
+  int dims[3];
+  image->GetDimensions(dims);
+  EXPECT_EQ(dims[2], 33);
+}
+
+TEST(DICOMSeries, UnevenlySpacedSlicesAreAnError)
+{
+  SKIP_WITHOUT_REAL_DATA();
+  // The sixth slice moved 0.5 mm towards the fifth: gaps of 1.00009 and
+  // 2.00009 mm around it.
+  const std::string folder =
+    CopySeries("uneven", {}, "IM0001.dcm", "-24.6094\\7.50045", "-24.6094\\7.00045");
+  ExpectRefused(folder, { "inconsistent slice spacing", "1.00009 mm apart", "1.50009 mm" });
+}
+
+TEST(DICOMSeries, ASliceCutShortIsAnError)
+{
+  SKIP_WITHOUT_REAL_DATA();
+  const std::string folder = CopySeries("cut-short", {});
+  const std::string slice = folder + "/IM0012.dcm";
+  const std::string bytes = ReadBytes(slice);
+  std::ofstream(slice, std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() / 2);
+  ExpectRefused(folder, { "IM0012.dcm' holds", "157 x 393 pixels of 16 bits", "cut short" });
 }
 
 } // namespace
