@@ -22,6 +22,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 namespace {
@@ -221,6 +222,8 @@ TEST(ImageIO, ReaderReportsMissingFilesAndUnknownFormats)
   reader->SetFileName(TempPath("does-not-exist.mha").c_str());
   reader->Update();
   EXPECT_EQ(errors, 1);
+  EXPECT_NE(std::string(reader->GetLastErrorMessage()).find("cannot open"), std::string::npos)
+    << reader->GetLastErrorMessage();
   EXPECT_EQ(vtkMRNavImageReader::CanReadFile("volume.nii.gz"), 1);
   EXPECT_EQ(vtkMRNavImageReader::CanReadFile("volume.png"), 0);
   int dims[3];
@@ -249,6 +252,55 @@ TEST(ImageIO, ReadsTheRealAortaWithItsHeaderOrientation)
   EXPECT_DOUBLE_EQ(m[4], -1.0);
   EXPECT_DOUBLE_EQ(m[8], 1.0);
   EXPECT_NEAR(image->GetSpacing()[2], 1.5, 1e-3);
+  EXPECT_STREQ(reader->GetLastErrorMessage(), "");
+
+  // The checks before decoding change no voxel: the same values as VTK's
+  // own MetaImage reader.
+  vtkNew<vtkMetaImageReader> stock;
+  stock->SetFileName(path.c_str());
+  stock->Update();
+  vtkDataArray* a = image->GetPointData()->GetScalars();
+  vtkDataArray* b = stock->GetOutput()->GetPointData()->GetScalars();
+  ASSERT_EQ(a->GetNumberOfTuples(), b->GetNumberOfTuples());
+  for (vtkIdType n = 0; n < a->GetNumberOfTuples(); n += 101) {
+    ASSERT_EQ(a->GetTuple1(n), b->GetTuple1(n)) << n;
+  }
+}
+
+// The files: the aorta cut after its header crashed VTK's reader,
+// cut at 300 kB it gave a partly read volume. Both are refused now, with
+// the numbers, and give no image.
+TEST(ImageIO, RefusesTheRealAortaCutShort)
+{
+  const std::string path = std::string(MRNAV_SHARED_DATA_DIR) + "/vmtk/aorta.mha";
+  if (!Exists(path)) {
+    GTEST_SKIP() << "real data not available: " << path;
+  }
+  std::ifstream file(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  for (const std::size_t size : { std::size_t(3000), std::size_t(300000) }) {
+    const std::string cut = TempPath("aorta-" + std::to_string(size) + ".mha");
+    std::ofstream(cut, std::ios::binary | std::ios::trunc) << bytes.substr(0, size);
+    int errors = 0;
+    vtkNew<vtkCallbackCommand> countErrors;
+    countErrors->SetClientData(&errors);
+    countErrors->SetCallback(
+      [](vtkObject*, unsigned long, void* count, void*) { ++*static_cast<int*>(count); });
+    vtkNew<vtkMRNavImageReader> reader;
+    reader->AddObserver(vtkCommand::ErrorEvent, countErrors);
+    reader->SetFileName(cut.c_str());
+    reader->Update();
+    EXPECT_EQ(errors, 1);
+    const std::string message = reader->GetLastErrorMessage();
+    EXPECT_NE(message.find("'" + cut + "' holds " + std::to_string(size - 361) +
+                           " bytes of compressed voxel data, its header says "
+                           "CompressedDataSize = 3398841 (157x393x34 float32)"),
+              std::string::npos)
+      << message;
+    int dims[3];
+    reader->GetOutput()->GetDimensions(dims);
+    EXPECT_EQ(dims[0] * dims[1] * dims[2], 0);
+  }
 }
 
 } // namespace
