@@ -35,9 +35,23 @@ def check_centerline(polydata, path):
         count = polydata.GetNumberOfPoints() if polydata is not None else 0
         raise MRNavError("centerline '%s' has %s: a path needs at least two"
                          % (path, "no points" if count == 0 else "only one point"))
-    if polydata.GetPointData().GetArray(RADIUS_ARRAY) is None:
+    radius = polydata.GetPointData().GetArray(RADIUS_ARRAY)
+    if radius is None:
         raise MRNavError("centerline '%s' has no %s point array (the lumen radius in mm)"
                          % (path, RADIUS_ARRAY))
+    import numpy
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    points = vtk_to_numpy(polydata.GetPoints().GetData())
+    bad = numpy.flatnonzero(~numpy.isfinite(points).all(axis=1))
+    if bad.size:
+        raise MRNavError("centerline '%s': point %d of %d is not a finite number (%s)"
+                         % (path, bad[0], len(points), ", ".join("%g" % v for v in points[bad[0]])))
+    radii = vtk_to_numpy(radius)
+    bad = numpy.flatnonzero(~(numpy.isfinite(radii) & (radii > 0)))
+    if bad.size:
+        raise MRNavError("centerline '%s': the %s of point %d is %g; the lumen radius must be "
+                         "a positive number of mm" % (path, RADIUS_ARRAY, bad[0], radii[bad[0]]))
 
 
 class FlowFiles:

@@ -114,8 +114,9 @@ def check_plan_values(args):
 
 
 def check_output_folder(out):
-    """--out, checked before any work: a folder (or one that can be made)
-    that this process may write into. Nothing is created here."""
+    """--out, checked before any work: a folder, or one that can be made,
+    that this process can write into (tried, for a read-only file system or
+    rights that access() does not see). Leaves nothing behind."""
     if os.path.exists(out) and not os.path.isdir(out):
         raise MRNavError("--out '%s' is a file, not a folder" % out)
     existing = os.path.abspath(out)
@@ -123,8 +124,11 @@ def check_output_folder(out):
         existing = os.path.dirname(existing)
     if not os.path.isdir(existing):
         raise MRNavError("--out '%s': '%s' is a file, not a folder" % (out, existing))
-    if not os.access(existing, os.W_OK | os.X_OK):
-        raise MRNavError("--out '%s': the folder '%s' cannot be written" % (out, existing))
+    try:
+        os.rmdir(tempfile.mkdtemp(prefix=".mrnav-write-test-", dir=existing))
+    except OSError as error:
+        raise MRNavError("--out '%s': the folder '%s' cannot be written (%s)"
+                         % (out, existing, error.strerror or error))
 
 
 def open_centerline(args, phantom=None):

@@ -1,0 +1,243 @@
+"""Bad input, as users bring it, through the real command line: every case
+must end with status 2, one line on stderr that names the problem
+("mrnav: ..."), no traceback and no signal, and no file left behind.
+
+Inputs are made here from a phantom of known geometry (written by MRNav's
+own writers, then damaged as files get damaged: emptied, cut after the
+header, cut halfway, overwritten with garbage), and from the DICOM series
+of ../shared/data when it is there (its cases are skipped, and the test
+reported as skipped, when it is not)."""
+
+import gzip
+import os
+import shutil
+import struct
+import subprocess
+import sys
+
+import mrnav
+from mrnav.files import write_image, write_polydata
+from mrnav.plugin import child_environment
+from paraview import servermanager
+
+simple = mrnav.load_plugin()
+ROOT = os.environ.get("MRNAV_ROOT", os.path.dirname(os.path.dirname(os.path.dirname(
+    os.path.abspath(__file__)))))
+tmp = os.path.join(os.environ.get("MRNAV_TEST_TMP", "/tmp"), "bad-input")
+shutil.rmtree(tmp, ignore_errors=True)
+os.makedirs(tmp)
+shared = os.environ.get("MRNAV_SHARED_DATA_DIR", os.path.join(ROOT, "..", "shared", "data"))
+failures, skipped, cases = [], [], 0
+
+
+def path(name):
+    return os.path.join(tmp, name)
+
+
+def write_bytes(name, data):
+    with open(path(name), "wb") as f:
+        f.write(data)
+    return path(name)
+
+
+def read_bytes(name):
+    with open(path(name), "rb") as f:
+        return f.read()
+
+
+# A straight vessel of radius 2.4 mm along z; its exact centerline.
+phantom = simple.MRNavVesselPhantom(Shape=0)
+phantom.UpdatePipeline()
+truth = servermanager.Fetch(phantom, idx=1)
+first = truth.GetPoint(0)
+last = truth.GetPoint(truth.GetNumberOfPoints() - 1)
+bounds = servermanager.Fetch(phantom).GetBounds()
+
+
+def point(p):
+    return "%.3f,%.3f,%.3f" % tuple(p)
+
+
+write_image(phantom, path("good.mha"))
+write_image(phantom, path("good.nii"))
+write_polydata(simple.OutputPort(phantom, 1), path("good-centerline.vtp"))
+
+# MetaImage: the header ends after "ElementDataFile = LOCAL\n".
+mha = read_bytes("good.mha")
+header_end = mha.index(b"ElementDataFile = LOCAL") + len(b"ElementDataFile = LOCAL\n")
+write_bytes("empty.mha", b"")
+write_bytes("header-only.mha", mha[:header_end])
+write_bytes("half.mha", mha[:header_end + (len(mha) - header_end) // 2])
+# NIfTI-1: 348 header bytes and 4 extension bytes before the voxels.
+nii = read_bytes("good.nii")
+write_bytes("empty.nii", b"")
+write_bytes("header-only.nii", nii[:352])
+write_bytes("half.nii", nii[:352 + (len(nii) - 352) // 2])
+bad_offset = bytearray(nii)
+bad_offset[108:112] = struct.pack("<f", float(len(nii) + 4096))  # vox_offset, past the end
+write_bytes("bad-offset.nii", bytes(bad_offset))
+write_bytes("garbage.nii.gz", bytes((n * 7919 + 13) % 256 for n in range(4000)))
+write_bytes("cut.nii.gz", gzip.compress(nii)[: len(gzip.compress(nii)) // 2])
+os.makedirs(path("no-dicom"))
+write_bytes("no-dicom/notes.txt", b"not an image\n")
+
+# Centerlines as other tools write them, damaged.
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints  # noqa: E402
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData  # noqa: E402
+from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter  # noqa: E402
+
+
+def polyline(name, points, radius=None):
+    data = vtkPolyData()
+    vtk_points = vtkPoints()
+    for p in points:
+        vtk_points.InsertNextPoint(p)
+    data.SetPoints(vtk_points)
+    lines = vtkCellArray()
+    lines.InsertNextCell(len(points))
+    for n in range(len(points)):
+        lines.InsertCellPoint(n)
+    data.SetLines(lines)
+    if radius is not None:
+        array = vtkDoubleArray()
+        array.SetName("MaximumInscribedSphereRadius")
+        for _ in points:
+            array.InsertNextValue(radius)
+        data.GetPointData().AddArray(array)
+    writer = vtkXMLPolyDataWriter()
+    writer.SetFileName(path(name))
+    writer.SetInputData(data)
+    writer.Write()
+    return path(name)
+
+
+straight = [(0.0, 0.0, float(z)) for z in range(0, 40, 2)]
+polyline("nan-point.vtp", straight[:5] + [(float("nan"), 0.0, 10.0)] + straight[6:], radius=2.0)
+polyline("one-point.vtp", straight[:1], radius=2.0)
+polyline("no-radius.vtp", straight)
+polyline("narrow.vtp", straight, radius=0.35)
+polyline("negative-radius.vtp", straight, radius=-1.0)
+
+write_bytes("non-monotone.csv", b"time_s,flow_ml_per_s\n0,1\n0.2,2\n0.1,3\n0.4,1\n")
+write_bytes("one-row.csv", b"time_s,flow_ml_per_s\n0,1\n")
+write_bytes("existing-file", b"in the way\n")
+
+good_line = path("good-centerline.vtp")
+seeds = ["--source", point(first), "--target", point(last)]
+outside = [bounds[1] + 50.0, bounds[3] + 50.0, bounds[5] + 50.0]
+# Inside the image, 5 mm beside the vessel's wall: tissue, not lumen.
+background = [first[0] + 2.4 + 5.0, first[1], 0.5 * (first[2] + last[2])]
+
+
+def centerline_case(image, expect, extra=seeds):
+    out = path("out-%d.vtp" % cases)
+    return ["centerline", "--image", image] + extra + ["--out", out], out, expect
+
+
+def plan_case(arguments, expect, out=None):
+    out = out or path("plan-out-%d" % cases)
+    return ["plan"] + arguments + ["--out", out], out, expect
+
+
+def run_case(why, arguments, out, expect):
+    """One bad input: status 2, one 'mrnav:' line naming it, nothing written."""
+    global cases
+    cases += 1
+    run = subprocess.run([os.path.join(ROOT, "mrnav")] + arguments, capture_output=True,
+                         text=True, timeout=600, env=child_environment(for_launcher=True))
+    said = [line for line in run.stderr.splitlines() if line.startswith("mrnav: ")
+            and not line.startswith(("mrnav plan:", "mrnav centerline:"))]
+    problems = []
+    if run.returncode != 2:
+        problems.append("status %d, expected 2" % run.returncode)
+    if "Traceback" in run.stderr or "internal error" in run.stderr:
+        problems.append("a traceback")
+    if len(said) != 1:
+        problems.append("%d 'mrnav:' lines, expected one" % len(said))
+    elif not any(word.lower() in said[0].lower() for word in expect):
+        problems.append("the message names none of %s" % (expect,))
+    if out and os.path.exists(out) and (not os.path.isdir(out) or os.listdir(out)):
+        if out != path("existing-file"):
+            problems.append("it left %s behind" % out)
+    if problems:
+        failures.append("%s: %s; stderr: %s" % (why, ", ".join(problems), run.stderr.strip()[-600:]))
+    else:
+        print("ok: %s -> %s" % (why, said[0]), file=sys.__stdout__)
+
+
+matrix = [
+    ("missing MetaImage", centerline_case(path("missing.mha"), ["missing.mha"])),
+    ("empty MetaImage", centerline_case(path("empty.mha"), ["empty.mha"])),
+    ("MetaImage cut after its header", centerline_case(path("header-only.mha"), ["header-only.mha"])),
+    ("MetaImage cut halfway", centerline_case(path("half.mha"), ["half.mha"])),
+    ("empty NIfTI", centerline_case(path("empty.nii"), ["empty.nii"])),
+    ("NIfTI cut after its header", centerline_case(path("header-only.nii"), ["header-only.nii"])),
+    ("NIfTI cut halfway", centerline_case(path("half.nii"), ["half.nii"])),
+    ("NIfTI vox_offset past the end", centerline_case(path("bad-offset.nii"), ["bad-offset.nii"])),
+    ("garbage .nii.gz", centerline_case(path("garbage.nii.gz"), ["garbage.nii.gz"])),
+    ("truncated .nii.gz", centerline_case(path("cut.nii.gz"), ["cut.nii.gz"])),
+    ("folder without DICOM", centerline_case(path("no-dicom"), ["no-dicom"])),
+    ("seed outside the image", centerline_case(path("good.mha"), ["outside"], extra=[
+        "--source", point(outside), "--target", point(last)])),
+    ("seed in the background", centerline_case(path("good.mha"), ["source", "vessel", "lumen"],
+                                               extra=["--source", point(background),
+                                                      "--target", point(last)])),
+    ("centerline with a NaN point", plan_case(["--centerline", path("nan-point.vtp")],
+                                              ["point 5 of 20 is not a finite number"])),
+    ("centerline of one point", plan_case(["--centerline", path("one-point.vtp")],
+                                          ["one point"])),
+    ("centerline with a negative radius", plan_case(["--centerline", path("negative-radius.vtp")],
+                                                    ["lumen radius must be a positive"])),
+    ("centerline without radius", plan_case(["--centerline", path("no-radius.vtp")],
+                                            ["MaximumInscribedSphereRadius"])),
+    ("flow file with time going back", plan_case(["--centerline", good_line, "--flow",
+                                                  path("non-monotone.csv")], ["increas"])),
+    ("flow file of one row", plan_case(["--centerline", good_line, "--flow", path("one-row.csv")],
+                                       ["one-row.csv"])),
+    ("--out an existing file", plan_case(["--centerline", good_line], ["is a file"],
+                                         out=path("existing-file"))),
+    ("--out unwritable", plan_case(["--centerline", good_line], ["cannot be written"],
+                                   out="/proc/mrnav-no-such-folder/out")),
+    ("sphere larger than the vessel", plan_case(["--centerline", path("narrow.vtp")],
+                                                ["corridor is closed"])),
+    ("NaN parameter", plan_case(["--centerline", good_line, "--tp", "nan"], ["--tp"])),
+    ("negative parameter", plan_case(["--centerline", good_line, "--gmax", "-1"], ["--gmax"])),
+    ("zero parameter", plan_case(["--centerline", good_line, "--slew", "0"], ["--slew"])),
+    ("zero gravity direction", plan_case(["--centerline", good_line, "--gravity-direction",
+                                          "0,0,0"], ["--gravity-direction"])),
+]
+
+series = os.path.join(shared, "dicom", "aorta-mra")
+if os.path.isdir(series):
+    names = sorted(os.listdir(series))
+    shutil.copytree(series, path("dicom-missing-slice"))
+    os.remove(os.path.join(path("dicom-missing-slice"), names[len(names) // 2]))
+    shutil.copytree(series, path("dicom-cut-file"))
+    cut = os.path.join(path("dicom-cut-file"), names[3])
+    with open(cut, "rb") as f:
+        data = f.read()
+    with open(cut, "wb") as f:
+        f.write(data[: len(data) // 2])
+    os.makedirs(path("dicom-empty"))
+    aorta = ["--source", "-217.97,-279.5,24", "--target", "-189,-46.6,42"]
+    matrix += [
+        ("DICOM series with a slice missing",
+         centerline_case(path("dicom-missing-slice"), ["missing", "gap", "spacing"], extra=aorta)),
+        ("DICOM series with a file cut halfway",
+         centerline_case(path("dicom-cut-file"), [names[3]], extra=aorta)),
+        ("empty DICOM folder", centerline_case(path("dicom-empty"), ["dicom-empty"], extra=aorta)),
+    ]
+else:
+    skipped.append("the DICOM cases (%s is missing)" % series)
+
+for why, (arguments, out, expect) in matrix:
+    run_case(why, arguments, out, expect)
+
+for failure in failures:
+    print("FAIL:", failure, file=sys.__stderr__)
+if failures:
+    sys.exit(1)
+print("%d bad inputs refused as they should be" % cases, file=sys.__stdout__)
+if skipped:
+    print("SKIPPED: %s" % "; ".join(skipped), file=sys.__stdout__)
+    sys.exit(77)
