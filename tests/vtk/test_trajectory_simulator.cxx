@@ -1,6 +1,7 @@
 // vtkMRNavTrajectorySimulator through the VTK interface: units at the
 // boundary (mm, mT/m), the physics of gravity compensation, reproducibility,
 // and refusal of bad input without output.
+#include "vtkMRNavCorridorTube.h"
 #include "vtkMRNavTrajectorySimulator.h"
 #include "vtkMRNavVesselPhantom.h"
 
@@ -134,7 +135,8 @@ TEST(TrajectorySimulator, RefusesBadInputWithoutOutput)
   vtkNew<vtkCallbackCommand> count;
   count->SetClientData(&errors);
   count->SetCallback([](vtkObject*, unsigned long, void* n, void*) { ++*static_cast<int*>(n); });
-  auto expectRefused = [&](vtkMRNavTrajectorySimulator* simulator, const char* words) {
+  auto expectRefused = [&](vtkMRNavTrajectorySimulator* simulator, const std::string& words) {
+    ASSERT_FALSE(words.empty()) << "a refusal must be recognised by its words";
     const int before = errors;
     simulator->Update();
     EXPECT_EQ(errors, before + 1);
@@ -160,13 +162,48 @@ TEST(TrajectorySimulator, RefusesBadInputWithoutOutput)
   c->AddObserver(vtkCommand::ErrorEvent, count);
   c->SetInputData(StraightVessel());
   c->SetIntegrationStep(std::nan(""));
-  expectRefused(c, "");
+  expectRefused(c, "integrationStep_s");
 
   vtkNew<vtkMRNavTrajectorySimulator> d;
   d->AddObserver(vtkCommand::ErrorEvent, count);
   d->SetInputData(StraightVessel());
   d->SetFlowProfile(vtkMRNavTrajectorySimulator::TABLE);
   expectRefused(d, "input 1");
+
+  // A corridor made for another sphere is not simulated with this one.
+  vtkNew<vtkMRNavCorridorTube> tube;
+  tube->SetInputData(StraightVessel());
+  tube->SetSphereRadius(0.5);
+  vtkNew<vtkMRNavTrajectorySimulator> e;
+  e->AddObserver(vtkCommand::ErrorEvent, count);
+  e->SetInputConnection(tube->GetOutputPort(1));
+  e->SetSphereRadius(0.3);
+  expectRefused(e, "the corridor was made for a sphere of radius 0.5 mm");
+}
+
+// The corridor drawn is the corridor simulated: fed by MRNav Corridor Tube,
+// the simulator takes its CorridorRadius (here a margin of 1 mm set on the
+// tube only) instead of computing R - r - margin from its own properties.
+TEST(TrajectorySimulator, SimulatesTheTubesCorridor)
+{
+  vtkNew<vtkMRNavCorridorTube> tube;
+  tube->SetInputData(StraightVessel());
+  tube->SetSphereRadius(0.3);
+  tube->SetSafetyMargin(1.0);
+  vtkNew<vtkMRNavTrajectorySimulator> fromTube;
+  fromTube->SetInputConnection(tube->GetOutputPort(1));
+  fromTube->SetPreset(vtkMRNavTrajectorySimulator::PAPER);
+  fromTube->Update();
+  // 3 mm lumen − 0.3 mm sphere − the tube's 1 mm margin; the simulator's
+  // own SafetyMargin (0.1 mm) is not used.
+  EXPECT_NEAR(Field(fromTube->GetOutput(), "MinCorridorRadius"), 1.7, 1e-6);
+  EXPECT_NEAR(Field(fromTube->GetOutput(), "Parameter.safety_margin_mm"), 1.0, 1e-12);
+
+  vtkNew<vtkMRNavTrajectorySimulator> alone;
+  alone->SetInputData(StraightVessel());
+  alone->SetPreset(vtkMRNavTrajectorySimulator::PAPER);
+  alone->Update();
+  EXPECT_NEAR(Field(alone->GetOutput(), "MinCorridorRadius"), 2.6, 1e-6);
 }
 
 } // namespace
