@@ -176,6 +176,18 @@ bool IsLegacyImage(const std::string& name)
   return legacy->IsFileStructuredPoints() != 0;
 }
 
+// gzerror's text without the file name zlib puts in front.
+std::string GzipError(gzFile gz, const std::string& fileName, int& code)
+{
+  code = Z_OK;
+  const char* text = gzerror(gz, &code);
+  std::string message = text ? text : "";
+  if (message.compare(0, fileName.size() + 2, fileName + ": ") == 0) {
+    message = message.substr(fileName.size() + 2);
+  }
+  return message.empty() ? "error " + std::to_string(code) : message;
+}
+
 // A header refusal from the core, with the file it is about.
 [[noreturn]] void RefuseHeader(const std::string& fileName, const std::invalid_argument& error)
 {
@@ -283,9 +295,8 @@ void CheckNIFTI(const std::string& fileName)
       const int n = gzread(gz, header.data() + got, static_cast<unsigned>(header.size() - got));
       if (n <= 0) {
         int code = Z_OK;
-        const char* text = gzerror(gz, &code);
+        const std::string problem = GzipError(gz, fileName, code);
         if (code != Z_OK && got < 348) {
-          const std::string problem = text ? text : "error " + std::to_string(code);
           gzclose(gz);
           Refuse("'" + fileName + "': the gzip data are corrupt or cut short (zlib: " + problem +
                  ") after " + std::to_string(got) + " bytes, inside the NIfTI header");
@@ -332,9 +343,9 @@ void CheckNIFTI(const std::string& fileName)
       const int n = gzread(gz, buffer.data(), want);
       if (n <= 0) {
         int code = Z_OK;
-        const char* text = gzerror(gz, &code);
-        if (code != Z_OK && text) {
-          streamError = text;
+        const std::string problem = GzipError(gz, fileName, code);
+        if (code != Z_OK) {
+          streamError = problem;
         }
         break;
       }
