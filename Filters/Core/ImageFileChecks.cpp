@@ -12,6 +12,9 @@ namespace mrnav {
 
 namespace {
 
+// More slice files than this is a corrupt header, not a series.
+constexpr std::uint64_t MaximumDataFiles = 65536;
+
 // VTK extents are ints: a longer axis cannot be represented.
 constexpr std::uint64_t MaximumAxisLength =
   static_cast<std::uint64_t>(std::numeric_limits<int>::max());
@@ -222,6 +225,8 @@ void splitPattern(const std::string& pattern,
   }
 }
 
+// The file names of "slice%03d.raw first last [step]", one per slice
+// group; refused unless it numbers 1 to maximumFiles files.
 std::vector<std::string> expandPattern(const std::vector<std::string>& items,
                                        std::uint64_t maximumFiles)
 {
@@ -230,31 +235,33 @@ std::vector<std::string> expandPattern(const std::vector<std::string>& items,
   bool zeroPad = false;
   splitPattern(items[0], before, after, width, zeroPad);
   std::int64_t first = 0, last = 0, step = 1;
-  if (!parseInteger(items[1], first) || !parseInteger(items[2], last) ||
-      (items.size() > 3 && !parseInteger(items[3], step))) {
+  // Bounded so that no arithmetic below can overflow.
+  const std::int64_t limit = std::numeric_limits<std::int32_t>::max();
+  auto bounded = [&](const std::string& word, std::int64_t& value) {
+    return parseInteger(word, value) && value >= -limit && value <= limit;
+  };
+  if (!bounded(items[1], first) || !bounded(items[2], last) ||
+      (items.size() > 3 && !bounded(items[3], step))) {
     refuse("ElementDataFile pattern " + quoted(items[0]) +
-           " must be followed by integers: first, last and step");
+           " must be followed by integers (first, last and step) of at most " +
+           std::to_string(limit));
   }
-  if (step == 0 || (last - first) / step < 0 ||
-      static_cast<std::uint64_t>((last - first) / step) >= maximumFiles) {
+  const std::int64_t span = step == 0 ? -1 : (last - first) / step;
+  if (span < 0 || static_cast<std::uint64_t>(span) >= maximumFiles) {
     refuse("ElementDataFile pattern " + quoted(items[0]) + " numbers from " +
            std::to_string(first) + " to " + std::to_string(last) + " in steps of " +
            std::to_string(step) + ", which is not 1 to " + std::to_string(maximumFiles) + " files");
   }
   std::vector<std::string> names;
-  for (std::int64_t k = first; step > 0 ? k <= last : k >= last; k += step) {
-    std::string number = std::to_string(k < 0 ? -k : k);
-    if (static_cast<int>(number.size()) + (k < 0 ? 1 : 0) < width) {
-      const std::size_t pad = static_cast<std::size_t>(width) - number.size() - (k < 0 ? 1 : 0);
-      number = zeroPad ? std::string(pad, '0') + number : number;
-      if (!zeroPad) {
-        number = std::string(pad, ' ') + (k < 0 ? "-" : "") + number;
-      } else if (k < 0) {
-        number = "-" + number;
-      }
-    } else if (k < 0) {
-      number = "-" + number;
-    }
+  for (std::int64_t n = 0; n <= span; ++n) {
+    const std::int64_t k = first + n * step;
+    // As printf's %0Nd and %Nd: the sign before zeros, after blanks.
+    const std::string digits = std::to_string(k < 0 ? -k : k);
+    const std::size_t length = digits.size() + (k < 0 ? 1 : 0);
+    const std::size_t pad = static_cast<std::size_t>(width) > length ? width - length : 0;
+    const std::string sign = k < 0 ? "-" : "";
+    const std::string number =
+      zeroPad ? sign + std::string(pad, '0') + digits : std::string(pad, ' ') + sign + digits;
     names.push_back(before + number + after);
   }
   return names;
@@ -486,7 +493,8 @@ ImageFileLayout parseMetaImageHeader(const std::string& headerText, std::uint64_
       refuse("ElementDataFile = LIST names no files");
     }
   } else if (items.size() >= 3 && items.size() <= 4 && items[0].find('%') != std::string::npos) {
-    layout.DataFiles = expandPattern(items, layout.Dimensions.back());
+    layout.DataFiles =
+      expandPattern(items, std::min<std::uint64_t>(layout.Dimensions.back(), MaximumDataFiles));
   } else {
     layout.DataFiles.push_back(dataFile);
   }

@@ -128,6 +128,13 @@ TEST(MetaImageHeader, SeparateDataFilesAndHeaderSize)
   EXPECT_EQ(layout.DataFiles[0], "slice001.raw");
   EXPECT_EQ(layout.DataFiles[3], "slice004.raw");
 
+  layout = mrnav::parseMetaImageHeader(RawHeader("8 8 4", "MET_UCHAR", "s%3d.raw -1 -7 -2"));
+  ASSERT_EQ(layout.DataFiles.size(), 4u);
+  EXPECT_EQ(layout.DataFiles[0], "s -1.raw");
+  EXPECT_EQ(layout.DataFiles[3], "s -7.raw");
+  layout = mrnav::parseMetaImageHeader(RawHeader("8 8 2", "MET_UCHAR", "s%04d.raw -3 -2"));
+  EXPECT_EQ(layout.DataFiles[0], "s-003.raw");
+
   layout = mrnav::parseMetaImageHeader(RawHeader("8 8 2", "MET_UCHAR", "LIST") + "a.raw\nb.raw\n");
   ASSERT_EQ(layout.DataFiles.size(), 2u);
   EXPECT_EQ(layout.DataFiles[1], "b.raw");
@@ -209,6 +216,13 @@ TEST(MetaImageHeader, RefusesUnknownTypesAndBadSizes)
                  "which is not 1 to 4 files");
   EXPECT_REFUSED(mrnav::parseMetaImageHeader(RawHeader("8 8 4", "MET_UCHAR", "LIST")),
                  "LIST names no files");
+  EXPECT_REFUSED(mrnav::parseMetaImageHeader(
+                   RawHeader("8 8 4", "MET_UCHAR", "s%d.raw -9223372036854775807 1 1")),
+                 "of at most 2147483647");
+  // A header may not make the reader list a billion files.
+  EXPECT_REFUSED(
+    mrnav::parseMetaImageHeader(RawHeader("1 1 1000000000", "MET_UCHAR", "s%d.raw 1 1000000000 1")),
+    "which is not 1 to 65536 files");
 }
 
 TEST(MetaImageHeader, MessagesQuoteOnlyPrintableText)
