@@ -279,6 +279,28 @@ TEST(ImageRefusal, CompressedMetaImageCutShortOrCorrupt)
   ExpectRefused(TempPath("compressed-garbage.mha"), { "corrupt or cut short (zlib:" });
 }
 
+TEST(ImageRefusal, CompressedSeparateDataFileCutShort)
+{
+  const std::string header = TempPath("zraw-good.mhd");
+  vtkNew<vtkMetaImageWriter> writer;
+  writer->SetInputData(MakePhantom());
+  writer->SetFileName(header.c_str());
+  writer->SetRAWFileName(TempPath("zraw-good.zraw").c_str());
+  writer->SetCompression(true);
+  writer->Write();
+  ExpectReads(header, PhantomVoxels);
+  const std::string data = ReadBytes(TempPath("zraw-good.zraw"));
+  ASSERT_GT(data.size(), 100u);
+  WriteBytes(TempPath("zraw-good.zraw"), data.substr(0, data.size() / 2));
+  const Outcome outcome = Read(header);
+  EXPECT_EQ(outcome.Errors, 1);
+  EXPECT_EQ(outcome.Voxels, 0);
+  EXPECT_NE(outcome.LastErrorMessage.find("zraw-good.mhd"), std::string::npos)
+    << outcome.LastErrorMessage;
+  EXPECT_NE(outcome.LastErrorMessage.find("zraw-good.zraw' holds"), std::string::npos)
+    << outcome.LastErrorMessage;
+}
+
 // Patches the little-endian float vox_offset of a NIfTI-1 header.
 std::string WithVoxOffset(std::string bytes, float voxOffset)
 {
