@@ -263,14 +263,11 @@ void CheckMetaImage(const std::string& fileName)
       mrnav::requireInflatedSize(
         inflated, share.DataBytes, streamError, "its header (" + layout.Describe() + ")", part);
     } catch (const std::invalid_argument& error) {
-      if (part == fileName) {
-        RefuseHeader(part, error);
-      }
-      try {
-        RefuseHeader(part, error);
-      } catch (const std::invalid_argument& about) {
-        Refuse("'" + fileName + "': " + about.what());
-      }
+      // The data file, and the header that names it when they differ.
+      const std::string message = error.what();
+      const std::string about =
+        message.rfind("'" + part + "'", 0) == 0 ? message : "'" + part + "': " + message;
+      Refuse(part == fileName ? about : "'" + fileName + "': " + about);
     }
   }
 }
