@@ -1,4 +1,5 @@
 set(classes
+  vtkMRNavCenterlinePath
   vtkMRNavCorridorTube
   vtkMRNavGradientWaveform
   vtkMRNavLumenSurface

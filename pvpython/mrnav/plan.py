@@ -20,9 +20,19 @@ from .scene import render_scene, render_steps
 def add_plan_arguments(sub):
     sub.add_argument("--image", metavar="PATH", help="MR angiogram (with --source and --target)")
     sub.add_argument("--source", metavar="X,Y,Z", help="injection site, patient LPS mm")
-    sub.add_argument("--target", metavar="X,Y,Z", help="target, patient LPS mm")
+    sub.add_argument("--target", metavar="X,Y,Z",
+                     help="target, patient LPS mm; with --centerline, the path ending nearest it")
     sub.add_argument("--centerline", metavar="FILE.vtp",
-                     help="VMTK-style centerline with MaximumInscribedSphereRadius (mm)")
+                     help="centerline (.vtp or legacy .vtk) with MaximumInscribedSphereRadius: "
+                          "one polyline, VMTK's cells per path or SimVascular's segment tree; "
+                          "--target or --path chooses the path")
+    sub.add_argument("--path", type=int, metavar="N",
+                     help="with --centerline: follow path N (0 first, in the file's order)")
+    sub.add_argument("--unit-scale", type=float, default=1.0, metavar="S",
+                     help="with --centerline: its coordinates times S are mm (10 for cm)")
+    sub.add_argument("--ras", action="store_true",
+                     help="--centerline file, --source and --target in RAS (VMTK, 3D Slicer) "
+                          "instead of patient LPS")
     sub.add_argument("--preset", choices=sorted(PRESET_LABELS), default="physical")
     sub.add_argument("--flow", default="constant", metavar="constant|normal|high|FILE.csv")
     sub.add_argument("--flow-rate", type=float, default=1.0, metavar="ML_PER_S")
@@ -131,6 +141,71 @@ def check_output_folder(out):
                          % (out, existing, error.strerror or error))
 
 
+def _patient(point, args):
+    """A point given on the command line in patient LPS (RAS with --ras)."""
+    return [-point[0], -point[1], point[2]] if args.ras else point
+
+
+# Reader proxy and the name of its file property, by extension.
+CENTERLINE_READERS = {".vtp": ("XMLPolyDataReader", "FileName"),
+                      ".vtk": ("LegacyVTKReader", "FileNames")}
+
+
+def open_centerline_file(args):
+    """The path to follow in a centerline file of MRNav's or another tool's
+    (MRNav Centerline Path: VMTK's cells per path, SimVascular's segment
+    trees, centimetres, RAS), in LPS mm. Says which path it follows when the
+    file has several."""
+    simple = load_plugin()
+    path = args.centerline
+    if not os.path.isfile(path):
+        raise MRNavError("centerline '%s' does not exist" % path)
+    kind, file_property = CENTERLINE_READERS.get(os.path.splitext(path)[1].lower(), (None, None))
+    if kind is None:
+        raise MRNavError("centerline '%s': not a .vtp or legacy .vtk file" % path)
+    if not (args.unit_scale > 0 and math.isfinite(args.unit_scale)):
+        raise MRNavError("--unit-scale must be a positive number (got %s)" % args.unit_scale)
+    from paraview import servermanager
+
+    reader = getattr(simple, kind)(**{file_property: [path]})
+    reader.UpdatePipeline()
+    data = servermanager.Fetch(reader)
+    if data is None or data.GetNumberOfPoints() == 0:
+        raise MRNavError("centerline '%s' could not be read, or has no points" % path)
+    if data.GetNumberOfPoints() == 1:
+        raise MRNavError("centerline '%s' has only one point: a path needs at least two" % path)
+    chooser = simple.MRNavCenterlinePath(Input=reader, UnitScale=args.unit_scale,
+                                         InputIsRAS=1 if args.ras else 0)
+    if args.target:
+        chooser.UseTargetPoint = 1
+        chooser.TargetPoint = parse_point(args.target, "--target")
+    elif args.path is not None:
+        chooser.PathIndex = args.path
+    check_centerline(data, path)
+    chooser.UpdatePipeline()
+    chooser.UpdatePropertyInformation()
+    message = chooser.GetProperty("LastErrorMessage").GetData()
+    if message:
+        raise MRNavError("centerline '%s': %s" % (path, message))
+    followed = servermanager.Fetch(chooser)
+    check_centerline(followed, path)
+    field = followed.GetFieldData()
+    count = int(field.GetArray("NumberOfPaths").GetValue(0))
+    if count > 1:
+        chosen = int(field.GetArray("ChosenPath").GetValue(0))
+        ends, lengths = field.GetArray("PathEnds"), field.GetArray("PathLengths")
+        say("mrnav plan: %s holds %d paths (%s); following path %d%s:"
+            % (path, count, field.GetAbstractArray("PathLayout").GetValue(0), chosen,
+               "" if args.target or args.path is not None
+               else " (choose with --target X,Y,Z or --path N)"))
+        for n in range(count):
+            end = _patient(ends.GetTuple3(n), args)
+            say("mrnav plan:   path %d: %.1f mm, ends at %.1f,%.1f,%.1f%s"
+                % (n, lengths.GetValue(n), end[0], end[1], end[2],
+                   " <- followed" if n == chosen else ""))
+    return chooser
+
+
 def open_centerline(args, phantom=None):
     """The path the plan runs on: (centerline output, lumen surface or None,
     image or None). `phantom` (a MRNavVesselPhantom proxy) replaces the
@@ -143,19 +218,12 @@ def open_centerline(args, phantom=None):
     if args.centerline:
         if args.image:
             raise MRNavError("give either --centerline or --image, not both")
-        if not os.path.isfile(args.centerline):
-            raise MRNavError("centerline '%s' does not exist" % args.centerline)
-        from paraview import servermanager
-
-        reader = simple.XMLPolyDataReader(FileName=[args.centerline])
-        reader.UpdatePipeline()
-        check_centerline(servermanager.Fetch(reader), args.centerline)
-        return reader, None, None
+        return open_centerline_file(args), None, None
     if not (args.image and args.source and args.target):
         raise MRNavError("give --centerline FILE.vtp, or --image with --source and --target")
     image = open_image(args.image)
-    centerline = extract_centerline(image, parse_point(args.source, "--source"),
-                                    [parse_point(args.target, "--target")])
+    centerline = extract_centerline(image, _patient(parse_point(args.source, "--source"), args),
+                                    [_patient(parse_point(args.target, "--target"), args)])
     return centerline, simple.OutputPort(centerline, 1), image
 
 
@@ -239,6 +307,8 @@ def run_plan(args, phantom=None):
         timing["pictures"] = 1000.0 * (time.time() - stage)
         timing["total"] = 1000.0 * (time.time() - started)
         extra_inputs = {"image": args.image, "centerline": args.centerline,
+                        "centerline_unit_scale": args.unit_scale, "ras": bool(args.ras),
+                        "centerline_path": args.path,
                         "source_mm": args.source, "target_mm": args.target,
                         "flow_file": None if is_named_flow(args.flow) else args.flow,
                         "corridor_margin_mm": corridor.SafetyMargin}

@@ -203,11 +203,15 @@ def _write_sweep_csv(path, names, members, rows):
             os.remove(partial)
 
 
-def _without(argv, options):
-    """argv without `options` and their values ('--opt V' or '--opt=V')."""
+def _without(argv, options, flags=()):
+    """argv without `options` and their values ('--opt V' or '--opt=V'), and
+    without the value-less `flags`."""
     kept, n = [], 0
     while n < len(argv):
         option = argv[n].split("=", 1)[0]
+        if option in flags:
+            n += 1
+            continue
         if option in options:
             n += 1 if "=" in argv[n] else 2
             continue
@@ -237,7 +241,9 @@ def _run_on_ranks(args, argv):
     os.close(handle)
     try:
         write_polydata(centerline, path_file)
-        inner = _without(argv, ("--np", "--image", "--source", "--target", "--centerline"))
+        # The ranks read the followed path as written here: in LPS mm.
+        inner = _without(argv, ("--np", "--image", "--source", "--target", "--centerline",
+                                "--unit-scale", "--path"), flags=("--ras",))
         script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "__main__.py")
         command = launcher + ["pvbatch", "--symmetric", script, "sweep",
                               "--centerline", path_file] + inner

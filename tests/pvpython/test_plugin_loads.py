@@ -12,7 +12,8 @@ simple = mrnav.load_plugin()
 EXPECTED = {
     "sources": ["MRNavVesselPhantom", "MRNavImageReader", "MRNavDICOMSeriesReader",
                 "MRNavFlowWaveformReader"],
-    "filters": ["MRNavLumenSurface", "MRNavVesselCenterline", "MRNavCorridorTube",
+    "filters": ["MRNavLumenSurface", "MRNavVesselCenterline", "MRNavCenterlinePath",
+                "MRNavCorridorTube",
                 "MRNavTrajectorySimulator", "MRNavGradientWaveform"],
     "writers": ["MRNavImageWriter", "MRNavGradientWaveformWriter", "MRNavReportWriter"],
 }

@@ -1,0 +1,218 @@
+#include "vtkMRNavCenterlinePath.h"
+
+#include "MRNavFailure.h"
+#include "MRNavFieldData.h"
+#include "MRNavPieces.h"
+
+#include "CenterlineNetwork.h"
+#include "CurveGeometry.h"
+#include "PathInterpolant.h"
+
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdList.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+vtkStandardNewMacro(vtkMRNavCenterlinePath);
+
+namespace {
+
+constexpr double kMillimetresPerMetre = 1e3;
+
+vtkSmartPointer<vtkDoubleArray> NamedArray(const char* name, int components)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  return array;
+}
+
+/// An arc length from the inlet, when the file has one (its order is all
+/// that is used, so its unit does not matter).
+vtkDataArray* InletHintArray(vtkPolyData* input)
+{
+  for (const char* name : { "Path", "Abscissas" }) {
+    vtkDataArray* array = input->GetPointData()->GetArray(name);
+    if (array && array->GetNumberOfComponents() == 1) {
+      return array;
+    }
+  }
+  return nullptr;
+}
+
+} // namespace
+
+int vtkMRNavCenterlinePath::RequestData(vtkInformation*,
+                                        vtkInformationVector** inputVector,
+                                        vtkInformationVector* outputVector)
+{
+  if (mrnav::IsLaterPiece(outputVector)) {
+    return 1; // rank 0 holds the whole result (MRNavPieces.h)
+  }
+  this->LastErrorMessage.clear();
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  if (!input || input->GetNumberOfLines() == 0) {
+    return mrnav::ReportFailure(
+      this, this->LastErrorMessage, "the input has no polylines: a centerline is needed");
+  }
+  if (!(this->UnitScale > 0.0) || !std::isfinite(this->UnitScale)) {
+    return mrnav::ReportFailure(
+      this, this->LastErrorMessage, "the unit scale must be a positive number");
+  }
+  vtkDataArray* radius = input->GetPointData()->GetArray(this->RadiusArrayName.c_str());
+  if (!radius) {
+    return mrnav::ReportFailure(this,
+                                this->LastErrorMessage,
+                                "the centerline has no '" + this->RadiusArrayName +
+                                  "' point array (the lumen radius)");
+  }
+
+  // Patient LPS millimetres.
+  const double flip = this->InputIsRAS ? -1.0 : 1.0;
+  // (An Eigen::Vector3d, not an expression that would outlive its operand.)
+  const auto toPatient = [&](const double p[3]) -> Eigen::Vector3d {
+    return Eigen::Vector3d(flip * p[0], flip * p[1], p[2]) * this->UnitScale;
+  };
+  std::vector<Eigen::Vector3d> points(input->GetNumberOfPoints());
+  std::vector<double> radii(points.size()), hint;
+  vtkDataArray* hintArray = InletHintArray(input);
+  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i) {
+    double p[3];
+    input->GetPoint(i, p);
+    points[i] = toPatient(p);
+    radii[i] = radius->GetTuple1(i) * this->UnitScale;
+    if (hintArray) {
+      hint.push_back(hintArray->GetTuple1(i));
+    }
+  }
+  std::vector<std::vector<std::size_t>> cells;
+  vtkNew<vtkIdList> ids;
+  input->GetLines()->InitTraversal();
+  while (input->GetLines()->GetNextCell(ids)) {
+    std::vector<std::size_t> cell;
+    for (vtkIdType n = 0; n < ids->GetNumberOfIds(); ++n) {
+      cell.push_back(static_cast<std::size_t>(ids->GetId(n)));
+    }
+    cells.push_back(cell);
+  }
+
+  mrnav::CenterlinePaths found;
+  std::size_t chosen = 0;
+  try {
+    found = mrnav::findCenterlinePaths(points, cells, hint, radii, this->MergeTolerance);
+    if (found.paths.empty()) {
+      throw std::invalid_argument("the centerline's pieces do not connect to its inlet");
+    }
+    if (this->UseTargetPoint) {
+      chosen =
+        mrnav::pathEndingNearest(points, found, toPatient(this->TargetPoint) / this->UnitScale);
+    } else if (this->PathIndex >= 0) {
+      if (static_cast<std::size_t>(this->PathIndex) >= found.paths.size()) {
+        std::ostringstream text;
+        text << "path " << this->PathIndex << " was asked for; the centerline has "
+             << found.paths.size() << " (0 to " << found.paths.size() - 1 << ")";
+        throw std::invalid_argument(text.str());
+      }
+      chosen = static_cast<std::size_t>(this->PathIndex);
+    }
+  } catch (const std::exception& error) {
+    return mrnav::ReportFailure(this, this->LastErrorMessage, error.what());
+  }
+
+  const std::vector<std::size_t>& path = found.paths[chosen];
+  std::vector<Eigen::Vector3d> path_m;
+  std::vector<double> radius_m;
+  for (std::size_t id : path) {
+    path_m.push_back(points[id] / kMillimetresPerMetre);
+    radius_m.push_back(radii[id] / kMillimetresPerMetre);
+  }
+  vtkNew<vtkPoints> outPoints;
+  outPoints->SetDataTypeToDouble();
+  auto radiusOut = NamedArray(this->RadiusArrayName.c_str(), 1);
+  auto abscissa = NamedArray("Abscissas", 1);
+  auto curvature = NamedArray("Curvature", 1);
+  auto torsion = NamedArray("Torsion", 1);
+  auto tangent = NamedArray("FrenetTangent", 3);
+  auto normal = NamedArray("FrenetNormal", 3);
+  auto binormal = NamedArray("FrenetBinormal", 3);
+  try {
+    const mrnav::PathInterpolant interpolant(path_m, radius_m);
+    std::vector<double> knots;
+    double chord = 0.0;
+    for (std::size_t k = 0; k < path_m.size(); ++k) {
+      chord += k > 0 ? (path_m[k] - path_m[k - 1]).norm() : 0.0;
+      knots.push_back(interpolant.abscissaAtChordParameter(chord));
+    }
+    const std::vector<mrnav::CurveGeometrySample> geometry =
+      mrnav::sampleCurveGeometry(interpolant, knots);
+    for (std::size_t k = 0; k < path_m.size(); ++k) {
+      const Eigen::Vector3d p = path_m[k] * kMillimetresPerMetre;
+      outPoints->InsertNextPoint(p.data());
+      radiusOut->InsertNextValue(radius_m[k] * kMillimetresPerMetre);
+      abscissa->InsertNextValue(knots[k] * kMillimetresPerMetre);
+      curvature->InsertNextValue(geometry[k].curvature_per_m / kMillimetresPerMetre);
+      torsion->InsertNextValue(geometry[k].torsion_per_m / kMillimetresPerMetre);
+      tangent->InsertNextTuple(geometry[k].frame.tangent.data());
+      normal->InsertNextTuple(geometry[k].frame.normal.data());
+      binormal->InsertNextTuple(geometry[k].frame.binormal.data());
+    }
+  } catch (const std::exception& error) {
+    return mrnav::ReportFailure(
+      this, this->LastErrorMessage, "path " + std::to_string(chosen) + ": " + error.what());
+  }
+  vtkNew<vtkCellArray> lines;
+  lines->InsertNextCell(static_cast<vtkIdType>(path.size()));
+  for (vtkIdType n = 0; n < static_cast<vtkIdType>(path.size()); ++n) {
+    lines->InsertCellPoint(n);
+  }
+  output->SetPoints(outPoints);
+  output->SetLines(lines);
+  for (vtkDoubleArray* array : { radiusOut.Get(),
+                                 abscissa.Get(),
+                                 curvature.Get(),
+                                 torsion.Get(),
+                                 tangent.Get(),
+                                 normal.Get(),
+                                 binormal.Get() }) {
+    output->GetPointData()->AddArray(array);
+  }
+  output->GetPointData()->SetActiveScalars(this->RadiusArrayName.c_str());
+
+  vtkFieldData* field = output->GetFieldData();
+  mrnav::AddFieldString(field, "PathLayout", found.layout);
+  mrnav::AddFieldValue(field, "NumberOfPaths", static_cast<double>(found.paths.size()));
+  mrnav::AddFieldValue(field, "ChosenPath", static_cast<double>(chosen));
+  auto ends = NamedArray("PathEnds", 3);
+  auto lengths = NamedArray("PathLengths", 1);
+  for (const auto& p : found.paths) {
+    ends->InsertNextTuple(points[p.back()].data());
+    lengths->InsertNextValue(mrnav::pathLength(points, p));
+  }
+  field->AddArray(ends);
+  field->AddArray(lengths);
+  return 1;
+}
+
+void vtkMRNavCenterlinePath::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "UnitScale: " << this->UnitScale << "\n";
+  os << indent << "InputIsRAS: " << this->InputIsRAS << "\n";
+  os << indent << "PathIndex: " << this->PathIndex << "\n";
+  os << indent << "UseTargetPoint: " << this->UseTargetPoint << "\n";
+}

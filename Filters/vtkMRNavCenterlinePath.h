@@ -1,0 +1,87 @@
+/**
+ * @class vtkMRNavCenterlinePath
+ * @brief One path of a centerline file from another tool, as MRNav plans on it.
+ *
+ * Input: centerline polylines as VMTK, SimVascular, 3D Slicer or MRNav write
+ * them (mrnav::findCenterlinePaths): one polyline; several cells that share
+ * their first point (vmtkcenterlines, one cell per source-target path); or a
+ * tree of short segments (SimVascular), assembled from the common inlet to
+ * each outlet. Point data: the lumen radius (MaximumInscribedSphereRadius);
+ * an arc-length array (SimVascular's Path, VMTK's Abscissas), when present,
+ * tells a tree's inlet (else the widest end is).
+ *
+ * The coordinates (and the radius) times UnitScale are mm (10 for
+ * SimVascular's centimetres); with InputIsRAS the file is in RAS (VMTK, 3D
+ * Slicer) and is turned to patient LPS.
+ *
+ * Output: the chosen path, inlet first, in LPS mm, with the VMTK arrays
+ * MaximumInscribedSphereRadius, Abscissas (computed from the points),
+ * Curvature, Torsion and the Frenet frame. The path is the one whose end is
+ * nearest TargetPoint (mm after UnitScale, in the input's frame) when
+ * UseTargetPoint is on, else number PathIndex (in the order the outlets
+ * appear in the file), else the first. Field data: PathLayout,
+ * NumberOfPaths, ChosenPath, PathEnds (LPS mm) and PathLengths (mm) of every
+ * path, so that a user can see the others.
+ */
+#ifndef vtkMRNavCenterlinePath_h
+#define vtkMRNavCenterlinePath_h
+
+#include "MRNavFiltersModule.h"
+#include "vtkPolyDataAlgorithm.h"
+
+#include <string>
+
+class MRNAVFILTERS_EXPORT vtkMRNavCenterlinePath : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkMRNavCenterlinePath* New();
+  vtkTypeMacro(vtkMRNavCenterlinePath, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Input coordinates times this are mm (10 for cm, 1000 for m).
+  vtkSetMacro(UnitScale, double);
+  vtkGetMacro(UnitScale, double);
+  /// The input is in RAS (x, y negated against patient LPS).
+  vtkSetMacro(InputIsRAS, bool);
+  vtkGetMacro(InputIsRAS, bool);
+  vtkBooleanMacro(InputIsRAS, bool);
+  /// The path to follow by number (-1: the first).
+  vtkSetMacro(PathIndex, int);
+  vtkGetMacro(PathIndex, int);
+  /// Follow the path whose end is nearest TargetPoint instead.
+  vtkSetMacro(UseTargetPoint, bool);
+  vtkGetMacro(UseTargetPoint, bool);
+  vtkBooleanMacro(UseTargetPoint, bool);
+  vtkSetVector3Macro(TargetPoint, double);
+  vtkGetVector3Macro(TargetPoint, double);
+  /// Points closer than this (mm, after UnitScale) are one: segments join.
+  vtkSetMacro(MergeTolerance, double);
+  vtkGetMacro(MergeTolerance, double);
+
+  vtkSetStdStringFromCharMacro(RadiusArrayName);
+  vtkGetCharFromStdStringMacro(RadiusArrayName);
+
+  /// Why the last run failed (empty after success).
+  const char* GetLastErrorMessage() const { return this->LastErrorMessage.c_str(); }
+
+protected:
+  vtkMRNavCenterlinePath() = default;
+  ~vtkMRNavCenterlinePath() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+  vtkMRNavCenterlinePath(const vtkMRNavCenterlinePath&) = delete;
+  void operator=(const vtkMRNavCenterlinePath&) = delete;
+
+  double UnitScale = 1.0;
+  bool InputIsRAS = false;
+  int PathIndex = -1;
+  bool UseTargetPoint = false;
+  double TargetPoint[3] = { 0.0, 0.0, 0.0 };
+  double MergeTolerance = 1e-3;
+  std::string RadiusArrayName = "MaximumInscribedSphereRadius";
+  std::string LastErrorMessage;
+};
+
+#endif

@@ -1,0 +1,205 @@
+"""`mrnav plan --centerline` on centerline files as other tools write them,
+made here from their formats' descriptions, on a Y of known geometry (a
+30 mm trunk of radius 4 mm along z, two 30.4 mm branches of radius 3 mm to
+x = +-5, z = 60):
+
+- VMTK (`vmtkcenterlines`): RAS, one cell per source-target path, the trunk
+  repeated in each, no Abscissas, raw appended binary data;
+- SimVascular: centimetres, a tree of two-point line cells in no particular
+  order with CenterlineId, BranchId, Path and GlobalNodeId arrays;
+- legacy .vtk with one polyline (3D Slicer's export).
+
+For each: the plan follows the requested path (--target or --path), the
+followed path's length is within 2 % of the polyline's, centerline.vtp is in
+LPS mm from the inlet, and the whole file set is written."""
+
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+
+import mrnav
+from mrnav.plugin import child_environment
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIntArray, vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+from vtkmodules.vtkIOLegacy import vtkPolyDataWriter
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
+
+mrnav.load_plugin()
+ROOT = os.environ.get("MRNAV_ROOT", os.path.dirname(os.path.dirname(os.path.dirname(
+    os.path.abspath(__file__)))))
+tmp = os.path.join(os.environ.get("MRNAV_TEST_TMP", "/tmp"), "foreign-centerlines")
+shutil.rmtree(tmp, ignore_errors=True)
+os.makedirs(tmp)
+failures = []
+
+
+def check(condition, message):
+    if not condition:
+        failures.append(message)
+
+
+def lerp(a, b, t):
+    return [a[i] + (b[i] - a[i]) * t for i in range(3)]
+
+
+INLET, JOINT = [0.0, 0.0, 0.0], [0.0, 0.0, 30.0]
+ENDS = {"left": [5.0, 0.0, 60.0], "right": [-5.0, 0.0, 60.0]}  # LPS mm
+
+
+def branch_points(side):
+    """LPS mm points and lumen radii of the trunk and one branch."""
+    points = [lerp(INLET, JOINT, k / 30.0) for k in range(30)]
+    points += [lerp(JOINT, ENDS[side], k / 30.0) for k in range(31)]
+    radii = [4.0] * 30 + [4.0 - k / 30.0 for k in range(31)]
+    return points, radii
+
+
+def length(points):
+    return sum(math.dist(points[k], points[k - 1]) for k in range(1, len(points)))
+
+
+EXPECTED = length(branch_points("left")[0])
+
+
+def polydata(points, cells, arrays):
+    data = vtkPolyData()
+    vtk_points = vtkPoints()
+    for p in points:
+        vtk_points.InsertNextPoint(p)
+    data.SetPoints(vtk_points)
+    lines = vtkCellArray()
+    for cell in cells:
+        lines.InsertNextCell(len(cell))
+        for n in cell:
+            lines.InsertCellPoint(n)
+    data.SetLines(lines)
+    for name, (kind, values) in arrays.items():
+        array = kind()
+        array.SetName(name)
+        for v in values:
+            array.InsertNextValue(v)
+        data.GetPointData().AddArray(array)
+    return data
+
+
+def write_xml(data, name, raw=False):
+    writer = vtkXMLPolyDataWriter()
+    writer.SetFileName(os.path.join(tmp, name))
+    writer.SetInputData(data)
+    if raw:
+        writer.SetDataModeToAppended()
+        writer.EncodeAppendedDataOff()
+    writer.Write()
+    return os.path.join(tmp, name)
+
+
+# VMTK: RAS (x and y negated), one cell per path, the trunk repeated.
+points, radii, cells = [], [], []
+for side in ("left", "right"):
+    p, r = branch_points(side)
+    cells.append(list(range(len(points), len(points) + len(p))))
+    points += [[-q[0], -q[1], q[2]] for q in p]
+    radii += r
+vmtk = write_xml(polydata(points, cells, {"MaximumInscribedSphereRadius": (vtkDoubleArray, radii)}),
+                 "vmtk-centerlines.vtp", raw=True)
+
+# SimVascular: cm, two-point segments, shuffled, some reversed.
+points, cells, arrays = [], [], {name: [] for name in ("radius", "path", "cid", "bid", "gid")}
+for centerline_id, side in enumerate(("left", "right")):
+    p, r = branch_points(side)
+    s = 0.0
+    for k in range(len(p) - 1):
+        start = len(points)
+        for q, radius, at in ((p[k], r[k], s), (p[k + 1], r[k + 1], s + math.dist(p[k], p[k + 1]))):
+            points.append([c / 10.0 for c in q])
+            arrays["radius"].append(radius / 10.0)
+            arrays["path"].append(at / 10.0)
+            arrays["cid"].append(centerline_id)
+            arrays["bid"].append(0 if k < 30 else 1 + centerline_id)
+            arrays["gid"].append(k if k < 30 else 100 * (centerline_id + 1) + k)
+        s += math.dist(p[k], p[k + 1])
+        cells.append([start + 1, start] if k % 4 == 1 else [start, start + 1])
+cells = cells[1::2] + cells[0::2]
+simvascular = write_xml(polydata(points, cells, {
+    "MaximumInscribedSphereRadius": (vtkDoubleArray, arrays["radius"]),
+    "Path": (vtkDoubleArray, arrays["path"]), "CenterlineId": (vtkIntArray, arrays["cid"]),
+    "BranchId": (vtkIntArray, arrays["bid"]), "GlobalNodeId": (vtkIntArray, arrays["gid"])}),
+    "sv-centerlines.vtp")
+
+# Legacy .vtk, one polyline, LPS mm.
+p, r = branch_points("right")
+legacy = os.path.join(tmp, "slicer-centerline.vtk")
+writer = vtkPolyDataWriter()
+writer.SetFileName(legacy)
+writer.SetInputData(polydata(p, [list(range(len(p)))],
+                             {"MaximumInscribedSphereRadius": (vtkDoubleArray, r)}))
+writer.Write()
+
+
+def plan(name, *options):
+    out = os.path.join(tmp, name)
+    run = subprocess.run([os.path.join(ROOT, "mrnav"), "plan", "--out", out,
+                          "--preset", "paper"] + list(options), capture_output=True, text=True,
+                         timeout=600, env=child_environment(for_launcher=True))
+    return run, out
+
+
+def followed(name, run, out, end):
+    """The followed path: from the inlet to `end` (LPS), 2 % of the length."""
+    if run.returncode != 0:
+        failures.append("%s: plan failed (%d): %s" % (name, run.returncode, run.stderr[-800:]))
+        return
+    for f in ("report.json", "centerline.vtp", "corridor.vtp", "trajectory.vtp",
+              "timeseries.csv", "waveform.csv", "scene.png", "curvature.png", "flow.png",
+              "gradients.png", "dbdt.png"):
+        check(os.path.isfile(os.path.join(out, f)), "%s: %s not written" % (name, f))
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(os.path.join(out, "centerline.vtp"))
+    reader.Update()
+    data = reader.GetOutput()
+    n = data.GetNumberOfPoints()
+    first, last = data.GetPoint(0), data.GetPoint(n - 1)
+    check(math.dist(first, INLET) < 1e-6, "%s: starts at %s, not at the inlet" % (name, first))
+    check(math.dist(last, end) < 1e-6, "%s: ends at %s, expected %s" % (name, last, end))
+    abscissas = data.GetPointData().GetArray("Abscissas")
+    radius = data.GetPointData().GetArray("MaximumInscribedSphereRadius")
+    check(abscissas is not None and abs(abscissas.GetValue(n - 1) / EXPECTED - 1) < 0.02,
+          "%s: path length %s mm, the polyline's %.2f mm"
+          % (name, abscissas and abscissas.GetValue(n - 1), EXPECTED))
+    check(radius is not None and abs(radius.GetValue(0) - 4.0) < 1e-9,
+          "%s: inlet radius %s mm, expected 4 mm" % (name, radius and radius.GetValue(0)))
+    with open(os.path.join(out, "report.json")) as f:
+        report = json.load(f)
+    check(abs(report["path"]["length_mm"] / EXPECTED - 1) < 0.02,
+          "%s: the report's path length %.2f mm" % (name, report["path"]["length_mm"]))
+    print("%s: %d points, %.2f mm (polyline %.2f mm), %s" % (
+        name, n, abscissas.GetValue(n - 1), EXPECTED,
+        [line for line in run.stdout.splitlines() if "path" in line][:3]), file=sys.__stdout__)
+
+
+right_ras = "%g,%g,%g" % (-ENDS["right"][0], -ENDS["right"][1], ENDS["right"][2])
+run, out = plan("vmtk", "--centerline", vmtk, "--ras", "--target", right_ras)
+followed("VMTK, RAS, --target", run, out, ENDS["right"])
+check("holds 2 paths (paths sharing their start)" in run.stdout,
+      "the plan does not say that the VMTK file holds two paths: %s" % run.stdout)
+
+run, out = plan("simvascular", "--centerline", simvascular, "--unit-scale", "10", "--path", "1")
+followed("SimVascular, cm, --path 1", run, out, ENDS["right"])
+run, out = plan("simvascular-0", "--centerline", simvascular, "--unit-scale", "10")
+followed("SimVascular, cm, first path", run, out, ENDS["left"])
+check("tree of segments" in run.stdout and "choose with --target" in run.stdout,
+      "without --path the plan does not name the other paths: %s" % run.stdout)
+
+run, out = plan("legacy", "--centerline", legacy)
+followed("legacy .vtk", run, out, ENDS["right"])
+
+run, out = plan("bad-path", "--centerline", simvascular, "--unit-scale", "10", "--path", "5")
+check(run.returncode == 2 and "path 5 was asked for; the centerline has 2" in run.stderr
+      and not os.path.exists(out), "--path 5 of 2: %d %s" % (run.returncode, run.stderr[-300:]))
+
+for failure in failures:
+    print("FAIL:", failure, file=sys.__stderr__)
+sys.exit(1 if failures else 0)
