@@ -6,7 +6,7 @@ import os
 import time
 
 from .files import read_whole, write_polydata
-from .plugin import MRNavError, load_plugin, quiet_vtk_errors, say
+from .plugin import MRNavError, StageProgress, load_plugin, progress, quiet_vtk_errors, say
 
 IMAGE_SUFFIXES = (".mha", ".mhd", ".nii", ".nii.gz", ".vti", ".vtk", ".dcm")
 SURFACE_SUFFIXES = (".vtp", ".stl", ".vtk")
@@ -68,7 +68,8 @@ def extract_centerline(source_proxy, source, targets, spacing=0.5, ras=False, un
         options["VoxelSize"] = voxel_size
     centerline = simple.MRNavVesselCenterline(**options)
     quiet_vtk_errors()
-    centerline.UpdatePipeline()
+    with StageProgress(centerline, "mrnav centerline"):
+        centerline.UpdatePipeline()
     centerline.UpdatePropertyInformation()
     message = centerline.GetProperty("LastErrorMessage").GetData()
     if message or centerline.GetDataInformation().GetNumberOfPoints() == 0:
@@ -94,7 +95,7 @@ def run_centerline(args):
         if args.unit_scale <= 0:
             raise MRNavError("--unit-scale must be positive (got %g)" % args.unit_scale)
         data = open_surface(args.surface)
-    say("mrnav centerline: extracting %d path(s) ..." % len(targets))
+    progress("mrnav centerline: extracting %d path(s) ..." % len(targets))
     centerline = extract_centerline(data, source, targets, spacing=args.spacing, ras=args.ras,
                                     unit_scale=args.unit_scale)
     out_dir = os.path.dirname(os.path.abspath(args.out))

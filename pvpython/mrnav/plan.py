@@ -13,7 +13,7 @@ from .charts import save_line_chart
 from .files import write_polydata, write_report, write_waveform
 from .pipeline import (DRAG_LABELS, PRESET_LABELS, PlanPipeline, check_centerline,
                        is_named_flow)
-from .plugin import MRNavError, load_plugin, quiet_vtk_errors, say
+from .plugin import MRNavError, load_plugin, progress, quiet_vtk_errors, say
 from .scene import render_scene, render_steps
 
 
@@ -240,7 +240,7 @@ def run_plan(args, phantom=None):
     quiet_vtk_errors()
 
     stage = time.time()
-    say("mrnav plan: simulating the navigation ...")
+    progress("mrnav plan: simulating the navigation ...")
     plan = PlanPipeline(centerline).configure(args).simulate(args)
     timing["simulation"] = 1000.0 * (time.time() - stage)
     stage = time.time()
@@ -287,22 +287,26 @@ def run_plan(args, phantom=None):
         write_waveform(waveform, os.path.join(scratch, "waveform.csv"), override=True)
         refusal = write_waveform(waveform, os.path.join(scratch, "gradients.seq"),
                                  override=args.override_safety)
-        say("mrnav plan: drawing the pictures ...")
         stage = time.time()
-        pictures = [
-            ("curvature.png", "abscissa_mm", ["curvature_per_mm"], "Curvature along the path",
-             "path distance (mm)", "curvature (1/mm)"),
-            ("flow.png", "time_s", ["flow_ml_per_s"], "Blood flow", "time (s)", "flow (ml/s)"),
-            ("gradients.png", "time_s", ["gx_mT_per_m", "gy_mT_per_m", "gz_mT_per_m"],
+        charts = [
+            (simulator, 1, "curvature.png", "abscissa_mm", ["curvature_per_mm"],
+             "Curvature along the path", "path distance (mm)", "curvature (1/mm)"),
+            (simulator, 1, "flow.png", "time_s", ["flow_ml_per_s"], "Blood flow", "time (s)",
+             "flow (ml/s)"),
+            (simulator, 1, "gradients.png", "time_s", ["gx_mT_per_m", "gy_mT_per_m", "gz_mT_per_m"],
              "Gradient commands", "time (s)", "gradient (mT/m)"),
+            (waveform, 0, "dbdt.png", "time_s", ["dbdt_x_T_per_s", "dbdt_y_T_per_s",
+                                                 "dbdt_z_T_per_s"],
+             "dB/dt at 0.5 m per axis", "time (s)", "dB/dt (T/s)"),
         ]
-        for name, x, ys, title, xt, yt in pictures:
-            save_line_chart(simulator, os.path.join(scratch, name), x, ys, title, xt, yt, port=1)
-        save_line_chart(waveform, os.path.join(scratch, "dbdt.png"), "time_s",
-                        ["dbdt_x_T_per_s", "dbdt_y_T_per_s", "dbdt_z_T_per_s"],
-                        "dB/dt at 0.5 m per axis", "time (s)", "dB/dt (T/s)")
+        count = len(charts) + 2
+        for n, (source, port, name, x, ys, title, xt, yt) in enumerate(charts, 1):
+            progress("mrnav plan: drawing picture %d of %d (%s)" % (n, count, name))
+            save_line_chart(source, os.path.join(scratch, name), x, ys, title, xt, yt, port=port)
+        progress("mrnav plan: drawing picture %d of %d (scene.png)" % (count - 1, count))
         render_scene(lumen, simulator, os.path.join(scratch, "scene.png"), outline=image,
                      corridor=corridor)
+        progress("mrnav plan: drawing picture %d of %d (steps.png)" % (count, count))
         render_steps(lumen, simulator, os.path.join(scratch, "steps.png"), corridor=corridor)
         timing["pictures"] = 1000.0 * (time.time() - stage)
         timing["total"] = 1000.0 * (time.time() - started)

@@ -47,6 +47,43 @@ def quiet_vtk_errors():
     vtkLogger.SetStderrVerbosity(vtkLogger.VERBOSITY_OFF)
 
 
+def progress(text):
+    """A progress line on the real standard error, so that standard output
+    keeps the results (the verdict, the files written) for scripts."""
+    import sys
+
+    print(text, file=sys.__stderr__, flush=True)
+
+
+class StageProgress:
+    """Relays a filter's progress (vtkAlgorithm::UpdateProgress and its
+    progress text) to standard error as '<prefix>: <stage> NN %', a line when
+    the stage changes or at most once a second, for work that takes longer
+    than a glance. Use as a context manager around the update."""
+
+    def __init__(self, proxy, prefix, every_s=1.0):
+        self._algorithm = proxy.GetClientSideObject()
+        self._prefix, self._every = prefix, every_s
+        self._stage, self._last, self._tag = None, 0.0, None
+
+    def _report(self, algorithm, _event):
+        import time
+
+        stage = algorithm.GetProgressText() or "working"
+        now = time.time()
+        if stage != self._stage or now - self._last >= self._every:
+            self._stage, self._last = stage, now
+            progress("%s: %s %3.0f %%" % (self._prefix, stage, 100.0 * algorithm.GetProgress()))
+
+    def __enter__(self):
+        self._tag = self._algorithm.AddObserver("ProgressEvent", self._report)
+        return self
+
+    def __exit__(self, *_):
+        self._algorithm.RemoveObserver(self._tag)
+        return False
+
+
 def say(text):
     """A progress line on the real standard output: pvbatch routes Python's
     sys.stdout through VTK's output window, which quiet_vtk_errors silences."""

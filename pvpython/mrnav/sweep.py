@@ -25,7 +25,8 @@ import time
 
 from .pipeline import FlowFiles, PlanPipeline, check_centerline
 from .plan import add_plan_arguments, check_plan_values, open_centerline, plan_parser
-from .plugin import MRNavError, child_environment, load_plugin, quiet_vtk_errors, say
+from .plugin import (MRNavError, child_environment, load_plugin, progress, quiet_vtk_errors,
+                     say)
 
 # Plan options a sweep may vary (NAME is the option without its dashes).
 # Seeds are the members' business; the inputs and the output stay fixed.
@@ -291,7 +292,7 @@ def run_sweep(args, argv):
         if rank == 0 and time.time() - reported > PROGRESS_EVERY_S:
             reported = time.time()
             left = (reported - started) / done * (len(mine) - done)
-            say("mrnav sweep: %d of %d members on this rank, about %.0f s left"
+            progress("mrnav sweep: %d of %d members on this rank, about %.0f s left"
                 % (done, len(mine), left))
     if size > 1:
         rows = _gather_rows(controller, rows)

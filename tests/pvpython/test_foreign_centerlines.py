@@ -200,6 +200,45 @@ run, out = plan("bad-path", "--centerline", simvascular, "--unit-scale", "10", "
 check(run.returncode == 2 and "path 5 was asked for; the centerline has 2" in run.stderr
       and not os.path.exists(out), "--path 5 of 2: %d %s" % (run.returncode, run.stderr[-300:]))
 
+# RAS round trip: `centerline --ras` (seeds and output in RAS) read back by
+# `plan --ras` follows the same path, written in LPS.
+from mrnav.files import write_image  # noqa: E402
+from paraview import servermanager  # noqa: E402
+
+phantom = mrnav.load_plugin().MRNavVesselPhantom(Shape=0)
+phantom.UpdatePipeline()
+truth = servermanager.Fetch(phantom, idx=1)
+image = write_image(phantom, os.path.join(tmp, "straight.nii.gz"))
+ras = [truth.GetPoint(0), truth.GetPoint(truth.GetNumberOfPoints() - 1)]
+ras = ["%.4f,%.4f,%.4f" % (-p[0], -p[1], p[2]) for p in ras]
+ras_file = os.path.join(tmp, "straight-ras.vtp")
+run = subprocess.run([os.path.join(ROOT, "mrnav"), "centerline", "--image", image, "--ras",
+                      "--source", ras[0], "--target", ras[1], "--out", ras_file],
+                     capture_output=True, text=True, timeout=600,
+                     env=child_environment(for_launcher=True))
+check(run.returncode == 0, "centerline --ras failed: %s" % run.stderr[-500:])
+check("mrnav centerline:" in run.stderr, "centerline shows no progress on stderr: %s"
+      % run.stderr[-300:])
+if run.returncode == 0:
+    written = vtkXMLPolyDataReader()
+    written.SetFileName(ras_file)
+    written.Update()
+    run, out = plan("ras", "--centerline", ras_file, "--ras")
+    check(run.returncode == 0, "plan --ras failed: %s" % run.stderr[-500:])
+    check("drawing picture 6 of 6" in run.stderr, "plan shows no progress on stderr")
+    if run.returncode == 0:
+        back = vtkXMLPolyDataReader()
+        back.SetFileName(os.path.join(out, "centerline.vtp"))
+        back.Update()
+        a, b = written.GetOutput(), back.GetOutput()
+        check(a.GetNumberOfPoints() == b.GetNumberOfPoints(), "the round trip changed the points")
+        worst = max(math.dist((-a.GetPoint(n)[0], -a.GetPoint(n)[1], a.GetPoint(n)[2]),
+                              b.GetPoint(n)) for n in range(min(a.GetNumberOfPoints(),
+                                                                b.GetNumberOfPoints())))
+        check(worst < 1e-6, "RAS round trip: the plan's LPS path is %.3g mm off the file's" % worst)
+        print("RAS round trip: %d points, worst %.2g mm" % (b.GetNumberOfPoints(), worst),
+              file=sys.__stdout__)
+
 for failure in failures:
     print("FAIL:", failure, file=sys.__stderr__)
 sys.exit(1 if failures else 0)
