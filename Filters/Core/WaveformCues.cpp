@@ -199,13 +199,14 @@ WaveformAssessment assessCommands(const std::vector<CommandSample>& samples,
     const std::size_t n = std::min<std::size_t>(it - times.begin(), samples.size() - 1);
     return samples[n].abscissa_m;
   };
-  // The verdict's reasons that no stretch of the path shows above: over the
-  // whole path.
+  // The verdict's reasons that no stretch of the path above shows (slew, the
+  // target not reached, amplitude beyond G_max without clamped commands):
+  // cued over the whole path.
+  const bool clamped =
+    std::any_of(samples.begin(), samples.end(), [](const CommandSample& s) { return s.saturated; });
   for (const SafetyReason& reason : result.verdict.reasons) {
     if (reason.kind == "slew" || reason.kind == "navigation" ||
-        (reason.kind == "amplitude" && !result.limits.amplitudeWithinLimit &&
-         std::none_of(
-           samples.begin(), samples.end(), [](const CommandSample& s) { return s.saturated; }))) {
+        (reason.kind == "amplitude" && !clamped)) {
       result.cues.push_back(
         { CueSeverity::Error, reason.kind, 0.0, samples.back().abscissa_m, reason.message });
     }

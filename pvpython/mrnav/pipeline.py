@@ -152,10 +152,11 @@ class PlanPipeline:
                     message += ": with --flow-period S"
                 raise MRNavError("%s: %s" % (what, message))
 
-    def _stopped_at_once(self, summary, rows):
-        if rows < 2:
-            raise MRNavError("the navigation stopped at once: %s"
-                             % summary.GetAbstractArray("Termination").GetValue(1))
+    @staticmethod
+    def _stopped_at_once(summary):
+        """The error of a run with no time series: why it stopped (its summary)."""
+        return MRNavError("the navigation stopped at once: %s"
+                          % summary.GetAbstractArray("Termination").GetValue(1))
 
     def run(self, plan):
         """Runs the plan through the proxies (this process holds the result):
@@ -172,7 +173,7 @@ class PlanPipeline:
         self.simulator.UpdatePipeline()
         self._check(plan)
         if self.simulator.GetDataInformation(1).GetNumberOfRows() < 2:
-            self._stopped_at_once(servermanager.Fetch(self.simulator).GetFieldData(), 0)
+            raise self._stopped_at_once(servermanager.Fetch(self.simulator).GetFieldData())
         # The simulator is time-aware (the animation plays the run);
         # everything below is of the whole run, its last time step.
         self.simulator.UpdatePipeline(time=self.simulator.TimestepValues[-1])
@@ -198,8 +199,8 @@ class PlanPipeline:
         self.waveform.GetClientSideObject().UpdatePiece(0, 1, 0)
         self._check(plan)
         simulated = self.simulator.GetClientSideObject()
-        self._stopped_at_once(simulated.GetOutputDataObject(0).GetFieldData(),
-                              simulated.GetOutputDataObject(1).GetNumberOfRows())
+        if simulated.GetOutputDataObject(1).GetNumberOfRows() < 2:
+            raise self._stopped_at_once(simulated.GetOutputDataObject(0).GetFieldData())
         message = _last_error(self.waveform)
         if message:
             raise MRNavError("gradient waveform: %s" % message)
