@@ -429,14 +429,18 @@
         long_help="Centerline of the vessels between an injection site and one or more targets, with the lumen radius."
         short_help="Vessel centerline between injection site and targets.">
         From an MR angiogram (bright lumen; DICOM series, NIfTI or MetaImage through the MRNav
-        Image Reader, so that the orientation is honoured) or a closed lumen surface: multi-scale
+        Image Reader, so that the orientation is honoured) or a lumen surface, closed or clipped
+        open at its inlet and outlets (VMTK, VaMPy, SimVascular): its open ends are capped after an
+        extension of about a radius, so the radius at an opening is the vessel's, and a seed near
+        an opening starts or ends its path at the opening's centre. Then multi-scale
         Frangi vesselness and an intensity threshold (automatic: Otsu on the vesselness-weighted
         histogram) give the vascular bed; the connected lumen holding the injection site is kept;
         a minimal path runs from the injection site to each target on a cost that is low deep in
         the lumen (Euclidean distance transform), is centred sub-voxel by circle fits to the wall
         and resampled by pchip. Output 0 is one polyline per target in patient LPS mm with
         MaximumInscribedSphereRadius, Abscissas, Curvature, Torsion and the Frenet frame; field
-        data hold the length, tortuosity, radius range, threshold and stage timings. Output 1 is
+        data hold the length, tortuosity, radius range, threshold, the number of open ends found
+        and of seeds moved to one, and the stage timings. Output 1 is
         the lumen surface, output 2 the label image of the lumen used.
       </Documentation>
       <OutputPort name="Centerline" index="0" id="port0" />
@@ -451,7 +455,7 @@
           <DataType value="vtkImageData" />
           <DataType value="vtkPolyData" />
         </DataTypeDomain>
-        <Documentation>An MR angiogram with a bright lumen, or a closed lumen surface.</Documentation>
+        <Documentation>An MR angiogram with a bright lumen, or a lumen surface (closed, or open at its inlet and outlets).</Documentation>
       </InputProperty>
 
       <DoubleVectorProperty name="SourcePoint" command="SetSourcePoint" number_of_elements="3" default_values="0 0 0">
@@ -460,7 +464,7 @@
             <Property function="Input" name="Input" />
           </RequiredProperties>
         </BoundsDomain>
-        <Documentation>Injection site, patient LPS mm (RAS when Use RAS is on). It may lie up to Seed Tolerance outside the lumen.</Documentation>
+        <Documentation>Injection site, patient LPS mm (RAS when Use RAS is on). It may lie up to Seed Tolerance outside the lumen; near an open end of a surface it moves to the opening's centre.</Documentation>
       </DoubleVectorProperty>
       <PropertyGroup label="Injection site" panel_widget="InteractiveHandle">
         <Property function="WorldPosition" name="SourcePoint" />

@@ -1,5 +1,7 @@
 #include "MRNavSurfaceVoxels.h"
 
+#include "vtkCellArray.h"
+#include "vtkCleanPolyData.h"
 #include "vtkFloatArray.h"
 #include "vtkIdList.h"
 #include "vtkImageData.h"
@@ -10,6 +12,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataNormals.h"
+#include "vtkTriangleFilter.h"
 
 #include <algorithm>
 #include <cmath>
@@ -17,9 +20,105 @@
 
 namespace mrnav {
 
+CappedSurface CapOpenEnds(vtkPolyData* surface, double margin)
+{
+  CappedSurface result;
+  result.surface = surface;
+  // Boundary edges need shared points: STL files and many writers repeat a
+  // point for every cell that uses it. Strips and polygons become triangles.
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputData(surface);
+  triangles->PassVertsOff();
+  triangles->PassLinesOff();
+  vtkNew<vtkCleanPolyData> clean;
+  clean->SetInputConnection(triangles->GetOutputPort());
+  clean->PointMergingOn();
+  clean->SetTolerance(0.0);
+  clean->Update();
+  vtkPolyData* cleaned = clean->GetOutput();
+
+  std::vector<Eigen::Vector3d> points(cleaned->GetNumberOfPoints());
+  for (vtkIdType n = 0; n < cleaned->GetNumberOfPoints(); ++n) {
+    cleaned->GetPoint(n, points[n].data());
+  }
+  std::vector<std::vector<std::int64_t>> polygons;
+  vtkCellArray* polys = cleaned->GetPolys();
+  vtkIdType count = 0;
+  const vtkIdType* ids = nullptr;
+  for (polys->InitTraversal(); polys->GetNextCell(count, ids);) {
+    polygons.emplace_back(ids, ids + count);
+  }
+  result.openings = FindBoundaryLoops(points, polygons);
+  if (result.openings.empty()) {
+    return result;
+  }
+
+  vtkNew<vtkPoints> cappedPoints;
+  cappedPoints->SetDataTypeToDouble();
+  cappedPoints->DeepCopy(cleaned->GetPoints());
+  vtkNew<vtkCellArray> cappedPolys;
+  cappedPolys->DeepCopy(polys);
+  for (const BoundaryLoop& opening : result.openings) {
+    const double length = opening.maximumRadius + margin;
+    result.extension.push_back(length);
+    const Eigen::Vector3d shift = length * opening.normal;
+    const std::size_t rim = opening.points.size();
+    const vtkIdType first = cappedPoints->GetNumberOfPoints();
+    for (std::int64_t id : opening.points) {
+      const Eigen::Vector3d moved = points[id] + shift;
+      cappedPoints->InsertNextPoint(moved.data());
+    }
+    const Eigen::Vector3d centre = opening.centroid + shift;
+    const vtkIdType apex = cappedPoints->InsertNextPoint(centre.data());
+    for (std::size_t n = 0; n < rim; ++n) {
+      // The rim's edge a-b runs against its polygon's direction in the new
+      // cells, so the closed surface keeps one orientation: vtkOBBTree's ray
+      // intersections drop a crossing whose sense repeats the previous one,
+      // and a cap facing the wrong way would hide the wall behind it.
+      vtkIdType a = opening.points[n], b = opening.points[(n + 1) % rim];
+      vtkIdType c = first + static_cast<vtkIdType>(n);
+      vtkIdType d = first + static_cast<vtkIdType>((n + 1) % rim);
+      if (opening.followsSurface) {
+        std::swap(a, b);
+        std::swap(c, d);
+      }
+      const vtkIdType side1[3] = { a, b, d }, side2[3] = { a, d, c }, fan[3] = { apex, c, d };
+      cappedPolys->InsertNextCell(3, side1);
+      cappedPolys->InsertNextCell(3, side2);
+      cappedPolys->InsertNextCell(3, fan);
+    }
+  }
+  vtkNew<vtkPolyData> closed;
+  closed->SetPoints(cappedPoints);
+  closed->SetPolys(cappedPolys);
+  // Meshes whose cells disagree in orientation (polygon soups, STL) are
+  // made consistent too, for the same reason.
+  vtkNew<vtkPolyDataNormals> consistent;
+  consistent->SetInputData(closed);
+  consistent->SplittingOff();
+  consistent->ConsistencyOn();
+  consistent->AutoOrientNormalsOff();
+  consistent->ComputePointNormalsOff();
+  consistent->ComputeCellNormalsOff();
+  consistent->Update();
+  result.surface = consistent->GetOutput();
+  return result;
+}
+
+bool InExtension(const BoundaryLoop& opening, double extension, const double point[3])
+{
+  const Eigen::Vector3d offset = Eigen::Vector3d(point[0], point[1], point[2]) - opening.centroid;
+  const double axial = offset.dot(opening.normal);
+  // A little wider than the rim, so the voxels along the extension's wall
+  // count too.
+  return axial > 0.0 && axial <= 1.05 * extension &&
+         (offset - axial * opening.normal).norm() <= 1.25 * opening.maximumRadius;
+}
+
 vtkSmartPointer<vtkImageData> VoxeliseClosedSurface(vtkPolyData* surface,
                                                     double voxelSize,
-                                                    std::string& error)
+                                                    std::string& error,
+                                                    const std::function<void(double)>& progress)
 {
   double bounds[6];
   surface->GetBounds(bounds);
@@ -47,6 +146,9 @@ vtkSmartPointer<vtkImageData> VoxeliseClosedSurface(vtkPolyData* surface,
   vtkNew<vtkPoints> hits;
   std::vector<double> crossings;
   for (int j = 0; j < dims[1]; ++j) {
+    if (progress && j % std::max(1, dims[1] / 5) == 0) {
+      progress(0.5 * j / dims[1]);
+    }
     for (int i = 0; i < dims[0]; ++i) {
       const double x = origin[0] + i * voxelSize, y = origin[1] + j * voxelSize;
       const double a[3] = { x, y, origin[2] - voxelSize };
@@ -87,6 +189,9 @@ vtkSmartPointer<vtkImageData> VoxeliseClosedSurface(vtkPolyData* surface,
   values->SetName("SignedDistance");
   values->SetNumberOfValues(static_cast<vtkIdType>(voxels));
   for (int k = 0; k < dims[2]; ++k) {
+    if (progress && k % std::max(1, dims[2] / 5) == 0) {
+      progress(0.5 + 0.5 * k / dims[2]);
+    }
     for (int j = 0; j < dims[1]; ++j) {
       for (int i = 0; i < dims[0]; ++i) {
         const vtkIdType v = i + dims[0] * j + slice * k;

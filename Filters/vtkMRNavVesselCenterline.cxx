@@ -5,6 +5,7 @@
 
 #include "MRNavSurfaceVoxels.h"
 
+#include "BoundaryLoops.h"
 #include "CurveGeometry.h"
 #include "LumenCentering.h"
 #include "LumenComponent.h"
@@ -53,6 +54,9 @@ namespace {
 constexpr double kMetresPerMillimetre = 1e-3;
 // How far to look for the nearest lumen when reporting a seed off the vessel.
 constexpr double kReportSearchRadius_mm = 50.0;
+// An open end is extended by its radius and this many voxels before its cap,
+// so the cap is farther from the opening than the wall is.
+constexpr double kExtensionMarginVoxels = 3.0;
 
 using Clock = std::chrono::steady_clock;
 double MillisecondsSince(Clock::time_point start)
@@ -247,9 +251,12 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
     seeds.push_back({ toLPS * p[0], toLPS * p[1], p[2] });
   }
 
-  // A surface becomes a binary image of its inside.
+  // A surface becomes a binary image of its inside, its open ends capped.
   vtkSmartPointer<vtkImageData> image = vtkImageData::SafeDownCast(input);
   bool binary = false;
+  mrnav::CappedSurface capped;
+  int snappedSeeds = 0;
+  double voxeliseTime = 0.0;
   if (auto* surface = vtkPolyData::SafeDownCast(input)) {
     if (surface->GetNumberOfPolys() == 0) {
       return mrnav::ReportFailure(
@@ -261,18 +268,45 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
       return mrnav::ReportFailure(
         this, this->LastErrorMessage, "the unit scale and the voxel size must be positive");
     }
+    this->SetProgressText("Capping the open ends");
+    this->UpdateProgress(0.01);
     vtkNew<vtkTransform> scale;
     scale->Scale(this->UnitScale, this->UnitScale, this->UnitScale);
     vtkNew<vtkTransformPolyDataFilter> scaled;
     scaled->SetInputData(surface);
     scaled->SetTransform(scale);
     scaled->Update();
+    capped = mrnav::CapOpenEnds(scaled->GetOutput(), kExtensionMarginVoxels * this->VoxelSize);
+    // A seed clicked roughly at an opening (a little outside it, in its
+    // extension, or just inside the vessel) means the opening: the path
+    // starts or ends at its centre.
+    for (std::array<double, 3>& seed : seeds) {
+      int opening = mrnav::NearestOpening(
+        capped.openings, Eigen::Vector3d(seed[0], seed[1], seed[2]), this->SeedTolerance);
+      for (std::size_t n = 0; n < capped.openings.size() && opening < 0; ++n) {
+        if (mrnav::InExtension(capped.openings[n], capped.extension[n], seed.data())) {
+          opening = static_cast<int>(n);
+        }
+      }
+      if (opening >= 0) {
+        const Eigen::Vector3d& centre = capped.openings[opening].centroid;
+        seed = { centre.x(), centre.y(), centre.z() };
+        ++snappedSeeds;
+      }
+    }
+    const Clock::time_point voxelising = Clock::now();
+    this->SetProgressText("Voxelising the surface");
+    this->UpdateProgress(0.02);
     std::string error;
-    image = mrnav::VoxeliseClosedSurface(scaled->GetOutput(), this->VoxelSize, error);
+    image =
+      mrnav::VoxeliseClosedSurface(capped.surface, this->VoxelSize, error, [this](double fraction) {
+        this->UpdateProgress(0.02 + 0.38 * fraction);
+      });
     if (!image) {
       return mrnav::ReportFailure(this, this->LastErrorMessage, error);
     }
     binary = true;
+    voxeliseTime = MillisecondsSince(voxelising);
   }
   if (!image) {
     return mrnav::ReportFailure(
@@ -326,12 +360,13 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
       return mrnav::ReportFailure(this, this->LastErrorMessage, text.str());
     }
   }
-  this->UpdateProgress(0.05);
+  this->UpdateProgress(binary ? 0.4 : 0.05);
 
   // Vascular bed: vesselness, threshold, the component of the source.
   Clock::time_point stage = Clock::now();
   std::vector<float> vesselness;
   if (this->UseVesselness && !binary) {
+    this->SetProgressText("Vesselness");
     vesselness.assign(count, 0.0f);
     // Only voxels brighter than the plain Otsu level can be a bright tube's
     // centre; the rest (most of the volume) need no Hessian.
@@ -374,6 +409,7 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
   const double vesselnessTime = MillisecondsSince(stage);
 
   stage = Clock::now();
+  this->SetProgressText("Lumen and seeds");
   double threshold = this->Threshold;
   if (binary) {
     threshold = 0.0;
@@ -415,8 +451,7 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
     return mrnav::ReportFailure(this, this->LastErrorMessage, text.str());
   }
 
-  const std::vector<unsigned char> component =
-    mrnav::ConnectedComponent(frame.grid, lumen, source.voxel);
+  std::vector<unsigned char> component = mrnav::ConnectedComponent(frame.grid, lumen, source.voxel);
   if (!component[source.voxel]) {
     return mrnav::ReportFailure(
       this,
@@ -455,6 +490,7 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
 
   // Cost low deep inside the lumen, from the distance to the wall.
   stage = Clock::now();
+  this->SetProgressText("Distance to the wall");
   auto componentImage = ImageLike<vtkUnsignedCharArray>(image, component, "Component");
   vtkNew<vtkImageEuclideanDistance> distanceTransform;
   distanceTransform->SetInputData(componentImage);
@@ -482,6 +518,7 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
   this->UpdateProgress(0.6);
 
   stage = Clock::now();
+  this->SetProgressText("Minimal paths");
   const mrnav::MinimalPathResult minimal =
     mrnav::FindMinimalPaths(frame.grid, cost, source.voxel, targetVoxels);
   const double pathTime = MillisecondsSince(stage);
@@ -489,6 +526,7 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
 
   // Centre, smooth and resample each path; map to patient space.
   stage = Clock::now();
+  this->SetProgressText("Centring the paths");
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   vtkNew<vtkCellArray> lines;
@@ -617,18 +655,46 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
     field->AddArray(array);
   };
   addScalar("Threshold", threshold);
+  addScalar("TimeVoxelisationMs", voxeliseTime);
   addScalar("TimeVesselnessMs", vesselnessTime);
   addScalar("TimeThresholdMs", thresholdTime);
   addScalar("TimeDistanceMs", distanceTime);
   addScalar("TimeMinimalPathMs", pathTime);
   addScalar("TimeCenteringMs", centeringTime);
+  vtkNew<vtkIntArray> openEnds;
+  openEnds->SetName("NumberOfOpenEnds");
+  openEnds->InsertNextValue(static_cast<int>(capped.openings.size()));
+  field->AddArray(openEnds);
+  vtkNew<vtkIntArray> seedsAtOpenings;
+  seedsAtOpenings->SetName("SeedsAtOpenEnds");
+  seedsAtOpenings->InsertNextValue(snappedSeeds);
+  field->AddArray(seedsAtOpenings);
   vtkNew<vtkIntArray> coordinates;
   coordinates->SetName("CoordinateSystemIsRAS");
   coordinates->InsertNextValue(this->UseRAS ? 1 : 0);
   field->AddArray(coordinates);
   this->UpdateProgress(0.9);
 
-  // The lumen of the seeds' component, and its wall as a surface.
+  // The lumen of the seeds' component, and its wall as a surface; without
+  // the extensions in front of a surface's openings, which are not vessel.
+  this->SetProgressText("Lumen surface");
+  if (!capped.openings.empty()) {
+    auto componentArray =
+      vtkUnsignedCharArray::SafeDownCast(componentImage->GetPointData()->GetScalars());
+    for (std::int64_t v = 0; v < count; ++v) {
+      if (!component[v]) {
+        continue;
+      }
+      const Eigen::Vector3d p = frame.ToPatient(frame.grid.Position(v));
+      for (std::size_t n = 0; n < capped.openings.size(); ++n) {
+        if (mrnav::InExtension(capped.openings[n], capped.extension[n], p.data())) {
+          component[v] = 0;
+          componentArray->SetValue(v, 0);
+          break;
+        }
+      }
+    }
+  }
   labelOutput->ShallowCopy(componentImage);
   labelOutput->GetPointData()->GetScalars()->SetName("VesselLabel");
   if (this->GenerateSurface) {
@@ -668,6 +734,7 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
     }
   }
   addScalar("TimeTotalMs", MillisecondsSince(started));
+  this->SetProgressText("Done");
   return 1;
 }
 

@@ -1,11 +1,17 @@
 /**
  * @class vtkMRNavVesselCenterline
  * @brief Centerline of the vessels between an injection site and targets,
- * from an MR angiogram or a closed lumen surface.
+ * from an MR angiogram or a lumen surface.
  *
  * Input: a vtkImageData of any scalar type with a bright lumen (its origin,
- * spacing and direction matrix are honoured), or a closed lumen surface
- * (vtkPolyData), which is voxelised first.
+ * spacing and direction matrix are honoured), or a lumen surface
+ * (vtkPolyData), closed or clipped open at its inlet and outlets as VMTK,
+ * VaMPy and SimVascular keep them, which is voxelised first. Open ends (the
+ * surface's boundary loops) are capped after an extension of about a radius
+ * along their normals, so the distance to the wall, and the radius, at an
+ * opening is the vessel's and not the cap's. A seed near an opening (within
+ * Seed Tolerance or the opening's radius of its cap, or in its extension)
+ * is moved to the opening's centre.
  *
  * Steps: multi-scale Frangi vesselness (Hessian eigenvalues with Eigen, in
  * parallel with vtkSMPTools); an intensity threshold, automatic (Otsu on the
@@ -20,8 +26,13 @@
  * point data MaximumInscribedSphereRadius (mm), Abscissas (mm), Curvature
  * (1/mm), Torsion (1/mm), FrenetTangent, FrenetNormal, FrenetBinormal, and
  * field data Length, Tortuosity, MinimumRadius, MaximumRadius (mm),
- * Threshold and the stage timings (ms). Output 1: the lumen surface.
- * Output 2: the label image (1 in the lumen component of the seeds).
+ * Threshold, NumberOfOpenEnds and SeedsAtOpenEnds (surface input: openings
+ * found, seeds moved to one) and the stage timings (ms). Output 1: the lumen
+ * surface. Output 2: the label image (1 in the lumen component of the
+ * seeds); both leave out the extensions in front of the openings.
+ *
+ * Each stage reports its progress and names itself in the progress text
+ * (ParaView's progress bar, the command line's progress lines).
  */
 #ifndef vtkMRNavVesselCenterline_h
 #define vtkMRNavVesselCenterline_h

@@ -15,6 +15,7 @@ struct Edge
 {
   std::int64_t low, high;
   std::int64_t polygon;
+  bool lowToHigh; // the polygon's direction along the edge
 };
 
 } // namespace
@@ -30,7 +31,7 @@ std::vector<BoundaryLoop> FindBoundaryLoops(const std::vector<Eigen::Vector3d>& 
     for (std::size_t n = 0; n < ids.size(); ++n) {
       const std::int64_t a = ids[n], b = ids[(n + 1) % ids.size()];
       if (a != b) {
-        edges.push_back({ std::min(a, b), std::max(a, b), static_cast<std::int64_t>(c) });
+        edges.push_back({ std::min(a, b), std::max(a, b), static_cast<std::int64_t>(c), a < b });
       }
     }
   }
@@ -74,6 +75,7 @@ std::vector<BoundaryLoop> FindBoundaryLoops(const std::vector<Eigen::Vector3d>& 
     std::int64_t current = boundary[first].high;
     std::vector<std::int64_t> ids{ start };
     std::vector<std::size_t> walked{ first };
+    int agreeing = boundary[first].lowToHigh ? 1 : -1; // walking low to high here
     bool closed = false;
     // A walk that reaches a point with several unused boundary edges (two
     // openings touching at a point) takes any of them; the loop still closes.
@@ -95,6 +97,7 @@ std::vector<BoundaryLoop> FindBoundaryLoops(const std::vector<Eigen::Vector3d>& 
       }
       used[next] = true;
       walked.push_back(next);
+      agreeing += (boundary[next].lowToHigh == (boundary[next].low == current)) ? 1 : -1;
       current = boundary[next].low == current ? boundary[next].high : boundary[next].low;
     }
     if (!closed || ids.size() < 3) {
@@ -106,6 +109,7 @@ std::vector<BoundaryLoop> FindBoundaryLoops(const std::vector<Eigen::Vector3d>& 
     }
     inside /= static_cast<double>(walked.size());
     loops.push_back(MeasureLoop(points, std::move(ids), inside));
+    loops.back().followsSurface = agreeing > 0;
   }
   return loops;
 }

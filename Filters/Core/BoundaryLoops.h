@@ -32,6 +32,10 @@ struct BoundaryLoop
   /// Largest distance of a rim point from the loop's plane: a planar cut
   /// gives zero.
   double planeDeviation = 0.0;
+  /// Whether the polygons along the rim run its edges in the loop's walking
+  /// order (most of them, for a consistently oriented surface all or none):
+  /// a cap must run them the other way to keep the surface's orientation.
+  bool followsSurface = false;
 };
 
 /// Boundary loops of a polygon mesh: edges used by exactly one polygon,

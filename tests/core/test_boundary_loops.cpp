@@ -73,6 +73,19 @@ TEST(BoundaryLoops, AnOpenTubeHasTwoRoundLoopsWithOutwardNormals)
     EXPECT_NEAR(loop.minimumRadius, 1.5, 1e-9);
     EXPECT_NEAR(loop.maximumRadius, 1.5, 1e-9);
     EXPECT_NEAR(loop.planeDeviation, 0.0, 1e-9);
+    // The walk's direction against the triangles': each rim edge (p, q) of
+    // a triangle runs the same way as the loop when q follows p in it.
+    std::size_t agreeing = 0;
+    for (std::size_t n = 0; n < loop.points.size(); ++n) {
+      const std::int64_t p = loop.points[n], q = loop.points[(n + 1) % loop.points.size()];
+      for (const auto& triangle : tube.polygons) {
+        for (int k = 0; k < 3; ++k) {
+          agreeing += triangle[k] == p && triangle[(k + 1) % 3] == q;
+        }
+      }
+    }
+    EXPECT_EQ(loop.followsSurface, agreeing == loop.points.size());
+    EXPECT_TRUE(agreeing == 0 || agreeing == loop.points.size());
   }
 }
 
