@@ -168,6 +168,15 @@ void Pchip::assign(std::vector<double> x, std::vector<double> y, std::vector<dou
     const double slope = (y_[k + 1] - y_[k]) / h;
     const double t = (d_[k] + d_[k + 1] - 2.0 * slope) / h;
     coefficients_[k] = { y_[k], d_[k], (slope - d_[k]) / h - t, t / h };
+    // Finite samples and slopes can still overflow here (values near 1e308,
+    // or a huge step over a tiny interval): an interpolant that returns inf
+    // or NaN between finite samples is refused instead.
+    for (double c : coefficients_[k]) {
+      if (!std::isfinite(c)) {
+        throw std::invalid_argument("Pchip: the cubic of interval " + std::to_string(k) +
+                                    " overflows (values too large for their spacing)");
+      }
+    }
   }
 }
 

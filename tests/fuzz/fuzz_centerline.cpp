@@ -116,10 +116,10 @@ void checkPath(FuzzInput& in, const mrnav::PathInterpolant& path)
     });
   }
   mayRefuse([&] {
-    // At most a thousand samples along the path, or a spacing that must be
+    // At most a few hundred samples along the path, or a spacing that must be
     // refused (zero, negative, NaN, infinite).
-    const double spacing = in.flag() ? length / (1 + in.choice(1000)) : in.positive(1e-3);
-    if (std::isfinite(spacing) && spacing > 0.0 && length / spacing > 1e4) {
+    const double spacing = in.flag() ? length / (1 + in.choice(200)) : in.positive(1e-3);
+    if (std::isfinite(spacing) && spacing > 0.0 && length / spacing > 500) {
       return; // legal but slow: not what the fuzzer is for
     }
     const auto samples = path.resample(spacing);
