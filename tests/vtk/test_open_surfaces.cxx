@@ -307,7 +307,15 @@ INSTANTIATE_TEST_SUITE_P(OpenSurfaceCenterline,
                          testing::Combine(testing::Values(Vector(1.0, 0.35, 0.2),
                                                           Vector(0.3, 0.12, 1.0),
                                                           Vector(0.0, 0.0, 1.0)),
-                                          testing::Bool()));
+                                          testing::Bool()),
+                         [](const testing::TestParamInfo<std::tuple<Vector, bool>>& info) {
+                           const Vector& axis = std::get<0>(info.param);
+                           const std::string direction = axis.x() > 0.5   ? "AcrossTheRays"
+                                                         : axis.x() > 0.0 ? "ObliqueToTheRays"
+                                                                          : "AlongTheRays";
+                           return direction +
+                                  (std::get<1>(info.param) ? "CellsFacingIn" : "CellsFacingOut");
+                         });
 
 TEST(OpenSurfaceCenterline, ABranchedOpenSurfaceRunsFromTheInletToEachOutlet)
 {
