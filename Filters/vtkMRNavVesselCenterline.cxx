@@ -256,6 +256,7 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
   bool binary = false;
   mrnav::CappedSurface capped;
   int snappedSeeds = 0;
+  std::vector<bool> atOpening(seeds.size(), false);
   double voxeliseTime = 0.0;
   if (auto* surface = vtkPolyData::SafeDownCast(input)) {
     if (surface->GetNumberOfPolys() == 0) {
@@ -280,7 +281,8 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
     // A seed clicked roughly at an opening (a little outside it, in its
     // extension, or just inside the vessel) means the opening: the path
     // starts or ends at its centre.
-    for (std::array<double, 3>& seed : seeds) {
+    for (std::size_t s = 0; s < seeds.size(); ++s) {
+      std::array<double, 3>& seed = seeds[s];
       int opening = mrnav::NearestOpening(
         capped.openings, Eigen::Vector3d(seed[0], seed[1], seed[2]), this->SeedTolerance);
       for (std::size_t n = 0; n < capped.openings.size() && opening < 0; ++n) {
@@ -292,6 +294,7 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
         const Eigen::Vector3d& centre = capped.openings[opening].centroid;
         seed = { centre.x(), centre.y(), centre.z() };
         ++snappedSeeds;
+        atOpening[s] = true;
       }
     }
     const Clock::time_point voxelising = Clock::now();
@@ -431,13 +434,18 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
     lumen[v] = values[v] >= threshold ? 1 : 0;
   }
 
-  const double tolerance = this->SeedTolerance;
+  // An opening's centre lies on its cap, up to half a voxel from the
+  // nearest voxel centre inside: it is found whatever the tolerance.
+  auto toleranceFor = [&](std::size_t n) {
+    return atOpening[n] ? std::max(this->SeedTolerance, frame.grid.spacing.norm())
+                        : this->SeedTolerance;
+  };
   auto describeSeed = [&](std::size_t n) {
     return (n == 0 ? std::string("the source") : "target " + std::to_string(n)) + " " +
            FormatPoint(seeds[n].data());
   };
   const mrnav::SeedOnLumen source =
-    mrnav::NearestLumenVoxel(frame.grid, lumen, seedsInFrame[0], tolerance);
+    mrnav::NearestLumenVoxel(frame.grid, lumen, seedsInFrame[0], toleranceFor(0));
   if (source.voxel < 0) {
     const mrnav::SeedOnLumen nearest =
       mrnav::NearestLumenVoxel(frame.grid, lumen, seedsInFrame[0], kReportSearchRadius_mm);
@@ -462,13 +470,13 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
   std::vector<std::int64_t> targetVoxels;
   for (std::size_t n = 1; n < seeds.size(); ++n) {
     const mrnav::SeedOnLumen target =
-      mrnav::NearestLumenVoxel(frame.grid, component, seedsInFrame[n], tolerance);
+      mrnav::NearestLumenVoxel(frame.grid, component, seedsInFrame[n], toleranceFor(n));
     if (target.voxel >= 0) {
       targetVoxels.push_back(target.voxel);
       continue;
     }
     const mrnav::SeedOnLumen anyLumen =
-      mrnav::NearestLumenVoxel(frame.grid, lumen, seedsInFrame[n], tolerance);
+      mrnav::NearestLumenVoxel(frame.grid, lumen, seedsInFrame[n], toleranceFor(n));
     std::ostringstream text;
     if (anyLumen.voxel >= 0) {
       text << describeSeed(n) << " is not connected to the source: it lies in a vessel that "

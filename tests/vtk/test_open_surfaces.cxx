@@ -222,10 +222,12 @@ std::vector<Path> RunCenterline(vtkPolyData* surface,
                                 const std::vector<Vector>& targets,
                                 vtkSmartPointer<vtkPolyData>* output = nullptr,
                                 double unitScale = 1.0,
-                                double voxelSize = 0.5)
+                                double voxelSize = 0.5,
+                                double seedTolerance = 3.0)
 {
   vtkNew<vtkMRNavVesselCenterline> filter;
   filter->SetInputData(surface);
+  filter->SetSeedTolerance(seedTolerance);
   filter->SetUnitScale(unitScale);
   filter->SetVoxelSize(voxelSize);
   filter->SetGenerateSurface(false);
@@ -398,6 +400,13 @@ TEST(OpenSurfaceCenterline, SeedsGivenRoughlyAtAnOpeningStartAtItsCentre)
   std::cout << "seeds at the openings: start " << (paths[0].points.front() - start).norm()
             << " mm from the inlet centre, end " << (paths[0].points.back() - end).norm()
             << " mm from the outlet centre\n";
+
+  // With no tolerance for seeds off the lumen, seeds at the openings still
+  // find it.
+  const std::vector<Path> strict = RunCenterline(tube, outside, { inside }, &output, 1.0, 0.5, 0.0);
+  ASSERT_EQ(strict.size(), 1u);
+  EXPECT_LT((strict[0].points.front() - start).norm(), 0.3);
+  EXPECT_LT((strict[0].points.back() - end).norm(), 0.3);
 
   // Far from any opening a seed stays where it is.
   const Vector midway = start + 12.0 * axis;
