@@ -464,9 +464,9 @@
             <Property function="Input" name="Input" />
           </RequiredProperties>
         </BoundsDomain>
-        <Documentation>Injection site, patient LPS mm (RAS when Use RAS is on). It may lie up to Seed Tolerance outside the lumen; near an open end of a surface it moves to the opening's centre.</Documentation>
+        <Documentation>Injection site, patient LPS mm, the frame the point handle is drawn in (whatever Use RAS says of the outputs). It may lie up to Seed Tolerance outside the lumen; near an open end of a surface it moves to the opening's centre.</Documentation>
       </DoubleVectorProperty>
-      <PropertyGroup label="Injection site" panel_widget="InteractiveHandle">
+      <PropertyGroup label="Injection site (patient LPS, mm)" panel_widget="InteractiveHandle">
         <Property function="WorldPosition" name="SourcePoint" />
       </PropertyGroup>
       <DoubleVectorProperty name="TargetPoint" command="SetTargetPoint" number_of_elements="3" default_values="0 0 0">
@@ -475,9 +475,9 @@
             <Property function="Input" name="Input" />
           </RequiredProperties>
         </BoundsDomain>
-        <Documentation>The target, patient LPS mm.</Documentation>
+        <Documentation>The target, patient LPS mm, the frame the point handle is drawn in.</Documentation>
       </DoubleVectorProperty>
-      <PropertyGroup label="Target" panel_widget="InteractiveHandle">
+      <PropertyGroup label="Target (patient LPS, mm)" panel_widget="InteractiveHandle">
         <Property function="WorldPosition" name="TargetPoint" />
       </PropertyGroup>
       <DoubleVectorProperty name="AdditionalTargetPoints" command="AddAdditionalTargetPoint" clean_command="RemoveAllAdditionalTargetPoints" repeat_command="1" number_of_elements_per_command="3" number_of_elements="0" panel_visibility="advanced">
@@ -485,7 +485,7 @@
       </DoubleVectorProperty>
       <IntVectorProperty name="UseRAS" command="SetUseRAS" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool" />
-        <Documentation>Seeds and outputs in RAS (3D Slicer, VMTK) instead of patient LPS (DICOM, ITK).</Documentation>
+        <Documentation>Outputs (centerline, lumen surface) in RAS for 3D Slicer and VMTK instead of patient LPS (DICOM, ITK). The seeds stay in patient LPS, the frame of the view and its point handles.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="SeedTolerance" command="SetSeedTolerance" number_of_elements="1" default_values="3.0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="50" />

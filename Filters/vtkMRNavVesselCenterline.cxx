@@ -241,14 +241,13 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
       "the resample spacing must be positive and the seed tolerance >= 0");
   }
 
-  // Seeds in patient LPS.
-  const double toLPS = this->UseRAS ? -1.0 : 1.0;
+  // Seeds in patient LPS, the frame the view and its point handles show,
+  // whatever frame the outputs are written in (UseRAS).
   std::vector<std::array<double, 3>> seeds;
-  seeds.push_back(
-    { toLPS * this->SourcePoint[0], toLPS * this->SourcePoint[1], this->SourcePoint[2] });
+  seeds.push_back({ this->SourcePoint[0], this->SourcePoint[1], this->SourcePoint[2] });
   for (int t = 0; t < this->GetNumberOfTargetPoints(); ++t) {
     const double* p = &this->TargetPoints[3 * t];
-    seeds.push_back({ toLPS * p[0], toLPS * p[1], p[2] });
+    seeds.push_back({ p[0], p[1], p[2] });
   }
 
   // A surface becomes a binary image of its inside, its open ends capped.

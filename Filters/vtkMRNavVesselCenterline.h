@@ -53,7 +53,7 @@ public:
   vtkTypeMacro(vtkMRNavVesselCenterline, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// Injection site, patient LPS mm (RAS when InputRAS is on).
+  /// Injection site, patient LPS mm (the frame of the view's point handles).
   vtkSetVector3Macro(SourcePoint, double);
   vtkGetVector3Macro(SourcePoint, double);
   /// Targets, patient LPS mm; one path is made for each.
@@ -68,7 +68,8 @@ public:
   void RemoveAllAdditionalTargetPoints();
   int GetNumberOfTargetPoints() const { return static_cast<int>(this->TargetPoints.size() / 3); }
 
-  /// Seeds and outputs in RAS instead of LPS (3D Slicer, VMTK).
+  /// Outputs in RAS instead of LPS, for 3D Slicer and VMTK; the seeds stay
+  /// in patient LPS.
   vtkSetMacro(UseRAS, bool);
   vtkGetMacro(UseRAS, bool);
 

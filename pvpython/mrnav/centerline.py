@@ -86,8 +86,14 @@ def run_centerline(args):
         raise MRNavError("--out must name a .vtp file (got '%s')" % args.out)
     if args.spacing <= 0:
         raise MRNavError("--spacing must be positive (got %g)" % args.spacing)
-    source = parse_point(args.source, "--source")
-    targets = [parse_point(t, "--target") for t in args.target]
+    # The filter's seeds are patient LPS (its point handles' frame); --ras
+    # gives them, and gets the output, in RAS.
+    def seed(text, what):
+        x, y, z = parse_point(text, what)
+        return [-x, -y, z] if args.ras else [x, y, z]
+
+    source = seed(args.source, "--source")
+    targets = [seed(t, "--target") for t in args.target]
     started = time.time()
     if args.image:
         data = open_image(args.image)

@@ -38,7 +38,7 @@ def _parser():
             sub.add_argument("--image", metavar="PATH",
                              help="MR angiogram: .mha/.mhd, .nii/.nii.gz, .vti, or a DICOM folder")
             sub.add_argument("--surface", metavar="FILE",
-                             help="closed lumen surface: .vtp, .stl or .vtk")
+                             help="lumen surface, closed or with open (clipped) ends: .vtp, .stl or .vtk")
             sub.add_argument("--unit-scale", type=float, default=1.0, metavar="S",
                              help="surface coordinates times S are mm (10 for cm; default 1)")
             sub.add_argument("--source", required=True, metavar="X,Y,Z",

@@ -331,10 +331,9 @@ TEST(VesselCenterline, RASOutputIsTheLPSOutputWithXAndYNegated)
   vtkSmartPointer<vtkPolyData> lps = RunCenterline(phantom->GetOutputPort(0), source, { target });
   vtkNew<vtkMRNavVesselCenterline> filter;
   filter->SetUseRAS(true);
-  vtkSmartPointer<vtkPolyData> ras = RunCenterline(phantom->GetOutputPort(0),
-                                                   { -source[0], -source[1], source[2] },
-                                                   { { -target[0], -target[1], target[2] } },
-                                                   filter);
+  // The seeds stay in LPS (the view's frame); only the output is RAS.
+  vtkSmartPointer<vtkPolyData> ras =
+    RunCenterline(phantom->GetOutputPort(0), source, { target }, filter);
   ASSERT_EQ(lps->GetNumberOfPoints(), ras->GetNumberOfPoints());
   for (vtkIdType n = 0; n < lps->GetNumberOfPoints(); n += 5) {
     const Point a = GetPoint(lps, n), b = GetPoint(ras, n);
