@@ -4,7 +4,7 @@ BUILD_DIR ?= build
 JOBS ?= 2
 BUILD_TYPE ?= Release
 
-.PHONY: all deps configure build demo test test-core bench baselines states format clean
+.PHONY: all deps configure build demo test test-main test-core test-asan test-fuzz bench baselines states format clean
 
 all: build
 
@@ -20,8 +20,70 @@ build: configure
 demo: build
 	./mrnav demo --out demo-output
 
-test: build
+# The whole suite: the main ctest, then the sanitizer build of the core and
+# VTK-level tests, then the fuzz targets, one after the other (also under
+# make -j). Each stage stops `make` on a failure or a finding.
+test:
+	$(MAKE) --no-print-directory test-main
+	$(MAKE) --no-print-directory test-asan
+	$(MAKE) --no-print-directory test-fuzz
+	@echo "==== test: main suite, sanitizers and fuzzing passed ===="
+
+test-main: build
+	@echo "==== test: main suite ($(BUILD_DIR)) ===="
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j$(JOBS)
+
+# AddressSanitizer + UBSan on the core (label core) and VTK-level (label vtk)
+# tests, in its own build folder, with leak detection. ParaView and VTK are
+# not instrumented. verify_asan_link_order=0: the vtk tests preload the
+# expat shim (uninstrumented), which then precedes the ASan runtime in the
+# library list.
+ASAN_BUILD_DIR ?= build-asan
+SANITIZER_ENV = \
+  ASAN_OPTIONS=detect_leaks=1:verify_asan_link_order=0:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1 \
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+
+test-asan: deps
+	@echo "==== test: AddressSanitizer + UBSan, core and vtk tests ($(ASAN_BUILD_DIR)) ===="
+	cmake -S . -B $(ASAN_BUILD_DIR) -DMRNAV_SANITIZE=ON -DMRNAV_BUILD_BENCHMARKS=OFF \
+	  -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g"
+	$(SANITIZER_ENV) cmake --build $(ASAN_BUILD_DIR) -j$(JOBS) --target mrnav_sanitized_tests
+	$(SANITIZER_ENV) ctest --test-dir $(ASAN_BUILD_DIR) --output-on-failure -j$(JOBS) -L 'core|vtk'
+
+# libFuzzer targets (tests/fuzz) in their own clang build of the core: each
+# one's corpus is run once (ctest, label fuzz), then each is fuzzed for
+# FUZZ_SECONDS. A crash, a sanitizer report, a broken invariant or a hang
+# (over 10 s on one input) stops make; the input is left in
+# $(FUZZ_BUILD_DIR)/artifacts/.
+FUZZ_BUILD_DIR ?= build-fuzz
+FUZZ_SECONDS ?= 45
+FUZZ_ENV = \
+  ASAN_OPTIONS=abort_on_error=1:strict_string_checks=1 \
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+
+test-fuzz: deps
+	@echo "==== test: fuzz targets ($(FUZZ_BUILD_DIR), $(FUZZ_SECONDS) s each) ===="
+	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD_DIR) -DMRNAV_FUZZ=ON -DMRNAV_BUILD_PLUGIN=OFF \
+	  -DMRNAV_BUILD_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O2 -g"
+	cmake --build $(FUZZ_BUILD_DIR) -j$(JOBS) --target mrnav_fuzz_targets
+	$(FUZZ_ENV) ctest --test-dir $(FUZZ_BUILD_DIR) --output-on-failure -L fuzz
+	@for t in $$(cat $(FUZZ_BUILD_DIR)/fuzz-targets.txt); do \
+	  echo "---- fuzz: $$t for $(FUZZ_SECONDS) s"; \
+	  mkdir -p $(FUZZ_BUILD_DIR)/corpus/$$t $(FUZZ_BUILD_DIR)/artifacts; \
+	  dict=""; if [ -f tests/fuzz/$$t.dict ]; then dict="-dict=tests/fuzz/$$t.dict"; fi; \
+	  $(FUZZ_ENV) $(FUZZ_BUILD_DIR)/bin/$$t $$dict -max_total_time=$(FUZZ_SECONDS) -timeout=10 \
+	    -rss_limit_mb=2048 -max_len=4096 -print_final_stats=1 \
+	    -artifact_prefix=$(FUZZ_BUILD_DIR)/artifacts/$$t- \
+	    $(FUZZ_BUILD_DIR)/corpus/$$t tests/fuzz/corpus/$$t > $(FUZZ_BUILD_DIR)/$$t.log 2>&1; \
+	  status=$$?; \
+	  grep -E '^(Done|stat::number_of_executed_units|stat::peak_rss)' $(FUZZ_BUILD_DIR)/$$t.log; \
+	  if [ "$$status" -ne 0 ]; then \
+	    tail -n 80 $(FUZZ_BUILD_DIR)/$$t.log; \
+	    echo "fuzz: $$t found a problem; its input is in $(FUZZ_BUILD_DIR)/artifacts/"; \
+	    echo "      (fix it, then add the input to tests/fuzz/corpus/$$t)"; \
+	    exit 1; \
+	  fi; \
+	done
 
 # After an intended change of the pictures: rewrite tests/baselines/*.png
 # from this machine's renders (then look at each one before committing).
@@ -45,4 +107,4 @@ format:
 	git ls-files '*.h' '*.cxx' '*.cpp' '*.c' | xargs clang-format -i
 
 clean:
-	rm -rf $(BUILD_DIR) $(BUILD_DIR)-core demo-output
+	rm -rf $(BUILD_DIR) $(BUILD_DIR)-core $(ASAN_BUILD_DIR) $(FUZZ_BUILD_DIR) demo-output
