@@ -66,11 +66,6 @@ if(MRNAV_BUILD_PLUGIN)
     PLUGINS ${mrnav_plugins}
     LIBRARY_SUBDIRECTORY "paraview-plugins"
     AUTOLOAD ${mrnav_plugins})
-  # The flow waveform reader's parsing is the core's (FlowTable.h). Linked
-  # here, on the module's real target, since vtk_module_link outside the
-  # module's folder runs under VTK's older CMP0079.
-  get_target_property(mrnav_readers_target MRNav::Readers ALIASED_TARGET)
-  target_link_libraries(${mrnav_readers_target} PRIVATE MRNav::Core)
 endif()
 
 if(BUILD_TESTING)
