@@ -12,22 +12,19 @@ import gzip
 import os
 import shutil
 import struct
-import subprocess
 import sys
 
 import mrnav
 from mrnav.files import write_image, write_polydata
-from mrnav.plugin import child_environment
 from paraview import servermanager
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from cli_support import SHARED_DATA, Failures, run_mrnav, scratch  # noqa: E402
+
 simple = mrnav.load_plugin()
-ROOT = os.environ.get("MRNAV_ROOT", os.path.dirname(os.path.dirname(os.path.dirname(
-    os.path.abspath(__file__)))))
-tmp = os.path.join(os.environ.get("MRNAV_TEST_TMP", "/tmp"), "bad-input")
-shutil.rmtree(tmp, ignore_errors=True)
-os.makedirs(tmp)
-shared = os.environ.get("MRNAV_SHARED_DATA_DIR", os.path.join(ROOT, "..", "shared", "data"))
-failures, skipped, cases = [], [], 0
+tmp = scratch("bad-input")
+failures = Failures()
+cases = 0
 
 
 def path(name):
@@ -143,8 +140,7 @@ def run_case(why, arguments, out, expect):
     """One bad input: status 2, one 'mrnav:' line naming it, nothing written."""
     global cases
     cases += 1
-    run = subprocess.run([os.path.join(ROOT, "mrnav")] + arguments, capture_output=True,
-                         text=True, timeout=600, env=child_environment(for_launcher=True))
+    run = run_mrnav(*arguments)
     said = [line for line in run.stderr.splitlines() if line.startswith("mrnav: ")
             and not line.startswith(("mrnav plan:", "mrnav centerline:"))]
     problems = []
@@ -160,7 +156,7 @@ def run_case(why, arguments, out, expect):
         if out != path("existing-file"):
             problems.append("it left %s behind" % out)
     if problems:
-        failures.append("%s: %s; stderr: %s" % (why, ", ".join(problems), run.stderr.strip()[-600:]))
+        failures.add("%s: %s; stderr: %s" % (why, ", ".join(problems), run.stderr.strip()[-600:]))
     else:
         print("ok: %s -> %s" % (why, said[0]), file=sys.__stdout__)
 
@@ -207,7 +203,7 @@ matrix = [
                                           "0,0,0"], ["--gravity-direction"])),
 ]
 
-series = os.path.join(shared, "dicom", "aorta-mra")
+series = os.path.join(SHARED_DATA, "dicom", "aorta-mra")
 if os.path.isdir(series):
     names = sorted(os.listdir(series))
     shutil.copytree(series, path("dicom-missing-slice"))
@@ -228,16 +224,9 @@ if os.path.isdir(series):
         ("empty DICOM folder", centerline_case(path("dicom-empty"), ["dicom-empty"], extra=aorta)),
     ]
 else:
-    skipped.append("the DICOM cases (%s is missing)" % series)
+    failures.skipped.append("the DICOM cases (%s is missing)" % series)
 
 for why, (arguments, out, expect) in matrix:
     run_case(why, arguments, out, expect)
 
-for failure in failures:
-    print("FAIL:", failure, file=sys.__stderr__)
-if failures:
-    sys.exit(1)
-print("%d bad inputs refused as they should be" % cases, file=sys.__stdout__)
-if skipped:
-    print("SKIPPED: %s" % "; ".join(skipped), file=sys.__stdout__)
-    sys.exit(77)
+failures.finish("%d bad inputs refused as they should be" % cases)

@@ -16,29 +16,21 @@ LPS mm from the inlet, and the whole file set is written."""
 import json
 import math
 import os
-import shutil
-import subprocess
 import sys
 
 import mrnav
-from mrnav.plugin import child_environment
 from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIntArray, vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 from vtkmodules.vtkIOLegacy import vtkPolyDataWriter
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from cli_support import Failures, run_mrnav, scratch  # noqa: E402
+
 mrnav.load_plugin()
-ROOT = os.environ.get("MRNAV_ROOT", os.path.dirname(os.path.dirname(os.path.dirname(
-    os.path.abspath(__file__)))))
-tmp = os.path.join(os.environ.get("MRNAV_TEST_TMP", "/tmp"), "foreign-centerlines")
-shutil.rmtree(tmp, ignore_errors=True)
-os.makedirs(tmp)
-failures = []
-
-
-def check(condition, message):
-    if not condition:
-        failures.append(message)
+tmp = scratch("foreign-centerlines")
+failures = Failures()
+check = failures.check
 
 
 def lerp(a, b, t):
@@ -141,16 +133,14 @@ writer.Write()
 
 def plan(name, *options):
     out = os.path.join(tmp, name)
-    run = subprocess.run([os.path.join(ROOT, "mrnav"), "plan", "--out", out,
-                          "--preset", "paper"] + list(options), capture_output=True, text=True,
-                         timeout=600, env=child_environment(for_launcher=True))
+    run = run_mrnav("plan", "--out", out, "--preset", "paper", *options)
     return run, out
 
 
 def followed(name, run, out, end):
     """The followed path: from the inlet to `end` (LPS), 2 % of the length."""
     if run.returncode != 0:
-        failures.append("%s: plan failed (%d): %s" % (name, run.returncode, run.stderr[-800:]))
+        failures.add("%s: plan failed (%d): %s" % (name, run.returncode, run.stderr[-800:]))
         return
     for f in ("report.json", "centerline.vtp", "corridor.vtp", "trajectory.vtp",
               "timeseries.csv", "waveform.csv", "scene.png", "curvature.png", "flow.png",
@@ -212,10 +202,8 @@ image = write_image(phantom, os.path.join(tmp, "straight.nii.gz"))
 ras = [truth.GetPoint(0), truth.GetPoint(truth.GetNumberOfPoints() - 1)]
 ras = ["%.4f,%.4f,%.4f" % (-p[0], -p[1], p[2]) for p in ras]
 ras_file = os.path.join(tmp, "straight-ras.vtp")
-run = subprocess.run([os.path.join(ROOT, "mrnav"), "centerline", "--image", image, "--ras",
-                      "--source", ras[0], "--target", ras[1], "--out", ras_file],
-                     capture_output=True, text=True, timeout=600,
-                     env=child_environment(for_launcher=True))
+run = run_mrnav("centerline", "--image", image, "--ras", "--source", ras[0], "--target", ras[1],
+                "--out", ras_file)
 check(run.returncode == 0, "centerline --ras failed: %s" % run.stderr[-500:])
 check("mrnav centerline:" in run.stderr, "centerline shows no progress on stderr: %s"
       % run.stderr[-300:])
@@ -239,6 +227,4 @@ if run.returncode == 0:
         print("RAS round trip: %d points, worst %.2g mm" % (b.GetNumberOfPoints(), worst),
               file=sys.__stdout__)
 
-for failure in failures:
-    print("FAIL:", failure, file=sys.__stderr__)
-sys.exit(1 if failures else 0)
+failures.finish()

@@ -10,32 +10,24 @@ is open at the injection site, which the cut once closed."""
 import json
 import math
 import os
-import shutil
-import subprocess
 import sys
 
 import numpy
 
 import mrnav
-from mrnav.plugin import child_environment
 from vtkmodules.util.numpy_support import numpy_to_vtk
 from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPlane
 from vtkmodules.vtkFiltersCore import vtkFlyingEdges3D
 from vtkmodules.vtkFiltersCore import vtkClipPolyData
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from cli_support import Failures, run_mrnav, scratch  # noqa: E402
+
 mrnav.load_plugin()
-ROOT = os.environ.get("MRNAV_ROOT", os.path.dirname(os.path.dirname(os.path.dirname(
-    os.path.abspath(__file__)))))
-tmp = os.path.join(os.environ.get("MRNAV_TEST_TMP", "/tmp"), "open-surface-plan")
-shutil.rmtree(tmp, ignore_errors=True)
-os.makedirs(tmp)
-failures = []
-
-
-def check(condition, message):
-    if not condition:
-        failures.append(message)
+tmp = scratch("open-surface-plan")
+failures = Failures()
+check = failures.check
 
 
 inlet, joint = numpy.array([0.0, 0.0, 0.0]), numpy.array([0.0, 0.0, 20.0])
@@ -87,18 +79,13 @@ writer.SetInputData(surface)
 writer.Write()
 
 
-def mrnav_command(*arguments):
-    return subprocess.run([os.path.join(ROOT, "mrnav")] + list(arguments), capture_output=True,
-                          text=True, timeout=900, env=child_environment(for_launcher=True))
-
-
 def point(p):
     return "%.3f,%.3f,%.3f" % tuple(p)
 
 
 centerline = os.path.join(tmp, "open-y-centerline.vtp")
 # The source 1 mm outside the inlet's opening: it starts at the opening.
-run = mrnav_command("centerline", "--surface", surface_file, "--source",
+run = run_mrnav("centerline", "--surface", surface_file, "--source",
                     point(inlet - [0.0, 0.0, 1.0]), "--target", point(left), "--target",
                     point(right), "--out", centerline)
 check(run.returncode == 0, "centerline --surface failed: %s" % run.stderr[-600:])
@@ -121,7 +108,7 @@ if run.returncode == 0:
           % (radius.GetValue(first), PARENT, radius.GetValue(last), DAUGHTER), file=sys.__stdout__)
 
     out = os.path.join(tmp, "plan")
-    run = mrnav_command("plan", "--centerline", centerline, "--target", point(left),
+    run = run_mrnav("plan", "--centerline", centerline, "--target", point(left),
                         "--preset", "paper", "--out", out)
     check(run.returncode == 0, "plan on the open Y's centerline failed: %s" % run.stderr[-600:])
     if run.returncode == 0:
@@ -139,6 +126,4 @@ if run.returncode == 0:
             "feasible" if report["feasible"] else "not safe", report["path"]["length_mm"],
             report["outcome"]["termination"]), file=sys.__stdout__)
 
-for failure in failures:
-    print("FAIL:", failure, file=sys.__stderr__)
-sys.exit(1 if failures else 0)
+failures.finish()

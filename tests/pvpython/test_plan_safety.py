@@ -12,29 +12,19 @@ straight phantom's centerline
 
 import json
 import os
-import shutil
-import subprocess
 import sys
 
 import mrnav
 from mrnav.files import write_polydata
-from mrnav.plugin import child_environment
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from cli_support import Failures, run_mrnav, scratch  # noqa: E402
 from pulseq_reader import PulseqFile  # noqa: E402
 
 simple = mrnav.load_plugin()
-ROOT = os.environ.get("MRNAV_ROOT", os.path.dirname(os.path.dirname(os.path.dirname(
-    os.path.abspath(__file__)))))
-tmp = os.path.join(os.environ.get("MRNAV_TEST_TMP", "/tmp"), "plan-safety")
-shutil.rmtree(tmp, ignore_errors=True)
-os.makedirs(tmp)
-failures = []
-
-
-def check(condition, message):
-    if not condition:
-        failures.append(message)
+tmp = scratch("plan-safety")
+failures = Failures()
+check = failures.check
 
 
 phantom = simple.MRNavVesselPhantom(Shape=0)
@@ -43,9 +33,7 @@ out = os.path.join(tmp, "plan")
 
 
 def plan(*options):
-    run = subprocess.run([os.path.join(ROOT, "mrnav"), "plan", "--centerline", centerline,
-                          "--out", out] + list(options), capture_output=True, text=True,
-                         timeout=600, env=child_environment(for_launcher=True))
+    run = run_mrnav("plan", "--centerline", centerline, "--out", out, *options)
     check(run.returncode == 0, "plan %s failed (%d): %s" % (options, run.returncode, run.stderr))
     with open(os.path.join(out, "report.json")) as f:
         return json.load(f), run.stdout + run.stderr
@@ -83,9 +71,5 @@ if os.path.isfile(seq):
           % (definitions.get("MRNavSafetyViolations"), unsafe["unsafe_reasons"]))
 check("written for an unsafe plan" in said, "the override is not announced: %s" % said)
 
-for failure in failures:
-    print("FAIL:", failure, file=sys.__stderr__)
-if failures:
-    sys.exit(1)
-print("plan safety: safe plan written, unsafe refused (%s), override recorded"
-      % "; ".join(unsafe["unsafe_reasons"]), file=sys.__stdout__)
+failures.finish("plan safety: safe plan written, unsafe refused (%s), override recorded"
+                % "; ".join(unsafe["unsafe_reasons"]))
