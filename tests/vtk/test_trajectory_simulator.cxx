@@ -65,9 +65,12 @@ TEST(TrajectorySimulator, PaperPresetReachesTheTargetWithPaperSizedGradients)
   ASSERT_GT(path->GetNumberOfPoints(), 100) << simulator->GetLastErrorMessage();
   EXPECT_EQ(Field(path, "ReachedTarget"), 1.0);
   EXPECT_NEAR(Field(path, "PathLength"), 39.3, 0.5);
-  // The paper reports 0.93-3.84 mT/m per axis.
-  EXPECT_GT(Field(path, "MaxGradientNorm"), 0.5);
-  EXPECT_LT(Field(path, "MaxGradientNorm"), 4.0);
+  // The steady gradient is the paper preset's drag on the slip between the
+  // plug flow and the setpoint: 1 ml/s in a 3 mm lumen is 70.74 mm/s, the
+  // additive setpoint 10 + (0.3 - 2.6)/1 = 7.7 mm/s along the path, so
+  // G = ½ ρ C_d π r² (u − v)² / (M V) = 1.2274 mT/m, along z (within 1 %;
+  // the paper reports 0.93-3.84 mT/m per axis).
+  EXPECT_NEAR(Field(path, "MaxGradientNorm"), 1.2274, 0.0123);
   for (const char* column : { "time_s",
                               "abscissa_mm",
                               "x_mm",
