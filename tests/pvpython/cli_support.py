@@ -29,6 +29,32 @@ def run_mrnav(*arguments, timeout=900):
                           text=True, timeout=timeout, env=child_environment(for_launcher=True))
 
 
+def centerline_polydata(points, cells, arrays):
+    """Polylines as another tool would write them: `cells` lists point ids,
+    `arrays` maps a point-array name to (VTK array class, values)."""
+    from vtkmodules.vtkCommonCore import vtkPoints
+    from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+
+    data = vtkPolyData()
+    vtk_points = vtkPoints()
+    for p in points:
+        vtk_points.InsertNextPoint(p)
+    data.SetPoints(vtk_points)
+    lines = vtkCellArray()
+    for cell in cells:
+        lines.InsertNextCell(len(cell))
+        for n in cell:
+            lines.InsertCellPoint(n)
+    data.SetLines(lines)
+    for name, (kind, values) in arrays.items():
+        array = kind()
+        array.SetName(name)
+        for v in values:
+            array.InsertNextValue(v)
+        data.GetPointData().AddArray(array)
+    return data
+
+
 class Failures:
     def __init__(self):
         self.messages, self.skipped = [], []

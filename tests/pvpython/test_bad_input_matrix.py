@@ -19,7 +19,7 @@ from mrnav.files import write_image, write_polydata
 from paraview import servermanager
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from cli_support import SHARED_DATA, Failures, run_mrnav, scratch  # noqa: E402
+from cli_support import SHARED_DATA, Failures, centerline_polydata, run_mrnav, scratch  # noqa: E402
 
 simple = mrnav.load_plugin()
 tmp = scratch("bad-input")
@@ -79,28 +79,14 @@ os.makedirs(path("no-dicom"))
 write_bytes("no-dicom/notes.txt", b"not an image\n")
 
 # Centerlines as other tools write them, damaged.
-from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints  # noqa: E402
-from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData  # noqa: E402
+from vtkmodules.vtkCommonCore import vtkDoubleArray  # noqa: E402
 from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter  # noqa: E402
 
 
 def polyline(name, points, radius=None):
-    data = vtkPolyData()
-    vtk_points = vtkPoints()
-    for p in points:
-        vtk_points.InsertNextPoint(p)
-    data.SetPoints(vtk_points)
-    lines = vtkCellArray()
-    lines.InsertNextCell(len(points))
-    for n in range(len(points)):
-        lines.InsertCellPoint(n)
-    data.SetLines(lines)
-    if radius is not None:
-        array = vtkDoubleArray()
-        array.SetName("MaximumInscribedSphereRadius")
-        for _ in points:
-            array.InsertNextValue(radius)
-        data.GetPointData().AddArray(array)
+    arrays = {} if radius is None else {
+        "MaximumInscribedSphereRadius": (vtkDoubleArray, [radius] * len(points))}
+    data = centerline_polydata(points, [list(range(len(points)))], arrays)
     writer = vtkXMLPolyDataWriter()
     writer.SetFileName(path(name))
     writer.SetInputData(data)

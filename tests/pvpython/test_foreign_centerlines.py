@@ -19,13 +19,12 @@ import os
 import sys
 
 import mrnav
-from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIntArray, vtkPoints
-from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIntArray
 from vtkmodules.vtkIOLegacy import vtkPolyDataWriter
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from cli_support import Failures, run_mrnav, scratch  # noqa: E402
+from cli_support import Failures, centerline_polydata, run_mrnav, scratch  # noqa: E402
 
 mrnav.load_plugin()
 tmp = scratch("foreign-centerlines")
@@ -56,27 +55,6 @@ def length(points):
 EXPECTED = length(branch_points("left")[0])
 
 
-def polydata(points, cells, arrays):
-    data = vtkPolyData()
-    vtk_points = vtkPoints()
-    for p in points:
-        vtk_points.InsertNextPoint(p)
-    data.SetPoints(vtk_points)
-    lines = vtkCellArray()
-    for cell in cells:
-        lines.InsertNextCell(len(cell))
-        for n in cell:
-            lines.InsertCellPoint(n)
-    data.SetLines(lines)
-    for name, (kind, values) in arrays.items():
-        array = kind()
-        array.SetName(name)
-        for v in values:
-            array.InsertNextValue(v)
-        data.GetPointData().AddArray(array)
-    return data
-
-
 def write_xml(data, name, raw=False):
     writer = vtkXMLPolyDataWriter()
     writer.SetFileName(os.path.join(tmp, name))
@@ -95,7 +73,7 @@ for side in ("left", "right"):
     cells.append(list(range(len(points), len(points) + len(p))))
     points += [[-q[0], -q[1], q[2]] for q in p]
     radii += r
-vmtk = write_xml(polydata(points, cells, {"MaximumInscribedSphereRadius": (vtkDoubleArray, radii)}),
+vmtk = write_xml(centerline_polydata(points, cells, {"MaximumInscribedSphereRadius": (vtkDoubleArray, radii)}),
                  "vmtk-centerlines.vtp", raw=True)
 
 # SimVascular: cm, two-point segments, shuffled, some reversed.
@@ -115,7 +93,7 @@ for centerline_id, side in enumerate(("left", "right")):
         s += math.dist(p[k], p[k + 1])
         cells.append([start + 1, start] if k % 4 == 1 else [start, start + 1])
 cells = cells[1::2] + cells[0::2]
-simvascular = write_xml(polydata(points, cells, {
+simvascular = write_xml(centerline_polydata(points, cells, {
     "MaximumInscribedSphereRadius": (vtkDoubleArray, arrays["radius"]),
     "Path": (vtkDoubleArray, arrays["path"]), "CenterlineId": (vtkIntArray, arrays["cid"]),
     "BranchId": (vtkIntArray, arrays["bid"]), "GlobalNodeId": (vtkIntArray, arrays["gid"])}),
@@ -126,7 +104,7 @@ p, r = branch_points("right")
 legacy = os.path.join(tmp, "slicer-centerline.vtk")
 writer = vtkPolyDataWriter()
 writer.SetFileName(legacy)
-writer.SetInputData(polydata(p, [list(range(len(p)))],
+writer.SetInputData(centerline_polydata(p, [list(range(len(p)))],
                              {"MaximumInscribedSphereRadius": (vtkDoubleArray, r)}))
 writer.Write()
 
