@@ -82,11 +82,14 @@ int vtkMRNavCenterlinePath::RequestData(vtkInformation*,
                                   "' point array (the lumen radius)");
   }
 
-  // Patient LPS millimetres.
+  // Patient LPS (x and y negated from RAS); the file's points also scaled
+  // into mm. (Eigen::Vector3d, not an expression outliving its operand.)
   const double flip = this->InputIsRAS ? -1.0 : 1.0;
-  // (An Eigen::Vector3d, not an expression that would outlive its operand.)
+  const auto toLPS = [&](const double p[3]) -> Eigen::Vector3d {
+    return Eigen::Vector3d(flip * p[0], flip * p[1], p[2]);
+  };
   const auto toPatient = [&](const double p[3]) -> Eigen::Vector3d {
-    return Eigen::Vector3d(flip * p[0], flip * p[1], p[2]) * this->UnitScale;
+    return toLPS(p) * this->UnitScale;
   };
   std::vector<Eigen::Vector3d> points(input->GetNumberOfPoints());
   std::vector<double> radii(points.size()), hint;
@@ -119,8 +122,7 @@ int vtkMRNavCenterlinePath::RequestData(vtkInformation*,
       throw std::invalid_argument("the centerline's pieces do not connect to its inlet");
     }
     if (this->UseTargetPoint) {
-      chosen =
-        mrnav::pathEndingNearest(points, found, toPatient(this->TargetPoint) / this->UnitScale);
+      chosen = mrnav::pathEndingNearest(points, found, toLPS(this->TargetPoint));
     } else if (this->PathIndex >= 0) {
       if (static_cast<std::size_t>(this->PathIndex) >= found.paths.size()) {
         std::ostringstream text;

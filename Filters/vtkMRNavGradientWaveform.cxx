@@ -162,8 +162,8 @@ int vtkMRNavGradientWaveform::RequestData(vtkInformation*,
     reasons->InsertNextValue(reason.message);
   }
   field->AddArray(reasons);
-  if (run) {
-    addScalar("SaturatedCommands", mrnav::completeRunOutcome(*run, samples).saturatedCommands);
+  if (assessment.run) {
+    addScalar("SaturatedCommands", assessment.run->saturatedCommands);
   }
   addVector("MaxAbsGradient", assessment.limits.maxAbsGradient_T_per_m * kMilli);
   addVector("MaxSlewRate", assessment.limits.maxAbsSlewRate_T_per_m_per_s);

@@ -118,10 +118,10 @@ WaveformAssessment assessCommands(const std::vector<CommandSample>& samples,
   result.waveform = rasteriseWaveform(
     pnsSafeCommandWaveform(times, commands, limits, end, commands.front()), raster_s);
   // Judged as a sequence plays it: from rest and back to rest.
-  result.verdict =
-    judgeSafety(withZeroEnds(result.waveform, limits, raster_s),
-                limits,
-                run ? std::optional<RunOutcome>(completeRunOutcome(*run, samples)) : std::nullopt);
+  if (run) {
+    result.run = completeRunOutcome(*run, samples);
+  }
+  result.verdict = judgeSafety(withZeroEnds(result.waveform, limits, raster_s), limits, result.run);
   result.limits = result.verdict.hardware;
   result.hyperbolicPns = result.verdict.hyperbolicPns;
   result.nerveResponsePns = result.verdict.nerveResponsePns;

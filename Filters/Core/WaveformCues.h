@@ -57,6 +57,8 @@ struct WaveformAssessment
   PnsReport hyperbolicPns;
   PnsReport nerveResponsePns;
   std::vector<Cue> cues;
+  /// The run as judged (completeRunOutcome), when one was given.
+  std::optional<RunOutcome> run;
   /// judgeSafety of the waveform as played (withZeroEnds) and of the run;
   /// every reason it gives has an error cue.
   SafetyVerdict verdict;
