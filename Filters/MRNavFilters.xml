@@ -2,16 +2,20 @@
   <ProxyGroup name="filters">
     <SourceProxy name="MRNavGradientWaveform" class="vtkMRNavGradientWaveform" label="MRNav Gradient Waveform">
       <Documentation
-        long_help="The gradient waveform the scanner would play for a simulated run, checked against G_max, the slew limit and nerve stimulation, with cues that say where a limit is reached."
+        long_help="The gradient waveform the scanner would play for a simulated run, in the scanner's axes, checked against G_max, the slew limit, the RMS limit and nerve stimulation, with cues that say where a limit is reached."
         short_help="Scanner waveform, safety limits and cues.">
-        From the time series of MRNav Trajectory Simulator: each gradient command is ramped at
-        the slew limit from what the coils carry and then held, with breakpoints on the gradient
-        raster. Output 0 is the waveform (breakpoints of G(t) per axis in mT/m, with the slew in
-        T/m/s and dB/dt at the evaluation radius in T/s of the segment starting there); its field
-        data say whether the run is feasible and give the peaks and the PNS percentages (IEC
-        60601-2-33 hyperbolic law, and the nerve-response model). Output 1 lists the cues:
+        From the time series of MRNav Trajectory Simulator: the gradient commands (patient LPS)
+        are turned into the scanner's gradient axes for the patient position the time series
+        records (PatientPosition; head first supine when absent), then each is ramped at the
+        slew limit from what the coils carry and held, with breakpoints on the gradient raster.
+        Output 0 is the waveform in the scanner frame (breakpoints of G(t) per scanner axis in
+        mT/m, with the slew in T/m/s and dB/dt at the evaluation radius in T/s of the segment
+        starting there); its field data say whether the run is feasible and give the peaks, the
+        moving-window RMS and the PNS percentages (IEC 60601-2-33 hyperbolic law, and the
+        nerve-response model, whose axis weights are the scanner's). Output 1 lists the cues:
         where the controller asks for more than G_max, where it comes within the control margin,
-        where the sphere leaves the corridor, and the PNS margin.
+        where the RMS over the window exceeds its limit, where the sphere leaves the corridor,
+        and the PNS margin.
       </Documentation>
       <OutputPort name="Waveform" index="0" id="port0" />
       <OutputPort name="Cues" index="1" id="port1" />
@@ -52,11 +56,19 @@
         <DoubleRangeDomain name="range" min="0" max="0.9" />
         <Documentation>Fraction of G_max kept for control; commands above the rest are warned of.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumRmsFraction" command="SetMaximumRmsFraction" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.01" max="1" />
+        <Documentation>Coil heating: the RMS gradient over any window of RmsWindow may be at most this fraction of G_max, per axis (from the gradient coil's datasheet; 1, the default, never binds below G_max). A run shorter than the window is judged over its whole length.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="RmsWindow" command="SetRmsWindow" number_of_elements="1" default_values="10" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.001" max="3600" />
+        <Documentation>Length of the sliding window over which the RMS gradient is limited, s.</Documentation>
+      </DoubleVectorProperty>
       <StringVectorProperty name="LastErrorMessage" command="GetLastErrorMessage" information_only="1" number_of_elements="1">
         <Documentation>Why the last run failed (empty after success), for scripts.</Documentation>
       </StringVectorProperty>
       <PropertyGroup label="Scanner limits">
-        <Property name="MaximumGradient" /><Property name="MaximumSlewRate" /><Property name="PnsMode" /><Property name="ControlMargin" />
+        <Property name="MaximumGradient" /><Property name="MaximumSlewRate" /><Property name="PnsMode" /><Property name="ControlMargin" /><Property name="MaximumRmsFraction" /><Property name="RmsWindow" />
       </PropertyGroup>
       <PropertyGroup label="Evaluation">
         <Property name="EvaluationRadius" /><Property name="RasterTime" />
@@ -184,6 +196,10 @@
         <Documentation>Blood dynamic viscosity, mPa·s.</Documentation>
         
       </DoubleVectorProperty>
+      <IntVectorProperty name="GainDesign" command="SetGainDesign" number_of_elements="1" default_values="-1" panel_visibility="advanced">
+        <EnumerationDomain name="enum"><Entry value="-1" text="preset" /><Entry value="0" text="printed" /><Entry value="1" text="designed for the plant" /></EnumerationDomain>
+        <Documentation>Where the PID gains come from: as the preset (paper: the printed gains; physical: designed for the plant), the Kp, Ki, Kd and Kr given here, or designed from the linearised plant (drag and mass at the operating point) so that a sideways error closes in about a second without overshoot.</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="Kp" command="SetKp" number_of_elements="1" default_values="2" panel_visibility="advanced">
         
         <Documentation>Proportional gain, 1/s (the PID sum is an acceleration times the sphere's mass).</Documentation>
@@ -239,11 +255,34 @@
         <Documentation>Gravity and buoyancy: as the preset, off or on.</Documentation>
         
       </IntVectorProperty>
-      <DoubleVectorProperty name="GravityDirection" command="SetGravityDirection" number_of_elements="3" default_values="0 1 0">
+      <DoubleVectorProperty name="GravityDirection" command="SetGravityDirection" number_of_elements="3" default_values="0 0 0">
         
-        <Documentation>Direction of gravity in patient LPS (+Y posterior: a supine patient).</Documentation>
+        <Documentation>Direction of gravity in patient LPS. (0, 0, 0): from the patient position (scanner +y is down: +Y posterior for a supine patient).</Documentation>
         
       </DoubleVectorProperty>
+      <IntVectorProperty name="PatientPosition" command="SetPatientPosition" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum"><Entry value="0" text="HFS" /><Entry value="1" text="HFP" /><Entry value="2" text="FFS" /><Entry value="3" text="FFP" /><Entry value="4" text="HFDL" /><Entry value="5" text="HFDR" /><Entry value="6" text="FFDL" /><Entry value="7" text="FFDR" /></EnumerationDomain>
+        <Documentation>How the patient lies in the bore (head or feet first; supine, prone or decubitus left/right). It maps patient LPS onto the scanner's gradient axes (HFS: x, y, z = L, P, S) and sets the direction of gravity (scanner +y).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="B0" command="SetB0" number_of_elements="1" default_values="3">
+        <DoubleRangeDomain name="range" min="0.05" max="20" />
+        <Documentation>Main field B0, T. The sphere is saturated only above mu0·Ms/3 (0.82 T for permendur); below, its magnetisation is 3·B0/mu0.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="DutyCycle" command="SetDutyCycle" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0.01" max="1" />
+        <Documentation>Fraction of each period in which the propulsion gradients are on (the rest images the sphere). The mean force is the duty cycle times the command's, so the command is divided by it, within G_max.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="StartOffset" command="SetStartOffset" number_of_elements="3" default_values="0 0 0" panel_visibility="advanced">
+        <Documentation>The sphere starts this far from the path's first point, mm in patient LPS (a test of the controller's correction).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CurvatureWidth" command="SetCurvatureWidth" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100" />
+        <Documentation>Width of the C2 fit of the centerline that curvature is taken from (the setpoint's slow-down in bends, the time series and the report), mm. 0: automatic, comparable to the lumen radius.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="SuggestChanges" command="SetSuggestChanges" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>When the plan is not safe, find the smallest single change that makes it safe (G_max, sphere radius, Tp, flow rate, duty cycle), each by bisection with the simulation itself, and show it in the Plan panel and the report. Each suggestion costs several runs.</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="MaximumGradient" command="SetMaximumGradient" number_of_elements="1" default_values="40">
         <DoubleRangeDomain name="range" min="0.1" max="1000" />
         <Documentation>Scanner's maximum gradient per axis, mT/m.</Documentation>
@@ -307,13 +346,13 @@
         <Property name="SphereRadius" /><Property name="Magnetisation" /><Property name="SphereDensity" />
       </PropertyGroup>
       <PropertyGroup label="Controller">
-        <Property name="Kp" /><Property name="Ki" /><Property name="Kd" /><Property name="Kr" /><Property name="BaseSpeed" /><Property name="CurvatureScale" /><Property name="ClearanceScale" /><Property name="SetpointForm" />
+        <Property name="GainDesign" /><Property name="Kp" /><Property name="Ki" /><Property name="Kd" /><Property name="Kr" /><Property name="BaseSpeed" /><Property name="CurvatureScale" /><Property name="ClearanceScale" /><Property name="CurvatureWidth" /><Property name="SetpointForm" /><Property name="StartOffset" />
       </PropertyGroup>
       <PropertyGroup label="Physics">
-        <Property name="DragLaw" /><Property name="WallEffect" /><Property name="Gravity" /><Property name="GravityDirection" />
+        <Property name="DragLaw" /><Property name="WallEffect" /><Property name="Gravity" /><Property name="GravityDirection" /><Property name="B0" />
       </PropertyGroup>
       <PropertyGroup label="Scanner and tracking">
-        <Property name="MaximumGradient" /><Property name="MaximumSlewRate" /><Property name="SafetyMargin" /><Property name="TrackingNoise" /><Property name="TrackingLatency" /><Property name="Seed" />
+        <Property name="MaximumGradient" /><Property name="MaximumSlewRate" /><Property name="PatientPosition" /><Property name="DutyCycle" /><Property name="SafetyMargin" /><Property name="TrackingNoise" /><Property name="TrackingLatency" /><Property name="Seed" /><Property name="SuggestChanges" />
       </PropertyGroup>
       <Hints>
         <View type="XYChartView" port="1" />

@@ -9,6 +9,7 @@
 #include "ModelParameters.h"
 #include "NavigationSimulator.h"
 #include "PathInterpolant.h"
+#include "PatientFrame.h"
 
 #include "vtkAlgorithmOutput.h"
 #include "vtkCellArray.h"
@@ -217,7 +218,18 @@ std::shared_ptr<const vtkMRNavTrajectorySimulator::Run> vtkMRNavTrajectorySimula
     parameters.timing.samplePeriod_s = this->SamplePeriod;
     parameters.timing.gradientUpdatePeriod_s = this->UpdatePeriod;
     parameters.timing.integrationStep_s = this->IntegrationStep;
-    parameters.gains = { this->Kp, this->Ki, this->Kd, this->Kr };
+    if (this->GainDesign != FROM_PRESET) {
+      parameters.gains.design =
+        this->GainDesign == 1 ? mrnav::GainDesign::Plant : mrnav::GainDesign::Printed;
+    }
+    parameters.gains.kp = this->Kp;
+    parameters.gains.ki = this->Ki;
+    parameters.gains.kd = this->Kd;
+    parameters.gains.positionWeight_per_s = this->Kr;
+    parameters.sphere.b0_T = this->B0;
+    parameters.operation.dutyCycle = this->DutyCycle;
+    parameters.operation.patientPosition =
+      static_cast<mrnav::PatientPosition>(this->PatientPosition);
     parameters.setpoint.baseSpeed_m_per_s = this->BaseSpeed / kMillimetresPerMetre;
     parameters.setpoint.curvatureScale_per_m = this->CurvatureScale * kMillimetresPerMetre;
     parameters.setpoint.clearanceScale_m = this->ClearanceScale / kMillimetresPerMetre;
@@ -286,6 +298,11 @@ std::shared_ptr<const vtkMRNavTrajectorySimulator::Run> vtkMRNavTrajectorySimula
       options.corridorRadius_m = CorridorRadiusAlong(path, points_m, corridor_m);
     }
     options.gravityDirection = Eigen::Vector3d(this->GravityDirection);
+    if (options.gravityDirection.isZero()) {
+      options.gravityDirection =
+        mrnav::gravityDirectionInPatient(parameters.operation.patientPosition);
+    }
+    options.initialOffset_m = Eigen::Vector3d(this->StartOffset) / kMillimetresPerMetre;
     options.tracking.noise_m = this->TrackingNoise / kMillimetresPerMetre;
     options.tracking.latency_s = this->TrackingLatency;
     options.tracking.seed = static_cast<std::uint64_t>(this->Seed);
@@ -300,6 +317,8 @@ std::shared_ptr<const vtkMRNavTrajectorySimulator::Run> vtkMRNavTrajectorySimula
       run->error = text.str();
       return run;
     }
+    // What the run used: the gravity direction and, for a plant design, the gains.
+    parameters = simulator.parameters();
     run->result = simulator.run();
 
     // The path's figures for the report, on a 0.1 mm grid.
@@ -483,6 +502,10 @@ int vtkMRNavTrajectorySimulator::RequestData(vtkInformation*,
     preset->SetName("Preset");
     preset->InsertNextValue(mrnav::presetName(parameters.preset));
     field->AddArray(preset);
+    // The frame of the commands below is patient LPS; MRNav Gradient Waveform
+    // turns them into the scanner's axes with this.
+    mrnav::AddFieldString(
+      field, "PatientPosition", mrnav::patientPositionName(parameters.operation.patientPosition));
 
     mrnav::AddFieldValue(field, "MaxPathCurvature", run->maxPathCurvature_per_mm);
     mrnav::AddFieldValue(field, "MinVesselRadius", run->minVesselRadius_mm);
@@ -505,6 +528,9 @@ int vtkMRNavTrajectorySimulator::RequestData(vtkInformation*,
                               "gx_mT_per_m",
                               "gy_mT_per_m",
                               "gz_mT_per_m",
+                              "gx_scanner_mT_per_m",
+                              "gy_scanner_mT_per_m",
+                              "gz_scanner_mT_per_m",
                               "vessel_radius_mm",
                               "corridor_radius_mm",
                               "reynolds",
@@ -515,8 +541,11 @@ int vtkMRNavTrajectorySimulator::RequestData(vtkInformation*,
       table.push_back(NamedArray(name));
       table.back()->SetNumberOfValues(static_cast<vtkIdType>(result.samples.size()));
     }
+    const Eigen::Matrix3d scannerFromPatient =
+      mrnav::scannerFromPatient(parameters.operation.patientPosition);
     for (std::size_t n = 0; n < result.samples.size(); ++n) {
       const mrnav::NavigationSample& s = result.samples[n];
+      const Eigen::Vector3d scanner = scannerFromPatient * s.gradient_T_per_m * kMilliteslaPerTesla;
       const double row[] = { s.time_s,
                              s.abscissa_m * kMillimetresPerMetre,
                              s.position_m.x() * kMillimetresPerMetre,
@@ -531,6 +560,9 @@ int vtkMRNavTrajectorySimulator::RequestData(vtkInformation*,
                              s.gradient_T_per_m.x() * kMilliteslaPerTesla,
                              s.gradient_T_per_m.y() * kMilliteslaPerTesla,
                              s.gradient_T_per_m.z() * kMilliteslaPerTesla,
+                             scanner.x(),
+                             scanner.y(),
+                             scanner.z(),
                              s.vesselRadius_m * kMillimetresPerMetre,
                              s.corridorRadius_m * kMillimetresPerMetre,
                              s.reynolds,
@@ -588,16 +620,28 @@ void vtkMRNavTrajectorySimulator::AddParameterRecords(
   mrnav::AddFieldString(field, ParameterName("drag"), DragLawName(parameters.drag.law));
   mrnav::AddFieldValue(field, ParameterName("wall_effect"), parameters.drag.wallEffect ? 1 : 0);
   mrnav::AddFieldValue(field, ParameterName("gravity"), parameters.gravity.enabled ? 1 : 0);
-  mrnav::AddFieldVector(field, ParameterName("gravity_direction"), this->GravityDirection);
+  const Eigen::Vector3d gravity = parameters.gravity.acceleration_m_per_s2.normalized();
+  mrnav::AddFieldVector(field, ParameterName("gravity_direction"), gravity.data());
+  mrnav::AddFieldString(field,
+                        ParameterName("patient_position"),
+                        mrnav::patientPositionName(parameters.operation.patientPosition));
+  mrnav::AddFieldValue(field, ParameterName("b0_T"), parameters.sphere.b0_T);
+  mrnav::AddFieldValue(field,
+                       ParameterName("effective_magnetisation_A_per_m"),
+                       parameters.sphere.effectiveMagnetisation_A_per_m());
+  mrnav::AddFieldValue(field, ParameterName("duty_cycle"), parameters.operation.dutyCycle);
+  mrnav::AddFieldVector(field, ParameterName("start_offset_mm"), this->StartOffset);
   mrnav::AddFieldString(field,
                         ParameterName("setpoint_form"),
                         parameters.setpoint.form == mrnav::SetpointForm::PaperAdditive
                           ? "paper additive"
                           : "product capped");
-  mrnav::AddFieldValue(field, ParameterName("kp"), this->Kp);
-  mrnav::AddFieldValue(field, ParameterName("ki"), this->Ki);
-  mrnav::AddFieldValue(field, ParameterName("kd"), this->Kd);
-  mrnav::AddFieldValue(field, ParameterName("kr"), this->Kr);
+  mrnav::AddFieldString(
+    field, ParameterName("gain_design"), mrnav::gainDesignName(parameters.gains.design));
+  mrnav::AddFieldValue(field, ParameterName("kp"), parameters.gains.kp);
+  mrnav::AddFieldValue(field, ParameterName("ki"), parameters.gains.ki);
+  mrnav::AddFieldValue(field, ParameterName("kd"), parameters.gains.kd);
+  mrnav::AddFieldValue(field, ParameterName("kr"), parameters.gains.positionWeight_per_s);
   mrnav::AddFieldValue(field, ParameterName("v0_mm_per_s"), this->BaseSpeed);
   mrnav::AddFieldValue(field, ParameterName("k0_per_mm"), this->CurvatureScale);
   mrnav::AddFieldValue(field, ParameterName("r0_mm"), this->ClearanceScale);

@@ -119,6 +119,11 @@ public:
   vtkSetMacro(IntegrationStep, double);
   vtkGetMacro(IntegrationStep, double);
 
+  /// Where the gains come from: -1 the preset (paper: printed, physical:
+  /// designed for the plant, GainDesign.h), 0 the printed Kp, Ki, Kd, Kr
+  /// below, 1 designed for the plant (Kp, Ki, Kd, Kr are then ignored).
+  vtkSetClampMacro(GainDesign, int, FROM_PRESET, 1);
+  vtkGetMacro(GainDesign, int);
   /// The paper's gains (units of PidController.h: 1/s, 1/s², 1, 1/s).
   vtkSetMacro(Kp, double);
   vtkGetMacro(Kp, double);
@@ -148,9 +153,37 @@ public:
   vtkGetMacro(WallEffect, int);
   vtkSetClampMacro(Gravity, int, FROM_PRESET, 1);
   vtkGetMacro(Gravity, int);
-  /// Direction of gravity in patient LPS (+Y: supine patient).
+  /// Direction of gravity in patient LPS; (0, 0, 0), the default, takes it
+  /// from the patient position (scanner +y, down: +P for a supine patient).
   vtkSetVector3Macro(GravityDirection, double);
   vtkGetVector3Macro(GravityDirection, double);
+  /// How the patient lies: 0 HFS, 1 HFP, 2 FFS, 3 FFP, 4 HFDL, 5 HFDR,
+  /// 6 FFDL, 7 FFDR (mrnav::PatientPosition). Recorded as the field data
+  /// string PatientPosition, with which MRNav Gradient Waveform turns the
+  /// commands (patient LPS here) into the scanner's axes.
+  vtkSetClampMacro(PatientPosition, int, 0, 7);
+  vtkGetMacro(PatientPosition, int);
+  /// B0 (T): the sphere is saturated only above μ0·Ms/3 (0.82 T for the
+  /// default); below, its magnetisation is 3·B0/μ0.
+  vtkSetMacro(B0, double);
+  vtkGetMacro(B0, double);
+  /// Fraction of each period in which the propulsion gradients are on (the
+  /// rest tracks the sphere), in (0, 1]: the command is divided by it.
+  vtkSetMacro(DutyCycle, double);
+  vtkGetMacro(DutyCycle, double);
+  /// The sphere starts this far (mm, LPS) from the path's first point.
+  vtkSetVector3Macro(StartOffset, double);
+  vtkGetVector3Macro(StartOffset, double);
+  /// Width (mm) of the C² fit that curvature is taken from (the setpoint's
+  /// slow-down, the time series, the report); 0: automatic (CurvatureFit.h).
+  vtkSetMacro(CurvatureWidth, double);
+  vtkGetMacro(CurvatureWidth, double);
+  /// When the plan is not safe, search for the smallest single change that
+  /// makes it safe (G_max, sphere radius, Tp, flow rate, duty cycle) by
+  /// re-running the simulation, and record it as Suggestion* field data.
+  vtkSetMacro(SuggestChanges, bool);
+  vtkGetMacro(SuggestChanges, bool);
+  vtkBooleanMacro(SuggestChanges, bool);
 
   /// Scanner: G_max (mT/m) and slew limit (T/m/s).
   vtkSetMacro(MaximumGradient, double);
@@ -221,6 +254,7 @@ private:
   double SamplePeriod = 0.1;
   double UpdatePeriod = 0.1;
   double IntegrationStep = 1e-4;
+  int GainDesign = FROM_PRESET;
   double Kp = 2.0;
   double Ki = 1.0;
   double Kd = 0.01;
@@ -232,7 +266,13 @@ private:
   int DragLaw = FROM_PRESET;
   int WallEffect = FROM_PRESET;
   int Gravity = FROM_PRESET;
-  double GravityDirection[3] = { 0.0, 1.0, 0.0 };
+  double GravityDirection[3] = { 0.0, 0.0, 0.0 };
+  int PatientPosition = 0;
+  double B0 = 3.0;
+  double DutyCycle = 1.0;
+  double StartOffset[3] = { 0.0, 0.0, 0.0 };
+  double CurvatureWidth = 0.0;
+  bool SuggestChanges = false;
   double MaximumGradient = 40.0;
   double MaximumSlewRate = 200.0;
   double SafetyMargin = 0.1;

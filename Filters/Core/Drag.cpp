@@ -109,6 +109,24 @@ double habermanSayreWallFactor(double radiusRatio)
   return (1.0 - 0.75857 * l5) / (1.0 - 2.1050 * l + 2.0865 * l3 - 1.7068 * l5 + 0.72603 * l6);
 }
 
+double habermanSayreLag(double radiusRatio)
+{
+  if (!(radiusRatio >= 0.0 && radiusRatio < 1.0)) {
+    throw std::invalid_argument("radiusRatio (sphere/vessel) must lie in [0, 1), got " +
+                                std::to_string(radiusRatio));
+  }
+  const double l2 = radiusRatio * radiusRatio;
+  const double l5 = l2 * l2 * radiusRatio;
+  return (1.0 - 2.0 / 3.0 * l2 - 0.20217 * l5) / (1.0 - 0.75857 * l5);
+}
+
+double flowLagFactor(const DragModel& model, double vesselRadius_m)
+{
+  if (!model.wallEffect || !(vesselRadius_m < kNoWall))
+    return 1.0;
+  return habermanSayreLag(model.sphereRadius_m / vesselRadius_m);
+}
+
 double wallFactorAtReynolds(double radiusRatio, double reynolds)
 {
   if (!(reynolds >= 0.0)) {

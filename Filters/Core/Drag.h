@@ -64,6 +64,17 @@ double habermanSayreWallFactor(double radiusRatio);
 /// The factor applied at finite Re (see the file comment).
 double wallFactorAtReynolds(double radiusRatio, double reynolds);
 
+/// Haberman–Sayre's lag of a free sphere on the axis of Poiseuille flow: it
+/// moves at V/U_c = (1 − ⅔λ² − 0.20217λ⁵)/(1 − 0.75857λ⁵) of the centre-line
+/// speed (0.993, 0.941, 0.847 at λ = 0.1, 0.3, 0.5), λ in [0, 1). PHYSICS.md's
+/// "≈ 1 − ⅔λ²" is its leading term (0.833 at λ = 0.5).
+double habermanSayreLag(double radiusRatio);
+/// The fraction of the local blood velocity that the drag sees: the
+/// Haberman–Sayre lag at λ = r_s/R when the wall effect is on, else 1. Applied
+/// to the flow term, w = v − lag·u, it makes a force-free sphere move at the
+/// lagged speed (exact on the axis; taken locally off it).
+double flowLagFactor(const DragModel& model, double vesselRadius_m);
+
 /// k such that F = −k·w [N·s/m], wall factor included; finite at w = 0.
 double dragPerUnitSlip_N_s_per_m(const DragModel& model,
                                  double slipSpeed_m_per_s,

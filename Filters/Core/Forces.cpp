@@ -36,7 +36,7 @@ Eigen::Vector3d gravityCancellingGradient_T_per_m(const SphereParameters& sphere
 {
   // Written without V so that the radius visibly drops out.
   return -(sphere.density_kg_per_m3 - blood.density_kg_per_m3) * gravity_m_per_s2 /
-         sphere.magnetisation_A_per_m;
+         sphere.effectiveMagnetisation_A_per_m();
 }
 
 } // namespace mrnav

@@ -2,6 +2,7 @@
 
 #include "ParameterChecks.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -12,9 +13,19 @@ double SphereParameters::volume_m3() const
   return 4.0 / 3.0 * constants::pi * radius_m * radius_m * radius_m;
 }
 
+double SphereParameters::effectiveMagnetisation_A_per_m() const
+{
+  return std::min(magnetisation_A_per_m, 3.0 * b0_T / constants::vacuumPermeability_H_per_m);
+}
+
 double SphereParameters::moment_A_m2() const
 {
-  return magnetisation_A_per_m * volume_m3();
+  return effectiveMagnetisation_A_per_m() * volume_m3();
+}
+
+double ModelParameters::propulsionMoment_A_m2() const
+{
+  return operation.dutyCycle * sphere.moment_A_m2();
 }
 
 double SphereParameters::mass_kg() const
@@ -27,6 +38,7 @@ void ModelParameters::validate() const
   requirePositive(sphere.radius_m, "sphere.radius_m");
   requirePositive(sphere.magnetisation_A_per_m, "sphere.magnetisation_A_per_m");
   requirePositive(sphere.density_kg_per_m3, "sphere.density_kg_per_m3");
+  requirePositive(sphere.b0_T, "sphere.b0_T");
 
   requirePositive(blood.density_kg_per_m3, "blood.density_kg_per_m3");
   requirePositive(blood.viscosity_Pa_s, "blood.viscosity_Pa_s");
@@ -38,6 +50,13 @@ void ModelParameters::validate() const
   requirePositive(scanner.dbdtEvaluationRadius_m, "scanner.dbdtEvaluationRadius_m");
   requirePositive(scanner.pnsRheobase_T_per_s, "scanner.pnsRheobase_T_per_s");
   requirePositive(scanner.pnsChronaxie_s, "scanner.pnsChronaxie_s");
+  requirePositive(scanner.maxRmsFraction, "scanner.maxRmsFraction");
+  requirePositive(scanner.rmsWindow_s, "scanner.rmsWindow_s");
+  requirePositive(operation.dutyCycle, "operation.dutyCycle");
+  if (operation.dutyCycle > 1.0) {
+    throw std::invalid_argument("operation.dutyCycle must be in (0, 1], got " +
+                                std::to_string(operation.dutyCycle));
+  }
 
   requireNonNegative(gains.kp, "gains.kp");
   requireNonNegative(gains.ki, "gains.ki");
@@ -75,6 +94,7 @@ ModelParameters makeModelParameters(Preset preset)
     parameters.drag.wallEffect = false;
     parameters.gravity.enabled = false;
     parameters.setpoint.form = SetpointForm::PaperAdditive;
+    parameters.gains.design = GainDesign::Printed;
   }
   return parameters;
 }
@@ -153,6 +173,20 @@ PnsMode parsePnsMode(const std::string& name)
 std::string pnsModeName(PnsMode mode)
 {
   return mode == PnsMode::Normal ? "normal" : "first-level";
+}
+
+GainDesign parseGainDesign(const std::string& name)
+{
+  if (name == "printed")
+    return GainDesign::Printed;
+  if (name == "plant")
+    return GainDesign::Plant;
+  throwUnknownName("gain design", name, "printed, plant");
+}
+
+std::string gainDesignName(GainDesign design)
+{
+  return design == GainDesign::Printed ? "printed" : "plant";
 }
 
 } // namespace mrnav

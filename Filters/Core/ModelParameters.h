@@ -15,16 +15,23 @@
 
 namespace mrnav {
 
-/// The navigated ferromagnetic sphere (permendur, saturated by B0).
+/// The navigated ferromagnetic sphere (permendur), magnetised by B0.
 struct SphereParameters
 {
   double radius_m = 0.3e-3;                ///< sphere radius r_s [m]; default 0.3 mm
-  double magnetisation_A_per_m = 1.9496e6; ///< saturation magnetisation M [A/m]
+  double magnetisation_A_per_m = 1.9496e6; ///< saturation magnetisation M_s [A/m]
   double density_kg_per_m3 = 8120.0;       ///< ρ_s [kg/m³]; permendur
+  /// The scanner's B0 [T], which magnetises the sphere along z. A soft sphere
+  /// (demagnetising factor 1/3) is saturated only when B0 ≥ μ0·M_s/3 (0.82 T
+  /// for the default); below that its magnetisation is M = 3·B0/μ0.
+  double b0_T = 3.0;
 
   /// V = 4/3 π r_s³ [m³] (1.131e-10 m³ for the default sphere).
   double volume_m3() const;
-  /// Magnetic moment m = M·V [A·m²] (2.205e-4 A·m² for the default sphere).
+  /// The magnetisation B0 gives: min(M_s, 3·B0/μ0) [A/m].
+  double effectiveMagnetisation_A_per_m() const;
+  /// Magnetic moment m = M·V with that magnetisation [A·m²] (2.205e-4 A·m²
+  /// for the default sphere at 3 T).
   double moment_A_m2() const;
   /// Mass ρ_s·V [kg] (9.18e-7 kg for the default sphere).
   double mass_kg() const;
@@ -70,6 +77,12 @@ struct ScannerLimits
 {
   double maxGradient_T_per_m = 40e-3;       ///< G_max [T/m]; default 40 mT/m
   double maxSlewRate_T_per_m_per_s = 200.0; ///< hardware slew limit [T/m/s]
+  /// Coil heating: the RMS gradient over any window of rmsWindow_s may be at
+  /// most maxRmsFraction · G_max (per axis, or of |G| in norm mode). The
+  /// default fraction 1 never binds below G_max; set it from the coil's
+  /// datasheet.
+  double maxRmsFraction = 1.0;
+  double rmsWindow_s = 10.0; ///< [s]
   GradientClampMode clampMode = GradientClampMode::PerAxis;
   PnsMode pnsMode = PnsMode::Normal;
   double dbdtEvaluationRadius_m = 0.5; ///< distance from isocentre for dB/dt [m]
@@ -77,11 +90,20 @@ struct ScannerLimits
   double pnsChronaxie_s = 0.36e-3;     ///< hyperbolic-law chronaxie c [s]
 };
 
+/// Where the PID gains come from.
+enum class GainDesign
+{
+  Printed, ///< the gains as given (the paper's, or a user's)
+  Plant    ///< designed from the linearised plant of the run (GainDesign.h)
+};
+
 /// The paper's PID gains. The paper gives no units; this core reads the PID
 /// sum as an acceleration command in m/s² that is multiplied by the sphere's
 /// mass (see PidController.h), which fixes the units given here.
 struct ControllerGains
 {
+  /// Plant: the simulator replaces kp, ki, kd and K_r by designPlantGains().
+  GainDesign design = GainDesign::Plant;
   double kp = 2.0;                   ///< proportional gain [1/s]
   double ki = 1.0;                   ///< integral gain [1/s²]
   double kd = 0.01;                  ///< derivative gain [1]
@@ -92,7 +114,7 @@ struct ControllerGains
 enum class SetpointForm
 {
   PaperAdditive, ///< V0/(1 + K/K0) + (R_s − R_GC)/R0 · v_R, as printed
-  ProductCapped  ///< V0/(1 + K/K0) · min(1, (R_GC − R_s)/R0)
+  ProductCapped  ///< V0/(1 + K/K0) · min(1, R_GC/R0), R_GC the room for the centre
 };
 
 struct SetpointParameters
@@ -122,6 +144,30 @@ struct GravityParameters
     Eigen::Vector3d(0.0, constants::standardGravity_m_per_s2, 0.0);
 };
 
+/// How the patient lies in the bore (DICOM's Patient Position): it maps
+/// patient LPS to the scanner's gradient axes (PatientFrame.h).
+enum class PatientPosition
+{
+  HFS,  ///< head first supine (the default): scanner x, y, z = L, P, S
+  HFP,  ///< head first prone
+  FFS,  ///< feet first supine
+  FFP,  ///< feet first prone
+  HFDL, ///< head first decubitus left (left side down)
+  HFDR, ///< head first decubitus right
+  FFDL, ///< feet first decubitus left
+  FFDR  ///< feet first decubitus right
+};
+
+/// How the scanner is operated for propulsion.
+struct ScannerOperation
+{
+  PatientPosition patientPosition = PatientPosition::HFS;
+  /// Fraction of each period in which the propulsion gradients are on (the
+  /// rest images the sphere): the mean force is D times the command's, so the
+  /// controller divides its command by D (within G_max).
+  double dutyCycle = 1.0;
+};
+
 enum class Preset
 {
   Paper,
@@ -140,10 +186,15 @@ struct ModelParameters
   SetpointParameters setpoint;
   TimingParameters timing;
   GravityParameters gravity;
+  ScannerOperation operation;
   /// Add the added (virtual) mass ½ρ_b V to the sphere's inertia. Off in both
   /// presets because PHYSICS.md does not define it; it changes the inertia by
   /// ½ρ_b/ρ_s ≈ 6.5 % and no steady force.
   bool addedMass = false;
+
+  /// D·M·V: the moment that turns a gradient command into the mean force
+  /// over a duty cycle [A·m²].
+  double propulsionMoment_A_m2() const;
 
   /// Throws std::invalid_argument naming the first bad parameter.
   void validate() const;
@@ -161,5 +212,7 @@ SetpointForm parseSetpointForm(const std::string& name); ///< "paper-additive" |
 std::string setpointFormName(SetpointForm form);
 PnsMode parsePnsMode(const std::string& name); ///< "normal" | "first-level"
 std::string pnsModeName(PnsMode mode);
+GainDesign parseGainDesign(const std::string& name); ///< "printed" | "plant"
+std::string gainDesignName(GainDesign design);
 
 } // namespace mrnav

@@ -2,6 +2,7 @@
 
 #include "CurveGeometry.h"
 #include "Drag.h"
+#include "GainDesign.h"
 #include "PhysicalConstants.h"
 #include "ScannerSafety.h"
 #include "SphereDynamics.h"
@@ -251,12 +252,52 @@ NavigationOptions validated(NavigationOptions options)
   return options;
 }
 
+// The operating point of the gain design: the median lumen radius of the
+// path, and the slip of a sphere moving at V0 on the axis of the mean flow
+// there (centre-line speed, Haberman–Sayre lag included), so the drag the
+// design linearises is the drag the run meets.
+PlantOperatingPoint operatingPoint(const PathInterpolant& path,
+                                   const ModelParameters& parameters,
+                                   const NavigationOptions& options)
+{
+  std::vector<double> radii;
+  for (double s : path.nodeAbscissas_m())
+    radii.push_back(path.radius_m(s));
+  std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
+  PlantOperatingPoint point;
+  point.vesselRadius_m = radii[radii.size() / 2];
+  const double meanSpeed = std::abs(options.flow.waveform.meanFlowRate_m3_per_s()) /
+                           (kPi * point.vesselRadius_m * point.vesselRadius_m);
+  const double centreSpeed =
+    options.flow.profile == RadialProfileKind::Plug ? meanSpeed : 2.0 * meanSpeed;
+  const DragModel drag = DragModel::fromParameters(parameters);
+  const double blood =
+    (options.flow.direction == FlowDirection::WithTravel ? 1.0 : -1.0) * centreSpeed *
+    flowLagFactor(drag, std::max(point.vesselRadius_m, parameters.sphere.radius_m / 0.9));
+  point.slipSpeed_m_per_s = std::abs(parameters.setpoint.baseSpeed_m_per_s - blood);
+  return point;
+}
+
+ModelParameters withDesignedGains(ModelParameters parameters,
+                                  const PathInterpolant& path,
+                                  const NavigationOptions& options)
+{
+  if (parameters.gains.design == GainDesign::Plant && path.hasRadius()) {
+    options.validate();
+    parameters.gains =
+      designPlantGains(parameters, operatingPoint(path, parameters, options)).gains;
+  }
+  return parameters;
+}
+
 } // namespace
 
 NavigationSimulator::NavigationSimulator(const PathInterpolant& path,
                                          const ModelParameters& parameters,
                                          NavigationOptions options)
-  : path_(path), parameters_(withGravityDirection(parameters, options.gravityDirection)),
+  : path_(path),
+    parameters_(
+      withDesignedGains(withGravityDirection(parameters, options.gravityDirection), path, options)),
     options_(validated(std::move(options))), profile_(options_.flow.profile,
                                                       options_.flow.waveform,
                                                       parameters_.blood.density_kg_per_m3,
@@ -454,7 +495,7 @@ NavigationRun::NavigationRun(const NavigationSimulator& simulator, std::uint64_t
   sphereRadius_m_ = p_.sphere.radius_m;
   margin_m_ = o_.safetyMargin_m;
   flowSign_ = o_.flow.direction == FlowDirection::WithTravel ? 1.0 : -1.0;
-  moment_A_m2_ = p_.sphere.moment_A_m2();
+  moment_A_m2_ = p_.propulsionMoment_A_m2();
   customCorridor_ = static_cast<bool>(o_.corridorRadius_m);
   steady_ = profile_.waveform().isSteady();
   // With steady flow the Womersley profile is Poiseuille's.
@@ -935,8 +976,9 @@ void NavigationRun::controllerSample(long n)
   row.flowRate_m3_per_s = profile_.flowRate_m3_per_s(t + o_.flow.timeOffset_s);
   row.gradient_T_per_m = out.gradient_T_per_m;
   row.magneticForce_N = moment_A_m2_ * out.gradient_T_per_m;
-  const Eigen::Vector3d slip = state_.velocity_m_per_s - blood;
-  row.dragForce_N = dragForce_N(drag_, slip, dragRadius(geometry_.vesselRadius_m));
+  const double rowWall_m = dragRadius(geometry_.vesselRadius_m);
+  const Eigen::Vector3d slip = state_.velocity_m_per_s - flowLagFactor(drag_, rowWall_m) * blood;
+  row.dragForce_N = dragForce_N(drag_, slip, rowWall_m);
   row.reynolds = reynoldsNumber(drag_, slip.norm());
   row.insideCorridor = !outsideCorridor_;
   row.saturated = out.saturated;
@@ -1000,8 +1042,9 @@ void NavigationRun::recordTrajectoryPoint(double t_s)
   point.deviation_m = rho;
   point.gradient_T_per_m = coils_.valueAt(t_s);
   point.magneticForce_N = moment_A_m2_ * point.gradient_T_per_m;
-  const Eigen::Vector3d slip = state_.velocity_m_per_s - blood;
-  point.dragForce_N = dragForce_N(drag_, slip, dragRadius(g.vesselRadius_m));
+  const double wall_m = dragRadius(g.vesselRadius_m);
+  const Eigen::Vector3d slip = state_.velocity_m_per_s - flowLagFactor(drag_, wall_m) * blood;
+  point.dragForce_N = dragForce_N(drag_, slip, wall_m);
   point.reynolds = reynoldsNumber(drag_, slip.norm());
   point.insideCorridor = !outsideCorridor_;
   result_.trajectory.push_back(point);

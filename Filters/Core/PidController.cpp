@@ -50,7 +50,7 @@ PidControllerConfig PidControllerConfig::fromParameters(const ModelParameters& p
   config.gradientUpdatePeriod_s = parameters.timing.gradientUpdatePeriod_s;
   config.limits = parameters.scanner;
   config.drag = DragModel::fromParameters(parameters);
-  config.moment_A_m2 = parameters.sphere.moment_A_m2();
+  config.moment_A_m2 = parameters.propulsionMoment_A_m2();
   config.errorToForceMass_kg = parameters.sphere.mass_kg();
   if (parameters.addedMass) {
     config.errorToForceMass_kg +=
@@ -96,7 +96,9 @@ void PidController::reset(const Eigen::Vector3d& previousGradient_T_per_m)
 
 Eigen::Vector3d PidController::feedForwardForce_N(const ControllerInput& input) const
 {
-  const Eigen::Vector3d setpointSlip = input.setpointVelocity_m_per_s - input.bloodVelocity_m_per_s;
+  const Eigen::Vector3d setpointSlip =
+    input.setpointVelocity_m_per_s -
+    flowLagFactor(config_.drag, input.vesselRadius_m) * input.bloodVelocity_m_per_s;
   return forceToHoldRelativeVelocity_N(config_.drag, setpointSlip, input.vesselRadius_m) -
          config_.gravityForce_N;
 }

@@ -29,6 +29,9 @@ SphereDynamics::SphereDynamics(const ModelParameters& parameters)
                    netGravityForce_N(parameters),
                    parameters.addedMass)
 {
+  // The coils push only during the propulsion part of each duty cycle: the
+  // mean force of a command is D·M·V·G.
+  moment_A_m2_ *= parameters.operation.dutyCycle;
 }
 
 SphereDynamics::SphereDynamics(const SphereParameters& sphere,
@@ -78,7 +81,10 @@ Eigen::Vector3d SphereDynamics::acceleration_m_per_s2(const Eigen::Vector3d& vel
 {
   const Eigen::Vector3d force =
     moment_A_m2_ * gradient_T_per_m +
-    dragForce_N(drag_, velocity_m_per_s - flow.bloodVelocity_m_per_s, flow.vesselRadius_m) +
+    dragForce_N(drag_,
+                velocity_m_per_s -
+                  flowLagFactor(drag_, flow.vesselRadius_m) * flow.bloodVelocity_m_per_s,
+                flow.vesselRadius_m) +
     gravityForce_N_ + fluidAccelerationMass_kg_ * flow.bloodAcceleration_m_per_s2;
   return inverseInertialMass_per_kg_ * force;
 }

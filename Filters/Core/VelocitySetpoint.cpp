@@ -61,7 +61,10 @@ SpeedSetpoint speedSetpoint(const SetpointParameters& parameters,
       break;
     }
     case SetpointForm::ProductCapped:
-      speed = curved * std::min(1.0, (corridorRadius_m - sphereRadius_m) / r0);
+      // The corridor radius is already the room for the sphere's centre
+      // (R − r_s − margin): subtracting r_s again would stop a sphere that
+      // still has room.
+      speed = curved * std::min(1.0, corridorRadius_m / r0);
       break;
   }
 

@@ -12,9 +12,13 @@
 //     whenever the corridor is wider than the sphere, so it slows the sphere
 //     most where there is most room (likely a sign slip in the paper); kept
 //     as printed for the paper preset.
-//   ProductCapped:  V = V0/(1 + K/K0) · min(1, (R_GC − R_s)/R0)
+//   ProductCapped:  V = V0/(1 + K/K0) · min(1, R_GC/R0)
 //     the lab's earlier product form, with the clearance factor capped at 1
-//     so that wide corridors do not speed the sphere beyond V0.
+//     so that wide corridors do not speed the sphere beyond V0. The lab's
+//     R_GC was the lumen radius and its factor (R_GC − R_s)/R0; here R_GC is
+//     the corridor, already the room for the sphere's centre (R − R_s −
+//     margin), so the factor is R_GC/R0: the sphere slows as its room closes
+//     and stops only where there is none.
 //
 // Units: K and K0 in 1/m (K0 = 100 1/m is 0.1 1/mm: the speed halves where
 // the radius of curvature is 10 mm); R0, R_GC, R_s in m; V0 and V in m/s.

@@ -223,3 +223,24 @@ TEST(Drag, ModelValidation)
   model.sphereRadius_m = -1e-3;
   EXPECT_THROW(model.validate(), std::invalid_argument);
 }
+
+TEST(HabermanSayreLag, TableValuesAndTheLimits)
+{
+  // PHYSICS.md: 0.99, 0.94, 0.85 at λ = 0.1, 0.3, 0.5 (the full expression;
+  // its leading term 1 − ⅔λ² gives 0.833 at 0.5).
+  EXPECT_NEAR(habermanSayreLag(0.1), 0.99, 0.005);
+  EXPECT_NEAR(habermanSayreLag(0.3), 0.94, 0.005);
+  EXPECT_NEAR(habermanSayreLag(0.5), 0.85, 0.005);
+  EXPECT_NEAR(habermanSayreLag(0.5),
+              (1.0 - 0.5 * 0.5 * 2.0 / 3.0 - 0.20217 * 0.03125) / (1.0 - 0.75857 * 0.03125),
+              1e-15);
+  EXPECT_DOUBLE_EQ(habermanSayreLag(0.0), 1.0);
+  EXPECT_THROW(habermanSayreLag(1.0), std::invalid_argument);
+  EXPECT_THROW(habermanSayreLag(-0.1), std::invalid_argument);
+  DragModel model;
+  model.sphereRadius_m = 0.3e-3;
+  EXPECT_NEAR(flowLagFactor(model, 1e-3), habermanSayreLag(0.3), 1e-15);
+  EXPECT_DOUBLE_EQ(flowLagFactor(model, kNoWall), 1.0);
+  model.wallEffect = false;
+  EXPECT_DOUBLE_EQ(flowLagFactor(model, 1e-3), 1.0);
+}

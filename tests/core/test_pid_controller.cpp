@@ -139,8 +139,11 @@ TEST(PidController, BumplessStartCommandsExactlyTheNeed)
   const ControllerInput input = onSetpoint(Eigen::Vector3d(0.01, 0.0, 0.0), flow);
   const DragModel drag = DragModel::fromParameters(p);
   const Eigen::Vector3d need =
-    forceToHoldRelativeVelocity_N(
-      drag, input.setpointVelocity_m_per_s - input.bloodVelocity_m_per_s, flow.vesselRadius_m) -
+    forceToHoldRelativeVelocity_N(drag,
+                                  input.setpointVelocity_m_per_s -
+                                    flowLagFactor(drag, flow.vesselRadius_m) *
+                                      input.bloodVelocity_m_per_s,
+                                  flow.vesselRadius_m) -
     netGravityForce_N(p);
   const Eigen::Vector3d needGradient = need / p.sphere.moment_A_m2();
   EXPECT_NEAR(needGradient.y(), -35.5124e-3, 1e-7); // gravity compensation

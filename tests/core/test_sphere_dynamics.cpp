@@ -178,7 +178,10 @@ TEST(SphereDynamics, HeldInSteadyFlowByTheFeedForwardGradient)
   const Eigen::Vector3d gradient =
     gradientForForce_T_per_m(
       p.sphere,
-      forceToHoldRelativeVelocity_N(drag, v - flow.bloodVelocity_m_per_s, flow.vesselRadius_m)) +
+      forceToHoldRelativeVelocity_N(drag,
+                                    v - flowLagFactor(drag, flow.vesselRadius_m) *
+                                          flow.bloodVelocity_m_per_s,
+                                    flow.vesselRadius_m)) +
     gravityCancellingGradient_T_per_m(p.sphere, p.blood, p.gravity.acceleration_m_per_s2);
   EXPECT_NEAR(gradient.y(), -35.5124e-3, 1e-7);
   SphereState s;
@@ -244,4 +247,25 @@ TEST(SphereDynamics, RejectsBadSteps)
   ModelParameters bad = makeModelParameters(Preset::Paper);
   bad.sphere.radius_m = -1.0;
   EXPECT_THROW(SphereDynamics{ bad }, std::invalid_argument);
+}
+
+TEST(SphereDynamics, AFreeSphereLagsTheFlowAsHabermanSayre)
+{
+  // No gradient, no gravity: in a 1 mm vessel (λ = 0.3) the sphere comes to
+  // 0.941 of the blood's speed, not to the blood's speed; without the wall
+  // effect to the blood's speed.
+  ModelParameters p = makeModelParameters(Preset::Physical);
+  p.gravity.enabled = false;
+  LocalFlow flow;
+  flow.bloodVelocity_m_per_s = Eigen::Vector3d(0.1, 0.0, 0.0);
+  flow.vesselRadius_m = 1e-3;
+  for (bool wall : { true, false }) {
+    p.drag.wallEffect = wall;
+    const SphereDynamics dynamics(p);
+    SphereState s;
+    for (int i = 0; i < 20000; ++i) // 2 s, many velocity time constants
+      s = dynamics.step(s, Eigen::Vector3d::Zero(), flow, 1e-4);
+    const double expected = wall ? 0.1 * habermanSayreLag(0.3) : 0.1;
+    EXPECT_NEAR(s.velocity_m_per_s.x(), expected, 1e-9) << "wall " << wall;
+  }
 }

@@ -48,18 +48,31 @@ TEST(VelocitySetpoint, CurvatureHalvesSpeedAtK0)
 TEST(VelocitySetpoint, ProductFormHandValues)
 {
   const SetpointParameters p = form(SetpointForm::ProductCapped);
-  // Clearance 1.7 mm ≥ R0: capped at 1 → V0.
+  // Corridor (room for the centre) 2 mm ≥ R0: capped at 1 → V0.
   EXPECT_NEAR(speed(p, 0.0, 2e-3), 10e-3, 1e-15);
   EXPECT_NEAR(speed(p, 100.0, 2e-3), 5e-3, 1e-15);
   EXPECT_NEAR(speed(p, 300.0, 2e-3), 2.5e-3, 1e-15);
-  // Clearance 0.5 mm: factor 0.5.
-  EXPECT_NEAR(speed(p, 0.0, 0.8e-3), 5e-3, 1e-15);
-  EXPECT_NEAR(speed(p, 100.0, 0.8e-3), 2.5e-3, 1e-15);
-  // Corridor narrower than the sphere: stop, flagged.
-  const SpeedSetpoint stuck = speedSetpoint(p, 0.0, 0.25e-3, kSphere_m);
-  EXPECT_EQ(stuck.speed_m_per_s, 0.0);
-  EXPECT_TRUE(stuck.clampedAtZero);
+  // Corridor 0.5 mm: factor R_c/R0 = 0.5, whatever the sphere's radius.
+  EXPECT_NEAR(speed(p, 0.0, 0.5e-3), 5e-3, 1e-15);
+  EXPECT_NEAR(speed(p, 100.0, 0.5e-3), 2.5e-3, 1e-15);
+  EXPECT_NEAR(speedSetpoint(p, 0.0, 0.5e-3, 1e-3).speed_m_per_s, 5e-3, 1e-15);
   EXPECT_FALSE(speedSetpoint(p, 0.0, 2e-3, kSphere_m).clampedAtZero);
+}
+
+TEST(VelocitySetpoint, SlowsButMovesWhileTheCorridorHasRoom)
+{
+  // A 0.6 mm vessel radius, sphere 0.3 mm, no margin: R_c = 0.3 mm of room.
+  // The form that took r_s off again stopped here ((0.3 − 0.3)/R0 = 0).
+  const SetpointParameters p = form(SetpointForm::ProductCapped);
+  const double vessel = 0.6e-3, margin = 0.0;
+  const SpeedSetpoint roomy = speedSetpoint(p, 0.0, vessel - kSphere_m - margin, kSphere_m);
+  EXPECT_NEAR(roomy.speed_m_per_s, 3e-3, 1e-15);
+  EXPECT_FALSE(roomy.clampedAtZero);
+  // R − r − margin just above zero: a crawl, not a stop.
+  const SpeedSetpoint tight = speedSetpoint(p, 0.0, 1e-6, kSphere_m);
+  EXPECT_GT(tight.speed_m_per_s, 0.0);
+  EXPECT_NEAR(tight.speed_m_per_s, 10e-3 * 1e-3, 1e-15);
+  EXPECT_FALSE(tight.clampedAtZero);
 }
 
 TEST(VelocitySetpoint, PaperAdditiveFormAsPrinted)

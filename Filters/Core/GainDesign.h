@@ -1,0 +1,75 @@
+#pragma once
+
+// PID gains designed from the linearised plant (PHYSICS.md, "Gains that fit
+// the plant"), for the physical preset. The paper's gains (k_p = 2, K_r = 0.7)
+// were made for a sphere whose inertia dominates; this sphere's drag does
+// (velocity time constant m/c ≈ 20 ms against T_p = 100 ms), so under the
+// paper's gains a 1 mm sideways error decays with a time constant of about
+// 30 s, while 1 mT/m moves the sphere at about 1 cm/s.
+//
+// Plant. Across the path (and along it, relative to the setpoint) the sphere
+// is drag-dominated: after ~3 m/c its velocity is F/c, with c the drag per
+// unit slip at the operating point (secant coefficient of the drag law,
+// Haberman–Sayre wall factor included; for a sideways perturbation of an
+// axial slip w this is exactly the lateral stiffness). Over one control
+// period T (the slower of sampling and gradient updates) a held force F moves
+// the sphere by T·F/c.
+//
+// Controller (PidController.h): F = −m_e (k_p e + k_i ∫e + k_d ė) with
+// e = Δv + K_r Δx. Its position stiffness is κ_x = m_e k_p K_r, its velocity
+// feedback κ_v = m_e k_p. With a position measured every T and the velocity a
+// finite difference over T, the sampled loop is
+//   x_{k+1} = (1 − β − a) x_k + β x_{k−1},  a = T κ_x / c,  β = κ_v / c.
+// Design: a = 0.2 per period and β = 0.05. Its poles are 0.81 and −0.06: no
+// overshoot (the negative pole, which velocity feedback of a finite
+// difference always brings, is kept small), and a lateral error falls
+// tenfold in about 11 periods (1.1 s at T = 0.1 s). The closed-loop
+// bandwidth, −ln(0.81)/T ≈ 2 rad/s, stays far below the Nyquist rate π/T,
+// so a one-period delay of the command (it reaches the coils at the next
+// gradient tick) adds no overshoot either, and the loop keeps a margin for c
+// varying with the vessel: a up to ~0.5 (c at 40 % of the design value)
+// still settles without sustained oscillation. So
+//   k_p = β c / m_e,  K_r = a / (β T),  k_i = k_p / T_i with T_i = 50 T,
+//   k_d = 0 (a derivative of a finite-difference velocity is noise).
+// The integrator only removes the residual bias the feed-forward leaves (its
+// model is the plant's, so in simulation there is little). It integrates
+// e = Δv + K_r Δx, so it acts on the position error with rate 1/T_i; at
+// T_i = 20 T it overshot a 1 mm start by 0.1 mm after 2 s, at 50 T by
+// 0.05 mm (measured on a straight 3 mm vessel). Tracking noise σ enters as
+// a σ per period: measured RMS deviation 0.023 mm for σ = 0.05 mm.
+
+#include "ModelParameters.h"
+
+namespace mrnav {
+
+/// Where the plant is linearised.
+struct PlantOperatingPoint
+{
+  double vesselRadius_m = 1.5e-3; ///< lumen radius (for the wall factor)
+  double slipSpeed_m_per_s = 0.0; ///< sphere relative to the blood, |v − lag·u|
+};
+
+struct PlantGainDesign
+{
+  ControllerGains gains;                  ///< design = Plant
+  double dragPerUnitSlip_N_s_per_m = 0.0; ///< c at the operating point
+  double errorToForceMass_kg = 0.0;       ///< m_e the gains are for
+  double controlPeriod_s = 0.0;           ///< T
+  double positionGainPerPeriod = 0.0;     ///< a
+  double velocityFeedbackRatio = 0.0;     ///< β
+  /// Per-period decay of a lateral error (the dominant pole).
+  double dominantPole = 0.0;
+};
+
+constexpr double kDesignPositionGainPerPeriod = 0.2;
+constexpr double kDesignVelocityFeedbackRatio = 0.05;
+constexpr double kDesignIntegralPeriods = 50.0;
+
+/// The gains for this sphere, blood, drag law and timing at the operating
+/// point; m_e is the sphere's inertial mass (plus added mass when on), as
+/// PidControllerConfig::fromParameters uses it. Throws std::invalid_argument
+/// for a non-positive radius or a non-finite slip.
+PlantGainDesign designPlantGains(const ModelParameters& parameters,
+                                 const PlantOperatingPoint& operatingPoint);
+
+} // namespace mrnav
