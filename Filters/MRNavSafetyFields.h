@@ -1,8 +1,9 @@
 // The safety verdict's inputs as they travel in field data: the scanner's
-// limits that MRNav Gradient Waveform judged with (Limit.*) and the
-// simulated run's outcome that MRNav Trajectory Simulator recorded. The
-// waveform filter writes the limits and the Pulseq writer's interlock reads
-// them back, so that both judge with the same limits (mrnav::judgeSafety).
+// limits that MRNav Gradient Waveform judged with (Limit.*, the RMS limit's
+// fraction and window included) and the simulated run's outcome that MRNav
+// Trajectory Simulator recorded. The waveform filter writes the limits and
+// the Pulseq writer's interlock reads them back, so that both judge with the
+// same limits (mrnav::judgeSafety).
 #ifndef MRNavSafetyFields_h
 #define MRNavSafetyFields_h
 
@@ -47,6 +48,13 @@ inline double Limit(vtkFieldData* field, const char* name)
   return array->GetTuple1(0);
 }
 
+/// A limit that older tables lack: the default that they were judged with.
+inline double LimitOr(vtkFieldData* field, const char* name, double fallback)
+{
+  vtkDataArray* array = field ? field->GetArray(name) : nullptr;
+  return array && array->GetNumberOfTuples() > 0 ? array->GetTuple1(0) : fallback;
+}
+
 } // namespace detail
 
 constexpr double kMilliPerUnit = 1e3;
@@ -57,6 +65,8 @@ inline void AddWaveformLimits(vtkFieldData* field, const WaveformLimits& given)
   const ScannerLimits& l = given.limits;
   detail::AddLimit(field, "Limit.gmax_mT_per_m", l.maxGradient_T_per_m * kMilliPerUnit);
   detail::AddLimit(field, "Limit.slew_T_per_m_per_s", l.maxSlewRate_T_per_m_per_s);
+  detail::AddLimit(field, "Limit.rms_fraction", l.maxRmsFraction);
+  detail::AddLimit(field, "Limit.rms_window_s", l.rmsWindow_s);
   vtkNew<vtkStringArray> mode;
   mode->SetName("Limit.pns_mode");
   mode->InsertNextValue(l.pnsMode == PnsMode::Normal ? "normal" : "first-level");
@@ -68,13 +78,17 @@ inline void AddWaveformLimits(vtkFieldData* field, const WaveformLimits& given)
 }
 
 /// The limits AddWaveformLimits recorded; throws std::invalid_argument
-/// naming a missing one.
+/// naming a missing one. Limit.rms_fraction and Limit.rms_window_s came
+/// later: tables without them get ScannerLimits' defaults (fraction 1, which
+/// G_max already bounds), so that they are judged as before.
 inline WaveformLimits WaveformLimitsOf(vtkFieldData* field)
 {
   WaveformLimits given;
   ScannerLimits& l = given.limits;
   l.maxGradient_T_per_m = detail::Limit(field, "Limit.gmax_mT_per_m") / kMilliPerUnit;
   l.maxSlewRate_T_per_m_per_s = detail::Limit(field, "Limit.slew_T_per_m_per_s");
+  l.maxRmsFraction = detail::LimitOr(field, "Limit.rms_fraction", l.maxRmsFraction);
+  l.rmsWindow_s = detail::LimitOr(field, "Limit.rms_window_s", l.rmsWindow_s);
   auto* mode = vtkStringArray::SafeDownCast(field->GetAbstractArray("Limit.pns_mode"));
   if (!mode || mode->GetNumberOfValues() < 1) {
     throw std::invalid_argument("the input carries no scanner limit 'Limit.pns_mode': connect "

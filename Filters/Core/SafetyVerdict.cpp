@@ -96,6 +96,38 @@ void JudgeHardware(const GradientWaveform& played,
   }
 }
 
+void JudgeRms(const ScannerLimits& limits, SafetyVerdict& verdict)
+{
+  const RmsReport& rms = verdict.hardware.rms;
+  const double level = rmsLimit_T_per_m(limits);
+  const double allowed = level * (1.0 + kSafetyLimitSlack);
+  // A run shorter than the window can only be judged whole: say so, since
+  // it is a milder test than the coil's window.
+  const std::string window = rms.wholeRun
+                               ? Format("the whole run (%.2f s, shorter than the %g s window)",
+                                        rms.window_s,
+                                        limits.rmsWindow_s)
+                               : Format("%g s", rms.window_s);
+  const auto add = [&](const std::string& of, double value, double windowEnd_s) {
+    verdict.reasons.push_back(
+      { "rms",
+        "the RMS of " + of + " over " + window + " reaches " + Format("%.1f mT/m", value * kMilli) +
+          (rms.wholeRun ? std::string() : Format(" at t = %.1f s", windowEnd_s)) +
+          Format(", above %.1f mT/m (%.0f %% of G_max)",
+                 level * kMilli,
+                 100.0 * limits.maxRmsFraction) });
+  };
+  if (limits.clampMode == GradientClampMode::PerAxis) {
+    for (int a = 0; a < 3; ++a) {
+      if (rms.maxPerAxis_T_per_m[a] > allowed) {
+        add(AxisName(a), rms.maxPerAxis_T_per_m[a], rms.worstEndPerAxis_s[a]);
+      }
+    }
+  } else if (rms.maxNorm_T_per_m > allowed) {
+    add("|G|", rms.maxNorm_T_per_m, rms.worstEndNorm_s);
+  }
+}
+
 void JudgePns(const PnsReport& report,
               const char* model,
               const ScannerLimits& limits,
@@ -157,6 +189,7 @@ SafetyVerdict judgeSafety(const GradientWaveform& played,
   verdict.nerveResponsePns = nerveResponsePnsReport(played, limits, nerveResponse);
 
   JudgeHardware(played, limits, verdict);
+  JudgeRms(limits, verdict);
   JudgePns(verdict.hyperbolicPns, "IEC hyperbolic law", limits, verdict);
   JudgePns(verdict.nerveResponsePns, "nerve-response model", limits, verdict);
   JudgeRun(run, verdict);

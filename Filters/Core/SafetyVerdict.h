@@ -5,7 +5,8 @@
 //
 // A plan is safe when the waveform the coils would play (ramped from and to
 // zero, as a sequence must be) keeps every axis within G_max and the slew
-// limit, both nerve-stimulation models stay within the operating mode's
+// limit, its RMS over every window of rmsWindow_s within maxRmsFraction ·
+// G_max (coil heating), both nerve-stimulation models stay within the operating mode's
 // limit, and the simulated run reached the target without leaving the
 // corridor and without the controller asking for more than G_max.
 #pragma once
@@ -27,8 +28,9 @@ struct RunOutcome
   std::string termination;    ///< why the run ended, for the message
 };
 
-/// One reason a plan is not safe: its kind ("amplitude", "slew", "pns",
-/// "corridor", "saturation", "navigation") and a sentence with the numbers.
+/// One reason a plan is not safe: its kind ("amplitude", "slew", "rms",
+/// "pns", "corridor", "saturation", "navigation") and a sentence with the
+/// numbers.
 struct SafetyReason
 {
   std::string kind;
@@ -39,13 +41,14 @@ struct SafetyVerdict
 {
   bool safe = true;
   std::vector<SafetyReason> reasons; ///< empty exactly when safe
-  GradientLimitsReport hardware;     ///< of the played waveform
+  GradientLimitsReport hardware;     ///< of the played waveform, its RMS included
   PnsReport hyperbolicPns;
   PnsReport nerveResponsePns;
 };
 
-/// Relative slack on G_max and the slew limit: commands clamped at G_max and
-/// ramps made at the slew limit pass after a round trip through mT/m text.
+/// Relative slack on G_max, the slew limit and the RMS limit: commands
+/// clamped at G_max, ramps made at the slew limit and an RMS on its limit
+/// pass after a round trip through mT/m text.
 constexpr double kSafetyLimitSlack = 1e-6;
 
 /// The verdict on `played` (the coil waveform as it would be played, zero at

@@ -7,6 +7,8 @@
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <tuple>
+#include <utility>
 
 namespace mrnav {
 
@@ -135,6 +137,274 @@ GradientLimitsReport checkGradientLimits(const GradientWaveform& waveform,
                                   : maxNorm <= gmax;
   report.slewWithinLimit =
     report.maxAbsSlewRate_T_per_m_per_s.maxCoeff() <= limits.maxSlewRate_T_per_m_per_s * slack;
+  report.rms = rmsGradientReport(waveform, limits);
+  return report;
+}
+
+namespace {
+
+/// G² of one axis, or |G|², on one interval: c0 + c1 s + c2 s² in the time s
+/// since the interval's start.
+struct Quadratic
+{
+  double c0 = 0.0, c1 = 0.0, c2 = 0.0;
+
+  /// ∫ from 0 to s.
+  double integral(double s) const { return s * (c0 + s * (c1 / 2.0 + s * c2 / 3.0)); }
+  /// The same polynomial in u = s − d.
+  Quadratic shifted(double d) const { return { c0 + d * (c1 + d * c2), c1 + 2.0 * c2 * d, c2 }; }
+  Quadratic operator-(const Quadratic& o) const { return { c0 - o.c0, c1 - o.c1, c2 - o.c2 }; }
+};
+
+/// G² of a piecewise-linear waveform and its running integral (the energy).
+class SquaredGradient
+{
+public:
+  SquaredGradient(const GradientWaveform& waveform, int axis) : time_(waveform.time_s)
+  {
+    const std::vector<Eigen::Vector3d>& g = waveform.gradient_T_per_m;
+    cumulative_.push_back(0.0);
+    for (std::size_t k = 0; k + 1 < time_.size(); ++k) {
+      const double dt = time_[k + 1] - time_[k];
+      Quadratic q;
+      for (int a = 0; a < 3; ++a) {
+        if (axis != kRmsOfNorm && a != axis)
+          continue;
+        const double start = g[k][a];
+        const double slope = (g[k + 1][a] - start) / dt;
+        q.c0 += start * start;
+        q.c1 += 2.0 * start * slope;
+        q.c2 += slope * slope;
+      }
+      pieces_.push_back(q);
+      cumulative_.push_back(cumulative_.back() + q.integral(dt));
+    }
+  }
+
+  std::size_t pieceAt(double t) const
+  {
+    const auto after = std::upper_bound(time_.begin(), time_.end(), t);
+    const std::ptrdiff_t k = (after - time_.begin()) - 1;
+    return static_cast<std::size_t>(
+      std::clamp<std::ptrdiff_t>(k, 0, static_cast<std::ptrdiff_t>(pieces_.size()) - 1));
+  }
+
+  /// ∫ G² from the first sample to t (clamped to the waveform).
+  double energy(double t) const
+  {
+    t = std::clamp(t, time_.front(), time_.back());
+    const std::size_t k = this->pieceAt(t);
+    return cumulative_[k] + pieces_[k].integral(t - time_[k]);
+  }
+
+  /// Piece k as a polynomial in u = t − origin.
+  Quadratic pieceFrom(std::size_t k, double origin) const
+  {
+    return pieces_[k].shifted(origin - time_[k]);
+  }
+
+private:
+  const std::vector<double>& time_;
+  std::vector<Quadratic> pieces_;
+  std::vector<double> cumulative_;
+};
+
+/// Roots of d in (0, length), in increasing order. Near-degenerate
+/// polynomials may give spurious roots: they only add points to look at.
+std::vector<double> rootsWithin(const Quadratic& d, double length)
+{
+  std::vector<double> roots;
+  const double scale = std::abs(d.c0) + std::abs(d.c1) * length + std::abs(d.c2) * length * length;
+  const double negligible = 1e-14 * scale;
+  if (scale == 0.0)
+    return roots;
+  if (std::abs(d.c2) * length * length <= negligible) {
+    if (std::abs(d.c1) * length > negligible)
+      roots.push_back(-d.c0 / d.c1);
+  } else {
+    const double discriminant = d.c1 * d.c1 - 4.0 * d.c2 * d.c0;
+    if (discriminant < 0.0)
+      return roots;
+    // The form without cancellation between c1 and the root.
+    const double q = -0.5 * (d.c1 + std::copysign(std::sqrt(discriminant), d.c1));
+    roots.push_back(q / d.c2);
+    if (q != 0.0)
+      roots.push_back(d.c0 / q);
+  }
+  std::sort(roots.begin(), roots.end());
+  roots.erase(std::remove_if(roots.begin(),
+                             roots.end(),
+                             [length](double u) { return !(u > 0.0 && u < length); }),
+              roots.end());
+  return roots;
+}
+
+void requireRmsAxis(int axis)
+{
+  if (axis != kRmsOfNorm && (axis < 0 || axis > 2)) {
+    throw std::invalid_argument("RMS axis must be 0, 1, 2 or kRmsOfNorm, got " +
+                                std::to_string(axis));
+  }
+}
+
+/// The largest RMS and where its window ends; the earliest of near ties, so
+/// that a plateau is reported where it starts.
+std::pair<double, double> peakOf(const MovingRms& rms)
+{
+  const double peak = *std::max_element(rms.rms_T_per_m.begin(), rms.rms_T_per_m.end());
+  for (std::size_t i = 0; i < rms.rms_T_per_m.size(); ++i) {
+    if (rms.rms_T_per_m[i] >= peak * (1.0 - 1e-9))
+      return { peak, rms.windowEnd_s[i] };
+  }
+  return { peak, rms.windowEnd_s.back() };
+}
+
+} // namespace
+
+MovingRms movingRmsGradient(const GradientWaveform& waveform, double window_s, int axis)
+{
+  waveform.validate();
+  requirePositive(window_s, "RMS window");
+  requireRmsAxis(axis);
+  const SquaredGradient squared(waveform, axis);
+  const std::vector<double>& time = waveform.time_s;
+  const double start = time.front(), end = time.back();
+
+  MovingRms result;
+  if (end - start < window_s) {
+    result.wholeRun = true;
+    result.window_s = end - start;
+    result.windowEnd_s = { end };
+    result.rms_T_per_m = { std::sqrt(std::max(0.0, squared.energy(end)) / result.window_s) };
+    return result;
+  }
+  result.window_s = window_s;
+  const double firstEnd = start + window_s;
+  std::vector<double> breaks = { firstEnd, end };
+  for (double t : time) {
+    for (double b : { t, t + window_s }) {
+      if (b > firstEnd && b < end)
+        breaks.push_back(b);
+    }
+  }
+  std::sort(breaks.begin(), breaks.end());
+  breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
+
+  // Between breaks both ends of the window stay on one piece each, so the
+  // window's energy is cubic and peaks where G²(t) = G²(t − W).
+  for (std::size_t i = 0; i + 1 < breaks.size(); ++i) {
+    const double from = breaks[i], length = breaks[i + 1] - from;
+    result.windowEnd_s.push_back(from);
+    const double middle = from + 0.5 * length;
+    const Quadratic leading = squared.pieceFrom(squared.pieceAt(middle), from);
+    const Quadratic trailing =
+      squared.pieceFrom(squared.pieceAt(middle - window_s), from - window_s);
+    for (double u : rootsWithin(leading - trailing, length))
+      result.windowEnd_s.push_back(from + u);
+  }
+  result.windowEnd_s.push_back(breaks.back());
+  for (double t : result.windowEnd_s) {
+    const double energy = squared.energy(t) - squared.energy(t - window_s);
+    result.rms_T_per_m.push_back(std::sqrt(std::max(0.0, energy) / window_s));
+  }
+  return result;
+}
+
+std::vector<RmsExcess> rmsExcesses(const GradientWaveform& waveform,
+                                   double window_s,
+                                   int axis,
+                                   double level_T_per_m)
+{
+  requireNonNegative(level_T_per_m, "RMS level");
+  const MovingRms rms = movingRmsGradient(waveform, window_s, axis);
+  const std::vector<double>& ends = rms.windowEnd_s;
+  const std::vector<double>& values = rms.rms_T_per_m;
+  std::vector<RmsExcess> excesses;
+  if (rms.wholeRun) {
+    if (values.front() > level_T_per_m) {
+      const double start = waveform.time_s.front(), end = waveform.time_s.back();
+      excesses.push_back({ start, end, end, end, values.front(), end });
+    }
+    return excesses;
+  }
+
+  const SquaredGradient squared(waveform, axis);
+  const double levelEnergy = level_T_per_m * level_T_per_m * window_s;
+  const auto above = [&](double t) {
+    return squared.energy(t) - squared.energy(t - window_s) > levelEnergy;
+  };
+  // The window's energy is monotone between consecutive ends: one crossing.
+  const auto crossing = [&](double below, double over) {
+    while (std::abs(over - below) > 1e-9 * window_s) {
+      const double middle = 0.5 * (below + over);
+      (above(middle) ? over : below) = middle;
+    }
+    return over;
+  };
+  for (std::size_t i = 0; i < ends.size();) {
+    if (!(values[i] > level_T_per_m)) {
+      ++i;
+      continue;
+    }
+    std::size_t last = i;
+    while (last + 1 < ends.size() && values[last + 1] > level_T_per_m)
+      ++last;
+    RmsExcess e;
+    e.firstEnd_s = i > 0 ? crossing(ends[i - 1], ends[i]) : ends[i];
+    e.lastEnd_s = last + 1 < ends.size() ? crossing(ends[last + 1], ends[last]) : ends[last];
+    e.from_s = e.firstEnd_s - window_s;
+    e.to_s = e.lastEnd_s;
+    MovingRms run;
+    run.windowEnd_s.assign(ends.begin() + i, ends.begin() + last + 1);
+    run.rms_T_per_m.assign(values.begin() + i, values.begin() + last + 1);
+    std::tie(e.peak_T_per_m, e.peakEnd_s) = peakOf(run);
+    // Windows that overlap heat one stretch of the path.
+    if (!excesses.empty() && e.from_s <= excesses.back().to_s) {
+      RmsExcess& previous = excesses.back();
+      previous.to_s = e.to_s;
+      previous.lastEnd_s = e.lastEnd_s;
+      if (e.peak_T_per_m > previous.peak_T_per_m) {
+        previous.peak_T_per_m = e.peak_T_per_m;
+        previous.peakEnd_s = e.peakEnd_s;
+      }
+    } else {
+      excesses.push_back(e);
+    }
+    i = last + 1;
+  }
+  return excesses;
+}
+
+double rmsLimit_T_per_m(const ScannerLimits& limits)
+{
+  requirePositive(limits.maxGradient_T_per_m, "limits.maxGradient_T_per_m");
+  requirePositive(limits.maxRmsFraction, "limits.maxRmsFraction");
+  return limits.maxRmsFraction * limits.maxGradient_T_per_m;
+}
+
+RmsReport rmsGradientReport(const GradientWaveform& waveform, const ScannerLimits& limits)
+{
+  const double limit = rmsLimit_T_per_m(limits);
+  requirePositive(limits.rmsWindow_s, "limits.rmsWindow_s");
+  RmsReport report;
+  for (int axis : { 0, 1, 2, kRmsOfNorm }) {
+    const MovingRms rms = movingRmsGradient(waveform, limits.rmsWindow_s, axis);
+    const auto [peak, at] = peakOf(rms);
+    report.window_s = rms.window_s;
+    report.wholeRun = rms.wholeRun;
+    if (axis == kRmsOfNorm) {
+      report.maxNorm_T_per_m = peak;
+      report.worstEndNorm_s = at;
+    } else {
+      report.maxPerAxis_T_per_m[axis] = peak;
+      report.worstEndPerAxis_s[axis] = at;
+    }
+  }
+  // The same hair of tolerance as G_max: a limit reached exactly passes.
+  const double allowed = limit * (1.0 + 1e-12);
+  report.withinLimit = limits.clampMode == GradientClampMode::PerAxis
+                         ? report.maxPerAxis_T_per_m.maxCoeff() <= allowed
+                         : report.maxNorm_T_per_m <= allowed;
   return report;
 }
 

@@ -9,6 +9,12 @@
 //
 // dB/dt of a linear gradient at distance r: |dB/dt| = |dG/dt| · r.
 //
+// Coil heating (PHYSICS.md, "Scanner frame and duty cycle"): the RMS gradient
+// over any window of rmsWindow_s may be at most maxRmsFraction · G_max, per
+// axis (or of |G| in Norm mode). G is linear on each interval, so G² is
+// quadratic there and the energy ∫G² of a sliding window is cubic between
+// the breakpoints of G(t) and G(t − W): its maximum is found exactly.
+//
 // Hyperbolic model (IEC 60601-2-33): threshold dB/dt_thr(τ) = r_b (1 + c/τ),
 // τ the effective stimulus duration; the normal mode allows 80 % of it, the
 // first-level mode 100 %. τ of each ramp (a run of intervals whose slew keeps
@@ -71,15 +77,78 @@ double pnsLimit_T_per_s(double effectiveDuration_s, const ScannerLimits& limits)
 /// Slew on each interval, (G_{k+1} − G_k)/(t_{k+1} − t_k) [T/m/s]; N − 1 values.
 std::vector<Eigen::Vector3d> slewRates_T_per_m_per_s(const GradientWaveform& waveform);
 
+/// Coil heating: the RMS of G over a window of `window_s` sliding along a
+/// piecewise-linear waveform, G² integrated exactly on every piece. `axis`
+/// 0, 1, 2 takes that axis, kRmsOfNorm the vector norm |G|. Windows lie inside
+/// the waveform (earlier ones, partly before the first sample, hold less
+/// energy than the first whole one, since the coils rest before a sequence).
+/// A waveform shorter than the window is taken whole: its RMS over its own
+/// length, the only figure that it can be judged by.
+constexpr int kRmsOfNorm = -1;
+
+struct MovingRms
+{
+  double window_s = 0.0; ///< the window used: as asked, or the waveform's length when shorter
+  bool wholeRun = false; ///< the waveform is shorter than the window asked for
+  /// Where windows end, at least wherever the RMS could peak: the ends of
+  /// the range, the breakpoints of G(t) and of G(t − window), and between
+  /// them where the window's energy is stationary. Between two consecutive
+  /// times the RMS is monotone.
+  std::vector<double> windowEnd_s;
+  std::vector<double> rms_T_per_m; ///< of the window ending at each time
+};
+
+/// Throws std::invalid_argument on an invalid waveform, window or axis.
+MovingRms movingRmsGradient(const GradientWaveform& waveform, double window_s, int axis);
+
+/// A stretch of time whose windows exceed a level: window ends from
+/// firstEnd_s to lastEnd_s (crossings to 1e-9 of the window) exceed it, so
+/// the gradients played from firstEnd_s − window to lastEnd_s are too strong
+/// on average (the whole waveform when it is shorter than the window).
+struct RmsExcess
+{
+  double from_s = 0.0;
+  double to_s = 0.0;
+  double firstEnd_s = 0.0;
+  double lastEnd_s = 0.0;
+  double peak_T_per_m = 0.0; ///< the largest RMS of those windows
+  double peakEnd_s = 0.0;    ///< where its window ends (the earliest where ties)
+};
+
+std::vector<RmsExcess> rmsExcesses(const GradientWaveform& waveform,
+                                   double window_s,
+                                   int axis,
+                                   double level_T_per_m);
+
+/// The RMS limit, maxRmsFraction · G_max [T/m].
+double rmsLimit_T_per_m(const ScannerLimits& limits);
+
+struct RmsReport
+{
+  double window_s = 0.0; ///< the window used (see MovingRms)
+  bool wholeRun = false; ///< the waveform is shorter than limits.rmsWindow_s
+  Eigen::Vector3d maxPerAxis_T_per_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d worstEndPerAxis_s = Eigen::Vector3d::Zero(); ///< window ends of the maxima
+  double maxNorm_T_per_m = 0.0;                                ///< of |G|
+  double worstEndNorm_s = 0.0;
+  /// Per axis (or |G| in Norm mode) within rmsLimit_T_per_m.
+  bool withinLimit = true;
+};
+
+/// The moving-window RMS of each axis and of |G| over limits.rmsWindow_s.
+RmsReport rmsGradientReport(const GradientWaveform& waveform, const ScannerLimits& limits);
+
 struct GradientLimitsReport
 {
   Eigen::Vector3d maxAbsGradient_T_per_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d maxAbsSlewRate_T_per_m_per_s = Eigen::Vector3d::Zero();
   bool amplitudeWithinLimit = true; ///< per axis |G| ≤ G_max (or |G| ≤ G_max in Norm mode)
   bool slewWithinLimit = true;      ///< per axis |dG/dt| ≤ slew limit
+  RmsReport rms;                    ///< coil heating (rmsGradientReport)
 };
 
-/// Amplitude and slew of a waveform against the hardware limits.
+/// Amplitude, slew and moving-window RMS of a waveform against the hardware
+/// limits.
 GradientLimitsReport checkGradientLimits(const GradientWaveform& waveform,
                                          const ScannerLimits& limits);
 

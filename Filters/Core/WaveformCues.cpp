@@ -121,7 +121,8 @@ WaveformAssessment assessCommands(const std::vector<CommandSample>& samples,
   if (run) {
     result.run = completeRunOutcome(*run, samples);
   }
-  result.verdict = judgeSafety(withZeroEnds(result.waveform, limits, raster_s), limits, result.run);
+  const GradientWaveform played = withZeroEnds(result.waveform, limits, raster_s);
+  result.verdict = judgeSafety(played, limits, result.run);
   result.limits = result.verdict.hardware;
   result.hyperbolicPns = result.verdict.hyperbolicPns;
   result.nerveResponsePns = result.verdict.nerveResponsePns;
@@ -211,6 +212,47 @@ WaveformAssessment assessCommands(const std::vector<CommandSample>& samples,
         { CueSeverity::Error, reason.kind, 0.0, samples.back().abscissa_m, reason.message });
     }
   }
+  // Coil heating: where the windows above the RMS limit lie along the path,
+  // with the same limit and slack as the verdict, so that every "rms" reason
+  // has its stretch (the verdict's maximum is one of the windows looked at).
+  const auto commandAt = [&](double time_s) {
+    const auto after = std::upper_bound(times.begin(), times.end(), time_s);
+    return samples[after == times.begin() ? 0 : (after - times.begin()) - 1].abscissa_m;
+  };
+  const RmsReport& rms = result.limits.rms;
+  const double rmsLevel = rmsLimit_T_per_m(limits);
+  const double rmsAllowed = rmsLevel * (1.0 + kSafetyLimitSlack);
+  const bool perAxis = limits.clampMode == GradientClampMode::PerAxis;
+  for (int axis : { 0, 1, 2, kRmsOfNorm }) {
+    const double peak = axis == kRmsOfNorm ? rms.maxNorm_T_per_m : rms.maxPerAxis_T_per_m[axis];
+    if ((axis == kRmsOfNorm) == perAxis || !(peak > rmsAllowed)) {
+      continue;
+    }
+    const std::string of = axis == kRmsOfNorm ? "|G|" : AxisName(axis);
+    const std::string window = rms.wholeRun
+                                 ? Format("the whole run (%.2f s, shorter than the %g s window)",
+                                          rms.window_s,
+                                          limits.rmsWindow_s)
+                                 : Format("%g s", rms.window_s);
+    for (const RmsExcess& e : rmsExcesses(played, limits.rmsWindow_s, axis, rmsAllowed)) {
+      const double from = rms.wholeRun ? 0.0 : commandAt(e.from_s);
+      const double to = rms.wholeRun ? samples.back().abscissa_m : commandAt(e.to_s);
+      result.cues.push_back(
+        { CueSeverity::Error,
+          "rms",
+          from,
+          to,
+          Format("segment %.0f-%.0f mm: the RMS of ", from * kMilli, to * kMilli) + of + " over " +
+            window +
+            Format(" exceeds %.1f mT/m (%.0f %% of G_max), up to %.1f mT/m",
+                   rmsLevel * kMilli,
+                   100.0 * limits.maxRmsFraction,
+                   e.peak_T_per_m * kMilli) +
+            (rms.wholeRun ? std::string()
+                          : Format(" (t = %.1f-%.1f s)", std::max(e.from_s, 0.0), e.to_s)) });
+    }
+  }
+
   const char* mode = limits.pnsMode == PnsMode::Normal ? "normal" : "first-level";
   for (const PnsReport* report : { &result.hyperbolicPns, &result.nerveResponsePns }) {
     const bool hyperbolic = report == &result.hyperbolicPns;

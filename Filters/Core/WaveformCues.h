@@ -1,7 +1,7 @@
 // What the scanner would play, and whether it may: the commanded gradients
 // turned into coil waveforms on the gradient raster, checked against the
-// amplitude, slew and nerve-stimulation limits, with cues that say where
-// along the path a limit is reached.
+// amplitude, slew, RMS (coil heating) and nerve-stimulation limits, with cues
+// that say where along the path a limit is reached.
 #pragma once
 
 #include "ModelParameters.h"
@@ -34,7 +34,7 @@ constexpr double kCueMergeGap_m = 2e-3;
 struct Cue
 {
   CueSeverity severity = CueSeverity::Info;
-  std::string kind;    ///< "amplitude", "slew", "pns", "corridor", ...
+  std::string kind;    ///< "amplitude", "slew", "rms", "pns", "corridor", ...
   double from_m = 0.0; ///< abscissa range
   double to_m = 0.0;
   std::string message;
@@ -74,7 +74,9 @@ RunOutcome completeRunOutcome(RunOutcome run, const std::vector<CommandSample>& 
 /// with the run (judgeSafety; see completeRunOutcome; without a run the plan
 /// is not safe). `controlMargin` is the fraction of G_max kept for control:
 /// commands above (1 − margin) G_max are flagged as warnings, clamped ones
-/// (saturated) as errors.
+/// (saturated) as errors. Where the RMS over the window exceeds its limit,
+/// an "rms" error cue spans the path played during those windows (the
+/// whole path for a run shorter than the window).
 WaveformAssessment assessCommands(const std::vector<CommandSample>& samples,
                                   const ScannerLimits& limits,
                                   double raster_s = 1e-5,

@@ -3,13 +3,17 @@
 //   limit 0.8·20·(1 + 0.36/0.2) = 44.8 T/s → 223.2 % (fails).
 //   40 mT/m in 1 ms: 40 T/m/s → 20 T/s; limit 0.8·20·(1 + 0.36/1) = 21.76 T/s
 //   → 91.9 % (passes).
+// The moving-window RMS (coil heating) against integrals of G² done by hand.
 
 #include "ScannerSafety.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 using namespace mrnav;
 
@@ -284,4 +288,125 @@ TEST(ScannerSafety, RejectsMalformedWaveforms)
   bad.pnsChronaxie_s = 0.0;
   w.gradient_T_per_m[1].x() = 0.0;
   EXPECT_THROW(hyperbolicPnsReport(w, bad), std::invalid_argument);
+}
+
+namespace {
+
+/// Piecewise-linear waveform on one axis through (time, level) corners.
+GradientWaveform corners(int axis, const std::vector<std::pair<double, double>>& points)
+{
+  GradientWaveform w;
+  for (const auto& [t, g] : points) {
+    Eigen::Vector3d v = Eigen::Vector3d::Zero();
+    v[axis] = g;
+    w.time_s.push_back(t);
+    w.gradient_T_per_m.push_back(v);
+  }
+  return w;
+}
+
+} // namespace
+
+TEST(ScannerSafety, MovingRmsPeaksBetweenBreakpointsExactly)
+{
+  // A triangle 0 → 40 mT/m in 20 s and back in 20 s (g = 2t mT/m on the way
+  // up). Over 10 s the heaviest window is the symmetric one, [15, 25] s:
+  // ∫ g² = 2 · 4 (20³ − 15³)/3 = 12333.3 (mT/m)² s, RMS √1233.3 = 35.119
+  // mT/m, ending at 25 s, where no breakpoint of G(t) or G(t − 10 s) lies.
+  // The windows that end on breakpoints ([10, 20], [20, 30]) give only
+  // √(4 (20³ − 10³)/3 / 10) = 30.55 mT/m.
+  const GradientWaveform w = corners(1, { { 0.0, 0.0 }, { 20.0, 40e-3 }, { 40.0, 0.0 } });
+  const MovingRms rms = movingRmsGradient(w, 10.0, 1);
+  EXPECT_FALSE(rms.wholeRun);
+  EXPECT_EQ(rms.window_s, 10.0);
+  const auto peak = std::max_element(rms.rms_T_per_m.begin(), rms.rms_T_per_m.end());
+  EXPECT_NEAR(*peak, std::sqrt(8.0 * (8000.0 - 3375.0) / 3.0 / 10.0) * 1e-3, 1e-12);
+  EXPECT_NEAR(rms.windowEnd_s[peak - rms.rms_T_per_m.begin()], 25.0, 1e-9);
+  // The first window, [0, 10] s: √(4 · 10³/3 / 10) = 11.55 mT/m.
+  EXPECT_NEAR(rms.rms_T_per_m.front(), std::sqrt(4.0 * 1000.0 / 3.0 / 10.0) * 1e-3, 1e-12);
+  const auto at20 = std::find(rms.windowEnd_s.begin(), rms.windowEnd_s.end(), 20.0);
+  ASSERT_NE(at20, rms.windowEnd_s.end());
+  EXPECT_NEAR(rms.rms_T_per_m[at20 - rms.windowEnd_s.begin()],
+              std::sqrt(4.0 * 7000.0 / 3.0 / 10.0) * 1e-3,
+              1e-12);
+
+  // The other axes carry nothing; |G| is the y axis here.
+  EXPECT_EQ(movingRmsGradient(w, 10.0, 0).rms_T_per_m.front(), 0.0);
+  ScannerLimits limits;
+  const RmsReport report = rmsGradientReport(w, limits);
+  EXPECT_NEAR(report.maxPerAxis_T_per_m.y(), *peak, 1e-15);
+  EXPECT_NEAR(report.maxNorm_T_per_m, *peak, 1e-15);
+  EXPECT_NEAR(report.worstEndPerAxis_s.y(), 25.0, 1e-9);
+  EXPECT_TRUE(report.withinLimit); // fraction 1: 35.1 ≤ 40 mT/m
+  limits.maxRmsFraction = 0.85;    // 34 mT/m
+  EXPECT_FALSE(rmsGradientReport(w, limits).withinLimit);
+  EXPECT_FALSE(checkGradientLimits(w, limits).rms.withinLimit);
+}
+
+TEST(ScannerSafety, MovingRmsOfARunShorterThanTheWindowIsTheWholeRun)
+{
+  // 0 → 40 → 0 mT/m over 4 s: RMS 40/√3 = 23.09 mT/m, over 4 s, not 10.
+  const GradientWaveform w = corners(2, { { 0.0, 0.0 }, { 2.0, 40e-3 }, { 4.0, 0.0 } });
+  const RmsReport report = rmsGradientReport(w, ScannerLimits{});
+  EXPECT_TRUE(report.wholeRun);
+  EXPECT_DOUBLE_EQ(report.window_s, 4.0);
+  EXPECT_NEAR(report.maxPerAxis_T_per_m.z(), 40e-3 / std::sqrt(3.0), 1e-15);
+  EXPECT_NEAR(report.worstEndPerAxis_s.z(), 4.0, 0.0);
+}
+
+TEST(ScannerSafety, RmsNormCombinesTheAxes)
+{
+  // 30 mT/m on x and on y for 20 s: 30 mT/m per axis, 42.43 mT/m of |G|.
+  GradientWaveform w;
+  w.time_s = { 0.0, 1e-3, 20.0, 20.001 };
+  const Eigen::Vector3d on(30e-3, 30e-3, 0.0);
+  w.gradient_T_per_m = { Eigen::Vector3d::Zero(), on, on, Eigen::Vector3d::Zero() };
+  ScannerLimits limits;
+  limits.maxGradient_T_per_m = 60e-3;
+  limits.maxRmsFraction = 0.6; // 36 mT/m
+  RmsReport report = rmsGradientReport(w, limits);
+  EXPECT_NEAR(report.maxPerAxis_T_per_m.x(), 30e-3, 1e-15);
+  EXPECT_NEAR(report.maxNorm_T_per_m, std::sqrt(2.0) * 30e-3, 1e-15);
+  EXPECT_TRUE(report.withinLimit);
+  limits.clampMode = GradientClampMode::Norm;
+  EXPECT_FALSE(rmsGradientReport(w, limits).withinLimit);
+}
+
+TEST(ScannerSafety, RmsExcessesCoverThePlayedStretchOfTheWindowsAboveTheLevel)
+{
+  // 40 mT/m from 10 to 15 s (0.2 ms ramps), zero otherwise, to 25 s. A 10 s
+  // window holds 40 √(overlap/10) mT/m: above 20 mT/m while it overlaps the
+  // burst by more than 2.5 s, i.e. for windows ending from 12.5 to 22.5 s,
+  // which cover 2.5-22.5 s. Peak 40/√2 = 28.28 mT/m, first for the window
+  // ending at 15 s (to the ramps).
+  const GradientWaveform w = corners(0,
+                                     { { 0.0, 0.0 },
+                                       { 10.0, 0.0 },
+                                       { 10.0002, 40e-3 },
+                                       { 15.0, 40e-3 },
+                                       { 15.0002, 0.0 },
+                                       { 25.0, 0.0 } });
+  const std::vector<RmsExcess> excesses = rmsExcesses(w, 10.0, 0, 20e-3);
+  ASSERT_EQ(excesses.size(), 1u);
+  EXPECT_NEAR(excesses[0].firstEnd_s, 12.5, 1e-3);
+  EXPECT_NEAR(excesses[0].lastEnd_s, 22.5, 1e-3);
+  EXPECT_NEAR(excesses[0].from_s, 2.5, 1e-3);
+  EXPECT_NEAR(excesses[0].to_s, 22.5, 1e-3);
+  EXPECT_NEAR(excesses[0].peak_T_per_m, 40e-3 / std::sqrt(2.0), 1e-6);
+  EXPECT_NEAR(excesses[0].peakEnd_s, 15.0, 1e-3);
+  EXPECT_TRUE(rmsExcesses(w, 10.0, 0, 29e-3).empty());
+  EXPECT_TRUE(rmsExcesses(w, 10.0, 1, 1e-6).empty());
+}
+
+TEST(ScannerSafety, RmsRejectsBadWindowsAndAxes)
+{
+  const GradientWaveform w = corners(0, { { 0.0, 0.0 }, { 1.0, 1e-3 } });
+  EXPECT_THROW(movingRmsGradient(w, 0.0, 0), std::invalid_argument);
+  EXPECT_THROW(movingRmsGradient(w, 1.0, 3), std::invalid_argument);
+  ScannerLimits limits;
+  limits.maxRmsFraction = 0.0;
+  EXPECT_THROW(rmsGradientReport(w, limits), std::invalid_argument);
+  limits.maxRmsFraction = 0.5;
+  limits.rmsWindow_s = -1.0;
+  EXPECT_THROW(checkGradientLimits(w, limits), std::invalid_argument);
 }

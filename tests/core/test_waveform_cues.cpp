@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -200,6 +201,63 @@ TEST(WaveformCues, ClampedCommandsAreErrorsNearLimitOnesWarningsWithTheirRange)
     }
     if (cue.kind == "amplitude" && cue.severity == CueSeverity::Warning) {
       EXPECT_NE(cue.message.find("38.0 mT/m"), std::string::npos) << cue.message;
+    }
+  }
+}
+
+TEST(WaveformCues, RmsCueSpansThePathPlayedDuringTheWindowsAboveTheLimit)
+{
+  // 30 mT/m on y from 10.0 to 15.0 s (samples 100-149), zero otherwise, to
+  // 25 s, 1 mm per 0.1 s. Limit 50 % of 40 = 20 mT/m over 10 s: a window
+  // overlapping the burst by d holds 30 √(d/10) mT/m, above 20 for d > 4.444
+  // s, i.e. windows ending from 14.444 to 20.556 s, which play 4.444-20.556
+  // s of the run: the commands of 44 to 205 mm. The worst holds the whole
+  // burst: 30/√2 = 21.2 mT/m.
+  std::vector<double> gy(250, 0.0);
+  std::fill(gy.begin() + 100, gy.begin() + 150, 30.0);
+  mrnav::ScannerLimits limits;
+  limits.maxRmsFraction = 0.5;
+  const auto a = assessCommands(Steps(gy), limits);
+  ASSERT_EQ(CountCues(a, "rms", CueSeverity::Error), 1);
+  for (const auto& cue : a.cues) {
+    if (cue.kind != "rms") {
+      continue;
+    }
+    EXPECT_DOUBLE_EQ(cue.from_m, 44e-3);
+    EXPECT_DOUBLE_EQ(cue.to_m, 205e-3);
+    EXPECT_EQ(cue.message,
+              "segment 44-205 mm: the RMS of y over 10 s exceeds 20.0 mT/m (50 % of G_max), up "
+              "to 21.2 mT/m (t = 4.4-20.6 s)");
+  }
+  EXPECT_NEAR(a.limits.rms.maxPerAxis_T_per_m.y(), 30e-3 / std::sqrt(2.0), 2e-6);
+  bool reasoned = false;
+  for (const auto& reason : a.verdict.reasons) {
+    reasoned |= reason.kind == "rms";
+  }
+  EXPECT_TRUE(reasoned);
+
+  // At 55 % (22 mT/m) no window exceeds: no cue, no reason.
+  limits.maxRmsFraction = 0.55;
+  const auto passes = assessCommands(Steps(gy), limits);
+  EXPECT_EQ(CountCues(passes, "rms", CueSeverity::Error), 0);
+  for (const auto& reason : passes.verdict.reasons) {
+    EXPECT_NE(reason.kind, "rms") << reason.message;
+  }
+
+  // A run shorter than the window is judged whole: the cue covers the path.
+  limits.maxRmsFraction = 0.5;
+  limits.rmsWindow_s = 60.0;
+  std::vector<double> steady(50, 30.0);
+  steady[0] = 0.0;
+  const auto whole = assessCommands(Steps(steady), limits);
+  ASSERT_EQ(CountCues(whole, "rms", CueSeverity::Error), 1);
+  for (const auto& cue : whole.cues) {
+    if (cue.kind == "rms") {
+      EXPECT_EQ(cue.from_m, 0.0);
+      EXPECT_DOUBLE_EQ(cue.to_m, 49e-3);
+      EXPECT_NE(cue.message.find("over the whole run (5.00 s, shorter than the 60 s window)"),
+                std::string::npos)
+        << cue.message;
     }
   }
 }
