@@ -5,6 +5,7 @@
 #include "MRNavFieldData.h"
 #include "MRNavSafetyFields.h"
 
+#include "PatientFrame.h"
 #include "WaveformCues.h"
 
 #include "vtkDataArray.h"
@@ -34,6 +35,38 @@ vtkSmartPointer<vtkDoubleArray> Column(const char* name, vtkIdType rows, int com
   array->SetNumberOfComponents(components);
   array->SetNumberOfTuples(rows);
   return array;
+}
+
+/// The patient position the time series was simulated in; head first supine
+/// for tables that do not say (they predate the frame, or come from elsewhere).
+mrnav::PatientPosition PatientPositionOf(vtkFieldData* field)
+{
+  auto* given = vtkStringArray::SafeDownCast(field->GetAbstractArray("PatientPosition"));
+  if (!given || given->GetNumberOfValues() < 1) {
+    return mrnav::PatientPosition::HFS;
+  }
+  try {
+    return mrnav::parsePatientPosition(given->GetValue(0));
+  } catch (const std::invalid_argument& error) {
+    throw std::invalid_argument(std::string("the input's PatientPosition: ") + error.what());
+  }
+}
+
+/// "scanner x, y, z (HFS: L, P, S)": which patient direction each scanner
+/// axis points to.
+std::string GradientFrameName(mrnav::PatientPosition position)
+{
+  const Eigen::Matrix3d m = mrnav::scannerFromPatient(position);
+  const char* positive[] = { "L", "P", "S" };
+  const char* negative[] = { "R", "A", "I" };
+  std::string text = "scanner x, y, z (" + mrnav::patientPositionName(position) + ":";
+  for (int row = 0; row < 3; ++row) {
+    Eigen::Index column = 0;
+    m.row(row).cwiseAbs().maxCoeff(&column);
+    text += std::string(row == 0 ? " " : ", ") +
+            (m(row, column) > 0.0 ? positive[column] : negative[column]);
+  }
+  return text + ")";
 }
 
 } // namespace
@@ -74,13 +107,23 @@ int vtkMRNavGradientWaveform::RequestData(vtkInformation*,
   vtkDataArray* saturated = vtkDataArray::SafeDownCast(input->GetColumnByName("saturated"));
   vtkDataArray* inside = vtkDataArray::SafeDownCast(input->GetColumnByName("inside_corridor"));
   const std::optional<mrnav::RunOutcome> run = mrnav::RunOutcomeOf(input->GetFieldData());
+  mrnav::PatientPosition position = mrnav::PatientPosition::HFS;
+  try {
+    position = PatientPositionOf(input->GetFieldData());
+  } catch (const std::exception& error) {
+    return mrnav::ReportFailure(this, this->LastErrorMessage, error.what());
+  }
+  // Limits, nerve-response weights and the exported sequence are the
+  // scanner's: turn the LPS commands into its axes before anything else.
+  const Eigen::Matrix3d scannerFromPatient = mrnav::scannerFromPatient(position);
 
   std::vector<mrnav::CommandSample> samples;
   for (vtkIdType n = 0; n < input->GetNumberOfRows(); ++n) {
     mrnav::CommandSample s;
     s.time_s = columns[0]->GetTuple1(n);
     s.abscissa_m = columns[1]->GetTuple1(n) / kMilli;
-    s.gradient_T_per_m = Eigen::Vector3d(columns[2]->GetTuple1(n),
+    s.gradient_T_per_m = scannerFromPatient *
+                         Eigen::Vector3d(columns[2]->GetTuple1(n),
                                          columns[3]->GetTuple1(n),
                                          columns[4]->GetTuple1(n)) /
                          kMilli;
@@ -94,12 +137,18 @@ int vtkMRNavGradientWaveform::RequestData(vtkInformation*,
   limits.maxSlewRate_T_per_m_per_s = this->MaximumSlewRate;
   limits.pnsMode = this->PnsMode == 0 ? mrnav::PnsMode::Normal : mrnav::PnsMode::FirstLevel;
   limits.dbdtEvaluationRadius_m = this->EvaluationRadius;
+  limits.maxRmsFraction = this->MaximumRmsFraction;
+  limits.rmsWindow_s = this->RmsWindow;
   mrnav::WaveformAssessment assessment;
   try {
     if (!(this->MaximumGradient > 0.0) || !(this->MaximumSlewRate > 0.0) ||
         !(this->EvaluationRadius > 0.0)) {
       throw std::invalid_argument(
         "G_max, the slew limit and the evaluation radius must be positive");
+    }
+    if (!(this->MaximumRmsFraction > 0.0) || !(this->RmsWindow > 0.0)) {
+      throw std::invalid_argument("the RMS limit's fraction of G_max and its window must be "
+                                  "positive");
     }
     assessment = mrnav::assessCommands(samples, limits, this->RasterTime, this->ControlMargin, run);
   } catch (const std::exception& error) {
@@ -171,6 +220,14 @@ int vtkMRNavGradientWaveform::RequestData(vtkInformation*,
   addVector("PnsPercent", assessment.hyperbolicPns.percentOfLimitPerAxis);
   addScalar("PnsPercentTotal", assessment.hyperbolicPns.percentOfLimitTotal);
   addScalar("NerveResponsePnsPercent", assessment.nerveResponsePns.percentOfLimitTotal);
+  const mrnav::RmsReport& rms = assessment.limits.rms;
+  addVector("MaxRmsGradient", rms.maxPerAxis_T_per_m * kMilli);
+  addScalar("MaxRmsGradientNorm", rms.maxNorm_T_per_m * kMilli);
+  addScalar("RmsWindow", rms.window_s);
+  addScalar("RmsWholeRun", rms.wholeRun ? 1.0 : 0.0);
+  // The columns above are the scanner's axes, whatever the input's were.
+  mrnav::AddFieldString(field, "PatientPosition", mrnav::patientPositionName(position));
+  mrnav::AddFieldString(field, "GradientFrame", GradientFrameName(position));
 
   // The limits judged with, for the writer's interlock and the report.
   mrnav::AddWaveformLimits(field, { limits, this->RasterTime });
@@ -215,4 +272,6 @@ void vtkMRNavGradientWaveform::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumGradient (mT/m): " << this->MaximumGradient << "\n";
   os << indent << "MaximumSlewRate (T/m/s): " << this->MaximumSlewRate << "\n";
   os << indent << "PnsMode: " << (this->PnsMode == 0 ? "normal" : "first-level") << "\n";
+  os << indent << "MaximumRmsFraction: " << this->MaximumRmsFraction << "\n";
+  os << indent << "RmsWindow (s): " << this->RmsWindow << "\n";
 }

@@ -4,18 +4,29 @@
  * with its safety assessment and cues.
  *
  * Input: the time series of vtkMRNavTrajectorySimulator (output 1: columns
- * time_s, abscissa_mm, gx/gy/gz_mT_per_m, saturated, inside_corridor). Each
- * command is ramped at the slew limit from what the coils carry, then held;
+ * time_s, abscissa_mm, gx/gy/gz_mT_per_m in patient LPS, saturated,
+ * inside_corridor; field data PatientPosition, e.g. "HFS"). The commands are
+ * first turned into the scanner's gradient axes (mrnav::scannerFromPatient):
+ * everything after — the waveform, the limits, the nerve-response model's
+ * axis weights, the cues and the output — is in the scanner frame. A table
+ * without PatientPosition is taken as head first supine (scanner x, y, z =
+ * L, P, S); an unknown position is an error that names it. Each command is
+ * ramped at the slew limit from what the coils carry, then held;
  * breakpoints lie on the gradient raster (10 µs by default).
  *
  * Output 0: the waveform as breakpoints of a piecewise-linear G(t) (time_s,
- * gx/gy/gz_mT_per_m) with, per segment starting there, the slew per axis
- * (T/m/s) and dB/dt per axis at the evaluation radius (T/s); field data:
- * Feasible, MaxAbsGradient, MaxSlewRate, MaxDbdt (per axis), PnsPercent
- * (IEC hyperbolic law, per axis and total), NerveResponsePnsPercent (total).
+ * gx/gy/gz_mT_per_m, scanner axes) with, per segment starting there, the
+ * slew per axis (T/m/s) and dB/dt per axis at the evaluation radius (T/s);
+ * field data: the input's (passed through), Feasible, VerdictReasons,
+ * MaxAbsGradient, MaxSlewRate, MaxDbdt (per axis), MaxRmsGradient (per
+ * axis, mT/m), MaxRmsGradientNorm (of |G|, mT/m), RmsWindow (the window
+ * used, s: the run's length when shorter than RmsWindow) and RmsWholeRun,
+ * PnsPercent (IEC hyperbolic law, per axis and total),
+ * NerveResponsePnsPercent (total), the limits (Limit.*), PatientPosition and
+ * GradientFrame (e.g. "scanner x, y, z (HFS: L, P, S)").
  * Output 1: the cues (severity, kind, from_mm, to_mm, message), e.g. where
- * the controller asks for more than G_max, where the sphere leaves the
- * corridor, and the PNS margin.
+ * the controller asks for more than G_max, where the RMS over the window is
+ * above its limit, where the sphere leaves the corridor, and the PNS margin.
  */
 #ifndef vtkMRNavGradientWaveform_h
 #define vtkMRNavGradientWaveform_h
@@ -49,6 +60,12 @@ public:
   /// Fraction of G_max kept for control: commands above it are warned of.
   vtkSetMacro(ControlMargin, double);
   vtkGetMacro(ControlMargin, double);
+  /// Coil heating: the RMS gradient over any window of RmsWindow (s) may be
+  /// at most MaximumRmsFraction · G_max, per axis.
+  vtkSetMacro(MaximumRmsFraction, double);
+  vtkGetMacro(MaximumRmsFraction, double);
+  vtkSetMacro(RmsWindow, double);
+  vtkGetMacro(RmsWindow, double);
 
   const char* GetLastErrorMessage() const { return this->LastErrorMessage.c_str(); }
 
@@ -68,6 +85,8 @@ private:
   double EvaluationRadius = 0.5;
   double RasterTime = 1e-5;
   double ControlMargin = 0.1;
+  double MaximumRmsFraction = 1.0;
+  double RmsWindow = 10.0;
   std::string LastErrorMessage;
 };
 

@@ -30,9 +30,13 @@
         where needed. A .seq file is a Pulseq 1.4.1 sequence for the scanner's interpreter:
         amplitudes in Hz/m, one block per linear piece with extended-trapezoid gradient events,
         the raster times in [DEFINITIONS] and an MD5 [SIGNATURE]. Any other name gives CSV:
-        time_s and gx/gy/gz in mT/m at each breakpoint, linear in between. Before writing, the
+        time_s and gx/gy/gz in mT/m at each breakpoint, linear in between, then the constant
+        columns frame and patient_position. The axes are the scanner's (Pulseq's x, y, z) for
+        the patient position the waveform records, which the .seq file's [DEFINITIONS] state
+        (PatientPosition, MRNavGradientFrame). Before writing, the
         plan is judged by MRNav's one safety verdict with the limits the waveform filter used
-        (G_max and slew per axis, PNS by the IEC hyperbolic law and the nerve-response model)
+        (G_max, slew and the moving-window RMS per axis, PNS by the IEC hyperbolic law and the
+        nerve-response model)
         and the simulated run (reaching the target, corridor exits, commands clamped at G_max);
         if it is not safe nothing is written and the error lists every reason, unless Override
         Safety Interlock is on, which a .seq file then records.
@@ -71,7 +75,8 @@
         Writes report.json in the schema of the MRNav command line: version, preset, inputs
         (every parameter of the simulation, with units in the key names), path (length,
         maximum curvature, minimum vessel and corridor radius), outcome, gradients (maxima per
-        axis, slew, dB/dt, PNS), limits, the feasibility verdict and the cues. It reads all of
+        scanner axis, slew, dB/dt, PNS, moving-window RMS, the frame and patient position),
+        limits, the feasibility verdict, the cues and the simulator's suggestions. It reads all of
         it from the field data of MRNav Gradient Waveform output 0. The file is written under a
         temporary name and renamed when complete.
       </Documentation>

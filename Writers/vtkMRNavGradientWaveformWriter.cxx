@@ -8,8 +8,10 @@
 
 #include "vtkDataArray.h"
 #include "vtkErrorCode.h"
+#include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkObjectFactory.h"
+#include "vtkStringArray.h"
 #include "vtkTable.h"
 
 #include <vtksys/MD5.h>
@@ -40,6 +42,31 @@ std::string Md5Hex(const std::string& text)
   vtksysMD5_FinalizeHex(md5, hex);
   vtksysMD5_Delete(md5);
   return std::string(hex, 32);
+}
+
+/// The frame of the table's gradient columns, as MRNav Gradient Waveform
+/// records it: the scanner's axes, for a patient position (head first
+/// supine for a table that does not say, as that filter assumes).
+struct GradientFrame
+{
+  std::string patientPosition = "HFS";
+  std::string description = "scanner x, y, z (HFS: L, P, S)";
+};
+
+GradientFrame GradientFrameOf(vtkFieldData* field)
+{
+  GradientFrame frame;
+  const auto text = [field](const char* name) {
+    auto* array = vtkStringArray::SafeDownCast(field->GetAbstractArray(name));
+    return array && array->GetNumberOfValues() > 0 ? array->GetValue(0) : std::string();
+  };
+  if (!text("PatientPosition").empty()) {
+    frame.patientPosition = text("PatientPosition");
+    frame.description = text("GradientFrame").empty()
+                          ? "scanner x, y, z (" + frame.patientPosition + ")"
+                          : text("GradientFrame");
+  }
+  return frame;
 }
 
 template<typename... Values>
@@ -99,6 +126,7 @@ void vtkMRNavGradientWaveformWriter::WriteData()
                                               columns[3]->GetTuple1(n) / kMilli);
     }
     const mrnav::GradientWaveform played = mrnav::withZeroEnds(commanded, limits, given.raster_s);
+    const GradientFrame frame = GradientFrameOf(table->GetFieldData());
 
     // The interlock: the one verdict, on what the coils would play.
     const mrnav::SafetyVerdict verdict =
@@ -120,10 +148,16 @@ void vtkMRNavGradientWaveformWriter::WriteData()
       options.gradientRaster_s = given.raster_s;
       options.blockDurationRaster_s = given.raster_s;
       options.createdBy = "MRNav " MRNAV_VERSION;
+      // Pulseq's x, y, z are the scanner's gradient axes; which way the
+      // patient lay decides what they mean anatomically.
+      options.definitions.emplace_back("PatientPosition", frame.patientPosition);
+      options.definitions.emplace_back("MRNavGradientFrame", frame.description);
       options.definitions.emplace_back("MRNavGMax_mT_per_m",
                                        Format("%.9g", limits.maxGradient_T_per_m * kMilli));
       options.definitions.emplace_back("MRNavSlewLimit_T_per_m_per_s",
                                        Format("%.9g", limits.maxSlewRate_T_per_m_per_s));
+      options.definitions.emplace_back("MRNavRmsFraction", Format("%.9g", limits.maxRmsFraction));
+      options.definitions.emplace_back("MRNavRmsWindow_s", Format("%.9g", limits.rmsWindow_s));
       options.definitions.emplace_back(
         "MRNavPnsMode", limits.pnsMode == mrnav::PnsMode::Normal ? "normal" : "first-level");
       options.definitions.emplace_back("MRNavPnsPercent",
@@ -141,10 +175,14 @@ void vtkMRNavGradientWaveformWriter::WriteData()
       const std::string body = mrnav::formatPulseq(played, options);
       text = body + mrnav::pulseqSignature(Md5Hex(body));
     } else {
-      out << "time_s,gx_mT_per_m,gy_mT_per_m,gz_mT_per_m\n";
+      // The frame travels as two constant columns after the amplitudes: the
+      // file stays a plain CSV that any reader takes, and a row read alone
+      // still says what its axes are.
+      out << "time_s,gx_mT_per_m,gy_mT_per_m,gz_mT_per_m,frame,patient_position\n";
       for (std::size_t n = 0; n < played.time_s.size(); ++n) {
         const Eigen::Vector3d g = played.gradient_T_per_m[n] * kMilli;
-        out << played.time_s[n] << "," << g.x() << "," << g.y() << "," << g.z() << "\n";
+        out << played.time_s[n] << "," << g.x() << "," << g.y() << "," << g.z() << ",scanner,"
+            << frame.patientPosition << "\n";
       }
       text = out.str();
     }

@@ -14,12 +14,20 @@
  * The format follows the file name: ".seq" is Pulseq (amplitudes in Hz/m,
  * one block per linear piece, extended-trapezoid gradient events, MD5
  * signature), anything else CSV (time_s and the three amplitudes in mT/m,
- * one row per breakpoint, linear in between).
+ * one row per breakpoint, linear in between, then the constant columns
+ * frame ("scanner") and patient_position).
+ *
+ * The amplitudes are the scanner's gradient axes (Pulseq's x, y, z), as MRNav
+ * Gradient Waveform makes them from the patient position it records: the
+ * Pulseq file's [DEFINITIONS] say so (PatientPosition, e.g. HFS, and
+ * MRNavGradientFrame, e.g. "scanner x, y, z (HFS: L, P, S)"), as do the
+ * CSV's last two columns. A table without PatientPosition is taken as HFS.
  *
  * Interlock: before writing, the exported waveform and the run are judged
  * by the core's one safety verdict (mrnav::judgeSafety) with the limits the
- * waveform filter used: G_max and slew per axis, both nerve-stimulation
- * models, corridor exits, clamped commands and reaching the target. If the
+ * waveform filter used: G_max, slew and the moving-window RMS per axis,
+ * both nerve-stimulation models, corridor exits, clamped commands and
+ * reaching the target. If the
  * plan is not safe, nothing is written, the error lists every reason, and
  * Write returns 0 — unless OverrideSafetyInterlock is on, in which case the
  * file is written and, in Pulseq, the override and the reasons are

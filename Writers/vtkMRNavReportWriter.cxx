@@ -103,6 +103,45 @@ Json numberOrNull(double value)
   return std::isfinite(value) ? Json(value) : Json(nullptr);
 }
 
+/// The text of a field array that may be absent (fallback then).
+std::string textOr(vtkFieldData* field, const char* name, const std::string& fallback)
+{
+  vtkAbstractArray* array = field->GetAbstractArray(name);
+  return array && array->GetNumberOfValues() > 0 ? array->GetVariantValue(0).ToString() : fallback;
+}
+
+/// What the simulator suggests changing, one tuple per suggestion in each of
+/// the Suggestion* arrays; none when SuggestionParameter is absent.
+Json suggestions(vtkFieldData* field)
+{
+  Json list = Json::array();
+  vtkAbstractArray* parameters = field->GetAbstractArray("SuggestionParameter");
+  const vtkIdType count = parameters ? parameters->GetNumberOfValues() : 0;
+  const auto column = [field, count](const char* name) {
+    vtkAbstractArray* array = field->GetAbstractArray(name);
+    if (!array || array->GetNumberOfValues() < count) {
+      throw std::invalid_argument(std::string("the suggestions lack '") + name +
+                                  "' values: SuggestionParameter has " + std::to_string(count));
+    }
+    return array;
+  };
+  if (count == 0) {
+    return list;
+  }
+  vtkAbstractArray* values = column("SuggestionValue");
+  vtkAbstractArray* units = column("SuggestionUnit");
+  vtkAbstractArray* feasible = column("SuggestionFeasible");
+  vtkAbstractArray* notes = column("SuggestionNote");
+  for (vtkIdType n = 0; n < count; ++n) {
+    list.push_back({ { "parameter", parameters->GetVariantValue(n).ToString() },
+                     { "value", numberOrNull(values->GetVariantValue(n).ToDouble()) },
+                     { "unit", units->GetVariantValue(n).ToString() },
+                     { "verdict_then", feasible->GetVariantValue(n).ToInt() ? "safe" : "unsafe" },
+                     { "note", notes->GetVariantValue(n).ToString() } });
+  }
+  return list;
+}
+
 Json parseObject(const std::string& text, const char* what)
 {
   if (text.empty()) {
@@ -186,14 +225,23 @@ void vtkMRNavReportWriter::WriteData()
       { "saturation_fraction", field.number("SaturationFraction") },
       { "termination", field.text("Termination", 0) }
     };
-    report["gradients"] = { { "max_abs_mT_per_m", field.vector("MaxAbsGradient") },
-                            { "max_norm_mT_per_m", field.number("MaxGradientNorm") },
-                            { "max_slew_T_per_m_per_s", field.vector("MaxSlewRate") },
-                            { "max_dbdt_T_per_s", field.vector("MaxDbdt") },
-                            { "pns_max_percent", field.number("PnsPercentTotal") },
-                            { "pns_percent_per_axis", field.vector("PnsPercent") },
-                            { "pns_nerve_response_percent",
-                              field.number("NerveResponsePnsPercent") } };
+    report["gradients"] = {
+      // MRNav Gradient Waveform's per-axis figures are the scanner's axes,
+      // which the patient position relates to the patient's.
+      { "frame", "scanner" },
+      { "patient_position", textOr(table->GetFieldData(), "PatientPosition", "HFS") },
+      { "max_abs_mT_per_m", field.vector("MaxAbsGradient") },
+      { "max_norm_mT_per_m", field.number("MaxGradientNorm") },
+      { "max_slew_T_per_m_per_s", field.vector("MaxSlewRate") },
+      { "max_dbdt_T_per_s", field.vector("MaxDbdt") },
+      { "pns_max_percent", field.number("PnsPercentTotal") },
+      { "pns_percent_per_axis", field.vector("PnsPercent") },
+      { "pns_nerve_response_percent", field.number("NerveResponsePnsPercent") },
+      { "max_rms_mT_per_m", field.vector("MaxRmsGradient") },
+      { "max_rms_norm_mT_per_m", field.number("MaxRmsGradientNorm") },
+      { "rms_window_s", field.number("RmsWindow") },
+      { "rms_over_whole_run", field.number("RmsWholeRun") > 0.5 }
+    };
     report["limits"] = field.withPrefix(kLimitPrefix);
     // The waveform filter's verdict (mrnav::judgeSafety), not a new one.
     report["feasible"] = field.number("Feasible") > 0.5;
@@ -205,6 +253,7 @@ void vtkMRNavReportWriter::WriteData()
     }
     report["unsafe_reasons"] = reasons;
     report["cues"] = cues;
+    report["suggestions"] = suggestions(table->GetFieldData());
     report["timing_ms"] = timing;
     text = report.dump(2) + "\n";
   } catch (const std::exception& error) {

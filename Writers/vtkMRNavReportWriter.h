@@ -10,6 +10,15 @@
  * A run that did not reach its target adds an error cue and makes the plan
  * infeasible.
  *
+ * "gradients" holds the scanner frame's figures ("frame": "scanner",
+ * "patient_position"), the moving-window RMS ("max_rms_mT_per_m" per axis,
+ * "max_rms_norm_mT_per_m", "rms_window_s" as used, "rms_over_whole_run").
+ * "suggestions" lists the changes that the simulator tried, from the field
+ * arrays SuggestionParameter, SuggestionValue, SuggestionUnit,
+ * SuggestionFeasible and SuggestionNote (one tuple per suggestion), each as
+ * { "parameter", "value", "unit", "verdict_then": "safe" | "unsafe",
+ * "note" }; an empty list when there are none.
+ *
  * Scripts may add what the pipeline cannot know (the image file, the seeds,
  * the stage timings) as JSON objects: InputsJson is merged into "inputs"
  * (its keys win), TimingJson becomes "timing_ms". The file is written under a

@@ -1,8 +1,10 @@
 """The scanner-side writers on a simulated plan (helix phantom, paper
 preset): the Pulseq file read back by an independent reader (signature,
-sections, waveform at every breakpoint), the CSV, the safety interlock
-(refusal writes nothing and names each violation; the override is recorded)
-and report.json against the pipeline's own figures."""
+sections, waveform at every breakpoint), the CSV, the frame both state (the
+scanner's axes and the patient position; feet first mirrors x and z), the
+safety interlock (refusal writes nothing and names each violation; the
+override is recorded) and report.json against the pipeline's own figures,
+its suggestions included."""
 
 import csv
 import json
@@ -79,6 +81,15 @@ for t, g in zip(times, grads):
 check(worst < 1e-9 * max(1.0, peak), "largest amplitude difference %.3g T/m" % worst)
 check(all(abs(g) < 1e-15 for g in read_grads[0] + read_grads[-1]),
       "the sequence must start and end at zero")
+# Pulseq's x, y, z are the scanner's axes, for the position the run had.
+check(seq.definitions.get("PatientPosition") == "HFS",
+      "PatientPosition %s" % seq.definitions.get("PatientPosition"))
+check(seq.definitions.get("MRNavGradientFrame") == "scanner x, y, z (HFS: L, P, S)",
+      "frame %s" % seq.definitions.get("MRNavGradientFrame"))
+check(seq.definitions.get("MRNavRmsFraction") == "1" and
+      seq.definitions.get("MRNavRmsWindow_s") == "10",
+      "RMS limit %s over %s s" % (seq.definitions.get("MRNavRmsFraction"),
+                                  seq.definitions.get("MRNavRmsWindow_s")))
 
 # CSV: the same breakpoints in mT/m.
 csv_path = os.path.join(tmp, "waveform.csv")
@@ -86,13 +97,52 @@ writer = servermanager.writers.MRNavGradientWaveformWriter(Input=waveform, FileN
 writer.UpdatePipeline()
 with open(csv_path) as f:
     rows = list(csv.DictReader(f))
-check(list(rows[0]) == ["time_s", "gx_mT_per_m", "gy_mT_per_m", "gz_mT_per_m"],
+check(list(rows[0]) == ["time_s", "gx_mT_per_m", "gy_mT_per_m", "gz_mT_per_m", "frame",
+                        "patient_position"],
       "CSV columns %s" % list(rows[0]))
+check(all(r["frame"] == "scanner" and r["patient_position"] == "HFS" for r in rows),
+      "the CSV does not state the scanner frame and HFS: %s" % rows[0])
 by_time = {round(float(r["time_s"]) / 1e-5): [float(r["g%s_mT_per_m" % a]) for a in "xyz"]
            for r in rows}
 csv_worst = max(max(abs(a * 1e3 - b) for a, b in zip(g, by_time[round(t / 1e-5)]))
                 for t, g in zip(times, grads))
 check(csv_worst < 1e-9, "CSV amplitudes differ by %.3g mT/m" % csv_worst)
+
+# The same run recorded feet first supine: the files say FFS, and the
+# scanner's x and z are the head-first ones mirrored (y, posterior, stays).
+from vtkmodules.vtkCommonCore import vtkStringArray  # noqa: E402
+from vtkmodules.vtkCommonDataModel import vtkTable  # noqa: E402
+
+series = vtkTable()
+series.DeepCopy(servermanager.Fetch(simulator, idx=1))
+series.GetFieldData().RemoveArray("PatientPosition")
+ffs_position = vtkStringArray()
+ffs_position.SetName("PatientPosition")
+ffs_position.InsertNextValue("FFS")
+series.GetFieldData().AddArray(ffs_position)
+ffs_source = simple.PVTrivialProducer()
+ffs_source.GetClientSideObject().SetOutput(series)
+ffs_wave = simple.MRNavGradientWaveform(Input=ffs_source)
+ffs_seq_path = os.path.join(tmp, "gradients-ffs.seq")
+writer = servermanager.writers.MRNavGradientWaveformWriter(Input=ffs_wave, FileName=ffs_seq_path)
+writer.UpdatePipeline()
+check(last_error(writer) == "", "writing the FFS .seq failed: %s" % last_error(writer))
+if os.path.isfile(ffs_seq_path):
+    ffs_seq = PulseqFile(ffs_seq_path)
+    check(ffs_seq.definitions.get("PatientPosition") == "FFS" and
+          ffs_seq.definitions.get("MRNavGradientFrame") == "scanner x, y, z (FFS: R, P, I)",
+          "FFS definitions %s" % ffs_seq.definitions)
+    ffs_times, ffs_grads = ffs_seq.waveform()
+    check(ffs_times == read_times, "feet first moved the breakpoints")
+    mirrored = max(max(abs(f[0] + h[0]), abs(f[1] - h[1]), abs(f[2] + h[2]))
+                   for f, h in zip(ffs_grads, read_grads))
+    check(mirrored < 1e-12, "FFS is not HFS with x and z mirrored (%.3g T/m)" % mirrored)
+ffs_csv_path = os.path.join(tmp, "waveform-ffs.csv")
+writer = servermanager.writers.MRNavGradientWaveformWriter(Input=ffs_wave, FileName=ffs_csv_path)
+writer.UpdatePipeline()
+with open(ffs_csv_path) as f:
+    check(all(r["frame"] == "scanner" and r["patient_position"] == "FFS"
+              for r in csv.DictReader(f)), "the FFS CSV does not say FFS")
 
 # The interlock judges with the waveform filter's limits (one verdict): the
 # same run judged against a G_max below its peak is not safe, and the writer
@@ -153,6 +203,21 @@ check(report["feasible"] == bool(field.GetArray("Feasible").GetValue(0)) and
       report["outcome"]["reached_target"], "verdict %s" % report["feasible"])
 check(report["limits"]["gmax_mT_per_m"] == 40.0 and report["limits"]["pns_mode"] == "normal",
       "limits %s" % report["limits"])
+check(report["limits"].get("rms_fraction") == 1.0 and report["limits"].get("rms_window_s") == 10.0,
+      "RMS limits %s" % report["limits"])
+gradients = report["gradients"]
+check(gradients.get("frame") == "scanner" and gradients.get("patient_position") == "HFS",
+      "gradients' frame %s, %s" % (gradients.get("frame"), gradients.get("patient_position")))
+rms = gradients.get("max_rms_mT_per_m", [])
+check(len(rms) == 3 and all(0.0 <= r <= m + 1e-9 for r, m in zip(rms, gradients["max_abs_mT_per_m"]))
+      and any(r > 0.0 for r in rms), "max_rms_mT_per_m %s" % rms)
+check(abs(rms[2] - field.GetArray("MaxRmsGradient").GetComponent(0, 2)) < 1e-12 if rms else False,
+      "max RMS differs from the waveform's field data")
+check(gradients.get("rms_window_s", 0.0) > 0.0 and
+      gradients.get("rms_over_whole_run") == (gradients["rms_window_s"] < 10.0),
+      "RMS window %s, whole run %s" % (gradients.get("rms_window_s"),
+                                       gradients.get("rms_over_whole_run")))
+check(isinstance(report.get("suggestions"), list), "suggestions %r" % report.get("suggestions"))
 check(0.0 < report["path"]["min_corridor_radius_mm"] < report["path"]["min_vessel_radius_mm"],
       "path %s" % report["path"])
 
@@ -170,9 +235,37 @@ check(servermanager.Fetch(short_wave).GetFieldData().GetArray("Feasible").GetVal
 check(not os.path.exists(short_path) and "does not reach the target" in last_error(writer),
       "a run short of the target was written or not named: %r" % last_error(writer))
 
+# The simulator's suggestions, one tuple per array, come out as a list.
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIntArray  # noqa: E402
+
+suggested = vtkTable()
+suggested.DeepCopy(table)
+for name, kind, values in (("SuggestionParameter", vtkStringArray, ["gmax", "tp"]),
+                           ("SuggestionValue", vtkDoubleArray, [60.0, 0.05]),
+                           ("SuggestionUnit", vtkStringArray, ["mT/m", "s"]),
+                           ("SuggestionFeasible", vtkIntArray, [1, 0]),
+                           ("SuggestionNote", vtkStringArray, ["holds the sphere", "too fast"])):
+    array = kind()
+    array.SetName(name)
+    for value in values:
+        array.InsertNextValue(value)
+    suggested.GetFieldData().AddArray(array)
+suggested_source = simple.PVTrivialProducer()
+suggested_source.GetClientSideObject().SetOutput(suggested)
+suggested_path = os.path.join(tmp, "report-suggestions.json")
+writer = servermanager.writers.MRNavReportWriter(Input=suggested_source, FileName=suggested_path)
+writer.UpdatePipeline()
+check(last_error(writer) == "", "report with suggestions failed: %s" % last_error(writer))
+if os.path.isfile(suggested_path):
+    with open(suggested_path) as f:
+        listed = json.load(f).get("suggestions")
+    check(listed == [{"parameter": "gmax", "value": 60.0, "unit": "mT/m", "verdict_then": "safe",
+                      "note": "holds the sphere"},
+                     {"parameter": "tp", "value": 0.05, "unit": "s", "verdict_then": "unsafe",
+                      "note": "too fast"}], "suggestions %r" % listed)
+
 # A waveform table without the filter's limits (a hand-made table) is
 # refused: the interlock has no limits to judge with.
-from vtkmodules.vtkCommonDataModel import vtkTable  # noqa: E402
 
 bare = vtkTable()
 for column in range(4):
