@@ -84,6 +84,7 @@ class pqMRNavPlanPanel::pqInternals
 public:
   QStackedWidget* Pages = nullptr;
   QLabel* Verdict = nullptr;
+  QLabel* Suggestions = nullptr;
   QLabel* Notes = nullptr;
   QTreeWidget* Figures = nullptr;
   QTreeWidget* Cues = nullptr;
@@ -115,6 +116,8 @@ pqMRNavPlanPanel::pqMRNavPlanPanel(QWidget* parent)
   large.setPointSizeF(large.pointSizeF() * 1.8);
   large.setBold(true);
   internals.Verdict->setFont(large);
+  internals.Suggestions = wrappedLabel();
+  internals.Suggestions->setObjectName(QStringLiteral("Suggestions"));
   internals.Notes = wrappedLabel();
 
   internals.Figures = new QTreeWidget;
@@ -140,6 +143,7 @@ pqMRNavPlanPanel::pqMRNavPlanPanel(QWidget* parent)
   plan->setMinimumWidth(56 * plan->fontMetrics().averageCharWidth());
   auto* layout = new QVBoxLayout(plan);
   layout->addWidget(internals.Verdict);
+  layout->addWidget(internals.Suggestions);
   layout->addWidget(internals.Notes);
   layout->addWidget(internals.Figures, 3);
   layout->addWidget(
@@ -264,6 +268,10 @@ void pqMRNavPlanPanel::display(const pqMRNavPlanResults& results)
                        this->palette().color(QPalette::Disabled, QPalette::WindowText));
   }
   internals.Verdict->setPalette(palette);
+  const QString suggestions = pqMRNavSuggestionText(results);
+  internals.Suggestions->setText(suggestions);
+  internals.Suggestions->setToolTip(pqMRNavSuggestionDetails(results));
+  internals.Suggestions->setVisible(!suggestions.isEmpty());
   internals.Notes->setText(results.Notes.join(QLatin1Char('\n')));
   internals.Notes->setVisible(!results.Notes.isEmpty());
 

@@ -3,6 +3,7 @@
 #include "pqMRNavPlanLocator.h"
 #include "pqServer.h"
 
+#include "vtkAbstractArray.h"
 #include "vtkAlgorithm.h"
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
@@ -185,7 +186,107 @@ Outcome readScanner(pqPipelineSource* waveform, pqMRNavPlanResults& results)
   }
   return outcome;
 }
+// The names mrnav::AddSuggestions (Filters/MRNavSuggestionFields.h) writes;
+// the plugin reads them without the core's headers.
+const char* const kSuggestionArrays[] = { "SuggestionParameter",
+                                          "SuggestionValue",
+                                          "SuggestionUnit",
+                                          "SuggestionFeasible",
+                                          "SuggestionNote" };
+
+/// The suggestions in `data`'s field data; false when it carries none.
+bool readSuggestions(vtkDataObject* data, QList<pqMRNavSuggestion>& suggestions)
+{
+  vtkFieldData* field = data ? data->GetFieldData() : nullptr;
+  if (!field) {
+    return false;
+  }
+  vtkAbstractArray* arrays[5];
+  for (int n = 0; n < 5; ++n) {
+    arrays[n] = field->GetAbstractArray(kSuggestionArrays[n]);
+  }
+  auto* parameter = vtkStringArray::SafeDownCast(arrays[0]);
+  auto* value = vtkDataArray::SafeDownCast(arrays[1]);
+  auto* unit = vtkStringArray::SafeDownCast(arrays[2]);
+  auto* feasible = vtkDataArray::SafeDownCast(arrays[3]);
+  auto* note = vtkStringArray::SafeDownCast(arrays[4]);
+  if (!parameter || !value || !unit || !feasible || !note) {
+    return false;
+  }
+  const vtkIdType count = parameter->GetNumberOfValues();
+  if (value->GetNumberOfTuples() != count || unit->GetNumberOfValues() != count ||
+      feasible->GetNumberOfTuples() != count || note->GetNumberOfValues() != count) {
+    return false;
+  }
+  for (vtkIdType n = 0; n < count; ++n) {
+    pqMRNavSuggestion s;
+    s.Parameter = QString::fromStdString(parameter->GetValue(n));
+    s.Value = value->GetTuple1(n);
+    s.Unit = QString::fromStdString(unit->GetValue(n));
+    s.Feasible = feasible->GetTuple1(n) > 0.5 && !std::isnan(s.Value);
+    s.Note = QString::fromStdString(note->GetValue(n));
+    suggestions << s;
+  }
+  return true;
+}
+
+QString parameterLabel(const QString& parameter)
+{
+  if (parameter == QLatin1String("gmax")) {
+    return tr("G_max");
+  }
+  if (parameter == QLatin1String("sphere-radius")) {
+    return tr("sphere radius");
+  }
+  if (parameter == QLatin1String("tp")) {
+    return tr("Tp");
+  }
+  if (parameter == QLatin1String("flow-rate")) {
+    return tr("flow rate");
+  }
+  if (parameter == QLatin1String("duty-cycle")) {
+    return tr("duty cycle");
+  }
+  return parameter;
+}
 } // namespace
+
+QString pqMRNavSuggestionText(const pqMRNavPlanResults& results)
+{
+  if (results.Verdict == pqMRNavPlanResults::Navigable || results.Suggestions.isEmpty()) {
+    return QString();
+  }
+  QStringList safe, none;
+  for (const pqMRNavSuggestion& s : results.Suggestions) {
+    if (s.Feasible) {
+      const bool ratio = s.Unit.isEmpty() || s.Unit == QLatin1String("1");
+      safe << QStringLiteral("%1 %2%3")
+                .arg(parameterLabel(s.Parameter))
+                .arg(QString::number(s.Value, 'g', 6))
+                .arg(ratio ? QString() : QStringLiteral(" ") + s.Unit);
+    } else {
+      none << parameterLabel(s.Parameter);
+    }
+  }
+  QStringList lines;
+  if (!safe.isEmpty()) {
+    lines
+      << tr("Would be safe with: %1 (one change at a time).").arg(safe.join(QStringLiteral("; ")));
+  }
+  if (!none.isEmpty()) {
+    lines << tr("No single change of %1 makes it safe.").arg(none.join(QStringLiteral(", ")));
+  }
+  return lines.join(QLatin1Char('\n'));
+}
+
+QString pqMRNavSuggestionDetails(const pqMRNavPlanResults& results)
+{
+  QStringList lines;
+  for (const pqMRNavSuggestion& s : results.Suggestions) {
+    lines << QStringLiteral("%1: %2").arg(parameterLabel(s.Parameter), s.Note);
+  }
+  return lines.join(QLatin1Char('\n'));
+}
 
 pqMRNavPlanResults pqMRNavReadResults(const pqMRNavPlan& plan)
 {
@@ -212,6 +313,13 @@ pqMRNavPlanResults pqMRNavReadResults(const pqMRNavPlan& plan)
   } else {
     results.Notes << tr("The MRNav Gradient Waveform filter is missing: apply it to the "
                         "simulator's TimeSeries output to check the scanner's limits.");
+  }
+  // What would make it navigable: with the waveform's verdict where both
+  // carry them (it passes the simulator's field data on).
+  if (!(plan.Waveform &&
+        readSuggestions(clientSideOutput(plan.Waveform, 0), results.Suggestions)) &&
+      plan.Simulator) {
+    readSuggestions(clientSideOutput(plan.Simulator, 0), results.Suggestions);
   }
   // The verdict is the waveform filter's (mrnav::judgeSafety, which also
   // judges the run); a run that stops short of the target can only be

@@ -25,6 +25,17 @@ struct pqMRNavCue
   }
 };
 
+/// One answer of "what would make it navigable" (the Suggestion* field
+/// arrays, mrnav::AddSuggestions), in the plan option's unit.
+struct pqMRNavSuggestion
+{
+  QString Parameter;  // gmax, sphere-radius, tp, flow-rate, duty-cycle
+  double Value = 0.0; // NaN when no value of the range is safe
+  QString Unit;
+  bool Feasible = false; // the plan with Value was simulated and judged safe
+  QString Note;
+};
+
 /**
  * What the panel shows of a plan, read from the outputs of its filters and
  * formatted with units.
@@ -44,8 +55,16 @@ struct pqMRNavPlanResults
   Figures Navigation;
   Figures Scanner;
   QList<pqMRNavCue> Cues;
+  QList<pqMRNavSuggestion> Suggestions; // only when a search ran
 };
 
 pqMRNavPlanResults pqMRNavReadResults(const pqMRNavPlan& plan);
+
+/// Under the verdict of a plan that is not safe: "Would be safe with: G_max
+/// 37.5 mT/m; ..." and which parameters no single change helps; empty when
+/// there is nothing to say.
+QString pqMRNavSuggestionText(const pqMRNavPlanResults& results);
+/// Each suggestion's note, one per line (how it was found, or why none).
+QString pqMRNavSuggestionDetails(const pqMRNavPlanResults& results);
 
 #endif

@@ -1,0 +1,532 @@
+#include "Navigability.h"
+
+#include "PatientFrame.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstdio>
+#include <deque>
+#include <exception>
+#include <limits>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+namespace mrnav {
+namespace {
+
+constexpr double kMilli = 1e3;
+constexpr double kMillilitresPerCubicMetre = 1e6;
+// Grid indices from ratios that should be whole: a value already on the grid
+// must count as on it despite rounding.
+constexpr double kGridTolerance = 1e-9;
+
+std::string number(double value)
+{
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
+/// " mT/m", or nothing for a ratio.
+std::string inUnit(const std::string& unit)
+{
+  return unit == "1" ? std::string() : " " + unit;
+}
+
+std::string seconds(double value)
+{
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f s", value);
+  return text;
+}
+
+/// One direction of one parameter: grid values ordered from the one next to
+/// the current value to the far end, in the suggestion's unit.
+struct Range
+{
+  std::string parameter;
+  std::string label; ///< as a sentence names it: "G_max", "the sphere radius"
+  std::string unit;
+  double current = 0.0; ///< in `unit`
+  int count = 0;
+  std::function<double(int)> value;
+  std::function<PlanScenario(double)> apply;
+  std::string grid;      ///< "0.5 mT/m steps up to 300 mT/m"
+  std::string emptyNote; ///< why there is nothing to search (count == 0)
+};
+
+struct RangeResult
+{
+  int found = -1; ///< index of the value judged safe, −1: none
+  int simulations = 0;
+  std::string farEndReason; ///< the far end's first reason when it is not safe
+  double seconds = 0.0;
+};
+
+RangeResult bisect(const Range& range)
+{
+  const auto start = std::chrono::steady_clock::now();
+  RangeResult result;
+  std::string lastReason;
+  auto safe = [&](int index) {
+    ++result.simulations;
+    try {
+      const SafetyVerdict verdict = judgeScenario(range.apply(range.value(index)));
+      lastReason = verdict.reasons.empty() ? std::string() : verdict.reasons.front().message;
+      return verdict.safe;
+    } catch (const std::exception& error) {
+      // A value the simulator refuses cannot be played either.
+      lastReason = error.what();
+      return false;
+    }
+  };
+  if (range.count > 0) {
+    if (!safe(range.count - 1)) {
+      result.farEndReason = lastReason;
+    } else {
+      // Invariant: lo is not safe (−1 is the current value), hi is safe.
+      int lo = -1, hi = range.count - 1;
+      while (hi - lo > 1) {
+        const int mid = lo + (hi - lo) / 2;
+        (safe(mid) ? hi : lo) = mid;
+      }
+      result.found = hi;
+    }
+  }
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+std::string foundNote(const Range& range, const RangeResult& result)
+{
+  const double closer = result.found > 0 ? range.value(result.found - 1) : range.current;
+  return range.label + " " + number(range.value(result.found)) + inUnit(range.unit) + " is safe, " +
+         number(closer) + inUnit(range.unit) + " is not (" + range.grid + ", " +
+         std::to_string(result.simulations) + " simulations)";
+}
+
+std::string noneNote(const Range& range, const RangeResult& result)
+{
+  if (range.count == 0) {
+    return range.emptyNote;
+  }
+  return "not safe even at " + number(range.value(range.count - 1)) + inUnit(range.unit) +
+         ", the far end of the search (" + range.grid + ")" +
+         (result.farEndReason.empty() ? std::string() : ": " + result.farEndReason);
+}
+
+Suggestion fromRange(const Range& range, const RangeResult& result)
+{
+  Suggestion s;
+  s.parameter = range.parameter;
+  s.unit = range.unit;
+  s.simulations = result.simulations;
+  if (result.found >= 0) {
+    s.value = range.value(result.found);
+    s.safeThen = true;
+    s.note = foundNote(range, result);
+  } else {
+    s.value = std::numeric_limits<double>::quiet_NaN();
+    s.note = noneNote(range, result);
+  }
+  return s;
+}
+
+double minimumCorridor_m(const PlanScenario& scenario)
+{
+  const PathInterpolant& path = *scenario.path;
+  const NavigationOptions& options = scenario.options;
+  // The grid the trajectory filter reports the narrowest corridor on.
+  const int steps = std::max(2, static_cast<int>(path.length_m() * 1e4));
+  double narrowest = std::numeric_limits<double>::infinity();
+  for (int n = 0; n <= steps; ++n) {
+    const double s = path.length_m() * n / steps;
+    const double corridor =
+      options.corridorRadius_m
+        ? options.corridorRadius_m(s)
+        : path.radius_m(s) - scenario.parameters.sphere.radius_m - options.safetyMargin_m;
+    narrowest = std::min(narrowest, corridor);
+  }
+  return narrowest;
+}
+
+Range gmaxRange(const PlanScenario& scenario, const SuggestionSearch& search)
+{
+  Range r;
+  r.parameter = "gmax";
+  r.label = "G_max";
+  r.unit = "mT/m";
+  const double step = search.gradientStep_T_per_m * kMilli;
+  const double top = search.maxGradient_T_per_m * kMilli;
+  r.current = scenario.parameters.scanner.maxGradient_T_per_m * kMilli;
+  const long first = static_cast<long>(std::floor(r.current / step + kGridTolerance)) + 1;
+  const long last = static_cast<long>(std::floor(top / step + kGridTolerance));
+  r.count = static_cast<int>(std::max(0L, last - first + 1));
+  r.value = [first, step](int i) { return static_cast<double>(first + i) * step; };
+  r.apply = [scenario](double value) {
+    PlanScenario s = scenario;
+    // The controller's clamp and the verdict's limit are both this one.
+    s.parameters.scanner.maxGradient_T_per_m = value / kMilli;
+    return s;
+  };
+  r.grid = number(step) + " mT/m steps up to " + number(top) + " mT/m";
+  r.emptyNote = "G_max is already " + number(r.current) + " mT/m, at or above the " + number(top) +
+                " mT/m the search goes to";
+  return r;
+}
+
+std::function<PlanScenario(double)> radiusApplier(const PlanScenario& scenario)
+{
+  return [scenario](double value_mm) {
+    PlanScenario s = scenario;
+    const double previous = s.parameters.sphere.radius_m;
+    const double radius = value_mm / kMilli;
+    s.parameters.sphere.radius_m = radius;
+    if (s.options.corridorRadius_m) {
+      // A corridor given for the old sphere is R − r_old − margin: the
+      // centre of the new one has r_old − r_new more room.
+      s.options.corridorRadius_m = [old = scenario.options.corridorRadius_m,
+                                    more = previous - radius](double abscissa_m) {
+        return old(abscissa_m) + more;
+      };
+    }
+    return s;
+  };
+}
+
+Range radiusDownRange(const PlanScenario& scenario, const SuggestionSearch& search)
+{
+  Range r;
+  r.parameter = "sphere-radius";
+  r.label = "the sphere radius";
+  r.unit = "mm";
+  const double step = search.radiusStep_m * kMilli;
+  r.current = scenario.parameters.sphere.radius_m * kMilli;
+  const long below = static_cast<long>(std::ceil(r.current / step - kGridTolerance)) - 1;
+  const long lowest = std::max(
+    1L, static_cast<long>(std::ceil(search.minRadiusFactor * r.current / step - kGridTolerance)));
+  r.count = static_cast<int>(std::max(0L, below - lowest + 1));
+  r.value = [below, step](int i) { return static_cast<double>(below - i) * step; };
+  r.apply = radiusApplier(scenario);
+  r.grid = number(step) + " mm steps down to " + number(static_cast<double>(lowest) * step) + " mm";
+  r.emptyNote = "no smaller sphere on the " + number(step) + " mm grid";
+  return r;
+}
+
+Range radiusUpRange(const PlanScenario& scenario, const SuggestionSearch& search)
+{
+  Range r;
+  r.parameter = "sphere-radius";
+  r.label = "the sphere radius";
+  r.unit = "mm";
+  const double step = search.radiusStep_m * kMilli;
+  r.current = scenario.parameters.sphere.radius_m * kMilli;
+  const double room = minimumCorridor_m(scenario) * kMilli;
+  const double top =
+    std::min(search.maxRadiusFactor * r.current, r.current + search.maxRadiusRoomShare * room);
+  const long first = static_cast<long>(std::floor(r.current / step + kGridTolerance)) + 1;
+  const long last = static_cast<long>(std::floor(top / step + kGridTolerance));
+  r.count = room > 0.0 ? static_cast<int>(std::max(0L, last - first + 1)) : 0;
+  r.value = [first, step](int i) { return static_cast<double>(first + i) * step; };
+  r.apply = radiusApplier(scenario);
+  r.grid = number(step) + " mm steps up to " + number(static_cast<double>(last) * step) + " mm";
+  r.emptyNote = room > 0.0 ? "no room for a larger sphere: the narrowest corridor leaves " +
+                               number(room) + " mm"
+                           : "the corridor closes somewhere along the path: no room for a "
+                             "larger sphere";
+  return r;
+}
+
+Range samplePeriodRange(const PlanScenario& scenario, const SuggestionSearch& search)
+{
+  Range r;
+  r.parameter = "tp";
+  r.label = "Tp";
+  r.unit = "s";
+  const TimingParameters& timing = scenario.parameters.timing;
+  const double dt = timing.integrationStep_s;
+  r.current = timing.samplePeriod_s;
+  // T_p must stay a whole number of physics steps (NavigationSimulator).
+  const long per = std::max(1L, std::lround(search.samplePeriodStep_s / dt));
+  const double step = static_cast<double>(per) * dt;
+  const long below = static_cast<long>(std::ceil(r.current / step - kGridTolerance)) - 1;
+  const long fewest =
+    std::max(1L, static_cast<long>(std::ceil(search.minSamplePeriod_s / step - kGridTolerance)));
+  r.count = static_cast<int>(std::max(0L, below - fewest + 1));
+  r.value = [below, step](int i) { return static_cast<double>(below - i) * step; };
+  r.apply = [scenario](double value) {
+    PlanScenario s = scenario;
+    s.parameters.timing.samplePeriod_s = value;
+    return s;
+  };
+  r.grid = (per == 1 ? "multiples of the " + number(dt) + " s integration step"
+                     : number(step) + " s steps") +
+           " down to " + number(static_cast<double>(fewest) * step) + " s";
+  r.emptyNote = "Tp is already " + number(r.current) + " s, at or below the " +
+                number(static_cast<double>(fewest) * step) + " s the search goes to";
+  return r;
+}
+
+Range flowRange(const PlanScenario& scenario, const SuggestionSearch& search)
+{
+  Range r;
+  r.parameter = "flow-rate";
+  r.label = "the mean flow rate";
+  r.unit = "ml/s";
+  const FlowWaveform waveform = scenario.options.flow.waveform;
+  r.current = waveform.meanFlowRate_m3_per_s() * kMillilitresPerCubicMetre;
+  const double absolute = search.flowStep_m3_per_s * kMillilitresPerCubicMetre;
+  const double step = r.current >= 10.0 * absolute ? absolute : search.flowRelativeStep * r.current;
+  const long below =
+    r.current > 0.0 ? static_cast<long>(std::ceil(r.current / step - kGridTolerance)) - 1 : -1;
+  r.count = static_cast<int>(std::max(0L, below + 1));
+  r.value = [below, step](int i) { return static_cast<double>(below - i) * step; };
+  r.apply = [scenario](double value) {
+    PlanScenario s = scenario;
+    s.options.flow.waveform =
+      scenario.options.flow.waveform.scaledToMean(value / kMillilitresPerCubicMetre);
+    return s;
+  };
+  r.grid = number(step) + " ml/s steps down to no flow";
+  r.emptyNote = "the mean flow is " + number(r.current) + " ml/s: there is no flow to reduce";
+  return r;
+}
+
+Range dutyCycleRange(const PlanScenario& scenario, const SuggestionSearch& search)
+{
+  Range r;
+  r.parameter = "duty-cycle";
+  r.label = "the duty cycle";
+  r.unit = "1";
+  const double step = search.dutyCycleStep;
+  r.current = scenario.parameters.operation.dutyCycle;
+  const long first = static_cast<long>(std::floor(r.current / step + kGridTolerance)) + 1;
+  const long last = static_cast<long>(std::floor(1.0 / step + kGridTolerance));
+  r.count = static_cast<int>(std::max(0L, last - first + 1));
+  r.value = [first, step](int i) { return std::min(1.0, static_cast<double>(first + i) * step); };
+  r.apply = [scenario](double value) {
+    PlanScenario s = scenario;
+    s.parameters.operation.dutyCycle = value;
+    return s;
+  };
+  r.grid = number(step) + " steps up to 1";
+  r.emptyNote = "the duty cycle is already 1: there is nothing to raise";
+  return r;
+}
+
+/// The radius: the passing value nearer to the current one, of the two
+/// directions.
+Suggestion combineRadius(const Range& down,
+                         const RangeResult& downResult,
+                         const Range& up,
+                         const RangeResult& upResult)
+{
+  const bool smaller = downResult.found >= 0, larger = upResult.found >= 0;
+  Suggestion s;
+  if (smaller && (!larger || downResult.found <= upResult.found)) {
+    s = fromRange(down, downResult);
+    s.note = "the largest smaller radius that passes (room): " + s.note;
+    if (larger) {
+      s.note += "; a larger sphere of " + number(up.value(upResult.found)) + " mm passes too";
+    }
+  } else if (larger) {
+    s = fromRange(up, upResult);
+    s.note = "the smallest larger radius that passes (force): " + s.note;
+    if (smaller) {
+      s.note += "; a smaller sphere of " + number(down.value(downResult.found)) + " mm passes too";
+    }
+  } else {
+    s = fromRange(down, downResult);
+    s.note = "smaller: " + noneNote(down, downResult) + "; larger: " + noneNote(up, upResult);
+  }
+  s.simulations = downResult.simulations + upResult.simulations;
+  return s;
+}
+
+std::string progressLine(const Suggestion& s, double elapsed_s)
+{
+  const std::string cost = std::to_string(s.simulations) + " simulations, " + seconds(elapsed_s);
+  if (s.safeThen) {
+    return s.parameter + ": " + number(s.value) + inUnit(s.unit) + " would be safe (" + cost + ")";
+  }
+  return s.parameter + ": no value (" + cost + "): " + s.note;
+}
+
+} // namespace
+
+std::vector<CommandSample> commandSamples(const NavigationResult& result, PatientPosition position)
+{
+  const Eigen::Matrix3d toScanner = scannerFromPatient(position);
+  std::vector<CommandSample> samples;
+  samples.reserve(result.samples.size());
+  for (const NavigationSample& n : result.samples) {
+    CommandSample c;
+    c.time_s = n.time_s;
+    c.abscissa_m = n.abscissa_m;
+    c.gradient_T_per_m = toScanner * n.gradient_T_per_m;
+    c.saturated = n.saturated;
+    c.insideCorridor = n.insideCorridor;
+    samples.push_back(c);
+  }
+  return samples;
+}
+
+RunOutcome runOutcome(const NavigationSummary& summary)
+{
+  RunOutcome run;
+  run.reachedTarget = summary.reachedTarget;
+  run.corridorViolations = summary.corridorViolations;
+  // Counted from the samples by completeRunOutcome, as for the filter's table.
+  run.saturatedCommands = 0;
+  run.termination = summary.message;
+  return run;
+}
+
+WaveformAssessment assessRun(const NavigationResult& result, const PlanScenario& scenario)
+{
+  return assessCommands(commandSamples(result, scenario.parameters.operation.patientPosition),
+                        scenario.parameters.scanner,
+                        scenario.raster_s,
+                        scenario.controlMargin,
+                        runOutcome(result.summary));
+}
+
+SafetyVerdict judgeScenario(const PlanScenario& scenario)
+{
+  if (!scenario.path) {
+    throw std::invalid_argument("judgeScenario: the scenario has no path");
+  }
+  NavigationOptions options = scenario.options;
+  // The verdict reads the controller samples only: no dense trajectory.
+  options.trajectoryDecimation = 0;
+  const NavigationSimulator simulator(*scenario.path, scenario.parameters, options);
+  const NavigationResult result = simulator.run();
+  if (result.samples.size() < 2) {
+    SafetyVerdict verdict;
+    verdict.safe = false;
+    verdict.reasons.push_back(
+      { "navigation",
+        "the run ended before its second controller sample (" + result.summary.message + ")" });
+    return verdict;
+  }
+  return assessRun(result, scenario).verdict;
+}
+
+std::vector<Suggestion> suggestChanges(const PlanScenario& scenario,
+                                       const std::function<void(const std::string&)>& progress)
+{
+  return suggestChanges(scenario, SuggestionSearch{}, progress);
+}
+
+std::vector<Suggestion> suggestChanges(const PlanScenario& scenario,
+                                       const SuggestionSearch& search,
+                                       const std::function<void(const std::string&)>& progress)
+{
+  if (judgeScenario(scenario).safe) {
+    return {};
+  }
+  const std::vector<Range> ranges = {
+    gmaxRange(scenario, search),     radiusDownRange(scenario, search),
+    radiusUpRange(scenario, search), samplePeriodRange(scenario, search),
+    flowRange(scenario, search),     dutyCycleRange(scenario, search)
+  };
+  // Ranges of each suggestion, in the order they are returned.
+  const std::vector<std::vector<std::size_t>> parameters = { { 0 }, { 1, 2 }, { 3 }, { 4 }, { 5 } };
+
+  std::vector<RangeResult> results(ranges.size());
+  std::vector<std::exception_ptr> failures(ranges.size());
+  std::vector<Suggestion> suggestions(parameters.size());
+  std::vector<bool> done(ranges.size(), false);
+  auto suggestionOf = [&](std::size_t p) {
+    const std::vector<std::size_t>& own = parameters[p];
+    return own.size() == 2
+             ? combineRadius(ranges[own[0]], results[own[0]], ranges[own[1]], results[own[1]])
+             : fromRange(ranges[own[0]], results[own[0]]);
+  };
+  // Called on the calling thread only, so that a GUI may update from it.
+  auto finish = [&](std::size_t finished) {
+    done[finished] = true;
+    for (std::size_t p = 0; p < parameters.size(); ++p) {
+      const std::vector<std::size_t>& own = parameters[p];
+      if (std::find(own.begin(), own.end(), finished) == own.end() ||
+          !std::all_of(own.begin(), own.end(), [&](std::size_t r) { return done[r]; })) {
+        continue;
+      }
+      suggestions[p] = suggestionOf(p);
+      double elapsed = 0.0;
+      for (std::size_t r : own) {
+        elapsed += results[r].seconds;
+      }
+      if (progress) {
+        progress(progressLine(suggestions[p], elapsed));
+      }
+    }
+  };
+
+  const int threads = std::min<int>(std::max(1, search.threads), static_cast<int>(ranges.size()));
+  if (threads <= 1) {
+    for (std::size_t r = 0; r < ranges.size(); ++r) {
+      results[r] = bisect(ranges[r]);
+      finish(r);
+    }
+    return suggestions;
+  }
+  std::atomic<std::size_t> next{ 0 };
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::deque<std::size_t> finished;
+  auto work = [&] {
+    for (std::size_t r = next++; r < ranges.size(); r = next++) {
+      try {
+        results[r] = bisect(ranges[r]);
+      } catch (...) {
+        failures[r] = std::current_exception();
+      }
+      {
+        const std::lock_guard<std::mutex> lock(mutex);
+        finished.push_back(r);
+      }
+      changed.notify_one();
+    }
+  };
+  std::vector<std::thread> workers;
+  for (int t = 0; t < threads; ++t) {
+    workers.emplace_back(work);
+  }
+  std::exception_ptr failure;
+  for (std::size_t count = 0; count < ranges.size(); ++count) {
+    std::size_t r = 0;
+    {
+      std::unique_lock<std::mutex> lock(mutex);
+      changed.wait(lock, [&] { return !finished.empty(); });
+      r = finished.front();
+      finished.pop_front();
+    }
+    if (failures[r]) {
+      failure = failure ? failure : failures[r];
+      continue;
+    }
+    if (!failure) {
+      try {
+        finish(r);
+      } catch (...) {
+        // A throwing progress callback stops the reports, not the workers,
+        // which must be joined before the exception may leave.
+        failure = std::current_exception();
+      }
+    }
+  }
+  for (std::thread& worker : workers) {
+    worker.join();
+  }
+  if (failure) {
+    std::rethrow_exception(failure);
+  }
+  return suggestions;
+}
+
+} // namespace mrnav

@@ -1,0 +1,345 @@
+// What would make a plan navigable (Navigability.h): each suggestion is a
+// grid value that was simulated and judged safe, with the value one grid step
+// nearer the plan's judged not safe; a safe plan gets none; a range without
+// a passing value gives no value and says why.
+//
+// Reference numbers: the physical preset's sphere needs (ρs − ρb) g / M =
+// 35.5 mT/m to hold it against gravity, so with 20 mT/m it sinks; with D = 0.5
+// the mean force halves and the command must be 71 mT/m, beyond 40 mT/m.
+
+#include "Navigability.h"
+#include "PatientFrame.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+using namespace mrnav;
+
+namespace {
+
+constexpr double kRadius_m = 3.1e-3;
+
+// Horizontal straight vessel along +x (gravity along +y crosses it), node
+// every mm, with an optional narrowing of the lumen to `narrow_m` over
+// [from_m, to_m].
+PathInterpolant straightPath(double length_m,
+                             double radius_m = kRadius_m,
+                             double narrow_m = 0.0,
+                             double from_m = 0.0,
+                             double to_m = 0.0)
+{
+  std::vector<Eigen::Vector3d> points;
+  std::vector<double> radii;
+  const int n = static_cast<int>(std::round(length_m / 1e-3));
+  for (int i = 0; i <= n; ++i) {
+    const double x = length_m * i / n;
+    points.emplace_back(x, 0.0, 0.0);
+    radii.push_back(narrow_m > 0.0 && x >= from_m - 1e-12 && x <= to_m + 1e-12 ? narrow_m
+                                                                               : radius_m);
+  }
+  return PathInterpolant(points, radii);
+}
+
+PlanScenario scenarioOn(const PathInterpolant& path)
+{
+  PlanScenario scenario;
+  scenario.path = &path;
+  scenario.parameters = makeModelParameters(Preset::Physical);
+  scenario.options.gravityDirection = Eigen::Vector3d::UnitY();
+  // Failing runs end early: the sphere falls behind or the setpoint waits.
+  scenario.options.timeLimit_s = 6.0;
+  scenario.options.stallTimeout_s = 2.0;
+  return scenario;
+}
+
+const Suggestion& find(const std::vector<Suggestion>& suggestions, const std::string& parameter)
+{
+  for (const Suggestion& s : suggestions) {
+    if (s.parameter == parameter) {
+      return s;
+    }
+  }
+  throw std::runtime_error("no suggestion for " + parameter);
+}
+
+struct Timed
+{
+  std::vector<Suggestion> suggestions;
+  std::vector<std::string> lines;
+  double seconds = 0.0;
+};
+
+Timed suggest(const PlanScenario& scenario, const SuggestionSearch& search = {})
+{
+  Timed timed;
+  const auto start = std::chrono::steady_clock::now();
+  timed.suggestions = suggestChanges(scenario, search, [&](const std::string& line) {
+    timed.lines.push_back(line);
+    std::printf("  %s\n", line.c_str());
+  });
+  timed.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  int simulations = 1; // the plan itself
+  for (const Suggestion& s : timed.suggestions) {
+    simulations += s.simulations;
+  }
+  std::printf("  %d simulations in %.2f s\n", simulations, timed.seconds);
+  return timed;
+}
+
+void expectNoValue(const Suggestion& s)
+{
+  EXPECT_FALSE(s.safeThen) << s.parameter << ": " << s.note;
+  EXPECT_TRUE(std::isnan(s.value)) << s.parameter;
+  EXPECT_FALSE(s.note.empty()) << s.parameter;
+}
+
+} // namespace
+
+TEST(Navigability, CommandsAreJudgedInTheScannerFrame)
+{
+  NavigationResult result;
+  NavigationSample sample;
+  sample.gradient_T_per_m = Eigen::Vector3d(1e-3, 2e-3, 3e-3); // L, P, S
+  sample.saturated = true;
+  sample.insideCorridor = false;
+  result.samples.push_back(sample);
+  const std::vector<CommandSample> hfs = commandSamples(result, PatientPosition::HFS);
+  EXPECT_EQ(hfs.front().gradient_T_per_m, sample.gradient_T_per_m);
+  EXPECT_TRUE(hfs.front().saturated);
+  EXPECT_FALSE(hfs.front().insideCorridor);
+  // Feet first: x = −L, z = −S (PatientFrame.h).
+  const std::vector<CommandSample> ffs = commandSamples(result, PatientPosition::FFS);
+  EXPECT_EQ(ffs.front().gradient_T_per_m, Eigen::Vector3d(-1e-3, 2e-3, -3e-3));
+}
+
+TEST(Navigability, SafePlanGetsNoSuggestions)
+{
+  const PathInterpolant path = straightPath(12e-3);
+  const PlanScenario scenario = scenarioOn(path);
+  ASSERT_TRUE(judgeScenario(scenario).safe) << joinReasons(judgeScenario(scenario));
+  int lines = 0;
+  EXPECT_TRUE(suggestChanges(scenario, [&](const std::string&) { ++lines; }).empty());
+  EXPECT_EQ(lines, 0);
+}
+
+TEST(Navigability, TooWeakForGravityNeedsTheGmaxJustAboveTheHoldingGradient)
+{
+  const PathInterpolant path = straightPath(12e-3);
+  PlanScenario scenario = scenarioOn(path);
+  scenario.parameters.scanner.maxGradient_T_per_m = 20e-3;
+  ASSERT_FALSE(judgeScenario(scenario).safe);
+
+  const Timed timed = suggest(scenario);
+  ASSERT_EQ(timed.suggestions.size(), 5u);
+  EXPECT_EQ(timed.lines.size(), 5u); // one per parameter
+  const Suggestion& gmax = find(timed.suggestions, "gmax");
+  ASSERT_TRUE(gmax.safeThen) << gmax.note;
+  EXPECT_EQ(gmax.unit, "mT/m");
+  EXPECT_GT(gmax.value, 35.5);
+  EXPECT_LT(gmax.value, 45.0);
+  EXPECT_DOUBLE_EQ(gmax.value, 0.5 * std::round(gmax.value / 0.5)); // on the grid
+  EXPECT_LE(gmax.simulations, 12);
+
+  PlanScenario with = scenario;
+  with.parameters.scanner.maxGradient_T_per_m = gmax.value * 1e-3;
+  EXPECT_TRUE(judgeScenario(with).safe);
+  with.parameters.scanner.maxGradient_T_per_m = (gmax.value - 0.5) * 1e-3;
+  EXPECT_FALSE(judgeScenario(with).safe);
+
+  // Gravity's holding gradient does not depend on the radius, the sample
+  // period or the flow, and the duty cycle is already 1.
+  for (const char* name : { "sphere-radius", "tp", "flow-rate", "duty-cycle" }) {
+    expectNoValue(find(timed.suggestions, name));
+  }
+  EXPECT_EQ(find(timed.suggestions, "duty-cycle").simulations, 0);
+  EXPECT_NE(find(timed.suggestions, "duty-cycle").note.find("already 1"), std::string::npos);
+  EXPECT_NE(find(timed.suggestions, "flow-rate").note.find("not safe even at 0 ml/s"),
+            std::string::npos)
+    << find(timed.suggestions, "flow-rate").note;
+  std::printf("G_max found: %.1f mT/m (%s)\n", gmax.value, gmax.note.c_str());
+}
+
+TEST(Navigability, HalfDutyCycleNeedsNinetyPercent)
+{
+  const PathInterpolant path = straightPath(12e-3);
+  PlanScenario scenario = scenarioOn(path);
+  scenario.parameters.operation.dutyCycle = 0.5;
+  ASSERT_FALSE(judgeScenario(scenario).safe);
+
+  const Timed timed = suggest(scenario);
+  const Suggestion& duty = find(timed.suggestions, "duty-cycle");
+  ASSERT_TRUE(duty.safeThen) << duty.note;
+  EXPECT_EQ(duty.unit, "1");
+  EXPECT_GT(duty.value, 35.5 / 40.0);
+  EXPECT_LE(duty.value, 1.0);
+  PlanScenario with = scenario;
+  with.parameters.operation.dutyCycle = duty.value;
+  EXPECT_TRUE(judgeScenario(with).safe);
+  with.parameters.operation.dutyCycle = duty.value - 0.01;
+  EXPECT_FALSE(judgeScenario(with).safe);
+
+  // Or a scanner strong enough for half the duty: about twice 35.5 mT/m.
+  const Suggestion& gmax = find(timed.suggestions, "gmax");
+  ASSERT_TRUE(gmax.safeThen) << gmax.note;
+  EXPECT_GT(gmax.value, 71.0);
+  EXPECT_LT(gmax.value, 90.0);
+  std::printf("duty cycle found: %.2f, or G_max %.1f mT/m\n", duty.value, gmax.value);
+}
+
+TEST(Navigability, UpstreamAgainstTooMuchFlowGivesTheLargestFlowAndALargerSphere)
+{
+  // Without gravity: only the drag of 1 ml/s against the travel
+  // (66 mm/s on the centre line) must be held, ~15 mT/m at 0.3 mm.
+  const PathInterpolant path = straightPath(12e-3);
+  PlanScenario scenario = scenarioOn(path);
+  scenario.parameters.gravity.enabled = false;
+  scenario.parameters.scanner.maxGradient_T_per_m = 8e-3;
+  scenario.options.flow.direction = FlowDirection::AgainstTravel;
+  ASSERT_FALSE(judgeScenario(scenario).safe);
+
+  const Timed timed = suggest(scenario);
+  const Suggestion& flow = find(timed.suggestions, "flow-rate");
+  ASSERT_TRUE(flow.safeThen) << flow.note;
+  EXPECT_EQ(flow.unit, "ml/s");
+  EXPECT_GT(flow.value, 0.0);
+  EXPECT_LT(flow.value, 1.0);
+  PlanScenario with = scenario;
+  with.options.flow.waveform = FlowWaveform::constant(flow.value * 1e-6);
+  EXPECT_TRUE(judgeScenario(with).safe);
+  with.options.flow.waveform = FlowWaveform::constant((flow.value + 0.05) * 1e-6);
+  EXPECT_FALSE(judgeScenario(with).safe);
+
+  // The force grows as r³, the drag about as r to r²: a larger sphere holds.
+  const Suggestion& radius = find(timed.suggestions, "sphere-radius");
+  ASSERT_TRUE(radius.safeThen) << radius.note;
+  EXPECT_EQ(radius.unit, "mm");
+  EXPECT_GT(radius.value, 0.3);
+  EXPECT_LE(radius.value, 0.6);
+  with = scenario;
+  with.parameters.sphere.radius_m = radius.value * 1e-3;
+  EXPECT_TRUE(judgeScenario(with).safe);
+  with.parameters.sphere.radius_m = (radius.value - 0.01) * 1e-3;
+  EXPECT_FALSE(judgeScenario(with).safe);
+  std::printf(
+    "largest flow: %.2f ml/s; smallest larger sphere: %.2f mm\n", flow.value, radius.value);
+}
+
+TEST(Navigability, NarrowingTooTightForTheSphereGivesTheLargestRadiusThatPasses)
+{
+  // The lumen narrows to 0.45 mm over 4-6 mm: a 0.4 mm sphere with a 0.05 mm
+  // margin has no room there (the setpoint stops); a 0.1 mm clearance scale
+  // keeps the setpoint fast while some room is left. A small artery's slow
+  // flow (0.01 ml/s: 2.8 mm/s on the centre line, 31 mm/s in the narrowing).
+  const PathInterpolant path = straightPath(10e-3, 1.5e-3, 0.45e-3, 4e-3, 6e-3);
+  PlanScenario scenario = scenarioOn(path);
+  scenario.options.flow.waveform = FlowWaveform::constant(0.01e-6);
+  scenario.parameters.sphere.radius_m = 0.4e-3;
+  scenario.parameters.setpoint.clearanceScale_m = 0.1e-3;
+  scenario.options.safetyMargin_m = 0.05e-3;
+  ASSERT_FALSE(judgeScenario(scenario).safe);
+
+  SuggestionSearch search;
+  const Timed timed = suggest(scenario, search);
+  const Suggestion& radius = find(timed.suggestions, "sphere-radius");
+  ASSERT_TRUE(radius.safeThen) << radius.note;
+  EXPECT_LT(radius.value, 0.4);
+  EXPECT_GE(radius.value, 0.2);
+  PlanScenario with = scenario;
+  with.parameters.sphere.radius_m = radius.value * 1e-3;
+  EXPECT_TRUE(judgeScenario(with).safe);
+  with.parameters.sphere.radius_m = (radius.value + 0.01) * 1e-3;
+  EXPECT_FALSE(judgeScenario(with).safe);
+
+  // A corridor given for the 0.4 mm sphere (R − r − margin) is widened by
+  // r_old − r_new for the new one: the same radius is found.
+  PlanScenario given = scenario;
+  given.options.corridorRadius_m = [&path](double s) { return path.radius_m(s) - 0.45e-3; };
+  const Timed again = suggest(given, search);
+  EXPECT_DOUBLE_EQ(find(again.suggestions, "sphere-radius").value, radius.value);
+  std::printf(
+    "largest radius through the narrowing: %.2f mm (%s)\n", radius.value, radius.note.c_str());
+}
+
+TEST(Navigability, TooSlowTrackingInBendsGivesTheLongestSamplePeriodThatPasses)
+{
+  // An S-bend (amplitude 3 mm over 16 mm) of a 1 mm lumen with 0.2 ml/s
+  // with the travel: a position once a second lets the sphere be swept off.
+  std::vector<Eigen::Vector3d> points;
+  std::vector<double> radii;
+  for (int i = 0; i <= 16; ++i) {
+    const double x = 1e-3 * i;
+    points.emplace_back(x, 0.0, 3e-3 * std::sin(2.0 * 3.14159265358979 * x / 16e-3));
+    radii.push_back(1e-3);
+  }
+  const PathInterpolant path(points, radii);
+  PlanScenario scenario = scenarioOn(path);
+  scenario.options.flow.waveform = FlowWaveform::constant(0.2e-6);
+  scenario.options.timeLimit_s = 15.0;
+  scenario.parameters.timing.samplePeriod_s = 1.0;
+  ASSERT_FALSE(judgeScenario(scenario).safe);
+
+  const Timed timed = suggest(scenario);
+  const Suggestion& tp = find(timed.suggestions, "tp");
+  ASSERT_TRUE(tp.safeThen) << tp.note;
+  EXPECT_EQ(tp.unit, "s");
+  EXPECT_LT(tp.value, 1.0);
+  EXPECT_GE(tp.value, 0.01);
+  const double dt = scenario.parameters.timing.integrationStep_s;
+  EXPECT_NEAR(tp.value / dt, std::round(tp.value / dt), 1e-6); // whole physics steps
+  PlanScenario with = scenario;
+  with.parameters.timing.samplePeriod_s = tp.value;
+  EXPECT_TRUE(judgeScenario(with).safe);
+  with.parameters.timing.samplePeriod_s = tp.value + dt;
+  EXPECT_FALSE(judgeScenario(with).safe);
+  std::printf("longest Tp that passes: %.4f s (%s)\n", tp.value, tp.note.c_str());
+
+  // On a coarser grid a user would type, 10 ms: a whole number of them (not
+  // necessarily below the finer grid's answer: bisection finds where the
+  // verdict turns, and in bends it turns more than once).
+  SuggestionSearch coarse;
+  coarse.samplePeriodStep_s = 0.01;
+  const Timed coarseTimed = suggest(scenario, coarse);
+  const Suggestion& typed = find(coarseTimed.suggestions, "tp");
+  ASSERT_TRUE(typed.safeThen) << typed.note;
+  EXPECT_NEAR(typed.value / 0.01, std::round(typed.value / 0.01), 1e-6);
+  with.parameters.timing.samplePeriod_s = typed.value;
+  EXPECT_TRUE(judgeScenario(with).safe);
+}
+
+TEST(Navigability, UnreachableTargetGetsNoValueAnywhereInOneOrTwoThreads)
+{
+  // 12 mm at 10 mm/s cannot be done in 0.5 s, whatever the scanner.
+  const PathInterpolant path = straightPath(12e-3);
+  PlanScenario scenario = scenarioOn(path);
+  scenario.parameters.operation.dutyCycle = 0.5;
+  scenario.options.timeLimit_s = 0.5;
+  const Timed two = suggest(scenario);
+  ASSERT_EQ(two.suggestions.size(), 5u);
+  for (const Suggestion& s : two.suggestions) {
+    expectNoValue(s);
+    EXPECT_EQ(s.simulations, s.parameter == "sphere-radius" ? 2 : 1) << s.parameter;
+  }
+  EXPECT_NE(find(two.suggestions, "gmax").note.find("not safe even at 300 mT/m"),
+            std::string::npos);
+
+  SuggestionSearch serial;
+  serial.threads = 1;
+  const Timed one = suggest(scenario, serial);
+  ASSERT_EQ(one.suggestions.size(), two.suggestions.size());
+  for (std::size_t n = 0; n < one.suggestions.size(); ++n) {
+    EXPECT_EQ(one.suggestions[n].parameter, two.suggestions[n].parameter);
+    EXPECT_EQ(one.suggestions[n].note, two.suggestions[n].note);
+  }
+}
+
+TEST(Navigability, ScenarioWithoutAPathIsRefused)
+{
+  PlanScenario scenario;
+  EXPECT_THROW(judgeScenario(scenario), std::invalid_argument);
+  EXPECT_THROW(suggestChanges(scenario), std::invalid_argument);
+}
