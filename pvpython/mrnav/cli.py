@@ -80,7 +80,7 @@ def _parser():
     return parser
 
 
-POINT_OPTIONS = ("--source", "--target", "--gravity-direction")
+POINT_OPTIONS = ("--source", "--target", "--gravity-direction", "--start-offset")
 
 
 def _join_negative_points(argv):

@@ -19,7 +19,12 @@ PRESET_LABELS = {"paper": "paper", "physical": "physical"}
 FLOW_LABELS = {"constant": "constant", "normal": "normal", "high": "high"}
 TABLE_FLOW_LABEL = "table (input 1)"
 DRAG_LABELS = {"paper": "paper", "stokes": "Stokes", "schiller-naumann": "Schiller-Naumann"}
+GAIN_LABELS = {"preset": "preset", "printed": "printed", "plant": "designed for the plant"}
+# The simulator's PatientPosition labels, in its order.
+PATIENT_POSITIONS = ("HFS", "HFP", "FFS", "FFP", "HFDL", "HFDR", "FFDL", "FFDR")
 FROM_PRESET = "preset"
+# GravityDirection (0, 0, 0): from the patient position.
+GRAVITY_FROM_POSITION = [0.0, 0.0, 0.0]
 RADIUS_ARRAY = "MaximumInscribedSphereRadius"
 
 
@@ -115,8 +120,10 @@ class PlanPipeline:
         self.waveform = simple.MRNavGradientWaveform(
             Input=simple.OutputPort(self.simulator, 1), **named("waveform"))
 
-    def configure(self, plan):
-        """Sets every filter from the plan options `plan`."""
+    def configure(self, plan, suggest=False):
+        """Sets every filter from the plan options `plan`. With `suggest` the
+        simulator searches, for an unsafe plan, the smallest single change
+        that makes it safe (`mrnav plan`; a sweep's members never do)."""
         self.corridor.SphereRadius = plan.sphere_radius
         s = self.simulator
         s.Preset = PRESET_LABELS[plan.preset]
@@ -126,8 +133,19 @@ class PlanPipeline:
         s.SphereRadius = plan.sphere_radius
         s.MaximumGradient = plan.gmax
         s.MaximumSlewRate = plan.slew
-        s.GravityDirection = parse_point(plan.gravity_direction, "--gravity-direction")
+        s.GravityDirection = (GRAVITY_FROM_POSITION if plan.gravity_direction is None
+                              else parse_point(plan.gravity_direction, "--gravity-direction"))
         s.Gravity = "off" if plan.no_gravity else FROM_PRESET
+        s.PatientPosition = plan.patient_position.upper()
+        s.StartOffset = parse_point(plan.start_offset, "--start-offset")
+        s.B0 = plan.b0
+        s.DutyCycle = plan.duty_cycle
+        s.Magnetisation = plan.magnetisation
+        s.SphereDensity = plan.sphere_density
+        s.BloodViscosity = plan.blood_viscosity
+        s.GainDesign = GAIN_LABELS[plan.gains]
+        s.CurvatureWidth = plan.curvature_width
+        s.SuggestChanges = 1 if suggest else 0
         s.DragLaw = DRAG_LABELS[plan.drag] if plan.drag else FROM_PRESET
         s.WallEffect = plan.wall_effect or FROM_PRESET
         s.TrackingNoise = plan.tracking_noise
@@ -142,6 +160,8 @@ class PlanPipeline:
             s.FlowPeriod = plan.flow_period
         self.waveform.MaximumGradient = plan.gmax
         self.waveform.MaximumSlewRate = plan.slew
+        self.waveform.MaximumRmsFraction = plan.rms_fraction
+        self.waveform.RmsWindow = plan.rms_window
         return self
 
     def _check(self, plan):

@@ -11,8 +11,8 @@ import time
 from .centerline import extract_centerline, open_image, parse_point
 from .charts import save_line_chart
 from .files import write_polydata, write_report, write_waveform
-from .pipeline import (DRAG_LABELS, PRESET_LABELS, PlanPipeline, check_centerline,
-                       is_named_flow)
+from .pipeline import (DRAG_LABELS, GAIN_LABELS, PATIENT_POSITIONS, PRESET_LABELS, PlanPipeline,
+                       check_centerline, is_named_flow)
 from .plugin import MRNavError, load_plugin, progress, quiet_vtk_errors, say
 from .scene import render_scene, render_steps
 
@@ -47,9 +47,41 @@ def add_plan_arguments(sub):
     sub.add_argument("--slew", type=float, default=200.0, metavar="T_PER_M_PER_S")
     sub.add_argument("--drag", choices=sorted(DRAG_LABELS), help="drag law (default: the preset's)")
     sub.add_argument("--wall-effect", choices=["on", "off"], help="(default: the preset's)")
-    sub.add_argument("--gravity-direction", metavar="X,Y,Z", default="0,1,0",
-                     help="LPS direction of gravity (default +Y, supine)")
+    sub.add_argument("--gravity-direction", metavar="X,Y,Z",
+                     help="LPS direction of gravity (default: from --patient-position, "
+                          "+Y for a supine patient)")
     sub.add_argument("--no-gravity", action="store_true")
+    sub.add_argument("--patient-position", default="HFS", metavar="|".join(PATIENT_POSITIONS),
+                     help="how the patient lies in the bore: maps LPS onto the scanner's "
+                          "gradient axes and gives gravity's direction (default HFS)")
+    sub.add_argument("--start-offset", default="0,0,0", metavar="X,Y,Z",
+                     help="the sphere starts this far from the path's first point, LPS mm "
+                          "(default 0,0,0)")
+    sub.add_argument("--b0", type=float, default=3.0, metavar="T",
+                     help="main field, T: below 0.82 T the sphere is not saturated (default 3)")
+    sub.add_argument("--duty-cycle", type=float, default=1.0, metavar="D",
+                     help="share of each period the propulsion gradients are on, in (0, 1]; "
+                          "the commands are divided by it (default 1)")
+    sub.add_argument("--magnetisation", type=float, default=1.9496e6, metavar="A_PER_M",
+                     help="saturation magnetisation of the sphere (default 1.9496e6, permendur)")
+    sub.add_argument("--sphere-density", type=float, default=8120.0, metavar="KG_PER_M3",
+                     help="density of the sphere (default 8120, permendur)")
+    sub.add_argument("--blood-viscosity", type=float, default=3.5, metavar="MPA_S",
+                     help="dynamic viscosity of blood (default 3.5)")
+    sub.add_argument("--gains", default="preset", metavar="|".join(GAIN_LABELS),
+                     help="PID gains: the preset's, the paper's printed ones, or designed "
+                          "for the plant (default preset)")
+    sub.add_argument("--curvature-width", type=float, default=0.0, metavar="MM",
+                     help="width of the fit curvature is taken from (default 0: automatic, "
+                          "about the lumen radius)")
+    sub.add_argument("--rms-fraction", type=float, default=1.0, metavar="F",
+                     help="coil heating: RMS gradient over --rms-window at most F x G_max "
+                          "per axis, in (0, 1] (default 1)")
+    sub.add_argument("--rms-window", type=float, default=10.0, metavar="S",
+                     help="window of the RMS gradient limit (default 10 s)")
+    sub.add_argument("--no-suggestions", action="store_true",
+                     help="for an unsafe plan, do not search the smallest single change that "
+                          "makes it safe (several more simulations)")
     sub.add_argument("--tracking-noise", type=float, default=0.0, metavar="MM",
                      help="standard deviation of the tracked position per axis (default 0)")
     sub.add_argument("--tracking-latency", type=float, default=0.0, metavar="S",
@@ -94,9 +126,12 @@ def _write_csv(path, header, rows):
         writer.writerows(rows)
 
 
-POSITIVE_OPTIONS = ("tp", "sphere_radius", "gmax", "slew")
+POSITIVE_OPTIONS = ("tp", "sphere_radius", "gmax", "slew", "b0", "magnetisation",
+                    "sphere_density", "blood_viscosity", "rms_window")
 NON_NEGATIVE_OPTIONS = ("flow_rate", "heart_rate", "flow_period", "tracking_noise",
-                        "tracking_latency")
+                        "tracking_latency", "curvature_width")
+# In (0, 1].
+FRACTION_OPTIONS = ("duty_cycle", "rms_fraction")
 
 
 def _option(name):
@@ -106,21 +141,82 @@ def _option(name):
 def check_plan_values(args):
     """The plan options' values, checked before anything runs: each bad one
     is named with its value."""
-    for name in POSITIVE_OPTIONS + NON_NEGATIVE_OPTIONS:
+    for name in POSITIVE_OPTIONS + NON_NEGATIVE_OPTIONS + FRACTION_OPTIONS:
         value = getattr(args, name)
         if not math.isfinite(value):
             raise MRNavError("%s must be a finite number (got %s)" % (_option(name), value))
         if name in POSITIVE_OPTIONS and value <= 0:
             raise MRNavError("%s must be positive (got %g)" % (_option(name), value))
+        if name in FRACTION_OPTIONS and not 0 < value <= 1:
+            raise MRNavError("%s must be in (0, 1] (got %g)" % (_option(name), value))
         if value < 0:
             raise MRNavError("%s must not be negative (got %g)" % (_option(name), value))
+    # Upper bounds of the filters' own ranges (beyond them the filter would
+    # run with a value its panel cannot show).
+    if args.curvature_width > 100:
+        raise MRNavError("--curvature-width must be at most 100 mm (got %g)"
+                         % args.curvature_width)
+    if args.patient_position.upper() not in PATIENT_POSITIONS:
+        raise MRNavError("--patient-position must be one of %s (got '%s')"
+                         % (", ".join(PATIENT_POSITIONS), args.patient_position))
+    args.patient_position = args.patient_position.upper()
+    if args.gains not in GAIN_LABELS:
+        raise MRNavError("--gains must be one of %s (got '%s')"
+                         % (", ".join(GAIN_LABELS), args.gains))
+    offset = parse_point(args.start_offset, "--start-offset")
+    if not all(math.isfinite(v) for v in offset):
+        raise MRNavError("--start-offset must be X,Y,Z in finite mm (got '%s')" % args.start_offset)
     if not is_named_flow(args.flow) and not os.path.isfile(args.flow):
         raise MRNavError("--flow must be constant, normal, high or an existing CSV file "
                          "(got '%s')" % args.flow)
+    if args.gravity_direction is None:
+        return
     gravity = parse_point(args.gravity_direction, "--gravity-direction")
     if not all(math.isfinite(g) for g in gravity) or not any(gravity):
         raise MRNavError("--gravity-direction must be a finite, non-zero direction (got '%s'); "
                          "--no-gravity turns gravity off" % args.gravity_direction)
+
+
+SCANNER_COLUMNS = ("gx_scanner_mT_per_m", "gy_scanner_mT_per_m", "gz_scanner_mT_per_m")
+
+# Scanner y (down) and z (into the bore, from the patient's end that enters
+# first) in patient LPS, per position; x = y x z (as MRNav's PatientFrame).
+_DOWN_AND_BORE = {"HFS": ("+P", "+S"), "HFP": ("-P", "+S"), "FFS": ("+P", "-S"),
+                  "FFP": ("-P", "-S"), "HFDL": ("+L", "+S"), "HFDR": ("-L", "+S"),
+                  "FFDL": ("+L", "-S"), "FFDR": ("-L", "-S")}
+_AXIS_NAMES = {(1, 0, 0): "L", (-1, 0, 0): "R", (0, 1, 0): "P", (0, -1, 0): "A",
+               (0, 0, 1): "S", (0, 0, -1): "I"}
+
+
+def scanner_frame(position):
+    """'HFS: x, y, z = L, P, S': the patient direction of each scanner axis."""
+    def vector(text):
+        axis = "LPS".index(text[1])
+        return tuple((1 if text[0] == "+" else -1) if n == axis else 0 for n in range(3))
+
+    down, bore = (vector(t) for t in _DOWN_AND_BORE[position])
+    x = (down[1] * bore[2] - down[2] * bore[1], down[2] * bore[0] - down[0] * bore[2],
+         down[0] * bore[1] - down[1] * bore[0])
+    return "%s: x, y, z = %s" % (position, ", ".join(_AXIS_NAMES[v] for v in (x, down, bore)))
+
+
+def suggestion_lines(suggestions):
+    """What report.json's "suggestions" say would make an unsafe plan safe:
+    one line per change found, or one line saying none was. None when the
+    search did not run (no suggestions at all)."""
+    if not suggestions:
+        return []
+    found, tried = [], []
+    for item in suggestions:
+        option = "--" + item["parameter"]
+        tried.append(option)
+        if item.get("value") is not None and item.get("verdict_then") == "safe":
+            unit = item.get("unit") or "1"
+            found.append("would be safe with %s %g%s" % (option, item["value"],
+                                                         "" if unit == "1" else " (%s)" % unit))
+    if found:
+        return found
+    return ["no single change was found that makes it safe (tried %s)" % ", ".join(tried)]
 
 
 def check_output_folder(out):
@@ -240,8 +336,13 @@ def run_plan(args, phantom=None):
     quiet_vtk_errors()
 
     stage = time.time()
-    progress("mrnav plan: simulating the navigation ...")
-    plan = PlanPipeline(centerline).configure(args).simulate(args)
+    suggest = not args.no_suggestions
+    if suggest:
+        progress("mrnav plan: simulating the navigation (an unsafe plan is run again "
+                 "to find what would make it safe) ...")
+    else:
+        progress("mrnav plan: simulating the navigation ...")
+    plan = PlanPipeline(centerline).configure(args, suggest=suggest).simulate(args)
     timing["simulation"] = 1000.0 * (time.time() - stage)
     stage = time.time()
     plan.assess()
@@ -276,12 +377,17 @@ def run_plan(args, phantom=None):
         columns = ["time_s", "abscissa_mm", "x_mm", "y_mm", "z_mm", "speed_m_per_s",
                    "setpoint_speed_m_per_s", "blood_speed_m_per_s", "deviation_mm",
                    "curvature_per_mm", "flow_ml_per_s", "gx_mT_per_m", "gy_mT_per_m", "gz_mT_per_m"]
+        # The commands in the scanner's axes (--patient-position), as the
+        # coils play them; the columns above are patient LPS.
+        scanner = [c for c in SCANNER_COLUMNS if c in series]
         rows = []
         for n in range(len(sample_times)):
             rows.append([series[c].GetValue(n) for c in columns] +
-                        [dbdt["x"][n], dbdt["y"][n], dbdt["z"][n]])
+                        [dbdt["x"][n], dbdt["y"][n], dbdt["z"][n]] +
+                        [series[c].GetValue(n) for c in scanner])
         _write_csv(os.path.join(scratch, "timeseries.csv"),
-                   columns + ["dbdt_x_T_per_s", "dbdt_y_T_per_s", "dbdt_z_T_per_s"], rows)
+                   columns + ["dbdt_x_T_per_s", "dbdt_y_T_per_s", "dbdt_z_T_per_s"] + scanner,
+                   rows)
         # waveform.csv is the data for study, unsafe or not; gradients.seq is
         # what a scanner plays: written only behind the interlock.
         write_waveform(waveform, os.path.join(scratch, "waveform.csv"), override=True)
@@ -315,7 +421,15 @@ def run_plan(args, phantom=None):
                         "centerline_path": args.path,
                         "source_mm": args.source, "target_mm": args.target,
                         "flow_file": None if is_named_flow(args.flow) else args.flow,
-                        "corridor_margin_mm": corridor.SafetyMargin}
+                        "corridor_margin_mm": corridor.SafetyMargin,
+                        # What the simulator records as it ran (gravity_direction,
+                        # curvature_width_mm) is resolved; these are as asked.
+                        "gravity_from_patient_position": args.gravity_direction is None,
+                        "curvature_width_requested_mm": args.curvature_width,
+                        "gains": args.gains,
+                        "rms_fraction": args.rms_fraction,
+                        "rms_window_s": args.rms_window,
+                        "suggestions_searched": suggest}
         report = write_report(waveform, os.path.join(scratch, "report.json"), extra_inputs, timing)
         # The set of files in DIR is one run's: a gradients.seq of an earlier
         # run must not stay beside a report that calls this plan unsafe.
@@ -343,5 +457,10 @@ def run_plan(args, phantom=None):
     for cue in report["cues"]:
         if cue["severity"] != "info":
             say("mrnav plan: %s: %s" % (cue["severity"], cue["message"]))
+    if not report["feasible"] and suggest:
+        for line in suggestion_lines(report.get("suggestions")):
+            say("mrnav plan: " + line)
+    say("mrnav plan: gradients in the scanner frame (%s)" % scanner_frame(
+        report.get("gradients", {}).get("patient_position", args.patient_position)))
     say("mrnav plan: wrote %s" % out)
     return report

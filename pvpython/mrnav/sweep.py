@@ -31,7 +31,13 @@ from .plugin import (MRNavError, child_environment, load_plugin, progress, quiet
 # Plan options a sweep may vary (NAME is the option without its dashes).
 # Seeds are the members' business; the inputs and the output stay fixed.
 SWEEPABLE = ["preset", "flow", "flow-rate", "heart-rate", "flow-period", "tp", "sphere-radius", "gmax",
-             "slew", "drag", "wall-effect", "tracking-noise", "tracking-latency"]
+             "slew", "drag", "wall-effect", "tracking-noise", "tracking-latency",
+             "patient-position", "gravity-direction", "start-offset", "b0", "duty-cycle",
+             "magnetisation", "sphere-density", "blood-viscosity", "gains", "curvature-width",
+             "rms-fraction", "rms-window"]
+# Options whose value is X,Y,Z: their values are separated by ';', or else
+# the numbers are taken three at a time (start-offset=0,0,0,0,0,1).
+VECTOR_PARAMS = ("gravity-direction", "start-offset")
 RESULTS = ["feasible", "reached_target", "max_deviation_mm", "max_norm_mT_per_m",
            "pns_max_percent", "transit_time_s", "corridor_violations", "termination", "error"]
 PROGRESS_EVERY_S = 5.0
@@ -40,7 +46,9 @@ PROGRESS_EVERY_S = 5.0
 def add_sweep_arguments(sub):
     add_plan_arguments(sub)
     sub.add_argument("--param", action="append", required=True, metavar="NAME=V1,V2,...",
-                     help="a plan option to vary (%s); repeat for a grid" % ", ".join(SWEEPABLE))
+                     help="a plan option to vary (%s); repeat for a grid; X,Y,Z values "
+                          "(%s) as X,Y,Z;X,Y,Z or six numbers" % (", ".join(SWEEPABLE),
+                                                                  ", ".join(VECTOR_PARAMS)))
     sub.add_argument("--members", type=int, default=1, metavar="N",
                      help="Monte Carlo members per grid point: tracking-noise seeds "
                           "--seed, --seed + 1, ... (default 1)")
@@ -62,7 +70,10 @@ def sweep_members(args, argv):
                              % (name or spec, ", ".join(SWEEPABLE)))
         if name in names:
             raise MRNavError("--param %s is given twice" % name)
-        items = [v.strip() for v in values.split(",") if v.strip()]
+        if name in VECTOR_PARAMS:
+            items = _vector_values(name, values)
+        else:
+            items = [v.strip() for v in values.split(",") if v.strip()]
         if not items:
             raise MRNavError("--param %s has no values (NAME=V1,V2,...)" % name)
         names.append(name)
@@ -88,6 +99,18 @@ def sweep_members(args, argv):
             member.seed = plan.seed + m
             members.append((values, member))
     return names, members
+
+
+def _vector_values(name, values):
+    """The X,Y,Z values of a vector option's --param list: separated by ';',
+    or, with none, its numbers three at a time."""
+    if ";" in values:
+        return [v.strip() for v in values.split(";") if v.strip()]
+    numbers = [v.strip() for v in values.split(",") if v.strip()]
+    if len(numbers) % 3:
+        raise MRNavError("--param %s: %d numbers, not X,Y,Z triples (give X,Y,Z,X,Y,Z,... "
+                         "or X,Y,Z;X,Y,Z;...)" % (name, len(numbers)))
+    return [",".join(numbers[n:n + 3]) for n in range(0, len(numbers), 3)]
 
 
 def _field_number(field, name):

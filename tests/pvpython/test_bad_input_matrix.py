@@ -6,13 +6,15 @@ Inputs are made here from a phantom of known geometry (written by MRNav's
 own writers, then damaged as files get damaged: emptied, cut after the
 header, cut halfway, overwritten with garbage), and from the DICOM series
 of ../shared/data when it is there (its cases are skipped, and the test
-reported as skipped, when it is not)."""
+reported as skipped, when it is not). The cases run two at a time."""
 
 import gzip
+import itertools
 import os
 import shutil
 import struct
 import sys
+from concurrent.futures import ThreadPoolExecutor
 
 import mrnav
 from mrnav.files import write_image, write_polydata
@@ -112,20 +114,23 @@ outside = [bounds[1] + 50.0, bounds[3] + 50.0, bounds[5] + 50.0]
 background = [first[0] + 2.4 + 5.0, first[1], 0.5 * (first[2] + last[2])]
 
 
+# Each case writes (or must not write) into its own output: they run two at a time.
+made = itertools.count()
+
+
 def centerline_case(image, expect, extra=seeds):
-    out = path("out-%d.vtp" % cases)
+    out = path("out-%d.vtp" % next(made))
     return ["centerline", "--image", image] + extra + ["--out", out], out, expect
 
 
 def plan_case(arguments, expect, out=None):
-    out = out or path("plan-out-%d" % cases)
+    out = out or path("plan-out-%d" % next(made))
     return ["plan"] + arguments + ["--out", out], out, expect
 
 
 def run_case(why, arguments, out, expect):
-    """One bad input: status 2, one 'mrnav:' line naming it, nothing written."""
-    global cases
-    cases += 1
+    """One bad input: status 2, one 'mrnav:' line naming it, nothing written.
+    Returns (why, problems, the line said)."""
     run = run_mrnav(*arguments)
     said = [line for line in run.stderr.splitlines() if line.startswith("mrnav: ")
             and not line.startswith(("mrnav plan:", "mrnav centerline:"))]
@@ -142,9 +147,8 @@ def run_case(why, arguments, out, expect):
         if out != path("existing-file"):
             problems.append("it left %s behind" % out)
     if problems:
-        failures.add("%s: %s; stderr: %s" % (why, ", ".join(problems), run.stderr.strip()[-600:]))
-    else:
-        print("ok: %s -> %s" % (why, said[0]), file=sys.__stdout__)
+        problems.append("stderr: %s" % run.stderr.strip()[-600:])
+    return why, problems, said[0] if said else ""
 
 
 matrix = [
@@ -188,6 +192,15 @@ matrix = [
     ("zero gravity direction", plan_case(["--centerline", good_line, "--gravity-direction",
                                           "0,0,0"], ["--gravity-direction"])),
 ]
+# The fidelity options: a value out of each one's range, named with it.
+for option, value in (("--b0", "0"), ("--duty-cycle", "1.5"), ("--duty-cycle", "0"),
+                      ("--magnetisation", "-1"), ("--sphere-density", "0"),
+                      ("--blood-viscosity", "nan"), ("--gains", "fancy"),
+                      ("--patient-position", "XYZ"), ("--curvature-width", "-1"),
+                      ("--rms-fraction", "0"), ("--rms-window", "-2"),
+                      ("--start-offset", "1,2"), ("--start-offset", "0,inf,0")):
+    matrix.append(("%s %s" % (option, value),
+                   plan_case(["--centerline", good_line, option + "=" + value], [option])))
 
 series = os.path.join(SHARED_DATA, "dicom", "aorta-mra")
 if os.path.isdir(series):
@@ -212,7 +225,13 @@ if os.path.isdir(series):
 else:
     failures.skipped.append("the DICOM cases (%s is missing)" % series)
 
-for why, (arguments, out, expect) in matrix:
-    run_case(why, arguments, out, expect)
+with ThreadPoolExecutor(max_workers=2) as pool:
+    results = list(pool.map(lambda case: run_case(case[0], *case[1]), matrix))
+for why, problems, said in results:
+    cases += 1
+    if problems:
+        failures.add("%s: %s" % (why, ", ".join(problems)))
+    else:
+        print("ok: %s -> %s" % (why, said), file=sys.__stdout__)
 
 failures.finish("%d bad inputs refused as they should be" % cases)
