@@ -168,6 +168,28 @@ status, out, err = mrnav_cli("sweep", "--centerline", centerline, "--param", "gm
                              "--members", "2", "--out", os.path.join(tmp, "no-noise"))
 check(status == 0 and "identical" in out, "no warning about noiseless members: %s" % out)
 
+# The fidelity options vary like the others; an X,Y,Z option's values are
+# separated by ';'. The patient position turns the scanner's axes, not the
+# run: the same deviation and |G| (a norm) either way.
+status, out, err = mrnav_cli("sweep", "--centerline", centerline, "--param",
+                             "start-offset=0,0,0;1,0,0", "--param", "patient-position=HFS,FFS",
+                             "--out", os.path.join(tmp, "fidelity"))
+check(status == 0, "the sweep of start-offset and patient-position failed: %s" % err.strip())
+if status == 0:
+    rows = read_rows(os.path.join(tmp, "fidelity", "sweep.csv"))
+    check([(row["start-offset"], row["patient-position"]) for row in rows] ==
+          [("0,0,0", "HFS"), ("0,0,0", "FFS"), ("1,0,0", "HFS"), ("1,0,0", "FFS")],
+          "fidelity grid %s" % [(row["start-offset"], row["patient-position"]) for row in rows])
+    if len(rows) == 4:
+        for hfs, ffs in (rows[0:2], rows[2:4]):
+            check(all(hfs[key] == ffs[key] for key in ("max_deviation_mm", "max_norm_mT_per_m",
+                                                       "feasible")),
+                  "HFS and FFS members differ: %s / %s" % (dict(hfs), dict(ffs)))
+        check(abs(float(rows[2]["max_deviation_mm"]) - 1.0) < 0.01 and
+              float(rows[0]["max_deviation_mm"]) < 0.1,
+              "a 1 mm start offset gives a largest deviation of %s mm (none: %s mm)"
+              % (rows[2]["max_deviation_mm"], rows[0]["max_deviation_mm"]))
+
 # Bad input: exit 2, one line that names it, nothing written.
 for param, named in (("color=1,2", "color"), ("tp=0.1,-1", "tp=-1"), ("tp=0.1,abc", "abc"),
                      ("flow=constant,pulsing", "pulsing")):
