@@ -404,6 +404,10 @@
         <DoubleRangeDomain name="range" min="0" max="10" />
         <Documentation>Points closer than this (mm, after Unit Scale) are one, so that segments meet.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="CurvatureWidth" command="SetCurvatureWidth" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100" />
+        <Documentation>Width (mm, after Unit Scale) of the smooth fit over arc length that gives Curvature, Torsion and the Frenet frame; the points' pchip interpolant, which is only C1, would give noise. 0: automatic, 1.5 times the path's median lumen radius and at least twice its median point spacing. Wider is smoother but flattens tight bends: by 1 % at a radius of curvature of 2 widths, 5 % at 1.2 widths. The width used is in the field data (CurvatureWidth, mm).</Documentation>
+      </DoubleVectorProperty>
       <StringVectorProperty name="RadiusArrayName" command="SetRadiusArrayName" number_of_elements="1" default_values="MaximumInscribedSphereRadius" panel_visibility="advanced">
         <Documentation>Point array holding the lumen radius (in the file's unit).</Documentation>
       </StringVectorProperty>
@@ -578,6 +582,10 @@
         <DoubleRangeDomain name="range" min="0" max="4" />
         <Documentation>The points' smoothing length grows to this fraction of the local lumen radius (0: Smoothing Length everywhere). The centre of a wide vessel with an irregular wall and thick slices is defined only to a fraction of its radius; without this the aorta's curvature is mostly noise. Each radius is reduced by how far its point moved, so the smoothing never widens the corridor.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="CurvatureWidth" command="SetCurvatureWidth" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100" />
+        <Documentation>Width (mm) of the smooth fit over arc length that gives Curvature, Torsion and the Frenet frame; the points' pchip interpolant, which is only C1, would give noise. 0: automatic, per path, 1.5 times its median lumen radius and at least twice its median point spacing. Wider is smoother but flattens tight bends: by 1 % at a radius of curvature of 2 widths, 5 % at 1.2 widths. The width used is in the field data (CurvatureWidth, mm, one value per path).</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="UnitScale" command="SetUnitScale" number_of_elements="1" default_values="1.0">
         <Documentation>Surface input only: factor from the surface's coordinates to mm (10 for centimetres).</Documentation>
       </DoubleVectorProperty>
@@ -593,6 +601,7 @@
         <Property name="ResampleSpacing" />
         <Property name="SmoothingLength" />
         <Property name="SmoothingRadiusFraction" />
+        <Property name="CurvatureWidth" />
         <Property name="UnitScale" />
         <Property name="VoxelSize" />
         <Property name="GenerateSurface" />

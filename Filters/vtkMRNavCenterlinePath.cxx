@@ -5,6 +5,7 @@
 #include "MRNavPieces.h"
 
 #include "CenterlineNetwork.h"
+#include "CurvatureFit.h"
 #include "CurveGeometry.h"
 #include "PathInterpolant.h"
 
@@ -73,6 +74,12 @@ int vtkMRNavCenterlinePath::RequestData(vtkInformation*,
   if (!(this->UnitScale > 0.0) || !std::isfinite(this->UnitScale)) {
     return mrnav::ReportFailure(
       this, this->LastErrorMessage, "the unit scale must be a positive number");
+  }
+  if (!(this->CurvatureWidth >= 0.0) || !std::isfinite(this->CurvatureWidth)) {
+    return mrnav::ReportFailure(this,
+                                this->LastErrorMessage,
+                                "the curvature width must be 0 (automatic) or a positive number "
+                                "of mm");
   }
   vtkDataArray* radius = input->GetPointData()->GetArray(this->RadiusArrayName.c_str());
   if (!radius) {
@@ -152,6 +159,7 @@ int vtkMRNavCenterlinePath::RequestData(vtkInformation*,
   auto tangent = NamedArray("FrenetTangent", 3);
   auto normal = NamedArray("FrenetNormal", 3);
   auto binormal = NamedArray("FrenetBinormal", 3);
+  double curvatureWidth_m = 0.0;
   try {
     const mrnav::PathInterpolant interpolant(path_m, radius_m);
     std::vector<double> knots;
@@ -160,8 +168,10 @@ int vtkMRNavCenterlinePath::RequestData(vtkInformation*,
       chord += k > 0 ? (path_m[k] - path_m[k - 1]).norm() : 0.0;
       knots.push_back(interpolant.abscissaAtChordParameter(chord));
     }
+    curvatureWidth_m = this->CurvatureWidth > 0.0 ? this->CurvatureWidth / kMillimetresPerMetre
+                                                  : mrnav::defaultCurvatureWidth_m(interpolant);
     const std::vector<mrnav::CurveGeometrySample> geometry =
-      mrnav::sampleCurveGeometry(interpolant, knots);
+      mrnav::sampleCurveGeometry(mrnav::CurvatureFit(interpolant, curvatureWidth_m), knots);
     for (std::size_t k = 0; k < path_m.size(); ++k) {
       const Eigen::Vector3d p = path_m[k] * kMillimetresPerMetre;
       outPoints->InsertNextPoint(p.data());
@@ -207,6 +217,7 @@ int vtkMRNavCenterlinePath::RequestData(vtkInformation*,
   }
   field->AddArray(ends);
   field->AddArray(lengths);
+  mrnav::AddFieldValue(field, "CurvatureWidth", curvatureWidth_m * kMillimetresPerMetre);
   return 1;
 }
 
@@ -217,4 +228,5 @@ void vtkMRNavCenterlinePath::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "InputIsRAS: " << this->InputIsRAS << "\n";
   os << indent << "PathIndex: " << this->PathIndex << "\n";
   os << indent << "UseTargetPoint: " << this->UseTargetPoint << "\n";
+  os << indent << "CurvatureWidth: " << this->CurvatureWidth << "\n";
 }

@@ -16,12 +16,17 @@
  *
  * Output: the chosen path, inlet first, in LPS mm, with the VMTK arrays
  * MaximumInscribedSphereRadius, Abscissas (computed from the points),
- * Curvature, Torsion and the Frenet frame. The path is the one whose end is
+ * Curvature, Torsion and the Frenet frame. Curvature, torsion and frame come
+ * from a smooth fit of the points over arc length (mrnav::CurvatureFit) of
+ * width CurvatureWidth (mm; 0: automatic, 1.5 times the median lumen
+ * radius and at least twice the median point spacing), not from the pchip
+ * interpolant of the positions. The path is the one whose end is
  * nearest TargetPoint (mm after UnitScale, in the input's frame) when
  * UseTargetPoint is on, else number PathIndex (in the order the outlets
  * appear in the file), else the first. Field data: PathLayout,
  * NumberOfPaths, ChosenPath, PathEnds (LPS mm) and PathLengths (mm) of every
- * path, so that a user can see the others.
+ * path, so that a user can see the others, and CurvatureWidth (mm, the width
+ * used).
  */
 #ifndef vtkMRNavCenterlinePath_h
 #define vtkMRNavCenterlinePath_h
@@ -58,6 +63,11 @@ public:
   vtkSetMacro(MergeTolerance, double);
   vtkGetMacro(MergeTolerance, double);
 
+  /// Width of the fit that gives Curvature, Torsion and the frame, mm
+  /// (0: automatic, mrnav::defaultCurvatureWidth_m). Negative refused.
+  vtkSetMacro(CurvatureWidth, double);
+  vtkGetMacro(CurvatureWidth, double);
+
   vtkSetStdStringFromCharMacro(RadiusArrayName);
   vtkGetCharFromStdStringMacro(RadiusArrayName);
 
@@ -80,6 +90,7 @@ private:
   bool UseTargetPoint = false;
   double TargetPoint[3] = { 0.0, 0.0, 0.0 };
   double MergeTolerance = 1e-3;
+  double CurvatureWidth = 0.0;
   std::string RadiusArrayName = "MaximumInscribedSphereRadius";
   std::string LastErrorMessage;
 };

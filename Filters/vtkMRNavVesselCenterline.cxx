@@ -6,6 +6,7 @@
 #include "MRNavSurfaceVoxels.h"
 
 #include "BoundaryLoops.h"
+#include "CurvatureFit.h"
 #include "CurveGeometry.h"
 #include "LumenCentering.h"
 #include "LumenComponent.h"
@@ -239,6 +240,12 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
       this,
       this->LastErrorMessage,
       "the resample spacing must be positive and the seed tolerance >= 0");
+  }
+  if (!(this->CurvatureWidth >= 0.0) || !std::isfinite(this->CurvatureWidth)) {
+    return mrnav::ReportFailure(this,
+                                this->LastErrorMessage,
+                                "the curvature width must be 0 (automatic) or a positive number "
+                                "of mm");
   }
 
   // Seeds in patient LPS, the frame the view and its point handles show,
@@ -554,6 +561,7 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
   auto tortuosityArray = makeArray("Tortuosity", 1);
   auto minRadiusArray = makeArray("MinimumRadius", 1);
   auto maxRadiusArray = makeArray("MaximumRadius", 1);
+  auto curvatureWidthArray = makeArray("CurvatureWidth", 1);
   const double flip = this->UseRAS ? -1.0 : 1.0;
   auto toOutput = [&](const Eigen::Vector3d& lps) {
     return Eigen::Vector3d(flip * lps.x(), flip * lps.y(), lps.z());
@@ -612,8 +620,12 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
     }
     const mrnav::PathInterpolant path(patient_m, radius_m);
     const mrnav::PathSamples samples = path.resample(this->ResampleSpacing * kMetresPerMillimetre);
+    const double curvatureWidth_m = this->CurvatureWidth > 0.0
+                                      ? this->CurvatureWidth * kMetresPerMillimetre
+                                      : mrnav::defaultCurvatureWidth_m(path);
     const std::vector<mrnav::CurveGeometrySample> geometry =
-      mrnav::sampleCurveGeometry(path, samples.abscissa_m);
+      mrnav::sampleCurveGeometry(mrnav::CurvatureFit(path, curvatureWidth_m), samples.abscissa_m);
+    curvatureWidthArray->InsertNextValue(curvatureWidth_m / kMetresPerMillimetre);
 
     lines->InsertNextCell(static_cast<vtkIdType>(samples.position_m.size()));
     double minRadius = std::numeric_limits<double>::infinity(), maxRadius = 0.0;
@@ -651,8 +663,11 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
   }
   output->GetPointData()->SetActiveScalars(this->RadiusArrayName.c_str());
   vtkFieldData* field = output->GetFieldData();
-  for (vtkDoubleArray* array :
-       { lengthArray.Get(), tortuosityArray.Get(), minRadiusArray.Get(), maxRadiusArray.Get() }) {
+  for (vtkDoubleArray* array : { lengthArray.Get(),
+                                 tortuosityArray.Get(),
+                                 minRadiusArray.Get(),
+                                 maxRadiusArray.Get(),
+                                 curvatureWidthArray.Get() }) {
     field->AddArray(array);
   }
   auto addScalar = [field](const char* name, double value) {
@@ -756,4 +771,5 @@ void vtkMRNavVesselCenterline::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Scales (mm): " << this->MinimumScale << " .. " << this->MaximumScale << " in "
      << this->NumberOfScales << "\n";
   os << indent << "ResampleSpacing (mm): " << this->ResampleSpacing << "\n";
+  os << indent << "CurvatureWidth (mm, 0 automatic): " << this->CurvatureWidth << "\n";
 }

@@ -20,12 +20,17 @@
  * vtkImageConnectivityFilter); a cost low deep
  * in the lumen from VTK's Euclidean distance transform; the minimal path
  * (Dijkstra, 26-neighbourhood) to each target; sub-voxel centering by circle
- * fits to the wall in planes normal to the path; pchip resampling.
+ * fits to the wall in planes normal to the path; pchip resampling. Curvature,
+ * torsion and the Frenet frame come from a smooth fit of the centred points
+ * over arc length (mrnav::CurvatureFit) of width CurvatureWidth (mm; 0:
+ * automatic, 1.5 times the path's median radius and at least twice its
+ * median point spacing), not from the pchip interpolant.
  *
  * Output 0: one polyline per target in patient LPS mm (RAS on request), with
  * point data MaximumInscribedSphereRadius (mm), Abscissas (mm), Curvature
  * (1/mm), Torsion (1/mm), FrenetTangent, FrenetNormal, FrenetBinormal, and
- * field data Length, Tortuosity, MinimumRadius, MaximumRadius (mm),
+ * field data Length, Tortuosity, MinimumRadius, MaximumRadius,
+ * CurvatureWidth (the fit's width; one value per path, mm),
  * Threshold, NumberOfOpenEnds and SeedsAtOpenEnds (surface input: openings
  * found, seeds moved to one) and the stage timings (ms). Output 1: the lumen
  * surface. Output 2: the label image (1 in the lumen component of the
@@ -105,6 +110,10 @@ public:
   /// Distance between output points along the path, mm.
   vtkSetMacro(ResampleSpacing, double);
   vtkGetMacro(ResampleSpacing, double);
+  /// Width of the fit that gives Curvature, Torsion and the frame, mm
+  /// (0: automatic per path, mrnav::defaultCurvatureWidth_m). Negative refused.
+  vtkSetMacro(CurvatureWidth, double);
+  vtkGetMacro(CurvatureWidth, double);
 
   /// Surface input: coordinates times UnitScale are mm (10 for cm);
   /// voxel size of the voxelisation, mm.
@@ -159,6 +168,7 @@ private:
   double ResampleSpacing = 0.5;
   double SmoothingLength = 0.75;
   double SmoothingRadiusFraction = 0.75;
+  double CurvatureWidth = 0.0;
   double UnitScale = 1.0;
   double VoxelSize = 0.5;
   bool GenerateSurface = true;

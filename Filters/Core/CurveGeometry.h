@@ -3,7 +3,8 @@
 // tau = (r' x r'') . r''' / |r' x r''|^2, the Frenet frame, and VMTK's
 // tortuosity. The formulas hold for any regular parameterisation, so they
 // take the derivatives (of the analytic interpolant, or of an analytic test
-// curve) rather than a particular curve type; helpers sample a PathInterpolant.
+// curve) rather than a particular curve type; the sampling helpers take them
+// from a CurvatureFit of a PathInterpolant.
 #pragma once
 
 #include "PathInterpolant.h"
@@ -57,8 +58,18 @@ struct CurveGeometrySample
   FrenetFrame frame;
 };
 
-// Geometry of the interpolant at the given abscissas, from its analytic
-// derivatives; normals on straight stretches carry the previous sample's.
+class CurvatureFit;
+
+// Geometry at the given abscissas from a C2 fit of the path's nodes
+// (CurvatureFit.h), not from pchip's derivatives, whose curvature is noise;
+// normals on straight stretches carry the previous sample's.
+std::vector<CurveGeometrySample> sampleCurveGeometry(const CurvatureFit& fit,
+                                                     const std::vector<double>& abscissas_m);
+// The same with a fit of the given width (m, > 0; std::invalid_argument
+// otherwise), or of defaultCurvatureWidth_m(path).
+std::vector<CurveGeometrySample> sampleCurveGeometry(const PathInterpolant& path,
+                                                     const std::vector<double>& abscissas_m,
+                                                     double width_m);
 std::vector<CurveGeometrySample> sampleCurveGeometry(const PathInterpolant& path,
                                                      const std::vector<double>& abscissas_m);
 

@@ -1,7 +1,9 @@
 // Curvature, torsion, Frenet frame and tortuosity: exact formulas on analytic
-// curves in several parameterisations, then what they give on the pchip
-// interpolant of sampled curves.
+// curves in several parameterisations, then what sampleCurveGeometry gives
+// (from the C2 fit of CurvatureFit.h) on sampled curves.
 #include "CurveGeometry.h"
+
+#include "CurvatureFit.h"
 
 #include <gtest/gtest.h>
 
@@ -105,17 +107,15 @@ TEST(CurveGeometry, CircleAndStraightLine)
 
 TEST(CurveGeometry, SampledPlanarCircleHasZeroTorsionAndConvergingCurvature)
 {
-  // A circle of radius 1 cm in a plane z = const through the interpolant:
-  // planar, so the torsion is zero and the binormal the plane normal at every
-  // abscissa; curvature converges at first order (pchip is C1 only).
-  // (Only an axis-aligned plane stays exactly planar: pchip interpolates each
-  // coordinate with data-dependent slopes, so it does not commute with
-  // rotations, and a tilted circle picks up a torsion of order 1/R.)
+  // A circle of radius 1 cm in a plane z = const: planar, so the torsion is
+  // exactly zero and the binormal the plane normal at every abscissa. The
+  // curvature comes from the C2 fit (default width, four node spacings),
+  // whose bias falls as (width / R)^4: 16 times per halving of the spacing.
   const double radius = 0.01;
   const Eigen::Vector3d centre(0.02, -0.01, 0.005);
   const Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
   std::vector<double> medianError;
-  for (int n : { 200, 400, 800 }) {
+  for (int n : { 100, 200, 400 }) {
     std::vector<Eigen::Vector3d> points;
     for (int i = 0; i < n; ++i) {
       const double t = 0.3 + 1.5 * kPi * i / (n - 1);
@@ -134,16 +134,18 @@ TEST(CurveGeometry, SampledPlanarCircleHasZeroTorsionAndConvergingCurvature)
     }
     medianError.push_back(median(error));
   }
-  EXPECT_NEAR(medianError[0] / medianError[1], 2.0, 0.5);
-  EXPECT_NEAR(medianError[1] / medianError[2], 2.0, 0.5);
-  RecordProperty("median_curvature_error_400", std::to_string(medianError[1]));
+  EXPECT_GT(medianError[0] / medianError[1], 8.0);
+  EXPECT_GT(medianError[1] / medianError[2], 8.0);
+  EXPECT_LT(medianError[1], 1e-4);
+  RecordProperty("median_curvature_error_200", std::to_string(medianError[1]));
 }
 
-TEST(CurveGeometry, SampledHelixCurvatureConvergesAtFirstOrder)
+TEST(CurveGeometry, SampledHelixCurvatureAndTorsionFromTheFit)
 {
-  const double a = 0.01, b = 0.003, k = a / (a * a + b * b);
-  std::vector<double> medianError;
-  for (int n : { 200, 400, 800 }) {
+  // pchip's own derivatives give this helix's curvature to about 5 % at 400
+  // points, and its torsion not at all; the fit gives both to well under 1 %.
+  const double a = 0.01, b = 0.003, k = a / (a * a + b * b), tau = b / (a * a + b * b);
+  for (int n : { 200, 400 }) {
     std::vector<Eigen::Vector3d> points;
     for (int i = 0; i < n; ++i) {
       const double t = 6 * kPi * i / (n - 1);
@@ -154,15 +156,55 @@ TEST(CurveGeometry, SampledHelixCurvatureConvergesAtFirstOrder)
     for (int i = 0; i < 4000; ++i) {
       s.push_back(path.length_m() * (0.1 + 0.8 * i / 4000.0)); // away from the ends
     }
-    std::vector<double> error;
+    double worstK = 0.0, worstTau = 0.0, pchipWorstK = 0.0;
     for (const mrnav::CurveGeometrySample& g : mrnav::sampleCurveGeometry(path, s)) {
-      error.push_back(std::abs(g.curvature_per_m / k - 1.0));
+      worstK = std::max(worstK, std::abs(g.curvature_per_m / k - 1.0));
+      worstTau = std::max(worstTau, std::abs(g.torsion_per_m / tau - 1.0));
+      const mrnav::CurveDerivatives d = path.derivatives(g.abscissa_m);
+      pchipWorstK = std::max(pchipWorstK, std::abs(mrnav::curvature(d.first, d.second) / k - 1.0));
     }
-    medianError.push_back(median(error));
+    EXPECT_LT(worstK, 0.005) << n;
+    EXPECT_LT(worstTau, 0.01) << n;
+    EXPECT_GT(pchipWorstK, 10 * worstK) << n;
   }
-  EXPECT_NEAR(medianError[0] / medianError[1], 2.0, 0.5);
-  EXPECT_NEAR(medianError[1] / medianError[2], 2.0, 0.5);
-  EXPECT_LT(medianError[1], 0.08); // 400 points: about 5 %
+}
+
+TEST(CurveGeometry, SamplesComeFromTheFitOfTheGivenWidth)
+{
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i < 120; ++i) {
+    const double t = 0.05 * i;
+    points.emplace_back(0.01 * std::cos(t), 0.01 * std::sin(t), 0.001 * t * t);
+  }
+  const mrnav::PathInterpolant path(points);
+  std::vector<double> s;
+  for (int i = 0; i <= 50; ++i) {
+    s.push_back(path.length_m() * i / 50.0);
+  }
+  for (double width : { mrnav::defaultCurvatureWidth_m(path), 0.002, 0.004 }) {
+    const mrnav::CurvatureFit fit(path, width);
+    const std::vector<mrnav::CurveGeometrySample> viaFit = mrnav::sampleCurveGeometry(fit, s);
+    const std::vector<mrnav::CurveGeometrySample> viaWidth =
+      mrnav::sampleCurveGeometry(path, s, width);
+    ASSERT_EQ(viaFit.size(), s.size());
+    Eigen::Vector3d previous = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      EXPECT_EQ(viaFit[i].abscissa_m, s[i]);
+      EXPECT_EQ(viaFit[i].curvature_per_m, fit.curvature_per_m(s[i]));
+      EXPECT_EQ(viaFit[i].torsion_per_m, fit.torsion_per_m(s[i]));
+      EXPECT_EQ(viaFit[i].frame.normal, fit.frame(s[i], previous).normal);
+      previous = viaFit[i].frame.normal;
+      EXPECT_EQ(viaWidth[i].curvature_per_m, viaFit[i].curvature_per_m);
+    }
+  }
+  const std::vector<mrnav::CurveGeometrySample> automatic = mrnav::sampleCurveGeometry(path, s);
+  const std::vector<mrnav::CurveGeometrySample> explicitDefault =
+    mrnav::sampleCurveGeometry(path, s, mrnav::defaultCurvatureWidth_m(path));
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    EXPECT_EQ(automatic[i].curvature_per_m, explicitDefault[i].curvature_per_m);
+  }
+  EXPECT_THROW(mrnav::sampleCurveGeometry(path, s, 0.0), std::invalid_argument);
+  EXPECT_THROW(mrnav::sampleCurveGeometry(path, s, -0.001), std::invalid_argument);
 }
 
 TEST(CurveGeometry, Tortuosity)
@@ -189,7 +231,7 @@ TEST(CurveGeometry, Tortuosity)
 
 TEST(CurveGeometry, FramesStayContinuousThroughStraightStretches)
 {
-  // Straight, quarter circle, straight: on the second straight the normal
+  // Straight, quarter circle, straight: where the fit is straight the normal
   // carries over the last curved one instead of jumping to an axis.
   std::vector<Eigen::Vector3d> points;
   for (int i = 0; i < 10; ++i) {
@@ -208,23 +250,36 @@ TEST(CurveGeometry, FramesStayContinuousThroughStraightStretches)
     s.push_back(path.length_m() * i / 2000.0);
   }
   const std::vector<mrnav::CurveGeometrySample> g = mrnav::sampleCurveGeometry(path, s);
+  int carried = 0;
   for (std::size_t i = 0; i < g.size(); ++i) {
     const mrnav::FrenetFrame& f = g[i].frame;
     EXPECT_NEAR(f.tangent.norm(), 1.0, 1e-12);
     EXPECT_NEAR(f.normal.norm(), 1.0, 1e-12);
     EXPECT_NEAR(f.tangent.dot(f.normal), 0.0, 1e-12);
     EXPECT_LT((f.binormal - f.tangent.cross(f.normal)).norm(), 1e-12);
+    EXPECT_NEAR(f.normal.z(), 0.0, 1e-12); // planar path: the normal stays in its plane
     if (i > 0 && g[i].curvature_per_m == 0.0 && g[i - 1].curvature_per_m == 0.0) {
-      EXPECT_LT((f.normal - g[i - 1].frame.normal).norm(), 1e-9) << "sample " << i;
+      // The tangent turns by at most K ds between samples (K under the fit's
+      // straight threshold), and the carried normal with it.
+      EXPECT_LT((f.normal - g[i - 1].frame.normal).norm(), 1e-8) << "sample " << i;
+      ++carried;
     }
   }
+  EXPECT_GT(carried, 500); // both straights, away from the arc
   // In the arc the normal points to its centre (0.01, 0.005).
-  const double mid = 0.009 + 0.25 * kPi * 0.005;
-  const mrnav::CurveDerivatives d = path.derivatives(mid);
-  const Eigen::Vector3d towardCentre = (Eigen::Vector3d(0.01, 0.005, 0) - d.position).normalized();
-  EXPECT_GT(mrnav::frenetFrame(d.first, d.second).normal.dot(towardCentre), 0.99);
-  // Last straight stretch: normal inherited from the arc end, i.e. -x.
-  EXPECT_LT((g.back().frame.normal - Eigen::Vector3d(-1, 0, 0)).norm(), 1e-6);
+  for (double along : { 0.25, 0.5, 0.75 }) {
+    const double at = 0.009 + along * 0.5 * kPi * 0.005;
+    const mrnav::CurvatureFit fit(path, mrnav::defaultCurvatureWidth_m(path));
+    const Eigen::Vector3d towardCentre =
+      (Eigen::Vector3d(0.01, 0.005, 0) - path.position(at)).normalized();
+    EXPECT_GT(fit.frame(at).normal.dot(towardCentre), 0.99) << along;
+  }
+  // On the last straight the normal is carried: normal to the tangent (+y),
+  // so along x, and the same to its end. (Its sign is the last curved
+  // sample's: a fit of degree 5 overshoots a step in curvature, so just past
+  // the arc r'' turns over once, weakly, before the data are straight.)
+  EXPECT_NEAR(std::abs(g.back().frame.normal.x()), 1.0, 1e-6);
+  EXPECT_LT((g.back().frame.normal - g[g.size() - 200].frame.normal).norm(), 1e-9);
 }
 
 } // namespace
