@@ -260,6 +260,14 @@
         <Documentation>Direction of gravity in patient LPS. (0, 0, 0): from the patient position (scanner +y is down: +Y posterior for a supine patient).</Documentation>
         
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumRmsFraction" command="SetMaximumRmsFraction" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.01" max="1" />
+        <Documentation>Coil heating: the RMS gradient over any RMS window may be at most this fraction of G_max. Used by the search for suggestions; MRNav Gradient Waveform judges the plan with its own (give it the same).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="RmsWindow" command="SetRmsWindow" number_of_elements="1" default_values="10" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.01" max="3600" />
+        <Documentation>Window of the RMS gradient limit, s.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="PatientPosition" command="SetPatientPosition" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum"><Entry value="0" text="HFS" /><Entry value="1" text="HFP" /><Entry value="2" text="FFS" /><Entry value="3" text="FFP" /><Entry value="4" text="HFDL" /><Entry value="5" text="HFDR" /><Entry value="6" text="FFDL" /><Entry value="7" text="FFDR" /></EnumerationDomain>
         <Documentation>How the patient lies in the bore (head or feet first; supine, prone or decubitus left/right). It maps patient LPS onto the scanner's gradient axes (HFS: x, y, z = L, P, S) and sets the direction of gravity (scanner +y).</Documentation>
@@ -352,7 +360,7 @@
         <Property name="DragLaw" /><Property name="WallEffect" /><Property name="Gravity" /><Property name="GravityDirection" /><Property name="B0" />
       </PropertyGroup>
       <PropertyGroup label="Scanner and tracking">
-        <Property name="MaximumGradient" /><Property name="MaximumSlewRate" /><Property name="PatientPosition" /><Property name="DutyCycle" /><Property name="SafetyMargin" /><Property name="TrackingNoise" /><Property name="TrackingLatency" /><Property name="Seed" /><Property name="SuggestChanges" />
+        <Property name="MaximumGradient" /><Property name="MaximumSlewRate" /><Property name="PatientPosition" /><Property name="DutyCycle" /><Property name="MaximumRmsFraction" /><Property name="RmsWindow" /><Property name="SafetyMargin" /><Property name="TrackingNoise" /><Property name="TrackingLatency" /><Property name="Seed" /><Property name="SuggestChanges" />
       </PropertyGroup>
       <Hints>
         <View type="XYChartView" port="1" />

@@ -3,6 +3,7 @@
 
 #include "MRNavFailure.h"
 #include "MRNavFieldData.h"
+#include "MRNavSuggestionFields.h"
 
 #include "CurveGeometry.h"
 #include "FlowWaveform.h"
@@ -49,9 +50,12 @@ struct vtkMRNavTrajectorySimulator::Run
   mrnav::ModelParameters parameters;
   mrnav::NavigationResult result;
   double maxPathCurvature_per_mm = 0.0;
+  double curvatureWidth_mm = 0.0; ///< of the C² fit curvature comes from
   double minVesselRadius_mm = 0.0;
   double minCorridorRadius_mm = 0.0;
   double safetyMargin_mm = 0.0; ///< the corridor's: the tube's when it made it
+  bool suggestionsSearched = false;
+  std::vector<mrnav::Suggestion> suggestions; ///< empty when the plan is safe
 };
 
 namespace {
@@ -251,6 +255,8 @@ std::shared_ptr<const vtkMRNavTrajectorySimulator::Run> vtkMRNavTrajectorySimula
     }
     parameters.scanner.maxGradient_T_per_m = this->MaximumGradient / kMilliteslaPerTesla;
     parameters.scanner.maxSlewRate_T_per_m_per_s = this->MaximumSlewRate;
+    parameters.scanner.maxRmsFraction = this->MaximumRmsFraction;
+    parameters.scanner.rmsWindow_s = this->RmsWindow;
     parameters.validate();
 
     mrnav::NavigationOptions options;
@@ -303,13 +309,14 @@ std::shared_ptr<const vtkMRNavTrajectorySimulator::Run> vtkMRNavTrajectorySimula
         mrnav::gravityDirectionInPatient(parameters.operation.patientPosition);
     }
     options.initialOffset_m = Eigen::Vector3d(this->StartOffset) / kMillimetresPerMetre;
+    options.curvatureWidth_m = this->CurvatureWidth / kMillimetresPerMetre;
     options.tracking.noise_m = this->TrackingNoise / kMillimetresPerMetre;
     options.tracking.latency_s = this->TrackingLatency;
     options.tracking.seed = static_cast<std::uint64_t>(this->Seed);
     options.timeLimit_s = this->TimeLimit;
 
     const mrnav::NavigationSimulator simulator(path, parameters, options);
-    if (!(simulator.corridorRadius_m(0.0) > 0.0)) {
+    if (!(simulator.corridorRadius_m(0.0) >= mrnav::kClosedCorridor_m)) {
       std::ostringstream text;
       text << "the corridor is closed at the injection site: the lumen radius there ("
            << radius_m.front() * kMillimetresPerMetre << " mm) leaves no room for the sphere ("
@@ -317,20 +324,36 @@ std::shared_ptr<const vtkMRNavTrajectorySimulator::Run> vtkMRNavTrajectorySimula
       run->error = text.str();
       return run;
     }
+    const Eigen::Vector3d tangent = path.derivatives(0.0).first.normalized();
+    const Eigen::Vector3d sideways =
+      options.initialOffset_m - options.initialOffset_m.dot(tangent) * tangent;
+    const double room_m = path.radius_m(0.0) - parameters.sphere.radius_m;
+    if (sideways.norm() > room_m) {
+      std::ostringstream text;
+      text << "the start offset puts the sphere outside the lumen: " << sideways.norm() * 1e3
+           << " mm sideways at the injection site, where its centre has "
+           << std::max(0.0, room_m) * 1e3 << " mm of room (lumen radius minus sphere radius)";
+      run->error = text.str();
+      return run;
+    }
     // What the run used: the gravity direction and, for a plant design, the gains.
     parameters = simulator.parameters();
     run->result = simulator.run();
+    if (this->SuggestChanges) {
+      this->SearchSuggestions(*run, path, options);
+    }
 
-    // The path's figures for the report, on a 0.1 mm grid.
+    // The path's figures for the report: curvature from the C² fit the run
+    // used (pchip's would be noise), radii on a 0.1 mm grid.
+    run->maxPathCurvature_per_mm =
+      simulator.curvature().maxCurvature_per_m() / kMillimetresPerMetre;
+    run->curvatureWidth_mm = simulator.curvature().width_m() * kMillimetresPerMetre;
     const double length = path.length_m();
     const int steps = std::max(2, static_cast<int>(length * 1e4));
     run->minVesselRadius_mm = std::numeric_limits<double>::infinity();
     run->minCorridorRadius_mm = std::numeric_limits<double>::infinity();
     for (int n = 0; n <= steps; ++n) {
       const double s = length * n / steps;
-      const mrnav::CurveDerivatives d = path.derivatives(s);
-      run->maxPathCurvature_per_mm = std::max(
-        run->maxPathCurvature_per_mm, mrnav::curvature(d.first, d.second) / kMillimetresPerMetre);
       run->minVesselRadius_mm =
         std::min(run->minVesselRadius_mm, path.radius_m(s) * kMillimetresPerMetre);
       run->minCorridorRadius_mm =
@@ -511,7 +534,11 @@ int vtkMRNavTrajectorySimulator::RequestData(vtkInformation*,
     mrnav::AddFieldValue(field, "MinVesselRadius", run->minVesselRadius_mm);
     mrnav::AddFieldValue(field, "MinCorridorRadius", run->minCorridorRadius_mm);
     this->AddParameterRecords(field, parameters);
+    if (run->suggestionsSearched) {
+      mrnav::AddSuggestions(field, run->suggestions);
+    }
     mrnav::AddFieldValue(field, mrnav::ParameterName("safety_margin_mm"), run->safetyMargin_mm);
+    mrnav::AddFieldValue(field, mrnav::ParameterName("curvature_width_mm"), run->curvatureWidth_mm);
 
     // Output 1: one row per controller sample (timeseries.csv columns).
     const char* columns[] = { "time_s",
@@ -578,6 +605,32 @@ int vtkMRNavTrajectorySimulator::RequestData(vtkInformation*,
     series->GetFieldData()->PassData(field);
   }
   return 1;
+}
+
+void vtkMRNavTrajectorySimulator::SearchSuggestions(Run& run,
+                                                    const mrnav::PathInterpolant& path,
+                                                    const mrnav::NavigationOptions& options)
+{
+  // The verdict of the waveform filter at its defaults (raster 10 us, 10 %
+  // of G_max kept for control) with this filter's limits, which the plan
+  // gives both filters alike.
+  mrnav::PlanScenario scenario;
+  scenario.path = &path;
+  scenario.parameters = run.parameters;
+  scenario.options = options;
+  run.suggestionsSearched = true;
+  if (mrnav::assessRun(run.result, scenario).verdict.safe) {
+    return;
+  }
+  this->SetProgressText("Searching what would make the plan safe");
+  this->UpdateProgress(0.0);
+  int found = 0;
+  run.suggestions = mrnav::suggestChanges(scenario, [&](const std::string& line) {
+    ++found;
+    this->SetProgressText(line.c_str());
+    this->UpdateProgress(found / 5.0);
+  });
+  this->SetProgressText(nullptr);
 }
 
 void vtkMRNavTrajectorySimulator::AddParameterRecords(

@@ -43,6 +43,8 @@ class vtkFieldData;
 class vtkTable;
 namespace mrnav {
 struct ModelParameters;
+struct NavigationOptions;
+class PathInterpolant;
 }
 
 class MRNAVFILTERS_EXPORT vtkMRNavTrajectorySimulator : public vtkPolyDataAlgorithm
@@ -191,6 +193,14 @@ public:
   vtkSetMacro(MaximumSlewRate, double);
   vtkGetMacro(MaximumSlewRate, double);
 
+  /// Coil heating: RMS of the gradient over any RmsWindow (s) at most
+  /// MaximumRmsFraction of G_max. Only the search for suggestions judges with
+  /// them here; give MRNav Gradient Waveform the same values.
+  vtkSetMacro(MaximumRmsFraction, double);
+  vtkGetMacro(MaximumRmsFraction, double);
+  vtkSetMacro(RmsWindow, double);
+  vtkGetMacro(RmsWindow, double);
+
   /// Corridor: safety margin (mm) kept from the wall beyond the sphere.
   vtkSetMacro(SafetyMargin, double);
   vtkGetMacro(SafetyMargin, double);
@@ -237,6 +247,11 @@ private:
   /// The run for these inputs and settings: the last one if none changed.
   std::shared_ptr<const Run> Simulate(vtkPolyData* input, vtkTable* flowTable);
   void AddParameterRecords(vtkFieldData* field, const mrnav::ModelParameters& parameters) const;
+  /// When the run's verdict is unsafe, the smallest single changes that make
+  /// it safe (mrnav::suggestChanges), into run.suggestions.
+  void SearchSuggestions(Run& run,
+                         const mrnav::PathInterpolant& path,
+                         const mrnav::NavigationOptions& options);
   std::shared_ptr<const Run> LastRun;
 
   int Preset = PHYSICAL;
@@ -275,6 +290,8 @@ private:
   bool SuggestChanges = false;
   double MaximumGradient = 40.0;
   double MaximumSlewRate = 200.0;
+  double MaximumRmsFraction = 1.0;
+  double RmsWindow = 10.0;
   double SafetyMargin = 0.1;
   double TrackingNoise = 0.0;
   double TrackingLatency = 0.0;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -217,6 +218,40 @@ CurvatureFit::CurvatureFit(const PathInterpolant& path, double width_m)
     chordDirection_[j] = direction(p[bracket], p[bracket + 1]);
   }
 
+  fitTwice(path, s, p, centre);
+  // Smooth nodes (an exact or well-centred centerline) can afford a narrower
+  // width in bends tighter than the width, which would otherwise be
+  // flattened; noisy ones cannot (K's noise grows as w^-2.5). The pilot fit
+  // underestimates K, so the caps are refined once more.
+  double squares = 0.0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const Interval at = locate(footAbscissa(p[i], s[i]));
+    squares += (field(at, 0) - p[i]).squaredNorm();
+  }
+  residual_ = std::sqrt(squares / static_cast<double>(s.size()));
+  if (residual_ <= kSmoothResidualShare * width_) {
+    for (int round = 0; round < kBendRounds && capWidthToBends(); ++round) {
+      fitTwice(path, s, p, centre);
+    }
+  }
+
+  for (std::size_t j = 0; j < intervals; ++j) {
+    for (double t : { 0.0, 0.25, 0.5, 0.75 }) {
+      const Interval at{ j, t };
+      maxCurvature_ = std::max(maxCurvature_, curvatureOf(field(at, 1), field(at, 2)));
+    }
+  }
+  const Interval end{ intervals - 1, 1.0 };
+  maxCurvature_ = std::max(maxCurvature_, curvatureOf(field(end, 1), field(end, 2)));
+}
+
+void CurvatureFit::fitTwice(const PathInterpolant& path,
+                            const std::vector<double>& s,
+                            const std::vector<Eigen::Vector3d>& p,
+                            const std::vector<double>& centre)
+{
+  const std::size_t intervals = centre.size() - 1;
+  speed_.assign(intervals + 1, 1.0);
   // Pass 1 over the interpolant's abscissas, whose jitter-driven speed
   // noise would bias K; pass 2 over the pass-1 curve's own arc length, each
   // node at its foot on that curve (see the header).
@@ -243,15 +278,34 @@ CurvatureFit::CurvatureFit(const PathInterpolant& path, double width_m)
     speed_[j] = std::isfinite(speed) ? speed : 0.0;
   }
   tabulate(path, a, q, arc);
+}
 
-  for (std::size_t j = 0; j < intervals; ++j) {
-    for (double t : { 0.0, 0.25, 0.5, 0.75 }) {
-      const Interval at{ j, t };
-      maxCurvature_ = std::max(maxCurvature_, curvatureOf(field(at, 1), field(at, 2)));
-    }
+bool CurvatureFit::capWidthToBends()
+{
+  const std::size_t nodes = derivative_[0].size();
+  std::vector<double> cap(nodes, std::numeric_limits<double>::infinity());
+  const double floor = width_ * kMinBendWidthShare;
+  for (std::size_t j = 0; j < nodes; ++j) {
+    const Interval at = j + 1 < nodes ? Interval{ j, 0.0 } : Interval{ j - 1, 1.0 };
+    const double k = curvatureOf(field(at, 1), field(at, 2));
+    if (k > 0.0)
+      cap[j] = std::max(floor, kBendWidthTimesCurvature / k);
   }
-  const Interval end{ intervals - 1, 1.0 };
-  maxCurvature_ = std::max(maxCurvature_, curvatureOf(field(end, 1), field(end, 2)));
+  // Each cap holds over one width either side, so that a bend's whole window
+  // is narrowed and the width varies smoothly along the path.
+  const std::size_t reach = static_cast<std::size_t>(std::ceil(width_ / step_));
+  std::vector<double> spread(nodes);
+  bool narrower = false;
+  for (std::size_t j = 0; j < nodes; ++j) {
+    const std::size_t lo = j > reach ? j - reach : 0;
+    const std::size_t hi = std::min(nodes - 1, j + reach);
+    spread[j] = *std::min_element(cap.begin() + static_cast<std::ptrdiff_t>(lo),
+                                  cap.begin() + static_cast<std::ptrdiff_t>(hi) + 1);
+    const double old = widthCap_.empty() ? std::numeric_limits<double>::infinity() : widthCap_[j];
+    narrower = narrower || spread[j] < 0.98 * std::min(old, width_);
+  }
+  widthCap_ = std::move(spread);
+  return narrower;
 }
 
 void CurvatureFit::tabulate(const PathInterpolant& path,
@@ -262,7 +316,9 @@ void CurvatureFit::tabulate(const PathInterpolant& path,
   const double first = centre.front(), last = centre.back();
   for (std::size_t j = 0; j < centre.size(); ++j) {
     const double c = centre[j];
-    const double width = widthAt(std::min(c - first, last - c));
+    // A bend's cap narrows the base width; the ends still widen it.
+    const double base = widthCap_.empty() ? width_ : std::min(width_, widthCap_[j]);
+    const double width = base / width_ * widthAt(std::min(c - first, last - c));
     const double reach = kWindowWidths * width;
     const std::size_t lo =
       static_cast<std::size_t>(std::lower_bound(s.begin(), s.end(), c - reach) - s.begin());

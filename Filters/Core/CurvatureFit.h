@@ -97,6 +97,18 @@ public:
   /// stretch: no osculating plane, torsion 0). Round-off on collinear nodes
   /// stays some orders of magnitude below it.
   static constexpr double kStraightCurvatureTimesWidth = 1e-8;
+  /// Nodes whose RMS distance from the fit is at most this share of the
+  /// width are smooth (exact or well-centred): in a bend of radius ρ their
+  /// width is then at most 0.4 ρ, never below a third of the width. A short
+  /// bend (K varying over a few mm) loses more than a circle's (1 + x)e^−x:
+  /// the width 1.5 R took 18 % off the exact phantom S-curve's bends
+  /// (ρ = 4.9 mm, R ≈ 2.4 mm), the capped width 8.5 %, 1 mm only 1.3 %.
+  /// (0.3 ρ took the extracted helix from 3 % to 6 %: its jitter grows as
+  /// w^-2.5.)
+  static constexpr double kSmoothResidualShare = 0.01;
+  static constexpr double kBendWidthTimesCurvature = 0.4;
+  static constexpr double kMinBendWidthShare = 1.0 / 3.0;
+  static constexpr int kBendRounds = 2;
 
   /// The path's own nodes (PathInterpolant::nodeAbscissas_m() and position()
   /// at them) fitted with width_m (> 0 and finite; std::invalid_argument
@@ -107,6 +119,9 @@ public:
   double length_m() const { return length_; }
   /// Spacing of the table the fit is evaluated on, m.
   double tableSpacing_m() const { return step_; }
+  /// RMS distance of the nodes from the fit at the given width, m: what
+  /// decides whether bends may narrow it (kSmoothResidualShare).
+  double nodeResidual_m() const { return residual_; }
 
   /// Abscissas are clamped to [0, length]; NaN throws std::invalid_argument.
   double curvature_per_m(double abscissa_m) const;
@@ -137,6 +152,14 @@ private:
                 const std::vector<double>& centre);
   // Width of the fit at a distance from the nearer end.
   double widthAt(double fromEnd) const;
+  // Both passes of the fit (see the constructor), with the current caps.
+  void fitTwice(const PathInterpolant& path,
+                const std::vector<double>& s,
+                const std::vector<Eigen::Vector3d>& p,
+                const std::vector<double>& centre);
+  // Caps the width at kBendWidthTimesCurvature / K of the current fit;
+  // true when that narrows it somewhere.
+  bool capWidthToBends();
   // Arc length of the tabulated curve over the first t of an interval.
   double arcLength(std::size_t node, double t) const;
   // Abscissa of the foot of point on the tabulated curve, near start.
@@ -158,6 +181,9 @@ private:
   // fit's own r' vanishes.
   std::vector<Eigen::Vector3d> chordDirection_;
   double maxCurvature_ = 0.0;
+  double residual_ = 0.0; // RMS distance of the nodes from the pilot fit, m
+  // Per table node, the largest width a bend there allows (empty: none).
+  std::vector<double> widthCap_;
 };
 
 } // namespace mrnav

@@ -182,6 +182,10 @@ struct LumenGeometry
 
 void NavigationOptions::validate() const
 {
+  if (!(std::isfinite(curvatureWidth_m) && curvatureWidth_m >= 0.0)) {
+    throw std::invalid_argument("NavigationOptions::curvatureWidth_m must be finite and "
+                                "non-negative (0: automatic)");
+  }
   if (flow.womersleyHarmonics < 1) {
     throw std::invalid_argument("NavigationOptions::flow.womersleyHarmonics must be at least 1");
   }
@@ -303,7 +307,10 @@ NavigationSimulator::NavigationSimulator(const PathInterpolant& path,
                                                       parameters_.blood.density_kg_per_m3,
                                                       parameters_.blood.viscosity_Pa_s,
                                                       options_.flow.womersleyHarmonics),
-    controllerConfig_(PidControllerConfig::fromParameters(parameters_))
+    controllerConfig_(PidControllerConfig::fromParameters(parameters_)),
+    curvature_(path,
+               options_.curvatureWidth_m > 0.0 ? options_.curvatureWidth_m
+                                               : defaultCurvatureWidth_m(path))
 {
   if (!path_.hasRadius()) {
     throw std::invalid_argument("NavigationSimulator: the path carries no lumen radius");
@@ -330,14 +337,15 @@ double NavigationSimulator::corridorRadius_m(double abscissa_m) const
 SpeedSetpoint NavigationSimulator::speedSetpointAt(double abscissa_m) const
 {
   const double corridor = corridorRadius_m(abscissa_m);
-  if (!(corridor > 0.0)) {
+  if (!(corridor >= kClosedCorridor_m)) {
     SpeedSetpoint closed;
     closed.clampedAtZero = true; // the corridor has closed: stop
     return closed;
   }
-  const CurveDerivatives d = path_.derivatives(abscissa_m);
-  return speedSetpoint(
-    parameters_.setpoint, curvature(d.first, d.second), corridor, parameters_.sphere.radius_m);
+  return speedSetpoint(parameters_.setpoint,
+                       curvature_.curvature_per_m(abscissa_m),
+                       corridor,
+                       parameters_.sphere.radius_m);
 }
 
 // ---------------------------------------------------------------------------
@@ -892,7 +900,6 @@ void NavigationRun::controllerSample(long n)
   refreshFrame(state_.position_m, geometry_.abscissa_m);
   geometry_ = geometryAt(state_.position_m);
   const double trueRho = std::sqrt(geometry_.squaredDeviation_m2);
-  const CurveDerivatives atTrue = path_.derivatives(frameAbscissa_m_);
 
   // The command will act over the hold that starts at the next gradient
   // update tick; feed-forward and the velocity setpoint are taken where the
@@ -972,7 +979,7 @@ void NavigationRun::controllerSample(long n)
   row.deviation_m = trueRho;
   row.vesselRadius_m = geometry_.vesselRadius_m;
   row.corridorRadius_m = corridorRadiusAt(geometry_);
-  row.curvature_per_m = curvature(atTrue.first, atTrue.second);
+  row.curvature_per_m = sim_.curvature_.curvature_per_m(geometry_.abscissa_m);
   row.flowRate_m3_per_s = profile_.flowRate_m3_per_s(t + o_.flow.timeOffset_s);
   row.gradient_T_per_m = out.gradient_T_per_m;
   row.magneticForce_N = moment_A_m2_ * out.gradient_T_per_m;

@@ -93,6 +93,7 @@
 // libraries), so the same seed gives bit-identical results on one build.
 // run() is const and keeps no state, so runs may proceed in parallel.
 
+#include "CurvatureFit.h"
 #include "FlowWaveform.h"
 #include "ModelParameters.h"
 #include "PathInterpolant.h"
@@ -116,6 +117,11 @@ enum class FlowDirection
   WithTravel,   ///< blood flows from the injection site towards the target
   AgainstTravel ///< the sphere travels upstream
 };
+
+/// A corridor narrower than this is closed [m]: the setpoint stops there. One
+/// micrometre is far below any tracking precision; it keeps a corridor that is
+/// zero up to rounding (3 − 2.9 − 0.1 mm) from crawling at 1e-13 of V0.
+constexpr double kClosedCorridor_m = 1e-6;
 
 /// The blood flow of a run.
 struct FlowConditions
@@ -150,6 +156,10 @@ struct NavigationOptions
   /// ModelParameters::gravity.acceleration_m_per_s2. The preset decides
   /// whether gravity is on at all.
   Eigen::Vector3d gravityDirection = Eigen::Vector3d::Zero();
+
+  /// Width of the C² fit that the curvature K(s) of the setpoint and of the
+  /// samples comes from (CurvatureFit.h) [m]; 0: defaultCurvatureWidth_m.
+  double curvatureWidth_m = 0.0;
 
   double timeLimit_s = 120.0;        ///< simulated time at most [s]
   double targetTolerance_m = 0.5e-3; ///< reached when s ≥ L − tolerance [m]
@@ -210,7 +220,7 @@ struct NavigationSample
   double deviation_m = 0.0;           ///< centre to centre line
   double vesselRadius_m = 0.0;        ///< R at the sphere's abscissa
   double corridorRadius_m = 0.0;      ///< R_GC there
-  double curvature_per_m = 0.0;       ///< K at the sphere's abscissa
+  double curvature_per_m = 0.0;       ///< K at the sphere's abscissa (of the C² fit)
   double flowRate_m3_per_s = 0.0;     ///< Q(t) (unsigned, as the waveform)
   Eigen::Vector3d gradient_T_per_m = Eigen::Vector3d::Zero(); ///< command of this update
   Eigen::Vector3d magneticForce_N = Eigen::Vector3d::Zero();  ///< M V G of the command
@@ -313,6 +323,8 @@ public:
   const NavigationOptions& options() const { return options_; }
   const PathInterpolant& path() const { return path_; }
   const RadialVelocityProfile& profile() const { return profile_; }
+  /// K(s) and τ(s) as the run uses them: from a C² fit, not from pchip.
+  const CurvatureFit& curvature() const { return curvature_; }
 
 private:
   friend class NavigationRun;
@@ -322,6 +334,7 @@ private:
   NavigationOptions options_;
   RadialVelocityProfile profile_;
   PidControllerConfig controllerConfig_;
+  CurvatureFit curvature_;
   long stepsPerSample_ = 0;
   long stepsPerUpdate_ = 0;
 };

@@ -162,6 +162,9 @@ class PlanPipeline:
         self.waveform.MaximumSlewRate = plan.slew
         self.waveform.MaximumRmsFraction = plan.rms_fraction
         self.waveform.RmsWindow = plan.rms_window
+        # The simulator's search for suggestions judges with the same limits.
+        s.MaximumRmsFraction = plan.rms_fraction
+        s.RmsWindow = plan.rms_window
         return self
 
     def _check(self, plan):

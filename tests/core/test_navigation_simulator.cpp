@@ -452,6 +452,21 @@ TEST(NavigationSimulator, ClosedCorridorStallsTheSetpoint)
   EXPECT_EQ(result.samples.size(), 1u);
 }
 
+TEST(NavigationSimulator, ACorridorJustOpenSlowsTheSphereButLetsItThrough)
+{
+  // R − r_s − margin = 0.45 − 0.3 − 0.1 = 0.05 mm: V = V0 · 0.05 mm / R0 =
+  // 0.5 mm/s. Subtracting r_s once more (the old clearance factor) stopped
+  // the run here at once.
+  const PathInterpolant path = straightPath(3e-3, 0.45e-3);
+  NavigationOptions options;
+  options.safetyMargin_m = 0.1e-3;
+  options.flow.waveform = FlowWaveform::constant(0.0);
+  const NavigationSimulator simulator(path, makeModelParameters(Preset::Physical), options);
+  EXPECT_NEAR(simulator.speedSetpointAt(1.5e-3).speed_m_per_s, 0.5e-3, 1e-9);
+  const NavigationResult result = simulator.run();
+  EXPECT_TRUE(result.summary.reachedTarget) << result.summary.message;
+}
+
 TEST(NavigationSimulator, PulsatileFlowWithEveryProfileStaysFiniteAndReports)
 {
   const PathInterpolant path = sCurvePath();
@@ -573,5 +588,38 @@ TEST(NavigationSimulator, DriftingSphereFollowsTheExactPulsatileProfile)
                 static_cast<int>(kind),
                 maxError,
                 maxSpeed);
+  }
+}
+
+TEST(NavigationSimulator, CurvatureOfTheRunIsTheVesselsNotPchips)
+{
+  // A horizontal arc of radius 10 mm (K = 0.1 1/mm), nodes every 0.7–1.3 mm:
+  // pchip's own curvature swings by tens of per cent between and at the
+  // nodes; the run's K (C² fit) is within 2 % away from the ends, and so is
+  // the setpoint V0/(1 + K/K0) = 5 mm/s.
+  std::vector<Eigen::Vector3d> points;
+  std::vector<double> radii;
+  const double bend = 10e-3;
+  double s = 0.0;
+  for (int i = 0; s < 40e-3; ++i) {
+    points.emplace_back(bend * std::sin(s / bend), 0.0, bend * (1.0 - std::cos(s / bend)));
+    radii.push_back(2e-3);
+    s += 1e-3 * (1.0 + 0.3 * std::sin(1.7 * i * i + 0.3 * i));
+  }
+  const PathInterpolant path(points, radii);
+  const NavigationSimulator simulator(path, makeModelParameters(Preset::Physical));
+  double pchipWorst = 0.0;
+  for (double at = 10e-3; at < path.length_m() - 10e-3; at += 0.1e-3) {
+    EXPECT_NEAR(simulator.curvature().curvature_per_m(at), 100.0, 2.0) << at;
+    const CurveDerivatives d = path.derivatives(at);
+    pchipWorst = std::max(pchipWorst, std::abs(d.first.cross(d.second).norm() - 100.0));
+  }
+  EXPECT_GT(pchipWorst, 10.0); // the pchip curvature would fail this test
+  EXPECT_NEAR(simulator.speedSetpointAt(20e-3).speed_m_per_s, 5e-3, 0.1e-3);
+  const NavigationResult result = simulator.run();
+  ASSERT_TRUE(result.summary.reachedTarget) << result.summary.message;
+  for (const NavigationSample& sample : result.samples) {
+    if (sample.abscissa_m > 10e-3 && sample.abscissa_m < path.length_m() - 10e-3)
+      EXPECT_NEAR(sample.curvature_per_m, 100.0, 2.0) << sample.time_s;
   }
 }

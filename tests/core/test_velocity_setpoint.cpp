@@ -68,10 +68,10 @@ TEST(VelocitySetpoint, SlowsButMovesWhileTheCorridorHasRoom)
   const SpeedSetpoint roomy = speedSetpoint(p, 0.0, vessel - kSphere_m - margin, kSphere_m);
   EXPECT_NEAR(roomy.speed_m_per_s, 3e-3, 1e-15);
   EXPECT_FALSE(roomy.clampedAtZero);
-  // R − r − margin just above zero: a crawl, not a stop.
-  const SpeedSetpoint tight = speedSetpoint(p, 0.0, 1e-6, kSphere_m);
+  // R − r − margin just above zero (10 µm): a crawl, not a stop.
+  const SpeedSetpoint tight = speedSetpoint(p, 0.0, 10e-6, kSphere_m);
   EXPECT_GT(tight.speed_m_per_s, 0.0);
-  EXPECT_NEAR(tight.speed_m_per_s, 10e-3 * 1e-3, 1e-15);
+  EXPECT_NEAR(tight.speed_m_per_s, 10e-3 * 1e-2, 1e-15);
   EXPECT_FALSE(tight.clampedAtZero);
 }
 

@@ -101,6 +101,7 @@ polyline("nan-point.vtp", straight[:5] + [(float("nan"), 0.0, 10.0)] + straight[
 polyline("one-point.vtp", straight[:1], radius=2.0)
 polyline("no-radius.vtp", straight)
 polyline("narrow.vtp", straight, radius=0.35)
+polyline("straight.vtp", straight, radius=2.0)
 polyline("negative-radius.vtp", straight, radius=-1.0)
 
 write_bytes("non-monotone.csv", b"time_s,flow_ml_per_s\n0,1\n0.2,2\n0.1,3\n0.4,1\n")
@@ -186,6 +187,9 @@ matrix = [
                                    out="/proc/mrnav-no-such-folder/out")),
     ("sphere larger than the vessel", plan_case(["--centerline", path("narrow.vtp")],
                                                 ["corridor is closed"])),
+    ("start offset outside the lumen", plan_case(["--centerline", path("straight.vtp"),
+                                                  "--start-offset=5,0,0"],
+                                                 ["outside the lumen", "1.7 mm of room"])),
     ("NaN parameter", plan_case(["--centerline", good_line, "--tp", "nan"], ["--tp"])),
     ("negative parameter", plan_case(["--centerline", good_line, "--gmax", "-1"], ["--gmax"])),
     ("zero parameter", plan_case(["--centerline", good_line, "--slew", "0"], ["--slew"])),

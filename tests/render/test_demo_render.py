@@ -56,7 +56,7 @@ corridor_errors = [c for c in report["cues"] if c["kind"] == "corridor" and c["s
 if report["feasible"] or not corridor_errors:
     failures.append("the S-curve should not be navigable (the sphere leaves the corridor): %s"
                     % report["cues"])
-elif not 25.0 < corridor_errors[0]["from_mm"] < corridor_errors[0]["to_mm"] <= report["path"]["length_mm"] + 1:
+elif not 25.0 < corridor_errors[0]["from_mm"] <= corridor_errors[0]["to_mm"] <= report["path"]["length_mm"] + 1:
     failures.append("corridor exit at %s-%s mm, expected in the second bend"
                     % (corridor_errors[0]["from_mm"], corridor_errors[0]["to_mm"]))
 

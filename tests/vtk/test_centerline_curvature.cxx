@@ -236,10 +236,11 @@ TEST(VesselCenterlineCurvature, SCurveBendsNeedANarrowerWidth)
 {
   // The S-curve's two bends have a radius of curvature of 4.9 mm against a
   // lumen radius of 2.8 and 2.0 mm (K R up to 0.55), over about 6 mm of arc:
-  // the automatic width (1.5 times the median radius, 3.6 mm) flattens them
-  // by about a fifth. A width of 1.5 mm keeps them; what is left (8 %) is
-  // the centering's, which no width removes (the fit of the exact centerline
-  // below is within 1 %).
+  // 1.5 times the median radius (3.6 mm) flattens them by about a fifth; the
+  // automatic width narrows in the bends of this smooth centerline, which
+  // leaves 13 %, and 1.5 mm keeps them: what is left (8 %) is the
+  // centering's, which no width removes (the fit of the exact centerline
+  // below is within 5 %).
   const Phantom phantom(Case{ vtkMRNavVesselPhantom::S_CURVE, 0.0, false, 1.2 });
   vtkSmartPointer<vtkPolyData> automatic = Extract(phantom, 0.0);
   vtkSmartPointer<vtkPolyData> narrow = Extract(phantom, 1.5);
@@ -258,14 +259,16 @@ TEST(VesselCenterlineCurvature, SCurveBendsNeedANarrowerWidth)
 TEST(CenterlinePathCurvature, ExactPhantomCenterlinesHaveTheAnalyticCurvature)
 {
   // The phantoms' exact centerlines (0.25 mm steps) through
-  // vtkMRNavCenterlinePath: the helix with the automatic width, the S-curve
-  // with 1 mm (see above).
+  // vtkMRNavCenterlinePath with the automatic width: smooth nodes, so the
+  // width narrows in the S-curve's bends (CurvatureFit::kBendWidthTimesCurvature),
+  // which 1.5 times the lumen radius would flatten by 18 % (measured 8.5 %
+  // with the cap); and the S-curve at 1 mm, within 2 %.
   for (int shape : { vtkMRNavVesselPhantom::HELIX, vtkMRNavVesselPhantom::S_CURVE }) {
     const bool helix = shape == vtkMRNavVesselPhantom::HELIX;
     const Phantom phantom(Case{ shape, 0.0, true, 1.2 });
     vtkNew<vtkMRNavCenterlinePath> filter;
     filter->SetInputData(phantom.truth());
-    filter->SetCurvatureWidth(helix ? 0.0 : 1.0);
+    filter->SetCurvatureWidth(0.0);
     filter->Update();
     vtkPolyData* path = filter->GetOutput();
     ASSERT_GT(path->GetNumberOfPoints(), 100) << filter->GetLastErrorMessage();
@@ -273,8 +276,17 @@ TEST(CenterlinePathCurvature, ExactPhantomCenterlinesHaveTheAnalyticCurvature)
     const Comparison c = Compare(phantom, path, 2 * width);
     std::cout << (helix ? "helix" : "s-curve") << " exact centerline: width " << width
               << " mm, largest K error " << 100 * c.worst << " % of the largest\n";
-    EXPECT_LT(c.worst, helix ? 0.01 : 0.02);
+    EXPECT_LT(c.worst, helix ? 0.01 : 0.10);
   }
+  const Phantom phantom(Case{ vtkMRNavVesselPhantom::S_CURVE, 0.0, true, 1.2 });
+  vtkNew<vtkMRNavCenterlinePath> filter;
+  filter->SetInputData(phantom.truth());
+  filter->SetCurvatureWidth(1.0);
+  filter->Update();
+  const Comparison c = Compare(phantom, filter->GetOutput(), 2.0);
+  std::cout << "s-curve exact centerline: width 1 mm, largest K error " << 100 * c.worst
+            << " % of the largest\n";
+  EXPECT_LT(c.worst, 0.02);
 }
 
 TEST(CenterlinePathCurvature, WidthPropertyAndFieldData)
