@@ -90,7 +90,9 @@ def problems(image, navigable, need_highlight=True):
     magenta = ((r > 180) & (g < 100) & (b > 180)).sum()
     if red < 500:
         found.append("the red path is missing from the render view (%d pixels)" % red)
-    if need_highlight and magenta < 30:
+    # The chosen cue may cover well under a millimetre (a brief corridor
+    # exit): a dozen magenta pixels show its highlight; none are there without.
+    if need_highlight and magenta < 12:
         found.append("the chosen cue is not highlighted on the path (%d magenta pixels)" % magenta)
     return found
 

@@ -2,7 +2,8 @@
 translucent lumen, not a blank or error window. The demo's plan (the
 S-curve, as `make demo` runs it) writes every file of CLI.md, the Pulseq
 file and the nine-step picture among them, and finds that the sphere leaves
-the corridor in the second bend."""
+the corridor in the second bend. It says which single change would make the
+plan safe, and the plan run again with that change is safe."""
 
 import json
 
@@ -59,6 +60,27 @@ if report["feasible"] or not corridor_errors:
 elif not 25.0 < corridor_errors[0]["from_mm"] <= corridor_errors[0]["to_mm"] <= report["path"]["length_mm"] + 1:
     failures.append("corridor exit at %s-%s mm, expected in the second bend"
                     % (corridor_errors[0]["from_mm"], corridor_errors[0]["to_mm"]))
+
+# What would make it navigable, checked by planning again with it.
+OPTION_OF = {"gmax": "--gmax", "sphere-radius": "--sphere-radius", "tp": "--tp",
+             "flow-rate": "--flow-rate", "duty-cycle": "--duty-cycle"}
+working = [s for s in report.get("suggestions", []) if s["value"] is not None]
+if not working:
+    failures.append("no single change is suggested for the S-curve: %s"
+                    % report.get("suggestions"))
+else:
+    from mrnav.plan import plan_parser, run_plan
+
+    change = working[0]
+    again = run_plan(plan_parser().parse_args(
+        ["--centerline", os.path.join(plan_out, "centerline.vtp"),
+         OPTION_OF[change["parameter"]], repr(change["value"]), "--out", plan_out + "-again"]))
+    print("suggested %s = %s %s: feasible %s, max deviation %.3f mm"
+          % (change["parameter"], change["value"], change["unit"], again["feasible"],
+             again["outcome"]["max_deviation_mm"]))
+    if not again["feasible"] or change["verdict_then"] != "safe":
+        failures.append("the plan with %s = %s is not safe: %s"
+                        % (change["parameter"], change["value"], again.get("unsafe_reasons")))
 
 for failure in failures:
     print("FAIL:", failure)
