@@ -14,6 +14,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 
 namespace mrnav {
 namespace {
@@ -154,29 +155,90 @@ double minimumCorridor_m(const PlanScenario& scenario)
   return narrowest;
 }
 
-Range gmaxRange(const PlanScenario& scenario, const SuggestionSearch& search)
+enum class Toward
+{
+  Up,
+  Down
+};
+
+/// Where a range's grid goes: the values k·step (k whole) from the one next
+/// to the current value toward `farEnd`, never past it.
+struct Grid
+{
+  double step = 0.0;
+  Toward toward = Toward::Up;
+  double farEnd = 0.0;
+  long fewestSteps = 1; ///< down: the smallest k searched (1: never down to 0)
+  bool open = true;     ///< false: nothing to search (no room, no flow)
+};
+
+/// What a range says of its grid and of having nothing to search.
+struct Wording
+{
+  std::string grid;
+  std::string emptyNote;
+};
+
+/// The range of `grid` from `current`; `wording` gets the grid's far end (the
+/// last value the search would reach).
+Range gridRange(const std::string& parameter,
+                const std::string& label,
+                const std::string& unit,
+                double current,
+                const Grid& grid,
+                std::function<PlanScenario(double)> apply,
+                const std::function<Wording(double farValue)>& wording)
 {
   Range r;
-  r.parameter = "gmax";
-  r.label = "G_max";
-  r.unit = "mT/m";
+  r.parameter = parameter;
+  r.label = label;
+  r.unit = unit;
+  r.current = current;
+  const double step = grid.step;
+  const bool up = grid.toward == Toward::Up;
+  long next = 0, far = 0; // grid indices: the value next to the current one, the far end
+  if (grid.open) {
+    if (up) {
+      next = static_cast<long>(std::floor(current / step + kGridTolerance)) + 1;
+      far = static_cast<long>(std::floor(grid.farEnd / step + kGridTolerance));
+    } else {
+      next = static_cast<long>(std::ceil(current / step - kGridTolerance)) - 1;
+      far = std::max(grid.fewestSteps,
+                     static_cast<long>(std::ceil(grid.farEnd / step - kGridTolerance)));
+    }
+  }
+  const long sign = up ? 1 : -1;
+  r.count = grid.open ? static_cast<int>(std::max(0L, sign * (far - next) + 1)) : 0;
+  r.value = [next, sign, step](int i) { return static_cast<double>(next + sign * i) * step; };
+  r.apply = std::move(apply);
+  Wording words = wording(static_cast<double>(far) * step);
+  r.grid = std::move(words.grid);
+  r.emptyNote = std::move(words.emptyNote);
+  return r;
+}
+
+Range gmaxRange(const PlanScenario& scenario, const SuggestionSearch& search)
+{
   const double step = search.gradientStep_T_per_m * kMilli;
   const double top = search.maxGradient_T_per_m * kMilli;
-  r.current = scenario.parameters.scanner.maxGradient_T_per_m * kMilli;
-  const long first = static_cast<long>(std::floor(r.current / step + kGridTolerance)) + 1;
-  const long last = static_cast<long>(std::floor(top / step + kGridTolerance));
-  r.count = static_cast<int>(std::max(0L, last - first + 1));
-  r.value = [first, step](int i) { return static_cast<double>(first + i) * step; };
-  r.apply = [scenario](double value) {
-    PlanScenario s = scenario;
-    // The controller's clamp and the verdict's limit are both this one.
-    s.parameters.scanner.maxGradient_T_per_m = value / kMilli;
-    return s;
-  };
-  r.grid = number(step) + " mT/m steps up to " + number(top) + " mT/m";
-  r.emptyNote = "G_max is already " + number(r.current) + " mT/m, at or above the " + number(top) +
-                " mT/m the search goes to";
-  return r;
+  const double current = scenario.parameters.scanner.maxGradient_T_per_m * kMilli;
+  return gridRange(
+    "gmax",
+    "G_max",
+    "mT/m",
+    current,
+    { step, Toward::Up, top },
+    [scenario](double value) {
+      PlanScenario s = scenario;
+      // The controller's clamp and the verdict's limit are both this one.
+      s.parameters.scanner.maxGradient_T_per_m = value / kMilli;
+      return s;
+    },
+    [&](double) {
+      return Wording{ number(step) + " mT/m steps up to " + number(top) + " mT/m",
+                      "G_max is already " + number(current) + " mT/m, at or above the " +
+                        number(top) + " mT/m the search goes to" };
+    });
 }
 
 std::function<PlanScenario(double)> radiusApplier(const PlanScenario& scenario)
@@ -200,121 +262,121 @@ std::function<PlanScenario(double)> radiusApplier(const PlanScenario& scenario)
 
 Range radiusDownRange(const PlanScenario& scenario, const SuggestionSearch& search)
 {
-  Range r;
-  r.parameter = "sphere-radius";
-  r.label = "the sphere radius";
-  r.unit = "mm";
   const double step = search.radiusStep_m * kMilli;
-  r.current = scenario.parameters.sphere.radius_m * kMilli;
-  const long below = static_cast<long>(std::ceil(r.current / step - kGridTolerance)) - 1;
-  const long lowest = std::max(
-    1L, static_cast<long>(std::ceil(search.minRadiusFactor * r.current / step - kGridTolerance)));
-  r.count = static_cast<int>(std::max(0L, below - lowest + 1));
-  r.value = [below, step](int i) { return static_cast<double>(below - i) * step; };
-  r.apply = radiusApplier(scenario);
-  r.grid = number(step) + " mm steps down to " + number(static_cast<double>(lowest) * step) + " mm";
-  r.emptyNote = "no smaller sphere on the " + number(step) + " mm grid";
-  return r;
+  const double current = scenario.parameters.sphere.radius_m * kMilli;
+  return gridRange("sphere-radius",
+                   "the sphere radius",
+                   "mm",
+                   current,
+                   { step, Toward::Down, search.minRadiusFactor * current },
+                   radiusApplier(scenario),
+                   [&](double lowest) {
+                     return Wording{ number(step) + " mm steps down to " + number(lowest) + " mm",
+                                     "no smaller sphere on the " + number(step) + " mm grid" };
+                   });
 }
 
 Range radiusUpRange(const PlanScenario& scenario, const SuggestionSearch& search)
 {
-  Range r;
-  r.parameter = "sphere-radius";
-  r.label = "the sphere radius";
-  r.unit = "mm";
   const double step = search.radiusStep_m * kMilli;
-  r.current = scenario.parameters.sphere.radius_m * kMilli;
+  const double current = scenario.parameters.sphere.radius_m * kMilli;
   const double room = minimumCorridor_m(scenario) * kMilli;
-  const double top =
-    std::min(search.maxRadiusFactor * r.current, r.current + search.maxRadiusRoomShare * room);
-  const long first = static_cast<long>(std::floor(r.current / step + kGridTolerance)) + 1;
-  const long last = static_cast<long>(std::floor(top / step + kGridTolerance));
-  r.count = room > 0.0 ? static_cast<int>(std::max(0L, last - first + 1)) : 0;
-  r.value = [first, step](int i) { return static_cast<double>(first + i) * step; };
-  r.apply = radiusApplier(scenario);
-  r.grid = number(step) + " mm steps up to " + number(static_cast<double>(last) * step) + " mm";
-  r.emptyNote = room > 0.0 ? "no room for a larger sphere: the narrowest corridor leaves " +
-                               number(room) + " mm"
-                           : "the corridor closes somewhere along the path: no room for a "
-                             "larger sphere";
-  return r;
+  Grid grid{ step,
+             Toward::Up,
+             std::min(search.maxRadiusFactor * current,
+                      current + search.maxRadiusRoomShare * room) };
+  grid.open = room > 0.0;
+  return gridRange("sphere-radius",
+                   "the sphere radius",
+                   "mm",
+                   current,
+                   grid,
+                   radiusApplier(scenario),
+                   [&](double largest) {
+                     return Wording{ number(step) + " mm steps up to " + number(largest) + " mm",
+                                     room > 0.0
+                                       ? "no room for a larger sphere: the narrowest corridor "
+                                         "leaves " +
+                                           number(room) + " mm"
+                                       : "the corridor closes somewhere along the path: no room "
+                                         "for a larger sphere" };
+                   });
 }
 
 Range samplePeriodRange(const PlanScenario& scenario, const SuggestionSearch& search)
 {
-  Range r;
-  r.parameter = "tp";
-  r.label = "Tp";
-  r.unit = "s";
   const TimingParameters& timing = scenario.parameters.timing;
   const double dt = timing.integrationStep_s;
-  r.current = timing.samplePeriod_s;
   // T_p must stay a whole number of physics steps (NavigationSimulator).
   const long per = std::max(1L, std::lround(search.samplePeriodStep_s / dt));
   const double step = static_cast<double>(per) * dt;
-  const long below = static_cast<long>(std::ceil(r.current / step - kGridTolerance)) - 1;
-  const long fewest =
-    std::max(1L, static_cast<long>(std::ceil(search.minSamplePeriod_s / step - kGridTolerance)));
-  r.count = static_cast<int>(std::max(0L, below - fewest + 1));
-  r.value = [below, step](int i) { return static_cast<double>(below - i) * step; };
-  r.apply = [scenario](double value) {
-    PlanScenario s = scenario;
-    s.parameters.timing.samplePeriod_s = value;
-    return s;
-  };
-  r.grid = (per == 1 ? "multiples of the " + number(dt) + " s integration step"
-                     : number(step) + " s steps") +
-           " down to " + number(static_cast<double>(fewest) * step) + " s";
-  r.emptyNote = "Tp is already " + number(r.current) + " s, at or below the " +
-                number(static_cast<double>(fewest) * step) + " s the search goes to";
-  return r;
+  return gridRange(
+    "tp",
+    "Tp",
+    "s",
+    timing.samplePeriod_s,
+    { step, Toward::Down, search.minSamplePeriod_s },
+    [scenario](double value) {
+      PlanScenario s = scenario;
+      s.parameters.timing.samplePeriod_s = value;
+      return s;
+    },
+    [&](double fewest) {
+      return Wording{ (per == 1 ? "multiples of the " + number(dt) + " s integration step"
+                                : number(step) + " s steps") +
+                        " down to " + number(fewest) + " s",
+                      "Tp is already " + number(timing.samplePeriod_s) + " s, at or below the " +
+                        number(fewest) + " s the search goes to" };
+    });
 }
 
 Range flowRange(const PlanScenario& scenario, const SuggestionSearch& search)
 {
-  Range r;
-  r.parameter = "flow-rate";
-  r.label = "the mean flow rate";
-  r.unit = "ml/s";
   const FlowWaveform waveform = scenario.options.flow.waveform;
-  r.current = waveform.meanFlowRate_m3_per_s() * kMillilitresPerCubicMetre;
+  const double current = waveform.meanFlowRate_m3_per_s() * kMillilitresPerCubicMetre;
   const double absolute = search.flowStep_m3_per_s * kMillilitresPerCubicMetre;
-  const double step = r.current >= 10.0 * absolute ? absolute : search.flowRelativeStep * r.current;
-  const long below =
-    r.current > 0.0 ? static_cast<long>(std::ceil(r.current / step - kGridTolerance)) - 1 : -1;
-  r.count = static_cast<int>(std::max(0L, below + 1));
-  r.value = [below, step](int i) { return static_cast<double>(below - i) * step; };
-  r.apply = [scenario](double value) {
-    PlanScenario s = scenario;
-    s.options.flow.waveform =
-      scenario.options.flow.waveform.scaledToMean(value / kMillilitresPerCubicMetre);
-    return s;
-  };
-  r.grid = number(step) + " ml/s steps down to no flow";
-  r.emptyNote = "the mean flow is " + number(r.current) + " ml/s: there is no flow to reduce";
-  return r;
+  const double step = current >= 10.0 * absolute ? absolute : search.flowRelativeStep * current;
+  Grid grid{ step, Toward::Down, 0.0 };
+  grid.fewestSteps = 0;
+  grid.open = current > 0.0;
+  return gridRange(
+    "flow-rate",
+    "the mean flow rate",
+    "ml/s",
+    current,
+    grid,
+    [scenario](double value) {
+      PlanScenario s = scenario;
+      s.options.flow.waveform =
+        scenario.options.flow.waveform.scaledToMean(value / kMillilitresPerCubicMetre);
+      return s;
+    },
+    [&](double) {
+      return Wording{ number(step) + " ml/s steps down to no flow",
+                      "the mean flow is " + number(current) + " ml/s: there is no flow to reduce" };
+    });
 }
 
 Range dutyCycleRange(const PlanScenario& scenario, const SuggestionSearch& search)
 {
-  Range r;
-  r.parameter = "duty-cycle";
-  r.label = "the duty cycle";
-  r.unit = "1";
   const double step = search.dutyCycleStep;
-  r.current = scenario.parameters.operation.dutyCycle;
-  const long first = static_cast<long>(std::floor(r.current / step + kGridTolerance)) + 1;
-  const long last = static_cast<long>(std::floor(1.0 / step + kGridTolerance));
-  r.count = static_cast<int>(std::max(0L, last - first + 1));
-  r.value = [first, step](int i) { return std::min(1.0, static_cast<double>(first + i) * step); };
-  r.apply = [scenario](double value) {
-    PlanScenario s = scenario;
-    s.parameters.operation.dutyCycle = value;
-    return s;
-  };
-  r.grid = number(step) + " steps up to 1";
-  r.emptyNote = "the duty cycle is already 1: there is nothing to raise";
+  Range r = gridRange(
+    "duty-cycle",
+    "the duty cycle",
+    "1",
+    scenario.parameters.operation.dutyCycle,
+    { step, Toward::Up, 1.0 },
+    [scenario](double value) {
+      PlanScenario s = scenario;
+      s.parameters.operation.dutyCycle = value;
+      return s;
+    },
+    [&](double) {
+      return Wording{ number(step) + " steps up to 1",
+                      "the duty cycle is already 1: there is nothing to raise" };
+    });
+  // A step a rounding off from dividing 1 puts the last value just above it.
+  r.value = [onGrid = r.value](int i) { return std::min(1.0, onGrid(i)); };
   return r;
 }
 
