@@ -3,6 +3,7 @@
 // preset keeps the printed gains.
 #include "GainDesign.h"
 #include "NavigationSimulator.h"
+#include "StraightVessel.h"
 
 #include <gtest/gtest.h>
 
@@ -16,14 +17,7 @@ namespace {
 
 PathInterpolant straightPath(double length_m, double radius_m)
 {
-  std::vector<Eigen::Vector3d> points;
-  std::vector<double> radii;
-  const int n = static_cast<int>(std::round(length_m / 1e-3));
-  for (int i = 0; i <= n; ++i) {
-    points.emplace_back(length_m * i / n, 0.0, 0.0);
-    radii.push_back(radius_m);
-  }
-  return PathInterpolant(points, radii);
+  return testing::straightVessel(length_m, radius_m);
 }
 
 double deviationAt(const NavigationResult& result, double time_s)

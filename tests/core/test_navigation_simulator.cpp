@@ -13,6 +13,7 @@
 #include "Forces.h"
 #include "NavigationSimulator.h"
 #include "PhysicalConstants.h"
+#include "StraightVessel.h"
 
 #include <gtest/gtest.h>
 
@@ -26,17 +27,9 @@ namespace {
 
 constexpr double kCarotidRadius_m = 3.1e-3;
 
-// A straight vessel along +x (horizontal for gravity along +y), node every mm.
 PathInterpolant straightPath(double length_m, double radius_m = kCarotidRadius_m)
 {
-  std::vector<Eigen::Vector3d> points;
-  std::vector<double> radii;
-  const int n = static_cast<int>(std::round(length_m / 1e-3));
-  for (int i = 0; i <= n; ++i) {
-    points.emplace_back(length_m * i / n, 0.0, 0.0);
-    radii.push_back(radius_m);
-  }
-  return PathInterpolant(points, radii);
+  return testing::straightVessel(length_m, radius_m);
 }
 
 // An S-curve in the horizontal x–z plane: one sine period of amplitude 3 mm

@@ -4,6 +4,7 @@
 #include "NavigationSimulator.h"
 #include "PatientFrame.h"
 #include "PhysicalConstants.h"
+#include "StraightVessel.h"
 
 #include <gtest/gtest.h>
 
@@ -21,14 +22,7 @@ const PatientPosition kAllPositions[] = { PatientPosition::HFS,  PatientPosition
 
 PathInterpolant straightPath(double length_m, double radius_m)
 {
-  std::vector<Eigen::Vector3d> points;
-  std::vector<double> radii;
-  const int n = static_cast<int>(std::round(length_m / 1e-3));
-  for (int i = 0; i <= n; ++i) {
-    points.emplace_back(length_m * i / n, 0.0, 0.0);
-    radii.push_back(radius_m);
-  }
-  return PathInterpolant(points, radii);
+  return testing::straightVessel(length_m, radius_m);
 }
 
 // Mean command over the steady middle of a run (after the start, before the end).
