@@ -8,11 +8,11 @@
 #include <cmath>
 #include <vector>
 
-namespace mrnav::testing {
+namespace mrnav_test {
 
 /// A straight vessel along +x (horizontal when gravity is along y) of one
 /// lumen radius, a node every millimetre.
-inline PathInterpolant straightVessel(double length_m, double radius_m)
+inline mrnav::PathInterpolant straightVessel(double length_m, double radius_m)
 {
   std::vector<Eigen::Vector3d> points;
   std::vector<double> radii;
@@ -21,7 +21,7 @@ inline PathInterpolant straightVessel(double length_m, double radius_m)
     points.emplace_back(length_m * i / n, 0.0, 0.0);
     radii.push_back(radius_m);
   }
-  return PathInterpolant(points, radii);
+  return mrnav::PathInterpolant(points, radii);
 }
 
-} // namespace mrnav::testing
+} // namespace mrnav_test

@@ -17,7 +17,7 @@ namespace {
 
 PathInterpolant straightPath(double length_m, double radius_m)
 {
-  return testing::straightVessel(length_m, radius_m);
+  return mrnav_test::straightVessel(length_m, radius_m);
 }
 
 double deviationAt(const NavigationResult& result, double time_s)

@@ -29,7 +29,7 @@ constexpr double kCarotidRadius_m = 3.1e-3;
 
 PathInterpolant straightPath(double length_m, double radius_m = kCarotidRadius_m)
 {
-  return testing::straightVessel(length_m, radius_m);
+  return mrnav_test::straightVessel(length_m, radius_m);
 }
 
 // An S-curve in the horizontal x–z plane: one sine period of amplitude 3 mm

@@ -22,7 +22,7 @@ const PatientPosition kAllPositions[] = { PatientPosition::HFS,  PatientPosition
 
 PathInterpolant straightPath(double length_m, double radius_m)
 {
-  return testing::straightVessel(length_m, radius_m);
+  return mrnav_test::straightVessel(length_m, radius_m);
 }
 
 // Mean command over the steady middle of a run (after the start, before the end).
