@@ -293,7 +293,11 @@ bool CurvatureFit::capWidthToBends()
   }
   // Each cap holds over one width either side, so that a bend's whole window
   // is narrowed and the width varies smoothly along the path.
-  const std::size_t reach = static_cast<std::size_t>(std::ceil(width_ / step_));
+  // A width beyond the whole table (a path much shorter than its lumen is
+  // wide) reaches every node; the ratio must not be converted unbounded.
+  const double widths = std::ceil(width_ / step_);
+  const std::size_t reach =
+    widths < static_cast<double>(nodes) ? static_cast<std::size_t>(widths) : nodes;
   std::vector<double> spread(nodes);
   bool narrower = false;
   for (std::size_t j = 0; j < nodes; ++j) {

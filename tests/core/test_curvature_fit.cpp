@@ -391,6 +391,17 @@ TEST(CurvatureFit, ContinuousAlongThePath)
   }
 }
 
+TEST(CurvatureFit, AWidthFarBeyondThePathIsAStraightFit)
+{
+  // A width of a kilometre on a 3 mm arc (smooth nodes, so the bend caps
+  // are worked out): every window holds every node; found by the fuzzer.
+  const mrnav::PathInterpolant path = circle(10 * mm, 1 * mm, 0.3);
+  const mrnav::CurvatureFit fit(path, 1e3);
+  for (double s = 0.0; s <= fit.length_m(); s += 0.1 * mm) {
+    EXPECT_TRUE(std::isfinite(fit.curvature_per_m(s)));
+  }
+}
+
 TEST(CurvatureFit, RefusesBadWidthsAndNaN)
 {
   const mrnav::PathInterpolant path = circle(10 * mm, 1 * mm, kPi);
