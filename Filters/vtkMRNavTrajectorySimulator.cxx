@@ -5,7 +5,6 @@
 #include "MRNavFieldData.h"
 #include "MRNavSuggestionFields.h"
 
-#include "CurveGeometry.h"
 #include "FlowWaveform.h"
 #include "ModelParameters.h"
 #include "NavigationSimulator.h"

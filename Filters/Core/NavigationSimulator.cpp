@@ -1,6 +1,5 @@
 #include "NavigationSimulator.h"
 
-#include "CurveGeometry.h"
 #include "Drag.h"
 #include "GainDesign.h"
 #include "PhysicalConstants.h"

@@ -25,12 +25,12 @@
 // feed-forward's drag compensation of blood flowing at 5–11 cm/s relative to
 // the sphere, which this reading reproduces (Cd 0.47: 1 ml/s through a
 // 3.1 mm radius carotid, sphere at 10 mm/s with or against the flow, needs
-// 0.98 and 1.80 mT/m). Where drag dominates inertia (physical preset: drag
-// stiffness ≈ 5e-5 N·s/m against k_p m_e ≈ 2e-6) the feedback acts slowly and
-// the feed-forward carries the load: a 1 mm lateral offset overshoots by
-// about 50 % and takes a minute to settle. errorToForceMass_kg is the one
-// scale to raise there: 1e-5 kg settles it in ≈ 13 s with 14 % overshoot,
-// while 2e-5 kg and above make the 0.1 s sampled loop unstable.
+// 0.98 and 1.80 mT/m). Where drag dominates inertia (the physical model:
+// drag stiffness ≈ 5e-5 N·s/m against k_p m_e ≈ 2e-6 for the paper's gains)
+// that feedback acts slowly and the feed-forward carries the load: a 1 mm
+// lateral offset takes about a minute to settle. So the physical preset
+// designs its gains from that plant instead (GainDesign.h): it closes 1 mm
+// to 0.05 mm within 2 s.
 //
 // Feed-forward uses the setpoint velocity, so that the commanded force is what
 // holds the sphere at the setpoint in the flow at the sphere; with gravity on
