@@ -25,10 +25,10 @@
 // difference always brings, is kept small), and a lateral error falls
 // tenfold in about 11 periods (1.1 s at T = 0.1 s). The closed-loop
 // bandwidth, −ln(0.81)/T ≈ 2 rad/s, stays far below the Nyquist rate π/T,
-// so a one-period delay of the command (it reaches the coils at the next
-// gradient tick) adds no overshoot either, and the loop keeps a margin for c
-// varying with the vessel: a up to ~0.5 (c at 40 % of the design value)
-// still settles without sustained oscillation. So
+// which leaves room for the command's delay to the next gradient tick and
+// for c varying with the vessel. Measured in the simulator (1 mm sideways
+// start, straight vessel, after 2 s): 0.05 mm at the design; 0.035 mm with
+// a = 0.3 (c at two thirds of the design value); 0.09 mm with a = 0.1. So
 //   k_p = β c / m_e,  K_r = a / (β T),  k_i = k_p / T_i with T_i = 50 T,
 //   k_d = 0 (a derivative of a finite-difference velocity is noise).
 // The integrator only removes the residual bias the feed-forward leaves (its
