@@ -28,7 +28,8 @@
 // which leaves room for the command's delay to the next gradient tick and
 // for c varying with the vessel. Measured in the simulator (1 mm sideways
 // start, straight vessel, after 2 s): 0.05 mm at the design; 0.035 mm with
-// a = 0.3 (c at two thirds of the design value); 0.09 mm with a = 0.1. So
+// a = 0.3 (c at two thirds of the design value); 0.09 mm with a = 0.1 (at
+// T_i = 20 T). So
 //   k_p = β c / m_e,  K_r = a / (β T),  k_i = k_p / T_i with T_i = 50 T,
 //   k_d = 0 (a derivative of a finite-difference velocity is noise).
 // The integrator only removes the residual bias the feed-forward leaves (its
