@@ -88,6 +88,16 @@
 // when the setpoint stops (V = 0: corridor closed), or when the state becomes
 // non-finite.
 //
+// Components (DESIGN.md, "One loop, two clocks"). A run is SimulatedLoop:
+// Plant (dynamics, flow, wall), TrackingSensor (noise, latency), Tracker
+// (position and velocity estimate: finite difference or Kalman), Controller
+// (setpoint and PID + feed-forward), WaveformGenerator (update ticks, coil
+// ramps) and FixtureMonitor (corridor, stop decisions), on a counted clock.
+// The navigator (RealtimeNavigator.h) runs the same components on the wall
+// clock. This class holds what they share: the path, the parameters (with
+// the gravity direction and designed gains applied), the flow profile, the
+// curvature fit and the setpoint formula.
+//
 // Reproducibility: the noise is drawn from std::mt19937_64 with a Box–Muller
 // transform written here (std::normal_distribution differs between standard
 // libraries), so the same seed gives bit-identical results on one build.
@@ -99,6 +109,7 @@
 #include "PathInterpolant.h"
 #include "PidController.h"
 #include "RadialVelocityProfile.h"
+#include "Tracker.h"
 #include "VelocitySetpoint.h"
 
 #include <Eigen/Core>
@@ -133,12 +144,22 @@ struct FlowConditions
   double timeOffset_s = 0.0; ///< cardiac phase at t = 0: the run sees Q(t + offset) [s]
 };
 
-/// The position tracker.
+/// The Kalman filter's measurement noise is never taken below this [m]:
+/// a noise-free simulation would otherwise make it trust one sample fully.
+constexpr double kMinKalmanMeasurementNoise_m = 0.05e-3;
+
+/// The position tracking: the sensor (noise, latency) and the tracker that
+/// estimates position and velocity from it (Tracker.h).
 struct TrackingParameters
 {
   double noise_m = 0.0;   ///< σ of the Gaussian measurement noise, per axis [m]
   double latency_s = 0.0; ///< age of each measurement when the controller gets it [s]
   std::uint64_t seed = 0; ///< std::mt19937_64 seed of the noise
+  TrackingFilter filter = TrackingFilter::FiniteDifference;
+  /// σ_m of the Kalman filter [m]; 0: noise_m, but at least
+  /// kMinKalmanMeasurementNoise_m.
+  double kalmanMeasurementNoise_m = 0.0;
+  double kalmanProcessNoise_m_per_s2 = 0.02; ///< σ_a of the Kalman filter [m/s²]
 };
 
 /// Everything about a run that is not a model parameter (ModelParameters).
@@ -252,10 +273,18 @@ enum class TerminationReason
   TimeLimit,
   FellBehind,      ///< too far behind the setpoint, or the setpoint waited too long
   SetpointStalled, ///< V(s_sp) = 0: the corridor closes (or the formula says stop)
-  NonFinite        ///< the state stopped being finite (a bug or absurd parameters)
+  NonFinite,       ///< the state stopped being finite (a bug or absurd parameters)
+  // The navigator's stops (RealtimeNavigator.h); the offline run never ends so.
+  TrackingLoss, ///< no tracked position for more than 2·T_p
+  CorridorExit, ///< the tracked sphere left the corridor
+  Disconnect,   ///< the scanner link dropped
+  Abort,        ///< the operator aborted (or Ctrl-C)
+  Interlock     ///< a command failed the safety verdict: it was not sent
 };
 
-/// "reached-target" | "time-limit" | "fell-behind" | "setpoint-stalled" | "non-finite".
+/// "reached-target" | "time-limit" | "fell-behind" | "setpoint-stalled" |
+/// "non-finite" | "tracking-loss" | "corridor-exit" | "disconnect" | "abort" |
+/// "interlock".
 std::string terminationReasonName(TerminationReason reason);
 
 struct NavigationSummary
@@ -325,10 +354,16 @@ public:
   const RadialVelocityProfile& profile() const { return profile_; }
   /// K(s) and τ(s) as the run uses them: from a C² fit, not from pchip.
   const CurvatureFit& curvature() const { return curvature_; }
+  /// The PID configuration the run's controller uses.
+  const PidControllerConfig& controllerConfig() const { return controllerConfig_; }
+  /// T_p and the gradient update period in physics steps.
+  long stepsPerSample() const { return stepsPerSample_; }
+  long stepsPerUpdate() const { return stepsPerUpdate_; }
+  /// The wall radius the drag's wall factor sees at a lumen radius: at least
+  /// r_s / 0.9 (Haberman–Sayre diverges as the sphere plugs the vessel).
+  double dragRadius_m(double vesselRadius_m) const;
 
 private:
-  friend class NavigationRun;
-
   const PathInterpolant& path_;
   ModelParameters parameters_; ///< with the gravity direction applied
   NavigationOptions options_;

@@ -1,0 +1,135 @@
+#include "Controller.h"
+
+#include "NavigationSimulator.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mrnav {
+
+Controller::Controller(const NavigationSimulator& model)
+  : model_(model), path_(model.path()), p_(model.parameters()), o_(model.options()),
+    profile_(model.profile()), pid_(model.controllerConfig())
+{
+  length_m_ = path_.length_m();
+  flowSign_ = o_.flow.direction == FlowDirection::WithTravel ? 1.0 : -1.0;
+  steady_ = profile_.waveform().isSteady();
+}
+
+void Controller::reset()
+{
+  measurementHint_m_ = 0.0;
+  setpointAbscissa_m_ = 0.0;
+  setpointSpeed_ = model_.speedSetpointAt(0.0);
+  waiting_s_ = 0.0;
+  pid_.reset();
+}
+
+Eigen::Vector3d Controller::exactBloodVelocity(double rho_m,
+                                               double vesselRadius_m,
+                                               const Eigen::Vector3d& tangent,
+                                               double t_s) const
+{
+  const double speed =
+    profile_.axialVelocity_m_per_s(rho_m, vesselRadius_m, t_s + o_.flow.timeOffset_s);
+  return (flowSign_ * speed) * tangent;
+}
+
+ControllerCommand Controller::update(double t, const TrackedState& tracked, const CommandHold& hold)
+{
+  // What the controller knows: the tracked position and its projection.
+  const Eigen::Vector3d& measured = tracked.position_m;
+  const ClosestPathPoint seen = path_.closestPoint(measured, measurementHint_m_);
+  measurementHint_m_ = seen.abscissa_m;
+  const CurveDerivatives atSeen = path_.derivatives(seen.abscissa_m);
+  const Eigen::Vector3d seenTangent = atSeen.first.normalized();
+  const Eigen::Vector3d seenOffset = measured - atSeen.position;
+  const double seenAlong = seenTangent.dot(seenOffset);
+  // Beyond the ends the projection continues along the end tangent.
+  const bool atEnd = seen.abscissa_m <= 0.0 || seen.abscissa_m >= length_m_;
+  const double seenAbscissa = seen.abscissa_m + (atEnd ? seenAlong : 0.0);
+  const double seenRadius = path_.radius_m(seen.abscissa_m);
+  const double seenRho = std::min((seenOffset - seenAlong * seenTangent).norm(), seenRadius);
+
+  // The command will act over the hold that starts at the next gradient
+  // update tick; feed-forward and the velocity setpoint are taken where the
+  // sphere is expected in the middle of that hold (measurement age + delay to
+  // the tick + half the hold), so that a held force neither lags the turning
+  // tangent in a bend nor the changing flow.
+  double ahead_s = 0.0;
+  double holdStart_s = t;
+  double holdDuration_s = 0.0;
+  if (o_.feedForwardLookAhead) {
+    holdStart_s = hold.start_s;
+    holdDuration_s = hold.duration_s;
+    ahead_s = o_.tracking.latency_s + (holdStart_s - t) + 0.5 * holdDuration_s;
+  }
+  double aheadAbscissa = seen.abscissa_m;
+  Eigen::Vector3d aheadTangent = seenTangent;
+  double aheadRadius = seenRadius;
+  if (ahead_s > 0.0) {
+    aheadAbscissa =
+      std::clamp(seenAbscissa + ahead_s * setpointSpeed_.speed_m_per_s, 0.0, length_m_);
+    aheadTangent = path_.derivatives(aheadAbscissa).first.normalized();
+    aheadRadius = path_.radius_m(aheadAbscissa);
+  }
+
+  ControllerInput input;
+  input.measuredPosition_m = measured;
+  input.measuredVelocity_m_per_s = tracked.velocity_m_per_s;
+  input.setpointPosition_m =
+    atSeen.position + (setpointAbscissa_m_ - seen.abscissa_m) * seenTangent;
+  input.setpointVelocity_m_per_s = setpointSpeed_.speed_m_per_s * aheadTangent;
+  const double aheadRho = std::min(seenRho, aheadRadius);
+  if (holdDuration_s > 0.0 && !steady_) {
+    // Mean blood speed over the hold (Simpson, 4 intervals): in drag-dominated
+    // motion the sphere's displacement over a hold is ∫u dt plus the slip the
+    // held force keeps, so the mean, not the instantaneous value, is what the
+    // held force must answer.
+    static constexpr double kWeights[5] = { 1.0, 4.0, 2.0, 4.0, 1.0 };
+    double mean = 0.0;
+    for (int i = 0; i < 5; ++i) {
+      const double ti = holdStart_s + 0.25 * i * holdDuration_s + o_.flow.timeOffset_s;
+      mean += kWeights[i] * profile_.axialVelocity_m_per_s(aheadRho, aheadRadius, ti);
+    }
+    input.bloodVelocity_m_per_s = (flowSign_ * mean / 12.0) * aheadTangent;
+  } else {
+    input.bloodVelocity_m_per_s = exactBloodVelocity(aheadRho, aheadRadius, aheadTangent, t);
+  }
+  input.vesselRadius_m = model_.dragRadius_m(aheadRadius);
+
+  ControllerCommand command;
+  command.output = pid_.update(input);
+  command.seenAbscissa_m = seenAbscissa;
+  return command;
+}
+
+void Controller::advanceSetpoint(double seenAbscissa_m)
+{
+  const double h = p_.timing.samplePeriod_s;
+  const double start = setpointAbscissa_m_;
+  const double mid = std::min(length_m_, start + 0.5 * h * setpointSpeed_.speed_m_per_s);
+  const double advanced =
+    std::min(length_m_, start + h * model_.speedSetpointAt(mid).speed_m_per_s);
+  const double leash = seenAbscissa_m + o_.maxSetpointLead_m;
+  double next = advanced;
+  if (advanced > leash) {
+    next = std::max(start, leash);
+    waiting_s_ += h;
+  } else {
+    waiting_s_ = 0.0;
+  }
+  if (next != start) {
+    setpointAbscissa_m_ = next;
+    setpointSpeed_ = model_.speedSetpointAt(next);
+  }
+}
+
+void Controller::setSetpointAbscissa(double abscissa_m)
+{
+  setpointAbscissa_m_ = std::clamp(abscissa_m, 0.0, length_m_);
+  setpointSpeed_ = model_.speedSetpointAt(setpointAbscissa_m_);
+  waiting_s_ = 0.0;
+}
+
+} // namespace mrnav
