@@ -19,6 +19,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}"
 option(MRNAV_BUILD_PLUGIN "Build the ParaView plugin suite (needs ParaView)" ON)
 option(MRNAV_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(MRNAV_SANITIZE "Instrument MRNav's C++ with AddressSanitizer and UBSan (build-asan)" OFF)
+option(MRNAV_TSAN "Instrument MRNav's C++ with ThreadSanitizer (build-tsan)" OFF)
 option(MRNAV_FUZZ "Build the libFuzzer targets of tests/fuzz (clang, core only)" OFF)
 include(CTest)
 
@@ -36,6 +37,19 @@ if(MRNAV_SANITIZE)
   string(REPLACE "," "$<COMMA>" mrnav_sanitizer_list "${mrnav_sanitizers}")
   foreach(flag IN ITEMS "-fsanitize=${mrnav_sanitizer_list}" -fno-omit-frame-pointer
                         "-fno-sanitize-recover=all")
+    add_compile_options("$<$<COMPILE_LANGUAGE:CXX>:${flag}>")
+    add_link_options("$<$<LINK_LANGUAGE:CXX>:${flag}>")
+  endforeach()
+endif()
+if(MRNAV_TSAN)
+  # TSan's shadow memory and runtime cannot share a process with ASan's, and
+  # the fuzz build carries ASan: a third build folder, not a flag on those.
+  if(MRNAV_SANITIZE OR MRNAV_FUZZ)
+    message(FATAL_ERROR "MRNAV_TSAN is a build of its own (build-tsan): not with MRNAV_SANITIZE or MRNAV_FUZZ")
+  endif()
+  # C++ only, as above. Uninstrumented libraries (libstdc++, gtest) are fine
+  # as long as they synchronize through pthreads, which TSan intercepts.
+  foreach(flag IN ITEMS -fsanitize=thread -fno-omit-frame-pointer)
     add_compile_options("$<$<COMPILE_LANGUAGE:CXX>:${flag}>")
     add_link_options("$<$<LINK_LANGUAGE:CXX>:${flag}>")
   endforeach()

@@ -4,7 +4,7 @@ BUILD_DIR ?= build
 JOBS ?= 2
 BUILD_TYPE ?= Release
 
-.PHONY: all deps configure build demo test test-main test-core test-asan test-fuzz bench baselines states format clean
+.PHONY: all deps configure build demo test test-main test-core test-asan test-tsan test-fuzz bench baselines states format clean
 
 all: build
 
@@ -21,11 +21,13 @@ demo: build
 	./mrnav demo --out demo-output
 
 # The whole suite: the main ctest, then the sanitizer build of the core and
-# VTK-level tests, then the fuzz targets, one after the other (also under
-# make -j). Each stage stops `make` on a failure or a finding.
+# VTK-level tests, then the ThreadSanitizer build of the multi-threaded
+# tests, then the fuzz targets, one after the other (also under make -j).
+# Each stage stops `make` on a failure or a finding.
 test:
 	$(MAKE) --no-print-directory test-main
 	$(MAKE) --no-print-directory test-asan
+	$(MAKE) --no-print-directory test-tsan
 	$(MAKE) --no-print-directory test-fuzz
 	@echo "==== test: main suite, sanitizers and fuzzing passed ===="
 
@@ -49,6 +51,22 @@ test-asan: deps
 	  -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g"
 	$(SANITIZER_ENV) cmake --build $(ASAN_BUILD_DIR) -j$(JOBS) --target mrnav_sanitized_tests
 	$(SANITIZER_ENV) ctest --test-dir $(ASAN_BUILD_DIR) --output-on-failure -j$(JOBS) -L 'core|vtk'
+
+# ThreadSanitizer on the tests labelled threads (the core tests listed in
+# mrnav_threaded_core_tests in tests/core/CMakeLists.txt, and tests/navigator's
+# so labelled), in its own build folder without the plugin. A race report
+# fails its test (halt_on_error). The build runs the test programs too
+# (gtest_discover_tests), hence the options there. --no-tests=error: a label
+# that matches nothing would pass as "No tests were found".
+TSAN_BUILD_DIR ?= build-tsan
+TSAN_ENV = TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
+
+test-tsan: deps
+	@echo "==== test: ThreadSanitizer, threads tests ($(TSAN_BUILD_DIR)) ===="
+	cmake -S . -B $(TSAN_BUILD_DIR) -DMRNAV_TSAN=ON -DMRNAV_BUILD_PLUGIN=OFF -DMRNAV_BUILD_BENCHMARKS=OFF \
+	  -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g"
+	$(TSAN_ENV) cmake --build $(TSAN_BUILD_DIR) -j$(JOBS) --target mrnav_tsan_tests
+	$(TSAN_ENV) ctest --test-dir $(TSAN_BUILD_DIR) --output-on-failure --no-tests=error -j$(JOBS) -L threads
 
 # libFuzzer targets (tests/fuzz) in their own clang build of the core: each
 # one's corpus is run once (ctest, label fuzz), then each is fuzzed for
@@ -107,4 +125,4 @@ format:
 	git ls-files '*.h' '*.cxx' '*.cpp' '*.c' | xargs clang-format -i
 
 clean:
-	rm -rf $(BUILD_DIR) $(BUILD_DIR)-core $(ASAN_BUILD_DIR) $(FUZZ_BUILD_DIR) demo-output
+	rm -rf $(BUILD_DIR) $(BUILD_DIR)-core $(ASAN_BUILD_DIR) $(TSAN_BUILD_DIR) $(FUZZ_BUILD_DIR) demo-output

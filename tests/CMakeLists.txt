@@ -32,3 +32,19 @@ if(MRNAV_SANITIZE)
   endforeach()
   add_custom_target(mrnav_sanitized_tests DEPENDS ${mrnav_sanitized_tests})
 endif()
+
+if(MRNAV_TSAN)
+  # build-tsan builds the test executables of the directories whose tests may
+  # carry the label "threads" (and what they link); make test-tsan runs
+  # ctest -L threads there. navigator only when it was added (it has its own
+  # option), hence the look at SUBDIRECTORIES before asking for its targets.
+  get_property(mrnav_test_subdirs DIRECTORY PROPERTY SUBDIRECTORIES)
+  set(mrnav_tsan_tests)
+  foreach(dir IN ITEMS core navigator)
+    if("${CMAKE_CURRENT_SOURCE_DIR}/${dir}" IN_LIST mrnav_test_subdirs)
+      get_property(targets DIRECTORY "${dir}" PROPERTY BUILDSYSTEM_TARGETS)
+      list(APPEND mrnav_tsan_tests ${targets})
+    endif()
+  endforeach()
+  add_custom_target(mrnav_tsan_tests DEPENDS ${mrnav_tsan_tests})
+endif()
