@@ -69,6 +69,10 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 # The VTK-free core: physics and geometry, unit-tested without ParaView.
 add_subdirectory(Filters/Core)
+option(MRNAV_BUILD_NAVIGATOR "Build the real-time navigator's OpenIGTLink link" ON)
+if(MRNAV_BUILD_NAVIGATOR AND NOT MRNAV_FUZZ)
+  add_subdirectory(Navigator)
+endif()
 
 if(MRNAV_BUILD_PLUGIN)
   find_package(ParaView REQUIRED)

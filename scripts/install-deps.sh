@@ -16,7 +16,7 @@ PACKAGES="
   libxml2-dev libnetcdf-dev libgl-dev libpng-dev libtiff-dev libx11-dev
   libxt-dev zlib1g-dev
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libavdevice-dev libswresample-dev
-  libprotobuf-dev protobuf-compiler libpugixml-dev libjsoncpp-dev libcgns-dev libsqlite3-dev libproj-dev
+  libprotobuf-dev protobuf-compiler libpugixml-dev libopenigtlink-dev libjsoncpp-dev libcgns-dev libsqlite3-dev libproj-dev
   xvfb xauth x11-apps x11-utils imagemagick
 "
 
