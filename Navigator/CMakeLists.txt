@@ -32,3 +32,13 @@ target_link_libraries(mrnav_link
   PRIVATE MRNav::OpenIGTLink pugixml::pugixml)
 set_target_properties(mrnav_link PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(mrnav_link PRIVATE -Wall -Wextra -Wpedantic)
+
+# mrnav_navigator: the navigator's side of the scanner link (the core's
+# ScannerLink over OpenIGTLink) and the scanner simulator (the core's plant
+# behind a loopback OpenIGTLink server).
+add_library(mrnav_navigator STATIC IgtlScannerLink.cpp ScannerSimulator.cpp)
+add_library(MRNav::Navigator ALIAS mrnav_navigator)
+target_include_directories(mrnav_navigator PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(mrnav_navigator PUBLIC mrnav_link MRNav::Core)
+set_target_properties(mrnav_navigator PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(mrnav_navigator PRIVATE -Wall -Wextra -Wpedantic)

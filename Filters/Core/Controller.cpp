@@ -12,6 +12,7 @@ Controller::Controller(const NavigationSimulator& model)
     profile_(model.profile()), pid_(model.controllerConfig())
 {
   length_m_ = path_.length_m();
+  targetAbscissa_m_ = length_m_;
   flowSign_ = o_.flow.direction == FlowDirection::WithTravel ? 1.0 : -1.0;
   steady_ = profile_.waveform().isSteady();
 }
@@ -19,6 +20,7 @@ Controller::Controller(const NavigationSimulator& model)
 void Controller::reset()
 {
   measurementHint_m_ = 0.0;
+  targetAbscissa_m_ = length_m_;
   setpointAbscissa_m_ = 0.0;
   setpointSpeed_ = model_.speedSetpointAt(0.0);
   waiting_s_ = 0.0;
@@ -108,9 +110,9 @@ void Controller::advanceSetpoint(double seenAbscissa_m)
 {
   const double h = p_.timing.samplePeriod_s;
   const double start = setpointAbscissa_m_;
-  const double mid = std::min(length_m_, start + 0.5 * h * setpointSpeed_.speed_m_per_s);
-  const double advanced =
-    std::min(length_m_, start + h * model_.speedSetpointAt(mid).speed_m_per_s);
+  const double end = targetAbscissa_m_;
+  const double mid = std::min(end, start + 0.5 * h * setpointSpeed_.speed_m_per_s);
+  const double advanced = std::min(end, start + h * model_.speedSetpointAt(mid).speed_m_per_s);
   const double leash = seenAbscissa_m + o_.maxSetpointLead_m;
   double next = advanced;
   if (advanced > leash) {
@@ -123,6 +125,13 @@ void Controller::advanceSetpoint(double seenAbscissa_m)
     setpointAbscissa_m_ = next;
     setpointSpeed_ = model_.speedSetpointAt(next);
   }
+}
+
+void Controller::setTargetAbscissa(double abscissa_m)
+{
+  targetAbscissa_m_ = std::clamp(abscissa_m, 0.0, length_m_);
+  setpointAbscissa_m_ = std::min(setpointAbscissa_m_, targetAbscissa_m_);
+  setpointSpeed_ = model_.speedSetpointAt(setpointAbscissa_m_);
 }
 
 void Controller::setSetpointAbscissa(double abscissa_m)

@@ -41,8 +41,12 @@ public:
   /// Moves the setpoint on by one sample period (midpoint rule), waiting
   /// while it leads the sphere's seen abscissa by more than the allowed lead.
   void advanceSetpoint(double seenAbscissa_m);
-  /// Moves the setpoint to an abscissa (the operator's SetTarget, a restart).
+  /// Moves the setpoint to an abscissa (a restart).
   void setSetpointAbscissa(double abscissa_m);
+  /// The setpoint stops at this abscissa (the operator's SetTarget); the
+  /// path's end unless set.
+  void setTargetAbscissa(double abscissa_m);
+  double targetAbscissa_m() const { return targetAbscissa_m_; }
 
   double setpointAbscissa_m() const { return setpointAbscissa_m_; }
   const SpeedSetpoint& setpointSpeed() const { return setpointSpeed_; }
@@ -66,6 +70,7 @@ private:
   bool steady_ = true;
 
   double measurementHint_m_ = 0.0;
+  double targetAbscissa_m_ = 0.0;
   double setpointAbscissa_m_ = 0.0;
   SpeedSetpoint setpointSpeed_;
   double waiting_s_ = 0.0;

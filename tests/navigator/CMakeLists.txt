@@ -11,7 +11,7 @@ foreach(test_source IN LISTS mrnav_navigator_tests)
   add_executable(${target} "${test_source}")
   # MRNav::OpenIGTLink directly too: the tests craft raw (and broken) messages.
   target_link_libraries(${target} PRIVATE
-    MRNav::Link MRNav::OpenIGTLink GTest::gtest GTest::gtest_main)
+    MRNav::Navigator MRNav::Link MRNav::OpenIGTLink GTest::gtest GTest::gtest_main)
   target_compile_options(${target} PRIVATE -Wall -Wextra)
   gtest_discover_tests(${target} PROPERTIES LABELS navigator DISCOVERY_TIMEOUT 60)
   # As in tests/core: PROPERTIES LABELS "navigator;threads" would arrive split

@@ -1,0 +1,681 @@
+#include "RealtimeNavigator.h"
+
+#include "Controller.h"
+#include "FixtureMonitor.h"
+#include "RunText.h"
+#include "SafetyVerdict.h"
+#include "ScannerSafety.h"
+#include "SimulatedLoop.h"
+#include "SpscQueue.h"
+#include "Tracker.h"
+#include "WaveformGenerator.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstdio>
+#include <mutex>
+#include <thread>
+
+namespace mrnav {
+
+namespace {
+
+using text::millimetres;
+using text::seconds;
+
+// Hand-offs poll within this of the next position's expected arrival.
+constexpr double kPollWindow_s = 2e-3;
+// A sleeping thread looks again at least this often.
+constexpr double kMaxSleep_s = 1e-3;
+
+struct CommandItem
+{
+  long sequence = 0;
+  double receivedAt_s = 0.0; // of the position it answers
+  Eigen::Vector3d gradient_T_per_m = Eigen::Vector3d::Zero();
+};
+
+struct MonitorItem
+{
+  double time_s = 0.0;
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
+  double setpointAbscissa_m = 0.0;
+  SpeedSetpoint setpointSpeed;
+  double waiting_s = 0.0;
+  long sequence = 0;
+};
+
+struct SendItem
+{
+  enum class Kind
+  {
+    Gradient,
+    Status
+  };
+  Kind kind = Kind::Gradient;
+  long sequence = -1; // -1: not a controller command (the ramp-down)
+  double receivedAt_s = 0.0;
+  Eigen::Vector3d scanner_T_per_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d patient_T_per_m = Eigen::Vector3d::Zero();
+  bool error = false;
+  std::string state, message;
+};
+
+struct AckItem
+{
+  OperatorCommand command;
+  bool success = true;
+  std::string message;
+};
+
+LatencySummary summarise(std::vector<double> values_us)
+{
+  LatencySummary summary;
+  summary.count = static_cast<long>(values_us.size());
+  if (values_us.empty())
+    return summary;
+  std::sort(values_us.begin(), values_us.end());
+  const auto at = [&](double q) {
+    const std::size_t i =
+      std::min(values_us.size() - 1, static_cast<std::size_t>(std::ceil(q * values_us.size()) - 1));
+    return values_us[i];
+  };
+  summary.median_us = at(0.5);
+  summary.p99_us = at(0.99);
+  summary.max_us = values_us.back();
+  return summary;
+}
+
+// Everything the five threads share.
+class Session
+{
+public:
+  Session(const NavigationSimulator& model,
+          ScannerLink& link,
+          const RealtimeOptions& options,
+          const std::atomic<bool>* interrupt)
+    : model_(model), link_(link), options_(options), interrupt_(interrupt),
+      tracker_(trackerConfig(model)), controller_(model),
+      waveform_(model.parameters(), model.stepsPerUpdate()), monitor_(model), positions_(64),
+      operatorCommands_(16), tracked_(64), commands_(64), sends_(128), acks_(16)
+  {
+    const ModelParameters& p = model.parameters();
+    samplePeriod_s_ = p.timing.samplePeriod_s;
+    updatePeriod_s_ = p.timing.gradientUpdatePeriod_s;
+    staleAfter_s_ = options.staleAfter_s > 0.0 ? options.staleAfter_s : samplePeriod_s_;
+    const std::size_t capacity =
+      static_cast<std::size_t>(model.options().timeLimit_s / samplePeriod_s_) + 64;
+    samples_.resize(capacity);
+    target_m_.store(model.path().length_m());
+    latencies_us_.reserve(capacity);
+  }
+
+  RealtimeReport run();
+
+private:
+  double now() const { return link_.now_s(); }
+  bool stopped() const { return stopReason_.load(std::memory_order_acquire) >= 0; }
+  void requestStop(TerminationReason reason, const std::string& message);
+  // Waits until ready() or a stop, polling near the next expected position.
+  // At most timeout_s.
+  template<class Ready>
+  void waitFor(Ready ready, bool untilStop = true, double timeout_s = 1e300);
+  void wakeAll() { wake_.notify_all(); }
+
+  void receiverThread();
+  void controllerThread();
+  void monitorThread();
+  void waveformThread();
+  void senderThread();
+  void handleOperator(const OperatorCommand& command);
+  bool sendOne(const SendItem& item);
+
+  const NavigationSimulator& model_;
+  ScannerLink& link_;
+  const RealtimeOptions& options_;
+  const std::atomic<bool>* interrupt_;
+  double samplePeriod_s_ = 0.1;
+  double updatePeriod_s_ = 0.1;
+  double staleAfter_s_ = 0.1;
+
+  // Owned by the controller thread.
+  Tracker tracker_;
+  Controller controller_;
+  bool paused_ = false;
+  double startTime_s_ = 0.0; // measurement time of the first position used
+  long sequence_ = 0;
+  std::vector<RealtimeSample> samples_; // preallocated: the controller never allocates
+  // Owned by the waveform thread.
+  WaveformGenerator waveform_;
+  // Owned by the monitor thread.
+  FixtureMonitor monitor_;
+  double monitorHint_m_ = 0.0;
+
+  SpscQueue<TrackedPosition> positions_;        // receiver → controller
+  SpscQueue<OperatorCommand> operatorCommands_; // receiver → controller
+  SpscQueue<MonitorItem> tracked_;              // controller → monitor
+  SpscQueue<CommandItem> commands_;             // controller → waveform
+  SpscQueue<SendItem> sends_;                   // waveform → sender
+  SpscQueue<AckItem> acks_;                     // controller → sender
+
+  std::atomic<double> target_m_{ 0.0 }; // abscissa where the run ends
+  std::atomic<bool> started_{ false };
+  std::atomic<double> startWall_s_{ 0.0 };
+  std::atomic<double> expectedNext_s_{ 0.0 }; // the next position's expected arrival
+  std::atomic<double> lastPosition_s_{ 0.0 }; // arrival of the last good position
+  std::atomic<int> stopReason_{ -1 };
+  std::atomic<double> stopDetected_s_{ 0.0 };
+  std::atomic<bool> waveformDone_{ false };
+  std::atomic<bool> senderDone_{ false };
+  std::atomic<long> messagesIn_{ 0 }, stale_{ 0 }, garbled_{ 0 }, overruns_{ 0 };
+  std::mutex stopMutex_;
+  std::string stopMessage_;
+  std::mutex wakeMutex_;
+  std::condition_variable wake_;
+
+  // Written by the sender, read after the join.
+  std::vector<double> latencies_us_;
+  long messagesOut_ = 0;
+  long deadlineMisses_ = 0;
+  Eigen::Vector3d finalGradient_T_per_m_ = Eigen::Vector3d::Zero();
+  bool zeroDelivered_ = false;
+  // Written by the waveform thread, read after the join.
+  double rampDown_ms_ = 0.0;
+};
+
+void Session::requestStop(TerminationReason reason, const std::string& message)
+{
+  int expected = -1;
+  if (stopReason_.compare_exchange_strong(expected, static_cast<int>(reason))) {
+    {
+      std::lock_guard<std::mutex> lock(stopMutex_);
+      stopMessage_ = message;
+    }
+    stopDetected_s_.store(now(), std::memory_order_release);
+  }
+  wakeAll();
+}
+
+template<class Ready>
+void Session::waitFor(Ready ready, bool untilStop, double timeout_s)
+{
+  const double until = now() + timeout_s;
+  for (;;) {
+    if (ready() || (untilStop && stopped()))
+      return;
+    const double t = now();
+    if (t >= until)
+      return;
+    const double expected = expectedNext_s_.load(std::memory_order_relaxed);
+    const double last = lastPosition_s_.load(std::memory_order_relaxed);
+    // Poll around the next arrival, and just after one: the stages
+    // downstream of the controller have work within microseconds then.
+    if (std::abs(t - expected) < kPollWindow_s || t - last < kPollWindow_s) {
+      std::this_thread::yield();
+      continue;
+    }
+    double sleep_s = kMaxSleep_s;
+    if (expected > t)
+      sleep_s = std::clamp(expected - kPollWindow_s - t, 0.0, kMaxSleep_s);
+    std::unique_lock<std::mutex> lock(wakeMutex_);
+    wake_.wait_for(lock, std::chrono::duration<double>(std::max(sleep_s, 20e-6)));
+  }
+}
+
+void Session::receiverThread()
+{
+  while (!stopped()) {
+    const std::optional<LinkEvent> event = link_.receive(0.02);
+    if (!event)
+      continue;
+    switch (event->kind) {
+      case LinkEvent::Kind::Position: {
+        messagesIn_.fetch_add(1, std::memory_order_relaxed);
+        const TrackedPosition& p = event->position;
+        if (p.receivedAt_s - p.measuredAt_s > staleAfter_s_ || !p.position_m.allFinite()) {
+          stale_.fetch_add(1, std::memory_order_relaxed);
+          break;
+        }
+        lastPosition_s_.store(p.receivedAt_s, std::memory_order_relaxed);
+        expectedNext_s_.store(p.receivedAt_s + samplePeriod_s_, std::memory_order_relaxed);
+        if (!positions_.tryPush(p))
+          overruns_.fetch_add(1, std::memory_order_relaxed);
+        wakeAll();
+        break;
+      }
+      case LinkEvent::Kind::Command:
+        messagesIn_.fetch_add(1, std::memory_order_relaxed);
+        if (!operatorCommands_.tryPush(event->command))
+          overruns_.fetch_add(1, std::memory_order_relaxed);
+        wakeAll();
+        break;
+      case LinkEvent::Kind::Garbled:
+        garbled_.fetch_add(1, std::memory_order_relaxed);
+        break;
+      case LinkEvent::Kind::Disconnected:
+        requestStop(TerminationReason::Disconnect,
+                    "the scanner link dropped" +
+                      (event->detail.empty() ? std::string() : ": " + event->detail));
+        break;
+    }
+  }
+}
+
+void Session::handleOperator(const OperatorCommand& command)
+{
+  bool success = true;
+  std::string message;
+  switch (command.action) {
+    case OperatorAction::Start:
+      if (!started_.load())
+        started_.store(true);
+      message = "started";
+      break;
+    case OperatorAction::Pause:
+      paused_ = true;
+      message = "paused: the setpoint holds";
+      break;
+    case OperatorAction::Resume:
+      paused_ = false;
+      message = "resumed";
+      break;
+    case OperatorAction::Abort:
+      requestStop(TerminationReason::Abort, "the operator aborted (command " + command.uid + ")");
+      message = "aborting: ramping the gradients to zero";
+      break;
+    case OperatorAction::SetTarget:
+      if (!command.target_m) {
+        success = false;
+        message = "SetTarget needs a Position=\"x,y,z\" attribute (mm)";
+      } else {
+        // The path point nearest the target: the setpoint stops there and the
+        // run ends when the sphere reaches it.
+        const double s = model_.path().closestPoint(*command.target_m).abscissa_m;
+        controller_.setTargetAbscissa(s);
+        target_m_.store(s);
+        message = "target at s = " + millimetres(s);
+      }
+      break;
+  }
+  AckItem ack;
+  ack.command = command;
+  ack.success = success;
+  ack.message = std::move(message);
+  if (!acks_.tryPush(std::move(ack)))
+    overruns_.fetch_add(1, std::memory_order_relaxed);
+}
+
+void Session::controllerThread()
+{
+  const double updatePeriod = updatePeriod_s_;
+  while (!stopped()) {
+    waitFor([&] { return !positions_.empty() || !operatorCommands_.empty(); });
+    if (stopped())
+      break;
+    OperatorCommand command;
+    while (operatorCommands_.tryPop(command))
+      handleOperator(command);
+    // The newest position only: an older one waiting behind it is history.
+    TrackedPosition position;
+    bool have = false;
+    while (positions_.tryPop(position))
+      have = true;
+    if (!have)
+      continue;
+    if (!started_.load(std::memory_order_relaxed)) {
+      if (!options_.autoStart)
+        continue;
+      started_.store(true);
+    }
+    if (sequence_ == 0) {
+      startTime_s_ = position.measuredAt_s;
+      startWall_s_.store(position.receivedAt_s);
+      tracker_.reset(Eigen::Vector3d::Zero());
+      controller_.reset();
+    }
+    if (sequence_ >= static_cast<long>(samples_.size())) {
+      requestStop(TerminationReason::TimeLimit, "the record is full: the time limit passed");
+      break;
+    }
+    const auto begin = std::chrono::steady_clock::now();
+    const double t = position.measuredAt_s - startTime_s_;
+    const TrackedState tracked = tracker_.update(t, position.position_m);
+    // The command is played from now for one update period.
+    CommandHold hold;
+    hold.start_s = position.receivedAt_s - startTime_s_;
+    hold.duration_s = updatePeriod;
+    const ControllerCommand out = controller_.update(t, tracked, hold);
+    MonitorItem item;
+    item.time_s = t;
+    item.position_m = tracked.position_m;
+    item.setpointAbscissa_m = controller_.setpointAbscissa_m();
+    item.setpointSpeed = controller_.setpointSpeed();
+    item.sequence = sequence_;
+    if (!paused_)
+      controller_.advanceSetpoint(out.seenAbscissa_m);
+    item.waiting_s = paused_ ? 0.0 : controller_.waiting_s();
+    const auto end = std::chrono::steady_clock::now();
+
+    CommandItem commandItem;
+    commandItem.sequence = sequence_;
+    commandItem.receivedAt_s = position.receivedAt_s;
+    commandItem.gradient_T_per_m = out.output.gradient_T_per_m;
+    if (!commands_.tryPush(commandItem))
+      overruns_.fetch_add(1, std::memory_order_relaxed);
+    if (!tracked_.tryPush(item))
+      overruns_.fetch_add(1, std::memory_order_relaxed);
+    wake_.notify_all(); // lock-free: a sleeping stage may miss it, the poll will not
+
+    RealtimeSample& sample = samples_[static_cast<std::size_t>(sequence_)];
+    sample.time_s = t;
+    sample.trackedPosition_m = position.position_m;
+    sample.estimatedPosition_m = tracked.position_m;
+    sample.estimatedVelocity_m_per_s = tracked.velocity_m_per_s;
+    sample.setpointAbscissa_m = item.setpointAbscissa_m;
+    sample.gradient_T_per_m = out.output.gradient_T_per_m;
+    sample.compute_ns = std::chrono::duration<double, std::nano>(end - begin).count();
+    ++sequence_;
+  }
+}
+
+void Session::monitorThread()
+{
+  const NavigationOptions& o = model_.options();
+  const double begun = now();
+  while (!stopped()) {
+    // The watchdog looks at least four times per T_p.
+    waitFor([&] { return !tracked_.empty(); }, true, 0.25 * samplePeriod_s_);
+    const double t = now();
+    if (interrupt_ && interrupt_->load()) {
+      requestStop(TerminationReason::Abort, "interrupted (Ctrl-C)");
+      break;
+    }
+    MonitorItem item;
+    while (tracked_.tryPop(item)) {
+      const ClosestPathPoint seen = model_.path().closestPoint(item.position_m, monitorHint_m_);
+      monitorHint_m_ = seen.abscissa_m;
+      const Eigen::Vector3d foot = model_.path().position(seen.abscissa_m);
+      const double squared = (item.position_m - foot).squaredNorm();
+      monitor_.observe(item.time_s,
+                       seen.abscissa_m,
+                       squared,
+                       model_.corridorRadius_m(seen.abscissa_m),
+                       samplePeriod_s_);
+      RealtimeSample& sample = samples_[static_cast<std::size_t>(item.sequence)];
+      sample.abscissa_m = seen.abscissa_m;
+      sample.deviation_m = std::sqrt(squared);
+      if (seen.abscissa_m >= target_m_.load() - o.targetTolerance_m) {
+        requestStop(TerminationReason::ReachedTarget,
+                    "reached the target after " + seconds(item.time_s));
+        break;
+      }
+      if (options_.stopOnCorridorExit) {
+        if (const auto stop = monitor_.judgeCorridor(item.time_s)) {
+          requestStop(stop->reason, stop->message);
+          break;
+        }
+      }
+      if (const auto stop = monitor_.judgeSetpoint(
+            item.time_s, item.setpointAbscissa_m, item.setpointSpeed, seen.abscissa_m)) {
+        requestStop(stop->reason, stop->message);
+        break;
+      }
+      if (const auto stop = monitor_.judgeWaiting(
+            item.waiting_s, item.setpointAbscissa_m - seen.abscissa_m, seen.abscissa_m)) {
+        requestStop(stop->reason, stop->message);
+        break;
+      }
+    }
+    if (stopped())
+      break;
+    if (!started_.load()) {
+      if (t - begun > options_.firstPositionTimeout_s) {
+        requestStop(TerminationReason::TrackingLoss,
+                    "no tracked position arrived within " +
+                      seconds(options_.firstPositionTimeout_s));
+      }
+      continue;
+    }
+    const double last = lastPosition_s_.load(std::memory_order_relaxed);
+    if (last > 0.0) {
+      if (const auto stop = monitor_.judgeTracking(t - last)) {
+        requestStop(stop->reason, stop->message);
+        break;
+      }
+    }
+    const double startWall = startWall_s_.load();
+    if (startWall > 0.0 && t - startWall > o.timeLimit_s) {
+      requestStop(TerminationReason::TimeLimit,
+                  "time limit " + seconds(o.timeLimit_s) + " reached");
+    }
+  }
+}
+
+void Session::waveformThread()
+{
+  const ScannerLimits& limits = model_.parameters().scanner;
+  const double gmax = limits.maxGradient_T_per_m * (1.0 + kSafetyLimitSlack);
+  const Eigen::Matrix3d& rotation = options_.scannerFromPatient;
+  double lastSent_s = -1e300;
+  while (!stopped()) {
+    waitFor([&] { return !commands_.empty(); });
+    CommandItem item;
+    bool have = false;
+    while (commands_.tryPop(item))
+      have = true;
+    if (!have || stopped())
+      continue;
+    // One command per update period at most.
+    const double t = now();
+    if (t - lastSent_s < updatePeriod_s_ - 0.25 * samplePeriod_s_)
+      continue;
+    const Eigen::Vector3d& g = item.gradient_T_per_m;
+    // The interlock: the scanner may play only what its limits allow. The
+    // ramp's length comes from the slew and nerve-stimulation limits, so the
+    // amplitude is what remains to check.
+    if (!g.allFinite() || g.cwiseAbs().maxCoeff() > gmax) {
+      char text[160];
+      std::snprintf(text,
+                    sizeof text,
+                    "the interlock refused a command of %.2f mT/m (G_max %.2f mT/m): it was "
+                    "not sent",
+                    g.allFinite() ? g.cwiseAbs().maxCoeff() * 1e3 : NAN,
+                    limits.maxGradient_T_per_m * 1e3);
+      requestStop(TerminationReason::Interlock, text);
+      break;
+    }
+    const double runTime = t - startWall_s_.load();
+    waveform_.submit(g);
+    waveform_.onUpdateTick(runTime);
+    SendItem send;
+    send.kind = SendItem::Kind::Gradient;
+    send.sequence = item.sequence;
+    send.receivedAt_s = item.receivedAt_s;
+    send.patient_T_per_m = g;
+    send.scanner_T_per_m = rotation * g;
+    if (!sends_.tryPush(std::move(send)))
+      overruns_.fetch_add(1, std::memory_order_relaxed);
+    wake_.notify_all();
+    lastSent_s = t;
+  }
+  // The stop: every axis to zero within the slew limit, and why.
+  const double detected = stopDetected_s_.load(std::memory_order_acquire);
+  const double t = now();
+  const double startWall = startWall_s_.load();
+  const double runTime = startWall > 0.0 ? t - startWall : 0.0;
+  const double end = waveform_.rampDown(runTime);
+  rampDown_ms_ = 1e3 * ((t - detected) + (end - runTime));
+  SendItem zero;
+  zero.kind = SendItem::Kind::Gradient;
+  sends_.tryPush(std::move(zero));
+  SendItem status;
+  status.kind = SendItem::Kind::Status;
+  const TerminationReason reason = static_cast<TerminationReason>(stopReason_.load());
+  status.error = reason != TerminationReason::ReachedTarget;
+  status.state = "stopped: " + terminationReasonName(reason);
+  {
+    std::lock_guard<std::mutex> lock(stopMutex_);
+    status.message = stopMessage_;
+  }
+  sends_.tryPush(std::move(status));
+  waveformDone_.store(true, std::memory_order_release);
+  wakeAll();
+}
+
+bool Session::sendOne(const SendItem& item)
+{
+  const double t = now();
+  if (item.kind == SendItem::Kind::Status)
+    return link_.sendStatus(t, item.error, item.state, item.message);
+  return link_.sendGradient(t, item.scanner_T_per_m);
+}
+
+void Session::senderThread()
+{
+  bool linkUp = true;
+  SendItem failedZero;
+  bool zeroPending = false;
+  for (;;) {
+    waitFor(
+      [&] {
+        return !sends_.empty() || !acks_.empty() || waveformDone_.load(std::memory_order_acquire);
+      },
+      false);
+    AckItem ack;
+    while (linkUp && acks_.tryPop(ack)) {
+      if (link_.sendAck(ack.command, ack.success, ack.message))
+        ++messagesOut_;
+    }
+    SendItem item;
+    while (sends_.tryPop(item)) {
+      // A dropped link may still take a write or two into its socket buffer:
+      // after the receiver saw the drop, nothing sent on it counts.
+      if (linkUp && stopReason_.load(std::memory_order_acquire) ==
+                      static_cast<int>(TerminationReason::Disconnect))
+        linkUp = false;
+      if (!linkUp) {
+        if (item.kind == SendItem::Kind::Gradient && item.sequence < 0) {
+          failedZero = item;
+          zeroPending = true;
+        }
+        continue;
+      }
+      const bool sent = sendOne(item);
+      const double written = now();
+      if (!sent) {
+        linkUp = false;
+        requestStop(TerminationReason::Disconnect, "the scanner link dropped (a send failed)");
+        if (item.kind == SendItem::Kind::Gradient && item.sequence < 0) {
+          failedZero = item;
+          zeroPending = true;
+        }
+        continue;
+      }
+      ++messagesOut_;
+      if (item.kind != SendItem::Kind::Gradient)
+        continue;
+      finalGradient_T_per_m_ = item.patient_T_per_m;
+      if (item.sequence >= 0) {
+        const double latency_us = 1e6 * (written - item.receivedAt_s);
+        latencies_us_.push_back(latency_us);
+        samples_[static_cast<std::size_t>(item.sequence)].latency_us = latency_us;
+        if (written - item.receivedAt_s > options_.deadline_s)
+          ++deadlineMisses_;
+      } else {
+        zeroDelivered_ = true;
+      }
+    }
+    if (waveformDone_.load(std::memory_order_acquire) && sends_.empty())
+      break;
+  }
+  if (zeroPending && !zeroDelivered_) {
+    // The scanner went away with the coils on: reach it again to say zero.
+    if (link_.reconnect(options_.reconnectFor_s) && sendOne(failedZero)) {
+      ++messagesOut_;
+      zeroDelivered_ = true;
+      finalGradient_T_per_m_.setZero();
+      SendItem status;
+      status.kind = SendItem::Kind::Status;
+      status.error = true;
+      status.state = "stopped: disconnect";
+      status.message = "reconnected after the drop to ramp the gradients to zero";
+      if (sendOne(status))
+        ++messagesOut_;
+    } else {
+      // Nothing more the navigator can do: the scanner's own watchdog must
+      // ramp down. What was commanded last stays on record as zero: the
+      // navigator commands nothing after a stop.
+      finalGradient_T_per_m_.setZero();
+    }
+  }
+  senderDone_.store(true, std::memory_order_release);
+}
+
+RealtimeReport Session::run()
+{
+  const double begun = now();
+  std::thread receiver([this] { receiverThread(); });
+  std::thread controller([this] { controllerThread(); });
+  std::thread monitor([this] { monitorThread(); });
+  std::thread waveform([this] { waveformThread(); });
+  std::thread sender([this] { senderThread(); });
+  controller.join();
+  monitor.join();
+  waveform.join();
+  sender.join();
+  link_.shutdown();
+  receiver.join();
+  const double ended = now();
+
+  RealtimeReport report;
+  report.stoppedReason = static_cast<TerminationReason>(stopReason_.load());
+  report.message = stopMessage_;
+  report.reachedTarget = report.stoppedReason == TerminationReason::ReachedTarget;
+  report.duration_s = ended - begun;
+  report.corridorViolations = monitor_.violations();
+  if (monitor_.observations() > 0) {
+    report.maxDeviation_m = std::sqrt(monitor_.maxSquaredDeviation_m2());
+    report.rmsDeviation_m =
+      std::sqrt(monitor_.sumSquaredDeviation_m2() / double(monitor_.observations()));
+  }
+  report.controlLatency = summarise(latencies_us_);
+  std::vector<double> compute;
+  for (long i = 0; i < sequence_; ++i)
+    compute.push_back(samples_[static_cast<std::size_t>(i)].compute_ns * 1e-3);
+  report.computeTime = summarise(compute);
+  report.deadlineMisses = deadlineMisses_;
+  report.messagesIn = messagesIn_.load();
+  report.messagesOut = messagesOut_;
+  report.positionsUsed = sequence_;
+  report.stalePositions = stale_.load();
+  report.garbledMessages = garbled_.load();
+  report.queueOverruns = overruns_.load();
+  if (report.duration_s > 0.0) {
+    report.messageRateIn_hz = report.messagesIn / report.duration_s;
+    report.messageRateOut_hz = report.messagesOut / report.duration_s;
+  }
+  report.rampDown_ms = rampDown_ms_;
+  report.finalGradient_T_per_m = finalGradient_T_per_m_;
+  report.zeroDelivered = zeroDelivered_;
+  report.samples.assign(samples_.begin(), samples_.begin() + sequence_);
+  return report;
+}
+
+} // namespace
+
+RealtimeNavigator::RealtimeNavigator(const NavigationSimulator& model,
+                                     ScannerLink& link,
+                                     RealtimeOptions options)
+  : model_(model), link_(link), options_(std::move(options))
+{
+}
+
+RealtimeReport RealtimeNavigator::run(const std::atomic<bool>* interrupt)
+{
+  Session session(model_, link_, options_, interrupt);
+  return session.run();
+}
+
+} // namespace mrnav

@@ -1,0 +1,141 @@
+#pragma once
+
+// The navigation loop on the wall clock (DESIGN.md, "One loop, two clocks"):
+// the same Tracker, Controller, FixtureMonitor and WaveformGenerator as the
+// offline simulator (SimulatedLoop.h), with the plant replaced by a scanner
+// behind a ScannerLink. Five threads pass plain data through bounded
+// single-producer/single-consumer queues (SpscQueue.h):
+//
+//   receiver ──positions──▶ controller ──commands──▶ waveform ──▶ sender
+//       │                       │ tracked states                   ▲
+//       └──operator commands──▶ │──────────▶ fixture monitor       │
+//                               └──────acknowledgements────────────┘
+//
+// - receiver: blocks on the link; drops stale positions (older than
+//   staleAfter_s on arrival) and counts garbled messages.
+// - controller: one update per tracked position (every T_p): tracker, setpoint
+//   and PID + feed-forward. It never blocks on I/O, never allocates and never
+//   logs: its queues are preallocated and full queues count as overruns.
+// - fixture monitor: the corridor check of every tracked position, the target,
+//   the setpoint's progress, and the tracking watchdog (no position for
+//   more than 2·T_p).
+// - waveform: one command per gradient update period at most; the interlock
+//   (amplitude within G_max, the ramp within the slew and nerve-stimulation
+//   limits: coilRampTime_s) refuses any command the scanner's limits would
+//   not allow: such a command is never sent and stops the run; patient LPS →
+//   scanner axes.
+// - sender: writes to the link; the control latency of a command is from its
+//   position's arrival (fully received) to its write.
+//
+// Stops (the first one wins): the target reached, tracking lost, the sphere
+// out of the corridor, the link dropped, the operator's Abort (or an
+// interrupt flag: Ctrl-C), an interlock refusal, the setpoint left behind or
+// stalled, the time limit. On a stop the waveform thread ramps every axis to
+// zero within the slew limit (coilRampTime_s from where the coils are) and
+// says why in a STATUS message; after a dropped link the sender reconnects
+// with back-off to deliver the zero command.
+//
+// Waits: a thread with nothing to do sleeps on a condition variable with a
+// bounded timeout (notifications may be lost; nothing waits forever). Around
+// the expected arrival of the next position (T_p after the last) the three
+// pipeline threads poll instead (yielding), so the hand-offs cost
+// microseconds rather than the wake-up of a sleeping thread.
+
+#include "NavigationSimulator.h"
+#include "ScannerLink.h"
+
+#include <Eigen/Core>
+
+#include <atomic>
+#include <string>
+#include <vector>
+
+namespace mrnav {
+
+struct RealtimeOptions
+{
+  /// Start on the first tracked position; otherwise wait for a Start command.
+  bool autoStart = true;
+  /// A position older than this when it arrives is dropped [s]; 0: T_p.
+  double staleAfter_s = 0.0;
+  /// Stop when the tracked sphere leaves the corridor.
+  bool stopOnCorridorExit = true;
+  /// Patient LPS → scanner axes (PatientFrame.h): commands leave in scanner axes.
+  Eigen::Matrix3d scannerFromPatient = Eigen::Matrix3d::Identity();
+  /// After a drop, how long the sender tries to reach the scanner again [s].
+  double reconnectFor_s = 5.0;
+  /// A command written later than this after its position arrived is a
+  /// deadline miss [s].
+  double deadline_s = 1e-3;
+  /// Before the first position, how long to wait for one [s].
+  double firstPositionTimeout_s = 10.0;
+  /// Status lines to stderr (from the monitor thread only, never the controller).
+  bool verbose = false;
+};
+
+struct LatencySummary
+{
+  double median_us = 0.0;
+  double p99_us = 0.0;
+  double max_us = 0.0;
+  long count = 0;
+};
+
+/// One controller update, as recorded (after the run) for the outputs.
+struct RealtimeSample
+{
+  double time_s = 0.0; ///< since the start, of the tracked position
+  Eigen::Vector3d trackedPosition_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d estimatedPosition_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d estimatedVelocity_m_per_s = Eigen::Vector3d::Zero();
+  double setpointAbscissa_m = 0.0;
+  double abscissa_m = 0.0;  ///< of the tracked position
+  double deviation_m = 0.0; ///< of the tracked position from the centre line
+  Eigen::Vector3d gradient_T_per_m = Eigen::Vector3d::Zero(); ///< patient LPS command
+  double latency_us = 0.0; ///< position received → command written
+  double compute_ns = 0.0; ///< tracker + controller
+};
+
+struct RealtimeReport
+{
+  TerminationReason stoppedReason = TerminationReason::TimeLimit;
+  std::string message;
+  bool reachedTarget = false;
+  double duration_s = 0.0;
+  double maxDeviation_m = 0.0; ///< of the tracked positions
+  double rmsDeviation_m = 0.0;
+  int corridorViolations = 0;
+  LatencySummary controlLatency;
+  LatencySummary computeTime; ///< in µs as well
+  long deadlineMisses = 0;
+  long messagesIn = 0;  ///< positions and commands received
+  long messagesOut = 0; ///< gradients, statuses and acknowledgements sent
+  long positionsUsed = 0;
+  long stalePositions = 0;
+  long garbledMessages = 0;
+  long queueOverruns = 0;
+  double messageRateIn_hz = 0.0;
+  double messageRateOut_hz = 0.0;
+  double rampDown_ms = 0.0; ///< from the stop's detection to zero on every axis
+  Eigen::Vector3d finalGradient_T_per_m = Eigen::Vector3d::Zero(); ///< last command sent (LPS)
+  bool zeroDelivered = false; ///< the zero command reached the scanner
+  std::vector<RealtimeSample> samples;
+};
+
+class RealtimeNavigator
+{
+public:
+  /// The model and the link must outlive the navigator.
+  RealtimeNavigator(const NavigationSimulator& model,
+                    ScannerLink& link,
+                    RealtimeOptions options = {});
+  /// Runs the loop until it stops; interrupt (may be null) is an abort.
+  RealtimeReport run(const std::atomic<bool>* interrupt = nullptr);
+
+private:
+  const NavigationSimulator& model_;
+  ScannerLink& link_;
+  RealtimeOptions options_;
+};
+
+} // namespace mrnav
