@@ -42,3 +42,9 @@ target_include_directories(mrnav_navigator PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(mrnav_navigator PUBLIC mrnav_link MRNav::Core)
 set_target_properties(mrnav_navigator PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(mrnav_navigator PRIVATE -Wall -Wextra -Wpedantic)
+
+# mrnav-navigator: `./mrnav navigate` (the loop against the scanner simulator).
+find_package(jsoncpp REQUIRED)
+add_executable(mrnav-navigator mrnav_navigator_main.cpp)
+target_link_libraries(mrnav-navigator PRIVATE mrnav_navigator JsonCpp::JsonCpp)
+target_compile_options(mrnav-navigator PRIVATE -Wall -Wextra)

@@ -143,7 +143,8 @@ void ScannerSimulator::run()
   long garbledLeft = options_.fault == ScannerFault::Garbled ? options_.count : 0;
   long lateLeft = options_.fault == ScannerFault::Late ? options_.count : 0;
   bool faultDone = false;
-  bool finished = false; // the plant reached the end of the path
+  bool finished = false;        // the plant reached the end of the path
+  bool navigationEnded = false; // the navigator said it stopped
   while (!stop_.load()) {
     const double now = link::wallClock_s() - t0;
     if (now > options_.runLimit_s)
@@ -173,8 +174,12 @@ void ScannerSimulator::run()
       sample.position_m = plant.state().position_m;
       sample.abscissa_m = g.abscissa_m;
       sample.deviation_m = std::sqrt(g.squaredDeviation_m2);
-      report_.maxDeviation_m = std::max(report_.maxDeviation_m, sample.deviation_m);
-      report_.samples.push_back(sample);
+      // What happens after the navigator's stop (the sphere sinks once the
+      // coils are off) is not the navigation's.
+      if (!navigationEnded) {
+        report_.maxDeviation_m = std::max(report_.maxDeviation_m, sample.deviation_m);
+        report_.samples.push_back(sample);
+      }
       Eigen::Vector3d measured = sensor.measure(n, plant.state().position_m);
       const double measuredAt = t0 + n * dt - o.tracking.latency_s;
       bool send = connection && connection->open();
@@ -237,6 +242,8 @@ void ScannerSimulator::run()
       coils.restart(patientFromScanner * (message->gradient_mT_per_m * 1e-3), at, p.scanner);
     } else if (message->kind == link::MessageKind::Status) {
       report_.statuses.push_back(message->text);
+      if (message->text.rfind("stopped", 0) == 0)
+        navigationEnded = true;
     } else if (message->kind == link::MessageKind::Ack) {
       report_.acks.push_back(message->commandName + ":" +
                              (message->ackSuccess ? "SUCCESS" : "FAIL"));

@@ -282,7 +282,6 @@ void Session::handleOperator(const OperatorCommand& command)
       message = "resumed";
       break;
     case OperatorAction::Abort:
-      requestStop(TerminationReason::Abort, "the operator aborted (command " + command.uid + ")");
       message = "aborting: ramping the gradients to zero";
       break;
     case OperatorAction::SetTarget:
@@ -305,6 +304,9 @@ void Session::handleOperator(const OperatorCommand& command)
   ack.message = std::move(message);
   if (!acks_.tryPush(std::move(ack)))
     overruns_.fetch_add(1, std::memory_order_relaxed);
+  // After the acknowledgement is queued, so that the sender sees it first.
+  if (command.action == OperatorAction::Abort)
+    requestStop(TerminationReason::Abort, "the operator aborted (command " + command.uid + ")");
 }
 
 void Session::controllerThread()
@@ -589,6 +591,11 @@ void Session::senderThread()
     }
     if (waveformDone_.load(std::memory_order_acquire) && sends_.empty())
       break;
+  }
+  AckItem last;
+  while (linkUp && acks_.tryPop(last)) {
+    if (link_.sendAck(last.command, last.success, last.message))
+      ++messagesOut_;
   }
   if (zeroPending && !zeroDelivered_) {
     // The scanner went away with the coils on: reach it again to say zero.

@@ -69,8 +69,6 @@ struct RealtimeOptions
   double deadline_s = 1e-3;
   /// Before the first position, how long to wait for one [s].
   double firstPositionTimeout_s = 10.0;
-  /// Status lines to stderr (from the monitor thread only, never the controller).
-  bool verbose = false;
 };
 
 struct LatencySummary

@@ -13,9 +13,8 @@ COMMANDS = [
     ("sweep", "a parameter sweep / Monte Carlo ensemble, optionally on MPI ranks"),
     ("paper-figures", "the analogues of the originating paper's figures"),
     ("bench", "timing of the standard scenarios"),
-    ("navigate", "closed loop against the built-in scanner simulator"),
+    ("navigate", "the real-time closed loop over OpenIGTLink (the launcher runs mrnav-navigator)"),
 ]
-NOT_BUILT_YET = {"navigate"}
 
 
 def _parser():
@@ -150,8 +149,9 @@ def main(argv):
             return 0
         if args.command == "gui":
             raise MRNavError("'gui' is started by the ./mrnav launcher, not inside pvbatch")
-        if args.command in NOT_BUILT_YET:
-            raise MRNavError("'%s' is not built yet in this version" % args.command)
+        if args.command == "navigate":
+            raise MRNavError("'navigate' is started by the ./mrnav launcher (mrnav-navigator), "
+                             "not inside pvbatch")
     except MRNavError as error:
         # pvbatch routes sys.stderr through VTK's output window, which is quiet here.
         print("mrnav: %s" % error, file=sys.__stderr__, flush=True)

@@ -1,0 +1,281 @@
+// mrnav-navigator: the real-time navigator (`./mrnav navigate`). With --demo
+// it drives the built-in S-curve phantom's centre line against the scanner
+// simulator over a loopback OpenIGTLink connection, the whole loop on the
+// wall clock; --fault injects a fault to watch the stop. Ctrl-C is an abort:
+// the gradients ramp to zero before the program exits.
+
+#include "IgtlScannerLink.h"
+#include "ModelParameters.h"
+#include "NavigationSimulator.h"
+#include "PatientFrame.h"
+#include "RealtimeNavigator.h"
+#include "ScannerSimulator.h"
+#include "VesselPhantom.h"
+
+#include <json/json.h>
+
+#include <atomic>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace {
+
+using namespace mrnav;
+
+std::atomic<bool> interrupted{ false };
+
+extern "C" void onInterrupt(int)
+{
+  interrupted.store(true);
+}
+
+[[noreturn]] void fail(const std::string& message)
+{
+  std::cerr << "mrnav navigate: " << message << "\n";
+  std::exit(2);
+}
+
+const char* kUsage =
+  "usage: mrnav navigate --demo [--fault "
+  "tracking-loss|disconnect|abort|corridor-exit|garbled|late]\n"
+  "                      [--fault-at S] [--tracking-filter none|kalman] [--tracking-noise MM]\n"
+  "                      [--flow-rate ML_PER_S] [--seed N] [--json FILE] [--quiet]\n"
+  "       mrnav navigate --plan DIR [--host H] [--port P] [--listen] [--json FILE]\n"
+  "\n"
+  "The closed loop on the wall clock: tracked positions in, gradient commands out,\n"
+  "over OpenIGTLink. --demo runs it against the built-in scanner simulator on\n"
+  "127.0.0.1 with the S-curve phantom's centre line.\n";
+
+double number(const std::string& option, const char* text)
+{
+  char* end = nullptr;
+  errno = 0;
+  const double value = std::strtod(text, &end);
+  if (end == text || *end != '\0' || errno != 0 || !std::isfinite(value))
+    fail(option + " must be a finite number (got " + text + ")");
+  return value;
+}
+
+Json::Value latencyJson(const LatencySummary& s)
+{
+  Json::Value v;
+  v["median"] = s.median_us;
+  v["p99"] = s.p99_us;
+  v["max"] = s.max_us;
+  v["count"] = Json::Int64(s.count);
+  return v;
+}
+
+Json::Value vectorJson(const Eigen::Vector3d& v, double scale)
+{
+  Json::Value a(Json::arrayValue);
+  for (int i = 0; i < 3; ++i)
+    a.append(v[i] * scale);
+  return a;
+}
+
+void writeJsonAtomically(const std::string& path, const Json::Value& value)
+{
+  const std::string temporary = path + ".part";
+  {
+    std::ofstream out(temporary);
+    if (!out)
+      fail("cannot write '" + path + "': " + std::strerror(errno));
+    Json::StreamWriterBuilder builder;
+    builder["indentation"] = "  ";
+    out << Json::writeString(builder, value) << "\n";
+    if (!out)
+      fail("cannot write '" + path + "'");
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    std::remove(temporary.c_str());
+    fail("cannot write '" + path + "': " + std::strerror(errno));
+  }
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  bool demo = false, quiet = false;
+  std::string plan, json, fault = "none", filter = "none";
+  double faultAt = 2.0, noise_mm = 0.05, flow_ml = 0.4;
+  unsigned long long seed = 1;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const auto value = [&]() -> const char* {
+      if (i + 1 >= argc)
+        fail(a + " needs a value");
+      return argv[++i];
+    };
+    if (a == "--demo")
+      demo = true;
+    else if (a == "--plan")
+      plan = value();
+    else if (a == "--json")
+      json = value();
+    else if (a == "--fault")
+      fault = value();
+    else if (a == "--fault-at")
+      faultAt = number(a, value());
+    else if (a == "--tracking-filter")
+      filter = value();
+    else if (a == "--tracking-noise")
+      noise_mm = number(a, value());
+    else if (a == "--flow-rate")
+      flow_ml = number(a, value());
+    else if (a == "--seed")
+      seed = static_cast<unsigned long long>(number(a, value()));
+    else if (a == "--quiet")
+      quiet = true;
+    else if (a == "--host" || a == "--port")
+      value();
+    else if (a == "--listen")
+      ;
+    else if (a == "-h" || a == "--help") {
+      std::cout << kUsage;
+      return 0;
+    } else
+      fail("unknown option '" + a + "'\n" + kUsage);
+  }
+  if (!plan.empty())
+    fail("--plan is not available yet: this build drives the built-in scanner simulator only "
+         "(--demo)");
+  if (!demo)
+    fail("give --demo (or --plan DIR)\n" + std::string(kUsage));
+  if (noise_mm < 0.0)
+    fail("--tracking-noise must be non-negative (got " + std::to_string(noise_mm) + ")");
+  if (!(flow_ml >= 0.0))
+    fail("--flow-rate must be non-negative");
+  if (!(faultAt >= 0.0))
+    fail("--fault-at must be non-negative");
+
+  ScannerSimulatorOptions scannerOptions;
+  NavigationOptions options;
+  try {
+    scannerOptions.fault = parseScannerFault(fault);
+    options.tracking.filter = parseTrackingFilter(filter);
+  } catch (const std::exception& error) {
+    fail(error.what());
+  }
+  scannerOptions.faultAt_s = faultAt;
+  scannerOptions.seed = seed;
+
+  // The demo's path: the S-curve phantom's exact centre line and lumen radius.
+  const VesselPhantomResult phantom = MakeVesselPhantom(VesselPhantomParameters());
+  const PhantomCenterlinePath& centre = phantom.centerline.front();
+  const PathInterpolant path(centre.points_m, centre.radius_m);
+  const ModelParameters parameters = makeModelParameters(Preset::Physical);
+  options.flow.waveform = FlowWaveform::constant(flow_ml * 1e-6);
+  options.safetyMargin_m = 0.1e-3;
+  options.tracking.noise_m = noise_mm * 1e-3;
+  options.tracking.seed = seed;
+  options.gravityDirection = gravityDirectionInPatient(parameters.operation.patientPosition);
+  options.timeLimit_s = 60.0;
+  const NavigationSimulator model(path, parameters, options);
+  const NavigationResult offline = model.run();
+
+  scannerOptions.scannerFromPatient = scannerFromPatient(parameters.operation.patientPosition);
+  ScannerSimulator scanner(model, scannerOptions);
+  std::string error;
+  if (!scanner.start(&error))
+    fail("the scanner simulator cannot listen: " + error);
+  IgtlLinkOptions linkOptions;
+  linkOptions.port = scanner.port();
+  std::unique_ptr<IgtlScannerLink> link = IgtlScannerLink::open(linkOptions, &error);
+  if (!link)
+    fail("cannot reach the scanner simulator: " + error);
+  if (!quiet) {
+    std::cerr << "mrnav navigate: S-curve phantom, " << path.length_m() * 1e3 << " mm at "
+              << flow_ml << " ml/s; scanner simulator on 127.0.0.1:" << scanner.port() << ", fault "
+              << fault
+              << (scannerOptions.fault != ScannerFault::None
+                    ? " at " + std::to_string(faultAt) + " s"
+                    : std::string())
+              << ", tracking filter " << filter << "\n";
+  }
+
+  RealtimeOptions realtime;
+  realtime.scannerFromPatient = scannerOptions.scannerFromPatient;
+  struct sigaction action
+  {};
+  action.sa_handler = onInterrupt;
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+  RealtimeNavigator navigator(model, *link, realtime);
+  const RealtimeReport report = navigator.run(&interrupted);
+  std::this_thread::sleep_for(
+    std::chrono::milliseconds(scannerOptions.fault == ScannerFault::Disconnect ? 600 : 100));
+  const ScannerReport scannerReport = scanner.stop();
+
+  if (!quiet) {
+    std::fprintf(stderr,
+                 "mrnav navigate: stopped: %s (%s)\n"
+                 "mrnav navigate: %ld updates in %.2f s; tracked deviation max %.3f mm (true %.3f "
+                 "mm, offline %.3f mm)\n"
+                 "mrnav navigate: control latency median %.1f us, p99 %.1f us, max %.1f us; "
+                 "compute median %.2f us; %ld deadline misses\n"
+                 "mrnav navigate: ramp-down %.2f ms; final gradient %.3g mT/m; scanner coils at "
+                 "the end %.3g mT/m\n",
+                 terminationReasonName(report.stoppedReason).c_str(),
+                 report.message.c_str(),
+                 report.positionsUsed,
+                 report.duration_s,
+                 report.maxDeviation_m * 1e3,
+                 scannerReport.maxDeviation_m * 1e3,
+                 offline.summary.maxDeviation_m * 1e3,
+                 report.controlLatency.median_us,
+                 report.controlLatency.p99_us,
+                 report.controlLatency.max_us,
+                 report.computeTime.median_us,
+                 report.deadlineMisses,
+                 report.rampDown_ms,
+                 report.finalGradient_T_per_m.norm() * 1e3,
+                 scannerReport.finalCoils_T_per_m.norm() * 1e3);
+  }
+  if (!json.empty()) {
+    Json::Value root;
+    root["reached_target"] = report.reachedTarget;
+    root["stopped_reason"] = terminationReasonName(report.stoppedReason);
+    root["message"] = report.message;
+    root["max_deviation_mm"] = report.maxDeviation_m * 1e3;
+    root["rms_deviation_mm"] = report.rmsDeviation_m * 1e3;
+    root["control_latency_us"] = latencyJson(report.controlLatency);
+    root["compute_us"] = latencyJson(report.computeTime);
+    root["deadline_misses"] = Json::Int64(report.deadlineMisses);
+    root["messages_in"] = Json::Int64(report.messagesIn);
+    root["messages_out"] = Json::Int64(report.messagesOut);
+    root["message_rate_in_hz"] = report.messageRateIn_hz;
+    root["message_rate_out_hz"] = report.messageRateOut_hz;
+    root["stale_positions"] = Json::Int64(report.stalePositions);
+    root["garbled_messages"] = Json::Int64(report.garbledMessages);
+    root["ramp_down_ms"] = report.rampDown_ms;
+    root["final_gradient_mT_per_m"] = vectorJson(report.finalGradient_T_per_m, 1e3);
+    root["zero_delivered"] = report.zeroDelivered;
+    root["duration_s"] = report.duration_s;
+    root["fault"] = fault;
+    root["tracking_filter"] = filter;
+    Json::Value s;
+    s["true_max_deviation_mm"] = scannerReport.maxDeviation_m * 1e3;
+    s["offline_max_deviation_mm"] = offline.summary.maxDeviation_m * 1e3;
+    s["final_coils_mT_per_m"] = vectorJson(scannerReport.finalCoils_T_per_m, 1e3);
+    s["connections"] = Json::Int64(scannerReport.connections);
+    root["scanner_simulator"] = s;
+    writeJsonAtomically(json, root);
+  }
+  // Every stop ramps to zero; anything else left on the coils is a failure.
+  return report.finalGradient_T_per_m.norm() == 0.0 &&
+             scannerReport.finalCoils_T_per_m.norm() < 1e-12
+           ? 0
+           : 1;
+}
