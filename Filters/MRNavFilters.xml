@@ -321,6 +321,17 @@
         <Documentation>Seed of the measurement noise: the same seed gives the same run.</Documentation>
         
       </IntVectorProperty>
+      <IntVectorProperty name="TrackingFilter" command="SetTrackingFilter" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum"><Entry value="0" text="none" /><Entry value="1" text="kalman" /></EnumerationDomain>
+        <Documentation>How the controller's position and velocity come from the tracked positions: none (the measurement itself and the difference of consecutive measurements over Tp) or kalman (a constant-velocity Kalman filter per axis, with the process and measurement noise below). A dropped sample widens the filter's prediction instead of reading as a jump. Measured with 1 mm tracking noise: the commands are about a quarter quieter, but the deviation is not smaller (the controller's position gain, not the velocity noise, sets it), and in sharp bends passed at the blood's speed the default process noise lags.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="KalmanProcessNoise" command="SetKalmanProcessNoise" number_of_elements="1" default_values="20" panel_visibility="advanced">
+        <Documentation>Kalman filter: sigma_a, the sphere's unmodelled acceleration between samples, mm/s² (default 20 = 0.02 m/s²). Larger follows the measurement more closely; smaller smooths more and lags more.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="KalmanMeasurementNoise" command="SetKalmanMeasurementNoise" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="5" />
+        <Documentation>Kalman filter: sigma_m, the standard deviation of the tracked position it assumes, mm. 0: the tracking noise, but at least 0.05 mm.</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="TimeLimit" command="SetTimeLimit" number_of_elements="1" default_values="120">
         <DoubleRangeDomain name="range" min="0.1" max="3600" />
         <Documentation>Simulated time at most, s.</Documentation>
@@ -360,7 +371,7 @@
         <Property name="DragLaw" /><Property name="WallEffect" /><Property name="Gravity" /><Property name="GravityDirection" /><Property name="B0" />
       </PropertyGroup>
       <PropertyGroup label="Scanner and tracking">
-        <Property name="MaximumGradient" /><Property name="MaximumSlewRate" /><Property name="PatientPosition" /><Property name="DutyCycle" /><Property name="MaximumRmsFraction" /><Property name="RmsWindow" /><Property name="SafetyMargin" /><Property name="TrackingNoise" /><Property name="TrackingLatency" /><Property name="Seed" /><Property name="SuggestChanges" />
+        <Property name="MaximumGradient" /><Property name="MaximumSlewRate" /><Property name="PatientPosition" /><Property name="DutyCycle" /><Property name="MaximumRmsFraction" /><Property name="RmsWindow" /><Property name="SafetyMargin" /><Property name="TrackingNoise" /><Property name="TrackingLatency" /><Property name="Seed" /><Property name="TrackingFilter" /><Property name="KalmanProcessNoise" /><Property name="KalmanMeasurementNoise" /><Property name="SuggestChanges" />
       </PropertyGroup>
       <Hints>
         <View type="XYChartView" port="1" />

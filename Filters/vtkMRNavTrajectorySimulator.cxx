@@ -10,6 +10,8 @@
 #include "NavigationSimulator.h"
 #include "PathInterpolant.h"
 #include "PatientFrame.h"
+#include "SimulatedLoop.h"
+#include "Tracker.h"
 
 #include "vtkAlgorithmOutput.h"
 #include "vtkCellArray.h"
@@ -52,7 +54,8 @@ struct vtkMRNavTrajectorySimulator::Run
   double curvatureWidth_mm = 0.0; ///< of the C² fit curvature comes from
   double minVesselRadius_mm = 0.0;
   double minCorridorRadius_mm = 0.0;
-  double safetyMargin_mm = 0.0; ///< the corridor's: the tube's when it made it
+  double safetyMargin_mm = 0.0;           ///< the corridor's: the tube's when it made it
+  double kalmanMeasurementNoise_mm = 0.0; ///< sigma_m the Kalman filter is given
   bool suggestionsSearched = false;
   std::vector<mrnav::Suggestion> suggestions; ///< empty when the plan is safe
 };
@@ -312,6 +315,11 @@ std::shared_ptr<const vtkMRNavTrajectorySimulator::Run> vtkMRNavTrajectorySimula
     options.tracking.noise_m = this->TrackingNoise / kMillimetresPerMetre;
     options.tracking.latency_s = this->TrackingLatency;
     options.tracking.seed = static_cast<std::uint64_t>(this->Seed);
+    options.tracking.filter = this->TrackingFilter == TRACKING_KALMAN
+                                ? mrnav::TrackingFilter::Kalman
+                                : mrnav::TrackingFilter::FiniteDifference;
+    options.tracking.kalmanProcessNoise_m_per_s2 = this->KalmanProcessNoise / kMillimetresPerMetre;
+    options.tracking.kalmanMeasurementNoise_m = this->KalmanMeasurementNoise / kMillimetresPerMetre;
     options.timeLimit_s = this->TimeLimit;
 
     const mrnav::NavigationSimulator simulator(path, parameters, options);
@@ -337,6 +345,8 @@ std::shared_ptr<const vtkMRNavTrajectorySimulator::Run> vtkMRNavTrajectorySimula
     }
     // What the run used: the gravity direction and, for a plant design, the gains.
     parameters = simulator.parameters();
+    run->kalmanMeasurementNoise_mm =
+      mrnav::trackerConfig(simulator).measurementNoise_m * kMillimetresPerMetre;
     run->result = simulator.run();
     if (this->SuggestChanges) {
       this->SearchSuggestions(*run, path, options);
@@ -538,6 +548,8 @@ int vtkMRNavTrajectorySimulator::RequestData(vtkInformation*,
     }
     mrnav::AddFieldValue(field, mrnav::ParameterName("safety_margin_mm"), run->safetyMargin_mm);
     mrnav::AddFieldValue(field, mrnav::ParameterName("curvature_width_mm"), run->curvatureWidth_mm);
+    mrnav::AddFieldValue(
+      field, mrnav::ParameterName("kalman_measurement_noise_mm"), run->kalmanMeasurementNoise_mm);
 
     // Output 1: one row per controller sample (timeseries.csv columns).
     const char* columns[] = { "time_s",
@@ -701,6 +713,13 @@ void vtkMRNavTrajectorySimulator::AddParameterRecords(
   mrnav::AddFieldValue(field, ParameterName("slew_T_per_m_per_s"), this->MaximumSlewRate);
   mrnav::AddFieldValue(field, ParameterName("tracking_noise_mm"), this->TrackingNoise);
   mrnav::AddFieldValue(field, ParameterName("tracking_latency_s"), this->TrackingLatency);
+  mrnav::AddFieldString(field,
+                        ParameterName("tracking_filter"),
+                        mrnav::trackingFilterName(this->TrackingFilter == TRACKING_KALMAN
+                                                    ? mrnav::TrackingFilter::Kalman
+                                                    : mrnav::TrackingFilter::FiniteDifference));
+  mrnav::AddFieldValue(
+    field, ParameterName("kalman_process_noise_mm_per_s2"), this->KalmanProcessNoise);
   mrnav::AddFieldValue(field, ParameterName("seed"), this->Seed);
   mrnav::AddFieldValue(field, ParameterName("time_limit_s"), this->TimeLimit);
 }

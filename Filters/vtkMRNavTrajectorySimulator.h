@@ -72,6 +72,13 @@ public:
     POISEUILLE = 1,
     WOMERSLEY = 2
   };
+  /// How position and velocity are estimated from the tracked positions
+  /// (mrnav::TrackingFilter).
+  enum TrackingFilterType
+  {
+    TRACKING_NONE = 0,  ///< finite difference: the measurement, its difference over Tp
+    TRACKING_KALMAN = 1 ///< constant-velocity Kalman filter
+  };
   /// For choices the preset makes: -1 follows the preset.
   enum
   {
@@ -212,6 +219,16 @@ public:
   vtkGetMacro(TrackingLatency, double);
   vtkSetMacro(Seed, int);
   vtkGetMacro(Seed, int);
+  /// Tracker: TRACKING_NONE (finite difference, the default) or
+  /// TRACKING_KALMAN; the Kalman filter's process noise sigma_a (mm/s²,
+  /// default 20 = 0.02 m/s²) and measurement noise sigma_m (mm; 0, the
+  /// default: TrackingNoise, but at least 0.05 mm).
+  vtkSetClampMacro(TrackingFilter, int, TRACKING_NONE, TRACKING_KALMAN);
+  vtkGetMacro(TrackingFilter, int);
+  vtkSetMacro(KalmanProcessNoise, double);
+  vtkGetMacro(KalmanProcessNoise, double);
+  vtkSetMacro(KalmanMeasurementNoise, double);
+  vtkGetMacro(KalmanMeasurementNoise, double);
   /// Simulated time at most, s.
   vtkSetMacro(TimeLimit, double);
   vtkGetMacro(TimeLimit, double);
@@ -296,6 +313,9 @@ private:
   double TrackingNoise = 0.0;
   double TrackingLatency = 0.0;
   int Seed = 0;
+  int TrackingFilter = TRACKING_NONE;
+  double KalmanProcessNoise = 20.0;
+  double KalmanMeasurementNoise = 0.0;
   double TimeLimit = 120.0;
   int PathIndex = 0;
   std::string RadiusArrayName = "MaximumInscribedSphereRadius";

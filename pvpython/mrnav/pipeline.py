@@ -20,6 +20,7 @@ FLOW_LABELS = {"constant": "constant", "normal": "normal", "high": "high"}
 TABLE_FLOW_LABEL = "table (input 1)"
 DRAG_LABELS = {"paper": "paper", "stokes": "Stokes", "schiller-naumann": "Schiller-Naumann"}
 GAIN_LABELS = {"preset": "preset", "printed": "printed", "plant": "designed for the plant"}
+TRACKING_FILTER_LABELS = {"none": "none", "kalman": "kalman"}
 # The simulator's PatientPosition labels, in its order.
 PATIENT_POSITIONS = ("HFS", "HFP", "FFS", "FFP", "HFDL", "HFDR", "FFDL", "FFDR")
 FROM_PRESET = "preset"
@@ -151,6 +152,9 @@ class PlanPipeline:
         s.TrackingNoise = plan.tracking_noise
         s.TrackingLatency = plan.tracking_latency
         s.Seed = plan.seed
+        s.TrackingFilter = TRACKING_FILTER_LABELS[plan.tracking_filter]
+        s.KalmanProcessNoise = plan.kalman_process_noise
+        s.KalmanMeasurementNoise = plan.kalman_measurement_noise
         if is_named_flow(plan.flow):
             s.FlowProfile = FLOW_LABELS[plan.flow]
             s.FlowWaveform = None

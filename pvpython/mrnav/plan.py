@@ -11,8 +11,8 @@ import time
 from .centerline import extract_centerline, open_image, parse_point
 from .charts import save_line_chart
 from .files import write_polydata, write_report, write_waveform
-from .pipeline import (DRAG_LABELS, GAIN_LABELS, PATIENT_POSITIONS, PRESET_LABELS, PlanPipeline,
-                       check_centerline, is_named_flow)
+from .pipeline import (DRAG_LABELS, GAIN_LABELS, PATIENT_POSITIONS, PRESET_LABELS,
+                       TRACKING_FILTER_LABELS, PlanPipeline, check_centerline, is_named_flow)
 from .plugin import MRNavError, load_plugin, progress, quiet_vtk_errors, say
 from .scene import render_scene, render_steps
 
@@ -87,6 +87,17 @@ def add_plan_arguments(sub):
     sub.add_argument("--tracking-latency", type=float, default=0.0, metavar="S",
                      help="age of each tracked position when the controller gets it (default 0)")
     sub.add_argument("--seed", type=int, default=0, help="seed of the tracking noise")
+    sub.add_argument("--tracking-filter", default="none",
+                     metavar="|".join(TRACKING_FILTER_LABELS),
+                     help="how position and velocity come from the tracked positions: none "
+                          "(the measurement and its difference over --tp) or kalman (a "
+                          "constant-velocity Kalman filter) (default none)")
+    sub.add_argument("--kalman-process-noise", type=float, default=20.0, metavar="MM_PER_S2",
+                     help="with --tracking-filter kalman: the sphere's unmodelled acceleration "
+                          "sigma_a (default 20 mm/s^2)")
+    sub.add_argument("--kalman-measurement-noise", type=float, default=0.0, metavar="MM",
+                     help="with --tracking-filter kalman: the position noise sigma_m it assumes "
+                          "(default 0: --tracking-noise, at least 0.05 mm)")
     sub.add_argument("--override-safety", action="store_true",
                      help="write gradients.seq even when the plan is not safe (every reason "
                           "is recorded in the file)")
@@ -127,9 +138,9 @@ def _write_csv(path, header, rows):
 
 
 POSITIVE_OPTIONS = ("tp", "sphere_radius", "gmax", "slew", "b0", "magnetisation",
-                    "sphere_density", "blood_viscosity", "rms_window")
+                    "sphere_density", "blood_viscosity", "rms_window", "kalman_process_noise")
 NON_NEGATIVE_OPTIONS = ("flow_rate", "heart_rate", "flow_period", "tracking_noise",
-                        "tracking_latency", "curvature_width")
+                        "tracking_latency", "curvature_width", "kalman_measurement_noise")
 # In (0, 1].
 FRACTION_OPTIONS = ("duty_cycle", "rms_fraction")
 
@@ -163,6 +174,9 @@ def check_plan_values(args):
     if args.gains not in GAIN_LABELS:
         raise MRNavError("--gains must be one of %s (got '%s')"
                          % (", ".join(GAIN_LABELS), args.gains))
+    if args.tracking_filter not in TRACKING_FILTER_LABELS:
+        raise MRNavError("--tracking-filter must be one of %s (got '%s')"
+                         % (", ".join(TRACKING_FILTER_LABELS), args.tracking_filter))
     offset = parse_point(args.start_offset, "--start-offset")
     if not all(math.isfinite(v) for v in offset):
         raise MRNavError("--start-offset must be X,Y,Z in finite mm (got '%s')" % args.start_offset)
@@ -423,9 +437,12 @@ def run_plan(args, phantom=None):
                         "flow_file": None if is_named_flow(args.flow) else args.flow,
                         "corridor_margin_mm": corridor.SafetyMargin,
                         # What the simulator records as it ran (gravity_direction,
-                        # curvature_width_mm) is resolved; these are as asked.
+                        # curvature_width_mm, kalman_measurement_noise_mm) is
+                        # resolved; these are as asked.
                         "gravity_from_patient_position": args.gravity_direction is None,
                         "curvature_width_requested_mm": args.curvature_width,
+                        "kalman_measurement_noise_requested_mm":
+                            args.kalman_measurement_noise,
                         "gains": args.gains,
                         "rms_fraction": args.rms_fraction,
                         "rms_window_s": args.rms_window,

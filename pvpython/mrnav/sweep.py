@@ -34,7 +34,8 @@ SWEEPABLE = ["preset", "flow", "flow-rate", "heart-rate", "flow-period", "tp", "
              "slew", "drag", "wall-effect", "tracking-noise", "tracking-latency",
              "patient-position", "gravity-direction", "start-offset", "b0", "duty-cycle",
              "magnetisation", "sphere-density", "blood-viscosity", "gains", "curvature-width",
-             "rms-fraction", "rms-window"]
+             "rms-fraction", "rms-window", "tracking-filter", "kalman-process-noise",
+             "kalman-measurement-noise"]
 # Options whose value is X,Y,Z: their values are separated by ';', or else
 # the numbers are taken three at a time (start-offset=0,0,0,0,0,1).
 VECTOR_PARAMS = ("gravity-direction", "start-offset")
