@@ -36,7 +36,7 @@ target_compile_options(mrnav_link PRIVATE -Wall -Wextra -Wpedantic)
 # mrnav_navigator: the navigator's side of the scanner link (the core's
 # ScannerLink over OpenIGTLink) and the scanner simulator (the core's plant
 # behind a loopback OpenIGTLink server).
-add_library(mrnav_navigator STATIC IgtlScannerLink.cpp ScannerSimulator.cpp)
+add_library(mrnav_navigator STATIC IgtlMonitorServer.cpp IgtlScannerLink.cpp ScannerSimulator.cpp)
 add_library(MRNav::Navigator ALIAS mrnav_navigator)
 target_include_directories(mrnav_navigator PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(mrnav_navigator PUBLIC mrnav_link MRNav::Core)

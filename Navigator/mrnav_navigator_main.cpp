@@ -4,6 +4,7 @@
 // wall clock; --fault injects a fault to watch the stop. Ctrl-C is an abort:
 // the gradients ramp to zero before the program exits.
 
+#include "IgtlMonitorServer.h"
 #include "IgtlScannerLink.h"
 #include "ModelParameters.h"
 #include "NavigationSimulator.h"
@@ -50,11 +51,14 @@ const char* kUsage =
   "tracking-loss|disconnect|abort|corridor-exit|garbled|late]\n"
   "                      [--fault-at S] [--tracking-filter none|kalman] [--tracking-noise MM]\n"
   "                      [--flow-rate ML_PER_S] [--seed N] [--json FILE] [--quiet]\n"
+  "                      [--monitor-port P [--monitor-wait S]]\n"
   "       mrnav navigate --plan DIR [--host H] [--port P] [--listen] [--json FILE]\n"
   "\n"
   "The closed loop on the wall clock: tracked positions in, gradient commands out,\n"
   "over OpenIGTLink. --demo runs it against the built-in scanner simulator on\n"
-  "127.0.0.1 with the S-curve phantom's centre line.\n";
+  "127.0.0.1 with the S-curve phantom's centre line. --monitor-port P serves the\n"
+  "operator view (ParaView's MRNavNavigatorMonitor live source) on 127.0.0.1:P;\n"
+  "--monitor-wait S waits up to S seconds for a monitor before the release.\n";
 
 double number(const std::string& option, const char* text)
 {
@@ -109,7 +113,8 @@ int main(int argc, char** argv)
 {
   bool demo = false, quiet = false;
   std::string plan, json, fault = "none", filter = "none";
-  double faultAt = 2.0, noise_mm = 0.05, flow_ml = 0.4;
+  double faultAt = 2.0, noise_mm = 0.05, flow_ml = 0.4, monitorWait = 0.0;
+  int monitorPort = -1;
   unsigned long long seed = 1;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -136,6 +141,13 @@ int main(int argc, char** argv)
       flow_ml = number(a, value());
     else if (a == "--seed")
       seed = static_cast<unsigned long long>(number(a, value()));
+    else if (a == "--monitor-port") {
+      const double port = number(a, value());
+      if (port < 0 || port > 65535 || port != std::floor(port))
+        fail("--monitor-port must be a port number 0..65535");
+      monitorPort = static_cast<int>(port);
+    } else if (a == "--monitor-wait")
+      monitorWait = number(a, value());
     else if (a == "--quiet")
       quiet = true;
     else if (a == "--host" || a == "--port")
@@ -207,6 +219,18 @@ int main(int argc, char** argv)
 
   RealtimeOptions realtime;
   realtime.scannerFromPatient = scannerOptions.scannerFromPatient;
+  IgtlMonitorServer monitor(model);
+  if (monitorPort >= 0) {
+    if (!monitor.start(monitorPort, &error))
+      fail("the monitor server cannot listen on 127.0.0.1:" + std::to_string(monitorPort) + ": " +
+           error);
+    realtime.observer = &monitor;
+    if (!quiet)
+      std::cerr << "mrnav navigate: operator view on 127.0.0.1:" << monitor.port() << "\n";
+    if (monitorWait > 0.0 && !monitor.waitForMonitor(monitorWait) && !quiet)
+      std::cerr << "mrnav navigate: no monitor connected within " << monitorWait
+                << " s; starting without one\n";
+  }
   struct sigaction action
   {};
   action.sa_handler = onInterrupt;

@@ -34,6 +34,17 @@ struct CommandItem
 {
   long sequence = 0;
   double receivedAt_s = 0.0; // of the position it answers
+  double measuredAt_s = 0.0;
+  double time_s = 0.0;
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero(); // tracked estimate
+  Eigen::Vector3d gradient_T_per_m = Eigen::Vector3d::Zero();
+};
+
+struct ObservedItem
+{
+  double time_s = 0.0;
+  double measuredAt_s = 0.0;
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d gradient_T_per_m = Eigen::Vector3d::Zero();
 };
 
@@ -57,6 +68,9 @@ struct SendItem
   Kind kind = Kind::Gradient;
   long sequence = -1; // -1: not a controller command (the ramp-down)
   double receivedAt_s = 0.0;
+  double measuredAt_s = 0.0;
+  double time_s = 0.0;
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d scanner_T_per_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d patient_T_per_m = Eigen::Vector3d::Zero();
   bool error = false;
@@ -99,7 +113,7 @@ public:
     : model_(model), link_(link), options_(options), interrupt_(interrupt),
       tracker_(trackerConfig(model)), controller_(model),
       waveform_(model.parameters(), model.stepsPerUpdate()), monitor_(model), positions_(64),
-      operatorCommands_(16), tracked_(64), commands_(64), sends_(128), acks_(16)
+      operatorCommands_(16), tracked_(64), commands_(64), sends_(128), acks_(16), observed_(256)
   {
     const ModelParameters& p = model.parameters();
     samplePeriod_s_ = p.timing.samplePeriod_s;
@@ -129,6 +143,7 @@ private:
   void monitorThread();
   void waveformThread();
   void senderThread();
+  void observerThread();
   void handleOperator(const OperatorCommand& command);
   bool sendOne(const SendItem& item);
 
@@ -159,17 +174,20 @@ private:
   SpscQueue<CommandItem> commands_;             // controller → waveform
   SpscQueue<SendItem> sends_;                   // waveform → sender
   SpscQueue<AckItem> acks_;                     // controller → sender
+  SpscQueue<ObservedItem> observed_;            // sender → observer
 
   std::atomic<double> target_m_{ 0.0 }; // abscissa where the run ends
   std::atomic<bool> started_{ false };
   std::atomic<double> startWall_s_{ 0.0 };
   std::atomic<double> expectedNext_s_{ 0.0 }; // the next position's expected arrival
   std::atomic<double> lastPosition_s_{ 0.0 }; // arrival of the last good position
+  std::atomic<bool> stopClaimed_{ false };
   std::atomic<int> stopReason_{ -1 };
   std::atomic<double> stopDetected_s_{ 0.0 };
   std::atomic<bool> waveformDone_{ false };
   std::atomic<bool> senderDone_{ false };
   std::atomic<long> messagesIn_{ 0 }, stale_{ 0 }, garbled_{ 0 }, overruns_{ 0 };
+  std::atomic<long> observerDrops_{ 0 };
   std::mutex stopMutex_;
   std::string stopMessage_;
   std::mutex wakeMutex_;
@@ -187,13 +205,15 @@ private:
 
 void Session::requestStop(TerminationReason reason, const std::string& message)
 {
-  int expected = -1;
-  if (stopReason_.compare_exchange_strong(expected, static_cast<int>(reason))) {
+  // The first stop wins; its time and message are in place before the
+  // reason is published, so whoever sees the reason sees them too.
+  if (!stopClaimed_.exchange(true, std::memory_order_acq_rel)) {
+    stopDetected_s_.store(now(), std::memory_order_relaxed);
     {
       std::lock_guard<std::mutex> lock(stopMutex_);
       stopMessage_ = message;
     }
-    stopDetected_s_.store(now(), std::memory_order_release);
+    stopReason_.store(static_cast<int>(reason), std::memory_order_release);
   }
   wakeAll();
 }
@@ -363,6 +383,9 @@ void Session::controllerThread()
     CommandItem commandItem;
     commandItem.sequence = sequence_;
     commandItem.receivedAt_s = position.receivedAt_s;
+    commandItem.measuredAt_s = position.measuredAt_s;
+    commandItem.time_s = t;
+    commandItem.position_m = tracked.position_m;
     commandItem.gradient_T_per_m = out.output.gradient_T_per_m;
     if (!commands_.tryPush(commandItem))
       overruns_.fetch_add(1, std::memory_order_relaxed);
@@ -495,6 +518,9 @@ void Session::waveformThread()
     send.kind = SendItem::Kind::Gradient;
     send.sequence = item.sequence;
     send.receivedAt_s = item.receivedAt_s;
+    send.measuredAt_s = item.measuredAt_s;
+    send.time_s = item.time_s;
+    send.position_m = item.position_m;
     send.patient_T_per_m = g;
     send.scanner_T_per_m = rotation * g;
     if (!sends_.tryPush(std::move(send)))
@@ -585,6 +611,15 @@ void Session::senderThread()
         samples_[static_cast<std::size_t>(item.sequence)].latency_us = latency_us;
         if (written - item.receivedAt_s > options_.deadline_s)
           ++deadlineMisses_;
+        if (options_.observer) {
+          ObservedItem seen;
+          seen.time_s = item.time_s;
+          seen.measuredAt_s = item.measuredAt_s;
+          seen.position_m = item.position_m;
+          seen.gradient_T_per_m = item.patient_T_per_m;
+          if (!observed_.tryPush(seen))
+            observerDrops_.fetch_add(1, std::memory_order_relaxed);
+        }
       } else {
         zeroDelivered_ = true;
       }
@@ -620,6 +655,36 @@ void Session::senderThread()
   senderDone_.store(true, std::memory_order_release);
 }
 
+void Session::observerThread()
+{
+  LoopObserver& observer = *options_.observer;
+  bool running = false;
+  for (;;) {
+    waitFor([&] { return !observed_.empty() || senderDone_.load(std::memory_order_acquire); },
+            false,
+            0.05);
+    ObservedItem item;
+    while (observed_.tryPop(item)) {
+      if (!running) {
+        running = true;
+        observer.onStatus(false, "running", "the navigator is steering the sphere");
+      }
+      observer.onUpdate(item.time_s, item.measuredAt_s, item.position_m, item.gradient_T_per_m);
+    }
+    if (senderDone_.load(std::memory_order_acquire) && observed_.empty())
+      break;
+  }
+  const TerminationReason reason = static_cast<TerminationReason>(stopReason_.load());
+  std::string message;
+  {
+    std::lock_guard<std::mutex> lock(stopMutex_);
+    message = stopMessage_;
+  }
+  observer.onStatus(reason != TerminationReason::ReachedTarget,
+                    "stopped: " + terminationReasonName(reason),
+                    message);
+}
+
 RealtimeReport Session::run()
 {
   const double begun = now();
@@ -628,10 +693,15 @@ RealtimeReport Session::run()
   std::thread monitor([this] { monitorThread(); });
   std::thread waveform([this] { waveformThread(); });
   std::thread sender([this] { senderThread(); });
+  std::thread observer;
+  if (options_.observer)
+    observer = std::thread([this] { observerThread(); });
   controller.join();
   monitor.join();
   waveform.join();
   sender.join();
+  if (observer.joinable())
+    observer.join();
   link_.shutdown();
   receiver.join();
   const double ended = now();
@@ -659,6 +729,7 @@ RealtimeReport Session::run()
   report.stalePositions = stale_.load();
   report.garbledMessages = garbled_.load();
   report.queueOverruns = overruns_.load();
+  report.observerDrops = observerDrops_.load();
   if (report.duration_s > 0.0) {
     report.messageRateIn_hz = report.messagesIn / report.duration_s;
     report.messageRateOut_hz = report.messagesOut / report.duration_s;

@@ -26,6 +26,8 @@
 //   scanner axes.
 // - sender: writes to the link; the control latency of a command is from its
 //   position's arrival (fully received) to its write.
+// - observer (with RealtimeOptions::observer only): hands each written
+//   command and its position to the operator view (LoopObserver).
 //
 // Stops (the first one wins): the target reached, tracking lost, the sphere
 // out of the corridor, the link dropped, the operator's Abort (or an
@@ -52,8 +54,29 @@
 
 namespace mrnav {
 
+struct RealtimeSample;
+
+/// Watches the loop from outside (the operator view). Called on a thread of
+/// its own, fed through a queue by the sender after each command is written:
+/// a slow observer loses updates (counted), it never delays the loop.
+class LoopObserver
+{
+public:
+  virtual ~LoopObserver() = default;
+  /// A command was written: the tracked position it answered (measured at
+  /// measuredAt_s, the link's clock) and the command (patient LPS, T/m).
+  virtual void onUpdate(double time_s,
+                        double measuredAt_s,
+                        const Eigen::Vector3d& trackedPosition_m,
+                        const Eigen::Vector3d& gradient_T_per_m) = 0;
+  /// "running" at the first update; "stopped: <reason>" at the end.
+  virtual void onStatus(bool error, const std::string& state, const std::string& message) = 0;
+};
+
 struct RealtimeOptions
 {
+  /// The operator view, or null.
+  LoopObserver* observer = nullptr;
   /// Start on the first tracked position; otherwise wait for a Start command.
   bool autoStart = true;
   /// A position older than this when it arrives is dropped [s]; 0: T_p.
@@ -112,6 +135,7 @@ struct RealtimeReport
   long stalePositions = 0;
   long garbledMessages = 0;
   long queueOverruns = 0;
+  long observerDrops = 0; ///< updates the observer's queue had no room for
   double messageRateIn_hz = 0.0;
   double messageRateOut_hz = 0.0;
   double rampDown_ms = 0.0; ///< from the stop's detection to zero on every axis

@@ -26,3 +26,13 @@ foreach(test_source IN LISTS mrnav_navigator_tests)
     "endif()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${labels_file}")
 endforeach()
+
+# ./mrnav navigate as a user runs it (the launcher needs the plugin build).
+if(MRNAV_BUILD_PLUGIN AND NOT MRNAV_TSAN AND NOT MRNAV_SANITIZE)
+  add_test(NAME navigator_cli
+    COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/check_navigate_cli.py"
+            "${PROJECT_SOURCE_DIR}/mrnav")
+  set_tests_properties(navigator_cli PROPERTIES
+    LABELS "navigator" TIMEOUT 300
+    ENVIRONMENT "MRNAV_BUILD_DIR=${CMAKE_BINARY_DIR}")
+endif()

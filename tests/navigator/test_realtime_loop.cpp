@@ -3,6 +3,7 @@
 // on the wall clock. The same model, components and gains as the offline
 // simulator; only timing and transport are added.
 
+#include "IgtlMonitorServer.h"
 #include "IgtlScannerLink.h"
 #include "NavigationSimulator.h"
 #include "RealtimeNavigator.h"
@@ -53,7 +54,10 @@ struct LoopRun
   ScannerReport scanner;
 };
 
-LoopRun runLoop(const NavigationSimulator& model, ScannerFault fault, double faultAt_s = 1.0)
+LoopRun runLoop(const NavigationSimulator& model,
+                ScannerFault fault,
+                double faultAt_s = 1.0,
+                LoopObserver* observer = nullptr)
 {
   ScannerSimulatorOptions scannerOptions;
   scannerOptions.fault = fault;
@@ -73,6 +77,7 @@ LoopRun runLoop(const NavigationSimulator& model, ScannerFault fault, double fau
   }
   RealtimeOptions realtime;
   realtime.reconnectFor_s = 3.0;
+  realtime.observer = observer;
   RealtimeNavigator navigator(model, *link, realtime);
   run.navigator = navigator.run();
   // The coils finish their ramp to zero (ms) before the scanner is stopped;
@@ -201,6 +206,55 @@ TEST(RealtimeLoop, GarbledAndLateMessagesAreDroppedAndTheRunGoesOn)
     << late.navigator.message;
   EXPECT_EQ(late.navigator.stalePositions, 3);
   expectSafeStop(late);
+}
+
+TEST(RealtimeLoop, TheOperatorViewGetsThePathEveryUpdateAndTheStop)
+{
+  const PathInterpolant path = bentVessel();
+  const NavigationSimulator model(path, makeModelParameters(Preset::Physical), options());
+  IgtlMonitorServer monitor(model);
+  std::string error;
+  ASSERT_TRUE(monitor.start(0, &error)) << error;
+  std::unique_ptr<link::Connection> view =
+    link::Connection::connect("127.0.0.1", monitor.port(), 2.0, &error);
+  ASSERT_TRUE(view) << error;
+  ASSERT_TRUE(monitor.waitForMonitor(2.0));
+  const LoopRun run = runLoop(model, ScannerFault::None, 1.0, &monitor);
+  ASSERT_EQ(run.navigator.stoppedReason, TerminationReason::ReachedTarget);
+
+  std::string pathCsv, lastStatus;
+  long positions = 0, gradients = 0;
+  Eigen::Vector3d lastPosition = Eigen::Vector3d::Zero();
+  while (const std::optional<link::Received> m = view->receive(0.5)) {
+    if (m->kind == link::MessageKind::String && m->deviceName == "MRNavPath")
+      pathCsv = m->text;
+    else if (m->kind == link::MessageKind::Position && m->deviceName == "Sphere") {
+      ++positions;
+      lastPosition = m->position_mm * 1e-3;
+    } else if (m->kind == link::MessageKind::Gradient)
+      ++gradients;
+    else if (m->kind == link::MessageKind::Status)
+      lastStatus = m->text;
+  }
+  EXPECT_EQ(pathCsv.rfind("abscissa_mm,x_mm,y_mm,z_mm,lumen_radius_mm,corridor_radius_mm\n", 0),
+            0u);
+  EXPECT_EQ(std::count(pathCsv.begin(), pathCsv.end(), '\n'),
+            1 + 1 + static_cast<long>(std::ceil(path.length_m() / 0.5e-3)));
+  // One update per command written: a position whose command the stop
+  // overtook is not shown as steered.
+  const long written = run.navigator.controlLatency.count;
+  EXPECT_GE(written, run.navigator.positionsUsed - 1);
+  EXPECT_EQ(positions, written);
+  EXPECT_EQ(gradients, written);
+  EXPECT_EQ(lastStatus.rfind("stopped: reached-target", 0), 0u) << lastStatus;
+  // The last update is the tracked sphere near the target (float32 on the wire).
+  ASSERT_GT(written, 0);
+  EXPECT_NEAR(
+    (lastPosition - run.navigator.samples[std::size_t(written - 1)].estimatedPosition_m).norm(),
+    0.0,
+    1e-6);
+  EXPECT_LT((lastPosition - path.position(path.length_m())).norm(), 1.5e-3);
+  monitor.stop();
 }
 
 } // namespace
