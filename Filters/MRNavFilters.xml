@@ -321,6 +321,36 @@
         <Documentation>Seed of the measurement noise: the same seed gives the same run.</Documentation>
         
       </IntVectorProperty>
+      <IntVectorProperty name="Clock" command="SetClock" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum"><Entry value="0" text="simulated" /><Entry value="1" text="wall clock" /></EnumerationDomain>
+        <Documentation>Which clock the loop runs on. simulated: the offline simulator, the sphere's dynamics in-process (deterministic, fast). wall clock: the real-time navigator, the same tracker, controller, fixture monitor and waveform generator on dedicated threads, with tracked positions from a scanner over OpenIGTLink (TRANSFORM or POSITION, mm, LPS) and gradient commands back (NDARRAY "Gradient", mT/m, scanner axes); the update blocks until the navigation stops, and Ctrl-C aborts it with the gradients ramped to zero.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="ScannerHost" command="SetScannerHost" number_of_elements="1" default_values="127.0.0.1" panel_visibility="advanced">
+        <Documentation>Wall clock: the scanner's OpenIGTLink server (with Scanner Listen: the address the navigator listens on).</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="ScannerPort" command="SetScannerPort" number_of_elements="1" default_values="18944" panel_visibility="advanced">
+        <Documentation>Wall clock: the scanner's OpenIGTLink port.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ScannerListen" command="SetScannerListen" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Wall clock: wait for the scanner to connect instead of connecting to it.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ConnectTimeout" command="SetConnectTimeout" number_of_elements="1" default_values="30" panel_visibility="advanced">
+        <Documentation>Wall clock: how long to wait for the scanner's connection, s.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="BuiltInScanner" command="SetBuiltInScanner" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Wall clock: drive the built-in scanner simulator (this model's sphere behind a loopback OpenIGTLink server, with its tracking noise and latency) instead of a real scanner.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="ScannerFault" command="SetScannerFault" number_of_elements="1" default_values="none" panel_visibility="advanced">
+        <Documentation>Built-in scanner: a fault from Fault Time on: none, tracking-loss, disconnect, abort, corridor-exit, garbled or late.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="FaultTime" command="SetFaultTime" number_of_elements="1" default_values="2" panel_visibility="advanced">
+        <Documentation>Built-in scanner: when the fault starts, s after the release.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MonitorPort" command="SetMonitorPort" number_of_elements="1" default_values="-1" panel_visibility="advanced">
+        <Documentation>Wall clock: serve the operator view (MRNav Navigator Monitor) on this loopback port; -1: none.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="TrackingFilter" command="SetTrackingFilter" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum"><Entry value="0" text="none" /><Entry value="1" text="kalman" /></EnumerationDomain>
         <Documentation>How the controller's position and velocity come from the tracked positions: none (the measurement itself and the difference of consecutive measurements over Tp) or kalman (a constant-velocity Kalman filter per axis, with the process and measurement noise below). A dropped sample widens the filter's prediction instead of reading as a jump. Measured with 1 mm tracking noise: the commands are about a quarter quieter, but the deviation is not smaller (the controller's position gain, not the velocity noise, sets it), and in sharp bends passed at the blood's speed the default process noise lags.</Documentation>
@@ -372,6 +402,9 @@
       </PropertyGroup>
       <PropertyGroup label="Scanner and tracking">
         <Property name="MaximumGradient" /><Property name="MaximumSlewRate" /><Property name="PatientPosition" /><Property name="DutyCycle" /><Property name="MaximumRmsFraction" /><Property name="RmsWindow" /><Property name="SafetyMargin" /><Property name="TrackingNoise" /><Property name="TrackingLatency" /><Property name="Seed" /><Property name="TrackingFilter" /><Property name="KalmanProcessNoise" /><Property name="KalmanMeasurementNoise" /><Property name="SuggestChanges" />
+      </PropertyGroup>
+      <PropertyGroup label="Navigator (wall clock)">
+        <Property name="Clock" /><Property name="ScannerHost" /><Property name="ScannerPort" /><Property name="ScannerListen" /><Property name="ConnectTimeout" /><Property name="BuiltInScanner" /><Property name="ScannerFault" /><Property name="FaultTime" /><Property name="MonitorPort" />
       </PropertyGroup>
       <Hints>
         <View type="XYChartView" port="1" />

@@ -6,10 +6,15 @@
 #include "MRNavSuggestionFields.h"
 
 #include "FlowWaveform.h"
+#include "IgtlMonitorServer.h"
+#include "IgtlScannerLink.h"
 #include "ModelParameters.h"
 #include "NavigationSimulator.h"
+#include "NavigatorReport.h"
 #include "PathInterpolant.h"
 #include "PatientFrame.h"
+#include "RealtimeNavigator.h"
+#include "ScannerSimulator.h"
 #include "SimulatedLoop.h"
 #include "Tracker.h"
 
@@ -33,11 +38,15 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <functional>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 vtkStandardNewMacro(vtkMRNavTrajectorySimulator);
@@ -58,6 +67,7 @@ struct vtkMRNavTrajectorySimulator::Run
   double kalmanMeasurementNoise_mm = 0.0; ///< sigma_m the Kalman filter is given
   bool suggestionsSearched = false;
   std::vector<mrnav::Suggestion> suggestions; ///< empty when the plan is safe
+  std::string navigatorReport; ///< JSON of a wall-clock run (CLI.md, navigate --json)
 };
 
 namespace {
@@ -347,8 +357,14 @@ std::shared_ptr<const vtkMRNavTrajectorySimulator::Run> vtkMRNavTrajectorySimula
     parameters = simulator.parameters();
     run->kalmanMeasurementNoise_mm =
       mrnav::trackerConfig(simulator).measurementNoise_m * kMillimetresPerMetre;
-    run->result = simulator.run();
-    if (this->SuggestChanges) {
+    if (this->Clock == WALL_CLOCK) {
+      this->Navigate(*run, simulator);
+      if (!run->error.empty())
+        return run;
+    } else {
+      run->result = simulator.run();
+    }
+    if (this->SuggestChanges && this->Clock == SIMULATED_CLOCK) {
       this->SearchSuggestions(*run, path, options);
     }
 
@@ -539,6 +555,8 @@ int vtkMRNavTrajectorySimulator::RequestData(vtkInformation*,
     mrnav::AddFieldString(
       field, "PatientPosition", mrnav::patientPositionName(parameters.operation.patientPosition));
 
+    if (!run->navigatorReport.empty())
+      mrnav::AddFieldString(field, "NavigatorReport", run->navigatorReport);
     mrnav::AddFieldValue(field, "MaxPathCurvature", run->maxPathCurvature_per_mm);
     mrnav::AddFieldValue(field, "MinVesselRadius", run->minVesselRadius_mm);
     mrnav::AddFieldValue(field, "MinCorridorRadius", run->minCorridorRadius_mm);
@@ -642,6 +660,90 @@ void vtkMRNavTrajectorySimulator::SearchSuggestions(Run& run,
     this->UpdateProgress(found / 5.0);
   });
   this->SetProgressText(nullptr);
+}
+
+namespace {
+
+// Ctrl-C during a wall-clock run is the operator's abort: the loop ramps the
+// gradients to zero before the update returns.
+std::atomic<bool> navigationInterrupted{ false };
+
+extern "C" void InterruptNavigation(int)
+{
+  navigationInterrupted.store(true);
+}
+
+} // namespace
+
+void vtkMRNavTrajectorySimulator::Navigate(Run& run, const mrnav::NavigationSimulator& model) const
+{
+  const mrnav::ModelParameters& parameters = model.parameters();
+  const Eigen::Matrix3d frame = mrnav::scannerFromPatient(parameters.operation.patientPosition);
+  mrnav::IgtlLinkOptions linkOptions;
+  linkOptions.host = this->ScannerHost;
+  linkOptions.port = this->ScannerPort;
+  linkOptions.listen = this->ScannerListen != 0;
+  linkOptions.connectTimeout_s = this->ConnectTimeout;
+  std::unique_ptr<mrnav::ScannerSimulator> scanner;
+  std::string error;
+  if (this->BuiltInScanner) {
+    mrnav::ScannerSimulatorOptions options;
+    options.fault = mrnav::parseScannerFault(this->ScannerFault);
+    options.faultAt_s = this->FaultTime;
+    options.seed = static_cast<std::uint64_t>(this->Seed);
+    options.scannerFromPatient = frame;
+    scanner = std::make_unique<mrnav::ScannerSimulator>(model, options);
+    if (!scanner->start(&error)) {
+      run.error = "the built-in scanner simulator cannot listen: " + error;
+      return;
+    }
+    linkOptions.host = "127.0.0.1";
+    linkOptions.port = scanner->port();
+    linkOptions.listen = false;
+  }
+  const std::unique_ptr<mrnav::IgtlScannerLink> link =
+    mrnav::IgtlScannerLink::open(linkOptions, &error);
+  if (!link) {
+    run.error = "the scanner link: " + error;
+    return;
+  }
+  mrnav::IgtlMonitorServer monitor(model);
+  mrnav::RealtimeOptions options;
+  options.scannerFromPatient = frame;
+  if (this->MonitorPort >= 0) {
+    if (!monitor.start(this->MonitorPort, &error)) {
+      run.error = "the operator view's server: " + error;
+      return;
+    }
+    options.observer = &monitor;
+  }
+  navigationInterrupted.store(false);
+  struct sigaction interrupt = {}, previous = {};
+  interrupt.sa_handler = InterruptNavigation;
+  sigaction(SIGINT, &interrupt, &previous);
+  mrnav::RealtimeNavigator navigator(model, *link, options);
+  const mrnav::RealtimeReport report = navigator.run(&navigationInterrupted);
+  sigaction(SIGINT, &previous, nullptr);
+  mrnav::ScannerReport scannerReport;
+  if (scanner) {
+    // The coils' last ramp, or the scanner's downtime after a drop.
+    std::this_thread::sleep_for(
+      std::chrono::milliseconds(this->ScannerFault == "disconnect" ? 600 : 100));
+    scannerReport = scanner->stop();
+  }
+  monitor.stop();
+  if (report.samples.empty()) {
+    run.error = "the navigation stopped before its first update: " + report.message;
+    return;
+  }
+  const double offline = model.run().summary.maxDeviation_m;
+  run.navigatorReport =
+    mrnav::navigatorReportJson(report,
+                               scanner ? &scannerReport : nullptr,
+                               offline,
+                               this->BuiltInScanner ? this->ScannerFault : std::string("none"),
+                               mrnav::trackingFilterName(model.options().tracking.filter));
+  run.result = mrnav::navigationResultOf(model, report);
 }
 
 void vtkMRNavTrajectorySimulator::AddParameterRecords(

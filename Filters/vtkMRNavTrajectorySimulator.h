@@ -45,6 +45,7 @@ namespace mrnav {
 struct ModelParameters;
 struct NavigationOptions;
 class PathInterpolant;
+class NavigationSimulator;
 }
 
 class MRNAVFILTERS_EXPORT vtkMRNavTrajectorySimulator : public vtkPolyDataAlgorithm
@@ -236,6 +237,43 @@ public:
   vtkSetMacro(PathIndex, int);
   vtkGetMacro(PathIndex, int);
 
+  /// Which clock the loop runs on: SIMULATED_CLOCK (the offline simulator,
+  /// the plant in-process) or WALL_CLOCK (the real-time navigator: tracked
+  /// positions from a scanner over OpenIGTLink, gradient commands back; the
+  /// update blocks until the navigation stops). DESIGN.md, "One loop, two clocks".
+  enum ClockKind
+  {
+    SIMULATED_CLOCK = 0,
+    WALL_CLOCK = 1
+  };
+  vtkSetClampMacro(Clock, int, SIMULATED_CLOCK, WALL_CLOCK);
+  vtkGetMacro(Clock, int);
+  /// Wall clock: the scanner's OpenIGTLink server (or, with ScannerListen,
+  /// where the navigator listens for the scanner).
+  vtkSetStdStringFromCharMacro(ScannerHost);
+  vtkGetCharFromStdStringMacro(ScannerHost);
+  vtkSetClampMacro(ScannerPort, int, 0, 65535);
+  vtkGetMacro(ScannerPort, int);
+  vtkSetMacro(ScannerListen, int);
+  vtkGetMacro(ScannerListen, int);
+  /// Wall clock: how long to wait for the scanner's connection, s.
+  vtkSetMacro(ConnectTimeout, double);
+  vtkGetMacro(ConnectTimeout, double);
+  /// Wall clock: drive the built-in scanner simulator (the plant behind a
+  /// loopback server) instead of a real scanner, with an optional fault
+  /// ("none", "tracking-loss", "disconnect", "abort", "corridor-exit",
+  /// "garbled", "late") at FaultTime s.
+  vtkSetMacro(BuiltInScanner, int);
+  vtkGetMacro(BuiltInScanner, int);
+  vtkSetStdStringFromCharMacro(ScannerFault);
+  vtkGetCharFromStdStringMacro(ScannerFault);
+  vtkSetMacro(FaultTime, double);
+  vtkGetMacro(FaultTime, double);
+  /// Wall clock: serve the operator view (MRNavNavigatorMonitor) on this
+  /// loopback port; -1: none.
+  vtkSetClampMacro(MonitorPort, int, -1, 65535);
+  vtkGetMacro(MonitorPort, int);
+
   vtkSetStdStringFromCharMacro(RadiusArrayName);
   vtkGetCharFromStdStringMacro(RadiusArrayName);
   /// Point array with the corridor radius (mm), as MRNav Corridor Tube makes
@@ -264,6 +302,8 @@ private:
   /// The run for these inputs and settings: the last one if none changed.
   std::shared_ptr<const Run> Simulate(vtkPolyData* input, vtkTable* flowTable);
   void AddParameterRecords(vtkFieldData* field, const mrnav::ModelParameters& parameters) const;
+  /// The wall-clock run (Clock = WALL_CLOCK) of the model, into run.
+  void Navigate(Run& run, const mrnav::NavigationSimulator& model) const;
   /// When the run's verdict is unsafe, the smallest single changes that make
   /// it safe (mrnav::suggestChanges), into run.suggestions.
   void SearchSuggestions(Run& run,
@@ -318,6 +358,15 @@ private:
   double KalmanMeasurementNoise = 0.0;
   double TimeLimit = 120.0;
   int PathIndex = 0;
+  int Clock = SIMULATED_CLOCK;
+  std::string ScannerHost = "127.0.0.1";
+  int ScannerPort = 18944;
+  int ScannerListen = 0;
+  double ConnectTimeout = 30.0;
+  int BuiltInScanner = 0;
+  std::string ScannerFault = "none";
+  double FaultTime = 2.0;
+  int MonitorPort = -1;
   std::string RadiusArrayName = "MaximumInscribedSphereRadius";
   std::string CorridorRadiusArrayName = "CorridorRadius";
   std::string LastErrorMessage;

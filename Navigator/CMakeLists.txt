@@ -36,15 +36,16 @@ target_compile_options(mrnav_link PRIVATE -Wall -Wextra -Wpedantic)
 # mrnav_navigator: the navigator's side of the scanner link (the core's
 # ScannerLink over OpenIGTLink) and the scanner simulator (the core's plant
 # behind a loopback OpenIGTLink server).
-add_library(mrnav_navigator STATIC IgtlMonitorServer.cpp IgtlScannerLink.cpp ScannerSimulator.cpp)
+find_package(jsoncpp REQUIRED)
+add_library(mrnav_navigator STATIC
+  IgtlMonitorServer.cpp IgtlScannerLink.cpp NavigatorReport.cpp ScannerSimulator.cpp)
 add_library(MRNav::Navigator ALIAS mrnav_navigator)
 target_include_directories(mrnav_navigator PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(mrnav_navigator PUBLIC mrnav_link MRNav::Core)
+target_link_libraries(mrnav_navigator PUBLIC mrnav_link MRNav::Core PRIVATE JsonCpp::JsonCpp)
 set_target_properties(mrnav_navigator PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(mrnav_navigator PRIVATE -Wall -Wextra -Wpedantic)
 
 # mrnav-navigator: `./mrnav navigate` (the loop against the scanner simulator).
-find_package(jsoncpp REQUIRED)
 add_executable(mrnav-navigator mrnav_navigator_main.cpp)
-target_link_libraries(mrnav-navigator PRIVATE mrnav_navigator JsonCpp::JsonCpp)
+target_link_libraries(mrnav-navigator PRIVATE mrnav_navigator)
 target_compile_options(mrnav-navigator PRIVATE -Wall -Wextra)

@@ -8,12 +8,11 @@
 #include "IgtlScannerLink.h"
 #include "ModelParameters.h"
 #include "NavigationSimulator.h"
+#include "NavigatorReport.h"
 #include "PatientFrame.h"
 #include "RealtimeNavigator.h"
 #include "ScannerSimulator.h"
 #include "VesselPhantom.h"
-
-#include <json/json.h>
 
 #include <atomic>
 #include <cerrno>
@@ -23,7 +22,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <iostream>
 #include <string>
 #include <thread>
@@ -68,43 +66,6 @@ double number(const std::string& option, const char* text)
   if (end == text || *end != '\0' || errno != 0 || !std::isfinite(value))
     fail(option + " must be a finite number (got " + text + ")");
   return value;
-}
-
-Json::Value latencyJson(const LatencySummary& s)
-{
-  Json::Value v;
-  v["median"] = s.median_us;
-  v["p99"] = s.p99_us;
-  v["max"] = s.max_us;
-  v["count"] = Json::Int64(s.count);
-  return v;
-}
-
-Json::Value vectorJson(const Eigen::Vector3d& v, double scale)
-{
-  Json::Value a(Json::arrayValue);
-  for (int i = 0; i < 3; ++i)
-    a.append(v[i] * scale);
-  return a;
-}
-
-void writeJsonAtomically(const std::string& path, const Json::Value& value)
-{
-  const std::string temporary = path + ".part";
-  {
-    std::ofstream out(temporary);
-    if (!out)
-      fail("cannot write '" + path + "': " + std::strerror(errno));
-    Json::StreamWriterBuilder builder;
-    builder["indentation"] = "  ";
-    out << Json::writeString(builder, value) << "\n";
-    if (!out)
-      fail("cannot write '" + path + "'");
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    fail("cannot write '" + path + "': " + std::strerror(errno));
-  }
 }
 
 } // namespace
@@ -161,8 +122,8 @@ int main(int argc, char** argv)
       fail("unknown option '" + a + "'\n" + kUsage);
   }
   if (!plan.empty())
-    fail("--plan is not available yet: this build drives the built-in scanner simulator only "
-         "(--demo)");
+    fail("--plan DIR is run through the ./mrnav launcher (./mrnav navigate --plan DIR): it "
+         "rebuilds the plan's pipeline in pvbatch");
   if (!demo)
     fail("give --demo (or --plan DIR)\n" + std::string(kUsage));
   if (noise_mm < 0.0)
@@ -171,6 +132,15 @@ int main(int argc, char** argv)
     fail("--flow-rate must be non-negative");
   if (!(faultAt >= 0.0))
     fail("--fault-at must be non-negative");
+  if (!json.empty()) {
+    // Before any work: a report that cannot be written is known now.
+    const std::string probe = json + ".part";
+    std::FILE* file = std::fopen(probe.c_str(), "w");
+    if (!file)
+      fail("cannot write '" + json + "': " + std::strerror(errno));
+    std::fclose(file);
+    std::remove(probe.c_str());
+  }
 
   ScannerSimulatorOptions scannerOptions;
   NavigationOptions options;
@@ -268,34 +238,11 @@ int main(int argc, char** argv)
                  scannerReport.finalCoils_T_per_m.norm() * 1e3);
   }
   if (!json.empty()) {
-    Json::Value root;
-    root["reached_target"] = report.reachedTarget;
-    root["stopped_reason"] = terminationReasonName(report.stoppedReason);
-    root["message"] = report.message;
-    root["max_deviation_mm"] = report.maxDeviation_m * 1e3;
-    root["rms_deviation_mm"] = report.rmsDeviation_m * 1e3;
-    root["control_latency_us"] = latencyJson(report.controlLatency);
-    root["compute_us"] = latencyJson(report.computeTime);
-    root["deadline_misses"] = Json::Int64(report.deadlineMisses);
-    root["messages_in"] = Json::Int64(report.messagesIn);
-    root["messages_out"] = Json::Int64(report.messagesOut);
-    root["message_rate_in_hz"] = report.messageRateIn_hz;
-    root["message_rate_out_hz"] = report.messageRateOut_hz;
-    root["stale_positions"] = Json::Int64(report.stalePositions);
-    root["garbled_messages"] = Json::Int64(report.garbledMessages);
-    root["ramp_down_ms"] = report.rampDown_ms;
-    root["final_gradient_mT_per_m"] = vectorJson(report.finalGradient_T_per_m, 1e3);
-    root["zero_delivered"] = report.zeroDelivered;
-    root["duration_s"] = report.duration_s;
-    root["fault"] = fault;
-    root["tracking_filter"] = filter;
-    Json::Value s;
-    s["true_max_deviation_mm"] = scannerReport.maxDeviation_m * 1e3;
-    s["offline_max_deviation_mm"] = offline.summary.maxDeviation_m * 1e3;
-    s["final_coils_mT_per_m"] = vectorJson(scannerReport.finalCoils_T_per_m, 1e3);
-    s["connections"] = Json::Int64(scannerReport.connections);
-    root["scanner_simulator"] = s;
-    writeJsonAtomically(json, root);
+    const std::string problem = writeFileAtomically(
+      json,
+      navigatorReportJson(report, &scannerReport, offline.summary.maxDeviation_m, fault, filter));
+    if (!problem.empty())
+      fail(problem);
   }
   // Every stop ramps to zero; anything else left on the coils is a failure.
   return report.finalGradient_T_per_m.norm() == 0.0 &&

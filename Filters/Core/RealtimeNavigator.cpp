@@ -743,6 +743,75 @@ RealtimeReport Session::run()
 
 } // namespace
 
+NavigationResult navigationResultOf(const NavigationSimulator& model, const RealtimeReport& report)
+{
+  NavigationResult result;
+  const double moment = model.parameters().propulsionMoment_A_m2();
+  const double length = model.path().length_m();
+  for (const RealtimeSample& s : report.samples) {
+    NavigationSample row;
+    row.time_s = s.time_s;
+    const double abscissa = std::clamp(s.abscissa_m, 0.0, length);
+    row.abscissa_m = s.abscissa_m;
+    row.position_m = s.estimatedPosition_m;
+    row.measuredPosition_m = s.trackedPosition_m;
+    row.velocity_m_per_s = s.estimatedVelocity_m_per_s;
+    const Eigen::Vector3d tangent = model.path().derivatives(abscissa).first.normalized();
+    row.speed_m_per_s = s.estimatedVelocity_m_per_s.dot(tangent);
+    row.setpointAbscissa_m = s.setpointAbscissa_m;
+    row.setpointSpeed_m_per_s = model.speedSetpointAt(s.setpointAbscissa_m).speed_m_per_s;
+    row.deviation_m = s.deviation_m;
+    row.vesselRadius_m = model.path().radius_m(abscissa);
+    row.corridorRadius_m = model.corridorRadius_m(abscissa);
+    row.curvature_per_m = model.curvature().curvature_per_m(abscissa);
+    row.flowRate_m3_per_s =
+      model.profile().flowRate_m3_per_s(s.time_s + model.options().flow.timeOffset_s);
+    row.gradient_T_per_m = s.gradient_T_per_m;
+    row.magneticForce_N = moment * s.gradient_T_per_m;
+    row.insideCorridor = s.deviation_m <= row.corridorRadius_m;
+    row.saturated = s.gradient_T_per_m.cwiseAbs().maxCoeff() >=
+                    model.parameters().scanner.maxGradient_T_per_m * (1.0 - 1e-9);
+    result.samples.push_back(row);
+    TrajectoryPoint point;
+    point.time_s = row.time_s;
+    point.position_m = row.position_m;
+    point.velocity_m_per_s = row.velocity_m_per_s;
+    point.abscissa_m = row.abscissa_m;
+    point.deviation_m = row.deviation_m;
+    point.gradient_T_per_m = row.gradient_T_per_m;
+    point.magneticForce_N = row.magneticForce_N;
+    point.insideCorridor = row.insideCorridor;
+    result.trajectory.push_back(point);
+  }
+  NavigationSummary& summary = result.summary;
+  summary.reachedTarget = report.reachedTarget;
+  summary.termination = report.stoppedReason;
+  summary.message = report.message;
+  summary.pathLength_m = length;
+  if (!report.samples.empty()) {
+    summary.simulatedTime_s = report.samples.back().time_s;
+    summary.finalAbscissa_m = report.samples.back().abscissa_m;
+    summary.finalLag_m = report.samples.back().setpointAbscissa_m - summary.finalAbscissa_m;
+    if (report.reachedTarget)
+      summary.transitTime_s = summary.simulatedTime_s;
+  }
+  summary.maxDeviation_m = report.maxDeviation_m;
+  summary.rmsDeviation_m = report.rmsDeviation_m;
+  summary.corridorViolations = report.corridorViolations;
+  summary.controllerUpdates = static_cast<std::size_t>(report.positionsUsed);
+  long saturated = 0;
+  for (const NavigationSample& row : result.samples) {
+    summary.maxAbsGradient_T_per_m =
+      summary.maxAbsGradient_T_per_m.cwiseMax(row.gradient_T_per_m.cwiseAbs());
+    summary.maxGradientNorm_T_per_m =
+      std::max(summary.maxGradientNorm_T_per_m, row.gradient_T_per_m.norm());
+    saturated += row.saturated;
+  }
+  if (!result.samples.empty())
+    summary.saturationFraction = double(saturated) / double(result.samples.size());
+  return result;
+}
+
 RealtimeNavigator::RealtimeNavigator(const NavigationSimulator& model,
                                      ScannerLink& link,
                                      RealtimeOptions options)

@@ -144,6 +144,13 @@ struct RealtimeReport
   std::vector<RealtimeSample> samples;
 };
 
+/// The run as the offline simulator reports one, from what the navigator
+/// saw: per update the tracked estimate (as position and measurement), the
+/// command, and the path quantities there; the summary from the report. The
+/// trajectory is the tracked path, a point per update (the true sphere is
+/// the scanner's to know).
+NavigationResult navigationResultOf(const NavigationSimulator& model, const RealtimeReport& report);
+
 class RealtimeNavigator
 {
 public:

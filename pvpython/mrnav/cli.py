@@ -61,6 +61,10 @@ def _parser():
             from .sweep import add_sweep_arguments
 
             add_sweep_arguments(sub)
+        elif name == "navigate":
+            from .navigate import add_navigate_arguments
+
+            add_navigate_arguments(sub)
         elif name == "paper-figures":
             sub.add_argument("--out", required=True, metavar="DIR")
             sub.add_argument("--centerline", metavar="FILE.vtp",
@@ -150,8 +154,9 @@ def main(argv):
         if args.command == "gui":
             raise MRNavError("'gui' is started by the ./mrnav launcher, not inside pvbatch")
         if args.command == "navigate":
-            raise MRNavError("'navigate' is started by the ./mrnav launcher (mrnav-navigator), "
-                             "not inside pvbatch")
+            from .navigate import run_navigate
+
+            return run_navigate(args)
     except MRNavError as error:
         # pvbatch routes sys.stderr through VTK's output window, which is quiet here.
         print("mrnav: %s" % error, file=sys.__stderr__, flush=True)

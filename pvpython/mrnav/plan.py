@@ -337,6 +337,22 @@ def open_centerline(args, phantom=None):
     return centerline, simple.OutputPort(centerline, 1), image
 
 
+def _plan_options_record(args):
+    """The plan's options as JSON values (a flow file's path made absolute)."""
+    record = {}
+    for key, value in vars(args).items():
+        if key in ("command", "func"):
+            continue
+        if value is None or isinstance(value, (str, int, float, bool)):
+            record[key] = value
+        elif isinstance(value, (list, tuple)) and all(isinstance(v, (str, int, float))
+                                                       for v in value):
+            record[key] = list(value)
+    if record.get("flow") and not is_named_flow(record["flow"]):
+        record["flow"] = os.path.abspath(record["flow"])
+    return record
+
+
 def run_plan(args, phantom=None):
     """Runs the plan; `phantom` (a MRNavVesselPhantom proxy) replaces the
     centerline input for the demo."""
@@ -446,7 +462,10 @@ def run_plan(args, phantom=None):
                         "gains": args.gains,
                         "rms_fraction": args.rms_fraction,
                         "rms_window_s": args.rms_window,
-                        "suggestions_searched": suggest}
+                        "suggestions_searched": suggest,
+                        # The options as given: `mrnav navigate --plan DIR` rebuilds
+                        # this plan's simulator from them.
+                        "plan_options": _plan_options_record(args)}
         report = write_report(waveform, os.path.join(scratch, "report.json"), extra_inputs, timing)
         # The set of files in DIR is one run's: a gradients.seq of an earlier
         # run must not stay beside a report that calls this plan unsafe.

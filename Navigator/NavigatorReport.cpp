@@ -1,0 +1,102 @@
+#include "NavigatorReport.h"
+
+#include <json/json.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+
+namespace mrnav {
+
+namespace {
+
+Json::Value latencyJson(const LatencySummary& s)
+{
+  Json::Value v;
+  v["median"] = s.median_us;
+  v["p99"] = s.p99_us;
+  v["max"] = s.max_us;
+  v["count"] = Json::Int64(s.count);
+  return v;
+}
+
+Json::Value vectorJson(const Eigen::Vector3d& v, double scale)
+{
+  Json::Value a(Json::arrayValue);
+  for (int i = 0; i < 3; ++i)
+    a.append(v[i] * scale);
+  return a;
+}
+
+} // namespace
+
+std::string navigatorReportJson(const RealtimeReport& report,
+                                const ScannerReport* scanner,
+                                double offlineMaxDeviation_m,
+                                const std::string& fault,
+                                const std::string& trackingFilter)
+{
+  Json::Value root;
+  root["reached_target"] = report.reachedTarget;
+  root["stopped_reason"] = terminationReasonName(report.stoppedReason);
+  root["message"] = report.message;
+  root["max_deviation_mm"] = report.maxDeviation_m * 1e3;
+  root["rms_deviation_mm"] = report.rmsDeviation_m * 1e3;
+  root["corridor_violations"] = report.corridorViolations;
+  root["control_latency_us"] = latencyJson(report.controlLatency);
+  root["compute_us"] = latencyJson(report.computeTime);
+  root["deadline_misses"] = Json::Int64(report.deadlineMisses);
+  root["updates"] = Json::Int64(report.positionsUsed);
+  root["messages_in"] = Json::Int64(report.messagesIn);
+  root["messages_out"] = Json::Int64(report.messagesOut);
+  root["message_rate_in_hz"] = report.messageRateIn_hz;
+  root["message_rate_out_hz"] = report.messageRateOut_hz;
+  root["stale_positions"] = Json::Int64(report.stalePositions);
+  root["garbled_messages"] = Json::Int64(report.garbledMessages);
+  root["queue_overruns"] = Json::Int64(report.queueOverruns);
+  root["ramp_down_ms"] = report.rampDown_ms;
+  root["final_gradient_mT_per_m"] = vectorJson(report.finalGradient_T_per_m, 1e3);
+  root["zero_delivered"] = report.zeroDelivered;
+  root["duration_s"] = report.duration_s;
+  root["fault"] = fault;
+  root["tracking_filter"] = trackingFilter;
+  if (offlineMaxDeviation_m >= 0.0)
+    root["offline_max_deviation_mm"] = offlineMaxDeviation_m * 1e3;
+  if (scanner) {
+    Json::Value s;
+    s["true_max_deviation_mm"] = scanner->maxDeviation_m * 1e3;
+    s["final_coils_mT_per_m"] = vectorJson(scanner->finalCoils_T_per_m, 1e3);
+    s["connections"] = Json::Int64(scanner->connections);
+    s["commands_received"] = Json::Int64(scanner->commandsReceived);
+    s["positions_sent"] = Json::Int64(scanner->positionsSent);
+    root["scanner_simulator"] = s;
+  }
+  Json::StreamWriterBuilder builder;
+  builder["indentation"] = "  ";
+  return Json::writeString(builder, root) + "\n";
+}
+
+std::string writeFileAtomically(const std::string& path, const std::string& text)
+{
+  const std::string temporary = path + ".part";
+  {
+    std::ofstream out(temporary);
+    if (!out)
+      return "cannot write '" + path + "': " + std::strerror(errno);
+    out << text;
+    out.close();
+    if (!out) {
+      std::remove(temporary.c_str());
+      return "cannot write '" + path + "'";
+    }
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
+    std::remove(temporary.c_str());
+    return "cannot write '" + path + "': " + why;
+  }
+  return {};
+}
+
+} // namespace mrnav

@@ -1,0 +1,128 @@
+"""``mrnav navigate --plan DIR``: the real-time navigator on a plan's path.
+
+The plan's own options (report.json "inputs" → "plan_options") rebuild the
+same corridor and simulator as ``mrnav plan`` ran; the simulator then runs on
+the wall clock (Clock = wall clock): tracked positions from the scanner over
+OpenIGTLink, gradient commands back. ``--demo`` (the built-in phantom
+against the built-in scanner simulator) is the C++ program mrnav-navigator,
+which the ./mrnav launcher runs directly.
+"""
+
+import argparse
+import json
+import os
+
+from .pipeline import PlanPipeline
+from .plugin import MRNavError, load_plugin, progress, say
+
+FAULTS = ["none", "tracking-loss", "disconnect", "abort", "corridor-exit", "garbled", "late"]
+
+
+def add_navigate_arguments(sub):
+    sub.add_argument("--plan", required=True, metavar="DIR",
+                     help="a folder written by 'mrnav plan' (its report.json and centerline.vtp)")
+    sub.add_argument("--host", default="127.0.0.1",
+                     help="the scanner's OpenIGTLink server (default 127.0.0.1)")
+    sub.add_argument("--port", type=int, default=18944, help="its port (default 18944)")
+    sub.add_argument("--listen", action="store_true",
+                     help="wait for the scanner to connect to --host:--port instead")
+    sub.add_argument("--connect-timeout", type=float, default=30.0, metavar="S",
+                     help="how long to wait for the scanner (default 30 s)")
+    sub.add_argument("--scanner-simulator", action="store_true",
+                     help="drive the built-in scanner simulator on this plan instead of a scanner")
+    sub.add_argument("--fault", choices=FAULTS, default="none",
+                     help="with --scanner-simulator: a fault to inject")
+    sub.add_argument("--fault-at", type=float, default=2.0, metavar="S",
+                     help="when the fault starts, s after the release (default 2)")
+    sub.add_argument("--monitor-port", type=int, default=-1, metavar="P",
+                     help="serve the operator view (MRNavNavigatorMonitor) on 127.0.0.1:P")
+    sub.add_argument("--json", metavar="FILE", help="the navigator's report (CLI.md keys)")
+
+
+def _plan_options(folder):
+    report_path = os.path.join(folder, "report.json")
+    centerline = os.path.join(folder, "centerline.vtp")
+    for path in (report_path, centerline):
+        if not os.path.isfile(path):
+            raise MRNavError("--plan '%s' is not a plan folder: %s is missing" % (folder, path))
+    try:
+        with open(report_path) as stream:
+            report = json.load(stream)
+    except (OSError, ValueError) as error:
+        raise MRNavError("--plan: cannot read %s: %s" % (report_path, error))
+    options = report.get("inputs", {}).get("plan_options")
+    if not isinstance(options, dict):
+        raise MRNavError("--plan: %s has no plan_options (written by an older MRNav): "
+                         "run 'mrnav plan' again" % report_path)
+    plan = argparse.Namespace(**options)
+    # The path the plan followed, as it wrote it (LPS mm, one polyline).
+    plan.centerline, plan.image, plan.unit_scale, plan.ras = centerline, None, 1.0, False
+    plan.path, plan.target, plan.source = None, None, None
+    return plan, report
+
+
+def _check_json_target(path):
+    probe = path + ".part"
+    try:
+        with open(probe, "w"):
+            pass
+        os.remove(probe)
+    except OSError as error:
+        raise MRNavError("cannot write '%s': %s" % (path, error.strerror or error))
+
+
+def run_navigate(args):
+    from paraview import servermanager
+
+    from .plan import open_centerline_file
+
+    if not 0 <= args.port <= 65535:
+        raise MRNavError("--port must be a port number 0..65535 (got %d)" % args.port)
+    if not -1 <= args.monitor_port <= 65535:
+        raise MRNavError("--monitor-port must be a port number 0..65535")
+    if args.fault != "none" and not args.scanner_simulator:
+        raise MRNavError("--fault needs --scanner-simulator")
+    if args.json:
+        _check_json_target(args.json)
+    plan, report = _plan_options(args.plan)
+    load_plugin()
+    centerline = open_centerline_file(plan)
+    pipeline = PlanPipeline(centerline).configure(plan, suggest=False)
+    s = pipeline.simulator
+    s.Clock = "wall clock"
+    s.ScannerHost = args.host
+    s.ScannerPort = args.port
+    s.ScannerListen = 1 if args.listen else 0
+    s.ConnectTimeout = args.connect_timeout
+    s.BuiltInScanner = 1 if args.scanner_simulator else 0
+    s.ScannerFault = args.fault
+    s.FaultTime = args.fault_at
+    s.MonitorPort = args.monitor_port
+    where = ("the built-in scanner simulator" if args.scanner_simulator else
+             "%s %s:%d" % ("listening for the scanner on" if args.listen else "the scanner at",
+                           args.host, args.port))
+    progress("mrnav navigate: the plan in %s (%.1f mm, %s), %s ..."
+             % (args.plan, report.get("path", {}).get("length_mm", 0.0),
+                "safe" if report.get("feasible") else "NOT judged safe", where))
+    if not report.get("feasible"):
+        say("mrnav navigate: warning: the plan's verdict is unsafe: %s"
+            % "; ".join(report.get("unsafe_reasons", [])))
+    pipeline.simulate(plan)
+    field = servermanager.Fetch(s).GetFieldData()
+    text = field.GetAbstractArray("NavigatorReport")
+    if text is None:
+        raise MRNavError("the navigator gave no report")
+    result = json.loads(text.GetValue(0))
+    latency = result["control_latency_us"]
+    say("mrnav navigate: stopped: %s (%s)" % (result["stopped_reason"], result["message"]))
+    say("mrnav navigate: %d updates in %.2f s; tracked deviation max %.3f mm; control latency "
+        "median %.0f us, p99 %.0f us; %d deadline misses; ramp-down %.2f ms; final gradient %s mT/m"
+        % (result["updates"], result["duration_s"], result["max_deviation_mm"], latency["median"],
+           latency["p99"], result["deadline_misses"], result["ramp_down_ms"],
+           result["final_gradient_mT_per_m"]))
+    if args.json:
+        partial = args.json + ".part"
+        with open(partial, "w") as stream:
+            stream.write(text.GetValue(0))
+        os.replace(partial, args.json)
+    return 0 if result["final_gradient_mT_per_m"] == [0.0, 0.0, 0.0] else 1
