@@ -49,14 +49,16 @@ const char* kUsage =
   "tracking-loss|disconnect|abort|corridor-exit|garbled|late]\n"
   "                      [--fault-at S] [--tracking-filter none|kalman] [--tracking-noise MM]\n"
   "                      [--flow-rate ML_PER_S] [--seed N] [--json FILE] [--quiet]\n"
-  "                      [--monitor-port P [--monitor-wait S]]\n"
+  "                      [--monitor-port P [--monitor-wait S]] [--repeat N]\n"
   "       mrnav navigate --plan DIR [--host H] [--port P] [--listen] [--json FILE]\n"
   "\n"
   "The closed loop on the wall clock: tracked positions in, gradient commands out,\n"
   "over OpenIGTLink. --demo runs it against the built-in scanner simulator on\n"
   "127.0.0.1 with the S-curve phantom's centre line. --monitor-port P serves the\n"
   "operator view (ParaView's MRNavNavigatorMonitor live source) on 127.0.0.1:P;\n"
-  "--monitor-wait S waits up to S seconds for a monitor before the release.\n";
+  "--monitor-wait S waits up to S seconds for a monitor before the release.\n"
+  "--repeat N flies the demo N times (a fresh scanner each time) and reports\n"
+  "them as one: latency and deadline misses over every update (a benchmark).\n";
 
 double number(const std::string& option, const char* text)
 {
@@ -76,6 +78,7 @@ int main(int argc, char** argv)
   std::string plan, json, fault = "none", filter = "none";
   double faultAt = 2.0, noise_mm = 0.05, flow_ml = 0.4, monitorWait = 0.0;
   int monitorPort = -1;
+  int repeat = 1;
   unsigned long long seed = 1;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -107,6 +110,11 @@ int main(int argc, char** argv)
       if (port < 0 || port > 65535 || port != std::floor(port))
         fail("--monitor-port must be a port number 0..65535");
       monitorPort = static_cast<int>(port);
+    } else if (a == "--repeat") {
+      const double n = number(a, value());
+      if (n < 1 || n > 1000 || n != std::floor(n))
+        fail("--repeat must be a whole number 1..1000");
+      repeat = static_cast<int>(n);
     } else if (a == "--monitor-wait")
       monitorWait = number(a, value());
     else if (a == "--quiet")
@@ -168,23 +176,15 @@ int main(int argc, char** argv)
   const NavigationResult offline = model.run();
 
   scannerOptions.scannerFromPatient = scannerFromPatient(parameters.operation.patientPosition);
-  ScannerSimulator scanner(model, scannerOptions);
   std::string error;
-  if (!scanner.start(&error))
-    fail("the scanner simulator cannot listen: " + error);
-  IgtlLinkOptions linkOptions;
-  linkOptions.port = scanner.port();
-  std::unique_ptr<IgtlScannerLink> link = IgtlScannerLink::open(linkOptions, &error);
-  if (!link)
-    fail("cannot reach the scanner simulator: " + error);
   if (!quiet) {
     std::cerr << "mrnav navigate: S-curve phantom, " << path.length_m() * 1e3 << " mm at "
-              << flow_ml << " ml/s; scanner simulator on 127.0.0.1:" << scanner.port() << ", fault "
-              << fault
+              << flow_ml << " ml/s against the scanner simulator on 127.0.0.1, fault " << fault
               << (scannerOptions.fault != ScannerFault::None
                     ? " at " + std::to_string(faultAt) + " s"
                     : std::string())
-              << ", tracking filter " << filter << "\n";
+              << ", tracking filter " << filter
+              << (repeat > 1 ? ", " + std::to_string(repeat) + " runs" : std::string()) << "\n";
   }
 
   RealtimeOptions realtime;
@@ -201,16 +201,39 @@ int main(int argc, char** argv)
       std::cerr << "mrnav navigate: no monitor connected within " << monitorWait
                 << " s; starting without one\n";
   }
-  struct sigaction action
-  {};
+  struct sigaction action = {};
   action.sa_handler = onInterrupt;
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
-  RealtimeNavigator navigator(model, *link, realtime);
-  const RealtimeReport report = navigator.run(&interrupted);
-  std::this_thread::sleep_for(
-    std::chrono::milliseconds(scannerOptions.fault == ScannerFault::Disconnect ? 600 : 100));
-  const ScannerReport scannerReport = scanner.stop();
+
+  std::vector<RealtimeReport> reports;
+  ScannerReport scannerReport;
+  bool coilsLeftOn = false;
+  for (int lap = 0; lap < repeat && !interrupted.load(); ++lap) {
+    ScannerSimulator scanner(model, scannerOptions);
+    if (!scanner.start(&error))
+      fail("the scanner simulator cannot listen: " + error);
+    IgtlLinkOptions linkOptions;
+    linkOptions.port = scanner.port();
+    std::unique_ptr<IgtlScannerLink> link = IgtlScannerLink::open(linkOptions, &error);
+    if (!link)
+      fail("cannot reach the scanner simulator: " + error);
+    RealtimeNavigator navigator(model, *link, realtime);
+    reports.push_back(navigator.run(&interrupted));
+    std::this_thread::sleep_for(
+      std::chrono::milliseconds(scannerOptions.fault == ScannerFault::Disconnect ? 600 : 100));
+    const ScannerReport lapReport = scanner.stop();
+    coilsLeftOn = coilsLeftOn || lapReport.finalCoils_T_per_m.norm() >= 1e-12;
+    const double worst = std::max(scannerReport.maxDeviation_m, lapReport.maxDeviation_m);
+    scannerReport = lapReport;
+    scannerReport.maxDeviation_m = worst;
+    if (!quiet && repeat > 1)
+      std::cerr << "mrnav navigate: run " << lap + 1 << " of " << repeat << ": "
+                << terminationReasonName(reports.back().stoppedReason) << "\n";
+    if (!reports.back().reachedTarget)
+      break;
+  }
+  const RealtimeReport report = combinedReport(reports);
 
   if (!quiet) {
     std::fprintf(stderr,
@@ -245,8 +268,5 @@ int main(int argc, char** argv)
       fail(problem);
   }
   // Every stop ramps to zero; anything else left on the coils is a failure.
-  return report.finalGradient_T_per_m.norm() == 0.0 &&
-             scannerReport.finalCoils_T_per_m.norm() < 1e-12
-           ? 0
-           : 1;
+  return report.finalGradient_T_per_m.norm() == 0.0 && !coilsLeftOn ? 0 : 1;
 }

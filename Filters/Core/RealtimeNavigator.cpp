@@ -132,10 +132,21 @@ private:
   double now() const { return link_.now_s(); }
   bool stopped() const { return stopReason_.load(std::memory_order_acquire) >= 0; }
   void requestStop(TerminationReason reason, const std::string& message);
-  // Waits until ready() or a stop, polling near the next expected position.
-  // At most timeout_s.
+  // How a thread waits for work: the controller polls around the next
+  // position's expected arrival; the waveform and sender stages poll while a
+  // position is on its way through the pipeline (from its arrival to its
+  // command's write); the monitor and the observer only sleep. Polling
+  // threads yield, so that on a machine with few cores the receiver and the
+  // stage with the work still get them.
+  enum class Wait
+  {
+    PollNearArrival,
+    PollWhileInFlight,
+    Sleep
+  };
+  // Until ready() or a stop (with untilStop), at most timeout_s.
   template<class Ready>
-  void waitFor(Ready ready, bool untilStop = true, double timeout_s = 1e300);
+  void waitFor(Wait how, Ready ready, bool untilStop = true, double timeout_s = 1e300);
   void wakeAll() { wake_.notify_all(); }
 
   void receiverThread();
@@ -188,6 +199,8 @@ private:
   std::atomic<bool> senderDone_{ false };
   std::atomic<long> messagesIn_{ 0 }, stale_{ 0 }, garbled_{ 0 }, overruns_{ 0 };
   std::atomic<long> observerDrops_{ 0 };
+  // Positions received whose command is not yet written (or dropped).
+  std::atomic<long> inFlight_{ 0 };
   std::mutex stopMutex_;
   std::string stopMessage_;
   std::mutex wakeMutex_;
@@ -219,7 +232,7 @@ void Session::requestStop(TerminationReason reason, const std::string& message)
 }
 
 template<class Ready>
-void Session::waitFor(Ready ready, bool untilStop, double timeout_s)
+void Session::waitFor(Wait how, Ready ready, bool untilStop, double timeout_s)
 {
   const double until = now() + timeout_s;
   for (;;) {
@@ -229,16 +242,17 @@ void Session::waitFor(Ready ready, bool untilStop, double timeout_s)
     if (t >= until)
       return;
     const double expected = expectedNext_s_.load(std::memory_order_relaxed);
-    const double last = lastPosition_s_.load(std::memory_order_relaxed);
-    // Poll around the next arrival, and just after one: the stages
-    // downstream of the controller have work within microseconds then.
-    if (std::abs(t - expected) < kPollWindow_s || t - last < kPollWindow_s) {
+    const bool poll =
+      how == Wait::PollNearArrival
+        ? std::abs(t - expected) < kPollWindow_s
+        : how == Wait::PollWhileInFlight && inFlight_.load(std::memory_order_relaxed) > 0;
+    if (poll) {
       std::this_thread::yield();
       continue;
     }
-    double sleep_s = kMaxSleep_s;
-    if (expected > t)
-      sleep_s = std::clamp(expected - kPollWindow_s - t, 0.0, kMaxSleep_s);
+    double sleep_s = std::min(kMaxSleep_s, until - t);
+    if (how == Wait::PollNearArrival && expected > t)
+      sleep_s = std::clamp(expected - kPollWindow_s - t, 0.0, sleep_s);
     std::unique_lock<std::mutex> lock(wakeMutex_);
     wake_.wait_for(lock, std::chrono::duration<double>(std::max(sleep_s, 20e-6)));
   }
@@ -260,8 +274,11 @@ void Session::receiverThread()
         }
         lastPosition_s_.store(p.receivedAt_s, std::memory_order_relaxed);
         expectedNext_s_.store(p.receivedAt_s + samplePeriod_s_, std::memory_order_relaxed);
-        if (!positions_.tryPush(p))
+        inFlight_.fetch_add(1, std::memory_order_relaxed);
+        if (!positions_.tryPush(p)) {
+          inFlight_.fetch_sub(1, std::memory_order_relaxed);
           overruns_.fetch_add(1, std::memory_order_relaxed);
+        }
         wakeAll();
         break;
       }
@@ -333,7 +350,8 @@ void Session::controllerThread()
 {
   const double updatePeriod = updatePeriod_s_;
   while (!stopped()) {
-    waitFor([&] { return !positions_.empty() || !operatorCommands_.empty(); });
+    waitFor(Wait::PollNearArrival,
+            [&] { return !positions_.empty() || !operatorCommands_.empty(); });
     if (stopped())
       break;
     OperatorCommand command;
@@ -341,14 +359,18 @@ void Session::controllerThread()
       handleOperator(command);
     // The newest position only: an older one waiting behind it is history.
     TrackedPosition position;
-    bool have = false;
+    long taken = 0;
     while (positions_.tryPop(position))
-      have = true;
-    if (!have)
+      ++taken;
+    if (taken == 0)
       continue;
+    // Only the newest goes on through the pipeline.
+    inFlight_.fetch_sub(taken - 1, std::memory_order_relaxed);
     if (!started_.load(std::memory_order_relaxed)) {
-      if (!options_.autoStart)
+      if (!options_.autoStart) {
+        inFlight_.fetch_sub(1, std::memory_order_relaxed);
         continue;
+      }
       started_.store(true);
     }
     if (sequence_ == 0) {
@@ -387,8 +409,10 @@ void Session::controllerThread()
     commandItem.time_s = t;
     commandItem.position_m = tracked.position_m;
     commandItem.gradient_T_per_m = out.output.gradient_T_per_m;
-    if (!commands_.tryPush(commandItem))
+    if (!commands_.tryPush(commandItem)) {
+      inFlight_.fetch_sub(1, std::memory_order_relaxed);
       overruns_.fetch_add(1, std::memory_order_relaxed);
+    }
     if (!tracked_.tryPush(item))
       overruns_.fetch_add(1, std::memory_order_relaxed);
     wake_.notify_all(); // lock-free: a sleeping stage may miss it, the poll will not
@@ -411,7 +435,8 @@ void Session::monitorThread()
   const double begun = now();
   while (!stopped()) {
     // The watchdog looks at least four times per T_p.
-    waitFor([&] { return !tracked_.empty(); }, true, 0.25 * samplePeriod_s_);
+    waitFor(
+      Wait::Sleep, [&] { return !tracked_.empty(); }, true, 0.25 * samplePeriod_s_);
     const double t = now();
     if (interrupt_ && interrupt_->load()) {
       requestStop(TerminationReason::Abort, "interrupted (Ctrl-C)");
@@ -485,17 +510,21 @@ void Session::waveformThread()
   const Eigen::Matrix3d& rotation = options_.scannerFromPatient;
   double lastSent_s = -1e300;
   while (!stopped()) {
-    waitFor([&] { return !commands_.empty(); });
+    waitFor(Wait::PollWhileInFlight, [&] { return !commands_.empty(); });
     CommandItem item;
-    bool have = false;
+    long taken = 0;
     while (commands_.tryPop(item))
-      have = true;
-    if (!have || stopped())
+      ++taken;
+    if (taken == 0)
       continue;
+    // Only the newest goes on to the sender.
+    inFlight_.fetch_sub(taken - 1, std::memory_order_relaxed);
     // One command per update period at most.
     const double t = now();
-    if (t - lastSent_s < updatePeriod_s_ - 0.25 * samplePeriod_s_)
+    if (stopped() || t - lastSent_s < updatePeriod_s_ - 0.25 * samplePeriod_s_) {
+      inFlight_.fetch_sub(1, std::memory_order_relaxed);
       continue;
+    }
     const Eigen::Vector3d& g = item.gradient_T_per_m;
     // The interlock: the scanner may play only what its limits allow. The
     // ramp's length comes from the slew and nerve-stimulation limits, so the
@@ -509,6 +538,7 @@ void Session::waveformThread()
                     g.allFinite() ? g.cwiseAbs().maxCoeff() * 1e3 : NAN,
                     limits.maxGradient_T_per_m * 1e3);
       requestStop(TerminationReason::Interlock, text);
+      inFlight_.fetch_sub(1, std::memory_order_relaxed);
       break;
     }
     const double runTime = t - startWall_s_.load();
@@ -523,8 +553,10 @@ void Session::waveformThread()
     send.position_m = item.position_m;
     send.patient_T_per_m = g;
     send.scanner_T_per_m = rotation * g;
-    if (!sends_.tryPush(std::move(send)))
+    if (!sends_.tryPush(std::move(send))) {
+      inFlight_.fetch_sub(1, std::memory_order_relaxed);
       overruns_.fetch_add(1, std::memory_order_relaxed);
+    }
     wake_.notify_all();
     lastSent_s = t;
   }
@@ -567,6 +599,7 @@ void Session::senderThread()
   bool zeroPending = false;
   for (;;) {
     waitFor(
+      Wait::PollWhileInFlight,
       [&] {
         return !sends_.empty() || !acks_.empty() || waveformDone_.load(std::memory_order_acquire);
       },
@@ -578,6 +611,9 @@ void Session::senderThread()
     }
     SendItem item;
     while (sends_.tryPop(item)) {
+      // Written or not, this position's trip through the pipeline ends here.
+      if (item.kind == SendItem::Kind::Gradient && item.sequence >= 0)
+        inFlight_.fetch_sub(1, std::memory_order_relaxed);
       // A dropped link may still take a write or two into its socket buffer:
       // after the receiver saw the drop, nothing sent on it counts.
       if (linkUp && stopReason_.load(std::memory_order_acquire) ==
@@ -660,9 +696,11 @@ void Session::observerThread()
   LoopObserver& observer = *options_.observer;
   bool running = false;
   for (;;) {
-    waitFor([&] { return !observed_.empty() || senderDone_.load(std::memory_order_acquire); },
-            false,
-            0.05);
+    waitFor(
+      Wait::Sleep,
+      [&] { return !observed_.empty() || senderDone_.load(std::memory_order_acquire); },
+      false,
+      0.05);
     ObservedItem item;
     while (observed_.tryPop(item)) {
       if (!running) {
@@ -742,6 +780,66 @@ RealtimeReport Session::run()
 }
 
 } // namespace
+
+RealtimeReport combinedReport(const std::vector<RealtimeReport>& runs)
+{
+  RealtimeReport all;
+  if (runs.empty())
+    return all;
+  all = runs.back();
+  all.samples.clear();
+  all.reachedTarget = true;
+  all.duration_s = 0.0;
+  all.maxDeviation_m = 0.0;
+  all.deadlineMisses = all.messagesIn = all.messagesOut = all.positionsUsed = 0;
+  all.stalePositions = all.garbledMessages = all.queueOverruns = all.observerDrops = 0;
+  all.corridorViolations = 0;
+  all.rampDown_ms = 0.0;
+  all.zeroDelivered = true;
+  double squared = 0.0, offset = 0.0;
+  bool stoppedShort = false;
+  std::vector<double> latencies, compute;
+  for (const RealtimeReport& r : runs) {
+    if (!r.reachedTarget && !stoppedShort) {
+      stoppedShort = true;
+      all.stoppedReason = r.stoppedReason;
+      all.message = r.message;
+    }
+    all.reachedTarget = all.reachedTarget && r.reachedTarget;
+    all.duration_s += r.duration_s;
+    all.maxDeviation_m = std::max(all.maxDeviation_m, r.maxDeviation_m);
+    squared += r.rmsDeviation_m * r.rmsDeviation_m * double(r.positionsUsed);
+    all.corridorViolations += r.corridorViolations;
+    all.deadlineMisses += r.deadlineMisses;
+    all.messagesIn += r.messagesIn;
+    all.messagesOut += r.messagesOut;
+    all.positionsUsed += r.positionsUsed;
+    all.stalePositions += r.stalePositions;
+    all.garbledMessages += r.garbledMessages;
+    all.queueOverruns += r.queueOverruns;
+    all.observerDrops += r.observerDrops;
+    all.rampDown_ms = std::max(all.rampDown_ms, r.rampDown_ms);
+    all.zeroDelivered = all.zeroDelivered && r.zeroDelivered;
+    for (RealtimeSample sample : r.samples) {
+      if (sample.latency_us > 0.0)
+        latencies.push_back(sample.latency_us);
+      compute.push_back(sample.compute_ns * 1e-3);
+      sample.time_s += offset;
+      all.samples.push_back(sample);
+    }
+    if (!r.samples.empty())
+      offset += r.samples.back().time_s;
+  }
+  if (all.positionsUsed > 0)
+    all.rmsDeviation_m = std::sqrt(squared / double(all.positionsUsed));
+  all.controlLatency = summarise(latencies);
+  all.computeTime = summarise(compute);
+  if (all.duration_s > 0.0) {
+    all.messageRateIn_hz = all.messagesIn / all.duration_s;
+    all.messageRateOut_hz = all.messagesOut / all.duration_s;
+  }
+  return all;
+}
 
 NavigationResult navigationResultOf(const NavigationSimulator& model, const RealtimeReport& report)
 {

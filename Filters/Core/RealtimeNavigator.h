@@ -144,6 +144,12 @@ struct RealtimeReport
   std::vector<RealtimeSample> samples;
 };
 
+/// Several runs as one (a bench over many laps): the samples of all, counts
+/// summed, latencies and compute times summarised over every update, the
+/// worst deviation and ramp-down, the first stop that was not the target's
+/// (else the last run's), and the last run's final command.
+RealtimeReport combinedReport(const std::vector<RealtimeReport>& runs);
+
 /// The run as the offline simulator reports one, from what the navigator
 /// saw: per update the tracked estimate (as position and measurement), the
 /// command, and the path quantities there; the summary from the report. The

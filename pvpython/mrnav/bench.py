@@ -30,6 +30,9 @@ def add_bench_arguments(sub):
     sub.add_argument("--json", metavar="FILE", help="also write the numbers as JSON")
     sub.add_argument("--members", type=int, default=SWEEP_MEMBERS, metavar="N",
                      help="members of the sweep timing (default %d)" % SWEEP_MEMBERS)
+    sub.add_argument("--navigator-runs", type=int, default=NAVIGATOR_RUNS, metavar="N",
+                     help="demo navigations (9 s each) the real-time latency is measured over "
+                          "(default %d: about a minute)" % NAVIGATOR_RUNS)
 
 
 def _build_dir():
@@ -50,11 +53,12 @@ def _google_benchmark(program, pattern):
     return {b["name"]: b for b in json.loads(run.stdout)["benchmarks"]}
 
 
-def _in_unit(record, unit):
+def _in_unit(record, unit, clock="cpu_time"):
     """A benchmark's CPU time per iteration: what its rate counters (the
-    real-time factor) divide by, and what another process does not inflate."""
+    real-time factor) divide by, and what another process does not inflate;
+    clock="real_time" for a round trip between threads, which waits."""
     scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
-    return record["cpu_time"] * scale[record["time_unit"]] / scale[unit]
+    return record[clock] * scale[record["time_unit"]] / scale[unit]
 
 
 def _machine():
@@ -78,6 +82,40 @@ def _machine():
     return {"cpu": model, "cores": os.cpu_count(), "memory_GiB": memory_gib,
             "system": platform.platform(),
             "paraview": servermanager.vtkSMProxyManager.GetParaViewSourceVersion()}
+
+
+NAVIGATOR_RUNS = 7
+
+
+def _navigator_numbers(runs, scratch):
+    """The real-time navigator: its compute per update, the hand-offs it
+    rides on (Google Benchmark), and its own report over `runs` demo
+    navigations against the scanner simulator on the wall clock."""
+    say("mrnav bench: navigator pieces (Google Benchmark) ...")
+    pieces = _google_benchmark("bench_navigator", "BM_")
+    say("mrnav bench: %d real-time demo navigation%s (%d s) ..." % (runs, "s" if runs > 1 else "",
+                                                                9 * runs))
+    report_path = os.path.join(scratch, "navigate.json")
+    navigator = os.path.join(_build_dir(), "bin", "mrnav-navigator")
+    run = subprocess.run([navigator, "--demo", "--repeat", str(runs), "--quiet", "--json",
+                          report_path], capture_output=True, text=True, timeout=120 + 30 * runs)
+    if run.returncode != 0:
+        raise MRNavError("the navigator timing failed: %s" % run.stderr.strip()[-300:])
+    with open(report_path) as f:
+        report = json.load(f)
+    return {
+        "navigator_update_ns": _in_unit(pieces["BM_NavigatorUpdate/0"], "ns"),
+        "navigator_update_ns_kalman": _in_unit(pieces["BM_NavigatorUpdate/1"], "ns"),
+        "spsc_round_trip_ns": _in_unit(pieces["BM_SpscRoundTrip/real_time"], "ns", "real_time"),
+        "igtl_loopback_round_trip_us": _in_unit(pieces["BM_IgtlLoopbackRoundTrip/real_time"], "us",
+                                                "real_time"),
+        "navigator_control_latency_us": report["control_latency_us"],
+        "navigator_compute_us": report["compute_us"],
+        "navigator_deadline_misses": report["deadline_misses"],
+        "navigator_updates": report["updates"],
+        "navigator_seconds": report["duration_s"],
+        "navigator_reached_target": report["reached_target"],
+    }
 
 
 def _core_numbers():
@@ -139,11 +177,14 @@ def _sweep_seconds(scratch, members):
 def run_bench(args):
     if args.members < 1:
         raise MRNavError("--members must be at least 1")
+    if args.navigator_runs < 1:
+        raise MRNavError("--navigator-runs must be at least 1")
     if args.json and not os.path.isdir(os.path.dirname(os.path.abspath(args.json))):
         raise MRNavError("--json: the folder of '%s' does not exist" % args.json)
     results = _core_numbers()
     scratch = tempfile.mkdtemp(prefix="mrnav-bench-")
     try:
+        results.update(_navigator_numbers(args.navigator_runs, scratch))
         results["plan_aorta_ms"] = _aorta_plan(scratch)
         seconds, ranks = _sweep_seconds(scratch, args.members)
     finally:
@@ -165,6 +206,15 @@ def run_bench(args):
             "%s %.0f" % item for item in results["plan_aorta_ms"].items() if item[0] != "total")))
     say("sweep, %4d members      %8.1f s on %d rank%s" % (args.members, seconds, ranks,
                                                          "s" if ranks > 1 else ""))
+    latency = results["navigator_control_latency_us"]
+    say("navigator update         %8.1f ns (kalman %.1f ns); SPSC round trip %.0f ns; "
+        "OpenIGTLink loopback round trip %.1f us"
+        % (results["navigator_update_ns"], results["navigator_update_ns_kalman"],
+           results["spsc_round_trip_ns"], results["igtl_loopback_round_trip_us"]))
+    say("navigator control latency median %.0f us, p99 %.0f us, max %.0f us over %d updates "
+        "(%.0f s); %d deadline misses"
+        % (latency["median"], latency["p99"], latency["max"], results["navigator_updates"],
+           results["navigator_seconds"], results["navigator_deadline_misses"]))
     say("machine                  %s, %s cores" % (results["machine"]["cpu"],
                                                    results["machine"]["cores"]))
     if args.json:

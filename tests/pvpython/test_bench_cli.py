@@ -24,7 +24,8 @@ env = child_environment(for_launcher=True)
 path = os.path.join(tmp, "bench.json")
 if os.path.exists(path):
     os.remove(path)
-run = subprocess.run([os.path.join(ROOT, "mrnav"), "bench", "--members", "20", "--json", path],
+run = subprocess.run([os.path.join(ROOT, "mrnav"), "bench", "--members", "20",
+                      "--navigator-runs", "1", "--json", path],
                      env=env, capture_output=True, text=True, timeout=600)
 check(run.returncode == 0, "bench failed (%s): %s" % (run.returncode, run.stderr.strip()[-500:]))
 if run.returncode == 0:
@@ -34,6 +35,17 @@ if run.returncode == 0:
                 "paper_run_realtime_factor", "sweep_20_members_s"):
         value = bench.get(key)
         check(isinstance(value, float) and value > 0.0, "%s = %r" % (key, value))
+    for key in ("navigator_update_ns", "navigator_update_ns_kalman", "spsc_round_trip_ns",
+                "igtl_loopback_round_trip_us", "navigator_seconds"):
+        value = bench.get(key)
+        check(isinstance(value, float) and value > 0.0, "%s = %r" % (key, value))
+    latency = bench.get("navigator_control_latency_us", {})
+    check(0 < latency.get("median", 0) <= latency.get("p99", 0) <= latency.get("max", 0),
+          "navigator_control_latency_us %r" % latency)
+    check(bench.get("navigator_reached_target") is True, "the navigator's demo did not reach "
+          "the target")
+    check(isinstance(bench.get("navigator_deadline_misses"), int), "navigator_deadline_misses %r"
+          % bench.get("navigator_deadline_misses"))
     check(set(bench.get("machine", {})) >= {"cpu", "cores"}, "machine %r" % bench.get("machine"))
     check("plan_aorta_ms" in bench, "no plan_aorta_ms key")
     stages = bench.get("plan_aorta_ms")
