@@ -32,6 +32,15 @@ if(PARAVIEW_USE_QT)
     pqMRNavPlanResults.h)
 endif()
 
+# The live monitor of a running navigation needs the navigator's link
+# (Navigator/, built unless MRNAV_BUILD_NAVIGATOR is off).
+set(mrnav_live_modules)
+set(mrnav_live_module_files)
+if(TARGET MRNav::Link)
+  set(mrnav_live_modules MRNav::Live)
+  set(mrnav_live_module_files "${PROJECT_SOURCE_DIR}/Navigator/Live/vtk.module")
+endif()
+
 paraview_add_plugin(MRNav
   REQUIRED_ON_SERVER
   VERSION "${PROJECT_VERSION}"
@@ -42,10 +51,12 @@ paraview_add_plugin(MRNav
     MRNav::Filters
     MRNav::Readers
     MRNav::Writers
+    ${mrnav_live_modules}
   MODULE_FILES
     "${PROJECT_SOURCE_DIR}/Filters/vtk.module"
     "${PROJECT_SOURCE_DIR}/Readers/vtk.module"
-    "${PROJECT_SOURCE_DIR}/Writers/vtk.module")
+    "${PROJECT_SOURCE_DIR}/Writers/vtk.module"
+    ${mrnav_live_module_files})
 if(PARAVIEW_USE_QT)
   # vtkSMSelectionHelper, for selections the GUI's selection tools understand.
   target_link_libraries(MRNav PRIVATE ParaView::RemotingViews)
