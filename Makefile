@@ -35,8 +35,8 @@ test-main: build
 	@echo "==== test: main suite ($(BUILD_DIR)) ===="
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j$(JOBS)
 
-# AddressSanitizer + UBSan on the core (label core) and VTK-level (label vtk)
-# tests, in its own build folder, with leak detection. ParaView and VTK are
+# AddressSanitizer + UBSan on the core (label core), navigator (label
+# navigator) and VTK-level (label vtk) tests, in its own build folder, with leak detection. ParaView and VTK are
 # not instrumented. verify_asan_link_order=0: the vtk tests preload the
 # expat shim (uninstrumented), which then precedes the ASan runtime in the
 # library list.
@@ -50,7 +50,7 @@ test-asan: deps
 	cmake -S . -B $(ASAN_BUILD_DIR) -DMRNAV_SANITIZE=ON -DMRNAV_BUILD_BENCHMARKS=OFF \
 	  -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g"
 	$(SANITIZER_ENV) cmake --build $(ASAN_BUILD_DIR) -j$(JOBS) --target mrnav_sanitized_tests
-	$(SANITIZER_ENV) ctest --test-dir $(ASAN_BUILD_DIR) --output-on-failure -j$(JOBS) -L 'core|vtk'
+	$(SANITIZER_ENV) ctest --test-dir $(ASAN_BUILD_DIR) --output-on-failure -j$(JOBS) -L 'core|vtk|navigator'
 
 # ThreadSanitizer on the tests labelled threads (the core tests listed in
 # mrnav_threaded_core_tests in tests/core/CMakeLists.txt, and tests/navigator's
