@@ -15,7 +15,9 @@
 #include <cmath>
 #include <condition_variable>
 #include <cstdio>
+#include <cstring>
 #include <mutex>
+#include <pthread.h>
 #include <thread>
 
 namespace mrnav {
@@ -77,11 +79,13 @@ struct SendItem
   std::string state, message;
 };
 
+// The acknowledgement's text in a fixed buffer: the controller thread makes
+// it, and it never allocates.
 struct AckItem
 {
   OperatorCommand command;
   bool success = true;
-  std::string message;
+  char message[128] = {};
 };
 
 LatencySummary summarise(std::vector<double> values_us)
@@ -131,7 +135,13 @@ public:
 private:
   double now() const { return link_.now_s(); }
   bool stopped() const { return stopReason_.load(std::memory_order_acquire) >= 0; }
-  void requestStop(TerminationReason reason, const std::string& message);
+  // Any thread; the first stop wins. No allocation (the message's room is
+  // reserved), so the controller thread may call it.
+  void requestStop(TerminationReason reason, const char* message);
+  void requestStop(TerminationReason reason, const std::string& message)
+  {
+    requestStop(reason, message.c_str());
+  }
   // How a thread waits for work: the controller polls around the next
   // position's expected arrival; the waveform and sender stages poll while a
   // position is on its way through the pipeline (from its arrival to its
@@ -155,7 +165,7 @@ private:
   void waveformThread();
   void senderThread();
   void observerThread();
-  void handleOperator(const OperatorCommand& command);
+  void handleOperator(OperatorCommand&& command);
   bool sendOne(const SendItem& item);
 
   const NavigationSimulator& model_;
@@ -216,7 +226,7 @@ private:
   double rampDown_ms_ = 0.0;
 };
 
-void Session::requestStop(TerminationReason reason, const std::string& message)
+void Session::requestStop(TerminationReason reason, const char* message)
 {
   // The first stop wins; its time and message are in place before the
   // reason is published, so whoever sees the reason sees them too.
@@ -224,7 +234,7 @@ void Session::requestStop(TerminationReason reason, const std::string& message)
     stopDetected_s_.store(now(), std::memory_order_relaxed);
     {
       std::lock_guard<std::mutex> lock(stopMutex_);
-      stopMessage_ = message;
+      stopMessage_.assign(message, std::min(std::strlen(message), stopMessage_.capacity()));
     }
     stopReason_.store(static_cast<int>(reason), std::memory_order_release);
   }
@@ -300,50 +310,53 @@ void Session::receiverThread()
   }
 }
 
-void Session::handleOperator(const OperatorCommand& command)
+void Session::handleOperator(OperatorCommand&& command)
 {
-  bool success = true;
-  std::string message;
+  AckItem ack;
+  const auto say = [&](const char* text) {
+    std::snprintf(ack.message, sizeof ack.message, "%s", text);
+  };
   switch (command.action) {
     case OperatorAction::Start:
       if (!started_.load())
         started_.store(true);
-      message = "started";
+      say("started");
       break;
     case OperatorAction::Pause:
       paused_ = true;
-      message = "paused: the setpoint holds";
+      say("paused: the setpoint holds");
       break;
     case OperatorAction::Resume:
       paused_ = false;
-      message = "resumed";
+      say("resumed");
       break;
     case OperatorAction::Abort:
-      message = "aborting: ramping the gradients to zero";
+      say("aborting: ramping the gradients to zero");
       break;
     case OperatorAction::SetTarget:
       if (!command.target_m) {
-        success = false;
-        message = "SetTarget needs a Position=\"x,y,z\" attribute (mm)";
+        ack.success = false;
+        say("SetTarget needs a Position=\"x,y,z\" attribute (mm)");
       } else {
         // The path point nearest the target: the setpoint stops there and the
         // run ends when the sphere reaches it.
         const double s = model_.path().closestPoint(*command.target_m).abscissa_m;
         controller_.setTargetAbscissa(s);
         target_m_.store(s);
-        message = "target at s = " + millimetres(s);
+        std::snprintf(ack.message, sizeof ack.message, "target at s = %.2f mm", s * 1e3);
       }
       break;
   }
-  AckItem ack;
-  ack.command = command;
-  ack.success = success;
-  ack.message = std::move(message);
+  char stop[160] = {};
+  const bool abort = command.action == OperatorAction::Abort;
+  if (abort)
+    std::snprintf(stop, sizeof stop, "the operator aborted (command %s)", command.uid.c_str());
+  ack.command = std::move(command);
   if (!acks_.tryPush(std::move(ack)))
     overruns_.fetch_add(1, std::memory_order_relaxed);
   // After the acknowledgement is queued, so that the sender sees it first.
-  if (command.action == OperatorAction::Abort)
-    requestStop(TerminationReason::Abort, "the operator aborted (command " + command.uid + ")");
+  if (abort)
+    requestStop(TerminationReason::Abort, stop);
 }
 
 void Session::controllerThread()
@@ -356,7 +369,7 @@ void Session::controllerThread()
       break;
     OperatorCommand command;
     while (operatorCommands_.tryPop(command))
-      handleOperator(command);
+      handleOperator(std::move(command));
     // The newest position only: an older one waiting behind it is history.
     TrackedPosition position;
     long taken = 0;
@@ -606,7 +619,7 @@ void Session::senderThread()
       false);
     AckItem ack;
     while (linkUp && acks_.tryPop(ack)) {
-      if (link_.sendAck(ack.command, ack.success, ack.message))
+      if (link_.sendAck(ack.command, ack.success, std::string(ack.message)))
         ++messagesOut_;
     }
     SendItem item;
@@ -665,7 +678,7 @@ void Session::senderThread()
   }
   AckItem last;
   while (linkUp && acks_.tryPop(last)) {
-    if (link_.sendAck(last.command, last.success, last.message))
+    if (link_.sendAck(last.command, last.success, std::string(last.message)))
       ++messagesOut_;
   }
   if (zeroPending && !zeroDelivered_) {
@@ -726,14 +739,21 @@ void Session::observerThread()
 RealtimeReport Session::run()
 {
   const double begun = now();
-  std::thread receiver([this] { receiverThread(); });
-  std::thread controller([this] { controllerThread(); });
-  std::thread monitor([this] { monitorThread(); });
-  std::thread waveform([this] { waveformThread(); });
-  std::thread sender([this] { senderThread(); });
+  // Named (top -H, gdb, the allocation test): at most 15 characters.
+  const auto named = [](const char* name, auto body) {
+    return std::thread([name, body] {
+      pthread_setname_np(pthread_self(), name);
+      body();
+    });
+  };
+  std::thread receiver = named("mrnav-receive", [this] { receiverThread(); });
+  std::thread controller = named("mrnav-control", [this] { controllerThread(); });
+  std::thread monitor = named("mrnav-monitor", [this] { monitorThread(); });
+  std::thread waveform = named("mrnav-waveform", [this] { waveformThread(); });
+  std::thread sender = named("mrnav-send", [this] { senderThread(); });
   std::thread observer;
   if (options_.observer)
-    observer = std::thread([this] { observerThread(); });
+    observer = named("mrnav-observe", [this] { observerThread(); });
   controller.join();
   monitor.join();
   waveform.join();
