@@ -335,6 +335,13 @@
         <BooleanDomain name="bool" />
         <Documentation>Wall clock: wait for the scanner to connect instead of connecting to it.</Documentation>
       </IntVectorProperty>
+      <StringVectorProperty name="PositionDevice" command="SetPositionDevice" number_of_elements="1" default_values="" panel_visibility="advanced">
+        <Documentation>Wall clock: the device name of the tracked positions (TRANSFORM or POSITION); empty: any device.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="PositionsInRAS" command="SetPositionsInRAS" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Wall clock: the tracked positions are in RAS (as 3D Slicer sends them): x and y are negated into LPS.</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="ConnectTimeout" command="SetConnectTimeout" number_of_elements="1" default_values="30" panel_visibility="advanced">
         <Documentation>Wall clock: how long to wait for the scanner's connection, s.</Documentation>
       </DoubleVectorProperty>
@@ -404,7 +411,7 @@
         <Property name="MaximumGradient" /><Property name="MaximumSlewRate" /><Property name="PatientPosition" /><Property name="DutyCycle" /><Property name="MaximumRmsFraction" /><Property name="RmsWindow" /><Property name="SafetyMargin" /><Property name="TrackingNoise" /><Property name="TrackingLatency" /><Property name="Seed" /><Property name="TrackingFilter" /><Property name="KalmanProcessNoise" /><Property name="KalmanMeasurementNoise" /><Property name="SuggestChanges" />
       </PropertyGroup>
       <PropertyGroup label="Navigator (wall clock)">
-        <Property name="Clock" /><Property name="ScannerHost" /><Property name="ScannerPort" /><Property name="ScannerListen" /><Property name="ConnectTimeout" /><Property name="BuiltInScanner" /><Property name="ScannerFault" /><Property name="FaultTime" /><Property name="MonitorPort" />
+        <Property name="Clock" /><Property name="ScannerHost" /><Property name="ScannerPort" /><Property name="ScannerListen" /><Property name="PositionDevice" /><Property name="PositionsInRAS" /><Property name="ConnectTimeout" /><Property name="BuiltInScanner" /><Property name="ScannerFault" /><Property name="FaultTime" /><Property name="MonitorPort" />
       </PropertyGroup>
       <Hints>
         <View type="XYChartView" port="1" />

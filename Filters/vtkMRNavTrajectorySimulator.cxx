@@ -684,6 +684,8 @@ void vtkMRNavTrajectorySimulator::Navigate(Run& run, const mrnav::NavigationSimu
   linkOptions.port = this->ScannerPort;
   linkOptions.listen = this->ScannerListen != 0;
   linkOptions.connectTimeout_s = this->ConnectTimeout;
+  linkOptions.positionDevice = this->PositionDevice;
+  linkOptions.ras = this->PositionsInRAS != 0;
   std::unique_ptr<mrnav::ScannerSimulator> scanner;
   std::string error;
   if (this->BuiltInScanner) {

@@ -256,6 +256,12 @@ public:
   vtkGetMacro(ScannerPort, int);
   vtkSetMacro(ScannerListen, int);
   vtkGetMacro(ScannerListen, int);
+  /// Wall clock: the tracked positions' device name (empty: any), and
+  /// whether they come in RAS (3D Slicer) rather than LPS.
+  vtkSetStdStringFromCharMacro(PositionDevice);
+  vtkGetCharFromStdStringMacro(PositionDevice);
+  vtkSetMacro(PositionsInRAS, int);
+  vtkGetMacro(PositionsInRAS, int);
   /// Wall clock: how long to wait for the scanner's connection, s.
   vtkSetMacro(ConnectTimeout, double);
   vtkGetMacro(ConnectTimeout, double);
@@ -362,6 +368,8 @@ private:
   std::string ScannerHost = "127.0.0.1";
   int ScannerPort = 18944;
   int ScannerListen = 0;
+  std::string PositionDevice;
+  int PositionsInRAS = 0;
   double ConnectTimeout = 30.0;
   int BuiltInScanner = 0;
   std::string ScannerFault = "none";

@@ -46,6 +46,7 @@ std::string navigatorReportJson(const RealtimeReport& report,
   root["corridor_violations"] = report.corridorViolations;
   root["control_latency_us"] = latencyJson(report.controlLatency);
   root["compute_us"] = latencyJson(report.computeTime);
+  root["tracking_age_us"] = latencyJson(report.trackingAge);
   root["deadline_misses"] = Json::Int64(report.deadlineMisses);
   root["updates"] = Json::Int64(report.positionsUsed);
   root["messages_in"] = Json::Int64(report.messagesIn);

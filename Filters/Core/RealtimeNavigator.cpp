@@ -438,6 +438,7 @@ void Session::controllerThread()
     sample.setpointAbscissa_m = item.setpointAbscissa_m;
     sample.gradient_T_per_m = out.output.gradient_T_per_m;
     sample.compute_ns = std::chrono::duration<double, std::nano>(end - begin).count();
+    sample.age_us = 1e6 * (position.receivedAt_s - position.measuredAt_s);
     ++sequence_;
   }
 }
@@ -780,6 +781,10 @@ RealtimeReport Session::run()
   for (long i = 0; i < sequence_; ++i)
     compute.push_back(samples_[static_cast<std::size_t>(i)].compute_ns * 1e-3);
   report.computeTime = summarise(compute);
+  std::vector<double> ages;
+  for (long i = 0; i < sequence_; ++i)
+    ages.push_back(samples_[static_cast<std::size_t>(i)].age_us);
+  report.trackingAge = summarise(ages);
   report.deadlineMisses = deadlineMisses_;
   report.messagesIn = messagesIn_.load();
   report.messagesOut = messagesOut_;
@@ -818,7 +823,7 @@ RealtimeReport combinedReport(const std::vector<RealtimeReport>& runs)
   all.zeroDelivered = true;
   double squared = 0.0, offset = 0.0;
   bool stoppedShort = false;
-  std::vector<double> latencies, compute;
+  std::vector<double> latencies, compute, ages;
   for (const RealtimeReport& r : runs) {
     if (!r.reachedTarget && !stoppedShort) {
       stoppedShort = true;
@@ -844,6 +849,7 @@ RealtimeReport combinedReport(const std::vector<RealtimeReport>& runs)
       if (sample.latency_us > 0.0)
         latencies.push_back(sample.latency_us);
       compute.push_back(sample.compute_ns * 1e-3);
+      ages.push_back(sample.age_us);
       sample.time_s += offset;
       all.samples.push_back(sample);
     }
@@ -854,6 +860,7 @@ RealtimeReport combinedReport(const std::vector<RealtimeReport>& runs)
     all.rmsDeviation_m = std::sqrt(squared / double(all.positionsUsed));
   all.controlLatency = summarise(latencies);
   all.computeTime = summarise(compute);
+  all.trackingAge = summarise(ages);
   if (all.duration_s > 0.0) {
     all.messageRateIn_hz = all.messagesIn / all.duration_s;
     all.messageRateOut_hz = all.messagesOut / all.duration_s;

@@ -114,6 +114,7 @@ struct RealtimeSample
   double deviation_m = 0.0; ///< of the tracked position from the centre line
   Eigen::Vector3d gradient_T_per_m = Eigen::Vector3d::Zero(); ///< patient LPS command
   double latency_us = 0.0; ///< position received → command written
+  double age_us = 0.0;     ///< position measured (its timestamp) → received
   double compute_ns = 0.0; ///< tracker + controller
 };
 
@@ -128,6 +129,9 @@ struct RealtimeReport
   int corridorViolations = 0;
   LatencySummary controlLatency;
   LatencySummary computeTime; ///< in µs as well
+  /// The tracked positions' age on arrival (header timestamp → received):
+  /// the scanner's latency plus the link's, on the scanner's clock.
+  LatencySummary trackingAge;
   long deadlineMisses = 0;
   long messagesIn = 0;  ///< positions and commands received
   long messagesOut = 0; ///< gradients, statuses and acknowledgements sent

@@ -26,6 +26,10 @@ def add_navigate_arguments(sub):
     sub.add_argument("--port", type=int, default=18944, help="its port (default 18944)")
     sub.add_argument("--listen", action="store_true",
                      help="wait for the scanner to connect to --host:--port instead")
+    sub.add_argument("--device", default="", metavar="NAME",
+                     help="the tracked positions' device name (default: any)")
+    sub.add_argument("--ras", action="store_true",
+                     help="the tracked positions are in RAS (3D Slicer) rather than LPS")
     sub.add_argument("--connect-timeout", type=float, default=30.0, metavar="S",
                      help="how long to wait for the scanner (default 30 s)")
     sub.add_argument("--scanner-simulator", action="store_true",
@@ -94,6 +98,8 @@ def run_navigate(args):
     s.ScannerPort = args.port
     s.ScannerListen = 1 if args.listen else 0
     s.ConnectTimeout = args.connect_timeout
+    s.PositionDevice = args.device
+    s.PositionsInRAS = 1 if args.ras else 0
     s.BuiltInScanner = 1 if args.scanner_simulator else 0
     s.ScannerFault = args.fault
     s.FaultTime = args.fault_at
