@@ -1,11 +1,37 @@
 #include "Controller.h"
 
+#include "Drag.h"
 #include "NavigationSimulator.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace mrnav {
+
+namespace {
+
+/// The slip w at which the drag balances a held force: k(|w|) w = force, so
+/// w ∥ force; Newton's method on |w| from |force| / k(|guess|).
+Eigen::Vector3d steadySlip(const DragModel& drag,
+                           const Eigen::Vector3d& force_N,
+                           double wall_m,
+                           double guess_m_per_s)
+{
+  const double force = force_N.norm();
+  if (!(force > 0.0))
+    return Eigen::Vector3d::Zero();
+  double s = force / dragPerUnitSlip_N_s_per_m(drag, guess_m_per_s, wall_m);
+  for (int i = 0; i < 4; ++i) {
+    const double step =
+      (dragForceMagnitude_N(drag, s, wall_m) - force) / dragStiffness_N_s_per_m(drag, s, wall_m);
+    s = std::max(0.5 * s, s - step); // the force is convex in |w|: no overshoot below
+    if (std::abs(step) <= 1e-9 * s)
+      break;
+  }
+  return (s / force) * force_N;
+}
+
+} // namespace
 
 Controller::Controller(const NavigationSimulator& model)
   : model_(model), path_(model.path()), p_(model.parameters()), o_(model.options()),
@@ -25,6 +51,8 @@ void Controller::reset()
   setpointSpeed_ = model_.speedSetpointAt(0.0);
   waiting_s_ = 0.0;
   pid_.reset();
+  expectedMotion_.reset();
+  steadyVelocity_m_per_s_.setZero();
 }
 
 Eigen::Vector3d Controller::exactBloodVelocity(double rho_m,
@@ -103,6 +131,51 @@ ControllerCommand Controller::update(double t, const TrackedState& tracked, cons
   ControllerCommand command;
   command.output = pid_.update(input);
   command.seenAbscissa_m = seenAbscissa;
+
+  // What the sphere will do until the next measurement (Controller.h).
+  const PidControllerConfig& config = pid_.config();
+  const double wall = input.vesselRadius_m;
+  const double lag = flowLagFactor(config.drag, wall);
+  const Eigen::Vector3d flow = lag * input.bloodVelocity_m_per_s;
+  const Eigen::Vector3d setpointSlip = input.setpointVelocity_m_per_s - flow;
+  const Eigen::Vector3d slip =
+    steadySlip(config.drag,
+               config.moment_A_m2 * command.output.gradient_T_per_m + config.gravityForce_N,
+               wall,
+               setpointSlip.norm());
+  const Eigen::Vector3d steady = flow + slip;
+  // Before the first command the sphere moves as the tracker last saw it.
+  const Eigen::Vector3d change =
+    (expectedMotion_ ? steadyVelocity_m_per_s_ : tracked.velocity_m_per_s) - steady;
+  const double period = p_.timing.samplePeriod_s;
+  const double start = hold.duration_s > 0.0 ? hold.start_s : t;
+  const double delay = std::clamp(o_.tracking.latency_s + (start - t), 0.0, period);
+  double mass = p_.sphere.mass_kg();
+  if (p_.addedMass)
+    mass += 0.5 * p_.blood.density_kg_per_m3 * p_.sphere.volume_m3();
+  const double slipSpeed = slip.norm();
+  const double secant = dragPerUnitSlip_N_s_per_m(config.drag, slipSpeed, wall);
+  Eigen::Vector3d relaxation = change / secant; // J⁻¹ Δv
+  if (slipSpeed > 0.0) {
+    const Eigen::Vector3d along = slip / slipSpeed;
+    const double tangent = dragStiffness_N_s_per_m(config.drag, slipSpeed, wall);
+    relaxation += (1.0 / tangent - 1.0 / secant) * along.dot(change) * along;
+  }
+  // The relaxation completes within what is left of the interval (τ = m/k).
+  const double relaxed = 1.0 - std::exp(-(period - delay) * secant / mass);
+  ExpectedMotion& expected = command.expected;
+  expected.velocity_m_per_s =
+    steady + (delay / period) * change + (relaxed * mass / period) * relaxation;
+  expected.flowVelocity_m_per_s = flow;
+  if (!atEnd) {
+    // The carried velocity turns with the path: ∂(|u_f| T(s_a))/∂p = |u_f| K n ⊗ T.
+    const Eigen::Vector3d second = path_.derivatives(aheadAbscissa).second;
+    const Eigen::Vector3d turning = second - second.dot(aheadTangent) * aheadTangent;
+    expected.velocityGradient_per_s = flow.dot(aheadTangent) * turning * seenTangent.transpose();
+  }
+  command.steadyVelocity_m_per_s = steady;
+  steadyVelocity_m_per_s_ = steady;
+  expectedMotion_ = expected;
   return command;
 }
 

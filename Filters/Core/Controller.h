@@ -5,6 +5,30 @@
 // the sphere's tracked position, and the PID with feed-forward that turns the
 // error into a gradient command. It sees only the tracker's estimate, never
 // the true state, so the offline simulator and the navigator drive it alike.
+//
+// Expected motion (the Kalman tracker's input, Tracker.h). With each command
+// the controller says what the sphere will do until the next measurement.
+// The plant is drag-dominated, so a held force F (the gradient sent, after
+// the limits, times M·V, plus the net weight) keeps the slip w at which the
+// drag balances it, k(|w|) w = F (Drag.h; solved by Newton's method on |w|
+// from the setpoint slip, w ∥ F), and the sphere moves at the steady
+// velocity v = lag · u + w, u the blood velocity the feed-forward answered
+// (at the expected mid-hold position, averaged over the hold). Over the
+// coming measurement interval [t − latency, t − latency + T_p] the previous
+// command acts until this one's hold starts, and the velocity then relaxes
+// from the old steady velocity to the new one with the drag's time constant
+// (m/k across the slip, m/k' along it, k' = d|F|/d|w|: 16–31 ms against
+// T_p = 100 ms for the physical preset), which lags the switch by m J⁻¹ Δv,
+// J = k I + (k' − k) ŵŵᵀ. The expected velocity is the mean over the
+// interval:
+//   v̄ = v_new + (delay / T_p) Δv + (1 − e^(−(T_p − delay)/τ)) (m / T_p) J⁻¹ Δv,
+// Δv = v_old − v_new, τ = m/k, delay = latency + (hold start − t) clamped to
+// [0, T_p]. Its flow-carried part lag · u and the gradient of that part along
+// the path (the tangent turning, lag · u · K n ⊗ T) come with it, for the
+// filter's noise and its linearisation. The radial shear of the profile is
+// left to the filter's flow-speed noise: the radial position is about as
+// uncertain as it is large, and a gradient linearised there made the
+// deviation worse (measured: curved lab vessel 0.56 against 0.47 mm, 8 seeds).
 
 #include "PathInterpolant.h"
 #include "PidController.h"
@@ -13,6 +37,8 @@
 #include "WaveformGenerator.h"
 
 #include <Eigen/Core>
+
+#include <optional>
 
 namespace mrnav {
 
@@ -25,6 +51,10 @@ struct ControllerCommand
 {
   ControllerOutput output;     ///< the gradient command and what limited it
   double seenAbscissa_m = 0.0; ///< the tracked position's abscissa (continued past the ends)
+  /// What the sphere is expected to do until the next measurement (see above).
+  ExpectedMotion expected;
+  /// The velocity this command alone holds once the sphere has relaxed to it [m/s].
+  Eigen::Vector3d steadyVelocity_m_per_s = Eigen::Vector3d::Zero();
 };
 
 class Controller
@@ -52,6 +82,9 @@ public:
   const SpeedSetpoint& setpointSpeed() const { return setpointSpeed_; }
   /// How long the setpoint has waited for the sphere [s].
   double waiting_s() const { return waiting_s_; }
+  /// The last command's expected motion, the tracker's input for the next
+  /// measurement; none after reset().
+  const std::optional<ExpectedMotion>& expectedMotion() const { return expectedMotion_; }
 
 private:
   Eigen::Vector3d exactBloodVelocity(double rho_m,
@@ -74,6 +107,8 @@ private:
   double setpointAbscissa_m_ = 0.0;
   SpeedSetpoint setpointSpeed_;
   double waiting_s_ = 0.0;
+  std::optional<ExpectedMotion> expectedMotion_;
+  Eigen::Vector3d steadyVelocity_m_per_s_ = Eigen::Vector3d::Zero();
 };
 
 } // namespace mrnav

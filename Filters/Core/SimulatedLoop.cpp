@@ -64,9 +64,10 @@ void SimulatedLoop::sample(long n)
   const double t = n * dt_s_;
   NavigationSummary& summary = result_.summary;
 
-  // What the controller knows: the tracked position and velocity.
+  // What the controller knows: the tracked position and velocity. The
+  // Kalman tracker predicts with what the previous command expected.
   const Eigen::Vector3d measured = sensor_.measure(n, plant_.state().position_m);
-  const TrackedState tracked = tracker_.update(t, measured);
+  const TrackedState tracked = tracker_.update(t, measured, controller_.expectedMotion());
   // The true state at this instant, for the record (exact geometry).
   plant_.anchorExact();
   const LumenGeometry& geometry = plant_.geometry();

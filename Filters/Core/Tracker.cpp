@@ -1,5 +1,7 @@
 #include "Tracker.h"
 
+#include <Eigen/LU>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -31,6 +33,17 @@ void TrackerConfig::validate() const
   positive(measurementNoise_m, "measurementNoise_m");
   positive(processNoise_m_per_s2, "processNoise_m_per_s2");
   positive(initialVelocitySpread_m_per_s, "initialVelocitySpread_m_per_s");
+  const auto nonNegative = [](double value, const char* name) {
+    if (!(std::isfinite(value) && value >= 0.0)) {
+      throw std::invalid_argument(std::string("TrackerConfig::") + name +
+                                  " must be non-negative and finite, got " + std::to_string(value));
+    }
+  };
+  nonNegative(biasProcessNoise_m_per_s2, "biasProcessNoise_m_per_s2");
+  nonNegative(initialBiasSpread_m_per_s, "initialBiasSpread_m_per_s");
+  nonNegative(flowSpeedUncertainty, "flowSpeedUncertainty");
+  nonNegative(flowBiasProcessNoise_per_s, "flowBiasProcessNoise_per_s");
+  nonNegative(initialFlowBiasSpread, "initialFlowBiasSpread");
 }
 
 Tracker::Tracker(const TrackerConfig& config) : config_(config)
@@ -43,9 +56,14 @@ void Tracker::reset(const Eigen::Vector3d& releaseVelocity_m_per_s)
   started_ = false;
   release_m_per_s_ = releaseVelocity_m_per_s;
   estimate_ = TrackedState();
+  bias_m_per_s_.setZero();
+  input_ = ExpectedMotion();
+  inputSeen_ = false;
 }
 
-TrackedState Tracker::update(double time_s, const Eigen::Vector3d& measured_m)
+TrackedState Tracker::update(double time_s,
+                             const Eigen::Vector3d& measured_m,
+                             const std::optional<ExpectedMotion>& expected)
 {
   if (!started_) {
     started_ = true;
@@ -54,7 +72,10 @@ TrackedState Tracker::update(double time_s, const Eigen::Vector3d& measured_m)
     estimate_.position_m = measured_m;
     estimate_.velocity_m_per_s = release_m_per_s_;
     const double sm = config_.measurementNoise_m, sv = config_.initialVelocitySpread_m_per_s;
-    covariance_ << sm * sm, 0.0, 0.0, sv * sv;
+    covariance_.setZero();
+    covariance_.topLeftCorner<3, 3>().diagonal().setConstant(sm * sm);
+    covariance_.bottomRightCorner<3, 3>().diagonal().setConstant(sv * sv);
+    bias_m_per_s_ = release_m_per_s_; // no input has acted: the bias is the velocity
     return estimate_;
   }
   const double period = config_.samplePeriod_s;
@@ -70,24 +91,61 @@ TrackedState Tracker::update(double time_s, const Eigen::Vector3d& measured_m)
     estimate_.velocity_m_per_s = Eigen::Vector3d((measured_m - previous_m_) / h);
     estimate_.position_m = measured_m;
   } else {
-    // Predict.
-    Eigen::Matrix2d f;
-    f << 1.0, h, 0.0, 1.0;
-    const double a2 = config_.processNoise_m_per_s2 * config_.processNoise_m_per_s2;
+    using Matrix3 = Eigen::Matrix3d;
+    if (expected) {
+      if (!inputSeen_) {
+        // The first command: the release velocity is gone within
+        // milliseconds, what remains is the command model's bias.
+        inputSeen_ = true;
+        bias_m_per_s_.setZero();
+        const double sb = config_.initialBiasSpread_m_per_s;
+        const double sf = config_.initialFlowBiasSpread;
+        const Eigen::Vector3d& flow = expected->flowVelocity_m_per_s;
+        covariance_.topRightCorner<3, 3>().setZero();
+        covariance_.bottomLeftCorner<3, 3>().setZero();
+        covariance_.bottomRightCorner<3, 3>() =
+          sb * sb * Matrix3::Identity() + sf * sf * flow * flow.transpose();
+      }
+      input_ = *expected;
+    }
+    // Predict: p⁻ = p + h (u + b), b⁻ = b; F = [I + hG, hI; 0, I].
     const double h2 = h * h;
-    Eigen::Matrix2d q;
-    q << 0.25 * h2 * h2, 0.5 * h2 * h, 0.5 * h2 * h, h2;
-    const Eigen::Matrix2d predicted = f * covariance_ * f.transpose() + a2 * q;
-    const Eigen::Vector3d position = estimate_.position_m + h * estimate_.velocity_m_per_s;
-    // Update with the measurement of the position.
+    Matrix6 f = Matrix6::Identity();
+    f.topRightCorner<3, 3>().diagonal().setConstant(h);
+    // The drive of the velocity (without an input) or of its bias (with one)
+    // as a piecewise-constant acceleration: per axis s² [h⁴/4 h³/2; h³/2 h²].
+    Matrix3 drive = Matrix3::Identity();
+    Matrix3 white = Matrix3::Zero();
+    if (inputSeen_) {
+      f.topLeftCorner<3, 3>() += h * input_.velocityGradient_per_s;
+      const Eigen::Vector3d& flow = input_.flowVelocity_m_per_s;
+      const Matrix3 flowFlow = flow * flow.transpose();
+      const double sb = config_.biasProcessNoise_m_per_s2, sf = config_.flowBiasProcessNoise_per_s;
+      drive = sb * sb * Matrix3::Identity() + sf * sf * flowFlow;
+      const double kf = config_.flowSpeedUncertainty;
+      white = (kf * kf * h2) * flowFlow;
+    } else {
+      drive *= config_.processNoise_m_per_s2 * config_.processNoise_m_per_s2;
+    }
+    Matrix6 q;
+    q.topLeftCorner<3, 3>() = 0.25 * h2 * h2 * drive + white;
+    q.topRightCorner<3, 3>() = 0.5 * h2 * h * drive;
+    q.bottomLeftCorner<3, 3>() = 0.5 * h2 * h * drive;
+    q.bottomRightCorner<3, 3>() = h2 * drive;
+    const Matrix6 predicted = f * covariance_ * f.transpose() + q;
+    const Eigen::Vector3d position =
+      estimate_.position_m + h * (input_.velocity_m_per_s + bias_m_per_s_);
+    // Update with the measurement of the position (H = [I 0]).
     const double r = config_.measurementNoise_m * config_.measurementNoise_m;
-    const double innovationVariance = predicted(0, 0) + r;
-    const Eigen::Vector2d gain = predicted.col(0) / innovationVariance;
-    const Eigen::Vector3d innovation = measured_m - position;
-    estimate_.position_m = position + gain(0) * innovation;
-    estimate_.velocity_m_per_s += gain(1) * innovation;
-    Eigen::Matrix2d i = Eigen::Matrix2d::Identity();
-    i.col(0) -= gain;
+    const Matrix3 innovationCovariance = predicted.topLeftCorner<3, 3>() + r * Matrix3::Identity();
+    const Eigen::Matrix<double, 6, 3> gain =
+      predicted.leftCols<3>() * innovationCovariance.inverse();
+    const Eigen::Matrix<double, 6, 1> correction = gain * (measured_m - position);
+    estimate_.position_m = position + correction.head<3>();
+    bias_m_per_s_ += correction.tail<3>();
+    estimate_.velocity_m_per_s = input_.velocity_m_per_s + bias_m_per_s_;
+    Matrix6 i = Matrix6::Identity();
+    i.leftCols<3>() -= gain;
     covariance_ = i * predicted;
     covariance_ = 0.5 * (covariance_ + covariance_.transpose()).eval(); // keep it symmetric
   }

@@ -6,23 +6,84 @@
 // FiniteDifference (the default, what a position tracker gives): the
 // position is the measurement, the velocity the difference of consecutive
 // measurements over the time between them (exactly T_p when they are one
-// sample apart); the first velocity is the release velocity.
+// sample apart); the first velocity is the release velocity. It ignores any
+// expected motion.
 //
-// Kalman: a constant-velocity Kalman filter per axis, state (p, v),
-//   x_k = F x_{k−1} + w,  F = [1 h; 0 1],  Q = σ_a² [h⁴/4 h³/2; h³/2 h²],
-//   z_k = p_k + n,        R = σ_m²,
+// Kalman: a Kalman filter with a known input. State x = (p, b) in 3-D: the
+// position and a velocity bias b, the part of the sphere's velocity that
+// the input u does not predict. The input is what the controller expects the
+// sphere to do over the interval that ends at this measurement
+// (ExpectedMotion, Controller.h): the plant is drag-dominated (the velocity
+// relaxes to its steady slip in m/k ≈ 20 ms ≪ T_p), so over a period the
+// sphere moves at the velocity the command in force produces, and the
+// sphere's motion between samples, which is mostly the controller's own
+// correction, is known to the filter instead of being noise to it:
+//   p_k = p_{k−1} + h (u + b_{k−1}) + w_p,   b_k = b_{k−1} + w_b,
+//   z_k = p_k + n,  R = σ_m² I,
 // with h the time since the previous measurement (a dropped sample widens
-// the prediction instead of being mistaken for a jump). σ_a (processNoise)
-// is the sphere's unmodelled acceleration between samples: its speed changes
-// by ~10 mm/s over a second at release, and v²K ≈ 0.02 m/s² in a 5 mm bend
-// at 10 mm/s, hence the default 0.02 m/s². σ_m is the tracking noise. The
-// three axes share F, Q and R, so one 2×2 covariance serves them all. The
-// filter starts at the first measurement with the release velocity, P₀ =
-// diag(σ_m², σ_v²). Both estimates refer to the measurement's own time: the
-// tracker does not extrapolate over the latency.
+// the prediction instead of being mistaken for a jump). Linearised about the
+// estimate, F = [I + h G, h I; 0, I], where G = ∂u/∂p is the input's
+// velocityGradient: how the flow-carried velocity turns with the path (an
+// error δs along a bend of curvature K turns the carried velocity u_f by
+// K δs, which at u_f ≈ 60 mm/s and K ≈ 0.2 /mm is ~1 mm of sideways
+// prediction error per period per mm of δs; with G the filter knows it).
+// Process noise, with f = u_f the flow-carried velocity of the input:
+//   bias drive      σ_b² [h⁴/4 I, h³/2 I; h³/2 I, h² I] + the same with
+//                   κ_fb² f fᵀ for I (the along-flow bias drifts faster),
+//   white input     κ_f² h² f fᵀ on the position (the flow speed at the
+//   error           sphere is uncertain: the profile's speed is taken at a
+//                   radial position known only to the estimate's accuracy).
+// Across the flow the prediction is the command model's (exact in the
+// simulator: 0.1 µm per period measured), so the filter averages the
+// position over many samples there; along the flow it trusts the
+// measurements more. Both estimates refer to the measurement's own time: the
+// tracker does not extrapolate over the latency. The estimate's velocity is
+// u + b, the mean velocity over the interval just ended (what the finite
+// difference measures, which the gains of GainDesign.h assume).
+//
+// Start. The filter starts at the first measurement with the release
+// velocity as its bias (no input has acted yet), P₀ = diag(σ_m² I, σ_v² I).
+// The first update that carries an input restarts the bias at zero with
+// spread σ_b0 (σ_b0² I + κ_fb0² f fᵀ): the release velocity is forgotten
+// within milliseconds of the first command. An update without an input
+// keeps the last input (zero before any): with no input ever the filter is
+// the constant-velocity filter
+//   x_k = F x_{k−1} + w,  F = [1 h; 0 1],  Q = σ_a² [h⁴/4 h³/2; h³/2 h²]
+// per axis, with σ_a (processNoise) the sphere's acceleration between
+// samples. That filter's default 0.02 m/s² was reasoned for ~10 mm/s and a
+// 5 mm bend (v²K), but flow-carried spheres move faster (measured on the
+// S-curve phantom at 0.4 ml/s: up to 74 mm/s, period-mean accelerations
+// median 0.04, 90th percentile 0.2, largest 0.9 m/s²), so it lags in the
+// bends (RMS deviation 1.02 mm against 0.94 mm for the finite difference on
+// that phantom with 1 mm noise, 16 seeds); and where it does not lag it
+// cannot average the position without lagging the controller's corrections
+// (lab scenario, straight: 0.57 against 0.51 mm). With an input σ_a is not
+// used.
+//
+// Defaults (with an input) and why; measured RMS deviations are the lab
+// scenario's (tests/core/test_tracker.cpp, 1 mm noise in a 1 mm corridor,
+// 16 seeds; finite difference: straight 0.52, curved 0.80 mm).
+// σ_b0 = 0.5 mm/s and σ_b = 3e-4 m/s²: what the command model may get wrong
+// across the flow at the start and how fast that changes (~1 mm/s in 10 s);
+// a larger error is learnt (a 1 mm/s one costs nothing after the first
+// 10 s on a synthetic track, tests). They trade trusting the model
+// against robustness to its errors. Straight / curved, with σ_b0 = 0.2, 0.5,
+// 1, 5 mm/s: 0.41/0.48, 0.45/0.48, 0.47/0.50, 0.49/0.55 mm; with 1 mm/s
+// injected into the expected velocity across the vessel 0.62/0.80,
+// 0.50/0.58, 0.48/0.53, 0.49/0.55; with 2 mm/s 0.85/1.08, 0.61/0.78,
+// 0.51/0.57, 0.49/0.55. So the default suits a model known to ~1 mm/s
+// across the flow; on a scanner whose moment or net weight is known only to
+// a few per cent (1 % of the weight the coils cancel is ~1.8 mm/s) choose
+// σ_b0 of that size. κ_f = 0.3, κ_fb = 1 /s and κ_fb0 = 0.2: the flow speed
+// at the sphere is known to tens of per cent (radial position, profile, flow
+// rate). Curved / S-curve phantom (0.4 ml/s) with κ_f = 0.15, 0.3, 0.6:
+// 0.53/0.78, 0.48/0.76, 0.50/0.78 mm; with κ_fb = 0.3, 1, 3 /s: 0.54/0.81,
+// 0.48/0.76, 0.51/0.76 mm (straight 0.45 in all). Tracking noise σ_m as
+// given.
 
 #include <Eigen/Core>
 
+#include <optional>
 #include <string>
 
 namespace mrnav {
@@ -37,13 +98,35 @@ enum class TrackingFilter
 TrackingFilter parseTrackingFilter(const std::string& name);
 std::string trackingFilterName(TrackingFilter filter);
 
+/// What the controller expects of the sphere over the interval from one
+/// measurement to the next (the Kalman filter's input).
+struct ExpectedMotion
+{
+  /// Mean velocity over the interval: the commands in force, each through
+  /// the steady slip its force holds, plus the flow [m/s].
+  Eigen::Vector3d velocity_m_per_s = Eigen::Vector3d::Zero();
+  /// The flow-carried part of it (lag · u at the sphere) [m/s]: along it the
+  /// prediction is less certain.
+  Eigen::Vector3d flowVelocity_m_per_s = Eigen::Vector3d::Zero();
+  /// ∂velocity/∂position at the estimate [1/s]: how the expected velocity
+  /// would differ had the sphere been elsewhere (the flow turning with the
+  /// path).
+  Eigen::Matrix3d velocityGradient_per_s = Eigen::Matrix3d::Zero();
+};
+
 struct TrackerConfig
 {
   TrackingFilter filter = TrackingFilter::FiniteDifference;
   double samplePeriod_s = 0.1;                 ///< T_p, the nominal time between measurements [s]
   double measurementNoise_m = 0.1e-3;          ///< σ_m [m] (Kalman)
-  double processNoise_m_per_s2 = 0.02;         ///< σ_a [m/s²] (Kalman)
+  double processNoise_m_per_s2 = 0.02;         ///< σ_a, without an input [m/s²] (Kalman)
   double initialVelocitySpread_m_per_s = 0.01; ///< σ_v of the release velocity [m/s] (Kalman)
+  /// With an input (Kalman; zero turns a term off):
+  double biasProcessNoise_m_per_s2 = 3e-4;   ///< σ_b, drive of the velocity bias [m/s²]
+  double initialBiasSpread_m_per_s = 0.5e-3; ///< σ_b0, bias at the first input [m/s]
+  double flowSpeedUncertainty = 0.3;         ///< κ_f, white error of the flow part [1]
+  double flowBiasProcessNoise_per_s = 1.0;   ///< κ_fb, drive of the along-flow bias [1/s]
+  double initialFlowBiasSpread = 0.2;        ///< κ_fb0, along-flow bias at the first input [1]
 
   /// Throws std::invalid_argument naming the bad field.
   void validate() const;
@@ -63,20 +146,31 @@ public:
 
   /// Forget the past; the sphere is released with releaseVelocity_m_per_s.
   void reset(const Eigen::Vector3d& releaseVelocity_m_per_s);
-  /// A measurement taken at time_s (times must increase).
-  TrackedState update(double time_s, const Eigen::Vector3d& measured_m);
+  /// A measurement taken at time_s (times must increase), with what the
+  /// controller expected of the interval that ends here (the previous
+  /// command's Controller::expectedMotion()); none: the last one is kept.
+  /// FiniteDifference ignores it.
+  TrackedState update(double time_s,
+                      const Eigen::Vector3d& measured_m,
+                      const std::optional<ExpectedMotion>& expected = std::nullopt);
 
   bool started() const { return started_; }
   const TrackedState& estimate() const { return estimate_; }
   const TrackerConfig& config() const { return config_; }
 
 private:
+  using Matrix6 = Eigen::Matrix<double, 6, 6>;
+
   TrackerConfig config_;
   bool started_ = false;
   Eigen::Vector3d release_m_per_s_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d previous_m_ = Eigen::Vector3d::Zero();
   TrackedState estimate_;
-  Eigen::Matrix2d covariance_ = Eigen::Matrix2d::Zero(); // per axis, shared (Kalman)
+  // Kalman: the bias, the input in force and the covariance of (p, b).
+  Eigen::Vector3d bias_m_per_s_ = Eigen::Vector3d::Zero();
+  ExpectedMotion input_;
+  bool inputSeen_ = false;
+  Matrix6 covariance_ = Matrix6::Zero();
 };
 
 } // namespace mrnav

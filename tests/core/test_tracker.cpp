@@ -1,8 +1,10 @@
 // The tracker (Tracker.h): finite difference exactly as the simulator always
-// had it, the constant-velocity Kalman filter on synthetic tracks (noise
-// reduction, large σ_a, dropped samples, configuration), and both in the
-// closed loop through NavigationSimulator: a 1 mm corridor with 1 mm
-// tracking noise (the lab's scenario).
+// had it (and deaf to the expected motion), the Kalman filter without an
+// input (constant velocity) and with the controller's expected motion as its
+// input on synthetic tracks (noise reduction, large σ_a, dropped samples, a
+// manoeuvre, a wrong input, the flow's direction, the bend's coupling,
+// configuration), and both in the closed loop through NavigationSimulator: a
+// 1 mm corridor with 1 mm tracking noise (the lab's scenario).
 #include "NavigationSimulator.h"
 #include "PhysicalConstants.h"
 #include "StraightVessel.h"
@@ -16,6 +18,7 @@
 #include <iomanip>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -331,6 +334,213 @@ TEST(Tracker, KalmanOfTheNoiseFreeTrackAfterASampleDropIsRecoveredByTheNextSampl
   EXPECT_LT(withDrops, 0.75 * sigma);
 }
 
+// ---------------------------------------------------------------- Kalman with the expected motion
+
+namespace {
+
+// A track driven like the loop drives the sphere: every T_p a new velocity
+// (what the command produces), known to the controller up to `inputError`,
+// measured with noise σ. Returns the RMS position error per axis of the
+// samples from `settle` on; with `useInput` false the filter gets no input.
+struct DrivenTrack
+{
+  double sigma_m = 1e-3;
+  double commandSpread_m_per_s = 5e-3; ///< sd of each period's velocity per axis
+  Eigen::Vector3d inputError_m_per_s = Eigen::Vector3d::Zero();
+  Eigen::Vector3d flow_m_per_s = Eigen::Vector3d::Zero(); ///< reported as the flow part
+  int samples = 600, settle = 100;
+};
+
+Errors drivenErrors(const DrivenTrack& d, TrackingFilter filter, bool useInput, std::uint64_t seed)
+{
+  Noise noise(d.sigma_m, seed);
+  Noise commands(d.commandSpread_m_per_s, seed + 1000);
+  Tracker tracker(config(filter, d.sigma_m));
+  tracker.reset(Eigen::Vector3d::Zero());
+  Eigen::Vector3d truth(1e-3, -2e-3, 0.5e-3);
+  std::optional<ExpectedMotion> input;
+  double p2 = 0.0, v2 = 0.0;
+  int count = 0;
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  for (int k = 0; k < d.samples; ++k) {
+    const double t = k * kPeriod_s;
+    const TrackedState s = tracker.update(t, truth + noise.next(), useInput ? input : std::nullopt);
+    if (k > 0 && k >= d.settle) {
+      p2 += (s.position_m - truth).squaredNorm();
+      v2 += (s.velocity_m_per_s - velocity).squaredNorm();
+      ++count;
+    }
+    // The next period's velocity and what the controller expects of it.
+    velocity = commands.next();
+    ExpectedMotion expected;
+    expected.velocity_m_per_s = velocity - d.inputError_m_per_s;
+    expected.flowVelocity_m_per_s = d.flow_m_per_s;
+    input = expected;
+    truth += kPeriod_s * velocity;
+  }
+  Errors e;
+  e.position_m = std::sqrt(p2 / (3.0 * count));
+  e.velocity_m_per_s = std::sqrt(v2 / (3.0 * count));
+  return e;
+}
+
+} // namespace
+
+TEST(Tracker, FiniteDifferenceIgnoresTheExpectedMotion)
+{
+  Tracker plain(config(TrackingFilter::FiniteDifference));
+  Tracker given(config(TrackingFilter::FiniteDifference));
+  plain.reset(Eigen::Vector3d(1e-3, 0.0, 0.0));
+  given.reset(Eigen::Vector3d(1e-3, 0.0, 0.0));
+  Noise noise(1e-3, 5);
+  for (int k = 0; k < 50; ++k) {
+    const double t = k * kPeriod_s;
+    const Eigen::Vector3d z = noise.next();
+    ExpectedMotion expected;
+    expected.velocity_m_per_s = 1e3 * noise.next(); // nonsense, on purpose
+    expected.flowVelocity_m_per_s = 1e3 * noise.next();
+    expected.velocityGradient_per_s = Eigen::Matrix3d::Constant(3.0);
+    const TrackedState a = plain.update(t, z);
+    const TrackedState b = given.update(t, z, expected);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_EQ(a.position_m[i], b.position_m[i]) << k;
+      EXPECT_EQ(a.velocity_m_per_s[i], b.velocity_m_per_s[i]) << k;
+    }
+  }
+}
+
+TEST(Tracker, KalmanWithTheExpectedMotionFollowsTheCommandsTheConstantVelocityFilterLags)
+{
+  // Each period a new velocity (sd 5 mm/s per axis, a loop's corrections):
+  // the constant-velocity filter takes it for noise or lags it; with the
+  // commands as its input the filter averages the position over many
+  // samples. σ = 1 mm.
+  const DrivenTrack track;
+  for (std::uint64_t seed : { 1u, 2u, 3u }) {
+    const Errors withInput = drivenErrors(track, TrackingFilter::Kalman, true, seed);
+    const Errors without = drivenErrors(track, TrackingFilter::Kalman, false, seed);
+    const Errors difference = drivenErrors(track, TrackingFilter::FiniteDifference, true, seed);
+    std::cout << std::setprecision(3) << "seed " << seed << ": RMS position error per axis "
+              << withInput.position_m * 1e3 << " mm with the input, " << without.position_m * 1e3
+              << " mm without, " << difference.position_m * 1e3
+              << " mm finite difference; velocity " << withInput.velocity_m_per_s * 1e3 << " / "
+              << without.velocity_m_per_s * 1e3 << " / " << difference.velocity_m_per_s * 1e3
+              << " mm/s\n";
+    EXPECT_NEAR(difference.position_m, track.sigma_m, 0.1 * track.sigma_m);
+    EXPECT_LT(withInput.position_m, 0.35 * track.sigma_m);
+    EXPECT_LT(withInput.position_m, 0.6 * without.position_m);
+    EXPECT_LT(withInput.velocity_m_per_s, 0.25 * without.velocity_m_per_s);
+  }
+}
+
+TEST(Tracker, KalmanLearnsAConstantErrorOfTheExpectedVelocity)
+{
+  // The command model is off by 1 mm/s (twice σ_b0) on every axis: the bias
+  // takes it up, and after the first 10 s the estimate is as good as with a
+  // right model.
+  DrivenTrack right;
+  DrivenTrack wrong;
+  wrong.inputError_m_per_s = Eigen::Vector3d(1e-3, -1e-3, 1e-3);
+  for (std::uint64_t seed : { 1u, 2u, 3u }) {
+    const Errors good = drivenErrors(right, TrackingFilter::Kalman, true, seed);
+    const Errors biased = drivenErrors(wrong, TrackingFilter::Kalman, true, seed);
+    std::cout << std::setprecision(3) << "seed " << seed << ": RMS position error per axis "
+              << biased.position_m * 1e3 << " mm with a 1 mm/s error of the input, "
+              << good.position_m * 1e3 << " mm without; velocity " << biased.velocity_m_per_s * 1e3
+              << " / " << good.velocity_m_per_s * 1e3 << " mm/s\n";
+    EXPECT_LT(biased.position_m, 1.15 * good.position_m);
+    EXPECT_LT(biased.velocity_m_per_s, 0.5e-3); // the 1 mm/s is gone
+  }
+}
+
+TEST(Tracker, KalmanTrustsItsPredictionLessAlongTheFlow)
+{
+  // The flow part of the input (60 mm/s along x) is uncertain: an innovation
+  // along the flow moves the estimate more than one across it.
+  DrivenTrack track;
+  track.flow_m_per_s = Eigen::Vector3d(60e-3, 0.0, 0.0);
+  track.samples = 200;
+  Tracker tracker(config(TrackingFilter::Kalman));
+  tracker.reset(Eigen::Vector3d::Zero());
+  ExpectedMotion expected;
+  expected.velocity_m_per_s = track.flow_m_per_s;
+  expected.flowVelocity_m_per_s = track.flow_m_per_s;
+  double t = 0.0;
+  for (int k = 0; k < track.samples; ++k) {
+    t = k * kPeriod_s;
+    tracker.update(t, t * track.flow_m_per_s, expected);
+  }
+  const auto gainOf = [&](const Eigen::Vector3d& d) {
+    Tracker copy = tracker;
+    const Eigen::Vector3d predicted = (t + kPeriod_s) * track.flow_m_per_s;
+    const TrackedState s = copy.update(t + kPeriod_s, predicted + d, expected);
+    return (s.position_m - predicted).dot(d) / d.squaredNorm();
+  };
+  const double along = gainOf(Eigen::Vector3d(0.1e-3, 0.0, 0.0));
+  const double across = gainOf(Eigen::Vector3d(0.0, 0.1e-3, 0.0));
+  std::cout << "position gain along the flow " << along << ", across " << across << "\n";
+  EXPECT_GT(along, 0.5);
+  EXPECT_LT(across, 0.2);
+  EXPECT_GT(across, 0.0);
+}
+
+TEST(Tracker, KalmanVelocityGradientLetsASidewaysDriftCorrectTheAlongTrackEstimate)
+{
+  // In a bend the carried velocity turns with the path: an along-track error
+  // δx makes the sphere drift sideways at u K δx (G = u K ŷ ⊗ x̂). With G the
+  // filter couples the axes: a sideways innovation also corrects x; without
+  // G the axes stay independent.
+  const Eigen::Vector3d flow(60e-3, 0.0, 0.0);
+  const double curvature_per_m = 0.2e3; // a 5 mm bend
+  const auto converged = [&](bool withGradient) {
+    Tracker tracker(config(TrackingFilter::Kalman));
+    tracker.reset(Eigen::Vector3d::Zero());
+    ExpectedMotion expected;
+    expected.velocity_m_per_s = flow;
+    expected.flowVelocity_m_per_s = flow;
+    if (withGradient)
+      expected.velocityGradient_per_s(1, 0) = flow.x() * curvature_per_m;
+    for (int k = 0; k < 100; ++k) {
+      const double t = k * kPeriod_s;
+      tracker.update(t, t * flow, expected);
+    }
+    const double t = 100 * kPeriod_s;
+    const Eigen::Vector3d predicted = t * flow;
+    const TrackedState s =
+      tracker.update(t, predicted + Eigen::Vector3d(0.0, 0.1e-3, 0.0), expected);
+    return Eigen::Vector3d((s.position_m - predicted) / 0.1e-3);
+  };
+  const Eigen::Vector3d coupled = converged(true);
+  const Eigen::Vector3d independent = converged(false);
+  std::cout << "share of a sideways innovation put into x: " << coupled.x() << " with G, "
+            << independent.x() << " without\n";
+  EXPECT_GT(std::abs(coupled.x()), 0.05);
+  EXPECT_LT(std::abs(independent.x()), 1e-12);
+  EXPECT_GT(coupled.y(), independent.y()); // and the sideways drift is expected to be larger
+}
+
+TEST(Tracker, KalmanFirstInputForgetsTheReleaseVelocity)
+{
+  // Released at 10 mm/s; the first command says 2 mm/s along y. The
+  // prediction is the command's, so a measurement exactly there is no
+  // surprise: the estimate is that point and the command's velocity.
+  Tracker tracker(config(TrackingFilter::Kalman));
+  tracker.reset(Eigen::Vector3d(10e-3, 0.0, 0.0));
+  const Eigen::Vector3d z0(1e-3, 1e-3, 1e-3);
+  tracker.update(0.0, z0);
+  ExpectedMotion expected;
+  expected.velocity_m_per_s = Eigen::Vector3d(0.0, 2e-3, 0.0);
+  const Eigen::Vector3d z1 = z0 + kPeriod_s * expected.velocity_m_per_s;
+  const TrackedState s = tracker.update(kPeriod_s, z1, expected);
+  EXPECT_LT((s.position_m - z1).norm(), 1e-15);
+  EXPECT_LT((s.velocity_m_per_s - expected.velocity_m_per_s).norm(), 1e-15);
+  // An update without an input keeps the last one.
+  const Eigen::Vector3d z2 = z1 + kPeriod_s * expected.velocity_m_per_s;
+  const TrackedState again = tracker.update(2.0 * kPeriod_s, z2);
+  EXPECT_LT((again.position_m - z2).norm(), 1e-15);
+  EXPECT_LT((again.velocity_m_per_s - expected.velocity_m_per_s).norm(), 1e-15);
+}
+
 // ---------------------------------------------------------------- configuration
 
 TEST(Tracker, BadConfigurationThrowsNamingTheField)
@@ -359,6 +569,36 @@ TEST(Tracker, BadConfigurationThrowsNamingTheField)
           EXPECT_NE(std::string(error.what()).find(field.name), std::string::npos) << error.what();
         }
         EXPECT_THROW(c.validate(), std::invalid_argument) << field.name << " = " << value;
+      }
+    }
+  }
+}
+
+TEST(Tracker, InputNoisesMayBeZeroButNotNegative)
+{
+  struct Field
+  {
+    const char* name;
+    double TrackerConfig::*member;
+  };
+  const Field fields[] = {
+    { "biasProcessNoise_m_per_s2", &TrackerConfig::biasProcessNoise_m_per_s2 },
+    { "initialBiasSpread_m_per_s", &TrackerConfig::initialBiasSpread_m_per_s },
+    { "flowSpeedUncertainty", &TrackerConfig::flowSpeedUncertainty },
+    { "flowBiasProcessNoise_per_s", &TrackerConfig::flowBiasProcessNoise_per_s },
+    { "initialFlowBiasSpread", &TrackerConfig::initialFlowBiasSpread }
+  };
+  for (const Field& field : fields) {
+    TrackerConfig c = config(TrackingFilter::Kalman);
+    c.*field.member = 0.0;
+    EXPECT_NO_THROW(c.validate()) << field.name;
+    for (double value : { -1e-3, std::nan(""), std::numeric_limits<double>::infinity() }) {
+      c.*field.member = value;
+      try {
+        c.validate();
+        ADD_FAILURE() << field.name << " = " << value << " accepted";
+      } catch (const std::invalid_argument& error) {
+        EXPECT_NE(std::string(error.what()).find(field.name), std::string::npos) << error.what();
       }
     }
   }
@@ -409,21 +649,33 @@ TEST(Tracker, SimulatorOptionsReachTheTrackerAndBadOnesThrow)
         << error.what();
     }
   }
-  // The filter chosen is the one the run uses: without noise the Kalman
-  // still differs from the finite difference (its velocity lags the start).
+  // The filter chosen is the one the run uses. Without noise the Kalman
+  // filter, whose prediction is the plant's own answer to the command,
+  // gives the finite difference's commands to within 1e-6 T/m (measured
+  // 1.8e-7); with 0.1 mm of noise they differ.
   options.flow.waveform = FlowWaveform::constant(0.25e-6);
-  const NavigationResult kalman = NavigationSimulator(path, p, options).run();
-  options.tracking.filter = TrackingFilter::FiniteDifference;
-  const NavigationResult difference = NavigationSimulator(path, p, options).run();
-  ASSERT_TRUE(kalman.summary.reachedTarget) << kalman.summary.message;
-  ASSERT_TRUE(difference.summary.reachedTarget) << difference.summary.message;
-  double largest = 0.0;
-  for (std::size_t i = 0; i < std::min(kalman.samples.size(), difference.samples.size()); ++i) {
-    largest = std::max(
-      largest,
-      (kalman.samples[i].gradient_T_per_m - difference.samples[i].gradient_T_per_m).norm());
-  }
-  EXPECT_GT(largest, 1e-6); // T/m
+  const auto largestDifference = [&](double noise_m) {
+    NavigationOptions o = options;
+    o.tracking.noise_m = noise_m;
+    o.tracking.filter = TrackingFilter::Kalman;
+    const NavigationResult kalman = NavigationSimulator(path, p, o).run();
+    o.tracking.filter = TrackingFilter::FiniteDifference;
+    const NavigationResult difference = NavigationSimulator(path, p, o).run();
+    EXPECT_TRUE(kalman.summary.reachedTarget) << kalman.summary.message;
+    EXPECT_TRUE(difference.summary.reachedTarget) << difference.summary.message;
+    double largest = 0.0;
+    for (std::size_t i = 0; i < std::min(kalman.samples.size(), difference.samples.size()); ++i) {
+      largest = std::max(
+        largest,
+        (kalman.samples[i].gradient_T_per_m - difference.samples[i].gradient_T_per_m).norm());
+    }
+    return largest;
+  };
+  const double noiseFree = largestDifference(0.0), noisy = largestDifference(0.1e-3);
+  std::cout << "largest command difference Kalman - finite difference: " << noiseFree
+            << " T/m without noise, " << noisy << " T/m with 0.1 mm\n";
+  EXPECT_LT(noiseFree, 1e-6);
+  EXPECT_GT(noisy, 2e-5);
 }
 
 // ---------------------------------------------------------------- the lab's scenario
@@ -533,32 +785,38 @@ void printRuns(const char* vessel, TrackingFilter filter, const LabRuns& runs)
 } // namespace
 
 // What the Kalman filter does for the lab: 1 mm tracking noise in a 1 mm
-// corridor, physical preset, 8 seeds, a straight and a gently curved vessel.
+// corridor, physical preset, 16 seeds, a straight and a gently curved vessel.
 //
-// Measured (Release, seeds 1-8; mean over seeds, sd in brackets):
-//   straight: RMS deviation 0.513 (0.043) mm none, 0.572 (0.075) mm kalman;
-//             max deviation 1.093 / 1.102 mm; command step 7.16 / 5.13 mT/m;
-//   curved:   RMS deviation 0.802 (0.067) mm none, 0.684 (0.085) mm kalman;
-//             max deviation 1.200 / 1.200 mm (the wall, R − r_s); wall
-//             contacts 465 / 230; command step 7.07 / 5.28 mT/m.
-// So the filter does NOT reduce the deviation by the 20 % one might expect
-// (no σ_a from 0.005 to 1 m/s² does either: 0.515–0.603 mm straight). Why:
-// the designed gains (GainDesign.h) take the position with a = 0.2 per period
-// and the velocity only with β = 0.05, so the deviation is the loop's answer
-// to position noise, ≈ √(2 a / (2 − a)) σ ≈ 0.47 σ, not to the finite
-// difference's velocity noise. The constant-velocity filter cannot average
-// the position much further without lagging: the sphere's motion between
-// samples is the controller's own correction (~0.2 σ per period, i.e.
-// ~σ_a), which the filter does not know. A filter that predicted with the
-// commanded displacement would (a scalar model of the loop: 0.35 σ per axis
-// with either tracker, ~0.2 σ with the command in the prediction). What the
-// Kalman does give: a quieter command (the finite-difference velocity and
-// the noisy radial position in the Poiseuille feed-forward), and in the bend,
-// where the feed-forward's noise pushes the sphere sideways, less deviation
-// and half the wall contacts.
+// Measured (Release, seeds 1-16; mean over seeds, sd in brackets; none /
+// kalman):
+//   straight: RMS deviation 0.517 (0.063) / 0.446 (0.098) mm, 0.86 x; the
+//             seed-by-seed gain 0.071 mm (sd 0.058, standard error 0.014),
+//             better on 14 of 16 seeds; max deviation 1.052 / 0.764 mm;
+//             command step 7.40 / 1.26 mT/m; corridor exits 15 / 4;
+//   curved:   RMS deviation 0.798 (0.058) / 0.484 (0.119) mm, 0.61 x; gain
+//             0.314 mm (standard error 0.027), better on all 16; max
+//             deviation 1.200 (the wall, R − r_s) / 0.937 mm; wall contacts
+//             989 / 6; command step 7.24 / 1.71 mT/m.
+// Seeds 1-8 alone: straight 0.513 / 0.410 mm (0.80 x), curved 0.802 /
+// 0.475 mm. Before the filter had the command as its input (a plain
+// constant-velocity model, seeds 1-8): 0.572 mm straight, 0.684 mm curved,
+// i.e. no gain: the designed gains (GainDesign.h: a = 0.2 per period, β =
+// 0.05) make the deviation the loop's answer to position noise, and the
+// sphere's motion between samples is the controller's own correction, which
+// that filter could only lag. With the expected motion (Controller.h) the
+// sideways prediction is exact in this simulator, and the filter averages
+// the position over many samples. What is left on the straight vessel is the
+// start: the filter begins at the first 1 mm measurement and its error falls
+// only as ~σ/√k (RMS deviation 0.55 mm in the first second, 0.41-0.44 mm
+// from 3 s on), and the bias it must allow for a command model that is not
+// exact (Tracker.h: σ_b0 = 0.2 mm/s would give 0.41 mm, but a 1 mm/s model
+// error would then cost more than the finite difference). So the 8-s
+// straight run gains ~14 %, the curved one ~40 % (the bend is where the
+// finite difference does worst: its noisy positions move the feed-forward's
+// tangent and Poiseuille speed, which push the sphere sideways).
 TEST(Tracker, LabScenarioOneMillimetreNoiseInAOneMillimetreCorridor)
 {
-  const int seeds = 8;
+  const int seeds = 16;
   const PathInterpolant straight = mrnav_test::straightVessel(kLabLength_m, kLabRadius_m);
   const PathInterpolant curved = gentlyCurvedVessel();
   for (const auto& [name, path] :
@@ -573,26 +831,46 @@ TEST(Tracker, LabScenarioOneMillimetreNoiseInAOneMillimetreCorridor)
       << name << ": " << ::testing::PrintToString(difference.failures);
     EXPECT_EQ(kalman.reached, seeds) << name << ": " << ::testing::PrintToString(kalman.failures);
 
-    // The command is measurably quieter with the Kalman filter: by more
-    // than 20 %, and by more than the seed-to-seed spread of either.
-    const Spread jitterNone = spread(difference.jitter_T_per_m);
-    const Spread jitterKalman = spread(kalman.jitter_T_per_m);
-    EXPECT_LT(jitterKalman.mean, 0.8 * jitterNone.mean) << name;
-    EXPECT_GT(jitterNone.mean - jitterKalman.mean, jitterNone.sd + jitterKalman.sd) << name;
-
-    // The deviation: the Kalman filter's lag does not cost the loop more
-    // than a quarter of its RMS deviation, nor more than the spread of its
-    // largest deviation; nothing leaves the lumen (the wall is R − r_s).
+    // The deviation is measurably smaller with the Kalman filter. The same
+    // seed is the same noise for both trackers, so the seed-by-seed
+    // difference is the filter's doing: its mean must exceed three standard
+    // errors, most seeds must gain, and the mean must fall by 10 % (straight)
+    // or 30 % (curved); in the bend, by more than the two spreads together.
     const Spread rmsNone = spread(difference.rms_m), rmsKalman = spread(kalman.rms_m);
+    std::vector<double> gains;
+    int better = 0;
+    for (int i = 0; i < seeds; ++i) {
+      gains.push_back(difference.rms_m[i] - kalman.rms_m[i]);
+      better += kalman.rms_m[i] < difference.rms_m[i];
+    }
+    const Spread gain = spread(gains);
+    std::cout << std::fixed << std::setprecision(3) << name << ": RMS deviation, Kalman "
+              << rmsKalman.mean / rmsNone.mean << " x the finite difference; paired gain "
+              << gain.mean * 1e3 << " mm (sd " << gain.sd * 1e3 << ", standard error "
+              << gain.sd / std::sqrt(double(seeds)) * 1e3 << "), better on " << better << " of "
+              << seeds << " seeds\n"
+              << std::defaultfloat;
+    EXPECT_GT(gain.mean, 3.0 * gain.sd / std::sqrt(double(seeds))) << name;
+    EXPECT_GE(better, seeds * 3 / 4) << name;
+    const bool bend = std::string(name) == "curved";
+    EXPECT_LT(rmsKalman.mean, (bend ? 0.7 : 0.9) * rmsNone.mean) << name;
+    if (bend)
+      EXPECT_GT(rmsNone.mean - rmsKalman.mean, rmsNone.sd + rmsKalman.sd) << name;
+
+    // The largest deviation too; nothing leaves the lumen (the wall is
+    // R − r_s); in the bend the wall is touched far less often.
     const Spread maxNone = spread(difference.max_m), maxKalman = spread(kalman.max_m);
-    EXPECT_LT(rmsKalman.mean, 1.25 * rmsNone.mean) << name;
-    EXPECT_LT(maxKalman.mean, maxNone.mean + maxNone.sd + maxKalman.sd + 1e-9) << name;
+    EXPECT_LT(maxKalman.mean, maxNone.mean) << name;
     EXPECT_LE(maxKalman.max, kLabRadius_m - 0.3e-3 + 1e-9) << name;
     EXPECT_LE(maxNone.max, kLabRadius_m - 0.3e-3 + 1e-9) << name;
-    if (std::string(name) == "curved") {
-      // In the bend it helps: less deviation, fewer wall contacts.
-      EXPECT_LT(rmsKalman.mean, 0.95 * rmsNone.mean);
-      EXPECT_LT(kalman.contacts, difference.contacts);
-    }
+    if (bend)
+      EXPECT_LT(kalman.contacts, difference.contacts / 10 + 1);
+
+    // The command is far quieter: by more than half, and by more than the
+    // seed-to-seed spread of either.
+    const Spread jitterNone = spread(difference.jitter_T_per_m);
+    const Spread jitterKalman = spread(kalman.jitter_T_per_m);
+    EXPECT_LT(jitterKalman.mean, 0.5 * jitterNone.mean) << name;
+    EXPECT_GT(jitterNone.mean - jitterKalman.mean, jitterNone.sd + jitterKalman.sd) << name;
   }
 }
