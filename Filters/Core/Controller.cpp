@@ -38,6 +38,7 @@ Controller::Controller(const NavigationSimulator& model)
     profile_(model.profile()), pid_(model.controllerConfig())
 {
   length_m_ = path_.length_m();
+  latency_s_ = o_.tracking.latency_s;
   targetAbscissa_m_ = length_m_;
   flowSign_ = o_.flow.direction == FlowDirection::WithTravel ? 1.0 : -1.0;
   steady_ = profile_.waveform().isSteady();
@@ -92,7 +93,7 @@ ControllerCommand Controller::update(double t, const TrackedState& tracked, cons
   if (o_.feedForwardLookAhead) {
     holdStart_s = hold.start_s;
     holdDuration_s = hold.duration_s;
-    ahead_s = o_.tracking.latency_s + (holdStart_s - t) + 0.5 * holdDuration_s;
+    ahead_s = ageOf(hold) + (holdStart_s - t) + 0.5 * holdDuration_s;
   }
   double aheadAbscissa = seen.abscissa_m;
   Eigen::Vector3d aheadTangent = seenTangent;
@@ -149,7 +150,7 @@ ControllerCommand Controller::update(double t, const TrackedState& tracked, cons
     (expectedMotion_ ? steadyVelocity_m_per_s_ : tracked.velocity_m_per_s) - steady;
   const double period = p_.timing.samplePeriod_s;
   const double start = hold.duration_s > 0.0 ? hold.start_s : t;
-  const double delay = std::clamp(o_.tracking.latency_s + (start - t), 0.0, period);
+  const double delay = std::clamp(ageOf(hold) + (start - t), 0.0, period);
   double mass = p_.sphere.mass_kg();
   if (p_.addedMass)
     mass += 0.5 * p_.blood.density_kg_per_m3 * p_.sphere.volume_m3();

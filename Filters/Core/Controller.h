@@ -87,6 +87,11 @@ public:
   const std::optional<ExpectedMotion>& expectedMotion() const { return expectedMotion_; }
 
 private:
+  /// The measurement's age at its sample time (CommandHold::measurementAge_s).
+  double ageOf(const CommandHold& hold) const
+  {
+    return hold.measurementAge_s >= 0.0 ? hold.measurementAge_s : latency_s_;
+  }
   Eigen::Vector3d exactBloodVelocity(double rho_m,
                                      double vesselRadius_m,
                                      const Eigen::Vector3d& tangent,
@@ -99,6 +104,7 @@ private:
   const RadialVelocityProfile& profile_;
   PidController pid_;
   double length_m_ = 0.0;
+  double latency_s_ = 0.0; ///< the model's tracking latency
   double flowSign_ = 1.0;
   bool steady_ = true;
 

@@ -398,11 +398,14 @@ void Session::controllerThread()
     }
     const auto begin = std::chrono::steady_clock::now();
     const double t = position.measuredAt_s - startTime_s_;
-    const TrackedState tracked = tracker_.update(t, position.position_m);
-    // The command is played from now for one update period.
+    const TrackedState tracked =
+      tracker_.update(t, position.position_m, controller_.expectedMotion());
+    // The command is played from now for one update period; the sample's
+    // time is its measurement's, so its age is already in start − t.
     CommandHold hold;
     hold.start_s = position.receivedAt_s - startTime_s_;
     hold.duration_s = updatePeriod;
+    hold.measurementAge_s = 0.0;
     const ControllerCommand out = controller_.update(t, tracked, hold);
     MonitorItem item;
     item.time_s = t;

@@ -39,6 +39,11 @@ struct CommandHold
 {
   double start_s = 0.0;
   double duration_s = 0.0;
+  /// How old the measurement was at its sample time t [s]; negative: the
+  /// model's tracking latency (the simulated clock, where a sample's time is
+  /// when the controller gets it). The navigator stamps samples with their
+  /// measurement time, so there the age is in start_s − t already: 0.
+  double measurementAge_s = -1.0;
 };
 
 class WaveformGenerator
