@@ -162,6 +162,11 @@ void ScannerSimulator::run()
       }
       ++n;
       sensor.record(plant.state().position_m);
+      // Over every physics step, as the offline simulator's maximum is.
+      if (!navigationEnded) {
+        report_.maxDeviation_m =
+          std::max(report_.maxDeviation_m, std::sqrt(plant.geometry().squaredDeviation_m2));
+      }
       if (!plant.state().position_m.allFinite())
         finished = true;
     }
@@ -176,10 +181,8 @@ void ScannerSimulator::run()
       sample.deviation_m = std::sqrt(g.squaredDeviation_m2);
       // What happens after the navigator's stop (the sphere sinks once the
       // coils are off) is not the navigation's.
-      if (!navigationEnded) {
-        report_.maxDeviation_m = std::max(report_.maxDeviation_m, sample.deviation_m);
+      if (!navigationEnded)
         report_.samples.push_back(sample);
-      }
       Eigen::Vector3d measured = sensor.measure(n, plant.state().position_m);
       const double measuredAt = t0 + n * dt - o.tracking.latency_s;
       bool send = connection && connection->open();

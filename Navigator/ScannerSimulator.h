@@ -67,7 +67,9 @@ struct ScannerReport
 {
   std::vector<ScannerSample> samples;                           ///< the true sphere at each T_p
   Eigen::Vector3d finalCoils_T_per_m = Eigen::Vector3d::Zero(); ///< patient LPS, at the end
-  double maxDeviation_m = 0.0; ///< of the true sphere, until the navigator stopped
+  /// Of the true sphere over every physics step (as the offline simulator's
+  /// maximum), until the navigator stopped.
+  double maxDeviation_m = 0.0;
   long commandsReceived = 0;
   long positionsSent = 0;
   long connections = 0;
