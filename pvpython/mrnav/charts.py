@@ -1,8 +1,17 @@
 """Line charts of tables with ParaView's XY chart view, styled once for the
 GUI layouts and the offscreen pictures alike: axis titles with units, one
-colour per gradient axis (x red, y green, z blue), short legend labels."""
+colour per gradient axis (x red, y green, z blue), short legend labels.
+
+The offscreen charts of a process share one chart view (chart_view), made on
+first use: the representations of a table are made once and reused by every
+chart of it, their series settings put back to a new representation's
+before each chart sets its own."""
+
+import atexit
 
 from paraview import simple
+
+from .scene import keeping_active_objects, registered, release_view
 
 AXIS_COLORS = {"x": (0.85, 0.1, 0.1), "y": (0.1, 0.6, 0.2), "z": (0.1, 0.3, 0.85)}
 LABELS = {"curvature_per_mm": "curvature", "flow_ml_per_s": "flow",
@@ -29,9 +38,7 @@ def style_chart(view, title, x_title, y_title, font_size=None):
             setattr(view, prefix + "FontSize", font_size + (3 if prefix == "ChartTitle" else 0))
 
 
-def show_series(view, source, port, x_array, series):
-    """`series` (column names) of output `port` against `x_array`."""
-    display = simple.Show(simple.OutputPort(source, port), view)
+def _style_series(display, x_array, series):
     display.UseIndexForXAxis = 0
     display.XArrayName = x_array
     display.SeriesVisibility = list(series)
@@ -49,24 +56,85 @@ def show_series(view, source, port, x_array, series):
     return display
 
 
+def show_series(view, source, port, x_array, series):
+    """`series` (column names) of output `port` against `x_array`."""
+    return _style_series(simple.Show(simple.OutputPort(source, port), view), x_array, series)
+
+
+# The chart view of the offscreen charts, and the series settings each of its
+# representations had when made.
+_CHARTS = {"view": None, "defaults": {}}
+# What a chart sets on a representation (and is put back before the next).
+_SERIES_PROPERTIES = ("UseIndexForXAxis", "XArrayName", "SeriesVisibility", "SeriesColor",
+                      "SeriesLabel", "SeriesLineThickness")
+
+
+@atexit.register
+def release_chart_view():
+    """The chart view, deleted (at exit, while the X display is still there;
+    see scene.release_view)."""
+    view = _CHARTS["view"]
+    _CHARTS["view"], _CHARTS["defaults"] = None, {}
+    release_view(view)
+
+
+def chart_view(size):
+    """The chart view of this process's offscreen charts, at `size` (pixels),
+    with every earlier chart's curves hidden. Made on first use; the active
+    view stays as it was."""
+    view = _CHARTS["view"]
+    if view is None or not registered(view, "views"):
+        with keeping_active_objects():
+            view = simple.CreateView("XYChartView")
+        _CHARTS["view"], _CHARTS["defaults"] = view, {}
+    else:
+        for representation in view.Representations:
+            representation.Visibility = 0
+    view.ViewSize = list(size)
+    return view
+
+
+def _chart_display(view, source, port):
+    """The representation of output `port` of `source` in the chart view,
+    shown, with the series settings of a new one."""
+    display = simple.Show(simple.OutputPort(source, port), view)
+    key = display.GetGlobalIDAsString()
+    defaults = _CHARTS["defaults"].get(key)
+    if defaults is None:
+        _CHARTS["defaults"][key] = {name: _value(display.GetPropertyValue(name))
+                                    for name in _SERIES_PROPERTIES}
+    else:
+        for name, value in defaults.items():
+            setattr(display, name, value)
+    return display
+
+
+def _value(value):
+    return list(value) if hasattr(value, "__len__") and not isinstance(value, str) else value
+
+
+def _save(view, path, size):
+    # A chart lays itself out as it paints: rendered once before the
+    # screenshot's render, as a new view was, the labels settle where they
+    # would (one paint after an earlier chart would keep some of its layout).
+    simple.Render(view)
+    simple.SaveScreenshot(path, view, ImageResolution=list(size))
+    return path
+
+
 def save_line_chart(table_source, path, x_array, series, title, x_title, y_title,
                     size=(1000, 600), port=0):
     """One chart: `series` (column names) against `x_array`, axis titles with units."""
-    view = simple.CreateView("XYChartView")
-    view.ViewSize = list(size)
+    view = chart_view(size)
     style_chart(view, title, x_title, y_title)
-    show_series(view, table_source, port, x_array, series)
-    simple.Render(view)
-    simple.SaveScreenshot(path, view, ImageResolution=list(size))
-    simple.Delete(view)
-    return path
+    _style_series(_chart_display(view, table_source, port), x_array, series)
+    return _save(view, path, size)
 
 
 def save_comparison_chart(curves, path, title, x_title, y_title, size=(1000, 600)):
     """Several curves in one chart; each is (source, port, x_array, y_array,
     rgb, label), e.g. the same gradient axis for Tp = 100 ms and 200 ms."""
-    view = simple.CreateView("XYChartView")
-    view.ViewSize = list(size)
+    view = chart_view(size)
     style_chart(view, title, x_title, y_title)
     # One representation per output port in a view: the curves of one port
     # (the three axes of one run) are its series, set together, or each
@@ -77,7 +145,7 @@ def save_comparison_chart(curves, path, title, x_title, y_title, size=(1000, 600
                                                        "x": x_array, "curves": []})
         entry["curves"].append((y_array, rgb, label))
     for entry in series.values():
-        display = simple.Show(simple.OutputPort(entry["source"], entry["port"]), view)
+        display = _chart_display(view, entry["source"], entry["port"])
         display.UseIndexForXAxis = 0
         display.XArrayName = entry["x"]
         display.SeriesVisibility = [y for y, _, _ in entry["curves"]]
@@ -85,7 +153,4 @@ def save_comparison_chart(curves, path, title, x_title, y_title, size=(1000, 600
                                for v in [y] + [str(c) for c in rgb]]
         display.SeriesLabel = [v for y, _, label in entry["curves"] for v in (y, label)]
         display.SeriesLineThickness = [v for y, _, _ in entry["curves"] for v in (y, "2")]
-    simple.Render(view)
-    simple.SaveScreenshot(path, view, ImageResolution=list(size))
-    simple.Delete(view)
-    return path
+    return _save(view, path, size)

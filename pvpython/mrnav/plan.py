@@ -435,16 +435,25 @@ def run_plan(args, phantom=None):
                                                  "dbdt_z_T_per_s"],
              "dB/dt at 0.5 m per axis", "time (s)", "dB/dt (T/s)"),
         ]
-        count = len(charts) + 2
-        for n, (source, port, name, x, ys, title, xt, yt) in enumerate(charts, 1):
-            progress("mrnav plan: drawing picture %d of %d (%s)" % (n, count, name))
-            save_line_chart(source, os.path.join(scratch, name), x, ys, title, xt, yt, port=port)
-        progress("mrnav plan: drawing picture %d of %d (scene.png)" % (count - 1, count))
-        render_scene(lumen, simulator, os.path.join(scratch, "scene.png"), outline=image,
-                     corridor=corridor)
-        progress("mrnav plan: drawing picture %d of %d (steps.png)" % (count, count))
-        render_steps(lumen, simulator, os.path.join(scratch, "steps.png"), corridor=corridor)
+        # Each picture timed on its own (timing_ms.pictures_by_name); the
+        # charts share one chart view and the scenes one render view.
+        pictures = [(name, save_line_chart, (source, os.path.join(scratch, name), x, ys, title,
+                                             xt, yt), {"port": port})
+                    for source, port, name, x, ys, title, xt, yt in charts]
+        pictures.append(("scene.png", render_scene,
+                         (lumen, simulator, os.path.join(scratch, "scene.png")),
+                         {"outline": image, "corridor": corridor}))
+        pictures.append(("steps.png", render_steps,
+                         (lumen, simulator, os.path.join(scratch, "steps.png")),
+                         {"corridor": corridor}))
+        by_name = {}
+        for n, (name, draw, positional, keywords) in enumerate(pictures, 1):
+            progress("mrnav plan: drawing picture %d of %d (%s)" % (n, len(pictures), name))
+            drawn = time.time()
+            draw(*positional, **keywords)
+            by_name[name] = 1000.0 * (time.time() - drawn)
         timing["pictures"] = 1000.0 * (time.time() - stage)
+        timing["pictures_by_name"] = by_name
         timing["total"] = 1000.0 * (time.time() - started)
         extra_inputs = {"image": args.image, "centerline": args.centerline,
                         "centerline_unit_scale": args.unit_scale, "ras": bool(args.ras),
