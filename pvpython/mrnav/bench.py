@@ -203,7 +203,8 @@ def run_bench(args):
         % (results["paper_run_ms"], results["paper_run_realtime_factor"]))
     if results["plan_aorta_ms"]:
         say("plan on the aorta        %8.0f ms (%s)" % (results["plan_aorta_ms"]["total"], ", ".join(
-            "%s %.0f" % item for item in results["plan_aorta_ms"].items() if item[0] != "total")))
+            "%s %.0f" % item for item in results["plan_aorta_ms"].items()
+            if item[0] != "total" and not isinstance(item[1], dict))))
     say("sweep, %4d members      %8.1f s on %d rank%s" % (args.members, seconds, ranks,
                                                          "s" if ranks > 1 else ""))
     latency = results["navigator_control_latency_us"]

@@ -52,7 +52,9 @@ if run.returncode == 0:
     data = os.path.join(os.environ.get("MRNAV_SHARED_DATA_DIR", ""), "vmtk", "aorta.mha")
     if os.path.isfile(data):
         check(isinstance(stages, dict) and
-              sum(v for k, v in stages.items() if k != "total") <= stages.get("total", 0) + 1e-6,
+              # The stages (not their breakdowns, e.g. pictures_by_name) fit in the total.
+              sum(v for k, v in stages.items() if k != "total" and not isinstance(v, dict))
+              <= stages.get("total", 0) + 1e-6,
               "aorta stages %r do not fit in the total" % stages)
     else:
         check(stages is None, "plan_aorta_ms without the aorta: %r" % stages)
