@@ -43,6 +43,30 @@ void* operator new[](std::size_t size)
   return operator new(size);
 }
 
+// The nothrow forms too (std::stable_sort's temporary buffer uses them): a
+// replaced delete must free only what a replaced new allocated.
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept
+{
+  countIfControl();
+  return std::malloc(size ? size : 1);
+}
+
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept
+{
+  countIfControl();
+  return std::malloc(size ? size : 1);
+}
+
+void operator delete(void* p, const std::nothrow_t&) noexcept
+{
+  std::free(p);
+}
+
+void operator delete[](void* p, const std::nothrow_t&) noexcept
+{
+  std::free(p);
+}
+
 void operator delete(void* p) noexcept
 {
   std::free(p);
