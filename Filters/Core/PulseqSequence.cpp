@@ -102,6 +102,15 @@ std::string formatPulseq(const GradientWaveform& waveform, const PulseqOptions& 
     throw std::invalid_argument("formatPulseq: the raster times must be positive and finite");
   }
 
+  // Each piece can be on the raster while the whole overflows (times near
+  // the largest double): no "inf" in the definitions.
+  const double totalDuration = waveform.time_s.back() - waveform.time_s.front();
+  if (!std::isfinite(totalDuration)) {
+    throw std::invalid_argument("formatPulseq: the waveform lasts too long to be written (from " +
+                                number(waveform.time_s.front()) + " s to " +
+                                number(waveform.time_s.back()) + " s)");
+  }
+
   Library shapes, gradients;
   std::ostringstream blocks;
   const std::size_t pieces = waveform.time_s.size() - 1;
@@ -146,7 +155,7 @@ std::string formatPulseq(const GradientWaveform& waveform, const PulseqOptions& 
        << "GradientRasterTime " << number(raster) << "\n"
        << "RadiofrequencyRasterTime 1e-06\n"
        << "Name " << options.name << "\n"
-       << "TotalDuration " << number(waveform.time_s.back() - waveform.time_s.front()) << "\n";
+       << "TotalDuration " << number(totalDuration) << "\n";
   for (const auto& [key, value] : options.definitions) {
     text << key << " " << value << "\n";
   }

@@ -89,6 +89,25 @@ TEST(PulseqSequence, RefusesWaveformsOffTheRasterOrNotAtRest)
   EXPECT_THROW(mrnav::formatPulseq(notAtRest, options), std::invalid_argument);
 }
 
+TEST(PulseqSequence, RefusesAWaveformWhoseWholeDurationOverflows)
+{
+  // Every piece is one raster long, but the whole lasts 2e308 s: the
+  // definitions would read "TotalDuration inf" (found by fuzz_pulseq).
+  mrnav::PulseqOptions options;
+  options.gradientRaster_s = options.blockDurationRaster_s = 1e308;
+  GradientWaveform w;
+  w.time_s = { -1e308, 0.0, 1e308 };
+  w.gradient_T_per_m = { Eigen::Vector3d::Zero(),
+                         Eigen::Vector3d(1e-3, 0, 0),
+                         Eigen::Vector3d::Zero() };
+  try {
+    mrnav::formatPulseq(w, options);
+    FAIL() << "formatPulseq wrote a sequence that lasts longer than the largest double";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("too long"), std::string::npos) << error.what();
+  }
+}
+
 TEST(PulseqSequence, ZeroEndsRampAtTheSlewLimitOrSlowerForNerves)
 {
   mrnav::ScannerLimits limits; // 200 T/m/s, normal mode, r 0.5 m, r_b 20 T/s, c 0.36 ms
