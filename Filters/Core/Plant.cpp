@@ -6,6 +6,14 @@
 #include <algorithm>
 #include <cmath>
 
+#if defined(__GNUC__) || defined(__clang__)
+#define MRNAV_NOINLINE __attribute__((noinline))
+#elif defined(_MSC_VER)
+#define MRNAV_NOINLINE __declspec(noinline)
+#else
+#define MRNAV_NOINLINE
+#endif
+
 namespace mrnav {
 
 namespace {
@@ -61,6 +69,7 @@ Eigen::Vector3d Plant::reset(const Eigen::Vector3d& position_m,
   inContact_ = false;
   wallContacts_ = 0;
   wallContactTime_s_ = 0.0;
+  carry_ = SphereDynamics::Carry{}; // a run does not depend on the one before
   refreshFrame(state_.position_m, 0.0);
   geometry_ = geometryAt(state_.position_m);
   // A start outside the lumen is put on its wall.
@@ -267,6 +276,11 @@ inline void Plant::tableFlow(double t_s, double x, double& value, double& rate) 
 
 LocalFlow Plant::steadyFlow(const LumenGeometry& g) const
 {
+  return steadyFlow(g, dragRadius(g.vesselRadius_m));
+}
+
+LocalFlow Plant::steadyFlow(const LumenGeometry& g, double dragRadius_m) const
+{
   const double radius = g.vesselRadius_m;
   const double mean = steadyFlow_m3_per_s_ / (kPi * radius * radius);
   double speed = mean;
@@ -276,7 +290,7 @@ LocalFlow Plant::steadyFlow(const LumenGeometry& g) const
   }
   LocalFlow flow;
   flow.bloodVelocity_m_per_s = (flowSign_ * speed) * g.tangent;
-  flow.vesselRadius_m = dragRadius(radius);
+  flow.vesselRadius_m = dragRadius_m;
   return flow;
 }
 
@@ -292,6 +306,11 @@ Eigen::Vector3d Plant::exactBloodVelocity(double rho_m,
 
 Plant::PulsatileFlowAt Plant::pulsatileFlow(const LumenGeometry& g) const
 {
+  return pulsatileFlow(g, dragRadius(g.vesselRadius_m));
+}
+
+Plant::PulsatileFlowAt Plant::pulsatileFlow(const LumenGeometry& g, double dragRadius_m) const
+{
   PulsatileFlowAt f;
   f.plant = this;
   const double radius = g.vesselRadius_m;
@@ -305,7 +324,7 @@ Plant::PulsatileFlowAt Plant::pulsatileFlow(const LumenGeometry& g) const
     f.shape = x2 < 1.0 ? 2.0 * inverseArea * (1.0 - x2) : 0.0;
   }
   f.direction = flowSign_ * g.tangent;
-  f.wallRadius_m = dragRadius(radius);
+  f.wallRadius_m = dragRadius_m;
   f.acceleration = o_.fluidAcceleration;
   return f;
 }
@@ -327,6 +346,28 @@ LocalFlow Plant::physicsFlow(const LumenGeometry& g, double t_s) const
   return steady_ ? steadyFlow(g) : pulsatileFlow(g)(t_s);
 }
 
+// The RK4 step in functions of their own: small enough for the compiler to
+// inline all of SphereDynamics::step (the four stages and the drag law) into
+// them, which it does not inside the much larger Plant::step.
+MRNAV_NOINLINE void Plant::advanceSteady(const LumenGeometry& mid,
+                                         double dragRadius_m,
+                                         const Eigen::Vector3d& gradient)
+{
+  state_ = dynamics_.step(state_, gradient, steadyFlow(mid, dragRadius_m), dt_s_, carry_);
+}
+
+MRNAV_NOINLINE void Plant::advancePulsatile(const LumenGeometry& mid,
+                                            double dragRadius_m,
+                                            const Eigen::Vector3d& gradient)
+{
+  // Space frozen at the step's midpoint; the stages sample three instants:
+  // the step's start, middle and end.
+  const PulsatileFlowAt flowAt = pulsatileFlow(mid, dragRadius_m);
+  const double t0 = state_.time_s;
+  state_ = dynamics_.step(
+    state_, gradient, flowAt(t0), flowAt(t0 + 0.5 * dt_s_), flowAt(t0 + dt_s_), dt_s_, carry_);
+}
+
 void Plant::step(long n, const Eigen::Vector3d& gradient)
 {
   const double t0 = n * dt_s_;
@@ -334,19 +375,23 @@ void Plant::step(long n, const Eigen::Vector3d& gradient)
   // midpoint: second order in dt, where the step's start would leave a
   // first-order lag of the flow's direction in bends.
   const LumenGeometry mid = geometryAt(state_.position_m + (0.5 * dt_s_) * state_.velocity_m_per_s);
+  // Along a vessel of constant radius the drag radius stays the same from
+  // step to step (and so do the drag's wall terms in carry_).
+  if (!(mid.vesselRadius_m == lastVesselRadius_m_)) {
+    lastVesselRadius_m_ = mid.vesselRadius_m;
+    lastDragRadius_m_ = dragRadius(mid.vesselRadius_m);
+  }
+  const double wallRadius = lastDragRadius_m_;
   if (steady_) {
-    state_ = dynamics_.step(state_, gradient, steadyFlow(mid), dt_s_);
+    advanceSteady(mid, wallRadius, gradient);
   } else {
-    // Space frozen at the step's midpoint, time along the RK4 stages.
     if (womersley_ && (std::abs(std::sqrt(mid.squaredDeviation_m2) / mid.vesselRadius_m -
                                 womersleyX0_) > kWomersleyMaxDx ||
                        std::abs(mid.vesselRadius_m - womersleyRadius_m_) >
                          kWomersleyMaxRadiusChange * womersleyRadius_m_)) {
       buildFlowTable(t0, tableEnd_s_, mid); // the sphere moved across the profile
     }
-    const PulsatileFlowAt flowAt = pulsatileFlow(mid);
-    state_ = dynamics_.step(
-      state_, gradient, [&](const Eigen::Vector3d&, double t) { return flowAt(t); }, dt_s_);
+    advancePulsatile(mid, wallRadius, gradient);
   }
   state_.time_s = (n + 1) * dt_s_; // counted, not accumulated
 

@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 
 #include <complex>
+#include <limits>
 #include <vector>
 
 namespace mrnav {
@@ -87,6 +88,7 @@ private:
   // ρ/R) and its time derivative at t_s, by cubic Hermite interpolation.
   void tableFlow(double t_s, double x, double& speed, double& acceleration) const;
   LocalFlow steadyFlow(const LumenGeometry& g) const;
+  LocalFlow steadyFlow(const LumenGeometry& g, double dragRadius_m) const;
   // Pulsatile blood at one radial position and vessel radius, at any time of
   // the current table: what the RK4 stages of one step sample.
   struct PulsatileFlowAt
@@ -100,7 +102,15 @@ private:
     LocalFlow operator()(double t_s) const;
   };
   PulsatileFlowAt pulsatileFlow(const LumenGeometry& g) const;
+  PulsatileFlowAt pulsatileFlow(const LumenGeometry& g, double dragRadius_m) const;
   LocalFlow physicsFlow(const LumenGeometry& g, double t_s) const; // steady or table
+  // The RK4 step of state_ in the flow at the step's midpoint lumen.
+  void advanceSteady(const LumenGeometry& mid,
+                     double dragRadius_m,
+                     const Eigen::Vector3d& gradient);
+  void advancePulsatile(const LumenGeometry& mid,
+                        double dragRadius_m,
+                        const Eigen::Vector3d& gradient);
 
   const NavigationSimulator& model_;
   const PathInterpolant& path_;
@@ -120,6 +130,13 @@ private:
   bool steady_ = true;
   bool womersley_ = false;
   double steadyFlow_m3_per_s_ = 0.0;
+
+  // What the dynamics carry from step to step (the drag's wall terms and
+  // expansion), and the drag radius of the last lumen radius (constant along
+  // a vessel of constant radius: computed once there).
+  SphereDynamics::Carry carry_;
+  double lastVesselRadius_m_ = std::numeric_limits<double>::quiet_NaN();
+  double lastDragRadius_m_ = 0.0;
 
   // State.
   SphereState state_;

@@ -41,7 +41,6 @@ SphereDynamics::SphereDynamics(const SphereParameters& sphere,
                                bool addedMass)
   : drag_(drag), moment_A_m2_(sphere.moment_A_m2()), gravityForce_N_(gravityForce_N)
 {
-  drag_.validate();
   if (!(std::isfinite(moment_A_m2_) && moment_A_m2_ > 0.0) || !(sphere.mass_kg() > 0.0) ||
       !std::isfinite(sphere.mass_kg())) {
     throw std::invalid_argument("sphere radius, magnetisation and density must be positive");
@@ -62,12 +61,13 @@ SphereDynamics::SphereDynamics(const SphereParameters& sphere,
 double SphereDynamics::stokesTimeConstant_s() const
 {
   return inertialMass_kg_ /
-         (6.0 * constants::pi * drag_.bloodViscosity_Pa_s * drag_.sphereRadius_m);
+         (6.0 * constants::pi * drag_.model().bloodViscosity_Pa_s * drag_.model().sphereRadius_m);
 }
 
 double SphereDynamics::velocityTimeConstant_s(double slipSpeed_m_per_s, double vesselRadius_m) const
 {
-  return inertialMass_kg_ / dragStiffness_N_s_per_m(drag_, slipSpeed_m_per_s, vesselRadius_m);
+  return inertialMass_kg_ /
+         dragStiffness_N_s_per_m(drag_.model(), slipSpeed_m_per_s, vesselRadius_m);
 }
 
 double SphereDynamics::maxStableStep_s(double slipSpeed_m_per_s, double vesselRadius_m) const
@@ -79,23 +79,9 @@ Eigen::Vector3d SphereDynamics::acceleration_m_per_s2(const Eigen::Vector3d& vel
                                                       const Eigen::Vector3d& gradient_T_per_m,
                                                       const LocalFlow& flow) const
 {
-  const Eigen::Vector3d force =
-    moment_A_m2_ * gradient_T_per_m +
-    dragForce_N(drag_,
-                velocity_m_per_s -
-                  flowLagFactor(drag_, flow.vesselRadius_m) * flow.bloodVelocity_m_per_s,
-                flow.vesselRadius_m) +
-    gravityForce_N_ + fluidAccelerationMass_kg_ * flow.bloodAcceleration_m_per_s2;
-  return inverseInertialMass_per_kg_ * force;
-}
-
-SphereState SphereDynamics::step(const SphereState& state,
-                                 const Eigen::Vector3d& gradient_T_per_m,
-                                 const LocalFlow& flow,
-                                 double dt_s) const
-{
-  return step(
-    state, gradient_T_per_m, [&flow](const Eigen::Vector3d&, double) { return flow; }, dt_s);
+  const Eigen::Vector3d magnetic = moment_A_m2_ * gradient_T_per_m;
+  return stageAcceleration<false>(
+    velocity_m_per_s, magnetic, flow, drag_.wallTerms(flow.vesselRadius_m));
 }
 
 void SphereDynamics::requireValidStep(double dt_s)

@@ -21,6 +21,18 @@
 // margin of over a hundred, and an implicit or exponential scheme would buy
 // nothing. maxStableStep_s() computes the bound for a given slip and vessel
 // so callers can check a larger step.
+//
+// The step is latency bound: four stages in a chain, each |w| → k → force →
+// the next stage's w. So the drag comes from DragKernel (Drag.h): the law's
+// constants once, the wall terms (flow lag, Haberman–Sayre factor) once per
+// vessel radius, and per stage only what depends on the slip. The Paper law
+// without wall effect and Stokes step exactly as the textbook form did, bit
+// for bit; for Schiller–Naumann and the finite-Re wall factor the first stage
+// computes k (a tabulated power, one exp) and its Taylor expansion in the
+// squared slip, which the three later stages use (within a few ulp of the
+// full law), and the stages' updates are arranged for the shortest chain. A
+// caller that steps repeatedly passes a Carry, and the expansion then serves
+// the following steps too while the slip stays near it (the plant does so).
 
 #include "Drag.h"
 #include "ModelParameters.h"
@@ -76,11 +88,75 @@ public:
                                         const Eigen::Vector3d& gradient_T_per_m,
                                         const LocalFlow& flow) const;
 
+  /// What a caller that steps a sphere again and again can carry from one
+  /// step to the next: the drag's wall terms of the last vessel radius and
+  /// the drag's last expansion (DragKernel::Expansion), made anew when a
+  /// step's first stage has moved by more than kReexpansionStep from it. With
+  /// it, along a vessel of constant radius most steps never evaluate the drag
+  /// law's power and exponential; the steps are the same as without, up to
+  /// rounding (Paper law without wall effect and Stokes: bit for bit). Starts
+  /// empty; a step given the carry of another model starts it afresh.
+  struct Carry
+  {
+    struct Drag
+    {
+      DragKernel::WallTerms wall;
+      DragKernel::Expansion expansion;
+    };
+    DragModel model; ///< whose drag it is (when filled)
+    bool filled = false;
+    Drag drag;
+  };
+
   /// One RK4 step of length dt_s with the gradient held and a uniform flow.
   SphereState step(const SphereState& state,
                    const Eigen::Vector3d& gradient_T_per_m,
                    const LocalFlow& flow,
-                   double dt_s) const;
+                   double dt_s) const
+  {
+    Carry::Drag drag;
+    return integrate(
+      state,
+      gradient_T_per_m,
+      [&flow](int, const Eigen::Vector3d&, double) -> const LocalFlow& { return flow; },
+      dt_s,
+      drag);
+  }
+  /// The same, carrying from step to step (see Carry).
+  SphereState step(const SphereState& state,
+                   const Eigen::Vector3d& gradient_T_per_m,
+                   const LocalFlow& flow,
+                   double dt_s,
+                   Carry& carry) const
+  {
+    return integrate(
+      state,
+      gradient_T_per_m,
+      [&flow](int, const Eigen::Vector3d&, double) -> const LocalFlow& { return flow; },
+      dt_s,
+      filled(carry));
+  }
+
+  /// One RK4 step in a flow that changes in time only (space frozen over the
+  /// step): the flow at the step's start, middle (stages 2 and 3) and end.
+  /// The same step as the callable form with a flowAt(x, t) that ignores x.
+  SphereState step(const SphereState& state,
+                   const Eigen::Vector3d& gradient_T_per_m,
+                   const LocalFlow& start,
+                   const LocalFlow& middle,
+                   const LocalFlow& end,
+                   double dt_s,
+                   Carry& carry) const
+  {
+    return integrate(
+      state,
+      gradient_T_per_m,
+      [&](int stage, const Eigen::Vector3d&, double) -> const LocalFlow& {
+        return stage == 0 ? start : stage == 3 ? end : middle;
+      },
+      dt_s,
+      filled(carry));
+  }
 
   /// One RK4 step with the flow sampled by flowAt(position_m, time_s) at each
   /// stage (any callable returning LocalFlow, FlowField included).
@@ -92,22 +168,147 @@ public:
                    const FlowAt& flowAt,
                    double dt_s) const
   {
+    Carry::Drag drag;
+    return integrate(
+      state,
+      gradient_T_per_m,
+      [&flowAt](int, const Eigen::Vector3d& x, double t) -> LocalFlow { return flowAt(x, t); },
+      dt_s,
+      drag);
+  }
+
+private:
+  static void requireValidStep(double dt_s);
+
+  // dv/dt of one stage; magnetic = M V G of the step, wall = the drag's terms
+  // of flow.vesselRadius_m. The operations and their order are those of
+  // acceleration_m_per_s2 before the kernel (force = M V G + drag + weight +
+  // fluid term, then times 1/m_i), so the Paper and Stokes laws step bit for
+  // bit as they did. Algebraic: the model does not expand() (nothing called).
+  template<bool Algebraic>
+  Eigen::Vector3d stageAcceleration(const Eigen::Vector3d& velocity_m_per_s,
+                                    const Eigen::Vector3d& magnetic_N,
+                                    const LocalFlow& flow,
+                                    const DragKernel::WallTerms& wall) const
+  {
+    const Eigen::Vector3d slip = velocity_m_per_s - wall.lag * flow.bloodVelocity_m_per_s;
+    const double k = Algebraic ? drag_.algebraicPerUnitSlip(slip.squaredNorm(), wall)
+                               : drag_.perUnitSlip(slip.squaredNorm(), wall);
+    const Eigen::Vector3d force = magnetic_N + (-k) * slip + gravityForce_N_ +
+                                  fluidAccelerationMass_kg_ * flow.bloodAcceleration_m_per_s2;
+    return inverseInertialMass_per_kg_ * force;
+  }
+
+  // The wall terms follow the stage's vessel radius (the plant's steps keep
+  // it, so they are computed once per step at most). Whether they changed.
+  bool followRadius(DragKernel::WallTerms& wall, double vesselRadius_m) const
+  {
+    if (drag_.holds(wall, vesselRadius_m))
+      return false;
+    wall = drag_.wallTerms(vesselRadius_m);
+    return true;
+  }
+
+  // A caller's carry, made this model's.
+  Carry::Drag& filled(Carry& carry) const
+  {
+    if (!(carry.filled && drag_.isFor(carry.model))) {
+      carry = Carry{};
+      carry.model = drag_.model();
+      carry.filled = true;
+    }
+    return carry.drag;
+  }
+
+  // Classical RK4; flowAt(stage, x, t) is the flow of stage 0..3.
+  template<class StageFlow>
+  SphereState integrate(const SphereState& state,
+                        const Eigen::Vector3d& gradient_T_per_m,
+                        const StageFlow& flowAt,
+                        double dt_s,
+                        Carry::Drag& drag) const
+  {
+    return drag_.expands() ? integrateExpanding(state, gradient_T_per_m, flowAt, dt_s, drag)
+                           : integrateInOrder(state, gradient_T_per_m, flowAt, dt_s, drag.wall);
+  }
+
+  // RK4 for the laws whose k needs a power or an exponential: the later
+  // stages take k from the first stage's expansion (DragKernel::Expansion),
+  // and each stage's slip is formed as w' = B − (h k/m_i) w, B = v₀ +
+  // h (M V G + weight + fluid term)/m_i − lag·u', so that three operations
+  // (not eight) separate one stage's k from the next stage's |w|². The same
+  // step as integrateInOrder up to rounding.
+  template<class StageFlow>
+  SphereState integrateExpanding(const SphereState& state,
+                                 const Eigen::Vector3d& gradient_T_per_m,
+                                 const StageFlow& flowAt,
+                                 double dt_s,
+                                 Carry::Drag& carry) const
+  {
     requireValidStep(dt_s);
     const double half = 0.5 * dt_s;
+    const double m = inverseInertialMass_per_kg_;
     const Eigen::Vector3d& x0 = state.position_m;
     const Eigen::Vector3d& v0 = state.velocity_m_per_s;
     const double t0 = state.time_s;
+    const Eigen::Vector3d body = moment_A_m2_ * gradient_T_per_m + gravityForce_N_;
+    // dv/dt without the drag, in a stage's flow.
+    const auto withoutDrag = [&](const LocalFlow& f) -> Eigen::Vector3d {
+      return m * (body + fluidAccelerationMass_kg_ * f.bloodAcceleration_m_per_s2);
+    };
+    DragKernel::WallTerms& wall = carry.wall;
+    DragKernel::Expansion& expansion = carry.expansion;
+    // A stage's flow of another radius: other wall terms, no expansion.
+    const auto follow = [&](const LocalFlow& f) {
+      if (followRadius(wall, f.vesselRadius_m))
+        expansion.usable = false;
+    };
+    // k/m_i of a later stage: from the expansion, else computed.
+    const auto laterStage = [&](double squaredSlip) {
+      return m * drag_.perUnitSlipNear(squaredSlip, wall, expansion);
+    };
 
-    const Eigen::Vector3d a1 = acceleration_m_per_s2(v0, gradient_T_per_m, flowAt(x0, t0));
+    const auto& f1 = flowAt(0, x0, t0);
+    follow(f1);
+    const Eigen::Vector3d w1 = v0 - wall.lag * f1.bloodVelocity_m_per_s;
+    const double y1 = w1.squaredNorm();
+    double k1, step1;
+    if (!DragKernel::expandedPerUnitSlip(y1, expansion, k1, step1) ||
+        std::abs(step1) > DragKernel::kReexpansionStep) {
+      k1 = drag_.perUnitSlip(y1, wall, expansion); // a new expansion, here
+    }
+    k1 *= m;
+    const Eigen::Vector3d c1 = withoutDrag(f1);
+    const Eigen::Vector3d a1 = c1 - k1 * w1;
+
     const Eigen::Vector3d x2 = x0 + half * v0;
     const Eigen::Vector3d v2 = v0 + half * a1;
-    const Eigen::Vector3d a2 = acceleration_m_per_s2(v2, gradient_T_per_m, flowAt(x2, t0 + half));
+    const auto& f2 = flowAt(1, x2, t0 + half);
+    follow(f2);
+    const Eigen::Vector3d w2 =
+      ((v0 + half * c1) - wall.lag * f2.bloodVelocity_m_per_s) - (half * k1) * w1;
+    const double k2 = laterStage(w2.squaredNorm());
+    const Eigen::Vector3d c2 = withoutDrag(f2);
+    const Eigen::Vector3d a2 = c2 - k2 * w2;
+
     const Eigen::Vector3d x3 = x0 + half * v2;
     const Eigen::Vector3d v3 = v0 + half * a2;
-    const Eigen::Vector3d a3 = acceleration_m_per_s2(v3, gradient_T_per_m, flowAt(x3, t0 + half));
+    const auto& f3 = flowAt(2, x3, t0 + half);
+    follow(f3);
+    const Eigen::Vector3d w3 =
+      ((v0 + half * c2) - wall.lag * f3.bloodVelocity_m_per_s) - (half * k2) * w2;
+    const double k3 = laterStage(w3.squaredNorm());
+    const Eigen::Vector3d c3 = withoutDrag(f3);
+    const Eigen::Vector3d a3 = c3 - k3 * w3;
+
     const Eigen::Vector3d x4 = x0 + dt_s * v3;
     const Eigen::Vector3d v4 = v0 + dt_s * a3;
-    const Eigen::Vector3d a4 = acceleration_m_per_s2(v4, gradient_T_per_m, flowAt(x4, t0 + dt_s));
+    const auto& f4 = flowAt(3, x4, t0 + dt_s);
+    follow(f4);
+    const Eigen::Vector3d w4 =
+      ((v0 + dt_s * c3) - wall.lag * f4.bloodVelocity_m_per_s) - (dt_s * k3) * w3;
+    const double k4 = laterStage(w4.squaredNorm());
+    const Eigen::Vector3d a4 = withoutDrag(f4) - k4 * w4;
 
     SphereState next;
     next.position_m = x0 + dt_s / 6.0 * (v0 + 2.0 * v2 + 2.0 * v3 + v4);
@@ -116,10 +317,51 @@ public:
     return next;
   }
 
-private:
-  static void requireValidStep(double dt_s);
+  // RK4 for the Paper law without wall effect and Stokes, in the order of
+  // the operations before the kernel (bit for bit the same steps).
+  template<class StageFlow>
+  SphereState integrateInOrder(const SphereState& state,
+                               const Eigen::Vector3d& gradient_T_per_m,
+                               const StageFlow& flowAt,
+                               double dt_s,
+                               DragKernel::WallTerms& carriedWall) const
+  {
+    requireValidStep(dt_s);
+    DragKernel::WallTerms wall = carriedWall; // a local: kept in registers
+    const double half = 0.5 * dt_s;
+    const Eigen::Vector3d& x0 = state.position_m;
+    const Eigen::Vector3d& v0 = state.velocity_m_per_s;
+    const double t0 = state.time_s;
+    const Eigen::Vector3d magnetic = moment_A_m2_ * gradient_T_per_m;
 
-  DragModel drag_;
+    const auto& f1 = flowAt(0, x0, t0);
+    followRadius(wall, f1.vesselRadius_m);
+    const Eigen::Vector3d a1 = stageAcceleration<true>(v0, magnetic, f1, wall);
+    const Eigen::Vector3d x2 = x0 + half * v0;
+    const Eigen::Vector3d v2 = v0 + half * a1;
+    const auto& f2 = flowAt(1, x2, t0 + half);
+    followRadius(wall, f2.vesselRadius_m);
+    const Eigen::Vector3d a2 = stageAcceleration<true>(v2, magnetic, f2, wall);
+    const Eigen::Vector3d x3 = x0 + half * v2;
+    const Eigen::Vector3d v3 = v0 + half * a2;
+    const auto& f3 = flowAt(2, x3, t0 + half);
+    followRadius(wall, f3.vesselRadius_m);
+    const Eigen::Vector3d a3 = stageAcceleration<true>(v3, magnetic, f3, wall);
+    const Eigen::Vector3d x4 = x0 + dt_s * v3;
+    const Eigen::Vector3d v4 = v0 + dt_s * a3;
+    const auto& f4 = flowAt(3, x4, t0 + dt_s);
+    followRadius(wall, f4.vesselRadius_m);
+    const Eigen::Vector3d a4 = stageAcceleration<true>(v4, magnetic, f4, wall);
+
+    carriedWall = wall;
+    SphereState next;
+    next.position_m = x0 + dt_s / 6.0 * (v0 + 2.0 * v2 + 2.0 * v3 + v4);
+    next.velocity_m_per_s = v0 + dt_s / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
+    next.time_s = t0 + dt_s;
+    return next;
+  }
+
+  DragKernel drag_;
   double moment_A_m2_ = 0.0;
   double inertialMass_kg_ = 0.0;
   double inverseInertialMass_per_kg_ = 0.0; ///< multiplies in the hot loop

@@ -1,6 +1,8 @@
 // Cost of the real-time pieces: one controller update (PID + feed-forward +
-// clamp + anti-windup + slew limit), one RK4 physics step, and a closed-loop
-// straight-line run as long as the paper's shown path (8380 steps of 1e-4 s).
+// clamp + anti-windup + slew limit), one RK4 physics step (on its own, and
+// carrying the drag's wall terms and expansion from step to step as the
+// simulator's plant does), and a closed-loop straight-line run as long as
+// the paper's shown path (8380 steps of 1e-4 s).
 // Targets (issue 3): an update well under 1 µs; a run ≥ 1000× faster than
 // real time.
 
@@ -55,6 +57,28 @@ void BM_PhysicsStep(benchmark::State& state)
   state.SetLabel(presetName(preset));
 }
 BENCHMARK(BM_PhysicsStep)->Arg(0)->Arg(1);
+
+void BM_PhysicsStepCarried(benchmark::State& state)
+{
+  // BM_PhysicsStep as the plant steps: with a SphereDynamics::Carry, so that
+  // in a vessel of constant radius the drag law's power and exponential are
+  // evaluated only when the slip has moved (Paper preset: the same step).
+  const Preset preset = state.range(0) == 0 ? Preset::Paper : Preset::Physical;
+  const SphereDynamics dynamics(makeModelParameters(preset));
+  LocalFlow flow;
+  flow.bloodVelocity_m_per_s = Eigen::Vector3d(0.066, 0.0, 0.0);
+  flow.vesselRadius_m = 3.1e-3;
+  const Eigen::Vector3d gradient(-1e-3, -35.5e-3, 0.0);
+  SphereState s;
+  s.velocity_m_per_s = Eigen::Vector3d(0.01, 0.0, 0.0);
+  SphereDynamics::Carry carry;
+  for (auto _ : state) {
+    s = dynamics.step(s, gradient, flow, 1e-4, carry);
+    benchmark::DoNotOptimize(s);
+  }
+  state.SetLabel(presetName(preset));
+}
+BENCHMARK(BM_PhysicsStepCarried)->Arg(0)->Arg(1);
 
 void BM_PhysicsStepWithFlowField(benchmark::State& state)
 {
