@@ -6,15 +6,10 @@
 #include "MRNavSurfaceVoxels.h"
 
 #include "BoundaryLoops.h"
+#include "CenterlineExtraction.h"
 #include "CurvatureFit.h"
 #include "CurveGeometry.h"
-#include "LumenCentering.h"
-#include "LumenComponent.h"
-#include "LumenSeeds.h"
-#include "MinimalPath.h"
-#include "OtsuThreshold.h"
 #include "PathInterpolant.h"
-#include "Vesselness.h"
 
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
@@ -34,7 +29,6 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTransform.h"
@@ -44,8 +38,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
-#include <numeric>
 #include <sstream>
 
 vtkStandardNewMacro(vtkMRNavVesselCenterline);
@@ -145,6 +139,26 @@ std::vector<float> GaussianSmoothed(vtkImageData* like,
   smooth->Update();
   auto* out = vtkFloatArray::SafeDownCast(smooth->GetOutput()->GetPointData()->GetScalars());
   return std::vector<float>(out->GetPointer(0), out->GetPointer(0) + values.size());
+}
+
+/// Euclidean distance (mm) of each mask voxel to the nearest voxel outside,
+/// 0 outside (Saito's algorithm in VTK; it gives squared distances).
+std::vector<double> DistanceToOutside(vtkImageData* like, const std::vector<unsigned char>& mask)
+{
+  vtkNew<vtkImageEuclideanDistance> distanceTransform;
+  distanceTransform->SetInputData(ImageLike<vtkUnsignedCharArray>(like, mask, "Mask"));
+  distanceTransform->ConsiderAnisotropyOn();
+  distanceTransform->InitializeOn();
+  distanceTransform->SetAlgorithmToSaitoCached();
+  distanceTransform->Update();
+  vtkDataArray* squared = distanceTransform->GetOutput()->GetPointData()->GetScalars();
+  std::vector<double> distance(mask.size(), 0.0);
+  for (std::size_t v = 0; v < mask.size(); ++v) {
+    if (mask[v]) {
+      distance[v] = std::sqrt(squared->GetComponent(static_cast<vtkIdType>(v), 0));
+    }
+  }
+  return distance;
 }
 
 } // namespace
@@ -371,176 +385,59 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
   }
   this->UpdateProgress(binary ? 0.4 : 0.05);
 
-  // Vascular bed: vesselness, threshold, the component of the source.
-  Clock::time_point stage = Clock::now();
-  std::vector<float> vesselness;
-  if (this->UseVesselness && !binary) {
-    this->SetProgressText("Vesselness");
-    vesselness.assign(count, 0.0f);
-    // Only voxels brighter than the plain Otsu level can be a bright tube's
-    // centre; the rest (most of the volume) need no Hessian.
-    const double candidateLevel = mrnav::OtsuThreshold(values, {});
-    std::vector<std::int64_t> candidates;
-    for (std::int64_t v = 0; v < count; ++v) {
-      if (values[v] >= candidateLevel) {
-        candidates.push_back(v);
-      }
-    }
-    const vtkIdType candidateCount = static_cast<vtkIdType>(candidates.size());
-    const mrnav::FrangiParameters frangi;
-    for (int s = 0; s < this->NumberOfScales; ++s) {
-      const double sigma =
-        this->NumberOfScales == 1
-          ? this->MinimumScale
-          : this->MinimumScale *
-              std::pow(this->MaximumScale / this->MinimumScale, s / (this->NumberOfScales - 1.0));
-      const std::vector<float> smoothed = GaussianSmoothed(image, values, sigma);
-      vtkSMPThreadLocal<double> largest(0.0);
-      // Every 7th candidate is enough to find the largest structure response.
-      vtkSMPTools::For(0, (candidateCount + 6) / 7, [&](vtkIdType begin, vtkIdType end) {
-        for (vtkIdType n = begin; n < end; ++n) {
-          const std::int64_t v = candidates[7 * n];
-          largest.Local() = std::max(
-            largest.Local(), mrnav::LargestHessianNorm(frame.grid, smoothed, sigma, v, v + 1));
-        }
-      });
-      double c = 0.0;
-      for (double value : largest) {
-        c = std::max(c, 0.5 * value);
-      }
-      vtkSMPTools::For(0, candidateCount, [&](vtkIdType begin, vtkIdType end) {
-        mrnav::AccumulateFrangiVesselness(
-          frame.grid, smoothed, sigma, frangi, c, candidates, begin, end, vesselness);
-      });
-      this->UpdateProgress(0.05 + 0.35 * (s + 1) / this->NumberOfScales);
-    }
-  }
-  const double vesselnessTime = MillisecondsSince(stage);
-
-  stage = Clock::now();
-  this->SetProgressText("Lumen and seeds");
-  double threshold = this->Threshold;
-  if (binary) {
-    threshold = 0.0;
-  } else if (!this->UseManualThreshold) {
-    // The vesselness, spread over about a vessel radius, weights the lumen
-    // and the tissue right around it: Otsu then splits those two.
-    std::vector<float> weights;
-    if (!vesselness.empty()) {
-      weights = GaussianSmoothed(image, vesselness, this->MaximumScale);
-      const double total = std::accumulate(weights.begin(), weights.end(), 0.0);
-      if (!(total > 0.0)) {
-        weights.clear();
-      }
-    }
-    threshold = mrnav::OtsuThreshold(values, weights);
-  }
-  std::vector<unsigned char> lumen(count);
-  for (std::int64_t v = 0; v < count; ++v) {
-    lumen[v] = values[v] >= threshold ? 1 : 0;
-  }
-
+  // The pipeline (CenterlineExtraction.h) with VTK's smoothing, distance
+  // transform and SMP loop.
+  mrnav::CenterlineOptions options;
+  options.surfaceDistanceInput = binary;
+  options.useVesselness = this->UseVesselness;
+  options.minimumScale = this->MinimumScale;
+  options.maximumScale = this->MaximumScale;
+  options.numberOfScales = this->NumberOfScales;
+  options.manualThreshold = this->UseManualThreshold;
+  options.threshold = this->Threshold;
+  options.reportSearchRadius = kReportSearchRadius_mm;
+  options.smoothingLength = this->SmoothingLength;
+  options.smoothingRadiusFraction = this->SmoothingRadiusFraction;
+  mrnav::VolumeOperations operations;
+  operations.gaussianSmooth = [&](const std::vector<float>& field, double sigma) {
+    return GaussianSmoothed(image, field, sigma);
+  };
+  operations.distanceToOutside = [&](const std::vector<unsigned char>& mask) {
+    return DistanceToOutside(image, mask);
+  };
+  operations.parallelFor = [](std::int64_t n,
+                              const std::function<void(std::int64_t, std::int64_t)>& body) {
+    vtkSMPTools::For(
+      0, static_cast<vtkIdType>(n), [&](vtkIdType begin, vtkIdType end) { body(begin, end); });
+  };
   // An opening's centre lies on its cap, up to half a voxel from the
   // nearest voxel centre inside: it is found whatever the tolerance.
-  auto toleranceFor = [&](std::size_t n) {
-    return atOpening[n] ? std::max(this->SeedTolerance, frame.grid.spacing.norm())
-                        : this->SeedTolerance;
-  };
-  auto describeSeed = [&](std::size_t n) {
-    return (n == 0 ? std::string("the source") : "target " + std::to_string(n)) + " " +
-           FormatPoint(seeds[n].data());
-  };
-  const mrnav::SeedOnLumen source =
-    mrnav::NearestLumenVoxel(frame.grid, lumen, seedsInFrame[0], toleranceFor(0));
-  if (source.voxel < 0) {
-    const mrnav::SeedOnLumen nearest =
-      mrnav::NearestLumenVoxel(frame.grid, lumen, seedsInFrame[0], kReportSearchRadius_mm);
-    std::ostringstream text;
-    text << describeSeed(0) << " is not in a vessel (threshold " << threshold << "): ";
-    if (nearest.voxel >= 0) {
-      text << "the nearest lumen is " << nearest.distance << " mm away";
-    } else {
-      text << "no lumen within " << kReportSearchRadius_mm << " mm";
-    }
-    return mrnav::ReportFailure(this, this->LastErrorMessage, text.str());
+  std::vector<mrnav::CenterlineSeed> placedSeeds;
+  for (std::size_t n = 0; n < seeds.size(); ++n) {
+    mrnav::CenterlineSeed seed;
+    seed.point = seedsInFrame[n];
+    seed.tolerance =
+      atOpening[n] ? std::max(this->SeedTolerance, frame.grid.spacing.norm()) : this->SeedTolerance;
+    seed.description = (n == 0 ? std::string("the source") : "target " + std::to_string(n)) + " " +
+                       FormatPoint(seeds[n].data());
+    placedSeeds.push_back(seed);
   }
-
-  std::vector<unsigned char> component = mrnav::ConnectedComponent(frame.grid, lumen, source.voxel);
-  if (!component[source.voxel]) {
-    return mrnav::ReportFailure(
-      this,
-      this->LastErrorMessage,
-      "internal error: the source voxel is not in its own lumen component");
+  const double progressStart = binary ? 0.4 : 0.05;
+  mrnav::CenterlineExtraction extraction;
+  try {
+    extraction = mrnav::ExtractCenterlines(
+      frame.grid, values, placedSeeds, options, operations, [&](const char* stage, double done) {
+        this->SetProgressText(stage);
+        this->UpdateProgress(progressStart + (0.85 - progressStart) * done);
+      });
+  } catch (const std::exception& error) {
+    return mrnav::ReportFailure(this, this->LastErrorMessage, error.what());
   }
+  const double threshold = extraction.threshold;
+  std::vector<unsigned char>& component = extraction.component;
 
-  std::vector<std::int64_t> targetVoxels;
-  for (std::size_t n = 1; n < seeds.size(); ++n) {
-    const mrnav::SeedOnLumen target =
-      mrnav::NearestLumenVoxel(frame.grid, component, seedsInFrame[n], toleranceFor(n));
-    if (target.voxel >= 0) {
-      targetVoxels.push_back(target.voxel);
-      continue;
-    }
-    const mrnav::SeedOnLumen anyLumen =
-      mrnav::NearestLumenVoxel(frame.grid, lumen, seedsInFrame[n], toleranceFor(n));
-    std::ostringstream text;
-    if (anyLumen.voxel >= 0) {
-      text << describeSeed(n) << " is not connected to the source: it lies in a vessel that "
-           << "the lumen (threshold " << threshold << ") does not join to the source's";
-    } else {
-      const mrnav::SeedOnLumen nearest =
-        mrnav::NearestLumenVoxel(frame.grid, component, seedsInFrame[n], kReportSearchRadius_mm);
-      text << describeSeed(n) << " is not in a vessel (threshold " << threshold << "): ";
-      if (nearest.voxel >= 0) {
-        text << "the nearest lumen connected to the source is " << nearest.distance << " mm away";
-      } else {
-        text << "no lumen connected to the source within " << kReportSearchRadius_mm << " mm";
-      }
-    }
-    return mrnav::ReportFailure(this, this->LastErrorMessage, text.str());
-  }
-  const double thresholdTime = MillisecondsSince(stage);
-  this->UpdateProgress(0.5);
-
-  // Cost low deep inside the lumen, from the distance to the wall.
-  stage = Clock::now();
-  this->SetProgressText("Distance to the wall");
-  auto componentImage = ImageLike<vtkUnsignedCharArray>(image, component, "Component");
-  vtkNew<vtkImageEuclideanDistance> distanceTransform;
-  distanceTransform->SetInputData(componentImage);
-  distanceTransform->ConsiderAnisotropyOn();
-  distanceTransform->InitializeOn();
-  distanceTransform->SetAlgorithmToSaitoCached();
-  distanceTransform->Update();
-  vtkDataArray* squared = distanceTransform->GetOutput()->GetPointData()->GetScalars();
-  std::vector<double> wallDistance(count, 0.0);
-  double deepest = 0.0;
-  for (std::int64_t v = 0; v < count; ++v) {
-    if (component[v]) {
-      wallDistance[v] = std::sqrt(squared->GetComponent(v, 0));
-      deepest = std::max(deepest, wallDistance[v]);
-    }
-  }
-  std::vector<float> cost(count, std::numeric_limits<float>::infinity());
-  for (std::int64_t v = 0; v < count; ++v) {
-    if (component[v]) {
-      const double depth = wallDistance[v] / deepest;
-      cost[v] = static_cast<float>(1.0 / (1e-2 + depth * depth));
-    }
-  }
-  const double distanceTime = MillisecondsSince(stage);
-  this->UpdateProgress(0.6);
-
-  stage = Clock::now();
-  this->SetProgressText("Minimal paths");
-  const mrnav::MinimalPathResult minimal =
-    mrnav::FindMinimalPaths(frame.grid, cost, source.voxel, targetVoxels);
-  const double pathTime = MillisecondsSince(stage);
-  this->UpdateProgress(0.7);
-
-  // Centre, smooth and resample each path; map to patient space.
-  stage = Clock::now();
-  this->SetProgressText("Centring the paths");
+  // Resample each path in patient space, with its geometry.
+  this->SetProgressText("Resampling the paths");
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   vtkNew<vtkCellArray> lines;
@@ -567,41 +464,8 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
     return Eigen::Vector3d(flip * lps.x(), flip * lps.y(), lps.z());
   };
 
-  for (std::size_t t = 0; t < minimal.paths.size(); ++t) {
-    const std::vector<std::int64_t>& voxels = minimal.paths[t];
-    if (voxels.empty()) {
-      return mrnav::ReportFailure(this,
-                                  this->LastErrorMessage,
-                                  describeSeed(t + 1) + " could not be reached from the source");
-    }
-    std::vector<Eigen::Vector3d> framePoints;
-    std::vector<double> guess;
-    for (std::int64_t v : voxels) {
-      framePoints.push_back(frame.grid.Position(v));
-      guess.push_back(std::max(wallDistance[v], 0.5 * frame.grid.spacing.minCoeff()));
-    }
-    mrnav::CenteredPath centred =
-      mrnav::CenterPathInLumen(frame.grid, values, threshold, framePoints, guess);
-    // Where no circle could be fitted (the end caps, a seed at the wall),
-    // the nearest fitted radius is a better estimate than the voxel distance.
-    for (std::size_t n = 0; n < centred.points.size(); ++n) {
-      if (centred.fitted[n]) {
-        continue;
-      }
-      for (std::size_t offset = 1; offset < centred.points.size(); ++offset) {
-        if (n >= offset && centred.fitted[n - offset]) {
-          centred.radius[n] = centred.radius[n - offset];
-          break;
-        }
-        if (n + offset < centred.points.size() && centred.fitted[n + offset]) {
-          centred.radius[n] = centred.radius[n + offset];
-          break;
-        }
-      }
-    }
-
-    mrnav::SmoothAlongPath(centred, this->SmoothingLength, this->SmoothingRadiusFraction);
-
+  for (std::size_t t = 0; t < extraction.paths.size(); ++t) {
+    const mrnav::CenteredPath& centred = extraction.paths[t];
     // Patient space in metres for the interpolant; drop repeated points.
     std::vector<Eigen::Vector3d> patient_m;
     std::vector<double> radius_m;
@@ -616,7 +480,8 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
     if (patient_m.size() < 2) {
       return mrnav::ReportFailure(this,
                                   this->LastErrorMessage,
-                                  describeSeed(t + 1) + " is too close to the source for a path");
+                                  placedSeeds[t + 1].description +
+                                    " is too close to the source for a path");
     }
     const mrnav::PathInterpolant path(patient_m, radius_m);
     const mrnav::PathSamples samples = path.resample(this->ResampleSpacing * kMetresPerMillimetre);
@@ -648,7 +513,6 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
     minRadiusArray->InsertNextValue(minRadius);
     maxRadiusArray->InsertNextValue(maxRadius);
   }
-  const double centeringTime = MillisecondsSince(stage);
 
   output->SetPoints(points);
   output->SetLines(lines);
@@ -678,11 +542,11 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
   };
   addScalar("Threshold", threshold);
   addScalar("TimeVoxelisationMs", voxeliseTime);
-  addScalar("TimeVesselnessMs", vesselnessTime);
-  addScalar("TimeThresholdMs", thresholdTime);
-  addScalar("TimeDistanceMs", distanceTime);
-  addScalar("TimeMinimalPathMs", pathTime);
-  addScalar("TimeCenteringMs", centeringTime);
+  addScalar("TimeVesselnessMs", extraction.timings.vesselness_ms);
+  addScalar("TimeThresholdMs", extraction.timings.threshold_ms);
+  addScalar("TimeDistanceMs", extraction.timings.distance_ms);
+  addScalar("TimeMinimalPathMs", extraction.timings.minimalPath_ms);
+  addScalar("TimeCenteringMs", extraction.timings.centering_ms);
   vtkNew<vtkIntArray> openEnds;
   openEnds->SetName("NumberOfOpenEnds");
   openEnds->InsertNextValue(static_cast<int>(capped.openings.size()));
@@ -700,6 +564,7 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
   // The lumen of the seeds' component, and its wall as a surface; without
   // the extensions in front of a surface's openings, which are not vessel.
   this->SetProgressText("Lumen surface");
+  auto componentImage = ImageLike<vtkUnsignedCharArray>(image, component, "Component");
   if (!capped.openings.empty()) {
     auto componentArray =
       vtkUnsignedCharArray::SafeDownCast(componentImage->GetPointData()->GetScalars());

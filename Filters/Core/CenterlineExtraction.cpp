@@ -1,0 +1,308 @@
+#include "CenterlineExtraction.h"
+
+#include "LumenComponent.h"
+#include "LumenSeeds.h"
+#include "MinimalPath.h"
+#include "OtsuThreshold.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <numeric>
+#include <sstream>
+
+namespace mrnav {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double MillisecondsSince(Clock::time_point start)
+{
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+void CheckOptions(const CenterlineOptions& options)
+{
+  if (!(options.minimumScale > 0.0) || !(options.maximumScale >= options.minimumScale) ||
+      options.numberOfScales < 1) {
+    throw std::invalid_argument(
+      "centerline: the vesselness scales must be positive, the maximum at least the minimum, and "
+      "there must be at least one");
+  }
+  if (options.contrastSampleStride < 1 || !(options.costFloor > 0.0)) {
+    throw std::invalid_argument(
+      "centerline: the contrast sample stride must be >= 1 and the cost floor positive");
+  }
+}
+
+} // namespace
+
+std::vector<float> MultiScaleVesselness(const VoxelGrid& grid,
+                                        const std::vector<float>& values,
+                                        const CenterlineOptions& options,
+                                        const VolumeOperations& operations,
+                                        const std::function<void(double)>& progress)
+{
+  CheckOptions(options);
+  const std::int64_t count = grid.VoxelCount();
+  std::vector<float> vesselness(count, 0.0f);
+  const double candidateLevel = OtsuThreshold(values, {});
+  std::vector<std::int64_t> candidates;
+  for (std::int64_t v = 0; v < count; ++v) {
+    if (values[v] >= candidateLevel) {
+      candidates.push_back(v);
+    }
+  }
+  const std::int64_t candidateCount = static_cast<std::int64_t>(candidates.size());
+  const std::int64_t stride = options.contrastSampleStride;
+  for (int s = 0; s < options.numberOfScales; ++s) {
+    const double sigma =
+      options.numberOfScales == 1
+        ? options.minimumScale
+        : options.minimumScale * std::pow(options.maximumScale / options.minimumScale,
+                                          s / (options.numberOfScales - 1.0));
+    const std::vector<float> smoothed = operations.gaussianSmooth(values, sigma);
+    // The largest over ranges is the same in any order: one lock per range.
+    std::mutex largestLock;
+    double largest = 0.0;
+    operations.ForRanges(
+      (candidateCount + stride - 1) / stride, [&](std::int64_t begin, std::int64_t end) {
+        double local = 0.0;
+        for (std::int64_t n = begin; n < end; ++n) {
+          const std::int64_t v = candidates[stride * n];
+          local = std::max(local, LargestHessianNorm(grid, smoothed, sigma, v, v + 1));
+        }
+        const std::lock_guard<std::mutex> hold(largestLock);
+        largest = std::max(largest, local);
+      });
+    const double c = options.frangi.c > 0.0 ? options.frangi.c : 0.5 * largest;
+    operations.ForRanges(candidateCount, [&](std::int64_t begin, std::int64_t end) {
+      AccumulateFrangiVesselness(
+        grid, smoothed, sigma, options.frangi, c, candidates, begin, end, vesselness);
+    });
+    if (progress) {
+      progress((s + 1.0) / options.numberOfScales);
+    }
+  }
+  return vesselness;
+}
+
+double LumenThreshold(const std::vector<float>& values,
+                      const std::vector<float>& vesselness,
+                      const CenterlineOptions& options,
+                      const VolumeOperations& operations)
+{
+  if (options.surfaceDistanceInput) {
+    return 0.0;
+  }
+  if (options.manualThreshold) {
+    return options.threshold;
+  }
+  std::vector<float> weights;
+  if (!vesselness.empty()) {
+    weights = operations.gaussianSmooth(vesselness, options.maximumScale);
+    const double total = std::accumulate(weights.begin(), weights.end(), 0.0);
+    if (!(total > 0.0)) {
+      weights.clear();
+    }
+  }
+  return OtsuThreshold(values, weights);
+}
+
+std::vector<unsigned char> LumenMask(const std::vector<float>& values, double threshold)
+{
+  std::vector<unsigned char> lumen(values.size());
+  for (std::size_t v = 0; v < values.size(); ++v) {
+    lumen[v] = values[v] >= threshold ? 1 : 0;
+  }
+  return lumen;
+}
+
+PlacedSeeds PlaceSeeds(const VoxelGrid& grid,
+                       const std::vector<unsigned char>& lumen,
+                       const std::vector<CenterlineSeed>& seeds,
+                       double threshold,
+                       const CenterlineOptions& options)
+{
+  if (seeds.size() < 2) {
+    throw std::invalid_argument("centerline: a source and at least one target are needed");
+  }
+  const double reportRadius = options.reportSearchRadius;
+  PlacedSeeds placed;
+  const CenterlineSeed& sourceSeed = seeds.front();
+  placed.source = NearestLumenVoxel(grid, lumen, sourceSeed.point, sourceSeed.tolerance).voxel;
+  if (placed.source < 0) {
+    const SeedOnLumen nearest = NearestLumenVoxel(grid, lumen, sourceSeed.point, reportRadius);
+    std::ostringstream text;
+    text << sourceSeed.description << " is not in a vessel (threshold " << threshold << "): ";
+    if (nearest.voxel >= 0) {
+      text << "the nearest lumen is " << nearest.distance << " mm away";
+    } else {
+      text << "no lumen within " << reportRadius << " mm";
+    }
+    throw CenterlineError(text.str());
+  }
+  placed.component = ConnectedComponent(grid, lumen, placed.source);
+
+  for (std::size_t n = 1; n < seeds.size(); ++n) {
+    const CenterlineSeed& seed = seeds[n];
+    const SeedOnLumen target =
+      NearestLumenVoxel(grid, placed.component, seed.point, seed.tolerance);
+    if (target.voxel >= 0) {
+      placed.targets.push_back(target.voxel);
+      continue;
+    }
+    const SeedOnLumen anyLumen = NearestLumenVoxel(grid, lumen, seed.point, seed.tolerance);
+    std::ostringstream text;
+    if (anyLumen.voxel >= 0) {
+      text << seed.description << " is not connected to the source: it lies in a vessel that "
+           << "the lumen (threshold " << threshold << ") does not join to the source's";
+    } else {
+      const SeedOnLumen nearest =
+        NearestLumenVoxel(grid, placed.component, seed.point, reportRadius);
+      text << seed.description << " is not in a vessel (threshold " << threshold << "): ";
+      if (nearest.voxel >= 0) {
+        text << "the nearest lumen connected to the source is " << nearest.distance << " mm away";
+      } else {
+        text << "no lumen connected to the source within " << reportRadius << " mm";
+      }
+    }
+    throw CenterlineError(text.str());
+  }
+  return placed;
+}
+
+WallCost WallDistanceCost(const std::vector<unsigned char>& component,
+                          const CenterlineOptions& options,
+                          const VolumeOperations& operations)
+{
+  CheckOptions(options);
+  WallCost result;
+  result.wallDistance = operations.distanceToOutside(component);
+  if (result.wallDistance.size() != component.size()) {
+    throw std::invalid_argument("centerline: the distance transform returned the wrong size");
+  }
+  double deepest = 0.0;
+  for (std::size_t v = 0; v < component.size(); ++v) {
+    if (component[v]) {
+      deepest = std::max(deepest, result.wallDistance[v]);
+    } else {
+      result.wallDistance[v] = 0.0;
+    }
+  }
+  result.costPerLength.assign(component.size(), std::numeric_limits<float>::infinity());
+  for (std::size_t v = 0; v < component.size(); ++v) {
+    if (component[v]) {
+      const double depth = result.wallDistance[v] / deepest;
+      result.costPerLength[v] = static_cast<float>(1.0 / (options.costFloor + depth * depth));
+    }
+  }
+  return result;
+}
+
+void FillUnfittedRadii(CenteredPath& path)
+{
+  const std::size_t size = path.points.size();
+  for (std::size_t n = 0; n < size; ++n) {
+    if (path.fitted[n]) {
+      continue;
+    }
+    for (std::size_t offset = 1; offset < size; ++offset) {
+      if (n >= offset && path.fitted[n - offset]) {
+        path.radius[n] = path.radius[n - offset];
+        break;
+      }
+      if (n + offset < size && path.fitted[n + offset]) {
+        path.radius[n] = path.radius[n + offset];
+        break;
+      }
+    }
+  }
+}
+
+CenteredPath CentreVoxelPath(const VoxelGrid& grid,
+                             const std::vector<float>& values,
+                             double threshold,
+                             const std::vector<std::int64_t>& voxels,
+                             const std::vector<double>& wallDistance,
+                             const CenterlineOptions& options)
+{
+  std::vector<Eigen::Vector3d> points;
+  std::vector<double> guess;
+  const double smallestGuess = 0.5 * grid.spacing.minCoeff();
+  for (std::int64_t v : voxels) {
+    points.push_back(grid.Position(v));
+    guess.push_back(std::max(wallDistance[v], smallestGuess));
+  }
+  CenteredPath centred =
+    CenterPathInLumen(grid, values, threshold, points, guess, options.centering);
+  FillUnfittedRadii(centred);
+  SmoothAlongPath(centred, options.smoothingLength, options.smoothingRadiusFraction);
+  return centred;
+}
+
+CenterlineExtraction ExtractCenterlines(
+  const VoxelGrid& grid,
+  const std::vector<float>& values,
+  const std::vector<CenterlineSeed>& seeds,
+  const CenterlineOptions& options,
+  const VolumeOperations& operations,
+  const std::function<void(const char* stage, double fraction)>& progress)
+{
+  CheckOptions(options);
+  if (static_cast<std::int64_t>(values.size()) != grid.VoxelCount() || values.empty()) {
+    throw std::invalid_argument("centerline: the values do not fill the grid");
+  }
+  const auto report = [&](const char* stage, double fraction) {
+    if (progress) {
+      progress(stage, fraction);
+    }
+  };
+  CenterlineExtraction result;
+
+  Clock::time_point stage = Clock::now();
+  std::vector<float> vesselness;
+  if (options.useVesselness && !options.surfaceDistanceInput) {
+    report("Vesselness", 0.0);
+    vesselness = MultiScaleVesselness(
+      grid, values, options, operations, [&](double done) { report("Vesselness", 0.5 * done); });
+  }
+  result.timings.vesselness_ms = MillisecondsSince(stage);
+
+  stage = Clock::now();
+  report("Lumen and seeds", 0.5);
+  result.threshold = LumenThreshold(values, vesselness, options, operations);
+  vesselness = {};
+  PlacedSeeds placed =
+    PlaceSeeds(grid, LumenMask(values, result.threshold), seeds, result.threshold, options);
+  result.timings.threshold_ms = MillisecondsSince(stage);
+
+  stage = Clock::now();
+  report("Distance to the wall", 0.6);
+  const WallCost wall = WallDistanceCost(placed.component, options, operations);
+  result.timings.distance_ms = MillisecondsSince(stage);
+
+  stage = Clock::now();
+  report("Minimal paths", 0.7);
+  const MinimalPathResult minimal =
+    FindMinimalPaths(grid, wall.costPerLength, placed.source, placed.targets);
+  result.timings.minimalPath_ms = MillisecondsSince(stage);
+
+  stage = Clock::now();
+  report("Centring the paths", 0.85);
+  for (std::size_t t = 0; t < minimal.paths.size(); ++t) {
+    if (minimal.paths[t].empty()) {
+      throw CenterlineError(seeds[t + 1].description + " could not be reached from the source");
+    }
+    result.paths.push_back(CentreVoxelPath(
+      grid, values, result.threshold, minimal.paths[t], wall.wallDistance, options));
+  }
+  result.timings.centering_ms = MillisecondsSince(stage);
+  result.component = std::move(placed.component);
+  report("Centring the paths", 1.0);
+  return result;
+}
+
+} // namespace mrnav

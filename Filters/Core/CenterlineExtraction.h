@@ -1,0 +1,198 @@
+// The vessel centerline between seeds in an angiogram (or a voxelised lumen
+// surface), as a pipeline of named stages:
+//
+//   1. MultiScaleVesselness  Frangi's tube response, on bright voxels only;
+//   2. LumenThreshold        Otsu, weighted by the spread vesselness;
+//   3. PlaceSeeds            the seeds on the lumen, the source's component;
+//   4. WallDistanceCost      cost per length, low deep inside the lumen;
+//   5. FindMinimalPaths      Dijkstra from the source to each target;
+//   6. CentreVoxelPath       sub-voxel centring, radii, smoothing.
+//
+// Everything runs in the grid's own frame (VoxelGrid.h, mm). The smoothing,
+// the distance transform and the parallel loop are passed in, so that the
+// VTK filter uses VTK's filters and vtkSMPTools while the core stays VTK-free
+// and its tests can pass plain implementations.
+#pragma once
+
+#include "LumenCentering.h"
+#include "Vesselness.h"
+#include "VoxelGrid.h"
+
+#include <cstdint>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace mrnav {
+
+/// The volume operations the pipeline needs from its caller.
+struct VolumeOperations
+{
+  /// Gaussian smoothing on the grid with standard deviation `sigma` (grid
+  /// units, the same along every axis), the kernel cut at 3 sigma.
+  std::function<std::vector<float>(const std::vector<float>& values, double sigma)> gaussianSmooth;
+  /// Euclidean distance (grid units) from each voxel with mask != 0 to the
+  /// nearest voxel centre outside the mask; 0 outside.
+  std::function<std::vector<double>(const std::vector<unsigned char>& mask)> distanceToOutside;
+  /// Calls body(begin, end) on ranges that cover [0, count) once, possibly
+  /// concurrently. Empty: one call on the whole range.
+  std::function<void(std::int64_t count,
+                     const std::function<void(std::int64_t begin, std::int64_t end)>& body)>
+    parallelFor;
+
+  void ForRanges(std::int64_t count,
+                 const std::function<void(std::int64_t, std::int64_t)>& body) const
+  {
+    if (parallelFor) {
+      parallelFor(count, body);
+    } else if (count > 0) {
+      body(0, count);
+    }
+  }
+};
+
+struct CenterlineOptions
+{
+  /// The values are a signed distance to a lumen surface, positive inside
+  /// (a voxelised surface): no vesselness, the lumen is values >= 0.
+  bool surfaceDistanceInput = false;
+  bool useVesselness = true;
+  /// Vesselness scales (grid units), geometric from minimum to maximum.
+  double minimumScale = 1.0;
+  double maximumScale = 3.0;
+  int numberOfScales = 3;
+  FrangiParameters frangi;
+  /// Frangi's c is half the largest Hessian norm of a scale; it is taken over
+  /// every n-th candidate voxel (the largest response is a whole vessel's, so
+  /// a sparse sample finds it at a seventh of the cost).
+  int contrastSampleStride = 7;
+  bool manualThreshold = false;
+  double threshold = 0.0;
+  /// The cost per length is 1 / (costFloor + depth^2), depth = the distance
+  /// to the wall over the deepest distance: a path costs up to 1/costFloor
+  /// times more per length at the wall than on the deepest line.
+  double costFloor = 1e-2;
+  /// How far to look for the nearest lumen when saying why a seed is off it.
+  double reportSearchRadius = 50.0;
+  /// SmoothAlongPath's sigma (grid units) and radius fraction.
+  double smoothingLength = 0.75;
+  double smoothingRadiusFraction = 0.75;
+  LumenCenteringParameters centering;
+};
+
+/// A seed in the grid frame, how far from it a lumen voxel may be, and how
+/// to name it in an error ("the source (1, 2, 3) mm").
+struct CenterlineSeed
+{
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  double tolerance = 3.0;
+  std::string description;
+};
+
+/// A seed that cannot be placed or joined to the source; the message says
+/// why in the user's terms.
+class CenterlineError : public std::runtime_error
+{
+public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Stage 1: the largest Frangi vesselness over the scales, for voxels at or
+/// above the plain Otsu level (the only ones that can be a bright tube's
+/// centre); 0 elsewhere. `progress` gets the fraction of scales done.
+std::vector<float> MultiScaleVesselness(const VoxelGrid& grid,
+                                        const std::vector<float>& values,
+                                        const CenterlineOptions& options,
+                                        const VolumeOperations& operations,
+                                        const std::function<void(double)>& progress = {});
+
+/// Stage 2: the lumen level. A surface's signed distance: 0. Manual: the option's. Else
+/// Otsu weighted by the vesselness spread over the largest scale (the lumen
+/// and the tissue right around it), or unweighted without vesselness.
+double LumenThreshold(const std::vector<float>& values,
+                      const std::vector<float>& vesselness,
+                      const CenterlineOptions& options,
+                      const VolumeOperations& operations);
+
+/// 1 where values >= threshold.
+std::vector<unsigned char> LumenMask(const std::vector<float>& values, double threshold);
+
+struct PlacedSeeds
+{
+  std::int64_t source = -1;
+  std::vector<std::int64_t> targets;
+  /// The lumen voxels face-connected to the source.
+  std::vector<unsigned char> component;
+};
+
+/// Stage 3: seeds[0] is the source, the rest targets. Throws CenterlineError
+/// naming the seed when it is not on the lumen (with the distance to the
+/// nearest lumen) or not connected to the source.
+PlacedSeeds PlaceSeeds(const VoxelGrid& grid,
+                       const std::vector<unsigned char>& lumen,
+                       const std::vector<CenterlineSeed>& seeds,
+                       double threshold,
+                       const CenterlineOptions& options);
+
+struct WallCost
+{
+  /// Distance to the wall (grid units) in the component, 0 outside.
+  std::vector<double> wallDistance;
+  /// Cost per length: 1 / (costFloor + depth^2) in the component, infinite
+  /// (blocked) outside.
+  std::vector<float> costPerLength;
+};
+
+/// Stage 4.
+WallCost WallDistanceCost(const std::vector<unsigned char>& component,
+                          const CenterlineOptions& options,
+                          const VolumeOperations& operations);
+
+/// Stage 6: a minimal path's voxels centred in the lumen (LumenCentering.h),
+/// each radius the circle fitted there; where no circle fits (end caps, a
+/// seed at the wall) the nearest fitted radius along the path, which is a
+/// better estimate than the voxel's distance to the wall; then smoothed
+/// along the path.
+CenteredPath CentreVoxelPath(const VoxelGrid& grid,
+                             const std::vector<float>& values,
+                             double threshold,
+                             const std::vector<std::int64_t>& voxels,
+                             const std::vector<double>& wallDistance,
+                             const CenterlineOptions& options);
+
+/// The nearest fitted radius along the path for each point with none.
+void FillUnfittedRadii(CenteredPath& path);
+
+struct CenterlineTimings
+{
+  double vesselness_ms = 0.0;
+  double threshold_ms = 0.0;
+  double distance_ms = 0.0;
+  double minimalPath_ms = 0.0;
+  double centering_ms = 0.0;
+};
+
+struct CenterlineExtraction
+{
+  double threshold = 0.0;
+  /// The lumen component of the source (the vascular bed followed).
+  std::vector<unsigned char> component;
+  /// One centred path per target, from the source, in the grid frame.
+  std::vector<CenteredPath> paths;
+  CenterlineTimings timings;
+};
+
+/// The whole pipeline. `progress(stage, fraction)` names each stage as it
+/// starts and gives the fraction of the pipeline done. Throws
+/// CenterlineError for seeds that cannot be joined, std::invalid_argument
+/// for inconsistent inputs (sizes, options).
+CenterlineExtraction ExtractCenterlines(
+  const VoxelGrid& grid,
+  const std::vector<float>& values,
+  const std::vector<CenterlineSeed>& seeds,
+  const CenterlineOptions& options,
+  const VolumeOperations& operations,
+  const std::function<void(const char* stage, double fraction)>& progress = {});
+
+} // namespace mrnav
