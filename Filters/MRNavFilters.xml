@@ -616,6 +616,10 @@
         <DoubleRangeDomain name="range" min="0.1" max="40" />
         <Documentation>Largest Gaussian scale of the vesselness, mm.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="RestrictToVessel" command="SetRestrictToVessel" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Run the vesselness, the threshold, the distance map and the minimal path only in the box around the seeds' vessel (found first at the plain Otsu level: the source's lumen component, the shortest path through it to each target, widened by the lumen's section and the largest scale), not over the whole image. Off: the whole image, as before; slower on large fields of view.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="NumberOfScales" command="SetNumberOfScales" number_of_elements="1" default_values="3" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="10" />
         <Documentation>Number of scales between the smallest and the largest (geometric spacing).</Documentation>
@@ -627,6 +631,7 @@
         <Property name="MinimumScale" />
         <Property name="MaximumScale" />
         <Property name="NumberOfScales" />
+        <Property name="RestrictToVessel" />
       </PropertyGroup>
 
       <DoubleVectorProperty name="ResampleSpacing" command="SetResampleSpacing" number_of_elements="1" default_values="0.5">

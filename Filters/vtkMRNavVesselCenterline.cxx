@@ -124,17 +124,33 @@ vtkSmartPointer<vtkImageData> ImageLike(vtkImageData* like,
   return image;
 }
 
-std::vector<float> GaussianSmoothed(vtkImageData* like,
+/// An image on the core's grid (its own frame: origin 0, axes aligned), the
+/// geometry VTK's filters need and all they use.
+template<typename ArrayType, typename ValueType>
+vtkSmartPointer<vtkImageData> ImageOnGrid(const mrnav::VoxelGrid& grid,
+                                          const std::vector<ValueType>& values,
+                                          const char* name)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(grid.dimensions[0], grid.dimensions[1], grid.dimensions[2]);
+  image->SetSpacing(grid.spacing.data());
+  vtkNew<ArrayType> scalars;
+  scalars->SetName(name);
+  scalars->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
+  std::copy(values.begin(), values.end(), scalars->GetPointer(0));
+  image->GetPointData()->SetScalars(scalars);
+  return image;
+}
+
+std::vector<float> GaussianSmoothed(const mrnav::VoxelGrid& grid,
                                     const std::vector<float>& values,
                                     double sigma_mm)
 {
-  auto image = ImageLike<vtkFloatArray>(like, values, "values");
   vtkNew<vtkImageGaussianSmooth> smooth;
-  smooth->SetInputData(image);
+  smooth->SetInputData(ImageOnGrid<vtkFloatArray>(grid, values, "values"));
   smooth->SetDimensionality(3);
-  const double* spacing = like->GetSpacing();
   smooth->SetStandardDeviations(
-    sigma_mm / spacing[0], sigma_mm / spacing[1], sigma_mm / spacing[2]);
+    sigma_mm / grid.spacing[0], sigma_mm / grid.spacing[1], sigma_mm / grid.spacing[2]);
   smooth->SetRadiusFactors(3.0, 3.0, 3.0);
   smooth->Update();
   auto* out = vtkFloatArray::SafeDownCast(smooth->GetOutput()->GetPointData()->GetScalars());
@@ -143,10 +159,11 @@ std::vector<float> GaussianSmoothed(vtkImageData* like,
 
 /// Euclidean distance (mm) of each mask voxel to the nearest voxel outside,
 /// 0 outside (Saito's algorithm in VTK; it gives squared distances).
-std::vector<double> DistanceToOutside(vtkImageData* like, const std::vector<unsigned char>& mask)
+std::vector<double> DistanceToOutside(const mrnav::VoxelGrid& grid,
+                                      const std::vector<unsigned char>& mask)
 {
   vtkNew<vtkImageEuclideanDistance> distanceTransform;
-  distanceTransform->SetInputData(ImageLike<vtkUnsignedCharArray>(like, mask, "Mask"));
+  distanceTransform->SetInputData(ImageOnGrid<vtkUnsignedCharArray>(grid, mask, "Mask"));
   distanceTransform->ConsiderAnisotropyOn();
   distanceTransform->InitializeOn();
   distanceTransform->SetAlgorithmToSaitoCached();
@@ -398,13 +415,10 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
   options.reportSearchRadius = kReportSearchRadius_mm;
   options.smoothingLength = this->SmoothingLength;
   options.smoothingRadiusFraction = this->SmoothingRadiusFraction;
+  options.restrictToVessel = this->RestrictToVessel;
   mrnav::VolumeOperations operations;
-  operations.gaussianSmooth = [&](const std::vector<float>& field, double sigma) {
-    return GaussianSmoothed(image, field, sigma);
-  };
-  operations.distanceToOutside = [&](const std::vector<unsigned char>& mask) {
-    return DistanceToOutside(image, mask);
-  };
+  operations.gaussianSmooth = GaussianSmoothed;
+  operations.distanceToOutside = DistanceToOutside;
   operations.parallelFor = [](std::int64_t n,
                               const std::function<void(std::int64_t, std::int64_t)>& body) {
     vtkSMPTools::For(
@@ -541,7 +555,11 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
     field->AddArray(array);
   };
   addScalar("Threshold", threshold);
+  // The share of the image the stages after the region worked on.
+  addScalar("RegionVoxelFraction",
+            static_cast<double>(extraction.region.VoxelCount()) / frame.grid.VoxelCount());
   addScalar("TimeVoxelisationMs", voxeliseTime);
+  addScalar("TimeRegionMs", extraction.timings.region_ms);
   addScalar("TimeVesselnessMs", extraction.timings.vesselness_ms);
   addScalar("TimeThresholdMs", extraction.timings.threshold_ms);
   addScalar("TimeDistanceMs", extraction.timings.distance_ms);
@@ -635,6 +653,7 @@ void vtkMRNavVesselCenterline::PrintSelf(ostream& os, vtkIndent indent)
      << this->Threshold << "\n";
   os << indent << "Scales (mm): " << this->MinimumScale << " .. " << this->MaximumScale << " in "
      << this->NumberOfScales << "\n";
+  os << indent << "RestrictToVessel: " << this->RestrictToVessel << "\n";
   os << indent << "ResampleSpacing (mm): " << this->ResampleSpacing << "\n";
   os << indent << "CurvatureWidth (mm, 0 automatic): " << this->CurvatureWidth << "\n";
 }

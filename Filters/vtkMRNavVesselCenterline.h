@@ -92,6 +92,10 @@ public:
   vtkGetMacro(MaximumScale, double);
   vtkSetClampMacro(NumberOfScales, int, 1, 10);
   vtkGetMacro(NumberOfScales, int);
+  /// Work only in the box around the seeds' vessel, found at a cheap first
+  /// threshold (mrnav::RegionAroundSeeds), not over the whole image.
+  vtkSetMacro(RestrictToVessel, bool);
+  vtkGetMacro(RestrictToVessel, bool);
 
   /// A seed may lie at most this far (mm) outside the lumen; it is moved to
   /// the nearest lumen voxel.
@@ -164,6 +168,7 @@ private:
   double MinimumScale = 1.0;
   double MaximumScale = 3.0;
   int NumberOfScales = 3;
+  bool RestrictToVessel = true;
   double SeedTolerance = 3.0;
   double ResampleSpacing = 0.5;
   double SmoothingLength = 0.75;

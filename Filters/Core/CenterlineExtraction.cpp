@@ -39,6 +39,138 @@ void CheckOptions(const CenterlineOptions& options)
 
 } // namespace
 
+VoxelGrid VoxelBox::Grid(const VoxelGrid& of) const
+{
+  VoxelGrid grid;
+  grid.spacing = of.spacing;
+  for (int axis = 0; axis < 3; ++axis) {
+    grid.dimensions[axis] = last[axis] - first[axis] + 1;
+  }
+  return grid;
+}
+
+namespace {
+
+/// The smallest box holding every voxel with mask != 0 (empty: last < first).
+VoxelBox BoundingBox(const VoxelGrid& grid, const std::vector<unsigned char>& mask)
+{
+  VoxelBox box{ { grid.dimensions[0], grid.dimensions[1], grid.dimensions[2] }, { -1, -1, -1 } };
+  for (std::int64_t v = 0; v < grid.VoxelCount(); ++v) {
+    if (mask[v]) {
+      const auto ijk = grid.Ijk(v);
+      for (int axis = 0; axis < 3; ++axis) {
+        box.first[axis] = std::min(box.first[axis], ijk[axis]);
+        box.last[axis] = std::max(box.last[axis], ijk[axis]);
+      }
+    }
+  }
+  return box;
+}
+
+/// The box grown by `margin` (grid units) on every side, kept in the grid.
+VoxelBox Grown(const VoxelBox& box, const VoxelGrid& grid, const Eigen::Vector3d& margin)
+{
+  VoxelBox grown;
+  for (int axis = 0; axis < 3; ++axis) {
+    const int voxels = static_cast<int>(std::ceil(margin[axis] / grid.spacing[axis]));
+    grown.first[axis] = std::max(0, box.first[axis] - voxels);
+    grown.last[axis] = std::min(grid.dimensions[axis] - 1, box.last[axis] + voxels);
+  }
+  return grown;
+}
+
+} // namespace
+
+VoxelBox RegionAroundSeeds(const VoxelGrid& grid,
+                           const std::vector<float>& values,
+                           const std::vector<CenterlineSeed>& seeds,
+                           const CenterlineOptions& options)
+{
+  const VoxelBox whole = VoxelBox::Whole(grid);
+  if (seeds.size() < 2) {
+    return whole;
+  }
+  const double level = options.surfaceDistanceInput ? 0.0 : OtsuThreshold(values, {});
+  const std::vector<unsigned char> lumen = LumenMask(values, level);
+  const std::int64_t source =
+    NearestLumenVoxel(grid, lumen, seeds.front().point, seeds.front().tolerance).voxel;
+  if (source < 0) {
+    return whole;
+  }
+  const std::vector<unsigned char> component = ConnectedComponent(grid, lumen, source);
+  std::vector<std::int64_t> targets;
+  for (std::size_t n = 1; n < seeds.size(); ++n) {
+    const std::int64_t target =
+      NearestLumenVoxel(grid, component, seeds[n].point, seeds[n].tolerance).voxel;
+    if (target < 0) {
+      return whole;
+    }
+    targets.push_back(target);
+  }
+
+  // The shortest paths, searched in the component's own box: uniform cost,
+  // so they hug the walls at bends (the chords below widen them again).
+  const VoxelBox bed = BoundingBox(grid, component);
+  const VoxelGrid bedGrid = bed.Grid(grid);
+  const auto inBed = [&](std::int64_t v) {
+    const auto ijk = grid.Ijk(v);
+    return bedGrid.Index(ijk[0] - bed.first[0], ijk[1] - bed.first[1], ijk[2] - bed.first[2]);
+  };
+  std::vector<float> cost = bed.Crop(grid, std::vector<float>(component.begin(), component.end()));
+  for (float& c : cost) {
+    c = c > 0.0f ? 1.0f : std::numeric_limits<float>::infinity();
+  }
+  std::vector<std::int64_t> bedTargets;
+  for (std::int64_t t : targets) {
+    bedTargets.push_back(inBed(t));
+  }
+  const MinimalPathResult paths = FindMinimalPaths(bedGrid, cost, inBed(source), bedTargets);
+
+  VoxelBox region{ { grid.dimensions[0], grid.dimensions[1], grid.dimensions[2] }, { -1, -1, -1 } };
+  for (const auto& path : paths.paths) {
+    if (path.empty()) {
+      return whole;
+    }
+    for (std::int64_t b : path) {
+      const auto local = bedGrid.Ijk(b);
+      const std::array<int, 3> ijk = { local[0] + bed.first[0],
+                                       local[1] + bed.first[1],
+                                       local[2] + bed.first[2] };
+      // The lumen's chords through this voxel along the three axes: the
+      // longest may run along the vessel, the middle one spans its section
+      // (for a vessel oblique to the grid too). A path that hugs a wall has
+      // the rest of the vessel within that span, on any side.
+      std::array<double, 3> chord{};
+      for (int along = 0; along < 3; ++along) {
+        int low = ijk[along], high = ijk[along];
+        auto at = ijk;
+        while (low > 0 && (at[along] = low - 1, lumen[grid.Index(at[0], at[1], at[2])])) {
+          --low;
+        }
+        at = ijk;
+        while (high < grid.dimensions[along] - 1 &&
+               (at[along] = high + 1, lumen[grid.Index(at[0], at[1], at[2])])) {
+          ++high;
+        }
+        chord[along] = (high - low + 1) * grid.spacing[along];
+      }
+      std::sort(chord.begin(), chord.end());
+      for (int axis = 0; axis < 3; ++axis) {
+        const int reach = static_cast<int>(std::ceil(chord[1] / grid.spacing[axis]));
+        region.first[axis] = std::min(region.first[axis], ijk[axis] - reach);
+        region.last[axis] = std::max(region.last[axis], ijk[axis] + reach);
+      }
+    }
+  }
+  // The largest smoothing's kernel (3 sigma), the Hessian's and the
+  // centring's stencils, and a lumen somewhat wider at the final level.
+  const double smoothingReach =
+    options.surfaceDistanceInput || !options.useVesselness ? 0.0 : 3.0 * options.maximumScale;
+  const Eigen::Vector3d margin = Eigen::Vector3d::Constant(smoothingReach) + 3.0 * grid.spacing;
+  region = Grown(region, grid, margin);
+  return region;
+}
+
 std::vector<float> MultiScaleVesselness(const VoxelGrid& grid,
                                         const std::vector<float>& values,
                                         const CenterlineOptions& options,
@@ -63,7 +195,7 @@ std::vector<float> MultiScaleVesselness(const VoxelGrid& grid,
         ? options.minimumScale
         : options.minimumScale * std::pow(options.maximumScale / options.minimumScale,
                                           s / (options.numberOfScales - 1.0));
-    const std::vector<float> smoothed = operations.gaussianSmooth(values, sigma);
+    const std::vector<float> smoothed = operations.gaussianSmooth(grid, values, sigma);
     // The largest over ranges is the same in any order: one lock per range.
     std::mutex largestLock;
     double largest = 0.0;
@@ -89,7 +221,8 @@ std::vector<float> MultiScaleVesselness(const VoxelGrid& grid,
   return vesselness;
 }
 
-double LumenThreshold(const std::vector<float>& values,
+double LumenThreshold(const VoxelGrid& grid,
+                      const std::vector<float>& values,
                       const std::vector<float>& vesselness,
                       const CenterlineOptions& options,
                       const VolumeOperations& operations)
@@ -102,7 +235,7 @@ double LumenThreshold(const std::vector<float>& values,
   }
   std::vector<float> weights;
   if (!vesselness.empty()) {
-    weights = operations.gaussianSmooth(vesselness, options.maximumScale);
+    weights = operations.gaussianSmooth(grid, vesselness, options.maximumScale);
     const double total = std::accumulate(weights.begin(), weights.end(), 0.0);
     if (!(total > 0.0)) {
       weights.clear();
@@ -174,13 +307,14 @@ PlacedSeeds PlaceSeeds(const VoxelGrid& grid,
   return placed;
 }
 
-WallCost WallDistanceCost(const std::vector<unsigned char>& component,
+WallCost WallDistanceCost(const VoxelGrid& grid,
+                          const std::vector<unsigned char>& component,
                           const CenterlineOptions& options,
                           const VolumeOperations& operations)
 {
   CheckOptions(options);
   WallCost result;
-  result.wallDistance = operations.distanceToOutside(component);
+  result.wallDistance = operations.distanceToOutside(grid, component);
   if (result.wallDistance.size() != component.size()) {
     throw std::invalid_argument("centerline: the distance transform returned the wrong size");
   }
@@ -263,31 +397,50 @@ CenterlineExtraction ExtractCenterlines(
   CenterlineExtraction result;
 
   Clock::time_point stage = Clock::now();
+  report("Finding the vessel", 0.0);
+  result.region = options.restrictToVessel ? RegionAroundSeeds(grid, values, seeds, options)
+                                           : VoxelBox::Whole(grid);
+  const bool cropped = !(result.region == VoxelBox::Whole(grid));
+  const VoxelGrid region = result.region.Grid(grid);
+  std::vector<float> croppedValues;
+  if (cropped) {
+    croppedValues = result.region.Crop(grid, values);
+  }
+  const std::vector<float>& regionValues = cropped ? croppedValues : values;
+  const Eigen::Vector3d offset = result.region.ToWhole(grid, Eigen::Vector3d::Zero());
+  std::vector<CenterlineSeed> regionSeeds = seeds;
+  for (CenterlineSeed& seed : regionSeeds) {
+    seed.point -= offset;
+  }
+  result.timings.region_ms = MillisecondsSince(stage);
+
+  stage = Clock::now();
   std::vector<float> vesselness;
   if (options.useVesselness && !options.surfaceDistanceInput) {
-    report("Vesselness", 0.0);
-    vesselness = MultiScaleVesselness(
-      grid, values, options, operations, [&](double done) { report("Vesselness", 0.5 * done); });
+    report("Vesselness", 0.05);
+    vesselness = MultiScaleVesselness(region, regionValues, options, operations, [&](double done) {
+      report("Vesselness", 0.05 + 0.45 * done);
+    });
   }
   result.timings.vesselness_ms = MillisecondsSince(stage);
 
   stage = Clock::now();
   report("Lumen and seeds", 0.5);
-  result.threshold = LumenThreshold(values, vesselness, options, operations);
+  result.threshold = LumenThreshold(region, regionValues, vesselness, options, operations);
   vesselness = {};
-  PlacedSeeds placed =
-    PlaceSeeds(grid, LumenMask(values, result.threshold), seeds, result.threshold, options);
+  PlacedSeeds placed = PlaceSeeds(
+    region, LumenMask(regionValues, result.threshold), regionSeeds, result.threshold, options);
   result.timings.threshold_ms = MillisecondsSince(stage);
 
   stage = Clock::now();
   report("Distance to the wall", 0.6);
-  const WallCost wall = WallDistanceCost(placed.component, options, operations);
+  const WallCost wall = WallDistanceCost(region, placed.component, options, operations);
   result.timings.distance_ms = MillisecondsSince(stage);
 
   stage = Clock::now();
   report("Minimal paths", 0.7);
   const MinimalPathResult minimal =
-    FindMinimalPaths(grid, wall.costPerLength, placed.source, placed.targets);
+    FindMinimalPaths(region, wall.costPerLength, placed.source, placed.targets);
   result.timings.minimalPath_ms = MillisecondsSince(stage);
 
   stage = Clock::now();
@@ -296,11 +449,25 @@ CenterlineExtraction ExtractCenterlines(
     if (minimal.paths[t].empty()) {
       throw CenterlineError(seeds[t + 1].description + " could not be reached from the source");
     }
-    result.paths.push_back(CentreVoxelPath(
-      grid, values, result.threshold, minimal.paths[t], wall.wallDistance, options));
+    CenteredPath path = CentreVoxelPath(
+      region, regionValues, result.threshold, minimal.paths[t], wall.wallDistance, options);
+    for (Eigen::Vector3d& point : path.points) {
+      point += offset;
+    }
+    result.paths.push_back(std::move(path));
   }
   result.timings.centering_ms = MillisecondsSince(stage);
-  result.component = std::move(placed.component);
+  if (cropped) {
+    // The vascular bed over the whole image, as without the region: the
+    // flood fill at the final level is cheap (the smoothing was not).
+    const auto ijk = region.Ijk(placed.source);
+    const std::int64_t source = grid.Index(ijk[0] + result.region.first[0],
+                                           ijk[1] + result.region.first[1],
+                                           ijk[2] + result.region.first[2]);
+    result.component = ConnectedComponent(grid, LumenMask(values, result.threshold), source);
+  } else {
+    result.component = std::move(placed.component);
+  }
   report("Centring the paths", 1.0);
   return result;
 }

@@ -18,6 +18,7 @@
 #include "Vesselness.h"
 #include "VoxelGrid.h"
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <stdexcept>
@@ -26,15 +27,19 @@
 
 namespace mrnav {
 
-/// The volume operations the pipeline needs from its caller.
+/// The volume operations the pipeline needs from its caller, on the grid
+/// they are given (the whole image, or the region the pipeline works in).
 struct VolumeOperations
 {
-  /// Gaussian smoothing on the grid with standard deviation `sigma` (grid
-  /// units, the same along every axis), the kernel cut at 3 sigma.
-  std::function<std::vector<float>(const std::vector<float>& values, double sigma)> gaussianSmooth;
+  /// Gaussian smoothing with standard deviation `sigma` (grid units, the
+  /// same along every axis), the kernel cut at 3 sigma.
+  std::function<
+    std::vector<float>(const VoxelGrid& grid, const std::vector<float>& values, double sigma)>
+    gaussianSmooth;
   /// Euclidean distance (grid units) from each voxel with mask != 0 to the
   /// nearest voxel centre outside the mask; 0 outside.
-  std::function<std::vector<double>(const std::vector<unsigned char>& mask)> distanceToOutside;
+  std::function<std::vector<double>(const VoxelGrid& grid, const std::vector<unsigned char>& mask)>
+    distanceToOutside;
   /// Calls body(begin, end) on ranges that cover [0, count) once, possibly
   /// concurrently. Empty: one call on the whole range.
   std::function<void(std::int64_t count,
@@ -49,6 +54,49 @@ struct VolumeOperations
     } else if (count > 0) {
       body(0, count);
     }
+  }
+};
+
+/// An index box of a grid, first and last voxel inclusive.
+struct VoxelBox
+{
+  std::array<int, 3> first{ 0, 0, 0 };
+  std::array<int, 3> last{ -1, -1, -1 };
+
+  static VoxelBox Whole(const VoxelGrid& grid)
+  {
+    return { { 0, 0, 0 },
+             { grid.dimensions[0] - 1, grid.dimensions[1] - 1, grid.dimensions[2] - 1 } };
+  }
+  bool operator==(const VoxelBox& other) const
+  {
+    return first == other.first && last == other.last;
+  }
+  std::int64_t VoxelCount() const
+  {
+    return static_cast<std::int64_t>(last[0] - first[0] + 1) * (last[1] - first[1] + 1) *
+           (last[2] - first[2] + 1);
+  }
+  /// The box's own grid (same spacing, voxel `first` at its origin).
+  VoxelGrid Grid(const VoxelGrid& of) const;
+  /// The box's voxels of a field on the whole grid.
+  template<typename T>
+  std::vector<T> Crop(const VoxelGrid& of, const std::vector<T>& field) const
+  {
+    std::vector<T> out;
+    out.reserve(static_cast<std::size_t>(VoxelCount()));
+    for (int k = first[2]; k <= last[2]; ++k) {
+      for (int j = first[1]; j <= last[1]; ++j) {
+        const auto row = field.begin() + of.Index(first[0], j, k);
+        out.insert(out.end(), row, row + (last[0] - first[0] + 1));
+      }
+    }
+    return out;
+  }
+  /// The point of the box's grid frame in the whole grid's frame.
+  Eigen::Vector3d ToWhole(const VoxelGrid& of, const Eigen::Vector3d& point) const
+  {
+    return point + Eigen::Vector3d(first[0], first[1], first[2]).cwiseProduct(of.spacing);
   }
 };
 
@@ -79,6 +127,9 @@ struct CenterlineOptions
   double smoothingLength = 0.75;
   double smoothingRadiusFraction = 0.75;
   LumenCenteringParameters centering;
+  /// Run the expensive stages only in the box around the seeds' vessel
+  /// (RegionAroundSeeds) rather than over the whole image.
+  bool restrictToVessel = true;
 };
 
 /// A seed in the grid frame, how far from it a lumen voxel may be, and how
@@ -98,6 +149,18 @@ public:
   using std::runtime_error::runtime_error;
 };
 
+/// Stage 0: the box the other stages work in. The lumen at the plain Otsu
+/// level (a cheap first look), the component of the source, the shortest
+/// path through it to each target; the box holds these paths, the whole
+/// chord of the lumen through each of their voxels along each axis (the
+/// vessel around a path that hugs a wall at a bend), and the reach of the
+/// largest smoothing scale. Falls back to the whole grid when a seed is not
+/// on that first lumen, so that the full stages say what is wrong.
+VoxelBox RegionAroundSeeds(const VoxelGrid& grid,
+                           const std::vector<float>& values,
+                           const std::vector<CenterlineSeed>& seeds,
+                           const CenterlineOptions& options);
+
 /// Stage 1: the largest Frangi vesselness over the scales, for voxels at or
 /// above the plain Otsu level (the only ones that can be a bright tube's
 /// centre); 0 elsewhere. `progress` gets the fraction of scales done.
@@ -110,7 +173,8 @@ std::vector<float> MultiScaleVesselness(const VoxelGrid& grid,
 /// Stage 2: the lumen level. A surface's signed distance: 0. Manual: the option's. Else
 /// Otsu weighted by the vesselness spread over the largest scale (the lumen
 /// and the tissue right around it), or unweighted without vesselness.
-double LumenThreshold(const std::vector<float>& values,
+double LumenThreshold(const VoxelGrid& grid,
+                      const std::vector<float>& values,
                       const std::vector<float>& vesselness,
                       const CenterlineOptions& options,
                       const VolumeOperations& operations);
@@ -145,7 +209,8 @@ struct WallCost
 };
 
 /// Stage 4.
-WallCost WallDistanceCost(const std::vector<unsigned char>& component,
+WallCost WallDistanceCost(const VoxelGrid& grid,
+                          const std::vector<unsigned char>& component,
                           const CenterlineOptions& options,
                           const VolumeOperations& operations);
 
@@ -166,6 +231,7 @@ void FillUnfittedRadii(CenteredPath& path);
 
 struct CenterlineTimings
 {
+  double region_ms = 0.0;
   double vesselness_ms = 0.0;
   double threshold_ms = 0.0;
   double distance_ms = 0.0;
@@ -176,9 +242,12 @@ struct CenterlineTimings
 struct CenterlineExtraction
 {
   double threshold = 0.0;
-  /// The lumen component of the source (the vascular bed followed).
+  /// The box the stages after RegionAroundSeeds worked in.
+  VoxelBox region;
+  /// The lumen component of the source at the final level (the vascular
+  /// bed), over the whole grid whatever the region.
   std::vector<unsigned char> component;
-  /// One centred path per target, from the source, in the grid frame.
+  /// One centred path per target, from the source, in the whole grid's frame.
   std::vector<CenteredPath> paths;
   CenterlineTimings timings;
 };

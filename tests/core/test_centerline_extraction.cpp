@@ -80,13 +80,12 @@ std::vector<double> PlainDistance(const VoxelGrid& grid,
   return out;
 }
 
-mrnav::VolumeOperations PlainOperations(const VoxelGrid& grid, double reach)
+mrnav::VolumeOperations PlainOperations(double reach)
 {
   mrnav::VolumeOperations operations;
-  operations.gaussianSmooth = [grid](const std::vector<float>& in, double sigma) {
-    return PlainGaussian(grid, in, sigma);
-  };
-  operations.distanceToOutside = [grid, reach](const std::vector<unsigned char>& mask) {
+  operations.gaussianSmooth = PlainGaussian;
+  operations.distanceToOutside = [reach](const VoxelGrid& grid,
+                                         const std::vector<unsigned char>& mask) {
     return PlainDistance(grid, mask, reach);
   };
   return operations;
@@ -161,7 +160,7 @@ TEST_P(CenterlineOnPhantoms, FollowsTheTrueCenterlineWithItsRadius)
   }
   const mrnav::CenterlineOptions options;
   const mrnav::CenterlineExtraction found = mrnav::ExtractCenterlines(
-    phantom.grid, phantom.image.intensities, seeds, options, PlainOperations(phantom.grid, 6.0));
+    phantom.grid, phantom.image.intensities, seeds, options, PlainOperations(6.0));
   ASSERT_EQ(found.paths.size(), phantom.truth.size());
   // Between the lumen (1000) and the tissue (200), whatever the noise.
   EXPECT_GT(found.threshold, 350.0);
@@ -227,6 +226,73 @@ INSTANTIATE_TEST_SUITE_P(Shapes,
                          ::testing::Values(mrnav::PhantomShape::Straight,
                                            mrnav::PhantomShape::SCurve,
                                            mrnav::PhantomShape::Bifurcation));
+
+TEST(CenterlineStages, RegionHoldsTheVesselAndChangesNothingOnIt)
+{
+  // A wide field of view (80 x 80 mm) around a 3 mm tube, and a second
+  // bright tube far from it that the seeds do not join.
+  mrnav::VesselPhantomParameters parameters;
+  parameters.shape = mrnav::PhantomShape::SCurve;
+  parameters.dimensions = { 160, 160, 40 };
+  mrnav::VesselPhantomResult image = mrnav::MakeVesselPhantom(parameters);
+  VoxelGrid grid;
+  grid.dimensions = image.dimensions;
+  grid.spacing = image.spacing_m * 1e3;
+  for (int k = 0; k < grid.dimensions[2]; ++k) {
+    for (int j = 0; j < 8; ++j) {
+      for (int i = 0; i < 8; ++i) {
+        image.intensities[grid.Index(150 + i - 4, 150 + j - 4, k)] = 1000.0f;
+      }
+    }
+  }
+  std::vector<Eigen::Vector3d> truth;
+  for (const Eigen::Vector3d& p : image.centerline[0].points_m) {
+    truth.push_back(image.PatientToIndex(p).cwiseProduct(grid.spacing));
+  }
+  const std::vector<mrnav::CenterlineSeed> seeds = { Seed(truth.front(), "the source"),
+                                                     Seed(truth.back(), "target 1") };
+  mrnav::CenterlineOptions restricted, whole;
+  whole.restrictToVessel = false;
+  const mrnav::VoxelBox region =
+    mrnav::RegionAroundSeeds(grid, image.intensities, seeds, restricted);
+  const double fraction = static_cast<double>(region.VoxelCount()) / grid.VoxelCount();
+  EXPECT_LT(fraction, 0.45);
+  EXPECT_LT(region.last[0], 140) << "the far tube is left out";
+  // The region holds the vessel with the largest scale's reach (9 mm) around.
+  const double radius = 1e3 * parameters.radius_m;
+  for (const Eigen::Vector3d& p : truth) {
+    for (int axis = 0; axis < 2; ++axis) {
+      EXPECT_LE(region.first[axis] * grid.spacing[axis], p[axis] - radius - 9.0);
+      EXPECT_GE(region.last[axis] * grid.spacing[axis], p[axis] + radius + 9.0);
+    }
+  }
+  const auto operations = PlainOperations(6.0);
+  const auto inRegion =
+    mrnav::ExtractCenterlines(grid, image.intensities, seeds, restricted, operations);
+  const auto inWhole = mrnav::ExtractCenterlines(grid, image.intensities, seeds, whole, operations);
+  EXPECT_TRUE(inRegion.region == region);
+  EXPECT_TRUE(inWhole.region == mrnav::VoxelBox::Whole(grid));
+  EXPECT_NEAR(inRegion.threshold, inWhole.threshold, 0.03 * inWhole.threshold);
+  ASSERT_EQ(inRegion.paths.size(), 1u);
+  double worst = 0.0;
+  for (const Eigen::Vector3d& p : inRegion.paths[0].points) {
+    worst = std::max(worst, ToPolyline(inWhole.paths[0].points, p).first);
+  }
+  EXPECT_LT(worst, 0.05) << "mm between the paths found in the region and in the whole image";
+  // The vascular bed is the whole image's either way.
+  EXPECT_EQ(inRegion.component.size(), inWhole.component.size());
+}
+
+TEST(CenterlineStages, RegionIsTheWholeImageWhenASeedIsOffTheFirstLumen)
+{
+  const Phantom phantom = MakePhantom(mrnav::PhantomShape::Straight);
+  const Eigen::Vector3d beside = phantom.truth[0].front() + Eigen::Vector3d(12.0, 0.0, 0.0);
+  const mrnav::CenterlineOptions options;
+  EXPECT_TRUE(mrnav::RegionAroundSeeds(phantom.grid,
+                                       phantom.image.intensities,
+                                       { Seed(beside, "s"), Seed(phantom.truth[0].back(), "t") },
+                                       options) == mrnav::VoxelBox::Whole(phantom.grid));
+}
 
 TEST(CenterlineStages, SeedOffTheLumenSaysHowFarTheLumenIs)
 {
@@ -294,12 +360,12 @@ TEST(CenterlineStages, CostIsLowestOnTheDeepestLineAndBlockedOutside)
   grid.dimensions = { 5, 1, 1 };
   const std::vector<unsigned char> component = { 0, 1, 1, 1, 0 };
   mrnav::VolumeOperations operations;
-  operations.distanceToOutside = [](const std::vector<unsigned char>&) {
+  operations.distanceToOutside = [](const VoxelGrid&, const std::vector<unsigned char>&) {
     return std::vector<double>{ 7.0, 1.0, 2.0, 1.0, 7.0 }; // outside values are ignored
   };
   mrnav::CenterlineOptions options;
   options.costFloor = 0.25;
-  const mrnav::WallCost cost = mrnav::WallDistanceCost(component, options, operations);
+  const mrnav::WallCost cost = mrnav::WallDistanceCost(grid, component, options, operations);
   EXPECT_EQ(cost.wallDistance[0], 0.0);
   EXPECT_EQ(cost.wallDistance[2], 2.0);
   EXPECT_TRUE(std::isinf(cost.costPerLength[0]));
@@ -322,7 +388,7 @@ TEST(CenterlineStages, UnfittedRadiiTakeTheNearestFittedOne)
 TEST(CenterlineStages, ContrastStrideOnlyChangesFrangisC)
 {
   const Phantom phantom = MakePhantom(mrnav::PhantomShape::SCurve);
-  const auto operations = PlainOperations(phantom.grid, 6.0);
+  const auto operations = PlainOperations(6.0);
   mrnav::CenterlineOptions every, sparse;
   every.contrastSampleStride = 1;
   every.numberOfScales = sparse.numberOfScales = 1;
@@ -348,7 +414,7 @@ TEST(CenterlineStages, ContrastStrideOnlyChangesFrangisC)
 TEST(CenterlineStages, ThreadedLoopGivesTheSerialAnswer)
 {
   const Phantom phantom = MakePhantom(mrnav::PhantomShape::SCurve);
-  auto serial = PlainOperations(phantom.grid, 6.0);
+  auto serial = PlainOperations(6.0);
   auto threaded = serial;
   threaded.parallelFor = [](std::int64_t count,
                             const std::function<void(std::int64_t, std::int64_t)>& body) {
@@ -373,13 +439,13 @@ TEST(CenterlineStages, InconsistentInputsAreRefused)
   grid.dimensions = { 4, 4, 4 };
   const std::vector<float> tooFew(10, 1.0f);
   const mrnav::CenterlineOptions options;
-  EXPECT_THROW(mrnav::ExtractCenterlines(grid, tooFew, {}, options, PlainOperations(grid, 2.0)),
+  EXPECT_THROW(mrnav::ExtractCenterlines(grid, tooFew, {}, options, PlainOperations(2.0)),
                std::invalid_argument);
   mrnav::CenterlineOptions badScales;
   badScales.minimumScale = 3.0;
   badScales.maximumScale = 1.0;
   const std::vector<float> values(64, 1.0f);
-  EXPECT_THROW(mrnav::ExtractCenterlines(grid, values, {}, badScales, PlainOperations(grid, 2.0)),
+  EXPECT_THROW(mrnav::ExtractCenterlines(grid, values, {}, badScales, PlainOperations(2.0)),
                std::invalid_argument);
 }
 
