@@ -108,6 +108,20 @@ struct ImageFrame
   }
 };
 
+/// `values` as the point scalars of `image`, named `name`.
+template<typename ArrayType, typename ValueType>
+vtkSmartPointer<vtkImageData> WithScalars(vtkSmartPointer<vtkImageData> image,
+                                          const std::vector<ValueType>& values,
+                                          const char* name)
+{
+  vtkNew<ArrayType> scalars;
+  scalars->SetName(name);
+  scalars->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
+  std::copy(values.begin(), values.end(), scalars->GetPointer(0));
+  image->GetPointData()->SetScalars(scalars);
+  return image;
+}
+
 // An image with the same geometry as `like` and the given scalars.
 template<typename ArrayType, typename ValueType>
 vtkSmartPointer<vtkImageData> ImageLike(vtkImageData* like,
@@ -116,12 +130,7 @@ vtkSmartPointer<vtkImageData> ImageLike(vtkImageData* like,
 {
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->CopyStructure(like);
-  vtkNew<ArrayType> scalars;
-  scalars->SetName(name);
-  scalars->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
-  std::copy(values.begin(), values.end(), scalars->GetPointer(0));
-  image->GetPointData()->SetScalars(scalars);
-  return image;
+  return WithScalars<ArrayType>(image, values, name);
 }
 
 /// An image on the core's grid (its own frame: origin 0, axes aligned), the
@@ -134,12 +143,7 @@ vtkSmartPointer<vtkImageData> ImageOnGrid(const mrnav::VoxelGrid& grid,
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->SetDimensions(grid.dimensions[0], grid.dimensions[1], grid.dimensions[2]);
   image->SetSpacing(grid.spacing.data());
-  vtkNew<ArrayType> scalars;
-  scalars->SetName(name);
-  scalars->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
-  std::copy(values.begin(), values.end(), scalars->GetPointer(0));
-  image->GetPointData()->SetScalars(scalars);
-  return image;
+  return WithScalars<ArrayType>(image, values, name);
 }
 
 std::vector<float> GaussianSmoothed(const mrnav::VoxelGrid& grid,
