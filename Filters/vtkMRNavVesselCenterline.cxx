@@ -380,8 +380,13 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
   }
   const std::int64_t count = frame.grid.VoxelCount();
   std::vector<float> values(count);
-  for (std::int64_t v = 0; v < count; ++v) {
-    values[v] = static_cast<float>(scalars->GetComponent(v, 0));
+  if (auto* floats = vtkFloatArray::SafeDownCast(scalars);
+      floats && floats->GetNumberOfComponents() == 1) {
+    std::copy(floats->GetPointer(0), floats->GetPointer(0) + count, values.begin());
+  } else {
+    for (std::int64_t v = 0; v < count; ++v) {
+      values[v] = static_cast<float>(scalars->GetComponent(v, 0));
+    }
   }
   const auto [lowest, highest] = std::minmax_element(values.begin(), values.end());
   if (!(*highest > *lowest)) {
@@ -607,11 +612,20 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
   labelOutput->ShallowCopy(componentImage);
   labelOutput->GetPointData()->GetScalars()->SetName("VesselLabel");
   if (this->GenerateSurface) {
-    std::vector<float> masked(count);
+    // The contour of the component and the voxel around it (so the wall
+    // crossing survives), on the component's box grown by two voxels: the
+    // box's border is below the level, as the rest of the image would be.
+    const mrnav::VoxelBox box =
+      mrnav::Grown(mrnav::BoundingBox(frame.grid, component), frame.grid, 2.0 * frame.grid.spacing);
+    const mrnav::VoxelGrid boxGrid = box.Grid(frame.grid);
+    std::vector<float> masked(boxGrid.VoxelCount());
     const float floor = *lowest;
-    for (std::int64_t v = 0; v < count; ++v) {
-      // Keep one voxel around the component so the wall crossing survives.
-      const auto ijk = frame.grid.Ijk(v);
+    for (std::int64_t b = 0; b < boxGrid.VoxelCount(); ++b) {
+      const auto local = boxGrid.Ijk(b);
+      const int ijk[3] = { local[0] + box.first[0],
+                           local[1] + box.first[1],
+                           local[2] + box.first[2] };
+      const std::int64_t v = frame.grid.Index(ijk[0], ijk[1], ijk[2]);
       bool near = component[v];
       for (int axis = 0; axis < 3 && !near; ++axis) {
         for (int step : { -1, 1 }) {
@@ -623,10 +637,19 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
           }
         }
       }
-      masked[v] = near ? values[v] : floor;
+      masked[b] = near ? values[v] : floor;
     }
+    auto boxImage = vtkSmartPointer<vtkImageData>::New();
+    boxImage->CopyStructure(image);
+    boxImage->SetExtent(frame.extentMin[0] + box.first[0],
+                        frame.extentMin[0] + box.last[0],
+                        frame.extentMin[1] + box.first[1],
+                        frame.extentMin[1] + box.last[1],
+                        frame.extentMin[2] + box.first[2],
+                        frame.extentMin[2] + box.last[2]);
+    WithScalars<vtkFloatArray>(boxImage, masked, "Masked");
     vtkNew<vtkFlyingEdges3D> contour;
-    contour->SetInputData(ImageLike<vtkFloatArray>(image, masked, "Masked"));
+    contour->SetInputData(boxImage);
     contour->SetValue(0, threshold);
     contour->ComputeNormalsOn();
     contour->ComputeScalarsOff();

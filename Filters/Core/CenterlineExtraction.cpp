@@ -49,9 +49,6 @@ VoxelGrid VoxelBox::Grid(const VoxelGrid& of) const
   return grid;
 }
 
-namespace {
-
-/// The smallest box holding every voxel with mask != 0 (empty: last < first).
 VoxelBox BoundingBox(const VoxelGrid& grid, const std::vector<unsigned char>& mask)
 {
   VoxelBox box{ { grid.dimensions[0], grid.dimensions[1], grid.dimensions[2] }, { -1, -1, -1 } };
@@ -67,19 +64,16 @@ VoxelBox BoundingBox(const VoxelGrid& grid, const std::vector<unsigned char>& ma
   return box;
 }
 
-/// The box grown by `margin` (grid units) on every side, kept in the grid.
 VoxelBox Grown(const VoxelBox& box, const VoxelGrid& grid, const Eigen::Vector3d& margin)
 {
   VoxelBox grown;
   for (int axis = 0; axis < 3; ++axis) {
-    const int voxels = static_cast<int>(std::ceil(margin[axis] / grid.spacing[axis]));
+    const int voxels = static_cast<int>(std::ceil(margin[axis] / grid.spacing[axis] - 1e-9));
     grown.first[axis] = std::max(0, box.first[axis] - voxels);
     grown.last[axis] = std::min(grid.dimensions[axis] - 1, box.last[axis] + voxels);
   }
   return grown;
 }
-
-} // namespace
 
 VoxelBox RegionAroundSeeds(const VoxelGrid& grid,
                            const std::vector<float>& values,

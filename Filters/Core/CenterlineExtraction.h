@@ -100,6 +100,13 @@ struct VoxelBox
   }
 };
 
+/// The smallest box holding every voxel with mask != 0 (none: last < first).
+VoxelBox BoundingBox(const VoxelGrid& grid, const std::vector<unsigned char>& mask);
+
+/// The box grown by `margin` (grid units, per axis) on every side, kept in
+/// the grid.
+VoxelBox Grown(const VoxelBox& box, const VoxelGrid& grid, const Eigen::Vector3d& margin);
+
 struct CenterlineOptions
 {
   /// The values are a signed distance to a lumen surface, positive inside
