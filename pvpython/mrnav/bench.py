@@ -24,6 +24,10 @@ SWEEP_MEMBERS = 1000
 # as in the README's centerline example.
 AORTA_SOURCE = "-217.97,-279.5,24"
 AORTA_TARGET = "-268.1,-46.6,42"
+# The SimVascular model (its cm times 10): the aortic inlet cap's centre and
+# both iliac outlets' (ModelFaceID 3, 4 and 5).
+SV_INLET = [-19.55, -16.75, 129.07]
+SV_ILIACS = [[81.82, 50.96, -199.38], [-57.59, 56.25, -206.58]]
 
 
 def add_bench_arguments(sub):
@@ -33,6 +37,8 @@ def add_bench_arguments(sub):
     sub.add_argument("--navigator-runs", type=int, default=NAVIGATOR_RUNS, metavar="N",
                      help="demo navigations (9 s each) the real-time latency is measured over "
                           "(default %d: about a minute)" % NAVIGATOR_RUNS)
+    sub.add_argument("--skip-surface", action="store_true",
+                     help="leave out the centerline on the SimVascular surface (over a minute)")
 
 
 def _build_dir():
@@ -135,9 +141,7 @@ def _core_numbers():
 
 
 def _aorta_plan(scratch):
-    data = os.environ.get("MRNAV_SHARED_DATA_DIR") or os.path.join(
-        os.environ.get("MRNAV_ROOT", "."), "..", "shared", "data")
-    image = os.path.join(data, "vmtk", "aorta.mha")
+    image = _shared_data("vmtk", "aorta.mha")
     if not os.path.isfile(image):
         say("mrnav bench: %s is missing: no aorta plan timing" % image)
         return None
@@ -149,6 +153,83 @@ def _aorta_plan(scratch):
         ["--image=" + image, "--source=" + AORTA_SOURCE, "--target=" + AORTA_TARGET,
          "--out=" + os.path.join(scratch, "aorta")]))
     return report["timing_ms"]
+
+
+def _shared_data(*parts):
+    data = os.environ.get("MRNAV_SHARED_DATA_DIR") or os.path.join(
+        os.environ.get("MRNAV_ROOT", "."), "..", "shared", "data")
+    return os.path.join(data, *parts)
+
+
+def _centerline_seconds(image, source, targets, threads, repeats=3, **options):
+    """The fastest of `repeats` runs of the centerline filter (its own
+    TimeTotalMs, s) on `threads` threads (VTK's SMP tools and its image
+    filters' thread pool), and that run's field data as {name: value}."""
+    from paraview import servermanager
+    from vtkmodules.vtkCommonCore import vtkMultiThreader, vtkSMPTools
+
+    from .centerline import extract_centerline
+
+    vtkSMPTools.Initialize(threads)
+    vtkMultiThreader.SetGlobalMaximumNumberOfThreads(threads)
+    best = None
+    try:
+        for _ in range(repeats):
+            proxy = extract_centerline(image, source, targets, **options)
+            field = servermanager.Fetch(proxy).GetFieldData()
+            values = {field.GetArray(i).GetName(): field.GetArray(i).GetTuple1(0)
+                      for i in range(field.GetNumberOfArrays())
+                      if field.GetArray(i).GetNumberOfTuples() == 1}
+            from paraview import simple
+            simple.Delete(proxy)
+            if best is None or values["TimeTotalMs"] < best["TimeTotalMs"]:
+                best = values
+    finally:
+        vtkSMPTools.Initialize(0)
+        vtkMultiThreader.SetGlobalMaximumNumberOfThreads(0)
+    return best["TimeTotalMs"] / 1e3, best
+
+
+def _centerline_numbers(surface=True):
+    """Centerline timings: the aorta on 1 and 2 threads, in the vessel's
+    region and over the whole image; the SimVascular surface (slow: over a
+    minute) unless `surface` is False. None where the data are missing."""
+    from .centerline import open_image, open_surface, parse_point
+
+    numbers = {}
+    aorta = _shared_data("vmtk", "aorta.mha")
+    if os.path.isfile(aorta):
+        say("mrnav bench: centerline on the VMTK aorta (1 and 2 threads, region and whole "
+            "image) ...")
+        image = open_image(aorta)
+        source = parse_point(AORTA_SOURCE, "source")
+        targets = [parse_point(AORTA_TARGET, "target")]
+        cores = os.cpu_count() or 1
+        one, _ = _centerline_seconds(image, source, targets, 1)
+        two, stages = _centerline_seconds(image, source, targets, min(2, cores))
+        whole, _ = _centerline_seconds(image, source, targets, min(2, cores),
+                                       restrict_to_vessel=False)
+        numbers.update({
+            "centerline_aorta_s": two,
+            "centerline_aorta_threads_1_s": one,
+            "centerline_aorta_threads_2_s": two,
+            "centerline_aorta_whole_image_s": whole,
+            "centerline_aorta_region_fraction": stages.get("RegionVoxelFraction"),
+            "centerline_aorta_stages_ms": {name[4:-2].lower(): value
+                                          for name, value in stages.items()
+                                          if name.startswith("Time") and name.endswith("Ms")},
+        })
+    else:
+        say("mrnav bench: %s is missing: no aorta centerline timing" % aorta)
+        numbers["centerline_aorta_s"] = None
+    surface_file = _shared_data("simvascular", "model_surface.vtp")
+    numbers["centerline_surface_sv_s"] = None
+    if surface and os.path.isfile(surface_file):
+        say("mrnav bench: centerline on the SimVascular surface (over a minute) ...")
+        seconds, _ = _centerline_seconds(open_surface(surface_file), SV_INLET, SV_ILIACS,
+                                         os.cpu_count() or 1, repeats=1, unit_scale=10.0)
+        numbers["centerline_surface_sv_s"] = seconds
+    return numbers
 
 
 def _sweep_seconds(scratch, members):
@@ -185,7 +266,10 @@ def run_bench(args):
     scratch = tempfile.mkdtemp(prefix="mrnav-bench-")
     try:
         results.update(_navigator_numbers(args.navigator_runs, scratch))
+        results.update(_centerline_numbers(surface=not args.skip_surface))
         results["plan_aorta_ms"] = _aorta_plan(scratch)
+        # The plan's six pictures (the same on any vessel).
+        results["plan_pictures_ms"] = (results["plan_aorta_ms"] or {}).get("pictures")
         seconds, ranks = _sweep_seconds(scratch, args.members)
     finally:
         shutil.rmtree(scratch, ignore_errors=True)
@@ -205,6 +289,15 @@ def run_bench(args):
         say("plan on the aorta        %8.0f ms (%s)" % (results["plan_aorta_ms"]["total"], ", ".join(
             "%s %.0f" % item for item in results["plan_aorta_ms"].items()
             if item[0] != "total" and not isinstance(item[1], dict))))
+    if results["centerline_aorta_s"]:
+        say("centerline on the aorta  %8.3f s on 2 threads, %.3f s on 1 (%.2fx); whole image "
+            "%.3f s (the region is %.0f %% of it)"
+            % (results["centerline_aorta_threads_2_s"], results["centerline_aorta_threads_1_s"],
+               results["centerline_aorta_threads_1_s"] / results["centerline_aorta_threads_2_s"],
+               results["centerline_aorta_whole_image_s"],
+               100.0 * results["centerline_aorta_region_fraction"]))
+    if results["centerline_surface_sv_s"]:
+        say("centerline on the SimVascular surface %.1f s" % results["centerline_surface_sv_s"])
     say("sweep, %4d members      %8.1f s on %d rank%s" % (args.members, seconds, ranks,
                                                          "s" if ranks > 1 else ""))
     latency = results["navigator_control_latency_us"]

@@ -56,12 +56,13 @@ def open_surface(path):
 
 
 def extract_centerline(source_proxy, source, targets, spacing=0.5, ras=False, unit_scale=1.0,
-                       voxel_size=None):
+                       voxel_size=None, restrict_to_vessel=True):
     """Runs MRNavVesselCenterline; returns the proxy, or raises MRNavError
     with the filter's own message."""
     simple = load_plugin()
     options = dict(Input=source_proxy, SourcePoint=source, TargetPoint=targets[0],
-                   ResampleSpacing=spacing, UseRAS=int(ras), UnitScale=unit_scale)
+                   ResampleSpacing=spacing, UseRAS=int(ras), UnitScale=unit_scale,
+                   RestrictToVessel=int(restrict_to_vessel))
     if len(targets) > 1:
         options["AdditionalTargetPoints"] = [c for t in targets[1:] for c in t]
     if voxel_size:

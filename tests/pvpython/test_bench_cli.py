@@ -25,7 +25,7 @@ path = os.path.join(tmp, "bench.json")
 if os.path.exists(path):
     os.remove(path)
 run = subprocess.run([os.path.join(ROOT, "mrnav"), "bench", "--members", "20",
-                      "--navigator-runs", "1", "--json", path],
+                      "--navigator-runs", "1", "--skip-surface", "--json", path],
                      env=env, capture_output=True, text=True, timeout=600)
 check(run.returncode == 0, "bench failed (%s): %s" % (run.returncode, run.stderr.strip()[-500:]))
 if run.returncode == 0:
@@ -48,6 +48,21 @@ if run.returncode == 0:
           % bench.get("navigator_deadline_misses"))
     check(set(bench.get("machine", {})) >= {"cpu", "cores"}, "machine %r" % bench.get("machine"))
     check("plan_aorta_ms" in bench, "no plan_aorta_ms key")
+    check(bench.get("centerline_surface_sv_s", 0) is None, "--skip-surface still timed the surface")
+    if os.path.isfile(os.path.join(os.environ.get("MRNAV_SHARED_DATA_DIR", ""), "vmtk",
+                                   "aorta.mha")):
+        for key in ("centerline_aorta_s", "centerline_aorta_threads_1_s",
+                    "centerline_aorta_threads_2_s", "centerline_aorta_whole_image_s",
+                    "plan_pictures_ms"):
+            value = bench.get(key)
+            check(isinstance(value, float) and value > 0.0, "%s = %r" % (key, value))
+        check(0.0 < bench.get("centerline_aorta_region_fraction", 0) <= 1.0,
+              "centerline_aorta_region_fraction %r" % bench.get("centerline_aorta_region_fraction"))
+        stages = bench.get("centerline_aorta_stages_ms", {})
+        check(sum(v for k, v in stages.items() if k != "total") <= stages.get("total", 0) + 1e-6,
+              "the centerline's stages %r do not fit in its total" % stages)
+    else:
+        check(bench.get("centerline_aorta_s", 0) is None, "an aorta timing without the aorta")
     stages = bench.get("plan_aorta_ms")
     data = os.path.join(os.environ.get("MRNAV_SHARED_DATA_DIR", ""), "vmtk", "aorta.mha")
     if os.path.isfile(data):
