@@ -75,61 +75,154 @@ VoxelBox Grown(const VoxelBox& box, const VoxelGrid& grid, const Eigen::Vector3d
   return grown;
 }
 
+namespace {
+
+/// The median of the values, to 1/4096 of their range (a histogram: no
+/// copy of a large image).
+double ApproximateMedian(const std::vector<float>& values)
+{
+  const auto [low, high] = std::minmax_element(values.begin(), values.end());
+  const double lowest = *low, width = (static_cast<double>(*high) - lowest) / 4096.0;
+  if (!(width > 0.0)) {
+    return lowest;
+  }
+  std::vector<std::int64_t> counts(4096, 0);
+  for (float v : values) {
+    ++counts[std::min<std::int64_t>(4095, static_cast<std::int64_t>((v - lowest) / width))];
+  }
+  std::int64_t below = 0;
+  for (int bin = 0; bin < 4096; ++bin) {
+    below += counts[bin];
+    if (2 * below >= static_cast<std::int64_t>(values.size())) {
+      return lowest + (bin + 0.5) * width;
+    }
+  }
+  return *high;
+}
+
+/// The brightest 3x3x3 mean within `radius` of `point`: the lumen's level
+/// at a seed placed in or near the vessel, the noise averaged down.
+double LumenIntensityNear(const VoxelGrid& grid,
+                          const std::vector<float>& values,
+                          const Eigen::Vector3d& point,
+                          double radius)
+{
+  double brightest = -std::numeric_limits<double>::infinity();
+  int first[3], last[3];
+  for (int axis = 0; axis < 3; ++axis) {
+    first[axis] =
+      std::max(1, static_cast<int>(std::floor((point[axis] - radius) / grid.spacing[axis])));
+    last[axis] = std::min(grid.dimensions[axis] - 2,
+                          static_cast<int>(std::ceil((point[axis] + radius) / grid.spacing[axis])));
+  }
+  for (int k = first[2]; k <= last[2]; ++k) {
+    for (int j = first[1]; j <= last[1]; ++j) {
+      for (int i = first[0]; i <= last[0]; ++i) {
+        if ((grid.Position(grid.Index(i, j, k)) - point).norm() > radius) {
+          continue;
+        }
+        double sum = 0.0;
+        for (int dk = -1; dk <= 1; ++dk) {
+          for (int dj = -1; dj <= 1; ++dj) {
+            for (int di = -1; di <= 1; ++di) {
+              sum += values[grid.Index(i + di, j + dj, k + dk)];
+            }
+          }
+        }
+        brightest = std::max(brightest, sum / 27.0);
+      }
+    }
+  }
+  return brightest;
+}
+
+} // namespace
+
 VoxelBox RegionAroundSeeds(const VoxelGrid& grid,
                            const std::vector<float>& values,
                            const std::vector<CenterlineSeed>& seeds,
                            const CenterlineOptions& options)
 {
   const VoxelBox whole = VoxelBox::Whole(grid);
-  if (seeds.size() < 2) {
+  if (seeds.size() < 2 || grid.dimensions[0] < 3 || grid.dimensions[1] < 3 ||
+      grid.dimensions[2] < 3) {
     return whole;
   }
-  const double level = options.surfaceDistanceInput ? 0.0 : OtsuThreshold(values, {});
+  // The first look's level: halfway from the background (the median: a
+  // vessel is a small part of an angiogram) to the dimmest seed's lumen.
+  // Otsu on the whole histogram would split the background's noise once the
+  // vessel is a few hundredths of a percent of the image.
+  double level = 0.0;
+  if (!options.surfaceDistanceInput) {
+    double dimmest = std::numeric_limits<double>::infinity();
+    for (const CenterlineSeed& seed : seeds) {
+      dimmest = std::min(
+        dimmest, LumenIntensityNear(grid, values, seed.point, std::max(seed.tolerance, 1.0)));
+    }
+    const double background = ApproximateMedian(values);
+    if (!(dimmest > background)) {
+      return whole;
+    }
+    level = background + 0.5 * (dimmest - background);
+  }
   const std::vector<unsigned char> lumen = LumenMask(values, level);
   const std::int64_t source =
     NearestLumenVoxel(grid, lumen, seeds.front().point, seeds.front().tolerance).voxel;
   if (source < 0) {
     return whole;
   }
-  const std::vector<unsigned char> component = ConnectedComponent(grid, lumen, source);
   std::vector<std::int64_t> targets;
   for (std::size_t n = 1; n < seeds.size(); ++n) {
     const std::int64_t target =
-      NearestLumenVoxel(grid, component, seeds[n].point, seeds[n].tolerance).voxel;
+      NearestLumenVoxel(grid, lumen, seeds[n].point, seeds[n].tolerance).voxel;
     if (target < 0) {
       return whole;
     }
     targets.push_back(target);
   }
 
-  // The shortest paths, searched in the component's own box: uniform cost,
-  // so they hug the walls at bends (the chords below widen them again).
-  const VoxelBox bed = BoundingBox(grid, component);
-  const VoxelGrid bedGrid = bed.Grid(grid);
-  const auto inBed = [&](std::int64_t v) {
-    const auto ijk = grid.Ijk(v);
-    return bedGrid.Index(ijk[0] - bed.first[0], ijk[1] - bed.first[1], ijk[2] - bed.first[2]);
+  // Breadth first through the lumen's face neighbours (the components'
+  // connectivity) from the source until every target is reached: a shortest
+  // path in steps, which hugs the walls at bends (the chords below widen it
+  // again). One byte per voxel says which neighbour it was reached from.
+  const std::int64_t strides[3] = {
+    1, grid.dimensions[0], static_cast<std::int64_t>(grid.dimensions[0]) * grid.dimensions[1]
   };
-  std::vector<float> cost = bed.Crop(grid, std::vector<float>(component.begin(), component.end()));
-  for (float& c : cost) {
-    c = c > 0.0f ? 1.0f : std::numeric_limits<float>::infinity();
+  std::vector<unsigned char> from(static_cast<std::size_t>(grid.VoxelCount()), 0);
+  std::vector<std::int64_t> queue{ source };
+  from[source] = 7; // the source: reached from nowhere
+  std::size_t head = 0, unreached = static_cast<std::size_t>(std::count_if(
+                          targets.begin(), targets.end(), [&](auto t) { return t != source; }));
+  while (head < queue.size() && unreached > 0) {
+    const std::int64_t v = queue[head++];
+    const auto ijk = grid.Ijk(v);
+    for (int axis = 0; axis < 3; ++axis) {
+      for (int step : { -1, 1 }) {
+        const int next = ijk[axis] + step;
+        if (next < 0 || next >= grid.dimensions[axis]) {
+          continue;
+        }
+        const std::int64_t w = v + step * strides[axis];
+        if (!lumen[w] || from[w]) {
+          continue;
+        }
+        from[w] = static_cast<unsigned char>(1 + 2 * axis + (step > 0 ? 1 : 0));
+        queue.push_back(w);
+        for (std::int64_t t : targets) {
+          unreached -= t == w ? 1 : 0;
+        }
+      }
+    }
   }
-  std::vector<std::int64_t> bedTargets;
-  for (std::int64_t t : targets) {
-    bedTargets.push_back(inBed(t));
+  if (unreached > 0) {
+    return whole;
   }
-  const MinimalPathResult paths = FindMinimalPaths(bedGrid, cost, inBed(source), bedTargets);
+  queue = {};
 
   VoxelBox region{ { grid.dimensions[0], grid.dimensions[1], grid.dimensions[2] }, { -1, -1, -1 } };
-  for (const auto& path : paths.paths) {
-    if (path.empty()) {
-      return whole;
-    }
-    for (std::int64_t b : path) {
-      const auto local = bedGrid.Ijk(b);
-      const std::array<int, 3> ijk = { local[0] + bed.first[0],
-                                       local[1] + bed.first[1],
-                                       local[2] + bed.first[2] };
+  for (std::int64_t target : targets) {
+    for (std::int64_t v = target;;) {
+      const auto ijk = grid.Ijk(v);
       // The lumen's chords through this voxel along the three axes: the
       // longest may run along the vessel, the middle one spans its section
       // (for a vessel oblique to the grid too). A path that hugs a wall has
@@ -154,6 +247,11 @@ VoxelBox RegionAroundSeeds(const VoxelGrid& grid,
         region.first[axis] = std::min(region.first[axis], ijk[axis] - reach);
         region.last[axis] = std::max(region.last[axis], ijk[axis] + reach);
       }
+      if (from[v] == 7) {
+        break; // the source
+      }
+      const int code = from[v] - 1;
+      v -= (code % 2 ? 1 : -1) * strides[code / 2];
     }
   }
   // The largest smoothing's kernel (3 sigma), the Hessian's and the

@@ -283,6 +283,28 @@ TEST(CenterlineStages, RegionHoldsTheVesselAndChangesNothingOnIt)
   EXPECT_EQ(inRegion.component.size(), inWhole.component.size());
 }
 
+TEST(CenterlineStages, RegionStaysSmallWhenTheVesselIsATinyPartOfTheImage)
+{
+  // A 1 mm vessel in a 120 x 120 mm field of view: 0.02 % of the voxels, so
+  // that Otsu on the whole histogram splits the background's noise.
+  mrnav::VesselPhantomParameters parameters;
+  parameters.shape = mrnav::PhantomShape::Straight;
+  parameters.dimensions = { 240, 240, 40 };
+  parameters.radius_m = 1.0e-3;
+  const mrnav::VesselPhantomResult image = mrnav::MakeVesselPhantom(parameters);
+  VoxelGrid grid;
+  grid.dimensions = image.dimensions;
+  grid.spacing = image.spacing_m * 1e3;
+  const auto& truth = image.centerline[0].points_m;
+  const std::vector<mrnav::CenterlineSeed> seeds = {
+    Seed(image.PatientToIndex(truth.front()).cwiseProduct(grid.spacing), "the source"),
+    Seed(image.PatientToIndex(truth.back()).cwiseProduct(grid.spacing), "target 1")
+  };
+  const mrnav::VoxelBox region =
+    mrnav::RegionAroundSeeds(grid, image.intensities, seeds, mrnav::CenterlineOptions{});
+  EXPECT_LT(static_cast<double>(region.VoxelCount()) / grid.VoxelCount(), 0.1);
+}
+
 TEST(CenterlineStages, RegionIsTheWholeImageWhenASeedIsOffTheFirstLumen)
 {
   const Phantom phantom = MakePhantom(mrnav::PhantomShape::Straight);
