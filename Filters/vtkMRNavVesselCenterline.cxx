@@ -10,6 +10,7 @@
 #include "CurvatureFit.h"
 #include "CurveGeometry.h"
 #include "PathInterpolant.h"
+#include "RecursiveGaussian.h"
 
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
@@ -36,6 +37,7 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -146,19 +148,36 @@ vtkSmartPointer<vtkImageData> ImageOnGrid(const mrnav::VoxelGrid& grid,
   return WithScalars<ArrayType>(image, values, name);
 }
 
+/// Gaussian smoothing (sigma in mm): VTK's sampled kernel along the axes
+/// where sigma is under 4 voxels, the core's recursive filter along the
+/// others, where the kernel would be long (RecursiveGaussian.h: 16
+/// multiply-adds a voxel against 6 sigma + 1 taps), so the cost stays
+/// linear in the voxels on finer images.
 std::vector<float> GaussianSmoothed(const mrnav::VoxelGrid& grid,
                                     const std::vector<float>& values,
                                     double sigma_mm)
 {
+  std::array<double, 3> recursive{ 0.0, 0.0, 0.0 }, sampled{ 0.0, 0.0, 0.0 };
+  for (int axis = 0; axis < 3; ++axis) {
+    const double voxels = sigma_mm / grid.spacing[axis];
+    (voxels >= mrnav::kRecursiveGaussianMinimumSigmaVoxels ? recursive : sampled)[axis] = voxels;
+  }
+  std::vector<float> smoothed = values;
+  if (recursive[0] > 0.0 || recursive[1] > 0.0 || recursive[2] > 0.0) {
+    mrnav::RecursiveGaussian(grid, smoothed, recursive);
+  }
+  if (!(sampled[0] > 0.0 || sampled[1] > 0.0 || sampled[2] > 0.0)) {
+    return smoothed;
+  }
   vtkNew<vtkImageGaussianSmooth> smooth;
-  smooth->SetInputData(ImageOnGrid<vtkFloatArray>(grid, values, "values"));
+  smooth->SetInputData(ImageOnGrid<vtkFloatArray>(grid, smoothed, "values"));
   smooth->SetDimensionality(3);
-  smooth->SetStandardDeviations(
-    sigma_mm / grid.spacing[0], sigma_mm / grid.spacing[1], sigma_mm / grid.spacing[2]);
+  smooth->SetStandardDeviations(sampled[0], sampled[1], sampled[2]); // 0: that axis left alone
   smooth->SetRadiusFactors(3.0, 3.0, 3.0);
   smooth->Update();
   auto* out = vtkFloatArray::SafeDownCast(smooth->GetOutput()->GetPointData()->GetScalars());
-  return std::vector<float>(out->GetPointer(0), out->GetPointer(0) + values.size());
+  std::copy(out->GetPointer(0), out->GetPointer(0) + values.size(), smoothed.begin());
+  return smoothed;
 }
 
 /// Euclidean distance (mm) of each mask voxel to the nearest voxel outside,
