@@ -164,7 +164,14 @@ std::vector<float> GaussianSmoothed(const mrnav::VoxelGrid& grid,
   }
   std::vector<float> smoothed = values;
   if (recursive[0] > 0.0 || recursive[1] > 0.0 || recursive[2] > 0.0) {
-    mrnav::RecursiveGaussian(grid, smoothed, recursive);
+    mrnav::RecursiveGaussian(
+      grid,
+      smoothed,
+      recursive,
+      [](std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body) {
+        vtkSMPTools::For(
+          0, static_cast<vtkIdType>(n), [&](vtkIdType begin, vtkIdType end) { body(begin, end); });
+      });
   }
   if (!(sampled[0] > 0.0 || sampled[1] > 0.0 || sampled[2] > 0.0)) {
     return smoothed;

@@ -108,16 +108,26 @@ void SmoothLines(float* data,
 
 } // namespace
 
-void RecursiveGaussian(const VoxelGrid& grid,
-                       std::vector<float>& values,
-                       const std::array<double, 3>& sigmaVoxels)
+void RecursiveGaussian(
+  const VoxelGrid& grid,
+  std::vector<float>& values,
+  const std::array<double, 3>& sigmaVoxels,
+  const std::function<void(std::int64_t, const std::function<void(std::int64_t, std::int64_t)>&)>&
+    parallelFor)
 {
   if (static_cast<std::int64_t>(values.size()) != grid.VoxelCount()) {
     throw std::invalid_argument("recursive Gaussian: the values do not fill the grid");
   }
   const std::int64_t nx = grid.dimensions[0], ny = grid.dimensions[1], nz = grid.dimensions[2];
   const std::int64_t lengths[3] = { nx, ny, nz };
-  std::vector<double> causal, anticausal;
+  const auto forRanges = [&](std::int64_t count,
+                             const std::function<void(std::int64_t, std::int64_t)>& body) {
+    if (parallelFor) {
+      parallelFor(count, body);
+    } else {
+      body(0, count);
+    }
+  };
   for (int axis = 0; axis < 3; ++axis) {
     const double sigma = sigmaVoxels[axis];
     if (sigma == 0.0) {
@@ -131,20 +141,21 @@ void RecursiveGaussian(const VoxelGrid& grid,
       continue;
     }
     const Coefficients c = Deriche(sigma);
-    if (axis == 0) {
-      for (std::int64_t row = 0; row < ny * nz; ++row) {
-        // One line at a time: a batch of one with stride 1.
-        SmoothLines(&values[row * nx], nx, 1, 1, c, causal, anticausal);
+    // Independent batches of lines: rows along x; along y one z slice's
+    // lines side by side; along z one y row's.
+    const std::int64_t batches = axis == 0 ? ny * nz : axis == 1 ? nz : ny;
+    forRanges(batches, [&](std::int64_t begin, std::int64_t end) {
+      std::vector<double> causal, anticausal;
+      for (std::int64_t b = begin; b < end; ++b) {
+        if (axis == 0) {
+          SmoothLines(&values[b * nx], nx, 1, 1, c, causal, anticausal);
+        } else if (axis == 1) {
+          SmoothLines(&values[b * nx * ny], ny, nx, nx, c, causal, anticausal);
+        } else {
+          SmoothLines(&values[b * nx], nz, nx * ny, nx, c, causal, anticausal);
+        }
       }
-    } else if (axis == 1) {
-      for (std::int64_t k = 0; k < nz; ++k) {
-        SmoothLines(&values[k * nx * ny], ny, nx, nx, c, causal, anticausal);
-      }
-    } else {
-      for (std::int64_t j = 0; j < ny; ++j) {
-        SmoothLines(&values[j * nx], nz, nx * ny, nx, c, causal, anticausal);
-      }
-    }
+    });
   }
 }
 

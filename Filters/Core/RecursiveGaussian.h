@@ -12,6 +12,8 @@
 #include "VoxelGrid.h"
 
 #include <array>
+#include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace mrnav {
@@ -24,8 +26,13 @@ constexpr double kRecursiveGaussianMinimumSigmaVoxels = 2.5;
 /// the border value continues. Throws std::invalid_argument for a sigma that
 /// is negative, not finite or below half a voxel, or values that do not fill
 /// the grid.
-void RecursiveGaussian(const VoxelGrid& grid,
-                       std::vector<float>& values,
-                       const std::array<double, 3>& sigmaVoxels);
+/// `parallelFor(count, body)`, when given, calls body(begin, end) on ranges
+/// covering [0, count), possibly concurrently (lines are independent).
+void RecursiveGaussian(
+  const VoxelGrid& grid,
+  std::vector<float>& values,
+  const std::array<double, 3>& sigmaVoxels,
+  const std::function<void(std::int64_t, const std::function<void(std::int64_t, std::int64_t)>&)>&
+    parallelFor = {});
 
 } // namespace mrnav

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <random>
+#include <thread>
 
 namespace {
 
@@ -139,6 +140,31 @@ TEST(RecursiveGaussian, MatchesTheDirectConvolutionOnANoisyField)
     worst = std::max(worst, static_cast<double>(std::abs(recursive[v] - direct[v])));
   }
   EXPECT_LT(worst, 0.01 * 800.0) << "largest difference, against a contrast of 800";
+}
+
+TEST(RecursiveGaussian, ThreadsGiveTheSerialAnswer)
+{
+  VoxelGrid grid;
+  grid.dimensions = { 40, 30, 20 };
+  std::mt19937 random(9);
+  std::uniform_real_distribution<float> uniform(0.0f, 1000.0f);
+  std::vector<float> serial(grid.VoxelCount());
+  for (float& v : serial) {
+    v = uniform(random);
+  }
+  std::vector<float> threaded = serial;
+  mrnav::RecursiveGaussian(grid, serial, { 3.0, 4.0, 5.0 });
+  mrnav::RecursiveGaussian(
+    grid,
+    threaded,
+    { 3.0, 4.0, 5.0 },
+    [](std::int64_t count, const std::function<void(std::int64_t, std::int64_t)>& body) {
+      std::thread first(body, 0, count / 3);
+      std::thread second(body, count / 3, count);
+      first.join();
+      second.join();
+    });
+  EXPECT_EQ(serial, threaded);
 }
 
 TEST(RecursiveGaussian, RefusesWhatItCannotDo)
