@@ -1,5 +1,7 @@
 #include "MRNavSurfaceVoxels.h"
 
+#include "SurfaceParity.h"
+
 #include "vtkCellArray.h"
 #include "vtkCleanPolyData.h"
 #include "vtkFloatArray.h"
@@ -7,7 +9,6 @@
 #include "vtkImageData.h"
 #include "vtkImplicitPolyDataDistance.h"
 #include "vtkNew.h"
-#include "vtkOBBTree.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -15,6 +16,7 @@
 #include "vtkTriangleFilter.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -72,9 +74,8 @@ CappedSurface CapOpenEnds(vtkPolyData* surface, double margin)
     const vtkIdType apex = cappedPoints->InsertNextPoint(centre.data());
     for (std::size_t n = 0; n < rim; ++n) {
       // The rim's edge a-b runs against its polygon's direction in the new
-      // cells, so the closed surface keeps one orientation: vtkOBBTree's ray
-      // intersections drop a crossing whose sense repeats the previous one,
-      // and a cap facing the wrong way would hide the wall behind it.
+      // cells, so the closed surface keeps one orientation (the signed
+      // distance's normals need it).
       vtkIdType a = opening.points[n], b = opening.points[(n + 1) % rim];
       vtkIdType c = first + static_cast<vtkIdType>(n);
       vtkIdType d = first + static_cast<vtkIdType>((n + 1) % rim);
@@ -136,39 +137,39 @@ vtkSmartPointer<vtkImageData> VoxeliseClosedSurface(vtkPolyData* surface,
     return nullptr;
   }
 
-  // Inside by ray parity: each column along k crosses the closed wall an
-  // even number of times; voxels between an entry and an exit are inside.
-  vtkNew<vtkOBBTree> tree;
-  tree->SetDataSet(surface);
-  tree->BuildLocator();
+  // Inside by the parity of the wall's crossings along lines through the
+  // voxel centres (SurfaceParity.h), each triangle rasterised onto the
+  // lines it covers.
+  vtkNew<vtkTriangleFilter> triangulated;
+  triangulated->SetInputData(surface);
+  triangulated->PassLinesOff();
+  triangulated->PassVertsOff();
+  triangulated->Update();
+  vtkPolyData* mesh = triangulated->GetOutput();
+  std::vector<Eigen::Vector3d> meshPoints(static_cast<std::size_t>(mesh->GetNumberOfPoints()));
+  for (vtkIdType n = 0; n < mesh->GetNumberOfPoints(); ++n) {
+    mesh->GetPoint(n, meshPoints[n].data());
+  }
+  std::vector<std::array<int, 3>> meshTriangles;
+  meshTriangles.reserve(static_cast<std::size_t>(mesh->GetNumberOfPolys()));
+  vtkNew<vtkIdList> cell;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c) {
+    mesh->GetCellPoints(c, cell);
+    if (cell->GetNumberOfIds() == 3) {
+      meshTriangles.push_back({ static_cast<int>(cell->GetId(0)),
+                                static_cast<int>(cell->GetId(1)),
+                                static_cast<int>(cell->GetId(2)) });
+    }
+  }
+  mrnav::ParityGrid parityGrid;
+  parityGrid.origin = Eigen::Vector3d(origin[0], origin[1], origin[2]);
+  parityGrid.voxelSize = voxelSize;
+  parityGrid.dimensions = { dims[0], dims[1], dims[2] };
+  const std::vector<unsigned char> inside =
+    mrnav::InsideByParity(meshPoints, meshTriangles, parityGrid);
   const vtkIdType slice = static_cast<vtkIdType>(dims[0]) * dims[1];
-  std::vector<unsigned char> inside(static_cast<std::size_t>(voxels), 0);
-  vtkNew<vtkPoints> hits;
-  std::vector<double> crossings;
-  for (int j = 0; j < dims[1]; ++j) {
-    if (progress && j % std::max(1, dims[1] / 5) == 0) {
-      progress(0.5 * j / dims[1]);
-    }
-    for (int i = 0; i < dims[0]; ++i) {
-      const double x = origin[0] + i * voxelSize, y = origin[1] + j * voxelSize;
-      const double a[3] = { x, y, origin[2] - voxelSize };
-      const double b[3] = { x, y, origin[2] + (dims[2] + 1) * voxelSize };
-      hits->Reset();
-      tree->IntersectWithLine(a, b, hits, nullptr);
-      crossings.clear();
-      for (vtkIdType n = 0; n < hits->GetNumberOfPoints(); ++n) {
-        crossings.push_back(hits->GetPoint(n)[2]);
-      }
-      std::sort(crossings.begin(), crossings.end());
-      std::size_t passed = 0;
-      for (int k = 0; k < dims[2]; ++k) {
-        const double z = origin[2] + k * voxelSize;
-        while (passed < crossings.size() && crossings[passed] < z) {
-          ++passed;
-        }
-        inside[i + dims[0] * j + slice * k] = passed % 2;
-      }
-    }
+  if (progress) {
+    progress(0.5);
   }
 
   vtkNew<vtkPolyDataNormals> oriented;

@@ -45,8 +45,9 @@ bool InExtension(const BoundaryLoop& opening, double extension, const double poi
 /// An image on a grid of `voxelSize` around the surface whose scalars are
 /// the signed distance to the surface (positive inside) near the wall and
 /// +/- two voxels elsewhere, so its zero level is the wall to sub-voxel
-/// accuracy. Inside/outside comes from ray parity along the third axis
-/// (vtkOBBTree), the distance from vtkImplicitPolyDataDistance, computed
+/// accuracy. Inside/outside comes from the parity of the wall's crossings
+/// along lines through the voxel centres (mrnav::InsideByParity), the
+/// distance from vtkImplicitPolyDataDistance, computed
 /// only for voxels next to the wall. Returns null and sets `error` when the
 /// grid would be too large. `progress`, when given, hears the fraction done
 /// (0..1) a few times along the way.
