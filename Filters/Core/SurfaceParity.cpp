@@ -54,14 +54,21 @@ std::vector<unsigned char> InsideByParity(const std::vector<Eigen::Vector3d>& po
       continue; // seen edge-on from the lines: no line crosses it
     }
     const double side = area > 0.0 ? 1.0 : -1.0;
-    const int lowA = static_cast<int>(std::ceil(std::min({ q[0].x(), q[1].x(), q[2].x() }) - 1e-6));
-    const int highA =
-      static_cast<int>(std::floor(std::max({ q[0].x(), q[1].x(), q[2].x() }) + 1e-6));
-    const int lowB = static_cast<int>(std::ceil(std::min({ q[0].y(), q[1].y(), q[2].y() }) - 1e-6));
-    const int highB =
-      static_cast<int>(std::floor(std::max({ q[0].y(), q[1].y(), q[2].y() }) + 1e-6));
-    for (int b = std::max(0, lowB); b <= std::min(grid.dimensions[w] - 1, highB); ++b) {
-      for (int a = std::max(0, lowA); a <= std::min(grid.dimensions[u] - 1, highA); ++a) {
+    // The lines the projection's box covers, clamped before the conversion
+    // (a far-away triangle's bounds do not fit an int).
+    const auto first = [](double low, int count) {
+      return static_cast<int>(std::clamp(std::ceil(low - 1e-6), 0.0, static_cast<double>(count)));
+    };
+    const auto last = [](double high, int count) {
+      return static_cast<int>(
+        std::clamp(std::floor(high + 1e-6), -1.0, static_cast<double>(count - 1)));
+    };
+    const int lowA = first(std::min({ q[0].x(), q[1].x(), q[2].x() }), grid.dimensions[u]);
+    const int highA = last(std::max({ q[0].x(), q[1].x(), q[2].x() }), grid.dimensions[u]);
+    const int lowB = first(std::min({ q[0].y(), q[1].y(), q[2].y() }), grid.dimensions[w]);
+    const int highB = last(std::max({ q[0].y(), q[1].y(), q[2].y() }), grid.dimensions[w]);
+    for (int b = lowB; b <= highB; ++b) {
+      for (int a = lowA; a <= highA; ++a) {
         const Eigen::Vector2d p = Eigen::Vector2d(a, b) + beside;
         double barycentric[3];
         bool inside = true;
@@ -88,7 +95,9 @@ std::vector<unsigned char> InsideByParity(const std::vector<Eigen::Vector3d>& po
         const double depth = barycentric[0] * points[triangle[0]][line] +
                              barycentric[1] * points[triangle[1]][line] +
                              barycentric[2] * points[triangle[2]][line];
-        crossings.emplace_back(a + static_cast<std::int64_t>(grid.dimensions[u]) * b, depth);
+        if (std::isfinite(depth)) { // a NaN would break the sort's ordering
+          crossings.emplace_back(a + static_cast<std::int64_t>(grid.dimensions[u]) * b, depth);
+        }
       }
     }
   }
