@@ -13,6 +13,8 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataNormals.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
 #include "vtkTriangleFilter.h"
 
 #include <algorithm>
@@ -179,9 +181,11 @@ vtkSmartPointer<vtkImageData> VoxeliseClosedSurface(vtkPolyData* surface,
   oriented->ConsistencyOn();
   oriented->ComputeCellNormalsOn();
   oriented->Update();
-  vtkNew<vtkImplicitPolyDataDistance> distance;
-  distance->SetInput(oriented->GetOutput());
-
+  // The wall's signed distance for the voxels next to it, slices in
+  // parallel: each thread its own copy of the surface and its own locator
+  // (neither vtkPolyData::GetCell nor the locator's queries are safe to
+  // share between threads).
+  vtkSMPThreadLocal<vtkSmartPointer<vtkImplicitPolyDataDistance>> distances;
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->SetDimensions(dims);
   image->SetOrigin(origin);
@@ -189,35 +193,45 @@ vtkSmartPointer<vtkImageData> VoxeliseClosedSurface(vtkPolyData* surface,
   vtkNew<vtkFloatArray> values;
   values->SetName("SignedDistance");
   values->SetNumberOfValues(static_cast<vtkIdType>(voxels));
-  for (int k = 0; k < dims[2]; ++k) {
-    if (progress && k % std::max(1, dims[2] / 5) == 0) {
-      progress(0.5 + 0.5 * k / dims[2]);
+  float* out = values->GetPointer(0);
+  vtkSMPTools::For(0, dims[2], [&](vtkIdType firstSlice, vtkIdType endSlice) {
+    vtkSmartPointer<vtkImplicitPolyDataDistance>& distance = distances.Local();
+    if (!distance) {
+      vtkNew<vtkPolyData> own;
+      own->DeepCopy(oriented->GetOutput());
+      distance = vtkSmartPointer<vtkImplicitPolyDataDistance>::New();
+      distance->SetInput(own);
     }
-    for (int j = 0; j < dims[1]; ++j) {
-      for (int i = 0; i < dims[0]; ++i) {
-        const vtkIdType v = i + dims[0] * j + slice * k;
-        bool wall = false;
-        for (int axis = 0; axis < 3 && !wall; ++axis) {
-          for (int step : { -1, 1 }) {
-            int n[3] = { i, j, k };
-            n[axis] += step;
-            if (n[axis] >= 0 && n[axis] < dims[axis] &&
-                inside[n[0] + dims[0] * n[1] + slice * n[2]] != inside[v]) {
-              wall = true;
+    for (int k = static_cast<int>(firstSlice); k < endSlice; ++k) {
+      for (int j = 0; j < dims[1]; ++j) {
+        for (int i = 0; i < dims[0]; ++i) {
+          const vtkIdType v = i + dims[0] * j + slice * k;
+          bool wall = false;
+          for (int axis = 0; axis < 3 && !wall; ++axis) {
+            for (int step : { -1, 1 }) {
+              int n[3] = { i, j, k };
+              n[axis] += step;
+              if (n[axis] >= 0 && n[axis] < dims[axis] &&
+                  inside[n[0] + dims[0] * n[1] + slice * n[2]] != inside[v]) {
+                wall = true;
+              }
             }
           }
+          const double sign = inside[v] ? 1.0 : -1.0;
+          double value = 2.0 * voxelSize * sign;
+          if (wall) {
+            double p[3] = { origin[0] + i * voxelSize,
+                            origin[1] + j * voxelSize,
+                            origin[2] + k * voxelSize };
+            value = sign * std::abs(distance->EvaluateFunction(p));
+          }
+          out[v] = static_cast<float>(value);
         }
-        const double sign = inside[v] ? 1.0 : -1.0;
-        double value = 2.0 * voxelSize * sign;
-        if (wall) {
-          double p[3] = { origin[0] + i * voxelSize,
-                          origin[1] + j * voxelSize,
-                          origin[2] + k * voxelSize };
-          value = sign * std::abs(distance->EvaluateFunction(p));
-        }
-        values->SetValue(v, static_cast<float>(value));
       }
     }
+  });
+  if (progress) {
+    progress(1.0);
   }
   image->GetPointData()->SetScalars(values);
   return image;
