@@ -28,7 +28,9 @@ MinimalPathResult FindMinimalPaths(const VoxelGrid& grid,
 
   const double infinity = std::numeric_limits<double>::infinity();
   std::vector<double> distance(count, infinity);
-  std::vector<std::int64_t> previous(count, -1);
+  // The step each voxel was last reached by (an index into `steps`), one
+  // byte rather than the voxel's eight: paths are walked back by the steps.
+  std::vector<unsigned char> reachedBy(count, 0);
   std::vector<bool> settled(count, false);
   using Entry = std::pair<double, std::int64_t>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
@@ -85,7 +87,7 @@ MinimalPathResult FindMinimalPaths(const VoxelGrid& grid,
       const double candidate = d + step.length * 0.5 * (costPerLength[v] + costPerLength[w]);
       if (candidate < distance[w]) {
         distance[w] = candidate;
-        previous[w] = v;
+        reachedBy[w] = static_cast<unsigned char>(&step - steps.data());
         queue.push({ candidate, w });
       }
     }
@@ -96,8 +98,11 @@ MinimalPathResult FindMinimalPaths(const VoxelGrid& grid,
     std::vector<std::int64_t> path;
     const bool reached = t >= 0 && t < count && settled[t];
     if (reached) {
-      for (std::int64_t v = t; v != source; v = previous[v]) {
+      for (std::int64_t v = t; v != source;) {
         path.push_back(v);
+        const Step& step = steps[reachedBy[v]];
+        const auto ijk = grid.Ijk(v);
+        v = grid.Index(ijk[0] - step.di, ijk[1] - step.dj, ijk[2] - step.dk);
       }
       path.push_back(source);
       std::reverse(path.begin(), path.end());
