@@ -40,29 +40,11 @@ void BM_ControllerUpdate(benchmark::State& state)
 }
 BENCHMARK(BM_ControllerUpdate)->Arg(0)->Arg(1);
 
-void BM_PhysicsStep(benchmark::State& state)
+/// One physics step in a typical state: the aorta's blood speed, the
+/// gravity hold; with a carry, as the plant steps (Paper preset: the same).
+template<bool Carried>
+void PhysicsStep(benchmark::State& state)
 {
-  const Preset preset = state.range(0) == 0 ? Preset::Paper : Preset::Physical;
-  const SphereDynamics dynamics(makeModelParameters(preset));
-  LocalFlow flow;
-  flow.bloodVelocity_m_per_s = Eigen::Vector3d(0.066, 0.0, 0.0);
-  flow.vesselRadius_m = 3.1e-3;
-  const Eigen::Vector3d gradient(-1e-3, -35.5e-3, 0.0);
-  SphereState s;
-  s.velocity_m_per_s = Eigen::Vector3d(0.01, 0.0, 0.0);
-  for (auto _ : state) {
-    s = dynamics.step(s, gradient, flow, 1e-4);
-    benchmark::DoNotOptimize(s);
-  }
-  state.SetLabel(presetName(preset));
-}
-BENCHMARK(BM_PhysicsStep)->Arg(0)->Arg(1);
-
-void BM_PhysicsStepCarried(benchmark::State& state)
-{
-  // BM_PhysicsStep as the plant steps: with a SphereDynamics::Carry, so that
-  // in a vessel of constant radius the drag law's power and exponential are
-  // evaluated only when the slip has moved (Paper preset: the same step).
   const Preset preset = state.range(0) == 0 ? Preset::Paper : Preset::Physical;
   const SphereDynamics dynamics(makeModelParameters(preset));
   LocalFlow flow;
@@ -73,10 +55,27 @@ void BM_PhysicsStepCarried(benchmark::State& state)
   s.velocity_m_per_s = Eigen::Vector3d(0.01, 0.0, 0.0);
   SphereDynamics::Carry carry;
   for (auto _ : state) {
-    s = dynamics.step(s, gradient, flow, 1e-4, carry);
+    if constexpr (Carried) {
+      s = dynamics.step(s, gradient, flow, 1e-4, carry);
+    } else {
+      s = dynamics.step(s, gradient, flow, 1e-4);
+    }
     benchmark::DoNotOptimize(s);
   }
   state.SetLabel(presetName(preset));
+}
+
+void BM_PhysicsStep(benchmark::State& state)
+{
+  PhysicsStep<false>(state);
+}
+BENCHMARK(BM_PhysicsStep)->Arg(0)->Arg(1);
+
+void BM_PhysicsStepCarried(benchmark::State& state)
+{
+  // In a vessel of constant radius the drag law's power and exponential are
+  // evaluated only when the slip has moved.
+  PhysicsStep<true>(state);
 }
 BENCHMARK(BM_PhysicsStepCarried)->Arg(0)->Arg(1);
 
