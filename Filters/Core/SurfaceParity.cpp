@@ -56,17 +56,17 @@ std::vector<unsigned char> InsideByParity(const std::vector<Eigen::Vector3d>& po
     const double side = area > 0.0 ? 1.0 : -1.0;
     // The lines the projection's box covers, clamped before the conversion
     // (a far-away triangle's bounds do not fit an int).
-    const auto first = [](double low, int count) {
+    const auto firstLine = [](double low, int count) {
       return static_cast<int>(std::clamp(std::ceil(low - 1e-6), 0.0, static_cast<double>(count)));
     };
-    const auto last = [](double high, int count) {
+    const auto lastLine = [](double high, int count) {
       return static_cast<int>(
         std::clamp(std::floor(high + 1e-6), -1.0, static_cast<double>(count - 1)));
     };
-    const int lowA = first(std::min({ q[0].x(), q[1].x(), q[2].x() }), grid.dimensions[u]);
-    const int highA = last(std::max({ q[0].x(), q[1].x(), q[2].x() }), grid.dimensions[u]);
-    const int lowB = first(std::min({ q[0].y(), q[1].y(), q[2].y() }), grid.dimensions[w]);
-    const int highB = last(std::max({ q[0].y(), q[1].y(), q[2].y() }), grid.dimensions[w]);
+    const int lowA = firstLine(std::min({ q[0].x(), q[1].x(), q[2].x() }), grid.dimensions[u]);
+    const int highA = lastLine(std::max({ q[0].x(), q[1].x(), q[2].x() }), grid.dimensions[u]);
+    const int lowB = firstLine(std::min({ q[0].y(), q[1].y(), q[2].y() }), grid.dimensions[w]);
+    const int highB = lastLine(std::max({ q[0].y(), q[1].y(), q[2].y() }), grid.dimensions[w]);
     for (int b = lowB; b <= highB; ++b) {
       for (int a = lowA; a <= highA; ++a) {
         const Eigen::Vector2d p = Eigen::Vector2d(a, b) + beside;
