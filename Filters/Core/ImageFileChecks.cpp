@@ -472,11 +472,13 @@ ImageFileLayout parseMetaImageHeader(const std::string& headerText, std::uint64_
   }
   finishLayout(layout, maximumBytes);
 
-  if (dataFile.empty()) {
+  // Blank too when it is only white space the line's trimming keeps (a
+  // vertical tab: found by fuzz_image_header).
+  const std::vector<std::string> items = words(dataFile);
+  if (items.empty()) {
     refuse("ElementDataFile is empty (expected LOCAL or a file name)");
   }
   const std::string where = lower(dataFile);
-  const std::vector<std::string> items = words(dataFile);
   if (where == "local") {
     layout.DataOffset = position;
   } else if (lower(items[0]) == "list") {

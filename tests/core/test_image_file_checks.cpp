@@ -164,6 +164,8 @@ TEST(MetaImageHeader, RefusesMissingAndMalformedKeys)
   EXPECT_REFUSED(mrnav::parseMetaImageHeader(AortaHeader.substr(0, 200)), "no ElementDataFile");
   EXPECT_REFUSED(mrnav::parseMetaImageHeader(RawHeader("2 2 2", "MET_FLOAT", "")),
                  "ElementDataFile is empty");
+  EXPECT_REFUSED(mrnav::parseMetaImageHeader(RawHeader("2 2 2", "MET_FLOAT", "\v")),
+                 "ElementDataFile is empty");
   EXPECT_REFUSED(mrnav::parseMetaImageHeader("NDims = three\n"), "NDims must be one integer");
   EXPECT_REFUSED(mrnav::parseMetaImageHeader("NDims = 0\n"), "NDims must be 1 to 10");
   EXPECT_REFUSED(mrnav::parseMetaImageHeader("ObjectType = Mesh\n"), "not Image");
