@@ -7,6 +7,7 @@
 // its peak (a kernel cut at 3 sigma leaves out 0.27 % of its mass). Young
 // and van Vliet's third-order filter was tried first: its q(sigma) makes it
 // 8-13 % too wide, and matching the variance leaves 11 % of the peak off.
+// VTK has no recursive Gaussian (vtkImageGaussianSmooth samples the kernel).
 #pragma once
 
 #include "VoxelGrid.h"

@@ -3,7 +3,9 @@
 // is rasterised onto the lines its projection covers, so the cost grows with
 // the lines each triangle covers, not with rays times the triangles near
 // them (casting 190 000 rays through the SimVascular aorta with vtkOBBTree
-// took 25 s; this takes a fraction of a second).
+// took 25 s; this takes a fraction of a second). VTK's own rasteriser,
+// vtkPolyDataToImageStencil, is in a module Debian's ParaView 5.11 does not
+// ship (ImagingStencil).
 #pragma once
 
 #include <Eigen/Core>

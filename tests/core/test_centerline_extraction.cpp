@@ -279,8 +279,15 @@ TEST(CenterlineStages, RegionHoldsTheVesselAndChangesNothingOnIt)
     worst = std::max(worst, ToPolyline(inWhole.paths[0].points, p).first);
   }
   EXPECT_LT(worst, 0.05) << "mm between the paths found in the region and in the whole image";
-  // The vascular bed is the whole image's either way.
-  EXPECT_EQ(inRegion.component.size(), inWhole.component.size());
+  // The vascular bed is the whole image's either way: the same voxels to
+  // within the thresholds' difference, and none of the far tube.
+  const auto bedVoxels = [](const std::vector<unsigned char>& bed) {
+    return static_cast<double>(std::count(bed.begin(), bed.end(), 1));
+  };
+  EXPECT_NEAR(bedVoxels(inRegion.component),
+              bedVoxels(inWhole.component),
+              0.03 * bedVoxels(inWhole.component));
+  EXPECT_EQ(inRegion.component[grid.Index(150, 150, 20)], 0);
 }
 
 TEST(CenterlineStages, RegionStaysSmallWhenTheVesselIsATinyPartOfTheImage)
