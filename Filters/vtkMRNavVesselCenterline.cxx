@@ -154,7 +154,7 @@ vtkSmartPointer<vtkImageData> ImageOnGrid(const mrnav::VoxelGrid& grid,
 /// multiply-adds a voxel against 6 sigma + 1 taps), so the cost stays
 /// linear in the voxels on finer images.
 std::vector<float> GaussianSmoothed(const mrnav::VoxelGrid& grid,
-                                    const std::vector<float>& values,
+                                    mrnav::VoxelValues values,
                                     double sigma_mm)
 {
   std::array<double, 3> recursive{ 0.0, 0.0, 0.0 }, sampled{ 0.0, 0.0, 0.0 };
@@ -162,7 +162,7 @@ std::vector<float> GaussianSmoothed(const mrnav::VoxelGrid& grid,
     const double voxels = sigma_mm / grid.spacing[axis];
     (voxels >= mrnav::kRecursiveGaussianMinimumSigmaVoxels ? recursive : sampled)[axis] = voxels;
   }
-  std::vector<float> smoothed = values;
+  std::vector<float> smoothed(values.begin(), values.end());
   if (recursive[0] > 0.0 || recursive[1] > 0.0 || recursive[2] > 0.0) {
     mrnav::RecursiveGaussian(
       grid,
@@ -405,14 +405,18 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
     frame.extentMin[axis] = extent[2 * axis];
   }
   const std::int64_t count = frame.grid.VoxelCount();
-  std::vector<float> values(count);
+  // Float scalars are read where they are; others are converted once.
+  std::vector<float> converted;
+  mrnav::VoxelValues values;
   if (auto* floats = vtkFloatArray::SafeDownCast(scalars);
       floats && floats->GetNumberOfComponents() == 1) {
-    std::copy(floats->GetPointer(0), floats->GetPointer(0) + count, values.begin());
+    values = mrnav::VoxelValues(floats->GetPointer(0), static_cast<std::size_t>(count));
   } else {
+    converted.resize(static_cast<std::size_t>(count));
     for (std::int64_t v = 0; v < count; ++v) {
-      values[v] = static_cast<float>(scalars->GetComponent(v, 0));
+      converted[v] = static_cast<float>(scalars->GetComponent(v, 0));
     }
+    values = converted;
   }
   const auto [lowest, highest] = std::minmax_element(values.begin(), values.end());
   if (!(*highest > *lowest)) {

@@ -79,7 +79,7 @@ namespace {
 
 /// The median of the values, to 1/4096 of their range (a histogram: no
 /// copy of a large image).
-double ApproximateMedian(const std::vector<float>& values)
+double ApproximateMedian(VoxelValues values)
 {
   const auto [low, high] = std::minmax_element(values.begin(), values.end());
   const double lowest = *low, width = (static_cast<double>(*high) - lowest) / 4096.0;
@@ -103,7 +103,7 @@ double ApproximateMedian(const std::vector<float>& values)
 /// The brightest 3x3x3 mean within `radius` of `point`: the lumen's level
 /// at a seed placed in or near the vessel, the noise averaged down.
 double LumenIntensityNear(const VoxelGrid& grid,
-                          const std::vector<float>& values,
+                          VoxelValues values,
                           const Eigen::Vector3d& point,
                           double radius)
 {
@@ -139,7 +139,7 @@ double LumenIntensityNear(const VoxelGrid& grid,
 } // namespace
 
 VoxelBox RegionAroundSeeds(const VoxelGrid& grid,
-                           const std::vector<float>& values,
+                           VoxelValues values,
                            const std::vector<CenterlineSeed>& seeds,
                            const CenterlineOptions& options)
 {
@@ -264,7 +264,7 @@ VoxelBox RegionAroundSeeds(const VoxelGrid& grid,
 }
 
 std::vector<float> MultiScaleVesselness(const VoxelGrid& grid,
-                                        const std::vector<float>& values,
+                                        VoxelValues values,
                                         const CenterlineOptions& options,
                                         const VolumeOperations& operations,
                                         const std::function<void(double)>& progress)
@@ -314,7 +314,7 @@ std::vector<float> MultiScaleVesselness(const VoxelGrid& grid,
 }
 
 double LumenThreshold(const VoxelGrid& grid,
-                      const std::vector<float>& values,
+                      VoxelValues values,
                       const std::vector<float>& vesselness,
                       const CenterlineOptions& options,
                       const VolumeOperations& operations)
@@ -336,7 +336,7 @@ double LumenThreshold(const VoxelGrid& grid,
   return OtsuThreshold(values, weights);
 }
 
-std::vector<unsigned char> LumenMask(const std::vector<float>& values, double threshold)
+std::vector<unsigned char> LumenMask(VoxelValues values, double threshold)
 {
   std::vector<unsigned char> lumen(values.size());
   for (std::size_t v = 0; v < values.size(); ++v) {
@@ -449,7 +449,7 @@ void FillUnfittedRadii(CenteredPath& path)
 }
 
 CenteredPath CentreVoxelPath(const VoxelGrid& grid,
-                             const std::vector<float>& values,
+                             VoxelValues values,
                              double threshold,
                              const std::vector<std::int64_t>& voxels,
                              const std::vector<double>& wallDistance,
@@ -471,7 +471,7 @@ CenteredPath CentreVoxelPath(const VoxelGrid& grid,
 
 CenterlineExtraction ExtractCenterlines(
   const VoxelGrid& grid,
-  const std::vector<float>& values,
+  VoxelValues values,
   const std::vector<CenterlineSeed>& seeds,
   const CenterlineOptions& options,
   const VolumeOperations& operations,
@@ -494,11 +494,19 @@ CenterlineExtraction ExtractCenterlines(
                                            : VoxelBox::Whole(grid);
   const bool cropped = !(result.region == VoxelBox::Whole(grid));
   const VoxelGrid region = result.region.Grid(grid);
+  // The region's copy of the values is dropped while the distance map and
+  // the paths take their memory, and made again for the centring.
   std::vector<float> croppedValues;
-  if (cropped) {
-    croppedValues = result.region.Crop(grid, values);
-  }
-  const std::vector<float>& regionValues = cropped ? croppedValues : values;
+  const auto regionValuesOnce = [&]() -> VoxelValues {
+    if (!cropped) {
+      return values;
+    }
+    if (croppedValues.empty()) {
+      croppedValues = result.region.Crop(grid, values);
+    }
+    return croppedValues;
+  };
+  VoxelValues regionValues = regionValuesOnce();
   const Eigen::Vector3d offset = result.region.ToWhole(grid, Eigen::Vector3d::Zero());
   std::vector<CenterlineSeed> regionSeeds = seeds;
   for (CenterlineSeed& seed : regionSeeds) {
@@ -519,36 +527,43 @@ CenterlineExtraction ExtractCenterlines(
   stage = Clock::now();
   report("Lumen and seeds", 0.5);
   result.threshold = LumenThreshold(region, regionValues, vesselness, options, operations);
-  vesselness = {};
+  std::vector<float>().swap(vesselness); // freed: `= {}` would keep its memory
   PlacedSeeds placed = PlaceSeeds(
     region, LumenMask(regionValues, result.threshold), regionSeeds, result.threshold, options);
+  std::vector<float>().swap(croppedValues);
+  regionValues = {};
   result.timings.threshold_ms = MillisecondsSince(stage);
 
-  stage = Clock::now();
-  report("Distance to the wall", 0.6);
-  const WallCost wall = WallDistanceCost(region, placed.component, options, operations);
-  result.timings.distance_ms = MillisecondsSince(stage);
+  {
+    // The distance map, its cost and the paths' arrays are freed before the
+    // whole image's flood fill below.
+    stage = Clock::now();
+    report("Distance to the wall", 0.6);
+    const WallCost wall = WallDistanceCost(region, placed.component, options, operations);
+    result.timings.distance_ms = MillisecondsSince(stage);
 
-  stage = Clock::now();
-  report("Minimal paths", 0.7);
-  const MinimalPathResult minimal =
-    FindMinimalPaths(region, wall.costPerLength, placed.source, placed.targets);
-  result.timings.minimalPath_ms = MillisecondsSince(stage);
+    stage = Clock::now();
+    report("Minimal paths", 0.7);
+    const MinimalPathResult minimal =
+      FindMinimalPaths(region, wall.costPerLength, placed.source, placed.targets);
+    result.timings.minimalPath_ms = MillisecondsSince(stage);
 
-  stage = Clock::now();
-  report("Centring the paths", 0.85);
-  for (std::size_t t = 0; t < minimal.paths.size(); ++t) {
-    if (minimal.paths[t].empty()) {
-      throw CenterlineError(seeds[t + 1].description + " could not be reached from the source");
+    stage = Clock::now();
+    report("Centring the paths", 0.85);
+    regionValues = regionValuesOnce();
+    for (std::size_t t = 0; t < minimal.paths.size(); ++t) {
+      if (minimal.paths[t].empty()) {
+        throw CenterlineError(seeds[t + 1].description + " could not be reached from the source");
+      }
+      CenteredPath path = CentreVoxelPath(
+        region, regionValues, result.threshold, minimal.paths[t], wall.wallDistance, options);
+      for (Eigen::Vector3d& point : path.points) {
+        point += offset;
+      }
+      result.paths.push_back(std::move(path));
     }
-    CenteredPath path = CentreVoxelPath(
-      region, regionValues, result.threshold, minimal.paths[t], wall.wallDistance, options);
-    for (Eigen::Vector3d& point : path.points) {
-      point += offset;
-    }
-    result.paths.push_back(std::move(path));
+    result.timings.centering_ms = MillisecondsSince(stage);
   }
-  result.timings.centering_ms = MillisecondsSince(stage);
   if (cropped) {
     // The vascular bed over the whole image, as without the region: the
     // flood fill at the final level is cheap (the smoothing was not).

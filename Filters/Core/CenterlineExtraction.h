@@ -33,8 +33,7 @@ struct VolumeOperations
 {
   /// Gaussian smoothing with standard deviation `sigma` (grid units, the
   /// same along every axis), the kernel cut at 3 sigma.
-  std::function<
-    std::vector<float>(const VoxelGrid& grid, const std::vector<float>& values, double sigma)>
+  std::function<std::vector<float>(const VoxelGrid& grid, VoxelValues values, double sigma)>
     gaussianSmooth;
   /// Euclidean distance (grid units) from each voxel with mask != 0 to the
   /// nearest voxel centre outside the mask; 0 outside.
@@ -80,10 +79,10 @@ struct VoxelBox
   /// The box's own grid (same spacing, voxel `first` at its origin).
   VoxelGrid Grid(const VoxelGrid& of) const;
   /// The box's voxels of a field on the whole grid.
-  template<typename T>
-  std::vector<T> Crop(const VoxelGrid& of, const std::vector<T>& field) const
+  template<typename Field>
+  std::vector<typename Field::value_type> Crop(const VoxelGrid& of, const Field& field) const
   {
-    std::vector<T> out;
+    std::vector<typename Field::value_type> out;
     out.reserve(static_cast<std::size_t>(VoxelCount()));
     for (int k = first[2]; k <= last[2]; ++k) {
       for (int j = first[1]; j <= last[1]; ++j) {
@@ -164,7 +163,7 @@ public:
 /// largest smoothing scale. Falls back to the whole grid when a seed is not
 /// on that first lumen, so that the full stages say what is wrong.
 VoxelBox RegionAroundSeeds(const VoxelGrid& grid,
-                           const std::vector<float>& values,
+                           VoxelValues values,
                            const std::vector<CenterlineSeed>& seeds,
                            const CenterlineOptions& options);
 
@@ -172,7 +171,7 @@ VoxelBox RegionAroundSeeds(const VoxelGrid& grid,
 /// above the plain Otsu level (the only ones that can be a bright tube's
 /// centre); 0 elsewhere. `progress` gets the fraction of scales done.
 std::vector<float> MultiScaleVesselness(const VoxelGrid& grid,
-                                        const std::vector<float>& values,
+                                        VoxelValues values,
                                         const CenterlineOptions& options,
                                         const VolumeOperations& operations,
                                         const std::function<void(double)>& progress = {});
@@ -181,13 +180,13 @@ std::vector<float> MultiScaleVesselness(const VoxelGrid& grid,
 /// Otsu weighted by the vesselness spread over the largest scale (the lumen
 /// and the tissue right around it), or unweighted without vesselness.
 double LumenThreshold(const VoxelGrid& grid,
-                      const std::vector<float>& values,
+                      VoxelValues values,
                       const std::vector<float>& vesselness,
                       const CenterlineOptions& options,
                       const VolumeOperations& operations);
 
 /// 1 where values >= threshold.
-std::vector<unsigned char> LumenMask(const std::vector<float>& values, double threshold);
+std::vector<unsigned char> LumenMask(VoxelValues values, double threshold);
 
 struct PlacedSeeds
 {
@@ -227,7 +226,7 @@ WallCost WallDistanceCost(const VoxelGrid& grid,
 /// better estimate than the voxel's distance to the wall; then smoothed
 /// along the path.
 CenteredPath CentreVoxelPath(const VoxelGrid& grid,
-                             const std::vector<float>& values,
+                             VoxelValues values,
                              double threshold,
                              const std::vector<std::int64_t>& voxels,
                              const std::vector<double>& wallDistance,
@@ -265,7 +264,7 @@ struct CenterlineExtraction
 /// for inconsistent inputs (sizes, options).
 CenterlineExtraction ExtractCenterlines(
   const VoxelGrid& grid,
-  const std::vector<float>& values,
+  VoxelValues values,
   const std::vector<CenterlineSeed>& seeds,
   const CenterlineOptions& options,
   const VolumeOperations& operations,

@@ -44,7 +44,7 @@ CircleFit FitCircle(const std::vector<Eigen::Vector2d>& points)
 // Distance along `ray` from `centre` to the first fall below the threshold;
 // negative when the wall is not found within `maxLength`.
 double FindWall(const VoxelGrid& grid,
-                const std::vector<float>& image,
+                VoxelValues image,
                 double threshold,
                 const Eigen::Vector3d& centre,
                 const Eigen::Vector3d& ray,
@@ -86,7 +86,7 @@ std::vector<Eigen::Vector3d> Tangents(const std::vector<Eigen::Vector3d>& points
 } // namespace
 
 CenteredPath CenterPathInLumen(const VoxelGrid& grid,
-                               const std::vector<float>& image,
+                               VoxelValues image,
                                double threshold,
                                const std::vector<Eigen::Vector3d>& path,
                                const std::vector<double>& radiusGuess,

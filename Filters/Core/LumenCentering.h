@@ -39,7 +39,7 @@ struct CenteredPath
 /// `image` lives on `grid` (grid frame coordinates); `radiusGuess` gives one
 /// starting radius per point (e.g. from the distance map).
 CenteredPath CenterPathInLumen(const VoxelGrid& grid,
-                               const std::vector<float>& image,
+                               VoxelValues image,
                                double threshold,
                                const std::vector<Eigen::Vector3d>& path,
                                const std::vector<double>& radiusGuess,

@@ -6,7 +6,7 @@
 
 namespace mrnav {
 
-double OtsuThreshold(const std::vector<float>& values, const std::vector<float>& weights, int bins)
+double OtsuThreshold(VoxelValues values, VoxelValues weights, int bins)
 {
   if (values.empty()) {
     throw std::invalid_argument("Otsu threshold: no values");

@@ -2,7 +2,7 @@
 // between-class variance of the two classes it separates.
 #pragma once
 
-#include <vector>
+#include "VoxelGrid.h"
 
 namespace mrnav {
 
@@ -10,8 +10,6 @@ namespace mrnav {
 /// value; weighting by vesselness makes the histogram describe the vessels
 /// and their immediate surroundings rather than the whole field of view.
 /// Throws std::invalid_argument when the values are empty or constant.
-double OtsuThreshold(const std::vector<float>& values,
-                     const std::vector<float>& weights,
-                     int bins = 256);
+double OtsuThreshold(VoxelValues values, VoxelValues weights, int bins = 256);
 
 } // namespace mrnav

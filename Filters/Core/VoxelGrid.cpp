@@ -15,9 +15,7 @@ std::int64_t VoxelGrid::NearestVoxel(const Eigen::Vector3d& point) const
   return Index(ijk[0], ijk[1], ijk[2]);
 }
 
-double SampleTrilinear(const VoxelGrid& grid,
-                       const std::vector<float>& values,
-                       const Eigen::Vector3d& point)
+double SampleTrilinear(const VoxelGrid& grid, VoxelValues values, const Eigen::Vector3d& point)
 {
   int base[3];
   double weight[3];

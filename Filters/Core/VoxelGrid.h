@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -46,10 +47,33 @@ struct VoxelGrid
   std::int64_t NearestVoxel(const Eigen::Vector3d& point) const;
 };
 
+/// A volume's voxel values read where they are (a VTK array's buffer, a
+/// vector's), first index fastest: a large image is not copied to be read.
+/// A view: the buffer must outlive it (pass it down, do not keep it).
+class VoxelValues
+{
+public:
+  using value_type = float;
+  VoxelValues() = default;
+  VoxelValues(const std::vector<float>& values) // NOLINT: a vector is viewed as is
+    : data_(values.data()), size_(values.size())
+  {
+  }
+  VoxelValues(const float* data, std::size_t size) : data_(data), size_(size) {}
+  const float& operator[](std::size_t index) const { return data_[index]; }
+  std::size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  const float* data() const { return data_; }
+  const float* begin() const { return data_; }
+  const float* end() const { return data_ + size_; }
+
+private:
+  const float* data_ = nullptr;
+  std::size_t size_ = 0;
+};
+
 /// Trilinear interpolation of a scalar field stored on the grid (first
 /// index fastest); points outside are clamped to the border.
-double SampleTrilinear(const VoxelGrid& grid,
-                       const std::vector<float>& values,
-                       const Eigen::Vector3d& point);
+double SampleTrilinear(const VoxelGrid& grid, VoxelValues values, const Eigen::Vector3d& point);
 
 } // namespace mrnav

@@ -4,6 +4,9 @@ written as JSON (keys of CLI.md). The timings cover:
   programs;
 - the paper's whole run, and its real-time factor;
 - the plan on the VMTK aorta, by stage (when ../shared/data is there);
+- the centerline on the aorta (1 and 2 threads), on the aorta up-sampled 2x
+  per axis and on a 512 x 512 x 400 synthetic angiogram (time and peak
+  memory above the image, bench_large.py), and on the SimVascular surface;
 - a 1000-member sweep on the straight phantom, on as many MPI ranks as there
   are cores.
 
@@ -39,6 +42,9 @@ def add_bench_arguments(sub):
                           "(default %d: about a minute)" % NAVIGATOR_RUNS)
     sub.add_argument("--skip-surface", action="store_true",
                      help="leave out the centerline on the SimVascular surface (over a minute)")
+    sub.add_argument("--large-size", default="512,512,400", metavar="NX,NY,NZ",
+                     help="voxels of the large synthetic angiogram timed (default 512,512,400: "
+                          "420 MB, about 40 s with its making)")
 
 
 def _build_dir():
@@ -232,6 +238,63 @@ def _centerline_numbers(surface=True):
     return numbers
 
 
+def _large_size(text):
+    try:
+        size = [int(n) for n in text.split(",")]
+    except ValueError:
+        size = []
+    if len(size) != 3 or min(size) < 16:
+        raise MRNavError("--large-size must be three numbers of voxels of at least 16 each, "
+                         "such as 512,512,400 (got '%s')" % text)
+    return size
+
+
+def _large_run(scratch, mode, path, *extra):
+    """bench_large.py in a process of its own (its peak memory is its own);
+    its JSON line for measurements."""
+    script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "bench_large.py")
+    run = subprocess.run([os.path.join(os.environ.get("MRNAV_ROOT", "."), "mrnav"), "exec",
+                          script, mode, path] + list(extra),
+                         env=child_environment(for_launcher=True), capture_output=True, text=True)
+    if run.returncode != 0:
+        raise MRNavError("the large-volume timing (%s) failed: %s"
+                         % (mode, run.stderr.strip()[-300:]))
+    lines = [line for line in run.stdout.splitlines() if line.startswith("{")]
+    return json.loads(lines[-1]) if lines else None
+
+
+def _large_numbers(scratch, size):
+    """The centerline on a large synthetic angiogram and on the aorta
+    up-sampled 2x per axis: filter time and peak memory above the image."""
+    numbers = {}
+    path = os.path.join(scratch, "large.mha")
+    say("mrnav bench: centerline on a %d x %d x %d synthetic angiogram (made first) ..."
+        % tuple(size))
+    _large_run(scratch, "phantom", path, ",".join(str(n) for n in size))
+    large = _large_run(scratch, "measure", path)
+    for suffix in (".seeds", ""):
+        os.remove(path + suffix)
+    numbers.update({
+        "centerline_large_s": large["filter_s"],
+        "centerline_large_peak_mb": large["peak_above_image_mb"],
+        "centerline_large_image_mb": large["image_mb"],
+        "centerline_large_voxels": large["voxels"],
+        "centerline_large_region_fraction": large["region_fraction"],
+    })
+    aorta = _shared_data("vmtk", "aorta.mha")
+    numbers["centerline_aorta_upsampled_s"] = None
+    if os.path.isfile(aorta):
+        say("mrnav bench: centerline on the aorta up-sampled 2x per axis ...")
+        finer = _large_run(scratch, "upsampled", aorta)
+        numbers.update({
+            "centerline_aorta_upsampled_s": finer["filter_s"],
+            "centerline_aorta_upsampled_peak_mb": finer["peak_above_image_mb"],
+            "centerline_aorta_upsampled_image_mb": finer["image_mb"],
+            "centerline_aorta_upsampled_voxels": finer["voxels"],
+        })
+    return numbers
+
+
 def _sweep_seconds(scratch, members):
     """Seconds for `members` members on the straight phantom, on one rank per
     core (one rank without mpirun)."""
@@ -260,6 +323,7 @@ def run_bench(args):
         raise MRNavError("--members must be at least 1")
     if args.navigator_runs < 1:
         raise MRNavError("--navigator-runs must be at least 1")
+    large_size = _large_size(args.large_size)
     if args.json and not os.path.isdir(os.path.dirname(os.path.abspath(args.json))):
         raise MRNavError("--json: the folder of '%s' does not exist" % args.json)
     results = _core_numbers()
@@ -267,6 +331,7 @@ def run_bench(args):
     try:
         results.update(_navigator_numbers(args.navigator_runs, scratch))
         results.update(_centerline_numbers(surface=not args.skip_surface))
+        results.update(_large_numbers(scratch, large_size))
         results["plan_aorta_ms"] = _aorta_plan(scratch)
         # The plan's six pictures (the same on any vessel).
         results["plan_pictures_ms"] = (results["plan_aorta_ms"] or {}).get("pictures")
@@ -296,6 +361,18 @@ def run_bench(args):
                results["centerline_aorta_threads_1_s"] / results["centerline_aorta_threads_2_s"],
                results["centerline_aorta_whole_image_s"],
                100.0 * results["centerline_aorta_region_fraction"]))
+    say("centerline, large volume %8.2f s for %.0f M voxels (region %.1f %%), peak %.0f MB "
+        "above the %.0f MB image" % (results["centerline_large_s"],
+                                     results["centerline_large_voxels"] / 1e6,
+                                     100.0 * results["centerline_large_region_fraction"],
+                                     results["centerline_large_peak_mb"] or float("nan"),
+                                     results["centerline_large_image_mb"]))
+    if results["centerline_aorta_upsampled_s"]:
+        say("centerline, aorta 2x     %8.2f s for %.1f M voxels, peak %.0f MB above the %.0f MB "
+            "image" % (results["centerline_aorta_upsampled_s"],
+                       results["centerline_aorta_upsampled_voxels"] / 1e6,
+                       results["centerline_aorta_upsampled_peak_mb"] or float("nan"),
+                       results["centerline_aorta_upsampled_image_mb"]))
     if results["centerline_surface_sv_s"]:
         say("centerline on the SimVascular surface %.1f s" % results["centerline_surface_sv_s"])
     say("sweep, %4d members      %8.1f s on %d rank%s" % (args.members, seconds, ranks,

@@ -20,9 +20,9 @@ using mrnav::VoxelGrid;
 
 /// Separable Gaussian, the kernel cut at 3 sigma and renormalised at the
 /// borders.
-std::vector<float> PlainGaussian(const VoxelGrid& grid, const std::vector<float>& in, double sigma)
+std::vector<float> PlainGaussian(const VoxelGrid& grid, mrnav::VoxelValues in, double sigma)
 {
-  std::vector<float> out = in;
+  std::vector<float> out(in.begin(), in.end());
   for (int axis = 0; axis < 3; ++axis) {
     const double s = sigma / grid.spacing[axis];
     const int radius = static_cast<int>(std::ceil(3.0 * s));

@@ -25,7 +25,8 @@ path = os.path.join(tmp, "bench.json")
 if os.path.exists(path):
     os.remove(path)
 run = subprocess.run([os.path.join(ROOT, "mrnav"), "bench", "--members", "20",
-                      "--navigator-runs", "1", "--skip-surface", "--json", path],
+                      "--navigator-runs", "1", "--skip-surface", "--large-size", "48,48,40",
+                      "--json", path],
                      env=env, capture_output=True, text=True, timeout=600)
 check(run.returncode == 0, "bench failed (%s): %s" % (run.returncode, run.stderr.strip()[-500:]))
 if run.returncode == 0:
@@ -48,12 +49,21 @@ if run.returncode == 0:
           % bench.get("navigator_deadline_misses"))
     check(set(bench.get("machine", {})) >= {"cpu", "cores"}, "machine %r" % bench.get("machine"))
     check("plan_aorta_ms" in bench, "no plan_aorta_ms key")
+    # The large volume as asked (48 x 48 x 40 here), timed with its peak memory.
+    check(bench.get("centerline_large_voxels") == 48 * 48 * 40,
+          "centerline_large_voxels %r" % bench.get("centerline_large_voxels"))
+    check(abs(bench.get("centerline_large_image_mb", 0) - 48 * 48 * 40 * 4 / 2.0 ** 20) < 1e-9,
+          "centerline_large_image_mb %r (float voxels)" % bench.get("centerline_large_image_mb"))
+    for key in ("centerline_large_s", "centerline_large_peak_mb"):
+        value = bench.get(key)
+        check(isinstance(value, float) and value > 0.0, "%s = %r" % (key, value))
     check(bench.get("centerline_surface_sv_s", 0) is None, "--skip-surface still timed the surface")
     if os.path.isfile(os.path.join(os.environ.get("MRNAV_SHARED_DATA_DIR", ""), "vmtk",
                                    "aorta.mha")):
         for key in ("centerline_aorta_s", "centerline_aorta_threads_1_s",
                     "centerline_aorta_threads_2_s", "centerline_aorta_whole_image_s",
-                    "plan_pictures_ms"):
+                    "plan_pictures_ms", "centerline_aorta_upsampled_s",
+                    "centerline_aorta_upsampled_peak_mb"):
             value = bench.get(key)
             check(isinstance(value, float) and value > 0.0, "%s = %r" % (key, value))
         check(0.0 < bench.get("centerline_aorta_region_fraction", 0) <= 1.0,
@@ -63,6 +73,8 @@ if run.returncode == 0:
               "the centerline's stages %r do not fit in its total" % stages)
     else:
         check(bench.get("centerline_aorta_s", 0) is None, "an aorta timing without the aorta")
+        check(bench.get("centerline_aorta_upsampled_s", 0) is None,
+              "an up-sampled aorta timing without the aorta")
     stages = bench.get("plan_aorta_ms")
     data = os.path.join(os.environ.get("MRNAV_SHARED_DATA_DIR", ""), "vmtk", "aorta.mha")
     if os.path.isfile(data):
