@@ -1,6 +1,7 @@
 #include "MRNavSurfaceVoxels.h"
 
 #include "SurfaceParity.h"
+#include "WallDistanceBand.h"
 
 #include "vtkCellArray.h"
 #include "vtkCleanPolyData.h"
@@ -13,13 +14,13 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataNormals.h"
-#include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 #include "vtkTriangleFilter.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace mrnav {
@@ -167,25 +168,12 @@ vtkSmartPointer<vtkImageData> VoxeliseClosedSurface(vtkPolyData* surface,
   parityGrid.origin = Eigen::Vector3d(origin[0], origin[1], origin[2]);
   parityGrid.voxelSize = voxelSize;
   parityGrid.dimensions = { dims[0], dims[1], dims[2] };
-  const std::vector<unsigned char> inside =
-    mrnav::InsideByParity(meshPoints, meshTriangles, parityGrid);
+  std::vector<unsigned char> inside = mrnav::InsideByParity(meshPoints, meshTriangles, parityGrid);
   const vtkIdType slice = static_cast<vtkIdType>(dims[0]) * dims[1];
   if (progress) {
     progress(0.5);
   }
 
-  vtkNew<vtkPolyDataNormals> oriented;
-  oriented->SetInputData(surface);
-  oriented->AutoOrientNormalsOn();
-  oriented->SplittingOff();
-  oriented->ConsistencyOn();
-  oriented->ComputeCellNormalsOn();
-  oriented->Update();
-  // The wall's signed distance for the voxels next to it, slices in
-  // parallel: each thread its own copy of the surface and its own locator
-  // (neither vtkPolyData::GetCell nor the locator's queries are safe to
-  // share between threads).
-  vtkSMPThreadLocal<vtkSmartPointer<vtkImplicitPolyDataDistance>> distances;
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->SetDimensions(dims);
   image->SetOrigin(origin);
@@ -194,14 +182,10 @@ vtkSmartPointer<vtkImageData> VoxeliseClosedSurface(vtkPolyData* surface,
   values->SetName("SignedDistance");
   values->SetNumberOfValues(static_cast<vtkIdType>(voxels));
   float* out = values->GetPointer(0);
+  // Two voxels inside or outside, except next to the wall (a 6-neighbour on
+  // the other side), where the distance comes next.
+  const float unknown = std::numeric_limits<float>::infinity();
   vtkSMPTools::For(0, dims[2], [&](vtkIdType firstSlice, vtkIdType endSlice) {
-    vtkSmartPointer<vtkImplicitPolyDataDistance>& distance = distances.Local();
-    if (!distance) {
-      vtkNew<vtkPolyData> own;
-      own->DeepCopy(oriented->GetOutput());
-      distance = vtkSmartPointer<vtkImplicitPolyDataDistance>::New();
-      distance->SetInput(own);
-    }
     for (int k = static_cast<int>(firstSlice); k < endSlice; ++k) {
       for (int j = 0; j < dims[1]; ++j) {
         for (int i = 0; i < dims[0]; ++i) {
@@ -212,24 +196,60 @@ vtkSmartPointer<vtkImageData> VoxeliseClosedSurface(vtkPolyData* surface,
               int n[3] = { i, j, k };
               n[axis] += step;
               if (n[axis] >= 0 && n[axis] < dims[axis] &&
-                  inside[n[0] + dims[0] * n[1] + slice * n[2]] != inside[v]) {
+                  (inside[n[0] + dims[0] * n[1] + slice * n[2]] & 1) != (inside[v] & 1)) {
                 wall = true;
               }
             }
           }
-          const double sign = inside[v] ? 1.0 : -1.0;
-          double value = 2.0 * voxelSize * sign;
-          if (wall) {
-            double p[3] = { origin[0] + i * voxelSize,
-                            origin[1] + j * voxelSize,
-                            origin[2] + k * voxelSize };
-            value = sign * std::abs(distance->EvaluateFunction(p));
-          }
-          out[v] = static_cast<float>(value);
+          out[v] = wall ? unknown : static_cast<float>((inside[v] ? 2.0 : -2.0) * voxelSize);
         }
       }
     }
   });
+  constexpr unsigned char kWallBit = 2;
+  vtkSMPTools::For(0, static_cast<vtkIdType>(voxels), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType v = begin; v < end; ++v) {
+      inside[v] |= std::isinf(out[v]) ? kWallBit : 0;
+    }
+  });
+  // The wall voxels' distance to the nearest triangle, which is within one
+  // voxel of each (WallDistanceBand.h), with a little slack for rounding.
+  mrnav::LowerToNearbyTriangles(
+    meshPoints,
+    meshTriangles,
+    parityGrid,
+    inside,
+    kWallBit,
+    1.01 * voxelSize,
+    out,
+    [](std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body) {
+      vtkSMPTools::For(
+        0, static_cast<vtkIdType>(n), [&](vtkIdType begin, vtkIdType end) { body(begin, end); });
+    });
+  if (progress) {
+    progress(0.9);
+  }
+  // A voxel the parity put on the wrong side (a line grazing a fold) may
+  // have no triangle within reach: VTK's locator measures those few.
+  vtkSmartPointer<vtkImplicitPolyDataDistance> farther;
+  for (vtkIdType v = 0; v < static_cast<vtkIdType>(voxels); ++v) {
+    if (!(inside[v] & kWallBit)) {
+      continue;
+    }
+    double value = out[v];
+    if (std::isinf(value)) {
+      if (!farther) {
+        farther = vtkSmartPointer<vtkImplicitPolyDataDistance>::New();
+        farther->SetInput(mesh);
+      }
+      const vtkIdType i = v % dims[0], j = (v / dims[0]) % dims[1], k = v / slice;
+      double p[3] = { origin[0] + i * voxelSize,
+                      origin[1] + j * voxelSize,
+                      origin[2] + k * voxelSize };
+      value = std::abs(farther->EvaluateFunction(p));
+    }
+    out[v] = static_cast<float>((inside[v] & 1) ? value : -value);
+  }
   if (progress) {
     progress(1.0);
   }

@@ -47,8 +47,8 @@ bool InExtension(const BoundaryLoop& opening, double extension, const double poi
 /// +/- two voxels elsewhere, so its zero level is the wall to sub-voxel
 /// accuracy. Inside/outside comes from the parity of the wall's crossings
 /// along lines through the voxel centres (mrnav::InsideByParity), the
-/// distance from vtkImplicitPolyDataDistance, computed
-/// only for voxels next to the wall. Returns null and sets `error` when the
+/// distance from the triangles within a voxel (mrnav::LowerToNearbyTriangles),
+/// computed only for voxels next to the wall. Returns null and sets `error` when the
 /// grid would be too large. `progress`, when given, hears the fraction done
 /// (0..1) a few times along the way.
 vtkSmartPointer<vtkImageData> VoxeliseClosedSurface(

@@ -8,7 +8,8 @@
 set(mrnav_threaded_core_tests
   core_test_spsc_queue
   core_test_recursive_gaussian
-  core_test_centerline_extraction)
+  core_test_centerline_extraction
+  core_test_wall_distance_band)
 
 find_package(GTest REQUIRED)
 include(GoogleTest)
