@@ -653,9 +653,9 @@
       <DoubleVectorProperty name="UnitScale" command="SetUnitScale" number_of_elements="1" default_values="1.0">
         <Documentation>Surface input only: factor from the surface's coordinates to mm (10 for centimetres).</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="VoxelSize" command="SetVoxelSize" number_of_elements="1" default_values="0.5">
-        <DoubleRangeDomain name="range" min="0.05" max="10" />
-        <Documentation>Surface input only: voxel size of the voxelisation, mm.</Documentation>
+      <DoubleVectorProperty name="VoxelSize" command="SetVoxelSize" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="10" />
+        <Documentation>Surface input only: voxel size of the voxelisation, mm. 0: automatic, the lumen radius at the seeds over 6 (the smallest of the seeds'), found on a first coarse look at the surface; the size used is in the field data (VoxelSize). A finer size costs its cube in time and memory.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="GenerateSurface" command="SetGenerateSurface" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool" />

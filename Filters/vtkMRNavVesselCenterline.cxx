@@ -11,6 +11,7 @@
 #include "CurveGeometry.h"
 #include "PathInterpolant.h"
 #include "RecursiveGaussian.h"
+#include "SeedLumenDepth.h"
 
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
@@ -21,6 +22,7 @@
 #include "vtkImageData.h"
 #include "vtkImageEuclideanDistance.h"
 #include "vtkImageGaussianSmooth.h"
+#include "vtkImplicitPolyDataDistance.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
@@ -54,6 +56,11 @@ constexpr double kReportSearchRadius_mm = 50.0;
 // An open end is extended by its radius and this many voxels before its cap,
 // so the cap is farther from the opening than the wall is.
 constexpr double kExtensionMarginVoxels = 3.0;
+// Surfaces without a voxel size: the first look's voxels across the box,
+// the size when no seed is in the lumen, and the most voxels allowed.
+constexpr double kCoarseVoxelsAcross = 256.0;
+constexpr double kDefaultSurfaceVoxelSize = 0.5;
+constexpr double kMaxAutomaticVoxels = 1.0e8;
 
 using Clock = std::chrono::steady_clock;
 double MillisecondsSince(Clock::time_point start)
@@ -208,6 +215,101 @@ std::vector<double> DistanceToOutside(const mrnav::VoxelGrid& grid,
   return distance;
 }
 
+/// The lumen radius near a seed: from `start` (a medial voxel's centre of
+/// the coarse look, inside), a pattern search for the deepest point on the
+/// surface's own distance, halving its step from one coarse voxel to a
+/// sixteenth, under the climb's rule (within 1.5 depths plus a voxel of the
+/// seed, MedialVoxelNearSeed). The coarse voxel's centre alone sits up to
+/// half a voxel off the axis, which would make the radius too small.
+double DeepestNear(vtkImplicitPolyDataDistance* wall,
+                   const Eigen::Vector3d& start,
+                   const std::array<double, 3>& seedPoint,
+                   double coarse)
+{
+  const Eigen::Vector3d seed(seedPoint[0], seedPoint[1], seedPoint[2]);
+  Eigen::Vector3d best = start;
+  const double insideSign = wall->EvaluateFunction(best.data()) < 0.0 ? -1.0 : 1.0;
+  double depth = std::abs(wall->EvaluateFunction(best.data()));
+  for (double step = coarse; step > coarse / 16.0;) {
+    bool moved = false;
+    for (int direction = 0; direction < 27; ++direction) {
+      const Eigen::Vector3d offset(direction % 3 - 1, (direction / 3) % 3 - 1, direction / 9 - 1);
+      if (direction == 13) {
+        continue; // no move
+      }
+      Eigen::Vector3d trial = best + step * offset.normalized();
+      const double value = insideSign * wall->EvaluateFunction(trial.data());
+      if (value > depth && (trial - seed).norm() <= 1.5 * value + coarse) {
+        best = trial;
+        depth = value;
+        moved = true;
+      }
+    }
+    if (!moved) {
+      step /= 2.0;
+    }
+  }
+  return depth;
+}
+
+/// The voxel size of a surface's voxelisation when none is given: the
+/// lumen radius at the seeds over kSurfaceVoxelsPerRadius, the radius found
+/// on a coarse voxelisation (the medial voxel at each seed) and measured
+/// there on the surface itself. Never so fine that the surface's box would
+/// need more than kMaxAutomaticVoxels; `note` says so when it had to be.
+double AutomaticSurfaceVoxelSize(vtkPolyData* closed,
+                                 const std::vector<std::array<double, 3>>& seeds,
+                                 double seedTolerance,
+                                 std::string& note)
+{
+  double bounds[6];
+  closed->GetBounds(bounds);
+  const double extent =
+    std::max({ bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4] });
+  const double coarse = extent / kCoarseVoxelsAcross;
+  std::string error;
+  vtkSmartPointer<vtkImageData> look = mrnav::VoxeliseClosedSurface(closed, coarse, error);
+  std::vector<double> radii;
+  if (look) {
+    mrnav::VoxelGrid grid;
+    int dims[3];
+    look->GetDimensions(dims);
+    grid.dimensions = { dims[0], dims[1], dims[2] };
+    grid.spacing = Eigen::Vector3d::Constant(coarse);
+    const Eigen::Vector3d origin(look->GetOrigin());
+    auto* signedDistance = vtkFloatArray::SafeDownCast(look->GetPointData()->GetScalars());
+    std::vector<unsigned char> inside(static_cast<std::size_t>(grid.VoxelCount()));
+    for (std::size_t v = 0; v < inside.size(); ++v) {
+      inside[v] = signedDistance->GetValue(static_cast<vtkIdType>(v)) > 0.0f ? 1 : 0;
+    }
+    const std::vector<double> depth = DistanceToOutside(grid, inside);
+    vtkNew<vtkImplicitPolyDataDistance> wall;
+    wall->SetInput(closed);
+    for (const std::array<double, 3>& seed : seeds) {
+      const std::int64_t medial =
+        mrnav::MedialVoxelNearSeed(grid,
+                                   depth,
+                                   Eigen::Vector3d(seed[0], seed[1], seed[2]) - origin,
+                                   std::max(seedTolerance, 2.0 * coarse));
+      if (medial >= 0) {
+        radii.push_back(DeepestNear(wall, origin + grid.Position(medial), seed, coarse));
+      }
+    }
+  }
+  double voxelSize = mrnav::SurfaceVoxelSizeForRadii(radii, kDefaultSurfaceVoxelSize);
+  const double box = (bounds[1] - bounds[0]) * (bounds[3] - bounds[2]) * (bounds[5] - bounds[4]);
+  const double coarsest = std::cbrt(box / kMaxAutomaticVoxels);
+  if (voxelSize < coarsest) {
+    std::ostringstream text;
+    text << "voxels of " << coarsest << " mm, coarser than the " << voxelSize
+         << " mm the lumen at the seeds asks for: the surface's box is large (crop the surface, or "
+            "set VoxelSize)";
+    note = text.str();
+    voxelSize = coarsest;
+  }
+  return voxelSize;
+}
+
 } // namespace
 
 vtkMRNavVesselCenterline::vtkMRNavVesselCenterline()
@@ -325,6 +427,7 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
   int snappedSeeds = 0;
   std::vector<bool> atOpening(seeds.size(), false);
   double voxeliseTime = 0.0;
+  double surfaceVoxelSize = 0.0; // mm, surface input only
   if (auto* surface = vtkPolyData::SafeDownCast(input)) {
     if (surface->GetNumberOfPolys() == 0) {
       return mrnav::ReportFailure(
@@ -332,9 +435,11 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
         this->LastErrorMessage,
         "the input surface has no polygons: a closed lumen surface is needed");
     }
-    if (!(this->UnitScale > 0.0) || !(this->VoxelSize > 0.0)) {
-      return mrnav::ReportFailure(
-        this, this->LastErrorMessage, "the unit scale and the voxel size must be positive");
+    if (!(this->UnitScale > 0.0) || !(this->VoxelSize >= 0.0)) {
+      return mrnav::ReportFailure(this,
+                                  this->LastErrorMessage,
+                                  "the unit scale must be positive and the voxel size positive or "
+                                  "0 (automatic)");
     }
     this->SetProgressText("Capping the open ends");
     this->UpdateProgress(0.01);
@@ -344,7 +449,10 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
     scaled->SetInputData(surface);
     scaled->SetTransform(scale);
     scaled->Update();
-    capped = mrnav::CapOpenEnds(scaled->GetOutput(), kExtensionMarginVoxels * this->VoxelSize);
+    capped =
+      mrnav::CapOpenEnds(scaled->GetOutput(),
+                         kExtensionMarginVoxels *
+                           (this->VoxelSize > 0.0 ? this->VoxelSize : kDefaultSurfaceVoxelSize));
     // A seed clicked roughly at an opening (a little outside it, in its
     // extension, or just inside the vessel) means the opening: the path
     // starts or ends at its centre.
@@ -365,12 +473,23 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
       }
     }
     const Clock::time_point voxelising = Clock::now();
+    surfaceVoxelSize = this->VoxelSize;
+    if (surfaceVoxelSize == 0.0) {
+      this->SetProgressText("Choosing the voxel size");
+      this->UpdateProgress(0.02);
+      std::string note;
+      surfaceVoxelSize =
+        AutomaticSurfaceVoxelSize(capped.surface, seeds, this->SeedTolerance, note);
+      if (!note.empty()) {
+        vtkWarningMacro(<< note);
+      }
+    }
     this->SetProgressText("Voxelising the surface");
-    this->UpdateProgress(0.02);
+    this->UpdateProgress(0.03);
     std::string error;
-    image =
-      mrnav::VoxeliseClosedSurface(capped.surface, this->VoxelSize, error, [this](double fraction) {
-        this->UpdateProgress(0.02 + 0.38 * fraction);
+    image = mrnav::VoxeliseClosedSurface(
+      capped.surface, surfaceVoxelSize, error, [this](double fraction) {
+        this->UpdateProgress(0.03 + 0.37 * fraction);
       });
     if (!image) {
       return mrnav::ReportFailure(this, this->LastErrorMessage, error);
@@ -597,6 +716,9 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
   // The share of the image the stages after the region worked on.
   addScalar("RegionVoxelFraction",
             static_cast<double>(extraction.region.VoxelCount()) / frame.grid.VoxelCount());
+  if (binary) {
+    addScalar("VoxelSize", surfaceVoxelSize); // the one used, chosen or given
+  }
   addScalar("TimeVoxelisationMs", voxeliseTime);
   addScalar("TimeRegionMs", extraction.timings.region_ms);
   addScalar("TimeVesselnessMs", extraction.timings.vesselness_ms);

@@ -120,7 +120,8 @@ public:
   vtkGetMacro(CurvatureWidth, double);
 
   /// Surface input: coordinates times UnitScale are mm (10 for cm);
-  /// voxel size of the voxelisation, mm.
+  /// voxel size of the voxelisation, mm (0: automatic, the smallest lumen
+  /// radius at the seeds over mrnav::kSurfaceVoxelsPerRadius).
   vtkSetMacro(UnitScale, double);
   vtkGetMacro(UnitScale, double);
   vtkSetMacro(VoxelSize, double);
@@ -175,7 +176,7 @@ private:
   double SmoothingRadiusFraction = 0.75;
   double CurvatureWidth = 0.0;
   double UnitScale = 1.0;
-  double VoxelSize = 0.5;
+  double VoxelSize = 0.0;
   bool GenerateSurface = true;
   std::string RadiusArrayName = "MaximumInscribedSphereRadius";
   std::string AbscissaArrayName = "Abscissas";

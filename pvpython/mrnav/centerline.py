@@ -97,14 +97,19 @@ def run_centerline(args):
     targets = [seed(t, "--target") for t in args.target]
     started = time.time()
     if args.image:
+        if args.voxel_size:
+            raise MRNavError("--voxel-size is for --surface input: an image has its own voxels")
         data = open_image(args.image)
     else:
         if args.unit_scale <= 0:
             raise MRNavError("--unit-scale must be positive (got %g)" % args.unit_scale)
+        if not args.voxel_size >= 0:
+            raise MRNavError("--voxel-size must be positive, or 0 for automatic (got %g)"
+                             % args.voxel_size)
         data = open_surface(args.surface)
     progress("mrnav centerline: extracting %d path(s) ..." % len(targets))
     centerline = extract_centerline(data, source, targets, spacing=args.spacing, ras=args.ras,
-                                    unit_scale=args.unit_scale)
+                                    unit_scale=args.unit_scale, voxel_size=args.voxel_size)
     out_dir = os.path.dirname(os.path.abspath(args.out))
     if not os.path.isdir(out_dir):
         raise MRNavError("output folder '%s' does not exist" % out_dir)
@@ -124,4 +129,7 @@ def summarise(centerline, seconds):
     for n in range(lengths.GetNumberOfTuples()):
         say("mrnav centerline: path %d: %.1f mm, lumen radius %.2f..%.2f mm"
               % (n + 1, lengths.GetValue(n), radius_min.GetValue(n), radius_max.GetValue(n)))
-    say("mrnav centerline: threshold %.4g, %.2f s" % (field.GetArray("Threshold").GetValue(0), seconds))
+    voxel = field.GetArray("VoxelSize")  # surfaces only
+    say("mrnav centerline: threshold %.4g%s, %.2f s"
+        % (field.GetArray("Threshold").GetValue(0),
+           ", surface voxelised at %.3g mm" % voxel.GetValue(0) if voxel else "", seconds))

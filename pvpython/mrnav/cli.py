@@ -40,6 +40,9 @@ def _parser():
                              help="lumen surface, closed or with open (clipped) ends: .vtp, .stl or .vtk")
             sub.add_argument("--unit-scale", type=float, default=1.0, metavar="S",
                              help="surface coordinates times S are mm (10 for cm; default 1)")
+            sub.add_argument("--voxel-size", type=float, default=0.0, metavar="MM",
+                             help="surface input: voxel size of its voxelisation (default 0: the "
+                                  "lumen radius at the seeds over 6)")
             sub.add_argument("--source", required=True, metavar="X,Y,Z",
                              help="injection site, patient LPS mm")
             sub.add_argument("--target", action="append", metavar="X,Y,Z",

@@ -89,6 +89,20 @@ run = run_mrnav("centerline", "--surface", surface_file, "--source",
                     point(inlet - [0.0, 0.0, 1.0]), "--target", point(left), "--target",
                     point(right), "--out", centerline)
 check(run.returncode == 0, "centerline --surface failed: %s" % run.stderr[-600:])
+# Voxels chosen from the lumen at the seeds: the daughters' radius over 6
+# (the first look measures it a little short, never long).
+used = [line for line in run.stdout.splitlines() if "surface voxelised at" in line]
+check(len(used) == 1, "no voxel size said: %r" % run.stdout[-400:])
+if used:
+    size = float(used[0].split("surface voxelised at ")[1].split(" mm")[0])
+    check(0.8 * DAUGHTER / 6 <= size <= 1.02 * DAUGHTER / 6,
+          "voxels of %.3f mm for a %.2f mm daughter" % (size, DAUGHTER))
+for bad, says in ((["--voxel-size", "-1"], "--voxel-size must be positive"),):
+    refused = run_mrnav("centerline", "--surface", surface_file, "--source", point(inlet),
+                        "--target", point(left), "--out", os.path.join(tmp, "bad.vtp"), *bad)
+    check(refused.returncode != 0 and says in refused.stderr,
+          "%s: exit %d, %r" % (bad, refused.returncode, refused.stderr[-300:]))
+    check(not os.path.exists(os.path.join(tmp, "bad.vtp")), "%s wrote an output" % bad)
 if run.returncode == 0:
     reader = vtkXMLPolyDataReader()
     reader.SetFileName(centerline)
