@@ -58,7 +58,7 @@ constexpr double kReportSearchRadius_mm = 50.0;
 constexpr double kExtensionMarginVoxels = 3.0;
 // Surfaces without a voxel size: the first look's voxels across the box,
 // the size when no seed is in the lumen, and the most voxels allowed.
-constexpr double kCoarseVoxelsAcross = 256.0;
+constexpr double kCoarseVoxelsAcross = 128.0;
 constexpr double kDefaultSurfaceVoxelSize = 0.5;
 constexpr double kMaxAutomaticVoxels = 1.0e8;
 
@@ -772,25 +772,28 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
     const mrnav::VoxelGrid boxGrid = box.Grid(frame.grid);
     std::vector<float> masked(boxGrid.VoxelCount());
     const float floor = *lowest;
-    for (std::int64_t b = 0; b < boxGrid.VoxelCount(); ++b) {
-      const auto local = boxGrid.Ijk(b);
-      const int ijk[3] = { local[0] + box.first[0],
-                           local[1] + box.first[1],
-                           local[2] + box.first[2] };
-      const std::int64_t v = frame.grid.Index(ijk[0], ijk[1], ijk[2]);
-      bool near = component[v];
-      for (int axis = 0; axis < 3 && !near; ++axis) {
-        for (int step : { -1, 1 }) {
-          int n[3] = { ijk[0], ijk[1], ijk[2] };
-          n[axis] += step;
-          if (frame.grid.Contains(n[0], n[1], n[2]) &&
-              component[frame.grid.Index(n[0], n[1], n[2])]) {
-            near = true;
+    vtkSMPTools::For(0, boxGrid.dimensions[2], [&](vtkIdType firstSlice, vtkIdType endSlice) {
+      for (int k = static_cast<int>(firstSlice); k < endSlice; ++k) {
+        for (int j = 0; j < boxGrid.dimensions[1]; ++j) {
+          for (int i = 0; i < boxGrid.dimensions[0]; ++i) {
+            const int ijk[3] = { i + box.first[0], j + box.first[1], k + box.first[2] };
+            const std::int64_t v = frame.grid.Index(ijk[0], ijk[1], ijk[2]);
+            bool near = component[v];
+            for (int axis = 0; axis < 3 && !near; ++axis) {
+              for (int step : { -1, 1 }) {
+                int n[3] = { ijk[0], ijk[1], ijk[2] };
+                n[axis] += step;
+                if (frame.grid.Contains(n[0], n[1], n[2]) &&
+                    component[frame.grid.Index(n[0], n[1], n[2])]) {
+                  near = true;
+                }
+              }
+            }
+            masked[boxGrid.Index(i, j, k)] = near ? values[v] : floor;
           }
         }
       }
-      masked[b] = near ? values[v] : floor;
-    }
+    });
     auto boxImage = vtkSmartPointer<vtkImageData>::New();
     boxImage->CopyStructure(image);
     boxImage->SetExtent(frame.extentMin[0] + box.first[0],

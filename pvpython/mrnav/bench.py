@@ -41,7 +41,7 @@ def add_bench_arguments(sub):
                      help="demo navigations (9 s each) the real-time latency is measured over "
                           "(default %d: about a minute)" % NAVIGATOR_RUNS)
     sub.add_argument("--skip-surface", action="store_true",
-                     help="leave out the centerline on the SimVascular surface (over a minute)")
+                     help="leave out the centerline on the SimVascular surface")
     sub.add_argument("--large-size", default="512,512,400", metavar="NX,NY,NZ",
                      help="voxels of the large synthetic angiogram timed (default 512,512,400: "
                           "420 MB, about 40 s with its making)")
@@ -198,8 +198,8 @@ def _centerline_seconds(image, source, targets, threads, repeats=3, **options):
 
 def _centerline_numbers(surface=True):
     """Centerline timings: the aorta on 1 and 2 threads, in the vessel's
-    region and over the whole image; the SimVascular surface (slow: over a
-    minute) unless `surface` is False. None where the data are missing."""
+    region and over the whole image; the SimVascular surface unless
+    `surface` is False. None where the data are missing."""
     from .centerline import open_image, open_surface, parse_point
 
     numbers = {}
@@ -231,10 +231,11 @@ def _centerline_numbers(surface=True):
     surface_file = _shared_data("simvascular", "model_surface.vtp")
     numbers["centerline_surface_sv_s"] = None
     if surface and os.path.isfile(surface_file):
-        say("mrnav bench: centerline on the SimVascular surface (over a minute) ...")
-        seconds, _ = _centerline_seconds(open_surface(surface_file), SV_INLET, SV_ILIACS,
-                                         os.cpu_count() or 1, repeats=1, unit_scale=10.0)
+        say("mrnav bench: centerline on the SimVascular surface ...")
+        seconds, fields = _centerline_seconds(open_surface(surface_file), SV_INLET, SV_ILIACS,
+                                              min(2, os.cpu_count() or 1), unit_scale=10.0)
         numbers["centerline_surface_sv_s"] = seconds
+        numbers["centerline_surface_sv_voxel_mm"] = fields.get("VoxelSize")
     return numbers
 
 
@@ -374,7 +375,8 @@ def run_bench(args):
                        results["centerline_aorta_upsampled_peak_mb"] or float("nan"),
                        results["centerline_aorta_upsampled_image_mb"]))
     if results["centerline_surface_sv_s"]:
-        say("centerline on the SimVascular surface %.1f s" % results["centerline_surface_sv_s"])
+        say("centerline on the SimVascular surface %.2f s (voxels of %.2f mm)"
+            % (results["centerline_surface_sv_s"], results["centerline_surface_sv_voxel_mm"]))
     say("sweep, %4d members      %8.1f s on %d rank%s" % (args.members, seconds, ranks,
                                                          "s" if ranks > 1 else ""))
     latency = results["navigator_control_latency_us"]
