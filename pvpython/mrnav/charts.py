@@ -8,10 +8,9 @@ chart of it, their series settings put back to a new representation's
 before each chart sets its own."""
 
 import atexit
+import contextlib
 
 from paraview import simple
-
-from .scene import keeping_active_objects, registered, release_view
 
 AXIS_COLORS = {"x": (0.85, 0.1, 0.1), "y": (0.1, 0.6, 0.2), "z": (0.1, 0.3, 0.85)}
 LABELS = {"curvature_per_mm": "curvature", "flow_ml_per_s": "flow",
@@ -61,6 +60,40 @@ def show_series(view, source, port, x_array, series):
     return _style_series(simple.Show(simple.OutputPort(source, port), view), x_array, series)
 
 
+def registered(proxy, group):
+    """Whether `proxy` is still registered in `group` of the active session
+    (ResetSession or Delete unregister it)."""
+    from paraview import servermanager
+
+    if servermanager.ActiveConnection is None:
+        return False
+    manager = servermanager.ProxyManager()
+    return manager is not None and bool(manager.GetProxyName(group, proxy.SMProxy))
+
+
+@contextlib.contextmanager
+def keeping_active_objects():
+    """Leaves the active view and source as they were: a chart is no change
+    to the session a script works in."""
+    view, source = simple.GetActiveView(), simple.GetActiveSource()
+    try:
+        yield
+    finally:
+        simple.SetActiveView(view)
+        simple.SetActiveSource(source)
+
+
+def release_view(view):
+    """Deletes a kept view while its session and X display are still there.
+    A render window left to the interpreter's end (a script that calls
+    sys.exit) is torn down after the display: X error GLXBadContext."""
+    try:
+        if view is not None and registered(view, "views"):
+            simple.Delete(view)
+    except Exception:  # the session is already gone: nothing left to release
+        pass
+
+
 # The chart view of the offscreen charts, and the series settings each of its
 # representations had when made.
 _CHARTS = {"view": None, "defaults": {}}
@@ -72,7 +105,7 @@ _SERIES_PROPERTIES = ("UseIndexForXAxis", "XArrayName", "SeriesVisibility", "Ser
 @atexit.register
 def release_chart_view():
     """The chart view, deleted (at exit, while the X display is still there;
-    see scene.release_view)."""
+    see release_view)."""
     view = _CHARTS["view"]
     _CHARTS["view"], _CHARTS["defaults"] = None, {}
     release_view(view)
