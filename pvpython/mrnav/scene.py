@@ -16,7 +16,6 @@ from paraview import simple
 from .path_tube import (last_point, line_length, lines_of, thinned, thinned_steps,
                         travelled_counts, tube_of, without_normals)
 from .picture_window import picture_window
-from .png_writer import write_png
 
 VESSEL_COLOR = [0.85, 0.55, 0.5]
 PATH_COLOR = [0.85, 0.1, 0.1]
@@ -27,6 +26,19 @@ SCENE_BACKGROUND = [0.82, 0.84, 0.88]  # light grey: the white corridor stands o
 VESSEL_OPACITY = 0.25
 CORRIDOR_OPACITY = 0.35
 CORRIDOR_AMBIENT = 0.4
+
+
+def write_png(image, path):
+    """`image` (RGB image data) as the PNG `path`. Compression level 3 of 9:
+    a third faster than VTK's default 5 (libpng tries every row filter on
+    every row whatever the level), the files about a third larger."""
+    from vtkmodules.vtkIOImage import vtkPNGWriter
+
+    writer = vtkPNGWriter()
+    writer.SetCompressionLevel(3)
+    writer.SetInputData(image)
+    writer.SetFileName(path)
+    writer.Write()
 
 
 def lumen_isovalue(image_source):
