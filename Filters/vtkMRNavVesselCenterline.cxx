@@ -61,6 +61,7 @@ constexpr double kExtensionMarginVoxels = 3.0;
 constexpr double kCoarseVoxelsAcross = 128.0;
 constexpr double kDefaultSurfaceVoxelSize = 0.5;
 constexpr double kMaxAutomaticVoxels = 1.0e8;
+constexpr int kMaxDeepestMoves = 1000;
 
 using Clock = std::chrono::steady_clock;
 double MillisecondsSince(Clock::time_point start)
@@ -230,7 +231,10 @@ double DeepestNear(vtkImplicitPolyDataDistance* wall,
   Eigen::Vector3d best = start;
   const double insideSign = wall->EvaluateFunction(best.data()) < 0.0 ? -1.0 : 1.0;
   double depth = std::abs(wall->EvaluateFunction(best.data()));
-  for (double step = coarse; step > coarse / 16.0;) {
+  // Each move deepens; the bound on moves only guards against a surface
+  // whose distance keeps rising by ever less.
+  int moves = 0;
+  for (double step = coarse; step > coarse / 16.0 && moves < kMaxDeepestMoves;) {
     bool moved = false;
     for (int direction = 0; direction < 27; ++direction) {
       const Eigen::Vector3d offset(direction % 3 - 1, (direction / 3) % 3 - 1, direction / 9 - 1);
@@ -243,6 +247,7 @@ double DeepestNear(vtkImplicitPolyDataDistance* wall,
         best = trial;
         depth = value;
         moved = true;
+        ++moves;
       }
     }
     if (!moved) {
