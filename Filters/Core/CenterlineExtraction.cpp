@@ -495,9 +495,11 @@ CenterlineExtraction ExtractCenterlines(
   const bool cropped = !(result.region == VoxelBox::Whole(grid));
   const VoxelGrid region = result.region.Grid(grid);
   // The region's copy of the values is dropped while the distance map and
-  // the paths take their memory, and made again for the centring.
+  // the paths take their memory, and made again for the centring
+  // (cropRegionValues: the view of the values in the region, cropped anew
+  // when dropped).
   std::vector<float> croppedValues;
-  const auto regionValuesOnce = [&]() -> VoxelValues {
+  const auto cropRegionValues = [&]() -> VoxelValues {
     if (!cropped) {
       return values;
     }
@@ -506,7 +508,7 @@ CenterlineExtraction ExtractCenterlines(
     }
     return croppedValues;
   };
-  VoxelValues regionValues = regionValuesOnce();
+  VoxelValues regionValues = cropRegionValues();
   const Eigen::Vector3d offset = result.region.ToWhole(grid, Eigen::Vector3d::Zero());
   std::vector<CenterlineSeed> regionSeeds = seeds;
   for (CenterlineSeed& seed : regionSeeds) {
@@ -550,7 +552,7 @@ CenterlineExtraction ExtractCenterlines(
 
     stage = Clock::now();
     report("Centring the paths", 0.85);
-    regionValues = regionValuesOnce();
+    regionValues = cropRegionValues();
     for (std::size_t t = 0; t < minimal.paths.size(); ++t) {
       if (minimal.paths[t].empty()) {
         throw CenterlineError(seeds[t + 1].description + " could not be reached from the source");
