@@ -671,7 +671,10 @@
         <Property name="GenerateSurface" />
       </PropertyGroup>
       <StringVectorProperty name="RadiusArrayName" command="SetRadiusArrayName" number_of_elements="1" default_values="MaximumInscribedSphereRadius" panel_visibility="advanced">
-        <Documentation>Name of the lumen radius (mm) array (VMTK's name by default).</Documentation>
+        <Documentation>Name of the lumen radius (mm) array (VMTK's name by default): the radius of the largest sphere centred on the point inside the lumen, i.e. the distance to the nearest wall in 3D (the lumen isosurface at the threshold for an image, the input surface for a surface). The corridor, the cues and the simulator's wall are built from it.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="EquivalentRadiusArrayName" command="SetEquivalentRadiusArrayName" number_of_elements="1" default_values="EquivalentRadius" panel_visibility="advanced">
+        <Documentation>Name of the equivalent lumen radius (mm) array: the circle fitted to the wall in the plane normal to the path. Where the lumen is not round (bifurcations, aneurysms, branch origins) it is larger than the distance to the wall; it is the radius for flow and area, not for clearance.</Documentation>
       </StringVectorProperty>
       <StringVectorProperty name="AbscissaArrayName" command="SetAbscissaArrayName" number_of_elements="1" default_values="Abscissas" panel_visibility="advanced">
         <Documentation>Name of the arc length from the injection site (mm) array (VMTK's name by default).</Documentation>
@@ -696,6 +699,7 @@
       </StringVectorProperty>
       <PropertyGroup label="Output arrays">
         <Property name="RadiusArrayName" />
+        <Property name="EquivalentRadiusArrayName" />
         <Property name="AbscissaArrayName" />
         <Property name="CurvatureArrayName" />
         <Property name="TorsionArrayName" />
@@ -764,8 +768,9 @@
           <Entry value="1" text="Helix" />
           <Entry value="2" text="S-curve" />
           <Entry value="3" text="Bifurcation" />
+          <Entry value="4" text="Aneurysm" />
         </EnumerationDomain>
-        <Documentation>Vessel shape: straight tube, helix around the third image axis, S-curve whose radius tapers from Radius to End Radius, or a trunk that splits into two daughters (Murray's law radii).</Documentation>
+        <Documentation>Vessel shape: straight tube, helix around the third image axis, S-curve whose radius tapers from Radius to End Radius, a trunk that splits into two daughters (Murray's law radii), or a straight tube with a saccular aneurysm (a sphere of 1.5 times Radius whose centre lies 0.75 Radius beyond the wall, halfway along). The centerline output's radius is the inscribed sphere's: the tube's radius, also beside the aneurysm.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Dimensions" command="SetDimensions" number_of_elements="3" default_values="64 64 40">
         <IntRangeDomain name="range" min="4 4 4" />

@@ -9,6 +9,7 @@
 #include "CenterlineExtraction.h"
 #include "CurvatureFit.h"
 #include "CurveGeometry.h"
+#include "InscribedRadius.h"
 #include "PathInterpolant.h"
 #include "RecursiveGaussian.h"
 #include "SeedLumenDepth.h"
@@ -33,6 +34,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
+#include "vtkStaticCellLocator.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTransform.h"
 #include "vtkTransformPolyDataFilter.h"
@@ -315,6 +317,97 @@ double AutomaticSurfaceVoxelSize(vtkPolyData* closed,
   return voxelSize;
 }
 
+/// The wall of the lumen component as a surface in patient LPS mm: the
+/// contour at `threshold` of the component and the voxels face-next to it
+/// (so the wall crossing survives), on the component's box grown by two
+/// voxels; everything else is set to `floor`, below the level, so other
+/// vessels and the box's border add no wall.
+vtkSmartPointer<vtkPolyData> LumenContour(const ImageFrame& frame,
+                                          const std::vector<unsigned char>& component,
+                                          mrnav::VoxelValues values,
+                                          float floor,
+                                          double threshold)
+{
+  const mrnav::VoxelGrid& grid = frame.grid;
+  const mrnav::VoxelBox box =
+    mrnav::Grown(mrnav::BoundingBox(grid, component), grid, 2.0 * grid.spacing);
+  const mrnav::VoxelGrid boxGrid = box.Grid(grid);
+  std::vector<float> masked(boxGrid.VoxelCount());
+  vtkSMPTools::For(0, boxGrid.dimensions[2], [&](vtkIdType firstSlice, vtkIdType endSlice) {
+    for (int k = static_cast<int>(firstSlice); k < endSlice; ++k) {
+      for (int j = 0; j < boxGrid.dimensions[1]; ++j) {
+        for (int i = 0; i < boxGrid.dimensions[0]; ++i) {
+          const int ijk[3] = { i + box.first[0], j + box.first[1], k + box.first[2] };
+          const std::int64_t v = grid.Index(ijk[0], ijk[1], ijk[2]);
+          bool near = component[v];
+          for (int axis = 0; axis < 3 && !near; ++axis) {
+            for (int step : { -1, 1 }) {
+              int n[3] = { ijk[0], ijk[1], ijk[2] };
+              n[axis] += step;
+              if (grid.Contains(n[0], n[1], n[2]) && component[grid.Index(n[0], n[1], n[2])]) {
+                near = true;
+              }
+            }
+          }
+          masked[boxGrid.Index(i, j, k)] = near ? values[v] : floor;
+        }
+      }
+    }
+  });
+  auto boxImage = vtkSmartPointer<vtkImageData>::New();
+  boxImage->CopyStructure(frame.image);
+  boxImage->SetExtent(frame.extentMin[0] + box.first[0],
+                      frame.extentMin[0] + box.last[0],
+                      frame.extentMin[1] + box.first[1],
+                      frame.extentMin[1] + box.last[1],
+                      frame.extentMin[2] + box.first[2],
+                      frame.extentMin[2] + box.last[2]);
+  WithScalars<vtkFloatArray>(boxImage, masked, "Masked");
+  vtkNew<vtkFlyingEdges3D> contour;
+  contour->SetInputData(boxImage);
+  contour->SetValue(0, threshold);
+  contour->ComputeNormalsOn();
+  contour->ComputeScalarsOff();
+  contour->Update();
+  vtkSmartPointer<vtkPolyData> wall = contour->GetOutput();
+  return wall;
+}
+
+/// The wall nearest a point (patient LPS mm) of a surface, by a static cell
+/// locator over its cells.
+class WallQuery
+{
+public:
+  explicit WallQuery(vtkPolyData* wall)
+  {
+    this->Locator->SetDataSet(wall);
+    this->Locator->BuildLocator();
+  }
+  mrnav::NearestWall operator()(const Eigen::Vector3d& point) const
+  {
+    double closest[3], distance2 = 0.0;
+    vtkIdType cell = -1;
+    int subId = 0;
+    double query[3] = { point.x(), point.y(), point.z() };
+    this->Locator->FindClosestPoint(query, closest, cell, subId, distance2);
+    mrnav::NearestWall wall;
+    if (cell < 0) {
+      wall.distance = std::numeric_limits<double>::infinity();
+      return wall;
+    }
+    wall.distance = std::sqrt(distance2);
+    const Eigen::Vector3d towards = Eigen::Vector3d(closest) - point;
+    if (wall.distance > 0.0) {
+      wall.direction = towards / wall.distance;
+    }
+    return wall;
+  }
+
+private:
+  // Shared, so that the query can be copied into a std::function.
+  vtkSmartPointer<vtkStaticCellLocator> Locator = vtkSmartPointer<vtkStaticCellLocator>::New();
+};
+
 } // namespace
 
 vtkMRNavVesselCenterline::vtkMRNavVesselCenterline()
@@ -433,6 +526,9 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
   std::vector<bool> atOpening(seeds.size(), false);
   double voxeliseTime = 0.0;
   double surfaceVoxelSize = 0.0; // mm, surface input only
+  // The wall the radii are measured to: a surface input's own (scaled,
+  // without the caps put on its openings), or the image's lumen contour.
+  vtkSmartPointer<vtkPolyData> wallSurface;
   if (auto* surface = vtkPolyData::SafeDownCast(input)) {
     if (surface->GetNumberOfPolys() == 0) {
       return mrnav::ReportFailure(
@@ -454,6 +550,7 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
     scaled->SetInputData(surface);
     scaled->SetTransform(scale);
     scaled->Update();
+    wallSurface = scaled->GetOutput();
     capped =
       mrnav::CapOpenEnds(scaled->GetOutput(),
                          kExtensionMarginVoxels *
@@ -641,6 +738,25 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
     return Eigen::Vector3d(flip * lps.x(), flip * lps.y(), lps.z());
   };
 
+  // The radius is the distance to the nearest wall (InscribedRadius.h),
+  // measured on the surface the lumen is: the input's, or the contour at the
+  // threshold of the image's component (also the lumen surface output).
+  this->SetProgressText("Measuring the lumen's clearance");
+  if (!binary) {
+    wallSurface = LumenContour(frame, component, values, *lowest, threshold);
+  }
+  if (!wallSurface || wallSurface->GetNumberOfCells() == 0) {
+    return mrnav::ReportFailure(
+      this, this->LastErrorMessage, "the lumen has no wall to measure the radius to");
+  }
+  const WallQuery nearestWall(wallSurface);
+  const auto insideLumen = [&](const Eigen::Vector3d& patient_mm) {
+    const Eigen::Vector3d q = frame.ToFrame(patient_mm.data());
+    return frame.Inside(q) && mrnav::SampleTrilinear(frame.grid, values, q) >= threshold;
+  };
+  auto equivalentRadiusArray = makeArray(this->EquivalentRadiusArrayName, 1);
+  int pointsOutside = 0;
+
   for (std::size_t t = 0; t < extraction.paths.size(); ++t) {
     const mrnav::CenteredPath& centred = extraction.paths[t];
     // Patient space in metres for the interpolant; drop repeated points.
@@ -669,15 +785,26 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
       mrnav::sampleCurveGeometry(mrnav::CurvatureFit(path, curvatureWidth_m), samples.abscissa_m);
     curvatureWidthArray->InsertNextValue(curvatureWidth_m / kMetresPerMillimetre);
 
+    std::vector<Eigen::Vector3d> centres_mm;
+    std::vector<double> equivalent_mm;
+    for (std::size_t n = 0; n < samples.position_m.size(); ++n) {
+      centres_mm.push_back(samples.position_m[n] / kMetresPerMillimetre);
+      equivalent_mm.push_back(samples.radius_m[n] / kMetresPerMillimetre);
+    }
+    const mrnav::InscribedRadii inscribed =
+      mrnav::ComputeInscribedRadii(centres_mm, equivalent_mm, nearestWall, insideLumen);
+    pointsOutside += inscribed.pointsOutside;
+
     lines->InsertNextCell(static_cast<vtkIdType>(samples.position_m.size()));
     double minRadius = std::numeric_limits<double>::infinity(), maxRadius = 0.0;
     for (std::size_t n = 0; n < samples.position_m.size(); ++n) {
-      const Eigen::Vector3d p = toOutput(samples.position_m[n] / kMetresPerMillimetre);
+      const Eigen::Vector3d p = toOutput(centres_mm[n]);
       lines->InsertCellPoint(points->InsertNextPoint(p.data()));
-      const double r = samples.radius_m[n] / kMetresPerMillimetre;
+      const double r = inscribed.radius[n];
       minRadius = std::min(minRadius, r);
       maxRadius = std::max(maxRadius, r);
       radiusArray->InsertNextValue(r);
+      equivalentRadiusArray->InsertNextValue(equivalent_mm[n]);
       abscissaArray->InsertNextValue(samples.abscissa_m[n] / kMetresPerMillimetre);
       curvatureArray->InsertNextValue(geometry[n].curvature_per_m * kMetresPerMillimetre);
       torsionArray->InsertNextValue(geometry[n].torsion_per_m * kMetresPerMillimetre);
@@ -693,7 +820,14 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
 
   output->SetPoints(points);
   output->SetLines(lines);
+  if (pointsOutside > 0) {
+    vtkWarningMacro(<< pointsOutside
+                    << " centerline points lie outside the lumen: their radius is 0 "
+                       "(a centre smoothed across a tight bend; a smaller SmoothingRadiusFraction "
+                       "keeps it inside)");
+  }
   for (vtkDoubleArray* array : { radiusArray.Get(),
+                                 equivalentRadiusArray.Get(),
                                  abscissaArray.Get(),
                                  curvatureArray.Get(),
                                  torsionArray.Get(),
@@ -718,6 +852,7 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
     field->AddArray(array);
   };
   addScalar("Threshold", threshold);
+  addScalar("PointsOutsideLumen", pointsOutside);
   // The share of the image the stages after the region worked on.
   addScalar("RegionVoxelFraction",
             static_cast<double>(extraction.region.VoxelCount()) / frame.grid.VoxelCount());
@@ -769,57 +904,16 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
   labelOutput->ShallowCopy(componentImage);
   labelOutput->GetPointData()->GetScalars()->SetName("VesselLabel");
   if (this->GenerateSurface) {
-    // The contour of the component and the voxel around it (so the wall
-    // crossing survives), on the component's box grown by two voxels: the
-    // box's border is below the level, as the rest of the image would be.
-    const mrnav::VoxelBox box =
-      mrnav::Grown(mrnav::BoundingBox(frame.grid, component), frame.grid, 2.0 * frame.grid.spacing);
-    const mrnav::VoxelGrid boxGrid = box.Grid(frame.grid);
-    std::vector<float> masked(boxGrid.VoxelCount());
-    const float floor = *lowest;
-    vtkSMPTools::For(0, boxGrid.dimensions[2], [&](vtkIdType firstSlice, vtkIdType endSlice) {
-      for (int k = static_cast<int>(firstSlice); k < endSlice; ++k) {
-        for (int j = 0; j < boxGrid.dimensions[1]; ++j) {
-          for (int i = 0; i < boxGrid.dimensions[0]; ++i) {
-            const int ijk[3] = { i + box.first[0], j + box.first[1], k + box.first[2] };
-            const std::int64_t v = frame.grid.Index(ijk[0], ijk[1], ijk[2]);
-            bool near = component[v];
-            for (int axis = 0; axis < 3 && !near; ++axis) {
-              for (int step : { -1, 1 }) {
-                int n[3] = { ijk[0], ijk[1], ijk[2] };
-                n[axis] += step;
-                if (frame.grid.Contains(n[0], n[1], n[2]) &&
-                    component[frame.grid.Index(n[0], n[1], n[2])]) {
-                  near = true;
-                }
-              }
-            }
-            masked[boxGrid.Index(i, j, k)] = near ? values[v] : floor;
-          }
-        }
-      }
-    });
-    auto boxImage = vtkSmartPointer<vtkImageData>::New();
-    boxImage->CopyStructure(image);
-    boxImage->SetExtent(frame.extentMin[0] + box.first[0],
-                        frame.extentMin[0] + box.last[0],
-                        frame.extentMin[1] + box.first[1],
-                        frame.extentMin[1] + box.last[1],
-                        frame.extentMin[2] + box.first[2],
-                        frame.extentMin[2] + box.last[2]);
-    WithScalars<vtkFloatArray>(boxImage, masked, "Masked");
-    vtkNew<vtkFlyingEdges3D> contour;
-    contour->SetInputData(boxImage);
-    contour->SetValue(0, threshold);
-    contour->ComputeNormalsOn();
-    contour->ComputeScalarsOff();
-    contour->Update();
-    surfaceOutput->ShallowCopy(contour->GetOutput());
+    // An image's contour is the wall the radii were measured to; a
+    // surface's component has just lost the extensions at its openings.
+    vtkSmartPointer<vtkPolyData> lumen =
+      binary ? LumenContour(frame, component, values, *lowest, threshold) : wallSurface;
+    surfaceOutput->ShallowCopy(lumen);
     if (this->UseRAS) {
       vtkNew<vtkTransform> toRAS;
       toRAS->Scale(-1.0, -1.0, 1.0);
       vtkNew<vtkTransformPolyDataFilter> transform;
-      transform->SetInputData(contour->GetOutput());
+      transform->SetInputData(lumen);
       transform->SetTransform(toRAS);
       transform->Update();
       surfaceOutput->ShallowCopy(transform->GetOutput());

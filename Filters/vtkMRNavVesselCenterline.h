@@ -20,18 +20,25 @@
  * vtkImageConnectivityFilter); a cost low deep
  * in the lumen from VTK's Euclidean distance transform; the minimal path
  * (Dijkstra, 26-neighbourhood) to each target; sub-voxel centering by circle
- * fits to the wall in planes normal to the path; pchip resampling. Curvature,
+ * fits to the wall in planes normal to the path; pchip resampling; the
+ * radius at each resampled point is the distance to the nearest wall in 3D
+ * (mrnav::ComputeInscribedRadii): the lumen isosurface at the threshold for
+ * an image, the input surface itself for a surface. Curvature,
  * torsion and the Frenet frame come from a smooth fit of the centred points
  * over arc length (mrnav::CurvatureFit) of width CurvatureWidth (mm; 0:
  * automatic, 1.5 times the path's median radius and at least twice its
  * median point spacing), not from the pchip interpolant.
  *
  * Output 0: one polyline per target in patient LPS mm (RAS on request), with
- * point data MaximumInscribedSphereRadius (mm), Abscissas (mm), Curvature
- * (1/mm), Torsion (1/mm), FrenetTangent, FrenetNormal, FrenetBinormal, and
+ * point data MaximumInscribedSphereRadius (mm: the inscribed sphere's, the
+ * clearance the corridor is built from), EquivalentRadius (mm: the circle
+ * fitted to the wall in the normal plane, for flow and area), Abscissas
+ * (mm), Curvature (1/mm), Torsion (1/mm), FrenetTangent, FrenetNormal,
+ * FrenetBinormal, and
  * field data Length, Tortuosity, MinimumRadius, MaximumRadius,
  * CurvatureWidth (the fit's width; one value per path, mm),
- * Threshold, NumberOfOpenEnds and SeedsAtOpenEnds (surface input: openings
+ * Threshold, PointsOutsideLumen (centre points the radius is 0 at),
+ * NumberOfOpenEnds and SeedsAtOpenEnds (surface input: openings
  * found, seeds moved to one) and the stage timings (ms). Output 1: the lumen
  * surface. Output 2: the label image (1 in the lumen component of the
  * seeds); both leave out the extensions in front of the openings.
@@ -132,6 +139,8 @@ public:
 
   vtkSetStdStringFromCharMacro(RadiusArrayName);
   vtkGetCharFromStdStringMacro(RadiusArrayName);
+  vtkSetStdStringFromCharMacro(EquivalentRadiusArrayName);
+  vtkGetCharFromStdStringMacro(EquivalentRadiusArrayName);
   vtkSetStdStringFromCharMacro(AbscissaArrayName);
   vtkGetCharFromStdStringMacro(AbscissaArrayName);
   vtkSetStdStringFromCharMacro(CurvatureArrayName);
@@ -179,6 +188,7 @@ private:
   double VoxelSize = 0.0;
   bool GenerateSurface = true;
   std::string RadiusArrayName = "MaximumInscribedSphereRadius";
+  std::string EquivalentRadiusArrayName = "EquivalentRadius";
   std::string AbscissaArrayName = "Abscissas";
   std::string CurvatureArrayName = "Curvature";
   std::string TorsionArrayName = "Torsion";

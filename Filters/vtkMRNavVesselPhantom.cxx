@@ -97,6 +97,7 @@ int vtkMRNavVesselPhantom::RequestData(vtkInformation*,
     }
   }
   parameters.radius_m = this->Radius * kMetresPerMillimetre;
+  parameters.aneurysmRadius_m = 1.5 * parameters.radius_m;
   parameters.endRadius_m = this->EndRadius * kMetresPerMillimetre;
   parameters.helixRadius_m = this->HelixRadius * kMetresPerMillimetre;
   parameters.helixPitch_m = this->HelixPitch * kMetresPerMillimetre;

@@ -30,10 +30,11 @@ public:
     STRAIGHT = 0,
     HELIX = 1,
     S_CURVE = 2,
-    BIFURCATION = 3
+    BIFURCATION = 3,
+    ANEURYSM = 4
   };
 
-  vtkSetClampMacro(Shape, int, STRAIGHT, BIFURCATION);
+  vtkSetClampMacro(Shape, int, STRAIGHT, ANEURYSM);
   vtkGetMacro(Shape, int);
 
   vtkSetVector3Macro(Dimensions, int);

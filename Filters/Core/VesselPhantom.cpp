@@ -76,6 +76,7 @@ std::vector<LocalPath> MakeLocalPaths(const VesselPhantomParameters& p,
 
   switch (p.shape) {
     case PhantomShape::Straight:
+    case PhantomShape::Aneurysm:
       return { { [=](double u) { return Eigen::Vector3d(cx, cy, z0 + u * (z1 - z0)); },
                  constantRadius } };
     case PhantomShape::Helix: {
@@ -144,11 +145,13 @@ void Validate(const VesselPhantomParameters& p)
       !(p.direction.transpose() * p.direction).isApprox(Eigen::Matrix3d::Identity(), 1e-6)) {
     throw std::invalid_argument("phantom direction matrix must be orthonormal");
   }
-  const double lengths[] = { p.radius_m, p.endRadius_m, p.helixRadius_m, p.helixPitch_m };
+  const double lengths[] = {
+    p.radius_m, p.endRadius_m, p.helixRadius_m, p.helixPitch_m, p.aneurysmRadius_m
+  };
   for (double length : lengths) {
     if (!(length > 0.0) || !std::isfinite(length)) {
-      throw std::invalid_argument(
-        "phantom radius, end radius, helix radius and helix pitch must be positive");
+      throw std::invalid_argument("phantom radius, end radius, helix radius, helix pitch and "
+                                  "aneurysm radius must be positive");
     }
   }
   if (!(p.branchAngle_rad > 0.0 && p.branchAngle_rad < 1.3)) {
@@ -212,6 +215,54 @@ void RasterizeSegment(const Eigen::Vector3d& a,
   }
 }
 
+// The aneurysm's sphere: its centre and radius in the local frame (m).
+struct Sphere
+{
+  Eigen::Vector3d centre;
+  double radius;
+};
+
+Sphere AneurysmSphere(const VesselPhantomParameters& p, const Eigen::Vector3d& extent)
+{
+  const double offset = p.radius_m + 0.5 * p.aneurysmRadius_m;
+  return { Eigen::Vector3d(0.5 * extent.x() + offset, 0.5 * extent.y(), 0.5 * extent.z()),
+           p.aneurysmRadius_m };
+}
+
+void RasterizeSphere(const Sphere& sphere,
+                     const VesselPhantomParameters& p,
+                     double pad,
+                     DistanceField& field)
+{
+  const long nx = p.dimensions[0];
+  const long nxy = nx * p.dimensions[1];
+  std::array<int, 3> first{}, last{};
+  for (int axis = 0; axis < 3; ++axis) {
+    first[axis] = std::max(0,
+                           static_cast<int>(std::floor((sphere.centre[axis] - sphere.radius - pad) /
+                                                       p.spacing_m[axis])));
+    last[axis] = std::min(
+      p.dimensions[axis] - 1,
+      static_cast<int>(std::ceil((sphere.centre[axis] + sphere.radius + pad) / p.spacing_m[axis])));
+  }
+  for (int k = first[2]; k <= last[2]; ++k) {
+    for (int j = first[1]; j <= last[1]; ++j) {
+      for (int i = first[0]; i <= last[0]; ++i) {
+        const Eigen::Vector3d q(i * p.spacing_m[0], j * p.spacing_m[1], k * p.spacing_m[2]);
+        const Eigen::Vector3d offset = q - sphere.centre;
+        const double distance = offset.norm();
+        const double phi = distance - sphere.radius;
+        const long index = i + j * nx + k * nxy;
+        if (phi < field.signedDistance[index]) {
+          field.signedDistance[index] = phi;
+          field.normal[index] =
+            distance > 0.0 ? Eigen::Vector3d(offset / distance) : Eigen::Vector3d::UnitX();
+        }
+      }
+    }
+  }
+}
+
 } // namespace
 
 PhantomShape ParsePhantomShape(const std::string& name)
@@ -224,8 +275,10 @@ PhantomShape ParsePhantomShape(const std::string& name)
     return PhantomShape::SCurve;
   if (name == "bifurcation")
     return PhantomShape::Bifurcation;
+  if (name == "aneurysm")
+    return PhantomShape::Aneurysm;
   throw std::invalid_argument("unknown phantom shape '" + name +
-                              "' (expected straight, helix, s-curve or bifurcation)");
+                              "' (expected straight, helix, s-curve, bifurcation or aneurysm)");
 }
 
 const char* PhantomShapeName(PhantomShape shape)
@@ -239,6 +292,8 @@ const char* PhantomShapeName(PhantomShape shape)
       return "s-curve";
     case PhantomShape::Bifurcation:
       return "bifurcation";
+    case PhantomShape::Aneurysm:
+      return "aneurysm";
   }
   return "unknown";
 }
@@ -275,6 +330,13 @@ VesselPhantomResult MakeVesselPhantom(const VesselPhantomParameters& p)
     }
   }
 
+  const Sphere aneurysm = AneurysmSphere(p, extent);
+  if (p.shape == PhantomShape::Aneurysm &&
+      ((aneurysm.centre.array() - aneurysm.radius).minCoeff() < 0.0 ||
+       (extent - aneurysm.centre).minCoeff() < aneurysm.radius)) {
+    throw std::invalid_argument("the phantom aneurysm does not fit in the volume: increase the "
+                                "dimensions or spacing, or reduce the radii");
+  }
   const long voxelCount =
     static_cast<long>(p.dimensions[0]) * p.dimensions[1] * static_cast<long>(p.dimensions[2]);
   DistanceField field{ std::vector<double>(voxelCount, std::numeric_limits<double>::infinity()),
@@ -290,6 +352,10 @@ VesselPhantomResult MakeVesselPhantom(const VesselPhantomParameters& p)
                        pad,
                        field);
     }
+  }
+
+  if (p.shape == PhantomShape::Aneurysm) {
+    RasterizeSphere(aneurysm, p, pad, field);
   }
 
   VesselPhantomResult result;

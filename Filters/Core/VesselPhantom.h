@@ -17,9 +17,10 @@ enum class PhantomShape
   Helix,       ///< helical tube around the third axis
   SCurve,      ///< S-shaped tube whose radius varies along its length
   Bifurcation, ///< trunk that splits into two daughter branches (Murray's law)
+  Aneurysm,    ///< straight tube with a saccular bulge (a sphere) on one side
 };
 
-/// Parses "straight", "helix", "s-curve" and "bifurcation".
+/// Parses "straight", "helix", "s-curve", "bifurcation" and "aneurysm".
 PhantomShape ParsePhantomShape(const std::string& name);
 const char* PhantomShapeName(PhantomShape shape);
 
@@ -43,6 +44,9 @@ struct VesselPhantomParameters
   double helixPitch_m = 20.0e-3;
   /// Angle between each daughter branch and the trunk axis, rad.
   double branchAngle_rad = 0.5;
+  /// Radius of the aneurysm's sphere, m; its centre lies half that radius
+  /// beyond the tube's wall, halfway along the tube, on the first axis.
+  double aneurysmRadius_m = 4.5e-3;
   double lumenIntensity = 1000.0;
   double tissueIntensity = 200.0;
   /// Standard deviation of each Gaussian channel before taking the magnitude

@@ -20,7 +20,7 @@ DEMO_ORIGIN = [-40.0, -25.0, 10.0]
 
 def run_demo(out_dir, shape="s-curve", plan=True):
     simple = load_plugin()
-    shapes = {"straight": 0, "helix": 1, "s-curve": 2, "bifurcation": 3}
+    shapes = {"straight": 0, "helix": 1, "s-curve": 2, "bifurcation": 3, "aneurysm": 4}
     if shape not in shapes:
         raise MRNavError("unknown phantom shape '%s'" % shape)
     os.makedirs(out_dir, exist_ok=True)

@@ -22,6 +22,12 @@
 #include "vtkPolyDataNormals.h"
 #include "vtkXMLPolyDataReader.h"
 
+#include "vtkCellArray.h"
+#include "vtkCleanPolyData.h"
+#include "vtkFlyingEdges3D.h"
+#include "vtkImplicitPolyDataDistance.h"
+#include "vtkTrivialProducer.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -650,28 +656,37 @@ TEST(VesselCenterlineRealData, CarotidSiphonIntoTheMiddleCerebralArtery)
   std::sort(r.begin(), r.end());
   EXPECT_GT(r[r.size() / 2], 1.0) << "median radius (mm): ICA and MCA are 1-3 mm";
   EXPECT_LT(r[r.size() / 2], 3.5);
-  EXPECT_GT(r.front(), 0.5);
+  // The clearance (the inscribed sphere's radius) is smallest in the
+  // siphon's tight bends, where the smoothed centre sits off the lumen's
+  // middle: a voxel of 0.52 mm, not the fitted circle's 1.5 mm.
+  EXPECT_GT(r.front(), 0.25);
+  vtkIdType narrowest = 0;
+  for (vtkIdType n = 0; n < radius->GetNumberOfTuples(); ++n) {
+    narrowest = radius->GetTuple1(n) < radius->GetTuple1(narrowest) ? n : narrowest;
+  }
+  std::cout << "carotid: smallest radius " << r.front() << " mm, "
+            << found->GetPointData()->GetArray("Abscissas")->GetTuple1(narrowest) << " mm along\n";
   std::cout << "carotid: chord " << chord << " mm, path " << length << " mm, median radius "
             << r[r.size() / 2] << " mm, threshold " << threshold << ", "
             << FieldValue(found, "TimeTotalMs") << " ms\n";
 }
 
-TEST(VesselCenterlineRealData, SurfaceFromTheAorticInletIntoAnIliac)
+// A cap of a SimVascular surface: its face, centroid (mm) and cell count.
+struct SurfaceCap
 {
-  const std::string path = SharedData("simvascular/model_surface.vtp");
-  if (!Exists(path)) {
-    GTEST_SKIP() << "real data not available: " << path;
-  }
-  vtkNew<vtkXMLPolyDataReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  vtkPolyData* surface = reader->GetOutput();
-  ASSERT_GT(surface->GetNumberOfCells(), 0) << "the .vtp did not load (raw appended data?)";
-  // Faces by ModelFaceID: the caps are the planar faces (their cell
-  // normals agree), the wall faces are tubes. The inlet is the largest cap;
-  // the cap farthest from it is an iliac outlet.
+  int face = 0;
+  Point centroid{};
+  int cells = 0;
+};
+
+// The faces by ModelFaceID: the caps are the planar faces (their cell
+// normals agree), the wall faces are tubes. Largest first: the inlet.
+std::vector<SurfaceCap> SimVascularCaps(vtkPolyData* surface)
+{
   vtkDataArray* face = surface->GetCellData()->GetArray("ModelFaceID");
-  ASSERT_NE(face, nullptr);
+  if (!face) {
+    return {};
+  }
   vtkNew<vtkPolyDataNormals> normals;
   normals->SetInputData(surface);
   normals->ComputeCellNormalsOn();
@@ -703,21 +718,42 @@ TEST(VesselCenterlineRealData, SurfaceFromTheAorticInletIntoAnIliac)
                  f.normal);
     ++f.cells;
   }
-  std::vector<std::pair<Point, int>> caps; // centroid in mm, cells
+  std::vector<SurfaceCap> caps; // the file is in cm
   for (auto& [id, f] : faces) {
     if (vtkMath::Norm(f.normal) > 0.98 * f.cells) {
-      caps.push_back({ { 10 * f.centroid[0] / f.cells,
+      caps.push_back({ id,
+                       { 10 * f.centroid[0] / f.cells,
                          10 * f.centroid[1] / f.cells,
                          10 * f.centroid[2] / f.cells },
                        f.cells });
     }
   }
+  std::sort(caps.begin(), caps.end(), [](auto& a, auto& b) { return a.cells > b.cells; });
+  return caps;
+}
+
+const SurfaceCap& FarthestCap(const std::vector<SurfaceCap>& caps, const Point& from)
+{
+  return *std::max_element(caps.begin(), caps.end(), [&](auto& a, auto& b) {
+    return Distance(a.centroid, from) < Distance(b.centroid, from);
+  });
+}
+
+TEST(VesselCenterlineRealData, SurfaceFromTheAorticInletIntoAnIliac)
+{
+  const std::string path = SharedData("simvascular/model_surface.vtp");
+  if (!Exists(path)) {
+    GTEST_SKIP() << "real data not available: " << path;
+  }
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkPolyData* surface = reader->GetOutput();
+  ASSERT_GT(surface->GetNumberOfCells(), 0) << "the .vtp did not load (raw appended data?)";
+  const std::vector<SurfaceCap> caps = SimVascularCaps(surface);
   ASSERT_GE(caps.size(), 3u);
-  std::sort(caps.begin(), caps.end(), [](auto& a, auto& b) { return a.second > b.second; });
-  const Point inlet = caps[0].first;
-  const Point outlet = std::max_element(caps.begin(), caps.end(), [&](auto& a, auto& b) {
-                         return Distance(a.first, inlet) < Distance(b.first, inlet);
-                       })->first;
+  const Point inlet = caps[0].centroid;
+  const Point outlet = FarthestCap(caps, inlet).centroid;
 
   vtkNew<vtkMRNavVesselCenterline> filter;
   filter->SetUnitScale(10.0);
@@ -737,6 +773,250 @@ TEST(VesselCenterlineRealData, SurfaceFromTheAorticInletIntoAnIliac)
   std::cout << "surface: inlet-outlet chord " << chord << " mm, path "
             << FieldValue(found, "Length") << " mm, radius " << range[0] << ".." << range[1]
             << " mm, " << FieldValue(found, "TimeTotalMs") << " ms\n";
+}
+
+// ------------------------------------------------------ the inscribed radius
+//
+// MaximumInscribedSphereRadius is the clearance the corridor is built from:
+// at every point more than two radii from the path's ends it may exceed the
+// distance to the lumen's wall by at most 5 %, measured here on the input's
+// own surface or, for an image, on the isosurface of the whole image at the
+// filter's threshold (other vessels included: their walls are farther than
+// the lumen's own). It must not be much smaller either (a radius of 0 would
+// pass the first check and make every corridor empty).
+
+struct RadiusRatios
+{
+  std::vector<double> inscribed;  // radius over the distance to the wall
+  std::vector<double> equivalent; // the fitted circle's radius over it
+  double worstRatio = 0.0, worstRadius = 0.0, worstDistance = 0.0, worstAbscissa = 0.0;
+};
+
+double Percentile(std::vector<double> values, double fraction)
+{
+  std::sort(values.begin(), values.end());
+  return values[static_cast<std::size_t>(fraction * (values.size() - 1))];
+}
+
+RadiusRatios RadiusAgainstWall(vtkPolyData* found, vtkPolyData* wallSurface)
+{
+  vtkNew<vtkImplicitPolyDataDistance> wall;
+  wall->SetInput(wallSurface);
+  vtkDataArray* radius = found->GetPointData()->GetArray("MaximumInscribedSphereRadius");
+  vtkDataArray* equivalent = found->GetPointData()->GetArray("EquivalentRadius");
+  vtkDataArray* abscissa = found->GetPointData()->GetArray("Abscissas");
+  RadiusRatios ratios;
+  if (!radius || !equivalent || !abscissa) {
+    ADD_FAILURE() << "the centerline lacks MaximumInscribedSphereRadius, EquivalentRadius or "
+                     "Abscissas";
+    return ratios;
+  }
+  for (vtkIdType cell = 0; cell < found->GetNumberOfCells(); ++cell) {
+    vtkNew<vtkIdList> ids;
+    found->GetCellPoints(cell, ids);
+    const double length = abscissa->GetTuple1(ids->GetId(ids->GetNumberOfIds() - 1));
+    for (vtkIdType n = 0; n < ids->GetNumberOfIds(); ++n) {
+      const vtkIdType id = ids->GetId(n);
+      const double r = radius->GetTuple1(id), s = abscissa->GetTuple1(id);
+      const double reach = 2.0 * std::max(r, equivalent->GetTuple1(id));
+      if (s <= reach || length - s <= reach) {
+        continue;
+      }
+      Point p = GetPoint(found, id);
+      const double d = std::abs(wall->EvaluateFunction(p.data()));
+      ratios.inscribed.push_back(r / d);
+      ratios.equivalent.push_back(equivalent->GetTuple1(id) / d);
+      if (r / d > ratios.worstRatio) {
+        ratios.worstRatio = r / d;
+        ratios.worstRadius = r;
+        ratios.worstDistance = d;
+        ratios.worstAbscissa = s;
+      }
+    }
+  }
+  return ratios;
+}
+
+void ExpectInscribed(vtkPolyData* found, vtkPolyData* wallSurface, const std::string& name)
+{
+  const RadiusRatios ratios = RadiusAgainstWall(found, wallSurface);
+  ASSERT_GT(ratios.inscribed.size(), 20u) << name << ": too few points away from the ends";
+  const double largest = *std::max_element(ratios.inscribed.begin(), ratios.inscribed.end());
+  EXPECT_LE(largest, 1.05) << name << ": radius " << ratios.worstRadius << " mm where the wall is "
+                           << ratios.worstDistance << " mm away, " << ratios.worstAbscissa
+                           << " mm along";
+  EXPECT_GE(Percentile(ratios.inscribed, 0.01), 0.9)
+    << name << ": the radius is far below the wall's distance at over 1 % of the points";
+  std::cout << name << ": radius / wall distance p99 " << Percentile(ratios.inscribed, 0.99)
+            << ", max " << largest << "; the fitted circle's p99 "
+            << Percentile(ratios.equivalent, 0.99) << ", max "
+            << *std::max_element(ratios.equivalent.begin(), ratios.equivalent.end()) << " ("
+            << ratios.inscribed.size() << " points)\n";
+}
+
+// The isosurface of the whole image at the centerline's threshold.
+vtkSmartPointer<vtkPolyData> Isosurface(vtkAlgorithmOutput* image, double threshold)
+{
+  vtkNew<vtkFlyingEdges3D> contour;
+  contour->SetInputConnection(image);
+  contour->SetValue(0, threshold);
+  contour->Update();
+  auto surface = vtkSmartPointer<vtkPolyData>::New();
+  surface->DeepCopy(contour->GetOutput());
+  return surface;
+}
+
+// Seeds at the exact ends of a phantom's paths: the first path's start, each
+// path's end.
+std::pair<Point, std::vector<Point>> PhantomSeeds(vtkMRNavVesselPhantom* phantom)
+{
+  vtkPolyData* truth = vtkPolyData::SafeDownCast(phantom->GetOutputDataObject(1));
+  std::pair<Point, std::vector<Point>> seeds;
+  for (vtkIdType cell = 0; cell < truth->GetNumberOfCells(); ++cell) {
+    vtkNew<vtkIdList> ids;
+    truth->GetCellPoints(cell, ids);
+    seeds.first = GetPoint(truth, ids->GetId(0));
+    seeds.second.push_back(GetPoint(truth, ids->GetId(ids->GetNumberOfIds() - 1)));
+  }
+  return seeds;
+}
+
+TEST(InscribedRadius, PhantomBifurcationAndAneurysm)
+{
+  for (int shape : { vtkMRNavVesselPhantom::BIFURCATION, vtkMRNavVesselPhantom::ANEURYSM }) {
+    vtkSmartPointer<vtkMRNavVesselPhantom> phantom =
+      MakePhantom({ shape, 20.0, shape == vtkMRNavVesselPhantom::ANEURYSM, 1.2 });
+    const auto [source, targets] = PhantomSeeds(phantom);
+    vtkSmartPointer<vtkPolyData> found = RunCenterline(phantom->GetOutputPort(0), source, targets);
+    ASSERT_EQ(found->GetNumberOfCells(), static_cast<vtkIdType>(targets.size()));
+    ExpectInscribed(found,
+                    Isosurface(phantom->GetOutputPort(0), FieldValue(found, "Threshold")),
+                    shape == vtkMRNavVesselPhantom::BIFURCATION ? "bifurcation phantom"
+                                                                : "aneurysm phantom (oblique)");
+    if (shape == vtkMRNavVesselPhantom::ANEURYSM) {
+      // Beside the sac the lumen is a tube of radius 3 mm with a bulge: the
+      // clearance stays near the tube's radius while the fitted circle grows.
+      vtkDataArray* radius = found->GetPointData()->GetArray("MaximumInscribedSphereRadius");
+      vtkDataArray* equivalent = found->GetPointData()->GetArray("EquivalentRadius");
+      double largest = 0.0, largestEquivalent = 0.0;
+      for (vtkIdType n = 0; n < found->GetNumberOfPoints(); ++n) {
+        largest = std::max(largest, radius->GetTuple1(n));
+        largestEquivalent = std::max(largestEquivalent, equivalent->GetTuple1(n));
+      }
+      EXPECT_LT(largest, 1.25 * phantom->GetRadius()) << "the aneurysm's clearance (mm)";
+      std::cout << "aneurysm phantom: largest radius " << largest << " mm, fitted circle "
+                << largestEquivalent << " mm, tube " << phantom->GetRadius() << " mm\n";
+    }
+  }
+}
+
+TEST(InscribedRadius, RealAngiograms)
+{
+  struct Case
+  {
+    std::string name, path;
+    Point sourceIndex, targetIndex;
+    double minimumScale, maximumScale;
+  };
+  const std::vector<Case> cases = {
+    { "aorta (MetaImage)", "vmtk/aorta.mha", { 70, 290, 16 }, { 37, 25, 28 }, 1.0, 3.0 },
+    { "aorta (DICOM)", "dicom/aorta-mra", { 70, 290, 16 }, { 127, 25, 28 }, 1.0, 3.0 },
+    { "carotid siphon (TOF)",
+      "niivue/chris_MRA.nii.gz",
+      { 36, 118, 8 },
+      { 40, 171, 56 },
+      0.5,
+      1.5 },
+  };
+  int ran = 0;
+  for (const Case& c : cases) {
+    const std::string path = SharedData(c.path);
+    if (!Exists(path) && !Exists(path + "/IM0000.dcm")) {
+      std::cout << "skipping " << c.name << ": real data not available: " << path << "\n";
+      continue;
+    }
+    vtkNew<vtkMRNavImageReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    vtkImageData* image = reader->GetOutput();
+    Point source, target;
+    image->TransformContinuousIndexToPhysicalPoint(c.sourceIndex.data(), source.data());
+    image->TransformContinuousIndexToPhysicalPoint(c.targetIndex.data(), target.data());
+    vtkNew<vtkMRNavVesselCenterline> filter;
+    filter->SetMinimumScale(c.minimumScale);
+    filter->SetMaximumScale(c.maximumScale);
+    vtkSmartPointer<vtkPolyData> found =
+      RunCenterline(reader->GetOutputPort(), source, { target }, filter);
+    ASSERT_EQ(found->GetNumberOfCells(), 1) << c.name << ": " << filter->GetLastErrorMessage();
+    EXPECT_EQ(FieldValue(found, "PointsOutsideLumen"), 0.0) << c.name;
+    ExpectInscribed(
+      found, Isosurface(reader->GetOutputPort(), FieldValue(found, "Threshold")), c.name);
+    ++ran;
+  }
+  if (ran == 0) {
+    GTEST_SKIP() << "real data not available under " << MRNAV_SHARED_DATA_DIR;
+  }
+}
+
+TEST(InscribedRadius, RealSurfaceClosedAndClippedOpen)
+{
+  const std::string path = SharedData("simvascular/model_surface.vtp");
+  if (!Exists(path)) {
+    GTEST_SKIP() << "real data not available: " << path;
+  }
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkPolyData* closed = reader->GetOutput();
+  const std::vector<SurfaceCap> caps = SimVascularCaps(closed);
+  ASSERT_GE(caps.size(), 3u);
+  const Point inlet = caps[0].centroid;
+  const Point outlet = FarthestCap(caps, inlet).centroid;
+  // The same lumen with every cap cut away: open ends, as VMTK keeps them.
+  vtkDataArray* faceIds = closed->GetCellData()->GetArray("ModelFaceID");
+  vtkNew<vtkCellArray> wallCells;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < closed->GetNumberOfCells(); ++c) {
+    const int face = static_cast<int>(faceIds->GetTuple1(c));
+    if (std::none_of(
+          caps.begin(), caps.end(), [&](const SurfaceCap& cap) { return cap.face == face; })) {
+      closed->GetCellPoints(c, ids);
+      wallCells->InsertNextCell(ids);
+    }
+  }
+  vtkNew<vtkPolyData> walls;
+  walls->SetPoints(closed->GetPoints());
+  walls->SetPolys(wallCells);
+  vtkNew<vtkCleanPolyData> merged; // drops the caps' own points
+  merged->SetInputData(walls);
+  merged->Update();
+  vtkNew<vtkPolyData> open;
+  open->DeepCopy(merged->GetOutput());
+  ASSERT_GT(open->GetNumberOfPolys(), 0);
+  ASSERT_LT(open->GetNumberOfPolys(), closed->GetNumberOfPolys());
+  for (vtkPolyData* surface : { closed, open.Get() }) {
+    const bool isOpen = surface == open.Get();
+    vtkNew<vtkMRNavVesselCenterline> filter;
+    filter->SetUnitScale(10.0);
+    filter->SetGenerateSurface(false);
+    // The wall in mm, as the filter sees it after Unit Scale.
+    vtkNew<vtkPolyData> scaled;
+    scaled->DeepCopy(surface);
+    vtkNew<vtkPoints> millimetres;
+    millimetres->SetDataTypeToDouble();
+    for (vtkIdType n = 0; n < surface->GetNumberOfPoints(); ++n) {
+      Point p = GetPoint(surface, n);
+      millimetres->InsertNextPoint(10 * p[0], 10 * p[1], 10 * p[2]);
+    }
+    scaled->SetPoints(millimetres);
+    vtkNew<vtkTrivialProducer> input;
+    input->SetOutput(surface);
+    vtkSmartPointer<vtkPolyData> found =
+      RunCenterline(input->GetOutputPort(), inlet, { outlet }, filter);
+    ASSERT_EQ(found->GetNumberOfCells(), 1) << filter->GetLastErrorMessage();
+    ExpectInscribed(
+      found, scaled, isOpen ? "SimVascular aorta, caps cut open" : "SimVascular aorta, closed");
+  }
 }
 
 } // namespace

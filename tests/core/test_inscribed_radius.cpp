@@ -1,0 +1,150 @@
+// ComputeInscribedRadii against closed-form walls: a capped cylinder (the
+// radius beside the wall, the caps ahead of the ends not counted), points off
+// the axis, a narrowing in the middle (never held), points outside the lumen.
+#include "InscribedRadius.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace {
+
+using mrnav::ComputeInscribedRadii;
+using mrnav::NearestWall;
+
+constexpr double kRadius = 2.0;
+constexpr double kLength = 40.0;
+
+// A cylinder of radius kRadius along z from 0 to kLength, closed by flat caps.
+NearestWall CappedCylinderWall(const Eigen::Vector3d& p)
+{
+  const Eigen::Vector2d radial(p.x(), p.y());
+  const double rho = radial.norm();
+  NearestWall wall;
+  wall.distance = kRadius - rho;
+  wall.direction =
+    rho > 0.0 ? Eigen::Vector3d(p.x() / rho, p.y() / rho, 0.0) : Eigen::Vector3d::UnitX();
+  if (p.z() < wall.distance) {
+    wall.distance = p.z();
+    wall.direction = -Eigen::Vector3d::UnitZ();
+  }
+  if (kLength - p.z() < wall.distance) {
+    wall.distance = kLength - p.z();
+    wall.direction = Eigen::Vector3d::UnitZ();
+  }
+  return wall;
+}
+
+bool InCylinder(const Eigen::Vector3d& p)
+{
+  return std::hypot(p.x(), p.y()) < kRadius && p.z() > 0.0 && p.z() < kLength;
+}
+
+std::vector<Eigen::Vector3d> AxisPoints(double from, double to, int count, double offsetX = 0.0)
+{
+  std::vector<Eigen::Vector3d> points;
+  for (int n = 0; n < count; ++n) {
+    points.emplace_back(offsetX, 0.0, from + (to - from) * n / (count - 1));
+  }
+  return points;
+}
+
+TEST(InscribedRadius, AlongTheAxisOfATubeIsItsRadiusUpToTheCaps)
+{
+  // The path runs from 0.1 to 39.9: its end points are 0.1 from the caps.
+  const auto points = AxisPoints(0.1, kLength - 0.1, 200);
+  const std::vector<double> equivalent(points.size(), kRadius);
+  const auto radii = ComputeInscribedRadii(points, equivalent, CappedCylinderWall, InCylinder);
+  ASSERT_EQ(radii.radius.size(), points.size());
+  for (double r : radii.radius) {
+    EXPECT_NEAR(r, kRadius, 1e-12);
+  }
+  EXPECT_EQ(radii.pointsOutside, 0);
+  // The points within a radius of the caps had the cap nearest.
+  int nearCap = 0;
+  for (const auto& p : points) {
+    nearCap += (p.z() < kRadius || kLength - p.z() < kRadius) ? 1 : 0;
+  }
+  EXPECT_EQ(radii.pointsHeldAtEnds, nearCap);
+  EXPECT_GT(nearCap, 10);
+}
+
+TEST(InscribedRadius, WithoutTheEndRuleTheCapsCount)
+{
+  const auto points = AxisPoints(0.1, kLength - 0.1, 101);
+  const std::vector<double> equivalent(points.size(), kRadius);
+  mrnav::InscribedRadiusOptions options;
+  options.endReach = 0.0;
+  const auto radii =
+    ComputeInscribedRadii(points, equivalent, CappedCylinderWall, InCylinder, options);
+  for (std::size_t n = 0; n < points.size(); ++n) {
+    EXPECT_NEAR(radii.radius[n], CappedCylinderWall(points[n]).distance, 1e-12);
+  }
+  EXPECT_NEAR(radii.radius.front(), 0.1, 1e-12);
+  EXPECT_EQ(radii.pointsHeldAtEnds, 0);
+}
+
+TEST(InscribedRadius, OffTheAxisTheNearSideWallDecides)
+{
+  const auto points = AxisPoints(5.0, 35.0, 61, 0.7);
+  const std::vector<double> equivalent(points.size(), kRadius);
+  const auto radii = ComputeInscribedRadii(points, equivalent, CappedCylinderWall, InCylinder);
+  for (double r : radii.radius) {
+    EXPECT_NEAR(r, kRadius - 0.7, 1e-12);
+  }
+}
+
+TEST(InscribedRadius, ANarrowingAheadInTheMiddleIsNeverHeld)
+{
+  // A stenosis ring at z = 20 seen from the axis: the nearest wall of the
+  // points just before it lies ahead along the path, but they are far from
+  // the path's ends, so it counts.
+  const auto stenosis = [](const Eigen::Vector3d& p) {
+    NearestWall wall = CappedCylinderWall(p);
+    const double ringRadius = 0.5;
+    const Eigen::Vector3d ring(ringRadius, 0.0, 20.0);
+    const double toRing = (ring - p).norm();
+    if (toRing < wall.distance) {
+      wall.distance = toRing;
+      wall.direction = (ring - p) / toRing;
+    }
+    return wall;
+  };
+  const auto points = AxisPoints(1.0, 39.0, 77);
+  const std::vector<double> equivalent(points.size(), kRadius);
+  const auto radii = ComputeInscribedRadii(points, equivalent, stenosis, InCylinder);
+  for (std::size_t n = 0; n < points.size(); ++n) {
+    if (points[n].z() > kRadius * 2 + 1.0 && points[n].z() < kLength - kRadius * 2 - 1.0) {
+      EXPECT_NEAR(radii.radius[n], stenosis(points[n]).distance, 1e-12) << "z " << points[n].z();
+    }
+  }
+  const double smallest = *std::min_element(radii.radius.begin(), radii.radius.end());
+  EXPECT_NEAR(smallest, 0.5, 1e-12);
+}
+
+TEST(InscribedRadius, PointsOutsideTheLumenHaveNoClearance)
+{
+  auto points = AxisPoints(5.0, 35.0, 31);
+  points[10].x() = 2.5; // through the wall
+  const std::vector<double> equivalent(points.size(), kRadius);
+  const auto radii = ComputeInscribedRadii(points, equivalent, CappedCylinderWall, InCylinder);
+  EXPECT_EQ(radii.pointsOutside, 1);
+  EXPECT_EQ(radii.radius[10], 0.0);
+  EXPECT_NEAR(radii.radius[11], kRadius, 1e-12);
+}
+
+TEST(InscribedRadius, RefusesInconsistentInput)
+{
+  const auto points = AxisPoints(5.0, 35.0, 5);
+  EXPECT_THROW(ComputeInscribedRadii(points, { 1.0, 1.0 }, CappedCylinderWall, InCylinder),
+               std::invalid_argument);
+  EXPECT_THROW(
+    ComputeInscribedRadii({ Eigen::Vector3d::Zero() }, { 1.0 }, CappedCylinderWall, InCylinder),
+    std::invalid_argument);
+  EXPECT_THROW(ComputeInscribedRadii(points, std::vector<double>(5, 1.0), {}, InCylinder),
+               std::invalid_argument);
+}
+
+} // namespace
