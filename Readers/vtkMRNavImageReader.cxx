@@ -4,6 +4,10 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkImageReader2.h"
 #include "vtkInformation.h"
@@ -19,6 +23,7 @@
 #include "vtkPointData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStructuredPointsReader.h"
+#include "vtkVariant.h"
 #include "vtkXMLImageDataReader.h"
 #include "vtk_zlib.h"
 
@@ -509,6 +514,13 @@ void vtkMRNavImageReader::ReadNIFTIGeometry()
   // VTK's NIfTI matrices map VTK data coordinates (origin + spacing * index)
   // to RAS; patient LPS negates the first two axes.
   auto* nifti = vtkNIFTIImageReader::SafeDownCast(this->Delegate);
+  // NIfTI: scl_slope 0 means the stored values are the values; so does 1, 0.
+  const double slope = nifti->GetRescaleSlope(), intercept = nifti->GetRescaleIntercept();
+  if (slope != 0.0 && std::isfinite(slope) && std::isfinite(intercept) &&
+      (slope != 1.0 || intercept != 0.0)) {
+    this->RescaleSlope = slope;
+    this->RescaleIntercept = intercept;
+  }
   vtkMatrix4x4* toRAS = nifti->GetSFormMatrix() ? nifti->GetSFormMatrix() : nifti->GetQFormMatrix();
   if (!toRAS) {
     return;
@@ -577,6 +589,7 @@ int vtkMRNavImageReader::RequestInformation(vtkInformation*,
 {
   this->LastErrorMessage.clear();
   this->Prepared = false;
+  this->RescaleSlope = this->RescaleIntercept = 0.0;
   std::fill(this->FileOrigin, this->FileOrigin + 3, 0.0);
   const double identity[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
   std::copy(identity, identity + 9, this->FileDirection);
@@ -661,6 +674,14 @@ int vtkMRNavImageReader::RequestInformation(vtkInformation*,
   outInfo->CopyEntry(delegateInfo, vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT());
   outInfo->CopyEntry(delegateInfo, vtkDataObject::SPACING());
   outInfo->CopyEntry(delegateInfo, vtkDataObject::POINT_DATA_VECTOR(), 1);
+  if (this->RescaleSlope != 0.0) {
+    vtkInformation* scalars = vtkDataObject::GetActiveFieldInformation(
+      delegateInfo, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+    const int components = scalars && scalars->Has(vtkDataObject::FIELD_NUMBER_OF_COMPONENTS())
+                             ? scalars->Get(vtkDataObject::FIELD_NUMBER_OF_COMPONENTS())
+                             : 1;
+    vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_FLOAT, components);
+  }
   outInfo->Set(vtkDataObject::ORIGIN(), this->FileOrigin, 3);
   outInfo->Set(vtkDataObject::DIRECTION(), this->FileDirection, 9);
   this->Prepared = true;
@@ -769,7 +790,36 @@ int vtkMRNavImageReader::RequestData(vtkInformation*,
   output->ShallowCopy(image);
   output->SetOrigin(this->FileOrigin);
   output->SetDirectionMatrix(this->FileDirection);
+  if (this->RescaleSlope != 0.0) {
+    this->ApplyRescale(output);
+  }
   return 1;
+}
+
+void vtkMRNavImageReader::ApplyRescale(vtkImageData* output) const
+{
+  // As DICOM's RescaleSlope/Intercept: the values a viewer shows, in the
+  // file's units (VTK's NIfTI reader leaves them to the caller).
+  vtkDataArray* stored = output->GetPointData()->GetScalars();
+  vtkNew<vtkFloatArray> scaled;
+  scaled->SetName(stored->GetName());
+  scaled->SetNumberOfComponents(stored->GetNumberOfComponents());
+  scaled->SetNumberOfTuples(stored->GetNumberOfTuples());
+  const vtkIdType count = stored->GetNumberOfValues();
+  float* out = scaled->GetPointer(0);
+  for (vtkIdType v = 0; v < count; ++v) {
+    out[v] = static_cast<float>(this->RescaleSlope * stored->GetVariantValue(v).ToDouble() +
+                                this->RescaleIntercept);
+  }
+  output->GetPointData()->SetScalars(scaled);
+  for (const auto& [name, value] :
+       { std::pair<const char*, double>{ "RescaleSlope", this->RescaleSlope },
+         { "RescaleIntercept", this->RescaleIntercept } }) {
+    vtkNew<vtkDoubleArray> record;
+    record->SetName(name);
+    record->InsertNextValue(value);
+    output->GetFieldData()->AddArray(record);
+  }
 }
 
 void vtkMRNavImageReader::PrintSelf(ostream& os, vtkIndent indent)

@@ -28,7 +28,11 @@
  * normal over 1.5 times the median spacing) or unevenly spaced slices (a gap
  * more than 10 % off the median). Only uncompressed transfer syntaxes can be
  * decoded (VTK's DICOM parser); RescaleSlope/Intercept are applied as VTK's
- * reader applies them. The series code is in MRNavDICOMSeries.
+ * reader applies them. The series code is in MRNavDICOMSeries. A NIfTI
+ * file's scl_slope and scl_inter are applied likewise (a slope of 0, or 1
+ * with intercept 0, means none): the voxels are then float, slope * stored +
+ * intercept, the values other viewers show, and the field data record
+ * RescaleSlope and RescaleIntercept.
  *
  * VTK image files (.vti, and legacy .vtk structured points) are read with
  * VTK's readers and keep the origin and direction they hold.
@@ -100,6 +104,9 @@ private:
   int Fail(const std::string& message, vtkInformationVector* outputVector);
   bool ReadMetaImageGeometry(const std::string& fileName);
   void ReadNIFTIGeometry();
+  // NIfTI's scl_slope / scl_inter applied to the voxels, recorded in the
+  // field data (RescaleSlope, RescaleIntercept).
+  void ApplyRescale(vtkImageData* output) const;
   // Runs the delegate's pass, collecting its errors (and with
   // watchOutputWindow the warnings and errors VTK reports without an object);
   // "" or what went wrong.
@@ -115,6 +122,10 @@ private:
   vtkSmartPointer<vtkImageData> VTKImage;
   double FileOrigin[3] = { 0, 0, 0 };
   double FileDirection[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
+  // A NIfTI file's scl_slope / scl_inter (slope 0: none): the voxels are
+  // delivered as float slope * stored + intercept, the file's own units.
+  double RescaleSlope = 0.0;
+  double RescaleIntercept = 0.0;
 
   // The DICOM series found by RequestInformation, for RequestData.
   std::vector<std::string> SliceFileNames;

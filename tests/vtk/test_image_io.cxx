@@ -8,11 +8,15 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkFieldData.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
 #include "vtkMetaImageReader.h"
 #include "vtkNIFTIImageReader.h"
+#include "vtkNIFTIImageWriter.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 
@@ -195,6 +199,59 @@ TEST(ImageIO, StockReadersSeeTheSameVoxelsAndSpacing)
   EXPECT_NEAR(-q->GetElement(0, 3), image->GetOrigin()[0], 1e-3);
   EXPECT_NEAR(-q->GetElement(1, 3), image->GetOrigin()[1], 1e-3);
   EXPECT_NEAR(q->GetElement(2, 3), image->GetOrigin()[2], 1e-3);
+}
+
+TEST(ImageIO, NIfTIScaleSlopeAndInterceptAreApplied)
+{
+  // An 8-bit volume whose header says value = 2.21 * stored - 5 (a CT
+  // angiogram's scl_slope), as scanners' converters write them.
+  vtkNew<vtkImageData> stored;
+  stored->SetDimensions(7, 6, 5);
+  stored->SetSpacing(0.5, 0.5, 1.0);
+  stored->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  auto* bytes = static_cast<unsigned char*>(stored->GetScalarPointer());
+  for (vtkIdType v = 0; v < 7 * 6 * 5; ++v) {
+    bytes[v] = static_cast<unsigned char>((v * 37) % 256);
+  }
+  for (const auto& [slope, intercept] :
+       { std::pair<double, double>{ 2.21, -5.0 }, { 0.0, 0.0 }, { 1.0, 0.0 } }) {
+    const std::string nii = TempPath("scaled.nii");
+    vtkNew<vtkNIFTIImageWriter> writer;
+    writer->SetInputData(stored);
+    writer->SetFileName(nii.c_str());
+    writer->SetRescaleSlope(slope);
+    writer->SetRescaleIntercept(intercept);
+    writer->Write();
+    vtkNew<vtkMRNavImageReader> reader;
+    reader->SetFileName(nii.c_str());
+    reader->Update();
+    vtkImageData* read = reader->GetOutput();
+    vtkDataArray* values = read->GetPointData()->GetScalars();
+    ASSERT_NE(values, nullptr) << reader->GetLastErrorMessage();
+    ASSERT_EQ(values->GetNumberOfTuples(), 7 * 6 * 5);
+    const bool scaled = slope != 0.0 && !(slope == 1.0 && intercept == 0.0);
+    EXPECT_EQ(values->GetDataType(), scaled ? VTK_FLOAT : VTK_UNSIGNED_CHAR) << slope;
+    for (vtkIdType v = 0; v < values->GetNumberOfTuples(); ++v) {
+      const double expected = scaled ? slope * bytes[v] + intercept : bytes[v];
+      ASSERT_NEAR(values->GetTuple1(v), expected, 1e-4 * std::abs(expected) + 1e-6) << v;
+    }
+    vtkDataArray* recorded = read->GetFieldData()->GetArray("RescaleSlope");
+    if (scaled) {
+      ASSERT_NE(recorded, nullptr);
+      EXPECT_NEAR(recorded->GetTuple1(0), slope, 1e-6);
+      EXPECT_NEAR(
+        read->GetFieldData()->GetArray("RescaleIntercept")->GetTuple1(0), intercept, 1e-6);
+      // The pipeline is told the type before the voxels are read.
+      vtkInformation* info =
+        vtkDataObject::GetActiveFieldInformation(reader->GetOutputInformation(0),
+                                                 vtkDataObject::FIELD_ASSOCIATION_POINTS,
+                                                 vtkDataSetAttributes::SCALARS);
+      ASSERT_NE(info, nullptr);
+      EXPECT_EQ(info->Get(vtkDataObject::FIELD_ARRAY_TYPE()), VTK_FLOAT);
+    } else {
+      EXPECT_EQ(recorded, nullptr);
+    }
+  }
 }
 
 TEST(ImageIO, WriterRefusesUnknownFormatsAndLeavesNoFile)
