@@ -58,6 +58,16 @@ std::optional<StopDecision> FixtureMonitor::judgeSetpoint(double t_s,
 {
   const NavigationOptions& o = model_.options();
   const double lag = setpointAbscissa_m - sphereAbscissa_m;
+  if (lag > o.fallBehindDistance_m && lag > model_.path().length_m()) {
+    // Farther behind than the whole path is long: the sphere was not held
+    // at all (pushed away by the flow, or the loop ran away). Its distance
+    // then says nothing a user could act on.
+    return StopDecision{ TerminationReason::FellBehind,
+                         "diverged at t = " + seconds(t_s) +
+                           ": the controller lost the sphere (it is farther behind the "
+                           "setpoint than the whole path's " +
+                           millimetres(model_.path().length_m()) + ")" };
+  }
   if (lag > o.fallBehindDistance_m) {
     return StopDecision{ TerminationReason::FellBehind,
                          "fell behind: " + millimetres(lag) +

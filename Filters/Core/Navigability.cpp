@@ -336,8 +336,7 @@ Range flowRange(const PlanScenario& scenario, const SuggestionSearch& search)
   const double current = waveform.meanFlowRate_m3_per_s() * kMillilitresPerCubicMetre;
   const double absolute = search.flowStep_m3_per_s * kMillilitresPerCubicMetre;
   const double step = current >= 10.0 * absolute ? absolute : search.flowRelativeStep * current;
-  Grid grid{ step, Toward::Down, 0.0 };
-  grid.fewestSteps = 0;
+  Grid grid{ step, Toward::Down, search.minFlowFactor * current };
   grid.open = current > 0.0;
   return gridRange(
     "flow-rate",
@@ -351,8 +350,9 @@ Range flowRange(const PlanScenario& scenario, const SuggestionSearch& search)
         scenario.options.flow.waveform.scaledToMean(value / kMillilitresPerCubicMetre);
       return s;
     },
-    [&](double) {
-      return Wording{ number(step) + " ml/s steps down to no flow",
+    [&](double lowest) {
+      return Wording{ number(step) + " ml/s steps down to " + number(lowest) + " ml/s (" +
+                        number(100.0 * search.minFlowFactor) + " % of the mean flow)",
                       "the mean flow is " + number(current) + " ml/s: there is no flow to reduce" };
     });
 }

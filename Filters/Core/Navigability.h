@@ -20,7 +20,9 @@
 //                  fastest position tracking an MR scanner gives) or the
 //                  integration step when that is longer
 //   flow-rate      down, 0.05 ml/s steps of the mean flow (2 % of it below
-//                  0.5 ml/s), to no flow; the waveform keeps its shape
+//                  0.5 ml/s), to half of it (never to no flow: blood flow is
+//                  not a setting, and a plan safe only without it is not
+//                  navigable); the waveform keeps its shape
 //   duty-cycle     up, 0.01 steps, to 1
 // The far end of the range is simulated first: if even it is not safe, the
 // parameter gets no value and a note. Otherwise bisection between the
@@ -86,6 +88,9 @@ struct SuggestionSearch
   /// Grid of T_p, rounded to whole integration steps; 0: the integration step.
   double samplePeriodStep_s = 0.0;
   double flowStep_m3_per_s = 0.05e-6;
+  /// Lowest mean flow tried, of the current one (> 0: a flow of zero is no
+  /// suggestion a clinician can follow).
+  double minFlowFactor = 0.5;
   /// Relative flow step when the mean flow is below ten absolute steps.
   double flowRelativeStep = 0.02;
   double dutyCycleStep = 0.01;

@@ -1,5 +1,7 @@
 #include "SafetyVerdict.h"
 
+#include "RunText.h"
+
 #include <cmath>
 #include <cstdio>
 
@@ -49,11 +51,9 @@ void JudgeHardware(const GradientWaveform& played,
       if (g > allowed) {
         verdict.reasons.push_back(
           { "amplitude",
-            Format("|G| reaches %.2f mT/m on %s at t = %.3f s, above G_max %.2f mT/m",
-                   g * kMilli,
-                   AxisName(a),
-                   FirstTimeAbove(played, a, allowed),
-                   gmax * kMilli) });
+            Format("|G| on %s reaches %.2f mT/m ", AxisName(a), g * kMilli) +
+              text::atTime(FirstTimeAbove(played, a, allowed), 3) +
+              Format(", above G_max %.2f mT/m (a limit per axis)", gmax * kMilli) });
       }
     }
   } else {
@@ -67,10 +67,8 @@ void JudgeHardware(const GradientWaveform& played,
     if (worst > allowed) {
       verdict.reasons.push_back(
         { "amplitude",
-          Format("|G| reaches %.2f mT/m at t = %.3f s, above G_max %.2f mT/m (vector norm)",
-                 worst * kMilli,
-                 at,
-                 gmax * kMilli) });
+          Format("the vector norm |G| reaches %.2f mT/m ", worst * kMilli) + text::atTime(at, 3) +
+            Format(", above G_max %.2f mT/m (on the norm)", gmax * kMilli) });
     }
   }
   const std::vector<Eigen::Vector3d> slews = slewRates_T_per_m_per_s(played);
@@ -87,11 +85,8 @@ void JudgeHardware(const GradientWaveform& played,
       }
       verdict.reasons.push_back(
         { "slew",
-          Format("slew reaches %.1f T/m/s on %s at t = %.3f s, above the limit %.1f T/m/s",
-                 slew,
-                 AxisName(a),
-                 at,
-                 limits.maxSlewRate_T_per_m_per_s) });
+          Format("slew reaches %.1f T/m/s on %s ", slew, AxisName(a)) + text::atTime(at, 3) +
+            Format(", above the limit %.1f T/m/s", limits.maxSlewRate_T_per_m_per_s) });
     }
   }
 }
@@ -112,7 +107,7 @@ void JudgeRms(const ScannerLimits& limits, SafetyVerdict& verdict)
     verdict.reasons.push_back(
       { "rms",
         "the RMS of " + of + " over " + window + " reaches " + Format("%.1f mT/m", value * kMilli) +
-          (rms.wholeRun ? std::string() : Format(" at t = %.1f s", windowEnd_s)) +
+          (rms.wholeRun ? std::string() : " " + text::atTime(windowEnd_s, 1)) +
           Format(", above %.1f mT/m (%.0f %% of G_max)",
                  level * kMilli,
                  100.0 * limits.maxRmsFraction) });
@@ -134,13 +129,11 @@ void JudgePns(const PnsReport& report,
               SafetyVerdict& verdict)
 {
   if (report.percentOfLimitTotal > 100.0 * (1.0 + 1e-9)) {
-    verdict.reasons.push_back(
-      { "pns",
-        Format("PNS reaches %.0f %% of the %s-mode limit at t = %.3f s (%s)",
-               report.percentOfLimitTotal,
-               ModeName(limits.pnsMode),
-               report.worstTime_s,
-               model) });
+    verdict.reasons.push_back({ "pns",
+                                Format("PNS reaches %.0f %% of the %s-mode limit ",
+                                       report.percentOfLimitTotal,
+                                       ModeName(limits.pnsMode)) +
+                                  text::atTime(report.worstTime_s, 3) + " (" + model + ")" });
   }
 }
 

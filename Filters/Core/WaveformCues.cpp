@@ -2,6 +2,7 @@
 
 #include "ParameterChecks.h"
 #include "PulseqSequence.h"
+#include "RunText.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,6 +14,8 @@ namespace mrnav {
 namespace {
 
 constexpr double kMilli = 1e3;
+
+using text::alongPath;
 
 std::string Format(const char* format, double a, double b = 0.0, double c = 0.0, double d = 0.0)
 {
@@ -159,10 +162,8 @@ WaveformAssessment assessCommands(const std::vector<CommandSample>& samples,
     [&](std::size_t first, std::size_t last) {
       int axis = 0;
       peak(first, last, axis);
-      return Format("segment %.0f-%.0f mm: the controller asks for more than G_max %.0f mT/m "
-                    "(clamped on ",
-                    samples[first].abscissa_m * kMilli,
-                    samples[last].abscissa_m * kMilli,
+      return alongPath(samples[first].abscissa_m, samples[last].abscissa_m) +
+             Format(": the controller asks for more than G_max %.0f mT/m (clamped on ",
                     gmax * kMilli) +
              AxisName(axis) + "); the sphere cannot be held on its path there";
     });
@@ -176,23 +177,21 @@ WaveformAssessment assessCommands(const std::vector<CommandSample>& samples,
     [&](std::size_t first, std::size_t last) {
       int axis = 0;
       const double worst = peak(first, last, axis);
-      return Format("segment %.0f-%.0f mm: needs %.1f mT/m, above G_max %.0f mT/m minus control "
-                    "margin (axis ",
-                    samples[first].abscissa_m * kMilli,
-                    samples[last].abscissa_m * kMilli,
-                    worst * kMilli,
-                    gmax * kMilli) +
-             AxisName(axis) + ")";
+      return alongPath(samples[first].abscissa_m, samples[last].abscissa_m) +
+             Format(": needs %.1f mT/m on ", worst * kMilli) + AxisName(axis) +
+             Format(", above G_max %.0f mT/m minus the %.0f %% control margin (%.1f mT/m)",
+                    gmax * kMilli,
+                    100.0 * controlMargin,
+                    (1.0 - controlMargin) * gmax * kMilli);
     });
   addRuns(
     CueSeverity::Error,
     "corridor",
     [](const CommandSample& s) { return !s.insideCorridor; },
     [&](std::size_t first, std::size_t last) {
-      return Format("segment %.0f-%.0f mm: the sphere leaves the corridor (t = %.1f s)",
-                    samples[first].abscissa_m * kMilli,
-                    samples[last].abscissa_m * kMilli,
-                    samples[first].time_s);
+      return alongPath(samples[first].abscissa_m, samples[last].abscissa_m) +
+             ": the sphere leaves the corridor (t = " + text::fixed(samples[first].time_s, 1) +
+             " s)";
     });
 
   auto abscissaAt = [&](double time_s) {
@@ -237,19 +236,18 @@ WaveformAssessment assessCommands(const std::vector<CommandSample>& samples,
     for (const RmsExcess& e : rmsExcesses(played, limits.rmsWindow_s, axis, rmsAllowed)) {
       const double from = rms.wholeRun ? 0.0 : commandAt(e.from_s);
       const double to = rms.wholeRun ? samples.back().abscissa_m : commandAt(e.to_s);
-      result.cues.push_back(
-        { CueSeverity::Error,
-          "rms",
-          from,
-          to,
-          Format("segment %.0f-%.0f mm: the RMS of ", from * kMilli, to * kMilli) + of + " over " +
-            window +
-            Format(" exceeds %.1f mT/m (%.0f %% of G_max), up to %.1f mT/m",
-                   rmsLevel * kMilli,
-                   100.0 * limits.maxRmsFraction,
-                   e.peak_T_per_m * kMilli) +
-            (rms.wholeRun ? std::string()
-                          : Format(" (t = %.1f-%.1f s)", std::max(e.from_s, 0.0), e.to_s)) });
+      result.cues.push_back({ CueSeverity::Error,
+                              "rms",
+                              from,
+                              to,
+                              alongPath(from, to) + ": the RMS of " + of + " over " + window +
+                                Format(" exceeds %.1f mT/m (%.0f %% of G_max), up to %.1f mT/m",
+                                       rmsLevel * kMilli,
+                                       100.0 * limits.maxRmsFraction,
+                                       e.peak_T_per_m * kMilli) +
+                                (rms.wholeRun ? std::string()
+                                              : " (t = " + text::fixed(std::max(e.from_s, 0.0), 1) +
+                                                  "-" + text::fixed(e.to_s, 1) + " s)") });
     }
   }
 
@@ -261,15 +259,13 @@ WaveformAssessment assessCommands(const std::vector<CommandSample>& samples,
     const CueSeverity severity = percent > 100.0  ? CueSeverity::Error
                                  : percent > 80.0 ? CueSeverity::Warning
                                                   : CueSeverity::Info;
-    result.cues.push_back(
-      { severity,
-        "pns",
-        at,
-        at,
-        Format("PNS %.0f %% of the ", percent) + mode + "-mode limit " +
-          (report->worstTime_s < 0.0 ? std::string("on the ramp up before the run (")
-                                     : Format("at t = %.2f s (", report->worstTime_s)) +
-          (hyperbolic ? "IEC hyperbolic law" : "nerve-response model") + ")" });
+    result.cues.push_back({ severity,
+                            "pns",
+                            at,
+                            at,
+                            Format("PNS %.0f %% of the ", percent) + mode + "-mode limit " +
+                              text::atTime(report->worstTime_s, 2) + " (" +
+                              (hyperbolic ? "IEC hyperbolic law" : "nerve-response model") + ")" });
   }
   return result;
 }

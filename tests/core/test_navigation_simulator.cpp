@@ -10,6 +10,7 @@
 //     with travel, slip 56.2 mm/s; vertical G_y = −(ρs − ρb) g / M = −35.51 mT/m.
 
 #include "Drag.h"
+#include "FixtureMonitor.h"
 #include "Forces.h"
 #include "NavigationSimulator.h"
 #include "PhysicalConstants.h"
@@ -615,4 +616,26 @@ TEST(NavigationSimulator, CurvatureOfTheRunIsTheVesselsNotPchips)
     if (sample.abscissa_m > 10e-3 && sample.abscissa_m < path.length_m() - 10e-3)
       EXPECT_NEAR(sample.curvature_per_m, 100.0, 2.0) << sample.time_s;
   }
+}
+
+TEST(NavigationSimulator, ASphereLostFartherThanThePathIsLongIsSaidToDivergeWithoutItsDistance)
+{
+  // A run that blows up puts the sphere metres behind the setpoint: the
+  // stop says "diverged", not "408173.35 mm behind the setpoint".
+  const PathInterpolant path = straightPath(30e-3);
+  const NavigationSimulator model(path, makeModelParameters(Preset::Paper), NavigationOptions{});
+  const mrnav::FixtureMonitor monitor(model);
+  const mrnav::SpeedSetpoint speed{ 5e-3, false };
+  const auto lost = monitor.judgeSetpoint(1.5, 20e-3, speed, -408.0);
+  ASSERT_TRUE(lost.has_value());
+  EXPECT_EQ(lost->reason, TerminationReason::FellBehind);
+  EXPECT_EQ(lost->message.rfind("diverged at t = 1.50 s", 0), 0u) << lost->message;
+  EXPECT_EQ(lost->message.find("408"), std::string::npos) << lost->message;
+  EXPECT_NE(lost->message.find("30.00 mm"), std::string::npos) << lost->message;
+  // Behind by more than the limit but less than the path: the distance is
+  // worth saying.
+  const auto behind = monitor.judgeSetpoint(1.5, 25e-3, speed, 2e-3);
+  ASSERT_TRUE(behind.has_value());
+  EXPECT_EQ(behind->message.rfind("fell behind: 23.00 mm behind the setpoint", 0), 0u)
+    << behind->message;
 }

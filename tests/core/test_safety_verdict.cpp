@@ -76,8 +76,8 @@ TEST(SafetyVerdict, AmplitudeAboveGmaxIsNamedWithAxisAndValue)
 {
   const auto v = judgeSafety(trapezoid(1, 45e-3, 2e-3), ScannerLimits{}, reached());
   EXPECT_FALSE(v.safe);
-  EXPECT_TRUE(hasReason(v, "amplitude", "45.00 mT/m on y")) << mrnav::joinReasons(v);
-  EXPECT_TRUE(hasReason(v, "amplitude", "above G_max 40.00 mT/m"));
+  EXPECT_TRUE(hasReason(v, "amplitude", "|G| on y reaches 45.00 mT/m")) << mrnav::joinReasons(v);
+  EXPECT_TRUE(hasReason(v, "amplitude", "above G_max 40.00 mT/m (a limit per axis)"));
 }
 
 TEST(SafetyVerdict, SlewAboveTheLimitIsNamed)

@@ -2,6 +2,8 @@
 // scanner can play them.
 #include "WaveformCues.h"
 
+#include "RunText.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -201,6 +203,51 @@ TEST(WaveformCues, ClampedCommandsAreErrorsNearLimitOnesWarningsWithTheirRange)
     }
     if (cue.kind == "amplitude" && cue.severity == CueSeverity::Warning) {
       EXPECT_NE(cue.message.find("38.0 mT/m"), std::string::npos) << cue.message;
+    }
+  }
+}
+
+TEST(WaveformCues, NearLimitCueStatesTheControlMarginInNumbers)
+{
+  mrnav::ScannerLimits limits;
+  limits.maxSlewRate_T_per_m_per_s = 10.0; // gentle ramps: no PNS finding
+  const auto a = assessCommands(Steps({ 10, 36.6, 36.6, 10, 10 }), limits, 1e-5, 0.1);
+  const mrnav::Cue* warning = nullptr;
+  for (const auto& cue : a.cues) {
+    warning = cue.kind == "amplitude" && cue.severity == CueSeverity::Warning ? &cue : warning;
+  }
+  ASSERT_NE(warning, nullptr);
+  EXPECT_EQ(warning->message,
+            "segment 1-2 mm: needs 36.6 mT/m on y, above G_max 40 mT/m minus the 10 % control "
+            "margin (36.0 mT/m)");
+}
+
+TEST(WaveformCues, RangesAndTimesAreRoundedOnceWithoutNegativeZeroOrEmptyRanges)
+{
+  using namespace mrnav::text;
+  EXPECT_EQ(alongPath(-2.2e-3, 5.1e-3), "segment 0-5 mm");  // not "-2-5"
+  EXPECT_EQ(alongPath(10.2e-3, 9.8e-3), "at 10 mm");        // not "10-10"
+  EXPECT_EQ(alongPath(-0.3e-3, -0.1e-3), "at 0 mm");        // not "-0"
+  EXPECT_EQ(alongPath(12.0e-3, 4.0e-3), "segment 4-12 mm"); // in order
+  EXPECT_EQ(seconds(-0.001), "0.00 s");                     // not "-0.00"
+  EXPECT_EQ(atTime(-0.0004, 3), "at t = 0.000 s");
+  EXPECT_EQ(atTime(-0.01, 2), "on the ramp up before the run"); // the ramp from rest
+  EXPECT_EQ(atTime(1.234, 2), "at t = 1.23 s");
+  EXPECT_EQ(millimetres(-1e-6), "0.00 mm");
+
+  // A stretch whose samples round to one millimetre is "at", and one that
+  // starts behind the path's first point starts at 0 mm.
+  mrnav::ScannerLimits limits;
+  limits.maxSlewRate_T_per_m_per_s = 10.0;
+  auto samples = Steps({ 10, 39, 10, 10, 10, 10 });
+  samples[0].abscissa_m = -2e-3;
+  samples[1].abscissa_m = -1.5e-3;
+  samples[1].saturated = true;
+  for (const auto& cue : assessCommands(samples, limits).cues) {
+    EXPECT_EQ(cue.message.find("-0"), std::string::npos) << cue.message;
+    EXPECT_EQ(cue.message.find("segment -"), std::string::npos) << cue.message;
+    if (cue.kind == "amplitude") {
+      EXPECT_EQ(cue.message.rfind("at 0 mm: ", 0), 0u) << cue.message;
     }
   }
 }
