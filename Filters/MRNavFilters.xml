@@ -454,6 +454,11 @@
         <Documentation>The target, mm after Unit Scale, in the file's frame (RAS with Input Is RAS).</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="UseTargetPoint" value="1" /></Hints>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="TargetTolerance" command="SetTargetTolerance" number_of_elements="1" default_values="3" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1000" />
+        <Documentation>A target farther than this many lumen radii (the radius at the nearest path end) from every path end is refused, naming that end and its distance, instead of being matched to the nearest end: a target in the wrong frame or unit is caught. 0 turns the check off.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="UseTargetPoint" value="1" /></Hints>
+      </DoubleVectorProperty>
       <IntVectorProperty name="PathIndex" command="SetPathIndex" number_of_elements="1" default_values="-1">
         <IntRangeDomain name="range" min="-1" max="1000" />
         <Documentation>The path by number, in the order the outlets appear in the file; -1 follows the first.</Documentation>

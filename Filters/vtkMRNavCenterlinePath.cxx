@@ -24,6 +24,7 @@
 #include "vtkStringArray.h"
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -53,6 +54,53 @@ vtkDataArray* InletHintArray(vtkPolyData* input)
     }
   }
   return nullptr;
+}
+
+std::string PointText(const Eigen::Vector3d& p)
+{
+  char text[96];
+  std::snprintf(text, sizeof text, "%.1f,%.1f,%.1f", p.x(), p.y(), p.z());
+  return text;
+}
+
+std::string MillimetreText(double mm)
+{
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f mm", mm);
+  return text;
+}
+
+/// Throws when `target` (LPS mm) lies farther than `tolerance` lumen radii
+/// from the end of path `nearest`, the path ending nearest it.
+void CheckTargetNearEnd(const std::vector<Eigen::Vector3d>& points,
+                        const std::vector<double>& radii,
+                        const mrnav::CenterlinePaths& found,
+                        std::size_t nearest,
+                        const Eigen::Vector3d& target,
+                        double tolerance,
+                        bool inputIsRAS)
+{
+  if (!(tolerance > 0.0)) {
+    return;
+  }
+  const std::size_t end = found.paths[nearest].back();
+  const double distance = (points[end] - target).norm();
+  const double allowed = tolerance * radii[end];
+  if (distance <= allowed) {
+    return;
+  }
+  // In the frame and unit the target was given in (mm after UnitScale).
+  const double flip = inputIsRAS ? -1.0 : 1.0;
+  const Eigen::Vector3d given(flip * points[end].x(), flip * points[end].y(), points[end].z());
+  char radiiText[32];
+  std::snprintf(radiiText, sizeof radiiText, "%g", tolerance);
+  throw std::invalid_argument(
+    "the target " + PointText(target.cwiseProduct(Eigen::Vector3d(flip, flip, 1.0))) + " is " +
+    MillimetreText(distance) + " from the nearest path end (path " + std::to_string(nearest) +
+    ", ending at " + PointText(given) + ", lumen radius " + MillimetreText(radii[end]) +
+    " there); a target must lie within " + radiiText + " lumen radii (" + MillimetreText(allowed) +
+    ") of a path's end (" + (inputIsRAS ? "RAS" : "LPS") +
+    " mm): check its frame and unit, or choose the path by number");
 }
 
 } // namespace
@@ -129,7 +177,10 @@ int vtkMRNavCenterlinePath::RequestData(vtkInformation*,
       throw std::invalid_argument("the centerline's pieces do not connect to its inlet");
     }
     if (this->UseTargetPoint) {
-      chosen = mrnav::pathEndingNearest(points, found, toLPS(this->TargetPoint));
+      const Eigen::Vector3d target = toLPS(this->TargetPoint);
+      chosen = mrnav::pathEndingNearest(points, found, target);
+      CheckTargetNearEnd(
+        points, radii, found, chosen, target, this->TargetTolerance, this->InputIsRAS);
     } else if (this->PathIndex >= 0) {
       if (static_cast<std::size_t>(this->PathIndex) >= found.paths.size()) {
         std::ostringstream text;
@@ -206,6 +257,11 @@ int vtkMRNavCenterlinePath::RequestData(vtkInformation*,
   output->GetPointData()->SetActiveScalars(this->RadiusArrayName.c_str());
 
   vtkFieldData* field = output->GetFieldData();
+  // The output's frame, recorded as MRNav Vessel Centerline records it.
+  vtkNew<vtkIntArray> frame;
+  frame->SetName("CoordinateSystemIsRAS");
+  frame->InsertNextValue(0);
+  field->AddArray(frame);
   mrnav::AddFieldString(field, "PathLayout", found.layout);
   mrnav::AddFieldValue(field, "NumberOfPaths", static_cast<double>(found.paths.size()));
   mrnav::AddFieldValue(field, "ChosenPath", static_cast<double>(chosen));
@@ -228,5 +284,6 @@ void vtkMRNavCenterlinePath::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "InputIsRAS: " << this->InputIsRAS << "\n";
   os << indent << "PathIndex: " << this->PathIndex << "\n";
   os << indent << "UseTargetPoint: " << this->UseTargetPoint << "\n";
+  os << indent << "TargetTolerance: " << this->TargetTolerance << "\n";
   os << indent << "CurvatureWidth: " << this->CurvatureWidth << "\n";
 }

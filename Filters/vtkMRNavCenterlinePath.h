@@ -23,7 +23,9 @@
  * interpolant of the positions. The path is the one whose end is
  * nearest TargetPoint (mm after UnitScale, in the input's frame) when
  * UseTargetPoint is on, else number PathIndex (in the order the outlets
- * appear in the file), else the first. Field data: PathLayout,
+ * appear in the file), else the first. A target farther than
+ * TargetTolerance lumen radii from every path end is refused. Field data:
+ * CoordinateSystemIsRAS (0: the output is LPS), PathLayout,
  * NumberOfPaths, ChosenPath, PathEnds (LPS mm) and PathLengths (mm) of every
  * path, so that a user can see the others, and CurvatureWidth (mm, the width
  * used).
@@ -59,6 +61,12 @@ public:
   vtkBooleanMacro(UseTargetPoint, bool);
   vtkSetVector3Macro(TargetPoint, double);
   vtkGetVector3Macro(TargetPoint, double);
+  /// A TargetPoint farther than this many lumen radii (the radius at the
+  /// nearest path end) from every path end is refused, naming that end and
+  /// its distance: a target in the wrong frame or unit is not quietly
+  /// matched to some end. 0 turns the check off.
+  vtkSetMacro(TargetTolerance, double);
+  vtkGetMacro(TargetTolerance, double);
   /// Points closer than this (mm, after UnitScale) are one: segments join.
   vtkSetMacro(MergeTolerance, double);
   vtkGetMacro(MergeTolerance, double);
@@ -89,6 +97,7 @@ private:
   int PathIndex = -1;
   bool UseTargetPoint = false;
   double TargetPoint[3] = { 0.0, 0.0, 0.0 };
+  double TargetTolerance = 3.0;
   double MergeTolerance = 1e-3;
   double CurvatureWidth = 0.0;
   std::string RadiusArrayName = "MaximumInscribedSphereRadius";

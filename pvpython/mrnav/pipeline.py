@@ -18,6 +18,8 @@ from .plugin import MRNavError, load_plugin
 PRESET_LABELS = {"paper": "paper", "physical": "physical"}
 FLOW_LABELS = {"constant": "constant", "normal": "normal", "high": "high"}
 TABLE_FLOW_LABEL = "table (input 1)"
+# --flow-direction: the simulator's FlowWithTravel.
+FLOW_DIRECTIONS = ("with", "against")
 DRAG_LABELS = {"paper": "paper", "stokes": "Stokes", "schiller-naumann": "Schiller-Naumann"}
 GAIN_LABELS = {"preset": "preset", "printed": "printed", "plant": "designed for the plant"}
 TRACKING_FILTER_LABELS = {"none": "none", "kalman": "kalman"}
@@ -129,6 +131,8 @@ class PlanPipeline:
         s = self.simulator
         s.Preset = PRESET_LABELS[plan.preset]
         s.FlowRate = plan.flow_rate
+        # A plan recorded before --flow-direction ran with the flow.
+        s.FlowWithTravel = 0 if getattr(plan, "flow_direction", "with") == "against" else 1
         s.HeartRate = plan.heart_rate
         s.SamplePeriod = plan.tp
         s.SphereRadius = plan.sphere_radius

@@ -11,8 +11,9 @@ import time
 from .centerline import extract_centerline, open_image, parse_point
 from .charts import save_line_chart
 from .files import write_polydata, write_report, write_waveform
-from .pipeline import (DRAG_LABELS, GAIN_LABELS, PATIENT_POSITIONS, PRESET_LABELS,
-                       TRACKING_FILTER_LABELS, PlanPipeline, check_centerline, is_named_flow)
+from .pipeline import (DRAG_LABELS, FLOW_DIRECTIONS, GAIN_LABELS, PATIENT_POSITIONS,
+                       PRESET_LABELS, RADIUS_ARRAY, TRACKING_FILTER_LABELS, PlanPipeline,
+                       check_centerline, is_named_flow)
 from .plugin import MRNavError, load_plugin, progress, quiet_vtk_errors, say
 from .scene import render_scene, render_steps
 
@@ -28,8 +29,10 @@ def add_plan_arguments(sub):
                           "--target or --path chooses the path")
     sub.add_argument("--path", type=int, metavar="N",
                      help="with --centerline: follow path N (0 first, in the file's order)")
-    sub.add_argument("--unit-scale", type=float, default=1.0, metavar="S",
-                     help="with --centerline: its coordinates times S are mm (10 for cm)")
+    sub.add_argument("--unit-scale", type=float, metavar="S",
+                     help="with --centerline: its coordinates and radii times S are mm (10 for "
+                          "cm, 1000 for m) (default 1; a file with SimVascular's arrays, whose "
+                          "unit is cm, needs it given)")
     sub.add_argument("--ras", action="store_true",
                      help="--centerline file, --source and --target in RAS (VMTK, 3D Slicer) "
                           "instead of patient LPS")
@@ -41,6 +44,10 @@ def add_plan_arguments(sub):
     sub.add_argument("--flow-period", type=float, default=0.0, metavar="S",
                      help="period of a --flow FILE.csv whose samples do not close it "
                           "(default 0: the last sample repeats the first)")
+    sub.add_argument("--flow-direction", choices=FLOW_DIRECTIONS, default="with",
+                     help="with: the blood flows from the source towards the target (downstream "
+                          "in an artery); against: from the target towards the source (upstream, "
+                          "e.g. away from the heart in a vein) (default: %(default)s)")
     sub.add_argument("--tp", type=float, default=0.1, metavar="S", help="position sample period")
     sub.add_argument("--sphere-radius", type=float, default=0.3, metavar="MM")
     sub.add_argument("--gmax", type=float, default=40.0, metavar="MT_PER_M")
@@ -261,6 +268,86 @@ CENTERLINE_READERS = {".vtp": ("XMLPolyDataReader", "FileName"),
                       ".vtk": ("LegacyVTKReader", "FileNames")}
 
 
+# Lumen radii of human vessels, mm: a path whose median radius lies outside
+# is in another unit (SimVascular writes cm) and is refused.
+RADIUS_RANGE_MM = (0.2, 30.0)
+# --unit-scale values and the file units they mean.
+UNIT_SCALES = ((1.0, "mm"), (10.0, "cm"), (1000.0, "m"), (0.001, "um"))
+
+
+# SimVascular's centerline arrays: its models are in cm.
+SIMVASCULAR_ARRAYS = ("CenterlineId", "GlobalNodeId", "BranchId", "BifurcationId")
+# A centimetre file read as mm has radii below this (arteries up to 3 cm).
+CENTIMETRE_RADIUS_MM = 3.0
+
+
+def centimetre_tool(data):
+    """'SimVascular's arrays (...)' when the centerline `data` carries them
+    (its unit is then cm, unless the user says otherwise), else None."""
+    names = [n for n in SIMVASCULAR_ARRAYS if data.GetPointData().GetArray(n) is not None]
+    return "SimVascular's arrays (%s)" % ", ".join(names) if len(names) >= 2 else None
+
+
+def check_lumen_scale(polydata, what, unit_scale, centimetres_likely=None):
+    """Refuses a path whose lumen radius (median over its points, mm after
+    `unit_scale`) lies outside RADIUS_RANGE_MM, or that is shorter than that
+    radius: such a file is in another unit. The message names the radius
+    and the --unit-scale that would put it in range. `centimetres_likely`
+    (why the file is likely in cm, --unit-scale not given) also refuses
+    radii below CENTIMETRE_RADIUS_MM, asking for the unit."""
+    import numpy
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    radii = vtk_to_numpy(polydata.GetPointData().GetArray(RADIUS_ARRAY))
+    points = vtk_to_numpy(polydata.GetPoints().GetData())
+    radius = float(numpy.median(radii))
+    length = float(numpy.linalg.norm(numpy.diff(points, axis=0), axis=1).sum())
+    low, high = RADIUS_RANGE_MM
+    if centimetres_likely and radius < CENTIMETRE_RADIUS_MM and length >= radius:
+        raise MRNavError("%s: lumen radius %.2g mm and length %.3g mm if its unit were mm, but "
+                         "the file has %s, and SimVascular works in cm: if the file is in cm, "
+                         "give --unit-scale 10 (if it is in mm, --unit-scale 1)"
+                         % (what, radius, length, centimetres_likely))
+    if low <= radius <= high and length >= radius:
+        return
+    if low <= radius <= high:
+        problem = "the path is %.3g mm long, shorter than its lumen radius %.2g mm" % (length,
+                                                                                       radius)
+    else:
+        problem = "lumen radius %.2g mm (median along the path), outside the %g-%g mm of " \
+                  "human vessels" % (radius, low, high)
+    hints = ["if the file is in %s, give --unit-scale %g" % (unit, scale)
+             for scale, unit in UNIT_SCALES
+             if abs(scale / unit_scale - 1) > 1e-9
+             and low <= radius * scale / unit_scale <= high
+             and length * scale / unit_scale >= radius * scale / unit_scale]
+    scale_text = "--unit-scale %g" % unit_scale
+    raise MRNavError("%s: %s with %s%s" % (
+        what, problem, scale_text,
+        ": " + "; ".join(hints) if hints else
+        ": check the unit of its coordinates and radii (--unit-scale S: times S is mm)"))
+
+
+def centerline_frame(data, path, ras):
+    """Whether to read the centerline `data` (from the file `path`) as RAS:
+    the frame the file records (CoordinateSystemIsRAS, as `mrnav centerline`
+    writes it), else as `ras` (--ras) says. A --ras that contradicts the
+    record is refused; a RAS record without --ras is followed, and said."""
+    recorded = data.GetFieldData().GetArray("CoordinateSystemIsRAS")
+    if recorded is None or recorded.GetNumberOfTuples() < 1:
+        return ras
+    is_ras = recorded.GetTuple1(0) > 0.5
+    if ras and not is_ras:
+        raise MRNavError("centerline '%s' records that it is in patient LPS "
+                         "(CoordinateSystemIsRAS = 0): --ras contradicts it; leave --ras out, "
+                         "and give --target in LPS" % path)
+    if is_ras and not ras:
+        say("mrnav: %s records that it is in RAS (CoordinateSystemIsRAS = 1, as "
+            "'mrnav centerline --ras' writes): reading it, and --target, as RAS, as with --ras"
+            % path)
+    return is_ras
+
+
 def open_centerline_file(args):
     """The path to follow in a centerline file of MRNav's or another tool's
     (MRNav Centerline Path: VMTK's cells per path, SimVascular's segment
@@ -273,6 +360,8 @@ def open_centerline_file(args):
     kind, file_property = CENTERLINE_READERS.get(os.path.splitext(path)[1].lower(), (None, None))
     if kind is None:
         raise MRNavError("centerline '%s': not a .vtp or legacy .vtk file" % path)
+    scale_given = args.unit_scale is not None
+    args.unit_scale = 1.0 if args.unit_scale is None else args.unit_scale
     if not (args.unit_scale > 0 and math.isfinite(args.unit_scale)):
         raise MRNavError("--unit-scale must be a positive number (got %s)" % args.unit_scale)
     from paraview import servermanager
@@ -284,6 +373,9 @@ def open_centerline_file(args):
         raise MRNavError("centerline '%s' could not be read, or has no points" % path)
     if data.GetNumberOfPoints() == 1:
         raise MRNavError("centerline '%s' has only one point: a path needs at least two" % path)
+    # The frame the file records wins; --target and the coordinates said
+    # below are then in it too.
+    args.ras = centerline_frame(data, path, args.ras)
     chooser = simple.MRNavCenterlinePath(Input=reader, UnitScale=args.unit_scale,
                                          InputIsRAS=1 if args.ras else 0)
     if args.target:
@@ -292,13 +384,19 @@ def open_centerline_file(args):
     elif args.path is not None:
         chooser.PathIndex = args.path
     check_centerline(data, path)
+    quiet_vtk_errors()  # the filter's refusal is said once, below
     chooser.UpdatePipeline()
     chooser.UpdatePropertyInformation()
     message = chooser.GetProperty("LastErrorMessage").GetData()
     if message:
+        # The filter's words for its properties, as this command's options.
+        message = message.replace("check its frame and unit, or choose the path by number",
+                                  "check --ras and --unit-scale, or choose the path with --path N")
         raise MRNavError("centerline '%s': %s" % (path, message))
     followed = servermanager.Fetch(chooser)
     check_centerline(followed, path)
+    check_lumen_scale(followed, "centerline '%s'" % path, args.unit_scale,
+                      None if scale_given else centimetre_tool(data))
     field = followed.GetFieldData()
     count = int(field.GetArray("NumberOfPaths").GetValue(0))
     if count > 1:

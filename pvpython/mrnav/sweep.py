@@ -30,7 +30,8 @@ from .plugin import (MRNavError, child_environment, load_plugin, progress, quiet
 
 # Plan options a sweep may vary (NAME is the option without its dashes).
 # Seeds are the members' business; the inputs and the output stay fixed.
-SWEEPABLE = ["preset", "flow", "flow-rate", "heart-rate", "flow-period", "tp", "sphere-radius", "gmax",
+SWEEPABLE = ["preset", "flow", "flow-direction", "flow-rate", "heart-rate", "flow-period", "tp",
+             "sphere-radius", "gmax",
              "slew", "drag", "wall-effect", "tracking-noise", "tracking-latency",
              "patient-position", "gravity-direction", "start-offset", "b0", "duty-cycle",
              "magnetisation", "sphere-density", "blood-viscosity", "gains", "curvature-width",
