@@ -9,13 +9,14 @@ import tempfile
 import time
 
 from .centerline import extract_centerline, open_image, parse_point
-from .charts import save_line_chart
+from .charts import (column_values, curvature_marks, dbdt_marks, field_value, gradient_marks,
+                     pns_limit_marks, rounded, save_line_chart, symmetric_range)
 from .files import write_polydata, write_report, write_waveform
 from .pipeline import (DRAG_LABELS, FLOW_DIRECTIONS, GAIN_LABELS, PATIENT_POSITIONS,
                        PRESET_LABELS, RADIUS_ARRAY, TRACKING_FILTER_LABELS, PlanPipeline,
                        check_centerline, is_named_flow)
 from .plugin import MRNavError, load_plugin, progress, quiet_vtk_errors, say
-from .scene import render_scene, render_steps
+from .scene import PlanMarks, render_scene, render_steps
 
 
 def add_plan_arguments(sub):
@@ -522,28 +523,55 @@ def run_plan(args, phantom=None):
         refusal = write_waveform(waveform, os.path.join(scratch, "gradients.seq"),
                                  override=args.override_safety)
         stage = time.time()
+        # What the pictures mark, as the run recorded it: the limits, the
+        # verdict and the frames (the waveform's field data), the clamped
+        # commands (the time series), the path's own curvature (the C² fit
+        # of the run's width, MRNav Centerline Path on the simulator's input).
+        marks = wave_table.GetFieldData()
+        run_end = wave_times[-1] if wave_times else sample_times[-1]
+        width = field_value(marks, "Parameter.curvature_width_mm", 0.0)
+        simple = load_plugin()
+        fit = simple.MRNavCenterlinePath(Input=simple.OutputPort(corridor, 1),
+                                         CurvatureWidth=width)
+        length = field_value(marks, "PathLength")
+        frame = field_value(marks, "GradientFrame", "scanner x, y, z")
+        pns = field_value(marks, "PnsPercentTotal")
         charts = [
-            (simulator, 1, "curvature.png", "abscissa_mm", ["curvature_per_mm"],
-             "Curvature along the path", "path distance (mm)", "curvature (1/mm)"),
+            (None, 0, "curvature.png", None, [],
+             "Curvature K(s) of the path (C\u00b2 fit over %s mm), max %.3g /mm"
+             % (rounded(width), field_value(marks, "MaxPathCurvature", 0.0)),
+             "path distance s (mm)", "curvature K (1/mm)",
+             {"marks": curvature_marks(_fetch(fit)), "x_range": (0.0, length)}),
             (simulator, 1, "flow.png", "time_s", ["flow_ml_per_s"], "Blood flow", "time (s)",
-             "flow (ml/s)"),
+             "flow (ml/s)", {"x_range": (0.0, run_end)}),
             (simulator, 1, "gradients.png", "time_s", ["gx_mT_per_m", "gy_mT_per_m", "gz_mT_per_m"],
-             "Gradient commands", "time (s)", "gradient (mT/m)"),
-            (waveform, 0, "dbdt.png", "time_s", ["dbdt_x_T_per_s", "dbdt_y_T_per_s",
-                                                 "dbdt_z_T_per_s"],
-             "dB/dt at 0.5 m per axis", "time (s)", "dB/dt (T/s)"),
+             "Gradient commands in patient LPS axes (Gx along L, Gy along P, Gz along S)",
+             "time (s)", "gradient (mT/m)",
+             {"marks": gradient_marks(marks, sample_times, column_values(series, "saturated"),
+                                      run_end),
+              "x_range": (0.0, run_end), "y_range": symmetric_range(marks, series)}),
+            (None, 0, "dbdt.png", None, [],
+             "dB/dt at %s m, %s; PNS at most %.0f %% of the limit"
+             % (rounded(field_value(marks, "Limit.dbdt_radius_m", 0.5)), frame, pns or 0.0),
+             "time (s)", "dB/dt (T/s)",
+             {"marks": dbdt_marks(wave_table) + pns_limit_marks(marks, wave_table),
+              "x_range": (0.0, run_end),
+              "y_range": (0.0, 1.25 * max([field_value(marks, "MaxDbdt", 0.0, c)
+                                            for c in range(3)] + [1e-3]))}),
         ]
         # Each picture timed on its own (timing_ms.pictures_by_name); the
         # charts share one chart view and the scenes one render view.
         pictures = [(name, save_line_chart, (source, os.path.join(scratch, name), x, ys, title,
-                                             xt, yt), {"port": port})
-                    for source, port, name, x, ys, title, xt, yt in charts]
+                                             xt, yt), dict(extra, port=port))
+                    for source, port, name, x, ys, title, xt, yt, extra in charts]
+        # The 3D pictures' verdict, sphere radius, source and target.
+        planned = PlanMarks(marks, simple.OutputPort(corridor, 1))
         pictures.append(("scene.png", render_scene,
                          (lumen, simulator, os.path.join(scratch, "scene.png")),
-                         {"outline": image, "corridor": corridor}))
+                         {"outline": image, "corridor": corridor, "plan": planned}))
         pictures.append(("steps.png", render_steps,
                          (lumen, simulator, os.path.join(scratch, "steps.png")),
-                         {"corridor": corridor}))
+                         {"corridor": corridor, "plan": planned}))
         by_name = {}
         for n, (name, draw, positional, keywords) in enumerate(pictures, 1):
             progress("mrnav plan: drawing picture %d of %d (%s)" % (n, len(pictures), name))

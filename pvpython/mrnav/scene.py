@@ -222,29 +222,274 @@ def whole_run_time(source):
     return times[-1] if times else None
 
 
+class PlanMarks:
+    """What the 3D pictures of a plan say about it, from MRNav Gradient
+    Waveform's field data (`field`): the verdict and its reasons (the
+    title), the sphere's radius (drawn to scale), and the planned path
+    (`planned`: the corridor's centerline output, the path the simulator
+    follows), whose ends are the source and the target."""
+
+    def __init__(self, field, planned):
+        def value(name, default=None):
+            array = field.GetAbstractArray(name)
+            if array is None or array.GetNumberOfValues() == 0:
+                return default
+            return array.GetTuple1(0) if array.IsA("vtkDataArray") else array.GetValue(0)
+
+        self.safe = bool(value("Feasible", 0.0) > 0.5)
+        reasons = field.GetAbstractArray("VerdictReasons")
+        self.reasons = [] if reasons is None else [
+            reasons.GetValue(n).split(":")[0] for n in range(reasons.GetNumberOfValues())]
+        self.sphere_radius = value("Parameter.sphere_radius_mm")
+        self.planned = planned
+
+    def title(self, short=False):
+        if self.safe:
+            return "Plan safe: the sphere stays in the corridor to the target"
+        reasons = self.reasons[:1] if short else self.reasons
+        return "Plan NOT safe" + (": " + "; ".join(reasons) if reasons else "")
+
+
+def _vessel_from_radius(planned):
+    """The vessel as the tube of the planned path's lumen radius
+    (MaximumInscribedSphereRadius): the wall the plan assumes, where no lumen
+    surface was given (a centerline file)."""
+    from vtkmodules.vtkCommonDataModel import vtkPolyData
+    from vtkmodules.vtkFiltersCore import vtkTubeFilter
+
+    radius = planned.GetPointData().GetArray("MaximumInscribedSphereRadius")
+    if radius is None:
+        return None
+    line = vtkPolyData()
+    line.SetPoints(planned.GetPoints())
+    line.SetLines(planned.GetLines())
+    line.GetPointData().SetScalars(radius)
+    tube = vtkTubeFilter()
+    tube.SetInputData(line)
+    tube.SetVaryRadiusToVaryRadiusByAbsoluteScalar()
+    tube.SetNumberOfSides(32)
+    tube.CappingOn()
+    tube.Update()
+    return tube.GetOutput()
+
+
+def _line_ends(data):
+    """(first point of the first line, [last point of each line])."""
+    from vtkmodules.vtkCommonCore import vtkIdList
+
+    cells, ids, ends, first = data.GetLines(), vtkIdList(), [], None
+    for c in range(cells.GetNumberOfCells()):
+        cells.GetCellAtId(c, ids)
+        if ids.GetNumberOfIds() == 0:
+            continue
+        if first is None:
+            first = data.GetPoint(ids.GetId(0))
+        ends.append(data.GetPoint(ids.GetId(ids.GetNumberOfIds() - 1)))
+    return first, ends
+
+
+def corridor_exits(run):
+    """(time, point) where the sphere's centre left the corridor in a
+    simulated run (the simulator's output 0: InsideCorridor turns 0); []
+    when the run does not record it."""
+    inside, times = (run.GetPointData().GetArray(n) for n in ("InsideCorridor", "Time"))
+    if inside is None:
+        return []
+    exits, was = [], True
+    for n in range(run.GetNumberOfPoints()):
+        now = inside.GetTuple1(n) > 0.5
+        if was and not now:
+            exits.append((times.GetTuple1(n) if times is not None else 0.0, run.GetPoint(n)))
+        was = now
+    return exits
+
+
+def _symbol(shape, rgb):
+    """A legend symbol in `rgb`, framed in dark grey where it is pale: a
+    patch ("surface"), a line ("line"), the sphere ("sphere": a disc in its
+    ring) or a mark (picture_window.glyph's shapes). Its colours are its
+    cells' own: the legend's entry colour would colour the text as well."""
+    from vtkmodules.vtkCommonCore import vtkPoints, vtkUnsignedCharArray
+    from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+
+    from .picture_window import glyph
+
+    points, lines, polys = vtkPoints(), vtkCellArray(), vtkCellArray()
+    frame = (0.3, 0.3, 0.3)
+    line_colors, poly_colors = [], []
+    if shape == "surface":
+        glyph("square", 0.0, 0.0, 0.6, points, lines, polys)
+        line_colors.append(frame)
+        first = points.GetNumberOfPoints()
+        for x, y in ((-0.6, -0.6), (0.6, -0.6), (0.6, 0.6), (-0.6, 0.6)):
+            points.InsertNextPoint(x, y, 0.0)
+        polys.InsertNextCell(4)
+        for n in range(4):
+            polys.InsertCellPoint(first + n)
+        poly_colors.append(rgb)
+    elif shape == "line":
+        points.InsertNextPoint(-1, 0, 0)
+        points.InsertNextPoint(1, 0, 0)
+        lines.InsertNextCell(2)
+        lines.InsertCellPoint(0)
+        lines.InsertCellPoint(1)
+        line_colors.append(rgb)
+    elif shape == "sphere":
+        glyph("circle", 0.0, 0.0, 0.9, points, lines, polys)
+        line_colors.append((0.1, 0.1, 0.1))
+        first = points.GetNumberOfPoints()
+        glyph("diamond", 0.0, 0.0, 0.45, points, lines, polys)
+        poly_colors.append(rgb)
+    else:
+        glyph(shape, 0.0, 0.0, 0.8, points, lines, polys)
+        line_colors += [rgb] * lines.GetNumberOfCells()
+        poly_colors += [rgb] * polys.GetNumberOfCells()
+    symbol = vtkPolyData()
+    symbol.SetPoints(points)
+    symbol.SetLines(lines)
+    symbol.SetPolys(polys)
+    colors = vtkUnsignedCharArray()
+    colors.SetNumberOfComponents(3)
+    # Cell data in VTK's order: the lines' cells come before the polygons'.
+    for color in line_colors + poly_colors:
+        colors.InsertNextTuple3(*(round(255 * c) for c in color))
+    symbol.GetCellData().SetScalars(colors)
+    return symbol
+
+
+def _entry(shape, rgb, text):
+    """A legend entry: its symbol (_symbol) and text."""
+    return _symbol(shape, rgb), text
+
+
+SOURCE_COLOR = [0.0, 0.55, 0.2]
+TARGET_COLOR = [0.05, 0.05, 0.45]
+EXIT_COLOR = [0.8, 0.0, 0.8]
+PLANNED_COLOR = [0.1, 0.3, 0.85]
+
+
+def _annotate(window, entries, source=None, targets=(), exits=(), sphere=None, title=None,
+              safe=True, legend=True, text_size=16, legend_width=0.31, row=0.035):
+    """The marks over a picture: source (green triangle) and target (dark
+    blue square), corridor exits (magenta crosses), a ring round the sphere
+    (drawn to scale, it may be a few pixels), the title, the legend of
+    `entries` (symbol, text, rgb) and the scale bar."""
+    if source is not None:
+        window.marks("source", [source], "triangle", SOURCE_COLOR, size=9)
+        window.words("source text", "source", None, font_size=text_size - 2, rgb=SOURCE_COLOR,
+                     point=source, bold=True)
+        entries.append(_entry("triangle", SOURCE_COLOR, "source (injection)"))
+    if targets:
+        window.marks("target", targets, "square", TARGET_COLOR, size=9, width=3.0)
+        window.words("target text", "target", None, font_size=text_size - 2, rgb=TARGET_COLOR,
+                     point=targets[-1], bold=True)
+        entries.append(_entry("square", TARGET_COLOR, "target"))
+    if exits:
+        window.marks("exits", exits, "cross", EXIT_COLOR, size=7, width=3.0)
+    if sphere is not None:
+        window.marks("sphere ring", [sphere], "circle", [0.1, 0.1, 0.1], size=13, width=2.0)
+    if exits or sphere is not None:
+        if exits:
+            entries.append(_entry("cross", EXIT_COLOR, "left the corridor (%d)" % len(exits)))
+    if title:
+        window.words("title", title, "top", font_size=text_size + 2, bold=True,
+                     rgb=(0.1, 0.45, 0.15) if safe else (0.7, 0.05, 0.05))
+    if legend and entries:
+        rows = len(entries)
+        window.legend(entries, where=(0.99 - legend_width, 0.93 - row * rows),
+                      extent=(legend_width, row * rows))
+    else:
+        window.hide("legend")
+    window.scale_bar()
+
+
+def _context(window, lumen, corridor, outline, planned):
+    """_draw_vessel_context's surfaces; where no lumen surface is given, the
+    vessel of the planned path's radius (`planned`, when given) instead.
+    Returns their legend entries."""
+    entries = []
+    _draw_vessel_context(window, lumen, corridor, outline)
+    if lumen is not None:
+        entries.append(_entry("surface", VESSEL_COLOR, "lumen (surface, translucent)"))
+    elif planned is not None:
+        vessel = _vessel_from_radius(planned)
+        if vessel is not None:
+            window.surface("lumen", vessel, VESSEL_COLOR, opacity=VESSEL_OPACITY)
+            entries.append(_entry("surface", VESSEL_COLOR, "vessel of the centerline's radius"))
+    if corridor is not None:
+        entries.append(_entry("surface", CORRIDOR_COLOR, "corridor (virtual fixture)"))
+    return entries
+
+
 def render_scene(lumen, centerline, path, outline=None, size=(1200, 900), tube_radius=None,
-                 camera_position=(1.0, -1.2, 0.6), view_up=(0.0, 0.0, 1.0), corridor=None):
+                 camera_position=(1.0, -1.2, 0.6), view_up=(0.0, 0.0, 1.0), corridor=None,
+                 plan=None):
     """Lumen surface (translucent, when given), the path as a red tube, and,
-    optionally, the corridor (white) and the outline of the image, on white."""
+    optionally, the corridor (white) and the outline of the image, on white.
+    With `plan` (PlanMarks; the path is the simulated run): the planned path
+    (blue), the vessel from its radius where no lumen is given, the sphere
+    to scale where the run ends, the corridor exits, the title with the
+    verdict; always source and target marks, a legend, a scale bar and the
+    L, P, S axes."""
     window = picture_window()
     # Light grey, so the white corridor stands out.
     window.clear(SCENE_BACKGROUND if corridor is not None else [1.0, 1.0, 1.0])
-    _draw_vessel_context(window, lumen, corridor, outline)
+    planned = _whole_output(plan.planned) if plan is not None else None
+    entries = _context(window, lumen, corridor, outline, planned)
     if tube_radius is None:
         tube_radius = max(0.2, extent_of(centerline) / 120.0)
-    tube = tube_of(thinned(lines_of(whole_path(centerline)), tube_radius), tube_radius)
+    sphere_radius = plan.sphere_radius if plan is not None else None
+    if sphere_radius:
+        # Thinner than the sphere, so that the sphere drawn to scale shows.
+        tube_radius = min(tube_radius, 0.5 * sphere_radius)
+    run = whole_path(centerline)
+    lines = lines_of(run)
+    tube = tube_of(thinned(lines, tube_radius), tube_radius)
     window.surface("path", _path_tube(tube, centerline), PATH_COLOR)
+    if planned is not None:
+        thin = 0.6 * tube_radius
+        window.surface("planned", tube_of(thinned(lines_of(planned), thin), thin), PLANNED_COLOR)
+        entries.append(_entry("line", PLANNED_COLOR, "planned path (centerline)"))
+        entries.append(_entry("line", PATH_COLOR, "simulated path"))
+    else:
+        entries.append(_entry("line", PATH_COLOR, "centerline"))
+    source, targets = _line_ends(planned if planned is not None else run)
+    sphere = None
+    if sphere_radius:
+        sphere = last_point(lines)
+        window.surface("sphere", _sphere(sphere, sphere_radius), SPHERE_COLOR)
+        entries.append(_entry("sphere", SPHERE_COLOR,
+                              "sphere, r %g mm, to scale (ringed)" % sphere_radius))
+    _annotate(window, entries, source, targets,
+              [p for _, p in corridor_exits(run)] if plan else (), sphere,
+              plan.title() if plan else None, plan.safe if plan else True)
     window.show_axes(True)
     window.look(camera_position, view_up)
     write_png(window.draw(size), path)
     return path
 
 
+def _sphere(center, radius):
+    """ParaView's Sphere source (24 x 24) of `radius` mm at `center`."""
+    from vtkmodules.vtkFiltersSources import vtkSphereSource
+
+    sphere = vtkSphereSource()
+    sphere.SetThetaResolution(24)
+    sphere.SetPhiResolution(24)
+    sphere.SetRadius(radius)
+    sphere.SetCenter(center)
+    sphere.Update()
+    return sphere.GetOutput()
+
+
 def render_steps(lumen, simulator, path, corridor=None, steps=9,
-                 tile=(600, 450), camera_position=(1.0, -1.2, 0.6), view_up=(0.0, 0.0, 1.0)):
+                 tile=(600, 450), camera_position=(1.0, -1.2, 0.6), view_up=(0.0, 0.0, 1.0),
+                 plan=None):
     """The paper's "9 steps" figure: the run played through ParaView's time,
     one tile per step in a 3-column grid, each with the path travelled so
-    far, the sphere (yellow) where it is, and the time.
+    far, the sphere (yellow, to scale with `plan`, ringed) where it is, the
+    corridor exits so far, the time, source and target, a scale bar and the
+    L, P, S axes; the first tile also the verdict and the legend.
 
     The simulator runs once: each step's path is the part of its whole run
     the simulator's output holds at that time (its points up to then), drawn
@@ -252,49 +497,66 @@ def render_steps(lumen, simulator, path, corridor=None, steps=9,
     after the run is cut at each step's end: path_tube.thinned_steps)."""
     from vtkmodules.vtkCommonDataModel import vtkPolyData
     from vtkmodules.vtkFiltersCore import vtkImageAppend
-    from vtkmodules.vtkFiltersSources import vtkSphereSource
 
     times = list(simulator.TimestepValues)
     picks = [times[round(k * (len(times) - 1) / (steps - 1))] for k in range(steps)]
     window = picture_window()
     window.clear(SCENE_BACKGROUND)
+    planned = _whole_output(plan.planned) if plan is not None else None
     # No image outline here: the tiles are small, the vessel fills them.
-    _draw_vessel_context(window, lumen, corridor)
+    entries = _context(window, lumen, corridor, None, planned)
     extent = extent_of(simulator)
     radius = max(0.25, extent / 90.0)
+    sphere_radius = plan.sphere_radius if plan is not None else None
+    if sphere_radius:
+        radius = min(radius, 0.5 * sphere_radius)
     whole = whole_path(simulator)  # at picks[-1], the run's last time
+    run = whole
     travelled = travelled_counts(whole, picks)
     whole = lines_of(whole)
     lines = None if travelled is None else thinned_steps(whole, travelled, radius)
     # The camera takes in the whole run, the sphere at its end.
     window.surface("path", _path_tube(tube_of(thinned(whole, radius), radius), simulator),
                    PATH_COLOR)
-    sphere = vtkSphereSource()  # ParaView's Sphere source, 24 x 24
-    sphere.SetThetaResolution(24)
-    sphere.SetPhiResolution(24)
-    sphere.SetRadius(max(0.8, extent / 30.0))
-    sphere.SetCenter(last_point(whole))
-    sphere.Update()
-    window.surface("sphere", sphere.GetOutput(), SPHERE_COLOR)
+    if planned is not None:
+        thin = 0.6 * radius
+        window.surface("planned", tube_of(thinned(lines_of(planned), thin), thin), PLANNED_COLOR)
+        entries.append(_entry("line", PLANNED_COLOR, "planned path"))
+    entries.append(_entry("line", PATH_COLOR, "simulated path"))
+    # ParaView's Sphere source, 24 x 24; to scale with the plan's radius.
+    shown_radius = sphere_radius or max(0.8, extent / 30.0)
+    entries.append(_entry("sphere", SPHERE_COLOR, "sphere (r %g mm, ringed)" % shown_radius
+                          if sphere_radius else "sphere (not to scale)"))
+    window.surface("sphere", _sphere(last_point(whole), shown_radius), SPHERE_COLOR)
+    window.show_axes(True)
     window.look(camera_position, view_up)
+    source, targets = _line_ends(planned if planned is not None else whole)
+    exits = corridor_exits(run) if plan is not None else []
 
     ids = whole.GetLines().GetConnectivityArray()
     rows = []
     row = None
     for n, t in enumerate(picks):
         if lines is None:  # another time-aware source: run it to t
-            run = lines_of(_path_at(simulator, t))
-            end = last_point(run)
-            line = thinned(run, radius) if line_length(run) > 1 else None
+            step_run = lines_of(_path_at(simulator, t))
+            end = last_point(step_run)
+            line = thinned(step_run, radius) if line_length(step_run) > 1 else None
         else:
             line = lines[n]
             end = whole.GetPoint(ids.GetValue(travelled[n] - 1))
         # A tube needs two points (the first step's path has one).
         part = tube_of(line, radius) if line is not None else vtkPolyData()
         window.surface("path", _path_tube(part, simulator), PATH_COLOR)
-        sphere.SetCenter(end)
-        sphere.Update()
-        window.text("step %d: t = %.1f s" % (n + 1, t))
+        window.surface("sphere", _sphere(end, shown_radius), SPHERE_COLOR)
+        first = n == 0
+        _annotate(window, list(entries) if first else [], source, targets,
+                  [p for when, p in exits if when <= t + 1e-9], end if sphere_radius else None,
+                  legend=first, text_size=13, legend_width=0.4, row=0.05)
+        label = "step %d: t = %.1f s" % (n + 1, t)
+        if first and plan is not None:
+            label += "\n" + plan.title(short=True)
+        window.text(label, rgb=(0.1, 0.1, 0.1) if plan is None or plan.safe or not first
+                    else (0.7, 0.05, 0.05))
         frame = window.draw(tile)
         if n % 3 == 0:
             row = vtkImageAppend()
