@@ -646,6 +646,30 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
     return mrnav::ReportFailure(this, this->LastErrorMessage, text.str());
   }
 
+  // What a seed off the lumen may have meant: RAS numbers given as LPS, or
+  // a surface in another unit than the one it was scaled from.
+  using Meant = std::pair<std::array<double, 3>, std::string>;
+  std::vector<std::vector<Meant>> meant(seeds.size());
+  for (std::size_t n = 0; n < seeds.size(); ++n) {
+    const std::array<double, 3>& p = seeds[n];
+    meant[n].push_back(
+      { { -p[0], -p[1], p[2] }, "the same coordinates read as RAS (x and y negated)" });
+    if (!binary) {
+      continue;
+    }
+    if (this->UnitScale != 1.0) {
+      std::ostringstream meaning;
+      meaning << "the point times the unit scale " << this->UnitScale
+              << " (a surface already in mm: unit scale 1)";
+      const double f = this->UnitScale;
+      meant[n].push_back({ { f * p[0], f * p[1], f * p[2] }, meaning.str() });
+    } else {
+      meant[n].push_back({ { 0.1 * p[0], 0.1 * p[1], 0.1 * p[2] },
+                           "the point in cm (a surface in cm: unit scale 10)" });
+      meant[n].push_back({ { 1e-3 * p[0], 1e-3 * p[1], 1e-3 * p[2] },
+                           "the point in m (a surface in m: unit scale 1000)" });
+    }
+  }
   std::vector<Eigen::Vector3d> seedsInFrame;
   for (std::size_t n = 0; n < seeds.size(); ++n) {
     seedsInFrame.push_back(frame.ToFrame(seeds[n].data()));
@@ -654,9 +678,19 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
       image->GetBounds(bounds);
       std::ostringstream text;
       text << (n == 0 ? "the source" : "target " + std::to_string(n)) << " "
-           << FormatPoint(seeds[n].data()) << " lies outside the image (bounds " << bounds[0]
-           << ".." << bounds[1] << ", " << bounds[2] << ".." << bounds[3] << ", " << bounds[4]
-           << ".." << bounds[5] << " mm)";
+           << FormatPoint(seeds[n].data()) << " lies outside the "
+           << (binary ? "surface's box" : "image") << " (bounds " << bounds[0] << ".." << bounds[1]
+           << ", " << bounds[2] << ".." << bounds[3] << ", " << bounds[4] << ".." << bounds[5]
+           << " mm";
+      if (binary) {
+        text << " after unit scale " << this->UnitScale;
+      }
+      text << ")";
+      for (const auto& [point, meaning] : meant[n]) {
+        if (frame.Inside(frame.ToFrame(point.data()))) {
+          text << "; " << meaning << ", " << FormatPoint(point.data()) << ", lies inside it";
+        }
+      }
       return mrnav::ReportFailure(this, this->LastErrorMessage, text.str());
     }
   }
@@ -676,6 +710,10 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
   options.smoothingLength = this->SmoothingLength;
   options.smoothingRadiusFraction = this->SmoothingRadiusFraction;
   options.restrictToVessel = this->RestrictToVessel;
+  options.describePoint = [&frame](const Eigen::Vector3d& q) {
+    const Eigen::Vector3d p = frame.ToPatient(q);
+    return FormatPoint(p.data()) + " LPS";
+  };
   mrnav::VolumeOperations operations;
   operations.gaussianSmooth = GaussianSmoothed;
   operations.distanceToOutside = DistanceToOutside;
@@ -694,6 +732,9 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
       atOpening[n] ? std::max(this->SeedTolerance, frame.grid.spacing.norm()) : this->SeedTolerance;
     seed.description = (n == 0 ? std::string("the source") : "target " + std::to_string(n)) + " " +
                        FormatPoint(seeds[n].data());
+    for (const auto& [point, meaning] : meant[n]) {
+      seed.alternatives.push_back({ frame.ToFrame(point.data()), meaning });
+    }
     placedSeeds.push_back(seed);
   }
   const double progressStart = binary ? 0.4 : 0.05;
@@ -705,7 +746,18 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
         this->UpdateProgress(progressStart + (0.85 - progressStart) * done);
       });
   } catch (const std::exception& error) {
-    return mrnav::ReportFailure(this, this->LastErrorMessage, error.what());
+    std::string message = error.what();
+    if (binary && message.find("not in a vessel") != std::string::npos) {
+      double bounds[6];
+      wallSurface->GetBounds(bounds);
+      std::ostringstream where;
+      where.precision(4);
+      where << " (the surface spans " << bounds[0] << ".." << bounds[1] << ", " << bounds[2] << ".."
+            << bounds[3] << ", " << bounds[4] << ".." << bounds[5] << " mm after unit scale "
+            << this->UnitScale << ")";
+      message += where.str();
+    }
+    return mrnav::ReportFailure(this, this->LastErrorMessage, message);
   }
   const double threshold = extraction.threshold;
   std::vector<unsigned char>& component = extraction.component;

@@ -345,6 +345,54 @@ std::vector<unsigned char> LumenMask(VoxelValues values, double threshold)
   return lumen;
 }
 
+namespace {
+
+// " (threshold 123)" for an image; nothing for a surface's signed distance,
+// whose level 0 says nothing to a user.
+std::string LevelText(double threshold, const CenterlineOptions& options)
+{
+  if (options.surfaceDistanceInput) {
+    return "";
+  }
+  std::ostringstream text;
+  text << " (threshold " << threshold << ")";
+  return text.str();
+}
+
+std::string PointText(const Eigen::Vector3d& point, const CenterlineOptions& options)
+{
+  if (options.describePoint) {
+    return options.describePoint(point);
+  }
+  std::ostringstream text;
+  text.precision(4);
+  text << "(" << point.x() << ", " << point.y() << ", " << point.z() << ") mm in the image's frame";
+  return text.str();
+}
+
+// "; <meaning> <point> lies in a vessel" for each alternative of the seed on
+// `lumen`.
+std::string AlternativesText(const VoxelGrid& grid,
+                             const std::vector<unsigned char>& lumen,
+                             const CenterlineSeed& seed,
+                             const CenterlineOptions& options)
+{
+  std::ostringstream text;
+  const Eigen::Vector3d size = grid.spacing.cwiseProduct(
+    Eigen::Vector3d(grid.dimensions[0], grid.dimensions[1], grid.dimensions[2]));
+  for (const CenterlineSeed::Alternative& alternative : seed.alternatives) {
+    const Eigen::Vector3d& p = alternative.point;
+    const bool near = p.allFinite() && (p.array() > -seed.tolerance).all() &&
+                      (p.array() < size.array() + seed.tolerance).all();
+    if (near && NearestLumenVoxel(grid, lumen, p, seed.tolerance).voxel >= 0) {
+      text << "; " << alternative.meaning << ", " << PointText(p, options) << ", lies in a vessel";
+    }
+  }
+  return text.str();
+}
+
+} // namespace
+
 PlacedSeeds PlaceSeeds(const VoxelGrid& grid,
                        const std::vector<unsigned char>& lumen,
                        const std::vector<CenterlineSeed>& seeds,
@@ -361,12 +409,16 @@ PlacedSeeds PlaceSeeds(const VoxelGrid& grid,
   if (placed.source < 0) {
     const SeedOnLumen nearest = NearestLumenVoxel(grid, lumen, sourceSeed.point, reportRadius);
     std::ostringstream text;
-    text << sourceSeed.description << " is not in a vessel (threshold " << threshold << "): ";
+    text.precision(3);
+    text << sourceSeed.description << " is not in a vessel" << LevelText(threshold, options)
+         << ": ";
     if (nearest.voxel >= 0) {
-      text << "the nearest lumen is " << nearest.distance << " mm away";
+      text << "the nearest lumen is " << nearest.distance << " mm away, at "
+           << PointText(grid.Position(nearest.voxel), options);
     } else {
       text << "no lumen within " << reportRadius << " mm";
     }
+    text << AlternativesText(grid, lumen, sourceSeed, options);
     throw CenterlineError(text.str());
   }
   placed.component = ConnectedComponent(grid, lumen, placed.source);
@@ -381,18 +433,21 @@ PlacedSeeds PlaceSeeds(const VoxelGrid& grid,
     }
     const SeedOnLumen anyLumen = NearestLumenVoxel(grid, lumen, seed.point, seed.tolerance);
     std::ostringstream text;
+    text.precision(3);
     if (anyLumen.voxel >= 0) {
       text << seed.description << " is not connected to the source: it lies in a vessel that "
-           << "the lumen (threshold " << threshold << ") does not join to the source's";
+           << "the lumen" << LevelText(threshold, options) << " does not join to the source's";
     } else {
       const SeedOnLumen nearest =
         NearestLumenVoxel(grid, placed.component, seed.point, reportRadius);
-      text << seed.description << " is not in a vessel (threshold " << threshold << "): ";
+      text << seed.description << " is not in a vessel" << LevelText(threshold, options) << ": ";
       if (nearest.voxel >= 0) {
-        text << "the nearest lumen connected to the source is " << nearest.distance << " mm away";
+        text << "the nearest lumen connected to the source is " << nearest.distance
+             << " mm away, at " << PointText(grid.Position(nearest.voxel), options);
       } else {
         text << "no lumen connected to the source within " << reportRadius << " mm";
       }
+      text << AlternativesText(grid, placed.component, seed, options);
     }
     throw CenterlineError(text.str());
   }
@@ -513,7 +568,15 @@ CenterlineExtraction ExtractCenterlines(
   std::vector<CenterlineSeed> regionSeeds = seeds;
   for (CenterlineSeed& seed : regionSeeds) {
     seed.point -= offset;
+    for (CenterlineSeed::Alternative& alternative : seed.alternatives) {
+      alternative.point -= offset;
+    }
   }
+  // Errors name points of the whole grid.
+  CenterlineOptions regionOptions = options;
+  regionOptions.describePoint = [&options, offset](const Eigen::Vector3d& point) {
+    return PointText(point + offset, options);
+  };
   result.timings.region_ms = MillisecondsSince(stage);
 
   stage = Clock::now();
@@ -530,8 +593,11 @@ CenterlineExtraction ExtractCenterlines(
   report("Lumen and seeds", 0.5);
   result.threshold = LumenThreshold(region, regionValues, vesselness, options, operations);
   std::vector<float>().swap(vesselness); // freed: `= {}` would keep its memory
-  PlacedSeeds placed = PlaceSeeds(
-    region, LumenMask(regionValues, result.threshold), regionSeeds, result.threshold, options);
+  PlacedSeeds placed = PlaceSeeds(region,
+                                  LumenMask(regionValues, result.threshold),
+                                  regionSeeds,
+                                  result.threshold,
+                                  regionOptions);
   std::vector<float>().swap(croppedValues);
   regionValues = {};
   result.timings.threshold_ms = MillisecondsSince(stage);

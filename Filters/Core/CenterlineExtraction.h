@@ -129,6 +129,9 @@ struct CenterlineOptions
   double costFloor = 1e-2;
   /// How far to look for the nearest lumen when saying why a seed is off it.
   double reportSearchRadius = 50.0;
+  /// How a grid-frame point is named in an error (the caller's patient
+  /// coordinates); empty: grid-frame mm.
+  std::function<std::string(const Eigen::Vector3d&)> describePoint;
   /// SmoothAlongPath's sigma (grid units) and radius fraction.
   double smoothingLength = 0.75;
   double smoothingRadiusFraction = 0.75;
@@ -145,6 +148,16 @@ struct CenterlineSeed
   Eigen::Vector3d point = Eigen::Vector3d::Zero();
   double tolerance = 3.0;
   std::string description;
+  /// Points the user may have meant (the same numbers in the other frame, or
+  /// in another unit), grid frame: when the seed is off the lumen and one of
+  /// these is on it, the error says so with its `meaning`, e.g. "the same
+  /// coordinates read as RAS (x and y negated)".
+  struct Alternative
+  {
+    Eigen::Vector3d point = Eigen::Vector3d::Zero();
+    std::string meaning;
+  };
+  std::vector<Alternative> alternatives;
 };
 
 /// A seed that cannot be placed or joined to the source; the message says
@@ -198,7 +211,8 @@ struct PlacedSeeds
 
 /// Stage 3: seeds[0] is the source, the rest targets. Throws CenterlineError
 /// naming the seed when it is not on the lumen (with the distance to the
-/// nearest lumen) or not connected to the source.
+/// nearest lumen, where it is, and which of the seed's alternatives lie in
+/// the lumen) or not connected to the source.
 PlacedSeeds PlaceSeeds(const VoxelGrid& grid,
                        const std::vector<unsigned char>& lumen,
                        const std::vector<CenterlineSeed>& seeds,

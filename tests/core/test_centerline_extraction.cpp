@@ -348,6 +348,51 @@ TEST(CenterlineStages, SeedOffTheLumenSaysHowFarTheLumenIs)
   }
 }
 
+TEST(CenterlineStages, SeedOffTheLumenSaysWhereTheLumenIsAndWhatWasMeant)
+{
+  const Phantom phantom = MakePhantom(mrnav::PhantomShape::Straight);
+  mrnav::CenterlineOptions options;
+  options.describePoint = [](const Eigen::Vector3d& p) {
+    return "[" + std::to_string(static_cast<int>(std::lround(p.x()))) + "]";
+  };
+  const std::vector<unsigned char> lumen = mrnav::LumenMask(phantom.image.intensities, 600.0);
+  const Eigen::Vector3d axis = phantom.truth[0].front();
+  mrnav::CenterlineSeed source = Seed(axis + Eigen::Vector3d(8.0, 0.0, 0.0), "the source");
+  // The point on the axis is what the user meant; one outside the image, and
+  // one beside the tube too, are not said to be.
+  source.alternatives = { { axis, "the point as meant" },
+                          { Eigen::Vector3d(-1e6, 0.0, 0.0), "far outside" },
+                          { axis + Eigen::Vector3d(9.0, 0.0, 0.0), "beside" } };
+  mrnav::CenterlineOptions surface = options;
+  surface.surfaceDistanceInput = true;
+  for (const mrnav::CenterlineOptions& o : { options, surface }) {
+    try {
+      mrnav::PlaceSeeds(
+        phantom.grid, lumen, { source, Seed(phantom.truth[0].back(), "target 1") }, 600.0, o);
+      FAIL() << "a seed 5 mm off the lumen was placed";
+    } catch (const mrnav::CenterlineError& error) {
+      const std::string message = error.what();
+      // The nearest lumen voxel lies about 5 mm from the seed, towards the axis.
+      const std::string nearest =
+        "[" + std::to_string(static_cast<int>(std::lround(axis.x() + 3.0))) + "]";
+      const std::string nearestNext =
+        "[" + std::to_string(static_cast<int>(std::lround(axis.x() + 2.5))) + "]";
+      EXPECT_TRUE(message.find("away, at " + nearest) != std::string::npos ||
+                  message.find("away, at " + nearestNext) != std::string::npos)
+        << message;
+      EXPECT_NE(message.find("; the point as meant, [" +
+                             std::to_string(static_cast<int>(std::lround(axis.x()))) +
+                             "], lies in a vessel"),
+                std::string::npos)
+        << message;
+      EXPECT_EQ(message.find("far outside"), std::string::npos) << message;
+      EXPECT_EQ(message.find("beside"), std::string::npos) << message;
+      // A surface's level (its signed distance's 0) is not a threshold to show.
+      EXPECT_EQ(message.find("threshold") == std::string::npos, o.surfaceDistanceInput) << message;
+    }
+  }
+}
+
 TEST(CenterlineStages, TargetInAnotherVesselIsNotConnectedToTheSource)
 {
   VoxelGrid grid;

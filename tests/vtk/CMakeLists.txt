@@ -8,7 +8,7 @@ foreach(test_source IN LISTS mrnav_vtk_tests)
   target_link_libraries(vtk_${test_name} PRIVATE
     MRNav::Filters MRNav::Readers MRNav::Writers MRNav::Core
     VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonMath
-    VTK::FiltersCore VTK::IOImage VTK::IOXML
+    VTK::FiltersCore VTK::FiltersSources VTK::IOImage VTK::IOXML
     GTest::gtest GTest::gtest_main)
   target_compile_definitions(vtk_${test_name} PRIVATE
     MRNAV_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"

@@ -24,8 +24,10 @@
 
 #include "vtkCellArray.h"
 #include "vtkCleanPolyData.h"
+#include "vtkCylinderSource.h"
 #include "vtkFlyingEdges3D.h"
 #include "vtkImplicitPolyDataDistance.h"
+#include "vtkTriangleFilter.h"
 #include "vtkTrivialProducer.h"
 
 #include <gtest/gtest.h>
@@ -388,6 +390,66 @@ TEST_F(CenterlineErrors, SeedNotInAVesselSaysHowFarTheLumenIs)
   const std::string message = this->Run(this->Phantom->GetOutputPort(0), this->Source, beside);
   EXPECT_NE(message.find("not in a vessel"), std::string::npos) << message;
   EXPECT_NE(message.find("mm away"), std::string::npos) << message;
+}
+
+TEST_F(CenterlineErrors, SeedsInRASSayWhatTheyWouldMeanInLPS)
+{
+  // The phantom's origin at (12, -30, 55.5): the mirror of a seed (x and y
+  // negated, RAS numbers given as LPS) lies outside the image.
+  const Point mirrored = { -this->Source[0], -this->Source[1], this->Source[2] };
+  const std::string outside = this->Run(this->Phantom->GetOutputPort(0), mirrored, this->Target);
+  EXPECT_NE(outside.find("outside the image"), std::string::npos) << outside;
+  EXPECT_NE(outside.find("the same coordinates read as RAS (x and y negated)"), std::string::npos)
+    << outside;
+  EXPECT_NE(outside.find("lies inside it"), std::string::npos) << outside;
+
+  // An S-curve centred on the patient origin: the mirror of its widest
+  // swing is inside the image but beside the vessel.
+  vtkNew<vtkMRNavVesselPhantom> centred;
+  centred->SetShape(vtkMRNavVesselPhantom::S_CURVE);
+  centred->SetOrigin(-16.0, -16.0, 0.0);
+  centred->Update();
+  vtkPolyData* truth = vtkPolyData::SafeDownCast(centred->GetOutputDataObject(1));
+  vtkIdType widest = 0;
+  for (vtkIdType n = 0; n < truth->GetNumberOfPoints(); ++n) {
+    widest = GetPoint(truth, n)[0] > GetPoint(truth, widest)[0] ? n : widest;
+  }
+  const Point swing = GetPoint(truth, widest);
+  const std::string beside = this->Run(centred->GetOutputPort(0),
+                                       { -swing[0], -swing[1], swing[2] },
+                                       GetPoint(truth, truth->GetNumberOfPoints() - 1));
+  EXPECT_NE(beside.find("is not in a vessel"), std::string::npos) << beside;
+  EXPECT_NE(beside.find("mm away, at ("), std::string::npos) << beside;
+  EXPECT_NE(beside.find("read as RAS (x and y negated), ("), std::string::npos) << beside;
+  EXPECT_NE(beside.find("lies in a vessel"), std::string::npos) << beside;
+}
+
+TEST_F(CenterlineErrors, SurfaceInAnotherUnitSaysWhichUnitFits)
+{
+  // A capped tube of radius 3 mm, 40 mm long, 50 mm off the origin, in mm;
+  // scaled by 10 as if it were in cm, the mm seeds miss it.
+  vtkNew<vtkCylinderSource> tube;
+  tube->SetRadius(3.0);
+  tube->SetHeight(40.0);
+  tube->SetCenter(50.0, 0.0, 0.0);
+  tube->SetResolution(48);
+  tube->CappingOn();
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(tube->GetOutputPort());
+  vtkNew<vtkMRNavVesselCenterline> filter;
+  filter->SetUnitScale(10.0);
+  filter->SetVoxelSize(2.0);
+  ErrorCounter errors(filter);
+  RunCenterline(triangles->GetOutputPort(), { 50.0, -15.0, 0.0 }, { { 50.0, 15.0, 0.0 } }, filter);
+  const std::string message = filter->GetLastErrorMessage();
+  EXPECT_EQ(errors.count, 1) << message;
+  EXPECT_NE(message.find("outside the surface's box"), std::string::npos) << message;
+  EXPECT_NE(message.find("after unit scale 10"), std::string::npos) << message;
+  EXPECT_NE(message.find("the point times the unit scale 10 (a surface already in mm: unit scale "
+                         "1), (500, -150, 0) mm, lies inside it"),
+            std::string::npos)
+    << message;
+  EXPECT_EQ(message.find("threshold"), std::string::npos) << message;
 }
 
 TEST_F(CenterlineErrors, SeedsInDisconnectedVessels)
