@@ -113,10 +113,40 @@ def run_centerline(args):
     out_dir = os.path.dirname(os.path.abspath(args.out))
     if not os.path.isdir(out_dir):
         raise MRNavError("output folder '%s' does not exist" % out_dir)
+    if args.surface:
+        from .plan import check_lumen_scale
+
+        check_lumen_scale(_fetch_whole(centerline), "surface '%s'" % args.surface,
+                          args.unit_scale)
     write_polydata(centerline, args.out)
     summarise(centerline, time.time() - started)
     say("mrnav centerline: wrote %s" % args.out)
     return centerline
+
+
+def planned_lengths(centerline, count):
+    """The length of each of `count` paths of `centerline` as `mrnav plan`
+    measures it (the interpolant through the written points, MRNav
+    Centerline Path's Abscissas), so that both commands say one length."""
+    from paraview import servermanager
+
+    simple = load_plugin()
+    lengths = []
+    for n in range(count):
+        path = simple.MRNavCenterlinePath(Input=centerline, PathIndex=n if count > 1 else -1)
+        path.UpdatePipeline()
+        data = servermanager.Fetch(path)
+        abscissas = data.GetPointData().GetArray("Abscissas") if data else None
+        lengths.append(abscissas.GetValue(abscissas.GetNumberOfTuples() - 1)
+                       if abscissas is not None and abscissas.GetNumberOfTuples() else None)
+        simple.Delete(path)
+    return lengths
+
+
+def _fetch_whole(proxy):
+    from paraview import servermanager
+
+    return servermanager.Fetch(proxy)
 
 
 def summarise(centerline, seconds):
@@ -126,10 +156,14 @@ def summarise(centerline, seconds):
     field = data.GetFieldData()
     lengths = field.GetArray("Length")
     radius_min, radius_max = field.GetArray("MinimumRadius"), field.GetArray("MaximumRadius")
+    planned = planned_lengths(centerline, lengths.GetNumberOfTuples())
     for n in range(lengths.GetNumberOfTuples()):
+        length = planned[n] if planned[n] is not None else lengths.GetValue(n)
         say("mrnav centerline: path %d: %.1f mm, lumen radius %.2f..%.2f mm"
-              % (n + 1, lengths.GetValue(n), radius_min.GetValue(n), radius_max.GetValue(n)))
+            % (n + 1, length, radius_min.GetValue(n), radius_max.GetValue(n)))
     voxel = field.GetArray("VoxelSize")  # surfaces only
-    say("mrnav centerline: threshold %.4g%s, %.2f s"
-        % (field.GetArray("Threshold").GetValue(0),
-           ", surface voxelised at %.3g mm" % voxel.GetValue(0) if voxel else "", seconds))
+    # A surface's voxelisation has no intensity a user would know: its
+    # threshold says nothing, its voxel size does.
+    found = ("surface voxelised at %.3g mm" % voxel.GetValue(0)) if voxel else (
+        "threshold %.4g" % field.GetArray("Threshold").GetValue(0))
+    say("mrnav centerline: %s, %.2f s" % (found, seconds))

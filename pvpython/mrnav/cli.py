@@ -35,23 +35,29 @@ def _parser():
                              help="phantom shape (default: s-curve)")
         elif name == "centerline":
             sub.add_argument("--image", metavar="PATH",
-                             help="MR angiogram: .mha/.mhd, .nii/.nii.gz, .vti, or a DICOM folder")
+                             help="MR angiogram: .mha/.mhd, .nii/.nii.gz, .vti, or a DICOM folder "
+                                  "(this or --surface)")
             sub.add_argument("--surface", metavar="FILE",
-                             help="lumen surface, closed or with open (clipped) ends: .vtp, .stl or .vtk")
+                             help="lumen surface, closed or with open (clipped) ends: .vtp, .stl "
+                                  "or .vtk (this or --image)")
             sub.add_argument("--unit-scale", type=float, default=1.0, metavar="S",
-                             help="surface coordinates times S are mm (10 for cm; default 1)")
+                             help="surface coordinates times S are mm (10 for cm) "
+                                  "(default: %(default)s)")
             sub.add_argument("--voxel-size", type=float, default=0.0, metavar="MM",
                              help="surface input: voxel size of its voxelisation (default 0: the "
                                   "lumen radius at the seeds over 6)")
             sub.add_argument("--source", required=True, metavar="X,Y,Z",
-                             help="injection site, patient LPS mm")
-            sub.add_argument("--target", action="append", metavar="X,Y,Z",
-                             help="target, patient LPS mm; repeat for several paths")
+                             help="injection site, patient LPS mm (RAS with --ras) (required)")
+            sub.add_argument("--target", action="append", required=True, metavar="X,Y,Z",
+                             help="target, patient LPS mm (RAS with --ras); repeat for several "
+                                  "paths (required)")
             sub.add_argument("--spacing", type=float, default=0.5, metavar="MM",
-                             help="distance between output points (default 0.5 mm)")
+                             help="distance between output points, mm (default: %(default)s)")
             sub.add_argument("--ras", action="store_true",
-                             help="seeds and output in RAS (3D Slicer, VMTK) instead of LPS")
-            sub.add_argument("--out", required=True, metavar="FILE.vtp", help="output polyline")
+                             help="seeds and output in RAS (3D Slicer, VMTK) instead of LPS; "
+                                  "the file records it (default: LPS)")
+            sub.add_argument("--out", required=True, metavar="FILE.vtp",
+                             help="output polyline (required)")
         elif name == "plan":
             from .plan import add_plan_arguments
 

@@ -20,27 +20,33 @@ FAULTS = ["none", "tracking-loss", "disconnect", "abort", "corridor-exit", "garb
 
 def add_navigate_arguments(sub):
     sub.add_argument("--plan", required=True, metavar="DIR",
-                     help="a folder written by 'mrnav plan' (its report.json and centerline.vtp)")
+                     help="a folder written by 'mrnav plan' (its report.json and centerline.vtp) "
+                          "(required)")
     sub.add_argument("--host", default="127.0.0.1",
                      help="the scanner's OpenIGTLink server (default 127.0.0.1)")
     sub.add_argument("--port", type=int, default=18944, help="its port (default 18944)")
     sub.add_argument("--listen", action="store_true",
-                     help="wait for the scanner to connect to --host:--port instead")
+                     help="wait for the scanner to connect to --host:--port instead (default: "
+                          "connect to it)")
     sub.add_argument("--device", default="", metavar="NAME",
                      help="the tracked positions' device name (default: any)")
     sub.add_argument("--ras", action="store_true",
-                     help="the tracked positions are in RAS (3D Slicer) rather than LPS")
+                     help="the tracked positions are in RAS (3D Slicer) rather than LPS "
+                          "(default: LPS)")
     sub.add_argument("--connect-timeout", type=float, default=30.0, metavar="S",
                      help="how long to wait for the scanner (default 30 s)")
     sub.add_argument("--scanner-simulator", action="store_true",
-                     help="drive the built-in scanner simulator on this plan instead of a scanner")
+                     help="drive the built-in scanner simulator on this plan instead of a "
+                          "scanner (default: a real scanner's link)")
     sub.add_argument("--fault", choices=FAULTS, default="none",
-                     help="with --scanner-simulator: a fault to inject")
+                     help="with --scanner-simulator: a fault to inject (default: %(default)s)")
     sub.add_argument("--fault-at", type=float, default=2.0, metavar="S",
                      help="when the fault starts, s after the release (default 2)")
     sub.add_argument("--monitor-port", type=int, default=-1, metavar="P",
-                     help="serve the operator view (MRNavNavigatorMonitor) on 127.0.0.1:P")
-    sub.add_argument("--json", metavar="FILE", help="the navigator's report (CLI.md keys)")
+                     help="serve the operator view (MRNavNavigatorMonitor) on 127.0.0.1:P "
+                          "(default -1: not served)")
+    sub.add_argument("--json", metavar="FILE",
+                     help="also write the navigator's report as JSON (default: not written)")
 
 
 def _plan_options(folder):

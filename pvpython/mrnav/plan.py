@@ -8,7 +8,7 @@ import shutil
 import tempfile
 import time
 
-from .centerline import extract_centerline, open_image, parse_point
+from .centerline import extract_centerline, open_image, open_surface, parse_point
 from .charts import (column_values, curvature_marks, dbdt_marks, field_value, gradient_marks,
                      pns_limit_marks, rounded, save_line_chart, symmetric_range)
 from .files import write_polydata, write_report, write_waveform
@@ -20,26 +20,43 @@ from .scene import PlanMarks, render_scene, render_steps
 
 
 def add_plan_arguments(sub):
-    sub.add_argument("--image", metavar="PATH", help="MR angiogram (with --source and --target)")
-    sub.add_argument("--source", metavar="X,Y,Z", help="injection site, patient LPS mm")
+    sub.add_argument("--image", metavar="PATH",
+                     help="MR angiogram (.mha/.mhd, .nii/.nii.gz, .vti, .vtk or a DICOM folder), "
+                          "with --source and --target")
+    sub.add_argument("--surface", metavar="FILE",
+                     help="lumen surface (.vtp, .stl, .vtk), closed or clipped, with --source and "
+                          "--target (and --unit-scale for a surface not in mm)")
+    sub.add_argument("--source", metavar="X,Y,Z",
+                     help="injection site, patient LPS mm (RAS with --ras)")
     sub.add_argument("--target", metavar="X,Y,Z",
-                     help="target, patient LPS mm; with --centerline, the path ending nearest it")
+                     help="target, patient LPS mm (RAS with --ras); with --centerline, the path "
+                          "ending nearest it (within 3 lumen radii of its end)")
     sub.add_argument("--centerline", metavar="FILE.vtp",
                      help="centerline (.vtp or legacy .vtk) with MaximumInscribedSphereRadius: "
                           "one polyline, VMTK's cells per path or SimVascular's segment tree; "
                           "--target or --path chooses the path")
     sub.add_argument("--path", type=int, metavar="N",
-                     help="with --centerline: follow path N (0 first, in the file's order)")
+                     help="with --centerline: follow path N (0 first, in the file's order; "
+                          "default: the path ending nearest --target, else the first)")
     sub.add_argument("--unit-scale", type=float, metavar="S",
-                     help="with --centerline: its coordinates and radii times S are mm (10 for "
+                     help="with --centerline or --surface: its coordinates and radii times S "
+                          "are mm (10 for "
                           "cm, 1000 for m) (default 1; a file with SimVascular's arrays, whose "
                           "unit is cm, needs it given)")
     sub.add_argument("--ras", action="store_true",
                      help="--centerline file, --source and --target in RAS (VMTK, 3D Slicer) "
-                          "instead of patient LPS")
-    sub.add_argument("--preset", choices=sorted(PRESET_LABELS), default="physical")
-    sub.add_argument("--flow", default="constant", metavar="constant|normal|high|FILE.csv")
-    sub.add_argument("--flow-rate", type=float, default=1.0, metavar="ML_PER_S")
+                          "instead of patient LPS (default: LPS, or the frame the centerline "
+                          "file records)")
+    sub.add_argument("--preset", choices=sorted(PRESET_LABELS), default="physical",
+                     help="model preset: physical (drag law, wall effect and gains from the "
+                          "physics) or paper (the originating paper's model) "
+                          "(default: %(default)s)")
+    sub.add_argument("--flow", default="constant", metavar="constant|normal|high|FILE.csv",
+                     help="blood flow: constant, a pulsatile normal or high heart beat, or a "
+                          "CSV table of time (s), flow (ml/s) (default: %(default)s)")
+    sub.add_argument("--flow-rate", type=float, default=1.0, metavar="ML_PER_S",
+                     help="constant flow, or the mean of a pulsatile one, ml/s "
+                          "(default: %(default)s)")
     sub.add_argument("--heart-rate", type=float, default=0.0, metavar="BPM",
                      help="pulsatile heart rate (default 70 normal, 120 high)")
     sub.add_argument("--flow-period", type=float, default=0.0, metavar="S",
@@ -49,16 +66,23 @@ def add_plan_arguments(sub):
                      help="with: the blood flows from the source towards the target (downstream "
                           "in an artery); against: from the target towards the source (upstream, "
                           "e.g. away from the heart in a vein) (default: %(default)s)")
-    sub.add_argument("--tp", type=float, default=0.1, metavar="S", help="position sample period")
-    sub.add_argument("--sphere-radius", type=float, default=0.3, metavar="MM")
-    sub.add_argument("--gmax", type=float, default=40.0, metavar="MT_PER_M")
-    sub.add_argument("--slew", type=float, default=200.0, metavar="T_PER_M_PER_S")
+    sub.add_argument("--tp", type=float, default=0.1, metavar="S",
+                     help="position sample period T_p of the tracking and the controller, s "
+                          "(default: %(default)s)")
+    sub.add_argument("--sphere-radius", type=float, default=0.3, metavar="MM",
+                     help="radius of the ferromagnetic sphere, mm (default: %(default)s)")
+    sub.add_argument("--gmax", type=float, default=40.0, metavar="MT_PER_M",
+                     help="largest gradient per axis G_max, mT/m (default: %(default)s)")
+    sub.add_argument("--slew", type=float, default=200.0, metavar="T_PER_M_PER_S",
+                     help="largest slew rate per axis, T/m/s (default: %(default)s)")
     sub.add_argument("--drag", choices=sorted(DRAG_LABELS), help="drag law (default: the preset's)")
-    sub.add_argument("--wall-effect", choices=["on", "off"], help="(default: the preset's)")
+    sub.add_argument("--wall-effect", choices=["on", "off"],
+                     help="drag raised near the wall (default: the preset's)")
     sub.add_argument("--gravity-direction", metavar="X,Y,Z",
                      help="LPS direction of gravity (default: from --patient-position, "
                           "+Y for a supine patient)")
-    sub.add_argument("--no-gravity", action="store_true")
+    sub.add_argument("--no-gravity", action="store_true",
+                     help="leave gravity out (default: gravity on, from --patient-position)")
     sub.add_argument("--patient-position", default="HFS", metavar="|".join(PATIENT_POSITIONS),
                      help="how the patient lies in the bore: maps LPS onto the scanner's "
                           "gradient axes and gives gravity's direction (default HFS)")
@@ -71,7 +95,8 @@ def add_plan_arguments(sub):
                      help="share of each period the propulsion gradients are on, in (0, 1]; "
                           "the commands are divided by it (default 1)")
     sub.add_argument("--magnetisation", type=float, default=1.9496e6, metavar="A_PER_M",
-                     help="saturation magnetisation of the sphere (default 1.9496e6, permendur)")
+                     help="saturation magnetisation of the sphere, A/m (default %(default)g, "
+                          "permendur)")
     sub.add_argument("--sphere-density", type=float, default=8120.0, metavar="KG_PER_M3",
                      help="density of the sphere (default 8120, permendur)")
     sub.add_argument("--blood-viscosity", type=float, default=3.5, metavar="MPA_S",
@@ -89,12 +114,13 @@ def add_plan_arguments(sub):
                      help="window of the RMS gradient limit (default 10 s)")
     sub.add_argument("--no-suggestions", action="store_true",
                      help="for an unsafe plan, do not search the smallest single change that "
-                          "makes it safe (several more simulations)")
+                          "makes it safe (several more simulations) (default: the search runs)")
     sub.add_argument("--tracking-noise", type=float, default=0.0, metavar="MM",
                      help="standard deviation of the tracked position per axis (default 0)")
     sub.add_argument("--tracking-latency", type=float, default=0.0, metavar="S",
                      help="age of each tracked position when the controller gets it (default 0)")
-    sub.add_argument("--seed", type=int, default=0, help="seed of the tracking noise")
+    sub.add_argument("--seed", type=int, default=0, metavar="N",
+                     help="seed of the tracking noise (default: %(default)s)")
     sub.add_argument("--tracking-filter", default="none",
                      metavar="|".join(TRACKING_FILTER_LABELS),
                      help="how position and velocity come from the tracked positions: none "
@@ -108,8 +134,9 @@ def add_plan_arguments(sub):
                           "(default 0: --tracking-noise, at least 0.05 mm)")
     sub.add_argument("--override-safety", action="store_true",
                      help="write gradients.seq even when the plan is not safe (every reason "
-                          "is recorded in the file)")
-    sub.add_argument("--out", required=True, metavar="DIR")
+                          "is recorded in the file) (default: written only for a safe plan)")
+    sub.add_argument("--out", required=True, metavar="DIR",
+                     help="output folder (required), made if missing")
 
 
 def plan_parser(prog="mrnav plan"):
@@ -234,6 +261,13 @@ def suggestion_lines(suggestions):
         tried.append(option)
         if item.get("value") is not None and item.get("verdict_then") == "safe":
             unit = item.get("unit") or "1"
+            if item["parameter"] == "flow-rate":
+                # The blood flow is the patient's, not a setting: say what it
+                # would take, not what to type.
+                found.append("would be safe if the mean blood flow were at most %g ml/s "
+                             "(%s %g), e.g. timed to a low-flow phase or with the flow "
+                             "reduced" % (item["value"], option, item["value"]))
+                continue
             found.append("would be safe with %s %g%s" % (option, item["value"],
                                                          "" if unit == "1" else " (%s)" % unit))
     if found:
@@ -424,16 +458,37 @@ def open_centerline(args, phantom=None):
         lumen = simple.MRNavLumenSurface(Input=phantom, UseIsovalue=1, Isovalue=0.5 * (
             phantom.LumenIntensity + phantom.TissueIntensity))
         return simple.OutputPort(phantom, 1), lumen, phantom
+    given = [o for o, v in (("--centerline", args.centerline), ("--image", args.image),
+                            ("--surface", getattr(args, "surface", None))) if v]
+    if len(given) > 1:
+        raise MRNavError("give one of --centerline, --image and --surface, not %s"
+                         % " and ".join(given))
     if args.centerline:
-        if args.image:
-            raise MRNavError("give either --centerline or --image, not both")
         return open_centerline_file(args), None, None
-    if not (args.image and args.source and args.target):
-        raise MRNavError("give --centerline FILE.vtp, or --image with --source and --target")
-    image = open_image(args.image)
-    centerline = extract_centerline(image, _patient(parse_point(args.source, "--source"), args),
-                                    [_patient(parse_point(args.target, "--target"), args)])
-    return centerline, simple.OutputPort(centerline, 1), image
+    if not (given and args.source and args.target):
+        raise MRNavError("give --centerline FILE.vtp, or --image PATH or --surface FILE with "
+                         "--source and --target")
+    source = _patient(parse_point(args.source, "--source"), args)
+    target = _patient(parse_point(args.target, "--target"), args)
+    if args.image:
+        image = open_image(args.image)
+        centerline = extract_centerline(image, source, [target])
+        return centerline, simple.OutputPort(centerline, 1), image
+    # A lumen surface, as `mrnav centerline --surface` takes it.
+    scale_given = args.unit_scale is not None
+    args.unit_scale = 1.0 if args.unit_scale is None else args.unit_scale
+    if not (args.unit_scale > 0 and math.isfinite(args.unit_scale)):
+        raise MRNavError("--unit-scale must be a positive number (got %s)" % args.unit_scale)
+    surface = open_surface(args.surface)
+    centerline = extract_centerline(surface, source, [target], unit_scale=args.unit_scale)
+    from paraview import servermanager
+
+    surface.UpdatePipeline()
+    faces = servermanager.Fetch(surface).GetCellData().GetArray("ModelFaceID")
+    check_lumen_scale(servermanager.Fetch(centerline), "surface '%s'" % args.surface,
+                      args.unit_scale, None if scale_given or faces is None
+                      else "SimVascular's ModelFaceID array")
+    return centerline, simple.OutputPort(centerline, 1), None
 
 
 def _plan_options_record(args):
@@ -581,7 +636,8 @@ def run_plan(args, phantom=None):
         timing["pictures"] = 1000.0 * (time.time() - stage)
         timing["pictures_by_name"] = by_name
         timing["total"] = 1000.0 * (time.time() - started)
-        extra_inputs = {"image": args.image, "centerline": args.centerline,
+        extra_inputs = {"image": args.image, "surface": getattr(args, "surface", None),
+                        "centerline": args.centerline,
                         "centerline_unit_scale": args.unit_scale, "ras": bool(args.ras),
                         "centerline_path": args.path,
                         "source_mm": args.source, "target_mm": args.target,
@@ -614,9 +670,13 @@ def run_plan(args, phantom=None):
         shutil.rmtree(scratch, ignore_errors=True)
 
     verdict = "can be navigated safely" if report["feasible"] else "is NOT safely navigable"
-    say("mrnav plan: the path (%.1f mm) %s; max |G| %.2f mT/m, PNS %.0f %% of the limit"
-          % (report["path"]["length_mm"], verdict, report["gradients"]["max_norm_mT_per_m"],
-           report["gradients"]["pns_max_percent"]))
+    gradients = report["gradients"]
+    # G_max limits each axis; the norm is said beside it, labelled.
+    say("mrnav plan: the path (%.1f mm) %s; largest per-axis |G| %.2f mT/m (limit G_max %g "
+        "mT/m per axis), vector norm up to %.2f mT/m; PNS %.0f %% of the limit"
+        % (report["path"]["length_mm"], verdict, max(gradients["max_abs_mT_per_m"]),
+           report["limits"]["gmax_mT_per_m"], gradients["max_norm_mT_per_m"],
+           gradients["pns_max_percent"]))
     if refusal:
         say("mrnav plan: gradients.seq not written, the plan is not safe: %s "
             "(--override-safety writes it anyway)" % "; ".join(report["unsafe_reasons"]))

@@ -48,14 +48,14 @@ PROGRESS_EVERY_S = 5.0
 def add_sweep_arguments(sub):
     add_plan_arguments(sub)
     sub.add_argument("--param", action="append", required=True, metavar="NAME=V1,V2,...",
-                     help="a plan option to vary (%s); repeat for a grid; X,Y,Z values "
+                     help="(required) a plan option to vary (%s); repeat for a grid; X,Y,Z values "
                           "(%s) as X,Y,Z;X,Y,Z or six numbers" % (", ".join(SWEEPABLE),
                                                                   ", ".join(VECTOR_PARAMS)))
     sub.add_argument("--members", type=int, default=1, metavar="N",
                      help="Monte Carlo members per grid point: tracking-noise seeds "
                           "--seed, --seed + 1, ... (default 1)")
     sub.add_argument("--np", type=int, default=1, metavar="N",
-                     help="MPI ranks (mpirun pvbatch); default 1, this process")
+                     help="MPI ranks (mpirun pvbatch) (default 1: this process)")
 
 
 def sweep_members(args, argv):
@@ -268,7 +268,8 @@ def _run_on_ranks(args, argv):
     try:
         write_polydata(centerline, path_file)
         # The ranks read the followed path as written here: in LPS mm.
-        inner = _without(argv, ("--np", "--image", "--source", "--target", "--centerline",
+        inner = _without(argv, ("--np", "--image", "--surface", "--source", "--target",
+                                "--centerline",
                                 "--unit-scale", "--path"), flags=("--ras",))
         script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "__main__.py")
         command = launcher + ["pvbatch", "--symmetric", script, "sweep",
