@@ -395,7 +395,7 @@ def pns_limit_marks(field, wave):
             k = end
     if not x:
         return []
-    label = "PNS limit of each ramp: %d %% of %s T/s x (1 + %s ms / ramp time)" % (
+    label = "PNS limit of each ramp: %d %% of r_b (1 + c/\u03c4), r_b %s T/s, c %s ms" % (
         round(100 * share), rounded(rheobase), ("%.2f" % (chronaxie * 1e3)).rstrip("0"))
     return [Mark("points", x, y, LIMIT_RGB, label=label, width=1.0)]
 

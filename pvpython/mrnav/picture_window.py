@@ -300,14 +300,17 @@ class PictureWindow:
             polydata.SetPolys(polys)
             actor.GetMapper().SetInputData(polydata)
 
-    def look(self, position, view_up):
+    def look(self, position, view_up, zoom=1.0):
         """The camera looking from `position` towards the origin, moved back
-        to take in everything shown (ParaView's ResetCamera)."""
+        to take in everything shown (ParaView's ResetCamera), then zoomed by
+        `zoom` (below 1: room for a title)."""
         camera = self.renderer.GetActiveCamera()
         camera.SetPosition(*position)
         camera.SetFocalPoint(0.0, 0.0, 0.0)
         camera.SetViewUp(*view_up)
         self.renderer.ResetCamera()
+        if zoom != 1.0:
+            camera.Zoom(zoom)
 
     def draw(self, size):
         """One render at `size` (pixels); the picture as RGB image data."""

@@ -596,7 +596,9 @@ def run_plan(args, phantom=None):
              "Curvature K(s) of the path (C\u00b2 fit over %s mm), max %.3g /mm"
              % (rounded(width), field_value(marks, "MaxPathCurvature", 0.0)),
              "path distance s (mm)", "curvature K (1/mm)",
-             {"marks": curvature_marks(_fetch(fit)), "x_range": (0.0, length)}),
+             {"marks": curvature_marks(_fetch(fit)), "x_range": (0.0, length),
+              "y_range": tuple(f * max(field_value(marks, "MaxPathCurvature", 0.0), 1e-3)
+                               for f in (-0.04, 1.1))}),
             (simulator, 1, "flow.png", "time_s", ["flow_ml_per_s"], "Blood flow", "time (s)",
              "flow (ml/s)", {"x_range": (0.0, run_end)}),
             (simulator, 1, "gradients.png", "time_s", ["gx_mT_per_m", "gy_mT_per_m", "gz_mT_per_m"],

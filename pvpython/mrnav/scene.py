@@ -464,7 +464,8 @@ def render_scene(lumen, centerline, path, outline=None, size=(1200, 900), tube_r
               [p for _, p in corridor_exits(run)] if plan else (), sphere,
               plan.title() if plan else None, plan.safe if plan else True)
     window.show_axes(True)
-    window.look(camera_position, view_up)
+    # Room above for the title.
+    window.look(camera_position, view_up, zoom=0.9 if plan is not None else 1.0)
     write_png(window.draw(size), path)
     return path
 

@@ -15,6 +15,9 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 
 from mrnav.demo import run_demo
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import picture_checks  # noqa: E402
+
 out = os.path.join(os.environ.get("MRNAV_TEST_TMP", "/tmp"), "demo-render")
 written = run_demo(out, "bifurcation", plan=False)
 expected = {"phantom.mha", "phantom.nii.gz", "phantom-centerline.vtp", "phantom.png"}
@@ -34,7 +37,8 @@ background = ((rgb[:, 0] > 245) & (rgb[:, 1] > 245) & (rgb[:, 2] > 245)).sum()
 vessel = ((rgb[:, 0] > rgb[:, 2] + 15) & (rgb[:, 1] > 100) & (rgb[:, 0] < 250)).sum()
 print("pixels: %d, red path %.2f %%, white background %.1f %%, vessel %.1f %%"
       % (total, 100.0 * red / total, 100.0 * background / total, 100.0 * vessel / total))
-if red < 0.003 * total:
+# The source and target marks cover the path's ends.
+if red < 0.0025 * total:
     failures.append("the red centerline is missing from the picture")
 if background < 0.5 * total:
     failures.append("the background is not the white of the scene")
@@ -48,6 +52,16 @@ for name in ("report.json", "centerline.vtp", "corridor.vtp", "trajectory.vtp", 
              "flow.png", "gradients.png", "dbdt.png"):
     if not os.path.isfile(os.path.join(plan_out, name)):
         failures.append("the demo plan did not write %s" % name)
+# The pictures of an unsafe run: the corridor exits marked, the clamped
+# commands shaded, the limits drawn.
+from mrnav.charts import CLAMPED_RGB  # noqa: E402
+
+failures += picture_checks.check_3d_annotations(os.path.join(plan_out, "scene.png"),
+                                                "demo scene.png", exits=True)
+failures += picture_checks.check_gradient_limits(os.path.join(plan_out, "gradients.png"),
+                                                 "demo gradients.png")
+failures += picture_checks.check_shaded(os.path.join(plan_out, "gradients.png"),
+                                        "demo gradients.png", CLAMPED_RGB, 0.35)
 # The S-curve is not safely navigable: no sequence for the scanner.
 if os.path.exists(os.path.join(plan_out, "gradients.seq")):
     failures.append("the demo wrote gradients.seq for a plan that is not safe")
@@ -83,5 +97,5 @@ else:
                         % (change["parameter"], change["value"], again.get("unsafe_reasons")))
 
 for failure in failures:
-    print("FAIL:", failure)
+    print("FAIL:", failure, file=sys.__stdout__)
 sys.exit(1 if failures else 0)

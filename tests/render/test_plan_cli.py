@@ -18,6 +18,9 @@ from mrnav.files import write_polydata
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "baselines"))
 from compare import compare_to_baseline  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import picture_checks  # noqa: E402
+
 simple = mrnav.load_plugin()
 tmp = os.environ.get("MRNAV_TEST_TMP", "/tmp")
 failures = []
@@ -116,6 +119,16 @@ if not failures:
         problem = compare_to_baseline(os.path.join(out, name), "plan-straight-" + name)
         if problem:
             failures.append(problem)
+    # What the pictures must show besides matching: +-G_max, the curvature
+    # over the whole path (and not past it), the 3D marks (a centerline file
+    # has no lumen surface: the vessel of its radius stands in).
+    from mrnav.charts import PATH_RGB
+
+    failures += picture_checks.check_gradient_limits(os.path.join(out, "gradients.png"),
+                                                     "gradients.png")
+    failures += picture_checks.check_curve_spans(os.path.join(out, "curvature.png"),
+                                                 "curvature.png", PATH_RGB)
+    failures += picture_checks.check_3d_annotations(os.path.join(out, "scene.png"), "scene.png")
     if any(name.startswith(".partial") for name in os.listdir(out)):
         failures.append("a scratch folder was left behind")
 
