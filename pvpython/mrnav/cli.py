@@ -128,7 +128,10 @@ def main(argv):
     if not argv:
         parser.print_help()
         return 2
-    args = parser.parse_args(argv)
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as done:  # --help, or a usage error argparse has said
+        return done.code
     try:
         if args.command == "demo":
             from .demo import run_demo
