@@ -264,7 +264,14 @@ TEST_P(PhantomCenterline, MatchesTheTrueCenterlineAndRadius)
       }
       sum += distance;
       worst = std::max(worst, distance);
-      worstRadiusError = std::max(worstRadiusError, std::abs(radius - trueRadius) / trueRadius);
+      // The radius is the clearance at the point found: in a tube, the true
+      // radius less the point's distance from the true axis.
+      // It is the minimum over a wall that thick noisy slices only give to
+      // about a tenth of a slice: that much is allowed on top of 10 %.
+      const double trueClearance = trueRadius - distance;
+      const double slack = 0.1 * GetParam().sliceThickness;
+      worstRadiusError = std::max(
+        worstRadiusError, std::max(0.0, std::abs(radius - trueClearance) - slack) / trueRadius);
       ++interior;
     }
     ASSERT_GT(interior, 20);
