@@ -31,7 +31,7 @@ def _parser():
             sub.add_argument("--out", default="demo-output", metavar="DIR",
                              help="output folder (default: demo-output)")
             sub.add_argument("--shape", default="s-curve",
-                             choices=["straight", "helix", "s-curve", "bifurcation"],
+                             choices=["straight", "helix", "s-curve", "bifurcation", "aneurysm"],
                              help="phantom shape (default: s-curve)")
         elif name == "centerline":
             sub.add_argument("--image", metavar="PATH",
