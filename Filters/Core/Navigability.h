@@ -88,9 +88,11 @@ struct SuggestionSearch
   /// Grid of T_p, rounded to whole integration steps; 0: the integration step.
   double samplePeriodStep_s = 0.0;
   double flowStep_m3_per_s = 0.05e-6;
-  /// Lowest mean flow tried, of the current one (> 0: a flow of zero is no
-  /// suggestion a clinician can follow).
-  double minFlowFactor = 0.5;
+  /// Lowest mean flow tried, of the current one: a fifth, what a proximal
+  /// balloon or a flow-arrest catheter can hold for minutes (> 0: a flow of
+  /// zero is no suggestion a clinician can follow, and the sphere must
+  /// still be held against the flow's pulses).
+  double minFlowFactor = 0.2;
   /// Relative flow step when the mean flow is below ten absolute steps.
   double flowRelativeStep = 0.02;
   double dutyCycleStep = 0.01;

@@ -158,7 +158,7 @@ TEST(Navigability, TooWeakForGravityNeedsTheGmaxJustAboveTheHoldingGradient)
   }
   EXPECT_EQ(find(timed.suggestions, "duty-cycle").simulations, 0);
   EXPECT_NE(find(timed.suggestions, "duty-cycle").note.find("already 1"), std::string::npos);
-  EXPECT_NE(find(timed.suggestions, "flow-rate").note.find("not safe even at 0.5 ml/s"),
+  EXPECT_NE(find(timed.suggestions, "flow-rate").note.find("not safe even at 0.2 ml/s"),
             std::string::npos)
     << find(timed.suggestions, "flow-rate").note;
   std::printf("G_max found: %.1f mT/m (%s)\n", gmax.value, gmax.note.c_str());
