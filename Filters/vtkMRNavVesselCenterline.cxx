@@ -846,6 +846,9 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
     const mrnav::InscribedRadii inscribed =
       mrnav::ComputeInscribedRadii(centres_mm, equivalent_mm, nearestWall, insideLumen);
     pointsOutside += inscribed.pointsOutside;
+    // Lengths along the points written, as every later stage (the corridor,
+    // the simulator, the plan) measures them: one length for one path.
+    const mrnav::PathInterpolant written(samples.position_m);
 
     lines->InsertNextCell(static_cast<vtkIdType>(samples.position_m.size()));
     double minRadius = std::numeric_limits<double>::infinity(), maxRadius = 0.0;
@@ -857,15 +860,15 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
       maxRadius = std::max(maxRadius, r);
       radiusArray->InsertNextValue(r);
       equivalentRadiusArray->InsertNextValue(equivalent_mm[n]);
-      abscissaArray->InsertNextValue(samples.abscissa_m[n] / kMetresPerMillimetre);
+      abscissaArray->InsertNextValue(written.nodeAbscissas_m()[n] / kMetresPerMillimetre);
       curvatureArray->InsertNextValue(geometry[n].curvature_per_m * kMetresPerMillimetre);
       torsionArray->InsertNextValue(geometry[n].torsion_per_m * kMetresPerMillimetre);
       tangentArray->InsertNextTuple(toOutput(geometry[n].frame.tangent).data());
       normalArray->InsertNextTuple(toOutput(geometry[n].frame.normal).data());
       binormalArray->InsertNextTuple(toOutput(geometry[n].frame.binormal).data());
     }
-    lengthArray->InsertNextValue(path.length_m() / kMetresPerMillimetre);
-    tortuosityArray->InsertNextValue(mrnav::tortuosity(path));
+    lengthArray->InsertNextValue(written.length_m() / kMetresPerMillimetre);
+    tortuosityArray->InsertNextValue(mrnav::tortuosity(written));
     minRadiusArray->InsertNextValue(minRadius);
     maxRadiusArray->InsertNextValue(maxRadius);
   }

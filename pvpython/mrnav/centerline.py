@@ -124,25 +124,6 @@ def run_centerline(args):
     return centerline
 
 
-def planned_lengths(centerline, count):
-    """The length of each of `count` paths of `centerline` as `mrnav plan`
-    measures it (the interpolant through the written points, MRNav
-    Centerline Path's Abscissas), so that both commands say one length."""
-    from paraview import servermanager
-
-    simple = load_plugin()
-    lengths = []
-    for n in range(count):
-        path = simple.MRNavCenterlinePath(Input=centerline, PathIndex=n if count > 1 else -1)
-        path.UpdatePipeline()
-        data = servermanager.Fetch(path)
-        abscissas = data.GetPointData().GetArray("Abscissas") if data else None
-        lengths.append(abscissas.GetValue(abscissas.GetNumberOfTuples() - 1)
-                       if abscissas is not None and abscissas.GetNumberOfTuples() else None)
-        simple.Delete(path)
-    return lengths
-
-
 def _fetch_whole(proxy):
     from paraview import servermanager
 
@@ -156,11 +137,10 @@ def summarise(centerline, seconds):
     field = data.GetFieldData()
     lengths = field.GetArray("Length")
     radius_min, radius_max = field.GetArray("MinimumRadius"), field.GetArray("MaximumRadius")
-    planned = planned_lengths(centerline, lengths.GetNumberOfTuples())
+    # Length is measured through the points written, as the plan measures it.
     for n in range(lengths.GetNumberOfTuples()):
-        length = planned[n] if planned[n] is not None else lengths.GetValue(n)
-        say("mrnav centerline: path %d: %.1f mm, lumen radius %.2f..%.2f mm"
-            % (n + 1, length, radius_min.GetValue(n), radius_max.GetValue(n)))
+        say("mrnav centerline: path %d: %.1f mm, clearance (inscribed radius) %.2f..%.2f mm"
+            % (n + 1, lengths.GetValue(n), radius_min.GetValue(n), radius_max.GetValue(n)))
     voxel = field.GetArray("VoxelSize")  # surfaces only
     # A surface's voxelisation has no intensity a user would know: its
     # threshold says nothing, its voxel size does.
