@@ -24,7 +24,7 @@ if(NOT TARGET MRNav::OpenIGTLink)
     INTERFACE_LINK_LIBRARIES Threads::Threads)
 endif()
 
-add_library(mrnav_link STATIC IgtlLink.cpp)
+add_library(mrnav_link STATIC IgtlLink.cpp IgtlStreamParser.cpp)
 add_library(MRNav::Link ALIAS mrnav_link)
 target_include_directories(mrnav_link PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(mrnav_link

@@ -15,6 +15,9 @@
 
 #include "IgtlLink.h"
 
+#include "IgtlLinkInternal.h"
+#include "IgtlStreamParser.h"
+
 #include <igtlMessageHeader.h>
 #include <igtlPositionMessage.h>
 #include <igtlStatusMessage.h>
@@ -55,12 +58,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Bodies of the decoded types larger than this are skipped and reported
-// Garbled (the largest legitimate one is a 64 KiB STRING).
-constexpr std::uint64_t kMaxDecodedBody = 1u << 20;
-// A header announcing more than this is taken for a stream that is not
-// OpenIGTLink (a 1 GiB IMAGE would pass).
-constexpr std::uint64_t kMaxAnyBody = std::uint64_t(1) << 30;
+using detail::initialiseIgtl;
+using detail::Vector3NDArrayMessage;
+
 constexpr std::size_t kMaxDeviceName = IGTL_HEADER_NAME_SIZE;
 constexpr std::size_t kMaxStatusName = 19; // igtl 1.11 readers need the NUL in the 20 bytes
 
@@ -223,193 +223,6 @@ void splitTimestamp(double t, unsigned int* sec, unsigned int* frac)
   *frac = unsigned(fr);
 }
 
-double joinTimestamp(std::uint64_t ts)
-{
-  return double(ts >> 32) + double(ts & 0xFFFFFFFFu) / 4294967296.0;
-}
-
-std::string boundedString(const char* p, std::size_t maxLen)
-{
-  return std::string(p, strnlen(p, maxLen));
-}
-
-std::uint16_t readBigEndian16(const std::uint8_t* p)
-{
-  return std::uint16_t((p[0] << 8) | p[1]);
-}
-
-// The igtl ObjectFactory initialises its factory list lazily and without a
-// lock; do it once before any thread creates messages.
-void initialiseIgtl()
-{
-  static std::once_flag once;
-  std::call_once(once, [] { igtl::MessageHeader::Pointer h = igtl::MessageHeader::New(); });
-}
-
-// NDARRAY of 3 float64, dim 1, size [3], packed by the igtl_ndarray C API.
-class Vector3NDArrayMessage : public igtl::MessageBase
-{
-public:
-  typedef Vector3NDArrayMessage Self;
-  typedef igtl::MessageBase Superclass;
-  typedef igtl::SmartPointer<Self> Pointer;
-  typedef igtl::SmartPointer<const Self> ConstPointer;
-  igtlTypeMacro(Vector3NDArrayMessage, igtl::MessageBase);
-  igtlNewMacro(Vector3NDArrayMessage);
-
-  void setValues(const Eigen::Vector3d& v) { values_ = v; }
-  const Eigen::Vector3d& values() const { return values_; }
-
-protected:
-  Vector3NDArrayMessage() { m_DefaultBodyType = "NDARRAY"; }
-  ~Vector3NDArrayMessage() override = default;
-
-  int GetBodyPackSize() override { return 2 + 2 + 3 * 8; }
-  int PackBody() override
-  {
-    AllocatePack();
-    igtl_ndarray_info info;
-    igtl_ndarray_init_info(&info);
-    info.type = IGTL_NDARRAY_STYPE_TYPE_FLOAT64;
-    info.dim = 1;
-    igtl_uint16 size = 3;
-    if (!igtl_ndarray_alloc_info(&info, &size))
-      return 0;
-    std::memcpy(info.array, values_.data(), 3 * sizeof(double));
-    int ok = igtl_ndarray_pack(&info, m_Body, IGTL_TYPE_PREFIX_NONE);
-    igtl_ndarray_free_info(&info);
-    return ok ? 1 : 0;
-  }
-  // The body was validated (type float64, 3 elements, exact size) before.
-  int UnpackBody() override
-  {
-    igtl_ndarray_info info;
-    igtl_ndarray_init_info(&info);
-    int ok = igtl_ndarray_unpack(IGTL_TYPE_PREFIX_NONE, m_Body, &info, GetPackBodySize());
-    if (ok && info.type == IGTL_NDARRAY_STYPE_TYPE_FLOAT64 && info.array)
-      std::memcpy(values_.data(), info.array, 3 * sizeof(double));
-    igtl_ndarray_free_info(&info);
-    return ok;
-  }
-
-private:
-  Eigen::Vector3d values_ = Eigen::Vector3d::Zero();
-};
-
-struct Header
-{
-  unsigned version = 0;
-  std::string type, device;
-  std::uint64_t timestamp = 0, bodySize = 0, crc = 0;
-};
-
-// false: not an OpenIGTLink header.
-bool parseHeader(const std::uint8_t* raw, Header* out, std::string* why)
-{
-  igtl_header h;
-  std::memcpy(&h, raw, IGTL_HEADER_SIZE);
-  igtl_header_convert_byte_order(&h);
-  out->version = h.version;
-  out->type = boundedString(h.name, IGTL_HEADER_TYPE_SIZE);
-  out->device = boundedString(h.device_name, IGTL_HEADER_NAME_SIZE);
-  out->timestamp = h.timestamp;
-  out->bodySize = h.body_size;
-  out->crc = h.crc;
-  if (h.version != 1 && h.version != 2) {
-    *why = "not an OpenIGTLink stream: header version " + std::to_string(h.version);
-    return false;
-  }
-  bool printable = !out->type.empty();
-  for (unsigned char c : out->type)
-    printable = printable && c >= 0x20 && c < 0x7F;
-  if (!printable) {
-    *why = "not an OpenIGTLink stream: the type name is not printable text";
-    return false;
-  }
-  if (h.body_size > kMaxAnyBody) {
-    *why = "not an OpenIGTLink stream: body size " + std::to_string(h.body_size);
-    return false;
-  }
-  return true;
-}
-
-enum class Decoded
-{
-  Transform,
-  Position,
-  NDArray,
-  Status,
-  String,
-  None
-};
-
-Decoded decodedType(const Header& h)
-{
-  if (h.version != 1)
-    return Decoded::None;
-  if (h.type == "TRANSFORM")
-    return Decoded::Transform;
-  if (h.type == "POSITION")
-    return Decoded::Position;
-  if (h.type == "NDARRAY")
-    return Decoded::NDArray;
-  if (h.type == "STATUS")
-    return Decoded::Status;
-  if (h.type == "STRING")
-    return Decoded::String;
-  return Decoded::None;
-}
-
-// Checks the body layout so that the 1.11 unpackers cannot read past it.
-// Empty: fine.
-std::string checkBody(Decoded type, const std::uint8_t* body, std::size_t size)
-{
-  auto bad = [&](const std::string& what) {
-    return what + " (body size " + std::to_string(size) + ")";
-  };
-  switch (type) {
-    case Decoded::Transform:
-      return size == 48 ? std::string() : bad("bad TRANSFORM body size, expected 48");
-    case Decoded::Position:
-      return size == 12 || size == 24 || size == 28
-               ? std::string()
-               : bad("bad POSITION body size, expected 12, 24 or 28");
-    case Decoded::NDArray: {
-      if (size < 2)
-        return bad("bad NDARRAY body size");
-      unsigned dim = body[1];
-      if (size < 2 + 2 * std::size_t(dim))
-        return bad("bad NDARRAY body size for dim " + std::to_string(dim));
-      std::uint64_t elements = dim ? 1 : 0;
-      for (unsigned i = 0; i < dim; ++i)
-        elements *= readBigEndian16(body + 2 + 2 * i);
-      std::uint32_t scalar = igtl_get_scalar_size(body[0]);
-      if (body[0] == IGTL_NDARRAY_STYPE_TYPE_COMPLEX)
-        scalar = 16;
-      if (body[0] != IGTL_NDARRAY_STYPE_TYPE_FLOAT64 || elements != 3)
-        return "NDARRAY not 3 doubles (scalar type " + std::to_string(body[0]) + ", " +
-               std::to_string(elements) + " elements)";
-      if (size != 2 + 2 * std::size_t(dim) + elements * scalar)
-        return bad("bad NDARRAY body size for 3 doubles");
-      return {};
-    }
-    case Decoded::Status:
-      if (size < 31)
-        return bad("bad STATUS body size, expected at least 31");
-      return body[size - 1] == 0 ? std::string() : "STATUS message not NUL-terminated";
-    case Decoded::String: {
-      if (size < 4)
-        return bad("bad STRING body size, expected at least 4");
-      std::size_t length = readBigEndian16(body + 2);
-      return 4 + length <= size ? std::string()
-                                : bad("bad STRING body size for length " + std::to_string(length));
-    }
-    case Decoded::None:
-      break;
-  }
-  return {};
-}
-
 bool isXmlName(const std::string& s)
 {
   if (s.empty())
@@ -454,62 +267,6 @@ std::string writeElement(const char* element,
   StringWriter writer;
   doc.save(writer, "", pugi::format_raw | pugi::format_no_declaration, pugi::encoding_utf8);
   return writer.out;
-}
-
-// Parses <element Name=".." .../>: the attributes, Name included. Empty
-// error: fine.
-std::string parseElement(const std::string& text,
-                         const char* element,
-                         std::map<std::string, std::string>* attributes)
-{
-  pugi::xml_document doc;
-  pugi::xml_parse_result result =
-    doc.load_buffer(text.data(), text.size(), pugi::parse_default, pugi::encoding_utf8);
-  if (!result)
-    return std::string("bad XML: ") + result.description() + " at offset " +
-           std::to_string(result.offset);
-  pugi::xml_node root = doc.document_element();
-  if (!root)
-    return "bad XML: no element";
-  if (std::strcmp(root.name(), element) != 0)
-    return std::string("bad XML: root element <") + root.name() + ">, expected <" + element + ">";
-  for (pugi::xml_attribute a : root.attributes())
-    (*attributes)[a.name()] = a.value();
-  if (!attributes->count("Name") || (*attributes)["Name"].empty())
-    return std::string("bad XML: <") + element + "> without a Name";
-  return {};
-}
-
-void decodeCommandString(Received* r)
-{
-  const bool isCommand = r->deviceName.rfind("CMD_", 0) == 0;
-  const bool isAck = r->deviceName.rfind("ACK_", 0) == 0;
-  if (!isCommand && !isAck) {
-    r->kind = MessageKind::String;
-    return;
-  }
-  std::map<std::string, std::string> attributes;
-  std::string why = parseElement(r->text, isCommand ? "Command" : "CommandReply", &attributes);
-  r->commandUid = r->deviceName.substr(4);
-  if (!why.empty()) {
-    r->kind = MessageKind::Garbled;
-    r->error = (isCommand ? "command: " : "command reply: ") + why;
-    return;
-  }
-  r->commandName = attributes["Name"];
-  attributes.erase("Name");
-  if (isCommand) {
-    r->kind = MessageKind::Command;
-    r->commandAttributes = std::move(attributes);
-    return;
-  }
-  r->kind = MessageKind::Ack;
-  auto status = attributes.find("Status");
-  r->ackSuccess = status != attributes.end() && status->second == "SUCCESS";
-  auto message = attributes.find("Message");
-  if (message != attributes.end())
-    r->text = message->second;
-  r->commandAttributes = std::move(attributes);
 }
 
 bool validDevice(const std::string& device)
@@ -564,18 +321,7 @@ struct Connection::Impl
 
   // Receive state (under rxMutex).
   std::mutex rxMutex;
-  std::vector<std::uint8_t> rx; // bytes from rxPos on are unconsumed
-  std::size_t rxPos = 0;
-  enum class State
-  {
-    Header,
-    Body,
-    Skip
-  } state = State::Header;
-  std::uint8_t headerRaw[IGTL_HEADER_SIZE] = {};
-  Header header;
-  std::uint64_t skipLeft = 0;
-  Received skipResult;
+  StreamParser parser;
 
   ~Impl()
   {
@@ -597,184 +343,15 @@ struct Connection::Impl
     }
   }
 
-  std::size_t available() const { return rx.size() - rxPos; }
-  const std::uint8_t* data() const { return rx.data() + rxPos; }
-  void consume(std::size_t n)
-  {
-    rxPos += n;
-    if (rxPos == rx.size()) {
-      rx.clear();
-      rxPos = 0;
-    } else if (rxPos > (1u << 16) && rxPos * 2 > rx.size()) {
-      rx.erase(rx.begin(), rx.begin() + std::ptrdiff_t(rxPos));
-      rxPos = 0;
-    }
-  }
-  bool midMessage() const { return state != State::Header || available() > 0; }
-
-  Received fromHeader() const
-  {
-    Received r;
-    r.typeName = header.type;
-    r.deviceName = header.device;
-    r.timestamp_s = joinTimestamp(header.timestamp);
-    return r;
-  }
-
-  // A complete message from the buffer, if there is one.
+  // A complete message from the bytes received, if there is one.
   std::optional<Received> parse()
   {
-    for (;;) {
-      if (state == State::Header) {
-        if (available() < IGTL_HEADER_SIZE)
-          return std::nullopt;
-        std::memcpy(headerRaw, data(), IGTL_HEADER_SIZE);
-        consume(IGTL_HEADER_SIZE);
-        std::string why;
-        if (!parseHeader(headerRaw, &header, &why)) {
-          Received r = fromHeader();
-          r.kind = MessageKind::Garbled;
-          r.error = why;
-          r.receivedAt_s = wallClock_s();
-          shutdownNow(); // no way to find the next message
-          rx.clear();
-          rxPos = 0;
-          return r;
-        }
-        Decoded type = decodedType(header);
-        if (type == Decoded::None || header.bodySize > kMaxDecodedBody) {
-          skipResult = fromHeader();
-          if (type != Decoded::None) {
-            skipResult.kind = MessageKind::Garbled;
-            skipResult.error = "body size " + std::to_string(header.bodySize) + " of a " +
-                               header.type + " exceeds " + std::to_string(kMaxDecodedBody);
-          } else {
-            skipResult.kind = MessageKind::Other;
-            if (header.version != 1)
-              skipResult.error = "header version " + std::to_string(header.version) +
-                                 " (protocol v3) is not decoded: protocol v2 only";
-          }
-          skipLeft = header.bodySize;
-          state = State::Skip;
-        } else {
-          state = State::Body;
-        }
-      }
-      if (state == State::Skip) {
-        std::size_t n = std::size_t(std::min<std::uint64_t>(skipLeft, available()));
-        consume(n);
-        skipLeft -= n;
-        if (skipLeft > 0)
-          return std::nullopt;
-        state = State::Header;
-        Received r = std::move(skipResult);
-        r.receivedAt_s = wallClock_s();
-        return r;
-      }
-      // State::Body
-      std::size_t size = std::size_t(header.bodySize);
-      if (available() < size)
-        return std::nullopt;
-      Received r = decode(data(), size);
-      r.receivedAt_s = wallClock_s();
-      consume(size);
-      state = State::Header;
-      return r;
+    std::optional<Received> r = parser.next();
+    if (r) {
+      r->receivedAt_s = wallClock_s();
+      if (parser.broken())
+        shutdownNow(); // not OpenIGTLink: no way to find the next message
     }
-  }
-
-  Received decode(const std::uint8_t* body, std::size_t size)
-  {
-    Received r = fromHeader();
-    Decoded type = decodedType(header);
-    // The CRC first: a corrupted body is reported as such, not as whatever
-    // its corrupted layout looks like.
-    igtl_uint64 crc = crc64(const_cast<unsigned char*>(body), size, crc64(nullptr, 0, 0ULL));
-    if (crc != header.crc) {
-      r.kind = MessageKind::Garbled;
-      r.error = "bad CRC";
-      return r;
-    }
-    std::string why = checkBody(type, body, size);
-    if (!why.empty()) {
-      r.kind = MessageKind::Garbled;
-      r.error = why;
-      return r;
-    }
-    igtl::MessageHeader::Pointer h = igtl::MessageHeader::New();
-    h->InitPack();
-    std::memcpy(h->GetPackPointer(), headerRaw, IGTL_HEADER_SIZE);
-    h->Unpack();
-
-    auto unpack = [&](igtl::MessageBase* m) {
-      m->SetMessageHeader(h);
-      m->AllocatePack();
-      if (m->GetPackBodySize() != int(size))
-        return false;
-      if (size > 0)
-        std::memcpy(m->GetPackBodyPointer(), body, size);
-      int flags = m->Unpack(1);
-      return (flags & igtl::MessageHeader::UNPACK_BODY) != 0 || size == 0;
-    };
-    auto garbled = [&](const char* what) {
-      r.kind = MessageKind::Garbled;
-      r.error = what;
-      return r;
-    };
-
-    switch (type) {
-      case Decoded::Transform: {
-        igtl::TransformMessage::Pointer m = igtl::TransformMessage::New();
-        if (!unpack(m))
-          return garbled("bad CRC");
-        igtl::Matrix4x4 matrix;
-        m->GetMatrix(matrix);
-        r.kind = MessageKind::Position;
-        r.position_mm = Eigen::Vector3d(matrix[0][3], matrix[1][3], matrix[2][3]);
-        return r;
-      }
-      case Decoded::Position: {
-        igtl::PositionMessage::Pointer m = igtl::PositionMessage::New();
-        if (!unpack(m))
-          return garbled("bad CRC");
-        float p[3];
-        m->GetPosition(p);
-        r.kind = MessageKind::Position;
-        r.position_mm = Eigen::Vector3d(p[0], p[1], p[2]);
-        return r;
-      }
-      case Decoded::NDArray: {
-        Vector3NDArrayMessage::Pointer m = Vector3NDArrayMessage::New();
-        if (!unpack(m))
-          return garbled("bad CRC");
-        r.kind = MessageKind::Gradient;
-        r.gradient_mT_per_m = m->values();
-        return r;
-      }
-      case Decoded::Status: {
-        igtl::StatusMessage::Pointer m = igtl::StatusMessage::New();
-        if (!unpack(m))
-          return garbled("bad CRC");
-        r.kind = MessageKind::Status;
-        r.statusCode = m->GetCode();
-        // 1.11's GetErrorName may lack a NUL: read the 20 bytes directly.
-        r.statusName = boundedString(reinterpret_cast<const char*>(body) + 10, 20);
-        r.text = m->GetStatusString();
-        return r;
-      }
-      case Decoded::String: {
-        igtl::StringMessage::Pointer m = igtl::StringMessage::New();
-        if (!unpack(m))
-          return garbled("bad CRC");
-        std::size_t length = readBigEndian16(body + 2);
-        r.text.assign(reinterpret_cast<const char*>(body) + 4, length);
-        decodeCommandString(&r);
-        return r;
-      }
-      case Decoded::None:
-        break;
-    }
-    r.kind = MessageKind::Other;
     return r;
   }
 
@@ -810,7 +387,7 @@ struct Connection::Impl
       }
       ssize_t got = ::recv(fd, chunk, sizeof chunk, 0);
       if (got > 0) {
-        rx.insert(rx.end(), chunk, chunk + got);
+        parser.feed(chunk, std::size_t(got));
         continue;
       }
       if (got < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR))
@@ -822,16 +399,11 @@ struct Connection::Impl
         return std::nullopt;
       if (auto r = parse())
         return r; // a last complete message
-      if (midMessage()) {
-        Received r = state == State::Header ? Received() : fromHeader();
-        r.kind = MessageKind::Garbled;
-        r.error = std::string("connection ") +
-                  (err ? "failed (" + errnoText(err) + ")" : "closed") +
-                  " in the middle of a message";
+      if (parser.midMessage()) {
+        Received r = parser.interrupted(std::string("connection ") +
+                                        (err ? "failed (" + errnoText(err) + ")" : "closed") +
+                                        " in the middle of a message");
         r.receivedAt_s = wallClock_s();
-        rx.clear();
-        rxPos = 0;
-        state = State::Header;
         return r;
       }
       return std::nullopt;
