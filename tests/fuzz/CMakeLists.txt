@@ -10,9 +10,49 @@ if(EXISTS "${PROJECT_SOURCE_DIR}/Filters/Core/ImageFileChecks.cpp")
   list(APPEND mrnav_fuzz_targets fuzz_image_header)
 endif()
 
+# The navigator's OpenIGTLink stream parser (Navigator/IgtlStreamParser.cpp),
+# compiled here with the fuzz build's instrumentation: build-fuzz does not
+# add Navigator/. OpenIGTLink (Debian's 1.11) is imported as there, and is
+# not instrumented itself.
+set(mrnav_fuzz_extra)
+if(MRNAV_BUILD_NAVIGATOR)
+  find_package(OpenIGTLink REQUIRED)
+  find_package(pugixml REQUIRED)
+  find_package(Threads REQUIRED)
+  if(NOT TARGET MRNav::OpenIGTLink)
+    find_library(MRNAV_OPENIGTLINK_LIBRARY
+      NAMES ${OpenIGTLink_LIBRARIES} OpenIGTLink
+      HINTS ${OpenIGTLink_LIBRARY_DIRS}
+      REQUIRED)
+    add_library(MRNav::OpenIGTLink UNKNOWN IMPORTED)
+    set_target_properties(MRNav::OpenIGTLink PROPERTIES
+      IMPORTED_LOCATION "${MRNAV_OPENIGTLINK_LIBRARY}"
+      INTERFACE_INCLUDE_DIRECTORIES "${OpenIGTLink_INCLUDE_DIRS}"
+      INTERFACE_SYSTEM_INCLUDE_DIRECTORIES "${OpenIGTLink_INCLUDE_DIRS}"
+      INTERFACE_LINK_LIBRARIES Threads::Threads)
+  endif()
+  add_library(mrnav_fuzz_igtl_parser STATIC "${PROJECT_SOURCE_DIR}/Navigator/IgtlStreamParser.cpp")
+  target_include_directories(mrnav_fuzz_igtl_parser PUBLIC "${PROJECT_SOURCE_DIR}/Navigator")
+  target_link_libraries(mrnav_fuzz_igtl_parser
+    PUBLIC Eigen3::Eigen MRNav::OpenIGTLink PRIVATE pugixml::pugixml)
+  list(APPEND mrnav_fuzz_targets fuzz_igtl_stream)
+  set(fuzz_igtl_stream_libraries mrnav_fuzz_igtl_parser)
+
+  # The seed generator: corpus/fuzz_igtl_stream/ is what it writes (rerun
+  # build-fuzz/bin/make_igtl_corpus tests/fuzz/corpus/fuzz_igtl_stream after
+  # changing it); the test checks the committed seeds against it.
+  add_executable(make_igtl_corpus make_igtl_corpus.cpp)
+  target_include_directories(make_igtl_corpus PRIVATE "${PROJECT_SOURCE_DIR}/Navigator")
+  target_link_libraries(make_igtl_corpus PRIVATE Eigen3::Eigen MRNav::OpenIGTLink)
+  add_test(NAME fuzz_igtl_stream_seeds
+    COMMAND make_igtl_corpus --check "${CMAKE_CURRENT_SOURCE_DIR}/corpus/fuzz_igtl_stream")
+  set_tests_properties(fuzz_igtl_stream_seeds PROPERTIES LABELS fuzz TIMEOUT 60)
+  list(APPEND mrnav_fuzz_extra make_igtl_corpus)
+endif()
+
 foreach(target IN LISTS mrnav_fuzz_targets)
   add_executable(${target} ${target}.cpp)
-  target_link_libraries(${target} PRIVATE MRNav::Core)
+  target_link_libraries(${target} PRIVATE MRNav::Core ${${target}_libraries})
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
   set(corpus "${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target}")
   # -runs=0: execute every corpus input once, no fuzzing.
@@ -23,4 +63,4 @@ endforeach()
 # For the Makefile's bounded runs.
 string(REPLACE ";" " " mrnav_fuzz_targets_text "${mrnav_fuzz_targets}")
 file(WRITE "${CMAKE_BINARY_DIR}/fuzz-targets.txt" "${mrnav_fuzz_targets_text}\n")
-add_custom_target(mrnav_fuzz_targets DEPENDS ${mrnav_fuzz_targets})
+add_custom_target(mrnav_fuzz_targets DEPENDS ${mrnav_fuzz_targets} ${mrnav_fuzz_extra})
