@@ -382,6 +382,9 @@
       <StringVectorProperty name="RadiusArrayName" command="SetRadiusArrayName" number_of_elements="1" default_values="MaximumInscribedSphereRadius" panel_visibility="advanced">
         <Documentation>Point array of the centerline holding the lumen radius (mm).</Documentation>
       </StringVectorProperty>
+      <StringVectorProperty name="FlowRadiusArrayName" command="SetFlowRadiusArrayName" number_of_elements="1" default_values="EquivalentRadius" panel_visibility="advanced">
+        <Documentation>Point array of the lumen's area-equivalent radius (mm), as MRNav Vessel Centerline writes it: the blood's mean speed (flow over area) and its radial profile use it, while the wall (contact, corridor, the drag's wall factor) uses the radius array, the clearance to the nearest wall. Where the lumen is not round the two differ; without this array the flow uses the radius array.</Documentation>
+      </StringVectorProperty>
       <StringVectorProperty name="CorridorRadiusArrayName" command="SetCorridorRadiusArrayName" number_of_elements="1" default_values="CorridorRadius" panel_visibility="advanced">
         <Documentation>Point array holding the corridor radius (mm), as MRNav Corridor Tube makes it. When the input has it, that corridor is simulated (and must have been made for this sphere radius); otherwise the corridor is the lumen radius minus the sphere radius and the safety margin.</Documentation>
       </StringVectorProperty>

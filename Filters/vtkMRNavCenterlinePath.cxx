@@ -35,6 +35,8 @@ namespace {
 
 constexpr double kMillimetresPerMetre = 1e3;
 
+constexpr const char* kEquivalentRadiusName = "EquivalentRadius";
+
 vtkSmartPointer<vtkDoubleArray> NamedArray(const char* name, int components)
 {
   auto array = vtkSmartPointer<vtkDoubleArray>::New();
@@ -146,6 +148,9 @@ int vtkMRNavCenterlinePath::RequestData(vtkInformation*,
   const auto toPatient = [&](const double p[3]) -> Eigen::Vector3d {
     return toLPS(p) * this->UnitScale;
   };
+  // The lumen's area-equivalent radius (MRNav Vessel Centerline's), passed
+  // on for the flow where the file has it.
+  vtkDataArray* equivalent = input->GetPointData()->GetArray(kEquivalentRadiusName);
   std::vector<Eigen::Vector3d> points(input->GetNumberOfPoints());
   std::vector<double> radii(points.size()), hint;
   vtkDataArray* hintArray = InletHintArray(input);
@@ -196,11 +201,17 @@ int vtkMRNavCenterlinePath::RequestData(vtkInformation*,
 
   const std::vector<std::size_t>& path = found.paths[chosen];
   std::vector<Eigen::Vector3d> path_m;
-  std::vector<double> radius_m;
+  std::vector<double> radius_m, equivalent_m;
   for (std::size_t id : path) {
     path_m.push_back(points[id] / kMillimetresPerMetre);
     radius_m.push_back(radii[id] / kMillimetresPerMetre);
+    if (equivalent) {
+      equivalent_m.push_back(std::max(equivalent->GetTuple1(static_cast<vtkIdType>(id)) *
+                                        this->UnitScale / kMillimetresPerMetre,
+                                      radius_m.back()));
+    }
   }
+  auto equivalentOut = NamedArray(kEquivalentRadiusName, 1);
   vtkNew<vtkPoints> outPoints;
   outPoints->SetDataTypeToDouble();
   auto radiusOut = NamedArray(this->RadiusArrayName.c_str(), 1);
@@ -212,7 +223,10 @@ int vtkMRNavCenterlinePath::RequestData(vtkInformation*,
   auto binormal = NamedArray("FrenetBinormal", 3);
   double curvatureWidth_m = 0.0;
   try {
-    const mrnav::PathInterpolant interpolant(path_m, radius_m);
+    mrnav::PathInterpolant interpolant(path_m, radius_m);
+    if (equivalent) {
+      interpolant.setFlowRadii(equivalent_m);
+    }
     std::vector<double> knots;
     double chord = 0.0;
     for (std::size_t k = 0; k < path_m.size(); ++k) {
@@ -227,6 +241,9 @@ int vtkMRNavCenterlinePath::RequestData(vtkInformation*,
       const Eigen::Vector3d p = path_m[k] * kMillimetresPerMetre;
       outPoints->InsertNextPoint(p.data());
       radiusOut->InsertNextValue(radius_m[k] * kMillimetresPerMetre);
+      if (equivalent) {
+        equivalentOut->InsertNextValue(equivalent_m[k] * kMillimetresPerMetre);
+      }
       abscissa->InsertNextValue(knots[k] * kMillimetresPerMetre);
       curvature->InsertNextValue(geometry[k].curvature_per_m / kMillimetresPerMetre);
       torsion->InsertNextValue(geometry[k].torsion_per_m / kMillimetresPerMetre);
@@ -253,6 +270,9 @@ int vtkMRNavCenterlinePath::RequestData(vtkInformation*,
                                  normal.Get(),
                                  binormal.Get() }) {
     output->GetPointData()->AddArray(array);
+  }
+  if (equivalent) {
+    output->GetPointData()->AddArray(equivalentOut);
   }
   output->GetPointData()->SetActiveScalars(this->RadiusArrayName.c_str());
 

@@ -8,7 +8,9 @@
  * tree of short segments (SimVascular), assembled from the common inlet to
  * each outlet. Point data: the lumen radius (MaximumInscribedSphereRadius);
  * an arc-length array (SimVascular's Path, VMTK's Abscissas), when present,
- * tells a tree's inlet (else the widest end is).
+ * tells a tree's inlet (else the widest end is); EquivalentRadius (MRNav
+ * Vessel Centerline's fitted radius, for the flow), when present, is passed
+ * on along the path, never below the lumen radius.
  *
  * The coordinates (and the radius) times UnitScale are mm (10 for
  * SimVascular's centimetres); with InputIsRAS the file is in RAS (VMTK, 3D

@@ -197,13 +197,19 @@ std::shared_ptr<const vtkMRNavTrajectorySimulator::Run> vtkMRNavTrajectorySimula
       return run;
     }
   }
+  // The lumen's area-equivalent radius, for the flow, where the centerline
+  // has it (MRNav Vessel Centerline's EquivalentRadius): the radius above is
+  // the clearance to the nearest wall, smaller where the lumen is not round.
+  vtkDataArray* flowRadius = this->FlowRadiusArrayName.empty()
+                               ? nullptr
+                               : input->GetPointData()->GetArray(this->FlowRadiusArrayName.c_str());
   vtkNew<vtkIdList> ids;
   input->GetLines()->InitTraversal();
   for (int n = 0; n <= this->PathIndex; ++n) {
     input->GetLines()->GetNextCell(ids);
   }
   std::vector<Eigen::Vector3d> points_m;
-  std::vector<double> radius_m, corridor_m;
+  std::vector<double> radius_m, corridor_m, flowRadius_m;
   for (vtkIdType n = 0; n < ids->GetNumberOfIds(); ++n) {
     double point[3];
     input->GetPoint(ids->GetId(n), point);
@@ -213,13 +219,22 @@ std::shared_ptr<const vtkMRNavTrajectorySimulator::Run> vtkMRNavTrajectorySimula
     }
     points_m.push_back(p);
     radius_m.push_back(radius->GetTuple1(ids->GetId(n)) / kMillimetresPerMetre);
+    if (flowRadius) {
+      // Never narrower than the clearance: the lumen holds the inscribed sphere.
+      flowRadius_m.push_back(
+        std::max(flowRadius->GetTuple1(ids->GetId(n)), radius->GetTuple1(ids->GetId(n))) /
+        kMillimetresPerMetre);
+    }
     if (corridor) {
       corridor_m.push_back(corridor->GetTuple1(ids->GetId(n)) / kMillimetresPerMetre);
     }
   }
 
   try {
-    const mrnav::PathInterpolant path(points_m, radius_m);
+    mrnav::PathInterpolant path(points_m, radius_m);
+    if (flowRadius) {
+      path.setFlowRadii(flowRadius_m);
+    }
 
     mrnav::ModelParameters& parameters = run->parameters;
     parameters = mrnav::makeModelParameters(this->Preset == PAPER ? mrnav::Preset::Paper

@@ -288,6 +288,10 @@ public:
   /// R − SphereRadius − SafetyMargin.
   vtkSetStdStringFromCharMacro(CorridorRadiusArrayName);
   vtkGetCharFromStdStringMacro(CorridorRadiusArrayName);
+  /// Point array of the lumen's area-equivalent radius (mm) the flow's mean
+  /// and profile use; absent or "": the flow uses the radius array.
+  vtkSetStdStringFromCharMacro(FlowRadiusArrayName);
+  vtkGetCharFromStdStringMacro(FlowRadiusArrayName);
 
   const char* GetLastErrorMessage() const { return this->LastErrorMessage.c_str(); }
 
@@ -377,6 +381,7 @@ private:
   int MonitorPort = -1;
   std::string RadiusArrayName = "MaximumInscribedSphereRadius";
   std::string CorridorRadiusArrayName = "CorridorRadius";
+  std::string FlowRadiusArrayName = "EquivalentRadius";
   std::string LastErrorMessage;
 };
 

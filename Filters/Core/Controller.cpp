@@ -79,8 +79,10 @@ ControllerCommand Controller::update(double t, const TrackedState& tracked, cons
   // Beyond the ends the projection continues along the end tangent.
   const bool atEnd = seen.abscissa_m <= 0.0 || seen.abscissa_m >= length_m_;
   const double seenAbscissa = seen.abscissa_m + (atEnd ? seenAlong : 0.0);
-  const double seenRadius = path_.radius_m(seen.abscissa_m);
-  const double seenRho = std::min((seenOffset - seenAlong * seenTangent).norm(), seenRadius);
+  // The flow's profile spans the lumen's area-equivalent radius; the drag's
+  // wall is the clearance to the nearest wall.
+  const double seenFlowRadius = path_.flowRadius_m(seen.abscissa_m);
+  const double seenRho = std::min((seenOffset - seenAlong * seenTangent).norm(), seenFlowRadius);
 
   // The command will act over the hold that starts at the next gradient
   // update tick; feed-forward and the velocity setpoint are taken where the
@@ -97,13 +99,13 @@ ControllerCommand Controller::update(double t, const TrackedState& tracked, cons
   }
   double aheadAbscissa = seen.abscissa_m;
   Eigen::Vector3d aheadTangent = seenTangent;
-  double aheadRadius = seenRadius;
   if (ahead_s > 0.0) {
     aheadAbscissa =
       std::clamp(seenAbscissa + ahead_s * setpointSpeed_.speed_m_per_s, 0.0, length_m_);
     aheadTangent = path_.derivatives(aheadAbscissa).first.normalized();
-    aheadRadius = path_.radius_m(aheadAbscissa);
   }
+  const double aheadRadius = path_.radius_m(aheadAbscissa);
+  const double aheadFlowRadius = ahead_s > 0.0 ? path_.flowRadius_m(aheadAbscissa) : seenFlowRadius;
 
   ControllerInput input;
   input.measuredPosition_m = measured;
@@ -111,7 +113,7 @@ ControllerCommand Controller::update(double t, const TrackedState& tracked, cons
   input.setpointPosition_m =
     atSeen.position + (setpointAbscissa_m_ - seen.abscissa_m) * seenTangent;
   input.setpointVelocity_m_per_s = setpointSpeed_.speed_m_per_s * aheadTangent;
-  const double aheadRho = std::min(seenRho, aheadRadius);
+  const double aheadRho = std::min(seenRho, aheadFlowRadius);
   if (holdDuration_s > 0.0 && !steady_) {
     // Mean blood speed over the hold (Simpson, 4 intervals): in drag-dominated
     // motion the sphere's displacement over a hold is ∫u dt plus the slip the
@@ -121,11 +123,11 @@ ControllerCommand Controller::update(double t, const TrackedState& tracked, cons
     double mean = 0.0;
     for (int i = 0; i < 5; ++i) {
       const double ti = holdStart_s + 0.25 * i * holdDuration_s + o_.flow.timeOffset_s;
-      mean += kWeights[i] * profile_.axialVelocity_m_per_s(aheadRho, aheadRadius, ti);
+      mean += kWeights[i] * profile_.axialVelocity_m_per_s(aheadRho, aheadFlowRadius, ti);
     }
     input.bloodVelocity_m_per_s = (flowSign_ * mean / 12.0) * aheadTangent;
   } else {
-    input.bloodVelocity_m_per_s = exactBloodVelocity(aheadRho, aheadRadius, aheadTangent, t);
+    input.bloodVelocity_m_per_s = exactBloodVelocity(aheadRho, aheadFlowRadius, aheadTangent, t);
   }
   input.vesselRadius_m = model_.dragRadius_m(aheadRadius);
 

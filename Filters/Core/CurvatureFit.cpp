@@ -174,8 +174,9 @@ double defaultCurvatureWidth_m(const PathInterpolant& path)
   }
   std::vector<double> radius;
   radius.reserve(s.size());
+  // The lumen's size, not its clearance: the flow radius where there is one.
   for (double node : s) {
-    radius.push_back(path.radius_m(node));
+    radius.push_back(path.flowRadius_m(node));
   }
   return std::max(1.5 * median(radius), 2.0 * spacing);
 }

@@ -154,14 +154,18 @@ PlantOperatingPoint operatingPoint(const PathInterpolant& path,
                                    const ModelParameters& parameters,
                                    const NavigationOptions& options)
 {
-  std::vector<double> radii;
-  for (double s : path.nodeAbscissas_m())
+  std::vector<double> radii, flowRadii;
+  for (double s : path.nodeAbscissas_m()) {
     radii.push_back(path.radius_m(s));
+    flowRadii.push_back(path.flowRadius_m(s));
+  }
   std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
+  std::nth_element(flowRadii.begin(), flowRadii.begin() + flowRadii.size() / 2, flowRadii.end());
   PlantOperatingPoint point;
   point.vesselRadius_m = radii[radii.size() / 2];
-  const double meanSpeed = std::abs(options.flow.waveform.meanFlowRate_m3_per_s()) /
-                           (kPi * point.vesselRadius_m * point.vesselRadius_m);
+  const double flowRadius = flowRadii[flowRadii.size() / 2];
+  const double meanSpeed =
+    std::abs(options.flow.waveform.meanFlowRate_m3_per_s()) / (kPi * flowRadius * flowRadius);
   const double centreSpeed =
     options.flow.profile == RadialProfileKind::Plug ? meanSpeed : 2.0 * meanSpeed;
   const DragModel drag = DragModel::fromParameters(parameters);

@@ -343,6 +343,38 @@ double PathInterpolant::radiusSlope(double abscissa_m) const
   return sigma > 0.0 ? radius_.derivative(seg.u0 + at.t, 1) / sigma : 0.0;
 }
 
+void PathInterpolant::setFlowRadii(const std::vector<double>& flowRadii_m)
+{
+  if (flowRadii_m.size() != chord_.size()) {
+    throw std::invalid_argument("PathInterpolant: " + std::to_string(flowRadii_m.size()) +
+                                " flow radii for " + std::to_string(chord_.size()) + " points");
+  }
+  for (std::size_t k = 0; k < flowRadii_m.size(); ++k) {
+    if (!(flowRadii_m[k] > 0.0 && std::isfinite(flowRadii_m[k]))) {
+      throw std::invalid_argument("PathInterpolant: flow radius " + std::to_string(k) +
+                                  " must be positive and finite");
+    }
+  }
+  flowRadius_ = Pchip(chord_, flowRadii_m);
+  hasFlowRadius_ = true;
+}
+
+double PathInterpolant::flowRadius_m(double abscissa_m) const
+{
+  return hasFlowRadius_ ? flowRadius_.value(chordParameter(abscissa_m)) : radius_m(abscissa_m);
+}
+
+double PathInterpolant::flowRadiusSlope(double abscissa_m) const
+{
+  if (!hasFlowRadius_) {
+    return radiusSlope(abscissa_m);
+  }
+  const Location at = locateAbscissa(abscissa_m);
+  const Segment& seg = segments_[at.segment];
+  const double sigma = speedAt(seg, at.t);
+  return sigma > 0.0 ? flowRadius_.derivative(seg.u0 + at.t, 1) / sigma : 0.0;
+}
+
 PathSamples PathInterpolant::resample(double spacing_m) const
 {
   if (!(spacing_m > 0.0) || !std::isfinite(spacing_m)) {

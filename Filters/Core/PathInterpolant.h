@@ -73,6 +73,16 @@ public:
   double radius_m(double abscissa_m) const;    // throws if the path has no radius
   double radiusSlope(double abscissa_m) const; // dR/ds, dimensionless
 
+  // A second radius for the flow (the lumen's area-equivalent radius), one
+  // per input point, where the wall's radius (radius_m: the clearance to the
+  // nearest wall) is smaller than the lumen is wide: bifurcations, aneurysm
+  // necks, branch origins. Without it the flow radius is radius_m. Throws
+  // like the constructor on a wrong count or a non-positive value.
+  void setFlowRadii(const std::vector<double>& flowRadii_m);
+  bool hasFlowRadius() const { return hasFlowRadius_; }
+  double flowRadius_m(double abscissa_m) const;
+  double flowRadiusSlope(double abscissa_m) const; // dR_flow/ds
+
   // The chord-length parameterisation the splines are built on (the paper's).
   double chordParameter(double abscissa_m) const;
   double abscissaAtChordParameter(double chord_m) const;
@@ -132,6 +142,8 @@ private:
   std::vector<Segment> segments_;
   Pchip radius_{ { 0.0, 1.0 }, { 1.0, 1.0 } };
   bool hasRadius_ = false;
+  Pchip flowRadius_{ { 0.0, 1.0 }, { 1.0, 1.0 } };
+  bool hasFlowRadius_ = false;
   // Arc length: pieces of segments on which one Gauss rule is accurate.
   std::vector<double> pieceT0_;           // start, local to its segment
   std::vector<double> pieceAbscissa_;     // arc length at piece start

@@ -129,6 +129,8 @@ void Plant::refreshFrameAt(double abscissa_m)
   frameNodeBelow_m_ = above == nodes.begin() ? 0.0 : *(above - 1);
   frameRadius_m_ = path_.radius_m(abscissa_m);
   frameRadiusSlope_ = path_.radiusSlope(abscissa_m);
+  frameFlowRadius_m_ = path_.flowRadius_m(abscissa_m);
+  frameFlowRadiusSlope_ = path_.flowRadiusSlope(abscissa_m);
   if (customCorridor_)
     frameCorridor_m_ = o_.corridorRadius_m(abscissa_m);
 }
@@ -157,6 +159,9 @@ LumenGeometry Plant::geometryAt(const Eigen::Vector3d& position_m) const
   g.offset_m = position_m - g.foot_m;
   g.squaredDeviation_m2 = g.offset_m.squaredNorm();
   g.vesselRadius_m = std::max(frameRadius_m_ + frameRadiusSlope_ * curved, 1e-9);
+  g.flowRadius_m = path_.hasFlowRadius()
+                     ? std::max(frameFlowRadius_m_ + frameFlowRadiusSlope_ * curved, 1e-9)
+                     : g.vesselRadius_m;
   return g;
 }
 
@@ -197,7 +202,7 @@ void Plant::buildFlowTable(double t0_s, double end_s, const LumenGeometry& g)
   // Womersley at the sphere's x0 = ρ/R: the Bessel terms once per table,
   // then only phasors per node.
   const FlowFourierSeries& series = profile_.fourierSeries();
-  const double radius = g.vesselRadius_m;
+  const double radius = g.flowRadius_m;
   const double x0 = std::min(std::sqrt(g.squaredDeviation_m2) / radius, 1.0 - 2.0 * kWomersleyDx);
   womersleyX0_ = x0;
   womersleyRadius_m_ = radius;
@@ -281,7 +286,7 @@ LocalFlow Plant::steadyFlow(const LumenGeometry& g) const
 
 LocalFlow Plant::steadyFlow(const LumenGeometry& g, double dragRadius_m) const
 {
-  const double radius = g.vesselRadius_m;
+  const double radius = g.flowRadius_m;
   const double mean = steadyFlow_m3_per_s_ / (kPi * radius * radius);
   double speed = mean;
   if (profile_.kind() != RadialProfileKind::Plug) {
@@ -313,7 +318,7 @@ Plant::PulsatileFlowAt Plant::pulsatileFlow(const LumenGeometry& g, double dragR
 {
   PulsatileFlowAt f;
   f.plant = this;
-  const double radius = g.vesselRadius_m;
+  const double radius = g.flowRadius_m;
   const double inverseArea = 1.0 / (kPi * radius * radius);
   const double x2 = g.squaredDeviation_m2 / (radius * radius);
   f.shape = inverseArea; // plug
@@ -385,9 +390,9 @@ void Plant::step(long n, const Eigen::Vector3d& gradient)
   if (steady_) {
     advanceSteady(mid, wallRadius, gradient);
   } else {
-    if (womersley_ && (std::abs(std::sqrt(mid.squaredDeviation_m2) / mid.vesselRadius_m -
+    if (womersley_ && (std::abs(std::sqrt(mid.squaredDeviation_m2) / mid.flowRadius_m -
                                 womersleyX0_) > kWomersleyMaxDx ||
-                       std::abs(mid.vesselRadius_m - womersleyRadius_m_) >
+                       std::abs(mid.flowRadius_m - womersleyRadius_m_) >
                          kWomersleyMaxRadiusChange * womersleyRadius_m_)) {
       buildFlowTable(t0, tableEnd_s_, mid); // the sphere moved across the profile
     }

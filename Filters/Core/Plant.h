@@ -32,7 +32,10 @@ struct LumenGeometry
   Eigen::Vector3d tangent = Eigen::Vector3d::UnitX(); ///< unit (to second order)
   Eigen::Vector3d offset_m = Eigen::Vector3d::Zero(); ///< centre − foot
   double squaredDeviation_m2 = 0.0;
+  /// The clearance to the nearest wall (contact, corridor, the drag's wall).
   double vesselRadius_m = 1.0;
+  /// The lumen's area-equivalent radius: the mean flow and its profile.
+  double flowRadius_m = 1.0;
 };
 
 class Plant
@@ -155,6 +158,8 @@ private:
   double frameNodeAbove_m_ = 0.0;
   double frameRadius_m_ = 1.0;
   double frameRadiusSlope_ = 0.0;
+  double frameFlowRadius_m_ = 1.0;
+  double frameFlowRadiusSlope_ = 0.0;
   double frameCorridor_m_ = 0.0;
 
   // Flow table: nodes t0 + j h, j = 0..N; cubic Hermite in time.

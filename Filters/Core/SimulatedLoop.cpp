@@ -101,7 +101,7 @@ void SimulatedLoop::sample(long n)
   row.setpointAbscissa_m = setpointAbscissa;
   row.setpointSpeed_m_per_s = setpointSpeed.speed_m_per_s;
   const Eigen::Vector3d blood = plant_.exactBloodVelocity(
-    std::min(trueRho, geometry.vesselRadius_m), geometry.vesselRadius_m, geometry.tangent, t);
+    std::min(trueRho, geometry.flowRadius_m), geometry.flowRadius_m, geometry.tangent, t);
   row.bloodSpeed_m_per_s = blood.dot(geometry.tangent);
   row.deviation_m = trueRho;
   row.vesselRadius_m = geometry.vesselRadius_m;

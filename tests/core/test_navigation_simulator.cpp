@@ -154,6 +154,39 @@ TEST(NavigationSimulator, PaperPresetSteadyGradientBalancesDrag)
   }
 }
 
+TEST(NavigationSimulator, TheFlowUsesTheLumensRadiusAndTheWallItsClearance)
+{
+  // A lumen 3.1 mm in equivalent radius whose nearest wall is 2.5 mm away
+  // (a bulge on one side): the blood's mean speed is the flow over the
+  // lumen's area, the corridor the clearance's.
+  PathInterpolant path = straightPath(60e-3, 2.5e-3);
+  path.setFlowRadii(std::vector<double>(path.pointCount(), kCarotidRadius_m));
+  const ModelParameters p = makeModelParameters(Preset::Paper);
+  NavigationOptions options;
+  options.initialSpeed_m_per_s = 7.5e-3;
+  const NavigationSimulator simulator(path, p, options);
+  EXPECT_NEAR(
+    simulator.corridorRadius_m(10e-3), 2.5e-3 - p.sphere.radius_m - options.safetyMargin_m, 1e-12);
+  const NavigationResult result = simulator.run();
+  ASSERT_TRUE(result.summary.reachedTarget) << result.summary.message;
+  const double setpoint = simulator.speedSetpointAt(10e-3).speed_m_per_s;
+  const double expected = steadyAxialGradient(p, setpoint, centrelineBloodSpeed());
+  const SteadyMean mean = steadyMean(result, 2.0, *result.summary.transitTime_s - 0.2);
+  ASSERT_GT(mean.count, 50);
+  EXPECT_NEAR(mean.gradient_T_per_m.x(), expected, 2e-3 * std::abs(expected));
+  for (const NavigationSample& s : result.samples) {
+    EXPECT_NEAR(s.bloodSpeed_m_per_s, centrelineBloodSpeed(), 1e-3 * centrelineBloodSpeed());
+    EXPECT_NEAR(s.vesselRadius_m, 2.5e-3, 1e-12);
+  }
+  // Without the flow radius the same flow through the clearance's circle
+  // would be (3.1 / 2.5)^2 = 1.54 times as fast.
+  const NavigationResult narrow = simulateNavigation(straightPath(60e-3, 2.5e-3), p, options);
+  ASSERT_FALSE(narrow.samples.empty());
+  EXPECT_NEAR(narrow.samples.back().bloodSpeed_m_per_s,
+              centrelineBloodSpeed(1e-6, 2.5e-3),
+              1e-3 * centrelineBloodSpeed(1e-6, 2.5e-3));
+}
+
 TEST(NavigationSimulator, PhysicalPresetHoldsGravityAndBalancesDrag)
 {
   const PathInterpolant path = straightPath(30e-3);

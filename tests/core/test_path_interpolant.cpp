@@ -313,4 +313,29 @@ TEST(PathInterpolant, RejectsBadInput)
   EXPECT_LT((mrnav::PathInterpolant(m).position(2.0) - Eigen::Vector3d(1, 1, 0)).norm(), 1e-15);
 }
 
+TEST(PathInterpolant, FlowRadiusIsItsOwnOrTheRadius)
+{
+  const std::vector<Eigen::Vector3d> points = {
+    { 0.0, 0.0, 0.0 }, { 1e-3, 0.0, 0.0 }, { 2e-3, 0.5e-3, 0.0 }, { 3e-3, 0.5e-3, 0.0 }
+  };
+  mrnav::PathInterpolant path(points, { 1e-3, 1e-3, 0.8e-3, 1e-3 });
+  EXPECT_FALSE(path.hasFlowRadius());
+  for (double s : { 0.0, 0.7e-3, 1.9e-3, path.length_m() }) {
+    EXPECT_EQ(path.flowRadius_m(s), path.radius_m(s));
+    EXPECT_EQ(path.flowRadiusSlope(s), path.radiusSlope(s));
+  }
+  path.setFlowRadii({ 1.2e-3, 1.4e-3, 1.6e-3, 1.8e-3 });
+  EXPECT_TRUE(path.hasFlowRadius());
+  const std::vector<double>& nodes = path.nodeAbscissas_m();
+  EXPECT_NEAR(path.flowRadius_m(nodes[2]), 1.6e-3, 1e-15);
+  EXPECT_NEAR(path.radius_m(nodes[2]), 0.8e-3, 1e-15); // untouched
+  // The slope against a central difference of the flow radius.
+  const double s = 0.5 * (nodes[1] + nodes[2]), h = 1e-7;
+  EXPECT_NEAR(path.flowRadiusSlope(s),
+              (path.flowRadius_m(s + h) - path.flowRadius_m(s - h)) / (2.0 * h),
+              1e-6);
+  EXPECT_THROW(path.setFlowRadii({ 1e-3, 1e-3 }), std::invalid_argument);
+  EXPECT_THROW(path.setFlowRadii({ 1e-3, 0.0, 1e-3, 1e-3 }), std::invalid_argument);
+}
+
 } // namespace
