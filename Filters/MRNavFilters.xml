@@ -342,9 +342,12 @@
         <BooleanDomain name="bool" />
         <Documentation>Wall clock: the tracked positions are in RAS (as 3D Slicer sends them): x and y are negated into LPS.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="ConnectTimeout" command="SetConnectTimeout" number_of_elements="1" default_values="30" panel_visibility="advanced">
-        <Documentation>Wall clock: how long to wait for the scanner's connection, s.</Documentation>
+      <DoubleVectorProperty name="ConnectTimeout" command="SetConnectTimeout" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <Documentation>Wall clock: how long to wait for the scanner's connection, s; 0: the navigator's default (30 s, kDefaultConnectTimeout_s in Navigator/IgtlScannerLink.h).</Documentation>
       </DoubleVectorProperty>
+      <StringVectorProperty name="SafetyOverride" command="SetSafetyOverride" number_of_elements="1" default_values="" panel_visibility="never">
+        <Documentation>Wall clock: non-empty when the plan's verdict is not safe and the operator overrode it (navigate --override-safety): the reasons, said in the first STATUS message and in the report.</Documentation>
+      </StringVectorProperty>
       <IntVectorProperty name="BuiltInScanner" command="SetBuiltInScanner" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool" />
         <Documentation>Wall clock: drive the built-in scanner simulator (this model's sphere behind a loopback OpenIGTLink server, with its tracking noise and latency) instead of a real scanner.</Documentation>

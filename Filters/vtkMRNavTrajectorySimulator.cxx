@@ -698,7 +698,8 @@ void vtkMRNavTrajectorySimulator::Navigate(Run& run, const mrnav::NavigationSimu
   linkOptions.host = this->ScannerHost;
   linkOptions.port = this->ScannerPort;
   linkOptions.listen = this->ScannerListen != 0;
-  linkOptions.connectTimeout_s = this->ConnectTimeout;
+  if (this->ConnectTimeout > 0.0)
+    linkOptions.connectTimeout_s = this->ConnectTimeout;
   linkOptions.positionDevice = this->PositionDevice;
   linkOptions.ras = this->PositionsInRAS != 0;
   std::unique_ptr<mrnav::ScannerSimulator> scanner;
@@ -727,6 +728,7 @@ void vtkMRNavTrajectorySimulator::Navigate(Run& run, const mrnav::NavigationSimu
   mrnav::IgtlMonitorServer monitor(model);
   mrnav::RealtimeOptions options;
   options.scannerFromPatient = frame;
+  options.safetyOverride = this->SafetyOverride;
   if (this->MonitorPort >= 0) {
     if (!monitor.start(this->MonitorPort, &error)) {
       run.error = "the operator view's server: " + error;
@@ -749,10 +751,8 @@ void vtkMRNavTrajectorySimulator::Navigate(Run& run, const mrnav::NavigationSimu
     scannerReport = scanner->stop();
   }
   monitor.stop();
-  if (report.samples.empty()) {
-    run.error = "the navigation stopped before its first update: " + report.message;
-    return;
-  }
+  // Every run that connected is accounted for, one that stopped (or was
+  // refused) before its first update too: the report says why.
   const double offline = model.run().summary.maxDeviation_m;
   run.navigatorReport =
     mrnav::navigatorReportJson(report,

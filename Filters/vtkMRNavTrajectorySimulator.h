@@ -262,8 +262,14 @@ public:
   vtkGetCharFromStdStringMacro(PositionDevice);
   vtkSetMacro(PositionsInRAS, int);
   vtkGetMacro(PositionsInRAS, int);
-  /// Wall clock: how long to wait for the scanner's connection, s.
+  /// Wall clock: how long to wait for the scanner's connection, s (<= 0: the
+  /// navigator's default).
   vtkSetMacro(ConnectTimeout, double);
+  /// Wall clock: non-empty when the plan's verdict is not safe and the
+  /// operator overrode it: the reasons, said in the first STATUS message and
+  /// in the report.
+  vtkSetStdStringFromCharMacro(SafetyOverride);
+  vtkGetCharFromStdStringMacro(SafetyOverride);
   vtkGetMacro(ConnectTimeout, double);
   /// Wall clock: drive the built-in scanner simulator (the plant behind a
   /// loopback server) instead of a real scanner, with an optional fault
@@ -374,7 +380,8 @@ private:
   int ScannerListen = 0;
   std::string PositionDevice;
   int PositionsInRAS = 0;
-  double ConnectTimeout = 30.0;
+  std::string SafetyOverride;
+  double ConnectTimeout = 0.0; // <= 0: mrnav::kDefaultConnectTimeout_s (IgtlScannerLink.h)
   int BuiltInScanner = 0;
   std::string ScannerFault = "none";
   double FaultTime = 2.0;

@@ -144,6 +144,8 @@ std::optional<LinkEvent> IgtlScannerLink::receive(double timeout_s)
         return std::nullopt;
       event.kind = LinkEvent::Kind::Position;
       event.position.measuredAt_s = message->timestamp_s;
+      // OpenIGTLink: a timestamp of 0 means the sender did not measure it.
+      event.position.hasTimestamp = message->timestamp_s != 0.0;
       event.position.receivedAt_s = message->receivedAt_s;
       event.position.position_m = message->position_mm * 1e-3;
       if (options_.ras) {

@@ -19,6 +19,12 @@
 
 namespace mrnav {
 
+/// How long the navigator waits for the scanner by default (to connect to
+/// it, or for it to connect with --listen) [s]: the one owner of this
+/// default (the simulator filter, its XML and `navigate --plan` take it from
+/// here; tests/navigator/check_navigate_cli.py checks the XML says the same).
+constexpr double kDefaultConnectTimeout_s = 30.0;
+
 struct IgtlLinkOptions
 {
   std::string host = "127.0.0.1";
@@ -28,7 +34,7 @@ struct IgtlLinkOptions
   std::string gradientDevice = "Gradient";
   std::string statusDevice = "Navigator";
   bool ras = false;
-  double connectTimeout_s = 10.0;
+  double connectTimeout_s = kDefaultConnectTimeout_s;
 };
 
 class IgtlScannerLink : public ScannerLink

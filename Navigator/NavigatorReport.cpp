@@ -54,12 +54,19 @@ std::string navigatorReportJson(const RealtimeReport& report,
   root["message_rate_in_hz"] = report.messageRateIn_hz;
   root["message_rate_out_hz"] = report.messageRateOut_hz;
   root["stale_positions"] = Json::Int64(report.stalePositions);
+  root["positions_without_timestamp"] = Json::Int64(report.positionsWithoutTimestamp);
+  root["future_timestamps"] = Json::Int64(report.futureTimestamps);
+  root["max_clock_lead_ms"] = report.maxClockLead_ms;
   root["garbled_messages"] = Json::Int64(report.garbledMessages);
   root["queue_overruns"] = Json::Int64(report.queueOverruns);
   root["ramp_down_ms"] = report.rampDown_ms;
   root["final_gradient_mT_per_m"] = vectorJson(report.finalGradient_T_per_m, 1e3);
   root["zero_delivered"] = report.zeroDelivered;
   root["duration_s"] = report.duration_s;
+  root["override_safety"] = !report.safetyOverride.empty();
+  if (!report.safetyOverride.empty())
+    root["safety_override"] = report.safetyOverride;
+  root["exit_status"] = navigatorExitStatus(report);
   root["fault"] = fault;
   root["tracking_filter"] = trackingFilter;
   if (offlineMaxDeviation_m >= 0.0)
@@ -76,6 +83,13 @@ std::string navigatorReportJson(const RealtimeReport& report,
   Json::StreamWriterBuilder builder;
   builder["indentation"] = "  ";
   return Json::writeString(builder, root) + "\n";
+}
+
+int navigatorExitStatus(const RealtimeReport& report)
+{
+  if (report.stoppedReason == TerminationReason::RefusedStart)
+    return 2;
+  return report.reachedTarget && report.finalGradient_T_per_m.norm() == 0.0 ? 0 : 1;
 }
 
 std::string writeFileAtomically(const std::string& path, const std::string& text)

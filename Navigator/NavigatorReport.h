@@ -19,6 +19,10 @@ std::string navigatorReportJson(const RealtimeReport& report,
                                 const std::string& fault,
                                 const std::string& trackingFilter);
 
+/// `navigate`'s exit status for a run that connected (CLI.md): 0 at the
+/// target, 2 for a refused start, 1 after any other stop.
+int navigatorExitStatus(const RealtimeReport& report);
+
 /// Writes text to path through a temporary file renamed into place, so a
 /// failure leaves no half-written file. Returns an error message, empty on
 /// success.

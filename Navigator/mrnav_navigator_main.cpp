@@ -267,6 +267,8 @@ int main(int argc, char** argv)
     if (!problem.empty())
       fail(problem);
   }
-  // Every stop ramps to zero; anything else left on the coils is a failure.
-  return report.finalGradient_T_per_m.norm() == 0.0 && !coilsLeftOn ? 0 : 1;
+  // CLI.md: 0 at the target, 1 after any other stop, 2 for a refused start;
+  // coils left on are a failure whatever the stop.
+  const int status = navigatorExitStatus(report);
+  return status == 0 && coilsLeftOn ? 1 : status;
 }

@@ -121,6 +121,8 @@ std::string terminationReasonName(TerminationReason reason)
       return "abort";
     case TerminationReason::Interlock:
       return "interlock";
+    case TerminationReason::RefusedStart:
+      return "refused-start";
   }
   throw std::invalid_argument("terminationReasonName: invalid TerminationReason value");
 }

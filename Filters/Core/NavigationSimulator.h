@@ -279,12 +279,13 @@ enum class TerminationReason
   CorridorExit, ///< the tracked sphere left the corridor
   Disconnect,   ///< the scanner link dropped
   Abort,        ///< the operator aborted (or Ctrl-C)
-  Interlock     ///< a command failed the safety verdict: it was not sent
+  Interlock,    ///< a command failed the safety verdict: it was not sent
+  RefusedStart  ///< the first tracked position is not in the corridor at the path's start
 };
 
 /// "reached-target" | "time-limit" | "fell-behind" | "setpoint-stalled" |
 /// "non-finite" | "tracking-loss" | "corridor-exit" | "disconnect" | "abort" |
-/// "interlock".
+/// "interlock" | "refused-start".
 std::string terminationReasonName(TerminationReason reason);
 
 struct NavigationSummary

@@ -14,8 +14,11 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <cstdarg>
 #include <cstdio>
 #include <cstring>
+#include <initializer_list>
+#include <iterator>
 #include <mutex>
 #include <pthread.h>
 #include <thread>
@@ -79,13 +82,106 @@ struct SendItem
   std::string state, message;
 };
 
-// The acknowledgement's text in a fixed buffer: the controller thread makes
-// it, and it never allocates.
+// printf into a string of whatever length the text takes.
+std::string formatted(const char* format, ...) __attribute__((format(printf, 1, 2)));
+std::string formatted(const char* format, ...)
+{
+  va_list args;
+  va_start(args, format);
+  va_list again;
+  va_copy(again, args);
+  const int n = std::vsnprintf(nullptr, 0, format, args);
+  va_end(args);
+  std::string text(n > 0 ? std::size_t(n) : 0, '\0');
+  if (n > 0)
+    std::vsnprintf(text.data(), text.size() + 1, format, again);
+  va_end(again);
+  return text;
+}
+
+// Why a run stopped, as the controller and waveform threads record it: a
+// code and its numbers (no allocation); text() makes the message, whole, on
+// the threads that report.
+enum class StopCause
+{
+  Text,          // text is the message
+  RecordFull,    // the record of updates is full
+  RefusedStart,  // values: x, y, z, distance from the start, corridor radius [mm]
+  OperatorAbort, // text: the command's uid
+  Interlock      // values: the command's largest |G|, G_max [mT/m] (NaN: not finite)
+};
+
+struct StopNote
+{
+  StopCause cause = StopCause::Text;
+  double values[5] = {};
+  std::string text;
+
+  std::string message() const
+  {
+    switch (cause) {
+      case StopCause::Text:
+        return text;
+      case StopCause::RecordFull:
+        return "the record is full: the time limit passed";
+      case StopCause::RefusedStart:
+        return formatted("refused to start: the sphere is tracked at (%.1f, %.1f, %.1f) mm, "
+                         "%.1f mm from the path's start (corridor radius %.1f mm); it must "
+                         "start in the corridor at the path's start",
+                         values[0],
+                         values[1],
+                         values[2],
+                         values[3],
+                         values[4]);
+      case StopCause::OperatorAbort:
+        return "the operator aborted (command " + text + ")";
+      case StopCause::Interlock:
+        return formatted("the interlock refused a command of %.2f mT/m (G_max %.2f mT/m): it "
+                         "was not sent",
+                         values[0],
+                         values[1]);
+    }
+    return text;
+  }
+};
+
+// The acknowledgement as the controller thread records it (no allocation):
+// the sender makes its text.
+enum class AckText
+{
+  Started,
+  Paused,
+  Resumed,
+  Aborting,
+  TargetNeedsPosition,
+  TargetAt // value: the target's abscissa [mm]
+};
+
 struct AckItem
 {
   OperatorCommand command;
   bool success = true;
-  char message[128] = {};
+  AckText text = AckText::Started;
+  double value = 0.0;
+
+  std::string message() const
+  {
+    switch (text) {
+      case AckText::Started:
+        return "started";
+      case AckText::Paused:
+        return "paused: the setpoint holds";
+      case AckText::Resumed:
+        return "resumed";
+      case AckText::Aborting:
+        return "aborting: ramping the gradients to zero";
+      case AckText::TargetNeedsPosition:
+        return "SetTarget needs a Position=\"x,y,z\" attribute (mm)";
+      case AckText::TargetAt:
+        return formatted("target at s = %.2f mm", value);
+    }
+    return {};
+  }
 };
 
 LatencySummary summarise(std::vector<double> values_us)
@@ -128,6 +224,12 @@ public:
     samples_.resize(capacity);
     target_m_.store(model.path().length_m());
     latencies_us_.reserve(capacity);
+    start_m_ = model.path().position(0.0);
+    startRadius_m_ = model.corridorRadius_m(0.0);
+    // Room for any text a stop records on the controller thread (a command's
+    // uid: at most 16 characters over OpenIGTLink), so that it never allocates.
+    stopNote_.text.reserve(256);
+    abortUid_.reserve(256);
   }
 
   RealtimeReport run();
@@ -135,12 +237,22 @@ public:
 private:
   double now() const { return link_.now_s(); }
   bool stopped() const { return stopReason_.load(std::memory_order_acquire) >= 0; }
-  // Any thread; the first stop wins. No allocation (the message's room is
-  // reserved), so the controller thread may call it.
-  void requestStop(TerminationReason reason, const char* message);
+  // Any thread; the first stop wins. With a cause other than Text and a
+  // text within the reserved room it does not allocate, so the controller
+  // thread may call it.
+  void requestStop(TerminationReason reason,
+                   StopCause cause,
+                   std::initializer_list<double> values = {},
+                   const std::string& text = std::string());
   void requestStop(TerminationReason reason, const std::string& message)
   {
-    requestStop(reason, message.c_str());
+    requestStop(reason, StopCause::Text, {}, message);
+  }
+  // The stop's message, whole (any thread but the controller: it allocates).
+  std::string stopMessage()
+  {
+    std::lock_guard<std::mutex> lock(stopMutex_);
+    return stopNote_.message();
   }
   // How a thread waits for work: the controller polls around the next
   // position's expected arrival; the waveform and sender stages poll while a
@@ -183,6 +295,9 @@ private:
   double startTime_s_ = 0.0; // measurement time of the first position used
   long sequence_ = 0;
   std::vector<RealtimeSample> samples_; // preallocated: the controller never allocates
+  Eigen::Vector3d start_m_ = Eigen::Vector3d::Zero(); // the path's start
+  double startRadius_m_ = 0.0;                        // the corridor's radius there
+  std::string abortUid_;                              // reserved: the Abort's uid
   // Owned by the waveform thread.
   WaveformGenerator waveform_;
   // Owned by the monitor thread.
@@ -208,11 +323,14 @@ private:
   std::atomic<bool> waveformDone_{ false };
   std::atomic<bool> senderDone_{ false };
   std::atomic<long> messagesIn_{ 0 }, stale_{ 0 }, garbled_{ 0 }, overruns_{ 0 };
+  // Owned by the receiver, read after the join.
+  long withoutTimestamp_ = 0, futureTimestamps_ = 0;
+  double maxClockLead_s_ = 0.0;
   std::atomic<long> observerDrops_{ 0 };
   // Positions received whose command is not yet written (or dropped).
   std::atomic<long> inFlight_{ 0 };
   std::mutex stopMutex_;
-  std::string stopMessage_;
+  StopNote stopNote_;
   std::mutex wakeMutex_;
   std::condition_variable wake_;
 
@@ -226,15 +344,23 @@ private:
   double rampDown_ms_ = 0.0;
 };
 
-void Session::requestStop(TerminationReason reason, const char* message)
+void Session::requestStop(TerminationReason reason,
+                          StopCause cause,
+                          std::initializer_list<double> values,
+                          const std::string& text)
 {
-  // The first stop wins; its time and message are in place before the
-  // reason is published, so whoever sees the reason sees them too.
+  // The first stop wins; its time and note are in place before the reason
+  // is published, so whoever sees the reason sees them too.
   if (!stopClaimed_.exchange(true, std::memory_order_acq_rel)) {
     stopDetected_s_.store(now(), std::memory_order_relaxed);
     {
       std::lock_guard<std::mutex> lock(stopMutex_);
-      stopMessage_.assign(message, std::min(std::strlen(message), stopMessage_.capacity()));
+      stopNote_.cause = cause;
+      std::size_t i = 0;
+      for (double v : values)
+        if (i < std::size(stopNote_.values))
+          stopNote_.values[i++] = v;
+      stopNote_.text.assign(text);
     }
     stopReason_.store(static_cast<int>(reason), std::memory_order_release);
   }
@@ -277,9 +403,24 @@ void Session::receiverThread()
     switch (event->kind) {
       case LinkEvent::Kind::Position: {
         messagesIn_.fetch_add(1, std::memory_order_relaxed);
-        const TrackedPosition& p = event->position;
-        if (p.receivedAt_s - p.measuredAt_s > staleAfter_s_ || !p.position_m.allFinite()) {
+        TrackedPosition p = event->position;
+        if (!p.hasTimestamp) {
+          // OpenIGTLink: timestamp 0 is "not measured". The receive time is
+          // the best the navigator knows; nothing to call stale.
+          ++withoutTimestamp_;
+          p.measuredAt_s = p.receivedAt_s;
+        } else if (p.measuredAt_s > p.receivedAt_s) {
+          // Measured after it arrived: the sender's clock runs ahead of this
+          // one. Its age is unknown, so the receive time stands in, counted.
+          ++futureTimestamps_;
+          maxClockLead_s_ = std::max(maxClockLead_s_, p.measuredAt_s - p.receivedAt_s);
+          p.measuredAt_s = p.receivedAt_s;
+        } else if (p.receivedAt_s - p.measuredAt_s > staleAfter_s_) {
           stale_.fetch_add(1, std::memory_order_relaxed);
+          break;
+        }
+        if (!p.position_m.allFinite()) {
+          garbled_.fetch_add(1, std::memory_order_relaxed);
           break;
         }
         lastPosition_s_.store(p.receivedAt_s, std::memory_order_relaxed);
@@ -313,50 +454,47 @@ void Session::receiverThread()
 void Session::handleOperator(OperatorCommand&& command)
 {
   AckItem ack;
-  const auto say = [&](const char* text) {
-    std::snprintf(ack.message, sizeof ack.message, "%s", text);
-  };
   switch (command.action) {
     case OperatorAction::Start:
       if (!started_.load())
         started_.store(true);
-      say("started");
+      ack.text = AckText::Started;
       break;
     case OperatorAction::Pause:
       paused_ = true;
-      say("paused: the setpoint holds");
+      ack.text = AckText::Paused;
       break;
     case OperatorAction::Resume:
       paused_ = false;
-      say("resumed");
+      ack.text = AckText::Resumed;
       break;
     case OperatorAction::Abort:
-      say("aborting: ramping the gradients to zero");
+      ack.text = AckText::Aborting;
       break;
     case OperatorAction::SetTarget:
       if (!command.target_m) {
         ack.success = false;
-        say("SetTarget needs a Position=\"x,y,z\" attribute (mm)");
+        ack.text = AckText::TargetNeedsPosition;
       } else {
         // The path point nearest the target: the setpoint stops there and the
         // run ends when the sphere reaches it.
         const double s = model_.path().closestPoint(*command.target_m).abscissa_m;
         controller_.setTargetAbscissa(s);
         target_m_.store(s);
-        std::snprintf(ack.message, sizeof ack.message, "target at s = %.2f mm", s * 1e3);
+        ack.text = AckText::TargetAt;
+        ack.value = s * 1e3;
       }
       break;
   }
-  char stop[160] = {};
   const bool abort = command.action == OperatorAction::Abort;
   if (abort)
-    std::snprintf(stop, sizeof stop, "the operator aborted (command %s)", command.uid.c_str());
+    abortUid_.assign(command.uid); // into reserved room: no allocation
   ack.command = std::move(command);
   if (!acks_.tryPush(std::move(ack)))
     overruns_.fetch_add(1, std::memory_order_relaxed);
   // After the acknowledgement is queued, so that the sender sees it first.
   if (abort)
-    requestStop(TerminationReason::Abort, stop);
+    requestStop(TerminationReason::Abort, StopCause::OperatorAbort, {}, abortUid_);
 }
 
 void Session::controllerThread()
@@ -387,13 +525,24 @@ void Session::controllerThread()
       started_.store(true);
     }
     if (sequence_ == 0) {
+      // The first position must be where the plan starts: in the corridor
+      // at the path's start. Otherwise nothing but zero is ever commanded.
+      const double d = (position.position_m - start_m_).norm();
+      if (!(d <= startRadius_m_)) {
+        inFlight_.fetch_sub(1, std::memory_order_relaxed);
+        const Eigen::Vector3d& x = position.position_m;
+        requestStop(TerminationReason::RefusedStart,
+                    StopCause::RefusedStart,
+                    { x.x() * 1e3, x.y() * 1e3, x.z() * 1e3, d * 1e3, startRadius_m_ * 1e3 });
+        break;
+      }
       startTime_s_ = position.measuredAt_s;
       startWall_s_.store(position.receivedAt_s);
       tracker_.reset(Eigen::Vector3d::Zero());
       controller_.reset();
     }
     if (sequence_ >= static_cast<long>(samples_.size())) {
-      requestStop(TerminationReason::TimeLimit, "the record is full: the time limit passed");
+      requestStop(TerminationReason::TimeLimit, StopCause::RecordFull);
       break;
     }
     const auto begin = std::chrono::steady_clock::now();
@@ -473,16 +622,22 @@ void Session::monitorThread()
       RealtimeSample& sample = samples_[static_cast<std::size_t>(item.sequence)];
       sample.abscissa_m = seen.abscissa_m;
       sample.deviation_m = std::sqrt(squared);
-      if (seen.abscissa_m >= target_m_.load() - o.targetTolerance_m) {
-        requestStop(TerminationReason::ReachedTarget,
-                    "reached the target after " + seconds(item.time_s));
-        break;
-      }
+      // The fixture before the target: outside the corridor is an exit
+      // wherever it is (beyond either end of the path too), and only a
+      // sphere inside it, close to the target point, has reached it.
       if (options_.stopOnCorridorExit) {
         if (const auto stop = monitor_.judgeCorridor(item.time_s)) {
           requestStop(stop->reason, stop->message);
           break;
         }
+      }
+      const double target = target_m_.load();
+      if (!monitor_.outside() && seen.abscissa_m >= target - o.targetTolerance_m &&
+          (item.position_m - model_.path().position(target)).norm() <=
+            model_.corridorRadius_m(target)) {
+        requestStop(TerminationReason::ReachedTarget,
+                    "reached the target after " + seconds(item.time_s));
+        break;
       }
       if (const auto stop = monitor_.judgeSetpoint(
             item.time_s, item.setpointAbscissa_m, item.setpointSpeed, seen.abscissa_m)) {
@@ -547,14 +702,10 @@ void Session::waveformThread()
     // ramp's length comes from the slew and nerve-stimulation limits, so the
     // amplitude is what remains to check.
     if (!g.allFinite() || g.cwiseAbs().maxCoeff() > gmax) {
-      char text[160];
-      std::snprintf(text,
-                    sizeof text,
-                    "the interlock refused a command of %.2f mT/m (G_max %.2f mT/m): it was "
-                    "not sent",
-                    g.allFinite() ? g.cwiseAbs().maxCoeff() * 1e3 : NAN,
-                    limits.maxGradient_T_per_m * 1e3);
-      requestStop(TerminationReason::Interlock, text);
+      requestStop(
+        TerminationReason::Interlock,
+        StopCause::Interlock,
+        { g.allFinite() ? g.cwiseAbs().maxCoeff() * 1e3 : NAN, limits.maxGradient_T_per_m * 1e3 });
       inFlight_.fetch_sub(1, std::memory_order_relaxed);
       break;
     }
@@ -592,10 +743,7 @@ void Session::waveformThread()
   const TerminationReason reason = static_cast<TerminationReason>(stopReason_.load());
   status.error = reason != TerminationReason::ReachedTarget;
   status.state = "stopped: " + terminationReasonName(reason);
-  {
-    std::lock_guard<std::mutex> lock(stopMutex_);
-    status.message = stopMessage_;
-  }
+  status.message = stopMessage();
   sends_.tryPush(std::move(status));
   waveformDone_.store(true, std::memory_order_release);
   wakeAll();
@@ -614,6 +762,17 @@ void Session::senderThread()
   bool linkUp = true;
   SendItem failedZero;
   bool zeroPending = false;
+  if (!options_.safetyOverride.empty()) {
+    // The first STATUS says that the plan was flown against its verdict.
+    SendItem status;
+    status.kind = SendItem::Kind::Status;
+    status.error = true;
+    status.state = "safety overridden";
+    status.message = "the plan's verdict is not safe (" + options_.safetyOverride +
+                     "); flown with --override-safety";
+    if (sendOne(status))
+      ++messagesOut_;
+  }
   for (;;) {
     waitFor(
       Wait::PollWhileInFlight,
@@ -623,7 +782,7 @@ void Session::senderThread()
       false);
     AckItem ack;
     while (linkUp && acks_.tryPop(ack)) {
-      if (link_.sendAck(ack.command, ack.success, std::string(ack.message)))
+      if (link_.sendAck(ack.command, ack.success, ack.message()))
         ++messagesOut_;
     }
     SendItem item;
@@ -682,7 +841,7 @@ void Session::senderThread()
   }
   AckItem last;
   while (linkUp && acks_.tryPop(last)) {
-    if (link_.sendAck(last.command, last.success, std::string(last.message)))
+    if (link_.sendAck(last.command, last.success, last.message()))
       ++messagesOut_;
   }
   if (zeroPending && !zeroDelivered_) {
@@ -730,11 +889,7 @@ void Session::observerThread()
       break;
   }
   const TerminationReason reason = static_cast<TerminationReason>(stopReason_.load());
-  std::string message;
-  {
-    std::lock_guard<std::mutex> lock(stopMutex_);
-    message = stopMessage_;
-  }
+  const std::string message = stopMessage();
   observer.onStatus(reason != TerminationReason::ReachedTarget,
                     "stopped: " + terminationReasonName(reason),
                     message);
@@ -770,7 +925,8 @@ RealtimeReport Session::run()
 
   RealtimeReport report;
   report.stoppedReason = static_cast<TerminationReason>(stopReason_.load());
-  report.message = stopMessage_;
+  report.message = stopMessage();
+  report.safetyOverride = options_.safetyOverride;
   report.reachedTarget = report.stoppedReason == TerminationReason::ReachedTarget;
   report.duration_s = ended - begun;
   report.corridorViolations = monitor_.violations();
@@ -793,6 +949,9 @@ RealtimeReport Session::run()
   report.messagesOut = messagesOut_;
   report.positionsUsed = sequence_;
   report.stalePositions = stale_.load();
+  report.positionsWithoutTimestamp = withoutTimestamp_;
+  report.futureTimestamps = futureTimestamps_;
+  report.maxClockLead_ms = maxClockLead_s_ * 1e3;
   report.garbledMessages = garbled_.load();
   report.queueOverruns = overruns_.load();
   report.observerDrops = observerDrops_.load();
@@ -821,6 +980,8 @@ RealtimeReport combinedReport(const std::vector<RealtimeReport>& runs)
   all.maxDeviation_m = 0.0;
   all.deadlineMisses = all.messagesIn = all.messagesOut = all.positionsUsed = 0;
   all.stalePositions = all.garbledMessages = all.queueOverruns = all.observerDrops = 0;
+  all.positionsWithoutTimestamp = all.futureTimestamps = 0;
+  all.maxClockLead_ms = 0.0;
   all.corridorViolations = 0;
   all.rampDown_ms = 0.0;
   all.zeroDelivered = true;
@@ -843,6 +1004,9 @@ RealtimeReport combinedReport(const std::vector<RealtimeReport>& runs)
     all.messagesOut += r.messagesOut;
     all.positionsUsed += r.positionsUsed;
     all.stalePositions += r.stalePositions;
+    all.positionsWithoutTimestamp += r.positionsWithoutTimestamp;
+    all.futureTimestamps += r.futureTimestamps;
+    all.maxClockLead_ms = std::max(all.maxClockLead_ms, r.maxClockLead_ms);
     all.garbledMessages += r.garbledMessages;
     all.queueOverruns += r.queueOverruns;
     all.observerDrops += r.observerDrops;

@@ -12,11 +12,21 @@
 //                               └──────acknowledgements────────────┘
 //
 // - receiver: blocks on the link; drops stale positions (older than
-//   staleAfter_s on arrival) and counts garbled messages.
+//   staleAfter_s on arrival) and counts garbled messages. Timestamps follow
+//   the OpenIGTLink specification: a header timestamp of 0 is "not measured",
+//   so the receive time stands in (counted: positionsWithoutTimestamp) and no
+//   staleness applies; a timestamp later than the receive time (the sender's
+//   clock runs ahead) is taken as the receive time too, counted
+//   (futureTimestamps, the largest lead in maxClockLead_ms).
 // - controller: one update per tracked position (every T_p): tracker, setpoint
-//   and PID + feed-forward. It never blocks on I/O, never allocates and never
-//   logs: its queues are preallocated and full queues count as overruns.
-// - fixture monitor: the corridor check of every tracked position, the target,
+//   and PID + feed-forward. The first position must lie within the corridor
+//   radius (at s = 0) of the path's start; otherwise the run is refused
+//   (RefusedStart): no command but the zero one leaves. It never blocks on I/O, never allocates and
+//   never logs: its queues are preallocated and full queues count as overruns.
+// - fixture monitor: the corridor check of every tracked position first (outside
+//   is a corridor exit, whatever its abscissa, beyond either end of the path
+//   too), then the target: inside the corridor, past target − tolerance and
+//   within the corridor radius of the target point,
 //   the setpoint's progress, and the tracking watchdog (no position for
 //   more than 2·T_p).
 // - waveform: one command per gradient update period at most; the interlock
@@ -28,6 +38,10 @@
 //   position's arrival (fully received) to its write.
 // - observer (with RealtimeOptions::observer only): hands each written
 //   command and its position to the operator view (LoopObserver).
+//
+// Messages: a stop records its reason, a cause code and its numbers (the
+// controller thread never allocates); the sender, the observer and the report
+// make the text from them, whole.
 //
 // Stops (the first one wins): the target reached, tracking lost, the sphere
 // out of the corridor, the link dropped, the operator's Abort (or an
@@ -92,6 +106,9 @@ struct RealtimeOptions
   double deadline_s = 1e-3;
   /// Before the first position, how long to wait for one [s].
   double firstPositionTimeout_s = 10.0;
+  /// Non-empty: the plan's verdict is not safe and the operator overrode it
+  /// (--override-safety); said in the first STATUS message, before any command.
+  std::string safetyOverride;
 };
 
 struct LatencySummary
@@ -122,6 +139,7 @@ struct RealtimeReport
 {
   TerminationReason stoppedReason = TerminationReason::TimeLimit;
   std::string message;
+  std::string safetyOverride; ///< RealtimeOptions::safetyOverride: flown against the verdict
   bool reachedTarget = false;
   double duration_s = 0.0;
   double maxDeviation_m = 0.0; ///< of the tracked positions
@@ -137,6 +155,9 @@ struct RealtimeReport
   long messagesOut = 0; ///< gradients, statuses and acknowledgements sent
   long positionsUsed = 0;
   long stalePositions = 0;
+  long positionsWithoutTimestamp = 0; ///< header timestamp 0: the receive time stood in
+  long futureTimestamps = 0;          ///< stamped after their arrival: the receive time stood in
+  double maxClockLead_ms = 0.0;       ///< the largest such lead of the sender's clock
   long garbledMessages = 0;
   long queueOverruns = 0;
   long observerDrops = 0; ///< updates the observer's queue had no room for

@@ -18,6 +18,10 @@ struct TrackedPosition
 {
   double measuredAt_s = 0.0; ///< when the scanner measured it (message timestamp)
   double receivedAt_s = 0.0; ///< when it was fully received (now_s then)
+  /// False: the sender did not measure the time (an OpenIGTLink header
+  /// timestamp of 0, which the specification allows); measuredAt_s is then
+  /// meaningless and the navigator takes the receive time.
+  bool hasTimestamp = true;
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero(); ///< patient LPS
 };
 

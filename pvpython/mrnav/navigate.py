@@ -13,7 +13,7 @@ import json
 import os
 
 from .pipeline import PlanPipeline
-from .plugin import MRNavError, load_plugin, progress, say
+from .plugin import MRNavError, load_plugin, progress, quiet_vtk_errors, say
 
 FAULTS = ["none", "tracking-loss", "disconnect", "abort", "corridor-exit", "garbled", "late"]
 
@@ -33,8 +33,13 @@ def add_navigate_arguments(sub):
     sub.add_argument("--ras", action="store_true",
                      help="the tracked positions are in RAS (3D Slicer) rather than LPS "
                           "(default: LPS)")
-    sub.add_argument("--connect-timeout", type=float, default=30.0, metavar="S",
-                     help="how long to wait for the scanner (default 30 s)")
+    # The default's one owner is the navigator (kDefaultConnectTimeout_s in
+    # Navigator/IgtlScannerLink.h): not given, the filter's 0 asks for it.
+    sub.add_argument("--connect-timeout", type=float, default=None, metavar="S",
+                     help="how long to wait for the scanner, s (default: the navigator's, 30 s)")
+    sub.add_argument("--override-safety", action="store_true",
+                     help="fly a plan whose verdict is not safe (default: refused, exit 2); "
+                          "recorded in the JSON and in the first STATUS message")
     sub.add_argument("--scanner-simulator", action="store_true",
                      help="drive the built-in scanner simulator on this plan instead of a "
                           "scanner (default: a real scanner's link)")
@@ -90,12 +95,22 @@ def run_navigate(args):
         raise MRNavError("--port must be a port number 0..65535 (got %d)" % args.port)
     if not -1 <= args.monitor_port <= 65535:
         raise MRNavError("--monitor-port must be a port number 0..65535")
+    if args.connect_timeout is not None and not args.connect_timeout > 0:
+        raise MRNavError("--connect-timeout must be a positive number of seconds (got %s)"
+                         % args.connect_timeout)
     if args.fault != "none" and not args.scanner_simulator:
         raise MRNavError("--fault needs --scanner-simulator")
     if args.json:
         _check_json_target(args.json)
     plan, report = _plan_options(args.plan)
+    # One rule for unsafe plans (as 'plan' refuses gradients.seq): refused
+    # unless the operator overrides the verdict, and then on record.
+    unsafe = "; ".join(report.get("unsafe_reasons", [])) or "the plan's verdict is not safe"
+    if not report.get("feasible") and not args.override_safety:
+        raise MRNavError("the plan in %s is not safe (%s): not flown; --override-safety flies it "
+                         "anyway" % (args.plan, unsafe))
     load_plugin()
+    quiet_vtk_errors()  # a failure is said once, in one line, below
     centerline = open_centerline_file(plan)
     pipeline = PlanPipeline(centerline).configure(plan, suggest=False)
     s = pipeline.simulator
@@ -103,7 +118,9 @@ def run_navigate(args):
     s.ScannerHost = args.host
     s.ScannerPort = args.port
     s.ScannerListen = 1 if args.listen else 0
-    s.ConnectTimeout = args.connect_timeout
+    if args.connect_timeout is not None:
+        s.ConnectTimeout = args.connect_timeout
+    s.SafetyOverride = unsafe if not report.get("feasible") else ""
     s.PositionDevice = args.device
     s.PositionsInRAS = 1 if args.ras else 0
     s.BuiltInScanner = 1 if args.scanner_simulator else 0
@@ -117,24 +134,31 @@ def run_navigate(args):
              % (args.plan, report.get("path", {}).get("length_mm", 0.0),
                 "safe" if report.get("feasible") else "NOT judged safe", where))
     if not report.get("feasible"):
-        say("mrnav navigate: warning: the plan's verdict is unsafe: %s"
-            % "; ".join(report.get("unsafe_reasons", [])))
-    pipeline.simulate(plan)
+        say("mrnav navigate: warning: flying a plan whose verdict is not safe "
+            "(--override-safety): %s" % unsafe)
+    pipeline.corridor.UpdatePipeline()
+    pipeline._check(plan)
+    s.UpdatePipeline()
+    pipeline._check(plan)  # no link: said in one line, exit 2 (nothing connected)
     field = servermanager.Fetch(s).GetFieldData()
     text = field.GetAbstractArray("NavigatorReport")
     if text is None:
         raise MRNavError("the navigator gave no report")
     result = json.loads(text.GetValue(0))
+    if args.json:
+        # Every run that connected is accounted for, whatever its end.
+        partial = args.json + ".part"
+        with open(partial, "w") as stream:
+            stream.write(text.GetValue(0))
+        os.replace(partial, args.json)
     latency = result["control_latency_us"]
-    say("mrnav navigate: stopped: %s (%s)" % (result["stopped_reason"], result["message"]))
+    stop = "mrnav navigate: stopped: %s (%s)" % (result["stopped_reason"], result["message"])
+    # The stop that is a failure on standard error, the target on standard output.
+    (say if result["reached_target"] else progress)(stop)
     say("mrnav navigate: %d updates in %.2f s; tracked deviation max %.3f mm; control latency "
         "median %.0f us, p99 %.0f us; %d deadline misses; ramp-down %.2f ms; final gradient %s mT/m"
         % (result["updates"], result["duration_s"], result["max_deviation_mm"], latency["median"],
            latency["p99"], result["deadline_misses"], result["ramp_down_ms"],
            result["final_gradient_mT_per_m"]))
-    if args.json:
-        partial = args.json + ".part"
-        with open(partial, "w") as stream:
-            stream.write(text.GetValue(0))
-        os.replace(partial, args.json)
-    return 0 if result["final_gradient_mT_per_m"] == [0.0, 0.0, 0.0] else 1
+    # CLI.md: 0 at the target, 1 after any other stop, 2 for a refused start.
+    return result["exit_status"]

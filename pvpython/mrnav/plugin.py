@@ -33,6 +33,9 @@ def load_plugin(ns=None):
         for name in dir(simple):
             if name.startswith("MRNav"):
                 ns[name] = getattr(simple, name)
+    # Every command that runs a filter says its failure once, in one line:
+    # never VTK's executive dump (the session exists now, see below).
+    quiet_vtk_errors()
     return simple
 
 

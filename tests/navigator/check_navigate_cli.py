@@ -17,16 +17,18 @@ def run(*args):
 
 
 with tempfile.TemporaryDirectory() as folder:
-    for fault, reason in (("none", "reached-target"), ("abort", "abort")):
+    # CLI.md: 0 at the target, 1 after any other stop (gradients at zero).
+    for fault, reason, status in (("none", "reached-target", 0), ("abort", "abort", 1)):
         out = os.path.join(folder, fault + ".json")
         result = run("--demo", "--fault", fault, "--fault-at", "1", "--quiet", "--json", out)
-        if result.returncode != 0:
+        if result.returncode != status:
             failures.append("--fault %s exited %d: %s" % (fault, result.returncode, result.stderr))
             continue
         report = json.load(open(out))
         for key in ("reached_target", "max_deviation_mm", "control_latency_us", "deadline_misses",
                     "messages_in", "messages_out", "stopped_reason", "ramp_down_ms",
-                    "final_gradient_mT_per_m"):
+                    "final_gradient_mT_per_m", "positions_without_timestamp",
+                    "future_timestamps", "override_safety", "exit_status"):
             if key not in report:
                 failures.append("--fault %s: no '%s' in the JSON" % (fault, key))
         if report.get("stopped_reason") != reason:
@@ -50,8 +52,36 @@ with tempfile.TemporaryDirectory() as folder:
         if result.returncode != 2 or words not in result.stderr:
             failures.append("%s: exit %d, stderr %r (wanted exit 2 naming %r)" % (
                 args, result.returncode, result.stderr.strip(), words))
+    # One rule for unsafe plans: refused before anything connects, exit 2, one line.
+    plan = os.path.join(folder, "unsafe-plan")
+    os.mkdir(plan)
+    with open(os.path.join(plan, "report.json"), "w") as stream:
+        json.dump({"feasible": False, "unsafe_reasons": ["the corridor closes at s = 12 mm"],
+                   "inputs": {"plan_options": {}}}, stream)
+    open(os.path.join(plan, "centerline.vtp"), "w").close()
+    result = run("--plan", plan)
+    lines = result.stderr.strip().splitlines()
+    if (result.returncode != 2 or len(lines) != 1 or "not safe" not in lines[0]
+            or "the corridor closes at s = 12 mm" not in lines[0]
+            or "--override-safety" not in lines[0]):
+        failures.append("an unsafe plan: exit %d, stderr %r (wanted exit 2, one line naming the "
+                        "reason and --override-safety)" % (result.returncode, result.stderr))
     if os.path.exists("/proc/none/x.json.part"):
         failures.append("a half-written JSON was left")
+
+# The connect timeout's one owner is the navigator: the filter's XML asks for
+# it with 0, and navigate --plan passes nothing unless told.
+root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+header = open(os.path.join(root, "Navigator", "IgtlScannerLink.h")).read()
+xml = open(os.path.join(root, "Filters", "MRNavFilters.xml")).read()
+navigate = open(os.path.join(root, "pvpython", "mrnav", "navigate.py")).read()
+if "constexpr double kDefaultConnectTimeout_s = 30.0;" not in header:
+    failures.append("IgtlScannerLink.h does not own the connect timeout's default (30 s)")
+if 'name="ConnectTimeout" command="SetConnectTimeout" number_of_elements="1" default_values="0"' \
+        not in xml:
+    failures.append("the XML's ConnectTimeout default is not 0 (the navigator's default)")
+if '"--connect-timeout", type=float, default=None' not in navigate:
+    failures.append("navigate --connect-timeout has a default of its own")
 
 for failure in failures:
     print("FAIL:", failure)
