@@ -8,8 +8,9 @@
 //
 // Devices, messages and units (what this link sends and accepts):
 //   * Positions: TRANSFORM (4x4 float32, translation = matrix column 3, identity
-//     rotation when sent) or POSITION (3 float32 [+ quaternion]), in mm in the LPS
-//     patient frame, as 3D Slicer and PLUS send them. float32 on the wire: about
+//     rotation when sent), POSITION (3 float32 [+ quaternion]) or TDATA (tracking
+//     data: one or more named tools of 70 bytes, each a 3x4 float32 matrix; PLUS), in
+//     mm in the LPS patient frame, as 3D Slicer and PLUS send them. float32 on the wire: about
 //     1e-4 mm resolution at 1 m.
 //   * Gradients: NDARRAY of 3 float64 [gx, gy, gz] (dim 1, size 3), in mT/m in
 //     the scanner frame. Any other NDARRAY is reported Garbled.
@@ -61,6 +62,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace mrnav::link {
 
@@ -79,13 +81,21 @@ enum class MessageKind
 
 const char* toString(MessageKind kind);
 
+// One tool of a TDATA message (tracking data, as PLUS sends).
+struct TrackedTool
+{
+  std::string name; // the element's name (at most 20 characters)
+  Eigen::Vector3d position_mm = Eigen::Vector3d::Zero();
+};
+
 struct Received
 {
   MessageKind kind = MessageKind::Other;
   std::string typeName, deviceName; // from the header
   double timestamp_s = 0;           // header timestamp (seconds + fraction, as sent)
   double receivedAt_s = 0;          // wallClock_s() when the body was fully read
-  Eigen::Vector3d position_mm = Eigen::Vector3d::Zero();       // Position
+  Eigen::Vector3d position_mm = Eigen::Vector3d::Zero(); // Position (TDATA: its first tool)
+  std::vector<TrackedTool> tools; // TDATA (a Position): every tool, in the message's order
   Eigen::Vector3d gradient_mT_per_m = Eigen::Vector3d::Zero(); // Gradient
   std::string text; // STRING body (Command: its XML), STATUS message, Ack: Message
   std::string commandUid, commandName; // Command and Ack: <uid> of CMD_/ACK_, Name attribute

@@ -139,20 +139,36 @@ std::optional<LinkEvent> IgtlScannerLink::receive(double timeout_s)
   }
   LinkEvent event;
   switch (message->kind) {
-    case link::MessageKind::Position:
-      if (!options_.positionDevice.empty() && message->deviceName != options_.positionDevice)
+    case link::MessageKind::Position: {
+      Eigen::Vector3d position_mm = message->position_mm;
+      const std::string& wanted = options_.positionDevice;
+      if (!message->tools.empty()) {
+        // TDATA: the tool named by the device (PLUS names its tools), or the
+        // first tool of a message from that device, or with no device.
+        const link::TrackedTool* tool = nullptr;
+        for (const link::TrackedTool& t : message->tools)
+          if (!tool && t.name == wanted)
+            tool = &t;
+        if (!tool && (wanted.empty() || wanted == message->deviceName))
+          tool = &message->tools.front();
+        if (!tool)
+          return std::nullopt;
+        position_mm = tool->position_mm;
+      } else if (!wanted.empty() && message->deviceName != wanted) {
         return std::nullopt;
+      }
       event.kind = LinkEvent::Kind::Position;
       event.position.measuredAt_s = message->timestamp_s;
       // OpenIGTLink: a timestamp of 0 means the sender did not measure it.
       event.position.hasTimestamp = message->timestamp_s != 0.0;
       event.position.receivedAt_s = message->receivedAt_s;
-      event.position.position_m = message->position_mm * 1e-3;
+      event.position.position_m = position_mm * 1e-3;
       if (options_.ras) {
         event.position.position_m.x() = -event.position.position_m.x();
         event.position.position_m.y() = -event.position.position_m.y();
       }
       return event;
+    }
     case link::MessageKind::Command: {
       std::string why;
       const std::optional<OperatorCommand> command = parseOperatorCommand(*message, &why);

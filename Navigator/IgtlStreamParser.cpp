@@ -90,8 +90,13 @@ enum class Decoded
   NDArray,
   Status,
   String,
+  TrackingData,
   None
 };
+
+// TDATA: per tool its name (20 bytes), type, a reserved byte and the upper
+// 3x4 of its matrix (12 float32, column by column: the translation last).
+constexpr std::size_t kTrackingDataElement = 70;
 
 Decoded decodedType(const Header& h)
 {
@@ -107,6 +112,8 @@ Decoded decodedType(const Header& h)
     return Decoded::Status;
   if (h.type == "STRING")
     return Decoded::String;
+  if (h.type == "TDATA")
+    return Decoded::TrackingData;
   return Decoded::None;
 }
 
@@ -120,6 +127,10 @@ std::string checkBody(Decoded type, const std::uint8_t* body, std::size_t size)
   switch (type) {
     case Decoded::Transform:
       return size == 48 ? std::string() : bad("bad TRANSFORM body size, expected 48");
+    case Decoded::TrackingData:
+      return size > 0 && size % kTrackingDataElement == 0
+               ? std::string()
+               : bad("bad TDATA body size, expected a positive multiple of 70");
     case Decoded::Position:
       return size == 12 || size == 24 || size == 28
                ? std::string()
@@ -415,6 +426,27 @@ Received StreamParser::decode(const std::uint8_t* body, std::size_t size)
       std::size_t length = readBigEndian16(body + 2);
       r.text.assign(reinterpret_cast<const char*>(body) + 4, length);
       decodeCommandString(&r);
+      return r;
+    }
+    case Decoded::TrackingData: {
+      // Read as the specification lays it out (the CRC and the size are
+      // checked above): big-endian float32, the translation at 58..69.
+      const auto readFloat = [](const std::uint8_t* p) {
+        const std::uint32_t bits = (std::uint32_t(p[0]) << 24) | (std::uint32_t(p[1]) << 16) |
+                                   (std::uint32_t(p[2]) << 8) | std::uint32_t(p[3]);
+        float f;
+        std::memcpy(&f, &bits, 4);
+        return double(f);
+      };
+      for (std::size_t at = 0; at < size; at += kTrackingDataElement) {
+        const std::uint8_t* e = body + at;
+        TrackedTool tool;
+        tool.name = boundedString(reinterpret_cast<const char*>(e), 20);
+        tool.position_mm = Eigen::Vector3d(readFloat(e + 58), readFloat(e + 62), readFloat(e + 66));
+        r.tools.push_back(std::move(tool));
+      }
+      r.kind = MessageKind::Position;
+      r.position_mm = r.tools.front().position_mm;
       return r;
     }
     case Decoded::None:

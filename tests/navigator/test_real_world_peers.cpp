@@ -634,4 +634,24 @@ TEST(RealWorldPeers, VersionOneHeadersAndAFullLengthDeviceName)
   EXPECT_GT(out.report.positionsUsed, 10);
 }
 
+TEST(RealWorldPeers, TrackingDataOfTheNamedToolAsPlusSendsIt)
+{
+  // TDATA with two tools; --device names the one that is the sphere. The
+  // other tool stands still far away: following it would be refused.
+  const Outcome out = fly(
+    model(),
+    false,
+    40,
+    [](int i) {
+      return std::vector<Bytes>{ trackingData(
+        stamp(wallNow()),
+        { { "Stylus", Eigen::Vector3d(80.0, 0.0, 0.0) }, { "Sphere", alongThePath_mm(i) } }) };
+    },
+    Ending::WaitForStop,
+    "Sphere");
+  expectAccounted(out, TerminationReason::ReachedTarget, "reached the target", 0);
+  EXPECT_GT(out.report.positionsUsed, 10);
+  EXPECT_EQ(out.report.garbledMessages, 0);
+}
+
 } // namespace

@@ -37,11 +37,12 @@ if check(run.returncode == 0, "plan failed (%d): %s" % (run.returncode, run.stde
         planned = json.load(f)
     check("plan_options" in planned["inputs"], "report.json has no plan_options")
     results = {}
-    for fault, reason in (("none", "reached-target"), ("abort", "abort")):
+    # CLI.md: 0 at the target, 1 after any other stop with the gradients at zero.
+    for fault, reason, status in (("none", "reached-target", 0), ("abort", "abort", 1)):
         out = os.path.join(tmp, "navigate-%s.json" % fault)
         nav = run_mrnav("navigate", "--plan", plan_dir, "--scanner-simulator", "--fault", fault,
                         "--fault-at", "1", "--json", out, timeout=300)
-        if not check(nav.returncode == 0, "navigate --fault %s exited %d: %s"
+        if not check(nav.returncode == status, "navigate --fault %s exited %d: %s"
                      % (fault, nav.returncode, nav.stderr[-800:])):
             continue
         with open(out) as f:
