@@ -491,14 +491,17 @@ int vtkMRNavTrajectorySimulator::RequestData(vtkInformation*,
     auto reynolds = NamedArray("Reynolds");
     vtkNew<vtkUnsignedCharArray> inside;
     inside->SetName("InsideCorridor");
+    // A navigation refused or stopped before its first update has no
+    // trajectory: the outputs stay empty, the summary and report say why.
     const auto travelled = static_cast<vtkIdType>(std::max<std::ptrdiff_t>(
-      1,
+      result.trajectory.empty() ? 0 : 1,
       std::upper_bound(result.trajectory.begin(),
                        result.trajectory.end(),
                        until + 1e-9,
                        [](double t, const mrnav::TrajectoryPoint& p) { return t < p.time_s; }) -
         result.trajectory.begin()));
-    lines->InsertNextCell(travelled);
+    if (travelled > 0)
+      lines->InsertNextCell(travelled);
     for (vtkIdType n = 0; n < travelled; ++n) {
       const mrnav::TrajectoryPoint& p = result.trajectory[n];
       const Eigen::Vector3d x = p.position_m * kMillimetresPerMetre;
