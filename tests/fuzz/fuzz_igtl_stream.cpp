@@ -163,7 +163,8 @@ void checkKind(const Received& r)
     fail("the parser stamped receivedAt_s (the caller does)");
   if (r.deviceName.size() > 20 || r.deviceName.find('\0') != std::string::npos)
     fail("a device name over the header's 20 bytes or with a NUL");
-  if (!(r.timestamp_s >= 0 && r.timestamp_s < 4294967296.0))
+  // 2^32 itself: 0xFFFFFFFF.FFFFFFFF rounds up in a double.
+  if (!(r.timestamp_s >= 0 && r.timestamp_s <= 4294967296.0))
     fail("a timestamp outside the header's 32.32 bits");
   if (r.kind == MessageKind::Garbled) {
     if (r.error.empty())
