@@ -12,25 +12,11 @@ endif()
 
 # The navigator's OpenIGTLink stream parser (Navigator/IgtlStreamParser.cpp),
 # compiled here with the fuzz build's instrumentation: build-fuzz does not
-# add Navigator/. OpenIGTLink (Debian's 1.11) is imported as there, and is
-# not instrumented itself.
+# add Navigator/. OpenIGTLink (Debian's 1.11) is imported as there
+# (Navigator/OpenIGTLinkImport.cmake), and is not instrumented itself.
 set(mrnav_fuzz_extra)
 if(MRNAV_BUILD_NAVIGATOR)
-  find_package(OpenIGTLink REQUIRED)
-  find_package(pugixml REQUIRED)
-  find_package(Threads REQUIRED)
-  if(NOT TARGET MRNav::OpenIGTLink)
-    find_library(MRNAV_OPENIGTLINK_LIBRARY
-      NAMES ${OpenIGTLink_LIBRARIES} OpenIGTLink
-      HINTS ${OpenIGTLink_LIBRARY_DIRS}
-      REQUIRED)
-    add_library(MRNav::OpenIGTLink UNKNOWN IMPORTED)
-    set_target_properties(MRNav::OpenIGTLink PROPERTIES
-      IMPORTED_LOCATION "${MRNAV_OPENIGTLINK_LIBRARY}"
-      INTERFACE_INCLUDE_DIRECTORIES "${OpenIGTLink_INCLUDE_DIRS}"
-      INTERFACE_SYSTEM_INCLUDE_DIRECTORIES "${OpenIGTLink_INCLUDE_DIRS}"
-      INTERFACE_LINK_LIBRARIES Threads::Threads)
-  endif()
+  include("${PROJECT_SOURCE_DIR}/Navigator/OpenIGTLinkImport.cmake")
   add_library(mrnav_fuzz_igtl_parser STATIC "${PROJECT_SOURCE_DIR}/Navigator/IgtlStreamParser.cpp")
   target_include_directories(mrnav_fuzz_igtl_parser PUBLIC "${PROJECT_SOURCE_DIR}/Navigator")
   target_link_libraries(mrnav_fuzz_igtl_parser
