@@ -10,7 +10,8 @@
 //     that is not OpenIGTLink ends the stream as Garbled, and nothing comes
 //     after it; a bad CRC is Garbled; a decoded body carries the values at
 //     the offsets the specification gives (TRANSFORM's translation, POSITION,
-//     NDARRAY's 3 float64, STATUS's code, name and text, STRING's text);
+//     TDATA's tools, NDARRAY's 3 float64, STATUS's code, name and text,
+//     STRING's text);
 //   * each kind keeps its promises (IgtlLink.h): Command and Ack only from
 //     CMD_/ACK_ STRINGs with their uid and a Name, Garbled always says why,
 //     receivedAt_s left to the caller;
@@ -18,7 +19,7 @@
 //     OpenIGTLink's StringMessage comes out whole (after interrupted() when
 //     the input ended mid-message), unless the stream was not OpenIGTLink;
 // and no crash, sanitizer report or leak. Types the reference reading does
-// not decode (TDATA, IMAGE, ...) are checked for their framing only, so a
+// not decode (IMAGE, POINT, ...) are checked for their framing only, so a
 // newly decoded type stays covered.
 #include "FuzzInput.h"
 #include "IgtlStreamParser.h"
@@ -90,6 +91,18 @@ bool sameBits(double a, double b)
   return std::memcmp(&a, &b, sizeof a) == 0;
 }
 
+bool sameTools(const Received& a, const Received& b)
+{
+  if (a.tools.size() != b.tools.size())
+    return false;
+  for (std::size_t t = 0; t < a.tools.size(); ++t)
+    for (int i = 0; i < 3; ++i)
+      if (a.tools[t].name != b.tools[t].name ||
+          !sameBits(a.tools[t].position_mm[i], b.tools[t].position_mm[i]))
+        return false;
+  return true;
+}
+
 bool same(const Received& a, const Received& b)
 {
   for (int i = 0; i < 3; ++i)
@@ -100,7 +113,8 @@ bool same(const Received& a, const Received& b)
          sameBits(a.timestamp_s, b.timestamp_s) && sameBits(a.receivedAt_s, b.receivedAt_s) &&
          a.text == b.text && a.commandUid == b.commandUid && a.commandName == b.commandName &&
          a.commandAttributes == b.commandAttributes && a.ackSuccess == b.ackSuccess &&
-         a.statusCode == b.statusCode && a.statusName == b.statusName && a.error == b.error;
+         a.statusCode == b.statusCode && a.statusName == b.statusName && a.error == b.error &&
+         sameTools(a, b);
 }
 
 void expectSame(const Outcome& a, const Outcome& b, const char* how)
@@ -166,6 +180,11 @@ void checkKind(const Received& r)
   // 2^32 itself: 0xFFFFFFFF.FFFFFFFF rounds up in a double.
   if (!(r.timestamp_s >= 0 && r.timestamp_s <= 4294967296.0))
     fail("a timestamp outside the header's 32.32 bits");
+  if (!r.tools.empty() && (r.kind != MessageKind::Position || r.typeName != "TDATA"))
+    fail("tools from something else than a TDATA Position");
+  for (const auto& tool : r.tools)
+    if (tool.name.size() > 20 || tool.name.find('\0') != std::string::npos)
+      fail("a TDATA tool name over its 20 bytes or with a NUL");
   if (r.kind == MessageKind::Garbled) {
     if (r.error.empty())
       fail("Garbled without a reason");
@@ -274,7 +293,7 @@ void checkAgainstFraming(const std::uint8_t* data, std::size_t size, const Outco
     const std::uint8_t* b = data + body;
     const auto n = std::size_t(bodySize);
     const bool decodedType = type == "TRANSFORM" || type == "POSITION" || type == "NDARRAY" ||
-                             type == "STATUS" || type == "STRING";
+                             type == "STATUS" || type == "STRING" || type == "TDATA";
     if (version != 1) {
       if (r.kind != MessageKind::Other || !startsWith(r.error, "header version"))
         fail("a version 2 header (protocol v3) not reported as Other with its version");
@@ -307,6 +326,19 @@ void checkAgainstFraming(const std::uint8_t* data, std::size_t size, const Outco
       for (int i = 0; i < 3; ++i)
         if (!sameValue(r.position_mm[i], bigEndianFloat(b + 36 + 4 * i)))
           fail("a TRANSFORM's translation differs from bytes 36..47");
+    } else if (type == "TDATA") {
+      // Per tool: name (20), type, reserved, 12 float32 (the translation last).
+      if (r.kind != MessageKind::Position || n == 0 || n % 70 != 0 || r.tools.size() != n / 70)
+        fail("a TDATA decoded as other than one tool per 70 bytes");
+      for (std::size_t t = 0; t < r.tools.size(); ++t) {
+        const std::uint8_t* e = b + 70 * t;
+        if (r.tools[t].name != bounded(e, 20))
+          fail("a TDATA tool's name differs from its element");
+        for (int i = 0; i < 3; ++i)
+          if (!sameValue(r.tools[t].position_mm[i], bigEndianFloat(e + 58 + 4 * i)) ||
+              !sameBits(r.position_mm[i], r.tools[0].position_mm[i]))
+            fail("a TDATA tool's position differs from bytes 58..69, or the first tool's");
+      }
     } else if (type == "POSITION") {
       if ((n != 12 && n != 24 && n != 28) || r.kind != MessageKind::Position)
         fail("a POSITION decoded from a body that is not 12, 24 or 28 bytes");
