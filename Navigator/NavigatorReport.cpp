@@ -46,6 +46,11 @@ std::string navigatorReportJson(const RealtimeReport& report,
   root["corridor_violations"] = report.corridorViolations;
   root["control_latency_us"] = latencyJson(report.controlLatency);
   root["compute_us"] = latencyJson(report.computeTime);
+  // The control latency's stages, on the control thread (RealtimeSample).
+  root["link_in_us"] = latencyJson(report.linkInTime);
+  root["waveform_us"] = latencyJson(report.waveformTime);
+  root["link_out_us"] = latencyJson(report.linkOutTime);
+  root["monitor_behind"] = Json::Int64(report.monitorBehind);
   root["tracking_age_us"] = latencyJson(report.trackingAge);
   root["deadline_misses"] = Json::Int64(report.deadlineMisses);
   root["updates"] = Json::Int64(report.positionsUsed);

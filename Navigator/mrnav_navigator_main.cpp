@@ -242,6 +242,8 @@ int main(int argc, char** argv)
                  "mm, offline %.3f mm)\n"
                  "mrnav navigate: control latency median %.1f us, p99 %.1f us, max %.1f us; "
                  "compute median %.2f us; %ld deadline misses\n"
+                 "mrnav navigate: latency stages median / p99 us: link in %.2f / %.2f, compute "
+                 "%.2f / %.2f, waveform and interlock %.2f / %.2f, link out %.2f / %.2f\n"
                  "mrnav navigate: ramp-down %.2f ms; final gradient %.3g mT/m; scanner coils at "
                  "the end %.3g mT/m\n",
                  terminationReasonName(report.stoppedReason).c_str(),
@@ -256,6 +258,14 @@ int main(int argc, char** argv)
                  report.controlLatency.max_us,
                  report.computeTime.median_us,
                  report.deadlineMisses,
+                 report.linkInTime.median_us,
+                 report.linkInTime.p99_us,
+                 report.computeTime.median_us,
+                 report.computeTime.p99_us,
+                 report.waveformTime.median_us,
+                 report.waveformTime.p99_us,
+                 report.linkOutTime.median_us,
+                 report.linkOutTime.p99_us,
                  report.rampDown_ms,
                  report.finalGradient_T_per_m.norm() * 1e3,
                  scannerReport.finalCoils_T_per_m.norm() * 1e3);

@@ -20,6 +20,7 @@
 #include <initializer_list>
 #include <iterator>
 #include <mutex>
+#include <optional>
 #include <pthread.h>
 #include <thread>
 
@@ -30,20 +31,13 @@ namespace {
 using text::millimetres;
 using text::seconds;
 
-// Hand-offs poll within this of the next position's expected arrival.
-constexpr double kPollWindow_s = 2e-3;
-// A sleeping thread looks again at least this often.
-constexpr double kMaxSleep_s = 1e-3;
-
-struct CommandItem
-{
-  long sequence = 0;
-  double receivedAt_s = 0.0; // of the position it answers
-  double measuredAt_s = 0.0;
-  double time_s = 0.0;
-  Eigen::Vector3d position_m = Eigen::Vector3d::Zero(); // tracked estimate
-  Eigen::Vector3d gradient_T_per_m = Eigen::Vector3d::Zero();
-};
+// The control thread's receive returns at least this often, so that a stop
+// decided on another thread while no position comes (tracking lost, the
+// operator's Ctrl-C) reaches the command stream within it.
+constexpr double kReceiveTimeout_s = 5e-3;
+// A sleeping thread (the monitor, the observer) looks again at least this
+// often: a wake-up it missed costs no more than this.
+constexpr double kMaxSleep_s = 5e-3;
 
 struct ObservedItem
 {
@@ -63,25 +57,6 @@ struct MonitorItem
   long sequence = 0;
 };
 
-struct SendItem
-{
-  enum class Kind
-  {
-    Gradient,
-    Status
-  };
-  Kind kind = Kind::Gradient;
-  long sequence = -1; // -1: not a controller command (the ramp-down)
-  double receivedAt_s = 0.0;
-  double measuredAt_s = 0.0;
-  double time_s = 0.0;
-  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
-  Eigen::Vector3d scanner_T_per_m = Eigen::Vector3d::Zero();
-  Eigen::Vector3d patient_T_per_m = Eigen::Vector3d::Zero();
-  bool error = false;
-  std::string state, message;
-};
-
 // printf into a string of whatever length the text takes.
 std::string formatted(const char* format, ...) __attribute__((format(printf, 1, 2)));
 std::string formatted(const char* format, ...)
@@ -99,7 +74,7 @@ std::string formatted(const char* format, ...)
   return text;
 }
 
-// Why a run stopped, as the controller and waveform threads record it: a
+// Why a run stopped, as the control thread records it: a
 // code and its numbers (no allocation); text() makes the message, whole, on
 // the threads that report.
 enum class StopCause
@@ -108,7 +83,9 @@ enum class StopCause
   RecordFull,    // the record of updates is full
   RefusedStart,  // values: x, y, z, distance from the start, corridor radius [mm]
   OperatorAbort, // text: the command's uid
-  Interlock      // values: the command's largest |G|, G_max [mT/m] (NaN: not finite)
+  Interlock,     // values: the command's largest |G|, G_max [mT/m] (NaN: not finite)
+  LinkDropped,   // text: the link's detail (may be empty)
+  SendFailed     // a gradient's write failed
 };
 
 struct StopNote
@@ -140,13 +117,17 @@ struct StopNote
                          "was not sent",
                          values[0],
                          values[1]);
+      case StopCause::LinkDropped:
+        return "the scanner link dropped" + (text.empty() ? std::string() : ": " + text);
+      case StopCause::SendFailed:
+        return "the scanner link dropped (a send failed)";
     }
     return text;
   }
 };
 
-// The acknowledgement as the controller thread records it (no allocation):
-// the sender makes its text.
+// The acknowledgement as the control thread records it (no allocation):
+// the monitor thread makes its text and sends it.
 enum class AckText
 {
   Started,
@@ -202,7 +183,31 @@ LatencySummary summarise(std::vector<double> values_us)
   return summary;
 }
 
-// Everything the five threads share.
+// The latency and its stages over the samples: the control latency over the
+// written commands (latency_us > 0), the others over every update.
+void summariseStages(RealtimeReport* report)
+{
+  std::vector<double> latency, linkIn, compute, waveform, linkOut, ages;
+  for (const RealtimeSample& s : report->samples) {
+    if (s.latency_us > 0.0) {
+      latency.push_back(s.latency_us);
+      waveform.push_back(s.waveform_ns * 1e-3);
+      linkOut.push_back(s.linkOut_us);
+    }
+    linkIn.push_back(s.linkIn_us);
+    compute.push_back(s.compute_ns * 1e-3);
+    ages.push_back(s.age_us);
+  }
+  report->controlLatency = summarise(std::move(latency));
+  report->linkInTime = summarise(std::move(linkIn));
+  report->computeTime = summarise(std::move(compute));
+  report->waveformTime = summarise(std::move(waveform));
+  report->linkOutTime = summarise(std::move(linkOut));
+  report->trackingAge = summarise(std::move(ages));
+}
+
+// Everything the three threads share: the control thread (the critical path),
+// the monitor and the observer.
 class Session
 {
 public:
@@ -212,8 +217,8 @@ public:
           const std::atomic<bool>* interrupt)
     : model_(model), link_(link), options_(options), interrupt_(interrupt),
       tracker_(trackerConfig(model)), controller_(model),
-      waveform_(model.parameters(), model.stepsPerUpdate()), monitor_(model), positions_(64),
-      operatorCommands_(16), tracked_(64), commands_(64), sends_(128), acks_(16), observed_(256)
+      waveform_(model.parameters(), model.stepsPerUpdate()), monitor_(model), tracked_(64),
+      acks_(16), observed_(256)
   {
     const ModelParameters& p = model.parameters();
     samplePeriod_s_ = p.timing.samplePeriod_s;
@@ -223,11 +228,11 @@ public:
       static_cast<std::size_t>(model.options().timeLimit_s / samplePeriod_s_) + 64;
     samples_.resize(capacity);
     target_m_.store(model.path().length_m());
-    latencies_us_.reserve(capacity);
     start_m_ = model.path().position(0.0);
     startRadius_m_ = model.corridorRadius_m(0.0);
-    // Room for any text a stop records on the controller thread (a command's
-    // uid: at most 16 characters over OpenIGTLink), so that it never allocates.
+    // Room for any text a stop records on the control thread (a command's
+    // uid: at most 16 characters over OpenIGTLink; the link's reason for a
+    // drop), so that it never allocates.
     stopNote_.text.reserve(256);
     abortUid_.reserve(256);
   }
@@ -238,7 +243,7 @@ private:
   double now() const { return link_.now_s(); }
   bool stopped() const { return stopReason_.load(std::memory_order_acquire) >= 0; }
   // Any thread; the first stop wins. With a cause other than Text and a
-  // text within the reserved room it does not allocate, so the controller
+  // text within the reserved room it does not allocate, so the control
   // thread may call it.
   void requestStop(TerminationReason reason,
                    StopCause cause,
@@ -248,37 +253,35 @@ private:
   {
     requestStop(reason, StopCause::Text, {}, message);
   }
-  // The stop's message, whole (any thread but the controller: it allocates).
+  // The stop's message, whole (any thread but the control thread: it allocates).
   std::string stopMessage()
   {
     std::lock_guard<std::mutex> lock(stopMutex_);
     return stopNote_.message();
   }
-  // How a thread waits for work: the controller polls around the next
-  // position's expected arrival; the waveform and sender stages poll while a
-  // position is on its way through the pipeline (from its arrival to its
-  // command's write); the monitor and the observer only sleep. Polling
-  // threads yield, so that on a machine with few cores the receiver and the
-  // stage with the work still get them.
-  enum class Wait
-  {
-    PollNearArrival,
-    PollWhileInFlight,
-    Sleep
-  };
-  // Until ready() or a stop (with untilStop), at most timeout_s.
+  // The monitor and the observer sleep until ready(), a stop (with
+  // untilStop), a wake-up or at most timeout_s; the control thread never
+  // waits for them.
   template<class Ready>
-  void waitFor(Wait how, Ready ready, bool untilStop = true, double timeout_s = 1e300);
+  void sleepUntil(Ready ready, bool untilStop, double timeout_s);
   void wakeAll() { wake_.notify_all(); }
 
-  void receiverThread();
-  void controllerThread();
-  void monitorThread();
-  void waveformThread();
-  void senderThread();
-  void observerThread();
+  void controlThread();
+  // The critical path of one position: false ends the loop (a stop).
+  bool onPosition(const TrackedPosition& received, double handed_s);
   void handleOperator(OperatorCommand&& command);
-  bool sendOne(const SendItem& item);
+  void rampDown();
+  void monitorThread();
+  void judge(const MonitorItem& item);
+  void sendAcks();
+  void observerThread();
+  bool sendStatus(bool error, const std::string& state, const std::string& message)
+  {
+    if (!link_.sendStatus(now(), error, state, message))
+      return false;
+    messagesOut_.fetch_add(1, std::memory_order_relaxed);
+    return true;
+  }
 
   const NavigationSimulator& model_;
   ScannerLink& link_;
@@ -288,60 +291,58 @@ private:
   double updatePeriod_s_ = 0.1;
   double staleAfter_s_ = 0.1;
 
-  // Owned by the controller thread.
+  // Owned by the control thread (read by run() after the join).
   Tracker tracker_;
   Controller controller_;
+  WaveformGenerator waveform_;
   bool paused_ = false;
   double startTime_s_ = 0.0; // measurement time of the first position used
+  double lastSent_s_ = -1e300;
   long sequence_ = 0;
-  std::vector<RealtimeSample> samples_; // preallocated: the controller never allocates
+  // Preallocated: the control thread never allocates. Each field of a sample
+  // has one writer: the control thread all but abscissa_m and deviation_m,
+  // which the monitor adds once it has the sample's copy.
+  std::vector<RealtimeSample> samples_;
   Eigen::Vector3d start_m_ = Eigen::Vector3d::Zero(); // the path's start
   double startRadius_m_ = 0.0;                        // the corridor's radius there
   std::string abortUid_;                              // reserved: the Abort's uid
-  // Owned by the waveform thread.
-  WaveformGenerator waveform_;
+  long messagesIn_ = 0, stale_ = 0, garbled_ = 0, overruns_ = 0;
+  long withoutTimestamp_ = 0, futureTimestamps_ = 0;
+  double maxClockLead_s_ = 0.0;
+  long deadlineMisses_ = 0;
+  long monitorBehind_ = 0;
+  Eigen::Vector3d finalGradient_T_per_m_ = Eigen::Vector3d::Zero();
+  bool zeroDelivered_ = false;
+  double rampDown_ms_ = 0.0;
+
   // Owned by the monitor thread.
   FixtureMonitor monitor_;
   double monitorHint_m_ = 0.0;
 
-  SpscQueue<TrackedPosition> positions_;        // receiver → controller
-  SpscQueue<OperatorCommand> operatorCommands_; // receiver → controller
-  SpscQueue<MonitorItem> tracked_;              // controller → monitor
-  SpscQueue<CommandItem> commands_;             // controller → waveform
-  SpscQueue<SendItem> sends_;                   // waveform → sender
-  SpscQueue<AckItem> acks_;                     // controller → sender
-  SpscQueue<ObservedItem> observed_;            // sender → observer
+  // Copies off the critical path (the control thread pushes, never waits).
+  SpscQueue<MonitorItem> tracked_;   // control → monitor
+  SpscQueue<AckItem> acks_;          // control → monitor (which sends them)
+  SpscQueue<ObservedItem> observed_; // control → observer
 
   std::atomic<double> target_m_{ 0.0 }; // abscissa where the run ends
   std::atomic<bool> started_{ false };
   std::atomic<double> startWall_s_{ 0.0 };
-  std::atomic<double> expectedNext_s_{ 0.0 }; // the next position's expected arrival
   std::atomic<double> lastPosition_s_{ 0.0 }; // arrival of the last good position
+  std::atomic<long> judged_{ 0 };             // samples the monitor has judged
   std::atomic<bool> stopClaimed_{ false };
   std::atomic<int> stopReason_{ -1 };
   std::atomic<double> stopDetected_s_{ 0.0 };
-  std::atomic<bool> waveformDone_{ false };
-  std::atomic<bool> senderDone_{ false };
-  std::atomic<long> messagesIn_{ 0 }, stale_{ 0 }, garbled_{ 0 }, overruns_{ 0 };
-  // Owned by the receiver, read after the join.
-  long withoutTimestamp_ = 0, futureTimestamps_ = 0;
-  double maxClockLead_s_ = 0.0;
+  // The control thread's end: the zero sent (or given up on), and how.
+  std::atomic<bool> controlDone_{ false };
+  std::atomic<bool> linkDown_{ false };    // the link dropped: nothing more goes on it
+  std::atomic<bool> reconnected_{ false }; // ...but the zero went out on a new one
+  std::atomic<bool> monitorDone_{ false };
+  std::atomic<long> messagesOut_{ 0 };
   std::atomic<long> observerDrops_{ 0 };
-  // Positions received whose command is not yet written (or dropped).
-  std::atomic<long> inFlight_{ 0 };
   std::mutex stopMutex_;
   StopNote stopNote_;
   std::mutex wakeMutex_;
   std::condition_variable wake_;
-
-  // Written by the sender, read after the join.
-  std::vector<double> latencies_us_;
-  long messagesOut_ = 0;
-  long deadlineMisses_ = 0;
-  Eigen::Vector3d finalGradient_T_per_m_ = Eigen::Vector3d::Zero();
-  bool zeroDelivered_ = false;
-  // Written by the waveform thread, read after the join.
-  double rampDown_ms_ = 0.0;
 };
 
 void Session::requestStop(TerminationReason reason,
@@ -368,7 +369,7 @@ void Session::requestStop(TerminationReason reason,
 }
 
 template<class Ready>
-void Session::waitFor(Wait how, Ready ready, bool untilStop, double timeout_s)
+void Session::sleepUntil(Ready ready, bool untilStop, double timeout_s)
 {
   const double until = now() + timeout_s;
   for (;;) {
@@ -377,78 +378,187 @@ void Session::waitFor(Wait how, Ready ready, bool untilStop, double timeout_s)
     const double t = now();
     if (t >= until)
       return;
-    const double expected = expectedNext_s_.load(std::memory_order_relaxed);
-    const bool poll =
-      how == Wait::PollNearArrival
-        ? std::abs(t - expected) < kPollWindow_s
-        : how == Wait::PollWhileInFlight && inFlight_.load(std::memory_order_relaxed) > 0;
-    if (poll) {
-      std::this_thread::yield();
-      continue;
-    }
-    double sleep_s = std::min(kMaxSleep_s, until - t);
-    if (how == Wait::PollNearArrival && expected > t)
-      sleep_s = std::clamp(expected - kPollWindow_s - t, 0.0, sleep_s);
+    // Notifications come without the mutex (the control thread never takes
+    // it), so one may be lost: the bounded sleep makes up for it.
     std::unique_lock<std::mutex> lock(wakeMutex_);
-    wake_.wait_for(lock, std::chrono::duration<double>(std::max(sleep_s, 20e-6)));
+    wake_.wait_for(lock, std::chrono::duration<double>(std::clamp(until - t, 20e-6, kMaxSleep_s)));
   }
 }
 
-void Session::receiverThread()
+void Session::controlThread()
 {
   while (!stopped()) {
-    const std::optional<LinkEvent> event = link_.receive(0.02);
+    std::optional<LinkEvent> event = link_.receive(kReceiveTimeout_s);
     if (!event)
       continue;
+    const double handed = now();
     switch (event->kind) {
-      case LinkEvent::Kind::Position: {
-        messagesIn_.fetch_add(1, std::memory_order_relaxed);
-        TrackedPosition p = event->position;
-        if (!p.hasTimestamp) {
-          // OpenIGTLink: timestamp 0 is "not measured". The receive time is
-          // the best the navigator knows; nothing to call stale.
-          ++withoutTimestamp_;
-          p.measuredAt_s = p.receivedAt_s;
-        } else if (p.measuredAt_s > p.receivedAt_s) {
-          // Measured after it arrived: the sender's clock runs ahead of this
-          // one. Its age is unknown, so the receive time stands in, counted.
-          ++futureTimestamps_;
-          maxClockLead_s_ = std::max(maxClockLead_s_, p.measuredAt_s - p.receivedAt_s);
-          p.measuredAt_s = p.receivedAt_s;
-        } else if (p.receivedAt_s - p.measuredAt_s > staleAfter_s_) {
-          stale_.fetch_add(1, std::memory_order_relaxed);
-          break;
-        }
-        if (!p.position_m.allFinite()) {
-          garbled_.fetch_add(1, std::memory_order_relaxed);
-          break;
-        }
-        lastPosition_s_.store(p.receivedAt_s, std::memory_order_relaxed);
-        expectedNext_s_.store(p.receivedAt_s + samplePeriod_s_, std::memory_order_relaxed);
-        inFlight_.fetch_add(1, std::memory_order_relaxed);
-        if (!positions_.tryPush(p)) {
-          inFlight_.fetch_sub(1, std::memory_order_relaxed);
-          overruns_.fetch_add(1, std::memory_order_relaxed);
-        }
-        wakeAll();
-        break;
-      }
+      case LinkEvent::Kind::Position:
+        ++messagesIn_;
+        if (!onPosition(event->position, handed))
+          return rampDown();
+        continue;
       case LinkEvent::Kind::Command:
-        messagesIn_.fetch_add(1, std::memory_order_relaxed);
-        if (!operatorCommands_.tryPush(event->command))
-          overruns_.fetch_add(1, std::memory_order_relaxed);
-        wakeAll();
-        break;
+        ++messagesIn_;
+        handleOperator(std::move(event->command));
+        continue;
       case LinkEvent::Kind::Garbled:
-        garbled_.fetch_add(1, std::memory_order_relaxed);
-        break;
+        ++garbled_;
+        continue;
       case LinkEvent::Kind::Disconnected:
-        requestStop(TerminationReason::Disconnect,
-                    "the scanner link dropped" +
-                      (event->detail.empty() ? std::string() : ": " + event->detail));
-        break;
+        linkDown_.store(true, std::memory_order_relaxed);
+        requestStop(TerminationReason::Disconnect, StopCause::LinkDropped, {}, event->detail);
+        continue;
     }
   }
+  rampDown();
+}
+
+bool Session::onPosition(const TrackedPosition& received, double handed_s)
+{
+  TrackedPosition position = received;
+  if (!position.hasTimestamp) {
+    // OpenIGTLink: timestamp 0 is "not measured". The receive time is the
+    // best the navigator knows; nothing to call stale.
+    ++withoutTimestamp_;
+    position.measuredAt_s = position.receivedAt_s;
+  } else if (position.measuredAt_s > position.receivedAt_s) {
+    // Measured after it arrived: the sender's clock runs ahead of this one.
+    // Its age is unknown, so the receive time stands in, counted.
+    ++futureTimestamps_;
+    maxClockLead_s_ = std::max(maxClockLead_s_, position.measuredAt_s - position.receivedAt_s);
+    position.measuredAt_s = position.receivedAt_s;
+  } else if (position.receivedAt_s - position.measuredAt_s > staleAfter_s_) {
+    ++stale_;
+    return true;
+  }
+  if (!position.position_m.allFinite()) {
+    ++garbled_;
+    return true;
+  }
+  lastPosition_s_.store(position.receivedAt_s, std::memory_order_relaxed);
+  if (!started_.load(std::memory_order_relaxed)) {
+    if (!options_.autoStart)
+      return true;
+    started_.store(true);
+  }
+  if (sequence_ == 0) {
+    // The first position must be where the plan starts: in the corridor at
+    // the path's start. Otherwise nothing but zero is ever commanded.
+    const double d = (position.position_m - start_m_).norm();
+    if (!(d <= startRadius_m_)) {
+      const Eigen::Vector3d& x = position.position_m;
+      requestStop(TerminationReason::RefusedStart,
+                  StopCause::RefusedStart,
+                  { x.x() * 1e3, x.y() * 1e3, x.z() * 1e3, d * 1e3, startRadius_m_ * 1e3 });
+      return false;
+    }
+    startTime_s_ = position.measuredAt_s;
+    startWall_s_.store(position.receivedAt_s);
+    tracker_.reset(Eigen::Vector3d::Zero());
+    controller_.reset();
+  }
+  if (sequence_ >= static_cast<long>(samples_.size())) {
+    requestStop(TerminationReason::TimeLimit, StopCause::RecordFull);
+    return false;
+  }
+  // The monitor had a whole T_p for the previous update's copy; if it has
+  // not judged it yet, its stop could come an update late (counted).
+  if (judged_.load(std::memory_order_acquire) < sequence_)
+    ++monitorBehind_;
+
+  // Tracker, setpoint and controller.
+  const auto begin = std::chrono::steady_clock::now();
+  const double t = position.measuredAt_s - startTime_s_;
+  const TrackedState tracked =
+    tracker_.update(t, position.position_m, controller_.expectedMotion());
+  // The command is played from now for one update period; the sample's
+  // time is its measurement's, so its age is already in start − t.
+  CommandHold hold;
+  hold.start_s = position.receivedAt_s - startTime_s_;
+  hold.duration_s = updatePeriod_s_;
+  hold.measurementAge_s = 0.0;
+  const ControllerCommand out = controller_.update(t, tracked, hold);
+  MonitorItem item;
+  item.time_s = t;
+  item.position_m = tracked.position_m;
+  item.setpointAbscissa_m = controller_.setpointAbscissa_m();
+  item.setpointSpeed = controller_.setpointSpeed();
+  item.sequence = sequence_;
+  if (!paused_)
+    controller_.advanceSetpoint(out.seenAbscissa_m);
+  item.waiting_s = paused_ ? 0.0 : controller_.waiting_s();
+  const auto computed = std::chrono::steady_clock::now();
+
+  RealtimeSample& sample = samples_[static_cast<std::size_t>(sequence_)];
+  sample.time_s = t;
+  sample.trackedPosition_m = position.position_m;
+  sample.estimatedPosition_m = tracked.position_m;
+  sample.estimatedVelocity_m_per_s = tracked.velocity_m_per_s;
+  sample.setpointAbscissa_m = item.setpointAbscissa_m;
+  sample.gradient_T_per_m = out.output.gradient_T_per_m;
+  sample.compute_ns = std::chrono::duration<double, std::nano>(computed - begin).count();
+  sample.age_us = 1e6 * (position.receivedAt_s - position.measuredAt_s);
+  sample.linkIn_us = 1e6 * (handed_s - position.receivedAt_s);
+  ++sequence_;
+
+  // The waveform step: one command per gradient update period at most, and
+  // none once a stop is decided (the ramp-down follows instead).
+  bool keepGoing = true;
+  const Eigen::Vector3d& g = out.output.gradient_T_per_m;
+  const ScannerLimits& limits = model_.parameters().scanner;
+  if (stopped()) {
+    keepGoing = false;
+  } else if (handed_s - lastSent_s_ >= updatePeriod_s_ - 0.25 * samplePeriod_s_) {
+    // The interlock: the scanner may play only what its limits allow. The
+    // ramp's length comes from the slew and nerve-stimulation limits, so the
+    // amplitude is what remains to check.
+    const double gmax = limits.maxGradient_T_per_m * (1.0 + kSafetyLimitSlack);
+    if (!g.allFinite() || g.cwiseAbs().maxCoeff() > gmax) {
+      requestStop(
+        TerminationReason::Interlock,
+        StopCause::Interlock,
+        { g.allFinite() ? g.cwiseAbs().maxCoeff() * 1e3 : NAN, limits.maxGradient_T_per_m * 1e3 });
+      keepGoing = false;
+    } else {
+      waveform_.submit(g);
+      waveform_.onUpdateTick(handed_s - startWall_s_.load(std::memory_order_relaxed));
+      const Eigen::Vector3d scanner = options_.scannerFromPatient * g;
+      const auto shaped = std::chrono::steady_clock::now();
+      sample.waveform_ns = std::chrono::duration<double, std::nano>(shaped - computed).count();
+      const double writing = now();
+      if (!link_.sendGradient(writing, scanner)) {
+        linkDown_.store(true, std::memory_order_relaxed);
+        requestStop(TerminationReason::Disconnect, StopCause::SendFailed);
+        keepGoing = false;
+      } else {
+        const double written = now();
+        messagesOut_.fetch_add(1, std::memory_order_relaxed);
+        lastSent_s_ = handed_s;
+        finalGradient_T_per_m_ = g;
+        const double latency_us = 1e6 * (written - position.receivedAt_s);
+        sample.latency_us = latency_us;
+        sample.linkOut_us = 1e6 * (written - writing);
+        if (written - position.receivedAt_s > options_.deadline_s)
+          ++deadlineMisses_;
+        if (options_.observer) {
+          ObservedItem seen;
+          seen.time_s = t;
+          seen.measuredAt_s = position.measuredAt_s;
+          seen.position_m = tracked.position_m;
+          seen.gradient_T_per_m = g;
+          if (!observed_.tryPush(seen))
+            observerDrops_.fetch_add(1, std::memory_order_relaxed);
+        }
+      }
+    }
+  }
+  // The copy for the fixture monitor, after the write: its checks are off
+  // the critical path, and a stop it decides is seen before the next write.
+  if (!tracked_.tryPush(item))
+    ++overruns_;
+  wakeAll();
+  return keepGoing;
 }
 
 void Session::handleOperator(OperatorCommand&& command)
@@ -491,107 +601,103 @@ void Session::handleOperator(OperatorCommand&& command)
     abortUid_.assign(command.uid); // into reserved room: no allocation
   ack.command = std::move(command);
   if (!acks_.tryPush(std::move(ack)))
-    overruns_.fetch_add(1, std::memory_order_relaxed);
-  // After the acknowledgement is queued, so that the sender sees it first.
+    ++overruns_;
+  // After the acknowledgement is queued, so that the monitor sends it.
   if (abort)
     requestStop(TerminationReason::Abort, StopCause::OperatorAbort, {}, abortUid_);
+  wakeAll();
 }
 
-void Session::controllerThread()
+void Session::rampDown()
 {
-  const double updatePeriod = updatePeriod_s_;
-  while (!stopped()) {
-    waitFor(Wait::PollNearArrival,
-            [&] { return !positions_.empty() || !operatorCommands_.empty(); });
-    if (stopped())
-      break;
-    OperatorCommand command;
-    while (operatorCommands_.tryPop(command))
-      handleOperator(std::move(command));
-    // The newest position only: an older one waiting behind it is history.
-    TrackedPosition position;
-    long taken = 0;
-    while (positions_.tryPop(position))
-      ++taken;
-    if (taken == 0)
+  // The stop: every axis to zero within the slew limit.
+  const double detected = stopDetected_s_.load(std::memory_order_acquire);
+  const double t = now();
+  const double startWall = startWall_s_.load();
+  const double runTime = startWall > 0.0 ? t - startWall : 0.0;
+  const double end = waveform_.rampDown(runTime);
+  rampDown_ms_ = 1e3 * ((t - detected) + (end - runTime));
+  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+  // A dropped link may still take a write or two into its socket buffer:
+  // after the drop was seen, nothing sent on it counts.
+  bool down = linkDown_.load(std::memory_order_relaxed) ||
+              stopReason_.load() == static_cast<int>(TerminationReason::Disconnect);
+  if (!down) {
+    if (link_.sendGradient(now(), zero)) {
+      messagesOut_.fetch_add(1, std::memory_order_relaxed);
+      zeroDelivered_ = true;
+    } else {
+      down = true;
+    }
+  }
+  if (down) {
+    linkDown_.store(true, std::memory_order_relaxed);
+    // The scanner went away with the coils on: reach it again to say zero.
+    if (link_.reconnect(options_.reconnectFor_s) && link_.sendGradient(now(), zero)) {
+      messagesOut_.fetch_add(1, std::memory_order_relaxed);
+      zeroDelivered_ = true;
+      reconnected_.store(true, std::memory_order_relaxed);
+    }
+    // Otherwise nothing more the navigator can do: the scanner's own
+    // watchdog must ramp down.
+  }
+  // What was commanded last is zero: the navigator commands nothing after a stop.
+  finalGradient_T_per_m_.setZero();
+  controlDone_.store(true, std::memory_order_release);
+  wakeAll();
+}
+
+void Session::judge(const MonitorItem& item)
+{
+  const NavigationOptions& o = model_.options();
+  const ClosestPathPoint seen = model_.path().closestPoint(item.position_m, monitorHint_m_);
+  monitorHint_m_ = seen.abscissa_m;
+  const Eigen::Vector3d foot = model_.path().position(seen.abscissa_m);
+  const double squared = (item.position_m - foot).squaredNorm();
+  monitor_.observe(item.time_s,
+                   seen.abscissa_m,
+                   squared,
+                   model_.corridorRadius_m(seen.abscissa_m),
+                   samplePeriod_s_);
+  RealtimeSample& sample = samples_[static_cast<std::size_t>(item.sequence)];
+  sample.abscissa_m = seen.abscissa_m;
+  sample.deviation_m = std::sqrt(squared);
+  // The fixture before the target: outside the corridor is an exit wherever
+  // it is (beyond either end of the path too), and only a sphere inside it,
+  // close to the target point, has reached it.
+  if (options_.stopOnCorridorExit) {
+    if (const auto stop = monitor_.judgeCorridor(item.time_s)) {
+      requestStop(stop->reason, stop->message);
+      return;
+    }
+  }
+  const double target = target_m_.load();
+  if (!monitor_.outside() && seen.abscissa_m >= target - o.targetTolerance_m &&
+      (item.position_m - model_.path().position(target)).norm() <=
+        model_.corridorRadius_m(target)) {
+    requestStop(TerminationReason::ReachedTarget,
+                "reached the target after " + seconds(item.time_s));
+    return;
+  }
+  if (const auto stop = monitor_.judgeSetpoint(
+        item.time_s, item.setpointAbscissa_m, item.setpointSpeed, seen.abscissa_m)) {
+    requestStop(stop->reason, stop->message);
+    return;
+  }
+  if (const auto stop = monitor_.judgeWaiting(
+        item.waiting_s, item.setpointAbscissa_m - seen.abscissa_m, seen.abscissa_m)) {
+    requestStop(stop->reason, stop->message);
+  }
+}
+
+void Session::sendAcks()
+{
+  AckItem ack;
+  while (acks_.tryPop(ack)) {
+    if (linkDown_.load(std::memory_order_relaxed))
       continue;
-    // Only the newest goes on through the pipeline.
-    inFlight_.fetch_sub(taken - 1, std::memory_order_relaxed);
-    if (!started_.load(std::memory_order_relaxed)) {
-      if (!options_.autoStart) {
-        inFlight_.fetch_sub(1, std::memory_order_relaxed);
-        continue;
-      }
-      started_.store(true);
-    }
-    if (sequence_ == 0) {
-      // The first position must be where the plan starts: in the corridor
-      // at the path's start. Otherwise nothing but zero is ever commanded.
-      const double d = (position.position_m - start_m_).norm();
-      if (!(d <= startRadius_m_)) {
-        inFlight_.fetch_sub(1, std::memory_order_relaxed);
-        const Eigen::Vector3d& x = position.position_m;
-        requestStop(TerminationReason::RefusedStart,
-                    StopCause::RefusedStart,
-                    { x.x() * 1e3, x.y() * 1e3, x.z() * 1e3, d * 1e3, startRadius_m_ * 1e3 });
-        break;
-      }
-      startTime_s_ = position.measuredAt_s;
-      startWall_s_.store(position.receivedAt_s);
-      tracker_.reset(Eigen::Vector3d::Zero());
-      controller_.reset();
-    }
-    if (sequence_ >= static_cast<long>(samples_.size())) {
-      requestStop(TerminationReason::TimeLimit, StopCause::RecordFull);
-      break;
-    }
-    const auto begin = std::chrono::steady_clock::now();
-    const double t = position.measuredAt_s - startTime_s_;
-    const TrackedState tracked =
-      tracker_.update(t, position.position_m, controller_.expectedMotion());
-    // The command is played from now for one update period; the sample's
-    // time is its measurement's, so its age is already in start − t.
-    CommandHold hold;
-    hold.start_s = position.receivedAt_s - startTime_s_;
-    hold.duration_s = updatePeriod;
-    hold.measurementAge_s = 0.0;
-    const ControllerCommand out = controller_.update(t, tracked, hold);
-    MonitorItem item;
-    item.time_s = t;
-    item.position_m = tracked.position_m;
-    item.setpointAbscissa_m = controller_.setpointAbscissa_m();
-    item.setpointSpeed = controller_.setpointSpeed();
-    item.sequence = sequence_;
-    if (!paused_)
-      controller_.advanceSetpoint(out.seenAbscissa_m);
-    item.waiting_s = paused_ ? 0.0 : controller_.waiting_s();
-    const auto end = std::chrono::steady_clock::now();
-
-    CommandItem commandItem;
-    commandItem.sequence = sequence_;
-    commandItem.receivedAt_s = position.receivedAt_s;
-    commandItem.measuredAt_s = position.measuredAt_s;
-    commandItem.time_s = t;
-    commandItem.position_m = tracked.position_m;
-    commandItem.gradient_T_per_m = out.output.gradient_T_per_m;
-    if (!commands_.tryPush(commandItem)) {
-      inFlight_.fetch_sub(1, std::memory_order_relaxed);
-      overruns_.fetch_add(1, std::memory_order_relaxed);
-    }
-    if (!tracked_.tryPush(item))
-      overruns_.fetch_add(1, std::memory_order_relaxed);
-    wake_.notify_all(); // lock-free: a sleeping stage may miss it, the poll will not
-
-    RealtimeSample& sample = samples_[static_cast<std::size_t>(sequence_)];
-    sample.time_s = t;
-    sample.trackedPosition_m = position.position_m;
-    sample.estimatedPosition_m = tracked.position_m;
-    sample.estimatedVelocity_m_per_s = tracked.velocity_m_per_s;
-    sample.setpointAbscissa_m = item.setpointAbscissa_m;
-    sample.gradient_T_per_m = out.output.gradient_T_per_m;
-    sample.compute_ns = std::chrono::duration<double, std::nano>(end - begin).count();
-    sample.age_us = 1e6 * (position.receivedAt_s - position.measuredAt_s);
-    ++sequence_;
+    if (link_.sendAck(ack.command, ack.success, ack.message()))
+      messagesOut_.fetch_add(1, std::memory_order_relaxed);
   }
 }
 
@@ -599,59 +705,29 @@ void Session::monitorThread()
 {
   const NavigationOptions& o = model_.options();
   const double begun = now();
-  while (!stopped()) {
-    // The watchdog looks at least four times per T_p.
-    waitFor(
-      Wait::Sleep, [&] { return !tracked_.empty(); }, true, 0.25 * samplePeriod_s_);
-    const double t = now();
-    if (interrupt_ && interrupt_->load()) {
-      requestStop(TerminationReason::Abort, "interrupted (Ctrl-C)");
-      break;
-    }
+  // The watchdog looks at least four times per T_p.
+  const double look_s = 0.25 * samplePeriod_s_;
+  while (!controlDone_.load(std::memory_order_acquire)) {
+    sleepUntil(
+      [&] {
+        return !tracked_.empty() || !acks_.empty() || controlDone_.load(std::memory_order_acquire);
+      },
+      false,
+      look_s);
+    sendAcks();
     MonitorItem item;
     while (tracked_.tryPop(item)) {
-      const ClosestPathPoint seen = model_.path().closestPoint(item.position_m, monitorHint_m_);
-      monitorHint_m_ = seen.abscissa_m;
-      const Eigen::Vector3d foot = model_.path().position(seen.abscissa_m);
-      const double squared = (item.position_m - foot).squaredNorm();
-      monitor_.observe(item.time_s,
-                       seen.abscissa_m,
-                       squared,
-                       model_.corridorRadius_m(seen.abscissa_m),
-                       samplePeriod_s_);
-      RealtimeSample& sample = samples_[static_cast<std::size_t>(item.sequence)];
-      sample.abscissa_m = seen.abscissa_m;
-      sample.deviation_m = std::sqrt(squared);
-      // The fixture before the target: outside the corridor is an exit
-      // wherever it is (beyond either end of the path too), and only a
-      // sphere inside it, close to the target point, has reached it.
-      if (options_.stopOnCorridorExit) {
-        if (const auto stop = monitor_.judgeCorridor(item.time_s)) {
-          requestStop(stop->reason, stop->message);
-          break;
-        }
-      }
-      const double target = target_m_.load();
-      if (!monitor_.outside() && seen.abscissa_m >= target - o.targetTolerance_m &&
-          (item.position_m - model_.path().position(target)).norm() <=
-            model_.corridorRadius_m(target)) {
-        requestStop(TerminationReason::ReachedTarget,
-                    "reached the target after " + seconds(item.time_s));
-        break;
-      }
-      if (const auto stop = monitor_.judgeSetpoint(
-            item.time_s, item.setpointAbscissa_m, item.setpointSpeed, seen.abscissa_m)) {
-        requestStop(stop->reason, stop->message);
-        break;
-      }
-      if (const auto stop = monitor_.judgeWaiting(
-            item.waiting_s, item.setpointAbscissa_m - seen.abscissa_m, seen.abscissa_m)) {
-        requestStop(stop->reason, stop->message);
-        break;
-      }
+      if (!stopped())
+        judge(item);
+      judged_.store(item.sequence + 1, std::memory_order_release);
     }
     if (stopped())
-      break;
+      continue; // until the control thread has sent the zero
+    if (interrupt_ && interrupt_->load()) {
+      requestStop(TerminationReason::Abort, "interrupted (Ctrl-C)");
+      continue;
+    }
+    const double t = now();
     if (!started_.load()) {
       if (t - begun > options_.firstPositionTimeout_s) {
         requestStop(TerminationReason::TrackingLoss,
@@ -664,7 +740,7 @@ void Session::monitorThread()
     if (last > 0.0) {
       if (const auto stop = monitor_.judgeTracking(t - last)) {
         requestStop(stop->reason, stop->message);
-        break;
+        continue;
       }
     }
     const double startWall = startWall_s_.load();
@@ -673,198 +749,19 @@ void Session::monitorThread()
                   "time limit " + seconds(o.timeLimit_s) + " reached");
     }
   }
-}
-
-void Session::waveformThread()
-{
-  const ScannerLimits& limits = model_.parameters().scanner;
-  const double gmax = limits.maxGradient_T_per_m * (1.0 + kSafetyLimitSlack);
-  const Eigen::Matrix3d& rotation = options_.scannerFromPatient;
-  double lastSent_s = -1e300;
-  while (!stopped()) {
-    waitFor(Wait::PollWhileInFlight, [&] { return !commands_.empty(); });
-    CommandItem item;
-    long taken = 0;
-    while (commands_.tryPop(item))
-      ++taken;
-    if (taken == 0)
-      continue;
-    // Only the newest goes on to the sender.
-    inFlight_.fetch_sub(taken - 1, std::memory_order_relaxed);
-    // One command per update period at most.
-    const double t = now();
-    if (stopped() || t - lastSent_s < updatePeriod_s_ - 0.25 * samplePeriod_s_) {
-      inFlight_.fetch_sub(1, std::memory_order_relaxed);
-      continue;
-    }
-    const Eigen::Vector3d& g = item.gradient_T_per_m;
-    // The interlock: the scanner may play only what its limits allow. The
-    // ramp's length comes from the slew and nerve-stimulation limits, so the
-    // amplitude is what remains to check.
-    if (!g.allFinite() || g.cwiseAbs().maxCoeff() > gmax) {
-      requestStop(
-        TerminationReason::Interlock,
-        StopCause::Interlock,
-        { g.allFinite() ? g.cwiseAbs().maxCoeff() * 1e3 : NAN, limits.maxGradient_T_per_m * 1e3 });
-      inFlight_.fetch_sub(1, std::memory_order_relaxed);
-      break;
-    }
-    const double runTime = t - startWall_s_.load();
-    waveform_.submit(g);
-    waveform_.onUpdateTick(runTime);
-    SendItem send;
-    send.kind = SendItem::Kind::Gradient;
-    send.sequence = item.sequence;
-    send.receivedAt_s = item.receivedAt_s;
-    send.measuredAt_s = item.measuredAt_s;
-    send.time_s = item.time_s;
-    send.position_m = item.position_m;
-    send.patient_T_per_m = g;
-    send.scanner_T_per_m = rotation * g;
-    if (!sends_.tryPush(std::move(send))) {
-      inFlight_.fetch_sub(1, std::memory_order_relaxed);
-      overruns_.fetch_add(1, std::memory_order_relaxed);
-    }
-    wake_.notify_all();
-    lastSent_s = t;
-  }
-  // The stop: every axis to zero within the slew limit, and why.
-  const double detected = stopDetected_s_.load(std::memory_order_acquire);
-  const double t = now();
-  const double startWall = startWall_s_.load();
-  const double runTime = startWall > 0.0 ? t - startWall : 0.0;
-  const double end = waveform_.rampDown(runTime);
-  rampDown_ms_ = 1e3 * ((t - detected) + (end - runTime));
-  SendItem zero;
-  zero.kind = SendItem::Kind::Gradient;
-  sends_.tryPush(std::move(zero));
-  SendItem status;
-  status.kind = SendItem::Kind::Status;
+  // After the zero: the acknowledgements still queued, and why it stopped.
+  sendAcks();
   const TerminationReason reason = static_cast<TerminationReason>(stopReason_.load());
-  status.error = reason != TerminationReason::ReachedTarget;
-  status.state = "stopped: " + terminationReasonName(reason);
-  status.message = stopMessage();
-  sends_.tryPush(std::move(status));
-  waveformDone_.store(true, std::memory_order_release);
+  if (!linkDown_.load(std::memory_order_relaxed)) {
+    sendStatus(reason != TerminationReason::ReachedTarget,
+               "stopped: " + terminationReasonName(reason),
+               stopMessage());
+  } else if (reconnected_.load(std::memory_order_relaxed)) {
+    sendStatus(
+      true, "stopped: disconnect", "reconnected after the drop to ramp the gradients to zero");
+  }
+  monitorDone_.store(true, std::memory_order_release);
   wakeAll();
-}
-
-bool Session::sendOne(const SendItem& item)
-{
-  const double t = now();
-  if (item.kind == SendItem::Kind::Status)
-    return link_.sendStatus(t, item.error, item.state, item.message);
-  return link_.sendGradient(t, item.scanner_T_per_m);
-}
-
-void Session::senderThread()
-{
-  bool linkUp = true;
-  SendItem failedZero;
-  bool zeroPending = false;
-  if (!options_.safetyOverride.empty()) {
-    // The first STATUS says that the plan was flown against its verdict.
-    SendItem status;
-    status.kind = SendItem::Kind::Status;
-    status.error = true;
-    status.state = "safety overridden";
-    status.message = "the plan's verdict is not safe (" + options_.safetyOverride +
-                     "); flown with --override-safety";
-    if (sendOne(status))
-      ++messagesOut_;
-  }
-  for (;;) {
-    waitFor(
-      Wait::PollWhileInFlight,
-      [&] {
-        return !sends_.empty() || !acks_.empty() || waveformDone_.load(std::memory_order_acquire);
-      },
-      false);
-    AckItem ack;
-    while (linkUp && acks_.tryPop(ack)) {
-      if (link_.sendAck(ack.command, ack.success, ack.message()))
-        ++messagesOut_;
-    }
-    SendItem item;
-    while (sends_.tryPop(item)) {
-      // Written or not, this position's trip through the pipeline ends here.
-      if (item.kind == SendItem::Kind::Gradient && item.sequence >= 0)
-        inFlight_.fetch_sub(1, std::memory_order_relaxed);
-      // A dropped link may still take a write or two into its socket buffer:
-      // after the receiver saw the drop, nothing sent on it counts.
-      if (linkUp && stopReason_.load(std::memory_order_acquire) ==
-                      static_cast<int>(TerminationReason::Disconnect))
-        linkUp = false;
-      if (!linkUp) {
-        if (item.kind == SendItem::Kind::Gradient && item.sequence < 0) {
-          failedZero = item;
-          zeroPending = true;
-        }
-        continue;
-      }
-      const bool sent = sendOne(item);
-      const double written = now();
-      if (!sent) {
-        linkUp = false;
-        requestStop(TerminationReason::Disconnect, "the scanner link dropped (a send failed)");
-        if (item.kind == SendItem::Kind::Gradient && item.sequence < 0) {
-          failedZero = item;
-          zeroPending = true;
-        }
-        continue;
-      }
-      ++messagesOut_;
-      if (item.kind != SendItem::Kind::Gradient)
-        continue;
-      finalGradient_T_per_m_ = item.patient_T_per_m;
-      if (item.sequence >= 0) {
-        const double latency_us = 1e6 * (written - item.receivedAt_s);
-        latencies_us_.push_back(latency_us);
-        samples_[static_cast<std::size_t>(item.sequence)].latency_us = latency_us;
-        if (written - item.receivedAt_s > options_.deadline_s)
-          ++deadlineMisses_;
-        if (options_.observer) {
-          ObservedItem seen;
-          seen.time_s = item.time_s;
-          seen.measuredAt_s = item.measuredAt_s;
-          seen.position_m = item.position_m;
-          seen.gradient_T_per_m = item.patient_T_per_m;
-          if (!observed_.tryPush(seen))
-            observerDrops_.fetch_add(1, std::memory_order_relaxed);
-        }
-      } else {
-        zeroDelivered_ = true;
-      }
-    }
-    if (waveformDone_.load(std::memory_order_acquire) && sends_.empty())
-      break;
-  }
-  AckItem last;
-  while (linkUp && acks_.tryPop(last)) {
-    if (link_.sendAck(last.command, last.success, last.message()))
-      ++messagesOut_;
-  }
-  if (zeroPending && !zeroDelivered_) {
-    // The scanner went away with the coils on: reach it again to say zero.
-    if (link_.reconnect(options_.reconnectFor_s) && sendOne(failedZero)) {
-      ++messagesOut_;
-      zeroDelivered_ = true;
-      finalGradient_T_per_m_.setZero();
-      SendItem status;
-      status.kind = SendItem::Kind::Status;
-      status.error = true;
-      status.state = "stopped: disconnect";
-      status.message = "reconnected after the drop to ramp the gradients to zero";
-      if (sendOne(status))
-        ++messagesOut_;
-    } else {
-      // Nothing more the navigator can do: the scanner's own watchdog must
-      // ramp down. What was commanded last stays on record as zero: the
-      // navigator commands nothing after a stop.
-      finalGradient_T_per_m_.setZero();
-    }
-  }
-  senderDone_.store(true, std::memory_order_release);
 }
 
 void Session::observerThread()
@@ -872,11 +769,9 @@ void Session::observerThread()
   LoopObserver& observer = *options_.observer;
   bool running = false;
   for (;;) {
-    waitFor(
-      Wait::Sleep,
-      [&] { return !observed_.empty() || senderDone_.load(std::memory_order_acquire); },
-      false,
-      0.05);
+    sleepUntil([&] { return !observed_.empty() || monitorDone_.load(std::memory_order_acquire); },
+               false,
+               0.05);
     ObservedItem item;
     while (observed_.tryPop(item)) {
       if (!running) {
@@ -885,7 +780,7 @@ void Session::observerThread()
       }
       observer.onUpdate(item.time_s, item.measuredAt_s, item.position_m, item.gradient_T_per_m);
     }
-    if (senderDone_.load(std::memory_order_acquire) && observed_.empty())
+    if (monitorDone_.load(std::memory_order_acquire) && observed_.empty())
       break;
   }
   const TerminationReason reason = static_cast<TerminationReason>(stopReason_.load());
@@ -898,6 +793,14 @@ void Session::observerThread()
 RealtimeReport Session::run()
 {
   const double begun = now();
+  if (!options_.safetyOverride.empty()) {
+    // The first STATUS says that the plan was flown against its verdict,
+    // before any command leaves.
+    sendStatus(true,
+               "safety overridden",
+               "the plan's verdict is not safe (" + options_.safetyOverride +
+                 "); flown with --override-safety");
+  }
   // Named (top -H, gdb, the allocation test): at most 15 characters.
   const auto named = [](const char* name, auto body) {
     return std::thread([name, body] {
@@ -905,22 +808,16 @@ RealtimeReport Session::run()
       body();
     });
   };
-  std::thread receiver = named("mrnav-receive", [this] { receiverThread(); });
-  std::thread controller = named("mrnav-control", [this] { controllerThread(); });
+  std::thread control = named("mrnav-control", [this] { controlThread(); });
   std::thread monitor = named("mrnav-monitor", [this] { monitorThread(); });
-  std::thread waveform = named("mrnav-waveform", [this] { waveformThread(); });
-  std::thread sender = named("mrnav-send", [this] { senderThread(); });
   std::thread observer;
   if (options_.observer)
     observer = named("mrnav-observe", [this] { observerThread(); });
-  controller.join();
+  control.join();
   monitor.join();
-  waveform.join();
-  sender.join();
   if (observer.joinable())
     observer.join();
   link_.shutdown();
-  receiver.join();
   const double ended = now();
 
   RealtimeReport report;
@@ -935,25 +832,19 @@ RealtimeReport Session::run()
     report.rmsDeviation_m =
       std::sqrt(monitor_.sumSquaredDeviation_m2() / double(monitor_.observations()));
   }
-  report.controlLatency = summarise(latencies_us_);
-  std::vector<double> compute;
-  for (long i = 0; i < sequence_; ++i)
-    compute.push_back(samples_[static_cast<std::size_t>(i)].compute_ns * 1e-3);
-  report.computeTime = summarise(compute);
-  std::vector<double> ages;
-  for (long i = 0; i < sequence_; ++i)
-    ages.push_back(samples_[static_cast<std::size_t>(i)].age_us);
-  report.trackingAge = summarise(ages);
+  report.samples.assign(samples_.begin(), samples_.begin() + sequence_);
+  summariseStages(&report);
   report.deadlineMisses = deadlineMisses_;
-  report.messagesIn = messagesIn_.load();
-  report.messagesOut = messagesOut_;
+  report.monitorBehind = monitorBehind_;
+  report.messagesIn = messagesIn_;
+  report.messagesOut = messagesOut_.load();
   report.positionsUsed = sequence_;
-  report.stalePositions = stale_.load();
+  report.stalePositions = stale_;
   report.positionsWithoutTimestamp = withoutTimestamp_;
   report.futureTimestamps = futureTimestamps_;
   report.maxClockLead_ms = maxClockLead_s_ * 1e3;
-  report.garbledMessages = garbled_.load();
-  report.queueOverruns = overruns_.load();
+  report.garbledMessages = garbled_;
+  report.queueOverruns = overruns_;
   report.observerDrops = observerDrops_.load();
   if (report.duration_s > 0.0) {
     report.messageRateIn_hz = report.messagesIn / report.duration_s;
@@ -962,7 +853,6 @@ RealtimeReport Session::run()
   report.rampDown_ms = rampDown_ms_;
   report.finalGradient_T_per_m = finalGradient_T_per_m_;
   report.zeroDelivered = zeroDelivered_;
-  report.samples.assign(samples_.begin(), samples_.begin() + sequence_);
   return report;
 }
 
@@ -979,6 +869,7 @@ RealtimeReport combinedReport(const std::vector<RealtimeReport>& runs)
   all.duration_s = 0.0;
   all.maxDeviation_m = 0.0;
   all.deadlineMisses = all.messagesIn = all.messagesOut = all.positionsUsed = 0;
+  all.monitorBehind = 0;
   all.stalePositions = all.garbledMessages = all.queueOverruns = all.observerDrops = 0;
   all.positionsWithoutTimestamp = all.futureTimestamps = 0;
   all.maxClockLead_ms = 0.0;
@@ -987,7 +878,6 @@ RealtimeReport combinedReport(const std::vector<RealtimeReport>& runs)
   all.zeroDelivered = true;
   double squared = 0.0, offset = 0.0;
   bool stoppedShort = false;
-  std::vector<double> latencies, compute, ages;
   for (const RealtimeReport& r : runs) {
     if (!r.reachedTarget && !stoppedShort) {
       stoppedShort = true;
@@ -1000,6 +890,7 @@ RealtimeReport combinedReport(const std::vector<RealtimeReport>& runs)
     squared += r.rmsDeviation_m * r.rmsDeviation_m * double(r.positionsUsed);
     all.corridorViolations += r.corridorViolations;
     all.deadlineMisses += r.deadlineMisses;
+    all.monitorBehind += r.monitorBehind;
     all.messagesIn += r.messagesIn;
     all.messagesOut += r.messagesOut;
     all.positionsUsed += r.positionsUsed;
@@ -1013,10 +904,6 @@ RealtimeReport combinedReport(const std::vector<RealtimeReport>& runs)
     all.rampDown_ms = std::max(all.rampDown_ms, r.rampDown_ms);
     all.zeroDelivered = all.zeroDelivered && r.zeroDelivered;
     for (RealtimeSample sample : r.samples) {
-      if (sample.latency_us > 0.0)
-        latencies.push_back(sample.latency_us);
-      compute.push_back(sample.compute_ns * 1e-3);
-      ages.push_back(sample.age_us);
       sample.time_s += offset;
       all.samples.push_back(sample);
     }
@@ -1025,9 +912,7 @@ RealtimeReport combinedReport(const std::vector<RealtimeReport>& runs)
   }
   if (all.positionsUsed > 0)
     all.rmsDeviation_m = std::sqrt(squared / double(all.positionsUsed));
-  all.controlLatency = summarise(latencies);
-  all.computeTime = summarise(compute);
-  all.trackingAge = summarise(ages);
+  summariseStages(&all);
   if (all.duration_s > 0.0) {
     all.messageRateIn_hz = all.messagesIn / all.duration_s;
     all.messageRateOut_hz = all.messagesOut / all.duration_s;

@@ -3,59 +3,70 @@
 // The navigation loop on the wall clock (DESIGN.md, "One loop, two clocks"):
 // the same Tracker, Controller, FixtureMonitor and WaveformGenerator as the
 // offline simulator (SimulatedLoop.h), with the plant replaced by a scanner
-// behind a ScannerLink. Five threads pass plain data through bounded
-// single-producer/single-consumer queues (SpscQueue.h):
+// behind a ScannerLink. The critical path of an update runs to completion on
+// one thread, with no hand-off; the other threads take copies through
+// bounded single-producer/single-consumer queues (SpscQueue.h) and never
+// hold it up:
 //
-//   receiver ──positions──▶ controller ──commands──▶ waveform ──▶ sender
-//       │                       │ tracked states                   ▲
-//       └──operator commands──▶ │──────────▶ fixture monitor       │
-//                               └──────acknowledgements────────────┘
+//   link ─▶ control thread (mrnav-control) ─────────────────────────▶ link
+//           position received → tracker → controller → waveform step
+//           → interlock → command written
+//              │ copies (after the write)             ▲ stop flag
+//              ├──tracked states, acks──▶ monitor ────┘ (+ acks, STATUS out)
+//              └──written commands─────▶ observer (the operator view)
 //
-// - receiver: blocks on the link; drops stale positions (older than
-//   staleAfter_s on arrival) and counts garbled messages. Timestamps follow
-//   the OpenIGTLink specification: a header timestamp of 0 is "not measured",
-//   so the receive time stands in (counted: positionsWithoutTimestamp) and no
-//   staleness applies; a timestamp later than the receive time (the sender's
-//   clock runs ahead) is taken as the receive time too, counted
-//   (futureTimestamps, the largest lead in maxClockLead_ms).
-// - controller: one update per tracked position (every T_p): tracker, setpoint
-//   and PID + feed-forward. The first position must lie within the corridor
-//   radius (at s = 0) of the path's start; otherwise the run is refused
-//   (RefusedStart): no command but the zero one leaves. It never blocks on I/O, never allocates and
-//   never logs: its queues are preallocated and full queues count as overruns.
-// - fixture monitor: the corridor check of every tracked position first (outside
-//   is a corridor exit, whatever its abscissa, beyond either end of the path
-//   too), then the target: inside the corridor, past target − tolerance and
-//   within the corridor radius of the target point,
-//   the setpoint's progress, and the tracking watchdog (no position for
-//   more than 2·T_p).
-// - waveform: one command per gradient update period at most; the interlock
-//   (amplitude within G_max, the ramp within the slew and nerve-stimulation
-//   limits: coilRampTime_s) refuses any command the scanner's limits would
-//   not allow: such a command is never sent and stops the run; patient LPS →
-//   scanner axes.
-// - sender: writes to the link; the control latency of a command is from its
-//   position's arrival (fully received) to its write.
+// - control (mrnav-control), the critical path: blocks on the link's
+//   receive; drops stale positions (older than staleAfter_s on arrival) and
+//   counts garbled messages. Timestamps follow the OpenIGTLink specification:
+//   a header timestamp of 0 is "not measured", so the receive time stands in
+//   (counted: positionsWithoutTimestamp) and no staleness applies; a
+//   timestamp later than the receive time (the sender's clock runs ahead) is
+//   taken as the receive time too, counted (futureTimestamps, the largest lead
+//   in maxClockLead_ms). Per position: the tracker, the setpoint and PID +
+//   feed-forward; the waveform step (one command per gradient update period
+//   at most); the interlock (amplitude within G_max, the ramp within the slew
+//   and nerve-stimulation limits: coilRampTime_s), which refuses any command
+//   the scanner's limits would not allow: such a command is never sent and
+//   stops the run; patient LPS → scanner axes; the write. The control latency
+//   of a command is from its position's arrival (fully received) to the end of
+//   its write. The first position must lie within the corridor radius (at
+//   s = 0) of the path's start; otherwise the run is refused (RefusedStart):
+//   no command but the zero one leaves. Operator commands are applied here in
+//   the order they arrive. The thread never allocates and never logs (its
+//   queues and its record are preallocated; a full queue counts as an
+//   overrun) and waits for no other thread: it only reads the stop flag
+//   before each write.
+// - monitor (mrnav-monitor): the fixture monitor on a copy of every tracked
+//   state, taken after its command was written: the corridor check first
+//   (outside is a corridor exit, whatever its abscissa, beyond either end of
+//   the path too), then the target (inside the corridor, past target −
+//   tolerance and within the corridor radius of the target point), the
+//   setpoint's progress, the tracking watchdog (no position for more than
+//   2·T_p), the time limit and the interrupt flag. It sends the
+//   acknowledgements and the STATUS at the end. A stop it decides is a flag
+//   the control thread reads before its next write: it reaches the command
+//   stream at the next update at the latest, or within kReceiveTimeout_s
+//   (5 ms) when no position comes. An update whose previous copy the monitor
+//   had not judged yet is counted (monitorBehind).
 // - observer (with RealtimeOptions::observer only): hands each written
 //   command and its position to the operator view (LoopObserver).
 //
 // Messages: a stop records its reason, a cause code and its numbers (the
-// controller thread never allocates); the sender, the observer and the report
+// control thread never allocates); the monitor, the observer and the report
 // make the text from them, whole.
 //
 // Stops (the first one wins): the target reached, tracking lost, the sphere
 // out of the corridor, the link dropped, the operator's Abort (or an
 // interrupt flag: Ctrl-C), an interlock refusal, the setpoint left behind or
-// stalled, the time limit. On a stop the waveform thread ramps every axis to
-// zero within the slew limit (coilRampTime_s from where the coils are) and
-// says why in a STATUS message; after a dropped link the sender reconnects
-// with back-off to deliver the zero command.
+// stalled, the time limit. On a stop the control thread ramps every axis to
+// zero within the slew limit (coilRampTime_s from where the coils are): it
+// sends the zero command, after a dropped link reconnecting with back-off to
+// deliver it; then the monitor says why in a STATUS message.
 //
-// Waits: a thread with nothing to do sleeps on a condition variable with a
-// bounded timeout (notifications may be lost; nothing waits forever). Around
-// the expected arrival of the next position (T_p after the last) the three
-// pipeline threads poll instead (yielding), so the hand-offs cost
-// microseconds rather than the wake-up of a sleeping thread.
+// Waits: the control thread waits only in the link's receive (at most
+// kReceiveTimeout_s at a time); the monitor and the observer sleep on a
+// condition variable that the control thread notifies after its write, with
+// a bounded timeout (a notification may be lost; nothing waits forever).
 
 #include "NavigationSimulator.h"
 #include "ScannerLink.h"
@@ -71,7 +82,7 @@ namespace mrnav {
 struct RealtimeSample;
 
 /// Watches the loop from outside (the operator view). Called on a thread of
-/// its own, fed through a queue by the sender after each command is written:
+/// its own, fed through a queue by the control thread after each command is written:
 /// a slow observer loses updates (counted), it never delays the loop.
 class LoopObserver
 {
@@ -99,7 +110,7 @@ struct RealtimeOptions
   bool stopOnCorridorExit = true;
   /// Patient LPS → scanner axes (PatientFrame.h): commands leave in scanner axes.
   Eigen::Matrix3d scannerFromPatient = Eigen::Matrix3d::Identity();
-  /// After a drop, how long the sender tries to reach the scanner again [s].
+  /// After a drop, how long the control thread tries to reach the scanner again [s].
   double reconnectFor_s = 5.0;
   /// A command written later than this after its position arrived is a
   /// deadline miss [s].
@@ -130,9 +141,13 @@ struct RealtimeSample
   double abscissa_m = 0.0;  ///< of the tracked position
   double deviation_m = 0.0; ///< of the tracked position from the centre line
   Eigen::Vector3d gradient_T_per_m = Eigen::Vector3d::Zero(); ///< patient LPS command
-  double latency_us = 0.0; ///< position received → command written
+  double latency_us = 0.0; ///< position received → command written (0: none written)
   double age_us = 0.0;     ///< position measured (its timestamp) → received
-  double compute_ns = 0.0; ///< tracker + controller
+  // The latency's stages (timestamps on the control thread):
+  double linkIn_us = 0.0;   ///< received (the link's stamp) → in the navigator's hands
+  double compute_ns = 0.0;  ///< tracker + controller
+  double waveform_ns = 0.0; ///< waveform step + interlock + scanner axes (when written)
+  double linkOut_us = 0.0;  ///< the link's write of the command (when written)
 };
 
 struct RealtimeReport
@@ -145,12 +160,19 @@ struct RealtimeReport
   double maxDeviation_m = 0.0; ///< of the tracked positions
   double rmsDeviation_m = 0.0;
   int corridorViolations = 0;
-  LatencySummary controlLatency;
-  LatencySummary computeTime; ///< in µs as well
+  LatencySummary controlLatency; ///< over the commands written
+  /// The control latency's stages (RealtimeSample), in µs as well.
+  LatencySummary linkInTime;
+  LatencySummary computeTime;
+  LatencySummary waveformTime;
+  LatencySummary linkOutTime;
   /// The tracked positions' age on arrival (header timestamp → received):
   /// the scanner's latency plus the link's, on the scanner's clock.
   LatencySummary trackingAge;
   long deadlineMisses = 0;
+  /// Updates at which the monitor had not yet judged the previous one's copy
+  /// (a stop it decided then would come an update late).
+  long monitorBehind = 0;
   long messagesIn = 0;  ///< positions and commands received
   long messagesOut = 0; ///< gradients, statuses and acknowledgements sent
   long positionsUsed = 0;

@@ -4,8 +4,9 @@
 // (OpenIGTLink in Navigator/IgtlScannerLink.h, an in-process fake in tests).
 // Positions arrive in patient LPS metres with the time they were measured,
 // in the link's clock (now_s); gradient commands leave in the scanner's
-// frame in T/m. One thread receives, one thread sends: an implementation
-// needs no more than that to be safe.
+// frame in T/m. One thread receives and sends the gradients (the
+// navigator's control thread); another sends acknowledgements and statuses
+// (its monitor): an implementation serialises the sends.
 
 #include <Eigen/Core>
 

@@ -1,6 +1,12 @@
-// "The control thread never blocks on I/O, allocation or logging": every
-// operator new of the thread named mrnav-control is counted over whole
-// navigations (to the target, and one aborted by the operator's command).
+// "The critical path never allocates": every operator new of the thread
+// named mrnav-control, the navigator's control thread, which runs the whole
+// critical path (position received → tracker → controller → waveform step →
+// interlock → command written), is counted over whole navigations (to the
+// target, and one aborted by the operator's command). What the link does
+// inside its own calls (OpenIGTLink's message objects, the decoded message)
+// is the link's, as it was when a receiver and a sender thread made those
+// calls: a wrapper marks them and they are left out. And the critical path is
+// one thread: every receive and every gradient written is on that thread.
 
 #include "IgtlScannerLink.h"
 #include "NavigationSimulator.h"
@@ -20,11 +26,18 @@
 namespace {
 
 std::atomic<long> controlAllocations{ 0 };
+// Inside a call into the link (set by CountedLink below).
+thread_local int inLink = 0;
+
+bool onControlThread()
+{
+  char name[16] = {};
+  return prctl(PR_GET_NAME, name, 0, 0, 0) == 0 && std::strcmp(name, "mrnav-control") == 0;
+}
 
 void countIfControl()
 {
-  char name[16] = {};
-  if (prctl(PR_GET_NAME, name, 0, 0, 0) == 0 && std::strcmp(name, "mrnav-control") == 0)
+  if (inLink == 0 && onControlThread())
     controlAllocations.fetch_add(1, std::memory_order_relaxed);
 }
 
@@ -103,6 +116,76 @@ PathInterpolant shortVessel()
   return PathInterpolant(points, radii);
 }
 
+// The link as the navigator sees it, with every call marked (its
+// allocations are the link's) and the threads that receive and write
+// gradients recorded.
+class CountedLink : public ScannerLink
+{
+public:
+  explicit CountedLink(ScannerLink& link) : link_(link) {}
+
+  std::optional<LinkEvent> receive(double timeout_s) override
+  {
+    const Mark mark;
+    note(receivers_);
+    return link_.receive(timeout_s);
+  }
+  bool sendGradient(double timestamp_s, const Eigen::Vector3d& gradient_T_per_m) override
+  {
+    const Mark mark;
+    note(gradientWriters_);
+    return link_.sendGradient(timestamp_s, gradient_T_per_m);
+  }
+  bool sendStatus(double timestamp_s,
+                  bool error,
+                  const std::string& state,
+                  const std::string& message) override
+  {
+    const Mark mark;
+    return link_.sendStatus(timestamp_s, error, state, message);
+  }
+  bool sendAck(const OperatorCommand& command, bool success, const std::string& message) override
+  {
+    const Mark mark;
+    return link_.sendAck(command, success, message);
+  }
+  bool reconnect(double timeout_s) override
+  {
+    const Mark mark;
+    return link_.reconnect(timeout_s);
+  }
+  void shutdown() override
+  {
+    const Mark mark;
+    link_.shutdown();
+  }
+  double now_s() const override { return link_.now_s(); }
+
+  // Calls from a thread other than mrnav-control.
+  long receivesElsewhere() const { return receivers_.elsewhere.load(); }
+  long gradientsElsewhere() const { return gradientWriters_.elsewhere.load(); }
+  long receivesOnControl() const { return receivers_.onControl.load(); }
+  long gradientsOnControl() const { return gradientWriters_.onControl.load(); }
+
+private:
+  struct Mark
+  {
+    Mark() { ++inLink; }
+    ~Mark() { --inLink; }
+  };
+  struct Threads
+  {
+    std::atomic<long> onControl{ 0 }, elsewhere{ 0 };
+  };
+  static void note(Threads& threads)
+  {
+    (onControlThread() ? threads.onControl : threads.elsewhere).fetch_add(1);
+  }
+
+  ScannerLink& link_;
+  Threads receivers_, gradientWriters_;
+};
+
 long allocationsOnTheControlThread(ScannerFault fault)
 {
   const PathInterpolant path = shortVessel();
@@ -123,17 +206,24 @@ long allocationsOnTheControlThread(ScannerFault fault)
   EXPECT_TRUE(link) << error;
   if (!link)
     return -1;
+  CountedLink counted(*link);
   controlAllocations.store(0);
-  RealtimeNavigator navigator(model, *link);
+  RealtimeNavigator navigator(model, counted);
   const RealtimeReport report = navigator.run();
-  const long counted = controlAllocations.load();
+  const long allocations = controlAllocations.load();
   scanner.stop();
+  // One thread: it received every message and wrote every gradient (the
+  // ramp-down's zero too).
+  EXPECT_GT(counted.receivesOnControl(), 5);
+  EXPECT_EQ(counted.receivesElsewhere(), 0);
+  EXPECT_GT(counted.gradientsOnControl(), report.controlLatency.count);
+  EXPECT_EQ(counted.gradientsElsewhere(), 0);
   EXPECT_GT(report.positionsUsed, 5);
   EXPECT_EQ(report.stoppedReason,
             fault == ScannerFault::Abort ? TerminationReason::Abort
                                          : TerminationReason::ReachedTarget)
     << report.message;
-  return counted;
+  return allocations;
 }
 
 TEST(ControlThread, TheCountSeesAnAllocationOnAThreadOfThatName)

@@ -1,4 +1,4 @@
-// The closed loop over TCP: RealtimeNavigator (five threads) against the
+// The closed loop over TCP: RealtimeNavigator (the critical path on one thread)
 // scanner simulator (the core's plant behind a loopback OpenIGTLink server),
 // on the wall clock. The same model, components and gains as the offline
 // simulator; only timing and transport are added.
