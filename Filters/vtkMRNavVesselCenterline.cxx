@@ -20,6 +20,7 @@
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkFlyingEdges3D.h"
+#include "vtkGenericCell.h"
 #include "vtkImageData.h"
 #include "vtkImageEuclideanDistance.h"
 #include "vtkImageGaussianSmooth.h"
@@ -375,21 +376,29 @@ vtkSmartPointer<vtkPolyData> LumenContour(const ImageFrame& frame,
 
 /// The wall nearest a point (patient LPS mm) of a surface, by a static cell
 /// locator over its cells.
-class WallQuery
+class SurfaceWallQuery
 {
 public:
-  explicit WallQuery(vtkPolyData* wall)
+  explicit SurfaceWallQuery(vtkPolyData* wall)
   {
     this->Locator->SetDataSet(wall);
     this->Locator->BuildLocator();
   }
-  mrnav::NearestWall operator()(const Eigen::Vector3d& point) const
+  mrnav::NearestWall operator()(const Eigen::Vector3d& point, double within) const
   {
     double closest[3], distance2 = 0.0;
     vtkIdType cell = -1;
     int subId = 0;
     double query[3] = { point.x(), point.y(), point.z() };
-    this->Locator->FindClosestPoint(query, closest, cell, subId, distance2);
+    if (std::isfinite(within)) {
+      vtkNew<vtkGenericCell> scratch;
+      int found = 0;
+      this->Locator->FindClosestPointWithinRadius(
+        query, within, closest, scratch, cell, subId, distance2, found);
+    }
+    if (cell < 0) {
+      this->Locator->FindClosestPoint(query, closest, cell, subId, distance2);
+    }
     mrnav::NearestWall wall;
     if (cell < 0) {
       wall.distance = std::numeric_limits<double>::infinity();
@@ -801,21 +810,39 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
     return mrnav::ReportFailure(
       this, this->LastErrorMessage, "the lumen has no wall to measure the radius to");
   }
-  const WallQuery nearestWall(wallSurface);
+  const SurfaceWallQuery surfaceWall(wallSurface);
+  const mrnav::WallQuery nearestWall = surfaceWall;
   const auto insideLumen = [&](const Eigen::Vector3d& patient_mm) {
     const Eigen::Vector3d q = frame.ToFrame(patient_mm.data());
     return frame.Inside(q) && mrnav::SampleTrilinear(frame.grid, values, q) >= threshold;
   };
   auto equivalentRadiusArray = makeArray(this->EquivalentRadiusArrayName, 1);
   int pointsOutside = 0;
+  double largestCentringShift = 0.0; // mm
+  double clearanceTime = 0.0;        // ms
 
   for (std::size_t t = 0; t < extraction.paths.size(); ++t) {
     const mrnav::CenteredPath& centred = extraction.paths[t];
+    // Centres pinched by the wall (a smoothed centre cuts the inside of a
+    // tight bend, a fitted circle leans into a bulge) moved to where their
+    // clearance is locally largest, in patient mm.
+    std::vector<Eigen::Vector3d> centres(centred.points.size());
+    for (std::size_t n = 0; n < centres.size(); ++n) {
+      centres[n] = frame.ToPatient(centred.points[n]);
+    }
+    const Clock::time_point centring = Clock::now();
+    if (centres.size() >= 2) {
+      double moved = 0.0;
+      centres =
+        mrnav::CentreForClearance(centres, centred.radius, nearestWall, insideLumen, {}, &moved);
+      largestCentringShift = std::max(largestCentringShift, moved);
+    }
+    clearanceTime += MillisecondsSince(centring);
     // Patient space in metres for the interpolant; drop repeated points.
     std::vector<Eigen::Vector3d> patient_m;
     std::vector<double> radius_m;
     for (std::size_t n = 0; n < centred.points.size(); ++n) {
-      const Eigen::Vector3d p = frame.ToPatient(centred.points[n]) * kMetresPerMillimetre;
+      const Eigen::Vector3d p = centres[n] * kMetresPerMillimetre;
       if (!patient_m.empty() && (p - patient_m.back()).norm() < 1e-7) {
         continue;
       }
@@ -843,8 +870,10 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
       centres_mm.push_back(samples.position_m[n] / kMetresPerMillimetre);
       equivalent_mm.push_back(samples.radius_m[n] / kMetresPerMillimetre);
     }
+    const Clock::time_point measuring = Clock::now();
     const mrnav::InscribedRadii inscribed =
       mrnav::ComputeInscribedRadii(centres_mm, equivalent_mm, nearestWall, insideLumen);
+    clearanceTime += MillisecondsSince(measuring);
     pointsOutside += inscribed.pointsOutside;
     // Lengths along the points written, as every later stage (the corridor,
     // the simulator, the plan) measures them: one length for one path.
@@ -908,6 +937,7 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
   };
   addScalar("Threshold", threshold);
   addScalar("PointsOutsideLumen", pointsOutside);
+  addScalar("LargestClearanceCentringShift", largestCentringShift);
   // The share of the image the stages after the region worked on.
   addScalar("RegionVoxelFraction",
             static_cast<double>(extraction.region.VoxelCount()) / frame.grid.VoxelCount());
@@ -921,6 +951,7 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
   addScalar("TimeDistanceMs", extraction.timings.distance_ms);
   addScalar("TimeMinimalPathMs", extraction.timings.minimalPath_ms);
   addScalar("TimeCenteringMs", extraction.timings.centering_ms);
+  addScalar("TimeClearanceMs", clearanceTime);
   vtkNew<vtkIntArray> openEnds;
   openEnds->SetName("NumberOfOpenEnds");
   openEnds->InsertNextValue(static_cast<int>(capped.openings.size()));

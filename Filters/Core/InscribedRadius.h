@@ -22,6 +22,11 @@ struct NearestWall
   Eigen::Vector3d direction = Eigen::Vector3d::Zero();
 };
 
+/// The wall nearest a point. `within`: the wall is expected no farther
+/// (infinity when nothing is known), so a query may search that far first;
+/// it must still answer, searching everywhere, when there is none within.
+using WallQuery = std::function<NearestWall(const Eigen::Vector3d& point, double within)>;
+
 struct InscribedRadiusOptions
 {
   /// Within this many equivalent radii of a path end, a nearest wall lying
@@ -46,13 +51,49 @@ struct InscribedRadii
 
 /// `points` (at least two) are a path's centre points in order,
 /// `equivalentRadius` the fitted radius at each (for the reach at the ends);
-/// `nearestWall(p)` the wall nearest p, `inside(p)` whether p is in the
+/// `nearestWall` the wall nearest a point, `inside(p)` whether p is in the
 /// lumen. Throws std::invalid_argument on inconsistent sizes.
-InscribedRadii ComputeInscribedRadii(
+InscribedRadii ComputeInscribedRadii(const std::vector<Eigen::Vector3d>& points,
+                                     const std::vector<double>& equivalentRadius,
+                                     const WallQuery& nearestWall,
+                                     const std::function<bool(const Eigen::Vector3d&)>& inside,
+                                     const InscribedRadiusOptions& options = {});
+
+struct ClearanceCentringOptions
+{
+  /// How far a point may move from where it was, in equivalent radii.
+  double maxShiftFraction = 0.5;
+  /// The search's first step and the step it stops at, in the point's
+  /// clearance.
+  double firstStepFraction = 0.25;
+  double lastStepFraction = 0.01;
+  /// Passes of a [1 2 1] / 4 smoothing of the shifts along the path, so
+  /// that neighbours move together.
+  int shiftSmoothingPasses = 2;
+  /// Only points whose clearance is below this fraction of their equivalent
+  /// radius climb: in a round lumen the fitted centre is already where the
+  /// clearance is largest, and the search would only trade its sub-voxel
+  /// accuracy for the wall's facets.
+  double pinchedFraction = 0.75;
+};
+
+/// Moves each pinched interior point (clearance under pinchedFraction of its
+/// equivalent radius), in the plane normal to the path there, up the
+/// wall distance to where its clearance is locally largest (a pattern
+/// search, at most maxShiftFraction of its equivalent radius away). A centre
+/// found by circle fits and smoothed along the path cuts the inside of
+/// tight bends and leans into a bulge; the corridor, a tube around these
+/// points, is then pinched by the wall although the lumen is wide. The
+/// ascent stays on the local maximum it starts under, so it does not jump
+/// into an aneurysm's sac across the narrower neck. The end points stay
+/// put (the seeds). Returns the moved points; `moved` (optional) gets the
+/// largest shift.
+std::vector<Eigen::Vector3d> CentreForClearance(
   const std::vector<Eigen::Vector3d>& points,
   const std::vector<double>& equivalentRadius,
-  const std::function<NearestWall(const Eigen::Vector3d&)>& nearestWall,
+  const WallQuery& nearestWall,
   const std::function<bool(const Eigen::Vector3d&)>& inside,
-  const InscribedRadiusOptions& options = {});
+  const ClearanceCentringOptions& options = {},
+  double* moved = nullptr);
 
 } // namespace mrnav

@@ -18,7 +18,7 @@ constexpr double kRadius = 2.0;
 constexpr double kLength = 40.0;
 
 // A cylinder of radius kRadius along z from 0 to kLength, closed by flat caps.
-NearestWall CappedCylinderWall(const Eigen::Vector3d& p)
+NearestWall CappedCylinderAt(const Eigen::Vector3d& p)
 {
   const Eigen::Vector2d radial(p.x(), p.y());
   const double rho = radial.norm();
@@ -35,6 +35,12 @@ NearestWall CappedCylinderWall(const Eigen::Vector3d& p)
     wall.direction = Eigen::Vector3d::UnitZ();
   }
   return wall;
+}
+
+// As a WallQuery (the bound is not needed for a closed form).
+NearestWall CappedCylinderWall(const Eigen::Vector3d& p, double = 0.0)
+{
+  return CappedCylinderAt(p);
 }
 
 bool InCylinder(const Eigen::Vector3d& p)
@@ -101,8 +107,8 @@ TEST(InscribedRadius, ANarrowingAheadInTheMiddleIsNeverHeld)
   // A stenosis ring at z = 20 seen from the axis: the nearest wall of the
   // points just before it lies ahead along the path, but they are far from
   // the path's ends, so it counts.
-  const auto stenosis = [](const Eigen::Vector3d& p) {
-    NearestWall wall = CappedCylinderWall(p);
+  const auto stenosis = [](const Eigen::Vector3d& p, double = 0.0) {
+    NearestWall wall = CappedCylinderAt(p);
     const double ringRadius = 0.5;
     const Eigen::Vector3d ring(ringRadius, 0.0, 20.0);
     const double toRing = (ring - p).norm();
@@ -144,6 +150,48 @@ TEST(InscribedRadius, RefusesInconsistentInput)
     ComputeInscribedRadii({ Eigen::Vector3d::Zero() }, { 1.0 }, CappedCylinderWall, InCylinder),
     std::invalid_argument);
   EXPECT_THROW(ComputeInscribedRadii(points, std::vector<double>(5, 1.0), {}, InCylinder),
+               std::invalid_argument);
+}
+
+TEST(ClearanceCentring, PointsOffTheAxisOfATubeReturnToIt)
+{
+  // A smoothed centre 0.6 mm off the axis of a 2 mm tube (as on the inside
+  // of a bend): away from the ends it climbs back to the axis; the seeds at
+  // the ends stay; no point loses clearance or moves farther than allowed.
+  const auto points = AxisPoints(5.0, 35.0, 61, 0.6);
+  const std::vector<double> equivalent(points.size(), kRadius);
+  double moved = 0.0;
+  const auto centred =
+    mrnav::CentreForClearance(points, equivalent, CappedCylinderWall, InCylinder, {}, &moved);
+  ASSERT_EQ(centred.size(), points.size());
+  EXPECT_EQ(centred.front(), points.front());
+  EXPECT_EQ(centred.back(), points.back());
+  EXPECT_NEAR(moved, 0.6, 0.05);
+  for (std::size_t n = 0; n < points.size(); ++n) {
+    EXPECT_GE(CappedCylinderAt(centred[n]).distance, CappedCylinderAt(points[n]).distance - 1e-12);
+    EXPECT_LE((centred[n] - points[n]).norm(), 0.5 * kRadius + 1e-12);
+    EXPECT_NEAR(centred[n].z(), points[n].z(), 1e-9) << "a move across the path only";
+    if (points[n].z() > 5.0 + kRadius && points[n].z() < 35.0 - kRadius) {
+      EXPECT_LT(std::hypot(centred[n].x(), centred[n].y()), 0.05) << "z " << points[n].z();
+    }
+  }
+}
+
+TEST(ClearanceCentring, AMoveIsBoundedByTheEquivalentRadius)
+{
+  // 1.5 mm off the axis with a reach of a quarter of 2 mm: at most 0.5 mm back.
+  const auto points = AxisPoints(5.0, 35.0, 31, 1.5);
+  const std::vector<double> equivalent(points.size(), kRadius);
+  mrnav::ClearanceCentringOptions options;
+  options.maxShiftFraction = 0.25;
+  options.shiftSmoothingPasses = 0;
+  const auto centred =
+    mrnav::CentreForClearance(points, equivalent, CappedCylinderWall, InCylinder, options);
+  for (std::size_t n = 0; n < points.size(); ++n) {
+    EXPECT_LE((centred[n] - points[n]).norm(), 0.5 + 1e-9);
+  }
+  EXPECT_NEAR(centred[15].x(), 1.0, 0.02);
+  EXPECT_THROW(mrnav::CentreForClearance(points, { 1.0 }, CappedCylinderWall, InCylinder),
                std::invalid_argument);
 }
 

@@ -725,16 +725,23 @@ TEST(VesselCenterlineRealData, CarotidSiphonIntoTheMiddleCerebralArtery)
   std::sort(r.begin(), r.end());
   EXPECT_GT(r[r.size() / 2], 1.0) << "median radius (mm): ICA and MCA are 1-3 mm";
   EXPECT_LT(r[r.size() / 2], 3.5);
-  // The clearance (the inscribed sphere's radius) is smallest in the
-  // siphon's tight bends, where the smoothed centre sits off the lumen's
-  // middle: a voxel of 0.52 mm, not the fitted circle's 1.5 mm.
-  EXPECT_GT(r.front(), 0.25);
-  vtkIdType narrowest = 0;
+  // The clearance (the inscribed sphere's radius) away from the seeds: the
+  // siphon's tight bends (K up to 0.12 /mm) are where a smoothed centre cuts
+  // the inside of the bend (0.35 mm from the wall); moved up the wall
+  // distance it keeps 0.8 mm. The seeds themselves stay where they were put.
+  vtkDataArray* abscissa = found->GetPointData()->GetArray("Abscissas");
+  double narrowest = 1e9, narrowestAt = 0.0;
   for (vtkIdType n = 0; n < radius->GetNumberOfTuples(); ++n) {
-    narrowest = radius->GetTuple1(n) < radius->GetTuple1(narrowest) ? n : narrowest;
+    const double s = abscissa->GetTuple1(n), clearance = radius->GetTuple1(n);
+    if (s > 5.0 && s < length - 5.0 && clearance < narrowest) {
+      narrowest = clearance;
+      narrowestAt = s;
+    }
   }
-  std::cout << "carotid: smallest radius " << r.front() << " mm, "
-            << found->GetPointData()->GetArray("Abscissas")->GetTuple1(narrowest) << " mm along\n";
+  EXPECT_GT(narrowest, 0.6) << "mm, " << narrowestAt << " mm along";
+  std::cout << "carotid: smallest clearance " << narrowest << " mm, " << narrowestAt
+            << " mm along (at the seeds " << radius->GetTuple1(0) << " and "
+            << radius->GetTuple1(radius->GetNumberOfTuples() - 1) << " mm)\n";
   std::cout << "carotid: chord " << chord << " mm, path " << length << " mm, median radius "
             << r[r.size() / 2] << " mm, threshold " << threshold << ", "
             << FieldValue(found, "TimeTotalMs") << " ms\n";
@@ -837,7 +844,13 @@ TEST(VesselCenterlineRealData, SurfaceFromTheAorticInletIntoAnIliac)
   vtkDataArray* radius = found->GetPointData()->GetArray("MaximumInscribedSphereRadius");
   double range[2];
   radius->GetRange(range);
-  EXPECT_GT(range[0], 1.0);
+  vtkIdType narrowest = 0;
+  for (vtkIdType n = 0; n < radius->GetNumberOfTuples(); ++n) {
+    narrowest = radius->GetTuple1(n) < radius->GetTuple1(narrowest) ? n : narrowest;
+  }
+  EXPECT_GT(range[0], 1.0) << "at "
+                           << found->GetPointData()->GetArray("Abscissas")->GetTuple1(narrowest)
+                           << " mm of " << FieldValue(found, "Length");
   EXPECT_LT(range[1], 20.0);
   std::cout << "surface: inlet-outlet chord " << chord << " mm, path "
             << FieldValue(found, "Length") << " mm, radius " << range[0] << ".." << range[1]
