@@ -110,17 +110,22 @@ std::vector<Eigen::Vector3d> CentreForClearance(
   const auto wallOf = [&](const Eigen::Vector3d& p, double within) {
     return inside(p) ? nearestWall(p, within) : NearestWall{};
   };
+  std::vector<double> abscissa(count, 0.0);
+  for (std::size_t n = 1; n < count; ++n) {
+    abscissa[n] = abscissa[n - 1] + (points[n] - points[n - 1]).norm();
+  }
   std::vector<Eigen::Vector3d> shift(count, Eigen::Vector3d::Zero());
   std::vector<double> start(count, -1.0); // each point's clearance, once known
-  for (std::size_t n = 0; n < count; ++n) {
-    // The end points too: a seed placed near the wall means its vessel's
-    // cross-section there, as the fitted circles took it.
-    const Eigen::Vector3d chord = points[n + 1 < count ? n + 1 : n] - points[n > 0 ? n - 1 : 0];
+  for (std::size_t n = 1; n + 1 < count; ++n) {
+    const Eigen::Vector3d chord = points[n + 1] - points[n - 1];
     if (!(chord.norm() > 0.0)) {
       continue;
     }
     const Eigen::Vector3d tangent = chord.normalized();
-    const double reach = options.maxShiftFraction * equivalentRadius[n];
+    // Near the ends the reach tapers to zero at the seeds, so that the path
+    // leaves them smoothly.
+    const double fromEnd = std::min(abscissa[n], abscissa.back() - abscissa[n]);
+    const double reach = options.maxShiftFraction * std::min(equivalentRadius[n], fromEnd);
     Eigen::Vector3d best = points[n];
     NearestWall wall = wallOf(best, kHintReach * equivalentRadius[n]);
     start[n] = wall.distance;
@@ -156,20 +161,18 @@ std::vector<Eigen::Vector3d> CentreForClearance(
     }
     shift[n] = best - points[n];
   }
-  // Neighbours move together: a [1 2 1] / 4 pass over the shifts, [2 1] / 3
-  // at the ends.
+  // Neighbours move together: a [1 2 1] / 4 pass over the interior shifts
+  // (the end points keep theirs, zero).
   for (int pass = 0; pass < options.shiftSmoothingPasses; ++pass) {
     std::vector<Eigen::Vector3d> smoothed = shift;
     for (std::size_t n = 1; n + 1 < count; ++n) {
       smoothed[n] = 0.25 * (shift[n - 1] + 2.0 * shift[n] + shift[n + 1]);
     }
-    smoothed.front() = (2.0 * shift[0] + shift[1]) / 3.0;
-    smoothed.back() = (2.0 * shift[count - 1] + shift[count - 2]) / 3.0;
     shift.swap(smoothed);
   }
   std::vector<Eigen::Vector3d> centred = points;
   double largest = 0.0;
-  for (std::size_t n = 0; n < count; ++n) {
+  for (std::size_t n = 1; n + 1 < count; ++n) {
     if (shift[n].isZero()) {
       continue;
     }

@@ -77,7 +77,7 @@ struct ClearanceCentringOptions
   double pinchedFraction = 0.75;
 };
 
-/// Moves each pinched point (clearance under pinchedFraction of its
+/// Moves each pinched interior point (clearance under pinchedFraction of its
 /// equivalent radius), in the plane normal to the path there, up the
 /// wall distance to where its clearance is locally largest (a pattern
 /// search, at most maxShiftFraction of its equivalent radius away). A centre
@@ -85,8 +85,8 @@ struct ClearanceCentringOptions
 /// tight bends and leans into a bulge; the corridor, a tube around these
 /// points, is then pinched by the wall although the lumen is wide. The
 /// ascent stays on the local maximum it starts under, so it does not jump
-/// into an aneurysm's sac across the narrower neck, nor past a cap straight
-/// ahead of an end. Returns the moved points; `moved` (optional) gets the
+/// into an aneurysm's sac across the narrower neck. The end points stay
+/// put (the seeds). Returns the moved points; `moved` (optional) gets the
 /// largest shift.
 std::vector<Eigen::Vector3d> CentreForClearance(
   const std::vector<Eigen::Vector3d>& points,

@@ -156,20 +156,24 @@ TEST(InscribedRadius, RefusesInconsistentInput)
 TEST(ClearanceCentring, PointsOffTheAxisOfATubeReturnToIt)
 {
   // A smoothed centre 0.6 mm off the axis of a 2 mm tube (as on the inside
-  // of a bend), the seeds at its ends too: every point climbs back to the
-  // axis across the path; none loses clearance or moves farther than allowed.
+  // of a bend): away from the ends it climbs back to the axis; the seeds at
+  // the ends stay; no point loses clearance or moves farther than allowed.
   const auto points = AxisPoints(5.0, 35.0, 61, 0.6);
   const std::vector<double> equivalent(points.size(), kRadius);
   double moved = 0.0;
   const auto centred =
     mrnav::CentreForClearance(points, equivalent, CappedCylinderWall, InCylinder, {}, &moved);
   ASSERT_EQ(centred.size(), points.size());
+  EXPECT_EQ(centred.front(), points.front());
+  EXPECT_EQ(centred.back(), points.back());
   EXPECT_NEAR(moved, 0.6, 0.05);
   for (std::size_t n = 0; n < points.size(); ++n) {
     EXPECT_GE(CappedCylinderAt(centred[n]).distance, CappedCylinderAt(points[n]).distance - 1e-12);
     EXPECT_LE((centred[n] - points[n]).norm(), 0.5 * kRadius + 1e-12);
     EXPECT_NEAR(centred[n].z(), points[n].z(), 1e-9) << "a move across the path only";
-    EXPECT_LT(std::hypot(centred[n].x(), centred[n].y()), 0.05) << "z " << points[n].z();
+    if (points[n].z() > 5.0 + kRadius && points[n].z() < 35.0 - kRadius) {
+      EXPECT_LT(std::hypot(centred[n].x(), centred[n].y()), 0.05) << "z " << points[n].z();
+    }
   }
 }
 
