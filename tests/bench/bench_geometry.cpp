@@ -1,6 +1,8 @@
 // Path queries the simulator makes every physics step: closest point with a
-// hint (tracking), global closest point (fallback), and evaluation at s.
+// hint (tracking), global closest point (fallback), evaluation at s, and the
+// curvature fit's queries.
 // Path: 8380 samples (the paper's trajectory size) of a wiggly 3D vessel.
+#include "CurvatureFit.h"
 #include "CurveGeometry.h"
 #include "PathInterpolant.h"
 
@@ -96,5 +98,34 @@ void BM_BuildPaperSizedPath(benchmark::State& state)
   }
 }
 BENCHMARK(BM_BuildPaperSizedPath)->Unit(benchmark::kMillisecond);
+
+// The curvature fit of the paper-sized path (its default width): building
+// it, and one query of curvature, torsion, third derivative and frame at s.
+void BM_CurvatureFitBuild(benchmark::State& state)
+{
+  const mrnav::PathInterpolant& path = paperSizedPath();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(mrnav::CurvatureFit(path, mrnav::defaultCurvatureWidth_m(path)));
+  }
+}
+BENCHMARK(BM_CurvatureFitBuild)->Unit(benchmark::kMillisecond);
+
+void BM_CurvatureFitQuery(benchmark::State& state)
+{
+  const mrnav::PathInterpolant& path = paperSizedPath();
+  static const mrnav::CurvatureFit fit(path, mrnav::defaultCurvatureWidth_m(path));
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  int i = 0;
+  const int queries = 200000;
+  for (auto _ : state) {
+    const double s = fit.length_m() * ((i * 7919) % queries) / queries;
+    i = (i + 1) % queries;
+    benchmark::DoNotOptimize(fit.curvature_per_m(s) + fit.torsion_per_m(s) +
+                             fit.derivatives(s).third.x());
+    normal = fit.frame(s, normal).normal;
+    benchmark::DoNotOptimize(normal);
+  }
+}
+BENCHMARK(BM_CurvatureFitQuery);
 
 } // namespace

@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -511,32 +510,24 @@ TEST(CurvatureFit, DefaultWidthRule)
   EXPECT_DOUBLE_EQ(mrnav::defaultCurvatureWidth_m(withNarrow), 2 * h); // never below 2 h
 }
 
-TEST(CurvatureFit, QueriesAreCheapAndAllocateNothing)
+TEST(CurvatureFit, QueriesAllocateNothing)
 {
+  // The simulator queries the fit every physics step: no query may touch the
+  // heap. (How long a query takes is measured by bench_geometry's
+  // BM_CurvatureFitQuery, not asserted here.)
   const mrnav::PathInterpolant path = circle(10 * mm, 0.5 * mm, 1.5 * kPi, 0.1 * mm, 5, 3 * mm);
-  const auto built = std::chrono::steady_clock::now();
   const mrnav::CurvatureFit fit(path, mrnav::defaultCurvatureWidth_m(path));
-  const double buildMs =
-    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - built).count();
-  const int queries = 200000;
+  const int queries = 20000;
   double sink = 0.0;
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();
   const std::size_t before = gAllocations;
-  const auto start = std::chrono::steady_clock::now();
   for (int i = 0; i < queries; ++i) {
     const double s = fit.length_m() * ((i * 7919) % queries) / queries;
     sink += fit.curvature_per_m(s) + fit.torsion_per_m(s) + fit.derivatives(s).third.x();
     normal = fit.frame(s, normal).normal;
   }
-  const double perQuery_us =
-    std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count() /
-    queries;
   EXPECT_EQ(gAllocations, before);
   EXPECT_TRUE(std::isfinite(sink));
-  report("build_ms", buildMs);
-  report("curvature_torsion_derivatives_frame_us", perQuery_us);
-  // Generous, for sanitizer builds; a Release build takes a fraction of a us.
-  EXPECT_LT(perQuery_us, 50.0);
 }
 
 } // namespace

@@ -48,6 +48,22 @@ void expectRelativeNear(double actual, double expected, double relative)
   EXPECT_NEAR(actual, expected, relative * std::abs(expected)) << "expected " << expected;
 }
 
+// The drag coefficients as the literature writes them, independent of
+// Drag.cpp: the paper's constant 0.47, Stokes 24/Re, Schiller–Naumann
+// 24/Re (1 + 0.15 Re^0.687) up to Re = 1000 and Newton's 0.44 above.
+double referenceCoefficient(DragLaw law, double re)
+{
+  switch (law) {
+    case DragLaw::Paper:
+      return 0.47;
+    case DragLaw::Stokes:
+      return 24.0 / re;
+    case DragLaw::SchillerNaumann:
+      return re > 1000.0 ? 0.44 : 24.0 / re * (1.0 + 0.15 * std::pow(re, 0.687));
+  }
+  return std::nan("");
+}
+
 } // namespace
 
 TEST(Drag, ReynoldsNumberIsDensitySpeedDiameterOverViscosity)
@@ -75,9 +91,13 @@ TEST(Drag, CoefficientPerLaw)
   for (double re : { 0.1, 18.0, 55.0, 500.0 }) {
     EXPECT_DOUBLE_EQ(dragCoefficient(DragLaw::Paper, re), 0.47);
     EXPECT_DOUBLE_EQ(dragCoefficient(DragLaw::Stokes, re), 24.0 / re);
-    EXPECT_DOUBLE_EQ(dragCoefficient(DragLaw::SchillerNaumann, re),
-                     schillerNaumannDragCoefficient(re));
   }
+  // Schiller–Naumann through the law switch: the hand values above.
+  expectRelativeNear(dragCoefficient(DragLaw::SchillerNaumann, 0.1), 247.401, 1e-5);
+  expectRelativeNear(dragCoefficient(DragLaw::SchillerNaumann, 18.0), 2.79014, 1e-5);
+  expectRelativeNear(dragCoefficient(DragLaw::SchillerNaumann, 55.0), 1.46336, 1e-5);
+  expectRelativeNear(dragCoefficient(DragLaw::SchillerNaumann, 500.0), 0.562665, 1e-5);
+  EXPECT_DOUBLE_EQ(dragCoefficient(DragLaw::SchillerNaumann, 2000.0), 0.44);
   EXPECT_THROW(dragCoefficient(DragLaw::Stokes, 0.0), std::invalid_argument);
   EXPECT_THROW(dragCoefficient(DragLaw::Stokes, std::nan("")), std::invalid_argument);
 }
@@ -100,8 +120,8 @@ TEST(Drag, EveryLawAgreesWithHalfRhoCdAwSquared)
     const DragModel model = physicalBlood(law);
     for (double re : { 0.1, 18.0, 55.0, 500.0 }) {
       const double w = slipForReynolds(model, re);
-      const double expected = 0.5 * model.bloodDensity_kg_per_m3 * dragCoefficient(law, re) *
-                              constants::pi * 0.3e-3 * 0.3e-3 * w * w;
+      const double expected =
+        0.5 * 1060.0 * referenceCoefficient(law, re) * 3.141592653589793 * 0.3e-3 * 0.3e-3 * w * w;
       expectRelativeNear(dragForceMagnitude_N(model, w), expected, 1e-12);
     }
   }

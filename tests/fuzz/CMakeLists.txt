@@ -3,12 +3,7 @@
 # corpus/<name>/ (and crashes found are added there, so they stay fixed),
 # run once as a ctest test (label fuzz); `make test-fuzz` then fuzzes each
 # for a bounded time.
-set(mrnav_fuzz_targets fuzz_flow_table fuzz_centerline fuzz_pulseq)
-# The image header checks' implementation arrives separately from their
-# interface; fuzz them once it is there.
-if(EXISTS "${PROJECT_SOURCE_DIR}/Filters/Core/ImageFileChecks.cpp")
-  list(APPEND mrnav_fuzz_targets fuzz_image_header)
-endif()
+set(mrnav_fuzz_targets fuzz_flow_table fuzz_centerline fuzz_pulseq fuzz_image_header)
 
 # The navigator's OpenIGTLink stream parser (Navigator/IgtlStreamParser.cpp),
 # compiled here with the fuzz build's instrumentation: build-fuzz does not
@@ -35,6 +30,17 @@ if(MRNAV_BUILD_NAVIGATOR)
   set_tests_properties(fuzz_igtl_stream_seeds PROPERTIES LABELS fuzz TIMEOUT 60)
   list(APPEND mrnav_fuzz_extra make_igtl_corpus)
 endif()
+
+# Every target is built: a source or corpus that is missing (renamed,
+# moved) stops the configuration, rather than dropping the target silently.
+foreach(target IN LISTS mrnav_fuzz_targets)
+  foreach(needed IN ITEMS "${CMAKE_CURRENT_SOURCE_DIR}/${target}.cpp"
+                          "${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target}")
+    if(NOT EXISTS "${needed}")
+      message(FATAL_ERROR "fuzz target ${target}: ${needed} is missing")
+    endif()
+  endforeach()
+endforeach()
 
 foreach(target IN LISTS mrnav_fuzz_targets)
   add_executable(${target} ${target}.cpp)

@@ -841,7 +841,7 @@ TEST(IgtlLink, DeviceNamesAreAtMost20Characters)
   EXPECT_EQ(r->deviceName, std::string(20, 'd'));
 }
 
-TEST(IgtlLink, LoopbackRoundTripTime)
+TEST(IgtlLink, ThousandLoopbackRoundTripsEchoInOrder)
 {
   Pair p = makePair();
   ASSERT_TRUE(p.server);
@@ -858,29 +858,23 @@ TEST(IgtlLink, LoopbackRoundTripTime)
       }
     }
   });
-  std::vector<double> rtt;
-  rtt.reserve(kRounds);
+  // How long a round trip takes is bench_navigator's
+  // BM_IgtlLoopbackRoundTrip (and `mrnav bench`'s igtl_loopback_round_trip_us),
+  // not asserted here.
+  int rounds = 0;
   for (int i = 0; i < kRounds; ++i) {
-    const double start = steady_s();
     if (!p.client->sendPosition("Sphere", wallClock_s(), Eigen::Vector3d(i, 0, 0)))
       break;
     auto r = p.client->receive(5.0);
     if (!r)
       break;
-    rtt.push_back(steady_s() - start);
+    ++rounds;
     EXPECT_EQ(r->kind, MessageKind::Gradient);
     EXPECT_EQ(r->gradient_mT_per_m.x(), double(i));
   }
   echo.join();
   ASSERT_TRUE(echoOk);
-  ASSERT_EQ(rtt.size(), std::size_t(kRounds));
-  std::sort(rtt.begin(), rtt.end());
-  const double median = rtt[kRounds / 2], p99 = rtt[kRounds * 99 / 100];
-  std::cout << "[ rtt      ] TRANSFORM -> NDARRAY loopback round trip over " << kRounds
-            << ": median " << median * 1e6 << " us, p99 " << p99 * 1e6 << " us, max "
-            << rtt.back() * 1e6 << " us\n";
-  RecordProperty("rtt_median_us", int(median * 1e6));
-  EXPECT_LT(median, 0.02); // generous: a loaded 2-core machine
+  EXPECT_EQ(rounds, kRounds);
 }
 
 } // namespace
