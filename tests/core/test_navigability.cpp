@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -98,6 +99,62 @@ void expectNoValue(const Suggestion& s)
   EXPECT_FALSE(s.note.empty()) << s.parameter;
 }
 
+// A suggestion is confirmed by reading the simulated run itself, not by
+// judgeScenario (the function the search bisects with, so asking it again
+// could not disagree): the sphere reached the target, stayed inside the
+// corridor at every controller update, and no command was clamped at G_max
+// or exceeded it on any axis.
+struct RunReading
+{
+  bool reached = false;
+  bool inside = true;
+  bool saturated = false;
+  double peakAxis_T_per_m = 0.0;
+  double allowed_T_per_m = 0.0;
+  std::string summary;
+
+  bool held() const
+  {
+    return reached && inside && !saturated && peakAxis_T_per_m <= allowed_T_per_m * (1 + 1e-9);
+  }
+};
+
+RunReading readRun(const PlanScenario& scenario)
+{
+  NavigationOptions options = scenario.options;
+  options.trajectoryDecimation = 0;
+  const NavigationResult result =
+    NavigationSimulator(*scenario.path, scenario.parameters, options).run();
+  RunReading reading;
+  reading.reached = result.summary.reachedTarget;
+  reading.allowed_T_per_m = scenario.parameters.scanner.maxGradient_T_per_m;
+  for (const NavigationSample& sample : result.samples) {
+    reading.inside = reading.inside && sample.insideCorridor;
+    reading.saturated = reading.saturated || sample.saturated;
+    reading.peakAxis_T_per_m =
+      std::max(reading.peakAxis_T_per_m, sample.gradient_T_per_m.cwiseAbs().maxCoeff());
+  }
+  reading.summary = std::string(reading.reached ? "reached the target" : "did not reach it") +
+                    (reading.inside ? ", inside the corridor" : ", left the corridor") +
+                    (reading.saturated ? ", commands clamped" : "") + ", peak command " +
+                    std::to_string(reading.peakAxis_T_per_m * 1e3) + " of " +
+                    std::to_string(reading.allowed_T_per_m * 1e3) + " mT/m allowed (" +
+                    result.summary.message + ")";
+  return reading;
+}
+
+void expectHeld(const PlanScenario& scenario, const std::string& what)
+{
+  const RunReading reading = readRun(scenario);
+  EXPECT_TRUE(reading.held()) << what << ": " << reading.summary;
+}
+
+void expectNotHeld(const PlanScenario& scenario, const std::string& what)
+{
+  const RunReading reading = readRun(scenario);
+  EXPECT_FALSE(reading.held()) << what << ": " << reading.summary;
+}
+
 } // namespace
 
 TEST(Navigability, CommandsAreJudgedInTheScannerFrame)
@@ -147,9 +204,9 @@ TEST(Navigability, TooWeakForGravityNeedsTheGmaxJustAboveTheHoldingGradient)
 
   PlanScenario with = scenario;
   with.parameters.scanner.maxGradient_T_per_m = gmax.value * 1e-3;
-  EXPECT_TRUE(judgeScenario(with).safe);
+  expectHeld(with, "parameters.scanner.maxGradient_T_per_m = gmax.value * 1e-3");
   with.parameters.scanner.maxGradient_T_per_m = (gmax.value - 0.5) * 1e-3;
-  EXPECT_FALSE(judgeScenario(with).safe);
+  expectNotHeld(with, "parameters.scanner.maxGradient_T_per_m = (gmax.value - 0.5) * 1e-3");
 
   // Gravity's holding gradient does not depend on the radius, the sample
   // period or the flow, and the duty cycle is already 1.
@@ -179,9 +236,9 @@ TEST(Navigability, HalfDutyCycleNeedsNinetyPercent)
   EXPECT_LE(duty.value, 1.0);
   PlanScenario with = scenario;
   with.parameters.operation.dutyCycle = duty.value;
-  EXPECT_TRUE(judgeScenario(with).safe);
+  expectHeld(with, "parameters.operation.dutyCycle = duty.value");
   with.parameters.operation.dutyCycle = duty.value - 0.01;
-  EXPECT_FALSE(judgeScenario(with).safe);
+  expectNotHeld(with, "parameters.operation.dutyCycle = duty.value - 0.01");
 
   // Or a scanner strong enough for half the duty: about twice 35.5 mT/m.
   const Suggestion& gmax = find(timed.suggestions, "gmax");
@@ -210,9 +267,9 @@ TEST(Navigability, UpstreamAgainstTooMuchFlowGivesTheLargestFlowAndALargerSphere
   EXPECT_LT(flow.value, 1.0);
   PlanScenario with = scenario;
   with.options.flow.waveform = FlowWaveform::constant(flow.value * 1e-6);
-  EXPECT_TRUE(judgeScenario(with).safe);
+  expectHeld(with, "options.flow.waveform = FlowWaveform::constant(flow.value * 1e-6)");
   with.options.flow.waveform = FlowWaveform::constant((flow.value + 0.05) * 1e-6);
-  EXPECT_FALSE(judgeScenario(with).safe);
+  expectNotHeld(with, "options.flow.waveform = FlowWaveform::constant((flow.value + 0.05) * 1e-6)");
 
   // The force grows as r³, the drag about as r to r²: a larger sphere holds.
   const Suggestion& radius = find(timed.suggestions, "sphere-radius");
@@ -222,9 +279,9 @@ TEST(Navigability, UpstreamAgainstTooMuchFlowGivesTheLargestFlowAndALargerSphere
   EXPECT_LE(radius.value, 0.6);
   with = scenario;
   with.parameters.sphere.radius_m = radius.value * 1e-3;
-  EXPECT_TRUE(judgeScenario(with).safe);
+  expectHeld(with, "parameters.sphere.radius_m = radius.value * 1e-3");
   with.parameters.sphere.radius_m = (radius.value - 0.01) * 1e-3;
-  EXPECT_FALSE(judgeScenario(with).safe);
+  expectNotHeld(with, "parameters.sphere.radius_m = (radius.value - 0.01) * 1e-3");
   std::printf(
     "largest flow: %.2f ml/s; smallest larger sphere: %.2f mm\n", flow.value, radius.value);
 }
@@ -251,9 +308,9 @@ TEST(Navigability, NarrowingTooTightForTheSphereGivesTheLargestRadiusThatPasses)
   EXPECT_GE(radius.value, 0.2);
   PlanScenario with = scenario;
   with.parameters.sphere.radius_m = radius.value * 1e-3;
-  EXPECT_TRUE(judgeScenario(with).safe);
+  expectHeld(with, "parameters.sphere.radius_m = radius.value * 1e-3");
   with.parameters.sphere.radius_m = (radius.value + 0.01) * 1e-3;
-  EXPECT_FALSE(judgeScenario(with).safe);
+  expectNotHeld(with, "parameters.sphere.radius_m = (radius.value + 0.01) * 1e-3");
 
   // A corridor given for the 0.4 mm sphere (R − r − margin) is widened by
   // r_old − r_new for the new one: the same radius is found.
@@ -293,9 +350,9 @@ TEST(Navigability, TooSlowTrackingInBendsGivesTheLongestSamplePeriodThatPasses)
   EXPECT_NEAR(tp.value / dt, std::round(tp.value / dt), 1e-6); // whole physics steps
   PlanScenario with = scenario;
   with.parameters.timing.samplePeriod_s = tp.value;
-  EXPECT_TRUE(judgeScenario(with).safe);
+  expectHeld(with, "parameters.timing.samplePeriod_s = tp.value");
   with.parameters.timing.samplePeriod_s = tp.value + dt;
-  EXPECT_FALSE(judgeScenario(with).safe);
+  expectNotHeld(with, "parameters.timing.samplePeriod_s = tp.value + dt");
   std::printf("longest Tp that passes: %.4f s (%s)\n", tp.value, tp.note.c_str());
 
   // On a coarser grid a user would type, 10 ms: a whole number of them (not
@@ -308,7 +365,7 @@ TEST(Navigability, TooSlowTrackingInBendsGivesTheLongestSamplePeriodThatPasses)
   ASSERT_TRUE(typed.safeThen) << typed.note;
   EXPECT_NEAR(typed.value / 0.01, std::round(typed.value / 0.01), 1e-6);
   with.parameters.timing.samplePeriod_s = typed.value;
-  EXPECT_TRUE(judgeScenario(with).safe);
+  expectHeld(with, "parameters.timing.samplePeriod_s = typed.value");
 }
 
 TEST(Navigability, UnreachableTargetGetsNoValueAnywhereInOneOrTwoThreads)

@@ -236,10 +236,11 @@ rerun = None
 if unsafe.ok:
     check(not unsafe.report["feasible"], "G_max 20 mT/m against gravity was judged safe")
     suggestions = unsafe.report.get("suggestions")
+    # An unsafe plan always gets its suggestions (the plan's default): none
+    # is a failure, never a skip.
     if not suggestions:
-        failures.skipped.append("(f): report.json has %s: the simulator gives no suggestions yet"
-                                % ("no 'suggestions'" if suggestions is None
-                                   else "'suggestions': []"))
+        failures.add("(f): the unsafe plan's report.json has %s"
+                     % ("no 'suggestions'" if suggestions is None else "'suggestions': []"))
     else:
         usable = [s for s in suggestions if s.get("value") is not None
                   and s.get("verdict_then") == "safe"]

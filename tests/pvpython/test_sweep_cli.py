@@ -22,6 +22,9 @@ tmp = os.path.join(os.environ.get("MRNAV_TEST_TMP", "/tmp"), "sweep-cli")
 shutil.rmtree(tmp, ignore_errors=True)
 os.makedirs(tmp)
 failures = []
+# Parts that could not run here (no mpirun): the test then ends as a skip
+# (status 77), never as a pass.
+skipped = []
 PICTURES = ["sweep-deviation.png", "sweep-feasible.png"]
 
 
@@ -112,9 +115,11 @@ if rows:
 
 # On two MPI ranks: the same file, byte for byte.
 if shutil.which("mpirun") is None:
-    print("note: mpirun missing, the MPI part is not run (apt-get install openmpi-bin)",
-          file=sys.__stdout__)
-elif rows:
+    skipped.append("the byte-equality on 2 MPI ranks and the flow file on 2 ranks: mpirun is "
+                   "missing (apt-get install openmpi-bin)")
+elif not rows:
+    failures.append("no serial sweep.csv to compare the 2-rank run with")
+else:
     ranks = os.path.join(tmp, "ranks")
     status, out, err = mrnav_cli("sweep", "--centerline", centerline, *grid, "--np", "2",
                                  "--out", ranks)
@@ -203,4 +208,6 @@ for param, named in (("color=1,2", "color"), ("tp=0.1,-1", "tp=-1"), ("tp=0.1,ab
 
 for failure in failures:
     print("FAIL:", failure, file=sys.__stderr__)
-sys.exit(1 if failures else 0)
+if skipped and not failures:
+    print("SKIPPED: %s" % "; ".join(skipped), file=sys.__stdout__)
+sys.exit(1 if failures else 77 if skipped else 0)

@@ -29,6 +29,7 @@ failures = []
 def check(condition, message):
     if not condition:
         failures.append(message)
+    return condition
 
 
 def last_error(writer):
@@ -127,7 +128,7 @@ ffs_seq_path = os.path.join(tmp, "gradients-ffs.seq")
 writer = servermanager.writers.MRNavGradientWaveformWriter(Input=ffs_wave, FileName=ffs_seq_path)
 writer.UpdatePipeline()
 check(last_error(writer) == "", "writing the FFS .seq failed: %s" % last_error(writer))
-if os.path.isfile(ffs_seq_path):
+if check(os.path.isfile(ffs_seq_path), "the FFS .seq was not written"):
     ffs_seq = PulseqFile(ffs_seq_path)
     check(ffs_seq.definitions.get("PatientPosition") == "FFS" and
           ffs_seq.definitions.get("MRNavGradientFrame") == "scanner x, y, z (FFS: R, P, I)",
@@ -141,8 +142,11 @@ ffs_csv_path = os.path.join(tmp, "waveform-ffs.csv")
 writer = servermanager.writers.MRNavGradientWaveformWriter(Input=ffs_wave, FileName=ffs_csv_path)
 writer.UpdatePipeline()
 with open(ffs_csv_path) as f:
-    check(all(r["frame"] == "scanner" and r["patient_position"] == "FFS"
-              for r in csv.DictReader(f)), "the FFS CSV does not say FFS")
+    ffs_rows = list(csv.DictReader(f))
+check(len(ffs_rows) == len(rows), "the FFS CSV has %d rows, the HFS one %d"
+      % (len(ffs_rows), len(rows)))
+check(all(r["frame"] == "scanner" and r["patient_position"] == "FFS"
+          for r in ffs_rows), "the FFS CSV does not say FFS")
 
 # The interlock judges with the waveform filter's limits (one verdict): the
 # same run judged against a G_max below its peak is not safe, and the writer
@@ -171,8 +175,7 @@ check(message.startswith("safety interlock") and "above G_max" in message and
       ("%.2f mT/m" % (0.5 * peak)) in message, "refusal message: %r" % message)
 writer.OverrideSafetyInterlock = 1
 writer.UpdatePipeline()
-check(os.path.isfile(refused), "the override did not write the file")
-if os.path.isfile(refused):
+if check(os.path.isfile(refused), "the override did not write the file"):
     overridden = PulseqFile(refused)
     check(overridden.definitions.get("MRNavSafetyInterlock") == "overridden",
           "override recorded as %s" % overridden.definitions.get("MRNavSafetyInterlock"))
@@ -256,7 +259,7 @@ suggested_path = os.path.join(tmp, "report-suggestions.json")
 writer = servermanager.writers.MRNavReportWriter(Input=suggested_source, FileName=suggested_path)
 writer.UpdatePipeline()
 check(last_error(writer) == "", "report with suggestions failed: %s" % last_error(writer))
-if os.path.isfile(suggested_path):
+if check(os.path.isfile(suggested_path), "the report with suggestions was not written"):
     with open(suggested_path) as f:
         listed = json.load(f).get("suggestions")
     check(listed == [{"parameter": "gmax", "value": 60.0, "unit": "mT/m", "verdict_then": "safe",
