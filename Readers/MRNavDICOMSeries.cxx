@@ -8,6 +8,7 @@
 #include "vtkPointData.h"
 
 #include "DICOMCallback.h"
+#include "DICOMFile.h"
 #include "DICOMParser.h"
 
 #include <algorithm>
@@ -80,6 +81,26 @@ private:
   std::map<std::pair<doublebyte, doublebyte>, std::string> Values;
 };
 
+// Where the parser stood once it had read the pixel data element: -1 when
+// the file ended inside it (the stream failed), the byte after it else.
+class PixelDataEnd : public DICOMCallback
+{
+public:
+  void Execute(DICOMParser* parser,
+               doublebyte,
+               doublebyte,
+               DICOMParser::VRTypes,
+               unsigned char*,
+               quadbyte) override
+  {
+    this->Seen = true;
+    this->End = parser->GetDICOMFile() ? parser->GetDICOMFile()->Tell() : -1;
+  }
+
+  bool Seen = false;
+  long End = -1;
+};
+
 // A DICOM decimal string with `count` backslash-separated numbers.
 bool ParseNumbers(const std::string* text, int count, double* numbers)
 {
@@ -141,6 +162,8 @@ bool ReadSliceHeader(const std::string& fileName, DICOMSlice& slice, std::string
     parser.AddDICOMTagCallback(
       tag.first, tag.second, tag.first == 0x0002 ? DICOMParser::VR_UI : DICOMParser::VR_DS, &tags);
   }
+  PixelDataEnd pixelData;
+  parser.AddDICOMTagCallback(0x7fe0, 0x0010, DICOMParser::VR_OW, &pixelData);
   parser.ReadHeader();
   parser.CloseFile();
   parser.ClearAllDICOMTagCallbacks();
@@ -178,6 +201,16 @@ bool ReadSliceHeader(const std::string& fileName, DICOMSlice& slice, std::string
     text << "'" << fileName << "' holds " << (sizeError ? 0 : fileBytes)
          << " bytes, fewer than its " << slice.Columns << " x " << slice.Rows << " pixels of "
          << reader->GetBitsAllocated() << " bits need (" << pixelBytes
+         << " bytes): the file is cut short";
+    problem = text.str();
+    return false;
+  }
+  // Cut inside the pixel data, the header whole: VTK would read past the end.
+  if (!pixelData.Seen || pixelData.End < 0) {
+    std::ostringstream text;
+    text << "'" << fileName << "' holds " << fileBytes << " bytes and ends "
+         << (pixelData.Seen ? "inside" : "before") << " its pixel data (" << slice.Columns << " x "
+         << slice.Rows << " pixels of " << reader->GetBitsAllocated() << " bits, " << pixelBytes
          << " bytes): the file is cut short";
     problem = text.str();
     return false;

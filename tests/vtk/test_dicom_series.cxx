@@ -1,10 +1,17 @@
-// A folder of DICOM slices reads as one oriented volume: the real aorta
-// series lands voxel for voxel on the MetaImage it was made from, slices are
-// stacked by position whatever their file names, PixelSpacing goes to the
-// right axes, and broken folders are errors rather than crashes: a folder
-// without DICOM files, a series with a slice missing, unevenly spaced
-// slices, a slice cut short, each with a message that names the files and
-// the distances (also in LastErrorMessage) and no image.
+// A folder of DICOM slices reads as one oriented volume: every voxel lands
+// where its slice's header puts it in patient space, slices are stacked by
+// position whatever their file names, PixelSpacing goes to the right axes,
+// and broken folders are errors rather than crashes: a folder without DICOM
+// files, a series with a slice missing, unevenly spaced slices, a slice cut
+// short, each with a message that names the files and the distances (also
+// in LastErrorMessage) and no image.
+//
+// Each check runs on a series the test writes itself (DICOMTestSeries.h: an
+// oblique, shuffled series whose voxels carry their own indices), so that
+// it runs in a fresh clone, and again on the real aorta series of
+// ../shared/data (skipped, and reported as skipped, when it is absent),
+// which lands voxel for voxel on the MetaImage it was made from.
+#include "DICOMTestSeries.h"
 #include "vtkMRNavImageReader.h"
 
 #include "vtkCallbackCommand.h"
@@ -113,6 +120,19 @@ vtkIdType VoxelCount(vtkImageData* image)
   int dims[3];
   image->GetDimensions(dims);
   return static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2];
+}
+
+// Reads `path` as one slice of columns x rows pixels, without an error.
+vtkSmartPointer<vtkImageData> ReadSlice(const std::string& path, int columns, int rows)
+{
+  Errors errors;
+  vtkSmartPointer<vtkImageData> image = Read(path, &errors);
+  EXPECT_EQ(errors.Count, 0) << path << ": " << errors.Last;
+  int dims[3];
+  image->GetDimensions(dims);
+  EXPECT_TRUE(dims[0] == columns && dims[1] == rows && dims[2] == 1)
+    << path << ": " << dims[0] << " x " << dims[1] << " x " << dims[2];
+  return image;
 }
 
 #define SKIP_WITHOUT_REAL_DATA()                                                                   \
@@ -231,14 +251,10 @@ TEST(DICOMSeries, ReadsOneSliceWithRectangularPixelsAndSkipsOtherFiles)
   vtkSmartPointer<vtkImageData> meta = Read(MetaImage);
 
   for (const std::string& path : { folder, slice }) {
-    Errors errors;
-    vtkSmartPointer<vtkImageData> image = Read(path, &errors);
-    EXPECT_EQ(errors.Count, 0) << path << ": " << errors.Last;
-    int dims[3];
-    image->GetDimensions(dims);
-    ASSERT_EQ(dims[0], 157) << path;
-    ASSERT_EQ(dims[1], 393) << path;
-    ASSERT_EQ(dims[2], 1) << path;
+    vtkSmartPointer<vtkImageData> image = ReadSlice(path, 157, 393);
+    if (VoxelCount(image) != 157 * 393) {
+      continue;
+    }
     EXPECT_NEAR(image->GetSpacing()[0], 0.7, 1e-9);
     EXPECT_NEAR(image->GetSpacing()[1], 0.5, 1e-9);
     EXPECT_NEAR(image->GetSpacing()[2], 1.50009, 1e-9); // SliceThickness
@@ -278,6 +294,16 @@ TEST(DICOMSeries, EmptyFolderIsAnErrorAndNoImage)
   EXPECT_EQ(VoxelCount(image), 0);
 }
 
+// Reading `folder` gives one error that holds `reason`, and no image.
+void ExpectOneError(const std::string& name, const std::string& folder, const std::string& reason)
+{
+  Errors errors;
+  vtkSmartPointer<vtkImageData> image = Read(folder, &errors);
+  EXPECT_EQ(errors.Count, 1) << name;
+  EXPECT_NE(errors.Last.find(reason), std::string::npos) << name << ": " << errors.Last;
+  EXPECT_EQ(VoxelCount(image), 0) << name;
+}
+
 // Two slices that cannot belong to one volume: one error that says why.
 void ExpectRejected(const std::string& name,
                     const std::string& find,
@@ -291,11 +317,7 @@ void ExpectRejected(const std::string& name,
   } else {
     CopyPatched(SeriesFolder + "/IM0007.dcm", folder + "/b.dcm", find, replace);
   }
-  Errors errors;
-  vtkSmartPointer<vtkImageData> image = Read(folder, &errors);
-  EXPECT_EQ(errors.Count, 1) << name;
-  EXPECT_NE(errors.Last.find(reason), std::string::npos) << name << ": " << errors.Last;
-  EXPECT_EQ(VoxelCount(image), 0) << name;
+  ExpectOneError(name, folder, reason);
 }
 
 TEST(DICOMSeries, SlicesOfDifferentSizeOrOrientationOrAtOnePlaceAreErrors)
@@ -398,6 +420,253 @@ TEST(DICOMSeries, ASliceCutShortIsAnError)
   const std::string bytes = ReadBytes(slice);
   std::ofstream(slice, std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() / 2);
   ExpectRefused(folder, { "IM0012.dcm' holds", "157 x 393 pixels of 16 bits", "cut short" });
+}
+
+// The series of `geometry` written into a fresh folder `name` (but for the
+// slices in `skip`).
+std::string WrittenSeries(const std::string& name,
+                          const dicomtest::Geometry& geometry,
+                          const std::vector<int>& skip = {})
+{
+  const std::string folder = TempFolder("written-" + name);
+  dicomtest::WriteSeries(folder, geometry, skip);
+  return folder;
+}
+
+std::string WrittenFile(const std::string& folder, const dicomtest::Geometry& geometry, int slice)
+{
+  return folder + "/" + dicomtest::FileName(geometry, slice);
+}
+
+TEST(DICOMSeries, WrittenSeriesLandsEveryVoxelWhereItsHeaderSays)
+{
+  const dicomtest::Geometry geometry;
+  const std::string folder = WrittenSeries("whole", geometry);
+  Errors errors;
+  vtkNew<vtkMRNavImageReader> reader;
+  vtkSmartPointer<vtkImageData> image = Read(folder, &errors, reader);
+  EXPECT_EQ(errors.Count, 0) << errors.Last;
+  int dims[3];
+  image->GetDimensions(dims);
+  ASSERT_EQ(dims[0], geometry.Columns);
+  ASSERT_EQ(dims[1], geometry.Rows);
+  ASSERT_EQ(dims[2], geometry.Slices);
+  // i runs along a row (the column spacing), j down the rows, k along the
+  // normal at the spacing of the positions (not the SliceThickness of 2 mm).
+  EXPECT_NEAR(image->GetSpacing()[0], geometry.ColumnSpacing, 1e-9);
+  EXPECT_NEAR(image->GetSpacing()[1], geometry.RowSpacing, 1e-9);
+  EXPECT_NEAR(image->GetSpacing()[2], geometry.SliceSpacing, 1e-4);
+  // The direction matrix's columns: row, column, normal (a proper rotation).
+  const dicomtest::Vector axes[3] = { geometry.Row, geometry.Column, geometry.Normal() };
+  vtkMatrix3x3* direction = image->GetDirectionMatrix();
+  for (int a = 0; a < 3; ++a) {
+    for (int n = 0; n < 3; ++n) {
+      EXPECT_NEAR(direction->GetElement(n, a), axes[a][n], 1e-6) << "axis " << a << " row " << n;
+    }
+  }
+  EXPECT_NEAR(direction->Determinant(), 1.0, 1e-9);
+  // The origin is the first slice along the normal, whichever file holds it.
+  for (int n = 0; n < 3; ++n) {
+    EXPECT_NEAR(image->GetOrigin()[n], geometry.Origin[n], 1e-4);
+  }
+  ASSERT_EQ(image->GetScalarType(), VTK_UNSIGNED_SHORT);
+  // Every voxel: its own code (column, row and slice it was written as)
+  // and the point the header gives it.
+  int wrong = 0;
+  double worst = 0.0;
+  for (int k = 0; k < dims[2]; ++k) {
+    for (int j = 0; j < dims[1]; ++j) {
+      for (int i = 0; i < dims[0]; ++i) {
+        if (image->GetScalarComponentAsDouble(i, j, k, 0) != geometry.Code(i, j, k) &&
+            ++wrong <= 5) {
+          ADD_FAILURE() << "voxel " << i << " " << j << " " << k << " holds "
+                        << image->GetScalarComponentAsDouble(i, j, k, 0) << ", written as "
+                        << geometry.Code(i, j, k);
+        }
+        double point[3];
+        image->TransformIndexToPhysicalPoint(i, j, k, point);
+        const dicomtest::Vector expected = geometry.Point(i, j, k);
+        for (int n = 0; n < 3; ++n) {
+          worst = std::max(worst, std::abs(point[n] - expected[n]));
+        }
+      }
+    }
+  }
+  EXPECT_EQ(wrong, 0);
+  EXPECT_LT(worst, 1e-3) << "mm between a voxel and where its header puts it";
+  EXPECT_EQ(vtkMRNavImageReader::CanReadFile(folder.c_str()), 1);
+  // Reading one file of the folder reads that slice alone.
+  image = Read(WrittenFile(folder, geometry, 5), &errors);
+  EXPECT_EQ(errors.Count, 0) << errors.Last;
+  image->GetDimensions(dims);
+  ASSERT_EQ(dims[2], 1);
+  EXPECT_EQ(image->GetScalarComponentAsDouble(3, 2, 0, 0), geometry.Code(3, 2, 5));
+}
+
+TEST(DICOMSeries, WrittenSeriesIsStackedByPositionNotByFileName)
+{
+  const dicomtest::Geometry geometry;
+  const std::string folder = WrittenSeries("order", geometry);
+  vtkNew<vtkMRNavImageReader> reader;
+  vtkSmartPointer<vtkImageData> image = Read(folder, nullptr, reader);
+  ASSERT_EQ(reader->GetNumberOfSliceFiles(), geometry.Slices);
+  std::vector<std::string> names;
+  for (int k = 0; k < geometry.Slices; ++k) {
+    names.push_back(fs::path(reader->GetSliceFileName(k)).filename().string());
+    EXPECT_EQ(names.back(), dicomtest::FileName(geometry, k)) << "slice " << k;
+    // Voxel (0, 0, k) is the first pixel of that file, at its position.
+    double point[3];
+    image->TransformIndexToPhysicalPoint(0, 0, k, point);
+    const dicomtest::Vector position = geometry.Position(k);
+    for (int n = 0; n < 3; ++n) {
+      EXPECT_NEAR(point[n], position[n], 1e-4) << names.back() << " axis " << n;
+    }
+  }
+  EXPECT_FALSE(std::is_sorted(names.begin(), names.end()));
+
+  // The same slices numbered the other way round along the normal: the
+  // stack is the same volume.
+  dicomtest::Geometry reversed = geometry;
+  const std::string other = TempFolder("written-reversed");
+  for (int k = 0; k < geometry.Slices; ++k) {
+    dicomtest::WriteSlice(other + "/" + std::to_string(k) + ".dcm",
+                          dicomtest::SliceOf(geometry, geometry.Slices - 1 - k));
+  }
+  vtkSmartPointer<vtkImageData> again = Read(other);
+  int dims[3];
+  again->GetDimensions(dims);
+  ASSERT_EQ(dims[2], geometry.Slices);
+  for (int k = 0; k < geometry.Slices; ++k) {
+    EXPECT_EQ(again->GetScalarComponentAsDouble(1, 1, k, 0), geometry.Code(1, 1, k));
+  }
+}
+
+TEST(DICOMSeries, WrittenSliceWithRectangularPixelsNextToAnotherFile)
+{
+  // One slice whose rows are 0.5 mm apart and whose columns are 0.7 mm
+  // apart (PixelSpacing is "between rows \ between columns"), axial (rows
+  // along -x, columns along -y: L, P), next to a text file.
+  dicomtest::Geometry geometry;
+  geometry.Row = { -1.0, 0.0, 0.0 };
+  geometry.Column = { 0.0, -1.0, 0.0 };
+  geometry.RowSpacing = 0.5;
+  geometry.ColumnSpacing = 0.7;
+  geometry.SliceThickness = 1.5;
+  const std::string folder = TempFolder("written-one-slice");
+  const std::string slice = folder + "/slice.dcm";
+  dicomtest::WriteSlice(slice, dicomtest::SliceOf(geometry, 0));
+  std::ofstream(folder + "/notes.txt") << "not a DICOM file\n";
+  for (const std::string& path : { folder, slice }) {
+    vtkSmartPointer<vtkImageData> image = ReadSlice(path, geometry.Columns, geometry.Rows);
+    if (VoxelCount(image) != geometry.Columns * geometry.Rows) {
+      continue;
+    }
+    EXPECT_NEAR(image->GetSpacing()[0], 0.7, 1e-9);
+    EXPECT_NEAR(image->GetSpacing()[1], 0.5, 1e-9);
+    EXPECT_NEAR(image->GetSpacing()[2], 1.5, 1e-9); // one slice: its SliceThickness
+    // Pixel (column c, row r) lies at IPP + 0.7 c (-x) + 0.5 r (-y).
+    for (const int c : { 0, 7, geometry.Columns - 1 }) {
+      for (const int r : { 0, 5, geometry.Rows - 1 }) {
+        double point[3];
+        image->TransformIndexToPhysicalPoint(c, r, 0, point);
+        EXPECT_NEAR(point[0], geometry.Origin[0] - 0.7 * c, 1e-6);
+        EXPECT_NEAR(point[1], geometry.Origin[1] - 0.5 * r, 1e-6);
+        EXPECT_NEAR(point[2], geometry.Origin[2], 1e-6);
+        EXPECT_EQ(image->GetScalarComponentAsDouble(c, r, 0, 0), geometry.Code(c, r, 0));
+      }
+    }
+  }
+}
+
+// Two written slices that cannot belong to one volume: one error that says
+// why, and no image.
+void ExpectWrittenPairRejected(const std::string& name,
+                               const dicomtest::Slice& second,
+                               const std::string& reason)
+{
+  const dicomtest::Geometry geometry;
+  const std::string folder = TempFolder("written-" + name);
+  dicomtest::WriteSlice(folder + "/a.dcm", dicomtest::SliceOf(geometry, 0));
+  dicomtest::WriteSlice(folder + "/b.dcm", second);
+  ExpectOneError(name, folder, reason);
+}
+
+TEST(DICOMSeries, WrittenSlicesOfDifferentSizeOrOrientationOrAtOnePlaceAreErrors)
+{
+  const dicomtest::Geometry geometry;
+  dicomtest::Slice smaller = dicomtest::SliceOf(geometry, 1);
+  smaller.Rows -= 1;
+  smaller.Pixels.resize(static_cast<std::size_t>(smaller.Rows) * smaller.Columns);
+  ExpectWrittenPairRejected("size", smaller, "one size");
+  dicomtest::Slice turned = dicomtest::SliceOf(geometry, 1);
+  turned.Orientation = { 1, 0, 0, 0, 0, -1 };
+  ExpectWrittenPairRejected("orientation", turned, "ImageOrientationPatient");
+  ExpectWrittenPairRejected("same-position", dicomtest::SliceOf(geometry, 0), "same position");
+}
+
+TEST(DICOMSeries, WrittenSeriesWithASliceMissingIsAnError)
+{
+  // Slice 3 of 8 gone: its neighbours lie 2.5 mm apart, twice the 1.25 mm
+  // of the others.
+  const dicomtest::Geometry geometry;
+  const std::string folder = WrittenSeries("missing-slice", geometry, { 3 });
+  ExpectRefused(folder,
+                { "1 slice is missing between '" + WrittenFile(folder, geometry, 2) + "' and '" +
+                    WrittenFile(folder, geometry, 4) + "'",
+                  "2.5 mm apart",
+                  "the median spacing of the 7 slices is 1.25 mm" });
+  // Two slices gone next to each other: the message counts them.
+  const std::string two = WrittenSeries("two-missing", geometry, { 3, 4 });
+  ExpectRefused(two, { "2 slices are missing between", "3.75 mm apart" });
+  // Without the first slice the stack is whole again, one slice shorter,
+  // and starts at the second slice's position.
+  const std::string shorter = WrittenSeries("first-slice-gone", geometry, { 0 });
+  Errors errors;
+  vtkSmartPointer<vtkImageData> image = Read(shorter, &errors);
+  EXPECT_EQ(errors.Count, 0) << errors.Last;
+  int dims[3];
+  image->GetDimensions(dims);
+  EXPECT_EQ(dims[2], geometry.Slices - 1);
+  const dicomtest::Vector second = geometry.Position(1);
+  for (int n = 0; n < 3; ++n) {
+    EXPECT_NEAR(image->GetOrigin()[n], second[n], 1e-4);
+  }
+  EXPECT_EQ(image->GetScalarComponentAsDouble(0, 0, 0, 0), geometry.Code(0, 0, 1));
+}
+
+TEST(DICOMSeries, WrittenSeriesUnevenlySpacedIsAnError)
+{
+  // Slice 3 moved 0.4 mm towards slice 2: gaps of 0.85 and 1.65 mm around it.
+  const dicomtest::Geometry geometry;
+  const std::string folder = WrittenSeries("uneven", geometry);
+  dicomtest::Slice moved = dicomtest::SliceOf(geometry, 3);
+  moved.Position = geometry.Position(3.0 - 0.4 / geometry.SliceSpacing);
+  dicomtest::WriteSlice(WrittenFile(folder, geometry, 3), moved);
+  ExpectRefused(folder,
+                { "inconsistent slice spacing",
+                  "'" + WrittenFile(folder, geometry, 2) + "' and '" +
+                    WrittenFile(folder, geometry, 3) + "' lie 0.85", // (0.850001: DS text)
+                  "the median spacing of the 8 slices is 1.25 mm" });
+}
+
+TEST(DICOMSeries, WrittenSliceCutShortIsAnError)
+{
+  const dicomtest::Geometry geometry;
+  const std::string folder = WrittenSeries("cut-short", geometry);
+  const std::string slice = WrittenFile(folder, geometry, 4);
+  const std::string bytes = ReadBytes(slice);
+  std::ofstream(slice, std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() / 2);
+  ExpectRefused(folder,
+                { "'" + slice + "' holds " + std::to_string(bytes.size() / 2) + " bytes",
+                  "24 x 20 pixels of 16 bits need (960 bytes)",
+                  "cut short" });
+  // Cut inside the pixels, the header whole: the last row is missing.
+  const std::string tail = WrittenSeries("cut-tail", geometry);
+  const std::string last = WrittenFile(tail, geometry, 6);
+  const std::string whole = ReadBytes(last);
+  std::ofstream(last, std::ios::binary | std::ios::trunc)
+    << whole.substr(0, whole.size() - 2 * geometry.Columns);
+  ExpectRefused(tail, { "'" + last + "'", "cut short" });
 }
 
 } // namespace
