@@ -51,6 +51,7 @@ std::string navigatorReportJson(const RealtimeReport& report,
   root["waveform_us"] = latencyJson(report.waveformTime);
   root["link_out_us"] = latencyJson(report.linkOutTime);
   root["monitor_behind"] = Json::Int64(report.monitorBehind);
+  root["control_scheduling"] = report.controlScheduling;
   root["tracking_age_us"] = latencyJson(report.trackingAge);
   root["deadline_misses"] = Json::Int64(report.deadlineMisses);
   root["updates"] = Json::Int64(report.positionsUsed);

@@ -244,6 +244,7 @@ int main(int argc, char** argv)
                  "compute median %.2f us; %ld deadline misses\n"
                  "mrnav navigate: latency stages median / p99 us: link in %.2f / %.2f, compute "
                  "%.2f / %.2f, waveform and interlock %.2f / %.2f, link out %.2f / %.2f\n"
+                 "mrnav navigate: control thread on %s\n"
                  "mrnav navigate: ramp-down %.2f ms; final gradient %.3g mT/m; scanner coils at "
                  "the end %.3g mT/m\n",
                  terminationReasonName(report.stoppedReason).c_str(),
@@ -266,6 +267,7 @@ int main(int argc, char** argv)
                  report.waveformTime.p99_us,
                  report.linkOutTime.median_us,
                  report.linkOutTime.p99_us,
+                 report.controlScheduling.c_str(),
                  report.rampDown_ms,
                  report.finalGradient_T_per_m.norm() * 1e3,
                  scannerReport.finalCoils_T_per_m.norm() * 1e3);

@@ -22,6 +22,8 @@
 #include <mutex>
 #include <optional>
 #include <pthread.h>
+#include <sched.h>
+#include <stdexcept>
 #include <thread>
 
 namespace mrnav {
@@ -314,6 +316,7 @@ private:
   Eigen::Vector3d finalGradient_T_per_m_ = Eigen::Vector3d::Zero();
   bool zeroDelivered_ = false;
   double rampDown_ms_ = 0.0;
+  int schedulingError_ = 0; // pthread_setschedparam's result for the control thread
 
   // Owned by the monitor thread.
   FixtureMonitor monitor_;
@@ -387,6 +390,11 @@ void Session::sleepUntil(Ready ready, bool untilStop, double timeout_s)
 
 void Session::controlThread()
 {
+  if (options_.controlPriority > 0) {
+    sched_param priority{};
+    priority.sched_priority = options_.controlPriority;
+    schedulingError_ = pthread_setschedparam(pthread_self(), SCHED_FIFO, &priority);
+  }
   while (!stopped()) {
     std::optional<LinkEvent> event = link_.receive(kReceiveTimeout_s);
     if (!event)
@@ -790,6 +798,17 @@ void Session::observerThread()
                     message);
 }
 
+std::string schedulingText(int priority, int error)
+{
+  const std::string fifo = "SCHED_FIFO " + std::to_string(priority);
+  if (priority <= 0)
+    return "the default scheduler (no real-time priority asked)";
+  if (error == 0)
+    return fifo;
+  return "the default scheduler (" + fifo + " refused: " + std::strerror(error) +
+         "; needs CAP_SYS_NICE or an RLIMIT_RTPRIO of at least " + std::to_string(priority) + ")";
+}
+
 RealtimeReport Session::run()
 {
   const double begun = now();
@@ -853,6 +872,7 @@ RealtimeReport Session::run()
   report.rampDown_ms = rampDown_ms_;
   report.finalGradient_T_per_m = finalGradient_T_per_m_;
   report.zeroDelivered = zeroDelivered_;
+  report.controlScheduling = schedulingText(options_.controlPriority, schedulingError_);
   return report;
 }
 
@@ -994,6 +1014,10 @@ RealtimeNavigator::RealtimeNavigator(const NavigationSimulator& model,
                                      RealtimeOptions options)
   : model_(model), link_(link), options_(std::move(options))
 {
+  if (options_.controlPriority < 0 || options_.controlPriority > 99) {
+    throw std::invalid_argument("the control thread's real-time priority must be 0..99 (got " +
+                                std::to_string(options_.controlPriority) + ")");
+  }
 }
 
 RealtimeReport RealtimeNavigator::run(const std::atomic<bool>* interrupt)

@@ -120,6 +120,13 @@ struct RealtimeOptions
   /// Non-empty: the plan's verdict is not safe and the operator overrode it
   /// (--override-safety); said in the first STATUS message, before any command.
   std::string safetyOverride;
+  /// The control thread's SCHED_FIFO priority (1..99; 0: the default
+  /// scheduler). Under the default scheduler a thread it wakes (the scanner
+  /// side of a loopback link, a compiler on a shared machine) may preempt it
+  /// in the middle of its write; a real-time thread runs its update to the
+  /// end. Where the system does not permit it (no CAP_SYS_NICE, RLIMIT_RTPRIO
+  /// 0), the thread runs under the default scheduler and the report says so.
+  int controlPriority = 50;
 };
 
 struct LatencySummary
@@ -188,6 +195,9 @@ struct RealtimeReport
   double rampDown_ms = 0.0; ///< from the stop's detection to zero on every axis
   Eigen::Vector3d finalGradient_T_per_m = Eigen::Vector3d::Zero(); ///< last command sent (LPS)
   bool zeroDelivered = false; ///< the zero command reached the scanner
+  /// The control thread's scheduling: "SCHED_FIFO 50", or the default
+  /// scheduler and why (RealtimeOptions::controlPriority).
+  std::string controlScheduling;
   std::vector<RealtimeSample> samples;
 };
 

@@ -160,5 +160,6 @@ def run_navigate(args):
         % (result["updates"], result["duration_s"], result["max_deviation_mm"], latency["median"],
            latency["p99"], result["deadline_misses"], result["ramp_down_ms"],
            result["final_gradient_mT_per_m"]))
+    say("mrnav navigate: control thread on %s" % result["control_scheduling"])
     # CLI.md: 0 at the target, 1 after any other stop, 2 for a refused start.
     return result["exit_status"]

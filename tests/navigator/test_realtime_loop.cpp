@@ -10,6 +10,8 @@
 #include "ScannerSimulator.h"
 
 #include <gtest/gtest.h>
+#include <pthread.h>
+#include <sched.h>
 
 #include <algorithm>
 #include <cmath>
@@ -147,6 +149,49 @@ TEST(RealtimeLoop, SteersTheSphereToTheTargetLikeTheOfflineSimulator)
   // and the controller's answer to it stays well below the tracking precision.
   EXPECT_LT(worst, 0.1e-3);
   EXPECT_LT(run.scanner.maxDeviation_m, offline.summary.maxDeviation_m + 0.05e-3);
+}
+
+// Whether this process may run a thread under SCHED_FIFO at `priority`,
+// asked on a scratch thread.
+bool realtimePermitted(int priority)
+{
+  int error = 0;
+  std::thread probe([&] {
+    sched_param param{};
+    param.sched_priority = priority;
+    error = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param);
+  });
+  probe.join();
+  return error == 0;
+}
+
+TEST(RealtimeLoop, TheControlThreadRunsUnderRealTimePriorityWherePermitted)
+{
+  const PathInterpolant path = bentVessel();
+  const NavigationSimulator model(path, makeModelParameters(Preset::Physical), options());
+  const LoopRun run = runLoop(model, ScannerFault::None);
+  const std::string& said = run.navigator.controlScheduling;
+  if (realtimePermitted(RealtimeOptions().controlPriority)) {
+    EXPECT_EQ(said, "SCHED_FIFO 50");
+  } else {
+    EXPECT_EQ(said.rfind("the default scheduler (SCHED_FIFO 50 refused: ", 0), 0u) << said;
+  }
+  EXPECT_EQ(run.navigator.stoppedReason, TerminationReason::ReachedTarget) << run.navigator.message;
+
+  ScannerSimulator scanner(model, ScannerSimulatorOptions{});
+  std::string error;
+  ASSERT_TRUE(scanner.start(&error)) << error;
+  IgtlLinkOptions linkOptions;
+  linkOptions.port = scanner.port();
+  std::unique_ptr<IgtlScannerLink> link = IgtlScannerLink::open(linkOptions, &error);
+  ASSERT_TRUE(link) << error;
+  for (int priority : { -1, 100 }) {
+    RealtimeOptions realtime;
+    realtime.controlPriority = priority;
+    EXPECT_THROW(RealtimeNavigator(model, *link, realtime), std::invalid_argument) << priority;
+  }
+  link->shutdown();
+  scanner.stop();
 }
 
 TEST(RealtimeLoop, TrackingLossStopsAndRampsDown)
