@@ -1,10 +1,16 @@
 """`mrnav bench --json`: every key of CLI.md, each a measured positive number
-(no limit is asserted: timings are measured, not tested). The real-time factor
-must agree with the paper run's own duration, and the aorta plan's stages must
-add up to no more than its total. A small sweep keeps this test short."""
+(no limit is asserted: timings are measured, not tested), and the relations
+that hold between measurements whatever the machine: the real-time factor
+agrees with the paper run's own duration; the navigator's compute per update
+is part of its control latency (so each of its median, p99 and max is no
+larger), its deadline misses are a count of its updates; the sweep ran on the
+ranks it says; stages add up to no more than their total. A small sweep keeps
+this test short. Without ../shared/data the aorta's keys must be null, and the
+test ends as a skip (77) that says so, not as a pass."""
 
 import json
 import os
+import shutil
 import subprocess
 import sys
 
@@ -13,6 +19,7 @@ from mrnav.plugin import child_environment
 ROOT = os.environ["MRNAV_ROOT"]
 tmp = os.environ.get("MRNAV_TEST_TMP", "/tmp")
 failures = []
+skipped = []
 
 
 def check(condition, message):
@@ -43,11 +50,30 @@ if run.returncode == 0:
     latency = bench.get("navigator_control_latency_us", {})
     check(0 < latency.get("median", 0) <= latency.get("p99", 0) <= latency.get("max", 0),
           "navigator_control_latency_us %r" % latency)
+    # Compute (tracker, controller) is one stage of each update's latency
+    # (position received -> command written): every quantile is below.
+    compute = bench.get("navigator_compute_us", {})
+    for quantile in ("median", "p99", "max"):
+        check(0 < compute.get(quantile, 0) <= latency.get(quantile, 0),
+              "navigator compute %s %r us is not within the control latency's %r us"
+              % (quantile, compute.get(quantile), latency.get(quantile)))
+    updates = bench.get("navigator_updates")
+    check(isinstance(updates, int) and updates > 0, "navigator_updates %r" % updates)
+    misses = bench.get("navigator_deadline_misses")
+    check(isinstance(misses, int) and isinstance(updates, int) and 0 <= misses <= updates,
+          "navigator_deadline_misses %r of %r updates" % (misses, updates))
     check(bench.get("navigator_reached_target") is True, "the navigator's demo did not reach "
           "the target")
     check(isinstance(bench.get("navigator_deadline_misses"), int), "navigator_deadline_misses %r"
           % bench.get("navigator_deadline_misses"))
     check(set(bench.get("machine", {})) >= {"cpu", "cores"}, "machine %r" % bench.get("machine"))
+    check(bench.get("machine", {}).get("cores") == os.cpu_count(),
+          "machine cores %r, this machine has %r" % (bench.get("machine", {}).get("cores"),
+                                                     os.cpu_count()))
+    # One rank per core with mpirun, one without.
+    expected_ranks = (os.cpu_count() or 1) if shutil.which("mpirun") else 1
+    check(bench.get("sweep_ranks") == expected_ranks,
+          "sweep_ranks %r, expected %d" % (bench.get("sweep_ranks"), expected_ranks))
     check("plan_aorta_ms" in bench, "no plan_aorta_ms key")
     # The large volume as asked (48 x 48 x 40 here), timed with its peak memory.
     check(bench.get("centerline_large_voxels") == 48 * 48 * 40,
@@ -57,6 +83,8 @@ if run.returncode == 0:
     for key in ("centerline_large_s", "centerline_large_peak_mb"):
         value = bench.get(key)
         check(isinstance(value, float) and value > 0.0, "%s = %r" % (key, value))
+    check(0.0 < bench.get("centerline_large_region_fraction", 0) <= 1.0,
+          "centerline_large_region_fraction %r" % bench.get("centerline_large_region_fraction"))
     check(bench.get("centerline_surface_sv_s", 0) is None, "--skip-surface still timed the surface")
     if os.path.isfile(os.path.join(os.environ.get("MRNAV_SHARED_DATA_DIR", ""), "vmtk",
                                    "aorta.mha")):
@@ -72,6 +100,8 @@ if run.returncode == 0:
         check(sum(v for k, v in stages.items() if k != "total") <= stages.get("total", 0) + 1e-6,
               "the centerline's stages %r do not fit in its total" % stages)
     else:
+        skipped.append("the aorta's timings: %s is missing" % os.path.join(
+            os.environ.get("MRNAV_SHARED_DATA_DIR", ""), "vmtk", "aorta.mha"))
         check(bench.get("centerline_aorta_s", 0) is None, "an aorta timing without the aorta")
         check(bench.get("centerline_aorta_upsampled_s", 0) is None,
               "an up-sampled aorta timing without the aorta")
@@ -83,6 +113,9 @@ if run.returncode == 0:
               sum(v for k, v in stages.items() if k != "total" and not isinstance(v, dict))
               <= stages.get("total", 0) + 1e-6,
               "aorta stages %r do not fit in the total" % stages)
+        check(bench.get("plan_pictures_ms") == stages.get("pictures"),
+              "plan_pictures_ms %r is not the aorta plan's pictures stage %r"
+              % (bench.get("plan_pictures_ms"), stages.get("pictures")))
     else:
         check(stages is None, "plan_aorta_ms without the aorta: %r" % stages)
     # The paper scenario simulates 0.819 s (8190 steps of 0.1 ms).
@@ -100,4 +133,6 @@ check(run.returncode == 2 and "no-such-folder" in run.stderr, "bad --json: %s" %
 
 for failure in failures:
     print("FAIL:", failure, file=sys.__stderr__)
-sys.exit(1 if failures else 0)
+if skipped and not failures:
+    print("SKIPPED: %s" % "; ".join(skipped), file=sys.__stdout__)
+sys.exit(1 if failures else 77 if skipped else 0)

@@ -1,5 +1,6 @@
-"""`mrnav centerline` on a phantom file: a VMTK-style .vtp on success; exit
-status 2, one line naming the problem and no file on bad input."""
+"""`mrnav centerline` on a phantom file: a VMTK-style .vtp on success; on
+bad input (run through ./mrnav as a user runs it) exit status 2, no file,
+and one error line on stderr that names the problem."""
 
 import os
 import sys
@@ -9,6 +10,9 @@ from mrnav.cli import main
 from mrnav.files import write_image
 from paraview import servermanager
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from cli_support import run_mrnav  # noqa: E402
 
 simple = mrnav.load_plugin()
 tmp = os.environ.get("MRNAV_TEST_TMP", "/tmp")
@@ -51,22 +55,40 @@ else:
     if abs(median - expected) > 0.15 * expected:
         failures.append("median curvature %.4f /mm, helix has %.4f /mm" % (median, expected))
 
+# Bad input through ./mrnav, as a user runs it: exit status 2, no file, and
+# on stderr one error line that names the problem (the last line; before it
+# only argparse's usage or the command's progress lines).
 bad = os.path.join(tmp, "cli-bad.vtp")
-for arguments, why in (
-        (["--source", "500,500,500", "--target", point(last)], "seed outside the image"),
-        (["--source", "1,2", "--target", point(last)], "malformed point"),
-        (["--source", point(first)], "no target")):
+missing = os.path.join(tmp, "missing.mha")
+cases = (
+    (["--image", image, "--source", "500,500,500", "--target", point(last)],
+     "seed outside the image", ["source (500, 500, 500) mm lies outside the image"]),
+    (["--image", image, "--source", "1,2", "--target", point(last)],
+     "malformed point", ["--source must be X,Y,Z", "'1,2'"]),
+    (["--image", image, "--source", point(first)], "no target", ["required", "--target"]),
+    (["--image", missing, "--source", "0,0,0", "--target", "1,1,1"], "missing image",
+     [missing, "does not exist"]),
+)
+
+
+def error_lines(stderr):
+    lines = [line for line in stderr.splitlines() if line.strip()]
+    return lines, [line for line in lines
+                   if line.startswith("mrnav: ") or line.startswith("mrnav centerline: error:")]
+
+
+for arguments, why, named in cases:
     if os.path.exists(bad):
         os.remove(bad)
-    status = main(["centerline", "--image", image, "--out", bad] + arguments)
-    if status != 2:
-        failures.append("%s: exit status %s, expected 2" % (why, status))
+    run = run_mrnav("centerline", *arguments, "--out", bad)
+    lines, errors = error_lines(run.stderr)
+    if run.returncode != 2:
+        failures.append("%s: exit status %s, expected 2" % (why, run.returncode))
     if os.path.exists(bad):
         failures.append("%s: a file was written" % why)
-status = main(["centerline", "--image", os.path.join(tmp, "missing.mha"), "--source", "0,0,0",
-               "--target", "1,1,1", "--out", bad])
-if status != 2:
-    failures.append("missing image: exit status %s, expected 2" % status)
+    if len(errors) != 1 or lines[-1] != errors[0] or not all(n in errors[0] for n in named):
+        failures.append("%s: stderr %r is not one last line naming %s"
+                        % (why, run.stderr[-600:], " and ".join(repr(n) for n in named)))
 
 for failure in failures:
     print("FAIL:", failure, file=sys.__stdout__)

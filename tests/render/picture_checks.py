@@ -2,6 +2,8 @@
 mrnav.scene and mrnav.charts), for the render tests: each returns a list of
 failures (empty when the picture shows it)."""
 
+import sys
+
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOImage import vtkPNGReader
 
@@ -108,3 +110,99 @@ def check_shaded(path, name, color, opacity):
     if near(pixels(path), shade, 12).sum() < 200:
         return ["%s: no stretch shaded as clamped" % name]
     return []
+
+
+def path_pixels(rgb):
+    """Where the scene shows the path's red tube (PATH_COLOR, shaded): red
+    pixels, without the legend's red sample (inside the legend's pale box,
+    upper right) and the orientation axes' red L arrow (their viewport, the
+    lower left quarter: picture_window.show_axes)."""
+    from scipy import ndimage
+
+    height, width, _ = rgb.shape
+    red = (rgb[..., 0] > 120) & (rgb[..., 1] < 70) & (rgb[..., 2] < 70)
+    red[int(0.75 * height):, : int(0.25 * width)] = False
+    top, right = height // 2, width // 2
+    pale = ((rgb[:top, right:] >= 236) & (rgb[:top, right:] <= 250)).all(axis=2)
+    labels, count = ndimage.label(pale)
+    if count:
+        sizes = ndimage.sum(pale, labels, range(1, count + 1))
+        rows, columns = ndimage.find_objects(labels)[int(sizes.argmax())]
+        red[rows.start: rows.stop, right + columns.start: right + columns.stop] = False
+    return red
+
+
+def check_path_in_lumen(path, name, background_share=0.1, least=100, shift=60):
+    """The red path is drawn inside the translucent lumen: the band of pixels
+    around the path's tube (2 to 3 pixels off it) is the lumen's tint, not
+    the white background. The same band moved `shift` pixels sideways, as a
+    path drawn beside the vessel would be, must be mostly background, so
+    that the picture can tell the two apart."""
+    import numpy
+    from scipy import ndimage
+
+    rgb = pixels(path)
+    tube = path_pixels(rgb)
+    if tube.sum() < least:
+        return ["%s: the red path is missing (%d pixels)" % (name, tube.sum())]
+    background = (rgb > 245).all(axis=2)
+
+    def background_next_to(mask):
+        band = ndimage.binary_dilation(mask, iterations=3) & ~ndimage.binary_dilation(mask,
+                                                                                     iterations=1)
+        return background[band].mean()
+
+    share = background_next_to(tube)
+    beside = background_next_to(numpy.roll(tube, shift, axis=1))
+    print("%s: %d path pixels, %.1f %% of the band around them is background (%.0f %% %d pixels "
+          "beside)" % (name, tube.sum(), 100 * share, 100 * beside, shift), file=sys.__stdout__)
+    failures = []
+    if share > background_share:
+        failures.append("%s: %.0f %% of the pixels next to the red path are the background, not "
+                        "the lumen (at most %.0f %%)" % (name, 100 * share, 100 * background_share))
+    if beside < 0.5:
+        failures.append("%s: %d pixels beside the path the band is only %.0f %% background: the "
+                        "picture cannot tell a path in the lumen from one beside it"
+                        % (name, shift, 100 * beside))
+    return failures
+
+
+def check_points_in_lumen(image, polydata, isovalue, name):
+    """Every point of `polydata` (a centerline, patient mm) lies inside the
+    lumen that the scene's surface bounds: the image there (trilinear, in
+    the image's own index space through its direction matrix) is at least
+    the surface's isovalue. `image` is a vtkImageData."""
+    import numpy
+
+    dims = image.GetDimensions()
+    values = vtk_to_numpy(image.GetPointData().GetScalars()).astype(float)
+    values = values.reshape(dims[2], dims[1], dims[0])
+    below, outside, lowest = 0, 0, float("inf")
+    for n in range(polydata.GetNumberOfPoints()):
+        index = [0.0, 0.0, 0.0]
+        image.TransformPhysicalPointToContinuousIndex(polydata.GetPoint(n), index)
+        extent = image.GetExtent()
+        i, j, k = (index[a] - extent[2 * a] for a in range(3))
+        if not all(0 <= c <= d - 1 for c, d in zip((i, j, k), dims)):
+            outside += 1
+            continue
+        i0, j0, k0 = (min(int(c), d - 2) for c, d in zip((i, j, k), dims))
+        fi, fj, fk = i - i0, j - j0, k - k0
+        cube = values[k0: k0 + 2, j0: j0 + 2, i0: i0 + 2]
+        weights = numpy.einsum("k,j,i->kji", [1 - fk, fk], [1 - fj, fj], [1 - fi, fi])
+        value = float((cube * weights).sum())
+        lowest = min(lowest, value)
+        below += value < isovalue
+    count = polydata.GetNumberOfPoints()
+    print("%s: %d points, lowest image value on the path %.1f, lumen isovalue %.1f"
+          % (name, count, lowest, isovalue), file=sys.__stdout__)
+    failures = []
+    if count == 0:
+        failures.append("%s: the path has no points" % name)
+    if outside:
+        failures.append("%s: %d of %d path points lie outside the image" % (name, outside, count))
+    if below:
+        failures.append("%s: %d of %d path points lie outside the lumen (image below the "
+                        "surface's isovalue %.1f; lowest %.1f)" % (name, below, count, isovalue,
+                                                                   lowest))
+    return failures

@@ -1,6 +1,9 @@
-"""Centerlines on the real angiograms render offscreen: the red paths lie in
-the translucent lumen (pictures kept as test artefacts; skipped without the
-real data)."""
+"""Centerlines on the real angiograms render offscreen, and the red paths lie
+in the translucent lumen: in 3D, the angiogram at every path point is at
+least the threshold the lumen surface is drawn at; in the picture, the
+pixels next to the red tube are the lumen's tint, not the white background
+(pictures kept as test artefacts; skipped, and reported as skipped, without
+the real data)."""
 
 import os
 import sys
@@ -10,6 +13,9 @@ from vtkmodules.vtkIOImage import vtkPNGReader
 
 from mrnav.centerline import extract_centerline, open_image
 from mrnav.scene import render_centerline_scene
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import picture_checks  # noqa: E402
 
 data = os.environ.get("MRNAV_SHARED_DATA_DIR", "")
 out = os.path.join(os.environ.get("MRNAV_TEST_TMP", "/tmp"), "centerline-render")
@@ -43,6 +49,12 @@ for name, path, source, targets, options, camera, up in cases:
     for key, value in options.items():
         setattr(centerline, key, value)
     centerline.UpdatePipeline()
+    from paraview import servermanager
+
+    paths = servermanager.Fetch(centerline)
+    threshold = paths.GetFieldData().GetArray("Threshold").GetValue(0)
+    failures += picture_checks.check_points_in_lumen(servermanager.Fetch(reader), paths,
+                                                     threshold, name)
     picture = render_centerline_scene(centerline, os.path.join(out, name), image=reader,
                                       camera_position=camera, view_up=up)
     png = vtkPNGReader()
@@ -54,6 +66,7 @@ for name, path, source, targets, options, camera, up in cases:
     print("%s: red path %.2f %%, lumen %.1f %%" % (name, 100 * red, 100 * vessel), file=sys.__stdout__)
     if red < 0.0002:
         failures.append("%s: the red centerline is missing" % name)
+    failures += picture_checks.check_path_in_lumen(picture, name)
     if vessel < 0.01:
         failures.append("%s: the lumen surface is missing" % name)
 

@@ -1,5 +1,8 @@
 """The demo renders offscreen: the picture shows the red centerline inside the
-translucent lumen, not a blank or error window. The demo's plan (the
+translucent lumen, not a blank or error window (the pixels next to the red
+tube are the lumen's tint, not the background; and in 3D every point of
+the written centerline lies where the written image is above the lumen
+surface's isovalue). The demo's plan (the
 S-curve, as `make demo` runs it) writes every file of CLI.md, the Pulseq
 file and the nine-step picture among them, and finds that the sphere leaves
 the corridor in the second bend. It says which single change would make the
@@ -44,6 +47,22 @@ if background < 0.5 * total:
     failures.append("the background is not the white of the scene")
 if vessel < 0.01 * total:
     failures.append("the translucent lumen surface is missing from the picture")
+failures += picture_checks.check_path_in_lumen(os.path.join(out, "phantom.png"), "phantom.png")
+# The files the picture was drawn from, read back: the centerline lies in
+# the lumen of the image (both in patient space, the phantom oblique).
+import mrnav  # noqa: E402
+from mrnav.centerline import open_image  # noqa: E402
+from mrnav.scene import lumen_isovalue  # noqa: E402
+from paraview import servermanager  # noqa: E402
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader  # noqa: E402
+
+simple = mrnav.load_plugin()
+line_reader = vtkXMLPolyDataReader()
+line_reader.SetFileName(os.path.join(out, "phantom-centerline.vtp"))
+line_reader.Update()
+failures += picture_checks.check_points_in_lumen(
+    servermanager.Fetch(open_image(os.path.join(out, "phantom.mha"))), line_reader.GetOutput(),
+    lumen_isovalue(simple.MRNavVesselPhantom()), "phantom.mha")
 
 plan_out = os.path.join(os.environ.get("MRNAV_TEST_TMP", "/tmp"), "demo-plan")
 run_demo(plan_out)
