@@ -24,6 +24,18 @@ std::string Format(const char* format, double a, double b = 0.0, double c = 0.0,
   return text;
 }
 
+// "%.Nf" of `value` and `limit` with the fewest decimals (1 to 3) at which
+// the value reads as above the limit: "needs 36.0, above 36.0" says nothing.
+std::pair<std::string, std::string> AboveLimitTexts(double value, double limit)
+{
+  int decimals = 1;
+  for (double scale = 10.0; decimals < 3; ++decimals, scale *= 10.0) {
+    if (std::round(value * scale) > std::round(limit * scale))
+      break;
+  }
+  return { text::fixed(value, decimals), text::fixed(limit, decimals) };
+}
+
 // Consecutive samples where `flagged` holds, as abscissa ranges.
 template<class Predicate>
 /// Flagged samples as runs [first, last]; runs closer than kCueMergeGap_m
@@ -177,12 +189,14 @@ WaveformAssessment assessCommands(const std::vector<CommandSample>& samples,
     [&](std::size_t first, std::size_t last) {
       int axis = 0;
       const double worst = peak(first, last, axis);
-      return alongPath(samples[first].abscissa_m, samples[last].abscissa_m) +
-             Format(": needs %.1f mT/m on ", worst * kMilli) + AxisName(axis) +
-             Format(", above G_max %.0f mT/m minus the %.0f %% control margin (%.1f mT/m)",
+      const auto [needed, allowed] =
+        AboveLimitTexts(worst * kMilli, (1.0 - controlMargin) * gmax * kMilli);
+      return alongPath(samples[first].abscissa_m, samples[last].abscissa_m) + ": needs " + needed +
+             " mT/m on " + AxisName(axis) +
+             Format(", above G_max %.0f mT/m minus the %.0f %% control margin (",
                     gmax * kMilli,
-                    100.0 * controlMargin,
-                    (1.0 - controlMargin) * gmax * kMilli);
+                    100.0 * controlMargin) +
+             allowed + " mT/m)";
     });
   addRuns(
     CueSeverity::Error,

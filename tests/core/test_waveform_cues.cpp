@@ -222,6 +222,22 @@ TEST(WaveformCues, NearLimitCueStatesTheControlMarginInNumbers)
             "margin (36.0 mT/m)");
 }
 
+TEST(WaveformCues, ANeedJustAboveTheMarginReadsAsAboveIt)
+{
+  mrnav::ScannerLimits limits;
+  limits.maxSlewRate_T_per_m_per_s = 10.0; // gentle ramps: no PNS finding
+  // 36.04 mT/m against 36 mT/m: at one decimal both read 36.0.
+  const auto a = assessCommands(Steps({ 10, 36.04, 36.04, 10, 10 }), limits, 1e-5, 0.1);
+  const mrnav::Cue* warning = nullptr;
+  for (const auto& cue : a.cues) {
+    warning = cue.kind == "amplitude" && cue.severity == CueSeverity::Warning ? &cue : warning;
+  }
+  ASSERT_NE(warning, nullptr);
+  EXPECT_EQ(warning->message,
+            "segment 1-2 mm: needs 36.04 mT/m on y, above G_max 40 mT/m minus the 10 % control "
+            "margin (36.00 mT/m)");
+}
+
 TEST(WaveformCues, RangesAndTimesAreRoundedOnceWithoutNegativeZeroOrEmptyRanges)
 {
   using namespace mrnav::text;
