@@ -115,6 +115,11 @@ class PictureWindow:
             labels.SetXAxisLabelText("L")
             labels.SetYAxisLabelText("P")
             labels.SetZAxisLabelText("S")
+            # ParaView's white labels vanish on the pictures' light
+            # background: dark ones, as the other annotations.
+            for label in (labels.GetXAxisLabelProperty(), labels.GetYAxisLabelProperty(),
+                          labels.GetZAxisLabelProperty()):
+                label.SetColor(0.1, 0.1, 0.1)
         # Each picture's from ParaView's default, as a new view had it (the
         # widget squares it to the window's aspect as it renders).
         self.axes.SetViewport(0.0, 0.0, 0.25, 0.25)
