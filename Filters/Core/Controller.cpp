@@ -56,16 +56,6 @@ void Controller::reset()
   steadyVelocity_m_per_s_.setZero();
 }
 
-Eigen::Vector3d Controller::exactBloodVelocity(double rho_m,
-                                               double vesselRadius_m,
-                                               const Eigen::Vector3d& tangent,
-                                               double t_s) const
-{
-  const double speed =
-    profile_.axialVelocity_m_per_s(rho_m, vesselRadius_m, t_s + o_.flow.timeOffset_s);
-  return (flowSign_ * speed) * tangent;
-}
-
 ControllerCommand Controller::update(double t, const TrackedState& tracked, const CommandHold& hold)
 {
   // What the controller knows: the tracked position and its projection.
@@ -127,7 +117,8 @@ ControllerCommand Controller::update(double t, const TrackedState& tracked, cons
     }
     input.bloodVelocity_m_per_s = (flowSign_ * mean / 12.0) * aheadTangent;
   } else {
-    input.bloodVelocity_m_per_s = exactBloodVelocity(aheadRho, aheadFlowRadius, aheadTangent, t);
+    input.bloodVelocity_m_per_s =
+      exactBloodVelocity(profile_, o_.flow, aheadRho, aheadFlowRadius, aheadTangent, t);
   }
   input.vesselRadius_m = model_.dragRadius_m(aheadRadius);
 

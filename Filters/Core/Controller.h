@@ -92,10 +92,6 @@ private:
   {
     return hold.measurementAge_s >= 0.0 ? hold.measurementAge_s : latency_s_;
   }
-  Eigen::Vector3d exactBloodVelocity(double rho_m,
-                                     double vesselRadius_m,
-                                     const Eigen::Vector3d& tangent,
-                                     double t_s) const;
 
   const NavigationSimulator& model_;
   const PathInterpolant& path_;

@@ -1,7 +1,7 @@
 #pragma once
 
 // Closed-loop simulation of one navigation run along a vessel centre line
-// (issue 5, "TrajectorySimulator"): tracking, setpoint, PID + feed-forward,
+// (the core of MRNav Trajectory Simulator): tracking, setpoint, PID + feed-forward,
 // gradient coils, sphere dynamics, blood flow and the vessel wall.
 //
 // Geometry. The path is a PathInterpolant in metres whose radius is the lumen
@@ -143,6 +143,23 @@ struct FlowConditions
   int womersleyHarmonics = RadialVelocityProfile::kDefaultHarmonics;
   double timeOffset_s = 0.0; ///< cardiac phase at t = 0: the run sees Q(t + offset) [s]
 };
+
+/// The blood's velocity from the exact radial profile at distance rho_m from
+/// the centre line of a lumen of radius vesselRadius_m, along the unit
+/// tangent, at t_s, with the flow's direction and cardiac phase [m/s]. The
+/// one definition the plant, the controller and the recorded rows use.
+inline Eigen::Vector3d exactBloodVelocity(const RadialVelocityProfile& profile,
+                                          const FlowConditions& flow,
+                                          double rho_m,
+                                          double vesselRadius_m,
+                                          const Eigen::Vector3d& tangent,
+                                          double t_s)
+{
+  const double sign = flow.direction == FlowDirection::WithTravel ? 1.0 : -1.0;
+  const double speed =
+    profile.axialVelocity_m_per_s(rho_m, vesselRadius_m, t_s + flow.timeOffset_s);
+  return (sign * speed) * tangent;
+}
 
 /// The Kalman filter's measurement noise is never taken below this [m]:
 /// a noise-free simulation would otherwise make it trust one sample fully.

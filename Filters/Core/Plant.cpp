@@ -299,16 +299,6 @@ LocalFlow Plant::steadyFlow(const LumenGeometry& g, double dragRadius_m) const
   return flow;
 }
 
-Eigen::Vector3d Plant::exactBloodVelocity(double rho_m,
-                                          double vesselRadius_m,
-                                          const Eigen::Vector3d& tangent,
-                                          double t_s) const
-{
-  const double speed =
-    profile_.axialVelocity_m_per_s(rho_m, vesselRadius_m, t_s + o_.flow.timeOffset_s);
-  return (flowSign_ * speed) * tangent;
-}
-
 Plant::PulsatileFlowAt Plant::pulsatileFlow(const LumenGeometry& g) const
 {
   return pulsatileFlow(g, dragRadius(g.vesselRadius_m));

@@ -68,11 +68,6 @@ public:
   double corridorRadius_m() const;
   /// The wall radius the drag's wall factor sees (capped near plugging).
   double dragRadius(double vesselRadius_m) const;
-  /// Blood velocity from the exact profile at a radial position, time t_s.
-  Eigen::Vector3d exactBloodVelocity(double rho_m,
-                                     double vesselRadius_m,
-                                     const Eigen::Vector3d& tangent,
-                                     double t_s) const;
   /// The blood as the physics steps see it now (steady, or the flow table).
   LocalFlow physicsFlow(double t_s) const { return physicsFlow(geometry_, t_s); }
   const DragModel& drag() const { return drag_; }

@@ -505,6 +505,7 @@ bool Session::onPosition(const TrackedPosition& received, double handed_s)
   sample.estimatedVelocity_m_per_s = tracked.velocity_m_per_s;
   sample.setpointAbscissa_m = item.setpointAbscissa_m;
   sample.gradient_T_per_m = out.output.gradient_T_per_m;
+  sample.saturated = out.output.saturated;
   sample.compute_ns = std::chrono::duration<double, std::nano>(computed - begin).count();
   sample.age_us = 1e6 * (position.receivedAt_s - position.measuredAt_s);
   sample.linkIn_us = 1e6 * (handed_s - position.receivedAt_s);
@@ -662,14 +663,15 @@ void Session::judge(const MonitorItem& item)
   monitorHint_m_ = seen.abscissa_m;
   const Eigen::Vector3d foot = model_.path().position(seen.abscissa_m);
   const double squared = (item.position_m - foot).squaredNorm();
-  monitor_.observe(item.time_s,
-                   seen.abscissa_m,
-                   squared,
-                   model_.corridorRadius_m(seen.abscissa_m),
-                   samplePeriod_s_);
+  const bool outside = monitor_.observe(item.time_s,
+                                        seen.abscissa_m,
+                                        squared,
+                                        model_.corridorRadius_m(seen.abscissa_m),
+                                        samplePeriod_s_);
   RealtimeSample& sample = samples_[static_cast<std::size_t>(item.sequence)];
   sample.abscissa_m = seen.abscissa_m;
   sample.deviation_m = std::sqrt(squared);
+  sample.insideCorridor = !outside;
   // The fixture before the target: outside the corridor is an exit wherever
   // it is (beyond either end of the path too), and only a sphere inside it,
   // close to the target point, has reached it.
@@ -943,42 +945,26 @@ RealtimeReport combinedReport(const std::vector<RealtimeReport>& runs)
 NavigationResult navigationResultOf(const NavigationSimulator& model, const RealtimeReport& report)
 {
   NavigationResult result;
-  const double moment = model.parameters().propulsionMoment_A_m2();
   const double length = model.path().length_m();
   for (const RealtimeSample& s : report.samples) {
-    NavigationSample row;
-    row.time_s = s.time_s;
-    const double abscissa = std::clamp(s.abscissa_m, 0.0, length);
-    row.abscissa_m = s.abscissa_m;
-    row.position_m = s.estimatedPosition_m;
-    row.measuredPosition_m = s.trackedPosition_m;
-    row.velocity_m_per_s = s.estimatedVelocity_m_per_s;
-    const Eigen::Vector3d tangent = model.path().derivatives(abscissa).first.normalized();
-    row.speed_m_per_s = s.estimatedVelocity_m_per_s.dot(tangent);
-    row.setpointAbscissa_m = s.setpointAbscissa_m;
-    row.setpointSpeed_m_per_s = model.speedSetpointAt(s.setpointAbscissa_m).speed_m_per_s;
-    row.deviation_m = s.deviation_m;
-    row.vesselRadius_m = model.path().radius_m(abscissa);
-    row.corridorRadius_m = model.corridorRadius_m(abscissa);
-    row.curvature_per_m = model.curvature().curvature_per_m(abscissa);
-    row.flowRate_m3_per_s =
-      model.profile().flowRate_m3_per_s(s.time_s + model.options().flow.timeOffset_s);
-    row.gradient_T_per_m = s.gradient_T_per_m;
-    row.magneticForce_N = moment * s.gradient_T_per_m;
-    row.insideCorridor = s.deviation_m <= row.corridorRadius_m;
-    row.saturated = s.gradient_T_per_m.cwiseAbs().maxCoeff() >=
-                    model.parameters().scanner.maxGradient_T_per_m * (1.0 - 1e-9);
-    result.samples.push_back(row);
-    TrajectoryPoint point;
-    point.time_s = row.time_s;
-    point.position_m = row.position_m;
-    point.velocity_m_per_s = row.velocity_m_per_s;
-    point.abscissa_m = row.abscissa_m;
-    point.deviation_m = row.deviation_m;
-    point.gradient_T_per_m = row.gradient_T_per_m;
-    point.magneticForce_N = row.magneticForce_N;
-    point.insideCorridor = row.insideCorridor;
-    result.trajectory.push_back(point);
+    SampleState known;
+    known.time_s = s.time_s;
+    known.abscissa_m = s.abscissa_m;
+    known.lumenAbscissa_m = std::clamp(s.abscissa_m, 0.0, length);
+    known.tangent = model.path().derivatives(known.lumenAbscissa_m).first.normalized();
+    known.position_m = s.estimatedPosition_m;
+    known.measuredPosition_m = s.trackedPosition_m;
+    known.velocity_m_per_s = s.estimatedVelocity_m_per_s;
+    known.setpointAbscissa_m = s.setpointAbscissa_m;
+    known.setpointSpeed_m_per_s = model.speedSetpointAt(s.setpointAbscissa_m).speed_m_per_s;
+    known.deviation_m = s.deviation_m;
+    known.vesselRadius_m = model.path().radius_m(known.lumenAbscissa_m);
+    known.corridorRadius_m = model.corridorRadius_m(known.lumenAbscissa_m);
+    known.gradient_T_per_m = s.gradient_T_per_m;
+    known.saturated = s.saturated;
+    known.insideCorridor = s.insideCorridor;
+    result.samples.push_back(sampleRow(model, known));
+    result.trajectory.push_back(trajectoryPointOf(result.samples.back()));
   }
   NavigationSummary& summary = result.summary;
   summary.reachedTarget = report.reachedTarget;

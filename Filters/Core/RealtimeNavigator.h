@@ -148,8 +148,10 @@ struct RealtimeSample
   double abscissa_m = 0.0;  ///< of the tracked position
   double deviation_m = 0.0; ///< of the tracked position from the centre line
   Eigen::Vector3d gradient_T_per_m = Eigen::Vector3d::Zero(); ///< patient LPS command
-  double latency_us = 0.0; ///< position received → command written (0: none written)
-  double age_us = 0.0;     ///< position measured (its timestamp) → received
+  bool saturated = false;     ///< the controller clamped the command at G_max
+  bool insideCorridor = true; ///< the fixture monitor's verdict on the tracked position
+  double latency_us = 0.0;    ///< position received → command written (0: none written)
+  double age_us = 0.0;        ///< position measured (its timestamp) → received
   // The latency's stages (timestamps on the control thread):
   double linkIn_us = 0.0;   ///< received (the link's stamp) → in the navigator's hands
   double compute_ns = 0.0;  ///< tracker + controller

@@ -27,6 +27,46 @@ TrackerConfig trackerConfig(const NavigationSimulator& model)
   return config;
 }
 
+NavigationSample sampleRow(const NavigationSimulator& model, const SampleState& state)
+{
+  NavigationSample row;
+  row.time_s = state.time_s;
+  row.abscissa_m = state.abscissa_m;
+  row.position_m = state.position_m;
+  row.measuredPosition_m = state.measuredPosition_m;
+  row.velocity_m_per_s = state.velocity_m_per_s;
+  row.speed_m_per_s = state.velocity_m_per_s.dot(state.tangent);
+  row.setpointAbscissa_m = state.setpointAbscissa_m;
+  row.setpointSpeed_m_per_s = state.setpointSpeed_m_per_s;
+  row.deviation_m = state.deviation_m;
+  row.vesselRadius_m = state.vesselRadius_m;
+  row.corridorRadius_m = state.corridorRadius_m;
+  row.curvature_per_m = model.curvature().curvature_per_m(state.lumenAbscissa_m);
+  row.flowRate_m3_per_s =
+    model.profile().flowRate_m3_per_s(state.time_s + model.options().flow.timeOffset_s);
+  row.gradient_T_per_m = state.gradient_T_per_m;
+  row.magneticForce_N = model.parameters().propulsionMoment_A_m2() * state.gradient_T_per_m;
+  row.insideCorridor = state.insideCorridor;
+  row.saturated = state.saturated;
+  return row;
+}
+
+TrajectoryPoint trajectoryPointOf(const NavigationSample& row)
+{
+  TrajectoryPoint point;
+  point.time_s = row.time_s;
+  point.position_m = row.position_m;
+  point.velocity_m_per_s = row.velocity_m_per_s;
+  point.abscissa_m = row.abscissa_m;
+  point.deviation_m = row.deviation_m;
+  point.gradient_T_per_m = row.gradient_T_per_m;
+  point.magneticForce_N = row.magneticForce_N;
+  point.dragForce_N = row.dragForce_N;
+  point.reynolds = row.reynolds;
+  point.insideCorridor = row.insideCorridor;
+  return point;
+}
+
 SimulatedLoop::SimulatedLoop(const NavigationSimulator& model, std::uint64_t seed)
   : model_(model), o_(model.options()), plant_(model),
     sensor_(model.options().tracking, model.parameters().timing.integrationStep_s, seed),
@@ -91,32 +131,36 @@ void SimulatedLoop::sample(long n)
 
   const double setpointAbscissa = controller_.setpointAbscissa_m();
   const SpeedSetpoint setpointSpeed = controller_.setpointSpeed();
-  NavigationSample row;
-  row.time_s = t;
-  row.abscissa_m = geometry.abscissa_m;
-  row.position_m = state.position_m;
-  row.measuredPosition_m = measured;
-  row.velocity_m_per_s = state.velocity_m_per_s;
-  row.speed_m_per_s = state.velocity_m_per_s.dot(geometry.tangent);
-  row.setpointAbscissa_m = setpointAbscissa;
-  row.setpointSpeed_m_per_s = setpointSpeed.speed_m_per_s;
-  const Eigen::Vector3d blood = plant_.exactBloodVelocity(
-    std::min(trueRho, geometry.flowRadius_m), geometry.flowRadius_m, geometry.tangent, t);
+  SampleState known;
+  known.time_s = t;
+  known.abscissa_m = geometry.abscissa_m;
+  known.lumenAbscissa_m = geometry.abscissa_m;
+  known.tangent = geometry.tangent;
+  known.position_m = state.position_m;
+  known.measuredPosition_m = measured;
+  known.velocity_m_per_s = state.velocity_m_per_s;
+  known.setpointAbscissa_m = setpointAbscissa;
+  known.setpointSpeed_m_per_s = setpointSpeed.speed_m_per_s;
+  known.deviation_m = trueRho;
+  known.vesselRadius_m = geometry.vesselRadius_m;
+  known.corridorRadius_m = plant_.corridorRadius_m();
+  known.gradient_T_per_m = out.gradient_T_per_m;
+  known.saturated = out.saturated;
+  known.insideCorridor = !monitor_.outside();
+  NavigationSample row = sampleRow(model_, known);
+  // What only the plant knows: the blood at the sphere, the drag, the wall.
+  const Eigen::Vector3d blood = exactBloodVelocity(model_.profile(),
+                                                   o_.flow,
+                                                   std::min(trueRho, geometry.flowRadius_m),
+                                                   geometry.flowRadius_m,
+                                                   geometry.tangent,
+                                                   t);
   row.bloodSpeed_m_per_s = blood.dot(geometry.tangent);
-  row.deviation_m = trueRho;
-  row.vesselRadius_m = geometry.vesselRadius_m;
-  row.corridorRadius_m = plant_.corridorRadius_m();
-  row.curvature_per_m = model_.curvature().curvature_per_m(geometry.abscissa_m);
-  row.flowRate_m3_per_s = model_.profile().flowRate_m3_per_s(t + o_.flow.timeOffset_s);
-  row.gradient_T_per_m = out.gradient_T_per_m;
-  row.magneticForce_N = moment_A_m2_ * out.gradient_T_per_m;
   const DragModel& drag = plant_.drag();
   const double rowWall_m = plant_.dragRadius(geometry.vesselRadius_m);
   const Eigen::Vector3d slip = state.velocity_m_per_s - flowLagFactor(drag, rowWall_m) * blood;
   row.dragForce_N = dragForce_N(drag, slip, rowWall_m);
   row.reynolds = reynoldsNumber(drag, slip.norm());
-  row.insideCorridor = !monitor_.outside();
-  row.saturated = out.saturated;
   row.wallContact = plant_.inContact();
   result_.samples.push_back(row);
 

@@ -24,6 +24,38 @@ namespace mrnav {
 /// The tracker a model's options ask for.
 TrackerConfig trackerConfig(const NavigationSimulator& model);
 
+/// What a loop knows of the sphere at a controller sample: the true state
+/// in the simulated loop, the tracker's estimate in the navigator.
+struct SampleState
+{
+  double time_s = 0.0;
+  double abscissa_m = 0.0;      ///< the sphere's projection, as recorded
+  double lumenAbscissa_m = 0.0; ///< where the lumen, curvature and corridor are taken
+  Eigen::Vector3d tangent = Eigen::Vector3d::UnitX(); ///< unit tangent there
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d measuredPosition_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity_m_per_s = Eigen::Vector3d::Zero();
+  double setpointAbscissa_m = 0.0;
+  double setpointSpeed_m_per_s = 0.0;
+  double deviation_m = 0.0;
+  double vesselRadius_m = 0.0;
+  double corridorRadius_m = 0.0;
+  Eigen::Vector3d gradient_T_per_m = Eigen::Vector3d::Zero(); ///< the command of this update
+  /// The controller clamped the command at G_max (ControllerOutput::saturated).
+  bool saturated = false;
+  /// The fixture monitor's verdict on the latest observation (FixtureMonitor::outside).
+  bool insideCorridor = true;
+};
+
+/// The time-series row of a sample, for both loops: the state as given and
+/// what follows from the model (speed along the tangent, curvature, flow
+/// rate, the magnetic force of the command). The simulated loop adds the
+/// blood, the drag and the wall contact, which only the plant knows.
+NavigationSample sampleRow(const NavigationSimulator& model, const SampleState& state);
+
+/// The trajectory point of a row (the fields they share).
+TrajectoryPoint trajectoryPointOf(const NavigationSample& row);
+
 class SimulatedLoop
 {
 public:
