@@ -78,9 +78,9 @@ inline void AddWaveformLimits(vtkFieldData* field, const WaveformLimits& given)
 }
 
 /// The limits AddWaveformLimits recorded; throws std::invalid_argument
-/// naming a missing one. Limit.rms_fraction and Limit.rms_window_s came
-/// later: tables without them get ScannerLimits' defaults (fraction 1, which
-/// G_max already bounds), so that they are judged as before.
+/// naming a missing one. A table without Limit.rms_fraction and
+/// Limit.rms_window_s gets ScannerLimits' defaults for them (fraction 1,
+/// which G_max already bounds): no RMS limit beyond G_max.
 inline WaveformLimits WaveformLimitsOf(vtkFieldData* field)
 {
   WaveformLimits given;

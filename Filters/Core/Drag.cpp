@@ -442,8 +442,9 @@ DragKernel::WallTerms DragKernel::checkedWallTerms(double vesselRadius_m) const
   terms.vesselRadius_m = vesselRadius_m;
   terms.sphereRadius_m = model_.sphereRadius_m;
   terms.wallEffect = model_.wallEffect;
-  // In the order of SphereDynamics' stage before the kernel: the lag, then
-  // the drag's checks of the radius, so that the same errors are thrown.
+  // In the order of SphereDynamics' generic stage (acceleration_m_per_s2):
+  // the lag, then the drag's checks of the radius, so that both paths throw
+  // the same errors.
   terms.lag = flowLagFactor(model_, vesselRadius_m);
   if (model_.wallEffect) {
     const double lambda = radiusRatio(model_, vesselRadius_m);

@@ -254,7 +254,8 @@ public:
   /// relative; computed in full beyond). Only for the laws whose k needs a
   /// power or an exponential: Schiller–Naumann (Re₁ < 990, so that no stage
   /// crosses Re = 1000) and the finite-Re wall factor; the Paper law without
-  /// wall and Stokes are always computed, bit for bit as before.
+  /// wall and Stokes are always computed in full (bit for bit the
+  /// unexpanded law).
   static constexpr int kExpansionOrder = 7;
   static constexpr double kMaxExpansionStep = 1e-2;
   /// A caller that keeps an expansion over several steps (SphereDynamics::

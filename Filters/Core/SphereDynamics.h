@@ -182,9 +182,9 @@ private:
 
   // dv/dt of one stage; magnetic = M V G of the step, wall = the drag's terms
   // of flow.vesselRadius_m. The operations and their order are those of
-  // acceleration_m_per_s2 before the kernel (force = M V G + drag + weight +
-  // fluid term, then times 1/m_i), so the Paper and Stokes laws step bit for
-  // bit as they did. Algebraic: the model does not expand() (nothing called).
+  // acceleration_m_per_s2 (force = M V G + drag + weight + fluid term, then
+  // times 1/m_i), so that for the Paper and Stokes laws both give the same
+  // bits. Algebraic: the model does not expand() (nothing called).
   template<bool Algebraic>
   Eigen::Vector3d stageAcceleration(const Eigen::Vector3d& velocity_m_per_s,
                                     const Eigen::Vector3d& magnetic_N,
@@ -317,8 +317,8 @@ private:
     return next;
   }
 
-  // RK4 for the Paper law without wall effect and Stokes, in the order of
-  // the operations before the kernel (bit for bit the same steps).
+  // RK4 for the Paper law without wall effect and Stokes, with the
+  // operations in acceleration_m_per_s2's order (bit for bit its steps).
   template<class StageFlow>
   SphereState integrateInOrder(const SphereState& state,
                                const Eigen::Vector3d& gradient_T_per_m,

@@ -182,10 +182,9 @@ def whole_path(path):
 
 def _path_tube(tube, path):
     """`tube` as the picture of `path` draws it. The tube of a run played
-    through time (the simulator) goes without its normals, flat shaded, as
-    these pictures always were: its ParaView representation used to be made
-    while the tube was still empty (the run's first instant), which left
-    them unset."""
+    through time (the simulator) goes without its normals, flat shaded: the
+    baseline pictures are of that shading, which a representation made
+    while the tube is still empty (the run's first instant) gets."""
     return tube if whole_run_time(path) is None else without_normals(tube)
 
 

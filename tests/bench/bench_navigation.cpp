@@ -3,7 +3,7 @@
 // on a curved pchip path with constant flow, for the paper and the physical
 // presets, and longer runs on a 34 mm S-curve with constant and pulsatile
 // (Womersley) flow. Reported: time per run, physics steps, and the real-time
-// factor (simulated time / CPU time). Target (issue 3): ≥ 1000× real time.
+// factor (simulated time / CPU time). Target: ≥ 1000× real time.
 
 #include "NavigationSimulator.h"
 #include "PhysicalConstants.h"
