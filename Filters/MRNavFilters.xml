@@ -67,6 +67,9 @@
       <StringVectorProperty name="LastErrorMessage" command="GetLastErrorMessage" information_only="1" number_of_elements="1">
         <Documentation>Why the last run failed (empty after success), for scripts.</Documentation>
       </StringVectorProperty>
+      <StringVectorProperty name="EnumerationTable" command="GetEnumerationTable" information_only="1" number_of_elements="1" panel_visibility="never">
+        <Documentation>The enumerations' values, names and labels, a line "Property, value, name, label" (tab-separated) per entry: the names the command line uses.</Documentation>
+      </StringVectorProperty>
       <PropertyGroup label="Scanner limits">
         <Property name="MaximumGradient" /><Property name="MaximumSlewRate" /><Property name="PnsMode" /><Property name="ControlMargin" /><Property name="MaximumRmsFraction" /><Property name="RmsWindow" />
       </PropertyGroup>
@@ -398,6 +401,9 @@
         <TimeStepsInformationHelper />
         <Documentation>The controller sample times of the run: the animation plays the path as the sphere advances.</Documentation>
       </DoubleVectorProperty>
+      <StringVectorProperty name="EnumerationTable" command="GetEnumerationTable" information_only="1" number_of_elements="1" panel_visibility="never">
+        <Documentation>The enumerations' values, names and labels, a line "Property, value, name, label" (tab-separated) per entry: the names the command line uses.</Documentation>
+      </StringVectorProperty>
       <PropertyGroup label="Blood flow">
         <Property name="FlowProfile" /><Property name="FlowRate" /><Property name="HeartRate" /><Property name="FlowPeriod" /><Property name="FlowWithTravel" /><Property name="RadialProfile" /><Property name="BloodDensity" /><Property name="BloodViscosity" />
       </PropertyGroup>
@@ -629,7 +635,7 @@
       </DoubleVectorProperty>
       <IntVectorProperty name="RestrictToVessel" command="SetRestrictToVessel" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool" />
-        <Documentation>Run the vesselness, the threshold, the distance map and the minimal path only in the box around the seeds' vessel (found first at the plain Otsu level: the source's lumen component, the shortest path through it to each target, widened by the lumen's section and the largest scale), not over the whole image. Off: the whole image, as before; slower on large fields of view.</Documentation>
+        <Documentation>Run the vesselness, the threshold, the distance map and the minimal path only in the box around the seeds' vessel (found first at the plain Otsu level: the source's lumen component, the shortest path through it to each target, widened by the lumen's section and the largest scale), not over the whole image. Off: every stage over the whole image; slower on large fields of view.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="NumberOfScales" command="SetNumberOfScales" number_of_elements="1" default_values="3" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="10" />
@@ -798,6 +804,9 @@
         <Documentation>Row-major 3x3 direction matrix: its columns are the patient LPS directions of the index axes. Must be orthonormal.</Documentation>
       </DoubleVectorProperty>
 
+      <StringVectorProperty name="EnumerationTable" command="GetEnumerationTable" information_only="1" number_of_elements="1" panel_visibility="never">
+        <Documentation>The enumerations' values, names and labels, a line "Property, value, name, label" (tab-separated) per entry: the names the command line uses.</Documentation>
+      </StringVectorProperty>
       <PropertyGroup label="Geometry">
         <Property name="Shape" />
         <Property name="Dimensions" />

@@ -31,6 +31,7 @@ vtkStandardNewMacro(vtkMRNavCorridorTube);
 
 namespace {
 constexpr double kMetresPerMillimetre = 1e-3;
+constexpr double kMillimetresPerMetre = 1e3;
 // vtkTubeFilter needs a positive radius; a closed corridor is drawn this thin.
 constexpr double kClosedDrawingRadius_mm = 1e-3;
 }
@@ -38,6 +39,9 @@ constexpr double kClosedDrawingRadius_mm = 1e-3;
 vtkMRNavCorridorTube::vtkMRNavCorridorTube()
 {
   this->SetNumberOfOutputPorts(3);
+  const mrnav::CorridorParameters corridor;
+  this->SphereRadius = corridor.sphereRadius_m * kMillimetresPerMetre;
+  this->SafetyMargin = corridor.safetyMargin_m * kMillimetresPerMetre;
 }
 
 int vtkMRNavCorridorTube::FillOutputPortInformation(int port, vtkInformation* info)

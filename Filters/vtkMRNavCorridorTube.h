@@ -58,8 +58,9 @@ private:
   vtkMRNavCorridorTube(const vtkMRNavCorridorTube&) = delete;
   void operator=(const vtkMRNavCorridorTube&) = delete;
 
-  double SphereRadius = 0.3;
-  double SafetyMargin = 0.1;
+  // Set by the constructor from the core's CorridorParameters.
+  double SphereRadius;
+  double SafetyMargin;
   int NumberOfSides = 24;
   std::string RadiusArrayName = "MaximumInscribedSphereRadius";
   std::string AbscissaArrayName = "Abscissas";

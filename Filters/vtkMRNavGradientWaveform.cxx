@@ -1,6 +1,8 @@
 #include "vtkMRNavGradientWaveform.h"
 #include "MRNavPieces.h"
 
+#include "MRNavEnumerations.h"
+
 #include "MRNavFailure.h"
 #include "MRNavFieldData.h"
 #include "MRNavSafetyFields.h"
@@ -74,6 +76,16 @@ std::string GradientFrameName(mrnav::PatientPosition position)
 vtkMRNavGradientWaveform::vtkMRNavGradientWaveform()
 {
   this->SetNumberOfOutputPorts(2);
+  const mrnav::ScannerLimits limits;
+  this->MaximumGradient = limits.maxGradient_T_per_m * kMilli;
+  this->MaximumSlewRate = limits.maxSlewRate_T_per_m_per_s;
+  this->PnsMode = static_cast<int>(limits.pnsMode);
+  this->EvaluationRadius = limits.dbdtEvaluationRadius_m;
+  this->MaximumRmsFraction = limits.maxRmsFraction;
+  this->RmsWindow = limits.rmsWindow_s;
+  this->RasterTime = mrnav::kDefaultGradientRaster_s;
+  this->ControlMargin = mrnav::kDefaultControlMargin;
+  mrnav::AppendEnumeration(this->EnumerationTable, "PnsMode", mrnav::kPnsModeNames);
 }
 
 int vtkMRNavGradientWaveform::RequestData(vtkInformation*,

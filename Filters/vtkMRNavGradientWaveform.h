@@ -43,6 +43,10 @@ public:
   vtkTypeMacro(vtkMRNavGradientWaveform, vtkTableAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /// The enumerations' values, names and labels, a line
+  /// "Property<TAB>value<TAB>name<TAB>label" per entry (MRNavEnumerations.h).
+  const char* GetEnumerationTable() const { return this->EnumerationTable.c_str(); }
+
   /// G_max per axis (mT/m) and slew limit (T/m/s).
   vtkSetMacro(MaximumGradient, double);
   vtkGetMacro(MaximumGradient, double);
@@ -79,15 +83,18 @@ private:
   vtkMRNavGradientWaveform(const vtkMRNavGradientWaveform&) = delete;
   void operator=(const vtkMRNavGradientWaveform&) = delete;
 
-  double MaximumGradient = 40.0;
-  double MaximumSlewRate = 200.0;
-  int PnsMode = 0;
-  double EvaluationRadius = 0.5;
-  double RasterTime = 1e-5;
-  double ControlMargin = 0.1;
-  double MaximumRmsFraction = 1.0;
-  double RmsWindow = 10.0;
+  // Set by the constructor from the core (ScannerLimits, the raster and the
+  // control margin of WaveformCues.h), in this filter's units.
+  double MaximumGradient;
+  double MaximumSlewRate;
+  int PnsMode;
+  double EvaluationRadius;
+  double RasterTime;
+  double ControlMargin;
+  double MaximumRmsFraction;
+  double RmsWindow;
   std::string LastErrorMessage;
+  std::string EnumerationTable;
 };
 
 #endif

@@ -1,10 +1,12 @@
 #include "vtkMRNavTrajectorySimulator.h"
 #include "MRNavPieces.h"
 
+#include "MRNavEnumerations.h"
 #include "MRNavFailure.h"
 #include "MRNavFieldData.h"
 #include "MRNavSuggestionFields.h"
 
+#include "Corridor.h"
 #include "FlowWaveform.h"
 #include "IgtlMonitorServer.h"
 #include "IgtlScannerLink.h"
@@ -76,6 +78,7 @@ constexpr double kMillimetresPerMetre = 1e3;
 constexpr double kMillilitresPerCubicMetre = 1e6;
 constexpr double kMilliteslaPerTesla = 1e3;
 constexpr double kMicronewtonsPerNewton = 1e6;
+constexpr double kMillipascalsPerPascal = 1e3;
 
 vtkSmartPointer<vtkDoubleArray> NamedArray(const char* name, int components = 1)
 {
@@ -85,17 +88,45 @@ vtkSmartPointer<vtkDoubleArray> NamedArray(const char* name, int components = 1)
   return array;
 }
 
-const char* DragLawName(mrnav::DragLaw law)
+// The filter's own enumerations (NamedValues.h): the flow profile, the
+// choices that follow the preset unless set, and the clock.
+const mrnav::NamedValue<int> kFlowProfileNames[] = {
+  { vtkMRNavTrajectorySimulator::CONSTANT, "constant", "constant" },
+  { vtkMRNavTrajectorySimulator::NORMAL, "normal", "normal" },
+  { vtkMRNavTrajectorySimulator::HIGH, "high", "high" },
+  { vtkMRNavTrajectorySimulator::TABLE, "table", "table (input 1)" },
+};
+const mrnav::NamedValue<int> kFromPreset[] = {
+  { vtkMRNavTrajectorySimulator::FROM_PRESET, "preset", "preset" },
+};
+const mrnav::NamedValue<int> kOffOn[] = {
+  { vtkMRNavTrajectorySimulator::FROM_PRESET, "preset", "preset" },
+  { 0, "off", "off" },
+  { 1, "on", "on" },
+};
+const mrnav::NamedValue<int> kClockNames[] = {
+  { vtkMRNavTrajectorySimulator::SIMULATED_CLOCK, "simulated", "simulated" },
+  { vtkMRNavTrajectorySimulator::WALL_CLOCK, "wall-clock", "wall clock" },
+};
+
+std::string EnumerationTable()
 {
-  switch (law) {
-    case mrnav::DragLaw::Paper:
-      return "paper";
-    case mrnav::DragLaw::Stokes:
-      return "stokes";
-    case mrnav::DragLaw::SchillerNaumann:
-      return "schiller-naumann";
+  std::string table;
+  mrnav::AppendEnumeration(table, "Preset", mrnav::kPresetNames);
+  mrnav::AppendEnumeration(table, "FlowProfile", kFlowProfileNames);
+  mrnav::AppendEnumeration(table, "RadialProfile", mrnav::kRadialProfileNames);
+  for (const char* property : { "GainDesign", "SetpointForm", "DragLaw" }) {
+    mrnav::AppendEnumeration(table, property, kFromPreset);
   }
-  return "unknown";
+  mrnav::AppendEnumeration(table, "GainDesign", mrnav::kGainDesignNames);
+  mrnav::AppendEnumeration(table, "SetpointForm", mrnav::kSetpointFormNames);
+  mrnav::AppendEnumeration(table, "DragLaw", mrnav::kDragLawNames);
+  mrnav::AppendEnumeration(table, "WallEffect", kOffOn);
+  mrnav::AppendEnumeration(table, "Gravity", kOffOn);
+  mrnav::AppendEnumeration(table, "PatientPosition", mrnav::kPatientPositionNames);
+  mrnav::AppendEnumeration(table, "Clock", kClockNames);
+  mrnav::AppendEnumeration(table, "TrackingFilter", mrnav::kTrackingFilterNames);
+  return table;
 }
 
 } // namespace
@@ -104,6 +135,62 @@ vtkMRNavTrajectorySimulator::vtkMRNavTrajectorySimulator()
 {
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(2);
+
+  // The core's defaults (the default preset's model), in millimetres, mT/m,
+  // ml/s and mPa·s.
+  const mrnav::ModelParameters model = mrnav::ModelParameters();
+  const mrnav::NavigationOptions options;
+  const mrnav::CorridorParameters corridor;
+  this->Preset = model.preset == mrnav::Preset::Paper ? PAPER : PHYSICAL;
+  this->SphereRadius = model.sphere.radius_m * kMillimetresPerMetre;
+  this->Magnetisation = model.sphere.magnetisation_A_per_m;
+  this->SphereDensity = model.sphere.density_kg_per_m3;
+  this->B0 = model.sphere.b0_T;
+  this->BloodViscosity = model.blood.viscosity_Pa_s * kMillipascalsPerPascal;
+  this->SamplePeriod = model.timing.samplePeriod_s;
+  this->UpdatePeriod = model.timing.gradientUpdatePeriod_s;
+  this->IntegrationStep = model.timing.integrationStep_s;
+  this->Kp = model.gains.kp;
+  this->Ki = model.gains.ki;
+  this->Kd = model.gains.kd;
+  this->Kr = model.gains.positionWeight_per_s;
+  this->BaseSpeed = model.setpoint.baseSpeed_m_per_s * kMillimetresPerMetre;
+  this->CurvatureScale = model.setpoint.curvatureScale_per_m / kMillimetresPerMetre;
+  this->ClearanceScale = model.setpoint.clearanceScale_m * kMillimetresPerMetre;
+  this->PatientPosition = static_cast<int>(model.operation.patientPosition);
+  this->DutyCycle = model.operation.dutyCycle;
+  this->MaximumGradient = model.scanner.maxGradient_T_per_m * kMilliteslaPerTesla;
+  this->MaximumSlewRate = model.scanner.maxSlewRate_T_per_m_per_s;
+  this->MaximumRmsFraction = model.scanner.maxRmsFraction;
+  this->RmsWindow = model.scanner.rmsWindow_s;
+
+  this->FlowRate = options.flow.waveform.meanFlowRate_m3_per_s() * kMillilitresPerCubicMetre;
+  this->FlowWithTravel = options.flow.direction == mrnav::FlowDirection::WithTravel;
+  this->RadialProfile = static_cast<int>(options.flow.profile);
+  for (int axis = 0; axis < 3; ++axis) {
+    this->StartOffset[axis] = options.initialOffset_m[axis] * kMillimetresPerMetre;
+  }
+  this->CurvatureWidth = options.curvatureWidth_m * kMillimetresPerMetre;
+  this->TrackingNoise = options.tracking.noise_m * kMillimetresPerMetre;
+  this->TrackingLatency = options.tracking.latency_s;
+  this->Seed = static_cast<int>(options.tracking.seed);
+  this->TrackingFilter =
+    options.tracking.filter == mrnav::TrackingFilter::Kalman ? TRACKING_KALMAN : TRACKING_NONE;
+  this->KalmanProcessNoise = options.tracking.kalmanProcessNoise_m_per_s2 * kMillimetresPerMetre;
+  this->KalmanMeasurementNoise = options.tracking.kalmanMeasurementNoise_m * kMillimetresPerMetre;
+  this->TimeLimit = options.timeLimit_s;
+  this->SafetyMargin = corridor.safetyMargin_m * kMillimetresPerMetre;
+
+  const mrnav::IgtlLinkOptions link;
+  this->ScannerHost = link.host;
+  this->ScannerPort = link.port;
+  this->ScannerListen = link.listen ? 1 : 0;
+  this->PositionDevice = link.positionDevice;
+  this->PositionsInRAS = link.ras ? 1 : 0;
+  const mrnav::ScannerSimulatorOptions scanner;
+  this->ScannerFault = mrnav::scannerFaultName(scanner.fault);
+  this->FaultTime = scanner.faultAt_s;
+  this->EnumerationTable = ::EnumerationTable();
 }
 
 vtkMRNavTrajectorySimulator::~vtkMRNavTrajectorySimulator() = default;
@@ -771,15 +858,13 @@ void vtkMRNavTrajectorySimulator::AddParameterRecords(
   const mrnav::ModelParameters& parameters) const
 {
   using mrnav::ParameterName;
-  const char* flows[] = { "constant", "normal", "high", "table" };
-  const char* profiles[] = { "plug", "poiseuille", "womersley" };
   double heartRate = this->HeartRate;
   if (heartRate <= 0.0 && this->FlowProfile == NORMAL) {
     heartRate = mrnav::FlowWaveform::kNormalHeartRate_bpm;
   } else if (heartRate <= 0.0 && this->FlowProfile == HIGH) {
     heartRate = mrnav::FlowWaveform::kHighHeartRate_bpm;
   }
-  mrnav::AddFieldString(field, ParameterName("flow"), flows[this->FlowProfile]);
+  mrnav::AddFieldString(field, ParameterName("flow"), kFlowProfileNames[this->FlowProfile].name);
   mrnav::AddFieldValue(field, ParameterName("flow_rate_ml_per_s"), this->FlowRate);
   mrnav::AddFieldValue(field, ParameterName("heart_rate_bpm"), heartRate);
   if (this->FlowProfile == TABLE) {
@@ -788,7 +873,8 @@ void vtkMRNavTrajectorySimulator::AddParameterRecords(
   mrnav::AddFieldString(field,
                         ParameterName("flow_direction"),
                         this->FlowWithTravel ? "with travel" : "against travel");
-  mrnav::AddFieldString(field, ParameterName("radial_profile"), profiles[this->RadialProfile]);
+  mrnav::AddFieldString(
+    field, ParameterName("radial_profile"), mrnav::kRadialProfileNames[this->RadialProfile].name);
   mrnav::AddFieldValue(field, ParameterName("tp_s"), parameters.timing.samplePeriod_s);
   mrnav::AddFieldValue(
     field, ParameterName("update_period_s"), parameters.timing.gradientUpdatePeriod_s);
@@ -803,7 +889,7 @@ void vtkMRNavTrajectorySimulator::AddParameterRecords(
     field, ParameterName("blood_density_kg_per_m3"), parameters.blood.density_kg_per_m3);
   mrnav::AddFieldValue(
     field, ParameterName("blood_viscosity_mPa_s"), parameters.blood.viscosity_Pa_s * 1e3);
-  mrnav::AddFieldString(field, ParameterName("drag"), DragLawName(parameters.drag.law));
+  mrnav::AddFieldString(field, ParameterName("drag"), mrnav::dragLawName(parameters.drag.law));
   mrnav::AddFieldValue(field, ParameterName("wall_effect"), parameters.drag.wallEffect ? 1 : 0);
   mrnav::AddFieldValue(field, ParameterName("gravity"), parameters.gravity.enabled ? 1 : 0);
   const Eigen::Vector3d gravity = parameters.gravity.acceleration_m_per_s2.normalized();
@@ -817,11 +903,8 @@ void vtkMRNavTrajectorySimulator::AddParameterRecords(
                        parameters.sphere.effectiveMagnetisation_A_per_m());
   mrnav::AddFieldValue(field, ParameterName("duty_cycle"), parameters.operation.dutyCycle);
   mrnav::AddFieldVector(field, ParameterName("start_offset_mm"), this->StartOffset);
-  mrnav::AddFieldString(field,
-                        ParameterName("setpoint_form"),
-                        parameters.setpoint.form == mrnav::SetpointForm::PaperAdditive
-                          ? "paper additive"
-                          : "product capped");
+  mrnav::AddFieldString(
+    field, ParameterName("setpoint_form"), mrnav::setpointFormName(parameters.setpoint.form));
   mrnav::AddFieldString(
     field, ParameterName("gain_design"), mrnav::gainDesignName(parameters.gains.design));
   mrnav::AddFieldValue(field, ParameterName("kp"), parameters.gains.kp);

@@ -300,6 +300,9 @@ public:
   vtkGetCharFromStdStringMacro(FlowRadiusArrayName);
 
   const char* GetLastErrorMessage() const { return this->LastErrorMessage.c_str(); }
+  /// The enumerations' values, names and labels, a line
+  /// "Property<TAB>value<TAB>name<TAB>label" per entry (MRNavEnumerations.h).
+  const char* GetEnumerationTable() const { return this->EnumerationTable.c_str(); }
 
 protected:
   vtkMRNavTrajectorySimulator();
@@ -327,68 +330,74 @@ private:
                          const mrnav::NavigationOptions& options);
   std::shared_ptr<const Run> LastRun;
 
-  int Preset = PHYSICAL;
-  double SphereRadius = 0.3;
-  double Magnetisation = 1.9496e6;
-  double SphereDensity = 8120.0;
-  double BloodDensity = 0.0;
-  double BloodViscosity = 3.5;
+  // Settings the core owns: set by the constructor from its parameter
+  // structs (ModelParameters, NavigationOptions, CorridorParameters, the
+  // link's and the scanner simulator's options), in this filter's units.
+  int Preset;
+  double SphereRadius;
+  double Magnetisation;
+  double SphereDensity;
+  double BloodViscosity;
+  double FlowRate;
+  bool FlowWithTravel;
+  int RadialProfile;
+  double SamplePeriod;
+  double UpdatePeriod;
+  double IntegrationStep;
+  double Kp;
+  double Ki;
+  double Kd;
+  double Kr;
+  double BaseSpeed;
+  double CurvatureScale;
+  double ClearanceScale;
+  int PatientPosition;
+  double B0;
+  double DutyCycle;
+  double StartOffset[3];
+  double CurvatureWidth;
+  double MaximumGradient;
+  double MaximumSlewRate;
+  double MaximumRmsFraction;
+  double RmsWindow;
+  double SafetyMargin;
+  double TrackingNoise;
+  double TrackingLatency;
+  int Seed;
+  int TrackingFilter;
+  double KalmanProcessNoise;
+  double KalmanMeasurementNoise;
+  double TimeLimit;
+  std::string ScannerHost;
+  int ScannerPort;
+  int ScannerListen;
+  std::string PositionDevice;
+  int PositionsInRAS;
+  std::string ScannerFault;
+  double FaultTime;
+
+  // Settings of this filter alone.
+  double BloodDensity = 0.0; ///< 0: the preset's
   int FlowProfile = CONSTANT;
-  double FlowRate = 1.0;
-  double HeartRate = 0.0;
-  double FlowPeriod = 0.0;
-  bool FlowWithTravel = true;
-  int RadialProfile = POISEUILLE;
-  double SamplePeriod = 0.1;
-  double UpdatePeriod = 0.1;
-  double IntegrationStep = 1e-4;
+  double HeartRate = 0.0;  ///< 0: the profile's
+  double FlowPeriod = 0.0; ///< 0: the table closes its period
   int GainDesign = FROM_PRESET;
-  double Kp = 2.0;
-  double Ki = 1.0;
-  double Kd = 0.01;
-  double Kr = 0.7;
-  double BaseSpeed = 10.0;
-  double CurvatureScale = 0.1;
-  double ClearanceScale = 1.0;
   int SetpointForm = FROM_PRESET;
   int DragLaw = FROM_PRESET;
   int WallEffect = FROM_PRESET;
   int Gravity = FROM_PRESET;
-  double GravityDirection[3] = { 0.0, 0.0, 0.0 };
-  int PatientPosition = 0;
-  double B0 = 3.0;
-  double DutyCycle = 1.0;
-  double StartOffset[3] = { 0.0, 0.0, 0.0 };
-  double CurvatureWidth = 0.0;
+  double GravityDirection[3] = { 0.0, 0.0, 0.0 }; ///< zero: from the patient position
   bool SuggestChanges = false;
-  double MaximumGradient = 40.0;
-  double MaximumSlewRate = 200.0;
-  double MaximumRmsFraction = 1.0;
-  double RmsWindow = 10.0;
-  double SafetyMargin = 0.1;
-  double TrackingNoise = 0.0;
-  double TrackingLatency = 0.0;
-  int Seed = 0;
-  int TrackingFilter = TRACKING_NONE;
-  double KalmanProcessNoise = 20.0;
-  double KalmanMeasurementNoise = 0.0;
-  double TimeLimit = 120.0;
   int PathIndex = 0;
   int Clock = SIMULATED_CLOCK;
-  std::string ScannerHost = "127.0.0.1";
-  int ScannerPort = 18944;
-  int ScannerListen = 0;
-  std::string PositionDevice;
-  int PositionsInRAS = 0;
   std::string SafetyOverride;
-  double ConnectTimeout = 0.0; // <= 0: mrnav::kDefaultConnectTimeout_s (IgtlScannerLink.h)
+  double ConnectTimeout = 0.0; ///< <= 0: mrnav::kDefaultConnectTimeout_s (IgtlScannerLink.h)
   int BuiltInScanner = 0;
-  std::string ScannerFault = "none";
-  double FaultTime = 2.0;
   int MonitorPort = -1;
   std::string RadiusArrayName = "MaximumInscribedSphereRadius";
   std::string CorridorRadiusArrayName = "CorridorRadius";
   std::string FlowRadiusArrayName = "EquivalentRadius";
+  std::string EnumerationTable;
   std::string LastErrorMessage;
 };
 

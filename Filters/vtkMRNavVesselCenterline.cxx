@@ -423,6 +423,23 @@ vtkMRNavVesselCenterline::vtkMRNavVesselCenterline()
 {
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(3);
+  const mrnav::CenterlineOptions options;
+  this->UseVesselness = options.useVesselness;
+  this->MinimumScale = options.minimumScale;
+  this->MaximumScale = options.maximumScale;
+  this->NumberOfScales = options.numberOfScales;
+  this->RestrictToVessel = options.restrictToVessel;
+  this->SmoothingLength = options.smoothingLength;
+  this->SmoothingRadiusFraction = options.smoothingRadiusFraction;
+  this->SeedTolerance = mrnav::CenterlineSeed().tolerance;
+}
+
+const double* vtkMRNavVesselCenterline::GetTargetPoint()
+{
+  for (int axis = 0; axis < 3; ++axis) {
+    this->FirstTargetPoint[axis] = this->TargetPoints.empty() ? 0.0 : this->TargetPoints[axis];
+  }
+  return this->FirstTargetPoint;
 }
 
 void vtkMRNavVesselCenterline::SetNumberOfTargetPoints(int count)

@@ -51,6 +51,7 @@
 
 #include "MRNavFiltersModule.h"
 #include "vtkPolyDataAlgorithm.h"
+#include "vtkWrappingHints.h"
 
 #include <string>
 #include <vector>
@@ -75,6 +76,8 @@ public:
   void RemoveAllTargetPoints();
   /// The first target (the one the GUI's point widget moves).
   void SetTargetPoint(double x, double y, double z) { this->SetTargetPoint(0, x, y, z); }
+  /// The first target; (0, 0, 0) while there is none.
+  const double* GetTargetPoint() VTK_SIZEHINT(3);
   /// Targets after the first (GUI list); RemoveAllAdditionalTargetPoints keeps the first.
   void AddAdditionalTargetPoint(double x, double y, double z);
   void RemoveAllAdditionalTargetPoints();
@@ -171,18 +174,21 @@ private:
 
   double SourcePoint[3] = { 0, 0, 0 };
   std::vector<double> TargetPoints;
+  double FirstTargetPoint[3] = { 0.0, 0.0, 0.0 }; ///< GetTargetPoint's answer
   bool UseRAS = false;
   bool UseManualThreshold = false;
   double Threshold = 0.0;
-  bool UseVesselness = true;
-  double MinimumScale = 1.0;
-  double MaximumScale = 3.0;
-  int NumberOfScales = 3;
-  bool RestrictToVessel = true;
-  double SeedTolerance = 3.0;
+  // Set by the constructor from the core (CenterlineOptions, CenterlineSeed).
+  bool UseVesselness;
+  double MinimumScale;
+  double MaximumScale;
+  int NumberOfScales;
+  bool RestrictToVessel;
+  double SeedTolerance;
+  double SmoothingLength;
+  double SmoothingRadiusFraction;
+  // Settings of this filter alone.
   double ResampleSpacing = 0.5;
-  double SmoothingLength = 0.75;
-  double SmoothingRadiusFraction = 0.75;
   double CurvatureWidth = 0.0;
   double UnitScale = 1.0;
   double VoxelSize = 0.0;

@@ -1,6 +1,8 @@
 #include "vtkMRNavVesselPhantom.h"
 #include "MRNavPieces.h"
 
+#include "MRNavEnumerations.h"
+
 #include "VesselPhantom.h"
 
 #include "vtkCellArray.h"
@@ -24,12 +26,36 @@ vtkStandardNewMacro(vtkMRNavVesselPhantom);
 
 namespace {
 constexpr double kMetresPerMillimetre = 1e-3;
+constexpr double kMillimetresPerMetre = 1e3;
 }
 
 vtkMRNavVesselPhantom::vtkMRNavVesselPhantom()
 {
   this->SetNumberOfInputPorts(0);
   this->SetNumberOfOutputPorts(2);
+  // The core's defaults, in millimetres and degrees.
+  const mrnav::VesselPhantomParameters phantom;
+  this->Shape = static_cast<int>(phantom.shape);
+  for (int axis = 0; axis < 3; ++axis) {
+    this->Dimensions[axis] = phantom.dimensions[axis];
+    this->Spacing[axis] = phantom.spacing_m[axis] * kMillimetresPerMetre;
+    this->Origin[axis] = phantom.origin_m[axis] * kMillimetresPerMetre;
+    for (int column = 0; column < 3; ++column) {
+      this->Direction[3 * axis + column] = phantom.direction(axis, column);
+    }
+  }
+  this->Radius = phantom.radius_m * kMillimetresPerMetre;
+  this->EndRadius = phantom.endRadius_m * kMillimetresPerMetre;
+  this->HelixRadius = phantom.helixRadius_m * kMillimetresPerMetre;
+  this->HelixPitch = phantom.helixPitch_m * kMillimetresPerMetre;
+  this->BranchAngle = phantom.branchAngle_rad * (180.0 / M_PI);
+  this->LumenIntensity = phantom.lumenIntensity;
+  this->TissueIntensity = phantom.tissueIntensity;
+  this->NoiseSigma = phantom.noiseSigma;
+  this->BiasAmplitude = phantom.biasAmplitude;
+  this->Seed = static_cast<int>(phantom.seed);
+  this->CenterlineSpacing = phantom.centerlineSpacing_m * kMillimetresPerMetre;
+  mrnav::AppendEnumeration(this->EnumerationTable, "Shape", mrnav::kPhantomShapeNames);
 }
 
 void vtkMRNavVesselPhantom::SetDirection(double e00,

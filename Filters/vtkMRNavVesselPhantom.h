@@ -15,6 +15,7 @@
 
 #include "MRNavFiltersModule.h"
 #include "vtkImageAlgorithm.h"
+#include "vtkWrappingHints.h"
 
 #include <string>
 
@@ -24,6 +25,10 @@ public:
   static vtkMRNavVesselPhantom* New();
   vtkTypeMacro(vtkMRNavVesselPhantom, vtkImageAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// The enumerations' values, names and labels, a line
+  /// "Property<TAB>value<TAB>name<TAB>label" per entry (MRNavEnumerations.h).
+  const char* GetEnumerationTable() const { return this->EnumerationTable.c_str(); }
 
   enum ShapeType
   {
@@ -56,7 +61,7 @@ public:
                     double e21,
                     double e22);
   void SetDirection(const double elements[9]);
-  const double* GetDirection() const { return this->Direction; }
+  const double* GetDirection() const VTK_SIZEHINT(9) { return this->Direction; }
 
   /// Lumen radius at the injection end and at the far end (S-curve), mm.
   vtkSetMacro(Radius, double);
@@ -108,25 +113,27 @@ private:
   vtkMRNavVesselPhantom(const vtkMRNavVesselPhantom&) = delete;
   void operator=(const vtkMRNavVesselPhantom&) = delete;
 
-  int Shape = S_CURVE;
-  int Dimensions[3] = { 64, 64, 40 };
-  double Spacing[3] = { 0.5, 0.5, 1.2 };
-  double Origin[3] = { 0.0, 0.0, 0.0 };
-  double Direction[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
-  double Radius = 3.0;
-  double EndRadius = 1.8;
-  double HelixRadius = 8.0;
-  double HelixPitch = 20.0;
-  double BranchAngle = 28.6;
-  double LumenIntensity = 1000.0;
-  double TissueIntensity = 200.0;
-  double NoiseSigma = 20.0;
-  double BiasAmplitude = 0.0;
-  int Seed = 1;
-  double CenterlineSpacing = 0.25;
+  // Set by the constructor from the core's VesselPhantomParameters.
+  int Shape;
+  int Dimensions[3];
+  double Spacing[3];
+  double Origin[3];
+  double Direction[9];
+  double Radius;
+  double EndRadius;
+  double HelixRadius;
+  double HelixPitch;
+  double BranchAngle;
+  double LumenIntensity;
+  double TissueIntensity;
+  double NoiseSigma;
+  double BiasAmplitude;
+  int Seed;
+  double CenterlineSpacing;
   std::string ScalarArrayName = "MRAngiogram";
   std::string RadiusArrayName = "MaximumInscribedSphereRadius";
   std::string AbscissaArrayName = "Abscissas";
+  std::string EnumerationTable;
 };
 
 #endif

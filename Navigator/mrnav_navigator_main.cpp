@@ -4,6 +4,7 @@
 // wall clock; --fault injects a fault to watch the stop. Ctrl-C is an abort:
 // the gradients ramp to zero before the program exits.
 
+#include "Corridor.h"
 #include "IgtlMonitorServer.h"
 #include "IgtlScannerLink.h"
 #include "ModelParameters.h"
@@ -75,8 +76,13 @@ double number(const std::string& option, const char* text)
 int main(int argc, char** argv)
 {
   bool demo = false, quiet = false;
-  std::string plan, json, fault = "none", filter = "none";
-  double faultAt = 2.0, noise_mm = 0.05, flow_ml = 0.4, monitorWait = 0.0;
+  // The demo's scenario (a noisy tracker, a slow flow, seed 1); the fault's
+  // and the tracker's defaults are the core's.
+  std::string plan, json;
+  std::string fault = scannerFaultName(ScannerSimulatorOptions().fault);
+  std::string filter = trackingFilterName(TrackingParameters().filter);
+  double faultAt = ScannerSimulatorOptions().faultAt_s;
+  double noise_mm = 0.05, flow_ml = 0.4, monitorWait = 0.0;
   int monitorPort = -1;
   int repeat = 1;
   unsigned long long seed = 1;
@@ -167,11 +173,10 @@ int main(int argc, char** argv)
   const PathInterpolant path(centre.points_m, centre.radius_m);
   const ModelParameters parameters = makeModelParameters(Preset::Physical);
   options.flow.waveform = FlowWaveform::constant(flow_ml * 1e-6);
-  options.safetyMargin_m = 0.1e-3;
+  options.safetyMargin_m = CorridorParameters().safetyMargin_m;
   options.tracking.noise_m = noise_mm * 1e-3;
   options.tracking.seed = seed;
   options.gravityDirection = gravityDirectionInPatient(parameters.operation.patientPosition);
-  options.timeLimit_s = 60.0;
   const NavigationSimulator model(path, parameters, options);
   const NavigationResult offline = model.run();
 

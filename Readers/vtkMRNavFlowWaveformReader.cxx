@@ -40,6 +40,13 @@ vtkMRNavFlowWaveformReader::vtkMRNavFlowWaveformReader()
 {
   this->SetNumberOfInputPorts(0);
   this->SetNumberOfOutputPorts(1);
+  const mrnav::FlowTableOptions options;
+  this->DelimiterMode = options.delimiterMode;
+  this->TimeColumn = options.timeColumn;
+  this->FlowColumn = options.flowColumn;
+  this->FlowUnit = options.flowUnit;
+  this->MeanFlow = options.meanFlow_ml_per_s;
+  this->TimeScale = options.timeScale;
 }
 
 vtkMRNavFlowWaveformReader::~vtkMRNavFlowWaveformReader() = default;

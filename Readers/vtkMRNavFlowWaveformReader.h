@@ -118,12 +118,13 @@ private:
 
   std::string FileName;
   std::string LastErrorMessage;
-  int DelimiterMode = DELIMITER_AUTO;
-  int TimeColumn = 0;
-  int FlowColumn = 1;
-  int FlowUnit = FLOW_ML_PER_S;
-  double MeanFlow = 6.5;
-  double TimeScale = 1.0;
+  // Set by the constructor from the core's FlowTableOptions.
+  int DelimiterMode;
+  int TimeColumn;
+  int FlowColumn;
+  int FlowUnit;
+  double MeanFlow;
+  double TimeScale;
 };
 
 #endif

@@ -2,13 +2,15 @@
 // sphere touching the vessel wall, less a safety margin.
 #pragma once
 
+#include "ModelParameters.h"
+
 #include <vector>
 
 namespace mrnav {
 
 struct CorridorParameters
 {
-  double sphereRadius_m = 0.3e-3;
+  double sphereRadius_m = SphereParameters().radius_m;
   /// Extra distance kept from the wall, m.
   double safetyMargin_m = 0.1e-3;
 };

@@ -99,94 +99,54 @@ ModelParameters makeModelParameters(Preset preset)
   return parameters;
 }
 
-namespace {
-
-[[noreturn]] void throwUnknownName(const char* what, const std::string& name, const char* choices)
-{
-  throw std::invalid_argument(std::string("unknown ") + what + " '" + name + "' (expected " +
-                              choices + ")");
-}
-
-} // namespace
-
 Preset parsePreset(const std::string& name)
 {
-  if (name == "paper")
-    return Preset::Paper;
-  if (name == "physical")
-    return Preset::Physical;
-  throwUnknownName("preset", name, "paper, physical");
+  return parseNamed(kPresetNames, name, "preset");
 }
 
 std::string presetName(Preset preset)
 {
-  return preset == Preset::Paper ? "paper" : "physical";
+  return namedEntry(kPresetNames, preset, "preset").name;
 }
 
 DragLaw parseDragLaw(const std::string& name)
 {
-  if (name == "paper")
-    return DragLaw::Paper;
-  if (name == "stokes")
-    return DragLaw::Stokes;
-  if (name == "schiller-naumann")
-    return DragLaw::SchillerNaumann;
-  throwUnknownName("drag law", name, "paper, stokes, schiller-naumann");
+  return parseNamed(kDragLawNames, name, "drag law");
 }
 
 std::string dragLawName(DragLaw law)
 {
-  switch (law) {
-    case DragLaw::Paper:
-      return "paper";
-    case DragLaw::Stokes:
-      return "stokes";
-    case DragLaw::SchillerNaumann:
-      return "schiller-naumann";
-  }
-  throw std::invalid_argument("dragLawName: invalid DragLaw value");
+  return namedEntry(kDragLawNames, law, "drag law").name;
 }
 
 SetpointForm parseSetpointForm(const std::string& name)
 {
-  if (name == "paper-additive")
-    return SetpointForm::PaperAdditive;
-  if (name == "product-capped")
-    return SetpointForm::ProductCapped;
-  throwUnknownName("setpoint form", name, "paper-additive, product-capped");
+  return parseNamed(kSetpointFormNames, name, "setpoint form");
 }
 
 std::string setpointFormName(SetpointForm form)
 {
-  return form == SetpointForm::PaperAdditive ? "paper-additive" : "product-capped";
+  return namedEntry(kSetpointFormNames, form, "setpoint form").name;
 }
 
 PnsMode parsePnsMode(const std::string& name)
 {
-  if (name == "normal")
-    return PnsMode::Normal;
-  if (name == "first-level")
-    return PnsMode::FirstLevel;
-  throwUnknownName("PNS mode", name, "normal, first-level");
+  return parseNamed(kPnsModeNames, name, "PNS mode");
 }
 
 std::string pnsModeName(PnsMode mode)
 {
-  return mode == PnsMode::Normal ? "normal" : "first-level";
+  return namedEntry(kPnsModeNames, mode, "PNS mode").name;
 }
 
 GainDesign parseGainDesign(const std::string& name)
 {
-  if (name == "printed")
-    return GainDesign::Printed;
-  if (name == "plant")
-    return GainDesign::Plant;
-  throwUnknownName("gain design", name, "printed, plant");
+  return parseNamed(kGainDesignNames, name, "gain design");
 }
 
 std::string gainDesignName(GainDesign design)
 {
-  return design == GainDesign::Printed ? "printed" : "plant";
+  return namedEntry(kGainDesignNames, design, "gain design").name;
 }
 
 } // namespace mrnav

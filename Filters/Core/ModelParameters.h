@@ -7,6 +7,7 @@
 // The structs are plain data so that filters can expose each field as a
 // property; validate() is the single place where bad values are rejected.
 
+#include "NamedValues.h"
 #include "PhysicalConstants.h"
 
 #include <Eigen/Core>
@@ -203,7 +204,30 @@ struct ModelParameters
 /// The full parameter set of a preset, exactly as PHYSICS.md defines it.
 ModelParameters makeModelParameters(Preset preset);
 
-// Names as used on the command line, in properties and in reports.
+// Names as used on the command line, in properties and in reports, and the
+// labels of the ParaView panels (NamedValues.h).
+inline constexpr NamedValue<Preset> kPresetNames[] = {
+  { Preset::Paper, "paper", "paper" },
+  { Preset::Physical, "physical", "physical" },
+};
+inline constexpr NamedValue<DragLaw> kDragLawNames[] = {
+  { DragLaw::Paper, "paper", "paper" },
+  { DragLaw::Stokes, "stokes", "Stokes" },
+  { DragLaw::SchillerNaumann, "schiller-naumann", "Schiller-Naumann" },
+};
+inline constexpr NamedValue<SetpointForm> kSetpointFormNames[] = {
+  { SetpointForm::PaperAdditive, "paper-additive", "paper additive" },
+  { SetpointForm::ProductCapped, "product-capped", "product, capped" },
+};
+inline constexpr NamedValue<PnsMode> kPnsModeNames[] = {
+  { PnsMode::Normal, "normal", "normal (80 %)" },
+  { PnsMode::FirstLevel, "first-level", "first level (100 %)" },
+};
+inline constexpr NamedValue<GainDesign> kGainDesignNames[] = {
+  { GainDesign::Printed, "printed", "printed" },
+  { GainDesign::Plant, "plant", "designed for the plant" },
+};
+
 Preset parsePreset(const std::string& name); ///< "paper" | "physical"
 std::string presetName(Preset preset);
 DragLaw parseDragLaw(const std::string& name); ///< "paper" | "stokes" | "schiller-naumann"

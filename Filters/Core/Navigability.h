@@ -56,8 +56,9 @@ struct PlanScenario
   const PathInterpolant* path = nullptr; ///< not owned: must outlive the calls
   ModelParameters parameters;
   NavigationOptions options;
-  double raster_s = 1e-5;     ///< the waveform filter's gradient raster [s]
-  double controlMargin = 0.1; ///< the waveform filter's share of G_max kept for control [1]
+  double raster_s = kDefaultGradientRaster_s; ///< the waveform filter's gradient raster [s]
+  double controlMargin =
+    kDefaultControlMargin; ///< the waveform filter's share of G_max kept for control [1]
 };
 
 /// One parameter's answer. Names are the plan options': "gmax",

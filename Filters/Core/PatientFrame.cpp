@@ -10,7 +10,6 @@ namespace {
 struct PositionEntry
 {
   PatientPosition position;
-  const char* name;
   // Scanner y (down) and z (bore) in LPS; x = y × z keeps the frame right-handed.
   Eigen::Vector3d down;
   Eigen::Vector3d bore;
@@ -22,14 +21,14 @@ const std::array<PositionEntry, 8>& positions()
   static const Eigen::Vector3d P = Eigen::Vector3d::UnitY();
   static const Eigen::Vector3d S = Eigen::Vector3d::UnitZ();
   static const std::array<PositionEntry, 8> table{ {
-    { PatientPosition::HFS, "HFS", P, S },
-    { PatientPosition::HFP, "HFP", -P, S },
-    { PatientPosition::FFS, "FFS", P, -S },
-    { PatientPosition::FFP, "FFP", -P, -S },
-    { PatientPosition::HFDL, "HFDL", L, S },  // left side down
-    { PatientPosition::HFDR, "HFDR", -L, S }, // right side down
-    { PatientPosition::FFDL, "FFDL", L, -S },
-    { PatientPosition::FFDR, "FFDR", -L, -S },
+    { PatientPosition::HFS, P, S },
+    { PatientPosition::HFP, -P, S },
+    { PatientPosition::FFS, P, -S },
+    { PatientPosition::FFP, -P, -S },
+    { PatientPosition::HFDL, L, S },  // left side down
+    { PatientPosition::HFDR, -L, S }, // right side down
+    { PatientPosition::FFDL, L, -S },
+    { PatientPosition::FFDR, -L, -S },
   } };
   return table;
 }
@@ -62,17 +61,12 @@ Eigen::Vector3d gravityDirectionInPatient(PatientPosition position)
 
 PatientPosition parsePatientPosition(const std::string& name)
 {
-  for (const PositionEntry& e : positions()) {
-    if (name == e.name)
-      return e.position;
-  }
-  throw std::invalid_argument("unknown patient position '" + name +
-                              "' (expected HFS, HFP, FFS, FFP, HFDL, HFDR, FFDL or FFDR)");
+  return parseNamed(kPatientPositionNames, name, "patient position");
 }
 
 std::string patientPositionName(PatientPosition position)
 {
-  return entry(position).name;
+  return namedEntry(kPatientPositionNames, position, "patient position").name;
 }
 
 } // namespace mrnav

@@ -29,6 +29,12 @@ Eigen::Vector3d gravityDirectionInPatient(PatientPosition position);
 /// "HFS" | "HFP" | "FFS" | "FFP" | "HFDL" | "HFDR" | "FFDL" | "FFDR"
 /// (upper case, as DICOM writes them). Throws std::invalid_argument naming
 /// the choices for anything else.
+inline constexpr NamedValue<PatientPosition> kPatientPositionNames[] = {
+  { PatientPosition::HFS, "HFS", "HFS" },    { PatientPosition::HFP, "HFP", "HFP" },
+  { PatientPosition::FFS, "FFS", "FFS" },    { PatientPosition::FFP, "FFP", "FFP" },
+  { PatientPosition::HFDL, "HFDL", "HFDL" }, { PatientPosition::HFDR, "HFDR", "HFDR" },
+  { PatientPosition::FFDL, "FFDL", "FFDL" }, { PatientPosition::FFDR, "FFDR", "FFDR" },
+};
 PatientPosition parsePatientPosition(const std::string& name);
 std::string patientPositionName(PatientPosition position);
 

@@ -26,8 +26,8 @@ constexpr double kPulseqGamma_Hz_per_T = 42.576e6;
 
 struct PulseqOptions
 {
-  double gradientRaster_s = 10e-6;
-  double blockDurationRaster_s = 10e-6;
+  double gradientRaster_s = kDefaultGradientRaster_s;
+  double blockDurationRaster_s = kDefaultGradientRaster_s;
   std::string name = "mrnav-navigation";
   std::string createdBy = "MRNav";
   /// Further [DEFINITIONS] lines, key and value, in this order.

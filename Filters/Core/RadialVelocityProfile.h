@@ -5,6 +5,7 @@
 #pragma once
 
 #include "FlowWaveform.h"
+#include "NamedValues.h"
 
 #include <complex>
 #include <vector>
@@ -16,6 +17,12 @@ enum class RadialProfileKind
   Plug,       // u = Q/(pi R^2) across the lumen
   Poiseuille, // quasi-steady parabola of the instantaneous Q(t)
   Womersley   // oscillatory flow, exact for a rigid tube
+};
+
+inline constexpr NamedValue<RadialProfileKind> kRadialProfileNames[] = {
+  { RadialProfileKind::Plug, "plug", "plug" },
+  { RadialProfileKind::Poiseuille, "poiseuille", "Poiseuille" },
+  { RadialProfileKind::Womersley, "womersley", "Womersley" },
 };
 
 // Radial positions are distances from the tube axis; at and beyond the wall

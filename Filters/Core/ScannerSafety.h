@@ -46,6 +46,10 @@
 
 namespace mrnav {
 
+/// The gradient raster time the waveform is played on and a Pulseq file
+/// is written with [s]: 10 µs, the Pulseq and vendor default.
+constexpr double kDefaultGradientRaster_s = 10e-6;
+
 /// Samples of G(t), linear in between.
 struct GradientWaveform
 {

@@ -9,16 +9,12 @@ namespace mrnav {
 
 TrackingFilter parseTrackingFilter(const std::string& name)
 {
-  if (name == "none")
-    return TrackingFilter::FiniteDifference;
-  if (name == "kalman")
-    return TrackingFilter::Kalman;
-  throw std::invalid_argument("unknown tracking filter '" + name + "' (none or kalman)");
+  return parseNamed(kTrackingFilterNames, name, "tracking filter");
 }
 
 std::string trackingFilterName(TrackingFilter filter)
 {
-  return filter == TrackingFilter::Kalman ? "kalman" : "none";
+  return namedEntry(kTrackingFilterNames, filter, "tracking filter").name;
 }
 
 void TrackerConfig::validate() const

@@ -81,6 +81,8 @@
 // 0.48/0.76, 0.51/0.76 mm (straight 0.45 in all). Tracking noise σ_m as
 // given.
 
+#include "NamedValues.h"
+
 #include <Eigen/Core>
 
 #include <optional>
@@ -95,6 +97,10 @@ enum class TrackingFilter
 };
 
 /// "none" (finite difference) | "kalman".
+inline constexpr NamedValue<TrackingFilter> kTrackingFilterNames[] = {
+  { TrackingFilter::FiniteDifference, "none", "none" },
+  { TrackingFilter::Kalman, "kalman", "kalman" },
+};
 TrackingFilter parseTrackingFilter(const std::string& name);
 std::string trackingFilterName(TrackingFilter filter);
 

@@ -267,33 +267,14 @@ void RasterizeSphere(const Sphere& sphere,
 
 PhantomShape ParsePhantomShape(const std::string& name)
 {
-  if (name == "straight")
-    return PhantomShape::Straight;
-  if (name == "helix")
-    return PhantomShape::Helix;
-  if (name == "s-curve")
-    return PhantomShape::SCurve;
-  if (name == "bifurcation")
-    return PhantomShape::Bifurcation;
-  if (name == "aneurysm")
-    return PhantomShape::Aneurysm;
-  throw std::invalid_argument("unknown phantom shape '" + name +
-                              "' (expected straight, helix, s-curve, bifurcation or aneurysm)");
+  return parseNamed(kPhantomShapeNames, name, "phantom shape");
 }
 
 const char* PhantomShapeName(PhantomShape shape)
 {
-  switch (shape) {
-    case PhantomShape::Straight:
-      return "straight";
-    case PhantomShape::Helix:
-      return "helix";
-    case PhantomShape::SCurve:
-      return "s-curve";
-    case PhantomShape::Bifurcation:
-      return "bifurcation";
-    case PhantomShape::Aneurysm:
-      return "aneurysm";
+  for (const NamedValue<PhantomShape>& entry : kPhantomShapeNames) {
+    if (entry.value == shape)
+      return entry.name;
   }
   return "unknown";
 }

@@ -2,6 +2,9 @@
 // on darker tissue, for tests and the demo. Everything is in SI (metres).
 #pragma once
 
+#include "NamedValues.h"
+#include "PhysicalConstants.h"
+
 #include <Eigen/Core>
 
 #include <array>
@@ -20,7 +23,14 @@ enum class PhantomShape
   Aneurysm,    ///< straight tube with a saccular bulge (a sphere) on one side
 };
 
-/// Parses "straight", "helix", "s-curve", "bifurcation" and "aneurysm".
+/// "straight", "helix", "s-curve", "bifurcation" and "aneurysm".
+inline constexpr NamedValue<PhantomShape> kPhantomShapeNames[] = {
+  { PhantomShape::Straight, "straight", "Straight" },
+  { PhantomShape::Helix, "helix", "Helix" },
+  { PhantomShape::SCurve, "s-curve", "S-curve" },
+  { PhantomShape::Bifurcation, "bifurcation", "Bifurcation" },
+  { PhantomShape::Aneurysm, "aneurysm", "Aneurysm" },
+};
 PhantomShape ParsePhantomShape(const std::string& name);
 const char* PhantomShapeName(PhantomShape shape);
 
@@ -43,7 +53,7 @@ struct VesselPhantomParameters
   double helixRadius_m = 8.0e-3;
   double helixPitch_m = 20.0e-3;
   /// Angle between each daughter branch and the trunk axis, rad.
-  double branchAngle_rad = 0.5;
+  double branchAngle_rad = 28.6 * constants::pi / 180.0;
   /// Radius of the aneurysm's sphere, m; its centre lies half that radius
   /// beyond the tube's wall, halfway along the tube, on the first axis.
   double aneurysmRadius_m = 4.5e-3;

@@ -14,6 +14,10 @@
 
 namespace mrnav {
 
+/// The share of G_max kept for control [1]: commands above (1 − margin)
+/// G_max are flagged (assessCommands).
+constexpr double kDefaultControlMargin = 0.1;
+
 /// Moves every breakpoint of a piecewise-linear waveform up to the next
 /// multiple of `raster_s` (keeping them strictly increasing), so that ramps
 /// start and end on the raster and never get steeper.
@@ -79,8 +83,8 @@ RunOutcome completeRunOutcome(RunOutcome run, const std::vector<CommandSample>& 
 /// whole path for a run shorter than the window).
 WaveformAssessment assessCommands(const std::vector<CommandSample>& samples,
                                   const ScannerLimits& limits,
-                                  double raster_s = 1e-5,
-                                  double controlMargin = 0.1,
+                                  double raster_s = kDefaultGradientRaster_s,
+                                  double controlMargin = kDefaultControlMargin,
                                   const std::optional<RunOutcome>& run = std::nullopt);
 
 } // namespace mrnav

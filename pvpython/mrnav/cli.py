@@ -3,6 +3,7 @@
 import argparse
 import sys
 
+from . import defaults
 from .plugin import MRNavError
 
 COMMANDS = [
@@ -30,9 +31,8 @@ def _parser():
         if name == "demo":
             sub.add_argument("--out", default="demo-output", metavar="DIR",
                              help="output folder (default: demo-output)")
-            sub.add_argument("--shape", default="s-curve",
-                             choices=["straight", "helix", "s-curve", "bifurcation", "aneurysm"],
-                             help="phantom shape (default: s-curve)")
+            sub.add_argument("--shape", choices=defaults.names(defaults.PHANTOM, "Shape"),
+                             help="phantom shape (default: %(default)s)")
         elif name == "centerline":
             sub.add_argument("--image", metavar="PATH",
                              help="MR angiogram: .mha/.mhd, .nii/.nii.gz, .vti, or a DICOM folder "
@@ -40,18 +40,18 @@ def _parser():
             sub.add_argument("--surface", metavar="FILE",
                              help="lumen surface, closed or with open (clipped) ends: .vtp, .stl "
                                   "or .vtk (this or --image)")
-            sub.add_argument("--unit-scale", type=float, default=1.0, metavar="S",
+            sub.add_argument("--unit-scale", type=float, metavar="S",
                              help="surface coordinates times S are mm (10 for cm) "
                                   "(default: %(default)s)")
-            sub.add_argument("--voxel-size", type=float, default=0.0, metavar="MM",
-                             help="surface input: voxel size of its voxelisation (default 0: the "
-                                  "lumen radius at the seeds over 6)")
+            sub.add_argument("--voxel-size", type=float, metavar="MM",
+                             help="surface input: voxel size of its voxelisation (default "
+                                  "%(default)s: the lumen radius at the seeds over 6)")
             sub.add_argument("--source", required=True, metavar="X,Y,Z",
                              help="injection site, patient LPS mm (RAS with --ras) (required)")
             sub.add_argument("--target", action="append", required=True, metavar="X,Y,Z",
                              help="target, patient LPS mm (RAS with --ras); repeat for several "
                                   "paths (required)")
-            sub.add_argument("--spacing", type=float, default=0.5, metavar="MM",
+            sub.add_argument("--spacing", type=float, metavar="MM",
                              help="distance between output points, mm (default: %(default)s)")
             sub.add_argument("--ras", action="store_true",
                              help="seeds and output in RAS (3D Slicer, VMTK) instead of LPS; "
@@ -78,8 +78,9 @@ def _parser():
             sub.add_argument("--out", required=True, metavar="DIR")
             sub.add_argument("--centerline", metavar="FILE.vtp",
                              help="also draw the figures on this centerline")
-            sub.add_argument("--flow-rate", type=float, default=1.0, metavar="ML_PER_S",
-                             help="constant flow, and mean of the pulsatile ones (default 1)")
+            sub.add_argument("--flow-rate", type=float, metavar="ML_PER_S",
+                             help="constant flow, and mean of the pulsatile ones "
+                                  "(default %(default)s)")
             sub.add_argument("--preset", choices=["paper", "physical"], default="paper",
                              help="model preset (default: the paper's)")
         elif name == "gui":
@@ -89,6 +90,8 @@ def _parser():
                                   "(e.g. ../shared/data/vmtk for states/plan-aorta.pvsm)")
         else:
             sub.add_argument("options", nargs=argparse.REMAINDER, help=argparse.SUPPRESS)
+        if name != "plan":  # the plan options set theirs (plan.add_plan_arguments)
+            defaults.apply(sub, name)
     return parser
 
 

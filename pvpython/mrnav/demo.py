@@ -5,6 +5,7 @@ report and pictures, as ``mrnav plan`` writes them)."""
 import math
 import os
 
+from . import defaults
 from .plugin import MRNavError, load_plugin, say
 from .scene import render_vessel_scene
 from .files import write_image, write_polydata
@@ -18,15 +19,20 @@ DEMO_DIRECTION = [math.cos(_ANGLE), -math.sin(_ANGLE), 0.0,
 DEMO_ORIGIN = [-40.0, -25.0, 10.0]
 
 
-def run_demo(out_dir, shape="s-curve", plan=True):
+def run_demo(out_dir, shape=None, plan=True):
+    """The demo on the phantom of `shape` (a name of the phantom's Shape;
+    None: its default)."""
     simple = load_plugin()
-    shapes = {"straight": 0, "helix": 1, "s-curve": 2, "bifurcation": 3, "aneurysm": 4}
+    shapes = defaults.names(defaults.PHANTOM, "Shape")
+    if shape is None:
+        shape = defaults.option_default(defaults.PHANTOM, "Shape", "name")
     if shape not in shapes:
-        raise MRNavError("unknown phantom shape '%s'" % shape)
+        raise MRNavError("unknown phantom shape '%s' (expected %s)" % (shape, ", ".join(shapes)))
     os.makedirs(out_dir, exist_ok=True)
 
     phantom = simple.MRNavVesselPhantom(
-        Shape=shapes[shape], Direction=DEMO_DIRECTION, Origin=DEMO_ORIGIN)
+        Shape=defaults.label(defaults.PHANTOM, "Shape", shape), Direction=DEMO_DIRECTION,
+        Origin=DEMO_ORIGIN)
     phantom.UpdatePipeline()
     dims = phantom.Dimensions
     say("mrnav demo: %s phantom, %d x %d x %d voxels of %.2f x %.2f x %.2f mm"

@@ -12,6 +12,7 @@ import argparse
 import json
 import os
 
+from . import defaults
 from .pipeline import PlanPipeline
 from .plugin import MRNavError, load_plugin, progress, quiet_vtk_errors, say
 
@@ -22,13 +23,12 @@ def add_navigate_arguments(sub):
     sub.add_argument("--plan", required=True, metavar="DIR",
                      help="a folder written by 'mrnav plan' (its report.json and centerline.vtp) "
                           "(required)")
-    sub.add_argument("--host", default="127.0.0.1",
-                     help="the scanner's OpenIGTLink server (default 127.0.0.1)")
-    sub.add_argument("--port", type=int, default=18944, help="its port (default 18944)")
+    sub.add_argument("--host", help="the scanner's OpenIGTLink server (default %(default)s)")
+    sub.add_argument("--port", type=int, help="its port (default %(default)s)")
     sub.add_argument("--listen", action="store_true",
                      help="wait for the scanner to connect to --host:--port instead (default: "
                           "connect to it)")
-    sub.add_argument("--device", default="", metavar="NAME",
+    sub.add_argument("--device", metavar="NAME",
                      help="the tracked positions' device name (default: any)")
     sub.add_argument("--ras", action="store_true",
                      help="the tracked positions are in RAS (3D Slicer) rather than LPS "
@@ -43,13 +43,13 @@ def add_navigate_arguments(sub):
     sub.add_argument("--scanner-simulator", action="store_true",
                      help="drive the built-in scanner simulator on this plan instead of a "
                           "scanner (default: a real scanner's link)")
-    sub.add_argument("--fault", choices=FAULTS, default="none",
+    sub.add_argument("--fault", choices=FAULTS,
                      help="with --scanner-simulator: a fault to inject (default: %(default)s)")
-    sub.add_argument("--fault-at", type=float, default=2.0, metavar="S",
-                     help="when the fault starts, s after the release (default 2)")
-    sub.add_argument("--monitor-port", type=int, default=-1, metavar="P",
+    sub.add_argument("--fault-at", type=float, metavar="S",
+                     help="when the fault starts, s after the release (default %(default)s)")
+    sub.add_argument("--monitor-port", type=int, metavar="P",
                      help="serve the operator view (MRNavNavigatorMonitor) on 127.0.0.1:P "
-                          "(default -1: not served)")
+                          "(default %(default)s: not served)")
     sub.add_argument("--json", metavar="FILE",
                      help="also write the navigator's report as JSON (default: not written)")
 
@@ -114,7 +114,7 @@ def run_navigate(args):
     centerline = open_centerline_file(plan)
     pipeline = PlanPipeline(centerline).configure(plan, suggest=False)
     s = pipeline.simulator
-    s.Clock = "wall clock"
+    s.Clock = defaults.label(defaults.SIMULATOR, "Clock", "wall-clock")
     s.ScannerHost = args.host
     s.ScannerPort = args.port
     s.ScannerListen = 1 if args.listen else 0

@@ -4,27 +4,22 @@ Tube, its centerline output into MRNav Trajectory Simulator, the simulator's
 time series into MRNav Gradient Waveform.
 
 Settings come from a namespace of `mrnav plan` options (plan.plan_parser),
-and each has one owner: the tube makes the corridor (the simulator takes the
-tube's CorridorRadius array, so the corridor drawn is the corridor
-simulated), the sphere radius is given to both from the one option, and the
-waveform filter's limits are the ones the report, the sweep and the
-writer's interlock judge with. Enumerations are set by their XML labels.
+whose defaults are the filters' (defaults.py). Each setting is given once:
+the tube makes the corridor (the simulator takes the tube's CorridorRadius
+array, so the corridor drawn is the corridor simulated), the sphere radius
+is given to both from the one option, and the waveform filter's limits are
+the ones the report, the sweep and the writer's interlock judge with.
+Enumerations are set by the labels of the filter's own table for the
+options' names (defaults.label).
 """
 
+from . import defaults
 from .centerline import parse_point
+from .defaults import SIMULATOR
 from .plugin import MRNavError, load_plugin
 
-# The plan options' names for the simulator's enumerations, as their labels.
-PRESET_LABELS = {"paper": "paper", "physical": "physical"}
-FLOW_LABELS = {"constant": "constant", "normal": "normal", "high": "high"}
-TABLE_FLOW_LABEL = "table (input 1)"
 # --flow-direction: the simulator's FlowWithTravel.
 FLOW_DIRECTIONS = ("with", "against")
-DRAG_LABELS = {"paper": "paper", "stokes": "Stokes", "schiller-naumann": "Schiller-Naumann"}
-GAIN_LABELS = {"preset": "preset", "printed": "printed", "plant": "designed for the plant"}
-TRACKING_FILTER_LABELS = {"none": "none", "kalman": "kalman"}
-# The simulator's PatientPosition labels, in its order.
-PATIENT_POSITIONS = ("HFS", "HFP", "FFS", "FFP", "HFDL", "HFDR", "FFDL", "FFDR")
 FROM_PRESET = "preset"
 # GravityDirection (0, 0, 0): from the patient position.
 GRAVITY_FROM_POSITION = [0.0, 0.0, 0.0]
@@ -32,8 +27,8 @@ RADIUS_ARRAY = "MaximumInscribedSphereRadius"
 
 
 def is_named_flow(flow):
-    """constant, normal or high; anything else is a flow file."""
-    return flow in FLOW_LABELS
+    """A named profile (constant, normal, high); anything else is a flow file."""
+    return flow in defaults.names(SIMULATOR, "FlowProfile", without=("table",))
 
 
 def check_centerline(polydata, path):
@@ -129,9 +124,13 @@ class PlanPipeline:
         that makes it safe (`mrnav plan`; a sweep's members never do)."""
         self.corridor.SphereRadius = plan.sphere_radius
         s = self.simulator
-        s.Preset = PRESET_LABELS[plan.preset]
+
+        def label(prop, name):
+            return defaults.label(SIMULATOR, prop, name)
+
+        s.Preset = label("Preset", plan.preset)
         s.FlowRate = plan.flow_rate
-        # A plan recorded before --flow-direction ran with the flow.
+        # A plan whose options lack flow_direction ran with the flow.
         s.FlowWithTravel = 0 if getattr(plan, "flow_direction", "with") == "against" else 1
         s.HeartRate = plan.heart_rate
         s.SamplePeriod = plan.tp
@@ -140,30 +139,30 @@ class PlanPipeline:
         s.MaximumSlewRate = plan.slew
         s.GravityDirection = (GRAVITY_FROM_POSITION if plan.gravity_direction is None
                               else parse_point(plan.gravity_direction, "--gravity-direction"))
-        s.Gravity = "off" if plan.no_gravity else FROM_PRESET
-        s.PatientPosition = plan.patient_position.upper()
+        s.Gravity = label("Gravity", "off" if plan.no_gravity else FROM_PRESET)
+        s.PatientPosition = label("PatientPosition", plan.patient_position.upper())
         s.StartOffset = parse_point(plan.start_offset, "--start-offset")
         s.B0 = plan.b0
         s.DutyCycle = plan.duty_cycle
         s.Magnetisation = plan.magnetisation
         s.SphereDensity = plan.sphere_density
         s.BloodViscosity = plan.blood_viscosity
-        s.GainDesign = GAIN_LABELS[plan.gains]
+        s.GainDesign = label("GainDesign", plan.gains)
         s.CurvatureWidth = plan.curvature_width
         s.SuggestChanges = 1 if suggest else 0
-        s.DragLaw = DRAG_LABELS[plan.drag] if plan.drag else FROM_PRESET
-        s.WallEffect = plan.wall_effect or FROM_PRESET
+        s.DragLaw = label("DragLaw", plan.drag or FROM_PRESET)
+        s.WallEffect = label("WallEffect", plan.wall_effect or FROM_PRESET)
         s.TrackingNoise = plan.tracking_noise
         s.TrackingLatency = plan.tracking_latency
         s.Seed = plan.seed
-        s.TrackingFilter = TRACKING_FILTER_LABELS[plan.tracking_filter]
+        s.TrackingFilter = label("TrackingFilter", plan.tracking_filter)
         s.KalmanProcessNoise = plan.kalman_process_noise
         s.KalmanMeasurementNoise = plan.kalman_measurement_noise
         if is_named_flow(plan.flow):
-            s.FlowProfile = FLOW_LABELS[plan.flow]
+            s.FlowProfile = label("FlowProfile", plan.flow)
             s.FlowWaveform = None
         else:
-            s.FlowProfile = TABLE_FLOW_LABEL
+            s.FlowProfile = label("FlowProfile", "table")
             s.FlowWaveform = self.flow_files.reader(plan.flow)
             s.FlowPeriod = plan.flow_period
         self.waveform.MaximumGradient = plan.gmax

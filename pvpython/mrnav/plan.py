@@ -12,14 +12,24 @@ from .centerline import extract_centerline, open_image, open_surface, parse_poin
 from .charts import (column_values, curvature_marks, dbdt_marks, field_value, gradient_marks,
                      pns_limit_marks, rounded, save_line_chart, symmetric_range)
 from .files import write_polydata, write_report, write_waveform
-from .pipeline import (DRAG_LABELS, FLOW_DIRECTIONS, GAIN_LABELS, PATIENT_POSITIONS,
-                       PRESET_LABELS, RADIUS_ARRAY, TRACKING_FILTER_LABELS, PlanPipeline,
-                       check_centerline, is_named_flow)
+from . import defaults
+from .defaults import SIMULATOR
+from .pipeline import (FLOW_DIRECTIONS, RADIUS_ARRAY, PlanPipeline, check_centerline,
+                       is_named_flow)
 from .plugin import MRNavError, load_plugin, progress, quiet_vtk_errors, say
 from .scene import PlanMarks, render_scene, render_steps
 
 
 def add_plan_arguments(sub):
+    """The plan options; those that set a filter property take its default
+    (defaults.OPTION_PROPERTIES), the enumerations their names."""
+    presets = defaults.names(SIMULATOR, "Preset")
+    flows = defaults.names(SIMULATOR, "FlowProfile", without=("table",))
+    drags = defaults.names(SIMULATOR, "DragLaw", without=("preset",))
+    walls = defaults.names(SIMULATOR, "WallEffect", without=("preset",))
+    positions = defaults.names(SIMULATOR, "PatientPosition")
+    gains = defaults.names(SIMULATOR, "GainDesign")
+    trackers = defaults.names(SIMULATOR, "TrackingFilter")
     sub.add_argument("--image", metavar="PATH",
                      help="MR angiogram (.mha/.mhd, .nii/.nii.gz, .vti, .vtk or a DICOM folder), "
                           "with --source and --target")
@@ -47,96 +57,100 @@ def add_plan_arguments(sub):
                      help="--centerline file, --source and --target in RAS (VMTK, 3D Slicer) "
                           "instead of patient LPS (default: LPS, or the frame the centerline "
                           "file records)")
-    sub.add_argument("--preset", choices=sorted(PRESET_LABELS), default="physical",
+    sub.add_argument("--preset", choices=presets,
                      help="model preset: physical (drag law, wall effect and gains from the "
                           "physics) or paper (the originating paper's model) "
                           "(default: %(default)s)")
-    sub.add_argument("--flow", default="constant", metavar="constant|normal|high|FILE.csv",
+    sub.add_argument("--flow", metavar="|".join(flows) + "|FILE.csv",
                      help="blood flow: constant, a pulsatile normal or high heart beat, or a "
                           "CSV table of time (s), flow (ml/s) (default: %(default)s)")
-    sub.add_argument("--flow-rate", type=float, default=1.0, metavar="ML_PER_S",
+    sub.add_argument("--flow-rate", type=float, metavar="ML_PER_S",
                      help="constant flow, or the mean of a pulsatile one, ml/s "
                           "(default: %(default)s)")
-    sub.add_argument("--heart-rate", type=float, default=0.0, metavar="BPM",
-                     help="pulsatile heart rate (default 70 normal, 120 high)")
-    sub.add_argument("--flow-period", type=float, default=0.0, metavar="S",
+    sub.add_argument("--heart-rate", type=float, metavar="BPM",
+                     help="pulsatile heart rate (default %(default)s: the profile's, 70 normal, "
+                          "120 high)")
+    sub.add_argument("--flow-period", type=float, metavar="S",
                      help="period of a --flow FILE.csv whose samples do not close it "
-                          "(default 0: the last sample repeats the first)")
-    sub.add_argument("--flow-direction", choices=FLOW_DIRECTIONS, default="with",
+                          "(default %(default)s: the last sample repeats the first)")
+    sub.add_argument("--flow-direction", choices=FLOW_DIRECTIONS,
                      help="with: the blood flows from the source towards the target (downstream "
                           "in an artery); against: from the target towards the source (upstream, "
                           "e.g. away from the heart in a vein) (default: %(default)s)")
-    sub.add_argument("--tp", type=float, default=0.1, metavar="S",
+    sub.add_argument("--tp", type=float, metavar="S",
                      help="position sample period T_p of the tracking and the controller, s "
                           "(default: %(default)s)")
-    sub.add_argument("--sphere-radius", type=float, default=0.3, metavar="MM",
+    sub.add_argument("--sphere-radius", type=float, metavar="MM",
                      help="radius of the ferromagnetic sphere, mm (default: %(default)s)")
-    sub.add_argument("--gmax", type=float, default=40.0, metavar="MT_PER_M",
+    sub.add_argument("--gmax", type=float, metavar="MT_PER_M",
                      help="largest gradient per axis G_max, mT/m (default: %(default)s)")
-    sub.add_argument("--slew", type=float, default=200.0, metavar="T_PER_M_PER_S",
+    sub.add_argument("--slew", type=float, metavar="T_PER_M_PER_S",
                      help="largest slew rate per axis, T/m/s (default: %(default)s)")
-    sub.add_argument("--drag", choices=sorted(DRAG_LABELS), help="drag law (default: the preset's)")
-    sub.add_argument("--wall-effect", choices=["on", "off"],
+    sub.add_argument("--drag", choices=drags, help="drag law (default: the preset's)")
+    sub.add_argument("--wall-effect", choices=walls,
                      help="drag raised near the wall (default: the preset's)")
     sub.add_argument("--gravity-direction", metavar="X,Y,Z",
                      help="LPS direction of gravity (default: from --patient-position, "
                           "+Y for a supine patient)")
     sub.add_argument("--no-gravity", action="store_true",
                      help="leave gravity out (default: gravity on, from --patient-position)")
-    sub.add_argument("--patient-position", default="HFS", metavar="|".join(PATIENT_POSITIONS),
+    sub.add_argument("--patient-position", metavar="|".join(positions),
                      help="how the patient lies in the bore: maps LPS onto the scanner's "
-                          "gradient axes and gives gravity's direction (default HFS)")
-    sub.add_argument("--start-offset", default="0,0,0", metavar="X,Y,Z",
+                          "gradient axes and gives gravity's direction (default %(default)s)")
+    sub.add_argument("--start-offset", metavar="X,Y,Z",
                      help="the sphere starts this far from the path's first point, LPS mm "
-                          "(default 0,0,0)")
-    sub.add_argument("--b0", type=float, default=3.0, metavar="T",
-                     help="main field, T: below 0.82 T the sphere is not saturated (default 3)")
-    sub.add_argument("--duty-cycle", type=float, default=1.0, metavar="D",
+                          "(default %(default)s)")
+    sub.add_argument("--b0", type=float, metavar="T",
+                     help="main field, T: below 0.82 T the sphere is not saturated "
+                          "(default %(default)s)")
+    sub.add_argument("--duty-cycle", type=float, metavar="D",
                      help="share of each period the propulsion gradients are on, in (0, 1]; "
-                          "the commands are divided by it (default 1)")
-    sub.add_argument("--magnetisation", type=float, default=1.9496e6, metavar="A_PER_M",
+                          "the commands are divided by it (default %(default)s)")
+    sub.add_argument("--magnetisation", type=float, metavar="A_PER_M",
                      help="saturation magnetisation of the sphere, A/m (default %(default)g, "
                           "permendur)")
-    sub.add_argument("--sphere-density", type=float, default=8120.0, metavar="KG_PER_M3",
-                     help="density of the sphere (default 8120, permendur)")
-    sub.add_argument("--blood-viscosity", type=float, default=3.5, metavar="MPA_S",
-                     help="dynamic viscosity of blood (default 3.5)")
-    sub.add_argument("--gains", default="preset", metavar="|".join(GAIN_LABELS),
+    sub.add_argument("--sphere-density", type=float, metavar="KG_PER_M3",
+                     help="density of the sphere (default %(default)g, permendur)")
+    sub.add_argument("--blood-viscosity", type=float, metavar="MPA_S",
+                     help="dynamic viscosity of blood (default %(default)s)")
+    sub.add_argument("--gains", metavar="|".join(gains),
                      help="PID gains: the preset's, the paper's printed ones, or designed "
-                          "for the plant (default preset)")
-    sub.add_argument("--curvature-width", type=float, default=0.0, metavar="MM",
-                     help="width of the fit curvature is taken from (default 0: automatic, "
-                          "about the lumen radius)")
-    sub.add_argument("--rms-fraction", type=float, default=1.0, metavar="F",
+                          "for the plant (default %(default)s)")
+    sub.add_argument("--curvature-width", type=float, metavar="MM",
+                     help="width of the fit curvature is taken from (default %(default)s: "
+                          "automatic, about the lumen radius)")
+    sub.add_argument("--rms-fraction", type=float, metavar="F",
                      help="coil heating: RMS gradient over --rms-window at most F x G_max "
-                          "per axis, in (0, 1] (default 1)")
-    sub.add_argument("--rms-window", type=float, default=10.0, metavar="S",
-                     help="window of the RMS gradient limit (default 10 s)")
+                          "per axis, in (0, 1] (default %(default)s)")
+    sub.add_argument("--rms-window", type=float, metavar="S",
+                     help="window of the RMS gradient limit, s (default %(default)s)")
     sub.add_argument("--no-suggestions", action="store_true",
                      help="for an unsafe plan, do not search the smallest single change that "
                           "makes it safe (several more simulations) (default: the search runs)")
-    sub.add_argument("--tracking-noise", type=float, default=0.0, metavar="MM",
-                     help="standard deviation of the tracked position per axis (default 0)")
-    sub.add_argument("--tracking-latency", type=float, default=0.0, metavar="S",
-                     help="age of each tracked position when the controller gets it (default 0)")
-    sub.add_argument("--seed", type=int, default=0, metavar="N",
+    sub.add_argument("--tracking-noise", type=float, metavar="MM",
+                     help="standard deviation of the tracked position per axis "
+                          "(default %(default)s)")
+    sub.add_argument("--tracking-latency", type=float, metavar="S",
+                     help="age of each tracked position when the controller gets it "
+                          "(default %(default)s)")
+    sub.add_argument("--seed", type=int, metavar="N",
                      help="seed of the tracking noise (default: %(default)s)")
-    sub.add_argument("--tracking-filter", default="none",
-                     metavar="|".join(TRACKING_FILTER_LABELS),
+    sub.add_argument("--tracking-filter", metavar="|".join(trackers),
                      help="how position and velocity come from the tracked positions: none "
                           "(the measurement and its difference over --tp) or kalman (a "
-                          "constant-velocity Kalman filter) (default none)")
-    sub.add_argument("--kalman-process-noise", type=float, default=20.0, metavar="MM_PER_S2",
+                          "constant-velocity Kalman filter) (default %(default)s)")
+    sub.add_argument("--kalman-process-noise", type=float, metavar="MM_PER_S2",
                      help="with --tracking-filter kalman: the sphere's unmodelled acceleration "
-                          "sigma_a (default 20 mm/s^2)")
-    sub.add_argument("--kalman-measurement-noise", type=float, default=0.0, metavar="MM",
+                          "sigma_a, mm/s^2 (default %(default)s)")
+    sub.add_argument("--kalman-measurement-noise", type=float, metavar="MM",
                      help="with --tracking-filter kalman: the position noise sigma_m it assumes "
-                          "(default 0: --tracking-noise, at least 0.05 mm)")
+                          "(default %(default)s: --tracking-noise, at least 0.05 mm)")
     sub.add_argument("--override-safety", action="store_true",
                      help="write gradients.seq even when the plan is not safe (every reason "
                           "is recorded in the file) (default: written only for a safe plan)")
     sub.add_argument("--out", required=True, metavar="DIR",
                      help="output folder (required), made if missing")
+    defaults.apply(sub, "plan")
 
 
 def plan_parser(prog="mrnav plan"):
@@ -202,16 +216,14 @@ def check_plan_values(args):
     if args.curvature_width > 100:
         raise MRNavError("--curvature-width must be at most 100 mm (got %g)"
                          % args.curvature_width)
-    if args.patient_position.upper() not in PATIENT_POSITIONS:
-        raise MRNavError("--patient-position must be one of %s (got '%s')"
-                         % (", ".join(PATIENT_POSITIONS), args.patient_position))
-    args.patient_position = args.patient_position.upper()
-    if args.gains not in GAIN_LABELS:
-        raise MRNavError("--gains must be one of %s (got '%s')"
-                         % (", ".join(GAIN_LABELS), args.gains))
-    if args.tracking_filter not in TRACKING_FILTER_LABELS:
-        raise MRNavError("--tracking-filter must be one of %s (got '%s')"
-                         % (", ".join(TRACKING_FILTER_LABELS), args.tracking_filter))
+    for option, prop in (("patient_position", "PatientPosition"), ("gains", "GainDesign"),
+                         ("tracking_filter", "TrackingFilter")):
+        choices = defaults.names(SIMULATOR, prop)
+        if option == "patient_position":
+            setattr(args, option, getattr(args, option).upper())
+        if getattr(args, option) not in choices:
+            raise MRNavError("%s must be one of %s (got '%s')"
+                             % (_option(option), ", ".join(choices), getattr(args, option)))
     offset = parse_point(args.start_offset, "--start-offset")
     if not all(math.isfinite(v) for v in offset):
         raise MRNavError("--start-offset must be X,Y,Z in finite mm (got '%s')" % args.start_offset)

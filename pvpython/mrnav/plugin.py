@@ -16,11 +16,14 @@ def plugin_path():
     return path
 
 
-def load_plugin(ns=None):
+def load_plugin(ns=None, quiet=True):
     """Makes the MRNav proxies available in paraview.simple (and in ``ns``).
 
     PV_PLUGIN_PATH may already have loaded the plugin; loading twice fails in
-    ParaView 5.11, so it is loaded only when its proxies are missing.
+    ParaView 5.11, so it is loaded only when its proxies are missing. With
+    `quiet` VTK's own output goes (quiet_vtk_errors); without, Python's
+    standard streams still reach the terminal (the command line's parser,
+    which reads its defaults from the proxies, prints help and usage errors).
     """
     from paraview import simple
 
@@ -35,7 +38,8 @@ def load_plugin(ns=None):
                 ns[name] = getattr(simple, name)
     # Every command that runs a filter says its failure once, in one line:
     # never VTK's executive dump (the session exists now, see below).
-    quiet_vtk_errors()
+    if quiet:
+        quiet_vtk_errors()
     return simple
 
 
