@@ -126,6 +126,8 @@ std::string EnumerationTable()
   mrnav::AppendEnumeration(table, "PatientPosition", mrnav::kPatientPositionNames);
   mrnav::AppendEnumeration(table, "Clock", kClockNames);
   mrnav::AppendEnumeration(table, "TrackingFilter", mrnav::kTrackingFilterNames);
+  // A string property: the names are its values.
+  mrnav::AppendEnumeration(table, "ScannerFault", mrnav::kScannerFaultNames);
   return table;
 }
 

@@ -14,42 +14,12 @@ namespace mrnav {
 
 ScannerFault parseScannerFault(const std::string& name)
 {
-  const std::pair<const char*, ScannerFault> names[] = {
-    { "none", ScannerFault::None },
-    { "tracking-loss", ScannerFault::TrackingLoss },
-    { "disconnect", ScannerFault::Disconnect },
-    { "abort", ScannerFault::Abort },
-    { "garbled", ScannerFault::Garbled },
-    { "late", ScannerFault::Late },
-    { "corridor-exit", ScannerFault::CorridorExit },
-  };
-  for (const auto& [text, fault] : names) {
-    if (name == text)
-      return fault;
-  }
-  throw std::invalid_argument("unknown fault '" + name +
-                              "' (tracking-loss, disconnect, abort, garbled, late, corridor-exit)");
+  return parseNamed(kScannerFaultNames, name, "fault");
 }
 
 std::string scannerFaultName(ScannerFault fault)
 {
-  switch (fault) {
-    case ScannerFault::None:
-      return "none";
-    case ScannerFault::TrackingLoss:
-      return "tracking-loss";
-    case ScannerFault::Disconnect:
-      return "disconnect";
-    case ScannerFault::Abort:
-      return "abort";
-    case ScannerFault::Garbled:
-      return "garbled";
-    case ScannerFault::Late:
-      return "late";
-    case ScannerFault::CorridorExit:
-      return "corridor-exit";
-  }
-  return "none";
+  return namedEntry(kScannerFaultNames, fault, "fault").name;
 }
 
 struct ScannerSimulator::Server

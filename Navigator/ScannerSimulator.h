@@ -11,6 +11,7 @@
 // operator console sends Abort; a run of garbled messages; late (stale)
 // positions; a tracked position pushed out of the corridor. 127.0.0.1 only.
 
+#include "NamedValues.h"
 #include "NavigationSimulator.h"
 
 #include <Eigen/Core>
@@ -37,6 +38,15 @@ enum class ScannerFault
 };
 
 /// "none" | "tracking-loss" | "disconnect" | "abort" | "garbled" | "late" | "corridor-exit".
+inline constexpr NamedValue<ScannerFault> kScannerFaultNames[] = {
+  { ScannerFault::None, "none", "none" },
+  { ScannerFault::TrackingLoss, "tracking-loss", "tracking-loss" },
+  { ScannerFault::Disconnect, "disconnect", "disconnect" },
+  { ScannerFault::Abort, "abort", "abort" },
+  { ScannerFault::CorridorExit, "corridor-exit", "corridor-exit" },
+  { ScannerFault::Garbled, "garbled", "garbled" },
+  { ScannerFault::Late, "late", "late" },
+};
 ScannerFault parseScannerFault(const std::string& name);
 std::string scannerFaultName(ScannerFault fault);
 

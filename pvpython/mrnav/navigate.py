@@ -16,10 +16,10 @@ from . import defaults
 from .pipeline import PlanPipeline
 from .plugin import MRNavError, load_plugin, progress, quiet_vtk_errors, say
 
-FAULTS = ["none", "tracking-loss", "disconnect", "abort", "corridor-exit", "garbled", "late"]
 
 
 def add_navigate_arguments(sub):
+    faults = defaults.names(defaults.SIMULATOR, "ScannerFault")
     sub.add_argument("--plan", required=True, metavar="DIR",
                      help="a folder written by 'mrnav plan' (its report.json and centerline.vtp) "
                           "(required)")
@@ -43,7 +43,7 @@ def add_navigate_arguments(sub):
     sub.add_argument("--scanner-simulator", action="store_true",
                      help="drive the built-in scanner simulator on this plan instead of a "
                           "scanner (default: a real scanner's link)")
-    sub.add_argument("--fault", choices=FAULTS,
+    sub.add_argument("--fault", choices=faults,
                      help="with --scanner-simulator: a fault to inject (default: %(default)s)")
     sub.add_argument("--fault-at", type=float, metavar="S",
                      help="when the fault starts, s after the release (default %(default)s)")

@@ -54,6 +54,7 @@ ENUMERATED_CHOICES = {
     ("plan", "--preset"): (defaults.SIMULATOR, "Preset", ()),
     ("plan", "--drag"): (defaults.SIMULATOR, "DragLaw", ("preset",)),
     ("plan", "--wall-effect"): (defaults.SIMULATOR, "WallEffect", ("preset",)),
+    ("navigate", "--fault"): (defaults.SIMULATOR, "ScannerFault", ()),
 }
 
 failures = []
@@ -183,22 +184,26 @@ for path, group, element in proxies():
 
 # 3. Every command-line default.
 cli_checked = 0
+choices_checked = 0
 parser = mrnav.cli._parser()
 commands = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction)).choices
 for command, sub in commands.items():
     for action in sub._actions:
-        if not action.option_strings or action.default in (None, False, argparse.SUPPRESS):
+        if not action.option_strings:
             continue
         option = action.option_strings[0]
         key = (command, option)
         where = "mrnav %s %s" % (command, option)
-        if key in ENUMERATED_CHOICES:
-            proxy, prop, without = ENUMERATED_CHOICES[key]
-            if list(action.choices) != defaults.names(proxy, prop, without):
+        if key in ENUMERATED_CHOICES or (command == "sweep" and ("plan", option)
+                                         in ENUMERATED_CHOICES):
+            proxy, prop, without = ENUMERATED_CHOICES.get(key) or ENUMERATED_CHOICES[
+                ("plan", option)]
+            if list(action.choices or []) != defaults.names(proxy, prop, without):
                 failures.append("%s: choices %s are not %s.%s's names %s"
                                 % (where, action.choices, proxy, prop,
                                    defaults.names(proxy, prop, without)))
-        if key in COMMAND_OWNED:
+            choices_checked += 1
+        if action.default in (None, False, argparse.SUPPRESS) or key in COMMAND_OWNED:
             continue
         spec = defaults.OPTION_PROPERTIES.get(key)
         if spec is None:
@@ -236,12 +241,14 @@ if checked != every:
     failures.append("%d XML defaults were checked of %d: a property whose command is not "
                     "Set<Name> cannot be read back" % (checked, every))
 for what, count, least in (("enumerations", enumerations, 13),
-                           ("command-line defaults", cli_checked, 50)):
+                           ("command-line defaults", cli_checked, 50),
+                           ("command-line choices", choices_checked, 8)):
     if count < least:
         failures.append("only %d %s were checked (expected at least %d)" % (count, what, least))
 
-print("checked %d XML defaults, %d enumerations and %d command-line defaults against the "
-      "constructors" % (checked, enumerations, cli_checked), file=sys.__stdout__)
+print("checked %d XML defaults, %d enumerations, %d command-line defaults and %d choices "
+      "against the constructors and their tables"
+      % (checked, enumerations, cli_checked, choices_checked), file=sys.__stdout__)
 if failures:
     for failure in failures:
         print("FAIL: " + failure, file=sys.__stderr__)
