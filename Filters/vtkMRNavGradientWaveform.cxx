@@ -1,8 +1,6 @@
 #include "vtkMRNavGradientWaveform.h"
 #include "MRNavPieces.h"
 
-#include "MRNavEnumerations.h"
-
 #include "MRNavFailure.h"
 #include "MRNavFieldData.h"
 #include "MRNavSafetyFields.h"
@@ -85,7 +83,7 @@ vtkMRNavGradientWaveform::vtkMRNavGradientWaveform()
   this->RmsWindow = limits.rmsWindow_s;
   this->RasterTime = mrnav::kDefaultGradientRaster_s;
   this->ControlMargin = mrnav::kDefaultControlMargin;
-  mrnav::AppendEnumeration(this->EnumerationTable, "PnsMode", mrnav::kPnsModeNames);
+  mrnav::appendEnumeration(this->EnumerationTable, "PnsMode", mrnav::kPnsModeNames);
 }
 
 int vtkMRNavGradientWaveform::RequestData(vtkInformation*,

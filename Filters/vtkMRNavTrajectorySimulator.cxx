@@ -1,7 +1,6 @@
 #include "vtkMRNavTrajectorySimulator.h"
 #include "MRNavPieces.h"
 
-#include "MRNavEnumerations.h"
 #include "MRNavFailure.h"
 #include "MRNavFieldData.h"
 #include "MRNavSuggestionFields.h"
@@ -112,22 +111,22 @@ const mrnav::NamedValue<int> kClockNames[] = {
 std::string EnumerationTable()
 {
   std::string table;
-  mrnav::AppendEnumeration(table, "Preset", mrnav::kPresetNames);
-  mrnav::AppendEnumeration(table, "FlowProfile", kFlowProfileNames);
-  mrnav::AppendEnumeration(table, "RadialProfile", mrnav::kRadialProfileNames);
+  mrnav::appendEnumeration(table, "Preset", mrnav::kPresetNames);
+  mrnav::appendEnumeration(table, "FlowProfile", kFlowProfileNames);
+  mrnav::appendEnumeration(table, "RadialProfile", mrnav::kRadialProfileNames);
   for (const char* property : { "GainDesign", "SetpointForm", "DragLaw" }) {
-    mrnav::AppendEnumeration(table, property, kFromPreset);
+    mrnav::appendEnumeration(table, property, kFromPreset);
   }
-  mrnav::AppendEnumeration(table, "GainDesign", mrnav::kGainDesignNames);
-  mrnav::AppendEnumeration(table, "SetpointForm", mrnav::kSetpointFormNames);
-  mrnav::AppendEnumeration(table, "DragLaw", mrnav::kDragLawNames);
-  mrnav::AppendEnumeration(table, "WallEffect", kOffOn);
-  mrnav::AppendEnumeration(table, "Gravity", kOffOn);
-  mrnav::AppendEnumeration(table, "PatientPosition", mrnav::kPatientPositionNames);
-  mrnav::AppendEnumeration(table, "Clock", kClockNames);
-  mrnav::AppendEnumeration(table, "TrackingFilter", mrnav::kTrackingFilterNames);
+  mrnav::appendEnumeration(table, "GainDesign", mrnav::kGainDesignNames);
+  mrnav::appendEnumeration(table, "SetpointForm", mrnav::kSetpointFormNames);
+  mrnav::appendEnumeration(table, "DragLaw", mrnav::kDragLawNames);
+  mrnav::appendEnumeration(table, "WallEffect", kOffOn);
+  mrnav::appendEnumeration(table, "Gravity", kOffOn);
+  mrnav::appendEnumeration(table, "PatientPosition", mrnav::kPatientPositionNames);
+  mrnav::appendEnumeration(table, "Clock", kClockNames);
+  mrnav::appendEnumeration(table, "TrackingFilter", mrnav::kTrackingFilterNames);
   // A string property: the names are its values.
-  mrnav::AppendEnumeration(table, "ScannerFault", mrnav::kScannerFaultNames);
+  mrnav::appendEnumeration(table, "ScannerFault", mrnav::kScannerFaultNames);
   return table;
 }
 

@@ -301,7 +301,7 @@ public:
 
   const char* GetLastErrorMessage() const { return this->LastErrorMessage.c_str(); }
   /// The enumerations' values, names and labels, a line
-  /// "Property<TAB>value<TAB>name<TAB>label" per entry (MRNavEnumerations.h).
+  /// "Property<TAB>value<TAB>name<TAB>label" per entry (NamedValues.h).
   const char* GetEnumerationTable() const { return this->EnumerationTable.c_str(); }
 
 protected:

@@ -1,8 +1,6 @@
 #include "vtkMRNavVesselPhantom.h"
 #include "MRNavPieces.h"
 
-#include "MRNavEnumerations.h"
-
 #include "VesselPhantom.h"
 
 #include "vtkCellArray.h"
@@ -55,7 +53,7 @@ vtkMRNavVesselPhantom::vtkMRNavVesselPhantom()
   this->BiasAmplitude = phantom.biasAmplitude;
   this->Seed = static_cast<int>(phantom.seed);
   this->CenterlineSpacing = phantom.centerlineSpacing_m * kMillimetresPerMetre;
-  mrnav::AppendEnumeration(this->EnumerationTable, "Shape", mrnav::kPhantomShapeNames);
+  mrnav::appendEnumeration(this->EnumerationTable, "Shape", mrnav::kPhantomShapeNames);
 }
 
 void vtkMRNavVesselPhantom::SetDirection(double e00,

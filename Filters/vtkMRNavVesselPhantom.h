@@ -27,7 +27,7 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /// The enumerations' values, names and labels, a line
-  /// "Property<TAB>value<TAB>name<TAB>label" per entry (MRNavEnumerations.h).
+  /// "Property<TAB>value<TAB>name<TAB>label" per entry (NamedValues.h).
   const char* GetEnumerationTable() const { return this->EnumerationTable.c_str(); }
 
   enum ShapeType

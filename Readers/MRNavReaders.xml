@@ -154,6 +154,9 @@
              for the X axis. -->
         <View type="XYChartView" />
       </Hints>
+      <StringVectorProperty name="EnumerationTable" command="GetEnumerationTable" information_only="1" number_of_elements="1" panel_visibility="never">
+        <Documentation>The enumerations' values, names and labels, a line "Property, value, name, label" (tab-separated) per entry.</Documentation>
+      </StringVectorProperty>
     </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -47,6 +47,9 @@ vtkMRNavFlowWaveformReader::vtkMRNavFlowWaveformReader()
   this->FlowUnit = options.flowUnit;
   this->MeanFlow = options.meanFlow_ml_per_s;
   this->TimeScale = options.timeScale;
+  mrnav::appendEnumeration(
+    this->EnumerationTable, "DelimiterMode", mrnav::kFlowTableDelimiterNames);
+  mrnav::appendEnumeration(this->EnumerationTable, "FlowUnit", mrnav::kFlowTableUnitNames);
 }
 
 vtkMRNavFlowWaveformReader::~vtkMRNavFlowWaveformReader() = default;

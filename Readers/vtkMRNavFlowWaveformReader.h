@@ -48,6 +48,10 @@ public:
   vtkTypeMacro(vtkMRNavFlowWaveformReader, vtkTableAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /// The enumerations' values, names and labels, a line
+  /// "Property<TAB>value<TAB>name<TAB>label" per entry (NamedValues.h).
+  const char* GetEnumerationTable() const { return this->EnumerationTable.c_str(); }
+
   enum DelimiterModes
   {
     DELIMITER_AUTO = 0,
@@ -125,6 +129,7 @@ private:
   int FlowUnit;
   double MeanFlow;
   double TimeScale;
+  std::string EnumerationTable;
 };
 
 #endif

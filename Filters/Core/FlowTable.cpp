@@ -118,18 +118,11 @@ double trapezoidMean(const std::vector<double>& t, const std::vector<double>& y)
 
 const char* flowTableUnitName(int flowUnit)
 {
-  switch (flowUnit) {
-    case kFlowUnitCubicMetresPerSecond:
-      return "m3/s";
-    case kFlowUnitMillilitresPerSecond:
-      return "ml/s";
-    case kFlowUnitLitresPerMinute:
-      return "l/min";
-    case kFlowUnitNormalised:
-      return "normalised";
-    default:
-      return nullptr;
+  for (const NamedValue<int>& entry : kFlowTableUnitNames) {
+    if (entry.value == flowUnit)
+      return entry.name;
   }
+  return nullptr;
 }
 
 void validateFlowTableOptions(const FlowTableOptions& options)

@@ -25,6 +25,8 @@
 // streams under a GUI's locale.
 #pragma once
 
+#include "NamedValues.h"
+
 #include <string>
 #include <vector>
 
@@ -44,6 +46,19 @@ enum FlowTableUnit
   kFlowUnitMillilitresPerSecond = 1, ///< = cm³/s, the output unit
   kFlowUnitLitresPerMinute = 2,
   kFlowUnitNormalised = 3 ///< Q/Q̄, scaled by meanFlow_ml_per_s
+};
+
+inline constexpr NamedValue<int> kFlowTableDelimiterNames[] = {
+  { kFlowDelimiterAuto, "auto", "Auto" },
+  { kFlowDelimiterWhitespace, "whitespace", "Whitespace" },
+  { kFlowDelimiterComma, "comma", "Comma" },
+  { kFlowDelimiterSemicolon, "semicolon", "Semicolon" },
+};
+inline constexpr NamedValue<int> kFlowTableUnitNames[] = {
+  { kFlowUnitCubicMetresPerSecond, "m3/s", "m3/s" },
+  { kFlowUnitMillilitresPerSecond, "ml/s", "ml/s" },
+  { kFlowUnitLitresPerMinute, "l/min", "l/min" },
+  { kFlowUnitNormalised, "normalised", "normalised" },
 };
 
 // Plain ints, as the reader's properties are: values outside the enums are

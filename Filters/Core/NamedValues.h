@@ -5,9 +5,11 @@
 //           functions use ("schiller-naumann");
 //   label – what a ParaView panel shows (the server-manager XML's Entry
 //           text, "Schiller-Naumann").
-// The filters export their enumerations' tables (GetEnumerationTable), the
-// pvpython package reads names and labels from there, and the defaults test
-// (tests/pvpython/test_defaults_one_owner.py) checks the XML against them.
+// The filters export their enumerations' tables as text (GetEnumerationTable:
+// a line "Property<TAB>value<TAB>name<TAB>label" per entry, appendEnumeration
+// below), the pvpython package reads names and labels from there, and the
+// defaults test (tests/pvpython/test_defaults_one_owner.py) checks the XML's
+// Entry values and texts against them.
 
 #include <cstddef>
 #include <stdexcept>
@@ -49,6 +51,18 @@ const NamedValue<Enum>& namedEntry(const NamedValue<Enum> (&table)[N], Enum valu
   }
   throw std::invalid_argument(std::string("invalid ") + what + " value " +
                               std::to_string(static_cast<long>(value)));
+}
+
+/// Appends one property's entries to an exported table (see above).
+template<class Enum, std::size_t N>
+void appendEnumeration(std::string& table,
+                       const char* property,
+                       const NamedValue<Enum> (&entries)[N])
+{
+  for (const NamedValue<Enum>& entry : entries) {
+    table += std::string(property) + "\t" + std::to_string(static_cast<int>(entry.value)) + "\t" +
+             entry.name + "\t" + entry.label + "\n";
+  }
 }
 
 } // namespace mrnav

@@ -22,9 +22,11 @@ SIMULATOR = "MRNavTrajectorySimulator"
 WAVEFORM = "MRNavGradientWaveform"
 CENTERLINE = "MRNavVesselCenterline"
 PHANTOM = "MRNavVesselPhantom"
+FLOW_READER = "MRNavFlowWaveformReader"
 
 # The proxy group of each proxy used here.
-GROUPS = {SIMULATOR: "filters", WAVEFORM: "filters", CENTERLINE: "filters", PHANTOM: "sources"}
+GROUPS = {SIMULATOR: "filters", WAVEFORM: "filters", CENTERLINE: "filters", PHANTOM: "sources",
+          FLOW_READER: "sources"}
 
 # (command, option) -> (proxy, property, kind). Kinds: "value" as the
 # property holds it; "name": the enumeration name of its value; "point":

@@ -6,8 +6,8 @@ copies of the proxies' properties, so no XML default is pushed first) and
 compares with
 
 - every default_values of every proxy in the plugin's server-manager XML,
-- every enumeration (EnumerationDomain) of a filter with an enumeration
-  table (GetEnumerationTable, from the core's NamedValues tables): the same
+- every enumeration (EnumerationDomain): its proxy's enumeration table
+  (GetEnumerationTable, from the core's NamedValues tables) has the same
   values with the same labels,
 - every default of every ./mrnav command's options: an option that sets a
   property (mrnav.defaults.OPTION_PROPERTIES) has the constructor's value,
@@ -160,16 +160,18 @@ for path, group, element in proxies():
                             % (where, prop.get("default_values"), " ".join(map(str, got))))
         checked += 1
 
-# 2. Every enumeration of a filter with a table is the table's.
+# 2. Every enumeration is its proxy's table's.
 enumerations = 0
 for path, group, element in proxies():
-    if not any(p.get("name") == "EnumerationTable" for p in element):
-        continue
+    has_table = any(p.get("name") == "EnumerationTable" for p in element)
     for prop in element:
         entries = prop.findall("./EnumerationDomain/Entry")
         if not entries:
             continue
         name = "%s: %s.%s" % (path, element.get("name"), prop.get("name"))
+        if not has_table:
+            failures.append("%s: an enumeration of a proxy without an EnumerationTable" % name)
+            continue
         try:
             table = defaults.enumeration(element.get("name"), prop.get("name"))
         except KeyError:
@@ -240,7 +242,7 @@ every = sum(1 for _, _, element in proxies() for prop in element
 if checked != every:
     failures.append("%d XML defaults were checked of %d: a property whose command is not "
                     "Set<Name> cannot be read back" % (checked, every))
-for what, count, least in (("enumerations", enumerations, 13),
+for what, count, least in (("enumerations", enumerations, 15),
                            ("command-line defaults", cli_checked, 50),
                            ("command-line choices", choices_checked, 8)):
     if count < least:
