@@ -4,8 +4,9 @@ must end with status 2, one line on stderr that names the problem
 
 Inputs are made here from a phantom of known geometry (written by MRNav's
 own writers, then damaged as files get damaged: emptied, cut after the
-header, cut halfway, overwritten with garbage), and from the DICOM series
-of ../shared/data when it is there (its cases are skipped, and the test
+header, cut halfway, overwritten with garbage), from a DICOM series the
+tests write (bin/mrnav_test_dicom_series), and from the DICOM series of
+../shared/data when it is there (its cases are skipped, and the test
 reported as skipped, when it is not). The cases run two at a time."""
 
 import gzip
@@ -13,6 +14,7 @@ import itertools
 import os
 import shutil
 import struct
+import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
 
@@ -206,6 +208,32 @@ for option, value in (("--b0", "0"), ("--duty-cycle", "1.5"), ("--duty-cycle", "
     matrix.append(("%s %s" % (option, value),
                    plan_case(["--centerline", good_line, option + "=" + value], [option])))
 
+# A DICOM series the tests write themselves (tests/vtk/DICOMTestSeries.h:
+# 8 slices 1.25 mm apart, 24 x 20 pixels), so that these cases run in a
+# fresh clone: one slice left out, one file cut halfway.
+writer = os.path.join(os.environ["MRNAV_BUILD_DIR"], "bin", "mrnav_test_dicom_series")
+written = subprocess.run([writer, path("written-missing-slice"), "--skip", "3"],
+                         capture_output=True, text=True)
+if failures.check(written.returncode == 0, "%s failed: %s" % (writer, written.stderr)):
+    order = written.stdout.split()
+    subprocess.run([writer, path("written-cut-file")], check=True, capture_output=True)
+    cut = os.path.join(path("written-cut-file"), order[5])
+    with open(cut, "rb") as f:
+        data = f.read()
+    with open(cut, "wb") as f:
+        f.write(data[: len(data) // 2])
+    inside = ["--source", "-41.5,17.25,102", "--target", "-37,19,104"]
+    matrix += [
+        ("written DICOM series with a slice missing",
+         centerline_case(path("written-missing-slice"),
+                         ["1 slice is missing", order[2], order[4], "2.5 mm apart", "1.25 mm"],
+                         extra=inside)),
+        ("written DICOM series with a file cut halfway",
+         centerline_case(path("written-cut-file"), [order[5], "cut short"], extra=inside)),
+    ]
+os.makedirs(path("dicom-empty"))
+matrix.append(("empty DICOM folder", centerline_case(path("dicom-empty"), ["dicom-empty"])))
+
 series = os.path.join(SHARED_DATA, "dicom", "aorta-mra")
 if os.path.isdir(series):
     names = sorted(os.listdir(series))
@@ -217,14 +245,12 @@ if os.path.isdir(series):
         data = f.read()
     with open(cut, "wb") as f:
         f.write(data[: len(data) // 2])
-    os.makedirs(path("dicom-empty"))
     aorta = ["--source", "-217.97,-279.5,24", "--target", "-189,-46.6,42"]
     matrix += [
         ("DICOM series with a slice missing",
          centerline_case(path("dicom-missing-slice"), ["missing", "gap", "spacing"], extra=aorta)),
         ("DICOM series with a file cut halfway",
          centerline_case(path("dicom-cut-file"), [names[3]], extra=aorta)),
-        ("empty DICOM folder", centerline_case(path("dicom-empty"), ["dicom-empty"], extra=aorta)),
     ]
 else:
     failures.skipped.append("the DICOM cases (%s is missing)" % series)

@@ -22,3 +22,8 @@ foreach(test_source IN LISTS mrnav_vtk_tests)
     DISCOVERY_TIMEOUT 60)
 endforeach()
 file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/tmp")
+
+# The DICOM series the tests write (DICOMTestSeries.h) as files, for the
+# command-line tests in a fresh clone: bin/mrnav_test_dicom_series FOLDER
+# [--skip K]...
+add_executable(mrnav_test_dicom_series write_test_dicom_series.cxx)
