@@ -41,6 +41,14 @@ def write_bytes(name, data):
     return path(name)
 
 
+def cut_halfway(file):
+    """Cuts `file` to its first half, as an interrupted copy leaves it."""
+    with open(file, "rb") as f:
+        data = f.read()
+    with open(file, "wb") as f:
+        f.write(data[: len(data) // 2])
+
+
 def read_bytes(name):
     with open(path(name), "rb") as f:
         return f.read()
@@ -217,11 +225,7 @@ written = subprocess.run([writer, path("written-missing-slice"), "--skip", "3"],
 if failures.check(written.returncode == 0, "%s failed: %s" % (writer, written.stderr)):
     order = written.stdout.split()
     subprocess.run([writer, path("written-cut-file")], check=True, capture_output=True)
-    cut = os.path.join(path("written-cut-file"), order[5])
-    with open(cut, "rb") as f:
-        data = f.read()
-    with open(cut, "wb") as f:
-        f.write(data[: len(data) // 2])
+    cut_halfway(os.path.join(path("written-cut-file"), order[5]))
     inside = ["--source", "-41.5,17.25,102", "--target", "-37,19,104"]
     matrix += [
         ("written DICOM series with a slice missing",
@@ -240,11 +244,7 @@ if os.path.isdir(series):
     shutil.copytree(series, path("dicom-missing-slice"))
     os.remove(os.path.join(path("dicom-missing-slice"), names[len(names) // 2]))
     shutil.copytree(series, path("dicom-cut-file"))
-    cut = os.path.join(path("dicom-cut-file"), names[3])
-    with open(cut, "rb") as f:
-        data = f.read()
-    with open(cut, "wb") as f:
-        f.write(data[: len(data) // 2])
+    cut_halfway(os.path.join(path("dicom-cut-file"), names[3]))
     aorta = ["--source", "-217.97,-279.5,24", "--target", "-189,-46.6,42"]
     matrix += [
         ("DICOM series with a slice missing",
