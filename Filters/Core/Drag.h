@@ -34,12 +34,14 @@ namespace mrnav {
 /// hot paths (controller, dynamics) do not chase the whole parameter set.
 struct DragModel
 {
-  DragLaw law = DragLaw::SchillerNaumann;
-  double paperDragCoefficient = 0.47; ///< C_d of DragLaw::Paper [1]
-  bool wallEffect = true;
-  double sphereRadius_m = 0.3e-3;
-  double bloodDensity_kg_per_m3 = 1060.0;
-  double bloodViscosity_Pa_s = 3.5e-3;
+  // The model parameters' defaults (fromParameters gives a run's).
+  DragLaw law = DragParameters().law;
+  /// C_d of DragLaw::Paper [1]
+  double paperDragCoefficient = DragParameters().paperDragCoefficient;
+  bool wallEffect = DragParameters().wallEffect;
+  double sphereRadius_m = SphereParameters().radius_m;
+  double bloodDensity_kg_per_m3 = BloodParameters().density_kg_per_m3;
+  double bloodViscosity_Pa_s = BloodParameters().viscosity_Pa_s;
 
   static DragModel fromParameters(const ModelParameters& parameters);
   /// Throws std::invalid_argument naming the bad field.

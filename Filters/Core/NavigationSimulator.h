@@ -176,7 +176,8 @@ struct TrackingParameters
   /// σ_m of the Kalman filter [m]; 0: noise_m, but at least
   /// kMinKalmanMeasurementNoise_m.
   double kalmanMeasurementNoise_m = 0.0;
-  double kalmanProcessNoise_m_per_s2 = 0.02; ///< σ_a of the Kalman filter [m/s²]
+  /// σ_a of the Kalman filter [m/s²]
+  double kalmanProcessNoise_m_per_s2 = TrackerConfig().processNoise_m_per_s2;
 };
 
 /// Everything about a run that is not a model parameter (ModelParameters).

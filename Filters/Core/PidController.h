@@ -86,8 +86,9 @@ enum class AntiWindup
 struct PidControllerConfig
 {
   ControllerGains gains;
-  double samplePeriod_s = 0.1;          ///< δ = T_p [s]
-  double gradientUpdatePeriod_s = 0.1;  ///< time between commands, for slew limit [s]
+  double samplePeriod_s = TimingParameters().samplePeriod_s; ///< δ = T_p [s]
+  /// Time between commands, for the slew limit [s].
+  double gradientUpdatePeriod_s = TimingParameters().gradientUpdatePeriod_s;
   ScannerLimits limits;                 ///< G_max, slew, clamp mode
   DragModel drag;                       ///< drag law of the preset, for feed-forward
   double moment_A_m2 = 2.205e-4;        ///< M·V of the sphere [A·m²]

@@ -81,6 +81,7 @@
 // 0.48/0.76, 0.51/0.76 mm (straight 0.45 in all). Tracking noise σ_m as
 // given.
 
+#include "ModelParameters.h"
 #include "NamedValues.h"
 
 #include <Eigen/Core>
@@ -123,7 +124,8 @@ struct ExpectedMotion
 struct TrackerConfig
 {
   TrackingFilter filter = TrackingFilter::FiniteDifference;
-  double samplePeriod_s = 0.1;                 ///< T_p, the nominal time between measurements [s]
+  /// T_p, the nominal time between measurements [s]
+  double samplePeriod_s = TimingParameters().samplePeriod_s;
   double measurementNoise_m = 0.1e-3;          ///< σ_m [m] (Kalman)
   double processNoise_m_per_s2 = 0.02;         ///< σ_a, without an input [m/s²] (Kalman)
   double initialVelocitySpread_m_per_s = 0.01; ///< σ_v of the release velocity [m/s] (Kalman)
