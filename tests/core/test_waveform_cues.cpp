@@ -207,33 +207,31 @@ TEST(WaveformCues, ClampedCommandsAreErrorsNearLimitOnesWarningsWithTheirRange)
   }
 }
 
-TEST(WaveformCues, NearLimitCueStatesTheControlMarginInNumbers)
+namespace {
+
+// The near-limit warning for two commands of `needed` mT/m (40 mT/m, a 10 %
+// control margin), or "" when there is none.
+std::string NearLimitWarning(double needed)
 {
   mrnav::ScannerLimits limits;
   limits.maxSlewRate_T_per_m_per_s = 10.0; // gentle ramps: no PNS finding
-  const auto a = assessCommands(Steps({ 10, 36.6, 36.6, 10, 10 }), limits, 1e-5, 0.1);
-  const mrnav::Cue* warning = nullptr;
+  const auto a = assessCommands(Steps({ 10, needed, needed, 10, 10 }), limits, 1e-5, 0.1);
   for (const auto& cue : a.cues) {
-    warning = cue.kind == "amplitude" && cue.severity == CueSeverity::Warning ? &cue : warning;
+    if (cue.kind == "amplitude" && cue.severity == CueSeverity::Warning)
+      return cue.message;
   }
-  ASSERT_NE(warning, nullptr);
-  EXPECT_EQ(warning->message,
-            "segment 1-2 mm: needs 36.6 mT/m on y, above G_max 40 mT/m minus the 10 % control "
-            "margin (36.0 mT/m)");
+  return "";
 }
 
-TEST(WaveformCues, ANeedJustAboveTheMarginReadsAsAboveIt)
+} // namespace
+
+TEST(WaveformCues, NearLimitCueStatesTheControlMarginInNumbers)
 {
-  mrnav::ScannerLimits limits;
-  limits.maxSlewRate_T_per_m_per_s = 10.0; // gentle ramps: no PNS finding
-  // 36.04 mT/m against 36 mT/m: at one decimal both read 36.0.
-  const auto a = assessCommands(Steps({ 10, 36.04, 36.04, 10, 10 }), limits, 1e-5, 0.1);
-  const mrnav::Cue* warning = nullptr;
-  for (const auto& cue : a.cues) {
-    warning = cue.kind == "amplitude" && cue.severity == CueSeverity::Warning ? &cue : warning;
-  }
-  ASSERT_NE(warning, nullptr);
-  EXPECT_EQ(warning->message,
+  EXPECT_EQ(NearLimitWarning(36.6),
+            "segment 1-2 mm: needs 36.6 mT/m on y, above G_max 40 mT/m minus the 10 % control "
+            "margin (36.0 mT/m)");
+  // 36.04 mT/m against 36 mT/m: at one decimal both would read 36.0.
+  EXPECT_EQ(NearLimitWarning(36.04),
             "segment 1-2 mm: needs 36.04 mT/m on y, above G_max 40 mT/m minus the 10 % control "
             "margin (36.00 mT/m)");
 }
