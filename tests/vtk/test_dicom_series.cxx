@@ -526,7 +526,6 @@ TEST(DICOMSeries, WrittenSeriesIsStackedByPositionNotByFileName)
 
   // The same slices numbered the other way round along the normal: the
   // stack is the same volume.
-  dicomtest::Geometry reversed = geometry;
   const std::string other = TempFolder("written-reversed");
   for (int k = 0; k < geometry.Slices; ++k) {
     dicomtest::WriteSlice(other + "/" + std::to_string(k) + ".dcm",
