@@ -62,7 +62,8 @@ struct ScannerSimulatorOptions
   /// Patient LPS → scanner axes: commands arrive in scanner axes.
   Eigen::Matrix3d scannerFromPatient = Eigen::Matrix3d::Identity();
   double acceptTimeout_s = 10.0;
-  double runLimit_s = 120.0; ///< the scanner stops on its own after this
+  /// The scanner stops on its own after this [s]: the navigation's own limit.
+  double runLimit_s = NavigationOptions().timeLimit_s;
 };
 
 struct ScannerSample
