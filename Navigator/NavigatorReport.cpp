@@ -84,6 +84,7 @@ std::string navigatorReportJson(const RealtimeReport& report,
     s["connections"] = Json::Int64(scanner->connections);
     s["commands_received"] = Json::Int64(scanner->commandsReceived);
     s["positions_sent"] = Json::Int64(scanner->positionsSent);
+    s["scheduling"] = scanner->scheduling;
     root["scanner_simulator"] = s;
   }
   Json::StreamWriterBuilder builder;

@@ -61,6 +61,8 @@ ScannerReport ScannerSimulator::stop()
 
 void ScannerSimulator::run()
 {
+  report_.scheduling =
+    realtimeSchedulingText(options_.priority, requestRealtimePriority(options_.priority));
   const ModelParameters& p = model_.parameters();
   const double dt = p.timing.integrationStep_s;
   const long stepsPerSample = model_.stepsPerSample();

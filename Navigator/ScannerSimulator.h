@@ -13,6 +13,7 @@
 
 #include "NamedValues.h"
 #include "NavigationSimulator.h"
+#include "RealtimeNavigator.h"
 
 #include <Eigen/Core>
 
@@ -64,6 +65,11 @@ struct ScannerSimulatorOptions
   double acceptTimeout_s = 10.0;
   /// The scanner stops on its own after this [s]: the navigation's own limit.
   double runLimit_s = NavigationOptions().timeLimit_s;
+  /// The scanner's thread runs as a scanner's would: SCHED_FIFO at this
+  /// priority (0: the default scheduler), the navigator's control thread's.
+  /// A scanner starved by other work would step its physics late and take
+  /// late commands for the navigator's.
+  int priority = RealtimeOptions().controlPriority;
 };
 
 struct ScannerSample
@@ -86,6 +92,7 @@ struct ScannerReport
   long connections = 0;
   std::vector<std::string> statuses; ///< STATUS messages received
   std::vector<std::string> acks;     ///< ACK_ names received, "Name:SUCCESS|FAIL"
+  std::string scheduling;            ///< how the scanner's thread ran (realtimeSchedulingText)
   std::string error;
 };
 

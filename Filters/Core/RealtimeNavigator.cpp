@@ -390,11 +390,7 @@ void Session::sleepUntil(Ready ready, bool untilStop, double timeout_s)
 
 void Session::controlThread()
 {
-  if (options_.controlPriority > 0) {
-    sched_param priority{};
-    priority.sched_priority = options_.controlPriority;
-    schedulingError_ = pthread_setschedparam(pthread_self(), SCHED_FIFO, &priority);
-  }
+  schedulingError_ = requestRealtimePriority(options_.controlPriority);
   while (!stopped()) {
     std::optional<LinkEvent> event = link_.receive(kReceiveTimeout_s);
     if (!event)
@@ -800,17 +796,6 @@ void Session::observerThread()
                     message);
 }
 
-std::string schedulingText(int priority, int error)
-{
-  const std::string fifo = "SCHED_FIFO " + std::to_string(priority);
-  if (priority <= 0)
-    return "the default scheduler (no real-time priority asked)";
-  if (error == 0)
-    return fifo;
-  return "the default scheduler (" + fifo + " refused: " + std::strerror(error) +
-         "; needs CAP_SYS_NICE or an RLIMIT_RTPRIO of at least " + std::to_string(priority) + ")";
-}
-
 RealtimeReport Session::run()
 {
   const double begun = now();
@@ -874,11 +859,31 @@ RealtimeReport Session::run()
   report.rampDown_ms = rampDown_ms_;
   report.finalGradient_T_per_m = finalGradient_T_per_m_;
   report.zeroDelivered = zeroDelivered_;
-  report.controlScheduling = schedulingText(options_.controlPriority, schedulingError_);
+  report.controlScheduling = realtimeSchedulingText(options_.controlPriority, schedulingError_);
   return report;
 }
 
 } // namespace
+
+int requestRealtimePriority(int priority)
+{
+  if (priority <= 0)
+    return 0;
+  sched_param param{};
+  param.sched_priority = priority;
+  return pthread_setschedparam(pthread_self(), SCHED_FIFO, &param);
+}
+
+std::string realtimeSchedulingText(int priority, int error)
+{
+  const std::string fifo = "SCHED_FIFO " + std::to_string(priority);
+  if (priority <= 0)
+    return "the default scheduler (no real-time priority asked)";
+  if (error == 0)
+    return fifo;
+  return "the default scheduler (" + fifo + " refused: " + std::strerror(error) +
+         "; needs CAP_SYS_NICE or an RLIMIT_RTPRIO of at least " + std::to_string(priority) + ")";
+}
 
 RealtimeReport combinedReport(const std::vector<RealtimeReport>& runs)
 {

@@ -129,6 +129,14 @@ struct RealtimeOptions
   int controlPriority = 50;
 };
 
+/// Asks for SCHED_FIFO at `priority` (1..99) for the calling thread; 0 asks
+/// nothing. Returns pthread_setschedparam's error (0: granted). Allocates
+/// nothing, so a real-time thread may call it first thing.
+int requestRealtimePriority(int priority);
+/// How a thread runs after requestRealtimePriority(priority) returned `error`:
+/// "SCHED_FIFO 50", or the default scheduler and why.
+std::string realtimeSchedulingText(int priority, int error);
+
 struct LatencySummary
 {
   double median_us = 0.0;

@@ -176,6 +176,8 @@ TEST(RealtimeLoop, TheControlThreadRunsUnderRealTimePriorityWherePermitted)
   } else {
     EXPECT_EQ(said.rfind("the default scheduler (SCHED_FIFO 50 refused: ", 0), 0u) << said;
   }
+  // The scanner's thread asks for the same, and is granted the same.
+  EXPECT_EQ(run.scanner.scheduling, said);
   EXPECT_EQ(run.navigator.stoppedReason, TerminationReason::ReachedTarget) << run.navigator.message;
 
   ScannerSimulator scanner(model, ScannerSimulatorOptions{});
