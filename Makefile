@@ -4,7 +4,7 @@ BUILD_DIR ?= build
 JOBS ?= 2
 BUILD_TYPE ?= Release
 
-.PHONY: all deps configure build demo test test-main test-core test-asan test-tsan test-fuzz bench baselines states format clean
+.PHONY: all deps configure build demo test test-stages test-main test-core test-asan test-tsan test-fuzz bench baselines states format clean
 
 all: build
 
@@ -15,7 +15,7 @@ configure: deps
 	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE)
 
 build: configure
-	cmake --build $(BUILD_DIR) -j$(JOBS)
+	./scripts/timed-stage.sh "build ($(BUILD_DIR))" cmake --build $(BUILD_DIR) -j$(JOBS)
 
 demo: build
 	./mrnav demo --out demo-output
@@ -25,15 +25,18 @@ demo: build
 # tests, then the fuzz targets, one after the other (also under make -j).
 # Each stage stops `make` on a failure or a finding.
 test:
-	$(MAKE) --no-print-directory test-main
-	$(MAKE) --no-print-directory test-asan
-	$(MAKE) --no-print-directory test-tsan
-	$(MAKE) --no-print-directory test-fuzz
+	@./scripts/timed-stage.sh "make test" $(MAKE) --no-print-directory test-stages
+
+test-stages:
+	@./scripts/timed-stage.sh "stage test-main" $(MAKE) --no-print-directory test-main
+	@./scripts/timed-stage.sh "stage test-asan" $(MAKE) --no-print-directory test-asan
+	@./scripts/timed-stage.sh "stage test-tsan" $(MAKE) --no-print-directory test-tsan
+	@./scripts/timed-stage.sh "stage test-fuzz" $(MAKE) --no-print-directory test-fuzz
 	@echo "==== test: main suite, sanitizers and fuzzing passed ===="
 
 test-main: build
 	@echo "==== test: main suite ($(BUILD_DIR)) ===="
-	ctest --test-dir $(BUILD_DIR) --output-on-failure -j$(JOBS)
+	./scripts/timed-stage.sh "tests ($(BUILD_DIR))" ctest --test-dir $(BUILD_DIR) --output-on-failure -j$(JOBS)
 
 # AddressSanitizer + UBSan on the core (label core), navigator (label
 # navigator) and VTK-level (label vtk) tests, in its own build folder, with leak detection. ParaView and VTK are
@@ -48,9 +51,9 @@ SANITIZER_ENV = \
 test-asan: deps
 	@echo "==== test: AddressSanitizer + UBSan, core and vtk tests ($(ASAN_BUILD_DIR)) ===="
 	cmake -S . -B $(ASAN_BUILD_DIR) -DMRNAV_SANITIZE=ON -DMRNAV_BUILD_BENCHMARKS=OFF \
-	  -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g"
-	$(SANITIZER_ENV) cmake --build $(ASAN_BUILD_DIR) -j$(JOBS) --target mrnav_sanitized_tests
-	$(SANITIZER_ENV) ctest --test-dir $(ASAN_BUILD_DIR) --output-on-failure -j$(JOBS) -L 'core|vtk|navigator'
+	  -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1"
+	$(SANITIZER_ENV) ./scripts/timed-stage.sh "build ($(ASAN_BUILD_DIR))" cmake --build $(ASAN_BUILD_DIR) -j$(JOBS) --target mrnav_sanitized_tests
+	$(SANITIZER_ENV) ./scripts/timed-stage.sh "tests ($(ASAN_BUILD_DIR))" ctest --test-dir $(ASAN_BUILD_DIR) --output-on-failure -j$(JOBS) -L 'core|vtk|navigator'
 
 # ThreadSanitizer on the tests labelled threads (the core tests listed in
 # mrnav_threaded_core_tests in tests/core/CMakeLists.txt, and tests/navigator's
@@ -64,14 +67,15 @@ TSAN_ENV = TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
 test-tsan: deps
 	@echo "==== test: ThreadSanitizer, threads tests ($(TSAN_BUILD_DIR)) ===="
 	cmake -S . -B $(TSAN_BUILD_DIR) -DMRNAV_TSAN=ON -DMRNAV_BUILD_PLUGIN=OFF -DMRNAV_BUILD_BENCHMARKS=OFF \
-	  -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g"
-	$(TSAN_ENV) cmake --build $(TSAN_BUILD_DIR) -j$(JOBS) --target mrnav_tsan_tests
-	$(TSAN_ENV) ctest --test-dir $(TSAN_BUILD_DIR) --output-on-failure --no-tests=error -j$(JOBS) -L threads
+	  -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1"
+	$(TSAN_ENV) ./scripts/timed-stage.sh "build ($(TSAN_BUILD_DIR))" cmake --build $(TSAN_BUILD_DIR) -j$(JOBS) --target mrnav_tsan_tests
+	$(TSAN_ENV) ./scripts/timed-stage.sh "tests ($(TSAN_BUILD_DIR))" ctest --test-dir $(TSAN_BUILD_DIR) --output-on-failure --no-tests=error -j$(JOBS) -L threads
 
 # libFuzzer targets (tests/fuzz) in their own clang build of the core: each
 # one's corpus is run once (ctest, label fuzz), then each is fuzzed for
-# FUZZ_SECONDS. A crash, a sanitizer report, a broken invariant or a hang
-# (over 10 s on one input) stops make; the input is left in
+# FUZZ_SECONDS, JOBS targets at a time (scripts/run-fuzz.sh). A crash, a
+# sanitizer report, a broken invariant or a hang (over 10 s on one input)
+# fails the stage once every target has run; the input is left in
 # $(FUZZ_BUILD_DIR)/artifacts/.
 FUZZ_BUILD_DIR ?= build-fuzz
 FUZZ_SECONDS ?= 45
@@ -82,26 +86,10 @@ FUZZ_ENV = \
 test-fuzz: deps
 	@echo "==== test: fuzz targets ($(FUZZ_BUILD_DIR), $(FUZZ_SECONDS) s each) ===="
 	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD_DIR) -DMRNAV_FUZZ=ON -DMRNAV_BUILD_PLUGIN=OFF \
-	  -DMRNAV_BUILD_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O2 -g"
-	cmake --build $(FUZZ_BUILD_DIR) -j$(JOBS) --target mrnav_fuzz_targets
-	$(FUZZ_ENV) ctest --test-dir $(FUZZ_BUILD_DIR) --output-on-failure -L fuzz
-	@for t in $$(cat $(FUZZ_BUILD_DIR)/fuzz-targets.txt); do \
-	  echo "---- fuzz: $$t for $(FUZZ_SECONDS) s"; \
-	  mkdir -p $(FUZZ_BUILD_DIR)/corpus/$$t $(FUZZ_BUILD_DIR)/artifacts; \
-	  dict=""; if [ -f tests/fuzz/$$t.dict ]; then dict="-dict=tests/fuzz/$$t.dict"; fi; \
-	  $(FUZZ_ENV) $(FUZZ_BUILD_DIR)/bin/$$t $$dict -max_total_time=$(FUZZ_SECONDS) -timeout=10 \
-	    -rss_limit_mb=2048 -max_len=4096 -print_final_stats=1 \
-	    -artifact_prefix=$(FUZZ_BUILD_DIR)/artifacts/$$t- \
-	    $(FUZZ_BUILD_DIR)/corpus/$$t tests/fuzz/corpus/$$t > $(FUZZ_BUILD_DIR)/$$t.log 2>&1; \
-	  status=$$?; \
-	  grep -E '^(Done|stat::number_of_executed_units|stat::peak_rss)' $(FUZZ_BUILD_DIR)/$$t.log; \
-	  if [ "$$status" -ne 0 ]; then \
-	    tail -n 80 $(FUZZ_BUILD_DIR)/$$t.log; \
-	    echo "fuzz: $$t found a problem; its input is in $(FUZZ_BUILD_DIR)/artifacts/"; \
-	    echo "      (fix it, then add the input to tests/fuzz/corpus/$$t)"; \
-	    exit 1; \
-	  fi; \
-	done
+	  -DMRNAV_BUILD_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O2 -g1"
+	./scripts/timed-stage.sh "build ($(FUZZ_BUILD_DIR))" cmake --build $(FUZZ_BUILD_DIR) -j$(JOBS) --target mrnav_fuzz_targets
+	$(FUZZ_ENV) ./scripts/timed-stage.sh "corpus runs ($(FUZZ_BUILD_DIR))" ctest --test-dir $(FUZZ_BUILD_DIR) --output-on-failure -L fuzz
+	$(FUZZ_ENV) ./scripts/timed-stage.sh "fuzzing ($(FUZZ_BUILD_DIR))" ./scripts/run-fuzz.sh $(FUZZ_BUILD_DIR) $(FUZZ_SECONDS) $(JOBS)
 
 # After an intended change of the pictures: rewrite tests/baselines/*.png
 # from this machine's renders (then look at each one before committing).

@@ -16,6 +16,9 @@ include(GoogleTest)
 file(GLOB mrnav_core_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp")
 foreach(test_source IN LISTS mrnav_core_tests)
   get_filename_component(test_name "${test_source}" NAME_WE)
+  if(MRNAV_TSAN AND NOT core_${test_name} IN_LIST mrnav_threaded_core_tests)
+    continue() # build-tsan runs only the threads tests: it builds no others
+  endif()
   add_executable(core_${test_name} "${test_source}")
   target_link_libraries(core_${test_name} PRIVATE MRNav::Core GTest::gtest GTest::gtest_main)
   target_compile_definitions(core_${test_name} PRIVATE

@@ -14,3 +14,11 @@ file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/tmp")
 # These start ./mrnav commands that draw pictures on their own virtual display
 # (and time themselves): alone, not beside other tests.
 set_tests_properties(pvpython_test_bench_cli pvpython_test_sweep_cli PROPERTIES RUN_SERIAL TRUE)
+# The longest tests start first (ctest runs higher COST first), so that none
+# of them starts last and holds the run up alone: about their seconds on a
+# 2-core machine.
+set_tests_properties(pvpython_test_plan_fidelity pvpython_test_bad_input_matrix PROPERTIES COST 120)
+set_tests_properties(pvpython_test_plan_safety PROPERTIES COST 90)
+set_tests_properties(pvpython_test_frames_units_targets pvpython_test_tracking_filter_cli
+  PROPERTIES COST 70)
+set_tests_properties(pvpython_test_foreign_centerlines pvpython_test_navigate_plan PROPERTIES COST 60)
