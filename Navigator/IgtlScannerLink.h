@@ -3,8 +3,9 @@
 // The navigator's ScannerLink (Filters/Core/ScannerLink.h) over OpenIGTLink
 // (IgtlLink.h): positions in as TRANSFORM or POSITION from the device
 // `positionDevice` (any device when empty), or TDATA: the tool of that name
-// (else the first tool of a message from that device, or of any with none), in mm, LPS (or RAS with `ras`:
-// x and y negated, as 3D Slicer sends); gradients out as NDARRAY `Gradient`
+// (else the first tool of a message from that device, or of any with none),
+// in mm, LPS (or RAS with `ras`: x and y negated, as 3D Slicer sends);
+// gradients out as NDARRAY `Gradient`
 // (3 float64, mT/m, scanner axes); STATUS `Navigator` on state changes;
 // operator commands as STRING `CMD_<uid>` with <Command Name="Start|Pause|
 // Resume|Abort|SetTarget" [Position="x,y,z" (mm)]/>, answered `ACK_<uid>`.
