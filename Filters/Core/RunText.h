@@ -52,8 +52,8 @@ inline std::string atTime(double s, int decimals)
 
 /// Where along the path a stretch lies, in whole mm from the injection site:
 /// "segment 10-15 mm", or "at 10 mm" when both ends round to the same
-/// millimetre. Abscissas before the path's start (a sphere that starts
-/// behind it) are its start, 0 mm.
+/// millimetre. Negative abscissas (a sphere that starts behind the path's
+/// first point) read as 0 mm.
 inline std::string alongPath(double from_m, double to_m)
 {
   double from = std::max(0.0, std::min(from_m, to_m)) * 1e3;
