@@ -17,5 +17,13 @@ vtk_module_link(MRNav::Filters PRIVATE MRNav::Core)
 # The wall clock (Clock = wall clock): the navigator's OpenIGTLink side.
 vtk_module_link(MRNav::Filters PRIVATE MRNav::Navigator)
 
+# One server-manager XML per proxy, next to its class.
 paraview_add_server_manager_xmls(
-  XMLS MRNavFilters.xml)
+  XMLS
+    vtkMRNavCenterlinePath.xml
+    vtkMRNavCorridorTube.xml
+    vtkMRNavGradientWaveform.xml
+    vtkMRNavLumenSurface.xml
+    vtkMRNavTrajectorySimulator.xml
+    vtkMRNavVesselCenterline.xml
+    vtkMRNavVesselPhantom.xml)

@@ -1,0 +1,352 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="MRNavTrajectorySimulator" class="vtkMRNavTrajectorySimulator" label="MRNav Trajectory Simulator">
+      <Documentation
+        long_help="Closed-loop navigation of the ferromagnetic sphere along a centerline under blood flow: PID with feed-forward drag compensation, sphere dynamics, vessel wall."
+        short_help="Simulate the sphere's navigation along a path.">
+        The sphere is released at the first point of the centerline and steered along it by
+        gradient commands: positions are measured every Tp, the paper's PID on the combined
+        velocity and position error plus feed-forward drag (and gravity) compensation gives a
+        gradient every update period, clamped to the scanner's maximum with anti-windup and
+        ramped at its slew limit; the physics is integrated at a small step with the chosen
+        drag law and wall effect, in constant or pulsatile flow with a plug, Poiseuille or
+        Womersley profile; the sphere cannot leave the lumen. Output 0 is the simulated path
+        with Time, Velocity, Deviation, Gradient, MagneticForce, DragForce, Reynolds and
+        InsideCorridor, its field data the summary; output 1 the time series (one row per
+        controller sample) for the chart views. The output is time-aware: its time steps are
+        the controller samples, and at each time output 0 is the path travelled so far, so the
+        animation toolbar plays the run (go to the last time step for the whole path).
+      </Documentation>
+      <OutputPort name="Trajectory" index="0" id="port0" />
+      <OutputPort name="TimeSeries" index="1" id="port1" />
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>The centerline (or the corridor's centerline output) with the lumen radius in mm.</Documentation>
+      </InputProperty>
+      <InputProperty name="FlowWaveform" port_index="1" command="SetInputConnection" null_on_empty="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkTable" />
+        </DataTypeDomain>
+        <Documentation>Optional flow waveform table (Time in s, Flow in ml/s), used when Flow Profile is "table".</Documentation>
+        <Hints>
+          <Optional />
+        </Hints>
+      </InputProperty>
+      <IntVectorProperty name="Preset" command="SetPreset" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum"><Entry value="0" text="paper" /><Entry value="1" text="physical" /></EnumerationDomain>
+        <Documentation>Model preset: paper (Cd 0.47, blood 1025 kg/m³, no gravity, no wall effect, additive setpoint, as the originating paper) or physical (Schiller–Naumann drag, wall effect, gravity and buoyancy, blood 1060 kg/m³, capped product setpoint).</Documentation>
+        
+      </IntVectorProperty>
+      <IntVectorProperty name="FlowProfile" command="SetFlowProfile" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum"><Entry value="0" text="constant" /><Entry value="1" text="normal" /><Entry value="2" text="high" /><Entry value="3" text="table (input 1)" /></EnumerationDomain>
+        <Documentation>Blood flow: constant, normal (70 bpm) or high (120 bpm) heart-rate pulsatile template, or the waveform table on input 1.</Documentation>
+        
+      </IntVectorProperty>
+      <DoubleVectorProperty name="FlowRate" command="SetFlowRate" number_of_elements="1" default_values="1.0">
+        <DoubleRangeDomain name="range" min="0" max="100" />
+        <Documentation>Constant flow, or the mean of a pulsatile one, ml/s (the paper's constant case: 1 ml/s; common carotid about 6.5 ml/s).</Documentation>
+        
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="HeartRate" command="SetHeartRate" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="220" />
+        <Documentation>Heart rate of the pulsatile profiles, bpm; 0 uses 70 (normal) or 120 (high). Systole stays nearly fixed (Weissler) as the rate rises.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="FlowProfile" values="1 2" /></Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="FlowPeriod" command="SetFlowPeriod" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="10" />
+        <Documentation>Period of the table flow, s: 0 when the samples close it (the last sample repeats the first); otherwise longer than their span, for files that list one period without repeating its first sample (SimVascular's inflow files, for example).</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="FlowProfile" value="3" /></Hints>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="FlowWithTravel" command="SetFlowWithTravel" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Blood flows from the injection site towards the target (on) or against the sphere (off).</Documentation>
+        
+      </IntVectorProperty>
+      <IntVectorProperty name="RadialProfile" command="SetRadialProfile" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum"><Entry value="0" text="plug" /><Entry value="1" text="Poiseuille" /><Entry value="2" text="Womersley" /></EnumerationDomain>
+        <Documentation>Blood velocity across the lumen: plug, Poiseuille (quasi-steady parabola) or Womersley (pulsatile, from the waveform's harmonics).</Documentation>
+        
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SamplePeriod" command="SetSamplePeriod" number_of_elements="1" default_values="0.1">
+        <DoubleRangeDomain name="range" min="0.001" max="10" />
+        <Documentation>Tp: the sphere's position is measured every Tp seconds (the paper compares 0.1 and 0.2 s).</Documentation>
+        
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="UpdatePeriod" command="SetUpdatePeriod" number_of_elements="1" default_values="0.1">
+        <DoubleRangeDomain name="range" min="0.001" max="10" />
+        <Documentation>Gradients are updated every this many seconds (the paper: 0.1 s).</Documentation>
+        
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="IntegrationStep" command="SetIntegrationStep" number_of_elements="1" default_values="0.0001">
+        <DoubleRangeDomain name="range" min="1e-6" max="0.01" />
+        <Documentation>Physics step, s (the paper: 1e-4). Tp and the update period must be multiples of it.</Documentation>
+        
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SphereRadius" command="SetSphereRadius" number_of_elements="1" default_values="0.3">
+        <DoubleRangeDomain name="range" min="0.01" max="10" />
+        <Documentation>Sphere radius, mm.</Documentation>
+        
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Magnetisation" command="SetMagnetisation" number_of_elements="1" default_values="1949600" panel_visibility="advanced">
+        
+        <Documentation>Saturation magnetisation of the sphere, A/m (permendur).</Documentation>
+        
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SphereDensity" command="SetSphereDensity" number_of_elements="1" default_values="8120" panel_visibility="advanced">
+        
+        <Documentation>Sphere density, kg/m³ (permendur).</Documentation>
+        
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="BloodDensity" command="SetBloodDensity" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        
+        <Documentation>Blood density, kg/m³; 0 uses the preset's (paper 1025, physical 1060).</Documentation>
+        
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="BloodViscosity" command="SetBloodViscosity" number_of_elements="1" default_values="3.5" panel_visibility="advanced">
+        
+        <Documentation>Blood dynamic viscosity, mPa·s.</Documentation>
+        
+      </DoubleVectorProperty>
+      <IntVectorProperty name="GainDesign" command="SetGainDesign" number_of_elements="1" default_values="-1" panel_visibility="advanced">
+        <EnumerationDomain name="enum"><Entry value="-1" text="preset" /><Entry value="0" text="printed" /><Entry value="1" text="designed for the plant" /></EnumerationDomain>
+        <Documentation>Where the PID gains come from: as the preset (paper: the printed gains; physical: designed for the plant), the Kp, Ki, Kd and Kr given here, or designed from the linearised plant (drag and mass at the operating point) so that a sideways error closes in about a second without overshoot.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Kp" command="SetKp" number_of_elements="1" default_values="2" panel_visibility="advanced">
+        
+        <Documentation>Proportional gain, 1/s (the PID sum is an acceleration times the sphere's mass).</Documentation>
+        
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Ki" command="SetKi" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        
+        <Documentation>Integral gain, 1/s².</Documentation>
+        
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Kd" command="SetKd" number_of_elements="1" default_values="0.01" panel_visibility="advanced">
+        
+        <Documentation>Derivative gain.</Documentation>
+        
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Kr" command="SetKr" number_of_elements="1" default_values="0.7" panel_visibility="advanced">
+        
+        <Documentation>K_r: weight of the position error in the combined error, 1/s.</Documentation>
+        
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="BaseSpeed" command="SetBaseSpeed" number_of_elements="1" default_values="10" panel_visibility="advanced">
+        
+        <Documentation>V0 of the velocity setpoint, mm/s.</Documentation>
+        
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CurvatureScale" command="SetCurvatureScale" number_of_elements="1" default_values="0.1" panel_visibility="advanced">
+        
+        <Documentation>K0 of the velocity setpoint, 1/mm: the sphere slows to half speed where the curvature is K0.</Documentation>
+        
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ClearanceScale" command="SetClearanceScale" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        
+        <Documentation>R0 of the velocity setpoint, mm.</Documentation>
+        
+      </DoubleVectorProperty>
+      <IntVectorProperty name="SetpointForm" command="SetSetpointForm" number_of_elements="1" default_values="-1" panel_visibility="advanced">
+        <EnumerationDomain name="enum"><Entry value="-1" text="preset" /><Entry value="0" text="paper additive" /><Entry value="1" text="product, capped" /></EnumerationDomain>
+        <Documentation>Velocity setpoint form: as the preset, the paper's additive form, or the capped product form.</Documentation>
+        
+      </IntVectorProperty>
+      <IntVectorProperty name="DragLaw" command="SetDragLaw" number_of_elements="1" default_values="-1">
+        <EnumerationDomain name="enum"><Entry value="-1" text="preset" /><Entry value="0" text="paper" /><Entry value="1" text="Stokes" /><Entry value="2" text="Schiller-Naumann" /></EnumerationDomain>
+        <Documentation>Drag law: as the preset, paper (Cd 0.47, quadratic), Stokes, or Schiller–Naumann.</Documentation>
+        
+      </IntVectorProperty>
+      <IntVectorProperty name="WallEffect" command="SetWallEffect" number_of_elements="1" default_values="-1">
+        <EnumerationDomain name="enum"><Entry value="-1" text="preset" /><Entry value="0" text="off" /><Entry value="1" text="on" /></EnumerationDomain>
+        <Documentation>Haberman–Sayre wall factor on the drag: as the preset, off or on.</Documentation>
+        
+      </IntVectorProperty>
+      <IntVectorProperty name="Gravity" command="SetGravity" number_of_elements="1" default_values="-1">
+        <EnumerationDomain name="enum"><Entry value="-1" text="preset" /><Entry value="0" text="off" /><Entry value="1" text="on" /></EnumerationDomain>
+        <Documentation>Gravity and buoyancy: as the preset, off or on.</Documentation>
+        
+      </IntVectorProperty>
+      <DoubleVectorProperty name="GravityDirection" command="SetGravityDirection" number_of_elements="3" default_values="0 0 0">
+        
+        <Documentation>Direction of gravity in patient LPS. (0, 0, 0): from the patient position (scanner +y is down: +Y posterior for a supine patient).</Documentation>
+        
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumRmsFraction" command="SetMaximumRmsFraction" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.01" max="1" />
+        <Documentation>Coil heating: the RMS gradient over any RMS window may be at most this fraction of G_max. Used by the search for suggestions; MRNav Gradient Waveform judges the plan with its own (give it the same).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="RmsWindow" command="SetRmsWindow" number_of_elements="1" default_values="10" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.01" max="3600" />
+        <Documentation>Window of the RMS gradient limit, s.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="PatientPosition" command="SetPatientPosition" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum"><Entry value="0" text="HFS" /><Entry value="1" text="HFP" /><Entry value="2" text="FFS" /><Entry value="3" text="FFP" /><Entry value="4" text="HFDL" /><Entry value="5" text="HFDR" /><Entry value="6" text="FFDL" /><Entry value="7" text="FFDR" /></EnumerationDomain>
+        <Documentation>How the patient lies in the bore (head or feet first; supine, prone or decubitus left/right). It maps patient LPS onto the scanner's gradient axes (HFS: x, y, z = L, P, S) and sets the direction of gravity (scanner +y).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="B0" command="SetB0" number_of_elements="1" default_values="3">
+        <DoubleRangeDomain name="range" min="0.05" max="20" />
+        <Documentation>Main field B0, T. The sphere is saturated only above mu0·Ms/3 (0.82 T for permendur); below, its magnetisation is 3·B0/mu0.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="DutyCycle" command="SetDutyCycle" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0.01" max="1" />
+        <Documentation>Fraction of each period in which the propulsion gradients are on (the rest images the sphere). The mean force is the duty cycle times the command's, so the command is divided by it, within G_max.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="StartOffset" command="SetStartOffset" number_of_elements="3" default_values="0 0 0" panel_visibility="advanced">
+        <Documentation>The sphere starts this far from the path's first point, mm in patient LPS (a test of the controller's correction).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CurvatureWidth" command="SetCurvatureWidth" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100" />
+        <Documentation>Width of the C2 fit of the centerline that curvature is taken from (the setpoint's slow-down in bends, the time series and the report), mm. 0: automatic, comparable to the lumen radius.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="SuggestChanges" command="SetSuggestChanges" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>When the plan is not safe, find the smallest single change that makes it safe (G_max, sphere radius, Tp, flow rate, duty cycle), each by bisection with the simulation itself, and show it in the Plan panel and the report. Each suggestion costs several runs.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MaximumGradient" command="SetMaximumGradient" number_of_elements="1" default_values="40">
+        <DoubleRangeDomain name="range" min="0.1" max="1000" />
+        <Documentation>Scanner's maximum gradient per axis, mT/m.</Documentation>
+        
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumSlewRate" command="SetMaximumSlewRate" number_of_elements="1" default_values="200">
+        <DoubleRangeDomain name="range" min="1" max="1000" />
+        <Documentation>Scanner's slew-rate limit, T/m/s.</Documentation>
+        
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SafetyMargin" command="SetSafetyMargin" number_of_elements="1" default_values="0.1">
+        <DoubleRangeDomain name="range" min="0" max="10" />
+        <Documentation>Corridor: distance kept from the wall beyond the sphere's radius, mm. Used only when the input has no corridor radius array (MRNav Corridor Tube's margin applies otherwise).</Documentation>
+        
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TrackingNoise" command="SetTrackingNoise" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="5" />
+        <Documentation>Standard deviation of the position measurement per axis, mm.</Documentation>
+        
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TrackingLatency" command="SetTrackingLatency" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Age of each position measurement when the controller gets it, s.</Documentation>
+        
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Seed" command="SetSeed" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        
+        <Documentation>Seed of the measurement noise: the same seed gives the same run.</Documentation>
+        
+      </IntVectorProperty>
+      <IntVectorProperty name="Clock" command="SetClock" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum"><Entry value="0" text="simulated" /><Entry value="1" text="wall clock" /></EnumerationDomain>
+        <Documentation>Which clock the loop runs on. simulated: the offline simulator, the sphere's dynamics in-process (deterministic, fast). wall clock: the real-time navigator, the same tracker, controller, fixture monitor and waveform generator on dedicated threads, with tracked positions from a scanner over OpenIGTLink (TRANSFORM or POSITION, mm, LPS) and gradient commands back (NDARRAY "Gradient", mT/m, scanner axes); the update blocks until the navigation stops, and Ctrl-C aborts it with the gradients ramped to zero.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="ScannerHost" command="SetScannerHost" number_of_elements="1" default_values="127.0.0.1" panel_visibility="advanced">
+        <Documentation>Wall clock: the scanner's OpenIGTLink server (with Scanner Listen: the address the navigator listens on).</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="ScannerPort" command="SetScannerPort" number_of_elements="1" default_values="18944" panel_visibility="advanced">
+        <Documentation>Wall clock: the scanner's OpenIGTLink port.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ScannerListen" command="SetScannerListen" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Wall clock: wait for the scanner to connect instead of connecting to it.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="PositionDevice" command="SetPositionDevice" number_of_elements="1" default_values="" panel_visibility="advanced">
+        <Documentation>Wall clock: the device name of the tracked positions (TRANSFORM or POSITION); empty: any device.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="PositionsInRAS" command="SetPositionsInRAS" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Wall clock: the tracked positions are in RAS (as 3D Slicer sends them): x and y are negated into LPS.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ConnectTimeout" command="SetConnectTimeout" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <Documentation>Wall clock: how long to wait for the scanner's connection, s; 0: the navigator's default (30 s, kDefaultConnectTimeout_s in Navigator/IgtlScannerLink.h).</Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="SafetyOverride" command="SetSafetyOverride" number_of_elements="1" default_values="" panel_visibility="never">
+        <Documentation>Wall clock: non-empty when the plan's verdict is not safe and the operator overrode it (navigate --override-safety): the reasons, said in the first STATUS message and in the report.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="BuiltInScanner" command="SetBuiltInScanner" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Wall clock: drive the built-in scanner simulator (this model's sphere behind a loopback OpenIGTLink server, with its tracking noise and latency) instead of a real scanner.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="ScannerFault" command="SetScannerFault" number_of_elements="1" default_values="none" panel_visibility="advanced">
+        <Documentation>Built-in scanner: a fault from Fault Time on: none, tracking-loss, disconnect, abort, corridor-exit, garbled or late.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="FaultTime" command="SetFaultTime" number_of_elements="1" default_values="2" panel_visibility="advanced">
+        <Documentation>Built-in scanner: when the fault starts, s after the release.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MonitorPort" command="SetMonitorPort" number_of_elements="1" default_values="-1" panel_visibility="advanced">
+        <Documentation>Wall clock: serve the operator view (MRNav Navigator Monitor) on this loopback port; -1: none.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="TrackingFilter" command="SetTrackingFilter" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum"><Entry value="0" text="none" /><Entry value="1" text="kalman" /></EnumerationDomain>
+        <Documentation>How the controller's position and velocity come from the tracked positions: none (the measurement itself and the difference of consecutive measurements over Tp) or kalman (a Kalman filter that predicts with the motion the controller's last command produces: the blood's velocity plus the steady slip the command holds, with a velocity-bias state for what the model misses; measurement noise below). A dropped sample widens the filter's prediction instead of reading as a jump. Measured with 1 mm tracking noise in a 1 mm corridor (16 seeds): RMS deviation 0.86x (straight) and 0.61x (curved) of the finite difference's, commands 5x quieter; with little noise (0.05 mm) it is no better. Kalman Process Noise applies only before the first command.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="KalmanProcessNoise" command="SetKalmanProcessNoise" number_of_elements="1" default_values="20" panel_visibility="advanced">
+        <Documentation>Kalman filter: sigma_a, the sphere's unmodelled acceleration between samples, mm/s² (default 20 = 0.02 m/s²). Larger follows the measurement more closely; smaller smooths more and lags more.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="KalmanMeasurementNoise" command="SetKalmanMeasurementNoise" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="5" />
+        <Documentation>Kalman filter: sigma_m, the standard deviation of the tracked position it assumes, mm. 0: the tracking noise, but at least 0.05 mm.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TimeLimit" command="SetTimeLimit" number_of_elements="1" default_values="120">
+        <DoubleRangeDomain name="range" min="0.1" max="3600" />
+        <Documentation>Simulated time at most, s.</Documentation>
+        
+      </DoubleVectorProperty>
+      <IntVectorProperty name="PathIndex" command="SetPathIndex" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        
+        <Documentation>Which polyline of the input centerline to follow (one per target).</Documentation>
+        
+      </IntVectorProperty>
+      <StringVectorProperty name="RadiusArrayName" command="SetRadiusArrayName" number_of_elements="1" default_values="MaximumInscribedSphereRadius" panel_visibility="advanced">
+        <Documentation>Point array of the centerline holding the lumen radius (mm).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="FlowRadiusArrayName" command="SetFlowRadiusArrayName" number_of_elements="1" default_values="EquivalentRadius" panel_visibility="advanced">
+        <Documentation>Point array of the lumen's area-equivalent radius (mm), as MRNav Vessel Centerline writes it: the blood's mean speed (flow over area) and its radial profile use it, while the wall (contact, corridor, the drag's wall factor) uses the radius array, the clearance to the nearest wall. Where the lumen is not round the two differ; without this array the flow uses the radius array.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="CorridorRadiusArrayName" command="SetCorridorRadiusArrayName" number_of_elements="1" default_values="CorridorRadius" panel_visibility="advanced">
+        <Documentation>Point array holding the corridor radius (mm), as MRNav Corridor Tube makes it. When the input has it, that corridor is simulated (and must have been made for this sphere radius); otherwise the corridor is the lumen radius minus the sphere radius and the safety margin.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="LastErrorMessage" command="GetLastErrorMessage" information_only="1" number_of_elements="1">
+        <Documentation>Why the last run failed (empty after success), for scripts.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
+        <TimeStepsInformationHelper />
+        <Documentation>The controller sample times of the run: the animation plays the path as the sphere advances.</Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="EnumerationTable" command="GetEnumerationTable" information_only="1" number_of_elements="1" panel_visibility="never">
+        <Documentation>The enumerations' values, names and labels, a line "Property, value, name, label" (tab-separated) per entry: the names the command line uses.</Documentation>
+      </StringVectorProperty>
+      <PropertyGroup label="Blood flow">
+        <Property name="FlowProfile" /><Property name="FlowRate" /><Property name="HeartRate" /><Property name="FlowPeriod" /><Property name="FlowWithTravel" /><Property name="RadialProfile" /><Property name="BloodDensity" /><Property name="BloodViscosity" />
+      </PropertyGroup>
+      <PropertyGroup label="Timing">
+        <Property name="SamplePeriod" /><Property name="UpdatePeriod" /><Property name="IntegrationStep" /><Property name="TimeLimit" />
+      </PropertyGroup>
+      <PropertyGroup label="Sphere">
+        <Property name="SphereRadius" /><Property name="Magnetisation" /><Property name="SphereDensity" />
+      </PropertyGroup>
+      <PropertyGroup label="Controller">
+        <Property name="GainDesign" /><Property name="Kp" /><Property name="Ki" /><Property name="Kd" /><Property name="Kr" /><Property name="BaseSpeed" /><Property name="CurvatureScale" /><Property name="ClearanceScale" /><Property name="CurvatureWidth" /><Property name="SetpointForm" /><Property name="StartOffset" />
+      </PropertyGroup>
+      <PropertyGroup label="Physics">
+        <Property name="DragLaw" /><Property name="WallEffect" /><Property name="Gravity" /><Property name="GravityDirection" /><Property name="B0" />
+      </PropertyGroup>
+      <PropertyGroup label="Scanner and tracking">
+        <Property name="MaximumGradient" /><Property name="MaximumSlewRate" /><Property name="PatientPosition" /><Property name="DutyCycle" /><Property name="MaximumRmsFraction" /><Property name="RmsWindow" /><Property name="SafetyMargin" /><Property name="TrackingNoise" /><Property name="TrackingLatency" /><Property name="Seed" /><Property name="TrackingFilter" /><Property name="KalmanProcessNoise" /><Property name="KalmanMeasurementNoise" /><Property name="SuggestChanges" />
+      </PropertyGroup>
+      <PropertyGroup label="Navigator (wall clock)">
+        <Property name="Clock" /><Property name="ScannerHost" /><Property name="ScannerPort" /><Property name="ScannerListen" /><Property name="PositionDevice" /><Property name="PositionsInRAS" /><Property name="ConnectTimeout" /><Property name="BuiltInScanner" /><Property name="ScannerFault" /><Property name="FaultTime" /><Property name="MonitorPort" />
+      </PropertyGroup>
+      <Hints>
+        <View type="XYChartView" port="1" />
+        <ShowInMenu category="MRNav" icon=":/MRNav/Icons/simulator.svg" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
