@@ -35,8 +35,6 @@ namespace {
 
 constexpr double kMillimetresPerMetre = 1e3;
 
-constexpr const char* kEquivalentRadiusName = "EquivalentRadius";
-
 vtkSmartPointer<vtkDoubleArray> NamedArray(const char* name, int components)
 {
   auto array = vtkSmartPointer<vtkDoubleArray>::New();
@@ -150,7 +148,8 @@ int vtkMRNavCenterlinePath::RequestData(vtkInformation*,
   };
   // The lumen's area-equivalent radius (MRNav Vessel Centerline's), passed
   // on for the flow where the file has it.
-  vtkDataArray* equivalent = input->GetPointData()->GetArray(kEquivalentRadiusName);
+  vtkDataArray* equivalent =
+    input->GetPointData()->GetArray(this->EquivalentRadiusArrayName.c_str());
   std::vector<Eigen::Vector3d> points(input->GetNumberOfPoints());
   std::vector<double> radii(points.size()), hint;
   vtkDataArray* hintArray = InletHintArray(input);
@@ -211,16 +210,16 @@ int vtkMRNavCenterlinePath::RequestData(vtkInformation*,
                                       radius_m.back()));
     }
   }
-  auto equivalentOut = NamedArray(kEquivalentRadiusName, 1);
+  auto equivalentOut = NamedArray(this->EquivalentRadiusArrayName.c_str(), 1);
   vtkNew<vtkPoints> outPoints;
   outPoints->SetDataTypeToDouble();
   auto radiusOut = NamedArray(this->RadiusArrayName.c_str(), 1);
-  auto abscissa = NamedArray("Abscissas", 1);
-  auto curvature = NamedArray("Curvature", 1);
-  auto torsion = NamedArray("Torsion", 1);
-  auto tangent = NamedArray("FrenetTangent", 3);
-  auto normal = NamedArray("FrenetNormal", 3);
-  auto binormal = NamedArray("FrenetBinormal", 3);
+  auto abscissa = NamedArray(this->AbscissaArrayName.c_str(), 1);
+  auto curvature = NamedArray(this->CurvatureArrayName.c_str(), 1);
+  auto torsion = NamedArray(this->TorsionArrayName.c_str(), 1);
+  auto tangent = NamedArray(this->FrenetTangentArrayName.c_str(), 3);
+  auto normal = NamedArray(this->FrenetNormalArrayName.c_str(), 3);
+  auto binormal = NamedArray(this->FrenetBinormalArrayName.c_str(), 3);
   double curvatureWidth_m = 0.0;
   try {
     mrnav::PathInterpolant interpolant(path_m, radius_m);
@@ -285,8 +284,8 @@ int vtkMRNavCenterlinePath::RequestData(vtkInformation*,
   mrnav::AddFieldString(field, "PathLayout", found.layout);
   mrnav::AddFieldValue(field, "NumberOfPaths", static_cast<double>(found.paths.size()));
   mrnav::AddFieldValue(field, "ChosenPath", static_cast<double>(chosen));
-  auto ends = NamedArray("PathEnds", 3);
-  auto lengths = NamedArray("PathLengths", 1);
+  auto ends = NamedArray(this->PathEndsArrayName.c_str(), 3);
+  auto lengths = NamedArray(this->PathLengthsArrayName.c_str(), 1);
   for (const auto& p : found.paths) {
     ends->InsertNextTuple(points[p.back()].data());
     lengths->InsertNextValue(mrnav::pathLength(points, p));

@@ -30,7 +30,9 @@
  * CoordinateSystemIsRAS (0: the output is LPS), PathLayout,
  * NumberOfPaths, ChosenPath, PathEnds (LPS mm) and PathLengths (mm) of every
  * path, so that a user can see the others, and CurvatureWidth (mm, the width
- * used).
+ * used). The names of the point data and of PathEnds and PathLengths are
+ * properties (<Name>ArrayName) with these defaults; the arc length that
+ * tells a tree's inlet is read under the other tools' names.
  */
 #ifndef vtkMRNavCenterlinePath_h
 #define vtkMRNavCenterlinePath_h
@@ -78,8 +80,31 @@ public:
   vtkSetMacro(CurvatureWidth, double);
   vtkGetMacro(CurvatureWidth, double);
 
+  /// The lumen radius, read and written under this name.
   vtkSetStdStringFromCharMacro(RadiusArrayName);
   vtkGetCharFromStdStringMacro(RadiusArrayName);
+  /// The area-equivalent radius, passed on under this name when the input
+  /// has it.
+  vtkSetStdStringFromCharMacro(EquivalentRadiusArrayName);
+  vtkGetCharFromStdStringMacro(EquivalentRadiusArrayName);
+  /// The output's point data.
+  vtkSetStdStringFromCharMacro(AbscissaArrayName);
+  vtkGetCharFromStdStringMacro(AbscissaArrayName);
+  vtkSetStdStringFromCharMacro(CurvatureArrayName);
+  vtkGetCharFromStdStringMacro(CurvatureArrayName);
+  vtkSetStdStringFromCharMacro(TorsionArrayName);
+  vtkGetCharFromStdStringMacro(TorsionArrayName);
+  vtkSetStdStringFromCharMacro(FrenetTangentArrayName);
+  vtkGetCharFromStdStringMacro(FrenetTangentArrayName);
+  vtkSetStdStringFromCharMacro(FrenetNormalArrayName);
+  vtkGetCharFromStdStringMacro(FrenetNormalArrayName);
+  vtkSetStdStringFromCharMacro(FrenetBinormalArrayName);
+  vtkGetCharFromStdStringMacro(FrenetBinormalArrayName);
+  /// The output's field data, one tuple per path of the input.
+  vtkSetStdStringFromCharMacro(PathEndsArrayName);
+  vtkGetCharFromStdStringMacro(PathEndsArrayName);
+  vtkSetStdStringFromCharMacro(PathLengthsArrayName);
+  vtkGetCharFromStdStringMacro(PathLengthsArrayName);
 
   /// Why the last run failed (empty after success).
   const char* GetLastErrorMessage() const { return this->LastErrorMessage.c_str(); }
@@ -103,6 +128,15 @@ private:
   double MergeTolerance = 1e-3;
   double CurvatureWidth = 0.0;
   std::string RadiusArrayName = "MaximumInscribedSphereRadius";
+  std::string EquivalentRadiusArrayName = "EquivalentRadius";
+  std::string AbscissaArrayName = "Abscissas";
+  std::string CurvatureArrayName = "Curvature";
+  std::string TorsionArrayName = "Torsion";
+  std::string FrenetTangentArrayName = "FrenetTangent";
+  std::string FrenetNormalArrayName = "FrenetNormal";
+  std::string FrenetBinormalArrayName = "FrenetBinormal";
+  std::string PathEndsArrayName = "PathEnds";
+  std::string PathLengthsArrayName = "PathLengths";
   std::string LastErrorMessage;
 };
 

@@ -55,11 +55,50 @@
         <Documentation>Width (mm, after Unit Scale) of the smooth fit over arc length that gives Curvature, Torsion and the Frenet frame; the points' pchip interpolant, which is only C1, would give noise. 0: automatic, 1.5 times the path's median lumen radius and at least twice its median point spacing. Wider is smoother but flattens tight bends: by 1 % at a radius of curvature of 2 widths, 5 % at 1.2 widths. The width used is in the field data (CurvatureWidth, mm).</Documentation>
       </DoubleVectorProperty>
       <StringVectorProperty name="RadiusArrayName" command="SetRadiusArrayName" number_of_elements="1" default_values="MaximumInscribedSphereRadius" panel_visibility="advanced">
-        <Documentation>Point array holding the lumen radius (in the file's unit).</Documentation>
+        <Documentation>Point array holding the lumen radius (in the file's unit); the output's radius (mm) has the same name.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="EquivalentRadiusArrayName" command="SetEquivalentRadiusArrayName" number_of_elements="1" default_values="EquivalentRadius" panel_visibility="advanced">
+        <Documentation>Point array holding the lumen's area-equivalent radius (MRNav Vessel Centerline's, in the file's unit), for the flow; when the input has it, the output carries it (mm, never below the lumen radius) under the same name.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="AbscissaArrayName" command="SetAbscissaArrayName" number_of_elements="1" default_values="Abscissas" panel_visibility="advanced">
+        <Documentation>Name of the output's arc length from the inlet (mm) array (VMTK's name by default), computed from the points. A tree's inlet is told by the input's Path or Abscissas array, the names SimVascular and VMTK write.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="CurvatureArrayName" command="SetCurvatureArrayName" number_of_elements="1" default_values="Curvature" panel_visibility="advanced">
+        <Documentation>Name of the output's curvature (1/mm) array (VMTK's name by default).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="TorsionArrayName" command="SetTorsionArrayName" number_of_elements="1" default_values="Torsion" panel_visibility="advanced">
+        <Documentation>Name of the output's torsion (1/mm) array (VMTK's name by default).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="FrenetTangentArrayName" command="SetFrenetTangentArrayName" number_of_elements="1" default_values="FrenetTangent" panel_visibility="advanced">
+        <Documentation>Name of the output's unit tangent array (VMTK's name by default).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="FrenetNormalArrayName" command="SetFrenetNormalArrayName" number_of_elements="1" default_values="FrenetNormal" panel_visibility="advanced">
+        <Documentation>Name of the output's unit principal normal array (VMTK's name by default).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="FrenetBinormalArrayName" command="SetFrenetBinormalArrayName" number_of_elements="1" default_values="FrenetBinormal" panel_visibility="advanced">
+        <Documentation>Name of the output's unit binormal array (VMTK's name by default).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="PathEndsArrayName" command="SetPathEndsArrayName" number_of_elements="1" default_values="PathEnds" panel_visibility="advanced">
+        <Documentation>Name of the field data array of every path's end (LPS mm), one tuple per path in the order of Path Index.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="PathLengthsArrayName" command="SetPathLengthsArrayName" number_of_elements="1" default_values="PathLengths" panel_visibility="advanced">
+        <Documentation>Name of the field data array of every path's length (mm), one value per path in the order of Path Index.</Documentation>
       </StringVectorProperty>
       <StringVectorProperty name="LastErrorMessage" command="GetLastErrorMessage" information_only="1" number_of_elements="1" panel_visibility="never">
         <Documentation>Why the last run failed (empty after success), for scripts.</Documentation>
       </StringVectorProperty>
+      <PropertyGroup label="Arrays">
+        <Property name="RadiusArrayName" />
+        <Property name="EquivalentRadiusArrayName" />
+        <Property name="AbscissaArrayName" />
+        <Property name="CurvatureArrayName" />
+        <Property name="TorsionArrayName" />
+        <Property name="FrenetTangentArrayName" />
+        <Property name="FrenetNormalArrayName" />
+        <Property name="FrenetBinormalArrayName" />
+        <Property name="PathEndsArrayName" />
+        <Property name="PathLengthsArrayName" />
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="MRNav" icon=":/MRNav/Icons/centerline.svg" />
       </Hints>

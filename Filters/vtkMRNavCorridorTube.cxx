@@ -87,10 +87,10 @@ int vtkMRNavCorridorTube::RequestData(vtkInformation*,
                                               this->SafetyMargin * kMetresPerMillimetre };
   const vtkIdType count = input->GetNumberOfPoints();
   vtkNew<vtkDoubleArray> corridorRadius, clearance;
-  corridorRadius->SetName("CorridorRadius");
-  clearance->SetName("Clearance");
+  corridorRadius->SetName(this->CorridorRadiusArrayName.c_str());
+  clearance->SetName(this->ClearanceArrayName.c_str());
   vtkNew<vtkUnsignedCharArray> navigable;
-  navigable->SetName("Navigable");
+  navigable->SetName(this->NavigableArrayName.c_str());
   vtkNew<vtkDoubleArray> drawingRadius;
   drawingRadius->SetName("TubeRadius");
   for (vtkDoubleArray* array : { corridorRadius.Get(), clearance.Get(), drawingRadius.Get() }) {
@@ -165,7 +165,7 @@ int vtkMRNavCorridorTube::RequestData(vtkInformation*,
   tuber->Update();
   tube->ShallowCopy(tuber->GetOutput());
   tube->GetPointData()->RemoveArray("TubeRadius");
-  tube->GetPointData()->SetActiveScalars("CorridorRadius");
+  tube->GetPointData()->SetActiveScalars(this->CorridorRadiusArrayName.c_str());
 
   closed->AddColumn(line);
   closed->AddColumn(from);

@@ -12,7 +12,9 @@
  * CorridorRadius, Clearance (lumen radius − sphere radius) and Navigable
  * (0/1). Output 2: a table of the abscissa ranges where the corridor closes
  * (the sphere plus margin does not fit), with the worst shortfall.
- * All lengths in mm.
+ * All lengths in mm. The point data's names are properties
+ * (<Name>ArrayName) with these defaults; the table's columns (Path,
+ * FromAbscissa, ToAbscissa, WorstShortfall) keep fixed names.
  */
 #ifndef vtkMRNavCorridorTube_h
 #define vtkMRNavCorridorTube_h
@@ -43,6 +45,13 @@ public:
   vtkGetCharFromStdStringMacro(RadiusArrayName);
   vtkSetStdStringFromCharMacro(AbscissaArrayName);
   vtkGetCharFromStdStringMacro(AbscissaArrayName);
+  /// The point data of output 1 (CorridorRadius also of output 0).
+  vtkSetStdStringFromCharMacro(CorridorRadiusArrayName);
+  vtkGetCharFromStdStringMacro(CorridorRadiusArrayName);
+  vtkSetStdStringFromCharMacro(ClearanceArrayName);
+  vtkGetCharFromStdStringMacro(ClearanceArrayName);
+  vtkSetStdStringFromCharMacro(NavigableArrayName);
+  vtkGetCharFromStdStringMacro(NavigableArrayName);
 
   /// Why the last run failed (empty after success).
   const char* GetLastErrorMessage() const { return this->LastErrorMessage.c_str(); }
@@ -64,6 +73,9 @@ private:
   int NumberOfSides = 24;
   std::string RadiusArrayName = "MaximumInscribedSphereRadius";
   std::string AbscissaArrayName = "Abscissas";
+  std::string CorridorRadiusArrayName = "CorridorRadius";
+  std::string ClearanceArrayName = "Clearance";
+  std::string NavigableArrayName = "Navigable";
   std::string LastErrorMessage;
 };
 

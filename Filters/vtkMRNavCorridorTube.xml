@@ -41,6 +41,15 @@
       <StringVectorProperty name="AbscissaArrayName" command="SetAbscissaArrayName" number_of_elements="1" default_values="Abscissas" panel_visibility="advanced">
         <Documentation>Point array holding the arc length (mm); computed from the points when absent.</Documentation>
       </StringVectorProperty>
+      <StringVectorProperty name="CorridorRadiusArrayName" command="SetCorridorRadiusArrayName" number_of_elements="1" default_values="CorridorRadius" panel_visibility="advanced">
+        <Documentation>Name of the corridor radius (mm) array of the centerline (output 1) and of the corridor surface (output 0): lumen radius minus sphere radius minus safety margin, never below 0.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="ClearanceArrayName" command="SetClearanceArrayName" number_of_elements="1" default_values="Clearance" panel_visibility="advanced">
+        <Documentation>Name of the clearance (mm) array of the centerline (output 1): lumen radius minus sphere radius.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="NavigableArrayName" command="SetNavigableArrayName" number_of_elements="1" default_values="Navigable" panel_visibility="advanced">
+        <Documentation>Name of the centerline's (output 1) 0/1 array: 1 where the sphere plus the safety margin fits.</Documentation>
+      </StringVectorProperty>
       <StringVectorProperty name="LastErrorMessage" command="GetLastErrorMessage" information_only="1" number_of_elements="1">
         <Documentation>Why the last run failed (empty after success), for scripts.</Documentation>
       </StringVectorProperty>

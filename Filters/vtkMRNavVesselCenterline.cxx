@@ -806,10 +806,10 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
   auto tangentArray = makeArray(this->FrenetTangentArrayName, 3);
   auto normalArray = makeArray(this->FrenetNormalArrayName, 3);
   auto binormalArray = makeArray(this->FrenetBinormalArrayName, 3);
-  auto lengthArray = makeArray("Length", 1);
-  auto tortuosityArray = makeArray("Tortuosity", 1);
-  auto minRadiusArray = makeArray("MinimumRadius", 1);
-  auto maxRadiusArray = makeArray("MaximumRadius", 1);
+  auto lengthArray = makeArray(this->LengthArrayName, 1);
+  auto tortuosityArray = makeArray(this->TortuosityArrayName, 1);
+  auto minRadiusArray = makeArray(this->MinimumRadiusArrayName, 1);
+  auto maxRadiusArray = makeArray(this->MaximumRadiusArrayName, 1);
   auto curvatureWidthArray = makeArray("CurvatureWidth", 1);
   const double flip = this->UseRAS ? -1.0 : 1.0;
   auto toOutput = [&](const Eigen::Vector3d& lps) {
@@ -1005,7 +1005,7 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
     }
   }
   labelOutput->ShallowCopy(componentImage);
-  labelOutput->GetPointData()->GetScalars()->SetName("VesselLabel");
+  labelOutput->GetPointData()->GetScalars()->SetName(this->LabelArrayName.c_str());
   if (this->GenerateSurface) {
     // An image's contour is the wall the radii were measured to; a
     // surface's component has just lost the extensions at its openings.

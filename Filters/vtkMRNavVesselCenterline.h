@@ -40,8 +40,12 @@
  * Threshold, PointsOutsideLumen (centre points the radius is 0 at),
  * NumberOfOpenEnds and SeedsAtOpenEnds (surface input: openings
  * found, seeds moved to one) and the stage timings (ms). Output 1: the lumen
- * surface. Output 2: the label image (1 in the lumen component of the
- * seeds); both leave out the extensions in front of the openings.
+ * surface. Output 2: the label image VesselLabel (1 in the lumen component
+ * of the seeds); both leave out the extensions in front of the openings.
+ * The names of the point data, of Length, Tortuosity, MinimumRadius and
+ * MaximumRadius and of the label are properties (<Name>ArrayName, the label
+ * LabelArrayName) with these defaults; the run's report (CurvatureWidth and
+ * the other settings used, the counts, the timings) keeps fixed names.
  *
  * Each stage reports its progress and names itself in the progress text
  * (ParaView's progress bar, the command line's progress lines).
@@ -156,6 +160,20 @@ public:
   vtkGetCharFromStdStringMacro(FrenetNormalArrayName);
   vtkSetStdStringFromCharMacro(FrenetBinormalArrayName);
   vtkGetCharFromStdStringMacro(FrenetBinormalArrayName);
+  /// Field data of output 0, one value per path: its length (mm) and
+  /// tortuosity along the points written, and its smallest and largest
+  /// inscribed radius (mm).
+  vtkSetStdStringFromCharMacro(LengthArrayName);
+  vtkGetCharFromStdStringMacro(LengthArrayName);
+  vtkSetStdStringFromCharMacro(TortuosityArrayName);
+  vtkGetCharFromStdStringMacro(TortuosityArrayName);
+  vtkSetStdStringFromCharMacro(MinimumRadiusArrayName);
+  vtkGetCharFromStdStringMacro(MinimumRadiusArrayName);
+  vtkSetStdStringFromCharMacro(MaximumRadiusArrayName);
+  vtkGetCharFromStdStringMacro(MaximumRadiusArrayName);
+  /// The label image's scalars (output 2).
+  vtkSetStdStringFromCharMacro(LabelArrayName);
+  vtkGetCharFromStdStringMacro(LabelArrayName);
 
   /// The last error message (empty after a successful run): what a CLI prints.
   const char* GetLastErrorMessage() const { return this->LastErrorMessage.c_str(); }
@@ -201,6 +219,11 @@ private:
   std::string FrenetTangentArrayName = "FrenetTangent";
   std::string FrenetNormalArrayName = "FrenetNormal";
   std::string FrenetBinormalArrayName = "FrenetBinormal";
+  std::string LengthArrayName = "Length";
+  std::string TortuosityArrayName = "Tortuosity";
+  std::string MinimumRadiusArrayName = "MinimumRadius";
+  std::string MaximumRadiusArrayName = "MaximumRadius";
+  std::string LabelArrayName = "VesselLabel";
   std::string LastErrorMessage;
 };
 

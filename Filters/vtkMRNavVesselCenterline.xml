@@ -168,6 +168,21 @@
       <StringVectorProperty name="FrenetBinormalArrayName" command="SetFrenetBinormalArrayName" number_of_elements="1" default_values="FrenetBinormal" panel_visibility="advanced">
         <Documentation>Name of the unit binormal array (VMTK's name by default).</Documentation>
       </StringVectorProperty>
+      <StringVectorProperty name="LengthArrayName" command="SetLengthArrayName" number_of_elements="1" default_values="Length" panel_visibility="advanced">
+        <Documentation>Name of the field data array of each path's length (mm), measured along the points written, as the corridor, the simulator and the plan measure it.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="TortuosityArrayName" command="SetTortuosityArrayName" number_of_elements="1" default_values="Tortuosity" panel_visibility="advanced">
+        <Documentation>Name of the field data array of each path's tortuosity: its length over the distance between its ends, minus 1.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="MinimumRadiusArrayName" command="SetMinimumRadiusArrayName" number_of_elements="1" default_values="MinimumRadius" panel_visibility="advanced">
+        <Documentation>Name of the field data array of each path's smallest inscribed radius (mm).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="MaximumRadiusArrayName" command="SetMaximumRadiusArrayName" number_of_elements="1" default_values="MaximumRadius" panel_visibility="advanced">
+        <Documentation>Name of the field data array of each path's largest inscribed radius (mm).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="LabelArrayName" command="SetLabelArrayName" number_of_elements="1" default_values="VesselLabel" panel_visibility="advanced">
+        <Documentation>Name of the label image's scalars (output 2): 1 in the lumen component of the seeds, 0 elsewhere.</Documentation>
+      </StringVectorProperty>
       <StringVectorProperty name="LastErrorMessage" command="GetLastErrorMessage" information_only="1" number_of_elements="1">
         <Documentation>Why the last run failed (empty after success), for scripts.</Documentation>
       </StringVectorProperty>
@@ -180,6 +195,11 @@
         <Property name="FrenetTangentArrayName" />
         <Property name="FrenetNormalArrayName" />
         <Property name="FrenetBinormalArrayName" />
+        <Property name="LengthArrayName" />
+        <Property name="TortuosityArrayName" />
+        <Property name="MinimumRadiusArrayName" />
+        <Property name="MaximumRadiusArrayName" />
+        <Property name="LabelArrayName" />
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="MRNav" icon=":/MRNav/Icons/centerline.svg" />
