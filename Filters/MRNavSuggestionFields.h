@@ -35,7 +35,7 @@ inline void AddSuggestions(vtkFieldData* field, const std::vector<Suggestion>& s
   feasible->SetName(kSuggestionFeasibleArray);
   note->SetName(kSuggestionNoteArray);
   for (const Suggestion& s : suggestions) {
-    parameter->InsertNextValue(s.parameter);
+    parameter->InsertNextValue(mrnav::suggestedParameterName(s.parameter));
     value->InsertNextValue(s.value);
     unit->InsertNextValue(s.unit);
     feasible->InsertNextValue(s.safeThen ? 1 : 0);

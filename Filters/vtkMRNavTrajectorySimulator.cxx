@@ -436,7 +436,7 @@ std::shared_ptr<const vtkMRNavTrajectorySimulator::Run> vtkMRNavTrajectorySimula
     options.timeLimit_s = this->TimeLimit;
 
     const mrnav::NavigationSimulator simulator(path, parameters, options);
-    if (!(simulator.corridorRadius_m(0.0) >= mrnav::kClosedCorridor_m)) {
+    if (!(simulator.model().corridorRadius_m(0.0) >= mrnav::kClosedCorridor_m)) {
       std::ostringstream text;
       text << "the corridor is closed at the injection site: the lumen radius there ("
            << radius_m.front() * kMillimetresPerMetre << " mm) leaves no room for the sphere ("
@@ -457,11 +457,11 @@ std::shared_ptr<const vtkMRNavTrajectorySimulator::Run> vtkMRNavTrajectorySimula
       return run;
     }
     // What the run used: the gravity direction and, for a plant design, the gains.
-    parameters = simulator.parameters();
+    parameters = simulator.model().parameters();
     run->kalmanMeasurementNoise_mm =
-      mrnav::trackerConfig(simulator).measurementNoise_m * kMillimetresPerMetre;
+      mrnav::trackerConfig(simulator.model()).measurementNoise_m * kMillimetresPerMetre;
     if (this->Clock == WALL_CLOCK) {
-      this->Navigate(*run, simulator);
+      this->Navigate(*run, simulator.model());
       if (!run->error.empty())
         return run;
     } else {
@@ -474,8 +474,8 @@ std::shared_ptr<const vtkMRNavTrajectorySimulator::Run> vtkMRNavTrajectorySimula
     // The path's figures for the report: curvature from the C² fit the run
     // used (pchip's would be noise), radii on a 0.1 mm grid.
     run->maxPathCurvature_per_mm =
-      simulator.curvature().maxCurvature_per_m() / kMillimetresPerMetre;
-    run->curvatureWidth_mm = simulator.curvature().width_m() * kMillimetresPerMetre;
+      simulator.model().curvature().maxCurvature_per_m() / kMillimetresPerMetre;
+    run->curvatureWidth_mm = simulator.model().curvature().width_m() * kMillimetresPerMetre;
     const double length = path.length_m();
     const int steps = std::max(2, static_cast<int>(length * 1e4));
     run->minVesselRadius_mm = std::numeric_limits<double>::infinity();
@@ -484,8 +484,8 @@ std::shared_ptr<const vtkMRNavTrajectorySimulator::Run> vtkMRNavTrajectorySimula
       const double s = length * n / steps;
       run->minVesselRadius_mm =
         std::min(run->minVesselRadius_mm, path.radius_m(s) * kMillimetresPerMetre);
-      run->minCorridorRadius_mm =
-        std::min(run->minCorridorRadius_mm, simulator.corridorRadius_m(s) * kMillimetresPerMetre);
+      run->minCorridorRadius_mm = std::min(
+        run->minCorridorRadius_mm, simulator.model().corridorRadius_m(s) * kMillimetresPerMetre);
     }
   } catch (const std::exception& error) {
     run->error = error.what();
@@ -781,7 +781,7 @@ extern "C" void InterruptNavigation(int)
 
 } // namespace
 
-void vtkMRNavTrajectorySimulator::Navigate(Run& run, const mrnav::NavigationSimulator& model) const
+void vtkMRNavTrajectorySimulator::Navigate(Run& run, const mrnav::NavigationModel& model) const
 {
   const mrnav::ModelParameters& parameters = model.parameters();
   const Eigen::Matrix3d frame = mrnav::scannerFromPatient(parameters.operation.patientPosition);
@@ -844,7 +844,7 @@ void vtkMRNavTrajectorySimulator::Navigate(Run& run, const mrnav::NavigationSimu
   monitor.stop();
   // Every run that connected is accounted for, one that stopped (or was
   // refused) before its first update too: the report says why.
-  const double offline = model.run().summary.maxDeviation_m;
+  const double offline = mrnav::NavigationSimulator(model).run().summary.maxDeviation_m;
   run.navigatorReport =
     mrnav::navigatorReportJson(report,
                                scanner ? &scannerReport : nullptr,

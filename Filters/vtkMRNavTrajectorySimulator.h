@@ -45,7 +45,7 @@ namespace mrnav {
 struct ModelParameters;
 struct NavigationOptions;
 class PathInterpolant;
-class NavigationSimulator;
+class NavigationModel;
 }
 
 class MRNAVFILTERS_EXPORT vtkMRNavTrajectorySimulator : public vtkPolyDataAlgorithm
@@ -322,7 +322,7 @@ private:
   std::shared_ptr<const Run> Simulate(vtkPolyData* input, vtkTable* flowTable);
   void AddParameterRecords(vtkFieldData* field, const mrnav::ModelParameters& parameters) const;
   /// The wall-clock run (Clock = WALL_CLOCK) of the model, into run.
-  void Navigate(Run& run, const mrnav::NavigationSimulator& model) const;
+  void Navigate(Run& run, const mrnav::NavigationModel& model) const;
   /// When the run's verdict is unsafe, the smallest single changes that make
   /// it safe (mrnav::suggestChanges), into run.suggestions.
   void SearchSuggestions(Run& run,

@@ -6,7 +6,7 @@
 
 namespace mrnav {
 
-IgtlMonitorServer::IgtlMonitorServer(const NavigationSimulator& model)
+IgtlMonitorServer::IgtlMonitorServer(const NavigationModel& model)
 {
   const PathInterpolant& path = model.path();
   const double length = path.length_m();

@@ -11,7 +11,7 @@
 // "stopped: <reason>"). A monitor that cannot keep up is dropped.
 
 #include "IgtlLink.h"
-#include "NavigationSimulator.h"
+#include "NavigationModel.h"
 #include "RealtimeNavigator.h"
 
 #include <atomic>
@@ -26,7 +26,7 @@ namespace mrnav {
 class IgtlMonitorServer : public LoopObserver
 {
 public:
-  IgtlMonitorServer(const NavigationSimulator& model);
+  IgtlMonitorServer(const NavigationModel& model);
   ~IgtlMonitorServer() override;
 
   /// Listens on 127.0.0.1:port (0: ephemeral).

@@ -1,6 +1,6 @@
 #pragma once
 
-// The navigator's ScannerLink (Filters/Core/ScannerLink.h) over OpenIGTLink
+// The navigator's ScannerLink (ScannerLink.h) over OpenIGTLink
 // (IgtlLink.h): positions in as TRANSFORM or POSITION from the device
 // `positionDevice` (any device when empty), or TDATA: the tool of that name
 // (else the first tool of a message from that device, or of any with none),

@@ -27,8 +27,7 @@ struct ScannerSimulator::Server
   std::unique_ptr<link::Listener> listener;
 };
 
-ScannerSimulator::ScannerSimulator(const NavigationSimulator& model,
-                                   ScannerSimulatorOptions options)
+ScannerSimulator::ScannerSimulator(const NavigationModel& model, ScannerSimulatorOptions options)
   : model_(model), options_(std::move(options)), server_(new Server)
 {
 }

@@ -12,7 +12,7 @@
 // positions; a tracked position pushed out of the corridor. 127.0.0.1 only.
 
 #include "NamedValues.h"
-#include "NavigationSimulator.h"
+#include "NavigationModel.h"
 #include "RealtimeNavigator.h"
 
 #include <Eigen/Core>
@@ -99,7 +99,7 @@ struct ScannerReport
 class ScannerSimulator
 {
 public:
-  ScannerSimulator(const NavigationSimulator& model, ScannerSimulatorOptions options);
+  ScannerSimulator(const NavigationModel& model, ScannerSimulatorOptions options);
   ~ScannerSimulator();
 
   /// Listens on 127.0.0.1 and starts the scanner's thread.
@@ -111,7 +111,7 @@ public:
 private:
   void run();
 
-  const NavigationSimulator& model_;
+  const NavigationModel& model_;
   ScannerSimulatorOptions options_;
   int port_ = 0;
   struct Server;

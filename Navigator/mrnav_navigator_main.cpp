@@ -177,8 +177,8 @@ int main(int argc, char** argv)
   options.tracking.noise_m = noise_mm * 1e-3;
   options.tracking.seed = seed;
   options.gravityDirection = gravityDirectionInPatient(parameters.operation.patientPosition);
-  const NavigationSimulator model(path, parameters, options);
-  const NavigationResult offline = model.run();
+  const NavigationModel model(path, parameters, options);
+  const NavigationResult offline = NavigationSimulator(model).run();
 
   scannerOptions.scannerFromPatient = scannerFromPatient(parameters.operation.patientPosition);
   std::string error;

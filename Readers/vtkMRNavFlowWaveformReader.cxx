@@ -18,7 +18,7 @@
 
 vtkStandardNewMacro(vtkMRNavFlowWaveformReader);
 
-// The parsing itself is mrnav::parseFlowTable (Filters/Core/FlowTable.h),
+// The parsing itself is mrnav::parseFlowTable (Filters/Core/io/FlowTable.h),
 // VTK-free so that it is unit-tested and fuzzed on its own; this reader
 // opens the file, reports what the core refuses and fills the table.
 namespace {

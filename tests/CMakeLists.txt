@@ -5,6 +5,12 @@ if(MRNAV_FUZZ)
 endif()
 
 add_subdirectory(core)
+if(NOT MRNAV_SANITIZE AND NOT MRNAV_TSAN)
+  # The layering check of Filters/Core refuses what it must (tests/scripts).
+  add_test(NAME core_layer_check
+    COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_check_core_layers.py")
+  set_tests_properties(core_layer_check PROPERTIES LABELS core)
+endif()
 if(MRNAV_BUILD_NAVIGATOR)
   add_subdirectory(navigator)
 endif()

@@ -51,7 +51,7 @@ Scenario makeScenario(Preset preset)
   NavigationOptions options;
   const PathInterpolant probe = arc(20e-3);
   options.initialSpeed_m_per_s =
-    NavigationSimulator(probe, p, options).speedSetpointAt(0.0).speed_m_per_s;
+    NavigationModel(probe, p, options).speedSetpointAt(0.0).speed_m_per_s;
   NavigationOptions timed = options;
   timed.timeLimit_s = 8380 * p.timing.integrationStep_s;
   timed.trajectoryDecimation = 0;

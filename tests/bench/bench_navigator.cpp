@@ -36,7 +36,7 @@ void BM_NavigatorUpdate(benchmark::State& state)
   options.safetyMargin_m = 0.1e-3;
   options.tracking.filter =
     state.range(0) == 0 ? TrackingFilter::FiniteDifference : TrackingFilter::Kalman;
-  const NavigationSimulator model(path, makeModelParameters(Preset::Physical), options);
+  const NavigationModel model(path, makeModelParameters(Preset::Physical), options);
   Tracker tracker(trackerConfig(model));
   Controller controller(model);
   const double period = model.parameters().timing.samplePeriod_s;

@@ -6,7 +6,6 @@
 # "threads": make test-tsan runs those under ThreadSanitizer (build-tsan).
 # To add one, append core_<source name without .cpp>.
 set(mrnav_threaded_core_tests
-  core_test_spsc_queue
   core_test_recursive_gaussian
   core_test_centerline_extraction
   core_test_wall_distance_band)

@@ -57,10 +57,10 @@ TEST(GainDesign, PaperPresetKeepsThePrintedGains)
   const ModelParameters paper = makeModelParameters(Preset::Paper);
   EXPECT_EQ(paper.gains.design, GainDesign::Printed);
   const NavigationSimulator simulator(straightPath(10e-3, 3.1e-3), paper);
-  EXPECT_EQ(simulator.parameters().gains.kp, 2.0);
-  EXPECT_EQ(simulator.parameters().gains.ki, 1.0);
-  EXPECT_EQ(simulator.parameters().gains.kd, 0.01);
-  EXPECT_EQ(simulator.parameters().gains.positionWeight_per_s, 0.7);
+  EXPECT_EQ(simulator.model().parameters().gains.kp, 2.0);
+  EXPECT_EQ(simulator.model().parameters().gains.ki, 1.0);
+  EXPECT_EQ(simulator.model().parameters().gains.kd, 0.01);
+  EXPECT_EQ(simulator.model().parameters().gains.positionWeight_per_s, 0.7);
   EXPECT_EQ(makeModelParameters(Preset::Physical).gains.design, GainDesign::Plant);
 }
 

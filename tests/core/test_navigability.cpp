@@ -61,7 +61,7 @@ PlanScenario scenarioOn(const PathInterpolant& path)
 const Suggestion& find(const std::vector<Suggestion>& suggestions, const std::string& parameter)
 {
   for (const Suggestion& s : suggestions) {
-    if (s.parameter == parameter) {
+    if (suggestedParameterName(s.parameter) == parameter) {
       return s;
     }
   }
@@ -94,9 +94,9 @@ Timed suggest(const PlanScenario& scenario, const SuggestionSearch& search = {})
 
 void expectNoValue(const Suggestion& s)
 {
-  EXPECT_FALSE(s.safeThen) << s.parameter << ": " << s.note;
-  EXPECT_TRUE(std::isnan(s.value)) << s.parameter;
-  EXPECT_FALSE(s.note.empty()) << s.parameter;
+  EXPECT_FALSE(s.safeThen) << suggestedParameterName(s.parameter) << ": " << s.note;
+  EXPECT_TRUE(std::isnan(s.value)) << suggestedParameterName(s.parameter);
+  EXPECT_FALSE(s.note.empty()) << suggestedParameterName(s.parameter);
 }
 
 // A suggestion is confirmed by reading the simulated run itself, not by
@@ -379,7 +379,8 @@ TEST(Navigability, UnreachableTargetGetsNoValueAnywhereInOneOrTwoThreads)
   ASSERT_EQ(two.suggestions.size(), 5u);
   for (const Suggestion& s : two.suggestions) {
     expectNoValue(s);
-    EXPECT_EQ(s.simulations, s.parameter == "sphere-radius" ? 2 : 1) << s.parameter;
+    EXPECT_EQ(s.simulations, s.parameter == SuggestedParameter::SphereRadius ? 2 : 1)
+      << suggestedParameterName(s.parameter);
   }
   EXPECT_NE(find(two.suggestions, "gmax").note.find("not safe even at 300 mT/m"),
             std::string::npos);

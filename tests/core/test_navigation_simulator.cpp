@@ -124,7 +124,7 @@ TEST(NavigationSimulator, PaperPresetSteadyGradientBalancesDrag)
     ASSERT_TRUE(summary.reachedTarget) << summary.message;
     EXPECT_EQ(summary.termination, TerminationReason::ReachedTarget);
 
-    const double setpoint = simulator.speedSetpointAt(10e-3).speed_m_per_s;
+    const double setpoint = simulator.model().speedSetpointAt(10e-3).speed_m_per_s;
     EXPECT_NEAR(setpoint, 7.5e-3, 1e-12); // V0 − (R_GC − r_s)/R0 · 1 mm/s
     const double sign = direction == FlowDirection::WithTravel ? 1.0 : -1.0;
     const double expected = steadyAxialGradient(p, setpoint, sign * centrelineBloodSpeed());
@@ -165,11 +165,12 @@ TEST(NavigationSimulator, TheFlowUsesTheLumensRadiusAndTheWallItsClearance)
   NavigationOptions options;
   options.initialSpeed_m_per_s = 7.5e-3;
   const NavigationSimulator simulator(path, p, options);
-  EXPECT_NEAR(
-    simulator.corridorRadius_m(10e-3), 2.5e-3 - p.sphere.radius_m - options.safetyMargin_m, 1e-12);
+  EXPECT_NEAR(simulator.model().corridorRadius_m(10e-3),
+              2.5e-3 - p.sphere.radius_m - options.safetyMargin_m,
+              1e-12);
   const NavigationResult result = simulator.run();
   ASSERT_TRUE(result.summary.reachedTarget) << result.summary.message;
-  const double setpoint = simulator.speedSetpointAt(10e-3).speed_m_per_s;
+  const double setpoint = simulator.model().speedSetpointAt(10e-3).speed_m_per_s;
   const double expected = steadyAxialGradient(p, setpoint, centrelineBloodSpeed());
   const SteadyMean mean = steadyMean(result, 2.0, *result.summary.transitTime_s - 0.2);
   ASSERT_GT(mean.count, 50);
@@ -205,7 +206,7 @@ TEST(NavigationSimulator, PhysicalPresetHoldsGravityAndBalancesDrag)
     const NavigationSummary& summary = result.summary;
     ASSERT_TRUE(summary.reachedTarget) << summary.message;
 
-    const double setpoint = simulator.speedSetpointAt(10e-3).speed_m_per_s;
+    const double setpoint = simulator.model().speedSetpointAt(10e-3).speed_m_per_s;
     EXPECT_NEAR(setpoint, 10e-3, 1e-12); // clearance factor capped at 1
     const double expected = steadyAxialGradient(p, setpoint, centrelineBloodSpeed());
     const SteadyMean mean = steadyMean(result, 1.0, *summary.transitTime_s - 0.2);
@@ -489,7 +490,7 @@ TEST(NavigationSimulator, ACorridorJustOpenSlowsTheSphereButLetsItThrough)
   options.safetyMargin_m = 0.1e-3;
   options.flow.waveform = FlowWaveform::constant(0.0);
   const NavigationSimulator simulator(path, makeModelParameters(Preset::Physical), options);
-  EXPECT_NEAR(simulator.speedSetpointAt(1.5e-3).speed_m_per_s, 0.5e-3, 1e-9);
+  EXPECT_NEAR(simulator.model().speedSetpointAt(1.5e-3).speed_m_per_s, 0.5e-3, 1e-9);
   const NavigationResult result = simulator.run();
   EXPECT_TRUE(result.summary.reachedTarget) << result.summary.message;
 }
@@ -586,7 +587,7 @@ TEST(NavigationSimulator, DriftingSphereFollowsTheExactPulsatileProfile)
     expectAllFinite(result);
     ASSERT_GE(result.samples.size(), 39u) << result.summary.message;
 
-    const RadialVelocityProfile& profile = simulator.profile();
+    const RadialVelocityProfile& profile = simulator.model().profile();
     const double k = 6.0 * constants::pi * p.blood.viscosity_Pa_s * p.sphere.radius_m;
     const double m = p.sphere.mass_kg();
     const double displaced = p.blood.density_kg_per_m3 * p.sphere.volume_m3();
@@ -637,12 +638,12 @@ TEST(NavigationSimulator, CurvatureOfTheRunIsTheVesselsNotPchips)
   const NavigationSimulator simulator(path, makeModelParameters(Preset::Physical));
   double pchipWorst = 0.0;
   for (double at = 10e-3; at < path.length_m() - 10e-3; at += 0.1e-3) {
-    EXPECT_NEAR(simulator.curvature().curvature_per_m(at), 100.0, 2.0) << at;
+    EXPECT_NEAR(simulator.model().curvature().curvature_per_m(at), 100.0, 2.0) << at;
     const CurveDerivatives d = path.derivatives(at);
     pchipWorst = std::max(pchipWorst, std::abs(d.first.cross(d.second).norm() - 100.0));
   }
   EXPECT_GT(pchipWorst, 10.0); // the pchip curvature would fail this test
-  EXPECT_NEAR(simulator.speedSetpointAt(20e-3).speed_m_per_s, 5e-3, 0.1e-3);
+  EXPECT_NEAR(simulator.model().speedSetpointAt(20e-3).speed_m_per_s, 5e-3, 0.1e-3);
   const NavigationResult result = simulator.run();
   ASSERT_TRUE(result.summary.reachedTarget) << result.summary.message;
   for (const NavigationSample& sample : result.samples) {
@@ -656,7 +657,7 @@ TEST(NavigationSimulator, ASphereLostFartherThanThePathIsLongIsSaidToDivergeWith
   // A run that blows up puts the sphere metres behind the setpoint: the
   // stop says "diverged", not "408173.35 mm behind the setpoint".
   const PathInterpolant path = straightPath(30e-3);
-  const NavigationSimulator model(path, makeModelParameters(Preset::Paper), NavigationOptions{});
+  const NavigationModel model(path, makeModelParameters(Preset::Paper), NavigationOptions{});
   const mrnav::FixtureMonitor monitor(model);
   const mrnav::SpeedSetpoint speed{ 5e-3, false };
   const auto lost = monitor.judgeSetpoint(1.5, 20e-3, speed, -408.0);

@@ -743,7 +743,7 @@ LabRuns labRuns(const PathInterpolant& path, TrackingFilter filter, int seeds)
   options.tracking.filter = filter;
   options.trajectoryDecimation = 0;
   const NavigationSimulator simulator(path, makeModelParameters(Preset::Physical), options);
-  EXPECT_NEAR(simulator.corridorRadius_m(0.5 * path.length_m()), kLabClearance_m, 1e-12);
+  EXPECT_NEAR(simulator.model().corridorRadius_m(0.5 * path.length_m()), kLabClearance_m, 1e-12);
   LabRuns runs;
   for (int seed = 1; seed <= seeds; ++seed) {
     const NavigationResult result = simulator.run(static_cast<std::uint64_t>(seed));

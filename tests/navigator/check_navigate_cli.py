@@ -73,7 +73,7 @@ with tempfile.TemporaryDirectory() as folder:
 # it with 0, and navigate --plan passes nothing unless told.
 root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 header = open(os.path.join(root, "Navigator", "IgtlScannerLink.h")).read()
-xml = open(os.path.join(root, "Filters", "MRNavFilters.xml")).read()
+xml = open(os.path.join(root, "Filters", "vtkMRNavTrajectorySimulator.xml")).read()
 navigate = open(os.path.join(root, "pvpython", "mrnav", "navigate.py")).read()
 if "constexpr double kDefaultConnectTimeout_s = 30.0;" not in header:
     failures.append("IgtlScannerLink.h does not own the connect timeout's default (30 s)")

@@ -193,7 +193,7 @@ long allocationsOnTheControlThread(ScannerFault fault)
   options.safetyMargin_m = 0.1e-3;
   options.flow.waveform = FlowWaveform::constant(0.5e-6);
   options.tracking.noise_m = 0.05e-3;
-  const NavigationSimulator model(path, makeModelParameters(Preset::Physical), options);
+  const NavigationModel model(path, makeModelParameters(Preset::Physical), options);
   ScannerSimulatorOptions scannerOptions;
   scannerOptions.fault = fault;
   scannerOptions.faultAt_s = 0.8;

@@ -374,7 +374,7 @@ struct Outcome
   int exitStatus = -1;
 };
 
-Outcome fly(const NavigationSimulator& model,
+Outcome fly(const NavigationModel& model,
             bool navigatorListens,
             int frames,
             const Frame& frame,
@@ -480,10 +480,10 @@ Eigen::Vector3d alongThePath_mm(int i)
   return Eigen::Vector3d(std::min(i * 1.0, 20.0), 0.0, 0.0);
 }
 
-const NavigationSimulator& model()
+const NavigationModel& model()
 {
   static const PathInterpolant path = straightVessel();
-  static const NavigationSimulator m(path, makeModelParameters(Preset::Physical), options());
+  static const NavigationModel m(path, makeModelParameters(Preset::Physical), options());
   return m;
 }
 

@@ -56,7 +56,7 @@ struct LoopRun
   ScannerReport scanner;
 };
 
-LoopRun runLoop(const NavigationSimulator& model,
+LoopRun runLoop(const NavigationModel& model,
                 ScannerFault fault,
                 double faultAt_s = 1.0,
                 LoopObserver* observer = nullptr)
@@ -110,8 +110,8 @@ void expectSafeStop(const LoopRun& run)
 TEST(RealtimeLoop, SteersTheSphereToTheTargetLikeTheOfflineSimulator)
 {
   const PathInterpolant path = bentVessel();
-  const NavigationSimulator model(path, makeModelParameters(Preset::Physical), options());
-  const NavigationResult offline = model.run();
+  const NavigationModel model(path, makeModelParameters(Preset::Physical), options());
+  const NavigationResult offline = NavigationSimulator(model).run();
   ASSERT_TRUE(offline.summary.reachedTarget) << offline.summary.message;
 
   const LoopRun run = runLoop(model, ScannerFault::None);
@@ -168,7 +168,7 @@ bool realtimePermitted(int priority)
 TEST(RealtimeLoop, TheControlThreadRunsUnderRealTimePriorityWherePermitted)
 {
   const PathInterpolant path = bentVessel();
-  const NavigationSimulator model(path, makeModelParameters(Preset::Physical), options());
+  const NavigationModel model(path, makeModelParameters(Preset::Physical), options());
   const LoopRun run = runLoop(model, ScannerFault::None);
   const std::string& said = run.navigator.controlScheduling;
   if (realtimePermitted(RealtimeOptions().controlPriority)) {
@@ -199,7 +199,7 @@ TEST(RealtimeLoop, TheControlThreadRunsUnderRealTimePriorityWherePermitted)
 TEST(RealtimeLoop, TrackingLossStopsAndRampsDown)
 {
   const PathInterpolant path = bentVessel();
-  const NavigationSimulator model(path, makeModelParameters(Preset::Physical), options());
+  const NavigationModel model(path, makeModelParameters(Preset::Physical), options());
   const LoopRun run = runLoop(model, ScannerFault::TrackingLoss);
   EXPECT_EQ(run.navigator.stoppedReason, TerminationReason::TrackingLoss) << run.navigator.message;
   expectSafeStop(run);
@@ -211,7 +211,7 @@ TEST(RealtimeLoop, TrackingLossStopsAndRampsDown)
 TEST(RealtimeLoop, OperatorAbortStopsAndIsAcknowledged)
 {
   const PathInterpolant path = bentVessel();
-  const NavigationSimulator model(path, makeModelParameters(Preset::Physical), options());
+  const NavigationModel model(path, makeModelParameters(Preset::Physical), options());
   const LoopRun run = runLoop(model, ScannerFault::Abort);
   EXPECT_EQ(run.navigator.stoppedReason, TerminationReason::Abort) << run.navigator.message;
   expectSafeStop(run);
@@ -222,7 +222,7 @@ TEST(RealtimeLoop, OperatorAbortStopsAndIsAcknowledged)
 TEST(RealtimeLoop, DisconnectStopsAndReconnectsToSayZero)
 {
   const PathInterpolant path = bentVessel();
-  const NavigationSimulator model(path, makeModelParameters(Preset::Physical), options());
+  const NavigationModel model(path, makeModelParameters(Preset::Physical), options());
   const LoopRun run = runLoop(model, ScannerFault::Disconnect);
   EXPECT_EQ(run.navigator.stoppedReason, TerminationReason::Disconnect) << run.navigator.message;
   expectSafeStop(run);
@@ -233,7 +233,7 @@ TEST(RealtimeLoop, DisconnectStopsAndReconnectsToSayZero)
 TEST(RealtimeLoop, CorridorExitStops)
 {
   const PathInterpolant path = bentVessel();
-  const NavigationSimulator model(path, makeModelParameters(Preset::Physical), options());
+  const NavigationModel model(path, makeModelParameters(Preset::Physical), options());
   const LoopRun run = runLoop(model, ScannerFault::CorridorExit);
   EXPECT_EQ(run.navigator.stoppedReason, TerminationReason::CorridorExit) << run.navigator.message;
   expectSafeStop(run);
@@ -242,7 +242,7 @@ TEST(RealtimeLoop, CorridorExitStops)
 TEST(RealtimeLoop, GarbledAndLateMessagesAreDroppedAndTheRunGoesOn)
 {
   const PathInterpolant path = bentVessel();
-  const NavigationSimulator model(path, makeModelParameters(Preset::Physical), options());
+  const NavigationModel model(path, makeModelParameters(Preset::Physical), options());
   const LoopRun garbled = runLoop(model, ScannerFault::Garbled);
   EXPECT_EQ(garbled.navigator.stoppedReason, TerminationReason::ReachedTarget)
     << garbled.navigator.message;
@@ -258,7 +258,7 @@ TEST(RealtimeLoop, GarbledAndLateMessagesAreDroppedAndTheRunGoesOn)
 TEST(RealtimeLoop, TheOperatorViewGetsThePathEveryUpdateAndTheStop)
 {
   const PathInterpolant path = bentVessel();
-  const NavigationSimulator model(path, makeModelParameters(Preset::Physical), options());
+  const NavigationModel model(path, makeModelParameters(Preset::Physical), options());
   IgtlMonitorServer monitor(model);
   std::string error;
   ASSERT_TRUE(monitor.start(0, &error)) << error;

@@ -39,6 +39,7 @@
 // callable from several threads at once.
 
 #include "ModelParameters.h"
+#include "NamedValues.h"
 #include "NavigationSimulator.h"
 #include "PathInterpolant.h"
 #include "SafetyVerdict.h"
@@ -61,11 +62,35 @@ struct PlanScenario
     kDefaultControlMargin; ///< the waveform filter's share of G_max kept for control [1]
 };
 
-/// One parameter's answer. Names are the plan options': "gmax",
-/// "sphere-radius", "tp", "flow-rate", "duty-cycle".
+/// The parameters the search changes, one at a time.
+enum class SuggestedParameter
+{
+  MaximumGradient,
+  SphereRadius,
+  SamplePeriod,
+  FlowRate,
+  DutyCycle
+};
+
+/// Names as every enumeration's (NamedValues.h): the reports, the plan panel
+/// and the command line (a suggestion "gmax: 40 mT/m" reads as --gmax 40).
+inline constexpr NamedValue<SuggestedParameter> kSuggestedParameterNames[] = {
+  { SuggestedParameter::MaximumGradient, "gmax", "maximum gradient" },
+  { SuggestedParameter::SphereRadius, "sphere-radius", "sphere radius" },
+  { SuggestedParameter::SamplePeriod, "tp", "sample period" },
+  { SuggestedParameter::FlowRate, "flow-rate", "flow rate" },
+  { SuggestedParameter::DutyCycle, "duty-cycle", "duty cycle" },
+};
+
+inline std::string suggestedParameterName(SuggestedParameter parameter)
+{
+  return namedEntry(kSuggestedParameterNames, parameter, "SuggestedParameter").name;
+}
+
+/// One parameter's answer.
 struct Suggestion
 {
-  std::string parameter;
+  SuggestedParameter parameter = SuggestedParameter::MaximumGradient;
   double value = 0.0;    ///< in `unit`; NaN when no value on the range is safe
   std::string unit;      ///< "mT/m", "mm", "s", "ml/s", "1"
   bool safeThen = false; ///< the plan with `value` was simulated and judged safe

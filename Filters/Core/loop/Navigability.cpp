@@ -49,7 +49,7 @@ std::string seconds(double value)
 /// the current value to the far end, in the suggestion's unit.
 struct Range
 {
-  std::string parameter;
+  SuggestedParameter parameter = SuggestedParameter::MaximumGradient;
   std::string label; ///< as a sentence names it: "G_max", "the sphere radius"
   std::string unit;
   double current = 0.0; ///< in `unit`
@@ -181,7 +181,7 @@ struct Wording
 
 /// The range of `grid` from `current`; `wording` gets the grid's far end (the
 /// last value the search would reach).
-Range gridRange(const std::string& parameter,
+Range gridRange(SuggestedParameter parameter,
                 const std::string& label,
                 const std::string& unit,
                 double current,
@@ -223,7 +223,7 @@ Range gmaxRange(const PlanScenario& scenario, const SuggestionSearch& search)
   const double top = search.maxGradient_T_per_m * kMilli;
   const double current = scenario.parameters.scanner.maxGradient_T_per_m * kMilli;
   return gridRange(
-    "gmax",
+    SuggestedParameter::MaximumGradient,
     "G_max",
     "mT/m",
     current,
@@ -264,7 +264,7 @@ Range radiusDownRange(const PlanScenario& scenario, const SuggestionSearch& sear
 {
   const double step = search.radiusStep_m * kMilli;
   const double current = scenario.parameters.sphere.radius_m * kMilli;
-  return gridRange("sphere-radius",
+  return gridRange(SuggestedParameter::SphereRadius,
                    "the sphere radius",
                    "mm",
                    current,
@@ -286,7 +286,7 @@ Range radiusUpRange(const PlanScenario& scenario, const SuggestionSearch& search
              std::min(search.maxRadiusFactor * current,
                       current + search.maxRadiusRoomShare * room) };
   grid.open = room > 0.0;
-  return gridRange("sphere-radius",
+  return gridRange(SuggestedParameter::SphereRadius,
                    "the sphere radius",
                    "mm",
                    current,
@@ -311,7 +311,7 @@ Range samplePeriodRange(const PlanScenario& scenario, const SuggestionSearch& se
   const long per = std::max(1L, std::lround(search.samplePeriodStep_s / dt));
   const double step = static_cast<double>(per) * dt;
   return gridRange(
-    "tp",
+    SuggestedParameter::SamplePeriod,
     "Tp",
     "s",
     timing.samplePeriod_s,
@@ -339,7 +339,7 @@ Range flowRange(const PlanScenario& scenario, const SuggestionSearch& search)
   Grid grid{ step, Toward::Down, search.minFlowFactor * current };
   grid.open = current > 0.0;
   return gridRange(
-    "flow-rate",
+    SuggestedParameter::FlowRate,
     "the mean flow rate",
     "ml/s",
     current,
@@ -361,7 +361,7 @@ Range dutyCycleRange(const PlanScenario& scenario, const SuggestionSearch& searc
 {
   const double step = search.dutyCycleStep;
   Range r = gridRange(
-    "duty-cycle",
+    SuggestedParameter::DutyCycle,
     "the duty cycle",
     "1",
     scenario.parameters.operation.dutyCycle,
@@ -413,9 +413,10 @@ std::string progressLine(const Suggestion& s, double elapsed_s)
 {
   const std::string cost = std::to_string(s.simulations) + " simulations, " + seconds(elapsed_s);
   if (s.safeThen) {
-    return s.parameter + ": " + number(s.value) + inUnit(s.unit) + " would be safe (" + cost + ")";
+    return suggestedParameterName(s.parameter) + ": " + number(s.value) + inUnit(s.unit) +
+           " would be safe (" + cost + ")";
   }
-  return s.parameter + ": no value (" + cost + "): " + s.note;
+  return suggestedParameterName(s.parameter) + ": no value (" + cost + "): " + s.note;
 }
 
 } // namespace

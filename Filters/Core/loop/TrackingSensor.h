@@ -7,7 +7,7 @@
 // scanner simulator both measure through it, so a seed means the same noise
 // on either clock.
 
-#include "NavigationSimulator.h"
+#include "NavigationModel.h"
 
 #include <Eigen/Core>
 

@@ -1,6 +1,6 @@
 #include "Plant.h"
 
-#include "NavigationSimulator.h"
+#include "NavigationModel.h"
 #include "PhysicalConstants.h"
 
 #include <algorithm>
@@ -29,7 +29,7 @@ constexpr double kWomersleyMaxRadiusChange = 0.01; // relative
 
 } // namespace
 
-Plant::Plant(const NavigationSimulator& model)
+Plant::Plant(const NavigationModel& model)
   : model_(model), path_(model.path()), p_(model.parameters()), o_(model.options()),
     profile_(model.profile()), dynamics_(model.parameters()),
     drag_(DragModel::fromParameters(model.parameters()))

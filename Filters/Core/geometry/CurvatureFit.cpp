@@ -472,4 +472,35 @@ FrenetFrame CurvatureFit::frame(double abscissa_m, const Eigen::Vector3d& previo
     first, straight ? Eigen::Vector3d(Eigen::Vector3d::Zero()) : second, previousNormal);
 }
 
+std::vector<CurveGeometrySample> sampleCurveGeometry(const CurvatureFit& fit,
+                                                     const std::vector<double>& abscissas_m)
+{
+  std::vector<CurveGeometrySample> out;
+  out.reserve(abscissas_m.size());
+  Eigen::Vector3d previousNormal = Eigen::Vector3d::Zero();
+  for (double s : abscissas_m) {
+    CurveGeometrySample sample;
+    sample.abscissa_m = s;
+    sample.curvature_per_m = fit.curvature_per_m(s);
+    sample.torsion_per_m = fit.torsion_per_m(s);
+    sample.frame = fit.frame(s, previousNormal);
+    previousNormal = sample.frame.normal;
+    out.push_back(sample);
+  }
+  return out;
+}
+
+std::vector<CurveGeometrySample> sampleCurveGeometry(const PathInterpolant& path,
+                                                     const std::vector<double>& abscissas_m,
+                                                     double width_m)
+{
+  return sampleCurveGeometry(CurvatureFit(path, width_m), abscissas_m);
+}
+
+std::vector<CurveGeometrySample> sampleCurveGeometry(const PathInterpolant& path,
+                                                     const std::vector<double>& abscissas_m)
+{
+  return sampleCurveGeometry(path, abscissas_m, defaultCurvatureWidth_m(path));
+}
+
 } // namespace mrnav

@@ -18,7 +18,7 @@
 
 namespace mrnav {
 
-class NavigationSimulator;
+class NavigationModel;
 class PathInterpolant;
 class RadialVelocityProfile;
 struct ModelParameters;
@@ -42,7 +42,7 @@ class Plant
 {
 public:
   /// The model must outlive the plant.
-  explicit Plant(const NavigationSimulator& model);
+  explicit Plant(const NavigationModel& model);
 
   /// Puts the sphere at position_m with velocity_m_per_s at t = 0; a start
   /// outside the lumen is put on its wall. Returns where the sphere starts.
@@ -110,7 +110,7 @@ private:
                         double dragRadius_m,
                         const Eigen::Vector3d& gradient);
 
-  const NavigationSimulator& model_;
+  const NavigationModel& model_;
   const PathInterpolant& path_;
   const ModelParameters& p_;
   const NavigationOptions& o_;

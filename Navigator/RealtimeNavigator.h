@@ -68,7 +68,8 @@
 // condition variable that the control thread notifies after its write, with
 // a bounded timeout (a notification may be lost; nothing waits forever).
 
-#include "NavigationSimulator.h"
+#include "NavigationModel.h"
+#include "NavigationResult.h"
 #include "ScannerLink.h"
 
 #include <Eigen/Core>
@@ -222,20 +223,18 @@ RealtimeReport combinedReport(const std::vector<RealtimeReport>& runs);
 /// command, and the path quantities there; the summary from the report. The
 /// trajectory is the tracked path, a point per update (the true sphere is
 /// the scanner's to know).
-NavigationResult navigationResultOf(const NavigationSimulator& model, const RealtimeReport& report);
+NavigationResult navigationResultOf(const NavigationModel& model, const RealtimeReport& report);
 
 class RealtimeNavigator
 {
 public:
   /// The model and the link must outlive the navigator.
-  RealtimeNavigator(const NavigationSimulator& model,
-                    ScannerLink& link,
-                    RealtimeOptions options = {});
+  RealtimeNavigator(const NavigationModel& model, ScannerLink& link, RealtimeOptions options = {});
   /// Runs the loop until it stops; interrupt (may be null) is an abort.
   RealtimeReport run(const std::atomic<bool>* interrupt = nullptr);
 
 private:
-  const NavigationSimulator& model_;
+  const NavigationModel& model_;
   ScannerLink& link_;
   RealtimeOptions options_;
 };

@@ -9,7 +9,8 @@
 
 #include "Controller.h"
 #include "FixtureMonitor.h"
-#include "NavigationSimulator.h"
+#include "NavigationModel.h"
+#include "NavigationResult.h"
 #include "Plant.h"
 #include "Tracker.h"
 #include "TrackingSensor.h"
@@ -22,7 +23,7 @@
 namespace mrnav {
 
 /// The tracker a model's options ask for.
-TrackerConfig trackerConfig(const NavigationSimulator& model);
+TrackerConfig trackerConfig(const NavigationModel& model);
 
 /// What a loop knows of the sphere at a controller sample: the true state
 /// in the simulated loop, the tracker's estimate in the navigator.
@@ -51,7 +52,7 @@ struct SampleState
 /// what follows from the model (speed along the tangent, curvature, flow
 /// rate, the magnetic force of the command). The simulated loop adds the
 /// blood, the drag and the wall contact, which only the plant knows.
-NavigationSample sampleRow(const NavigationSimulator& model, const SampleState& state);
+NavigationSample sampleRow(const NavigationModel& model, const SampleState& state);
 
 /// The trajectory point of a row (the fields they share).
 TrajectoryPoint trajectoryPointOf(const NavigationSample& row);
@@ -59,7 +60,7 @@ TrajectoryPoint trajectoryPointOf(const NavigationSample& row);
 class SimulatedLoop
 {
 public:
-  SimulatedLoop(const NavigationSimulator& model, std::uint64_t seed);
+  SimulatedLoop(const NavigationModel& model, std::uint64_t seed);
   /// Once per loop.
   NavigationResult run();
 
@@ -68,7 +69,7 @@ private:
   void recordTrajectoryPoint(double t_s);
   void finish(TerminationReason reason, const std::string& message);
 
-  const NavigationSimulator& model_;
+  const NavigationModel& model_;
   const NavigationOptions& o_;
   Plant plant_;
   TrackingSensor sensor_;

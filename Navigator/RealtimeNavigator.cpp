@@ -213,7 +213,7 @@ void summariseStages(RealtimeReport* report)
 class Session
 {
 public:
-  Session(const NavigationSimulator& model,
+  Session(const NavigationModel& model,
           ScannerLink& link,
           const RealtimeOptions& options,
           const std::atomic<bool>* interrupt)
@@ -285,7 +285,7 @@ private:
     return true;
   }
 
-  const NavigationSimulator& model_;
+  const NavigationModel& model_;
   ScannerLink& link_;
   const RealtimeOptions& options_;
   const std::atomic<bool>* interrupt_;
@@ -947,7 +947,7 @@ RealtimeReport combinedReport(const std::vector<RealtimeReport>& runs)
   return all;
 }
 
-NavigationResult navigationResultOf(const NavigationSimulator& model, const RealtimeReport& report)
+NavigationResult navigationResultOf(const NavigationModel& model, const RealtimeReport& report)
 {
   NavigationResult result;
   const double length = model.path().length_m();
@@ -1000,7 +1000,7 @@ NavigationResult navigationResultOf(const NavigationSimulator& model, const Real
   return result;
 }
 
-RealtimeNavigator::RealtimeNavigator(const NavigationSimulator& model,
+RealtimeNavigator::RealtimeNavigator(const NavigationModel& model,
                                      ScannerLink& link,
                                      RealtimeOptions options)
   : model_(model), link_(link), options_(std::move(options))

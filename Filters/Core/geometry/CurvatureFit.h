@@ -186,4 +186,25 @@ private:
   std::vector<double> widthCap_;
 };
 
+struct CurveGeometrySample
+{
+  double abscissa_m = 0.0;
+  double curvature_per_m = 0.0;
+  double torsion_per_m = 0.0;
+  FrenetFrame frame;
+};
+
+// Geometry at the given abscissas from a C2 fit of the path's nodes
+// (CurvatureFit.h), not from pchip's derivatives, whose curvature is noise;
+// normals on straight stretches carry the previous sample's.
+std::vector<CurveGeometrySample> sampleCurveGeometry(const CurvatureFit& fit,
+                                                     const std::vector<double>& abscissas_m);
+// The same with a fit of the given width (m, > 0; std::invalid_argument
+// otherwise), or of defaultCurvatureWidth_m(path).
+std::vector<CurveGeometrySample> sampleCurveGeometry(const PathInterpolant& path,
+                                                     const std::vector<double>& abscissas_m,
+                                                     double width_m);
+std::vector<CurveGeometrySample> sampleCurveGeometry(const PathInterpolant& path,
+                                                     const std::vector<double>& abscissas_m);
+
 } // namespace mrnav

@@ -42,7 +42,7 @@
 
 namespace mrnav {
 
-class NavigationSimulator;
+class NavigationModel;
 class RadialVelocityProfile;
 struct ModelParameters;
 struct NavigationOptions;
@@ -61,7 +61,7 @@ class Controller
 {
 public:
   /// The model must outlive the controller.
-  explicit Controller(const NavigationSimulator& model);
+  explicit Controller(const NavigationModel& model);
 
   /// Setpoint at the injection site, PID reset.
   void reset();
@@ -93,7 +93,7 @@ private:
     return hold.measurementAge_s >= 0.0 ? hold.measurementAge_s : latency_s_;
   }
 
-  const NavigationSimulator& model_;
+  const NavigationModel& model_;
   const PathInterpolant& path_;
   const ModelParameters& p_;
   const NavigationOptions& o_;

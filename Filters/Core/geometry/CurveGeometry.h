@@ -3,8 +3,8 @@
 // tau = (r' x r'') . r''' / |r' x r''|^2, the Frenet frame, and VMTK's
 // tortuosity. The formulas hold for any regular parameterisation, so they
 // take the derivatives (of the analytic interpolant, or of an analytic test
-// curve) rather than a particular curve type; the sampling helpers take them
-// from a CurvatureFit of a PathInterpolant.
+// curve) rather than a particular curve type (CurvatureFit.h samples a
+// path's geometry with them).
 #pragma once
 
 #include "PathInterpolant.h"
@@ -49,28 +49,5 @@ FrenetFrame frenetFrame(const Eigen::Vector3d& first,
 // Throws when length < chord, a negative or non-finite value.
 double tortuosity(double length_m, double chord_m);
 double tortuosity(const PathInterpolant& path);
-
-struct CurveGeometrySample
-{
-  double abscissa_m = 0.0;
-  double curvature_per_m = 0.0;
-  double torsion_per_m = 0.0;
-  FrenetFrame frame;
-};
-
-class CurvatureFit;
-
-// Geometry at the given abscissas from a C2 fit of the path's nodes
-// (CurvatureFit.h), not from pchip's derivatives, whose curvature is noise;
-// normals on straight stretches carry the previous sample's.
-std::vector<CurveGeometrySample> sampleCurveGeometry(const CurvatureFit& fit,
-                                                     const std::vector<double>& abscissas_m);
-// The same with a fit of the given width (m, > 0; std::invalid_argument
-// otherwise), or of defaultCurvatureWidth_m(path).
-std::vector<CurveGeometrySample> sampleCurveGeometry(const PathInterpolant& path,
-                                                     const std::vector<double>& abscissas_m,
-                                                     double width_m);
-std::vector<CurveGeometrySample> sampleCurveGeometry(const PathInterpolant& path,
-                                                     const std::vector<double>& abscissas_m);
 
 } // namespace mrnav

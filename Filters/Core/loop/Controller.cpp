@@ -1,7 +1,7 @@
 #include "Controller.h"
 
 #include "Drag.h"
-#include "NavigationSimulator.h"
+#include "NavigationModel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -33,7 +33,7 @@ Eigen::Vector3d steadySlip(const DragModel& drag,
 
 } // namespace
 
-Controller::Controller(const NavigationSimulator& model)
+Controller::Controller(const NavigationModel& model)
   : model_(model), path_(model.path()), p_(model.parameters()), o_(model.options()),
     profile_(model.profile()), pid_(model.controllerConfig())
 {

@@ -8,7 +8,8 @@
 // simulator shows it the true position at every physics step; the navigator
 // the tracked one at every sample.
 
-#include "NavigationSimulator.h"
+#include "NavigationModel.h"
+#include "NavigationResult.h"
 
 #include <optional>
 #include <string>
@@ -24,7 +25,7 @@ struct StopDecision
 class FixtureMonitor
 {
 public:
-  explicit FixtureMonitor(const NavigationSimulator& model);
+  explicit FixtureMonitor(const NavigationModel& model);
 
   void reset();
   /// The sphere at abscissa_m, squaredDeviation_m2 off the centre line, in a
@@ -60,7 +61,7 @@ public:
   long observations() const { return observations_; }
 
 private:
-  const NavigationSimulator& model_;
+  const NavigationModel& model_;
   bool outside_ = false;
   int violations_ = 0;
   std::optional<double> firstViolationTime_s_;

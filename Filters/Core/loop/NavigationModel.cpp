@@ -1,9 +1,8 @@
-#include "NavigationSimulator.h"
+#include "NavigationModel.h"
 
 #include "Drag.h"
 #include "GainDesign.h"
 #include "PhysicalConstants.h"
-#include "SimulatedLoop.h"
 
 #include <algorithm>
 #include <cmath>
@@ -98,35 +97,6 @@ void NavigationOptions::validate() const
   }
 }
 
-std::string terminationReasonName(TerminationReason reason)
-{
-  switch (reason) {
-    case TerminationReason::ReachedTarget:
-      return "reached-target";
-    case TerminationReason::TimeLimit:
-      return "time-limit";
-    case TerminationReason::FellBehind:
-      return "fell-behind";
-    case TerminationReason::SetpointStalled:
-      return "setpoint-stalled";
-    case TerminationReason::NonFinite:
-      return "non-finite";
-    case TerminationReason::TrackingLoss:
-      return "tracking-loss";
-    case TerminationReason::CorridorExit:
-      return "corridor-exit";
-    case TerminationReason::Disconnect:
-      return "disconnect";
-    case TerminationReason::Abort:
-      return "abort";
-    case TerminationReason::Interlock:
-      return "interlock";
-    case TerminationReason::RefusedStart:
-      return "refused-start";
-  }
-  throw std::invalid_argument("terminationReasonName: invalid TerminationReason value");
-}
-
 namespace {
 
 ModelParameters withGravityDirection(ModelParameters parameters, const Eigen::Vector3d& direction)
@@ -192,9 +162,9 @@ ModelParameters withDesignedGains(ModelParameters parameters,
 
 } // namespace
 
-NavigationSimulator::NavigationSimulator(const PathInterpolant& path,
-                                         const ModelParameters& parameters,
-                                         NavigationOptions options)
+NavigationModel::NavigationModel(const PathInterpolant& path,
+                                 const ModelParameters& parameters,
+                                 NavigationOptions options)
   : path_(path),
     parameters_(
       withDesignedGains(withGravityDirection(parameters, options.gravityDirection), path, options)),
@@ -209,7 +179,7 @@ NavigationSimulator::NavigationSimulator(const PathInterpolant& path,
                                                : defaultCurvatureWidth_m(path))
 {
   if (!path_.hasRadius()) {
-    throw std::invalid_argument("NavigationSimulator: the path carries no lumen radius");
+    throw std::invalid_argument("NavigationModel: the path carries no lumen radius");
   }
   const TimingParameters& timing = parameters_.timing;
   stepsPerSample_ = stepsPer(timing.samplePeriod_s, timing.integrationStep_s, "samplePeriod_s");
@@ -223,14 +193,14 @@ NavigationSimulator::NavigationSimulator(const PathInterpolant& path,
   controllerConfig_.validate();
 }
 
-double NavigationSimulator::corridorRadius_m(double abscissa_m) const
+double NavigationModel::corridorRadius_m(double abscissa_m) const
 {
   if (options_.corridorRadius_m)
     return options_.corridorRadius_m(abscissa_m);
   return path_.radius_m(abscissa_m) - parameters_.sphere.radius_m - options_.safetyMargin_m;
 }
 
-SpeedSetpoint NavigationSimulator::speedSetpointAt(double abscissa_m) const
+SpeedSetpoint NavigationModel::speedSetpointAt(double abscissa_m) const
 {
   const double corridor = corridorRadius_m(abscissa_m);
   if (!(corridor >= kClosedCorridor_m)) {
@@ -244,29 +214,9 @@ SpeedSetpoint NavigationSimulator::speedSetpointAt(double abscissa_m) const
                        parameters_.sphere.radius_m);
 }
 
-double NavigationSimulator::dragRadius_m(double vesselRadius_m) const
+double NavigationModel::dragRadius_m(double vesselRadius_m) const
 {
   return std::max(vesselRadius_m, parameters_.sphere.radius_m / kMaxDragRadiusRatio);
-}
-
-// ---------------------------------------------------------------------------
-
-NavigationResult NavigationSimulator::run() const
-{
-  return run(options_.tracking.seed);
-}
-
-NavigationResult NavigationSimulator::run(std::uint64_t seed) const
-{
-  SimulatedLoop loop(*this, seed);
-  return loop.run();
-}
-
-NavigationResult simulateNavigation(const PathInterpolant& path,
-                                    const ModelParameters& parameters,
-                                    const NavigationOptions& options)
-{
-  return NavigationSimulator(path, parameters, options).run();
 }
 
 } // namespace mrnav

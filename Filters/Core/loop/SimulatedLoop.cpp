@@ -14,7 +14,7 @@ using text::millimetres;
 using text::percent;
 using text::seconds;
 
-TrackerConfig trackerConfig(const NavigationSimulator& model)
+TrackerConfig trackerConfig(const NavigationModel& model)
 {
   TrackerConfig config;
   const TrackingParameters& tracking = model.options().tracking;
@@ -27,7 +27,7 @@ TrackerConfig trackerConfig(const NavigationSimulator& model)
   return config;
 }
 
-NavigationSample sampleRow(const NavigationSimulator& model, const SampleState& state)
+NavigationSample sampleRow(const NavigationModel& model, const SampleState& state)
 {
   NavigationSample row;
   row.time_s = state.time_s;
@@ -67,7 +67,7 @@ TrajectoryPoint trajectoryPointOf(const NavigationSample& row)
   return point;
 }
 
-SimulatedLoop::SimulatedLoop(const NavigationSimulator& model, std::uint64_t seed)
+SimulatedLoop::SimulatedLoop(const NavigationModel& model, std::uint64_t seed)
   : model_(model), o_(model.options()), plant_(model),
     sensor_(model.options().tracking, model.parameters().timing.integrationStep_s, seed),
     tracker_(trackerConfig(model)), controller_(model),

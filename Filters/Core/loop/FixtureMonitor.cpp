@@ -10,7 +10,7 @@ namespace mrnav {
 using text::millimetres;
 using text::seconds;
 
-FixtureMonitor::FixtureMonitor(const NavigationSimulator& model) : model_(model) {}
+FixtureMonitor::FixtureMonitor(const NavigationModel& model) : model_(model) {}
 
 void FixtureMonitor::reset()
 {

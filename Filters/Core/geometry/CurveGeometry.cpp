@@ -1,7 +1,5 @@
 #include "CurveGeometry.h"
 
-#include "CurvatureFit.h"
-
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -112,37 +110,6 @@ double tortuosity(const PathInterpolant& path)
 {
   const double chord = (path.position(path.length_m()) - path.position(0.0)).norm();
   return tortuosity(path.length_m(), chord);
-}
-
-std::vector<CurveGeometrySample> sampleCurveGeometry(const CurvatureFit& fit,
-                                                     const std::vector<double>& abscissas_m)
-{
-  std::vector<CurveGeometrySample> out;
-  out.reserve(abscissas_m.size());
-  Eigen::Vector3d previousNormal = Eigen::Vector3d::Zero();
-  for (double s : abscissas_m) {
-    CurveGeometrySample sample;
-    sample.abscissa_m = s;
-    sample.curvature_per_m = fit.curvature_per_m(s);
-    sample.torsion_per_m = fit.torsion_per_m(s);
-    sample.frame = fit.frame(s, previousNormal);
-    previousNormal = sample.frame.normal;
-    out.push_back(sample);
-  }
-  return out;
-}
-
-std::vector<CurveGeometrySample> sampleCurveGeometry(const PathInterpolant& path,
-                                                     const std::vector<double>& abscissas_m,
-                                                     double width_m)
-{
-  return sampleCurveGeometry(CurvatureFit(path, width_m), abscissas_m);
-}
-
-std::vector<CurveGeometrySample> sampleCurveGeometry(const PathInterpolant& path,
-                                                     const std::vector<double>& abscissas_m)
-{
-  return sampleCurveGeometry(path, abscissas_m, defaultCurvatureWidth_m(path));
 }
 
 } // namespace mrnav
