@@ -103,6 +103,212 @@ void CheckTargetNearEnd(const std::vector<Eigen::Vector3d>& points,
     " mm): check its frame and unit, or choose the path by number");
 }
 
+/// Patient LPS: x and y negated from RAS. (Eigen::Vector3d, not an
+/// expression outliving its operand.)
+Eigen::Vector3d ToLPS(const double p[3], bool inputIsRAS)
+{
+  const double flip = inputIsRAS ? -1.0 : 1.0;
+  return Eigen::Vector3d(flip * p[0], flip * p[1], p[2]);
+}
+
+/// The input's centerline in patient LPS mm, as the core reads it.
+struct CenterlineFile
+{
+  std::vector<Eigen::Vector3d> points;
+  std::vector<double> radii;
+  /// The inlet's hint per point, empty when the file has none.
+  std::vector<double> hint;
+  std::vector<std::vector<std::size_t>> cells;
+};
+
+CenterlineFile ReadCenterlineFile(vtkPolyData* input,
+                                  vtkDataArray* radius,
+                                  double unitScale,
+                                  bool inputIsRAS)
+{
+  CenterlineFile file;
+  file.points.resize(input->GetNumberOfPoints());
+  file.radii.resize(file.points.size());
+  vtkDataArray* hintArray = InletHintArray(input);
+  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i) {
+    double p[3];
+    input->GetPoint(i, p);
+    file.points[i] = ToLPS(p, inputIsRAS) * unitScale;
+    file.radii[i] = radius->GetTuple1(i) * unitScale;
+    if (hintArray) {
+      file.hint.push_back(hintArray->GetTuple1(i));
+    }
+  }
+  vtkNew<vtkIdList> ids;
+  input->GetLines()->InitTraversal();
+  while (input->GetLines()->GetNextCell(ids)) {
+    std::vector<std::size_t> cell;
+    for (vtkIdType n = 0; n < ids->GetNumberOfIds(); ++n) {
+      cell.push_back(static_cast<std::size_t>(ids->GetId(n)));
+    }
+    file.cells.push_back(cell);
+  }
+  return file;
+}
+
+/// The path to follow: the one ending nearest the target point, else the
+/// one numbered, else the first. Throws std::invalid_argument for a target
+/// far from every end or a number the file does not have.
+std::size_t ChoosePath(vtkMRNavCenterlinePath* filter,
+                       const CenterlineFile& file,
+                       const mrnav::CenterlinePaths& found)
+{
+  if (filter->GetUseTargetPoint()) {
+    const Eigen::Vector3d target = ToLPS(filter->GetTargetPoint(), filter->GetInputIsRAS());
+    const std::size_t nearest = mrnav::pathEndingNearest(file.points, found, target);
+    CheckTargetNearEnd(file.points,
+                       file.radii,
+                       found,
+                       nearest,
+                       target,
+                       filter->GetTargetTolerance(),
+                       filter->GetInputIsRAS());
+    return nearest;
+  }
+  const int index = filter->GetPathIndex();
+  if (index < 0) {
+    return 0;
+  }
+  if (static_cast<std::size_t>(index) >= found.paths.size()) {
+    std::ostringstream text;
+    text << "path " << index << " was asked for; the centerline has " << found.paths.size()
+         << " (0 to " << found.paths.size() - 1 << ")";
+    throw std::invalid_argument(text.str());
+  }
+  return static_cast<std::size_t>(index);
+}
+
+/// One path in metres with its geometry at its own points: arc length,
+/// and curvature, torsion and frame from the smooth fit.
+struct PathGeometry
+{
+  std::vector<Eigen::Vector3d> path_m;
+  std::vector<double> radius_m;
+  /// The input's equivalent radius, never below the lumen radius.
+  bool hasEquivalent = false;
+  std::vector<double> equivalent_m;
+  std::vector<double> knots_m;
+  std::vector<mrnav::CurveGeometrySample> geometry;
+  double curvatureWidth_m = 0.0;
+};
+
+/// Throws std::exception when the path has no geometry (too few points,
+/// or repeated ones).
+PathGeometry ComputeGeometry(const CenterlineFile& file,
+                             const std::vector<std::size_t>& path,
+                             vtkDataArray* equivalent,
+                             double unitScale,
+                             double curvatureWidth_mm)
+{
+  PathGeometry result;
+  result.hasEquivalent = equivalent != nullptr;
+  for (std::size_t id : path) {
+    result.path_m.push_back(file.points[id] / kMillimetresPerMetre);
+    result.radius_m.push_back(file.radii[id] / kMillimetresPerMetre);
+    if (equivalent) {
+      result.equivalent_m.push_back(std::max(equivalent->GetTuple1(static_cast<vtkIdType>(id)) *
+                                               unitScale / kMillimetresPerMetre,
+                                             result.radius_m.back()));
+    }
+  }
+  mrnav::PathInterpolant interpolant(result.path_m, result.radius_m);
+  if (equivalent) {
+    interpolant.setFlowRadii(result.equivalent_m);
+  }
+  double chord = 0.0;
+  for (std::size_t k = 0; k < result.path_m.size(); ++k) {
+    chord += k > 0 ? (result.path_m[k] - result.path_m[k - 1]).norm() : 0.0;
+    result.knots_m.push_back(interpolant.abscissaAtChordParameter(chord));
+  }
+  result.curvatureWidth_m = curvatureWidth_mm > 0.0 ? curvatureWidth_mm / kMillimetresPerMetre
+                                                    : mrnav::defaultCurvatureWidth_m(interpolant);
+  result.geometry = mrnav::sampleCurveGeometry(
+    mrnav::CurvatureFit(interpolant, result.curvatureWidth_m), result.knots_m);
+  return result;
+}
+
+/// The output's points, line and point data, in LPS mm.
+void WritePath(vtkMRNavCenterlinePath* filter, const PathGeometry& path, vtkPolyData* output)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  auto radius = NamedArray(filter->GetRadiusArrayName(), 1);
+  auto equivalent = NamedArray(filter->GetEquivalentRadiusArrayName(), 1);
+  auto abscissa = NamedArray(filter->GetAbscissaArrayName(), 1);
+  auto curvature = NamedArray(filter->GetCurvatureArrayName(), 1);
+  auto torsion = NamedArray(filter->GetTorsionArrayName(), 1);
+  auto tangent = NamedArray(filter->GetFrenetTangentArrayName(), 3);
+  auto normal = NamedArray(filter->GetFrenetNormalArrayName(), 3);
+  auto binormal = NamedArray(filter->GetFrenetBinormalArrayName(), 3);
+  for (std::size_t k = 0; k < path.path_m.size(); ++k) {
+    const Eigen::Vector3d p = path.path_m[k] * kMillimetresPerMetre;
+    points->InsertNextPoint(p.data());
+    radius->InsertNextValue(path.radius_m[k] * kMillimetresPerMetre);
+    if (path.hasEquivalent) {
+      equivalent->InsertNextValue(path.equivalent_m[k] * kMillimetresPerMetre);
+    }
+    abscissa->InsertNextValue(path.knots_m[k] * kMillimetresPerMetre);
+    curvature->InsertNextValue(path.geometry[k].curvature_per_m / kMillimetresPerMetre);
+    torsion->InsertNextValue(path.geometry[k].torsion_per_m / kMillimetresPerMetre);
+    tangent->InsertNextTuple(path.geometry[k].frame.tangent.data());
+    normal->InsertNextTuple(path.geometry[k].frame.normal.data());
+    binormal->InsertNextTuple(path.geometry[k].frame.binormal.data());
+  }
+  vtkNew<vtkCellArray> lines;
+  lines->InsertNextCell(static_cast<vtkIdType>(path.path_m.size()));
+  for (vtkIdType n = 0; n < static_cast<vtkIdType>(path.path_m.size()); ++n) {
+    lines->InsertCellPoint(n);
+  }
+  output->SetPoints(points);
+  output->SetLines(lines);
+  for (vtkDoubleArray* array : { radius.Get(),
+                                 abscissa.Get(),
+                                 curvature.Get(),
+                                 torsion.Get(),
+                                 tangent.Get(),
+                                 normal.Get(),
+                                 binormal.Get() }) {
+    output->GetPointData()->AddArray(array);
+  }
+  if (path.hasEquivalent) {
+    output->GetPointData()->AddArray(equivalent);
+  }
+  output->GetPointData()->SetActiveScalars(filter->GetRadiusArrayName());
+}
+
+/// The output's field data: its frame (recorded as MRNav Vessel Centerline
+/// records it), the file's layout, every path's end and length so that a
+/// user can see the others, and the curvature width used.
+void WritePathsReport(vtkMRNavCenterlinePath* filter,
+                      const CenterlineFile& file,
+                      const mrnav::CenterlinePaths& found,
+                      std::size_t chosen,
+                      double curvatureWidth_m,
+                      vtkFieldData* field)
+{
+  vtkNew<vtkIntArray> frame;
+  frame->SetName("CoordinateSystemIsRAS");
+  frame->InsertNextValue(0);
+  field->AddArray(frame);
+  mrnav::AddFieldString(field, "PathLayout", found.layout);
+  mrnav::AddFieldValue(field, "NumberOfPaths", static_cast<double>(found.paths.size()));
+  mrnav::AddFieldValue(field, "ChosenPath", static_cast<double>(chosen));
+  auto ends = NamedArray(filter->GetPathEndsArrayName(), 3);
+  auto lengths = NamedArray(filter->GetPathLengthsArrayName(), 1);
+  for (const auto& p : found.paths) {
+    ends->InsertNextTuple(file.points[p.back()].data());
+    lengths->InsertNextValue(mrnav::pathLength(file.points, p));
+  }
+  field->AddArray(ends);
+  field->AddArray(lengths);
+  mrnav::AddFieldValue(field, "CurvatureWidth", curvatureWidth_m * kMillimetresPerMetre);
+}
+
 } // namespace
 
 int vtkMRNavCenterlinePath::RequestData(vtkInformation*,
@@ -137,162 +343,37 @@ int vtkMRNavCenterlinePath::RequestData(vtkInformation*,
                                   "' point array (the lumen radius)");
   }
 
-  // Patient LPS (x and y negated from RAS); the file's points also scaled
-  // into mm. (Eigen::Vector3d, not an expression outliving its operand.)
-  const double flip = this->InputIsRAS ? -1.0 : 1.0;
-  const auto toLPS = [&](const double p[3]) -> Eigen::Vector3d {
-    return Eigen::Vector3d(flip * p[0], flip * p[1], p[2]);
-  };
-  const auto toPatient = [&](const double p[3]) -> Eigen::Vector3d {
-    return toLPS(p) * this->UnitScale;
-  };
-  // The lumen's area-equivalent radius (MRNav Vessel Centerline's), passed
-  // on for the flow where the file has it.
+  // Input: the file in patient LPS mm, and the lumen's area-equivalent
+  // radius (MRNav Vessel Centerline's), passed on for the flow where the
+  // file has it.
+  const CenterlineFile file = ReadCenterlineFile(input, radius, this->UnitScale, this->InputIsRAS);
   vtkDataArray* equivalent =
     input->GetPointData()->GetArray(this->EquivalentRadiusArrayName.c_str());
-  std::vector<Eigen::Vector3d> points(input->GetNumberOfPoints());
-  std::vector<double> radii(points.size()), hint;
-  vtkDataArray* hintArray = InletHintArray(input);
-  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i) {
-    double p[3];
-    input->GetPoint(i, p);
-    points[i] = toPatient(p);
-    radii[i] = radius->GetTuple1(i) * this->UnitScale;
-    if (hintArray) {
-      hint.push_back(hintArray->GetTuple1(i));
-    }
-  }
-  std::vector<std::vector<std::size_t>> cells;
-  vtkNew<vtkIdList> ids;
-  input->GetLines()->InitTraversal();
-  while (input->GetLines()->GetNextCell(ids)) {
-    std::vector<std::size_t> cell;
-    for (vtkIdType n = 0; n < ids->GetNumberOfIds(); ++n) {
-      cell.push_back(static_cast<std::size_t>(ids->GetId(n)));
-    }
-    cells.push_back(cell);
-  }
 
+  // The file's paths (CenterlineNetwork.h), and the one to follow.
   mrnav::CenterlinePaths found;
   std::size_t chosen = 0;
   try {
-    found = mrnav::findCenterlinePaths(points, cells, hint, radii, this->MergeTolerance);
+    found = mrnav::findCenterlinePaths(
+      file.points, file.cells, file.hint, file.radii, this->MergeTolerance);
     if (found.paths.empty()) {
       throw std::invalid_argument("the centerline's pieces do not connect to its inlet");
     }
-    if (this->UseTargetPoint) {
-      const Eigen::Vector3d target = toLPS(this->TargetPoint);
-      chosen = mrnav::pathEndingNearest(points, found, target);
-      CheckTargetNearEnd(
-        points, radii, found, chosen, target, this->TargetTolerance, this->InputIsRAS);
-    } else if (this->PathIndex >= 0) {
-      if (static_cast<std::size_t>(this->PathIndex) >= found.paths.size()) {
-        std::ostringstream text;
-        text << "path " << this->PathIndex << " was asked for; the centerline has "
-             << found.paths.size() << " (0 to " << found.paths.size() - 1 << ")";
-        throw std::invalid_argument(text.str());
-      }
-      chosen = static_cast<std::size_t>(this->PathIndex);
-    }
+    chosen = ChoosePath(this, file, found);
   } catch (const std::exception& error) {
     return mrnav::ReportFailure(this, this->LastErrorMessage, error.what());
   }
-
-  const std::vector<std::size_t>& path = found.paths[chosen];
-  std::vector<Eigen::Vector3d> path_m;
-  std::vector<double> radius_m, equivalent_m;
-  for (std::size_t id : path) {
-    path_m.push_back(points[id] / kMillimetresPerMetre);
-    radius_m.push_back(radii[id] / kMillimetresPerMetre);
-    if (equivalent) {
-      equivalent_m.push_back(std::max(equivalent->GetTuple1(static_cast<vtkIdType>(id)) *
-                                        this->UnitScale / kMillimetresPerMetre,
-                                      radius_m.back()));
-    }
-  }
-  auto equivalentOut = NamedArray(this->EquivalentRadiusArrayName.c_str(), 1);
-  vtkNew<vtkPoints> outPoints;
-  outPoints->SetDataTypeToDouble();
-  auto radiusOut = NamedArray(this->RadiusArrayName.c_str(), 1);
-  auto abscissa = NamedArray(this->AbscissaArrayName.c_str(), 1);
-  auto curvature = NamedArray(this->CurvatureArrayName.c_str(), 1);
-  auto torsion = NamedArray(this->TorsionArrayName.c_str(), 1);
-  auto tangent = NamedArray(this->FrenetTangentArrayName.c_str(), 3);
-  auto normal = NamedArray(this->FrenetNormalArrayName.c_str(), 3);
-  auto binormal = NamedArray(this->FrenetBinormalArrayName.c_str(), 3);
-  double curvatureWidth_m = 0.0;
+  PathGeometry path;
   try {
-    mrnav::PathInterpolant interpolant(path_m, radius_m);
-    if (equivalent) {
-      interpolant.setFlowRadii(equivalent_m);
-    }
-    std::vector<double> knots;
-    double chord = 0.0;
-    for (std::size_t k = 0; k < path_m.size(); ++k) {
-      chord += k > 0 ? (path_m[k] - path_m[k - 1]).norm() : 0.0;
-      knots.push_back(interpolant.abscissaAtChordParameter(chord));
-    }
-    curvatureWidth_m = this->CurvatureWidth > 0.0 ? this->CurvatureWidth / kMillimetresPerMetre
-                                                  : mrnav::defaultCurvatureWidth_m(interpolant);
-    const std::vector<mrnav::CurveGeometrySample> geometry =
-      mrnav::sampleCurveGeometry(mrnav::CurvatureFit(interpolant, curvatureWidth_m), knots);
-    for (std::size_t k = 0; k < path_m.size(); ++k) {
-      const Eigen::Vector3d p = path_m[k] * kMillimetresPerMetre;
-      outPoints->InsertNextPoint(p.data());
-      radiusOut->InsertNextValue(radius_m[k] * kMillimetresPerMetre);
-      if (equivalent) {
-        equivalentOut->InsertNextValue(equivalent_m[k] * kMillimetresPerMetre);
-      }
-      abscissa->InsertNextValue(knots[k] * kMillimetresPerMetre);
-      curvature->InsertNextValue(geometry[k].curvature_per_m / kMillimetresPerMetre);
-      torsion->InsertNextValue(geometry[k].torsion_per_m / kMillimetresPerMetre);
-      tangent->InsertNextTuple(geometry[k].frame.tangent.data());
-      normal->InsertNextTuple(geometry[k].frame.normal.data());
-      binormal->InsertNextTuple(geometry[k].frame.binormal.data());
-    }
+    path =
+      ComputeGeometry(file, found.paths[chosen], equivalent, this->UnitScale, this->CurvatureWidth);
   } catch (const std::exception& error) {
     return mrnav::ReportFailure(
       this, this->LastErrorMessage, "path " + std::to_string(chosen) + ": " + error.what());
   }
-  vtkNew<vtkCellArray> lines;
-  lines->InsertNextCell(static_cast<vtkIdType>(path.size()));
-  for (vtkIdType n = 0; n < static_cast<vtkIdType>(path.size()); ++n) {
-    lines->InsertCellPoint(n);
-  }
-  output->SetPoints(outPoints);
-  output->SetLines(lines);
-  for (vtkDoubleArray* array : { radiusOut.Get(),
-                                 abscissa.Get(),
-                                 curvature.Get(),
-                                 torsion.Get(),
-                                 tangent.Get(),
-                                 normal.Get(),
-                                 binormal.Get() }) {
-    output->GetPointData()->AddArray(array);
-  }
-  if (equivalent) {
-    output->GetPointData()->AddArray(equivalentOut);
-  }
-  output->GetPointData()->SetActiveScalars(this->RadiusArrayName.c_str());
 
-  vtkFieldData* field = output->GetFieldData();
-  // The output's frame, recorded as MRNav Vessel Centerline records it.
-  vtkNew<vtkIntArray> frame;
-  frame->SetName("CoordinateSystemIsRAS");
-  frame->InsertNextValue(0);
-  field->AddArray(frame);
-  mrnav::AddFieldString(field, "PathLayout", found.layout);
-  mrnav::AddFieldValue(field, "NumberOfPaths", static_cast<double>(found.paths.size()));
-  mrnav::AddFieldValue(field, "ChosenPath", static_cast<double>(chosen));
-  auto ends = NamedArray(this->PathEndsArrayName.c_str(), 3);
-  auto lengths = NamedArray(this->PathLengthsArrayName.c_str(), 1);
-  for (const auto& p : found.paths) {
-    ends->InsertNextTuple(points[p.back()].data());
-    lengths->InsertNextValue(mrnav::pathLength(points, p));
-  }
-  field->AddArray(ends);
-  field->AddArray(lengths);
-  mrnav::AddFieldValue(field, "CurvatureWidth", curvatureWidth_m * kMillimetresPerMetre);
+  WritePath(this, path, output);
+  WritePathsReport(this, file, found, chosen, path.curvatureWidth_m, output->GetFieldData());
   return 1;
 }
 

@@ -34,7 +34,53 @@ constexpr double kMetresPerMillimetre = 1e-3;
 constexpr double kMillimetresPerMetre = 1e3;
 // vtkTubeFilter needs a positive radius; a closed corridor is drawn this thin.
 constexpr double kClosedDrawingRadius_mm = 1e-3;
+
+/// One cell of the centerline as the core reads it, in metres: the arc
+/// length (the abscissa array when there is one, else measured along the
+/// points) and the lumen radius at each point.
+void ReadCell(vtkPolyData* input,
+              vtkIdList* ids,
+              vtkDataArray* radius,
+              vtkDataArray* abscissa,
+              std::vector<double>& s,
+              std::vector<double>& r)
+{
+  double arc = 0.0;
+  double previous[3], here[3];
+  for (vtkIdType n = 0; n < ids->GetNumberOfIds(); ++n) {
+    const vtkIdType id = ids->GetId(n);
+    input->GetPoint(id, here);
+    if (n > 0) {
+      arc += std::sqrt(vtkMath::Distance2BetweenPoints(previous, here));
+    }
+    std::copy(here, here + 3, previous);
+    s.push_back((abscissa ? abscissa->GetTuple1(id) : arc) * kMetresPerMillimetre);
+    r.push_back(radius->GetTuple1(id) * kMetresPerMillimetre);
+  }
 }
+
+/// Output 0: a capped tube of the corridor's radius around the centerline
+/// (a closed corridor drawn thin), coloured by the corridor radius.
+void DrawTube(vtkPolyData* centerline,
+              vtkDataArray* drawingRadius,
+              int sides,
+              const char* corridorRadiusName,
+              vtkPolyData* tube)
+{
+  vtkNew<vtkPolyData> scaled;
+  scaled->ShallowCopy(centerline);
+  scaled->GetPointData()->SetScalars(drawingRadius);
+  vtkNew<vtkTubeFilter> tuber;
+  tuber->SetInputData(scaled);
+  tuber->SetVaryRadiusToVaryRadiusByAbsoluteScalar();
+  tuber->SetNumberOfSides(sides);
+  tuber->CappingOn();
+  tuber->Update();
+  tube->ShallowCopy(tuber->GetOutput());
+  tube->GetPointData()->RemoveArray(drawingRadius->GetName());
+  tube->GetPointData()->SetActiveScalars(corridorRadiusName);
+}
+} // namespace
 
 vtkMRNavCorridorTube::vtkMRNavCorridorTube()
 {
@@ -109,18 +155,7 @@ int vtkMRNavCorridorTube::RequestData(vtkInformation*,
   lines->InitTraversal();
   for (vtkIdType cell = 0; lines->GetNextCell(ids); ++cell) {
     std::vector<double> s, r;
-    double arc = 0.0;
-    double previous[3], here[3];
-    for (vtkIdType n = 0; n < ids->GetNumberOfIds(); ++n) {
-      const vtkIdType id = ids->GetId(n);
-      input->GetPoint(id, here);
-      if (n > 0) {
-        arc += std::sqrt(vtkMath::Distance2BetweenPoints(previous, here));
-      }
-      std::copy(here, here + 3, previous);
-      s.push_back((abscissaIn ? abscissaIn->GetTuple1(id) : arc) * kMetresPerMillimetre);
-      r.push_back(radius->GetTuple1(id) * kMetresPerMillimetre);
-    }
+    ReadCell(input, ids, radius, abscissaIn, s, r);
     mrnav::CorridorProfile profile;
     try {
       profile = mrnav::ComputeCorridor(s, r, parameters);
@@ -154,18 +189,8 @@ int vtkMRNavCorridorTube::RequestData(vtkInformation*,
   mrnav::AddFieldValue(centerline->GetFieldData(), "CorridorSphereRadius", this->SphereRadius);
   mrnav::AddFieldValue(centerline->GetFieldData(), "CorridorSafetyMargin", this->SafetyMargin);
 
-  vtkNew<vtkPolyData> scaled;
-  scaled->ShallowCopy(centerline);
-  scaled->GetPointData()->SetScalars(drawingRadius);
-  vtkNew<vtkTubeFilter> tuber;
-  tuber->SetInputData(scaled);
-  tuber->SetVaryRadiusToVaryRadiusByAbsoluteScalar();
-  tuber->SetNumberOfSides(this->NumberOfSides);
-  tuber->CappingOn();
-  tuber->Update();
-  tube->ShallowCopy(tuber->GetOutput());
-  tube->GetPointData()->RemoveArray("TubeRadius");
-  tube->GetPointData()->SetActiveScalars(this->CorridorRadiusArrayName.c_str());
+  DrawTube(
+    centerline, drawingRadius, this->NumberOfSides, this->CorridorRadiusArrayName.c_str(), tube);
 
   closed->AddColumn(line);
   closed->AddColumn(from);

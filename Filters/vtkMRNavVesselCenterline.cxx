@@ -47,7 +47,9 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <sstream>
+#include <stdexcept>
 
 vtkStandardNewMacro(vtkMRNavVesselCenterline);
 
@@ -417,6 +419,603 @@ private:
   vtkSmartPointer<vtkStaticCellLocator> Locator = vtkSmartPointer<vtkStaticCellLocator>::New();
 };
 
+/// Why a run stops, in the user's terms: thrown by the steps of
+/// RequestData, reported once by it (MRNavFailure.h).
+class RunFailure : public std::runtime_error
+{
+public:
+  using std::runtime_error::runtime_error;
+};
+
+std::string SeedName(std::size_t n)
+{
+  return n == 0 ? std::string("the source") : "target " + std::to_string(n);
+}
+
+/// A surface input as the image the extraction runs on: a binary image of
+/// its inside, its open ends capped.
+struct VoxelisedSurface
+{
+  vtkSmartPointer<vtkImageData> image;
+  mrnav::CappedSurface capped;
+  /// The wall the radii are measured to: the input scaled to mm, without
+  /// the caps put on its openings.
+  vtkSmartPointer<vtkPolyData> wall;
+  int snappedSeeds = 0;
+  std::vector<bool> atOpening;
+  double voxelSize = 0.0; // mm, the one used, chosen or given
+  double time_ms = 0.0;
+};
+
+/// Caps the surface's open ends, moves the seeds that mean an opening to
+/// its centre, and voxelises the capped surface.
+VoxelisedSurface VoxeliseSurface(vtkMRNavVesselCenterline* filter,
+                                 vtkPolyData* surface,
+                                 std::vector<std::array<double, 3>>& seeds)
+{
+  if (surface->GetNumberOfPolys() == 0) {
+    throw RunFailure("the input surface has no polygons: a closed lumen surface is needed");
+  }
+  const double unitScale = filter->GetUnitScale();
+  const double givenVoxelSize = filter->GetVoxelSize();
+  const double seedTolerance = filter->GetSeedTolerance();
+  if (!(unitScale > 0.0) || !(givenVoxelSize >= 0.0)) {
+    throw RunFailure("the unit scale must be positive and the voxel size positive or 0 "
+                     "(automatic)");
+  }
+  VoxelisedSurface result;
+  result.atOpening.assign(seeds.size(), false);
+  filter->SetProgressText("Capping the open ends");
+  filter->UpdateProgress(0.01);
+  vtkNew<vtkTransform> scale;
+  scale->Scale(unitScale, unitScale, unitScale);
+  vtkNew<vtkTransformPolyDataFilter> scaled;
+  scaled->SetInputData(surface);
+  scaled->SetTransform(scale);
+  scaled->Update();
+  result.wall = scaled->GetOutput();
+  result.capped = mrnav::CapOpenEnds(
+    scaled->GetOutput(),
+    kExtensionMarginVoxels * (givenVoxelSize > 0.0 ? givenVoxelSize : kDefaultSurfaceVoxelSize));
+  const mrnav::CappedSurface& capped = result.capped;
+  // A seed clicked roughly at an opening (a little outside it, in its
+  // extension, or just inside the vessel) means the opening: the path
+  // starts or ends at its centre.
+  for (std::size_t s = 0; s < seeds.size(); ++s) {
+    std::array<double, 3>& seed = seeds[s];
+    int opening = mrnav::NearestOpening(
+      capped.openings, Eigen::Vector3d(seed[0], seed[1], seed[2]), seedTolerance);
+    for (std::size_t n = 0; n < capped.openings.size() && opening < 0; ++n) {
+      if (mrnav::InExtension(capped.openings[n], capped.extension[n], seed.data())) {
+        opening = static_cast<int>(n);
+      }
+    }
+    if (opening >= 0) {
+      const Eigen::Vector3d& centre = capped.openings[opening].centroid;
+      seed = { centre.x(), centre.y(), centre.z() };
+      ++result.snappedSeeds;
+      result.atOpening[s] = true;
+    }
+  }
+  const Clock::time_point voxelising = Clock::now();
+  result.voxelSize = givenVoxelSize;
+  if (result.voxelSize == 0.0) {
+    filter->SetProgressText("Choosing the voxel size");
+    filter->UpdateProgress(0.02);
+    std::string note;
+    result.voxelSize = AutomaticSurfaceVoxelSize(capped.surface, seeds, seedTolerance, note);
+    if (!note.empty()) {
+      vtkWarningWithObjectMacro(filter, << note);
+    }
+  }
+  filter->SetProgressText("Voxelising the surface");
+  filter->UpdateProgress(0.03);
+  std::string error;
+  result.image = mrnav::VoxeliseClosedSurface(
+    capped.surface, result.voxelSize, error, [filter](double fraction) {
+      filter->UpdateProgress(0.03 + 0.37 * fraction);
+    });
+  if (!result.image) {
+    throw RunFailure(error);
+  }
+  result.time_ms = MillisecondsSince(voxelising);
+  return result;
+}
+
+/// The image's voxels as the core reads them, in the image's own frame.
+/// Filled in place and never copied: `values` may view `converted`.
+struct ImageVolume
+{
+  ImageVolume() = default;
+  ImageVolume(const ImageVolume&) = delete;
+  ImageVolume& operator=(const ImageVolume&) = delete;
+
+  ImageFrame frame;
+  std::vector<float> converted;
+  mrnav::VoxelValues values;
+  float lowest = 0.0f;
+};
+
+/// Refuses an image without scalars, not 3D, or constant.
+void ReadVolume(vtkImageData* image, ImageVolume& volume)
+{
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  int dimensions[3];
+  image->GetDimensions(dimensions);
+  if (!scalars || scalars->GetNumberOfTuples() == 0) {
+    throw RunFailure("the input image is empty (no point scalars)");
+  }
+  if (dimensions[0] < 3 || dimensions[1] < 3 || dimensions[2] < 3) {
+    std::ostringstream text;
+    text << "the input image is not 3D (" << dimensions[0] << " x " << dimensions[1] << " x "
+         << dimensions[2] << " voxels): a multi-slice volume is needed";
+    throw RunFailure(text.str());
+  }
+  ImageFrame& frame = volume.frame;
+  frame.image = image;
+  frame.grid.dimensions = { dimensions[0], dimensions[1], dimensions[2] };
+  frame.grid.spacing = Eigen::Vector3d(image->GetSpacing());
+  const int* extent = image->GetExtent();
+  for (int axis = 0; axis < 3; ++axis) {
+    frame.extentMin[axis] = extent[2 * axis];
+  }
+  const std::int64_t count = frame.grid.VoxelCount();
+  // Float scalars are read where they are; others are converted once.
+  if (auto* floats = vtkFloatArray::SafeDownCast(scalars);
+      floats && floats->GetNumberOfComponents() == 1) {
+    volume.values = mrnav::VoxelValues(floats->GetPointer(0), static_cast<std::size_t>(count));
+  } else {
+    volume.converted.resize(static_cast<std::size_t>(count));
+    for (std::int64_t v = 0; v < count; ++v) {
+      volume.converted[v] = static_cast<float>(scalars->GetComponent(v, 0));
+    }
+    volume.values = volume.converted;
+  }
+  const auto [lowest, highest] = std::minmax_element(volume.values.begin(), volume.values.end());
+  if (!(*highest > *lowest)) {
+    std::ostringstream text;
+    text << "the input image is constant (" << *lowest << "): no vessel to find";
+    throw RunFailure(text.str());
+  }
+  volume.lowest = *lowest;
+}
+
+/// What a seed off the lumen may have meant: RAS numbers given as LPS, or
+/// a surface in another unit than the one it was scaled from.
+using Meant = std::pair<std::array<double, 3>, std::string>;
+std::vector<std::vector<Meant>> MeantSeeds(const std::vector<std::array<double, 3>>& seeds,
+                                           bool fromSurface,
+                                           double unitScale)
+{
+  std::vector<std::vector<Meant>> meant(seeds.size());
+  for (std::size_t n = 0; n < seeds.size(); ++n) {
+    const std::array<double, 3>& p = seeds[n];
+    meant[n].push_back(
+      { { -p[0], -p[1], p[2] }, "the same coordinates read as RAS (x and y negated)" });
+    if (!fromSurface) {
+      continue;
+    }
+    if (unitScale != 1.0) {
+      std::ostringstream meaning;
+      meaning << "the point times the unit scale " << unitScale
+              << " (a surface already in mm: unit scale 1)";
+      const double f = unitScale;
+      meant[n].push_back({ { f * p[0], f * p[1], f * p[2] }, meaning.str() });
+    } else {
+      meant[n].push_back({ { 0.1 * p[0], 0.1 * p[1], 0.1 * p[2] },
+                           "the point in cm (a surface in cm: unit scale 10)" });
+      meant[n].push_back({ { 1e-3 * p[0], 1e-3 * p[1], 1e-3 * p[2] },
+                           "the point in m (a surface in m: unit scale 1000)" });
+    }
+  }
+  return meant;
+}
+
+/// The seeds in the image's frame; a seed outside the image is refused,
+/// naming what it may have meant when that lies inside.
+std::vector<Eigen::Vector3d> SeedsInFrame(const ImageFrame& frame,
+                                          const std::vector<std::array<double, 3>>& seeds,
+                                          const std::vector<std::vector<Meant>>& meant,
+                                          bool fromSurface,
+                                          double unitScale)
+{
+  std::vector<Eigen::Vector3d> inFrame;
+  for (std::size_t n = 0; n < seeds.size(); ++n) {
+    inFrame.push_back(frame.ToFrame(seeds[n].data()));
+    if (!frame.Inside(inFrame.back())) {
+      double bounds[6];
+      frame.image->GetBounds(bounds);
+      std::ostringstream text;
+      text << SeedName(n) << " " << FormatPoint(seeds[n].data()) << " lies outside the "
+           << (fromSurface ? "surface's box" : "image") << " (bounds " << bounds[0] << ".."
+           << bounds[1] << ", " << bounds[2] << ".." << bounds[3] << ", " << bounds[4] << ".."
+           << bounds[5] << " mm";
+      if (fromSurface) {
+        text << " after unit scale " << unitScale;
+      }
+      text << ")";
+      for (const auto& [point, meaning] : meant[n]) {
+        if (frame.Inside(frame.ToFrame(point.data()))) {
+          text << "; " << meaning << ", " << FormatPoint(point.data()) << ", lies inside it";
+        }
+      }
+      throw RunFailure(text.str());
+    }
+  }
+  return inFrame;
+}
+
+/// The filter's settings as the core's options.
+mrnav::CenterlineOptions CoreOptions(vtkMRNavVesselCenterline* filter,
+                                     const ImageFrame& frame,
+                                     bool fromSurface)
+{
+  mrnav::CenterlineOptions options;
+  options.surfaceDistanceInput = fromSurface;
+  options.useVesselness = filter->GetUseVesselness();
+  options.minimumScale = filter->GetMinimumScale();
+  options.maximumScale = filter->GetMaximumScale();
+  options.numberOfScales = filter->GetNumberOfScales();
+  options.manualThreshold = filter->GetUseManualThreshold();
+  options.threshold = filter->GetThreshold();
+  options.reportSearchRadius = kReportSearchRadius_mm;
+  options.smoothingLength = filter->GetSmoothingLength();
+  options.smoothingRadiusFraction = filter->GetSmoothingRadiusFraction();
+  options.restrictToVessel = filter->GetRestrictToVessel();
+  options.describePoint = [&frame](const Eigen::Vector3d& q) {
+    const Eigen::Vector3d p = frame.ToPatient(q);
+    return FormatPoint(p.data()) + " LPS";
+  };
+  return options;
+}
+
+/// The core's volume operations done by VTK: smoothing, distance transform
+/// and the SMP loop.
+mrnav::VolumeOperations VtkVolumeOperations()
+{
+  mrnav::VolumeOperations operations;
+  operations.gaussianSmooth = GaussianSmoothed;
+  operations.distanceToOutside = DistanceToOutside;
+  operations.parallelFor = [](std::int64_t n,
+                              const std::function<void(std::int64_t, std::int64_t)>& body) {
+    vtkSMPTools::For(
+      0, static_cast<vtkIdType>(n), [&](vtkIdType begin, vtkIdType end) { body(begin, end); });
+  };
+  return operations;
+}
+
+/// The seeds as the core places them, each with its description and what
+/// it may have meant.
+std::vector<mrnav::CenterlineSeed> PlacedSeeds(const ImageFrame& frame,
+                                               const std::vector<std::array<double, 3>>& seeds,
+                                               const std::vector<Eigen::Vector3d>& seedsInFrame,
+                                               const std::vector<bool>& atOpening,
+                                               const std::vector<std::vector<Meant>>& meant,
+                                               double seedTolerance)
+{
+  // An opening's centre lies on its cap, up to half a voxel from the
+  // nearest voxel centre inside: it is found whatever the tolerance.
+  std::vector<mrnav::CenterlineSeed> placed;
+  for (std::size_t n = 0; n < seeds.size(); ++n) {
+    mrnav::CenterlineSeed seed;
+    seed.point = seedsInFrame[n];
+    seed.tolerance =
+      atOpening[n] ? std::max(seedTolerance, frame.grid.spacing.norm()) : seedTolerance;
+    seed.description = SeedName(n) + " " + FormatPoint(seeds[n].data());
+    for (const auto& [point, meaning] : meant[n]) {
+      seed.alternatives.push_back({ frame.ToFrame(point.data()), meaning });
+    }
+    placed.push_back(seed);
+  }
+  return placed;
+}
+
+/// The core's extraction, reporting its stages as this filter's progress.
+/// A seed off the vessels of a surface's image is told where the surface
+/// lies, against a surface in another unit.
+mrnav::CenterlineExtraction Extract(vtkMRNavVesselCenterline* filter,
+                                    const ImageVolume& volume,
+                                    const std::vector<mrnav::CenterlineSeed>& seeds,
+                                    const mrnav::CenterlineOptions& options,
+                                    const VoxelisedSurface* surface)
+{
+  const double progressStart = surface ? 0.4 : 0.05;
+  try {
+    return mrnav::ExtractCenterlines(volume.frame.grid,
+                                     volume.values,
+                                     seeds,
+                                     options,
+                                     VtkVolumeOperations(),
+                                     [&](const char* stage, double done) {
+                                       filter->SetProgressText(stage);
+                                       filter->UpdateProgress(progressStart +
+                                                              (0.85 - progressStart) * done);
+                                     });
+  } catch (const std::exception& error) {
+    std::string message = error.what();
+    if (surface && message.find("not in a vessel") != std::string::npos) {
+      double bounds[6];
+      surface->wall->GetBounds(bounds);
+      std::ostringstream where;
+      where.precision(4);
+      where << " (the surface spans " << bounds[0] << ".." << bounds[1] << ", " << bounds[2] << ".."
+            << bounds[3] << ", " << bounds[4] << ".." << bounds[5] << " mm after unit scale "
+            << filter->GetUnitScale() << ")";
+      message += where.str();
+    }
+    throw RunFailure(message);
+  }
+}
+
+/// What the path step measured, for the report.
+struct PathsReport
+{
+  int pointsOutside = 0;
+  double largestCentringShift = 0.0; // mm
+  double clearanceTime_ms = 0.0;
+};
+
+/// Output 0: each centred path resampled in patient space, its radius the
+/// distance to `wall`, with its geometry as point data and its measures as
+/// field data.
+PathsReport WritePaths(vtkMRNavVesselCenterline* filter,
+                       const mrnav::CenterlineExtraction& extraction,
+                       const ImageVolume& volume,
+                       vtkPolyData* wall,
+                       const std::vector<mrnav::CenterlineSeed>& placedSeeds,
+                       vtkPolyData* output)
+{
+  const ImageFrame& frame = volume.frame;
+  const double threshold = extraction.threshold;
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  auto makeArray = [](const std::string& name, int components) {
+    auto array = vtkSmartPointer<vtkDoubleArray>::New();
+    array->SetName(name.c_str());
+    array->SetNumberOfComponents(components);
+    return array;
+  };
+  auto radiusArray = makeArray(filter->GetRadiusArrayName(), 1);
+  auto abscissaArray = makeArray(filter->GetAbscissaArrayName(), 1);
+  auto curvatureArray = makeArray(filter->GetCurvatureArrayName(), 1);
+  auto torsionArray = makeArray(filter->GetTorsionArrayName(), 1);
+  auto tangentArray = makeArray(filter->GetFrenetTangentArrayName(), 3);
+  auto normalArray = makeArray(filter->GetFrenetNormalArrayName(), 3);
+  auto binormalArray = makeArray(filter->GetFrenetBinormalArrayName(), 3);
+  auto lengthArray = makeArray(filter->GetLengthArrayName(), 1);
+  auto tortuosityArray = makeArray(filter->GetTortuosityArrayName(), 1);
+  auto minRadiusArray = makeArray(filter->GetMinimumRadiusArrayName(), 1);
+  auto maxRadiusArray = makeArray(filter->GetMaximumRadiusArrayName(), 1);
+  auto curvatureWidthArray = makeArray("CurvatureWidth", 1);
+  auto equivalentRadiusArray = makeArray(filter->GetEquivalentRadiusArrayName(), 1);
+  const double flip = filter->GetUseRAS() ? -1.0 : 1.0;
+  auto toOutput = [&](const Eigen::Vector3d& lps) {
+    return Eigen::Vector3d(flip * lps.x(), flip * lps.y(), lps.z());
+  };
+  const SurfaceWallQuery surfaceWall(wall);
+  const mrnav::WallQuery nearestWall = surfaceWall;
+  const auto insideLumen = [&](const Eigen::Vector3d& patient_mm) {
+    const Eigen::Vector3d q = frame.ToFrame(patient_mm.data());
+    return frame.Inside(q) && mrnav::SampleTrilinear(frame.grid, volume.values, q) >= threshold;
+  };
+  PathsReport report;
+
+  for (std::size_t t = 0; t < extraction.paths.size(); ++t) {
+    const mrnav::CenteredPath& centred = extraction.paths[t];
+    // Centres pinched by the wall (a smoothed centre cuts the inside of a
+    // tight bend, a fitted circle leans into a bulge) moved to where their
+    // clearance is locally largest, in patient mm.
+    std::vector<Eigen::Vector3d> centres(centred.points.size());
+    for (std::size_t n = 0; n < centres.size(); ++n) {
+      centres[n] = frame.ToPatient(centred.points[n]);
+    }
+    const Clock::time_point centring = Clock::now();
+    if (centres.size() >= 2) {
+      double moved = 0.0;
+      centres =
+        mrnav::CentreForClearance(centres, centred.radius, nearestWall, insideLumen, {}, &moved);
+      report.largestCentringShift = std::max(report.largestCentringShift, moved);
+    }
+    report.clearanceTime_ms += MillisecondsSince(centring);
+    // Patient space in metres for the interpolant; drop repeated points.
+    std::vector<Eigen::Vector3d> patient_m;
+    std::vector<double> radius_m;
+    for (std::size_t n = 0; n < centred.points.size(); ++n) {
+      const Eigen::Vector3d p = centres[n] * kMetresPerMillimetre;
+      if (!patient_m.empty() && (p - patient_m.back()).norm() < 1e-7) {
+        continue;
+      }
+      patient_m.push_back(p);
+      radius_m.push_back(centred.radius[n] * kMetresPerMillimetre);
+    }
+    if (patient_m.size() < 2) {
+      throw RunFailure(placedSeeds[t + 1].description + " is too close to the source for a path");
+    }
+    const mrnav::PathInterpolant path(patient_m, radius_m);
+    const mrnav::PathSamples samples =
+      path.resample(filter->GetResampleSpacing() * kMetresPerMillimetre);
+    const double curvatureWidth_m = filter->GetCurvatureWidth() > 0.0
+                                      ? filter->GetCurvatureWidth() * kMetresPerMillimetre
+                                      : mrnav::defaultCurvatureWidth_m(path);
+    const std::vector<mrnav::CurveGeometrySample> geometry =
+      mrnav::sampleCurveGeometry(mrnav::CurvatureFit(path, curvatureWidth_m), samples.abscissa_m);
+    curvatureWidthArray->InsertNextValue(curvatureWidth_m / kMetresPerMillimetre);
+
+    std::vector<Eigen::Vector3d> centres_mm;
+    std::vector<double> equivalent_mm;
+    for (std::size_t n = 0; n < samples.position_m.size(); ++n) {
+      centres_mm.push_back(samples.position_m[n] / kMetresPerMillimetre);
+      equivalent_mm.push_back(samples.radius_m[n] / kMetresPerMillimetre);
+    }
+    const Clock::time_point measuring = Clock::now();
+    const mrnav::InscribedRadii inscribed =
+      mrnav::ComputeInscribedRadii(centres_mm, equivalent_mm, nearestWall, insideLumen);
+    report.clearanceTime_ms += MillisecondsSince(measuring);
+    report.pointsOutside += inscribed.pointsOutside;
+    // Lengths along the points written, as every later stage (the corridor,
+    // the simulator, the plan) measures them: one length for one path.
+    const mrnav::PathInterpolant written(samples.position_m);
+
+    lines->InsertNextCell(static_cast<vtkIdType>(samples.position_m.size()));
+    double minRadius = std::numeric_limits<double>::infinity(), maxRadius = 0.0;
+    for (std::size_t n = 0; n < samples.position_m.size(); ++n) {
+      const Eigen::Vector3d p = toOutput(centres_mm[n]);
+      lines->InsertCellPoint(points->InsertNextPoint(p.data()));
+      const double r = inscribed.radius[n];
+      minRadius = std::min(minRadius, r);
+      maxRadius = std::max(maxRadius, r);
+      radiusArray->InsertNextValue(r);
+      equivalentRadiusArray->InsertNextValue(equivalent_mm[n]);
+      abscissaArray->InsertNextValue(written.nodeAbscissas_m()[n] / kMetresPerMillimetre);
+      curvatureArray->InsertNextValue(geometry[n].curvature_per_m * kMetresPerMillimetre);
+      torsionArray->InsertNextValue(geometry[n].torsion_per_m * kMetresPerMillimetre);
+      tangentArray->InsertNextTuple(toOutput(geometry[n].frame.tangent).data());
+      normalArray->InsertNextTuple(toOutput(geometry[n].frame.normal).data());
+      binormalArray->InsertNextTuple(toOutput(geometry[n].frame.binormal).data());
+    }
+    lengthArray->InsertNextValue(written.length_m() / kMetresPerMillimetre);
+    tortuosityArray->InsertNextValue(mrnav::tortuosity(written));
+    minRadiusArray->InsertNextValue(minRadius);
+    maxRadiusArray->InsertNextValue(maxRadius);
+  }
+
+  output->SetPoints(points);
+  output->SetLines(lines);
+  if (report.pointsOutside > 0) {
+    vtkWarningWithObjectMacro(
+      filter,
+      << report.pointsOutside
+      << " centerline points lie outside the lumen: their radius is 0 "
+         "(a centre smoothed across a tight bend; a smaller SmoothingRadiusFraction "
+         "keeps it inside)");
+  }
+  for (vtkDoubleArray* array : { radiusArray.Get(),
+                                 equivalentRadiusArray.Get(),
+                                 abscissaArray.Get(),
+                                 curvatureArray.Get(),
+                                 torsionArray.Get(),
+                                 tangentArray.Get(),
+                                 normalArray.Get(),
+                                 binormalArray.Get() }) {
+    output->GetPointData()->AddArray(array);
+  }
+  output->GetPointData()->SetActiveScalars(filter->GetRadiusArrayName());
+  for (vtkDoubleArray* array : { lengthArray.Get(),
+                                 tortuosityArray.Get(),
+                                 minRadiusArray.Get(),
+                                 maxRadiusArray.Get(),
+                                 curvatureWidthArray.Get() }) {
+    output->GetFieldData()->AddArray(array);
+  }
+  return report;
+}
+
+void AddFieldScalar(vtkFieldData* field, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  array->InsertNextValue(value);
+  field->AddArray(array);
+}
+
+void AddFieldInteger(vtkFieldData* field, const char* name, int value)
+{
+  vtkNew<vtkIntArray> array;
+  array->SetName(name);
+  array->InsertNextValue(value);
+  field->AddArray(array);
+}
+
+/// Output 0's report: the threshold and voxel size used, what the path
+/// step measured, the stage timings, the openings and the frame.
+void WriteReport(vtkFieldData* field,
+                 const mrnav::CenterlineExtraction& extraction,
+                 const ImageFrame& frame,
+                 const PathsReport& paths,
+                 const VoxelisedSurface* surface,
+                 bool useRAS)
+{
+  AddFieldScalar(field, "Threshold", extraction.threshold);
+  AddFieldScalar(field, "PointsOutsideLumen", paths.pointsOutside);
+  AddFieldScalar(field, "LargestClearanceCentringShift", paths.largestCentringShift);
+  // The share of the image the stages after the region worked on.
+  AddFieldScalar(field,
+                 "RegionVoxelFraction",
+                 static_cast<double>(extraction.region.VoxelCount()) / frame.grid.VoxelCount());
+  if (surface) {
+    AddFieldScalar(field, "VoxelSize", surface->voxelSize);
+  }
+  AddFieldScalar(field, "TimeVoxelisationMs", surface ? surface->time_ms : 0.0);
+  AddFieldScalar(field, "TimeRegionMs", extraction.timings.region_ms);
+  AddFieldScalar(field, "TimeVesselnessMs", extraction.timings.vesselness_ms);
+  AddFieldScalar(field, "TimeThresholdMs", extraction.timings.threshold_ms);
+  AddFieldScalar(field, "TimeDistanceMs", extraction.timings.distance_ms);
+  AddFieldScalar(field, "TimeMinimalPathMs", extraction.timings.minimalPath_ms);
+  AddFieldScalar(field, "TimeCenteringMs", extraction.timings.centering_ms);
+  AddFieldScalar(field, "TimeClearanceMs", paths.clearanceTime_ms);
+  AddFieldInteger(
+    field, "NumberOfOpenEnds", surface ? static_cast<int>(surface->capped.openings.size()) : 0);
+  AddFieldInteger(field, "SeedsAtOpenEnds", surface ? surface->snappedSeeds : 0);
+  AddFieldInteger(field, "CoordinateSystemIsRAS", useRAS ? 1 : 0);
+}
+
+/// Outputs 1 and 2: the lumen surface and the label image of the seeds'
+/// component, without the extensions in front of a surface's openings,
+/// which are not vessel. `component` loses those extensions.
+void WriteLumen(vtkMRNavVesselCenterline* filter,
+                std::vector<unsigned char>& component,
+                const ImageVolume& volume,
+                double threshold,
+                const VoxelisedSurface* surface,
+                vtkPolyData* wall,
+                vtkPolyData* surfaceOutput,
+                vtkImageData* labelOutput)
+{
+  const ImageFrame& frame = volume.frame;
+  filter->SetProgressText("Lumen surface");
+  auto componentImage = ImageLike<vtkUnsignedCharArray>(frame.image, component, "Component");
+  if (surface && !surface->capped.openings.empty()) {
+    const mrnav::CappedSurface& capped = surface->capped;
+    auto componentArray =
+      vtkUnsignedCharArray::SafeDownCast(componentImage->GetPointData()->GetScalars());
+    for (std::int64_t v = 0; v < frame.grid.VoxelCount(); ++v) {
+      if (!component[v]) {
+        continue;
+      }
+      const Eigen::Vector3d p = frame.ToPatient(frame.grid.Position(v));
+      for (std::size_t n = 0; n < capped.openings.size(); ++n) {
+        if (mrnav::InExtension(capped.openings[n], capped.extension[n], p.data())) {
+          component[v] = 0;
+          componentArray->SetValue(v, 0);
+          break;
+        }
+      }
+    }
+  }
+  labelOutput->ShallowCopy(componentImage);
+  labelOutput->GetPointData()->GetScalars()->SetName(filter->GetLabelArrayName());
+  if (!filter->GetGenerateSurface()) {
+    return;
+  }
+  // An image's contour is the wall the radii were measured to; a
+  // surface's component has just lost the extensions at its openings.
+  vtkSmartPointer<vtkPolyData> lumen = wall;
+  if (surface) {
+    lumen = LumenContour(frame, component, volume.values, volume.lowest, threshold);
+  }
+  surfaceOutput->ShallowCopy(lumen);
+  if (filter->GetUseRAS()) {
+    vtkNew<vtkTransform> toRAS;
+    toRAS->Scale(-1.0, -1.0, 1.0);
+    vtkNew<vtkTransformPolyDataFilter> transform;
+    transform->SetInputData(lumen);
+    transform->SetTransform(toRAS);
+    transform->Update();
+    surfaceOutput->ShallowCopy(transform->GetOutput());
+  }
+}
+
 } // namespace
 
 vtkMRNavVesselCenterline::vtkMRNavVesselCenterline()
@@ -535,494 +1134,74 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
                                 "of mm");
   }
 
-  // Seeds in patient LPS, the frame the view and its point handles show,
-  // whatever frame the outputs are written in (UseRAS).
-  std::vector<std::array<double, 3>> seeds;
-  seeds.push_back({ this->SourcePoint[0], this->SourcePoint[1], this->SourcePoint[2] });
-  for (int t = 0; t < this->GetNumberOfTargetPoints(); ++t) {
-    const double* p = &this->TargetPoints[3 * t];
-    seeds.push_back({ p[0], p[1], p[2] });
-  }
-
-  // A surface becomes a binary image of its inside, its open ends capped.
-  vtkSmartPointer<vtkImageData> image = vtkImageData::SafeDownCast(input);
-  bool binary = false;
-  mrnav::CappedSurface capped;
-  int snappedSeeds = 0;
-  std::vector<bool> atOpening(seeds.size(), false);
-  double voxeliseTime = 0.0;
-  double surfaceVoxelSize = 0.0; // mm, surface input only
-  // The wall the radii are measured to: a surface input's own (scaled,
-  // without the caps put on its openings), or the image's lumen contour.
-  vtkSmartPointer<vtkPolyData> wallSurface;
-  if (auto* surface = vtkPolyData::SafeDownCast(input)) {
-    if (surface->GetNumberOfPolys() == 0) {
-      return mrnav::ReportFailure(
-        this,
-        this->LastErrorMessage,
-        "the input surface has no polygons: a closed lumen surface is needed");
-    }
-    if (!(this->UnitScale > 0.0) || !(this->VoxelSize >= 0.0)) {
-      return mrnav::ReportFailure(this,
-                                  this->LastErrorMessage,
-                                  "the unit scale must be positive and the voxel size positive or "
-                                  "0 (automatic)");
-    }
-    this->SetProgressText("Capping the open ends");
-    this->UpdateProgress(0.01);
-    vtkNew<vtkTransform> scale;
-    scale->Scale(this->UnitScale, this->UnitScale, this->UnitScale);
-    vtkNew<vtkTransformPolyDataFilter> scaled;
-    scaled->SetInputData(surface);
-    scaled->SetTransform(scale);
-    scaled->Update();
-    wallSurface = scaled->GetOutput();
-    capped =
-      mrnav::CapOpenEnds(scaled->GetOutput(),
-                         kExtensionMarginVoxels *
-                           (this->VoxelSize > 0.0 ? this->VoxelSize : kDefaultSurfaceVoxelSize));
-    // A seed clicked roughly at an opening (a little outside it, in its
-    // extension, or just inside the vessel) means the opening: the path
-    // starts or ends at its centre.
-    for (std::size_t s = 0; s < seeds.size(); ++s) {
-      std::array<double, 3>& seed = seeds[s];
-      int opening = mrnav::NearestOpening(
-        capped.openings, Eigen::Vector3d(seed[0], seed[1], seed[2]), this->SeedTolerance);
-      for (std::size_t n = 0; n < capped.openings.size() && opening < 0; ++n) {
-        if (mrnav::InExtension(capped.openings[n], capped.extension[n], seed.data())) {
-          opening = static_cast<int>(n);
-        }
-      }
-      if (opening >= 0) {
-        const Eigen::Vector3d& centre = capped.openings[opening].centroid;
-        seed = { centre.x(), centre.y(), centre.z() };
-        ++snappedSeeds;
-        atOpening[s] = true;
-      }
-    }
-    const Clock::time_point voxelising = Clock::now();
-    surfaceVoxelSize = this->VoxelSize;
-    if (surfaceVoxelSize == 0.0) {
-      this->SetProgressText("Choosing the voxel size");
-      this->UpdateProgress(0.02);
-      std::string note;
-      surfaceVoxelSize =
-        AutomaticSurfaceVoxelSize(capped.surface, seeds, this->SeedTolerance, note);
-      if (!note.empty()) {
-        vtkWarningMacro(<< note);
-      }
-    }
-    this->SetProgressText("Voxelising the surface");
-    this->UpdateProgress(0.03);
-    std::string error;
-    image = mrnav::VoxeliseClosedSurface(
-      capped.surface, surfaceVoxelSize, error, [this](double fraction) {
-        this->UpdateProgress(0.03 + 0.37 * fraction);
-      });
-    if (!image) {
-      return mrnav::ReportFailure(this, this->LastErrorMessage, error);
-    }
-    binary = true;
-    voxeliseTime = MillisecondsSince(voxelising);
-  }
-  if (!image) {
-    return mrnav::ReportFailure(
-      this, this->LastErrorMessage, "the input is neither an image nor a surface");
-  }
-  vtkDataArray* scalars = image->GetPointData()->GetScalars();
-  int dimensions[3];
-  image->GetDimensions(dimensions);
-  if (!scalars || scalars->GetNumberOfTuples() == 0) {
-    return mrnav::ReportFailure(
-      this, this->LastErrorMessage, "the input image is empty (no point scalars)");
-  }
-  if (dimensions[0] < 3 || dimensions[1] < 3 || dimensions[2] < 3) {
-    std::ostringstream text;
-    text << "the input image is not 3D (" << dimensions[0] << " x " << dimensions[1] << " x "
-         << dimensions[2] << " voxels): a multi-slice volume is needed";
-    return mrnav::ReportFailure(this, this->LastErrorMessage, text.str());
-  }
-
-  ImageFrame frame;
-  frame.image = image;
-  frame.grid.dimensions = { dimensions[0], dimensions[1], dimensions[2] };
-  frame.grid.spacing = Eigen::Vector3d(image->GetSpacing());
-  const int* extent = image->GetExtent();
-  for (int axis = 0; axis < 3; ++axis) {
-    frame.extentMin[axis] = extent[2 * axis];
-  }
-  const std::int64_t count = frame.grid.VoxelCount();
-  // Float scalars are read where they are; others are converted once.
-  std::vector<float> converted;
-  mrnav::VoxelValues values;
-  if (auto* floats = vtkFloatArray::SafeDownCast(scalars);
-      floats && floats->GetNumberOfComponents() == 1) {
-    values = mrnav::VoxelValues(floats->GetPointer(0), static_cast<std::size_t>(count));
-  } else {
-    converted.resize(static_cast<std::size_t>(count));
-    for (std::int64_t v = 0; v < count; ++v) {
-      converted[v] = static_cast<float>(scalars->GetComponent(v, 0));
-    }
-    values = converted;
-  }
-  const auto [lowest, highest] = std::minmax_element(values.begin(), values.end());
-  if (!(*highest > *lowest)) {
-    std::ostringstream text;
-    text << "the input image is constant (" << *lowest << "): no vessel to find";
-    return mrnav::ReportFailure(this, this->LastErrorMessage, text.str());
-  }
-
-  // What a seed off the lumen may have meant: RAS numbers given as LPS, or
-  // a surface in another unit than the one it was scaled from.
-  using Meant = std::pair<std::array<double, 3>, std::string>;
-  std::vector<std::vector<Meant>> meant(seeds.size());
-  for (std::size_t n = 0; n < seeds.size(); ++n) {
-    const std::array<double, 3>& p = seeds[n];
-    meant[n].push_back(
-      { { -p[0], -p[1], p[2] }, "the same coordinates read as RAS (x and y negated)" });
-    if (!binary) {
-      continue;
-    }
-    if (this->UnitScale != 1.0) {
-      std::ostringstream meaning;
-      meaning << "the point times the unit scale " << this->UnitScale
-              << " (a surface already in mm: unit scale 1)";
-      const double f = this->UnitScale;
-      meant[n].push_back({ { f * p[0], f * p[1], f * p[2] }, meaning.str() });
-    } else {
-      meant[n].push_back({ { 0.1 * p[0], 0.1 * p[1], 0.1 * p[2] },
-                           "the point in cm (a surface in cm: unit scale 10)" });
-      meant[n].push_back({ { 1e-3 * p[0], 1e-3 * p[1], 1e-3 * p[2] },
-                           "the point in m (a surface in m: unit scale 1000)" });
-    }
-  }
-  std::vector<Eigen::Vector3d> seedsInFrame;
-  for (std::size_t n = 0; n < seeds.size(); ++n) {
-    seedsInFrame.push_back(frame.ToFrame(seeds[n].data()));
-    if (!frame.Inside(seedsInFrame.back())) {
-      double bounds[6];
-      image->GetBounds(bounds);
-      std::ostringstream text;
-      text << (n == 0 ? "the source" : "target " + std::to_string(n)) << " "
-           << FormatPoint(seeds[n].data()) << " lies outside the "
-           << (binary ? "surface's box" : "image") << " (bounds " << bounds[0] << ".." << bounds[1]
-           << ", " << bounds[2] << ".." << bounds[3] << ", " << bounds[4] << ".." << bounds[5]
-           << " mm";
-      if (binary) {
-        text << " after unit scale " << this->UnitScale;
-      }
-      text << ")";
-      for (const auto& [point, meaning] : meant[n]) {
-        if (frame.Inside(frame.ToFrame(point.data()))) {
-          text << "; " << meaning << ", " << FormatPoint(point.data()) << ", lies inside it";
-        }
-      }
-      return mrnav::ReportFailure(this, this->LastErrorMessage, text.str());
-    }
-  }
-  this->UpdateProgress(binary ? 0.4 : 0.05);
-
-  // The pipeline (CenterlineExtraction.h) with VTK's smoothing, distance
-  // transform and SMP loop.
-  mrnav::CenterlineOptions options;
-  options.surfaceDistanceInput = binary;
-  options.useVesselness = this->UseVesselness;
-  options.minimumScale = this->MinimumScale;
-  options.maximumScale = this->MaximumScale;
-  options.numberOfScales = this->NumberOfScales;
-  options.manualThreshold = this->UseManualThreshold;
-  options.threshold = this->Threshold;
-  options.reportSearchRadius = kReportSearchRadius_mm;
-  options.smoothingLength = this->SmoothingLength;
-  options.smoothingRadiusFraction = this->SmoothingRadiusFraction;
-  options.restrictToVessel = this->RestrictToVessel;
-  options.describePoint = [&frame](const Eigen::Vector3d& q) {
-    const Eigen::Vector3d p = frame.ToPatient(q);
-    return FormatPoint(p.data()) + " LPS";
-  };
-  mrnav::VolumeOperations operations;
-  operations.gaussianSmooth = GaussianSmoothed;
-  operations.distanceToOutside = DistanceToOutside;
-  operations.parallelFor = [](std::int64_t n,
-                              const std::function<void(std::int64_t, std::int64_t)>& body) {
-    vtkSMPTools::For(
-      0, static_cast<vtkIdType>(n), [&](vtkIdType begin, vtkIdType end) { body(begin, end); });
-  };
-  // An opening's centre lies on its cap, up to half a voxel from the
-  // nearest voxel centre inside: it is found whatever the tolerance.
-  std::vector<mrnav::CenterlineSeed> placedSeeds;
-  for (std::size_t n = 0; n < seeds.size(); ++n) {
-    mrnav::CenterlineSeed seed;
-    seed.point = seedsInFrame[n];
-    seed.tolerance =
-      atOpening[n] ? std::max(this->SeedTolerance, frame.grid.spacing.norm()) : this->SeedTolerance;
-    seed.description = (n == 0 ? std::string("the source") : "target " + std::to_string(n)) + " " +
-                       FormatPoint(seeds[n].data());
-    for (const auto& [point, meaning] : meant[n]) {
-      seed.alternatives.push_back({ frame.ToFrame(point.data()), meaning });
-    }
-    placedSeeds.push_back(seed);
-  }
-  const double progressStart = binary ? 0.4 : 0.05;
-  mrnav::CenterlineExtraction extraction;
   try {
-    extraction = mrnav::ExtractCenterlines(
-      frame.grid, values, placedSeeds, options, operations, [&](const char* stage, double done) {
-        this->SetProgressText(stage);
-        this->UpdateProgress(progressStart + (0.85 - progressStart) * done);
-      });
-  } catch (const std::exception& error) {
-    std::string message = error.what();
-    if (binary && message.find("not in a vessel") != std::string::npos) {
-      double bounds[6];
-      wallSurface->GetBounds(bounds);
-      std::ostringstream where;
-      where.precision(4);
-      where << " (the surface spans " << bounds[0] << ".." << bounds[1] << ", " << bounds[2] << ".."
-            << bounds[3] << ", " << bounds[4] << ".." << bounds[5] << " mm after unit scale "
-            << this->UnitScale << ")";
-      message += where.str();
+    // Input: the seeds in patient LPS, and the image the extraction runs on
+    // (a surface's binary image, its seeds moved to the openings they mean).
+    std::vector<std::array<double, 3>> seeds;
+    seeds.push_back({ this->SourcePoint[0], this->SourcePoint[1], this->SourcePoint[2] });
+    for (int t = 0; t < this->GetNumberOfTargetPoints(); ++t) {
+      const double* p = &this->TargetPoints[3 * t];
+      seeds.push_back({ p[0], p[1], p[2] });
     }
-    return mrnav::ReportFailure(this, this->LastErrorMessage, message);
-  }
-  const double threshold = extraction.threshold;
-  std::vector<unsigned char>& component = extraction.component;
+    vtkSmartPointer<vtkImageData> image = vtkImageData::SafeDownCast(input);
+    std::optional<VoxelisedSurface> surface;
+    if (auto* polygons = vtkPolyData::SafeDownCast(input)) {
+      surface = VoxeliseSurface(this, polygons, seeds);
+      image = surface->image;
+    }
+    if (!image) {
+      throw RunFailure("the input is neither an image nor a surface");
+    }
+    const VoxelisedSurface* const fromSurface = surface ? &*surface : nullptr;
+    ImageVolume volume;
+    ReadVolume(image, volume);
+    const std::vector<std::vector<Meant>> meant =
+      MeantSeeds(seeds, fromSurface != nullptr, this->UnitScale);
+    const std::vector<Eigen::Vector3d> seedsInFrame =
+      SeedsInFrame(volume.frame, seeds, meant, fromSurface != nullptr, this->UnitScale);
+    this->UpdateProgress(fromSurface ? 0.4 : 0.05);
 
-  // Resample each path in patient space, with its geometry.
-  this->SetProgressText("Resampling the paths");
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  vtkNew<vtkCellArray> lines;
-  auto makeArray = [](const std::string& name, int components) {
-    auto array = vtkSmartPointer<vtkDoubleArray>::New();
-    array->SetName(name.c_str());
-    array->SetNumberOfComponents(components);
-    return array;
-  };
-  auto radiusArray = makeArray(this->RadiusArrayName, 1);
-  auto abscissaArray = makeArray(this->AbscissaArrayName, 1);
-  auto curvatureArray = makeArray(this->CurvatureArrayName, 1);
-  auto torsionArray = makeArray(this->TorsionArrayName, 1);
-  auto tangentArray = makeArray(this->FrenetTangentArrayName, 3);
-  auto normalArray = makeArray(this->FrenetNormalArrayName, 3);
-  auto binormalArray = makeArray(this->FrenetBinormalArrayName, 3);
-  auto lengthArray = makeArray(this->LengthArrayName, 1);
-  auto tortuosityArray = makeArray(this->TortuosityArrayName, 1);
-  auto minRadiusArray = makeArray(this->MinimumRadiusArrayName, 1);
-  auto maxRadiusArray = makeArray(this->MaximumRadiusArrayName, 1);
-  auto curvatureWidthArray = makeArray("CurvatureWidth", 1);
-  const double flip = this->UseRAS ? -1.0 : 1.0;
-  auto toOutput = [&](const Eigen::Vector3d& lps) {
-    return Eigen::Vector3d(flip * lps.x(), flip * lps.y(), lps.z());
-  };
+    // Core options, and the run (CenterlineExtraction.h).
+    const mrnav::CenterlineOptions options =
+      CoreOptions(this, volume.frame, fromSurface != nullptr);
+    const std::vector<mrnav::CenterlineSeed> placedSeeds =
+      PlacedSeeds(volume.frame,
+                  seeds,
+                  seedsInFrame,
+                  fromSurface ? fromSurface->atOpening : std::vector<bool>(seeds.size(), false),
+                  meant,
+                  this->SeedTolerance);
+    mrnav::CenterlineExtraction extraction =
+      Extract(this, volume, placedSeeds, options, fromSurface);
 
-  // The radius is the distance to the nearest wall (InscribedRadius.h),
-  // measured on the surface the lumen is: the input's, or the contour at the
-  // threshold of the image's component (also the lumen surface output).
-  this->SetProgressText("Measuring the lumen's clearance");
-  if (!binary) {
-    wallSurface = LumenContour(frame, component, values, *lowest, threshold);
-  }
-  if (!wallSurface || wallSurface->GetNumberOfCells() == 0) {
-    return mrnav::ReportFailure(
-      this, this->LastErrorMessage, "the lumen has no wall to measure the radius to");
-  }
-  const SurfaceWallQuery surfaceWall(wallSurface);
-  const mrnav::WallQuery nearestWall = surfaceWall;
-  const auto insideLumen = [&](const Eigen::Vector3d& patient_mm) {
-    const Eigen::Vector3d q = frame.ToFrame(patient_mm.data());
-    return frame.Inside(q) && mrnav::SampleTrilinear(frame.grid, values, q) >= threshold;
-  };
-  auto equivalentRadiusArray = makeArray(this->EquivalentRadiusArrayName, 1);
-  int pointsOutside = 0;
-  double largestCentringShift = 0.0; // mm
-  double clearanceTime = 0.0;        // ms
-
-  for (std::size_t t = 0; t < extraction.paths.size(); ++t) {
-    const mrnav::CenteredPath& centred = extraction.paths[t];
-    // Centres pinched by the wall (a smoothed centre cuts the inside of a
-    // tight bend, a fitted circle leans into a bulge) moved to where their
-    // clearance is locally largest, in patient mm.
-    std::vector<Eigen::Vector3d> centres(centred.points.size());
-    for (std::size_t n = 0; n < centres.size(); ++n) {
-      centres[n] = frame.ToPatient(centred.points[n]);
+    // Outputs. The radius is the distance to the nearest wall
+    // (InscribedRadius.h), measured on the surface the lumen is: the
+    // input's, or the contour at the threshold of the image's component
+    // (also the lumen surface output).
+    this->SetProgressText("Measuring the lumen's clearance");
+    const vtkSmartPointer<vtkPolyData> wall =
+      fromSurface
+        ? fromSurface->wall
+        : LumenContour(
+            volume.frame, extraction.component, volume.values, volume.lowest, extraction.threshold);
+    if (!wall || wall->GetNumberOfCells() == 0) {
+      throw RunFailure("the lumen has no wall to measure the radius to");
     }
-    const Clock::time_point centring = Clock::now();
-    if (centres.size() >= 2) {
-      double moved = 0.0;
-      centres =
-        mrnav::CentreForClearance(centres, centred.radius, nearestWall, insideLumen, {}, &moved);
-      largestCentringShift = std::max(largestCentringShift, moved);
-    }
-    clearanceTime += MillisecondsSince(centring);
-    // Patient space in metres for the interpolant; drop repeated points.
-    std::vector<Eigen::Vector3d> patient_m;
-    std::vector<double> radius_m;
-    for (std::size_t n = 0; n < centred.points.size(); ++n) {
-      const Eigen::Vector3d p = centres[n] * kMetresPerMillimetre;
-      if (!patient_m.empty() && (p - patient_m.back()).norm() < 1e-7) {
-        continue;
-      }
-      patient_m.push_back(p);
-      radius_m.push_back(centred.radius[n] * kMetresPerMillimetre);
-    }
-    if (patient_m.size() < 2) {
-      return mrnav::ReportFailure(this,
-                                  this->LastErrorMessage,
-                                  placedSeeds[t + 1].description +
-                                    " is too close to the source for a path");
-    }
-    const mrnav::PathInterpolant path(patient_m, radius_m);
-    const mrnav::PathSamples samples = path.resample(this->ResampleSpacing * kMetresPerMillimetre);
-    const double curvatureWidth_m = this->CurvatureWidth > 0.0
-                                      ? this->CurvatureWidth * kMetresPerMillimetre
-                                      : mrnav::defaultCurvatureWidth_m(path);
-    const std::vector<mrnav::CurveGeometrySample> geometry =
-      mrnav::sampleCurveGeometry(mrnav::CurvatureFit(path, curvatureWidth_m), samples.abscissa_m);
-    curvatureWidthArray->InsertNextValue(curvatureWidth_m / kMetresPerMillimetre);
-
-    std::vector<Eigen::Vector3d> centres_mm;
-    std::vector<double> equivalent_mm;
-    for (std::size_t n = 0; n < samples.position_m.size(); ++n) {
-      centres_mm.push_back(samples.position_m[n] / kMetresPerMillimetre);
-      equivalent_mm.push_back(samples.radius_m[n] / kMetresPerMillimetre);
-    }
-    const Clock::time_point measuring = Clock::now();
-    const mrnav::InscribedRadii inscribed =
-      mrnav::ComputeInscribedRadii(centres_mm, equivalent_mm, nearestWall, insideLumen);
-    clearanceTime += MillisecondsSince(measuring);
-    pointsOutside += inscribed.pointsOutside;
-    // Lengths along the points written, as every later stage (the corridor,
-    // the simulator, the plan) measures them: one length for one path.
-    const mrnav::PathInterpolant written(samples.position_m);
-
-    lines->InsertNextCell(static_cast<vtkIdType>(samples.position_m.size()));
-    double minRadius = std::numeric_limits<double>::infinity(), maxRadius = 0.0;
-    for (std::size_t n = 0; n < samples.position_m.size(); ++n) {
-      const Eigen::Vector3d p = toOutput(centres_mm[n]);
-      lines->InsertCellPoint(points->InsertNextPoint(p.data()));
-      const double r = inscribed.radius[n];
-      minRadius = std::min(minRadius, r);
-      maxRadius = std::max(maxRadius, r);
-      radiusArray->InsertNextValue(r);
-      equivalentRadiusArray->InsertNextValue(equivalent_mm[n]);
-      abscissaArray->InsertNextValue(written.nodeAbscissas_m()[n] / kMetresPerMillimetre);
-      curvatureArray->InsertNextValue(geometry[n].curvature_per_m * kMetresPerMillimetre);
-      torsionArray->InsertNextValue(geometry[n].torsion_per_m * kMetresPerMillimetre);
-      tangentArray->InsertNextTuple(toOutput(geometry[n].frame.tangent).data());
-      normalArray->InsertNextTuple(toOutput(geometry[n].frame.normal).data());
-      binormalArray->InsertNextTuple(toOutput(geometry[n].frame.binormal).data());
-    }
-    lengthArray->InsertNextValue(written.length_m() / kMetresPerMillimetre);
-    tortuosityArray->InsertNextValue(mrnav::tortuosity(written));
-    minRadiusArray->InsertNextValue(minRadius);
-    maxRadiusArray->InsertNextValue(maxRadius);
+    const PathsReport paths = WritePaths(this, extraction, volume, wall, placedSeeds, output);
+    WriteReport(output->GetFieldData(), extraction, volume.frame, paths, fromSurface, this->UseRAS);
+    this->UpdateProgress(0.9);
+    WriteLumen(this,
+               extraction.component,
+               volume,
+               extraction.threshold,
+               fromSurface,
+               wall,
+               surfaceOutput,
+               labelOutput);
+  } catch (const RunFailure& failure) {
+    return mrnav::ReportFailure(this, this->LastErrorMessage, failure.what());
   }
-
-  output->SetPoints(points);
-  output->SetLines(lines);
-  if (pointsOutside > 0) {
-    vtkWarningMacro(<< pointsOutside
-                    << " centerline points lie outside the lumen: their radius is 0 "
-                       "(a centre smoothed across a tight bend; a smaller SmoothingRadiusFraction "
-                       "keeps it inside)");
-  }
-  for (vtkDoubleArray* array : { radiusArray.Get(),
-                                 equivalentRadiusArray.Get(),
-                                 abscissaArray.Get(),
-                                 curvatureArray.Get(),
-                                 torsionArray.Get(),
-                                 tangentArray.Get(),
-                                 normalArray.Get(),
-                                 binormalArray.Get() }) {
-    output->GetPointData()->AddArray(array);
-  }
-  output->GetPointData()->SetActiveScalars(this->RadiusArrayName.c_str());
-  vtkFieldData* field = output->GetFieldData();
-  for (vtkDoubleArray* array : { lengthArray.Get(),
-                                 tortuosityArray.Get(),
-                                 minRadiusArray.Get(),
-                                 maxRadiusArray.Get(),
-                                 curvatureWidthArray.Get() }) {
-    field->AddArray(array);
-  }
-  auto addScalar = [field](const char* name, double value) {
-    vtkNew<vtkDoubleArray> array;
-    array->SetName(name);
-    array->InsertNextValue(value);
-    field->AddArray(array);
-  };
-  addScalar("Threshold", threshold);
-  addScalar("PointsOutsideLumen", pointsOutside);
-  addScalar("LargestClearanceCentringShift", largestCentringShift);
-  // The share of the image the stages after the region worked on.
-  addScalar("RegionVoxelFraction",
-            static_cast<double>(extraction.region.VoxelCount()) / frame.grid.VoxelCount());
-  if (binary) {
-    addScalar("VoxelSize", surfaceVoxelSize); // the one used, chosen or given
-  }
-  addScalar("TimeVoxelisationMs", voxeliseTime);
-  addScalar("TimeRegionMs", extraction.timings.region_ms);
-  addScalar("TimeVesselnessMs", extraction.timings.vesselness_ms);
-  addScalar("TimeThresholdMs", extraction.timings.threshold_ms);
-  addScalar("TimeDistanceMs", extraction.timings.distance_ms);
-  addScalar("TimeMinimalPathMs", extraction.timings.minimalPath_ms);
-  addScalar("TimeCenteringMs", extraction.timings.centering_ms);
-  addScalar("TimeClearanceMs", clearanceTime);
-  vtkNew<vtkIntArray> openEnds;
-  openEnds->SetName("NumberOfOpenEnds");
-  openEnds->InsertNextValue(static_cast<int>(capped.openings.size()));
-  field->AddArray(openEnds);
-  vtkNew<vtkIntArray> seedsAtOpenings;
-  seedsAtOpenings->SetName("SeedsAtOpenEnds");
-  seedsAtOpenings->InsertNextValue(snappedSeeds);
-  field->AddArray(seedsAtOpenings);
-  vtkNew<vtkIntArray> coordinates;
-  coordinates->SetName("CoordinateSystemIsRAS");
-  coordinates->InsertNextValue(this->UseRAS ? 1 : 0);
-  field->AddArray(coordinates);
-  this->UpdateProgress(0.9);
-
-  // The lumen of the seeds' component, and its wall as a surface; without
-  // the extensions in front of a surface's openings, which are not vessel.
-  this->SetProgressText("Lumen surface");
-  auto componentImage = ImageLike<vtkUnsignedCharArray>(image, component, "Component");
-  if (!capped.openings.empty()) {
-    auto componentArray =
-      vtkUnsignedCharArray::SafeDownCast(componentImage->GetPointData()->GetScalars());
-    for (std::int64_t v = 0; v < count; ++v) {
-      if (!component[v]) {
-        continue;
-      }
-      const Eigen::Vector3d p = frame.ToPatient(frame.grid.Position(v));
-      for (std::size_t n = 0; n < capped.openings.size(); ++n) {
-        if (mrnav::InExtension(capped.openings[n], capped.extension[n], p.data())) {
-          component[v] = 0;
-          componentArray->SetValue(v, 0);
-          break;
-        }
-      }
-    }
-  }
-  labelOutput->ShallowCopy(componentImage);
-  labelOutput->GetPointData()->GetScalars()->SetName(this->LabelArrayName.c_str());
-  if (this->GenerateSurface) {
-    // An image's contour is the wall the radii were measured to; a
-    // surface's component has just lost the extensions at its openings.
-    vtkSmartPointer<vtkPolyData> lumen =
-      binary ? LumenContour(frame, component, values, *lowest, threshold) : wallSurface;
-    surfaceOutput->ShallowCopy(lumen);
-    if (this->UseRAS) {
-      vtkNew<vtkTransform> toRAS;
-      toRAS->Scale(-1.0, -1.0, 1.0);
-      vtkNew<vtkTransformPolyDataFilter> transform;
-      transform->SetInputData(lumen);
-      transform->SetTransform(toRAS);
-      transform->Update();
-      surfaceOutput->ShallowCopy(transform->GetOutput());
-    }
-  }
-  addScalar("TimeTotalMs", MillisecondsSince(started));
+  AddFieldScalar(output->GetFieldData(), "TimeTotalMs", MillisecondsSince(started));
   this->SetProgressText("Done");
   return 1;
 }
