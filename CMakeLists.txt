@@ -71,8 +71,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 add_subdirectory(Filters/Core)
 option(MRNAV_BUILD_NAVIGATOR "Build the real-time navigator's OpenIGTLink link" ON)
 if(MRNAV_BUILD_PLUGIN AND NOT MRNAV_BUILD_NAVIGATOR)
-  message(FATAL_ERROR "the plugin needs MRNAV_BUILD_NAVIGATOR=ON: its simulator filter runs "
-                      "the navigator on the wall clock (Clock = wall clock)")
+  message(FATAL_ERROR "the plugin needs MRNAV_BUILD_NAVIGATOR=ON: its MRNav Navigation proxy "
+                      "flies a plan through the navigator (navigate --plan)")
 endif()
 if(MRNAV_BUILD_NAVIGATOR AND NOT MRNAV_FUZZ)
   add_subdirectory(Navigator)

@@ -14,8 +14,6 @@ vtk_module_add_module(MRNav::Filters
 # The VTK-free core is a plain static library linked privately, as
 # ParaView's GeodesicMeasurement plugin does with its base code.
 vtk_module_link(MRNav::Filters PRIVATE MRNav::Core)
-# The wall clock (Clock = wall clock): the navigator's OpenIGTLink side.
-vtk_module_link(MRNav::Filters PRIVATE MRNav::Navigator)
 
 # One server-manager XML per proxy, next to its class.
 paraview_add_server_manager_xmls(

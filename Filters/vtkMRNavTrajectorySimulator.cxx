@@ -7,15 +7,10 @@
 
 #include "Corridor.h"
 #include "FlowWaveform.h"
-#include "IgtlMonitorServer.h"
-#include "IgtlScannerLink.h"
 #include "ModelParameters.h"
 #include "NavigationSimulator.h"
-#include "NavigatorReport.h"
 #include "PathInterpolant.h"
 #include "PatientFrame.h"
-#include "RealtimeNavigator.h"
-#include "ScannerSimulator.h"
 #include "SimulatedLoop.h"
 #include "Tracker.h"
 
@@ -39,15 +34,11 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
-#include <atomic>
-#include <chrono>
 #include <cmath>
-#include <csignal>
 #include <functional>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 #include <vector>
 
 vtkStandardNewMacro(vtkMRNavTrajectorySimulator);
@@ -60,6 +51,8 @@ struct vtkMRNavTrajectorySimulator::Run
   std::string error;         ///< why there is no run; empty when there is one
   mrnav::ModelParameters parameters;
   mrnav::NavigationResult result;
+  std::unique_ptr<const mrnav::PathInterpolant> path; ///< the model's: it refers to it
+  std::unique_ptr<const mrnav::NavigationModel> model;
   double maxPathCurvature_per_mm = 0.0;
   double curvatureWidth_mm = 0.0; ///< of the C² fit curvature comes from
   double minVesselRadius_mm = 0.0;
@@ -68,7 +61,6 @@ struct vtkMRNavTrajectorySimulator::Run
   double kalmanMeasurementNoise_mm = 0.0; ///< sigma_m the Kalman filter is given
   bool suggestionsSearched = false;
   std::vector<mrnav::Suggestion> suggestions; ///< empty when the plan is safe
-  std::string navigatorReport; ///< JSON of a wall-clock run (CLI.md, navigate --json)
 };
 
 namespace {
@@ -103,11 +95,6 @@ const mrnav::NamedValue<int> kOffOn[] = {
   { 0, "off", "off" },
   { 1, "on", "on" },
 };
-const mrnav::NamedValue<int> kClockNames[] = {
-  { vtkMRNavTrajectorySimulator::SIMULATED_CLOCK, "simulated", "simulated" },
-  { vtkMRNavTrajectorySimulator::WALL_CLOCK, "wall-clock", "wall clock" },
-};
-
 std::string EnumerationTable()
 {
   std::string table;
@@ -123,10 +110,8 @@ std::string EnumerationTable()
   mrnav::appendEnumeration(table, "WallEffect", kOffOn);
   mrnav::appendEnumeration(table, "Gravity", kOffOn);
   mrnav::appendEnumeration(table, "PatientPosition", mrnav::kPatientPositionNames);
-  mrnav::appendEnumeration(table, "Clock", kClockNames);
   mrnav::appendEnumeration(table, "TrackingFilter", mrnav::kTrackingFilterNames);
   // A string property: the names are its values.
-  mrnav::appendEnumeration(table, "ScannerFault", mrnav::kScannerFaultNames);
   return table;
 }
 
@@ -182,15 +167,6 @@ vtkMRNavTrajectorySimulator::vtkMRNavTrajectorySimulator()
   this->TimeLimit = options.timeLimit_s;
   this->SafetyMargin = corridor.safetyMargin_m * kMillimetresPerMetre;
 
-  const mrnav::IgtlLinkOptions link;
-  this->ScannerHost = link.host;
-  this->ScannerPort = link.port;
-  this->ScannerListen = link.listen ? 1 : 0;
-  this->PositionDevice = link.positionDevice;
-  this->PositionsInRAS = link.ras ? 1 : 0;
-  const mrnav::ScannerSimulatorOptions scanner;
-  this->ScannerFault = mrnav::scannerFaultName(scanner.fault);
-  this->FaultTime = scanner.faultAt_s;
   this->EnumerationTable = ::EnumerationTable();
 }
 
@@ -319,10 +295,12 @@ std::shared_ptr<const vtkMRNavTrajectorySimulator::Run> vtkMRNavTrajectorySimula
   }
 
   try {
-    mrnav::PathInterpolant path(points_m, radius_m);
+    auto interpolant = std::make_unique<mrnav::PathInterpolant>(points_m, radius_m);
     if (flowRadius) {
-      path.setFlowRadii(flowRadius_m);
+      interpolant->setFlowRadii(flowRadius_m);
     }
+    run->path = std::move(interpolant);
+    const mrnav::PathInterpolant& path = *run->path;
 
     mrnav::ModelParameters& parameters = run->parameters;
     parameters = mrnav::makeModelParameters(this->Preset == PAPER ? mrnav::Preset::Paper
@@ -460,14 +438,9 @@ std::shared_ptr<const vtkMRNavTrajectorySimulator::Run> vtkMRNavTrajectorySimula
     parameters = simulator.model().parameters();
     run->kalmanMeasurementNoise_mm =
       mrnav::trackerConfig(simulator.model()).measurementNoise_m * kMillimetresPerMetre;
-    if (this->Clock == WALL_CLOCK) {
-      this->Navigate(*run, simulator.model());
-      if (!run->error.empty())
-        return run;
-    } else {
-      run->result = simulator.run();
-    }
-    if (this->SuggestChanges && this->Clock == SIMULATED_CLOCK) {
+    run->result = simulator.run();
+    run->model = std::make_unique<const mrnav::NavigationModel>(simulator.model());
+    if (this->SuggestChanges) {
       this->SearchSuggestions(*run, path, options);
     }
 
@@ -491,6 +464,15 @@ std::shared_ptr<const vtkMRNavTrajectorySimulator::Run> vtkMRNavTrajectorySimula
     run->error = error.what();
   }
   return run;
+}
+
+std::shared_ptr<const mrnav::NavigationModel> vtkMRNavTrajectorySimulator::GetNavigationModel()
+  const
+{
+  if (!this->LastRun || !this->LastRun->error.empty() || !this->LastRun->model) {
+    return nullptr;
+  }
+  return std::shared_ptr<const mrnav::NavigationModel>(this->LastRun, this->LastRun->model.get());
 }
 
 int vtkMRNavTrajectorySimulator::RequestInformation(vtkInformation*,
@@ -661,8 +643,6 @@ int vtkMRNavTrajectorySimulator::RequestData(vtkInformation*,
     mrnav::AddFieldString(
       field, "PatientPosition", mrnav::patientPositionName(parameters.operation.patientPosition));
 
-    if (!run->navigatorReport.empty())
-      mrnav::AddFieldString(field, "NavigatorReport", run->navigatorReport);
     mrnav::AddFieldValue(field, "MaxPathCurvature", run->maxPathCurvature_per_mm);
     mrnav::AddFieldValue(field, "MinVesselRadius", run->minVesselRadius_mm);
     mrnav::AddFieldValue(field, "MinCorridorRadius", run->minCorridorRadius_mm);
@@ -766,92 +746,6 @@ void vtkMRNavTrajectorySimulator::SearchSuggestions(Run& run,
     this->UpdateProgress(found / 5.0);
   });
   this->SetProgressText(nullptr);
-}
-
-namespace {
-
-// Ctrl-C during a wall-clock run is the operator's abort: the loop ramps the
-// gradients to zero before the update returns.
-std::atomic<bool> navigationInterrupted{ false };
-
-extern "C" void InterruptNavigation(int)
-{
-  navigationInterrupted.store(true);
-}
-
-} // namespace
-
-void vtkMRNavTrajectorySimulator::Navigate(Run& run, const mrnav::NavigationModel& model) const
-{
-  const mrnav::ModelParameters& parameters = model.parameters();
-  const Eigen::Matrix3d frame = mrnav::scannerFromPatient(parameters.operation.patientPosition);
-  mrnav::IgtlLinkOptions linkOptions;
-  linkOptions.host = this->ScannerHost;
-  linkOptions.port = this->ScannerPort;
-  linkOptions.listen = this->ScannerListen != 0;
-  if (this->ConnectTimeout > 0.0)
-    linkOptions.connectTimeout_s = this->ConnectTimeout;
-  linkOptions.positionDevice = this->PositionDevice;
-  linkOptions.ras = this->PositionsInRAS != 0;
-  std::unique_ptr<mrnav::ScannerSimulator> scanner;
-  std::string error;
-  if (this->BuiltInScanner) {
-    mrnav::ScannerSimulatorOptions options;
-    options.fault = mrnav::parseScannerFault(this->ScannerFault);
-    options.faultAt_s = this->FaultTime;
-    options.seed = static_cast<std::uint64_t>(this->Seed);
-    options.scannerFromPatient = frame;
-    scanner = std::make_unique<mrnav::ScannerSimulator>(model, options);
-    if (!scanner->start(&error)) {
-      run.error = "the built-in scanner simulator cannot listen: " + error;
-      return;
-    }
-    linkOptions.host = "127.0.0.1";
-    linkOptions.port = scanner->port();
-    linkOptions.listen = false;
-  }
-  const std::unique_ptr<mrnav::IgtlScannerLink> link =
-    mrnav::IgtlScannerLink::open(linkOptions, &error);
-  if (!link) {
-    run.error = "the scanner link: " + error;
-    return;
-  }
-  mrnav::IgtlMonitorServer monitor(model);
-  mrnav::RealtimeOptions options;
-  options.scannerFromPatient = frame;
-  options.safetyOverride = this->SafetyOverride;
-  if (this->MonitorPort >= 0) {
-    if (!monitor.start(this->MonitorPort, &error)) {
-      run.error = "the operator view's server: " + error;
-      return;
-    }
-    options.observer = &monitor;
-  }
-  navigationInterrupted.store(false);
-  struct sigaction interrupt = {}, previous = {};
-  interrupt.sa_handler = InterruptNavigation;
-  sigaction(SIGINT, &interrupt, &previous);
-  mrnav::RealtimeNavigator navigator(model, *link, options);
-  const mrnav::RealtimeReport report = navigator.run(&navigationInterrupted);
-  sigaction(SIGINT, &previous, nullptr);
-  mrnav::ScannerReport scannerReport;
-  if (scanner) {
-    // The coils' last ramp, or the scanner's downtime after a drop.
-    std::this_thread::sleep_for(
-      std::chrono::milliseconds(this->ScannerFault == "disconnect" ? 600 : 100));
-    scannerReport = scanner->stop();
-  }
-  monitor.stop();
-  // Every run that connected is accounted for, one that stopped (or was
-  // refused) before its first update too: the report says why.
-  const double offline = mrnav::NavigationSimulator(model).run().summary.maxDeviation_m;
-  run.navigatorReport =
-    mrnav::navigatorReportJson(report,
-                               scanner ? &scannerReport : nullptr,
-                               offline,
-                               this->BuiltInScanner ? this->ScannerFault : std::string("none"),
-                               mrnav::trackingFilterName(model.options().tracking.filter));
-  run.result = mrnav::navigationResultOf(model, report);
 }
 
 void vtkMRNavTrajectorySimulator::AddParameterRecords(

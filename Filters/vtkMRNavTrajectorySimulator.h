@@ -237,55 +237,6 @@ public:
   vtkSetMacro(PathIndex, int);
   vtkGetMacro(PathIndex, int);
 
-  /// Which clock the loop runs on: SIMULATED_CLOCK (the offline simulator,
-  /// the plant in-process) or WALL_CLOCK (the real-time navigator: tracked
-  /// positions from a scanner over OpenIGTLink, gradient commands back; the
-  /// update blocks until the navigation stops). DESIGN.md, "One loop, two clocks".
-  enum ClockKind
-  {
-    SIMULATED_CLOCK = 0,
-    WALL_CLOCK = 1
-  };
-  vtkSetClampMacro(Clock, int, SIMULATED_CLOCK, WALL_CLOCK);
-  vtkGetMacro(Clock, int);
-  /// Wall clock: the scanner's OpenIGTLink server (or, with ScannerListen,
-  /// where the navigator listens for the scanner).
-  vtkSetStdStringFromCharMacro(ScannerHost);
-  vtkGetCharFromStdStringMacro(ScannerHost);
-  vtkSetClampMacro(ScannerPort, int, 0, 65535);
-  vtkGetMacro(ScannerPort, int);
-  vtkSetMacro(ScannerListen, int);
-  vtkGetMacro(ScannerListen, int);
-  /// Wall clock: the tracked positions' device name (empty: any), and
-  /// whether they come in RAS (3D Slicer) rather than LPS.
-  vtkSetStdStringFromCharMacro(PositionDevice);
-  vtkGetCharFromStdStringMacro(PositionDevice);
-  vtkSetMacro(PositionsInRAS, int);
-  vtkGetMacro(PositionsInRAS, int);
-  /// Wall clock: how long to wait for the scanner's connection, s (<= 0: the
-  /// navigator's default).
-  vtkSetMacro(ConnectTimeout, double);
-  /// Wall clock: non-empty when the plan's verdict is not safe and the
-  /// operator overrode it: the reasons, said in the first STATUS message and
-  /// in the report.
-  vtkSetStdStringFromCharMacro(SafetyOverride);
-  vtkGetCharFromStdStringMacro(SafetyOverride);
-  vtkGetMacro(ConnectTimeout, double);
-  /// Wall clock: drive the built-in scanner simulator (the plant behind a
-  /// loopback server) instead of a real scanner, with an optional fault
-  /// ("none", "tracking-loss", "disconnect", "abort", "corridor-exit",
-  /// "garbled", "late") at FaultTime s.
-  vtkSetMacro(BuiltInScanner, int);
-  vtkGetMacro(BuiltInScanner, int);
-  vtkSetStdStringFromCharMacro(ScannerFault);
-  vtkGetCharFromStdStringMacro(ScannerFault);
-  vtkSetMacro(FaultTime, double);
-  vtkGetMacro(FaultTime, double);
-  /// Wall clock: serve the operator view (MRNavNavigatorMonitor) on this
-  /// loopback port; -1: none.
-  vtkSetClampMacro(MonitorPort, int, -1, 65535);
-  vtkGetMacro(MonitorPort, int);
-
   vtkSetStdStringFromCharMacro(RadiusArrayName);
   vtkGetCharFromStdStringMacro(RadiusArrayName);
   /// Point array with the corridor radius (mm), as MRNav Corridor Tube makes
@@ -304,6 +255,15 @@ public:
   /// "Property<TAB>value<TAB>name<TAB>label" per entry (NamedValues.h).
   const char* GetEnumerationTable() const { return this->EnumerationTable.c_str(); }
 
+#ifndef __VTK_WRAP__
+  /// The model of the last update's run (the path with its corridor, the
+  /// parameters with the gravity direction and designed gains applied, the
+  /// options), for the navigator to fly (vtkMRNavNavigation); null before an
+  /// update or when the run failed (the output's field data says why). The
+  /// pointer keeps the model and its path alive.
+  std::shared_ptr<const mrnav::NavigationModel> GetNavigationModel() const;
+#endif
+
 protected:
   vtkMRNavTrajectorySimulator();
   ~vtkMRNavTrajectorySimulator() override;
@@ -321,8 +281,6 @@ private:
   /// The run for these inputs and settings: the last one if none changed.
   std::shared_ptr<const Run> Simulate(vtkPolyData* input, vtkTable* flowTable);
   void AddParameterRecords(vtkFieldData* field, const mrnav::ModelParameters& parameters) const;
-  /// The wall-clock run (Clock = WALL_CLOCK) of the model, into run.
-  void Navigate(Run& run, const mrnav::NavigationModel& model) const;
   /// When the run's verdict is unsafe, the smallest single changes that make
   /// it safe (mrnav::suggestChanges), into run.suggestions.
   void SearchSuggestions(Run& run,
@@ -368,13 +326,6 @@ private:
   double KalmanProcessNoise;
   double KalmanMeasurementNoise;
   double TimeLimit;
-  std::string ScannerHost;
-  int ScannerPort;
-  int ScannerListen;
-  std::string PositionDevice;
-  int PositionsInRAS;
-  std::string ScannerFault;
-  double FaultTime;
 
   // Settings of this filter alone.
   double BloodDensity = 0.0; ///< 0: the preset's
@@ -389,11 +340,6 @@ private:
   double GravityDirection[3] = { 0.0, 0.0, 0.0 }; ///< zero: from the patient position
   bool SuggestChanges = false;
   int PathIndex = 0;
-  int Clock = SIMULATED_CLOCK;
-  std::string SafetyOverride;
-  double ConnectTimeout = 0.0; ///< <= 0: mrnav::kDefaultConnectTimeout_s (IgtlScannerLink.h)
-  int BuiltInScanner = 0;
-  int MonitorPort = -1;
   std::string RadiusArrayName = "MaximumInscribedSphereRadius";
   std::string CorridorRadiusArrayName = "CorridorRadius";
   std::string FlowRadiusArrayName = "EquivalentRadius";

@@ -242,46 +242,6 @@
         <Documentation>Seed of the measurement noise: the same seed gives the same run.</Documentation>
         
       </IntVectorProperty>
-      <IntVectorProperty name="Clock" command="SetClock" number_of_elements="1" default_values="0">
-        <EnumerationDomain name="enum"><Entry value="0" text="simulated" /><Entry value="1" text="wall clock" /></EnumerationDomain>
-        <Documentation>Which clock the loop runs on. simulated: the offline simulator, the sphere's dynamics in-process (deterministic, fast). wall clock: the real-time navigator, the same tracker, controller, fixture monitor and waveform generator on dedicated threads, with tracked positions from a scanner over OpenIGTLink (TRANSFORM or POSITION, mm, LPS) and gradient commands back (NDARRAY "Gradient", mT/m, scanner axes); the update blocks until the navigation stops, and Ctrl-C aborts it with the gradients ramped to zero.</Documentation>
-      </IntVectorProperty>
-      <StringVectorProperty name="ScannerHost" command="SetScannerHost" number_of_elements="1" default_values="127.0.0.1" panel_visibility="advanced">
-        <Documentation>Wall clock: the scanner's OpenIGTLink server (with Scanner Listen: the address the navigator listens on).</Documentation>
-      </StringVectorProperty>
-      <IntVectorProperty name="ScannerPort" command="SetScannerPort" number_of_elements="1" default_values="18944" panel_visibility="advanced">
-        <Documentation>Wall clock: the scanner's OpenIGTLink port.</Documentation>
-      </IntVectorProperty>
-      <IntVectorProperty name="ScannerListen" command="SetScannerListen" number_of_elements="1" default_values="0" panel_visibility="advanced">
-        <BooleanDomain name="bool" />
-        <Documentation>Wall clock: wait for the scanner to connect instead of connecting to it.</Documentation>
-      </IntVectorProperty>
-      <StringVectorProperty name="PositionDevice" command="SetPositionDevice" number_of_elements="1" default_values="" panel_visibility="advanced">
-        <Documentation>Wall clock: the device name of the tracked positions (TRANSFORM or POSITION); empty: any device.</Documentation>
-      </StringVectorProperty>
-      <IntVectorProperty name="PositionsInRAS" command="SetPositionsInRAS" number_of_elements="1" default_values="0" panel_visibility="advanced">
-        <BooleanDomain name="bool" />
-        <Documentation>Wall clock: the tracked positions are in RAS (as 3D Slicer sends them): x and y are negated into LPS.</Documentation>
-      </IntVectorProperty>
-      <DoubleVectorProperty name="ConnectTimeout" command="SetConnectTimeout" number_of_elements="1" default_values="0" panel_visibility="advanced">
-        <Documentation>Wall clock: how long to wait for the scanner's connection, s; 0: the navigator's default (30 s, kDefaultConnectTimeout_s in Navigator/IgtlScannerLink.h).</Documentation>
-      </DoubleVectorProperty>
-      <StringVectorProperty name="SafetyOverride" command="SetSafetyOverride" number_of_elements="1" default_values="" panel_visibility="never">
-        <Documentation>Wall clock: non-empty when the plan's verdict is not safe and the operator overrode it (navigate --override-safety): the reasons, said in the first STATUS message and in the report.</Documentation>
-      </StringVectorProperty>
-      <IntVectorProperty name="BuiltInScanner" command="SetBuiltInScanner" number_of_elements="1" default_values="0" panel_visibility="advanced">
-        <BooleanDomain name="bool" />
-        <Documentation>Wall clock: drive the built-in scanner simulator (this model's sphere behind a loopback OpenIGTLink server, with its tracking noise and latency) instead of a real scanner.</Documentation>
-      </IntVectorProperty>
-      <StringVectorProperty name="ScannerFault" command="SetScannerFault" number_of_elements="1" default_values="none" panel_visibility="advanced">
-        <Documentation>Built-in scanner: a fault from Fault Time on: none, tracking-loss, disconnect, abort, corridor-exit, garbled or late.</Documentation>
-      </StringVectorProperty>
-      <DoubleVectorProperty name="FaultTime" command="SetFaultTime" number_of_elements="1" default_values="2" panel_visibility="advanced">
-        <Documentation>Built-in scanner: when the fault starts, s after the release.</Documentation>
-      </DoubleVectorProperty>
-      <IntVectorProperty name="MonitorPort" command="SetMonitorPort" number_of_elements="1" default_values="-1" panel_visibility="advanced">
-        <Documentation>Wall clock: serve the operator view (MRNav Navigator Monitor) on this loopback port; -1: none.</Documentation>
-      </IntVectorProperty>
       <IntVectorProperty name="TrackingFilter" command="SetTrackingFilter" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum"><Entry value="0" text="none" /><Entry value="1" text="kalman" /></EnumerationDomain>
         <Documentation>How the controller's position and velocity come from the tracked positions: none (the measurement itself and the difference of consecutive measurements over Tp) or kalman (a Kalman filter that predicts with the motion the controller's last command produces: the blood's velocity plus the steady slip the command holds, with a velocity-bias state for what the model misses; measurement noise below). A dropped sample widens the filter's prediction instead of reading as a jump. Measured with 1 mm tracking noise in a 1 mm corridor (16 seeds): RMS deviation 0.86x (straight) and 0.61x (curved) of the finite difference's, commands 5x quieter; with little noise (0.05 mm) it is no better. Kalman Process Noise applies only before the first command.</Documentation>
@@ -341,7 +301,7 @@
         <Property name="MaximumGradient" /><Property name="MaximumSlewRate" /><Property name="PatientPosition" /><Property name="DutyCycle" /><Property name="MaximumRmsFraction" /><Property name="RmsWindow" /><Property name="SafetyMargin" /><Property name="TrackingNoise" /><Property name="TrackingLatency" /><Property name="Seed" /><Property name="TrackingFilter" /><Property name="KalmanProcessNoise" /><Property name="KalmanMeasurementNoise" /><Property name="SuggestChanges" />
       </PropertyGroup>
       <PropertyGroup label="Navigator (wall clock)">
-        <Property name="Clock" /><Property name="ScannerHost" /><Property name="ScannerPort" /><Property name="ScannerListen" /><Property name="PositionDevice" /><Property name="PositionsInRAS" /><Property name="ConnectTimeout" /><Property name="BuiltInScanner" /><Property name="ScannerFault" /><Property name="FaultTime" /><Property name="MonitorPort" />
+        
       </PropertyGroup>
       <Hints>
         <View type="XYChartView" port="1" />

@@ -17,8 +17,8 @@ target_compile_options(mrnav_link PRIVATE -Wall -Wextra -Wpedantic)
 # behind a loopback OpenIGTLink server).
 find_package(jsoncpp REQUIRED)
 add_library(mrnav_navigator STATIC
-  IgtlMonitorServer.cpp IgtlScannerLink.cpp NavigatorReport.cpp RealtimeNavigator.cpp
-  ScannerSimulator.cpp)
+  IgtlMonitorServer.cpp IgtlScannerLink.cpp NavigationSession.cpp NavigatorReport.cpp
+  RealtimeNavigator.cpp ScannerSimulator.cpp)
 add_library(MRNav::Navigator ALIAS mrnav_navigator)
 target_include_directories(mrnav_navigator PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(mrnav_navigator PUBLIC mrnav_link MRNav::Core PRIVATE JsonCpp::JsonCpp)

@@ -5,39 +5,25 @@
 // the gradients ramp to zero before the program exits.
 
 #include "Corridor.h"
-#include "IgtlMonitorServer.h"
-#include "IgtlScannerLink.h"
 #include "ModelParameters.h"
-#include "NavigationSimulator.h"
+#include "NavigationModel.h"
+#include "NavigationSession.h"
 #include "NavigatorReport.h"
 #include "PatientFrame.h"
-#include "RealtimeNavigator.h"
-#include "ScannerSimulator.h"
 #include "VesselPhantom.h"
 
-#include <atomic>
 #include <cerrno>
-#include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <string>
-#include <thread>
 #include <vector>
 
 namespace {
 
 using namespace mrnav;
-
-std::atomic<bool> interrupted{ false };
-
-extern "C" void onInterrupt(int)
-{
-  interrupted.store(true);
-}
 
 [[noreturn]] void fail(const std::string& message)
 {
@@ -178,10 +164,7 @@ int main(int argc, char** argv)
   options.tracking.seed = seed;
   options.gravityDirection = gravityDirectionInPatient(parameters.operation.patientPosition);
   const NavigationModel model(path, parameters, options);
-  const NavigationResult offline = NavigationSimulator(model).run();
 
-  scannerOptions.scannerFromPatient = scannerFromPatient(parameters.operation.patientPosition);
-  std::string error;
   if (!quiet) {
     std::cerr << "mrnav navigate: S-curve phantom, " << path.length_m() * 1e3 << " mm at "
               << flow_ml << " ml/s against the scanner simulator on 127.0.0.1, fault " << fault
@@ -191,54 +174,19 @@ int main(int argc, char** argv)
               << ", tracking filter " << filter
               << (repeat > 1 ? ", " + std::to_string(repeat) + " runs" : std::string()) << "\n";
   }
-
-  RealtimeOptions realtime;
-  realtime.scannerFromPatient = scannerOptions.scannerFromPatient;
-  IgtlMonitorServer monitor(model);
-  if (monitorPort >= 0) {
-    if (!monitor.start(monitorPort, &error))
-      fail("the monitor server cannot listen on 127.0.0.1:" + std::to_string(monitorPort) + ": " +
-           error);
-    realtime.observer = &monitor;
-    if (!quiet)
-      std::cerr << "mrnav navigate: operator view on 127.0.0.1:" << monitor.port() << "\n";
-    if (monitorWait > 0.0 && !monitor.waitForMonitor(monitorWait) && !quiet)
-      std::cerr << "mrnav navigate: no monitor connected within " << monitorWait
-                << " s; starting without one\n";
-  }
-  struct sigaction action = {};
-  action.sa_handler = onInterrupt;
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
-
-  std::vector<RealtimeReport> reports;
-  ScannerReport scannerReport;
-  bool coilsLeftOn = false;
-  for (int lap = 0; lap < repeat && !interrupted.load(); ++lap) {
-    ScannerSimulator scanner(model, scannerOptions);
-    if (!scanner.start(&error))
-      fail("the scanner simulator cannot listen: " + error);
-    IgtlLinkOptions linkOptions;
-    linkOptions.port = scanner.port();
-    std::unique_ptr<IgtlScannerLink> link = IgtlScannerLink::open(linkOptions, &error);
-    if (!link)
-      fail("cannot reach the scanner simulator: " + error);
-    RealtimeNavigator navigator(model, *link, realtime);
-    reports.push_back(navigator.run(&interrupted));
-    std::this_thread::sleep_for(
-      std::chrono::milliseconds(scannerOptions.fault == ScannerFault::Disconnect ? 600 : 100));
-    const ScannerReport lapReport = scanner.stop();
-    coilsLeftOn = coilsLeftOn || lapReport.finalCoils_T_per_m.norm() >= 1e-12;
-    const double worst = std::max(scannerReport.maxDeviation_m, lapReport.maxDeviation_m);
-    scannerReport = lapReport;
-    scannerReport.maxDeviation_m = worst;
-    if (!quiet && repeat > 1)
-      std::cerr << "mrnav navigate: run " << lap + 1 << " of " << repeat << ": "
-                << terminationReasonName(reports.back().stoppedReason) << "\n";
-    if (!reports.back().reachedTarget)
-      break;
-  }
-  const RealtimeReport report = combinedReport(reports);
+  NavigationSessionOptions session;
+  session.builtInScanner = true;
+  session.scanner = scannerOptions;
+  session.monitorPort = monitorPort;
+  session.monitorWait_s = monitorWait;
+  session.laps = repeat;
+  if (!quiet)
+    session.say = [](const std::string& line) { std::cerr << "mrnav navigate: " << line << "\n"; };
+  const NavigationSessionResult flown = NavigationSession(model, session).run();
+  if (!flown.error.empty())
+    fail(flown.error);
+  const RealtimeReport& report = flown.report;
+  const ScannerReport& scannerReport = *flown.scanner;
 
   if (!quiet) {
     std::fprintf(stderr,
@@ -258,7 +206,7 @@ int main(int argc, char** argv)
                  report.duration_s,
                  report.maxDeviation_m * 1e3,
                  scannerReport.maxDeviation_m * 1e3,
-                 offline.summary.maxDeviation_m * 1e3,
+                 flown.offlineMaxDeviation_m * 1e3,
                  report.controlLatency.median_us,
                  report.controlLatency.p99_us,
                  report.controlLatency.max_us,
@@ -278,14 +226,9 @@ int main(int argc, char** argv)
                  scannerReport.finalCoils_T_per_m.norm() * 1e3);
   }
   if (!json.empty()) {
-    const std::string problem = writeFileAtomically(
-      json,
-      navigatorReportJson(report, &scannerReport, offline.summary.maxDeviation_m, fault, filter));
+    const std::string problem = writeFileAtomically(json, flown.json);
     if (!problem.empty())
       fail(problem);
   }
-  // CLI.md: 0 at the target, 1 after any other stop, 2 for a refused start;
-  // coils left on are a failure whatever the stop.
-  const int status = navigatorExitStatus(report);
-  return status == 0 && coilsLeftOn ? 1 : status;
+  return flown.exitStatus;
 }

@@ -1,9 +1,11 @@
-# MRNav::Live: ParaView live sources that watch a running navigation. The
-# OpenIGTLink client is the navigator's own link library (Navigator/), a plain
-# static library linked privately, as MRNav::Filters links the core.
+# MRNav::Live: the navigator in ParaView. vtkMRNavNavigation flies a
+# simulator's planned model through the navigator's session (navigate
+# --plan); the live source vtkMRNavNavigatorMonitor watches a running
+# navigation. The navigator (Navigator/) is a plain static library linked
+# privately, as MRNav::Filters links the core.
 vtk_module_add_module(MRNav::Live
-  CLASSES vtkMRNavNavigatorMonitor)
-vtk_module_link(MRNav::Live PRIVATE MRNav::Link)
+  CLASSES vtkMRNavNavigatorMonitor vtkMRNavNavigation)
+vtk_module_link(MRNav::Live PRIVATE MRNav::Navigator MRNav::Link)
 
 paraview_add_server_manager_xmls(
-  XMLS MRNavLive.xml)
+  XMLS MRNavLive.xml vtkMRNavNavigation.xml)

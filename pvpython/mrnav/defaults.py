@@ -23,10 +23,11 @@ WAVEFORM = "MRNavGradientWaveform"
 CENTERLINE = "MRNavVesselCenterline"
 PHANTOM = "MRNavVesselPhantom"
 FLOW_READER = "MRNavFlowWaveformReader"
+NAVIGATION = "MRNavNavigation"
 
 # The proxy group of each proxy used here.
 GROUPS = {SIMULATOR: "filters", WAVEFORM: "filters", CENTERLINE: "filters", PHANTOM: "sources",
-          FLOW_READER: "sources"}
+          FLOW_READER: "sources", NAVIGATION: "misc"}
 
 # (command, option) -> (proxy, property, kind). Kinds: "value" as the
 # property holds it; "name": the enumeration name of its value; "point":
@@ -64,12 +65,13 @@ OPTION_PROPERTIES = {
     ("plan", "--kalman-process-noise"): (SIMULATOR, "KalmanProcessNoise", "value"),
     ("plan", "--kalman-measurement-noise"): (SIMULATOR, "KalmanMeasurementNoise", "value"),
     ("paper-figures", "--flow-rate"): (SIMULATOR, "FlowRate", "value"),
-    ("navigate", "--host"): (SIMULATOR, "ScannerHost", "value"),
-    ("navigate", "--port"): (SIMULATOR, "ScannerPort", "value"),
-    ("navigate", "--device"): (SIMULATOR, "PositionDevice", "value"),
-    ("navigate", "--fault"): (SIMULATOR, "ScannerFault", "value"),
-    ("navigate", "--fault-at"): (SIMULATOR, "FaultTime", "value"),
-    ("navigate", "--monitor-port"): (SIMULATOR, "MonitorPort", "value"),
+    ("navigate", "--host"): (NAVIGATION, "ScannerHost", "value"),
+    ("navigate", "--port"): (NAVIGATION, "ScannerPort", "value"),
+    ("navigate", "--device"): (NAVIGATION, "PositionDevice", "value"),
+    ("navigate", "--connect-timeout"): (NAVIGATION, "ConnectTimeout", "value"),
+    ("navigate", "--fault"): (NAVIGATION, "ScannerFault", "value"),
+    ("navigate", "--fault-at"): (NAVIGATION, "FaultTime", "value"),
+    ("navigate", "--monitor-port"): (NAVIGATION, "MonitorPort", "value"),
 }
 # A sweep takes every plan option (sweep.add_sweep_arguments).
 OPTION_PROPERTIES.update({("sweep", option): spec for (command, option), spec

@@ -1,11 +1,12 @@
 """``mrnav navigate --plan DIR``: the real-time navigator on a plan's path.
 
 The plan's own options (report.json "inputs" → "plan_options") rebuild the
-same corridor and simulator as ``mrnav plan`` ran; the simulator then runs on
-the wall clock (Clock = wall clock): tracked positions from the scanner over
+same corridor and simulator as ``mrnav plan`` ran; the navigator's proxy
+(MRNavNavigation, the navigator's session in Navigator/) then flies the
+simulator's model on the wall clock: tracked positions from the scanner over
 OpenIGTLink, gradient commands back. ``--demo`` (the built-in phantom
 against the built-in scanner simulator) is the C++ program mrnav-navigator,
-which the ./mrnav launcher runs directly.
+which the ./mrnav launcher runs directly; both fly through the same session.
 """
 
 import argparse
@@ -19,7 +20,7 @@ from .plugin import MRNavError, load_plugin, progress, quiet_vtk_errors, say
 
 
 def add_navigate_arguments(sub):
-    faults = defaults.names(defaults.SIMULATOR, "ScannerFault")
+    faults = defaults.names(defaults.NAVIGATION, "ScannerFault")
     sub.add_argument("--plan", required=True, metavar="DIR",
                      help="a folder written by 'mrnav plan' (its report.json and centerline.vtp) "
                           "(required)")
@@ -33,10 +34,8 @@ def add_navigate_arguments(sub):
     sub.add_argument("--ras", action="store_true",
                      help="the tracked positions are in RAS (3D Slicer) rather than LPS "
                           "(default: LPS)")
-    # The default's one owner is the navigator (kDefaultConnectTimeout_s in
-    # Navigator/IgtlScannerLink.h): not given, the filter's 0 asks for it.
-    sub.add_argument("--connect-timeout", type=float, default=None, metavar="S",
-                     help="how long to wait for the scanner, s (default: the navigator's, 30 s)")
+    sub.add_argument("--connect-timeout", type=float, metavar="S",
+                     help="how long to wait for the scanner, s (default %(default)s)")
     sub.add_argument("--override-safety", action="store_true",
                      help="fly a plan whose verdict is not safe (default: refused, exit 2); "
                           "recorded in the JSON and in the first STATUS message")
@@ -95,7 +94,7 @@ def run_navigate(args):
         raise MRNavError("--port must be a port number 0..65535 (got %d)" % args.port)
     if not -1 <= args.monitor_port <= 65535:
         raise MRNavError("--monitor-port must be a port number 0..65535")
-    if args.connect_timeout is not None and not args.connect_timeout > 0:
+    if not args.connect_timeout > 0:
         raise MRNavError("--connect-timeout must be a positive number of seconds (got %s)"
                          % args.connect_timeout)
     if args.fault != "none" and not args.scanner_simulator:
@@ -113,20 +112,19 @@ def run_navigate(args):
     quiet_vtk_errors()  # a failure is said once, in one line, below
     centerline = open_centerline_file(plan)
     pipeline = PlanPipeline(centerline).configure(plan, suggest=False)
-    s = pipeline.simulator
-    s.Clock = defaults.label(defaults.SIMULATOR, "Clock", "wall-clock")
-    s.ScannerHost = args.host
-    s.ScannerPort = args.port
-    s.ScannerListen = 1 if args.listen else 0
-    if args.connect_timeout is not None:
-        s.ConnectTimeout = args.connect_timeout
-    s.SafetyOverride = unsafe if not report.get("feasible") else ""
-    s.PositionDevice = args.device
-    s.PositionsInRAS = 1 if args.ras else 0
-    s.BuiltInScanner = 1 if args.scanner_simulator else 0
-    s.ScannerFault = args.fault
-    s.FaultTime = args.fault_at
-    s.MonitorPort = args.monitor_port
+    navigation = servermanager.misc.MRNavNavigation()
+    navigation.Simulator = pipeline.simulator
+    navigation.ScannerHost = args.host
+    navigation.ScannerPort = args.port
+    navigation.ScannerListen = 1 if args.listen else 0
+    navigation.ConnectTimeout = args.connect_timeout
+    navigation.SafetyOverride = unsafe if not report.get("feasible") else ""
+    navigation.PositionDevice = args.device
+    navigation.PositionsInRAS = 1 if args.ras else 0
+    navigation.BuiltInScanner = 1 if args.scanner_simulator else 0
+    navigation.ScannerFault = args.fault
+    navigation.FaultTime = args.fault_at
+    navigation.MonitorPort = args.monitor_port
     where = ("the built-in scanner simulator" if args.scanner_simulator else
              "%s %s:%d" % ("listening for the scanner on" if args.listen else "the scanner at",
                            args.host, args.port))
@@ -138,18 +136,22 @@ def run_navigate(args):
             "(--override-safety): %s" % unsafe)
     pipeline.corridor.UpdatePipeline()
     pipeline._check(plan)
-    s.UpdatePipeline()
-    pipeline._check(plan)  # no link: said in one line, exit 2 (nothing connected)
-    field = servermanager.Fetch(s).GetFieldData()
-    text = field.GetAbstractArray("NavigatorReport")
-    if text is None:
-        raise MRNavError("the navigator gave no report")
-    result = json.loads(text.GetValue(0))
+    pipeline.simulator.UpdatePipeline()
+    pipeline._check(plan)
+    navigation.UpdateVTKObjects()
+    navigation.SMProxy.InvokeCommand("Fly")
+    navigation.SMProxy.UpdatePropertyInformation()
+    error = navigation.SMProxy.GetProperty("Error").GetElement(0)
+    text = navigation.SMProxy.GetProperty("Report").GetElement(0)
+    if error or not text:
+        # Nothing connected: said in one line, exit 2.
+        raise MRNavError(error or "the navigator gave no report")
+    result = json.loads(text)
     if args.json:
         # Every run that connected is accounted for, whatever its end.
         partial = args.json + ".part"
         with open(partial, "w") as stream:
-            stream.write(text.GetValue(0))
+            stream.write(text)
         os.replace(partial, args.json)
     latency = result["control_latency_us"]
     stop = "mrnav navigate: stopped: %s (%s)" % (result["stopped_reason"], result["message"])

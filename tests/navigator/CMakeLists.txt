@@ -3,6 +3,7 @@
 # on 127.0.0.1, ephemeral ports, bounded waits. One executable per test_*.cpp,
 # as in tests/core.
 find_package(GTest REQUIRED)
+find_package(jsoncpp REQUIRED)
 include(GoogleTest)
 file(GLOB mrnav_navigator_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp")
 foreach(test_source IN LISTS mrnav_navigator_tests)
@@ -11,7 +12,7 @@ foreach(test_source IN LISTS mrnav_navigator_tests)
   add_executable(${target} "${test_source}")
   # MRNav::OpenIGTLink directly too: the tests craft raw (and broken) messages.
   target_link_libraries(${target} PRIVATE
-    MRNav::Navigator MRNav::Link MRNav::OpenIGTLink GTest::gtest GTest::gtest_main)
+    MRNav::Navigator MRNav::Link MRNav::OpenIGTLink JsonCpp::JsonCpp GTest::gtest GTest::gtest_main)
   target_compile_options(${target} PRIVATE -Wall -Wextra)
   gtest_discover_tests(${target} PROPERTIES LABELS navigator DISCOVERY_TIMEOUT 60)
   # As in tests/core: PROPERTIES LABELS "navigator;threads" would arrive split

@@ -3,6 +3,7 @@ its JSON (CLI.md keys), an injected fault's stop, and bad input."""
 
 import json
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -69,18 +70,15 @@ with tempfile.TemporaryDirectory() as folder:
     if os.path.exists("/proc/none/x.json.part"):
         failures.append("a half-written JSON was left")
 
-# The connect timeout's one owner is the navigator: the filter's XML asks for
-# it with 0, and navigate --plan passes nothing unless told.
+# The connect timeout's one owner is the navigator's link options: the
+# navigation proxy's constructor takes it from there (the defaults test
+# compares the XML and the CLI with it), navigate.py writes no number.
 root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 header = open(os.path.join(root, "Navigator", "IgtlScannerLink.h")).read()
-xml = open(os.path.join(root, "Filters", "vtkMRNavTrajectorySimulator.xml")).read()
 navigate = open(os.path.join(root, "pvpython", "mrnav", "navigate.py")).read()
 if "constexpr double kDefaultConnectTimeout_s = 30.0;" not in header:
     failures.append("IgtlScannerLink.h does not own the connect timeout's default (30 s)")
-if 'name="ConnectTimeout" command="SetConnectTimeout" number_of_elements="1" default_values="0"' \
-        not in xml:
-    failures.append("the XML's ConnectTimeout default is not 0 (the navigator's default)")
-if '"--connect-timeout", type=float, default=None' not in navigate:
+if re.search(r'"--connect-timeout"[^)]*default=', navigate):
     failures.append("navigate --connect-timeout has a default of its own")
 
 for failure in failures:

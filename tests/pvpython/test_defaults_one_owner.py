@@ -32,7 +32,7 @@ ROOT = os.environ["MRNAV_ROOT"]
 XMLS = sorted(glob.glob(os.path.join(ROOT, "Filters", "*.xml")) +
               glob.glob(os.path.join(ROOT, "Readers", "*.xml")) +
               glob.glob(os.path.join(ROOT, "Writers", "*.xml")) +
-              glob.glob(os.path.join(ROOT, "Navigator", "Live", "MRNavLive.xml")))
+              glob.glob(os.path.join(ROOT, "Navigator", "Live", "*.xml")))
 PROBE_GROUP = "mrnav_default_probe"
 SENTINEL = {"DoubleVectorProperty": "-1.2345e+300", "IntVectorProperty": "-987654321",
             "StringVectorProperty": "(not read)"}
@@ -54,7 +54,7 @@ ENUMERATED_CHOICES = {
     ("plan", "--preset"): (defaults.SIMULATOR, "Preset", ()),
     ("plan", "--drag"): (defaults.SIMULATOR, "DragLaw", ("preset",)),
     ("plan", "--wall-effect"): (defaults.SIMULATOR, "WallEffect", ("preset",)),
-    ("navigate", "--fault"): (defaults.SIMULATOR, "ScannerFault", ()),
+    ("navigate", "--fault"): (defaults.NAVIGATION, "ScannerFault", ()),
 }
 
 failures = []
@@ -242,7 +242,7 @@ every = sum(1 for _, _, element in proxies() for prop in element
 if checked != every:
     failures.append("%d XML defaults were checked of %d: a property whose command is not "
                     "Set<Name> cannot be read back" % (checked, every))
-for what, count, least in (("enumerations", enumerations, 15),
+for what, count, least in (("enumerations", enumerations, 14),
                            ("command-line defaults", cli_checked, 50),
                            ("command-line choices", choices_checked, 8)):
     if count < least:

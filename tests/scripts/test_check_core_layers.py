@@ -79,3 +79,15 @@ status, said = run(os.path.join(ROOT, "Filters", "Core"), layers)
 expect(status == 0, "Filters/Core: " + said)
 print("check-core-layers: %d refusals as expected, %d layers of Filters/Core pass"
       % (len(cases), len(declared)))
+
+# The offline filters never own the wall clock: no sockets, no signal
+# handlers, no navigator (Navigator/ and its MRNavNavigation proxy do).
+for folder in ("Filters", "Readers", "Writers"):
+    for entry in sorted(os.listdir(os.path.join(ROOT, folder))):
+        if not entry.endswith((".cxx", ".h")):
+            continue
+        text = open(os.path.join(ROOT, folder, entry)).read()
+        for word in ("sigaction", "std::signal", "socket(", "IgtlScannerLink", "RealtimeNavigator",
+                     "ScannerSimulator", "NavigationSession"):
+            expect(word not in text, "%s/%s uses %s: the filters do not fly" % (folder, entry, word))
+print("no filter, reader or writer opens a socket or handles a signal")
