@@ -69,6 +69,7 @@ void NavigationOptions::validate() const
   if (!std::isfinite(flow.timeOffset_s)) {
     throw std::invalid_argument("NavigationOptions::flow.timeOffset_s must be finite");
   }
+  plantMismatch.validate();
   requireNonNegative(tracking.noise_m, "tracking.noise_m");
   requireNonNegative(tracking.latency_s, "tracking.latency_s");
   requireNonNegative(tracking.kalmanMeasurementNoise_m, "tracking.kalmanMeasurementNoise_m");

@@ -14,6 +14,7 @@
 #include "ModelParameters.h"
 #include "PathInterpolant.h"
 #include "PidController.h"
+#include "PlantMismatch.h"
 #include "RadialVelocityProfile.h"
 #include "Tracker.h"
 #include "VelocitySetpoint.h"
@@ -87,6 +88,9 @@ struct NavigationOptions
 {
   FlowConditions flow;
   TrackingParameters tracking;
+  /// What the plant of run() knows and the controller does not (none: the
+  /// plant is the nominal model).
+  PlantMismatch plantMismatch;
 
   /// Corridor radius R_GC = R − r_s − safetyMargin_m unless corridorRadius_m
   /// is set [m]. corridorRadius_m(s) is sampled at each frame refresh.

@@ -26,6 +26,12 @@ NavigationResult NavigationSimulator::run(std::uint64_t seed) const
   return loop.run();
 }
 
+NavigationResult NavigationSimulator::run(std::uint64_t seed, const PlantMismatch& mismatch) const
+{
+  SimulatedLoop loop(model_, seed, mismatch);
+  return loop.run();
+}
+
 NavigationResult simulateNavigation(const PathInterpolant& path,
                                     const ModelParameters& parameters,
                                     const NavigationOptions& options)

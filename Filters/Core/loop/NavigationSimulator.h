@@ -126,6 +126,9 @@ public:
   NavigationResult run() const;
   /// One run with another noise seed (Monte Carlo members).
   NavigationResult run(std::uint64_t seed) const;
+  /// One run with another noise seed and a plant of its own (an ensemble
+  /// member: the controller stays nominal).
+  NavigationResult run(std::uint64_t seed, const PlantMismatch& mismatch) const;
 
   const NavigationModel& model() const { return model_; }
 

@@ -27,24 +27,41 @@ constexpr double kWomersleyDx = 1e-4;
 constexpr double kWomersleyMaxDx = 0.02;
 constexpr double kWomersleyMaxRadiusChange = 0.01; // relative
 
+// The sphere and the blood as the plant has them: the model's with the
+// mismatch's magnetisation, radius and (for the drag) viscosity.
+ModelParameters plantParameters(ModelParameters parameters, const PlantMismatch& mismatch)
+{
+  mismatch.validate();
+  parameters.sphere.magnetisation_A_per_m *= 1.0 + mismatch.magnetisation;
+  parameters.sphere.radius_m *= 1.0 + mismatch.sphereRadius;
+  parameters.blood.viscosity_Pa_s *= 1.0 + mismatch.drag;
+  return parameters;
+}
+
 } // namespace
 
-Plant::Plant(const NavigationModel& model)
+Plant::Plant(const NavigationModel& model) : Plant(model, model.options().plantMismatch) {}
+
+Plant::Plant(const NavigationModel& model, const PlantMismatch& mismatch)
   : model_(model), path_(model.path()), p_(model.parameters()), o_(model.options()),
-    profile_(model.profile()), dynamics_(model.parameters()),
-    drag_(DragModel::fromParameters(model.parameters()))
+    profile_(model.profile()), dynamics_(plantParameters(model.parameters(), mismatch)),
+    drag_(DragModel::fromParameters(plantParameters(model.parameters(), mismatch)))
 {
+  gradientScale_ = 1.0 + mismatch.gradient;
+  flowScale_ = 1.0 + mismatch.flowAmplitude;
+  flowPhase_s_ = mismatch.flowPhase_s;
+  corridorSphereRadius_m_ = p_.sphere.radius_m;
   dt_s_ = p_.timing.integrationStep_s;
   samplePeriod_s_ = p_.timing.samplePeriod_s;
   length_m_ = path_.length_m();
-  sphereRadius_m_ = p_.sphere.radius_m;
+  sphereRadius_m_ = p_.sphere.radius_m * (1.0 + mismatch.sphereRadius);
   margin_m_ = o_.safetyMargin_m;
   flowSign_ = o_.flow.direction == FlowDirection::WithTravel ? 1.0 : -1.0;
   customCorridor_ = static_cast<bool>(o_.corridorRadius_m);
   steady_ = profile_.waveform().isSteady();
   // With steady flow the Womersley profile is Poiseuille's.
   womersley_ = !steady_ && profile_.kind() == RadialProfileKind::Womersley;
-  steadyFlow_m3_per_s_ = steady_ ? profile_.waveform().flowRate_m3_per_s(0.0) : 0.0;
+  steadyFlow_m3_per_s_ = steady_ ? flowScale_ * profile_.waveform().flowRate_m3_per_s(0.0) : 0.0;
   if (!steady_) {
     tableNominalStep_s_ = womersley_ ? o_.womersleyTableStep_s : o_.flowTableStep_s;
     maxTableIntervals_ =
@@ -100,7 +117,17 @@ double Plant::corridorRadius_m() const
 
 double Plant::corridorRadiusAt(const LumenGeometry& g) const
 {
-  return customCorridor_ ? frameCorridor_m_ : g.vesselRadius_m - sphereRadius_m_ - margin_m_;
+  return customCorridor_ ? frameCorridor_m_
+                         : g.vesselRadius_m - corridorSphereRadius_m_ - margin_m_;
+}
+
+Eigen::Vector3d Plant::exactBloodVelocity(double rho_m,
+                                          double flowRadius_m,
+                                          const Eigen::Vector3d& tangent,
+                                          double t_s) const
+{
+  return flowScale_ * mrnav::exactBloodVelocity(
+                        profile_, o_.flow, rho_m, flowRadius_m, tangent, t_s + flowPhase_s_);
 }
 
 double Plant::dragRadius(double vesselRadius_m) const
@@ -188,7 +215,7 @@ void Plant::buildFlowTable(double t0_s, double end_s, const LumenGeometry& g)
   tableStart_s_ = t0_s;
   tableEnd_s_ = t0_s + span;
   tableStep_s_ = span / tableIntervals_;
-  const double offset = o_.flow.timeOffset_s;
+  const double offset = o_.flow.timeOffset_s + flowPhase_s_;
   if (!womersley_) {
     const FlowWaveform& waveform = profile_.waveform();
     for (int j = 0; j <= tableIntervals_; ++j) {
@@ -319,6 +346,7 @@ Plant::PulsatileFlowAt Plant::pulsatileFlow(const LumenGeometry& g, double dragR
     f.shape = x2 < 1.0 ? 2.0 * inverseArea * (1.0 - x2) : 0.0;
   }
   f.direction = flowSign_ * g.tangent;
+  f.shape *= flowScale_;
   f.wallRadius_m = dragRadius_m;
   f.acceleration = o_.fluidAcceleration;
   return f;
@@ -363,8 +391,10 @@ MRNAV_NOINLINE void Plant::advancePulsatile(const LumenGeometry& mid,
     state_, gradient, flowAt(t0), flowAt(t0 + 0.5 * dt_s_), flowAt(t0 + dt_s_), dt_s_, carry_);
 }
 
-void Plant::step(long n, const Eigen::Vector3d& gradient)
+void Plant::step(long n, const Eigen::Vector3d& command)
 {
+  // What the coils make of the command (the mismatch's gradient error).
+  const Eigen::Vector3d gradient = gradientScale_ * command;
   const double t0 = n * dt_s_;
   // The lumen (flow direction and radial position) at the step's predicted
   // midpoint: second order in dt, where the step's start would leave a

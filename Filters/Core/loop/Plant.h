@@ -8,6 +8,7 @@
 // clock. Either way one physics step is step(n, mean gradient over the step).
 
 #include "Drag.h"
+#include "PlantMismatch.h"
 #include "SphereDynamics.h"
 
 #include <Eigen/Core>
@@ -41,8 +42,11 @@ struct LumenGeometry
 class Plant
 {
 public:
-  /// The model must outlive the plant.
+  /// The model must outlive the plant. Its sphere, drag and flow are the
+  /// model's changed by `mismatch` (PlantMismatch.h); the corridor is the
+  /// model's.
   explicit Plant(const NavigationModel& model);
+  Plant(const NavigationModel& model, const PlantMismatch& mismatch);
 
   /// Puts the sphere at position_m with velocity_m_per_s at t = 0; a start
   /// outside the lumen is put on its wall. Returns where the sphere starts.
@@ -71,6 +75,12 @@ public:
   /// The blood as the physics steps see it now (steady, or the flow table).
   LocalFlow physicsFlow(double t_s) const { return physicsFlow(geometry_, t_s); }
   const DragModel& drag() const { return drag_; }
+  /// The blood's exact velocity as this plant has it (the model's radial
+  /// profile with the mismatch's amplitude and phase), for the records.
+  Eigen::Vector3d exactBloodVelocity(double rho_m,
+                                     double flowRadius_m,
+                                     const Eigen::Vector3d& tangent,
+                                     double t_s) const;
 
 private:
   void refreshFrame(const Eigen::Vector3d& position_m, double hintAbscissa_m);
@@ -128,6 +138,10 @@ private:
   bool steady_ = true;
   bool womersley_ = false;
   double steadyFlow_m3_per_s_ = 0.0;
+  double gradientScale_ = 1.0;          // the coils' gradient over the commanded one
+  double flowScale_ = 1.0;              // the plant's blood velocity over the model's
+  double flowPhase_s_ = 0.0;            // the plant's cardiac phase ahead of the model's
+  double corridorSphereRadius_m_ = 0.0; // the plan's sphere: the corridor's
 
   // What the dynamics carry from step to step (the drag's wall terms and
   // expansion), and the drag radius of the last lumen radius (constant along

@@ -68,7 +68,14 @@ TrajectoryPoint trajectoryPointOf(const NavigationSample& row)
 }
 
 SimulatedLoop::SimulatedLoop(const NavigationModel& model, std::uint64_t seed)
-  : model_(model), o_(model.options()), plant_(model),
+  : SimulatedLoop(model, seed, model.options().plantMismatch)
+{
+}
+
+SimulatedLoop::SimulatedLoop(const NavigationModel& model,
+                             std::uint64_t seed,
+                             const PlantMismatch& mismatch)
+  : model_(model), o_(model.options()), plant_(model, mismatch),
     sensor_(model.options().tracking, model.parameters().timing.integrationStep_s, seed),
     tracker_(trackerConfig(model)), controller_(model),
     waveform_(model.parameters(), model.stepsPerUpdate()), monitor_(model)
@@ -149,12 +156,8 @@ void SimulatedLoop::sample(long n)
   known.insideCorridor = !monitor_.outside();
   NavigationSample row = sampleRow(model_, known);
   // What only the plant knows: the blood at the sphere, the drag, the wall.
-  const Eigen::Vector3d blood = exactBloodVelocity(model_.profile(),
-                                                   o_.flow,
-                                                   std::min(trueRho, geometry.flowRadius_m),
-                                                   geometry.flowRadius_m,
-                                                   geometry.tangent,
-                                                   t);
+  const Eigen::Vector3d blood = plant_.exactBloodVelocity(
+    std::min(trueRho, geometry.flowRadius_m), geometry.flowRadius_m, geometry.tangent, t);
   row.bloodSpeed_m_per_s = blood.dot(geometry.tangent);
   const DragModel& drag = plant_.drag();
   const double rowWall_m = plant_.dragRadius(geometry.vesselRadius_m);

@@ -60,7 +60,9 @@ TrajectoryPoint trajectoryPointOf(const NavigationSample& row);
 class SimulatedLoop
 {
 public:
+  /// The plant with the options' mismatch, or with `mismatch`.
   SimulatedLoop(const NavigationModel& model, std::uint64_t seed);
+  SimulatedLoop(const NavigationModel& model, std::uint64_t seed, const PlantMismatch& mismatch);
   /// Once per loop.
   NavigationResult run();
 

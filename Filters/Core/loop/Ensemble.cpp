@@ -1,0 +1,187 @@
+#include "Ensemble.h"
+
+#include "NavigationModel.h"
+#include "SimulatedLoop.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <random>
+#include <stdexcept>
+#include <thread>
+
+namespace mrnav {
+
+std::string UncertaintySet::text() const
+{
+  std::string out;
+  char buffer[64];
+  for (const auto& entry : kMismatchTermNames) {
+    const double value = spread[entry.value];
+    if (entry.value == MismatchTerm::FlowPhase)
+      std::snprintf(buffer, sizeof buffer, "%s=%g", entry.name, value);
+    else
+      std::snprintf(buffer, sizeof buffer, "%s=%g%%", entry.name, value * 100.0);
+    out += (out.empty() ? "" : ",") + std::string(buffer);
+  }
+  return out;
+}
+
+UncertaintySet parseUncertaintySet(const std::string& text)
+{
+  UncertaintySet set;
+  if (text.empty())
+    return set;
+  const PlantMismatch given = parsePlantMismatch(text, "--uncertainty");
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t comma = text.find(',', start);
+    const std::string name = text.substr(start, text.find('=', start) - start);
+    const MismatchTerm term = parseNamed(kMismatchTermNames, name, "term");
+    if (given[term] < 0.0)
+      throw std::invalid_argument("--uncertainty: " + name + " is a spread: not negative");
+    set.spread[term] = given[term];
+    if (comma == std::string::npos)
+      break;
+    start = comma + 1;
+  }
+  return set;
+}
+
+PlantMismatch ensembleMember(const UncertaintySet& set,
+                             const PlantMismatch& base,
+                             std::uint64_t seed,
+                             int member)
+{
+  // One generator per member, so a member does not depend on the others or
+  // on the order the threads take them in.
+  std::seed_seq sequence{ static_cast<std::uint32_t>(seed),
+                          static_cast<std::uint32_t>(seed >> 32),
+                          static_cast<std::uint32_t>(member),
+                          0x6d726e76u };
+  std::mt19937_64 generator(sequence);
+  PlantMismatch drawn = base;
+  for (const auto& entry : kMismatchTermNames) {
+    // Uniform in [-1, 1) from the top 53 bits (the same on every library).
+    const double u = static_cast<double>(generator() >> 11) * 0x1.0p-52 - 1.0;
+    drawn[entry.value] += u * set.spread[entry.value];
+  }
+  // A draw may not make a factor vanish (a spread near 100 %).
+  for (const auto& entry : kMismatchTermNames) {
+    if (entry.value != MismatchTerm::FlowPhase)
+      drawn[entry.value] = std::max(drawn[entry.value], -0.95);
+  }
+  return drawn;
+}
+
+void wilsonInterval(int successes, int trials, double& low, double& high)
+{
+  if (trials <= 0) {
+    low = 0.0;
+    high = 1.0;
+    return;
+  }
+  const double z = 1.959963984540054;
+  const double n = trials, p = successes / n, z2 = z * z;
+  const double centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
+  const double half = z / (1.0 + z2 / n) * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n));
+  low = std::max(0.0, centre - half);
+  high = std::min(1.0, centre + half);
+}
+
+namespace {
+
+EnsembleMemberOutcome judgeMember(const NavigationModel& model,
+                                  const PlanScenario& scenario,
+                                  const EnsembleOptions& options,
+                                  int member)
+{
+  EnsembleMemberOutcome outcome;
+  outcome.member = member;
+  outcome.mismatch =
+    ensembleMember(options.uncertainty, scenario.options.plantMismatch, options.seed, member);
+  // The tracking noise of member k has its own seed.
+  const std::uint64_t noiseSeed =
+    scenario.options.tracking.seed + 0x9e3779b97f4a7c15ull * static_cast<std::uint64_t>(member + 1);
+  const NavigationResult result = SimulatedLoop(model, noiseSeed, outcome.mismatch).run();
+  outcome.maxDeviation_m = result.summary.maxDeviation_m;
+  double worst = -1.0;
+  for (const NavigationSample& sample : result.samples) {
+    if (sample.deviation_m > worst) {
+      worst = sample.deviation_m;
+      outcome.maxDeviationAbscissa_m = sample.abscissa_m;
+    }
+  }
+  if (result.samples.size() < 2) {
+    outcome.reason = "the run ended before its second sample (" + result.summary.message + ")";
+    return outcome;
+  }
+  const SafetyVerdict verdict = assessRun(result, scenario).verdict;
+  outcome.succeeded = verdict.safe;
+  if (!verdict.safe && !verdict.reasons.empty())
+    outcome.reason = verdict.reasons.front().message;
+  return outcome;
+}
+
+} // namespace
+
+EnsembleVerdict judgeEnsemble(const PlanScenario& scenario,
+                              bool nominalSafe,
+                              const EnsembleOptions& options)
+{
+  if (!scenario.path)
+    throw std::invalid_argument("judgeEnsemble: the scenario has no path");
+  if (options.members < 0)
+    throw std::invalid_argument("the ensemble's members must be 0 or more");
+  EnsembleVerdict verdict;
+  verdict.members = options.members;
+  verdict.outcomes.resize(static_cast<std::size_t>(options.members));
+  if (options.members > 0) {
+    NavigationOptions runOptions = scenario.options;
+    runOptions.trajectoryDecimation = 0; // the verdict reads the samples only
+    const NavigationModel model(*scenario.path, scenario.parameters, runOptions);
+    std::atomic<int> next{ 0 };
+    std::exception_ptr failure;
+    std::atomic<bool> failed{ false };
+    const auto work = [&] {
+      for (int k = next++; k < options.members && !failed.load(); k = next++) {
+        try {
+          verdict.outcomes[static_cast<std::size_t>(k)] = judgeMember(model, scenario, options, k);
+        } catch (...) {
+          if (!failed.exchange(true))
+            failure = std::current_exception();
+        }
+      }
+    };
+    const int threads = std::clamp(options.threads, 1, options.members);
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t)
+      pool.emplace_back(work);
+    work();
+    for (std::thread& thread : pool)
+      thread.join();
+    if (failure)
+      std::rethrow_exception(failure);
+  }
+  for (const EnsembleMemberOutcome& outcome : verdict.outcomes) {
+    verdict.succeeded += outcome.succeeded ? 1 : 0;
+    const EnsembleMemberOutcome* worst =
+      verdict.worst < 0 ? nullptr : &verdict.outcomes[static_cast<std::size_t>(verdict.worst)];
+    const bool worse =
+      !worst || (worst->succeeded && !outcome.succeeded) ||
+      (worst->succeeded == outcome.succeeded && outcome.maxDeviation_m > worst->maxDeviation_m);
+    if (worse)
+      verdict.worst = outcome.member;
+  }
+  verdict.successProbability =
+    options.members > 0 ? static_cast<double>(verdict.succeeded) / options.members : 1.0;
+  wilsonInterval(verdict.succeeded, options.members, verdict.ci95Low, verdict.ci95High);
+  verdict.verdict = !nominalSafe                           ? RobustVerdict::Unsafe
+                    : verdict.succeeded == options.members ? RobustVerdict::Safe
+                                                           : RobustVerdict::Marginal;
+  return verdict;
+}
+
+} // namespace mrnav
