@@ -189,7 +189,27 @@ int vtkMRNavTrajectorySimulator::FillOutputPortInformation(int port, vtkInformat
   return 1;
 }
 
+// One polyline of the input in metres, with the radii sampled at its points;
+// points closer than 1 nm to the previous one are dropped with their radii.
+struct vtkMRNavTrajectorySimulator::PathSamples
+{
+  std::vector<Eigen::Vector3d> points_m;
+  std::vector<double> radius_m;
+  std::vector<double> corridor_m;   ///< filled when the input has the corridor
+  std::vector<double> flowRadius_m; ///< filled when the input has the flow radius
+  bool hasCorridor = false;
+  bool hasFlowRadius = false;
+};
+
 namespace {
+
+/// Why a run stops, in the user's terms: thrown by the steps of Simulate,
+/// kept as the run's error and reported once by RequestData.
+class RunFailure : public std::runtime_error
+{
+public:
+  using std::runtime_error::runtime_error;
+};
 
 /// The corridor radius given at the path's points, linear between them over
 /// the chord parameter the path is interpolated on [m].
@@ -210,7 +230,272 @@ std::function<double(double)> CorridorRadiusAlong(const mrnav::PathInterpolant& 
   };
 }
 
+/// The flow of input 1's Time (s) and Flow (ml/s) columns.
+mrnav::FlowWaveform TableFlow(vtkTable* flowTable, double period_s)
+{
+  vtkDataArray* time =
+    flowTable ? vtkDataArray::SafeDownCast(flowTable->GetColumnByName("Time")) : nullptr;
+  vtkDataArray* flow =
+    flowTable ? vtkDataArray::SafeDownCast(flowTable->GetColumnByName("Flow")) : nullptr;
+  if (!time || !flow || time->GetNumberOfTuples() < 2) {
+    throw std::invalid_argument("the flow profile is a table, but input 1 has no 'Time' "
+                                "and 'Flow' columns with at least two rows");
+  }
+  std::vector<double> t, q;
+  for (vtkIdType n = 0; n < time->GetNumberOfTuples(); ++n) {
+    t.push_back(time->GetTuple1(n));
+    q.push_back(flow->GetTuple1(n) / kMillilitresPerCubicMetre);
+  }
+  return mrnav::FlowWaveform::fromSamples(t, q, period_s);
+}
+
+std::unique_ptr<const mrnav::PathInterpolant> MakeInterpolant(
+  const std::vector<Eigen::Vector3d>& points_m,
+  const std::vector<double>& radius_m,
+  const std::vector<double>* flowRadius_m)
+{
+  auto interpolant = std::make_unique<mrnav::PathInterpolant>(points_m, radius_m);
+  if (flowRadius_m) {
+    interpolant->setFlowRadii(*flowRadius_m);
+  }
+  return interpolant;
+}
+
+/// The simulator would start the sphere where it cannot be: in a corridor
+/// closed at the injection site, or offset sideways out of the lumen.
+void CheckStart(const mrnav::NavigationSimulator& simulator,
+                const mrnav::PathInterpolant& path,
+                const mrnav::ModelParameters& parameters,
+                const mrnav::NavigationOptions& options,
+                double firstRadius_m,
+                double sphereRadius_mm,
+                double safetyMargin_mm)
+{
+  if (!(simulator.model().corridorRadius_m(0.0) >= mrnav::kClosedCorridor_m)) {
+    std::ostringstream text;
+    text << "the corridor is closed at the injection site: the lumen radius there ("
+         << firstRadius_m * kMillimetresPerMetre << " mm) leaves no room for the sphere ("
+         << sphereRadius_mm << " mm) and the safety margin (" << safetyMargin_mm << " mm)";
+    throw RunFailure(text.str());
+  }
+  const Eigen::Vector3d tangent = path.derivatives(0.0).first.normalized();
+  const Eigen::Vector3d sideways =
+    options.initialOffset_m - options.initialOffset_m.dot(tangent) * tangent;
+  const double room_m = path.radius_m(0.0) - parameters.sphere.radius_m;
+  if (sideways.norm() > room_m) {
+    std::ostringstream text;
+    text << "the start offset puts the sphere outside the lumen: " << sideways.norm() * 1e3
+         << " mm sideways at the injection site, where its centre has "
+         << std::max(0.0, room_m) * 1e3 << " mm of room (lumen radius minus sphere radius)";
+    throw RunFailure(text.str());
+  }
+}
+
+/// The path's figures for the report.
+struct PathFigures
+{
+  double maxCurvature_per_mm = 0.0;
+  double curvatureWidth_mm = 0.0;
+  double minVesselRadius_mm = std::numeric_limits<double>::infinity();
+  double minCorridorRadius_mm = std::numeric_limits<double>::infinity();
+};
+
+/// Curvature from the C² fit the run used (pchip's would be noise), radii
+/// on a 0.1 mm grid.
+PathFigures MeasurePath(const mrnav::PathInterpolant& path,
+                        const mrnav::NavigationSimulator& simulator)
+{
+  PathFigures figures;
+  figures.maxCurvature_per_mm =
+    simulator.model().curvature().maxCurvature_per_m() / kMillimetresPerMetre;
+  figures.curvatureWidth_mm = simulator.model().curvature().width_m() * kMillimetresPerMetre;
+  const double length = path.length_m();
+  const int steps = std::max(2, static_cast<int>(length * 1e4));
+  for (int n = 0; n <= steps; ++n) {
+    const double s = length * n / steps;
+    figures.minVesselRadius_mm =
+      std::min(figures.minVesselRadius_mm, path.radius_m(s) * kMillimetresPerMetre);
+    figures.minCorridorRadius_mm = std::min(
+      figures.minCorridorRadius_mm, simulator.model().corridorRadius_m(s) * kMillimetresPerMetre);
+  }
+  return figures;
+}
+
 } // namespace
+
+vtkMRNavTrajectorySimulator::PathSamples vtkMRNavTrajectorySimulator::ReadPath(
+  vtkPolyData* input,
+  double& safetyMargin_mm) const
+{
+  if (!input || input->GetNumberOfLines() <= this->PathIndex || this->PathIndex < 0) {
+    throw RunFailure("the input has no polyline number " + std::to_string(this->PathIndex) +
+                     ": a centerline is needed");
+  }
+  vtkDataArray* radius = input->GetPointData()->GetArray(this->RadiusArrayName.c_str());
+  if (!radius) {
+    throw RunFailure("the centerline has no '" + this->RadiusArrayName +
+                     "' point array (the lumen radius in mm)");
+  }
+  // The corridor is MRNav Corridor Tube's when the input comes from it: the
+  // corridor drawn is the corridor simulated, made for this sphere.
+  vtkDataArray* corridor = input->GetPointData()->GetArray(this->CorridorRadiusArrayName.c_str());
+  safetyMargin_mm = this->SafetyMargin;
+  if (corridor) {
+    if (vtkDataArray* margin = input->GetFieldData()->GetArray("CorridorSafetyMargin")) {
+      safetyMargin_mm = margin->GetNumberOfTuples() > 0 ? margin->GetTuple1(0) : 0.0;
+    }
+    vtkDataArray* madeFor = input->GetFieldData()->GetArray("CorridorSphereRadius");
+    if (madeFor && madeFor->GetNumberOfTuples() > 0 &&
+        std::abs(madeFor->GetTuple1(0) - this->SphereRadius) > 1e-9 * this->SphereRadius) {
+      std::ostringstream text;
+      text << "the corridor was made for a sphere of radius " << madeFor->GetTuple1(0)
+           << " mm, the simulated sphere has " << this->SphereRadius
+           << " mm: give MRNav Corridor Tube and the simulator the same sphere radius";
+      throw RunFailure(text.str());
+    }
+  }
+  // The lumen's area-equivalent radius, for the flow, where the centerline
+  // has it (MRNav Vessel Centerline's EquivalentRadius): the radius above is
+  // the clearance to the nearest wall, smaller where the lumen is not round.
+  vtkDataArray* flowRadius = this->FlowRadiusArrayName.empty()
+                               ? nullptr
+                               : input->GetPointData()->GetArray(this->FlowRadiusArrayName.c_str());
+  vtkNew<vtkIdList> ids;
+  input->GetLines()->InitTraversal();
+  for (int n = 0; n <= this->PathIndex; ++n) {
+    input->GetLines()->GetNextCell(ids);
+  }
+  PathSamples samples;
+  samples.hasCorridor = corridor != nullptr;
+  samples.hasFlowRadius = flowRadius != nullptr;
+  for (vtkIdType n = 0; n < ids->GetNumberOfIds(); ++n) {
+    double point[3];
+    input->GetPoint(ids->GetId(n), point);
+    const Eigen::Vector3d p = Eigen::Vector3d(point) / kMillimetresPerMetre;
+    if (!samples.points_m.empty() && (p - samples.points_m.back()).norm() < 1e-9) {
+      continue;
+    }
+    samples.points_m.push_back(p);
+    samples.radius_m.push_back(radius->GetTuple1(ids->GetId(n)) / kMillimetresPerMetre);
+    if (flowRadius) {
+      // Never narrower than the clearance: the lumen holds the inscribed sphere.
+      samples.flowRadius_m.push_back(
+        std::max(flowRadius->GetTuple1(ids->GetId(n)), radius->GetTuple1(ids->GetId(n))) /
+        kMillimetresPerMetre);
+    }
+    if (corridor) {
+      samples.corridor_m.push_back(corridor->GetTuple1(ids->GetId(n)) / kMillimetresPerMetre);
+    }
+  }
+  return samples;
+}
+
+mrnav::ModelParameters vtkMRNavTrajectorySimulator::CoreParameters() const
+{
+  mrnav::ModelParameters parameters = mrnav::makeModelParameters(
+    this->Preset == PAPER ? mrnav::Preset::Paper : mrnav::Preset::Physical);
+  parameters.sphere.radius_m = this->SphereRadius / kMillimetresPerMetre;
+  parameters.sphere.magnetisation_A_per_m = this->Magnetisation;
+  parameters.sphere.density_kg_per_m3 = this->SphereDensity;
+  if (this->BloodDensity != 0.0) {
+    parameters.blood.density_kg_per_m3 = this->BloodDensity;
+  }
+  parameters.blood.viscosity_Pa_s = this->BloodViscosity * 1e-3;
+  parameters.timing.samplePeriod_s = this->SamplePeriod;
+  parameters.timing.gradientUpdatePeriod_s = this->UpdatePeriod;
+  parameters.timing.integrationStep_s = this->IntegrationStep;
+  if (this->GainDesign != FROM_PRESET) {
+    parameters.gains.design =
+      this->GainDesign == 1 ? mrnav::GainDesign::Plant : mrnav::GainDesign::Printed;
+  }
+  parameters.gains.kp = this->Kp;
+  parameters.gains.ki = this->Ki;
+  parameters.gains.kd = this->Kd;
+  parameters.gains.positionWeight_per_s = this->Kr;
+  parameters.sphere.b0_T = this->B0;
+  parameters.operation.dutyCycle = this->DutyCycle;
+  parameters.operation.patientPosition = static_cast<mrnav::PatientPosition>(this->PatientPosition);
+  parameters.setpoint.baseSpeed_m_per_s = this->BaseSpeed / kMillimetresPerMetre;
+  parameters.setpoint.curvatureScale_per_m = this->CurvatureScale * kMillimetresPerMetre;
+  parameters.setpoint.clearanceScale_m = this->ClearanceScale / kMillimetresPerMetre;
+  if (this->SetpointForm != FROM_PRESET) {
+    parameters.setpoint.form = this->SetpointForm == 0 ? mrnav::SetpointForm::PaperAdditive
+                                                       : mrnav::SetpointForm::ProductCapped;
+  }
+  if (this->DragLaw != FROM_PRESET) {
+    const mrnav::DragLaw laws[] = { mrnav::DragLaw::Paper,
+                                    mrnav::DragLaw::Stokes,
+                                    mrnav::DragLaw::SchillerNaumann };
+    parameters.drag.law = laws[this->DragLaw];
+  }
+  if (this->WallEffect != FROM_PRESET) {
+    parameters.drag.wallEffect = this->WallEffect == 1;
+  }
+  if (this->Gravity != FROM_PRESET) {
+    parameters.gravity.enabled = this->Gravity == 1;
+  }
+  parameters.scanner.maxGradient_T_per_m = this->MaximumGradient / kMilliteslaPerTesla;
+  parameters.scanner.maxSlewRate_T_per_m_per_s = this->MaximumSlewRate;
+  parameters.scanner.maxRmsFraction = this->MaximumRmsFraction;
+  parameters.scanner.rmsWindow_s = this->RmsWindow;
+  parameters.validate();
+  return parameters;
+}
+
+mrnav::FlowWaveform vtkMRNavTrajectorySimulator::CoreFlow(vtkTable* flowTable) const
+{
+  const double flow_m3_per_s = this->FlowRate / kMillilitresPerCubicMetre;
+  switch (this->FlowProfile) {
+    case NORMAL:
+      return this->HeartRate > 0.0 ? mrnav::FlowWaveform::normal(flow_m3_per_s, this->HeartRate)
+                                   : mrnav::FlowWaveform::normal(flow_m3_per_s);
+    case HIGH:
+      return this->HeartRate > 0.0 ? mrnav::FlowWaveform::high(flow_m3_per_s, this->HeartRate)
+                                   : mrnav::FlowWaveform::high(flow_m3_per_s);
+    case TABLE:
+      return TableFlow(flowTable, this->FlowPeriod);
+    case CONSTANT:
+    default:
+      return mrnav::FlowWaveform::constant(flow_m3_per_s);
+  }
+}
+
+mrnav::NavigationOptions vtkMRNavTrajectorySimulator::CoreOptions(
+  vtkTable* flowTable,
+  const mrnav::PathInterpolant& path,
+  const PathSamples& samples,
+  const mrnav::ModelParameters& parameters) const
+{
+  mrnav::NavigationOptions options;
+  options.flow.waveform = this->CoreFlow(flowTable);
+  const mrnav::RadialProfileKind profiles[] = { mrnav::RadialProfileKind::Plug,
+                                                mrnav::RadialProfileKind::Poiseuille,
+                                                mrnav::RadialProfileKind::Womersley };
+  options.flow.profile = profiles[this->RadialProfile];
+  options.flow.direction =
+    this->FlowWithTravel ? mrnav::FlowDirection::WithTravel : mrnav::FlowDirection::AgainstTravel;
+  options.safetyMargin_m = this->SafetyMargin / kMillimetresPerMetre;
+  if (samples.hasCorridor) {
+    options.corridorRadius_m = CorridorRadiusAlong(path, samples.points_m, samples.corridor_m);
+  }
+  options.gravityDirection = Eigen::Vector3d(this->GravityDirection);
+  if (options.gravityDirection.isZero()) {
+    options.gravityDirection =
+      mrnav::gravityDirectionInPatient(parameters.operation.patientPosition);
+  }
+  options.initialOffset_m = Eigen::Vector3d(this->StartOffset) / kMillimetresPerMetre;
+  options.curvatureWidth_m = this->CurvatureWidth / kMillimetresPerMetre;
+  options.tracking.noise_m = this->TrackingNoise / kMillimetresPerMetre;
+  options.tracking.latency_s = this->TrackingLatency;
+  options.tracking.seed = static_cast<std::uint64_t>(this->Seed);
+  options.tracking.filter = this->TrackingFilter == TRACKING_KALMAN
+                              ? mrnav::TrackingFilter::Kalman
+                              : mrnav::TrackingFilter::FiniteDifference;
+  options.tracking.kalmanProcessNoise_m_per_s2 = this->KalmanProcessNoise / kMillimetresPerMetre;
+  options.tracking.kalmanMeasurementNoise_m = this->KalmanMeasurementNoise / kMillimetresPerMetre;
+  options.timeLimit_s = this->TimeLimit;
+  return options;
+}
 
 std::shared_ptr<const vtkMRNavTrajectorySimulator::Run> vtkMRNavTrajectorySimulator::Simulate(
   vtkPolyData* input,
@@ -230,210 +515,24 @@ std::shared_ptr<const vtkMRNavTrajectorySimulator::Run> vtkMRNavTrajectorySimula
   run->madeFrom = madeFrom;
   this->LastRun = run;
 
-  // The path: one polyline of the input, in metres, with the lumen radius.
-  if (!input || input->GetNumberOfLines() <= this->PathIndex || this->PathIndex < 0) {
-    run->error = "the input has no polyline number " + std::to_string(this->PathIndex) +
-                 ": a centerline is needed";
-    return run;
-  }
-  vtkDataArray* radius = input->GetPointData()->GetArray(this->RadiusArrayName.c_str());
-  if (!radius) {
-    run->error =
-      "the centerline has no '" + this->RadiusArrayName + "' point array (the lumen radius in mm)";
-    return run;
-  }
-  // The corridor is MRNav Corridor Tube's when the input comes from it: the
-  // corridor drawn is the corridor simulated, made for this sphere.
-  vtkDataArray* corridor = input->GetPointData()->GetArray(this->CorridorRadiusArrayName.c_str());
-  run->safetyMargin_mm = this->SafetyMargin;
-  if (corridor) {
-    if (vtkDataArray* margin = input->GetFieldData()->GetArray("CorridorSafetyMargin")) {
-      run->safetyMargin_mm = margin->GetNumberOfTuples() > 0 ? margin->GetTuple1(0) : 0.0;
-    }
-    vtkDataArray* madeFor = input->GetFieldData()->GetArray("CorridorSphereRadius");
-    if (madeFor && madeFor->GetNumberOfTuples() > 0 &&
-        std::abs(madeFor->GetTuple1(0) - this->SphereRadius) > 1e-9 * this->SphereRadius) {
-      std::ostringstream text;
-      text << "the corridor was made for a sphere of radius " << madeFor->GetTuple1(0)
-           << " mm, the simulated sphere has " << this->SphereRadius
-           << " mm: give MRNav Corridor Tube and the simulator the same sphere radius";
-      run->error = text.str();
-      return run;
-    }
-  }
-  // The lumen's area-equivalent radius, for the flow, where the centerline
-  // has it (MRNav Vessel Centerline's EquivalentRadius): the radius above is
-  // the clearance to the nearest wall, smaller where the lumen is not round.
-  vtkDataArray* flowRadius = this->FlowRadiusArrayName.empty()
-                               ? nullptr
-                               : input->GetPointData()->GetArray(this->FlowRadiusArrayName.c_str());
-  vtkNew<vtkIdList> ids;
-  input->GetLines()->InitTraversal();
-  for (int n = 0; n <= this->PathIndex; ++n) {
-    input->GetLines()->GetNextCell(ids);
-  }
-  std::vector<Eigen::Vector3d> points_m;
-  std::vector<double> radius_m, corridor_m, flowRadius_m;
-  for (vtkIdType n = 0; n < ids->GetNumberOfIds(); ++n) {
-    double point[3];
-    input->GetPoint(ids->GetId(n), point);
-    const Eigen::Vector3d p = Eigen::Vector3d(point) / kMillimetresPerMetre;
-    if (!points_m.empty() && (p - points_m.back()).norm() < 1e-9) {
-      continue;
-    }
-    points_m.push_back(p);
-    radius_m.push_back(radius->GetTuple1(ids->GetId(n)) / kMillimetresPerMetre);
-    if (flowRadius) {
-      // Never narrower than the clearance: the lumen holds the inscribed sphere.
-      flowRadius_m.push_back(
-        std::max(flowRadius->GetTuple1(ids->GetId(n)), radius->GetTuple1(ids->GetId(n))) /
-        kMillimetresPerMetre);
-    }
-    if (corridor) {
-      corridor_m.push_back(corridor->GetTuple1(ids->GetId(n)) / kMillimetresPerMetre);
-    }
-  }
-
   try {
-    auto interpolant = std::make_unique<mrnav::PathInterpolant>(points_m, radius_m);
-    if (flowRadius) {
-      interpolant->setFlowRadii(flowRadius_m);
-    }
-    run->path = std::move(interpolant);
+    const PathSamples samples = this->ReadPath(input, run->safetyMargin_mm);
+    run->path = MakeInterpolant(
+      samples.points_m, samples.radius_m, samples.hasFlowRadius ? &samples.flowRadius_m : nullptr);
     const mrnav::PathInterpolant& path = *run->path;
-
     mrnav::ModelParameters& parameters = run->parameters;
-    parameters = mrnav::makeModelParameters(this->Preset == PAPER ? mrnav::Preset::Paper
-                                                                  : mrnav::Preset::Physical);
-    parameters.sphere.radius_m = this->SphereRadius / kMillimetresPerMetre;
-    parameters.sphere.magnetisation_A_per_m = this->Magnetisation;
-    parameters.sphere.density_kg_per_m3 = this->SphereDensity;
-    if (this->BloodDensity != 0.0) {
-      parameters.blood.density_kg_per_m3 = this->BloodDensity;
-    }
-    parameters.blood.viscosity_Pa_s = this->BloodViscosity * 1e-3;
-    parameters.timing.samplePeriod_s = this->SamplePeriod;
-    parameters.timing.gradientUpdatePeriod_s = this->UpdatePeriod;
-    parameters.timing.integrationStep_s = this->IntegrationStep;
-    if (this->GainDesign != FROM_PRESET) {
-      parameters.gains.design =
-        this->GainDesign == 1 ? mrnav::GainDesign::Plant : mrnav::GainDesign::Printed;
-    }
-    parameters.gains.kp = this->Kp;
-    parameters.gains.ki = this->Ki;
-    parameters.gains.kd = this->Kd;
-    parameters.gains.positionWeight_per_s = this->Kr;
-    parameters.sphere.b0_T = this->B0;
-    parameters.operation.dutyCycle = this->DutyCycle;
-    parameters.operation.patientPosition =
-      static_cast<mrnav::PatientPosition>(this->PatientPosition);
-    parameters.setpoint.baseSpeed_m_per_s = this->BaseSpeed / kMillimetresPerMetre;
-    parameters.setpoint.curvatureScale_per_m = this->CurvatureScale * kMillimetresPerMetre;
-    parameters.setpoint.clearanceScale_m = this->ClearanceScale / kMillimetresPerMetre;
-    if (this->SetpointForm != FROM_PRESET) {
-      parameters.setpoint.form = this->SetpointForm == 0 ? mrnav::SetpointForm::PaperAdditive
-                                                         : mrnav::SetpointForm::ProductCapped;
-    }
-    if (this->DragLaw != FROM_PRESET) {
-      const mrnav::DragLaw laws[] = { mrnav::DragLaw::Paper,
-                                      mrnav::DragLaw::Stokes,
-                                      mrnav::DragLaw::SchillerNaumann };
-      parameters.drag.law = laws[this->DragLaw];
-    }
-    if (this->WallEffect != FROM_PRESET) {
-      parameters.drag.wallEffect = this->WallEffect == 1;
-    }
-    if (this->Gravity != FROM_PRESET) {
-      parameters.gravity.enabled = this->Gravity == 1;
-    }
-    parameters.scanner.maxGradient_T_per_m = this->MaximumGradient / kMilliteslaPerTesla;
-    parameters.scanner.maxSlewRate_T_per_m_per_s = this->MaximumSlewRate;
-    parameters.scanner.maxRmsFraction = this->MaximumRmsFraction;
-    parameters.scanner.rmsWindow_s = this->RmsWindow;
-    parameters.validate();
-
-    mrnav::NavigationOptions options;
-    const double flow_m3_per_s = this->FlowRate / kMillilitresPerCubicMetre;
-    switch (this->FlowProfile) {
-      case CONSTANT:
-        options.flow.waveform = mrnav::FlowWaveform::constant(flow_m3_per_s);
-        break;
-      case NORMAL:
-        options.flow.waveform = this->HeartRate > 0.0
-                                  ? mrnav::FlowWaveform::normal(flow_m3_per_s, this->HeartRate)
-                                  : mrnav::FlowWaveform::normal(flow_m3_per_s);
-        break;
-      case HIGH:
-        options.flow.waveform = this->HeartRate > 0.0
-                                  ? mrnav::FlowWaveform::high(flow_m3_per_s, this->HeartRate)
-                                  : mrnav::FlowWaveform::high(flow_m3_per_s);
-        break;
-      case TABLE: {
-        vtkDataArray* time =
-          flowTable ? vtkDataArray::SafeDownCast(flowTable->GetColumnByName("Time")) : nullptr;
-        vtkDataArray* flow =
-          flowTable ? vtkDataArray::SafeDownCast(flowTable->GetColumnByName("Flow")) : nullptr;
-        if (!time || !flow || time->GetNumberOfTuples() < 2) {
-          throw std::invalid_argument("the flow profile is a table, but input 1 has no 'Time' "
-                                      "and 'Flow' columns with at least two rows");
-        }
-        std::vector<double> t, q;
-        for (vtkIdType n = 0; n < time->GetNumberOfTuples(); ++n) {
-          t.push_back(time->GetTuple1(n));
-          q.push_back(flow->GetTuple1(n) / kMillilitresPerCubicMetre);
-        }
-        options.flow.waveform = mrnav::FlowWaveform::fromSamples(t, q, this->FlowPeriod);
-        break;
-      }
-    }
-    const mrnav::RadialProfileKind profiles[] = { mrnav::RadialProfileKind::Plug,
-                                                  mrnav::RadialProfileKind::Poiseuille,
-                                                  mrnav::RadialProfileKind::Womersley };
-    options.flow.profile = profiles[this->RadialProfile];
-    options.flow.direction =
-      this->FlowWithTravel ? mrnav::FlowDirection::WithTravel : mrnav::FlowDirection::AgainstTravel;
-    options.safetyMargin_m = this->SafetyMargin / kMillimetresPerMetre;
-    if (corridor) {
-      options.corridorRadius_m = CorridorRadiusAlong(path, points_m, corridor_m);
-    }
-    options.gravityDirection = Eigen::Vector3d(this->GravityDirection);
-    if (options.gravityDirection.isZero()) {
-      options.gravityDirection =
-        mrnav::gravityDirectionInPatient(parameters.operation.patientPosition);
-    }
-    options.initialOffset_m = Eigen::Vector3d(this->StartOffset) / kMillimetresPerMetre;
-    options.curvatureWidth_m = this->CurvatureWidth / kMillimetresPerMetre;
-    options.tracking.noise_m = this->TrackingNoise / kMillimetresPerMetre;
-    options.tracking.latency_s = this->TrackingLatency;
-    options.tracking.seed = static_cast<std::uint64_t>(this->Seed);
-    options.tracking.filter = this->TrackingFilter == TRACKING_KALMAN
-                                ? mrnav::TrackingFilter::Kalman
-                                : mrnav::TrackingFilter::FiniteDifference;
-    options.tracking.kalmanProcessNoise_m_per_s2 = this->KalmanProcessNoise / kMillimetresPerMetre;
-    options.tracking.kalmanMeasurementNoise_m = this->KalmanMeasurementNoise / kMillimetresPerMetre;
-    options.timeLimit_s = this->TimeLimit;
+    parameters = this->CoreParameters();
+    const mrnav::NavigationOptions options =
+      this->CoreOptions(flowTable, path, samples, parameters);
 
     const mrnav::NavigationSimulator simulator(path, parameters, options);
-    if (!(simulator.model().corridorRadius_m(0.0) >= mrnav::kClosedCorridor_m)) {
-      std::ostringstream text;
-      text << "the corridor is closed at the injection site: the lumen radius there ("
-           << radius_m.front() * kMillimetresPerMetre << " mm) leaves no room for the sphere ("
-           << this->SphereRadius << " mm) and the safety margin (" << this->SafetyMargin << " mm)";
-      run->error = text.str();
-      return run;
-    }
-    const Eigen::Vector3d tangent = path.derivatives(0.0).first.normalized();
-    const Eigen::Vector3d sideways =
-      options.initialOffset_m - options.initialOffset_m.dot(tangent) * tangent;
-    const double room_m = path.radius_m(0.0) - parameters.sphere.radius_m;
-    if (sideways.norm() > room_m) {
-      std::ostringstream text;
-      text << "the start offset puts the sphere outside the lumen: " << sideways.norm() * 1e3
-           << " mm sideways at the injection site, where its centre has "
-           << std::max(0.0, room_m) * 1e3 << " mm of room (lumen radius minus sphere radius)";
-      run->error = text.str();
-      return run;
-    }
+    CheckStart(simulator,
+               path,
+               parameters,
+               options,
+               samples.radius_m.front(),
+               this->SphereRadius,
+               this->SafetyMargin);
     // What the run used: the gravity direction and, for a plant design, the gains.
     parameters = simulator.model().parameters();
     run->kalmanMeasurementNoise_mm =
@@ -444,22 +543,11 @@ std::shared_ptr<const vtkMRNavTrajectorySimulator::Run> vtkMRNavTrajectorySimula
       this->SearchSuggestions(*run, path, options);
     }
 
-    // The path's figures for the report: curvature from the C² fit the run
-    // used (pchip's would be noise), radii on a 0.1 mm grid.
-    run->maxPathCurvature_per_mm =
-      simulator.model().curvature().maxCurvature_per_m() / kMillimetresPerMetre;
-    run->curvatureWidth_mm = simulator.model().curvature().width_m() * kMillimetresPerMetre;
-    const double length = path.length_m();
-    const int steps = std::max(2, static_cast<int>(length * 1e4));
-    run->minVesselRadius_mm = std::numeric_limits<double>::infinity();
-    run->minCorridorRadius_mm = std::numeric_limits<double>::infinity();
-    for (int n = 0; n <= steps; ++n) {
-      const double s = length * n / steps;
-      run->minVesselRadius_mm =
-        std::min(run->minVesselRadius_mm, path.radius_m(s) * kMillimetresPerMetre);
-      run->minCorridorRadius_mm = std::min(
-        run->minCorridorRadius_mm, simulator.model().corridorRadius_m(s) * kMillimetresPerMetre);
-    }
+    const PathFigures figures = MeasurePath(path, simulator);
+    run->maxPathCurvature_per_mm = figures.maxCurvature_per_mm;
+    run->curvatureWidth_mm = figures.curvatureWidth_mm;
+    run->minVesselRadius_mm = figures.minVesselRadius_mm;
+    run->minCorridorRadius_mm = figures.minCorridorRadius_mm;
   } catch (const std::exception& error) {
     run->error = error.what();
   }
@@ -518,6 +606,206 @@ int vtkMRNavTrajectorySimulator::RequestInformation(vtkInformation*,
   return 1;
 }
 
+namespace {
+
+/// Played through time, output 0 is the path travelled until the time asked
+/// for; without one, the whole path.
+double TravelledUntil(vtkInformationVector* outputVector, vtkPolyData* output)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  double until = std::numeric_limits<double>::infinity();
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())) {
+    until = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+    output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), until);
+  }
+  return until;
+}
+
+/// Output 0's polyline and point data: the dense trajectory until `until`.
+void WriteTrajectory(vtkPolyData* output, const mrnav::NavigationResult& result, double until)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  auto time = NamedArray("Time");
+  auto velocity = NamedArray("Velocity", 3);
+  auto deviation = NamedArray("Deviation");
+  auto abscissa = NamedArray("Abscissas");
+  auto gradient = NamedArray("Gradient", 3);
+  auto magnetic = NamedArray("MagneticForce", 3);
+  auto drag = NamedArray("DragForce", 3);
+  auto reynolds = NamedArray("Reynolds");
+  vtkNew<vtkUnsignedCharArray> inside;
+  inside->SetName("InsideCorridor");
+  // A navigation refused or stopped before its first update has no
+  // trajectory: the outputs stay empty, the summary and report say why.
+  const auto travelled = static_cast<vtkIdType>(std::max<std::ptrdiff_t>(
+    result.trajectory.empty() ? 0 : 1,
+    std::upper_bound(result.trajectory.begin(),
+                     result.trajectory.end(),
+                     until + 1e-9,
+                     [](double t, const mrnav::TrajectoryPoint& p) { return t < p.time_s; }) -
+      result.trajectory.begin()));
+  if (travelled > 0)
+    lines->InsertNextCell(travelled);
+  for (vtkIdType n = 0; n < travelled; ++n) {
+    const mrnav::TrajectoryPoint& p = result.trajectory[n];
+    const Eigen::Vector3d x = p.position_m * kMillimetresPerMetre;
+    lines->InsertCellPoint(points->InsertNextPoint(x.data()));
+    time->InsertNextValue(p.time_s);
+    velocity->InsertNextTuple(Eigen::Vector3d(p.velocity_m_per_s * kMillimetresPerMetre).data());
+    deviation->InsertNextValue(p.deviation_m * kMillimetresPerMetre);
+    abscissa->InsertNextValue(p.abscissa_m * kMillimetresPerMetre);
+    gradient->InsertNextTuple(Eigen::Vector3d(p.gradient_T_per_m * kMilliteslaPerTesla).data());
+    magnetic->InsertNextTuple(Eigen::Vector3d(p.magneticForce_N * kMicronewtonsPerNewton).data());
+    drag->InsertNextTuple(Eigen::Vector3d(p.dragForce_N * kMicronewtonsPerNewton).data());
+    reynolds->InsertNextValue(p.reynolds);
+    inside->InsertNextValue(p.insideCorridor ? 1 : 0);
+  }
+  output->SetPoints(points);
+  output->SetLines(lines);
+  for (vtkDataArray* array : { static_cast<vtkDataArray*>(time),
+                               static_cast<vtkDataArray*>(velocity),
+                               static_cast<vtkDataArray*>(deviation),
+                               static_cast<vtkDataArray*>(abscissa),
+                               static_cast<vtkDataArray*>(gradient),
+                               static_cast<vtkDataArray*>(magnetic),
+                               static_cast<vtkDataArray*>(drag),
+                               static_cast<vtkDataArray*>(reynolds),
+                               static_cast<vtkDataArray*>(inside) }) {
+    output->GetPointData()->AddArray(array);
+  }
+  output->GetPointData()->SetActiveScalars("Deviation");
+}
+
+/// The run's summary, its preset and the patient position, as field data.
+void WriteSummary(vtkFieldData* field,
+                  const mrnav::NavigationSummary& summary,
+                  const mrnav::ModelParameters& parameters)
+{
+  mrnav::AddFieldValue(field, "ReachedTarget", summary.reachedTarget ? 1.0 : 0.0);
+  mrnav::AddFieldValue(
+    field, "TransitTime", summary.transitTime_s ? *summary.transitTime_s : std::nan(""));
+  mrnav::AddFieldValue(field, "MaxDeviation", summary.maxDeviation_m * kMillimetresPerMetre);
+  mrnav::AddFieldValue(field, "RmsDeviation", summary.rmsDeviation_m * kMillimetresPerMetre);
+  mrnav::AddFieldValue(field, "CorridorViolations", summary.corridorViolations);
+  mrnav::AddFieldValue(field,
+                       "FirstViolationTime",
+                       summary.firstViolationTime_s ? *summary.firstViolationTime_s : std::nan(""));
+  mrnav::AddFieldValue(field,
+                       "FirstViolationAbscissa",
+                       summary.firstViolationAbscissa_m
+                         ? *summary.firstViolationAbscissa_m * kMillimetresPerMetre
+                         : std::nan(""));
+  mrnav::AddFieldValue(field, "WallContacts", summary.wallContacts);
+  mrnav::AddFieldValue(
+    field, "MaxGradientNorm", summary.maxGradientNorm_T_per_m * kMilliteslaPerTesla);
+  mrnav::AddFieldValue(field, "SaturationFraction", summary.saturationFraction);
+  mrnav::AddFieldValue(field, "SimulatedTime", summary.simulatedTime_s);
+  mrnav::AddFieldValue(field, "PathLength", summary.pathLength_m * kMillimetresPerMetre);
+  auto maxGradient = NamedArray("MaxAbsGradient", 3);
+  maxGradient->InsertNextTuple(
+    Eigen::Vector3d(summary.maxAbsGradient_T_per_m * kMilliteslaPerTesla).data());
+  field->AddArray(maxGradient);
+  vtkNew<vtkStringArray> termination;
+  termination->SetName("Termination");
+  termination->InsertNextValue(mrnav::terminationReasonName(summary.termination));
+  termination->InsertNextValue(summary.message);
+  field->AddArray(termination);
+  vtkNew<vtkStringArray> preset;
+  preset->SetName("Preset");
+  preset->InsertNextValue(mrnav::presetName(parameters.preset));
+  field->AddArray(preset);
+  // The frame of the commands is patient LPS; MRNav Gradient Waveform turns
+  // them into the scanner's axes with this.
+  mrnav::AddFieldString(
+    field, "PatientPosition", mrnav::patientPositionName(parameters.operation.patientPosition));
+}
+
+/// Output 1: one row per controller sample (timeseries.csv columns).
+void WriteTimeSeries(vtkTable* series,
+                     const std::vector<mrnav::NavigationSample>& samples,
+                     mrnav::PatientPosition patientPosition)
+{
+  const char* columns[] = { "time_s",
+                            "abscissa_mm",
+                            "x_mm",
+                            "y_mm",
+                            "z_mm",
+                            "speed_m_per_s",
+                            "setpoint_speed_m_per_s",
+                            "blood_speed_m_per_s",
+                            "deviation_mm",
+                            "curvature_per_mm",
+                            "flow_ml_per_s",
+                            "gx_mT_per_m",
+                            "gy_mT_per_m",
+                            "gz_mT_per_m",
+                            "gx_scanner_mT_per_m",
+                            "gy_scanner_mT_per_m",
+                            "gz_scanner_mT_per_m",
+                            "vessel_radius_mm",
+                            "corridor_radius_mm",
+                            "reynolds",
+                            "inside_corridor",
+                            "saturated" };
+  std::vector<vtkSmartPointer<vtkDoubleArray>> table;
+  for (const char* name : columns) {
+    table.push_back(NamedArray(name));
+    table.back()->SetNumberOfValues(static_cast<vtkIdType>(samples.size()));
+  }
+  const Eigen::Matrix3d scannerFromPatient = mrnav::scannerFromPatient(patientPosition);
+  for (std::size_t n = 0; n < samples.size(); ++n) {
+    const mrnav::NavigationSample& s = samples[n];
+    const Eigen::Vector3d scanner = scannerFromPatient * s.gradient_T_per_m * kMilliteslaPerTesla;
+    const double row[] = { s.time_s,
+                           s.abscissa_m * kMillimetresPerMetre,
+                           s.position_m.x() * kMillimetresPerMetre,
+                           s.position_m.y() * kMillimetresPerMetre,
+                           s.position_m.z() * kMillimetresPerMetre,
+                           s.speed_m_per_s,
+                           s.setpointSpeed_m_per_s,
+                           s.bloodSpeed_m_per_s,
+                           s.deviation_m * kMillimetresPerMetre,
+                           s.curvature_per_m / kMillimetresPerMetre,
+                           s.flowRate_m3_per_s * kMillilitresPerCubicMetre,
+                           s.gradient_T_per_m.x() * kMilliteslaPerTesla,
+                           s.gradient_T_per_m.y() * kMilliteslaPerTesla,
+                           s.gradient_T_per_m.z() * kMilliteslaPerTesla,
+                           scanner.x(),
+                           scanner.y(),
+                           scanner.z(),
+                           s.vesselRadius_m * kMillimetresPerMetre,
+                           s.corridorRadius_m * kMillimetresPerMetre,
+                           s.reynolds,
+                           s.insideCorridor ? 1.0 : 0.0,
+                           s.saturated ? 1.0 : 0.0 };
+    for (std::size_t c = 0; c < table.size(); ++c) {
+      table[c]->SetValue(static_cast<vtkIdType>(n), row[c]);
+    }
+  }
+  for (auto& column : table) {
+    series->AddColumn(column);
+  }
+}
+
+} // namespace
+
+void vtkMRNavTrajectorySimulator::WriteRunRecords(vtkFieldData* field, const Run& run) const
+{
+  mrnav::AddFieldValue(field, "MaxPathCurvature", run.maxPathCurvature_per_mm);
+  mrnav::AddFieldValue(field, "MinVesselRadius", run.minVesselRadius_mm);
+  mrnav::AddFieldValue(field, "MinCorridorRadius", run.minCorridorRadius_mm);
+  this->AddParameterRecords(field, run.parameters);
+  if (run.suggestionsSearched) {
+    mrnav::AddSuggestions(field, run.suggestions);
+  }
+  mrnav::AddFieldValue(field, mrnav::ParameterName("safety_margin_mm"), run.safetyMargin_mm);
+  mrnav::AddFieldValue(field, mrnav::ParameterName("curvature_width_mm"), run.curvatureWidth_mm);
+  mrnav::AddFieldValue(
+    field, mrnav::ParameterName("kalman_measurement_noise_mm"), run.kalmanMeasurementNoise_mm);
+}
+
 int vtkMRNavTrajectorySimulator::RequestData(vtkInformation*,
                                              vtkInformationVector** inputVector,
                                              vtkInformationVector* outputVector)
@@ -535,190 +823,13 @@ int vtkMRNavTrajectorySimulator::RequestData(vtkInformation*,
     series->Initialize();
     return mrnav::ReportFailure(this, this->LastErrorMessage, run->error);
   }
-  const mrnav::NavigationResult& result = run->result;
-  const mrnav::ModelParameters& parameters = run->parameters;
-
-  // Played through time, output 0 is the path travelled so far.
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  double until = std::numeric_limits<double>::infinity();
-  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())) {
-    until = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
-    output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), until);
-  }
-
-  {
-    // Output 0: the dense trajectory.
-    vtkNew<vtkPoints> points;
-    points->SetDataTypeToDouble();
-    vtkNew<vtkCellArray> lines;
-    auto time = NamedArray("Time");
-    auto velocity = NamedArray("Velocity", 3);
-    auto deviation = NamedArray("Deviation");
-    auto abscissa = NamedArray("Abscissas");
-    auto gradient = NamedArray("Gradient", 3);
-    auto magnetic = NamedArray("MagneticForce", 3);
-    auto drag = NamedArray("DragForce", 3);
-    auto reynolds = NamedArray("Reynolds");
-    vtkNew<vtkUnsignedCharArray> inside;
-    inside->SetName("InsideCorridor");
-    // A navigation refused or stopped before its first update has no
-    // trajectory: the outputs stay empty, the summary and report say why.
-    const auto travelled = static_cast<vtkIdType>(std::max<std::ptrdiff_t>(
-      result.trajectory.empty() ? 0 : 1,
-      std::upper_bound(result.trajectory.begin(),
-                       result.trajectory.end(),
-                       until + 1e-9,
-                       [](double t, const mrnav::TrajectoryPoint& p) { return t < p.time_s; }) -
-        result.trajectory.begin()));
-    if (travelled > 0)
-      lines->InsertNextCell(travelled);
-    for (vtkIdType n = 0; n < travelled; ++n) {
-      const mrnav::TrajectoryPoint& p = result.trajectory[n];
-      const Eigen::Vector3d x = p.position_m * kMillimetresPerMetre;
-      lines->InsertCellPoint(points->InsertNextPoint(x.data()));
-      time->InsertNextValue(p.time_s);
-      velocity->InsertNextTuple(Eigen::Vector3d(p.velocity_m_per_s * kMillimetresPerMetre).data());
-      deviation->InsertNextValue(p.deviation_m * kMillimetresPerMetre);
-      abscissa->InsertNextValue(p.abscissa_m * kMillimetresPerMetre);
-      gradient->InsertNextTuple(Eigen::Vector3d(p.gradient_T_per_m * kMilliteslaPerTesla).data());
-      magnetic->InsertNextTuple(Eigen::Vector3d(p.magneticForce_N * kMicronewtonsPerNewton).data());
-      drag->InsertNextTuple(Eigen::Vector3d(p.dragForce_N * kMicronewtonsPerNewton).data());
-      reynolds->InsertNextValue(p.reynolds);
-      inside->InsertNextValue(p.insideCorridor ? 1 : 0);
-    }
-    output->SetPoints(points);
-    output->SetLines(lines);
-    for (vtkDataArray* array : { static_cast<vtkDataArray*>(time),
-                                 static_cast<vtkDataArray*>(velocity),
-                                 static_cast<vtkDataArray*>(deviation),
-                                 static_cast<vtkDataArray*>(abscissa),
-                                 static_cast<vtkDataArray*>(gradient),
-                                 static_cast<vtkDataArray*>(magnetic),
-                                 static_cast<vtkDataArray*>(drag),
-                                 static_cast<vtkDataArray*>(reynolds),
-                                 static_cast<vtkDataArray*>(inside) }) {
-      output->GetPointData()->AddArray(array);
-    }
-    output->GetPointData()->SetActiveScalars("Deviation");
-
-    // Field data: the summary.
-    const mrnav::NavigationSummary& summary = result.summary;
-    vtkFieldData* field = output->GetFieldData();
-    mrnav::AddFieldValue(field, "ReachedTarget", summary.reachedTarget ? 1.0 : 0.0);
-    mrnav::AddFieldValue(
-      field, "TransitTime", summary.transitTime_s ? *summary.transitTime_s : std::nan(""));
-    mrnav::AddFieldValue(field, "MaxDeviation", summary.maxDeviation_m * kMillimetresPerMetre);
-    mrnav::AddFieldValue(field, "RmsDeviation", summary.rmsDeviation_m * kMillimetresPerMetre);
-    mrnav::AddFieldValue(field, "CorridorViolations", summary.corridorViolations);
-    mrnav::AddFieldValue(field,
-                         "FirstViolationTime",
-                         summary.firstViolationTime_s ? *summary.firstViolationTime_s
-                                                      : std::nan(""));
-    mrnav::AddFieldValue(field,
-                         "FirstViolationAbscissa",
-                         summary.firstViolationAbscissa_m
-                           ? *summary.firstViolationAbscissa_m * kMillimetresPerMetre
-                           : std::nan(""));
-    mrnav::AddFieldValue(field, "WallContacts", summary.wallContacts);
-    mrnav::AddFieldValue(
-      field, "MaxGradientNorm", summary.maxGradientNorm_T_per_m * kMilliteslaPerTesla);
-    mrnav::AddFieldValue(field, "SaturationFraction", summary.saturationFraction);
-    mrnav::AddFieldValue(field, "SimulatedTime", summary.simulatedTime_s);
-    mrnav::AddFieldValue(field, "PathLength", summary.pathLength_m * kMillimetresPerMetre);
-    auto maxGradient = NamedArray("MaxAbsGradient", 3);
-    maxGradient->InsertNextTuple(
-      Eigen::Vector3d(summary.maxAbsGradient_T_per_m * kMilliteslaPerTesla).data());
-    field->AddArray(maxGradient);
-    vtkNew<vtkStringArray> termination;
-    termination->SetName("Termination");
-    termination->InsertNextValue(mrnav::terminationReasonName(summary.termination));
-    termination->InsertNextValue(summary.message);
-    field->AddArray(termination);
-    vtkNew<vtkStringArray> preset;
-    preset->SetName("Preset");
-    preset->InsertNextValue(mrnav::presetName(parameters.preset));
-    field->AddArray(preset);
-    // The frame of the commands below is patient LPS; MRNav Gradient Waveform
-    // turns them into the scanner's axes with this.
-    mrnav::AddFieldString(
-      field, "PatientPosition", mrnav::patientPositionName(parameters.operation.patientPosition));
-
-    mrnav::AddFieldValue(field, "MaxPathCurvature", run->maxPathCurvature_per_mm);
-    mrnav::AddFieldValue(field, "MinVesselRadius", run->minVesselRadius_mm);
-    mrnav::AddFieldValue(field, "MinCorridorRadius", run->minCorridorRadius_mm);
-    this->AddParameterRecords(field, parameters);
-    if (run->suggestionsSearched) {
-      mrnav::AddSuggestions(field, run->suggestions);
-    }
-    mrnav::AddFieldValue(field, mrnav::ParameterName("safety_margin_mm"), run->safetyMargin_mm);
-    mrnav::AddFieldValue(field, mrnav::ParameterName("curvature_width_mm"), run->curvatureWidth_mm);
-    mrnav::AddFieldValue(
-      field, mrnav::ParameterName("kalman_measurement_noise_mm"), run->kalmanMeasurementNoise_mm);
-
-    // Output 1: one row per controller sample (timeseries.csv columns).
-    const char* columns[] = { "time_s",
-                              "abscissa_mm",
-                              "x_mm",
-                              "y_mm",
-                              "z_mm",
-                              "speed_m_per_s",
-                              "setpoint_speed_m_per_s",
-                              "blood_speed_m_per_s",
-                              "deviation_mm",
-                              "curvature_per_mm",
-                              "flow_ml_per_s",
-                              "gx_mT_per_m",
-                              "gy_mT_per_m",
-                              "gz_mT_per_m",
-                              "gx_scanner_mT_per_m",
-                              "gy_scanner_mT_per_m",
-                              "gz_scanner_mT_per_m",
-                              "vessel_radius_mm",
-                              "corridor_radius_mm",
-                              "reynolds",
-                              "inside_corridor",
-                              "saturated" };
-    std::vector<vtkSmartPointer<vtkDoubleArray>> table;
-    for (const char* name : columns) {
-      table.push_back(NamedArray(name));
-      table.back()->SetNumberOfValues(static_cast<vtkIdType>(result.samples.size()));
-    }
-    const Eigen::Matrix3d scannerFromPatient =
-      mrnav::scannerFromPatient(parameters.operation.patientPosition);
-    for (std::size_t n = 0; n < result.samples.size(); ++n) {
-      const mrnav::NavigationSample& s = result.samples[n];
-      const Eigen::Vector3d scanner = scannerFromPatient * s.gradient_T_per_m * kMilliteslaPerTesla;
-      const double row[] = { s.time_s,
-                             s.abscissa_m * kMillimetresPerMetre,
-                             s.position_m.x() * kMillimetresPerMetre,
-                             s.position_m.y() * kMillimetresPerMetre,
-                             s.position_m.z() * kMillimetresPerMetre,
-                             s.speed_m_per_s,
-                             s.setpointSpeed_m_per_s,
-                             s.bloodSpeed_m_per_s,
-                             s.deviation_m * kMillimetresPerMetre,
-                             s.curvature_per_m / kMillimetresPerMetre,
-                             s.flowRate_m3_per_s * kMillilitresPerCubicMetre,
-                             s.gradient_T_per_m.x() * kMilliteslaPerTesla,
-                             s.gradient_T_per_m.y() * kMilliteslaPerTesla,
-                             s.gradient_T_per_m.z() * kMilliteslaPerTesla,
-                             scanner.x(),
-                             scanner.y(),
-                             scanner.z(),
-                             s.vesselRadius_m * kMillimetresPerMetre,
-                             s.corridorRadius_m * kMillimetresPerMetre,
-                             s.reynolds,
-                             s.insideCorridor ? 1.0 : 0.0,
-                             s.saturated ? 1.0 : 0.0 };
-      for (std::size_t c = 0; c < table.size(); ++c) {
-        table[c]->SetValue(static_cast<vtkIdType>(n), row[c]);
-      }
-    }
-    for (auto& column : table) {
-      series->AddColumn(column);
-    }
-    series->GetFieldData()->PassData(field);
-  }
+  const double until = TravelledUntil(outputVector, output);
+  WriteTrajectory(output, run->result, until);
+  vtkFieldData* field = output->GetFieldData();
+  WriteSummary(field, run->result.summary, run->parameters);
+  this->WriteRunRecords(field, *run);
+  WriteTimeSeries(series, run->result.samples, run->parameters.operation.patientPosition);
+  series->GetFieldData()->PassData(field);
   return 1;
 }
 

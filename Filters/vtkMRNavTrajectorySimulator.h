@@ -42,6 +42,7 @@
 class vtkFieldData;
 class vtkTable;
 namespace mrnav {
+class FlowWaveform;
 struct ModelParameters;
 struct NavigationOptions;
 class PathInterpolant;
@@ -278,8 +279,24 @@ private:
   void operator=(const vtkMRNavTrajectorySimulator&) = delete;
 
   struct Run;
+  struct PathSamples;
   /// The run for these inputs and settings: the last one if none changed.
   std::shared_ptr<const Run> Simulate(vtkPolyData* input, vtkTable* flowTable);
+  /// The polyline PathIndex with its radii; the corridor's safety margin
+  /// (the tube's when the input comes from MRNav Corridor Tube) into
+  /// safetyMargin_mm.
+  PathSamples ReadPath(vtkPolyData* input, double& safetyMargin_mm) const;
+  /// The settings as the core's model parameters, in SI, validated.
+  mrnav::ModelParameters CoreParameters() const;
+  /// The blood flow of FlowProfile; input 1's table for TABLE.
+  mrnav::FlowWaveform CoreFlow(vtkTable* flowTable) const;
+  mrnav::NavigationOptions CoreOptions(vtkTable* flowTable,
+                                       const mrnav::PathInterpolant& path,
+                                       const PathSamples& samples,
+                                       const mrnav::ModelParameters& parameters) const;
+  /// The path's figures, the parameters, the suggestions and what the
+  /// corridor and tracker were given, as field data.
+  void WriteRunRecords(vtkFieldData* field, const Run& run) const;
   void AddParameterRecords(vtkFieldData* field, const mrnav::ModelParameters& parameters) const;
   /// When the run's verdict is unsafe, the smallest single changes that make
   /// it safe (mrnav::suggestChanges), into run.suggestions.
