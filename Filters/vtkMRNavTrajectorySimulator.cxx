@@ -3,9 +3,11 @@
 
 #include "MRNavFailure.h"
 #include "MRNavFieldData.h"
+#include "MRNavRobustFields.h"
 #include "MRNavSuggestionFields.h"
 
 #include "Corridor.h"
+#include "Ensemble.h"
 #include "FlowWaveform.h"
 #include "ModelParameters.h"
 #include "NavigationSimulator.h"
@@ -37,8 +39,10 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 vtkStandardNewMacro(vtkMRNavTrajectorySimulator);
@@ -57,8 +61,11 @@ struct vtkMRNavTrajectorySimulator::Run
   double curvatureWidth_mm = 0.0; ///< of the C² fit curvature comes from
   double minVesselRadius_mm = 0.0;
   double minCorridorRadius_mm = 0.0;
-  double safetyMargin_mm = 0.0;           ///< the corridor's: the tube's when it made it
-  double kalmanMeasurementNoise_mm = 0.0; ///< sigma_m the Kalman filter is given
+  double safetyMargin_mm = 0.0;                 ///< the corridor's: the tube's when it made it
+  double kalmanMeasurementNoise_mm = 0.0;       ///< sigma_m the Kalman filter is given
+  std::optional<mrnav::EnsembleVerdict> robust; ///< when EnsembleMembers > 0
+  mrnav::UncertaintySet uncertainty;
+  std::string mismatch = "none"; ///< the plan's --mismatch, as judged
   bool suggestionsSearched = false;
   std::vector<mrnav::Suggestion> suggestions; ///< empty when the plan is safe
 };
@@ -165,6 +172,7 @@ vtkMRNavTrajectorySimulator::vtkMRNavTrajectorySimulator()
   this->KalmanProcessNoise = options.tracking.kalmanProcessNoise_m_per_s2 * kMillimetresPerMetre;
   this->KalmanMeasurementNoise = options.tracking.kalmanMeasurementNoise_m * kMillimetresPerMetre;
   this->TimeLimit = options.timeLimit_s;
+  this->EnsembleMembers = mrnav::EnsembleOptions().members;
   this->SafetyMargin = corridor.safetyMargin_m * kMillimetresPerMetre;
 
   this->EnumerationTable = ::EnumerationTable();
@@ -494,6 +502,7 @@ mrnav::NavigationOptions vtkMRNavTrajectorySimulator::CoreOptions(
   options.tracking.kalmanProcessNoise_m_per_s2 = this->KalmanProcessNoise / kMillimetresPerMetre;
   options.tracking.kalmanMeasurementNoise_m = this->KalmanMeasurementNoise / kMillimetresPerMetre;
   options.timeLimit_s = this->TimeLimit;
+  options.plantMismatch = mrnav::parsePlantMismatch(this->Mismatch);
   return options;
 }
 
@@ -541,6 +550,10 @@ std::shared_ptr<const vtkMRNavTrajectorySimulator::Run> vtkMRNavTrajectorySimula
     run->model = std::make_unique<const mrnav::NavigationModel>(simulator.model());
     if (this->SuggestChanges) {
       this->SearchSuggestions(*run, path, options);
+    }
+    run->mismatch = options.plantMismatch.text();
+    if (this->EnsembleMembers > 0) {
+      this->JudgeEnsemble(*run, path, options);
     }
 
     const PathFigures figures = MeasurePath(path, simulator);
@@ -797,6 +810,10 @@ void vtkMRNavTrajectorySimulator::WriteRunRecords(vtkFieldData* field, const Run
   mrnav::AddFieldValue(field, "MinVesselRadius", run.minVesselRadius_mm);
   mrnav::AddFieldValue(field, "MinCorridorRadius", run.minCorridorRadius_mm);
   this->AddParameterRecords(field, run.parameters);
+  if (run.robust) {
+    mrnav::AddRobustVerdict(field, *run.robust, run.uncertainty);
+    mrnav::AddFieldString(field, "RobustMismatch", run.mismatch);
+  }
   if (run.suggestionsSearched) {
     mrnav::AddSuggestions(field, run.suggestions);
   }
@@ -856,6 +873,32 @@ void vtkMRNavTrajectorySimulator::SearchSuggestions(Run& run,
     this->SetProgressText(line.c_str());
     this->UpdateProgress(found / 5.0);
   });
+  this->SetProgressText(nullptr);
+}
+
+void vtkMRNavTrajectorySimulator::JudgeEnsemble(Run& run,
+                                                const mrnav::PathInterpolant& path,
+                                                const mrnav::NavigationOptions& options)
+{
+  // The same scenario as the suggestion search's (the waveform filter's
+  // verdict at its defaults, with this filter's limits).
+  mrnav::PlanScenario scenario;
+  scenario.path = &path;
+  scenario.parameters = run.parameters;
+  scenario.options = options;
+  const bool nominalSafe =
+    run.result.samples.size() >= 2 && mrnav::assessRun(run.result, scenario).verdict.safe;
+  mrnav::EnsembleOptions ensemble;
+  ensemble.members = this->EnsembleMembers;
+  ensemble.threads = std::max(1u, std::thread::hardware_concurrency());
+  ensemble.seed = static_cast<std::uint64_t>(this->Seed);
+  ensemble.uncertainty = mrnav::parseUncertaintySet(this->Uncertainty);
+  run.uncertainty = ensemble.uncertainty;
+  const std::string text =
+    "Judging the plan over " + std::to_string(ensemble.members) + " plant members";
+  this->SetProgressText(text.c_str());
+  this->UpdateProgress(0.0);
+  run.robust = mrnav::judgeEnsemble(scenario, nominalSafe, ensemble);
   this->SetProgressText(nullptr);
 }
 

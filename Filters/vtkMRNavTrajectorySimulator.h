@@ -196,6 +196,19 @@ public:
   vtkGetMacro(SuggestChanges, bool);
   vtkBooleanMacro(SuggestChanges, bool);
 
+  /// What the plant knows and the controller does not (mrnav::PlantMismatch):
+  /// "magnetisation=-3%,flow-phase=0.05"; "" or "none": the nominal plant.
+  vtkSetStdStringFromCharMacro(Mismatch);
+  vtkGetCharFromStdStringMacro(Mismatch);
+  /// Plant members the plan is judged over besides its nominal run
+  /// (mrnav::judgeEnsemble); 0: the nominal run alone.
+  vtkSetClampMacro(EnsembleMembers, int, 0, 100000);
+  vtkGetMacro(EnsembleMembers, int);
+  /// The members' uncertainty set, "NAME=SPREAD,..." over PHYSICS.md's set;
+  /// "": that set.
+  vtkSetStdStringFromCharMacro(Uncertainty);
+  vtkGetCharFromStdStringMacro(Uncertainty);
+
   /// Scanner: G_max (mT/m) and slew limit (T/m/s).
   vtkSetMacro(MaximumGradient, double);
   vtkGetMacro(MaximumGradient, double);
@@ -303,6 +316,11 @@ private:
   void SearchSuggestions(Run& run,
                          const mrnav::PathInterpolant& path,
                          const mrnav::NavigationOptions& options);
+  /// The plan judged over EnsembleMembers plants (mrnav::judgeEnsemble),
+  /// into run.robust.
+  void JudgeEnsemble(Run& run,
+                     const mrnav::PathInterpolant& path,
+                     const mrnav::NavigationOptions& options);
   std::shared_ptr<const Run> LastRun;
 
   // Settings the core owns: set by the constructor from its parameter
@@ -356,6 +374,9 @@ private:
   int Gravity = FROM_PRESET;
   double GravityDirection[3] = { 0.0, 0.0, 0.0 }; ///< zero: from the patient position
   bool SuggestChanges = false;
+  std::string Mismatch;
+  int EnsembleMembers;
+  std::string Uncertainty;
   int PathIndex = 0;
   std::string RadiusArrayName = "MaximumInscribedSphereRadius";
   std::string CorridorRadiusArrayName = "CorridorRadius";

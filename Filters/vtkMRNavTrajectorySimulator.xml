@@ -208,6 +208,16 @@
         <DoubleRangeDomain name="range" min="0" max="100" />
         <Documentation>Width of the C2 fit of the centerline that curvature is taken from (the setpoint's slow-down in bends, the time series and the report), mm. 0: automatic, comparable to the lumen radius.</Documentation>
       </DoubleVectorProperty>
+      <StringVectorProperty name="Mismatch" command="SetMismatch" number_of_elements="1" default_values="" panel_visibility="advanced">
+        <Documentation>What the plant knows and the controller does not (PHYSICS.md, model error): NAME=VALUE terms separated by commas, magnetisation, drag, sphere-radius, flow-amplitude and gradient as relative changes (-3% or -0.03), flow-phase in s; empty or none: the nominal plant. The controller, the setpoint and the corridor stay nominal.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="EnsembleMembers" command="SetEnsembleMembers" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" />
+        <Documentation>Plant members the plan is judged over besides its nominal run, each drawn uniformly from the uncertainty set with its own tracking-noise seed; the verdict is safe (every member succeeds), marginal (the nominal run succeeds, some member fails) or unsafe, with the success probability and its Wilson 95 % interval and the worst member. 0: the nominal run alone.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="Uncertainty" command="SetUncertainty" number_of_elements="1" default_values="" panel_visibility="advanced">
+        <Documentation>The members' spreads, NAME=SPREAD terms over the default set (magnetisation 5%, drag 20%, sphere-radius 5%, flow-amplitude 20%, flow-phase 0.05 s, gradient 5%); empty: that set.</Documentation>
+      </StringVectorProperty>
       <IntVectorProperty name="SuggestChanges" command="SetSuggestChanges" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool" />
         <Documentation>When the plan is not safe, find the smallest single change that makes it safe (G_max, sphere radius, Tp, flow rate, duty cycle), each by bisection with the simulation itself, and show it in the Plan panel and the report. Each suggestion costs several runs.</Documentation>
@@ -298,7 +308,7 @@
         <Property name="DragLaw" /><Property name="WallEffect" /><Property name="Gravity" /><Property name="GravityDirection" /><Property name="B0" />
       </PropertyGroup>
       <PropertyGroup label="Scanner and tracking">
-        <Property name="MaximumGradient" /><Property name="MaximumSlewRate" /><Property name="PatientPosition" /><Property name="DutyCycle" /><Property name="MaximumRmsFraction" /><Property name="RmsWindow" /><Property name="SafetyMargin" /><Property name="TrackingNoise" /><Property name="TrackingLatency" /><Property name="Seed" /><Property name="TrackingFilter" /><Property name="KalmanProcessNoise" /><Property name="KalmanMeasurementNoise" /><Property name="SuggestChanges" />
+        <Property name="MaximumGradient" /><Property name="MaximumSlewRate" /><Property name="PatientPosition" /><Property name="DutyCycle" /><Property name="MaximumRmsFraction" /><Property name="RmsWindow" /><Property name="SafetyMargin" /><Property name="TrackingNoise" /><Property name="TrackingLatency" /><Property name="Seed" /><Property name="TrackingFilter" /><Property name="KalmanProcessNoise" /><Property name="KalmanMeasurementNoise" /><Property name="SuggestChanges" /><Property name="Mismatch" /><Property name="EnsembleMembers" /><Property name="Uncertainty" />
       </PropertyGroup>
       <PropertyGroup label="Navigator (wall clock)">
         

@@ -15,6 +15,7 @@
 #include VTK_NLOHMANN_JSON(json.hpp)
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 vtkStandardNewMacro(vtkMRNavReportWriter);
@@ -142,6 +143,35 @@ Json suggestions(vtkFieldData* field)
   return list;
 }
 
+/// The verdict under model error (the Robust* arrays of MRNavRobustFields.h);
+/// null when the plan was judged on its nominal run alone.
+Json robust(vtkFieldData* field)
+{
+  vtkAbstractArray* members = field->GetAbstractArray("RobustMembers");
+  if (!members || members->GetNumberOfValues() == 0) {
+    return Json(nullptr);
+  }
+  const auto number = [field](const char* name) {
+    vtkAbstractArray* array = field->GetAbstractArray(name);
+    return array && array->GetNumberOfValues() > 0 ? array->GetVariantValue(0).ToDouble()
+                                                   : std::numeric_limits<double>::quiet_NaN();
+  };
+  Json out = { { "members", static_cast<int>(number("RobustMembers")) },
+               { "succeeded", static_cast<int>(number("RobustSucceeded")) },
+               { "success_probability", number("RobustSuccessProbability") },
+               { "ci95", Json::array({ number("RobustCI95Low"), number("RobustCI95High") }) },
+               { "uncertainty", textOr(field, "RobustUncertainty", "") },
+               { "mismatch", textOr(field, "RobustMismatch", "none") } };
+  const int worst = static_cast<int>(number("RobustWorstMember"));
+  out["worst"] = worst < 0 ? Json(nullptr)
+                           : Json({ { "member", worst },
+                                    { "max_deviation_mm", number("RobustWorstMaxDeviation") },
+                                    { "at_mm", number("RobustWorstAbscissa") },
+                                    { "reason", textOr(field, "RobustWorstReason", "") },
+                                    { "mismatch", textOr(field, "RobustWorstMismatch", "") } });
+  return out;
+}
+
 Json parseObject(const std::string& text, const char* what)
 {
   if (text.empty()) {
@@ -254,6 +284,11 @@ void vtkMRNavReportWriter::WriteData()
     report["unsafe_reasons"] = reasons;
     report["cues"] = cues;
     report["suggestions"] = suggestions(table->GetFieldData());
+    // safe | marginal | unsafe (CLI.md): the ensemble's when there is one,
+    // otherwise the nominal verdict's.
+    report["robust"] = robust(table->GetFieldData());
+    report["verdict"] = textOr(
+      table->GetFieldData(), "RobustVerdict", report["feasible"].get<bool>() ? "safe" : "unsafe");
     report["timing_ms"] = timing;
     text = report.dump(2) + "\n";
   } catch (const std::exception& error) {

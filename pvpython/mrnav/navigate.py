@@ -72,6 +72,8 @@ def _plan_options(folder):
     # The path the plan followed, as it wrote it (LPS mm, one polyline).
     plan.centerline, plan.image, plan.unit_scale, plan.ras = centerline, None, 1.0, False
     plan.path, plan.target, plan.source = None, None, None
+    # The flight needs the nominal model only: the verdict is the report's.
+    plan.ensemble = 0
     return plan, report
 
 
@@ -105,7 +107,13 @@ def run_navigate(args):
     # One rule for unsafe plans (as 'plan' refuses gradients.seq): refused
     # unless the operator overrides the verdict, and then on record.
     unsafe = "; ".join(report.get("unsafe_reasons", [])) or "the plan's verdict is not safe"
-    if not report.get("feasible") and not args.override_safety:
+    robust = report.get("robust") or {}
+    if report.get("feasible") and report.get("verdict") == "marginal":
+        unsafe = ("marginal under model error: %d of %d plant members fail"
+                  % (robust.get("members", 0) - robust.get("succeeded", 0),
+                     robust.get("members", 0)))
+    if report.get("verdict", "safe" if report.get("feasible") else "unsafe") != "safe" \
+            and not args.override_safety:
         raise MRNavError("the plan in %s is not safe (%s): not flown; --override-safety flies it "
                          "anyway" % (args.plan, unsafe))
     load_plugin()
@@ -118,7 +126,8 @@ def run_navigate(args):
     navigation.ScannerPort = args.port
     navigation.ScannerListen = 1 if args.listen else 0
     navigation.ConnectTimeout = args.connect_timeout
-    navigation.SafetyOverride = unsafe if not report.get("feasible") else ""
+    judged_safe = report.get("verdict", "safe" if report.get("feasible") else "unsafe") == "safe"
+    navigation.SafetyOverride = "" if judged_safe else unsafe
     navigation.PositionDevice = args.device
     navigation.PositionsInRAS = 1 if args.ras else 0
     navigation.BuiltInScanner = 1 if args.scanner_simulator else 0
@@ -130,8 +139,8 @@ def run_navigate(args):
                            args.host, args.port))
     progress("mrnav navigate: the plan in %s (%.1f mm, %s), %s ..."
              % (args.plan, report.get("path", {}).get("length_mm", 0.0),
-                "safe" if report.get("feasible") else "NOT judged safe", where))
-    if not report.get("feasible"):
+                "safe" if judged_safe else "NOT judged safe", where))
+    if not judged_safe:
         say("mrnav navigate: warning: flying a plan whose verdict is not safe "
             "(--override-safety): %s" % unsafe)
     pipeline.corridor.UpdatePipeline()

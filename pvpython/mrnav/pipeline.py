@@ -158,6 +158,9 @@ class PlanPipeline:
         s.TrackingFilter = label("TrackingFilter", plan.tracking_filter)
         s.KalmanProcessNoise = plan.kalman_process_noise
         s.KalmanMeasurementNoise = plan.kalman_measurement_noise
+        s.Mismatch = getattr(plan, "mismatch", None) or ""
+        s.EnsembleMembers = getattr(plan, "ensemble", None) or 0
+        s.Uncertainty = getattr(plan, "uncertainty", None) or ""
         if is_named_flow(plan.flow):
             s.FlowProfile = label("FlowProfile", plan.flow)
             s.FlowWaveform = None

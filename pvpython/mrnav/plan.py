@@ -145,6 +145,18 @@ def add_plan_arguments(sub):
     sub.add_argument("--kalman-measurement-noise", type=float, metavar="MM",
                      help="with --tracking-filter kalman: the position noise sigma_m it assumes "
                           "(default %(default)s: --tracking-noise, at least 0.05 mm)")
+    sub.add_argument("--mismatch", metavar="NAME=VALUE,...",
+                     help="what the plant knows and the controller does not: magnetisation, "
+                          "drag, sphere-radius, flow-amplitude, gradient as relative changes "
+                          "(-3%% or -0.03), flow-phase in s (default: none)")
+    sub.add_argument("--ensemble", type=int, metavar="N",
+                     help="judge the plan over N plant members drawn from the uncertainty set "
+                          "(the controller nominal), verdict safe|marginal|unsafe; 0: the "
+                          "nominal run alone (default %(default)s)")
+    sub.add_argument("--uncertainty", metavar="NAME=SPREAD,...",
+                     help="the members' spreads, uniform +-SPREAD: magnetisation 5%%, drag "
+                          "20%%, sphere-radius 5%%, flow-amplitude 20%%, flow-phase 0.05 s, "
+                          "gradient 5%% unless given (default: that set)")
     sub.add_argument("--override-safety", action="store_true",
                      help="write gradients.seq even when the plan is not safe (every reason "
                           "is recorded in the file) (default: written only for a safe plan)")
@@ -587,8 +599,14 @@ def run_plan(args, phantom=None):
         # waveform.csv is the data for study, unsafe or not; gradients.seq is
         # what a scanner plays: written only behind the interlock.
         write_waveform(waveform, os.path.join(scratch, "waveform.csv"), override=True)
-        refusal = write_waveform(waveform, os.path.join(scratch, "gradients.seq"),
-                                 override=args.override_safety)
+        # Under model error (--ensemble) only a safe verdict plays: a
+        # marginal plan is refused as an unsafe one is (CLI.md).
+        robust = field_value(wave_table.GetFieldData(), "RobustVerdict", None)
+        if robust == "marginal" and not args.override_safety:
+            refusal = "marginal under model error"
+        else:
+            refusal = write_waveform(waveform, os.path.join(scratch, "gradients.seq"),
+                                     override=args.override_safety)
         stage = time.time()
         # What the pictures mark, as the run recorded it: the limits, the
         # verdict and the frames (the waveform's field data), the clamped
@@ -691,7 +709,25 @@ def run_plan(args, phantom=None):
         % (report["path"]["length_mm"], verdict, max(gradients["max_abs_mT_per_m"]),
            report["limits"]["gmax_mT_per_m"], gradients["max_norm_mT_per_m"],
            gradients["pns_max_percent"]))
-    if refusal:
+    robust = report.get("robust")
+    if robust:
+        worst = robust.get("worst") or {}
+        say("mrnav plan: under model error the plan is %s: %d of %d plant members succeed "
+            "(%.0f %%, 95 %% interval %.0f-%.0f %%)%s"
+            % (report["verdict"].upper(), robust["succeeded"], robust["members"],
+               100.0 * robust["success_probability"], 100.0 * robust["ci95"][0],
+               100.0 * robust["ci95"][1],
+               "; worst member %d (%s): max deviation %.2f mm at %.1f mm%s"
+               % (worst["member"], worst["mismatch"], worst["max_deviation_mm"],
+                  max(worst["at_mm"], 0.0), ", " + worst["reason"] if worst["reason"] else "")
+               if worst else ""))
+    if refusal and report.get("verdict") == "marginal":
+        say("mrnav plan: gradients.seq not written, the plan is marginal: its nominal run is "
+            "safe but %d of %d plant members fail (--override-safety writes it anyway)"
+            % (robust["members"] - robust["succeeded"], robust["members"]))
+        if removed_stale:
+            say("mrnav plan: removed the gradients.seq of an earlier run from %s" % out)
+    elif refusal:
         say("mrnav plan: gradients.seq not written, the plan is not safe: %s "
             "(--override-safety writes it anyway)" % "; ".join(report["unsafe_reasons"]))
         if removed_stale:

@@ -1,0 +1,99 @@
+"""The verdict under model error, as a user asks for it (CLI.md, "Model error
+and the verdict"): `plan --ensemble N [--uncertainty ...] [--mismatch ...]`
+on the straight phantom's exact centerline, where the coils must hold the
+sphere against gravity (35.5 mT/m of the 40):
+
+- without --ensemble the report says the nominal verdict and no "robust";
+- members whose plants are the nominal one (every spread 0) all succeed:
+  "safe", success probability 1, gradients.seq written;
+- members with up to 30 % less magnetisation include plants that cannot be
+  held at 40 mT/m (0.7 x 40 < 35.5): "marginal", the worst member named, and
+  no gradients.seq; the CLI says so in one line each;
+- a plant with 30 % less magnetisation (--mismatch) fails its nominal run:
+  "unsafe";
+- a bad --mismatch exits 2 with one line naming the term.
+"""
+
+import json
+import os
+import sys
+
+import mrnav
+from mrnav.files import write_polydata
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from cli_support import Failures, run_mrnav, scratch  # noqa: E402
+
+simple = mrnav.load_plugin()
+tmp = scratch("plan-ensemble")
+failures = Failures()
+check = failures.check
+
+phantom = simple.MRNavVesselPhantom(Shape=0)
+centerline = write_polydata(simple.OutputPort(phantom, 1), os.path.join(tmp, "straight.vtp"))
+NOMINAL_SET = "magnetisation=0,drag=0,sphere-radius=0,flow-amplitude=0,flow-phase=0,gradient=0"
+
+
+def plan(name, *extra):
+    out = os.path.join(tmp, name)
+    run = run_mrnav("plan", "--centerline", centerline, "--no-suggestions", "--out", out, *extra)
+    report = None
+    if check(run.returncode == 0, "%s: plan exited %d: %s" % (name, run.returncode,
+                                                             run.stderr[-600:])):
+        with open(os.path.join(out, "report.json")) as f:
+            report = json.load(f)
+    return run, report, out
+
+
+run, nominal, out = plan("nominal")
+if nominal:
+    check(nominal["robust"] is None, "no ensemble, yet robust = %r" % nominal["robust"])
+    check(nominal["verdict"] == ("safe" if nominal["feasible"] else "unsafe"),
+          "the nominal verdict %r against feasible %r" % (nominal["verdict"], nominal["feasible"]))
+    check(nominal["feasible"], "the straight phantom's nominal plan is not safe: %s"
+          % nominal["unsafe_reasons"])
+
+run, same, out = plan("same-plant", "--ensemble", "4", "--uncertainty", NOMINAL_SET)
+if same:
+    robust = same["robust"]
+    check(same["verdict"] == "safe", "identical plants: verdict %r" % same["verdict"])
+    check(robust["members"] == 4 and robust["succeeded"] == 4, "identical plants: %r" % robust)
+    check(robust["success_probability"] == 1.0, "probability %r" % robust["success_probability"])
+    low, high = robust["ci95"]
+    # Wilson at 4 of 4: 4 / (4 + 1.96^2) = 0.510.
+    check(0.50 < low < 0.52 and high == 1.0, "Wilson interval of 4/4: %r" % robust["ci95"])
+    check(os.path.isfile(os.path.join(out, "gradients.seq")), "a safe plan without gradients.seq")
+    check("under model error the plan is SAFE: 4 of 4" in run.stdout + run.stderr,
+          "the CLI does not say the robust verdict: %s" % run.stdout[-400:])
+
+run, weak, out = plan("weak-magnets", "--ensemble", "8", "--uncertainty", "magnetisation=30%",
+                      "--seed", "3")
+if weak:
+    robust = weak["robust"]
+    check(weak["feasible"], "the nominal run should still be safe")
+    check(weak["verdict"] == "marginal", "30 %% weaker magnets: verdict %r" % weak["verdict"])
+    check(robust["succeeded"] < robust["members"] == 8, "members %r" % robust)
+    worst = robust["worst"] or {}
+    check(worst.get("reason"), "the worst member has no reason: %r" % worst)
+    check("magnetisation=" in worst.get("mismatch", ""),
+          "the worst member's plant is not named: %r" % worst.get("mismatch"))
+    check(robust["ci95"][0] <= robust["success_probability"] <= robust["ci95"][1],
+          "the interval %r misses %r" % (robust["ci95"], robust["success_probability"]))
+    check(not os.path.exists(os.path.join(out, "gradients.seq")), "gradients.seq for a marginal plan")
+    said = run.stdout + run.stderr
+    check("gradients.seq not written, the plan is marginal" in said,
+          "the CLI does not say why gradients.seq is missing: %s" % said[-600:])
+
+run, broken, out = plan("weak-plant", "--mismatch", "magnetisation=-30%")
+if broken:
+    check(not broken["feasible"] and broken["verdict"] == "unsafe",
+          "a plant 30 %% weaker: feasible %r, verdict %r" % (broken["feasible"], broken["verdict"]))
+
+bad = run_mrnav("plan", "--centerline", centerline, "--out", os.path.join(tmp, "bad"),
+                "--mismatch", "flux=3%")
+lines = [line for line in bad.stderr.splitlines() if line.startswith("mrnav:")]
+check(bad.returncode == 2 and len(lines) == 1 and "unknown term 'flux'" in lines[0],
+      "--mismatch flux=3%%: exit %d, stderr %r" % (bad.returncode, bad.stderr[-400:]))
+check(not os.path.exists(os.path.join(tmp, "bad", "report.json")), "a report for a refused plan")
+
+failures.finish()
