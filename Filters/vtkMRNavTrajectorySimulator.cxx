@@ -172,6 +172,7 @@ vtkMRNavTrajectorySimulator::vtkMRNavTrajectorySimulator()
   this->KalmanProcessNoise = options.tracking.kalmanProcessNoise_m_per_s2 * kMillimetresPerMetre;
   this->KalmanMeasurementNoise = options.tracking.kalmanMeasurementNoise_m * kMillimetresPerMetre;
   this->TimeLimit = options.timeLimit_s;
+  this->DisturbanceObserverGain = options.disturbanceObserverGain;
   this->EnsembleMembers = mrnav::EnsembleOptions().members;
   this->SafetyMargin = corridor.safetyMargin_m * kMillimetresPerMetre;
 
@@ -502,6 +503,7 @@ mrnav::NavigationOptions vtkMRNavTrajectorySimulator::CoreOptions(
   options.tracking.kalmanProcessNoise_m_per_s2 = this->KalmanProcessNoise / kMillimetresPerMetre;
   options.tracking.kalmanMeasurementNoise_m = this->KalmanMeasurementNoise / kMillimetresPerMetre;
   options.timeLimit_s = this->TimeLimit;
+  options.disturbanceObserverGain = this->DisturbanceObserverGain;
   options.plantMismatch = mrnav::parsePlantMismatch(this->Mismatch);
   return options;
 }

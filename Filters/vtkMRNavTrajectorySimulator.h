@@ -196,6 +196,12 @@ public:
   vtkGetMacro(SuggestChanges, bool);
   vtkBooleanMacro(SuggestChanges, bool);
 
+  /// The disturbance observer's gain per sample in [0, 1] (0: off): the
+  /// velocity the controller's prediction does not explain, low-passed, is
+  /// answered by the force that cancels it (NavigationOptions).
+  vtkSetClampMacro(DisturbanceObserverGain, double, 0.0, 1.0);
+  vtkGetMacro(DisturbanceObserverGain, double);
+
   /// What the plant knows and the controller does not (mrnav::PlantMismatch):
   /// "magnetisation=-3%,flow-phase=0.05"; "" or "none": the nominal plant.
   vtkSetStdStringFromCharMacro(Mismatch);
@@ -375,6 +381,7 @@ private:
   double GravityDirection[3] = { 0.0, 0.0, 0.0 }; ///< zero: from the patient position
   bool SuggestChanges = false;
   std::string Mismatch;
+  double DisturbanceObserverGain;
   int EnsembleMembers;
   std::string Uncertainty;
   int PathIndex = 0;

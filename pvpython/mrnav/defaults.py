@@ -64,6 +64,7 @@ OPTION_PROPERTIES = {
     ("plan", "--tracking-filter"): (SIMULATOR, "TrackingFilter", "name"),
     ("plan", "--kalman-process-noise"): (SIMULATOR, "KalmanProcessNoise", "value"),
     ("plan", "--kalman-measurement-noise"): (SIMULATOR, "KalmanMeasurementNoise", "value"),
+    ("plan", "--disturbance-observer"): (SIMULATOR, "DisturbanceObserverGain", "value"),
     ("plan", "--mismatch"): (SIMULATOR, "Mismatch", "value"),
     ("plan", "--ensemble"): (SIMULATOR, "EnsembleMembers", "value"),
     ("plan", "--uncertainty"): (SIMULATOR, "Uncertainty", "value"),

@@ -158,6 +158,7 @@ class PlanPipeline:
         s.TrackingFilter = label("TrackingFilter", plan.tracking_filter)
         s.KalmanProcessNoise = plan.kalman_process_noise
         s.KalmanMeasurementNoise = plan.kalman_measurement_noise
+        s.DisturbanceObserverGain = getattr(plan, "disturbance_observer", None) or 0.0
         s.Mismatch = getattr(plan, "mismatch", None) or ""
         s.EnsembleMembers = getattr(plan, "ensemble", None) or 0
         s.Uncertainty = getattr(plan, "uncertainty", None) or ""

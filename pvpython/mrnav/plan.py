@@ -145,6 +145,10 @@ def add_plan_arguments(sub):
     sub.add_argument("--kalman-measurement-noise", type=float, metavar="MM",
                      help="with --tracking-filter kalman: the position noise sigma_m it assumes "
                           "(default %(default)s: --tracking-noise, at least 0.05 mm)")
+    sub.add_argument("--disturbance-observer", type=float, metavar="GAIN",
+                     help="answer the force the model lacks (the velocity the controller's "
+                          "prediction does not explain, low-passed with GAIN per sample, 0 to "
+                          "1) with the force that cancels it; 0: off (default %(default)s)")
     sub.add_argument("--mismatch", metavar="NAME=VALUE,...",
                      help="what the plant knows and the controller does not: magnetisation, "
                           "drag, sphere-radius, flow-amplitude, gradient as relative changes "
@@ -223,6 +227,11 @@ def check_plan_values(args):
             raise MRNavError("%s must be in (0, 1] (got %g)" % (_option(name), value))
         if value < 0:
             raise MRNavError("%s must not be negative (got %g)" % (_option(name), value))
+    gain = getattr(args, "disturbance_observer", 0.0)
+    if not (math.isfinite(gain) and 0.0 <= gain <= 1.0):
+        raise MRNavError("--disturbance-observer must be in [0, 1] (got %s)" % gain)
+    if getattr(args, "ensemble", 0) < 0:
+        raise MRNavError("--ensemble must be 0 or more (got %d)" % args.ensemble)
     # Upper bounds of the filters' own ranges (beyond them the filter would
     # run with a value its panel cannot show).
     if args.curvature_width > 100:

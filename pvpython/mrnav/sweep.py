@@ -41,7 +41,8 @@ SWEEPABLE = ["preset", "flow", "flow-direction", "flow-rate", "heart-rate", "flo
 # the numbers are taken three at a time (start-offset=0,0,0,0,0,1).
 VECTOR_PARAMS = ("gravity-direction", "start-offset")
 RESULTS = ["feasible", "reached_target", "max_deviation_mm", "max_norm_mT_per_m",
-           "pns_max_percent", "transit_time_s", "corridor_violations", "termination", "error"]
+           "pns_max_percent", "transit_time_s", "corridor_violations", "termination", "verdict",
+           "success_probability", "error"]
 PROGRESS_EVERY_S = 5.0
 
 
@@ -157,7 +158,11 @@ class MemberRunner:
 
     def run(self, plan):
         field = self.pipeline.configure(plan).run_locally(plan)
-        return {"feasible": int(_field_number(field, "Feasible") > 0.5),
+        feasible = _field_number(field, "Feasible") > 0.5
+        # Under model error (--ensemble N) the ensemble's verdict and share
+        # of members that succeed; otherwise the nominal verdict alone.
+        robust = field.GetAbstractArray("RobustVerdict")
+        return {"feasible": int(feasible),
                 "reached_target": int(_field_number(field, "ReachedTarget") > 0.5),
                 "max_deviation_mm": _field_number(field, "MaxDeviation"),
                 "max_norm_mT_per_m": _field_number(field, "MaxGradientNorm"),
@@ -165,6 +170,10 @@ class MemberRunner:
                 "transit_time_s": _field_number(field, "TransitTime"),
                 "corridor_violations": int(_field_number(field, "CorridorViolations")),
                 "termination": field.GetAbstractArray("Termination").GetValue(0),
+                "verdict": robust.GetValue(0) if robust is not None
+                else ("safe" if feasible else "unsafe"),
+                "success_probability": _field_number(field, "RobustSuccessProbability")
+                if robust is not None else None,
                 "error": ""}
 
 
@@ -174,7 +183,8 @@ def _failed_member(message):
     sweep, not a reason to stop it."""
     return {"feasible": 0, "reached_target": 0, "max_deviation_mm": None,
             "max_norm_mT_per_m": None, "pns_max_percent": None, "transit_time_s": None,
-            "corridor_violations": None, "termination": "not-run", "error": message}
+            "corridor_violations": None, "termination": "not-run", "verdict": "unsafe",
+            "success_probability": None, "error": message}
 
 
 def _controller():

@@ -219,4 +219,41 @@ TEST(Ensemble, TodaysControllerDoesNotRejectAForceItDoesNotKnow)
   EXPECT_GT(run.summary.maxDeviation_m, 1e-3);
 }
 
+TEST(DisturbanceObserver, AnswersTheForceTheModelLacks)
+{
+  // The same 3 % weaker magnet with the observer at 0.8 per sample: the
+  // unexplained drift is measured after one period and cancelled, so the sag
+  // stays under 0.7 mm (2.5 mm without). The first period's sag (the drift
+  // d / c over T_p plus the delay to the next tick) no feedback can avoid.
+  const PathInterpolant path = straightVessel();
+  PlanScenario scenario = gravityHold(path, 40e-3);
+  const PlantMismatch weaker = parsePlantMismatch("magnetisation=-3%");
+  const NavigationResult without =
+    NavigationSimulator(path, scenario.parameters, scenario.options).run(0, weaker);
+  scenario.options.disturbanceObserverGain = 0.8;
+  const NavigationSimulator simulator(path, scenario.parameters, scenario.options);
+  const NavigationResult with = simulator.run(0, weaker);
+  EXPECT_GT(without.summary.maxDeviation_m, 2.0e-3);
+  EXPECT_LT(with.summary.maxDeviation_m, 0.7e-3);
+  EXPECT_GT(with.summary.maxDeviation_m, 0.3e-3); // the first period's sag
+  EXPECT_TRUE(with.summary.reachedTarget);
+  // Without model error there is nothing to answer: the nominal run stays
+  // on the line.
+  EXPECT_LT(simulator.run(0).summary.maxDeviation_m, 1e-9);
+  // And the ensemble of PHYSICS.md's set, which today's gains fail in more
+  // than half the members, passes whole.
+  EnsembleOptions options;
+  options.members = 16;
+  const bool nominal = judgeScenario(scenario).safe;
+  ASSERT_TRUE(nominal);
+  EXPECT_EQ(judgeEnsemble(scenario, nominal, options).verdict, RobustVerdict::Safe);
+  EXPECT_THROW(
+    {
+      NavigationOptions bad = scenario.options;
+      bad.disturbanceObserverGain = 1.5;
+      bad.validate();
+    },
+    std::invalid_argument);
+}
+
 } // namespace

@@ -9,6 +9,8 @@ sphere against gravity (35.5 mT/m of the 40):
 - members with up to 30 % less magnetisation include plants that cannot be
   held at 40 mT/m (0.7 x 40 < 35.5): "marginal", the worst member named, and
   no gradients.seq; the CLI says so in one line each;
+- at --gmax 37 the plan is marginal and at 45 safe (16 members, the
+  disturbance observer on);
 - a plant with 30 % less magnetisation (--mismatch) fails its nominal run:
   "unsafe";
 - a bad --mismatch exits 2 with one line naming the term.
@@ -83,6 +85,18 @@ if weak:
     said = run.stdout + run.stderr
     check("gradients.seq not written, the plan is marginal" in said,
           "the CLI does not say why gradients.seq is missing: %s" % said[-600:])
+
+# CLI.md's case: the straight vessel at --gmax 37 holds its nominal plant
+# (35.5 mT/m) but not every member: marginal, no gradients.seq; at 45 mT/m,
+# with the disturbance observer answering the members' force errors, safe.
+for gmax, verdict in (("37", "marginal"), ("45", "safe")):
+    run, judged, out = plan("gmax-" + gmax, "--gmax", gmax, "--ensemble", "16",
+                            "--disturbance-observer", "0.8")
+    if judged:
+        check(judged["verdict"] == verdict, "--gmax %s: verdict %r (%s)"
+              % (gmax, judged["verdict"], judged["robust"]))
+        check(os.path.isfile(os.path.join(out, "gradients.seq")) == (verdict == "safe"),
+              "--gmax %s: gradients.seq %s" % (gmax, "missing" if verdict == "safe" else "written"))
 
 run, broken, out = plan("weak-plant", "--mismatch", "magnetisation=-30%")
 if broken:

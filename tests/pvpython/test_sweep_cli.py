@@ -85,10 +85,31 @@ if rows:
                                                       row["reached_target"]))
         check(float(row["max_deviation_mm"]) > 0.0 and float(row["max_norm_mT_per_m"]) > 0.0,
               "member %s has no deviation or no gradient" % row["member"])
+        # No --ensemble: the verdict is the nominal one, with no probability.
+        check(row["verdict"] == ("safe" if row["feasible"] == "1" else "unsafe") and
+              row["success_probability"] == "",
+              "member %s: verdict %r, probability %r against feasible %s"
+              % (row["member"], row["verdict"], row["success_probability"], row["feasible"]))
     for first, second in zip(rows[0::2], rows[1::2]):
         check(first["max_deviation_mm"] != second["max_deviation_mm"],
               "members %s and %s (seeds 5 and 6, tracking noise 0.05 mm) are identical"
               % (first["member"], second["member"]))
+    # Under model error each member is judged by its ensemble: members whose
+    # plants are all the nominal one succeed as the nominal run does.
+    robust_dir = os.path.join(tmp, "robust")
+    status, out, err = mrnav_cli(
+        "sweep", "--centerline", centerline, "--param", "sphere-radius=0.3", "--ensemble", "3",
+        "--uncertainty",
+        "magnetisation=0,drag=0,sphere-radius=0,flow-amplitude=0,flow-phase=0,gradient=0",
+        "--out", robust_dir)
+    check(status == 0, "the sweep with --ensemble failed (%s): %s" % (status, err.strip()))
+    robust = read_rows(os.path.join(robust_dir, "sweep.csv")) if status == 0 else []
+    for row in robust:
+        check(row["verdict"] == ("safe" if row["feasible"] == "1" else "unsafe") and
+              float(row["success_probability"]) == (1.0 if row["feasible"] == "1" else 0.0),
+              "--ensemble 3 of the nominal plant: verdict %r, probability %r, feasible %s"
+              % (row["verdict"], row["success_probability"], row["feasible"]))
+    check(len(robust) == 1, "%d rows of the one-point sweep" % len(robust))
     for picture in PICTURES:
         image = os.path.join(serial, picture)
         check(os.path.isfile(image) and not uniform(image), "%s is missing or blank" % picture)

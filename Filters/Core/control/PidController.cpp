@@ -100,7 +100,7 @@ Eigen::Vector3d PidController::feedForwardForce_N(const ControllerInput& input) 
     input.setpointVelocity_m_per_s -
     flowLagFactor(config_.drag, input.vesselRadius_m) * input.bloodVelocity_m_per_s;
   return forceToHoldRelativeVelocity_N(config_.drag, setpointSlip, input.vesselRadius_m) -
-         config_.gravityForce_N;
+         config_.gravityForce_N - input.disturbanceForce_N;
 }
 
 ControllerOutput PidController::update(const ControllerInput& input)

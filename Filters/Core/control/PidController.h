@@ -114,6 +114,9 @@ struct ControllerInput
   Eigen::Vector3d setpointVelocity_m_per_s = Eigen::Vector3d::Zero();
   Eigen::Vector3d bloodVelocity_m_per_s = Eigen::Vector3d::Zero(); ///< at the sphere
   double vesselRadius_m = kNoWall; ///< at the sphere, for the wall factor
+  /// A force the model lacks, as a disturbance observer estimates it: the
+  /// feed-forward answers it with its opposite.
+  Eigen::Vector3d disturbanceForce_N = Eigen::Vector3d::Zero();
 };
 
 struct ControllerOutput

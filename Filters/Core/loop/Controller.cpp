@@ -53,6 +53,8 @@ void Controller::reset()
   waiting_s_ = 0.0;
   pid_.reset();
   expectedMotion_.reset();
+  previousMeasured_m_.reset();
+  drift_m_per_s_.setZero();
   steadyVelocity_m_per_s_.setZero();
 }
 
@@ -121,6 +123,26 @@ ControllerCommand Controller::update(double t, const TrackedState& tracked, cons
       exactBloodVelocity(profile_, o_.flow, aheadRho, aheadFlowRadius, aheadTangent, t);
   }
   input.vesselRadius_m = model_.dragRadius_m(aheadRadius);
+  if (o_.disturbanceObserverGain > 0.0) {
+    // What the last command's expected motion does not explain, over a
+    // whole sample period (a dropped sample leaves the estimate as it is).
+    const double period = p_.timing.samplePeriod_s;
+    if (expectedMotion_ && previousMeasured_m_ &&
+        std::abs(t - previousTime_s_ - period) < 1e-6 * period) {
+      const Eigen::Vector3d drift =
+        (measured - *previousMeasured_m_) / period - expectedMotion_->velocity_m_per_s;
+      drift_m_per_s_ += o_.disturbanceObserverGain * (drift - drift_m_per_s_);
+    }
+    previousMeasured_m_ = measured;
+    previousTime_s_ = t;
+    const PidControllerConfig& config = pid_.config();
+    const Eigen::Vector3d setpointSlip =
+      input.setpointVelocity_m_per_s -
+      flowLagFactor(config.drag, input.vesselRadius_m) * input.bloodVelocity_m_per_s;
+    input.disturbanceForce_N =
+      dragPerUnitSlip_N_s_per_m(config.drag, setpointSlip.norm(), input.vesselRadius_m) *
+      drift_m_per_s_;
+  }
 
   ControllerCommand command;
   command.output = pid_.update(input);

@@ -110,6 +110,10 @@ private:
   SpeedSetpoint setpointSpeed_;
   double waiting_s_ = 0.0;
   std::optional<ExpectedMotion> expectedMotion_;
+  // The disturbance observer (NavigationOptions::disturbanceObserverGain).
+  std::optional<Eigen::Vector3d> previousMeasured_m_;
+  double previousTime_s_ = 0.0;
+  Eigen::Vector3d drift_m_per_s_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d steadyVelocity_m_per_s_ = Eigen::Vector3d::Zero();
 };
 

@@ -90,6 +90,9 @@ void NavigationOptions::validate() const
   requirePositive(fallBehindDistance_m, "fallBehindDistance_m");
   requirePositive(stallTimeout_s, "stallTimeout_s");
   requireNonNegative(errorToForceMass_kg, "errorToForceMass_kg");
+  if (!(disturbanceObserverGain >= 0.0 && disturbanceObserverGain <= 1.0)) {
+    throw std::invalid_argument("NavigationOptions::disturbanceObserverGain must be in [0, 1]");
+  }
   requirePositive(frameRefreshDistance_m, "frameRefreshDistance_m");
   requirePositive(flowTableStep_s, "flowTableStep_s");
   requirePositive(womersleyTableStep_s, "womersleyTableStep_s");

@@ -127,6 +127,14 @@ struct NavigationOptions
   /// the sphere is expected in the middle of the coming hold (see above);
   /// off: at the measured position and the sample time.
   bool feedForwardLookAhead = true;
+  /// The disturbance observer's gain per sample, in [0, 1]; 0: off. The
+  /// velocity the controller's own prediction of the sphere (its expected
+  /// motion over the last sample period) does not explain is a force the
+  /// model lacks (drift = d / c for a drag-dominated sphere); low-passed with
+  /// this gain it is answered by the force that cancels it, c · drift, c the
+  /// drag per unit slip at the setpoint. Off by default until it is judged
+  /// on every test case (noise enters as √2 σ / T_p per sample).
+  double disturbanceObserverGain = 0.0;
   /// The coils carry the first command at the release (t = 0) instead of
   /// ramping up from zero then (which lets the sphere drop ~35 µm under
   /// gravity during the 0.18 ms ramp to 35.5 mT/m).
