@@ -63,13 +63,19 @@ target_link_libraries(mrnav_core INTERFACE mrnav_core_loop mrnav_core_imaging mr
 
 # The layering check: runs whenever a core source changes, fails the build
 # on an include that runs up the stack (or sideways into an unlinked layer).
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# The system's interpreter, as the tests use: find_package(Python3) here
+# would pick the first python3 on PATH (a pyenv shim, say) before ParaView
+# looks for its own, whose mpi4py that one lacks.
+find_program(MRNAV_LAYER_CHECK_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT MRNAV_LAYER_CHECK_PYTHON)
+  find_program(MRNAV_LAYER_CHECK_PYTHON NAMES python3 REQUIRED)
+endif()
 file(GLOB_RECURSE mrnav_core_files CONFIGURE_DEPENDS
   "${CMAKE_CURRENT_SOURCE_DIR}/*.h" "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 set(mrnav_layer_stamp "${CMAKE_CURRENT_BINARY_DIR}/core-layers.checked")
 add_custom_command(
   OUTPUT "${mrnav_layer_stamp}"
-  COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/scripts/check-core-layers.py"
+  COMMAND "${MRNAV_LAYER_CHECK_PYTHON}" "${PROJECT_SOURCE_DIR}/scripts/check-core-layers.py"
           "--root=${CMAKE_CURRENT_SOURCE_DIR}" ${mrnav_core_layer_arguments}
   COMMAND "${CMAKE_COMMAND}" -E touch "${mrnav_layer_stamp}"
   DEPENDS ${mrnav_core_files} "${PROJECT_SOURCE_DIR}/scripts/check-core-layers.py"
