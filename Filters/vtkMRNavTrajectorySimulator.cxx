@@ -713,6 +713,7 @@ void WriteSummary(vtkFieldData* field,
                          ? *summary.firstViolationAbscissa_m * kMillimetresPerMetre
                          : std::nan(""));
   mrnav::AddFieldValue(field, "WallContacts", summary.wallContacts);
+  mrnav::AddFieldValue(field, "RejectedPositions", summary.rejectedPositions);
   mrnav::AddFieldValue(
     field, "MaxGradientNorm", summary.maxGradientNorm_T_per_m * kMilliteslaPerTesla);
   mrnav::AddFieldValue(field, "SaturationFraction", summary.saturationFraction);

@@ -252,6 +252,11 @@ void vtkMRNavReportWriter::WriteData()
       { "first_violation_time_s", numberOrNull(field.number("FirstViolationTime")) },
       { "first_violation_abscissa_mm", numberOrNull(field.number("FirstViolationAbscissa")) },
       { "wall_contacts", static_cast<int>(field.number("WallContacts")) },
+      // The Kalman filter's outliers; absent in tables of other makers: none.
+      { "rejected_positions",
+        table->GetFieldData()->GetAbstractArray("RejectedPositions")
+          ? static_cast<int>(field.number("RejectedPositions"))
+          : 0 },
       { "saturation_fraction", field.number("SaturationFraction") },
       { "termination", field.text("Termination", 0) }
     };

@@ -3,7 +3,8 @@ written as JSON (keys of CLI.md). The timings cover:
 - the controller update and the physics step, from the Google Benchmark
   programs;
 - the paper's whole run, and its real-time factor;
-- the plan on the VMTK aorta, by stage (when ../shared/data is there);
+- the plan on the VMTK aorta, by stage (when ../shared/data is there), and
+  what 32 ensemble members add to its simulation (--ensemble 32);
 - the centerline on the aorta (1 and 2 threads), on the aorta up-sampled 2x
   per axis and on a 512 x 512 x 400 synthetic angiogram (time and peak
   memory above the image, bench_large.py), and on the SimVascular surface;
@@ -159,6 +160,30 @@ def _aorta_plan(scratch):
         ["--image=" + image, "--source=" + AORTA_SOURCE, "--target=" + AORTA_TARGET,
          "--out=" + os.path.join(scratch, "aorta")]))
     return report["timing_ms"]
+
+
+def _ensemble_numbers(scratch, members=32):
+    """What judging the aorta plan over `members` plant members costs: the
+    simulation stage with and without them (both without the suggestion
+    search), and one member's CPU time over the threads that ran them."""
+    image = _shared_data("vmtk", "aorta.mha")
+    if not os.path.isfile(image):
+        return {"ensemble_%d_aorta_s" % members: None, "ensemble_member_ms": None}
+    from .plan import plan_parser, run_plan
+
+    simulation = {}
+    for count in (0, members):
+        say("mrnav bench: plan on the VMTK aorta with %d ensemble members ..." % count)
+        report = run_plan(plan_parser().parse_args(
+            ["--image=" + image, "--source=" + AORTA_SOURCE, "--target=" + AORTA_TARGET,
+             "--no-suggestions", "--ensemble=%d" % count,
+             "--out=" + os.path.join(scratch, "aorta-ensemble-%d" % count)]))
+        simulation[count] = report["timing_ms"]["simulation"]
+    added_s = max(0.0, simulation[members] - simulation[0]) / 1000.0
+    threads = os.cpu_count() or 1
+    return {"ensemble_%d_aorta_s" % members: added_s,
+            "ensemble_member_ms": 1000.0 * added_s * threads / members,
+            "ensemble_threads": threads}
 
 
 def _shared_data(*parts):
@@ -334,6 +359,7 @@ def run_bench(args):
         results.update(_centerline_numbers(surface=not args.skip_surface))
         results.update(_large_numbers(scratch, large_size))
         results["plan_aorta_ms"] = _aorta_plan(scratch)
+        results.update(_ensemble_numbers(scratch))
         # The plan's six pictures (the same on any vessel).
         results["plan_pictures_ms"] = (results["plan_aorta_ms"] or {}).get("pictures")
         seconds, ranks = _sweep_seconds(scratch, args.members)
@@ -355,6 +381,10 @@ def run_bench(args):
         say("plan on the aorta        %8.0f ms (%s)" % (results["plan_aorta_ms"]["total"], ", ".join(
             "%s %.0f" % item for item in results["plan_aorta_ms"].items()
             if item[0] != "total" and not isinstance(item[1], dict))))
+    if results["ensemble_32_aorta_s"] is not None:
+        say("ensemble on the aorta    %8.3f s for 32 members on %d threads (%.0f ms a member)"
+            % (results["ensemble_32_aorta_s"], results["ensemble_threads"],
+               results["ensemble_member_ms"]))
     if results["centerline_aorta_s"]:
         say("centerline on the aorta  %8.3f s on 2 threads, %.3f s on 1 (%.2fx); whole image "
             "%.3f s (the region is %.0f %% of it)"

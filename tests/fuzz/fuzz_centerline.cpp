@@ -7,6 +7,7 @@
 // std::invalid_argument; any other exception, a crash, UB or a hang is a
 // finding.
 #include "Corridor.h"
+#include "CurvatureFit.h"
 #include "CurveGeometry.h"
 #include "FuzzInput.h"
 #include "PathInterpolant.h"

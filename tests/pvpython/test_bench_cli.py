@@ -90,7 +90,8 @@ if run.returncode == 0:
                                    "aorta.mha")):
         for key in ("centerline_aorta_s", "centerline_aorta_threads_1_s",
                     "centerline_aorta_threads_2_s", "centerline_aorta_whole_image_s",
-                    "plan_pictures_ms", "centerline_aorta_upsampled_s",
+                    "plan_pictures_ms", "centerline_aorta_upsampled_s", "ensemble_32_aorta_s",
+                    "ensemble_member_ms",
                     "centerline_aorta_upsampled_peak_mb"):
             value = bench.get(key)
             check(isinstance(value, float) and value > 0.0, "%s = %r" % (key, value))

@@ -40,6 +40,10 @@ void TrackerConfig::validate() const
   nonNegative(flowSpeedUncertainty, "flowSpeedUncertainty");
   nonNegative(flowBiasProcessNoise_per_s, "flowBiasProcessNoise_per_s");
   nonNegative(initialFlowBiasSpread, "initialFlowBiasSpread");
+  nonNegative(innovationGate, "innovationGate");
+  if (maxConsecutiveRejections < 0) {
+    throw std::invalid_argument("TrackerConfig::maxConsecutiveRejections must be >= 0");
+  }
 }
 
 Tracker::Tracker(const TrackerConfig& config) : config_(config)
@@ -55,6 +59,9 @@ void Tracker::reset(const Eigen::Vector3d& releaseVelocity_m_per_s)
   bias_m_per_s_.setZero();
   input_ = ExpectedMotion();
   inputSeen_ = false;
+  rejected_ = 0;
+  rejectedInARow_ = 0;
+  lastInnovationSquared_ = 0.0;
 }
 
 TrackedState Tracker::update(double time_s,
@@ -128,15 +135,35 @@ TrackedState Tracker::update(double time_s,
     q.topRightCorner<3, 3>() = 0.5 * h2 * h * drive;
     q.bottomLeftCorner<3, 3>() = 0.5 * h2 * h * drive;
     q.bottomRightCorner<3, 3>() = h2 * drive;
-    const Matrix6 predicted = f * covariance_ * f.transpose() + q;
+    Matrix6 predicted = f * covariance_ * f.transpose() + q;
     const Eigen::Vector3d position =
       estimate_.position_m + h * (input_.velocity_m_per_s + bias_m_per_s_);
     // Update with the measurement of the position (H = [I 0]).
     const double r = config_.measurementNoise_m * config_.measurementNoise_m;
-    const Matrix3 innovationCovariance = predicted.topLeftCorner<3, 3>() + r * Matrix3::Identity();
-    const Eigen::Matrix<double, 6, 3> gain =
-      predicted.leftCols<3>() * innovationCovariance.inverse();
-    const Eigen::Matrix<double, 6, 1> correction = gain * (measured_m - position);
+    Matrix3 innovationCovariance = predicted.topLeftCorner<3, 3>() + r * Matrix3::Identity();
+    Matrix3 inverseInnovation = innovationCovariance.inverse();
+    const Eigen::Vector3d innovation = measured_m - position;
+    lastInnovationSquared_ = innovation.dot(inverseInnovation * innovation);
+    if (config_.innovationGate > 0.0 && lastInnovationSquared_ > config_.innovationGate) {
+      if (rejectedInARow_ < config_.maxConsecutiveRejections) {
+        // An outlier: the prediction stands, its spread grown by a period.
+        ++rejected_;
+        ++rejectedInARow_;
+        estimate_.position_m = position;
+        estimate_.velocity_m_per_s = input_.velocity_m_per_s + bias_m_per_s_;
+        covariance_ = predicted;
+        estimate_.time_s = time_s;
+        return estimate_;
+      }
+      // Too many in a row: the sphere has moved, or the model is wrong.
+      // The prediction's spread widens to the jump, so the filter takes it.
+      predicted.topLeftCorner<3, 3>() += innovation.squaredNorm() * Matrix3::Identity();
+      innovationCovariance = predicted.topLeftCorner<3, 3>() + r * Matrix3::Identity();
+      inverseInnovation = innovationCovariance.inverse();
+    }
+    rejectedInARow_ = 0;
+    const Eigen::Matrix<double, 6, 3> gain = predicted.leftCols<3>() * inverseInnovation;
+    const Eigen::Matrix<double, 6, 1> correction = gain * innovation;
     estimate_.position_m = position + correction.head<3>();
     bias_m_per_s_ += correction.tail<3>();
     estimate_.velocity_m_per_s = input_.velocity_m_per_s + bias_m_per_s_;

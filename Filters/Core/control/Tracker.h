@@ -135,6 +135,15 @@ struct TrackerConfig
   double flowSpeedUncertainty = 0.3;         ///< κ_f, white error of the flow part [1]
   double flowBiasProcessNoise_per_s = 1.0;   ///< κ_fb, drive of the along-flow bias [1/s]
   double initialFlowBiasSpread = 0.2;        ///< κ_fb0, along-flow bias at the first input [1]
+  /// Innovation gate (Kalman): a measurement whose normalised innovation
+  /// squared νᵀ S⁻¹ ν exceeds this is an outlier and is not used; the
+  /// prediction stands. χ²₃ at 10⁻⁶: a consistent filter meets one in a
+  /// million samples of Gaussian noise. 0: no gate.
+  double innovationGate = 30.66;
+  /// After this many outliers in a row the next measurement is taken
+  /// whatever its innovation, with the covariance reset to the start's: the
+  /// sphere has moved (or the model is wrong) rather than the tracker lied.
+  int maxConsecutiveRejections = 3;
 
   /// Throws std::invalid_argument naming the bad field.
   void validate() const;
@@ -163,6 +172,10 @@ public:
                       const std::optional<ExpectedMotion>& expected = std::nullopt);
 
   bool started() const { return started_; }
+  /// Measurements the innovation gate rejected since reset().
+  int rejectedMeasurements() const { return rejected_; }
+  /// The last update's normalised innovation squared (Kalman; 0 before).
+  double lastInnovationSquared() const { return lastInnovationSquared_; }
   const TrackedState& estimate() const { return estimate_; }
   const TrackerConfig& config() const { return config_; }
 
@@ -179,6 +192,9 @@ private:
   ExpectedMotion input_;
   bool inputSeen_ = false;
   Matrix6 covariance_ = Matrix6::Zero();
+  int rejected_ = 0;
+  int rejectedInARow_ = 0;
+  double lastInnovationSquared_ = 0.0;
 };
 
 } // namespace mrnav

@@ -127,6 +127,8 @@ struct NavigationSummary
 
   std::size_t physicsSteps = 0;
   std::size_t controllerUpdates = 0;
+  /// Tracked positions the Kalman filter's innovation gate rejected.
+  int rejectedPositions = 0;
 };
 
 struct NavigationResult

@@ -294,6 +294,7 @@ NavigationResult SimulatedLoop::run()
     }
   }
   summary.physicsSteps = static_cast<std::size_t>(n);
+  summary.rejectedPositions = tracker_.rejectedMeasurements();
   summary.simulatedTime_s = n * dt_s_;
   if (decimation > 0 && summary.termination != TerminationReason::NonFinite &&
       (result_.trajectory.empty() || result_.trajectory.back().time_s < summary.simulatedTime_s))
