@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <cstdio>
 #include <exception>
 #include <random>
 #include <stdexcept>
@@ -16,36 +15,21 @@ namespace mrnav {
 
 std::string UncertaintySet::text() const
 {
-  std::string out;
-  char buffer[64];
-  for (const auto& entry : kMismatchTermNames) {
-    const double value = spread[entry.value];
-    if (entry.value == MismatchTerm::FlowPhase)
-      std::snprintf(buffer, sizeof buffer, "%s=%g", entry.name, value);
-    else
-      std::snprintf(buffer, sizeof buffer, "%s=%g%%", entry.name, value * 100.0);
-    out += (out.empty() ? "" : ",") + std::string(buffer);
-  }
-  return out;
+  return spread.termsText(false, false);
 }
 
 UncertaintySet parseUncertaintySet(const std::string& text)
 {
   UncertaintySet set;
-  if (text.empty())
-    return set;
-  const PlantMismatch given = parsePlantMismatch(text, "--uncertainty");
-  std::size_t start = 0;
-  while (start < text.size()) {
-    const std::size_t comma = text.find(',', start);
-    const std::string name = text.substr(start, text.find('=', start) - start);
-    const MismatchTerm term = parseNamed(kMismatchTermNames, name, "term");
-    if (given[term] < 0.0)
-      throw std::invalid_argument("--uncertainty: " + name + " is a spread: not negative");
+  std::vector<MismatchTerm> named;
+  const PlantMismatch given = parsePlantMismatch(text, "--uncertainty", &named);
+  for (const MismatchTerm term : named) {
+    if (given[term] < 0.0) {
+      throw std::invalid_argument(std::string("--uncertainty: ") +
+                                  namedEntry(kMismatchTermNames, term, "term").name +
+                                  " is a spread: not negative");
+    }
     set.spread[term] = given[term];
-    if (comma == std::string::npos)
-      break;
-    start = comma + 1;
   }
   return set;
 }

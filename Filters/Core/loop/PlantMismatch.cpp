@@ -53,24 +53,33 @@ void PlantMismatch::validate() const
   }
 }
 
-std::string PlantMismatch::text() const
+std::string PlantMismatch::termsText(bool signedValues, bool skipZero) const
 {
   std::string out;
   char buffer[64];
   for (const auto& entry : kMismatchTermNames) {
     const double value = (*this)[entry.value];
-    if (value == 0.0)
+    if (skipZero && value == 0.0)
       continue;
     if (entry.value == MismatchTerm::FlowPhase)
       std::snprintf(buffer, sizeof buffer, "%s=%g", entry.name, value);
     else
-      std::snprintf(buffer, sizeof buffer, "%s=%+g%%", entry.name, value * 100.0);
+      std::snprintf(
+        buffer, sizeof buffer, signedValues ? "%s=%+g%%" : "%s=%g%%", entry.name, value * 100.0);
     out += (out.empty() ? "" : ",") + std::string(buffer);
   }
-  return out.empty() ? "none" : out;
+  return out;
 }
 
-PlantMismatch parsePlantMismatch(const std::string& text, const char* option)
+std::string PlantMismatch::text() const
+{
+  const std::string terms = termsText(true, true);
+  return terms.empty() ? "none" : terms;
+}
+
+PlantMismatch parsePlantMismatch(const std::string& text,
+                                 const char* option,
+                                 std::vector<MismatchTerm>* given)
 {
   PlantMismatch mismatch;
   if (text.empty() || text == "none")
@@ -106,6 +115,8 @@ PlantMismatch parsePlantMismatch(const std::string& text, const char* option)
                                   ": flow-phase is in seconds (e.g. flow-phase=0.05), not %");
     }
     mismatch[term] = percent ? value / 100.0 : value;
+    if (given)
+      given->push_back(term);
     if (comma == std::string::npos)
       break;
     start = comma + 1;

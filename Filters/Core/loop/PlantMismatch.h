@@ -12,6 +12,7 @@
 #include "NamedValues.h"
 
 #include <string>
+#include <vector>
 
 namespace mrnav {
 
@@ -52,11 +53,17 @@ struct PlantMismatch
   /// "magnetisation=-3%,flow-phase=0.05" with only the terms that are not
   /// zero; "none" when all are.
   std::string text() const;
+  /// Every term as NAME=VALUE (relative ones in %, with their sign when
+  /// `signedValues`), those that are zero too unless `skipZero`.
+  std::string termsText(bool signedValues, bool skipZero) const;
 };
 
 /// Parses "NAME=VALUE[,NAME=VALUE...]": relative terms as "-3%" or "-0.03",
 /// flow-phase in seconds ("0.05"); "" or "none" is no mismatch. Throws
 /// std::invalid_argument naming the piece that is wrong and what is expected.
-PlantMismatch parsePlantMismatch(const std::string& text, const char* option = "--mismatch");
+/// `given`, when not null, receives the terms the text names.
+PlantMismatch parsePlantMismatch(const std::string& text,
+                                 const char* option = "--mismatch",
+                                 std::vector<MismatchTerm>* given = nullptr);
 
 } // namespace mrnav
