@@ -176,8 +176,8 @@ TEST(CurvatureFit, CircleSampledEveryMillimetre)
   report("circle_K_error_interior", inside);
   report("circle_K_error_with_ends", everywhere);
   EXPECT_LT(inside, 0.01);
-  // The window widens towards the ends (against noise), which costs bias there.
-  EXPECT_LT(everywhere, 0.02);
+  // Exact nodes: the window does not widen at the ends (measured 0.3 %).
+  EXPECT_LT(everywhere, 0.01);
   // Planar: no torsion, binormal the plane's normal.
   for (double s = 0.0; s <= fit.length_m(); s += 0.1 * mm) {
     EXPECT_NEAR(fit.torsion_per_m(s), 0.0, 1e-9 / R);
@@ -217,6 +217,10 @@ TEST(CurvatureFit, HelixWithIrregularSpacing)
     report(tag + "_tau_error_with_ends", tauEnds);
     EXPECT_LT(kError, 0.02);
     EXPECT_LT(tauError, 0.05);
+    // Exact nodes keep their width up to the ends (measured 0.2 % and 2 %;
+    // 1 % and 24 % when the ends widened as for noisy nodes).
+    EXPECT_LT(kEnds, 0.01);
+    EXPECT_LT(tauEnds, 0.05);
     // The frame is the helix's: the normal points at the axis.
     for (double s = 2 * fit.width_m(); s < fit.length_m() - 2 * fit.width_m(); s += 1 * mm) {
       const mrnav::CurveDerivatives d = fit.derivatives(s);
@@ -224,6 +228,29 @@ TEST(CurvatureFit, HelixWithIrregularSpacing)
       EXPECT_GT(fit.frame(s).normal.dot(towardAxis.normalized()), 0.999);
     }
   }
+}
+
+TEST(CurvatureFit, StraightWithIrregularSpacingIsStraightToItsEnds)
+{
+  // 40 mm along an oblique direction, nodes 0.3-1.7 mm apart: no bend
+  // anywhere, the one-sided windows at the ends included.
+  const Eigen::Vector3d direction = Eigen::Vector3d(1.0, -2.0, 0.5).normalized();
+  const Eigen::Vector3d start(12 * mm, -40 * mm, 75 * mm);
+  Noise noise(7);
+  std::vector<Eigen::Vector3d> points;
+  for (double s = 0.0; s < 40 * mm; s += (0.3 + 1.4 * noise.uniform()) * mm) {
+    points.push_back(start + s * direction);
+  }
+  const mrnav::PathInterpolant path(points);
+  const mrnav::CurvatureFit fit(path, mrnav::defaultCurvatureWidth_m(path));
+  double worst = 0.0;
+  for (int i = 0; i <= 4000; ++i) {
+    const double s = fit.length_m() * i / 4000.0;
+    worst = std::max(worst, fit.curvature_per_m(s));
+    EXPECT_EQ(fit.torsion_per_m(s), 0.0);
+  }
+  report("straight_irregular_K_worst_per_mm", worst * mm);
+  EXPECT_LE(worst * mm, 0.005);
 }
 
 // Straight 20 mm along x, quarter circle of radius 8 mm, straight 20 mm

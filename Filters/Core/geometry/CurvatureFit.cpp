@@ -230,6 +230,12 @@ CurvatureFit::CurvatureFit(const PathInterpolant& path, double width_m)
     squares += (field(at, 0) - p[i]).squaredNorm();
   }
   residual_ = std::sqrt(squares / static_cast<double>(s.size()));
+  // Exact nodes have no noise for the widening at the ends to average, only
+  // the bias it adds there.
+  if (residual_ <= kExactResidualShare * width_) {
+    endWidening_ = 0.0;
+    fitTwice(path, s, p, centre);
+  }
   if (residual_ <= kSmoothResidualShare * width_) {
     for (int round = 0; round < kBendRounds && capWidthToBends(); ++round) {
       fitTwice(path, s, p, centre);
@@ -350,7 +356,7 @@ void CurvatureFit::tabulate(const PathInterpolant& path,
 double CurvatureFit::widthAt(double fromEnd) const
 {
   const double inside = std::max(0.0, 1.0 - fromEnd / (kEndWidths * width_));
-  return width_ * (1.0 + kEndWidening * inside * inside);
+  return width_ * (1.0 + endWidening_ * inside * inside);
 }
 
 double CurvatureFit::arcLength(std::size_t node, double t) const

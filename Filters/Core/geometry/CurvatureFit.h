@@ -36,6 +36,14 @@
 // the end, since a one-sided window of degree 5 has many times the noise of
 // a centred one (on a noisy circle the worst curvature error at the ends
 // falls from 160 % to 35 %; on an exact one the bias there grows to 1 %).
+// Exact nodes (kExactResidualShare) keep their width to the ends: the
+// irregular helix then has K within 0.3 % and torsion within 2 % up to
+// them. Noise still costs more at the ends than inside: on a straight path
+// with 0.05 mm jitter every 0.5 mm (width 2.25 mm) K reaches 0.15 /mm
+// within 3 widths of an end, 0.02 /mm inside. A lower degree or a wider
+// window at the ends would lower that, but costs a noisy bend there far
+// more bias than it saves noise (R = 10 mm, 0.1 mm jitter: the RMS error of
+// K at the ends 4 % now, 16 % with degree 3 over 3 widths).
 // Table: the fit is evaluated at build time on abscissas spaced at most
 // w / 8 (at most 64 per path node and kMaxTableNodes in all), and each of
 // r, r', r'', r''' is interpolated between them by a cubic Hermite with the
@@ -93,6 +101,12 @@ public:
   /// many times the noise of a centred one.
   static constexpr double kEndWidths = 3.0;
   static constexpr double kEndWidening = 1.0;
+  /// Nodes whose RMS distance from the fit is at most this share of the
+  /// width are exact (an analytic curve, a resampled smooth one): their
+  /// width does not grow at the ends, where it would only add bias (the
+  /// irregular helix's torsion within one window of its ends: 24 % off with
+  /// the widening, 1.9 % without).
+  static constexpr double kExactResidualShare = 1e-3;
   /// Curvatures below this over the width are reported as 0 (a straight
   /// stretch: no osculating plane, torsion 0). Round-off on collinear nodes
   /// stays some orders of magnitude below it.
@@ -181,7 +195,8 @@ private:
   // fit's own r' vanishes.
   std::vector<Eigen::Vector3d> chordDirection_;
   double maxCurvature_ = 0.0;
-  double residual_ = 0.0; // RMS distance of the nodes from the pilot fit, m
+  double endWidening_ = kEndWidening; // 0 for exact nodes
+  double residual_ = 0.0;             // RMS distance of the nodes from the pilot fit, m
   // Per table node, the largest width a bend there allows (empty: none).
   std::vector<double> widthCap_;
 };
