@@ -171,6 +171,7 @@ vtkMRNavTrajectorySimulator::vtkMRNavTrajectorySimulator()
     options.tracking.filter == mrnav::TrackingFilter::Kalman ? TRACKING_KALMAN : TRACKING_NONE;
   this->KalmanProcessNoise = options.tracking.kalmanProcessNoise_m_per_s2 * kMillimetresPerMetre;
   this->KalmanMeasurementNoise = options.tracking.kalmanMeasurementNoise_m * kMillimetresPerMetre;
+  this->KalmanForceUncertainty = options.tracking.kalmanForceUncertainty * 100.0;
   this->TimeLimit = options.timeLimit_s;
   this->DisturbanceObserverGain = options.disturbanceObserverGain;
   this->EnsembleMembers = mrnav::EnsembleOptions().members;
@@ -502,6 +503,7 @@ mrnav::NavigationOptions vtkMRNavTrajectorySimulator::CoreOptions(
                               : mrnav::TrackingFilter::FiniteDifference;
   options.tracking.kalmanProcessNoise_m_per_s2 = this->KalmanProcessNoise / kMillimetresPerMetre;
   options.tracking.kalmanMeasurementNoise_m = this->KalmanMeasurementNoise / kMillimetresPerMetre;
+  options.tracking.kalmanForceUncertainty = this->KalmanForceUncertainty / 100.0;
   options.timeLimit_s = this->TimeLimit;
   options.disturbanceObserverGain = this->DisturbanceObserverGain;
   options.plantMismatch = mrnav::parsePlantMismatch(this->Mismatch);
@@ -714,6 +716,7 @@ void WriteSummary(vtkFieldData* field,
                          : std::nan(""));
   mrnav::AddFieldValue(field, "WallContacts", summary.wallContacts);
   mrnav::AddFieldValue(field, "RejectedPositions", summary.rejectedPositions);
+  mrnav::AddFieldValue(field, "MeanInnovationSquared", summary.meanInnovationSquared);
   mrnav::AddFieldValue(
     field, "MaxGradientNorm", summary.maxGradientNorm_T_per_m * kMilliteslaPerTesla);
   mrnav::AddFieldValue(field, "SaturationFraction", summary.saturationFraction);
@@ -977,6 +980,8 @@ void vtkMRNavTrajectorySimulator::AddParameterRecords(
                                                     : mrnav::TrackingFilter::FiniteDifference));
   mrnav::AddFieldValue(
     field, ParameterName("kalman_process_noise_mm_per_s2"), this->KalmanProcessNoise);
+  mrnav::AddFieldValue(
+    field, ParameterName("kalman_force_uncertainty_percent"), this->KalmanForceUncertainty);
   mrnav::AddFieldValue(field, ParameterName("seed"), this->Seed);
   mrnav::AddFieldValue(field, ParameterName("time_limit_s"), this->TimeLimit);
 }

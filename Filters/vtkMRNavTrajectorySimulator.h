@@ -250,6 +250,10 @@ public:
   vtkGetMacro(KalmanProcessNoise, double);
   vtkSetMacro(KalmanMeasurementNoise, double);
   vtkGetMacro(KalmanMeasurementNoise, double);
+  /// Kalman filter: the magnetic force's relative error it allows for, one
+  /// sigma, % (0: the force model is trusted).
+  vtkSetMacro(KalmanForceUncertainty, double);
+  vtkGetMacro(KalmanForceUncertainty, double);
   /// Simulated time at most, s.
   vtkSetMacro(TimeLimit, double);
   vtkGetMacro(TimeLimit, double);
@@ -366,6 +370,7 @@ private:
   int TrackingFilter;
   double KalmanProcessNoise;
   double KalmanMeasurementNoise;
+  double KalmanForceUncertainty;
   double TimeLimit;
 
   // Settings of this filter alone.

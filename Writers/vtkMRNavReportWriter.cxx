@@ -257,6 +257,13 @@ void vtkMRNavReportWriter::WriteData()
         table->GetFieldData()->GetAbstractArray("RejectedPositions")
           ? static_cast<int>(field.number("RejectedPositions"))
           : 0 },
+      // Its mean normalised innovation squared (3 when its noise model is
+      // right); null without one.
+      { "mean_innovation_squared",
+        table->GetFieldData()->GetAbstractArray("MeanInnovationSquared") &&
+            field.number("MeanInnovationSquared") > 0.0
+          ? Json(field.number("MeanInnovationSquared"))
+          : Json() },
       { "saturation_fraction", field.number("SaturationFraction") },
       { "termination", field.text("Termination", 0) }
     };

@@ -134,6 +134,7 @@ class PlanPipeline:
         s.FlowWithTravel = 0 if getattr(plan, "flow_direction", "with") == "against" else 1
         s.HeartRate = plan.heart_rate
         s.SamplePeriod = plan.tp
+        s.UpdatePeriod = plan.update_period
         s.SphereRadius = plan.sphere_radius
         s.MaximumGradient = plan.gmax
         s.MaximumSlewRate = plan.slew
@@ -158,6 +159,7 @@ class PlanPipeline:
         s.TrackingFilter = label("TrackingFilter", plan.tracking_filter)
         s.KalmanProcessNoise = plan.kalman_process_noise
         s.KalmanMeasurementNoise = plan.kalman_measurement_noise
+        s.KalmanForceUncertainty = plan.kalman_force_uncertainty
         s.DisturbanceObserverGain = getattr(plan, "disturbance_observer", None) or 0.0
         s.Mismatch = getattr(plan, "mismatch", None) or ""
         s.EnsembleMembers = getattr(plan, "ensemble", None) or 0

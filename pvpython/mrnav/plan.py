@@ -80,6 +80,9 @@ def add_plan_arguments(sub):
     sub.add_argument("--tp", type=float, metavar="S",
                      help="position sample period T_p of the tracking and the controller, s "
                           "(default: %(default)s)")
+    sub.add_argument("--update-period", type=float, metavar="S",
+                     help="the gradients change this often, s (default: %(default)s, the "
+                          "paper's); a multiple of the physics step")
     sub.add_argument("--sphere-radius", type=float, metavar="MM",
                      help="radius of the ferromagnetic sphere, mm (default: %(default)s)")
     sub.add_argument("--gmax", type=float, metavar="MT_PER_M",
@@ -145,6 +148,11 @@ def add_plan_arguments(sub):
     sub.add_argument("--kalman-measurement-noise", type=float, metavar="MM",
                      help="with --tracking-filter kalman: the position noise sigma_m it assumes "
                           "(default %(default)s: --tracking-noise, at least 0.05 mm)")
+    sub.add_argument("--kalman-force-uncertainty", type=float, metavar="PERCENT",
+                     help="with --tracking-filter kalman: the relative error of the magnetic "
+                          "force it allows for, one sigma, %% (default %(default)s: the force "
+                          "model is trusted; 4.1 matches the model-error set's +-5 %% "
+                          "magnetisation and gradient)")
     sub.add_argument("--disturbance-observer", type=float, metavar="GAIN",
                      help="answer the force the model lacks (the velocity the controller's "
                           "prediction does not explain, low-passed with GAIN per sample, 0 to "
@@ -202,10 +210,11 @@ def _write_csv(path, header, rows):
         writer.writerows(rows)
 
 
-POSITIVE_OPTIONS = ("tp", "sphere_radius", "gmax", "slew", "b0", "magnetisation",
+POSITIVE_OPTIONS = ("tp", "update_period", "sphere_radius", "gmax", "slew", "b0", "magnetisation",
                     "sphere_density", "blood_viscosity", "rms_window", "kalman_process_noise")
 NON_NEGATIVE_OPTIONS = ("flow_rate", "heart_rate", "flow_period", "tracking_noise",
-                        "tracking_latency", "curvature_width", "kalman_measurement_noise")
+                        "tracking_latency", "curvature_width", "kalman_measurement_noise",
+                        "kalman_force_uncertainty")
 # In (0, 1].
 FRACTION_OPTIONS = ("duty_cycle", "rms_fraction")
 

@@ -31,12 +31,13 @@ from .plugin import (MRNavError, child_environment, load_plugin, progress, quiet
 # Plan options a sweep may vary (NAME is the option without its dashes).
 # Seeds are the members' business; the inputs and the output stay fixed.
 SWEEPABLE = ["preset", "flow", "flow-direction", "flow-rate", "heart-rate", "flow-period", "tp",
+             "update-period",
              "sphere-radius", "gmax",
              "slew", "drag", "wall-effect", "tracking-noise", "tracking-latency",
              "patient-position", "gravity-direction", "start-offset", "b0", "duty-cycle",
              "magnetisation", "sphere-density", "blood-viscosity", "gains", "curvature-width",
              "rms-fraction", "rms-window", "tracking-filter", "kalman-process-noise",
-             "kalman-measurement-noise"]
+             "kalman-measurement-noise", "kalman-force-uncertainty"]
 # Options whose value is X,Y,Z: their values are separated by ';', or else
 # the numbers are taken three at a time (start-offset=0,0,0,0,0,1).
 VECTOR_PARAMS = ("gravity-direction", "start-offset")

@@ -13,7 +13,7 @@ from .charts import style_chart
 
 SIZE = (1000, 600)
 MARKER_CIRCLE = "4"
-UNITS = {"sphere-radius": "mm", "flow-rate": "ml/s", "heart-rate": "bpm", "flow-period": "s", "tp": "s",
+UNITS = {"sphere-radius": "mm", "flow-rate": "ml/s", "heart-rate": "bpm", "flow-period": "s", "tp": "s", "update-period": "s",
          "gmax": "mT/m", "slew": "T/m/s", "tracking-noise": "mm", "tracking-latency": "s"}
 
 

@@ -100,6 +100,7 @@ centerline = simple.MRNavVesselCenterline(Input=phantom)
 OWNED = [  # (plan option, proxy, property)
     ("flow_rate", simulator, "FlowRate"), ("heart_rate", simulator, "HeartRate"),
     ("flow_period", simulator, "FlowPeriod"), ("tp", simulator, "SamplePeriod"),
+    ("update_period", simulator, "UpdatePeriod"),
     ("sphere_radius", simulator, "SphereRadius"), ("gmax", simulator, "MaximumGradient"),
     ("slew", simulator, "MaximumSlewRate"), ("b0", simulator, "B0"),
     ("duty_cycle", simulator, "DutyCycle"), ("magnetisation", simulator, "Magnetisation"),
@@ -110,6 +111,7 @@ OWNED = [  # (plan option, proxy, property)
     ("tracking_latency", simulator, "TrackingLatency"), ("seed", simulator, "Seed"),
     ("kalman_process_noise", simulator, "KalmanProcessNoise"),
     ("kalman_measurement_noise", simulator, "KalmanMeasurementNoise"),
+    ("kalman_force_uncertainty", simulator, "KalmanForceUncertainty"),
     ("rms_fraction", waveform, "MaximumRmsFraction"), ("rms_window", waveform, "RmsWindow"),
 ]
 for option, proxy, name in OWNED:

@@ -84,8 +84,18 @@ if runs["none"] and runs["kalman"]:
               "kalman_measurement_noise_mm %r, the tracking noise is 1 mm"
               % inputs.get("kalman_measurement_noise_mm"))
         check(inputs.get("seed") == 0, "seed %r" % inputs.get("seed"))
+        check(inputs.get("kalman_force_uncertainty_percent") == 0.0,
+              "kalman_force_uncertainty_percent %r, default 0"
+              % inputs.get("kalman_force_uncertainty_percent"))
         check(report["outcome"]["reached_target"], "%s did not reach the target: %s"
               % (name, report["outcome"].get("termination")))
+    # The filter's consistency: null without it; with it, the mean of a
+    # chi-square 3 statistic on this exact plant (measured 1-3).
+    check(none["outcome"].get("mean_innovation_squared", "absent") is None,
+          "mean_innovation_squared %r without the filter"
+          % none["outcome"].get("mean_innovation_squared", "absent"))
+    nis = kalman["outcome"].get("mean_innovation_squared")
+    check(isinstance(nis, float) and 0.5 < nis < 6.0, "mean_innovation_squared %r" % nis)
     none_max = none["outcome"]["max_deviation_mm"]
     kalman_max = kalman["outcome"]["max_deviation_mm"]
     check(none_max != kalman_max, "the filter changed nothing: max deviation %g mm both" % none_max)

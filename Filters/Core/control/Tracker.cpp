@@ -40,10 +40,42 @@ void TrackerConfig::validate() const
   nonNegative(flowSpeedUncertainty, "flowSpeedUncertainty");
   nonNegative(flowBiasProcessNoise_per_s, "flowBiasProcessNoise_per_s");
   nonNegative(initialFlowBiasSpread, "initialFlowBiasSpread");
+  nonNegative(forceUncertainty, "forceUncertainty");
   nonNegative(innovationGate, "innovationGate");
   if (maxConsecutiveRejections < 0) {
     throw std::invalid_argument("TrackerConfig::maxConsecutiveRejections must be >= 0");
   }
+}
+
+Eigen::Matrix<double, 6, 6> kalmanProcessNoise(const TrackerConfig& config,
+                                               const ExpectedMotion* input,
+                                               double h)
+{
+  using Matrix3 = Eigen::Matrix3d;
+  // Densities of continuous white noise, each from its RMS over the
+  // reference period: q = σ² τ.
+  const double tau = kProcessNoiseReferencePeriod_s;
+  Matrix3 drive = Matrix3::Identity(); // of the velocity, or of its bias [m²/s³]
+  Matrix3 white = Matrix3::Zero();     // of the position [m²/s]
+  if (input) {
+    const Eigen::Vector3d& flow = input->flowVelocity_m_per_s;
+    const Matrix3 flowFlow = flow * flow.transpose();
+    const double sb = config.biasProcessNoise_m_per_s2, sf = config.flowBiasProcessNoise_per_s;
+    drive = tau * (sb * sb * Matrix3::Identity() + sf * sf * flowFlow);
+    const double kf = config.flowSpeedUncertainty;
+    white = (kf * kf * tau) * flowFlow;
+  } else {
+    drive *= tau * config.processNoise_m_per_s2 * config.processNoise_m_per_s2;
+  }
+  // Integrated over the interval: per axis q [h³/3 h²/2; h²/2 h], and the
+  // white velocity error's q h on the position.
+  const double h2 = h * h;
+  Eigen::Matrix<double, 6, 6> q;
+  q.topLeftCorner<3, 3>() = (h2 * h / 3.0) * drive + h * white;
+  q.topRightCorner<3, 3>() = (0.5 * h2) * drive;
+  q.bottomLeftCorner<3, 3>() = (0.5 * h2) * drive;
+  q.bottomRightCorner<3, 3>() = h * drive;
+  return q;
 }
 
 Tracker::Tracker(const TrackerConfig& config) : config_(config)
@@ -62,6 +94,8 @@ void Tracker::reset(const Eigen::Vector3d& releaseVelocity_m_per_s)
   rejected_ = 0;
   rejectedInARow_ = 0;
   lastInnovationSquared_ = 0.0;
+  innovations_ = 0;
+  innovationSquaredSum_ = 0.0;
 }
 
 TrackedState Tracker::update(double time_s,
@@ -106,36 +140,28 @@ TrackedState Tracker::update(double time_s,
         const Eigen::Vector3d& flow = expected->flowVelocity_m_per_s;
         covariance_.topRightCorner<3, 3>().setZero();
         covariance_.bottomLeftCorner<3, 3>().setZero();
-        covariance_.bottomRightCorner<3, 3>() =
-          sb * sb * Matrix3::Identity() + sf * sf * flow * flow.transpose();
+        const Eigen::Vector3d& force = expected->forceVelocity_m_per_s;
+        const double km = config_.forceUncertainty;
+        covariance_.bottomRightCorner<3, 3>() = sb * sb * Matrix3::Identity() +
+                                                sf * sf * flow * flow.transpose() +
+                                                km * km * force * force.transpose();
+      } else {
+        // The force's share of the bias follows the command.
+        const Eigen::Vector3d change =
+          expected->forceVelocity_m_per_s - input_.forceVelocity_m_per_s;
+        const double km = config_.forceUncertainty;
+        covariance_.bottomRightCorner<3, 3>() += km * km * change * change.transpose();
       }
       input_ = *expected;
     }
     // Predict: p⁻ = p + h (u + b), b⁻ = b; F = [I + hG, hI; 0, I].
-    const double h2 = h * h;
     Matrix6 f = Matrix6::Identity();
     f.topRightCorner<3, 3>().diagonal().setConstant(h);
-    // The drive of the velocity (without an input) or of its bias (with one)
-    // as a piecewise-constant acceleration: per axis s² [h⁴/4 h³/2; h³/2 h²].
-    Matrix3 drive = Matrix3::Identity();
-    Matrix3 white = Matrix3::Zero();
     if (inputSeen_) {
       f.topLeftCorner<3, 3>() += h * input_.velocityGradient_per_s;
-      const Eigen::Vector3d& flow = input_.flowVelocity_m_per_s;
-      const Matrix3 flowFlow = flow * flow.transpose();
-      const double sb = config_.biasProcessNoise_m_per_s2, sf = config_.flowBiasProcessNoise_per_s;
-      drive = sb * sb * Matrix3::Identity() + sf * sf * flowFlow;
-      const double kf = config_.flowSpeedUncertainty;
-      white = (kf * kf * h2) * flowFlow;
-    } else {
-      drive *= config_.processNoise_m_per_s2 * config_.processNoise_m_per_s2;
     }
-    Matrix6 q;
-    q.topLeftCorner<3, 3>() = 0.25 * h2 * h2 * drive + white;
-    q.topRightCorner<3, 3>() = 0.5 * h2 * h * drive;
-    q.bottomLeftCorner<3, 3>() = 0.5 * h2 * h * drive;
-    q.bottomRightCorner<3, 3>() = h2 * drive;
-    Matrix6 predicted = f * covariance_ * f.transpose() + q;
+    Matrix6 predicted = f * covariance_ * f.transpose() +
+                        kalmanProcessNoise(config_, inputSeen_ ? &input_ : nullptr, h);
     const Eigen::Vector3d position =
       estimate_.position_m + h * (input_.velocity_m_per_s + bias_m_per_s_);
     // Update with the measurement of the position (H = [I 0]).
@@ -144,6 +170,8 @@ TrackedState Tracker::update(double time_s,
     Matrix3 inverseInnovation = innovationCovariance.inverse();
     const Eigen::Vector3d innovation = measured_m - position;
     lastInnovationSquared_ = innovation.dot(inverseInnovation * innovation);
+    ++innovations_;
+    innovationSquaredSum_ += lastInnovationSquared_;
     if (config_.innovationGate > 0.0 && lastInnovationSquared_ > config_.innovationGate) {
       if (rejectedInARow_ < config_.maxConsecutiveRejections) {
         // An outlier: the prediction stands, its spread grown by a period.

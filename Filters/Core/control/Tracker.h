@@ -27,12 +27,20 @@
 // error δs along a bend of curvature K turns the carried velocity u_f by
 // K δs, which at u_f ≈ 60 mm/s and K ≈ 0.2 /mm is ~1 mm of sideways
 // prediction error per period per mm of δs; with G the filter knows it).
-// Process noise, with f = u_f the flow-carried velocity of the input:
-//   bias drive      σ_b² [h⁴/4 I, h³/2 I; h³/2 I, h² I] + the same with
-//                   κ_fb² f fᵀ for I (the along-flow bias drifts faster),
-//   white input     κ_f² h² f fᵀ on the position (the flow speed at the
+// Process noise: continuous white noise, integrated over the interval h, so
+// that the filter's tuning does not move with T_p (predicting over 2h is
+// predicting twice over h, to round-off; test_tracker_clock.cpp). Each noise
+// is given by its RMS over the reference period τ = 0.1 s (the paper's
+// update period; the numbers below were tuned at it): its density is
+// q = σ² τ. With f = u_f the flow-carried velocity of the input:
+//   bias drive      q_b [h³/3 I, h²/2 I; h²/2 I, h I], q_b = τ (σ_b² I +
+//                   κ_fb² f fᵀ) (the along-flow bias drifts faster),
+//   white input     κ_f² τ h f fᵀ on the position (the flow speed at the
 //   error           sphere is uncertain: the profile's speed is taken at a
 //                   radial position known only to the estimate's accuracy).
+// (Before, the drive was a piecewise-constant acceleration per interval,
+// σ² [h⁴/4, h³/2; h³/2, h²]: at T_p = 10 ms the bias then drifted a tenth
+// as fast per second as at 0.1 s.)
 // Across the flow the prediction is the command model's (exact in the
 // simulator: 0.1 µm per period measured), so the filter averages the
 // position over many samples there; along the flow it trusts the
@@ -48,17 +56,14 @@
 // within milliseconds of the first command. An update without an input
 // keeps the last input (zero before any): with no input ever the filter is
 // the constant-velocity filter
-//   x_k = F x_{k−1} + w,  F = [1 h; 0 1],  Q = σ_a² [h⁴/4 h³/2; h³/2 h²]
-// per axis, with σ_a (processNoise) the sphere's acceleration between
-// samples. That filter's default 0.02 m/s² was reasoned for ~10 mm/s and a
-// 5 mm bend (v²K), but flow-carried spheres move faster (measured on the
-// S-curve phantom at 0.4 ml/s: up to 74 mm/s, period-mean accelerations
-// median 0.04, 90th percentile 0.2, largest 0.9 m/s²), so it lags in the
-// bends (RMS deviation 1.02 mm against 0.94 mm for the finite difference on
-// that phantom with 1 mm noise, 16 seeds); and where it does not lag it
-// cannot average the position without lagging the controller's corrections
-// (lab scenario, straight: 0.57 against 0.51 mm). With an input σ_a is not
-// used.
+//   x_k = F x_{k−1} + w,  F = [1 h; 0 1],  Q = σ_a² τ [h³/3 h²/2; h²/2 h]
+// per axis, with σ_a (processNoise) the sphere's acceleration, RMS over τ. That filter's default
+// 0.02 m/s² was reasoned for ~10 mm/s and a 5 mm bend (v²K), but flow-carried spheres move faster
+// (measured on the S-curve phantom at 0.4 ml/s: up to 74 mm/s, period-mean accelerations median
+// 0.04, 90th percentile 0.2, largest 0.9 m/s²), so it lags in the bends (RMS deviation 1.02 mm
+// against 0.94 mm for the finite difference on that phantom with 1 mm noise, 16 seeds); and where
+// it does not lag it cannot average the position without lagging the controller's corrections (lab
+// scenario, straight: 0.57 against 0.51 mm). With an input σ_a is not used.
 //
 // Defaults (with an input) and why; measured RMS deviations are the lab
 // scenario's (tests/core/test_tracker.cpp, 1 mm noise in a 1 mm corridor,
@@ -115,26 +120,47 @@ struct ExpectedMotion
   /// The flow-carried part of it (lag · u at the sphere) [m/s]: along it the
   /// prediction is less certain.
   Eigen::Vector3d flowVelocity_m_per_s = Eigen::Vector3d::Zero();
+  /// The part of it the magnetic force makes (the slip it holds against
+  /// the drag, linearised) [m/s]: a moment or a gradient a few per cent off
+  /// the model's moves the sphere by that share of it.
+  Eigen::Vector3d forceVelocity_m_per_s = Eigen::Vector3d::Zero();
   /// ∂velocity/∂position at the estimate [1/s]: how the expected velocity
   /// would differ had the sphere been elsewhere (the flow turning with the
   /// path).
   Eigen::Matrix3d velocityGradient_per_s = Eigen::Matrix3d::Zero();
 };
 
+/// The period over which the process noises' RMS values are given: a white
+/// noise of density q has RMS √(q/τ) averaged over τ [s].
+inline constexpr double kProcessNoiseReferencePeriod_s = 0.1;
+
 struct TrackerConfig
 {
   TrackingFilter filter = TrackingFilter::FiniteDifference;
   /// T_p, the nominal time between measurements [s]
   double samplePeriod_s = TimingParameters().samplePeriod_s;
-  double measurementNoise_m = 0.1e-3;          ///< σ_m [m] (Kalman)
-  double processNoise_m_per_s2 = 0.02;         ///< σ_a, without an input [m/s²] (Kalman)
+  double measurementNoise_m = 0.1e-3; ///< σ_m [m] (Kalman)
+  /// σ_a, without an input [m/s², RMS over kProcessNoiseReferencePeriod_s] (Kalman)
+  double processNoise_m_per_s2 = 0.02;
   double initialVelocitySpread_m_per_s = 0.01; ///< σ_v of the release velocity [m/s] (Kalman)
-  /// With an input (Kalman; zero turns a term off):
+  /// With an input (Kalman; zero turns a term off; the drives and the
+  /// white error are RMS over kProcessNoiseReferencePeriod_s):
   double biasProcessNoise_m_per_s2 = 3e-4;   ///< σ_b, drive of the velocity bias [m/s²]
   double initialBiasSpread_m_per_s = 0.5e-3; ///< σ_b0, bias at the first input [m/s]
   double flowSpeedUncertainty = 0.3;         ///< κ_f, white error of the flow part [1]
   double flowBiasProcessNoise_per_s = 1.0;   ///< κ_fb, drive of the along-flow bias [1/s]
   double initialFlowBiasSpread = 0.2;        ///< κ_fb0, along-flow bias at the first input [1]
+  /// κ_m, the relative error of the magnetic force (moment times gradient),
+  /// one σ [1]: the bias holds κ_m² g gᵀ of it at the first input (g the
+  /// input's forceVelocity), and as the command changes, the bias changes
+  /// with it: κ_m² Δg Δgᵀ per interval. 0 (the default): the force model is
+  /// trusted. Then a plant 3 % weaker than the model, held against gravity,
+  /// gives innovations 1.7 times as large as the filter expects (mean NIS
+  /// 8.3 for χ²₃'s 3; test_tracker_clock.cpp); with the uncertainty set's
+  /// κ_m (PHYSICS.md: magnetisation and gradient each uniform within ±5 %,
+  /// σ = 5 % · √(2/3) = 4.1 %) 2.4. It costs the exact plant a little: the
+  /// lab scenario's RMS deviation 0.45 → 0.47 mm (straight).
+  double forceUncertainty = 0.0;
   /// Innovation gate (Kalman): a measurement whose normalised innovation
   /// squared νᵀ S⁻¹ ν exceeds this is an outlier and is not used; the
   /// prediction stands. χ²₃ at 10⁻⁶: a consistent filter meets one in a
@@ -156,6 +182,13 @@ struct TrackedState
   Eigen::Vector3d velocity_m_per_s = Eigen::Vector3d::Zero();
 };
 
+/// The Kalman filter's process noise over an interval of h seconds, on
+/// (position, velocity or bias): with the input `input` (the flow's terms),
+/// or without any (null: the constant-velocity filter's).
+Eigen::Matrix<double, 6, 6> kalmanProcessNoise(const TrackerConfig& config,
+                                               const ExpectedMotion* input,
+                                               double h);
+
 class Tracker
 {
 public:
@@ -176,6 +209,15 @@ public:
   int rejectedMeasurements() const { return rejected_; }
   /// The last update's normalised innovation squared (Kalman; 0 before).
   double lastInnovationSquared() const { return lastInnovationSquared_; }
+  /// Innovations since reset() (Kalman, the start's measurement excluded;
+  /// 0 for FiniteDifference) and their mean normalised square: about 3 (the
+  /// mean of χ²₃) when the filter's model of the noise is right, more when it
+  /// is overconfident, less when too cautious.
+  long innovations() const { return innovations_; }
+  double meanInnovationSquared() const
+  {
+    return innovations_ > 0 ? innovationSquaredSum_ / static_cast<double>(innovations_) : 0.0;
+  }
   const TrackedState& estimate() const { return estimate_; }
   const TrackerConfig& config() const { return config_; }
 
@@ -195,6 +237,8 @@ private:
   int rejected_ = 0;
   int rejectedInARow_ = 0;
   double lastInnovationSquared_ = 0.0;
+  long innovations_ = 0;
+  double innovationSquaredSum_ = 0.0;
 };
 
 } // namespace mrnav

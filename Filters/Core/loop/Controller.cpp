@@ -183,6 +183,18 @@ ControllerCommand Controller::update(double t, const TrackedState& tracked, cons
   expected.velocity_m_per_s =
     steady + (delay / period) * change + (relaxed * mass / period) * relaxation;
   expected.flowVelocity_m_per_s = flow;
+  {
+    // The magnetic force's part of the slip, through the drag's tangent
+    // along the slip and its secant across.
+    const Eigen::Vector3d force = config.moment_A_m2 * command.output.gradient_T_per_m;
+    Eigen::Vector3d forceSlip = force / secant;
+    if (slipSpeed > 0.0) {
+      const Eigen::Vector3d along = slip / slipSpeed;
+      const double tangent = dragStiffness_N_s_per_m(config.drag, slipSpeed, wall);
+      forceSlip += (1.0 / tangent - 1.0 / secant) * along.dot(force) * along;
+    }
+    expected.forceVelocity_m_per_s = forceSlip;
+  }
   if (!atEnd) {
     // The carried velocity turns with the path: ∂(|u_f| T(s_a))/∂p = |u_f| K n ⊗ T.
     const Eigen::Vector3d second = path_.derivatives(aheadAbscissa).second;

@@ -74,6 +74,7 @@ void NavigationOptions::validate() const
   requireNonNegative(tracking.latency_s, "tracking.latency_s");
   requireNonNegative(tracking.kalmanMeasurementNoise_m, "tracking.kalmanMeasurementNoise_m");
   requirePositive(tracking.kalmanProcessNoise_m_per_s2, "tracking.kalmanProcessNoise_m_per_s2");
+  requireNonNegative(tracking.kalmanForceUncertainty, "tracking.kalmanForceUncertainty");
   requireNonNegative(safetyMargin_m, "safetyMargin_m");
   if (!gravityDirection.allFinite()) {
     throw std::invalid_argument("NavigationOptions::gravityDirection must be finite");

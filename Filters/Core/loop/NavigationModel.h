@@ -81,6 +81,9 @@ struct TrackingParameters
   double kalmanMeasurementNoise_m = 0.0;
   /// σ_a of the Kalman filter [m/s²]
   double kalmanProcessNoise_m_per_s2 = TrackerConfig().processNoise_m_per_s2;
+  /// κ_m of the Kalman filter: the magnetic force's relative error, one σ
+  /// (TrackerConfig::forceUncertainty) [1]
+  double kalmanForceUncertainty = TrackerConfig().forceUncertainty;
 };
 
 /// Everything about a run that is not a model parameter (ModelParameters).

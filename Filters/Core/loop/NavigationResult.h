@@ -129,6 +129,10 @@ struct NavigationSummary
   std::size_t controllerUpdates = 0;
   /// Tracked positions the Kalman filter's innovation gate rejected.
   int rejectedPositions = 0;
+  /// The Kalman filter's innovations and their mean normalised square
+  /// (Tracker::meanInnovationSquared; 3 when its noise model is right).
+  long trackerInnovations = 0;
+  double meanInnovationSquared = 0.0;
 };
 
 struct NavigationResult

@@ -24,6 +24,7 @@ TrackerConfig trackerConfig(const NavigationModel& model)
                                 ? tracking.kalmanMeasurementNoise_m
                                 : std::max(tracking.noise_m, kMinKalmanMeasurementNoise_m);
   config.processNoise_m_per_s2 = tracking.kalmanProcessNoise_m_per_s2;
+  config.forceUncertainty = tracking.kalmanForceUncertainty;
   return config;
 }
 
@@ -295,6 +296,8 @@ NavigationResult SimulatedLoop::run()
   }
   summary.physicsSteps = static_cast<std::size_t>(n);
   summary.rejectedPositions = tracker_.rejectedMeasurements();
+  summary.trackerInnovations = tracker_.innovations();
+  summary.meanInnovationSquared = tracker_.meanInnovationSquared();
   summary.simulatedTime_s = n * dt_s_;
   if (decimation > 0 && summary.termination != TerminationReason::NonFinite &&
       (result_.trajectory.empty() || result_.trajectory.back().time_s < summary.simulatedTime_s))
