@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <utility>
 #include <vector>
 
@@ -109,4 +110,106 @@ TEST(GainDesign, TrackingNoiseOfFiftyMicronsKeepsTheRmsDeviationBelowATenth)
     EXPECT_LE(result.summary.rmsDeviation_m, 0.1e-3) << seed;
     EXPECT_GT(result.summary.rmsDeviation_m, 0.0);
   }
+}
+
+namespace {
+
+// The lab's published scenario: a 3 mm steel sphere (8000 kg/m³, 1.27 MA/m)
+// in a 4 mm lumen, G_max 10 T/m, no gravity, no wall factor, blood at
+// 1 mm/s (0.0503 ml/s), positions every 10 ms; m/c ≈ 2 s.
+ModelParameters labSphere(double updatePeriod_s)
+{
+  ModelParameters p = makeModelParameters(Preset::Physical);
+  p.sphere.radius_m = 3e-3;
+  p.sphere.density_kg_per_m3 = 8000.0;
+  p.sphere.magnetisation_A_per_m = 1.27e6;
+  p.scanner.maxGradient_T_per_m = 10.0;
+  p.gravity.enabled = false;
+  p.drag.wallEffect = false;
+  p.timing.samplePeriod_s = 0.01;
+  p.timing.gradientUpdatePeriod_s = updatePeriod_s;
+  return p;
+}
+
+// A semicircle of radius 50 mm in the x-z plane, lumen radius 4 mm.
+PathInterpolant labSemicircle()
+{
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i <= 180; ++i) {
+    const double angle = 3.14159265358979323846 * i / 180;
+    points.emplace_back(0.05 * std::sin(angle), 0.0, 0.05 * (1.0 - std::cos(angle)));
+  }
+  return PathInterpolant(points, std::vector<double>(points.size(), 4e-3));
+}
+
+} // namespace
+
+TEST(GainDesign, AHeavySphereGetsTheStiffnessAndDampingOfTheBandwidth)
+{
+  const ModelParameters p = labSphere(0.1);
+  PlantOperatingPoint point;
+  point.vesselRadius_m = 4e-3;
+  point.slipSpeed_m_per_s = 0.01;
+  const PlantGainDesign d = designPlantGains(p, point);
+  const double m = d.errorToForceMass_kg, c = d.dragPerUnitSlip_N_s_per_m;
+  ASSERT_GT(m / c, 1.0); // inertia-dominated: m/c of seconds
+  EXPECT_TRUE(d.inertial);
+  // ω = a/T = 2 rad/s and ζ = 0.7: m s² + (c + κ_v) s + κ_x = m (s² + 2ζω s + ω²).
+  const double omega = kDesignPositionGainPerPeriod / 0.1;
+  EXPECT_NEAR(d.positionStiffness_N_per_m / m, omega * omega, 1e-9 * omega * omega);
+  EXPECT_NEAR((c + d.velocityFeedback_N_s_per_m) / m, 2.0 * kDesignInertialDamping * omega, 1e-9);
+  // The PID reading: κ_v = m_e k_p, κ_x = m_e k_p K_r.
+  EXPECT_NEAR(d.gains.kp * m, d.velocityFeedback_N_s_per_m, 1e-15);
+  EXPECT_NEAR(d.gains.kp * d.gains.positionWeight_per_s * m, d.positionStiffness_N_per_m, 1e-12);
+  // The poles -ζω ± iω√(1-ζ²): a period's decay exp(-ζωT).
+  EXPECT_NEAR(d.dominantPole, std::exp(-kDesignInertialDamping * omega * 0.1), 1e-9);
+
+  // The physical preset's own sphere keeps the drag design.
+  PlantOperatingPoint small;
+  small.vesselRadius_m = 1.5e-3;
+  small.slipSpeed_m_per_s = 0.02;
+  EXPECT_FALSE(designPlantGains(makeModelParameters(Preset::Physical), small).inertial);
+}
+
+TEST(GainDesign, TheLabsSemicircleIsFollowedAtBothUpdatePeriods)
+{
+  // Without tracking noise. Measured before this design (the drag design,
+  // no inertial feed-forward): RMS 0.82 mm, the sphere on the wall.
+  const PathInterpolant path = labSemicircle();
+  NavigationOptions options;
+  options.flow.waveform = FlowWaveform::constant(0.0503e-6);
+  options.safetyMargin_m = 0.1e-3;
+  options.timeLimit_s = 60.0;
+  options.trajectoryDecimation = 0;
+  for (double update : { 0.1, 0.01 }) {
+    const NavigationSimulator simulator(path, labSphere(update), options);
+    EXPECT_NEAR(simulator.model().corridorRadius_m(0.05), 0.9e-3, 1e-9);
+    const NavigationResult run = simulator.run();
+    EXPECT_TRUE(run.summary.reachedTarget) << update << ": " << run.summary.message;
+    EXPECT_EQ(run.summary.corridorViolations, 0) << update;
+    // Measured 0.043 / 0.11 mm at 100 ms, 0.001 / 0.001 mm at 10 ms.
+    EXPECT_LT(run.summary.rmsDeviation_m, update > 0.05 ? 0.1e-3 : 0.01e-3) << update;
+    EXPECT_LT(run.summary.maxDeviation_m, update > 0.05 ? 0.2e-3 : 0.01e-3) << update;
+    std::cout << "update " << update << " s: RMS " << run.summary.rmsDeviation_m * 1e3
+              << " mm, max " << run.summary.maxDeviation_m * 1e3 << " mm\n";
+  }
+  // The feed-forward carries m a for designed gains, nothing for the
+  // paper's printed controller.
+  const NavigationSimulator simulator(path, labSphere(0.1), options);
+  PidControllerConfig config = PidControllerConfig::fromParameters(simulator.model().parameters());
+  ASSERT_TRUE(config.inertialFeedForward);
+  ControllerInput input;
+  input.setpointVelocity_m_per_s = Eigen::Vector3d(0.01, 0.0, 0.0);
+  const Eigen::Vector3d straight = PidController(config).feedForwardForce_N(input);
+  input.setpointAcceleration_m_per_s2 = Eigen::Vector3d(0.0, 0.0, 0.002); // V² K, R 50 mm
+  const Eigen::Vector3d bend = PidController(config).feedForwardForce_N(input);
+  EXPECT_NEAR((bend - straight).z(), config.errorToForceMass_kg * 0.002, 1e-15);
+  EXPECT_NEAR((bend - straight).head<2>().norm(), 0.0, 1e-18);
+  PidControllerConfig paper =
+    PidControllerConfig::fromParameters(makeModelParameters(Preset::Paper));
+  EXPECT_FALSE(paper.inertialFeedForward);
+  ControllerInput noTurn = input;
+  noTurn.setpointAcceleration_m_per_s2.setZero();
+  EXPECT_EQ(PidController(paper).feedForwardForce_N(input),
+            PidController(paper).feedForwardForce_N(noTurn));
 }

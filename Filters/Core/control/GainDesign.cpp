@@ -42,15 +42,30 @@ PlantGainDesign designPlantGains(const ModelParameters& parameters,
   const double a = design.positionGainPerPeriod;
   const double beta = design.velocityFeedbackRatio;
   const double T = design.controlPeriod_s;
+  const double m = design.errorToForceMass_kg;
+  const double omega = a / T;
+  const double kx = std::max(a * c / T, m * omega * omega);
+  const double kv = std::max(beta * c, 2.0 * kDesignInertialDamping * std::sqrt(kx * m) - c);
+  design.positionStiffness_N_per_m = kx;
+  design.velocityFeedback_N_s_per_m = kv;
+  design.inertial = kx > a * c / T || kv > beta * c;
   ControllerGains& g = design.gains;
   g.design = GainDesign::Plant;
-  g.kp = beta * c / design.errorToForceMass_kg;
-  g.positionWeight_per_s = a / (beta * T);
+  g.kp = kv / m;
+  g.positionWeight_per_s = kx / kv;
   g.ki = g.kp / (kDesignIntegralPeriods * T);
   g.kd = 0.0;
-  // z² − (1 − β − a) z − β = 0: the larger root.
-  const double b = 1.0 - beta - a;
-  design.dominantPole = 0.5 * (b + std::sqrt(b * b + 4.0 * beta));
+  if (!design.inertial) {
+    // z² − (1 − β − a) z − β = 0: the larger root.
+    const double b = 1.0 - beta - a;
+    design.dominantPole = 0.5 * (b + std::sqrt(b * b + 4.0 * beta));
+  } else {
+    // m s² + (c + κ_v) s + κ_x = 0: the slower root, over one period.
+    const double damping = (c + kv) / (2.0 * m);
+    const double discriminant = damping * damping - kx / m;
+    const double slowest = discriminant > 0.0 ? damping - std::sqrt(discriminant) : damping;
+    design.dominantPole = std::exp(-slowest * T);
+  }
   return design;
 }
 

@@ -38,6 +38,27 @@
 // T_i = 20 T it overshot a 1 mm start by 0.1 mm after 2 s, at 50 T by
 // 0.05 mm (measured on a straight 3 mm vessel). Tracking noise σ enters as
 // a σ per period: measured RMS deviation 0.023 mm for σ = 0.05 mm.
+//
+// Inertia. A heavy sphere (m/c from a fraction of a second to seconds: a
+// 3 mm steel sphere has m/c ≈ 2 s) is not drag-dominated over a period,
+// and the design above leaves it a slow oscillator: m s² + (c + κ_v) s +
+// κ_x with κ_x = 2c and κ_v = 0.05c has ω_n = √(κ_x/m) ≈ 1 rad/s and
+// ζ ≈ 0.25, and the lab's semicircle (R 50 mm, 4 mm lumen) pushes it onto
+// the wall (RMS deviation 0.82 mm in a 0.9 mm corridor, no noise). So the
+// stiffness is at least that of a loop of bandwidth ω = a/T (the same per-
+// period rate as the drag design), and the damping at least ζ = 0.7:
+//   κ_x = max(a c/T, m ω²),  κ_v = max(β c, 2 ζ √(κ_x m) − c).
+// Both maxima take the drag design's value while m/c is below about
+// 0.28 s (at T = 0.1 s), so the physical preset's 0.3 mm sphere
+// (m/c ≈ 20 ms) keeps its gains to the bit; above, the continuous-time
+// poles are those of s² + 2ζω s + ω² once drag no longer supplies the
+// damping. With the inertial feed-forward (PidController.h: m times the
+// setpoint's acceleration, V² K in a bend) the lab's semicircle without
+// noise: RMS 0.043 mm, max 0.11 mm at 100 ms updates; 0.001 mm at 10 ms
+// (test_gain_design.cpp). With the lab's 1 mm tracking noise the
+// finite-difference velocity is too noisy for that damping, and the Kalman
+// filter's input model is drag-dominated (Tracker.h): an estimator for the
+// inertial plant is still to come.
 
 #include "ModelParameters.h"
 
@@ -58,13 +79,19 @@ struct PlantGainDesign
   double controlPeriod_s = 0.0;           ///< T
   double positionGainPerPeriod = 0.0;     ///< a
   double velocityFeedbackRatio = 0.0;     ///< β
-  /// Per-period decay of a lateral error (the dominant pole).
+  /// Per-period decay of a lateral error (the dominant pole's magnitude).
   double dominantPole = 0.0;
+  /// The inertia, not the drag, set the stiffness or the damping.
+  bool inertial = false;
+  double positionStiffness_N_per_m = 0.0;  ///< κ_x
+  double velocityFeedback_N_s_per_m = 0.0; ///< κ_v
 };
 
 constexpr double kDesignPositionGainPerPeriod = 0.2;
 constexpr double kDesignVelocityFeedbackRatio = 0.05;
 constexpr double kDesignIntegralPeriods = 50.0;
+/// The damping ratio at least, where the inertia leaves too little.
+constexpr double kDesignInertialDamping = 0.7;
 
 /// The gains for this sphere, blood, drag law and timing at the operating
 /// point; m_e is the sphere's inertial mass (plus added mass when on), as

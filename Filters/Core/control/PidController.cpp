@@ -57,6 +57,7 @@ PidControllerConfig PidControllerConfig::fromParameters(const ModelParameters& p
       0.5 * parameters.blood.density_kg_per_m3 * parameters.sphere.volume_m3();
   }
   config.gravityForce_N = netGravityForce_N(parameters);
+  config.inertialFeedForward = parameters.gains.design == GainDesign::Plant;
   return config;
 }
 
@@ -99,8 +100,12 @@ Eigen::Vector3d PidController::feedForwardForce_N(const ControllerInput& input) 
   const Eigen::Vector3d setpointSlip =
     input.setpointVelocity_m_per_s -
     flowLagFactor(config_.drag, input.vesselRadius_m) * input.bloodVelocity_m_per_s;
-  return forceToHoldRelativeVelocity_N(config_.drag, setpointSlip, input.vesselRadius_m) -
-         config_.gravityForce_N - input.disturbanceForce_N;
+  Eigen::Vector3d need =
+    forceToHoldRelativeVelocity_N(config_.drag, setpointSlip, input.vesselRadius_m) -
+    config_.gravityForce_N - input.disturbanceForce_N;
+  if (config_.inertialFeedForward)
+    need += config_.errorToForceMass_kg * input.setpointAcceleration_m_per_s2;
+  return need;
 }
 
 ControllerOutput PidController::update(const ControllerInput& input)

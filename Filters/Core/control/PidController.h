@@ -95,6 +95,11 @@ struct PidControllerConfig
   double errorToForceMass_kg = 9.18e-7; ///< m_e: PID acceleration → force [kg]
   Eigen::Vector3d gravityForce_N = Eigen::Vector3d::Zero(); ///< net weight − buoyancy [N]
   bool feedForward = true;
+  /// Feed-forward the setpoint's acceleration too (m_e a): on for designed
+  /// gains, off for the paper's printed controller, which has none. A heavy
+  /// sphere needs it in a bend: the centripetal force m V² K that no
+  /// feed-forward gives is answered only by a position error.
+  bool inertialFeedForward = false;
   BumplessStart bumplessStart = BumplessStart::SeedIntegrator;
   AntiWindup antiWindup = AntiWindup::ConditionalIntegration;
 
@@ -117,6 +122,9 @@ struct ControllerInput
   /// A force the model lacks, as a disturbance observer estimates it: the
   /// feed-forward answers it with its opposite.
   Eigen::Vector3d disturbanceForce_N = Eigen::Vector3d::Zero();
+  /// The acceleration the setpoint's motion asks of the sphere (V² K n in a
+  /// bend) [m/s²]: with inertialFeedForward the feed-forward adds m_e times it.
+  Eigen::Vector3d setpointAcceleration_m_per_s2 = Eigen::Vector3d::Zero();
 };
 
 struct ControllerOutput

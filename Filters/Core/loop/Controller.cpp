@@ -105,6 +105,16 @@ ControllerCommand Controller::update(double t, const TrackedState& tracked, cons
   input.setpointPosition_m =
     atSeen.position + (setpointAbscissa_m_ - seen.abscissa_m) * seenTangent;
   input.setpointVelocity_m_per_s = setpointSpeed_.speed_m_per_s * aheadTangent;
+  if (pid_.config().inertialFeedForward) {
+    // Along a bend the setpoint turns: V² K towards the centre (from the C²
+    // fit; pchip's second derivative would be noise).
+    const double k = model_.curvature().curvature_per_m(aheadAbscissa);
+    if (k > 0.0) {
+      const double v = setpointSpeed_.speed_m_per_s;
+      input.setpointAcceleration_m_per_s2 =
+        v * v * k * model_.curvature().frame(aheadAbscissa).normal;
+    }
+  }
   const double aheadRho = std::min(seenRho, aheadFlowRadius);
   if (holdDuration_s > 0.0 && !steady_) {
     // Mean blood speed over the hold (Simpson, 4 intervals): in drag-dominated
