@@ -62,6 +62,9 @@ std::string navigatorReportJson(const RealtimeReport& report,
   root["stale_positions"] = Json::Int64(report.stalePositions);
   root["positions_without_timestamp"] = Json::Int64(report.positionsWithoutTimestamp);
   root["future_timestamps"] = Json::Int64(report.futureTimestamps);
+  root["rejected_positions"] = Json::Int64(report.rejectedPositions);
+  root["mean_innovation_squared"] =
+    report.meanInnovationSquared > 0.0 ? Json::Value(report.meanInnovationSquared) : Json::Value();
   root["max_clock_lead_ms"] = report.maxClockLead_ms;
   root["garbled_messages"] = Json::Int64(report.garbledMessages);
   root["queue_overruns"] = Json::Int64(report.queueOverruns);

@@ -848,6 +848,8 @@ RealtimeReport Session::run()
   report.stalePositions = stale_;
   report.positionsWithoutTimestamp = withoutTimestamp_;
   report.futureTimestamps = futureTimestamps_;
+  report.rejectedPositions = tracker_.rejectedMeasurements();
+  report.meanInnovationSquared = tracker_.meanInnovationSquared();
   report.maxClockLead_ms = maxClockLead_s_ * 1e3;
   report.garbledMessages = garbled_;
   report.queueOverruns = overruns_;

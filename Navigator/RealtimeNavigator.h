@@ -197,7 +197,12 @@ struct RealtimeReport
   long stalePositions = 0;
   long positionsWithoutTimestamp = 0; ///< header timestamp 0: the receive time stood in
   long futureTimestamps = 0;          ///< stamped after their arrival: the receive time stood in
-  double maxClockLead_ms = 0.0;       ///< the largest such lead of the sender's clock
+  /// The Kalman filter's outliers (its innovation gate) and the mean of its
+  /// normalised innovation squared (3 when its noise model is right; 0
+  /// without the filter).
+  long rejectedPositions = 0;
+  double meanInnovationSquared = 0.0;
+  double maxClockLead_ms = 0.0; ///< the largest such lead of the sender's clock
   long garbledMessages = 0;
   long queueOverruns = 0;
   long observerDrops = 0; ///< updates the observer's queue had no room for

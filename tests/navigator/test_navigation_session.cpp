@@ -53,6 +53,38 @@ extern "C" void hostHandler(int)
   hostSignals.fetch_add(1);
 }
 
+TEST(NavigationSession, ReportsTheKalmanFiltersOutliersAndConsistency)
+{
+  const PathInterpolant path = straightVessel();
+  NavigationOptions o = options();
+  o.tracking.filter = TrackingFilter::Kalman;
+  o.tracking.noise_m = 0.1e-3;
+  const NavigationModel model(path, makeModelParameters(Preset::Physical), o);
+  NavigationSessionOptions session;
+  session.builtInScanner = true;
+  session.say = [](const std::string&) {};
+  const NavigationSessionResult flown = NavigationSession(model, session).run();
+  ASSERT_TRUE(flown.error.empty()) << flown.error;
+  EXPECT_EQ(flown.report.stoppedReason, TerminationReason::ReachedTarget) << flown.report.message;
+  const Json::Value json = parsed(flown.json);
+  EXPECT_EQ(json["tracking_filter"].asString(), "kalman");
+  EXPECT_EQ(json["rejected_positions"].asInt64(), flown.report.rejectedPositions);
+  // Gaussian noise of the size the filter assumes: no outliers, and innovations
+  // of the size it expects (the mean of chi-square 3; cautious along the flow).
+  EXPECT_EQ(flown.report.rejectedPositions, 0);
+  ASSERT_TRUE(json["mean_innovation_squared"].isDouble()) << flown.json;
+  EXPECT_GT(json["mean_innovation_squared"].asDouble(), 0.5);
+  EXPECT_LT(json["mean_innovation_squared"].asDouble(), 6.0);
+
+  // Without the filter: none counted, and no statistic.
+  const NavigationModel plain(path, makeModelParameters(Preset::Physical), options());
+  const NavigationSessionResult none = NavigationSession(plain, session).run();
+  ASSERT_TRUE(none.error.empty()) << none.error;
+  const Json::Value noneJson = parsed(none.json);
+  EXPECT_EQ(noneJson["rejected_positions"].asInt64(), 0);
+  EXPECT_TRUE(noneJson["mean_innovation_squared"].isNull());
+}
+
 TEST(NavigationSession, FliesTheBuiltInScannerToTheTargetAndReportsIt)
 {
   const PathInterpolant path = straightVessel();
