@@ -52,7 +52,8 @@ PlantGainDesign designPlantGains(const ModelParameters& parameters,
   ControllerGains& g = design.gains;
   g.design = GainDesign::Plant;
   g.kp = kv / m;
-  g.positionWeight_per_s = kx / kv;
+  // The drag design's own expression, so that its gains stay to the bit.
+  g.positionWeight_per_s = design.inertial ? kx / kv : a / (beta * T);
   g.ki = g.kp / (kDesignIntegralPeriods * T);
   g.kd = 0.0;
   if (!design.inertial) {
