@@ -134,7 +134,9 @@ class PlanPipeline:
         s.FlowWithTravel = 0 if getattr(plan, "flow_direction", "with") == "against" else 1
         s.HeartRate = plan.heart_rate
         s.SamplePeriod = plan.tp
-        s.UpdatePeriod = plan.update_period
+        # Plans written before these options ran with the proxies' defaults.
+        if getattr(plan, "update_period", None) is not None:
+            s.UpdatePeriod = plan.update_period
         s.SphereRadius = plan.sphere_radius
         s.MaximumGradient = plan.gmax
         s.MaximumSlewRate = plan.slew
@@ -159,7 +161,8 @@ class PlanPipeline:
         s.TrackingFilter = label("TrackingFilter", plan.tracking_filter)
         s.KalmanProcessNoise = plan.kalman_process_noise
         s.KalmanMeasurementNoise = plan.kalman_measurement_noise
-        s.KalmanForceUncertainty = plan.kalman_force_uncertainty
+        if getattr(plan, "kalman_force_uncertainty", None) is not None:
+            s.KalmanForceUncertainty = plan.kalman_force_uncertainty
         s.DisturbanceObserverGain = getattr(plan, "disturbance_observer", None) or 0.0
         s.Mismatch = getattr(plan, "mismatch", None) or ""
         s.EnsembleMembers = getattr(plan, "ensemble", None) or 0

@@ -236,6 +236,9 @@ def check_plan_values(args):
             raise MRNavError("%s must be in (0, 1] (got %g)" % (_option(name), value))
         if value < 0:
             raise MRNavError("%s must not be negative (got %g)" % (_option(name), value))
+    if getattr(args, "kalman_force_uncertainty", 0.0) > 50.0:
+        raise MRNavError("--kalman-force-uncertainty is a percentage, at most 50 (got %g)"
+                         % args.kalman_force_uncertainty)
     gain = getattr(args, "disturbance_observer", 0.0)
     if not (math.isfinite(gain) and 0.0 <= gain <= 1.0):
         raise MRNavError("--disturbance-observer must be in [0, 1] (got %s)" % gain)

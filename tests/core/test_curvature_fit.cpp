@@ -217,8 +217,8 @@ TEST(CurvatureFit, HelixWithIrregularSpacing)
     report(tag + "_tau_error_with_ends", tauEnds);
     EXPECT_LT(kError, 0.02);
     EXPECT_LT(tauError, 0.05);
-    // Exact nodes keep their width up to the ends (measured 0.2 % and 2 %;
-    // 1 % and 24 % when the ends widened as for noisy nodes).
+    // Exact nodes keep their width up to the ends (measured 0.24 % and
+    // 1.9 %; 1.2 % and 24 % when the ends widened as for noisy nodes).
     EXPECT_LT(kEnds, 0.01);
     EXPECT_LT(tauEnds, 0.05);
     // The frame is the helix's: the normal points at the axis.
@@ -233,7 +233,8 @@ TEST(CurvatureFit, HelixWithIrregularSpacing)
 TEST(CurvatureFit, StraightWithIrregularSpacingIsStraightToItsEnds)
 {
   // 40 mm along an oblique direction, nodes 0.3-1.7 mm apart: no bend
-  // anywhere, the one-sided windows at the ends included.
+  // anywhere, the one-sided windows at the ends included (a guard: any
+  // window of degree 5 reproduces a line, so this held before too).
   const Eigen::Vector3d direction = Eigen::Vector3d(1.0, -2.0, 0.5).normalized();
   const Eigen::Vector3d start(12 * mm, -40 * mm, 75 * mm);
   Noise noise(7);

@@ -158,9 +158,7 @@ TEST(GainDesign, AHeavySphereGetsTheStiffnessAndDampingOfTheBandwidth)
   const double omega = kDesignPositionGainPerPeriod / 0.1;
   EXPECT_NEAR(d.positionStiffness_N_per_m / m, omega * omega, 1e-9 * omega * omega);
   EXPECT_NEAR((c + d.velocityFeedback_N_s_per_m) / m, 2.0 * kDesignInertialDamping * omega, 1e-9);
-  // The PID reading: κ_v = m_e k_p, κ_x = m_e k_p K_r.
-  EXPECT_NEAR(d.gains.kp * m, d.velocityFeedback_N_s_per_m, 1e-15);
-  EXPECT_NEAR(d.gains.kp * d.gains.positionWeight_per_s * m, d.positionStiffness_N_per_m, 1e-12);
+  EXPECT_TRUE(d.gains.inertialFeedForward);
   // The poles -ζω ± iω√(1-ζ²): a period's decay exp(-ζωT).
   EXPECT_NEAR(d.dominantPole, std::exp(-kDesignInertialDamping * omega * 0.1), 1e-9);
 
@@ -168,7 +166,9 @@ TEST(GainDesign, AHeavySphereGetsTheStiffnessAndDampingOfTheBandwidth)
   PlantOperatingPoint small;
   small.vesselRadius_m = 1.5e-3;
   small.slipSpeed_m_per_s = 0.02;
-  EXPECT_FALSE(designPlantGains(makeModelParameters(Preset::Physical), small).inertial);
+  const PlantGainDesign light = designPlantGains(makeModelParameters(Preset::Physical), small);
+  EXPECT_FALSE(light.inertial);
+  EXPECT_FALSE(light.gains.inertialFeedForward);
 }
 
 TEST(GainDesign, TheLabsSemicircleIsFollowedAtBothUpdatePeriods)
@@ -193,8 +193,8 @@ TEST(GainDesign, TheLabsSemicircleIsFollowedAtBothUpdatePeriods)
     std::cout << "update " << update << " s: RMS " << run.summary.rmsDeviation_m * 1e3
               << " mm, max " << run.summary.maxDeviation_m * 1e3 << " mm\n";
   }
-  // The feed-forward carries m a for designed gains, nothing for the
-  // paper's printed controller.
+  // The feed-forward carries m a for the heavy sphere's designed gains;
+  // nothing for the light one's or the paper's printed controller.
   const NavigationSimulator simulator(path, labSphere(0.1), options);
   PidControllerConfig config = PidControllerConfig::fromParameters(simulator.model().parameters());
   ASSERT_TRUE(config.inertialFeedForward);
@@ -205,6 +205,8 @@ TEST(GainDesign, TheLabsSemicircleIsFollowedAtBothUpdatePeriods)
   const Eigen::Vector3d bend = PidController(config).feedForwardForce_N(input);
   EXPECT_NEAR((bend - straight).z(), config.errorToForceMass_kg * 0.002, 1e-15);
   EXPECT_NEAR((bend - straight).head<2>().norm(), 0.0, 1e-18);
+  const NavigationSimulator light(path, makeModelParameters(Preset::Physical), options);
+  EXPECT_FALSE(PidControllerConfig::fromParameters(light.model().parameters()).inertialFeedForward);
   PidControllerConfig paper =
     PidControllerConfig::fromParameters(makeModelParameters(Preset::Paper));
   EXPECT_FALSE(paper.inertialFeedForward);

@@ -146,8 +146,9 @@ double meanInnovationSquaredOnItsOwnModel(const TrackerConfig& config,
 
 TEST(TrackerClock, OneTuningIsConsistentAtEverySamplePeriod)
 {
-  // A drift that matters against the measurement noise: the bias moves
-  // ~3 mm/s per second across the flow, the measurement 0.05 mm.
+  // A drift that matters against the measurement noise: σ_b = 3 mm/s² RMS
+  // over 0.1 s, so the bias spreads about 0.95 mm/s in a second across the
+  // flow; the measurement noise is 0.05 mm.
   TrackerConfig config;
   config.measurementNoise_m = 0.05e-3;
   config.biasProcessNoise_m_per_s2 = 3e-3;

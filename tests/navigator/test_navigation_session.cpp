@@ -68,6 +68,7 @@ TEST(NavigationSession, ReportsTheKalmanFiltersOutliersAndConsistency)
   EXPECT_EQ(flown.report.stoppedReason, TerminationReason::ReachedTarget) << flown.report.message;
   const Json::Value json = parsed(flown.json);
   EXPECT_EQ(json["tracking_filter"].asString(), "kalman");
+  ASSERT_TRUE(json.isMember("rejected_positions")) << flown.json;
   EXPECT_EQ(json["rejected_positions"].asInt64(), flown.report.rejectedPositions);
   // Gaussian noise of the size the filter assumes: no outliers, and innovations
   // of the size it expects (the mean of chi-square 3; cautious along the flow).
@@ -81,7 +82,9 @@ TEST(NavigationSession, ReportsTheKalmanFiltersOutliersAndConsistency)
   const NavigationSessionResult none = NavigationSession(plain, session).run();
   ASSERT_TRUE(none.error.empty()) << none.error;
   const Json::Value noneJson = parsed(none.json);
+  ASSERT_TRUE(noneJson.isMember("rejected_positions")) << none.json;
   EXPECT_EQ(noneJson["rejected_positions"].asInt64(), 0);
+  ASSERT_TRUE(noneJson.isMember("mean_innovation_squared")) << none.json;
   EXPECT_TRUE(noneJson["mean_innovation_squared"].isNull());
 }
 

@@ -149,7 +149,8 @@ except MRNavError as error:
 
 # Bad values: status 2, one line naming the option, nothing written.
 for option, value in (("--tracking-filter", "fancy"), ("--kalman-process-noise", "0"),
-                      ("--kalman-process-noise", "nan"), ("--kalman-measurement-noise", "-1")):
+                      ("--kalman-process-noise", "nan"), ("--kalman-measurement-noise", "-1"),
+                      ("--kalman-force-uncertainty", "-1"), ("--kalman-force-uncertainty", "80")):
     out = os.path.join(tmp, "bad")
     run = run_mrnav("plan", "--centerline", centerline, option, value, "--out", out)
     said = [line for line in run.stderr.splitlines() if line.startswith("mrnav: ")]

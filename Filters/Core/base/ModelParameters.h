@@ -109,6 +109,9 @@ struct ControllerGains
   double ki = 1.0;                   ///< integral gain [1/s²]
   double kd = 0.01;                  ///< derivative gain [1]
   double positionWeight_per_s = 0.7; ///< K_r: weight of position error in e [1/s]
+  /// The design found the sphere inertia-dominated: the controller feeds
+  /// forward m times the setpoint's acceleration too (GainDesign.h).
+  bool inertialFeedForward = false;
 };
 
 /// Which form of the velocity setpoint V(s) (see VelocitySetpoint.h).

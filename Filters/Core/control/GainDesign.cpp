@@ -56,6 +56,7 @@ PlantGainDesign designPlantGains(const ModelParameters& parameters,
   g.positionWeight_per_s = design.inertial ? kx / kv : a / (beta * T);
   g.ki = g.kp / (kDesignIntegralPeriods * T);
   g.kd = 0.0;
+  g.inertialFeedForward = design.inertial;
   if (!design.inertial) {
     // z² − (1 − β − a) z − β = 0: the larger root.
     const double b = 1.0 - beta - a;

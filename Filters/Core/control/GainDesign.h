@@ -52,8 +52,9 @@
 // 0.28 s (at T = 0.1 s), so the physical preset's 0.3 mm sphere
 // (m/c ≈ 20 ms) keeps its gains to the bit; above, the continuous-time
 // poles are those of s² + 2ζω s + ω² once drag no longer supplies the
-// damping. With the inertial feed-forward (PidController.h: m times the
-// setpoint's acceleration, V² K in a bend) the lab's semicircle without
+// damping. Such a design also turns on the inertial feed-forward
+// (PidController.h: m times the setpoint's acceleration, V² K in a bend).
+// With it the lab's semicircle without
 // noise: RMS 0.043 mm, max 0.11 mm at 100 ms updates; 0.001 mm at 10 ms
 // (test_gain_design.cpp). With the lab's 1 mm tracking noise the
 // finite-difference velocity is too noisy for that damping, and the Kalman

@@ -57,7 +57,8 @@ PidControllerConfig PidControllerConfig::fromParameters(const ModelParameters& p
       0.5 * parameters.blood.density_kg_per_m3 * parameters.sphere.volume_m3();
   }
   config.gravityForce_N = netGravityForce_N(parameters);
-  config.inertialFeedForward = parameters.gains.design == GainDesign::Plant;
+  config.inertialFeedForward =
+    parameters.gains.design == GainDesign::Plant && parameters.gains.inertialFeedForward;
   return config;
 }
 

@@ -95,10 +95,13 @@ struct PidControllerConfig
   double errorToForceMass_kg = 9.18e-7; ///< m_e: PID acceleration → force [kg]
   Eigen::Vector3d gravityForce_N = Eigen::Vector3d::Zero(); ///< net weight − buoyancy [N]
   bool feedForward = true;
-  /// Feed-forward the setpoint's acceleration too (m_e a): on for designed
-  /// gains, off for the paper's printed controller, which has none. A heavy
-  /// sphere needs it in a bend: the centripetal force m V² K that no
-  /// feed-forward gives is answered only by a position error.
+  /// Feed-forward the setpoint's acceleration too (m_e a): on where the
+  /// designed gains found the sphere inertia-dominated (the drag-dominated
+  /// sphere's runs stay as they were; the paper's printed controller has no
+  /// such term). A heavy sphere needs it in a bend: the centripetal force
+  /// m V² K that no feed-forward gives is answered only by a position error.
+  /// The simulated plant has no convective acceleration of the blood; in a
+  /// real bend the fluid supplies part of m V² K (about a fifth for steel).
   bool inertialFeedForward = false;
   BumplessStart bumplessStart = BumplessStart::SeedIntegrator;
   AntiWindup antiWindup = AntiWindup::ConditionalIntegration;

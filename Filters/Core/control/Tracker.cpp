@@ -170,8 +170,6 @@ TrackedState Tracker::update(double time_s,
     Matrix3 inverseInnovation = innovationCovariance.inverse();
     const Eigen::Vector3d innovation = measured_m - position;
     lastInnovationSquared_ = innovation.dot(inverseInnovation * innovation);
-    ++innovations_;
-    innovationSquaredSum_ += lastInnovationSquared_;
     if (config_.innovationGate > 0.0 && lastInnovationSquared_ > config_.innovationGate) {
       if (rejectedInARow_ < config_.maxConsecutiveRejections) {
         // An outlier: the prediction stands, its spread grown by a period.
@@ -188,6 +186,12 @@ TrackedState Tracker::update(double time_s,
       predicted.topLeftCorner<3, 3>() += innovation.squaredNorm() * Matrix3::Identity();
       innovationCovariance = predicted.topLeftCorner<3, 3>() + r * Matrix3::Identity();
       inverseInnovation = innovationCovariance.inverse();
+    }
+    if (rejectedInARow_ == 0) {
+      // The statistic of the measurements used as they came: outliers and
+      // the jump taken after them would swamp it.
+      ++innovations_;
+      innovationSquaredSum_ += lastInnovationSquared_;
     }
     rejectedInARow_ = 0;
     const Eigen::Matrix<double, 6, 3> gain = predicted.leftCols<3>() * inverseInnovation;

@@ -29,7 +29,8 @@
 // prediction error per period per mm of δs; with G the filter knows it).
 // Process noise: continuous white noise, integrated over the interval h, so
 // that the filter's tuning does not move with T_p (predicting over 2h is
-// predicting twice over h, to round-off; test_tracker_clock.cpp). Each noise
+// predicting twice over h, to round-off, where the input's velocity
+// gradient G is zero; test_tracker_clock.cpp). Each noise
 // is given by its RMS over the reference period τ = 0.1 s (the paper's
 // update period; the numbers below were tuned at it): its density is
 // q = σ² τ. With f = u_f the flow-carried velocity of the input:
@@ -153,7 +154,9 @@ struct TrackerConfig
   /// κ_m, the relative error of the magnetic force (moment times gradient),
   /// one σ [1]: the bias holds κ_m² g gᵀ of it at the first input (g the
   /// input's forceVelocity), and as the command changes, the bias changes
-  /// with it: κ_m² Δg Δgᵀ per interval. 0 (the default): the force model is
+  /// with it: κ_m² Δg Δgᵀ at each change of the command (an approximation:
+  /// the change ε Δg is as correlated with the bias as ε is; a state for ε
+  /// would be exact). 0 (the default): the force model is
   /// trusted. Then a plant 3 % weaker than the model, held against gravity,
   /// gives innovations 1.7 times as large as the filter expects (mean NIS
   /// 8.3 for χ²₃'s 3; test_tracker_clock.cpp); with the uncertainty set's
@@ -209,8 +212,9 @@ public:
   int rejectedMeasurements() const { return rejected_; }
   /// The last update's normalised innovation squared (Kalman; 0 before).
   double lastInnovationSquared() const { return lastInnovationSquared_; }
-  /// Innovations since reset() (Kalman, the start's measurement excluded;
-  /// 0 for FiniteDifference) and their mean normalised square: about 3 (the
+  /// Innovations used as they came since reset() (Kalman: neither the
+  /// start's measurement, nor the gate's outliers, nor the jump taken after
+  /// them; 0 for FiniteDifference) and their mean normalised square: about 3 (the
   /// mean of χ²₃) when the filter's model of the noise is right, more when it
   /// is overconfident, less when too cautious.
   long innovations() const { return innovations_; }

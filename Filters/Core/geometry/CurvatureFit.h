@@ -37,7 +37,7 @@
 // a centred one (on a noisy circle the worst curvature error at the ends
 // falls from 160 % to 35 %; on an exact one the bias there grows to 1 %).
 // Exact nodes (kExactResidualShare) keep their width to the ends: the
-// irregular helix then has K within 0.3 % and torsion within 2 % up to
+// irregular helix then has K within 0.24 % and torsion within 1.9 % up to
 // them. Noise still costs more at the ends than inside: on a straight path
 // with 0.05 mm jitter every 0.5 mm (width 2.25 mm) K reaches 0.15 /mm
 // within 3 widths of an end, 0.02 /mm inside. A lower degree or a wider
