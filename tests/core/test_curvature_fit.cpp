@@ -234,7 +234,7 @@ TEST(CurvatureFit, StraightWithIrregularSpacingIsStraightToItsEnds)
 {
   // 40 mm along an oblique direction, nodes 0.3-1.7 mm apart: no bend
   // anywhere, the one-sided windows at the ends included (a guard: any
-  // window of degree 5 reproduces a line, so this held before too).
+  // window of degree 5 reproduces a line, whatever its width).
   const Eigen::Vector3d direction = Eigen::Vector3d(1.0, -2.0, 0.5).normalized();
   const Eigen::Vector3d start(12 * mm, -40 * mm, 75 * mm);
   Noise noise(7);

@@ -173,8 +173,8 @@ TEST(GainDesign, AHeavySphereGetsTheStiffnessAndDampingOfTheBandwidth)
 
 TEST(GainDesign, TheLabsSemicircleIsFollowedAtBothUpdatePeriods)
 {
-  // Without tracking noise. Measured before this design (the drag design,
-  // no inertial feed-forward): RMS 0.82 mm, the sphere on the wall.
+  // Without tracking noise. With the drag design and no inertial
+  // feed-forward: RMS 0.82 mm, the sphere on the wall.
   const PathInterpolant path = labSemicircle();
   NavigationOptions options;
   options.flow.waveform = FlowWaveform::constant(0.0503e-6);

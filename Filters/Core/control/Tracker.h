@@ -39,8 +39,8 @@
 //   white input     κ_f² τ h f fᵀ on the position (the flow speed at the
 //   error           sphere is uncertain: the profile's speed is taken at a
 //                   radial position known only to the estimate's accuracy).
-// (Before, the drive was a piecewise-constant acceleration per interval,
-// σ² [h⁴/4, h³/2; h³/2, h²]: at T_p = 10 ms the bias then drifted a tenth
+// (A piecewise-constant acceleration per interval, σ² [h⁴/4, h³/2; h³/2,
+// h²], would tie the drift to T_p: at 10 ms the bias would drift a tenth
 // as fast per second as at 0.1 s.)
 // Across the flow the prediction is the command model's (exact in the
 // simulator: 0.1 µm per period measured), so the filter averages the

@@ -43,7 +43,7 @@
 // within 3 widths of an end, 0.02 /mm inside. A lower degree or a wider
 // window at the ends would lower that, but costs a noisy bend there far
 // more bias than it saves noise (R = 10 mm, 0.1 mm jitter: the RMS error of
-// K at the ends 4 % now, 16 % with degree 3 over 3 widths).
+// K at the ends 4 % with this rule, 16 % with degree 3 over 3 widths).
 // Table: the fit is evaluated at build time on abscissas spaced at most
 // w / 8 (at most 64 per path node and kMaxTableNodes in all), and each of
 // r, r', r'', r''' is interpolated between them by a cubic Hermite with the

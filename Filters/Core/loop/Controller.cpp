@@ -181,30 +181,28 @@ ControllerCommand Controller::update(double t, const TrackedState& tracked, cons
     mass += 0.5 * p_.blood.density_kg_per_m3 * p_.sphere.volume_m3();
   const double slipSpeed = slip.norm();
   const double secant = dragPerUnitSlip_N_s_per_m(config.drag, slipSpeed, wall);
-  Eigen::Vector3d relaxation = change / secant; // J⁻¹ Δv
-  if (slipSpeed > 0.0) {
-    const Eigen::Vector3d along = slip / slipSpeed;
-    const double tangent = dragStiffness_N_s_per_m(config.drag, slipSpeed, wall);
-    relaxation += (1.0 / tangent - 1.0 / secant) * along.dot(change) * along;
-  }
+  // J⁻¹ of the drag about the slip: its tangent along the slip, its secant
+  // across.
+  const double tangent =
+    slipSpeed > 0.0 ? dragStiffness_N_s_per_m(config.drag, slipSpeed, wall) : secant;
+  const auto throughDrag = [&](const Eigen::Vector3d& x) {
+    Eigen::Vector3d out = x / secant;
+    if (slipSpeed > 0.0) {
+      const Eigen::Vector3d along = slip / slipSpeed;
+      out += (1.0 / tangent - 1.0 / secant) * along.dot(x) * along;
+    }
+    return out;
+  };
+  const Eigen::Vector3d relaxation = throughDrag(change); // J⁻¹ Δv
   // The relaxation completes within what is left of the interval (τ = m/k).
   const double relaxed = 1.0 - std::exp(-(period - delay) * secant / mass);
   ExpectedMotion& expected = command.expected;
   expected.velocity_m_per_s =
     steady + (delay / period) * change + (relaxed * mass / period) * relaxation;
   expected.flowVelocity_m_per_s = flow;
-  {
-    // The magnetic force's part of the slip, through the drag's tangent
-    // along the slip and its secant across.
-    const Eigen::Vector3d force = config.moment_A_m2 * command.output.gradient_T_per_m;
-    Eigen::Vector3d forceSlip = force / secant;
-    if (slipSpeed > 0.0) {
-      const Eigen::Vector3d along = slip / slipSpeed;
-      const double tangent = dragStiffness_N_s_per_m(config.drag, slipSpeed, wall);
-      forceSlip += (1.0 / tangent - 1.0 / secant) * along.dot(force) * along;
-    }
-    expected.forceVelocity_m_per_s = forceSlip;
-  }
+  // The magnetic force's part of the slip.
+  expected.forceVelocity_m_per_s =
+    throughDrag(config.moment_A_m2 * command.output.gradient_T_per_m);
   if (!atEnd) {
     // The carried velocity turns with the path: ∂(|u_f| T(s_a))/∂p = |u_f| K n ⊗ T.
     const Eigen::Vector3d second = path_.derivatives(aheadAbscissa).second;
