@@ -3,6 +3,7 @@
 // as mrnav-navigator --demo and navigate --plan use it.
 
 #include "NavigationSession.h"
+#include "StraightScenario.h"
 
 #include "NavigationSimulator.h"
 
@@ -19,24 +20,6 @@
 namespace {
 
 using namespace mrnav;
-
-// 20 mm straight, lumen radius 2 mm: reached in a few seconds at 0.5 ml/s.
-PathInterpolant straightVessel()
-{
-  std::vector<Eigen::Vector3d> points;
-  for (int i = 0; i <= 20; ++i)
-    points.emplace_back(i * 1e-3, 0.0, 0.0);
-  return PathInterpolant(points, std::vector<double>(points.size(), 2e-3));
-}
-
-NavigationOptions options()
-{
-  NavigationOptions o;
-  o.safetyMargin_m = 0.1e-3;
-  o.timeLimit_s = 20.0;
-  o.flow.waveform = FlowWaveform::constant(0.5e-6);
-  return o;
-}
 
 Json::Value parsed(const std::string& text)
 {
@@ -55,8 +38,8 @@ extern "C" void hostHandler(int)
 
 TEST(NavigationSession, ReportsTheKalmanFiltersOutliersAndConsistency)
 {
-  const PathInterpolant path = straightVessel();
-  NavigationOptions o = options();
+  const PathInterpolant path = mrnav_test::straightScenarioVessel();
+  NavigationOptions o = mrnav_test::straightScenarioOptions();
   o.tracking.filter = TrackingFilter::Kalman;
   o.tracking.noise_m = 0.1e-3;
   const NavigationModel model(path, makeModelParameters(Preset::Physical), o);
@@ -78,7 +61,8 @@ TEST(NavigationSession, ReportsTheKalmanFiltersOutliersAndConsistency)
   EXPECT_LT(json["mean_innovation_squared"].asDouble(), 6.0);
 
   // Without the filter: none counted, and no statistic.
-  const NavigationModel plain(path, makeModelParameters(Preset::Physical), options());
+  const NavigationModel plain(
+    path, makeModelParameters(Preset::Physical), mrnav_test::straightScenarioOptions());
   const NavigationSessionResult none = NavigationSession(plain, session).run();
   ASSERT_TRUE(none.error.empty()) << none.error;
   const Json::Value noneJson = parsed(none.json);
@@ -90,8 +74,9 @@ TEST(NavigationSession, ReportsTheKalmanFiltersOutliersAndConsistency)
 
 TEST(NavigationSession, FliesTheBuiltInScannerToTheTargetAndReportsIt)
 {
-  const PathInterpolant path = straightVessel();
-  const NavigationModel model(path, makeModelParameters(Preset::Physical), options());
+  const PathInterpolant path = mrnav_test::straightScenarioVessel();
+  const NavigationModel model(
+    path, makeModelParameters(Preset::Physical), mrnav_test::straightScenarioOptions());
   NavigationSessionOptions session;
   session.builtInScanner = true;
   std::vector<std::string> said;
@@ -117,8 +102,9 @@ TEST(NavigationSession, FliesTheBuiltInScannerToTheTargetAndReportsIt)
 
 TEST(NavigationSession, ANavigationWithNoScannerSaysWhyAndFliesNothing)
 {
-  const PathInterpolant path = straightVessel();
-  const NavigationModel model(path, makeModelParameters(Preset::Physical), options());
+  const PathInterpolant path = mrnav_test::straightScenarioVessel();
+  const NavigationModel model(
+    path, makeModelParameters(Preset::Physical), mrnav_test::straightScenarioOptions());
   NavigationSessionOptions session;
   session.link.port = 1; // nobody listens there
   session.link.connectTimeout_s = 0.3;
@@ -134,8 +120,8 @@ TEST(NavigationSession, CtrlCAbortsTheFlightAndTheHostsHandlerIsBackAfterwards)
   host.sa_handler = hostHandler;
   sigaction(SIGINT, &host, &before);
 
-  const PathInterpolant path = straightVessel();
-  NavigationOptions slow = options();
+  const PathInterpolant path = mrnav_test::straightScenarioVessel();
+  NavigationOptions slow = mrnav_test::straightScenarioOptions();
   slow.flow.waveform = FlowWaveform::constant(0.0);
   const NavigationModel model(path, makeModelParameters(Preset::Physical), slow);
   NavigationSessionOptions session;

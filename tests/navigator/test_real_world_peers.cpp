@@ -13,6 +13,7 @@
 #include "NavigationSimulator.h"
 #include "NavigatorReport.h"
 #include "RealtimeNavigator.h"
+#include "StraightScenario.h"
 
 #include <igtl_util.h>
 
@@ -339,24 +340,6 @@ int connectTo(int port, double timeout_s)
 
 // ------------------------------------------------------------ the scenarios
 
-// 20 mm straight along x, lumen radius 2 mm: corridor radius 1.6 mm.
-PathInterpolant straightVessel()
-{
-  std::vector<Eigen::Vector3d> points;
-  for (int i = 0; i <= 20; ++i)
-    points.emplace_back(i * 1e-3, 0.0, 0.0);
-  return PathInterpolant(points, std::vector<double>(points.size(), 2e-3));
-}
-
-NavigationOptions options()
-{
-  NavigationOptions o;
-  o.safetyMargin_m = 0.1e-3;
-  o.timeLimit_s = 20.0;
-  o.flow.waveform = FlowWaveform::constant(0.5e-6);
-  return o;
-}
-
 enum class Ending
 {
   WaitForStop,    // keep reading until the navigator says it stopped
@@ -482,8 +465,9 @@ Eigen::Vector3d alongThePath_mm(int i)
 
 const NavigationModel& model()
 {
-  static const PathInterpolant path = straightVessel();
-  static const NavigationModel m(path, makeModelParameters(Preset::Physical), options());
+  static const PathInterpolant path = mrnav_test::straightScenarioVessel();
+  static const NavigationModel m(
+    path, makeModelParameters(Preset::Physical), mrnav_test::straightScenarioOptions());
   return m;
 }
 
