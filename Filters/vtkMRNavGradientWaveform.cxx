@@ -52,6 +52,25 @@ mrnav::PatientPosition PatientPositionOf(vtkFieldData* field)
   }
 }
 
+/// The interleave the simulator played the commands with (its "Interleave"
+/// field: duty cycle, period [s]); none in a table without it.
+mrnav::ScannerOperation OperationOf(vtkFieldData* field)
+{
+  mrnav::ScannerOperation operation;
+  vtkDataArray* given = field ? field->GetArray("Interleave") : nullptr;
+  if (given && given->GetNumberOfTuples() > 0 && given->GetNumberOfComponents() == 2) {
+    operation.dutyCycle = given->GetComponent(0, 0);
+    operation.interleavePeriod_s = given->GetComponent(0, 1);
+    operation.minImagingFraction = 0.0; // the run was checked against its own
+    if (!(operation.dutyCycle > 0.0 && operation.dutyCycle <= 1.0) ||
+        !(operation.interleavePeriod_s > 0.0)) {
+      throw std::invalid_argument("the input's Interleave field is not a duty cycle in (0, 1] "
+                                  "and a positive period");
+    }
+  }
+  return operation;
+}
+
 /// "scanner x, y, z (HFS: L, P, S)": which patient direction each scanner
 /// axis points to.
 std::string GradientFrameName(mrnav::PatientPosition position)
@@ -84,6 +103,7 @@ struct ScannerCommands
   std::vector<mrnav::CommandSample> samples;
   std::optional<mrnav::RunOutcome> run;
   mrnav::PatientPosition position = mrnav::PatientPosition::HFS;
+  mrnav::ScannerOperation operation; ///< the interleave played
 };
 
 /// Limits, nerve-response weights and the exported sequence are the
@@ -109,6 +129,7 @@ ScannerCommands ReadCommands(vtkTable* input)
   commands.run = mrnav::RunOutcomeOf(input->GetFieldData());
   try {
     commands.position = PatientPositionOf(input->GetFieldData());
+    commands.operation = OperationOf(input->GetFieldData());
   } catch (const std::exception& error) {
     throw RunFailure(error.what());
   }
@@ -318,8 +339,12 @@ int vtkMRNavGradientWaveform::RequestData(vtkInformation*,
   mrnav::WaveformAssessment assessment;
   try {
     CheckLimits(this);
-    assessment = mrnav::assessCommands(
-      commands.samples, limits, this->RasterTime, this->ControlMargin, commands.run);
+    assessment = mrnav::assessCommands(commands.samples,
+                                       limits,
+                                       this->RasterTime,
+                                       this->ControlMargin,
+                                       commands.run,
+                                       mrnav::InterleaveGate(commands.operation, limits));
   } catch (const std::exception& error) {
     return mrnav::ReportFailure(this, this->LastErrorMessage, error.what());
   }

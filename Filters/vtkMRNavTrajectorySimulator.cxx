@@ -152,6 +152,8 @@ vtkMRNavTrajectorySimulator::vtkMRNavTrajectorySimulator()
   this->ClearanceScale = model.setpoint.clearanceScale_m * kMillimetresPerMetre;
   this->PatientPosition = static_cast<int>(model.operation.patientPosition);
   this->DutyCycle = model.operation.dutyCycle;
+  this->InterleavePeriod = model.operation.interleavePeriod_s;
+  this->MinimumImagingFraction = model.operation.minImagingFraction;
   this->MaximumGradient = model.scanner.maxGradient_T_per_m * kMilliteslaPerTesla;
   this->MaximumSlewRate = model.scanner.maxSlewRate_T_per_m_per_s;
   this->MaximumRmsFraction = model.scanner.maxRmsFraction;
@@ -424,6 +426,8 @@ mrnav::ModelParameters vtkMRNavTrajectorySimulator::CoreParameters() const
   parameters.gains.positionWeight_per_s = this->Kr;
   parameters.sphere.b0_T = this->B0;
   parameters.operation.dutyCycle = this->DutyCycle;
+  parameters.operation.interleavePeriod_s = this->InterleavePeriod;
+  parameters.operation.minImagingFraction = this->MinimumImagingFraction;
   parameters.operation.patientPosition = static_cast<mrnav::PatientPosition>(this->PatientPosition);
   parameters.setpoint.baseSpeed_m_per_s = this->BaseSpeed / kMillimetresPerMetre;
   parameters.setpoint.curvatureScale_per_m = this->CurvatureScale * kMillimetresPerMetre;
@@ -739,9 +743,19 @@ void WriteSummary(vtkFieldData* field,
   // them into the scanner's axes with this.
   mrnav::AddFieldString(
     field, "PatientPosition", mrnav::patientPositionName(parameters.operation.patientPosition));
+  // The interleave the commands were played with (duty cycle, period [s]):
+  // MRNav Gradient Waveform plays them so.
+  auto interleave = NamedArray("Interleave", 2);
+  const double played[2] = { parameters.operation.dutyCycle,
+                             parameters.operation.interleavePeriod_s };
+  interleave->InsertNextTuple(played);
+  field->AddArray(interleave);
 }
 
-/// Output 1: one row per controller sample (timeseries.csv columns).
+/// Output 1: one row per controller sample (timeseries.csv columns), the
+/// sphere's true position; in its field data MeasuredPosition, the position
+/// the controller was given per sample, LPS mm (tracking noise and latency,
+/// or the image of the last imaging window when interleaved).
 void WriteTimeSeries(vtkTable* series,
                      const std::vector<mrnav::NavigationSample>& samples,
                      mrnav::PatientPosition patientPosition)
@@ -806,6 +820,14 @@ void WriteTimeSeries(vtkTable* series,
   for (auto& column : table) {
     series->AddColumn(column);
   }
+  // Field data, not a column: charts plot every column of the table.
+  auto measured = NamedArray("MeasuredPosition", 3);
+  measured->SetNumberOfTuples(static_cast<vtkIdType>(samples.size()));
+  for (std::size_t n = 0; n < samples.size(); ++n) {
+    const Eigen::Vector3d mm = samples[n].measuredPosition_m * kMillimetresPerMetre;
+    measured->SetTuple(static_cast<vtkIdType>(n), mm.data());
+  }
+  series->GetFieldData()->AddArray(measured);
 }
 
 } // namespace
@@ -957,6 +979,10 @@ void vtkMRNavTrajectorySimulator::AddParameterRecords(
                        ParameterName("effective_magnetisation_A_per_m"),
                        parameters.sphere.effectiveMagnetisation_A_per_m());
   mrnav::AddFieldValue(field, ParameterName("duty_cycle"), parameters.operation.dutyCycle);
+  mrnav::AddFieldValue(
+    field, ParameterName("interleave_period_s"), parameters.operation.interleavePeriod_s);
+  mrnav::AddFieldValue(
+    field, ParameterName("min_imaging_fraction"), parameters.operation.minImagingFraction);
   mrnav::AddFieldVector(field, ParameterName("start_offset_mm"), this->StartOffset);
   mrnav::AddFieldString(
     field, ParameterName("setpoint_form"), mrnav::setpointFormName(parameters.setpoint.form));

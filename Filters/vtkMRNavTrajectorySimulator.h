@@ -178,10 +178,19 @@ public:
   /// default); below, its magnetisation is 3·B0/μ0.
   vtkSetMacro(B0, double);
   vtkGetMacro(B0, double);
-  /// Fraction of each period in which the propulsion gradients are on (the
-  /// rest tracks the sphere), in (0, 1]: the command is divided by it.
+  /// Fraction of each interleave period in which the propulsion gradients
+  /// are on (the rest images the sphere), in (0, 1]: the plant is pushed in
+  /// those windows only, the command is divided by it. 1: continuous
+  /// propulsion, tracked from outside the gradients.
   vtkSetMacro(DutyCycle, double);
   vtkGetMacro(DutyCycle, double);
+  /// The interleave period (s): a propulsion window, then an imaging window.
+  vtkSetMacro(InterleavePeriod, double);
+  vtkGetMacro(InterleavePeriod, double);
+  /// The least share of each interleave period kept for imaging when the
+  /// duty cycle is below 1.
+  vtkSetMacro(MinimumImagingFraction, double);
+  vtkGetMacro(MinimumImagingFraction, double);
   /// The sphere starts this far (mm, LPS) from the path's first point.
   vtkSetVector3Macro(StartOffset, double);
   vtkGetVector3Macro(StartOffset, double);
@@ -357,6 +366,8 @@ private:
   int PatientPosition;
   double B0;
   double DutyCycle;
+  double InterleavePeriod;
+  double MinimumImagingFraction;
   double StartOffset[3];
   double CurvatureWidth;
   double MaximumGradient;

@@ -199,7 +199,15 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="DutyCycle" command="SetDutyCycle" number_of_elements="1" default_values="1">
         <DoubleRangeDomain name="range" min="0.01" max="1" />
-        <Documentation>Fraction of each period in which the propulsion gradients are on (the rest images the sphere). The mean force is the duty cycle times the command's, so the command is divided by it, within G_max.</Documentation>
+        <Documentation>Fraction of each interleave period in which the propulsion gradients are on; the rest, with no propulsion gradient, images the sphere (the tracked position is the one imaged there). The plant is pushed in the propulsion windows only, switched in and out by ramps that the slew, dB/dt, PNS and RMS checks judge; the controller plans with the mean force, so the command is divided by the duty cycle, within G_max. 1: continuous propulsion, the positions from a tracker outside the gradients.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="InterleavePeriod" command="SetInterleavePeriod" number_of_elements="1" default_values="0.05">
+        <DoubleRangeDomain name="range" min="0.001" max="1" />
+        <Documentation>The interleave period, s: a propulsion window of duty cycle times the period, then the imaging window. The gradient update period must be a whole number of interleave periods.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumImagingFraction" command="SetMinimumImagingFraction" number_of_elements="1" default_values="0.1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="0.99" />
+        <Documentation>The least share of each interleave period kept for imaging when the duty cycle is below 1: a duty cycle above one minus it is refused, and the suggestion search does not go above it.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="StartOffset" command="SetStartOffset" number_of_elements="3" default_values="0 0 0" panel_visibility="advanced">
         <Documentation>The sphere starts this far from the path's first point, mm in patient LPS (a test of the controller's correction).</Documentation>
@@ -316,7 +324,7 @@
         <Property name="DragLaw" /><Property name="WallEffect" /><Property name="Gravity" /><Property name="GravityDirection" /><Property name="B0" />
       </PropertyGroup>
       <PropertyGroup label="Scanner and tracking">
-        <Property name="MaximumGradient" /><Property name="MaximumSlewRate" /><Property name="PatientPosition" /><Property name="DutyCycle" /><Property name="MaximumRmsFraction" /><Property name="RmsWindow" /><Property name="SafetyMargin" /><Property name="TrackingNoise" /><Property name="TrackingLatency" /><Property name="Seed" /><Property name="TrackingFilter" /><Property name="KalmanProcessNoise" /><Property name="KalmanMeasurementNoise" /><Property name="KalmanForceUncertainty" /><Property name="SuggestChanges" /><Property name="DisturbanceObserverGain" /><Property name="Mismatch" /><Property name="EnsembleMembers" /><Property name="Uncertainty" />
+        <Property name="MaximumGradient" /><Property name="MaximumSlewRate" /><Property name="PatientPosition" /><Property name="DutyCycle" /><Property name="InterleavePeriod" /><Property name="MinimumImagingFraction" /><Property name="MaximumRmsFraction" /><Property name="RmsWindow" /><Property name="SafetyMargin" /><Property name="TrackingNoise" /><Property name="TrackingLatency" /><Property name="Seed" /><Property name="TrackingFilter" /><Property name="KalmanProcessNoise" /><Property name="KalmanMeasurementNoise" /><Property name="KalmanForceUncertainty" /><Property name="SuggestChanges" /><Property name="DisturbanceObserverGain" /><Property name="Mismatch" /><Property name="EnsembleMembers" /><Property name="Uncertainty" />
       </PropertyGroup>
       <PropertyGroup label="Navigator (wall clock)">
         

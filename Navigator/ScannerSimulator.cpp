@@ -69,7 +69,9 @@ void ScannerSimulator::run()
   const Eigen::Matrix3d patientFromScanner = options_.scannerFromPatient.transpose();
 
   Plant plant(model_);
-  TrackingSensor sensor(model_.options().tracking, dt, options_.seed);
+  // The scanner's sequence interleaves imaging with propulsion when D < 1.
+  const InterleaveGate gate(p.operation, p.scanner);
+  TrackingSensor sensor(model_.options().tracking, dt, options_.seed, gate);
   const NavigationOptions& o = model_.options();
   const CurveDerivatives start = model_.path().derivatives(0.0);
   const Eigen::Vector3d initial = plant.reset(start.position + o.initialOffset_m,
@@ -125,7 +127,8 @@ void ScannerSimulator::run()
     while (n < due && !finished) {
       const double t = n * dt;
       try {
-        plant.step(n, coils.meanOver(t, t + dt));
+        plant.step(
+          n, gate.meanFraction(t, t + dt, gate.switchTime_s(coils.to)) * coils.meanOver(t, t + dt));
       } catch (const std::exception& error) {
         report_.error = std::string("the plant failed: ") + error.what();
         finished = true;

@@ -52,6 +52,8 @@ OPTION_PROPERTIES = {
     ("plan", "--start-offset"): (SIMULATOR, "StartOffset", "point"),
     ("plan", "--b0"): (SIMULATOR, "B0", "value"),
     ("plan", "--duty-cycle"): (SIMULATOR, "DutyCycle", "value"),
+    ("plan", "--interleave-period"): (SIMULATOR, "InterleavePeriod", "value"),
+    ("plan", "--min-imaging-fraction"): (SIMULATOR, "MinimumImagingFraction", "value"),
     ("plan", "--magnetisation"): (SIMULATOR, "Magnetisation", "value"),
     ("plan", "--sphere-density"): (SIMULATOR, "SphereDensity", "value"),
     ("plan", "--blood-viscosity"): (SIMULATOR, "BloodViscosity", "value"),

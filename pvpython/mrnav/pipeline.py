@@ -147,6 +147,8 @@ class PlanPipeline:
         s.StartOffset = parse_point(plan.start_offset, "--start-offset")
         s.B0 = plan.b0
         s.DutyCycle = plan.duty_cycle
+        s.InterleavePeriod = plan.interleave_period
+        s.MinimumImagingFraction = plan.min_imaging_fraction
         s.Magnetisation = plan.magnetisation
         s.SphereDensity = plan.sphere_density
         s.BloodViscosity = plan.blood_viscosity

@@ -107,8 +107,17 @@ def add_plan_arguments(sub):
                      help="main field, T: below 0.82 T the sphere is not saturated "
                           "(default %(default)s)")
     sub.add_argument("--duty-cycle", type=float, metavar="D",
-                     help="share of each period the propulsion gradients are on, in (0, 1]; "
-                          "the commands are divided by it (default %(default)s)")
+                     help="share of each interleave period the propulsion gradients are on; "
+                          "the rest images the sphere, the force switched off. The commands "
+                          "are divided by it. 1: continuous propulsion, tracked from outside "
+                          "the gradients (default %(default)s)")
+    sub.add_argument("--interleave-period", type=float, metavar="S",
+                     help="interleave period, s: a propulsion window of D*S, then an imaging "
+                          "window; --update-period must be a whole number of them "
+                          "(default %(default)s)")
+    sub.add_argument("--min-imaging-fraction", type=float, metavar="F",
+                     help="the least share of each interleave period kept for imaging when "
+                          "D < 1: D above 1 - F is refused (default %(default)s)")
     sub.add_argument("--magnetisation", type=float, metavar="A_PER_M",
                      help="saturation magnetisation of the sphere, A/m (default %(default)g, "
                           "permendur)")
@@ -210,17 +219,38 @@ def _write_csv(path, header, rows):
         writer.writerows(rows)
 
 
-POSITIVE_OPTIONS = ("tp", "update_period", "sphere_radius", "gmax", "slew", "b0", "magnetisation",
-                    "sphere_density", "blood_viscosity", "rms_window", "kalman_process_noise")
+POSITIVE_OPTIONS = ("tp", "update_period", "interleave_period", "sphere_radius", "gmax", "slew",
+                    "b0", "magnetisation", "sphere_density", "blood_viscosity", "rms_window",
+                    "kalman_process_noise")
 NON_NEGATIVE_OPTIONS = ("flow_rate", "heart_rate", "flow_period", "tracking_noise",
                         "tracking_latency", "curvature_width", "kalman_measurement_noise",
-                        "kalman_force_uncertainty")
+                        "kalman_force_uncertainty", "min_imaging_fraction")
 # In (0, 1].
 FRACTION_OPTIONS = ("duty_cycle", "rms_fraction")
 
 
 def _option(name):
     return "--" + name.replace("_", "-")
+
+
+def check_interleave(args):
+    """D < 1 interleaves propulsion with imaging: it must leave the minimum
+    imaging fraction, and the gradients change at window starts."""
+    fraction = args.min_imaging_fraction
+    if fraction >= 1:
+        raise MRNavError("--min-imaging-fraction must be below 1 (got %g)" % fraction)
+    duty = args.duty_cycle
+    if duty < 1:
+        if duty > 1 - fraction + 1e-12:
+            raise MRNavError("--duty-cycle %g leaves less than --min-imaging-fraction %g of each "
+                             "interleave period to image in: at most %g (1 = continuous "
+                             "propulsion, tracked from outside the gradients)"
+                             % (duty, fraction, 1 - fraction))
+        periods = args.update_period / args.interleave_period
+        if periods < 1 - 1e-9 or abs(periods - round(periods)) > 1e-6 * periods:
+            raise MRNavError("--update-period %g s is not a whole number of interleave periods "
+                             "(--interleave-period %g s): the gradients change at the start of "
+                             "a propulsion window" % (args.update_period, args.interleave_period))
 
 
 def check_plan_values(args):
@@ -239,6 +269,7 @@ def check_plan_values(args):
     if getattr(args, "kalman_force_uncertainty", 0.0) > 50.0:
         raise MRNavError("--kalman-force-uncertainty is a percentage, at most 50 (got %g)"
                          % args.kalman_force_uncertainty)
+    check_interleave(args)
     gain = getattr(args, "disturbance_observer", 0.0)
     if not (math.isfinite(gain) and 0.0 <= gain <= 1.0):
         raise MRNavError("--disturbance-observer must be in [0, 1] (got %s)" % gain)
@@ -272,6 +303,9 @@ def check_plan_values(args):
 
 
 SCANNER_COLUMNS = ("gx_scanner_mT_per_m", "gy_scanner_mT_per_m", "gz_scanner_mT_per_m")
+# The position the controller was given (noise, latency, or the image of
+# the last imaging window when interleaved), LPS mm.
+MEASURED_COLUMNS = ("measured_x_mm", "measured_y_mm", "measured_z_mm")
 
 # Scanner y (down) and z (into the bore, from the patient's end that enters
 # first) in patient LPS, per position; x = y x z (as MRNav's PatientFrame).
@@ -587,7 +621,8 @@ def run_plan(args, phantom=None):
         write_polydata(centerline, os.path.join(scratch, "centerline.vtp"))
         write_polydata(corridor, os.path.join(scratch, "corridor.vtp"))
         write_polydata(simulator, os.path.join(scratch, "trajectory.vtp"))
-        series = _table_columns(_fetch(simulator, 1))
+        series_table = _fetch(simulator, 1)
+        series = _table_columns(series_table)
         wave_table = _fetch(waveform, 0)
         wave = _table_columns(wave_table)
 
@@ -609,13 +644,16 @@ def run_plan(args, phantom=None):
         # The commands in the scanner's axes (--patient-position), as the
         # coils play them; the columns above are patient LPS.
         scanner = [c for c in SCANNER_COLUMNS if c in series]
+        measured = series_table.GetFieldData().GetArray("MeasuredPosition")
         rows = []
         for n in range(len(sample_times)):
             rows.append([series[c].GetValue(n) for c in columns] +
                         [dbdt["x"][n], dbdt["y"][n], dbdt["z"][n]] +
-                        [series[c].GetValue(n) for c in scanner])
+                        [series[c].GetValue(n) for c in scanner] +
+                        (list(measured.GetTuple3(n)) if measured else []))
         _write_csv(os.path.join(scratch, "timeseries.csv"),
-                   columns + ["dbdt_x_T_per_s", "dbdt_y_T_per_s", "dbdt_z_T_per_s"] + scanner,
+                   columns + ["dbdt_x_T_per_s", "dbdt_y_T_per_s", "dbdt_z_T_per_s"] + scanner +
+                   (list(MEASURED_COLUMNS) if measured else []),
                    rows)
         # waveform.csv is the data for study, unsafe or not; gradients.seq is
         # what a scanner plays: written only behind the interlock.

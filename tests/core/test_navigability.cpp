@@ -221,8 +221,12 @@ TEST(Navigability, TooWeakForGravityNeedsTheGmaxJustAboveTheHoldingGradient)
   std::printf("G_max found: %.1f mT/m (%s)\n", gmax.value, gmax.note.c_str());
 }
 
-TEST(Navigability, HalfDutyCycleNeedsNinetyPercent)
+TEST(Navigability, HalfDutyCycleNeedsTwiceTheHoldAndTheSearchKeepsTimeToImage)
 {
+  // Interleaved at D = 0.5 on a 40 mT/m scanner: the hold of 35.5 mT/m
+  // needs D ≥ 0.89 on average, and more with the switching ramps' loss and
+  // the sinking in the imaging windows; the search stops at 0.9, where the
+  // minimum imaging fraction (0.1) is left.
   const PathInterpolant path = straightPath(12e-3);
   PlanScenario scenario = scenarioOn(path);
   scenario.parameters.operation.dutyCycle = 0.5;
@@ -230,22 +234,34 @@ TEST(Navigability, HalfDutyCycleNeedsNinetyPercent)
 
   const Timed timed = suggest(scenario);
   const Suggestion& duty = find(timed.suggestions, "duty-cycle");
-  ASSERT_TRUE(duty.safeThen) << duty.note;
-  EXPECT_EQ(duty.unit, "1");
-  EXPECT_GT(duty.value, 35.5 / 40.0);
-  EXPECT_LE(duty.value, 1.0);
-  PlanScenario with = scenario;
-  with.parameters.operation.dutyCycle = duty.value;
-  expectHeld(with, "parameters.operation.dutyCycle = duty.value");
-  with.parameters.operation.dutyCycle = duty.value - 0.01;
-  expectNotHeld(with, "parameters.operation.dutyCycle = duty.value - 0.01");
+  EXPECT_FALSE(duty.safeThen) << duty.note;
+  EXPECT_NE(duty.note.find("not safe even at 0.9"), std::string::npos) << duty.note;
+  EXPECT_NE(duty.note.find("minimum imaging fraction 0.1"), std::string::npos) << duty.note;
 
-  // Or a scanner strong enough for half the duty: about twice 35.5 mT/m.
+  // A scanner strong enough for half the duty: about twice 35.5 mT/m and
+  // the ramps' share.
   const Suggestion& gmax = find(timed.suggestions, "gmax");
   ASSERT_TRUE(gmax.safeThen) << gmax.note;
   EXPECT_GT(gmax.value, 71.0);
-  EXPECT_LT(gmax.value, 90.0);
-  std::printf("duty cycle found: %.2f, or G_max %.1f mT/m\n", duty.value, gmax.value);
+  EXPECT_LT(gmax.value, 100.0);
+  PlanScenario with = scenario;
+  with.parameters.scanner.maxGradient_T_per_m = gmax.value * 1e-3;
+  expectHeld(with, "parameters.scanner.maxGradient_T_per_m = gmax.value * 1e-3");
+
+  // On a 45 mT/m scanner a duty cycle below 0.9 does it.
+  scenario.parameters.scanner.maxGradient_T_per_m = 45e-3;
+  const Suggestion& enough = find(suggest(scenario).suggestions, "duty-cycle");
+  ASSERT_TRUE(enough.safeThen) << enough.note;
+  EXPECT_EQ(enough.unit, "1");
+  EXPECT_GT(enough.value, 35.5 / 45.0);
+  EXPECT_LE(enough.value, 0.9);
+  with = scenario;
+  with.parameters.operation.dutyCycle = enough.value;
+  expectHeld(with, "parameters.operation.dutyCycle = enough.value");
+  with.parameters.operation.dutyCycle = enough.value - 0.01;
+  expectNotHeld(with, "parameters.operation.dutyCycle = enough.value - 0.01");
+  std::printf(
+    "G_max found for D = 0.5: %.1f mT/m; on 45 mT/m, D = %.2f\n", gmax.value, enough.value);
 }
 
 TEST(Navigability, UpstreamAgainstTooMuchFlowGivesTheLargestFlowAndALargerSphere)

@@ -331,7 +331,6 @@ public:
     : drag_(DragModel::fromParameters(p)), gravity_(netGravityForce_N(p))
   {
     moment_ = p.sphere.moment_A_m2();
-    moment_ *= p.operation.dutyCycle;
     const double displaced = p.blood.density_kg_per_m3 * p.sphere.volume_m3();
     const double addedMassCoefficient = p.addedMass ? 0.5 : 0.0;
     const double inertial = p.sphere.mass_kg() + addedMassCoefficient * displaced;

@@ -134,23 +134,11 @@ TEST(ScannerField, AtHalfATeslaTheCommandGrowsAsTheMagnetisationFalls)
   EXPECT_NEAR(ratio, 1.9496e6 / 1.19366e6, 1e-3 * ratio);
 }
 
-TEST(DutyCycle, HalfTheDutyCycleDoublesTheCommandForTheSameRun)
+TEST(DutyCycle, HalfTheDutyCycleAsksTwiceTheHoldingGradient)
 {
+  // The interleave as played is tested in test_interleave.cpp. With gravity
+  // on, D = 0.5 asks 2 × 35.5 mT/m: beyond a 40 mT/m scanner.
   const PathInterpolant path = straightPath(30e-3, 3e-3);
-  ModelParameters full = makeModelParameters(Preset::Physical);
-  full.gravity.enabled = false;
-  ModelParameters half = full;
-  half.operation.dutyCycle = 0.5;
-  const NavigationResult a = simulateNavigation(path, full);
-  const NavigationResult b = simulateNavigation(path, half);
-  ASSERT_EQ(a.samples.size(), b.samples.size());
-  for (std::size_t n = 0; n < a.samples.size(); ++n) {
-    // The mean force is the same, so is the path; the command is doubled.
-    EXPECT_NEAR((b.samples[n].position_m - a.samples[n].position_m).norm(), 0.0, 1e-9);
-    EXPECT_TRUE(b.samples[n].gradient_T_per_m.isApprox(2.0 * a.samples[n].gradient_T_per_m, 1e-9))
-      << n;
-  }
-  // With gravity on, D = 0.5 asks 2 × 35.5 mT/m: beyond a 40 mT/m scanner.
   ModelParameters heavy = makeModelParameters(Preset::Physical);
   heavy.operation.dutyCycle = 0.5;
   const NavigationResult c = simulateNavigation(path, heavy);

@@ -215,6 +215,18 @@ for option, value in (("--b0", "0"), ("--duty-cycle", "1.5"), ("--duty-cycle", "
                       ("--start-offset", "1,2"), ("--start-offset", "0,inf,0")):
     matrix.append(("%s %s" % (option, value),
                    plan_case(["--centerline", good_line, option + "=" + value], [option])))
+# The interleave: no time left to image, updates between window starts.
+matrix += [
+    ("duty cycle without time to image",
+     plan_case(["--centerline", good_line, "--duty-cycle", "0.95"],
+               ["--duty-cycle 0.95", "--min-imaging-fraction 0.1", "at most 0.9"])),
+    ("update period not a whole number of interleave periods",
+     plan_case(["--centerline", good_line, "--duty-cycle", "0.5", "--interleave-period", "0.03"],
+               ["--update-period 0.1 s", "whole number of interleave periods"])),
+    ("minimum imaging fraction of 1",
+     plan_case(["--centerline", good_line, "--min-imaging-fraction", "1"],
+               ["--min-imaging-fraction must be below 1"])),
+]
 
 # A DICOM series the tests write themselves (tests/vtk/DICOMTestSeries.h:
 # 8 slices 1.25 mm apart, 24 x 20 pixels), so that these cases run in a

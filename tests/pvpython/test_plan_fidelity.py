@@ -5,8 +5,12 @@ the commands have x and z parts):
 (a) --patient-position FFS against HFS: the scanner's x and z are mirrored
     (FFS: x, y, z = R, P, I), y is the same, the patient-frame commands are
     the same run; waveform.csv, timeseries.csv and report.json say so;
-(b) --duty-cycle 0.5 doubles every command of --duty-cycle 1 (without
-    gravity, so that G_max is not reached);
+(b) the interleave as played: --duty-cycle 0.5 (without gravity, so that
+    G_max is not reached) about doubles every command of --duty-cycle 1,
+    waveform.csv has no gradient in the last 25 ms of every 50 ms period
+    and its switches pass the PNS check; with gravity and --duty-cycle 0.8
+    the sphere sinks between its image and the sample (timeseries.csv's
+    y_mm below measured_y_mm), which it does not at --duty-cycle 1;
 (c) --b0 0.5 T (below permendur's saturation) raises every command by
     Ms / (3 B0 / mu0) = 1.9496e6 / 1.19366e6;
 (d) --start-offset 0,0,1 starts 1 mm off the path, and the controller brings
@@ -110,6 +114,7 @@ plans = run_plans({
     "ffs": (diagonal, ["--patient-position", "FFS", "--no-suggestions"]),
     "duty-1": (diagonal, ["--no-gravity", "--no-suggestions"]),
     "duty-0.5": (diagonal, ["--no-gravity", "--duty-cycle", "0.5", "--no-suggestions"]),
+    "duty-0.8-gravity": (along_x, ["--duty-cycle", "0.8", "--gmax", "80", "--no-suggestions"]),
     "b0-0.5": (diagonal, ["--no-gravity", "--b0", "0.5", "--no-suggestions"]),
     "offset": (along_x, ["--start-offset", "0,0,1", "--no-suggestions"]),
     "unsafe": (along_x, ["--gmax", "20"]),
@@ -161,18 +166,58 @@ if hfs.ok and ffs.ok:
     summary.append("(a) FFS mirrors x, z of HFS (max |gx| %.1f mT/m)"
                    % max(abs(x) for x in hfs.column("waveform", "gx_mT_per_m")))
 
-# (b) The duty cycle: half the time on, twice the command.
+# (b) The interleave: half of every period on, about twice the command,
+# nothing played while imaging.
 one, half = plans["duty-1"], plans["duty-0.5"]
+PERIOD, WINDOW, RASTER = 0.05, 0.025, 1e-5
 if one.ok and half.ok:
     worst, count = ratio_spread(one, half, 2.0)
-    check(count > 10 and worst < 1e-4, "duty cycle 0.5 / 1: commands x%.6f-x%.6f of %d, "
-          "expected x2" % (2.0 * (1 - worst), 2.0 * (1 + worst), count))
+    # The pulsed force meets nonlinear drag: not exactly twice.
+    check(count > 10 and worst < 0.15, "duty cycle 0.5 / 1: commands x%.3f-x%.3f of %d, "
+          "expected about x2" % (2.0 * (1 - worst), 2.0 * (1 + worst), count))
     peak = max(half.report["gradients"]["max_abs_mT_per_m"])
     check(peak < 40.0, "duty 0.5 reached G_max (%g mT/m): the doubling is clamped" % peak)
-    check(half.report["inputs"].get("duty_cycle") == 0.5,
-          "report inputs duty_cycle %s" % half.report["inputs"].get("duty_cycle"))
-    summary.append("(b) duty 0.5: x2 within %.1e on %d commands (peak %.1f mT/m)"
-                   % (worst, count, peak))
+    inputs = half.report["inputs"]
+    check(inputs.get("duty_cycle") == 0.5 and inputs.get("interleave_period_s") == PERIOD,
+          "report inputs duty_cycle %s, interleave_period_s %s"
+          % (inputs.get("duty_cycle"), inputs.get("interleave_period_s")))
+    time = half.column("waveform", "time_s")
+    g = list(zip(*(half.column("waveform", "g%s_mT_per_m" % a) for a in AXES)))
+    clean = 0
+    periods = int(time[-1] / PERIOD) - 1
+    for k in range(periods):
+        start = k * PERIOD
+        middle = start + WINDOW + 0.5 * (PERIOD - WINDOW)
+        i = max(j for j in range(len(time)) if time[j] <= middle)
+        # The piece across the imaging window's middle spans all of it, at zero.
+        if (i + 1 < len(time) and time[i] <= start + WINDOW + RASTER and
+                time[i + 1] >= start + PERIOD - RASTER and
+                max(map(abs, g[i] + g[i + 1])) == 0.0):
+            clean += 1
+        on = [max(map(abs, g[j])) for j in range(len(time))
+              if start + 0.005 < time[j] < start + WINDOW - 0.005]
+        check(not on or min(on) > 0.5, "period %d: the propulsion window carries %s mT/m"
+              % (k, min(on) if on else None))
+    check(periods > 10 and clean == periods,
+          "waveform.csv: %d of %d imaging windows free of gradient" % (clean, periods))
+    pns = half.report["gradients"].get("pns_max_percent", 1e9)
+    check(pns <= 100.0, "the switches stimulate nerves: PNS %s %%" % pns)
+    summary.append("(b) duty 0.5: x2 within %.0f %% on %d commands (peak %.1f mT/m), %d clean "
+                   "imaging windows, PNS %.0f %%" % (100 * worst, count, peak, clean, pns))
+
+# (b) With gravity: the sphere sinks from its image to the sample.
+sinking = plans["duty-0.8-gravity"]
+if sinking.ok and plans["hfs"].ok:
+    late = [row for row in sinking.series if float(row["time_s"]) > 1.0]
+    drops = [float(r["y_mm"]) - float(r["measured_y_mm"]) for r in late]
+    check(len(drops) > 5 and min(drops) > 0.02,
+          "duty 0.8 with gravity: the sphere should be below (+y) its last image at every "
+          "sample, by %s mm" % (["%.3f" % d for d in drops[:8]]))
+    steady = [abs(float(r["y_mm"]) - float(r["measured_y_mm"])) for r in plans["hfs"].series]
+    check(max(steady) < 1e-9, "duty 1 without noise or latency: measured differs from true "
+          "by %g mm" % max(steady))
+    summary.append("(b) duty 0.8 with gravity: %.3f-%.3f mm sunk since the image"
+                   % (min(drops), max(drops)))
 
 # (c) B0 below saturation: M = 3 B0 / mu0, the command up by Ms / M.
 low = plans["b0-0.5"]

@@ -1,6 +1,7 @@
 #include "ModelParameters.h"
 
 #include "ParameterChecks.h"
+#include "RunText.h"
 
 #include <algorithm>
 #include <cmath>
@@ -56,6 +57,30 @@ void ModelParameters::validate() const
   if (operation.dutyCycle > 1.0) {
     throw std::invalid_argument("operation.dutyCycle must be in (0, 1], got " +
                                 std::to_string(operation.dutyCycle));
+  }
+  requirePositive(operation.interleavePeriod_s, "operation.interleavePeriod_s");
+  requireNonNegative(operation.minImagingFraction, "operation.minImagingFraction");
+  if (operation.minImagingFraction >= 1.0) {
+    throw std::invalid_argument("operation.minImagingFraction must be below 1, got " +
+                                text::general(operation.minImagingFraction));
+  }
+  if (operation.interleaved()) {
+    if (operation.dutyCycle > 1.0 - operation.minImagingFraction + 1e-12) {
+      throw std::invalid_argument("operation.dutyCycle " + text::general(operation.dutyCycle) +
+                                  " leaves less than the minimum imaging fraction " +
+                                  text::general(operation.minImagingFraction) +
+                                  " of each interleave period to image in (at most " +
+                                  text::general(1.0 - operation.minImagingFraction) +
+                                  "; 1 = continuous propulsion with external tracking)");
+    }
+    const double periods = timing.gradientUpdatePeriod_s / operation.interleavePeriod_s;
+    if (std::abs(periods - std::round(periods)) > 1e-6 * periods || std::round(periods) < 1.0) {
+      throw std::invalid_argument("timing.gradientUpdatePeriod_s " +
+                                  text::general(timing.gradientUpdatePeriod_s) +
+                                  " s is not a whole number of interleave periods (" +
+                                  text::general(operation.interleavePeriod_s) +
+                                  " s): the gradients change at the start of a propulsion window");
+    }
   }
 
   requireNonNegative(gains.kp, "gains.kp");

@@ -166,10 +166,21 @@ enum class PatientPosition
 struct ScannerOperation
 {
   PatientPosition patientPosition = PatientPosition::HFS;
-  /// Fraction of each period in which the propulsion gradients are on (the
-  /// rest images the sphere): the mean force is D times the command's, so the
-  /// controller divides its command by D (within G_max).
+  /// Fraction D of each interleave period in which the propulsion gradients
+  /// are on; the rest, with no propulsion gradient, images the sphere. The
+  /// plant sees the force switched (InterleaveGate.h); the controller plans
+  /// with the mean force, D times the command's, so it divides its command
+  /// by D (within G_max). D = 1: continuous propulsion, the positions from a
+  /// tracker outside the gradients (no imaging windows).
   double dutyCycle = 1.0;
+  /// The interleave period S [s]: a propulsion window D·S, then an imaging
+  /// window (1 − D)·S. The gradient update period is a whole number of them.
+  double interleavePeriod_s = 0.05;
+  /// The least share of each period kept for imaging when D < 1 [1].
+  double minImagingFraction = 0.1;
+
+  /// Whether the propulsion is interleaved with imaging (D < 1).
+  bool interleaved() const { return dutyCycle < 1.0; }
 };
 
 enum class Preset

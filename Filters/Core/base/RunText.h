@@ -24,6 +24,15 @@ inline std::string fixed(double value, int decimals)
   return buffer;
 }
 
+/// A parameter's value as a user typed it: up to 6 significant digits
+/// (0.05, 0.9, 1e-05).
+inline std::string general(double value)
+{
+  char buffer[48];
+  std::snprintf(buffer, sizeof buffer, "%.6g", value);
+  return buffer;
+}
+
 inline std::string millimetres(double metres)
 {
   return fixed(metres * 1e3, 2) + " mm";

@@ -40,7 +40,8 @@ void CoilRamp::restart(const Eigen::Vector3d& target, double t, const ScannerLim
 }
 
 WaveformGenerator::WaveformGenerator(const ModelParameters& parameters, long stepsPerUpdate)
-  : limits_(parameters.scanner), dt_s_(parameters.timing.integrationStep_s),
+  : limits_(parameters.scanner), gate_(parameters.operation, parameters.scanner),
+    dt_s_(parameters.timing.integrationStep_s),
     updatePeriod_s_(parameters.timing.gradientUpdatePeriod_s), stepsPerUpdate_(stepsPerUpdate)
 {
 }
@@ -50,6 +51,29 @@ void WaveformGenerator::reset()
   coils_ = CoilRamp();
   pending_.setZero();
   hasPending_ = false;
+  switchTime_s_ = 0.0;
+  rampingDown_ = false;
+}
+
+void WaveformGenerator::hold(const Eigen::Vector3d& command_T_per_m)
+{
+  coils_.from = coils_.to = gated() ? gate_.amplitude(command_T_per_m) : command_T_per_m;
+  coils_.duration_s = 0.0;
+  switchTime_s_ = gate_.switchTime_s(coils_.to);
+}
+
+Eigen::Vector3d WaveformGenerator::playedAt(double t_s) const
+{
+  if (!gated())
+    return coils_.valueAt(t_s);
+  return gate_.fraction(t_s, switchTime_s_) * coils_.to;
+}
+
+Eigen::Vector3d WaveformGenerator::playedMeanOver(double t0_s, double t1_s) const
+{
+  if (!gated())
+    return coils_.meanOver(t0_s, t1_s);
+  return gate_.meanFraction(t0_s, t1_s, switchTime_s_) * coils_.to;
 }
 
 CommandHold WaveformGenerator::holdAfter(long n) const
@@ -71,7 +95,7 @@ void WaveformGenerator::energiseAtRelease()
 {
   if (!hasPending_)
     return;
-  coils_.from = coils_.to = pending_;
+  hold(pending_);
   hasPending_ = false;
 }
 
@@ -79,13 +103,22 @@ void WaveformGenerator::onUpdateTick(double t_s)
 {
   if (!hasPending_)
     return;
-  coils_.restart(pending_, t_s, limits_);
+  if (gated())
+    hold(pending_); // at a window's start: the gate is closed, the ramp is its own
+  else
+    coils_.restart(pending_, t_s, limits_);
   hasPending_ = false;
 }
 
 double WaveformGenerator::rampDown(double t_s)
 {
   hasPending_ = false;
+  if (gated()) {
+    // From what the gate lets through now, down at the coils' own pace.
+    const Eigen::Vector3d now = playedAt(t_s);
+    rampingDown_ = true;
+    hold(now);
+  }
   coils_.restart(Eigen::Vector3d::Zero(), t_s, limits_);
   return coils_.end_s();
 }

@@ -7,7 +7,15 @@
 // stimulate nerves; all axes arriving together) and hold it. The offline
 // simulator plays this waveform into the plant; the navigator sends it to
 // the scanner, and ramps it down the same way when it stops.
+//
+// Interleaved with imaging (D < 1, InterleaveGate.h), the update ticks fall
+// at the starts of propulsion windows, where the coils are at zero: the
+// command changes there at once (to the gate's amplitude for it), and the
+// gate's switching ramps carry it in and out of every propulsion window. What
+// the coils play is then the gate times that amplitude (played*), not the
+// amplitude (coils()).
 
+#include "InterleaveGate.h"
 #include "ModelParameters.h"
 
 #include <Eigen/Core>
@@ -65,11 +73,25 @@ public:
   /// coils reach zero [s].
   double rampDown(double t_s);
 
+  /// The command the coils carry, ramps between commands included (the
+  /// envelope the gate switches when interleaved).
   const CoilRamp& coils() const { return coils_; }
   bool hasPendingCommand() const { return hasPending_; }
 
+  /// What the coils play at t_s, and its exact mean over [t0_s, t1_s]: the
+  /// command, switched by the gate when interleaved.
+  Eigen::Vector3d playedAt(double t_s) const;
+  Eigen::Vector3d playedMeanOver(double t0_s, double t1_s) const;
+  const InterleaveGate& gate() const { return gate_; }
+
 private:
+  bool gated() const { return gate_.active() && !rampingDown_; }
+  void hold(const Eigen::Vector3d& command_T_per_m);
+
   const ScannerLimits& limits_;
+  InterleaveGate gate_;
+  double switchTime_s_ = 0.0; // the gate's ramp for the held command
+  bool rampingDown_ = false;  // after rampDown: the coils ramp, the gate is open
   double dt_s_ = 0.0;
   double updatePeriod_s_ = 0.0;
   long stepsPerUpdate_ = 1;

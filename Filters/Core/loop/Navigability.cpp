@@ -360,23 +360,35 @@ Range flowRange(const PlanScenario& scenario, const SuggestionSearch& search)
 Range dutyCycleRange(const PlanScenario& scenario, const SuggestionSearch& search)
 {
   const double step = search.dutyCycleStep;
+  // An interleaved plan keeps its imaging windows: D stays within 1 − the
+  // minimum imaging fraction (D = 1 would be another tracking, from outside
+  // the gradients, which is the user's choice to make, not the search's).
+  const ScannerOperation& operation = scenario.parameters.operation;
+  const double top = operation.interleaved() ? 1.0 - operation.minImagingFraction : 1.0;
   Range r = gridRange(
     SuggestedParameter::DutyCycle,
     "the duty cycle",
     "1",
-    scenario.parameters.operation.dutyCycle,
-    { step, Toward::Up, 1.0 },
+    operation.dutyCycle,
+    { step, Toward::Up, top },
     [scenario](double value) {
       PlanScenario s = scenario;
       s.parameters.operation.dutyCycle = value;
       return s;
     },
-    [&](double) {
-      return Wording{ number(step) + " steps up to 1",
-                      "the duty cycle is already 1: there is nothing to raise" };
+    [&, top](double) {
+      if (!operation.interleaved())
+        return Wording{ number(step) + " steps up to 1",
+                        "the duty cycle is already 1: there is nothing to raise" };
+      return Wording{ number(step) + " steps up to " + number(top) +
+                        " (the minimum imaging fraction " + number(operation.minImagingFraction) +
+                        " kept)",
+                      "the duty cycle is already " + number(operation.dutyCycle) +
+                        ", the most that keeps the minimum imaging fraction " +
+                        number(operation.minImagingFraction) };
     });
-  // A step a rounding off from dividing 1 puts the last value just above it.
-  r.value = [onGrid = r.value](int i) { return std::min(1.0, onGrid(i)); };
+  // A step a rounding off from dividing the top puts the last value just above it.
+  r.value = [onGrid = r.value, top](int i) { return std::min(top, onGrid(i)); };
   return r;
 }
 
@@ -455,7 +467,8 @@ WaveformAssessment assessRun(const NavigationResult& result, const PlanScenario&
                         scenario.parameters.scanner,
                         scenario.raster_s,
                         scenario.controlMargin,
-                        runOutcome(result.summary));
+                        runOutcome(result.summary),
+                        InterleaveGate(scenario.parameters.operation, scenario.parameters.scanner));
 }
 
 SafetyVerdict judgeScenario(const PlanScenario& scenario)

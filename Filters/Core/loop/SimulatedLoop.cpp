@@ -77,7 +77,10 @@ SimulatedLoop::SimulatedLoop(const NavigationModel& model,
                              std::uint64_t seed,
                              const PlantMismatch& mismatch)
   : model_(model), o_(model.options()), plant_(model, mismatch),
-    sensor_(model.options().tracking, model.parameters().timing.integrationStep_s, seed),
+    sensor_(model.options().tracking,
+            model.parameters().timing.integrationStep_s,
+            seed,
+            InterleaveGate(model.parameters().operation, model.parameters().scanner)),
     tracker_(trackerConfig(model)), controller_(model),
     waveform_(model.parameters(), model.stepsPerUpdate()), monitor_(model)
 {
@@ -85,7 +88,7 @@ SimulatedLoop::SimulatedLoop(const NavigationModel& model,
   dt_s_ = p.timing.integrationStep_s;
   samplePeriod_s_ = p.timing.samplePeriod_s;
   length_m_ = model.path().length_m();
-  moment_A_m2_ = p.propulsionMoment_A_m2();
+  moment_A_m2_ = p.sphere.moment_A_m2(); // of the gradient as played
   maxSteps_ = static_cast<long>(std::ceil(o_.timeLimit_s / dt_s_ - 1e-9));
 
   const long window = std::max<long>(1, std::lround(o_.stallTimeout_s / samplePeriod_s_));
@@ -122,7 +125,10 @@ void SimulatedLoop::sample(long n)
   const SphereState& state = plant_.state();
   const double trueRho = std::sqrt(geometry.squaredDeviation_m2);
 
-  const ControllerCommand command = controller_.update(t, tracked, waveform_.holdAfter(n));
+  CommandHold hold = waveform_.holdAfter(n);
+  if (waveform_.gate().active()) // imaged in the last imaging window, known to the controller
+    hold.measurementAge_s = t - waveform_.gate().measurementTime_s(t, o_.tracking.latency_s);
+  const ControllerCommand command = controller_.update(t, tracked, hold);
   const ControllerOutput& out = command.output;
   waveform_.submit(out.gradient_T_per_m);
 
@@ -197,7 +203,7 @@ void SimulatedLoop::recordTrajectoryPoint(double t_s)
   point.velocity_m_per_s = state.velocity_m_per_s;
   point.abscissa_m = g.abscissa_m;
   point.deviation_m = rho;
-  point.gradient_T_per_m = waveform_.coils().valueAt(t_s);
+  point.gradient_T_per_m = waveform_.playedAt(t_s);
   point.magneticForce_N = moment_A_m2_ * point.gradient_T_per_m;
   const DragModel& drag = plant_.drag();
   const double wall_m = plant_.dragRadius(g.vesselRadius_m);
@@ -268,7 +274,7 @@ NavigationResult SimulatedLoop::run()
     --toUpdate;
     --toPoint;
     try {
-      plant_.step(n, waveform_.coils().meanOver(t, t + dt_s_));
+      plant_.step(n, waveform_.playedMeanOver(t, t + dt_s_));
     } catch (const std::invalid_argument& error) {
       // The drag law rejects a non-finite slip before the state shows it.
       failure = std::string(": ") + error.what();

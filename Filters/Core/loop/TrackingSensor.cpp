@@ -25,11 +25,17 @@ double GaussianSource::next()
 
 TrackingSensor::TrackingSensor(const TrackingParameters& tracking,
                                double physicsStep_s,
-                               std::uint64_t seed)
-  : tracking_(tracking), noise_(seed)
+                               std::uint64_t seed,
+                               const InterleaveGate& gate)
+  : tracking_(tracking), noise_(seed), physicsStep_s_(physicsStep_s), gate_(gate)
 {
   latencySteps_ = tracking_.latency_s / physicsStep_s;
-  history_.assign(static_cast<std::size_t>(std::ceil(latencySteps_)) + 2, Eigen::Vector3d::Zero());
+  delayed_ = latencySteps_ > 0.0 || gate_.active();
+  // The oldest position looked up: the latency, plus up to 1.5 periods back
+  // to the middle of the last imaging window.
+  const double lookBack =
+    latencySteps_ + (gate_.active() ? 1.5 * gate_.period_s() / physicsStep_s : 0.0);
+  history_.assign(static_cast<std::size_t>(std::ceil(lookBack)) + 2, Eigen::Vector3d::Zero());
 }
 
 void TrackingSensor::reset(const Eigen::Vector3d& position_m)
@@ -41,7 +47,7 @@ void TrackingSensor::reset(const Eigen::Vector3d& position_m)
 
 void TrackingSensor::record(const Eigen::Vector3d& position_m)
 {
-  if (latencySteps_ > 0.0) {
+  if (delayed_) {
     if (++historyHead_ == history_.size())
       historyHead_ = 0;
     history_[historyHead_] = position_m; // step n + 1 ≡ historyHead_ (mod size)
@@ -51,8 +57,11 @@ void TrackingSensor::record(const Eigen::Vector3d& position_m)
 Eigen::Vector3d TrackingSensor::measure(long n, const Eigen::Vector3d& position_m)
 {
   Eigen::Vector3d position = position_m;
-  if (latencySteps_ > 0.0) {
-    const double q = double(n) - latencySteps_;
+  if (delayed_) {
+    const double q =
+      gate_.active()
+        ? gate_.measurementTime_s(double(n) * physicsStep_s_, tracking_.latency_s) / physicsStep_s_
+        : double(n) - latencySteps_;
     if (q <= 0.0) {
       position = initialPosition_m_;
     } else {

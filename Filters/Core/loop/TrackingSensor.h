@@ -3,10 +3,13 @@
 // The position sensor of a simulated scanner: what the tracking sequence
 // reports of the sphere's true position. Each measurement is the true
 // position `latency` seconds earlier (linear between physics steps) plus
-// independent Gaussian noise of σ per axis. The offline simulator and the
+// independent Gaussian noise of σ per axis. Interleaved with propulsion
+// (InterleaveGate.h), the position is the one imaged in the middle of the
+// last imaging window that ended by then. The offline simulator and the
 // scanner simulator both measure through it, so a seed means the same noise
 // on either clock.
 
+#include "InterleaveGate.h"
 #include "NavigationModel.h"
 
 #include <Eigen/Core>
@@ -36,7 +39,10 @@ class TrackingSensor
 {
 public:
   /// physicsStep_s: the plant's step, which positions are recorded at.
-  TrackingSensor(const TrackingParameters& tracking, double physicsStep_s, std::uint64_t seed);
+  TrackingSensor(const TrackingParameters& tracking,
+                 double physicsStep_s,
+                 std::uint64_t seed,
+                 const InterleaveGate& gate = {});
 
   /// The sphere starts at position_m (also what the sensor saw before t = 0).
   void reset(const Eigen::Vector3d& position_m);
@@ -51,6 +57,9 @@ private:
   std::vector<Eigen::Vector3d> history_; // true positions of the last steps, a ring
   std::size_t historyHead_ = 0;          // slot of the latest step
   double latencySteps_ = 0.0;
+  double physicsStep_s_ = 0.0;
+  InterleaveGate gate_;
+  bool delayed_ = false; // a latency or imaging windows: positions are looked up
   Eigen::Vector3d initialPosition_m_ = Eigen::Vector3d::Zero();
 };
 

@@ -29,9 +29,8 @@ SphereDynamics::SphereDynamics(const ModelParameters& parameters)
                    netGravityForce_N(parameters),
                    parameters.addedMass)
 {
-  // The coils push only during the propulsion part of each duty cycle: the
-  // mean force of a command is D·M·V·G.
-  moment_A_m2_ *= parameters.operation.dutyCycle;
+  // The full moment M·V: an interleaved run's gradient is switched by the
+  // caller (InterleaveGate.h), not averaged here.
 }
 
 SphereDynamics::SphereDynamics(const SphereParameters& sphere,

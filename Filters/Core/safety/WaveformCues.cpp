@@ -113,7 +113,8 @@ WaveformAssessment assessCommands(const std::vector<CommandSample>& samples,
                                   const ScannerLimits& limits,
                                   double raster_s,
                                   double controlMargin,
-                                  const std::optional<RunOutcome>& run)
+                                  const std::optional<RunOutcome>& run,
+                                  const InterleaveGate& gate)
 {
   if (samples.size() < 2) {
     throw std::invalid_argument("gradient waveform: at least two commands are needed");
@@ -131,7 +132,7 @@ WaveformAssessment assessCommands(const std::vector<CommandSample>& samples,
   const double end = times.back() + (times.back() - times[times.size() - 2]);
   WaveformAssessment result;
   result.waveform = rasteriseWaveform(
-    pnsSafeCommandWaveform(times, commands, limits, end, commands.front()), raster_s);
+    gate.play(pnsSafeCommandWaveform(times, commands, limits, end, commands.front())), raster_s);
   // Judged as a sequence plays it: from rest and back to rest.
   if (run) {
     result.run = completeRunOutcome(*run, samples);

@@ -4,6 +4,7 @@
 // that say where along the path a limit is reached.
 #pragma once
 
+#include "InterleaveGate.h"
 #include "ModelParameters.h"
 #include "SafetyVerdict.h"
 #include "ScannerSafety.h"
@@ -81,10 +82,14 @@ RunOutcome completeRunOutcome(RunOutcome run, const std::vector<CommandSample>& 
 /// (saturated) as errors. Where the RMS over the window exceeds its limit,
 /// an "rms" error cue spans the path played during those windows (the
 /// whole path for a run shorter than the window).
+/// With an interleave (`gate` active), the waveform is the commands switched
+/// into propulsion windows (InterleaveGate::play), and every limit is judged
+/// on that.
 WaveformAssessment assessCommands(const std::vector<CommandSample>& samples,
                                   const ScannerLimits& limits,
                                   double raster_s = kDefaultGradientRaster_s,
                                   double controlMargin = kDefaultControlMargin,
-                                  const std::optional<RunOutcome>& run = std::nullopt);
+                                  const std::optional<RunOutcome>& run = std::nullopt,
+                                  const InterleaveGate& gate = {});
 
 } // namespace mrnav
