@@ -154,6 +154,10 @@ vtkMRNavTrajectorySimulator::vtkMRNavTrajectorySimulator()
   this->DutyCycle = model.operation.dutyCycle;
   this->InterleavePeriod = model.operation.interleavePeriod_s;
   this->MinimumImagingFraction = model.operation.minImagingFraction;
+  this->GradientNonlinearity = model.operation.gradientNonlinearity;
+  for (int axis = 0; axis < 3; ++axis) {
+    this->Isocentre[axis] = model.operation.isocentre_m[axis] * kMillimetresPerMetre;
+  }
   this->MaximumGradient = model.scanner.maxGradient_T_per_m * kMilliteslaPerTesla;
   this->MaximumSlewRate = model.scanner.maxSlewRate_T_per_m_per_s;
   this->MaximumRmsFraction = model.scanner.maxRmsFraction;
@@ -428,6 +432,8 @@ mrnav::ModelParameters vtkMRNavTrajectorySimulator::CoreParameters() const
   parameters.operation.dutyCycle = this->DutyCycle;
   parameters.operation.interleavePeriod_s = this->InterleavePeriod;
   parameters.operation.minImagingFraction = this->MinimumImagingFraction;
+  parameters.operation.gradientNonlinearity = this->GradientNonlinearity;
+  parameters.operation.isocentre_m = Eigen::Vector3d(this->Isocentre) / kMillimetresPerMetre;
   parameters.operation.patientPosition = static_cast<mrnav::PatientPosition>(this->PatientPosition);
   parameters.setpoint.baseSpeed_m_per_s = this->BaseSpeed / kMillimetresPerMetre;
   parameters.setpoint.curvatureScale_per_m = this->CurvatureScale * kMillimetresPerMetre;
@@ -442,6 +448,8 @@ mrnav::ModelParameters vtkMRNavTrajectorySimulator::CoreParameters() const
                                     mrnav::DragLaw::SchillerNaumann };
     parameters.drag.law = laws[this->DragLaw];
   }
+  if (this->WallFriction > 0.0)
+    parameters.drag.wallFriction = this->WallFriction;
   if (this->WallEffect != FROM_PRESET) {
     parameters.drag.wallEffect = this->WallEffect == 1;
   }
@@ -983,6 +991,10 @@ void vtkMRNavTrajectorySimulator::AddParameterRecords(
     field, ParameterName("interleave_period_s"), parameters.operation.interleavePeriod_s);
   mrnav::AddFieldValue(
     field, ParameterName("min_imaging_fraction"), parameters.operation.minImagingFraction);
+  mrnav::AddFieldValue(
+    field, ParameterName("gradient_nonlinearity"), parameters.operation.gradientNonlinearity);
+  mrnav::AddFieldVector(field, ParameterName("isocentre_mm"), this->Isocentre);
+  mrnav::AddFieldValue(field, ParameterName("wall_friction"), this->WallFriction);
   mrnav::AddFieldVector(field, ParameterName("start_offset_mm"), this->StartOffset);
   mrnav::AddFieldString(
     field, ParameterName("setpoint_form"), mrnav::setpointFormName(parameters.setpoint.form));

@@ -162,6 +162,10 @@ public:
   vtkGetMacro(DragLaw, int);
   vtkSetClampMacro(WallEffect, int, FROM_PRESET, 1);
   vtkGetMacro(WallEffect, int);
+  /// Coulomb friction coefficient of a sphere sliding on the wall, with the
+  /// lubrication drag of the film under it; 0: frictionless contact.
+  vtkSetClampMacro(WallFriction, double, 0.0, 2.0);
+  vtkGetMacro(WallFriction, double);
   vtkSetClampMacro(Gravity, int, FROM_PRESET, 1);
   vtkGetMacro(Gravity, int);
   /// Direction of gravity in patient LPS; (0, 0, 0), the default, takes it
@@ -184,6 +188,15 @@ public:
   /// propulsion, tracked from outside the gradients.
   vtkSetMacro(DutyCycle, double);
   vtkGetMacro(DutyCycle, double);
+  /// The coils' relative gradient error at 20 cm from the isocentre (a
+  /// radial model, G (1 + K r²/(20 cm)²)); the controller assumes linear
+  /// coils. 0: linear.
+  vtkSetMacro(GradientNonlinearity, double);
+  vtkGetMacro(GradientNonlinearity, double);
+  /// Where the coils' gradient is exact (mm, LPS; DICOM's origin on most
+  /// scanners).
+  vtkSetVector3Macro(Isocentre, double);
+  vtkGetVector3Macro(Isocentre, double);
   /// The interleave period (s): a propulsion window, then an imaging window.
   vtkSetMacro(InterleavePeriod, double);
   vtkGetMacro(InterleavePeriod, double);
@@ -367,6 +380,8 @@ private:
   double B0;
   double DutyCycle;
   double InterleavePeriod;
+  double GradientNonlinearity;
+  double Isocentre[3];
   double MinimumImagingFraction;
   double StartOffset[3];
   double CurvatureWidth;
@@ -393,6 +408,7 @@ private:
   int SetpointForm = FROM_PRESET;
   int DragLaw = FROM_PRESET;
   int WallEffect = FROM_PRESET;
+  double WallFriction = 0.0;
   int Gravity = FROM_PRESET;
   double GravityDirection[3] = { 0.0, 0.0, 0.0 }; ///< zero: from the patient position
   bool SuggestChanges = false;

@@ -171,6 +171,10 @@
         <Documentation>Haberman–Sayre wall factor on the drag: as the preset, off or on.</Documentation>
         
       </IntVectorProperty>
+      <DoubleVectorProperty name="WallFriction" command="SetWallFriction" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="2" />
+        <Documentation>A sphere on the wall (gravity pins it to the floor of the lumen) slides against Coulomb friction of this coefficient (0.1–0.3) and the lubrication drag of the film under it (Goldman, Cox and Brenner: 3.4 times the drag for a film of 1 % of the radius). 0: frictionless contact.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="Gravity" command="SetGravity" number_of_elements="1" default_values="-1">
         <EnumerationDomain name="enum"><Entry value="-1" text="preset" /><Entry value="0" text="off" /><Entry value="1" text="on" /></EnumerationDomain>
         <Documentation>Gravity and buoyancy: as the preset, off or on.</Documentation>
@@ -200,6 +204,13 @@
       <DoubleVectorProperty name="DutyCycle" command="SetDutyCycle" number_of_elements="1" default_values="1">
         <DoubleRangeDomain name="range" min="0.01" max="1" />
         <Documentation>Fraction of each interleave period in which the propulsion gradients are on; the rest, with no propulsion gradient, images the sphere (the tracked position is the one imaged there). The plant is pushed in the propulsion windows only, switched in and out by ramps that the slew, dB/dt, PNS and RMS checks judge; the controller plans with the mean force, so the command is divided by the duty cycle, within G_max. 1: continuous propulsion, the positions from a tracker outside the gradients.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="GradientNonlinearity" command="SetGradientNonlinearity" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="-0.99" max="1" />
+        <Documentation>The coils' gradient off isocentre, a radial model: at a distance r from the isocentre the gradient played is the command times 1 + K (r / 20 cm)^2, so K is the relative error at 20 cm (more than 0.1 on clinical coils). The simulated sphere feels it; the controller assumes linear coils, so it is a model error the verdict must hold against. 0: linear coils.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Isocentre" command="SetIsocentre" number_of_elements="3" default_values="0 0 0" panel_visibility="advanced">
+        <Documentation>Where the coils' gradient is exact, mm in patient LPS. DICOM's patient coordinates have their origin at the isocentre on most scanners, so the default suits images straight from the scanner.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="InterleavePeriod" command="SetInterleavePeriod" number_of_elements="1" default_values="0.05">
         <DoubleRangeDomain name="range" min="0.001" max="1" />
@@ -321,10 +332,10 @@
         <Property name="GainDesign" /><Property name="Kp" /><Property name="Ki" /><Property name="Kd" /><Property name="Kr" /><Property name="BaseSpeed" /><Property name="CurvatureScale" /><Property name="ClearanceScale" /><Property name="CurvatureWidth" /><Property name="SetpointForm" /><Property name="StartOffset" />
       </PropertyGroup>
       <PropertyGroup label="Physics">
-        <Property name="DragLaw" /><Property name="WallEffect" /><Property name="Gravity" /><Property name="GravityDirection" /><Property name="B0" />
+        <Property name="DragLaw" /><Property name="WallEffect" /><Property name="WallFriction" /><Property name="Gravity" /><Property name="GravityDirection" /><Property name="B0" />
       </PropertyGroup>
       <PropertyGroup label="Scanner and tracking">
-        <Property name="MaximumGradient" /><Property name="MaximumSlewRate" /><Property name="PatientPosition" /><Property name="DutyCycle" /><Property name="InterleavePeriod" /><Property name="MinimumImagingFraction" /><Property name="MaximumRmsFraction" /><Property name="RmsWindow" /><Property name="SafetyMargin" /><Property name="TrackingNoise" /><Property name="TrackingLatency" /><Property name="Seed" /><Property name="TrackingFilter" /><Property name="KalmanProcessNoise" /><Property name="KalmanMeasurementNoise" /><Property name="KalmanForceUncertainty" /><Property name="SuggestChanges" /><Property name="DisturbanceObserverGain" /><Property name="Mismatch" /><Property name="EnsembleMembers" /><Property name="Uncertainty" />
+        <Property name="MaximumGradient" /><Property name="MaximumSlewRate" /><Property name="PatientPosition" /><Property name="DutyCycle" /><Property name="InterleavePeriod" /><Property name="MinimumImagingFraction" /><Property name="GradientNonlinearity" /><Property name="Isocentre" /><Property name="MaximumRmsFraction" /><Property name="RmsWindow" /><Property name="SafetyMargin" /><Property name="TrackingNoise" /><Property name="TrackingLatency" /><Property name="Seed" /><Property name="TrackingFilter" /><Property name="KalmanProcessNoise" /><Property name="KalmanMeasurementNoise" /><Property name="KalmanForceUncertainty" /><Property name="SuggestChanges" /><Property name="DisturbanceObserverGain" /><Property name="Mismatch" /><Property name="EnsembleMembers" /><Property name="Uncertainty" />
       </PropertyGroup>
       <PropertyGroup label="Navigator (wall clock)">
         

@@ -149,6 +149,9 @@ class PlanPipeline:
         s.DutyCycle = plan.duty_cycle
         s.InterleavePeriod = plan.interleave_period
         s.MinimumImagingFraction = plan.min_imaging_fraction
+        s.WallFriction = plan.wall_friction
+        s.GradientNonlinearity = plan.gradient_nonlinearity
+        s.Isocentre = parse_point(plan.isocentre, "--isocentre")
         s.Magnetisation = plan.magnetisation
         s.SphereDensity = plan.sphere_density
         s.BloodViscosity = plan.blood_viscosity

@@ -118,6 +118,17 @@ def add_plan_arguments(sub):
     sub.add_argument("--min-imaging-fraction", type=float, metavar="F",
                      help="the least share of each interleave period kept for imaging when "
                           "D < 1: D above 1 - F is refused (default %(default)s)")
+    sub.add_argument("--wall-friction", type=float, metavar="MU",
+                     help="Coulomb friction of a sphere sliding on the wall (0.1-0.3), with the "
+                          "lubrication drag of the film under it; 0: frictionless contact "
+                          "(default %(default)s)")
+    sub.add_argument("--gradient-nonlinearity", type=float, metavar="K",
+                     help="the coils' relative gradient error at 20 cm from the isocentre "
+                          "(G (1 + K r^2 / (20 cm)^2), in (-1, 1]); the simulated sphere feels "
+                          "it, the controller assumes linear coils (default %(default)s)")
+    sub.add_argument("--isocentre", metavar="X,Y,Z",
+                     help="where the coils' gradient is exact, LPS mm (DICOM's origin on most "
+                          "scanners; default %(default)s)")
     sub.add_argument("--magnetisation", type=float, metavar="A_PER_M",
                      help="saturation magnetisation of the sphere, A/m (default %(default)g, "
                           "permendur)")
@@ -224,7 +235,7 @@ POSITIVE_OPTIONS = ("tp", "update_period", "interleave_period", "sphere_radius",
                     "kalman_process_noise")
 NON_NEGATIVE_OPTIONS = ("flow_rate", "heart_rate", "flow_period", "tracking_noise",
                         "tracking_latency", "curvature_width", "kalman_measurement_noise",
-                        "kalman_force_uncertainty", "min_imaging_fraction")
+                        "kalman_force_uncertainty", "min_imaging_fraction", "wall_friction")
 # In (0, 1].
 FRACTION_OPTIONS = ("duty_cycle", "rms_fraction")
 
@@ -288,6 +299,14 @@ def check_plan_values(args):
         if getattr(args, option) not in choices:
             raise MRNavError("%s must be one of %s (got '%s')"
                              % (_option(option), ", ".join(choices), getattr(args, option)))
+    if args.wall_friction > 2:
+        raise MRNavError("--wall-friction must be at most 2 (got %g)" % args.wall_friction)
+    nonlinearity = args.gradient_nonlinearity
+    if not (math.isfinite(nonlinearity) and -1 < nonlinearity <= 1):
+        raise MRNavError("--gradient-nonlinearity must be in (-1, 1] (got %s)" % nonlinearity)
+    isocentre = parse_point(args.isocentre, "--isocentre")
+    if not all(math.isfinite(v) for v in isocentre):
+        raise MRNavError("--isocentre must be X,Y,Z in finite mm (got '%s')" % args.isocentre)
     offset = parse_point(args.start_offset, "--start-offset")
     if not all(math.isfinite(v) for v in offset):
         raise MRNavError("--start-offset must be X,Y,Z in finite mm (got '%s')" % args.start_offset)

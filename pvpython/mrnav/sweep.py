@@ -35,13 +35,14 @@ SWEEPABLE = ["preset", "flow", "flow-direction", "flow-rate", "heart-rate", "flo
              "sphere-radius", "gmax",
              "slew", "drag", "wall-effect", "tracking-noise", "tracking-latency",
              "patient-position", "gravity-direction", "start-offset", "b0", "duty-cycle",
-             "interleave-period", "min-imaging-fraction",
+             "interleave-period", "min-imaging-fraction", "gradient-nonlinearity", "isocentre",
+             "wall-friction",
              "magnetisation", "sphere-density", "blood-viscosity", "gains", "curvature-width",
              "rms-fraction", "rms-window", "tracking-filter", "kalman-process-noise",
              "kalman-measurement-noise", "kalman-force-uncertainty"]
 # Options whose value is X,Y,Z: their values are separated by ';', or else
 # the numbers are taken three at a time (start-offset=0,0,0,0,0,1).
-VECTOR_PARAMS = ("gravity-direction", "start-offset")
+VECTOR_PARAMS = ("gravity-direction", "start-offset", "isocentre")
 RESULTS = ["feasible", "reached_target", "max_deviation_mm", "max_norm_mT_per_m",
            "pns_max_percent", "transit_time_s", "corridor_violations", "termination", "verdict",
            "success_probability", "error"]

@@ -86,6 +86,8 @@ std::vector<Scenario> scenarios()
                        Preset preset,
                        const auto& configure) {
     Scenario s{ name, path, makeModelParameters(preset), NavigationOptions{} };
+    // The code before had no convective term (test_convective_acceleration.cpp).
+    s.parameters.convectiveAcceleration = false;
     s.options.safetyMargin_m = 0.1e-3;
     s.options.timeLimit_s = 4.0;
     configure(s.parameters, s.options);
@@ -430,6 +432,8 @@ std::vector<std::pair<std::string, ModelParameters>> models()
   p = makeModelParameters(Preset::Paper);
   p.drag.wallEffect = true;
   list.emplace_back("paper law with wall", p);
+  for (auto& [name, parameters] : list)
+    parameters.convectiveAcceleration = false; // as in scenarios()
   return list;
 }
 

@@ -45,6 +45,10 @@ void ModelParameters::validate() const
   requirePositive(blood.viscosity_Pa_s, "blood.viscosity_Pa_s");
 
   requirePositive(drag.paperDragCoefficient, "drag.paperDragCoefficient");
+  if (drag.wallFriction && !(*drag.wallFriction >= 0.0 && *drag.wallFriction <= 2.0)) {
+    throw std::invalid_argument("drag.wallFriction must be in [0, 2], got " +
+                                text::general(*drag.wallFriction));
+  }
 
   requirePositive(scanner.maxGradient_T_per_m, "scanner.maxGradient_T_per_m");
   requirePositive(scanner.maxSlewRate_T_per_m_per_s, "scanner.maxSlewRate_T_per_m_per_s");
@@ -59,6 +63,14 @@ void ModelParameters::validate() const
                                 std::to_string(operation.dutyCycle));
   }
   requirePositive(operation.interleavePeriod_s, "operation.interleavePeriod_s");
+  if (!std::isfinite(operation.gradientNonlinearity) || operation.gradientNonlinearity <= -1.0 ||
+      operation.gradientNonlinearity > 1.0) {
+    throw std::invalid_argument("operation.gradientNonlinearity must be in (-1, 1], got " +
+                                text::general(operation.gradientNonlinearity));
+  }
+  if (!operation.isocentre_m.allFinite()) {
+    throw std::invalid_argument("operation.isocentre_m must be finite");
+  }
   requireNonNegative(operation.minImagingFraction, "operation.minImagingFraction");
   if (operation.minImagingFraction >= 1.0) {
     throw std::invalid_argument("operation.minImagingFraction must be below 1, got " +
@@ -118,6 +130,7 @@ ModelParameters makeModelParameters(Preset preset)
     parameters.drag.paperDragCoefficient = 0.47;
     parameters.drag.wallEffect = false;
     parameters.gravity.enabled = false;
+    parameters.convectiveAcceleration = false;
     parameters.setpoint.form = SetpointForm::PaperAdditive;
     parameters.gains.design = GainDesign::Printed;
   }

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include <optional>
 #include <string>
 
 namespace mrnav {
@@ -38,11 +39,22 @@ struct SphereParameters
   double mass_kg() const;
 };
 
-/// Blood as a Newtonian fluid.
+/// How the plant's blood resists shear.
+enum class BloodModel
+{
+  Newtonian, ///< the viscosity μ throughout
+  Carreau    ///< shear-thinning (Carreau–Yasuda, BloodRheology.h) in the plant
+};
+
 struct BloodParameters
 {
   double density_kg_per_m3 = 1060.0; ///< ρ_b [kg/m³]; the paper preset uses 1025
-  double viscosity_Pa_s = 3.5e-3;    ///< dynamic viscosity μ [Pa·s]
+  /// Dynamic viscosity μ [Pa·s]: the Newtonian blood's, and the controller's
+  /// model of shear-thinning blood.
+  double viscosity_Pa_s = 3.5e-3;
+  /// Carreau: the plant's drag takes the viscosity of the shear rate the
+  /// sphere sees at each controller sample; the controller plans with μ.
+  BloodModel model = BloodModel::Newtonian;
 };
 
 /// Drag coefficient law (see Drag.h).
@@ -58,6 +70,11 @@ struct DragParameters
   DragLaw law = DragLaw::SchillerNaumann;
   double paperDragCoefficient = 0.47; ///< C_d of the Paper law [1]
   bool wallEffect = true;             ///< multiply drag by the Haberman–Sayre factor
+  /// Sliding contact with the wall (PHYSICS.md, "Terms still missing"): a
+  /// sphere on the wall is resisted by Coulomb friction of this coefficient
+  /// (0.1–0.3) and by the lubrication drag of the thin film under it.
+  /// Unset: frictionless contact.
+  std::optional<double> wallFriction;
 };
 
 /// IEC 60601-2-33 operating mode for peripheral nerve stimulation.
@@ -178,6 +195,14 @@ struct ScannerOperation
   double interleavePeriod_s = 0.05;
   /// The least share of each period kept for imaging when D < 1 [1].
   double minImagingFraction = 0.1;
+  /// The coils' gradient off isocentre, a simple radial model: the gradient
+  /// played at x is G (1 + K |x − isocentre|² / (20 cm)²), so K is the
+  /// relative error at 20 cm (PHYSICS.md: more than 10 % there). The plant
+  /// has it; the controller plans with ideal coils. 0: linear coils.
+  double gradientNonlinearity = 0.0;
+  /// Where the coils' gradient is exact, patient LPS [m]. DICOM's patient
+  /// coordinates have their origin at the isocentre on most scanners.
+  Eigen::Vector3d isocentre_m = Eigen::Vector3d::Zero();
 
   /// Whether the propulsion is interleaved with imaging (D < 1).
   bool interleaved() const { return dutyCycle < 1.0; }
@@ -206,6 +231,12 @@ struct ModelParameters
   /// presets because PHYSICS.md does not define it; it changes the inertia by
   /// ½ρ_b/ρ_s ≈ 6.5 % and no steady force.
   bool addedMass = false;
+  /// The blood's convective acceleration in bends, u²κ n towards the centre
+  /// of curvature (κ n from the C² fit of the path), in the fluid term
+  /// ρ_b V (1 + C_a) Du/Dt of the plant and in the controller's feed-forward
+  /// (PHYSICS.md, "Terms still missing"). On in the physical preset; the
+  /// paper neglects it.
+  bool convectiveAcceleration = true;
 
   /// D·M·V: the moment that turns a gradient command into the mean force
   /// over a duty cycle [A·m²].
@@ -223,6 +254,10 @@ ModelParameters makeModelParameters(Preset preset);
 inline constexpr NamedValue<Preset> kPresetNames[] = {
   { Preset::Paper, "paper", "paper" },
   { Preset::Physical, "physical", "physical" },
+};
+inline constexpr NamedValue<BloodModel> kBloodModelNames[] = {
+  { BloodModel::Newtonian, "newtonian", "Newtonian" },
+  { BloodModel::Carreau, "carreau", "Carreau-Yasuda" },
 };
 inline constexpr NamedValue<DragLaw> kDragLawNames[] = {
   { DragLaw::Paper, "paper", "paper" },

@@ -103,7 +103,7 @@ Eigen::Vector3d PidController::feedForwardForce_N(const ControllerInput& input) 
     flowLagFactor(config_.drag, input.vesselRadius_m) * input.bloodVelocity_m_per_s;
   Eigen::Vector3d need =
     forceToHoldRelativeVelocity_N(config_.drag, setpointSlip, input.vesselRadius_m) -
-    config_.gravityForce_N - input.disturbanceForce_N;
+    config_.gravityForce_N - input.disturbanceForce_N - input.fluidForce_N;
   if (config_.inertialFeedForward)
     need += config_.errorToForceMass_kg * input.setpointAcceleration_m_per_s2;
   return need;

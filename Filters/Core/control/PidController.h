@@ -128,6 +128,10 @@ struct ControllerInput
   /// The acceleration the setpoint's motion asks of the sphere (V² K n in a
   /// bend) [m/s²]: with inertialFeedForward the feed-forward adds m_e times it.
   Eigen::Vector3d setpointAcceleration_m_per_s2 = Eigen::Vector3d::Zero();
+  /// What the blood's acceleration pushes the sphere with (the convective
+  /// term in a bend, ρ_b V (1 + C_a) u²κ n) [N]: the feed-forward needs that
+  /// much less.
+  Eigen::Vector3d fluidForce_N = Eigen::Vector3d::Zero();
 };
 
 struct ControllerOutput

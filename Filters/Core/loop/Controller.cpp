@@ -39,6 +39,7 @@ Controller::Controller(const NavigationModel& model)
 {
   length_m_ = path_.length_m();
   latency_s_ = o_.tracking.latency_s;
+  fluidMass_kg_ = (p_.addedMass ? 1.5 : 1.0) * p_.blood.density_kg_per_m3 * p_.sphere.volume_m3();
   targetAbscissa_m_ = length_m_;
   flowSign_ = o_.flow.direction == FlowDirection::WithTravel ? 1.0 : -1.0;
   steady_ = profile_.waveform().isSteady();
@@ -105,15 +106,18 @@ ControllerCommand Controller::update(double t, const TrackedState& tracked, cons
   input.setpointPosition_m =
     atSeen.position + (setpointAbscissa_m_ - seen.abscissa_m) * seenTangent;
   input.setpointVelocity_m_per_s = setpointSpeed_.speed_m_per_s * aheadTangent;
-  if (pid_.config().inertialFeedForward) {
-    // Along a bend the setpoint turns: V² K towards the centre (from the C²
-    // fit; pchip's second derivative would be noise).
+  // Where the path bends, κ n towards the centre (from the C² fit; pchip's
+  // second derivative would be noise).
+  Eigen::Vector3d bend = Eigen::Vector3d::Zero();
+  if (pid_.config().inertialFeedForward || p_.convectiveAcceleration) {
     const double k = model_.curvature().curvature_per_m(aheadAbscissa);
-    if (k > 0.0) {
-      const double v = setpointSpeed_.speed_m_per_s;
-      input.setpointAcceleration_m_per_s2 =
-        v * v * k * model_.curvature().frame(aheadAbscissa).normal;
-    }
+    if (k > 0.0)
+      bend = k * model_.curvature().frame(aheadAbscissa).normal;
+  }
+  if (pid_.config().inertialFeedForward) {
+    // Along a bend the setpoint turns: V² K towards the centre.
+    const double v = setpointSpeed_.speed_m_per_s;
+    input.setpointAcceleration_m_per_s2 = v * v * bend;
   }
   const double aheadRho = std::min(seenRho, aheadFlowRadius);
   if (holdDuration_s > 0.0 && !steady_) {
@@ -133,6 +137,10 @@ ControllerCommand Controller::update(double t, const TrackedState& tracked, cons
       exactBloodVelocity(profile_, o_.flow, aheadRho, aheadFlowRadius, aheadTangent, t);
   }
   input.vesselRadius_m = model_.dragRadius_m(aheadRadius);
+  if (p_.convectiveAcceleration) {
+    // The blood turning with the bend pushes the sphere towards its centre.
+    input.fluidForce_N = (fluidMass_kg_ * input.bloodVelocity_m_per_s.squaredNorm()) * bend;
+  }
   if (o_.disturbanceObserverGain > 0.0) {
     // What the last command's expected motion does not explain, over a
     // whole sample period (a dropped sample leaves the estimate as it is).

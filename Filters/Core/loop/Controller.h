@@ -100,7 +100,8 @@ private:
   const RadialVelocityProfile& profile_;
   PidController pid_;
   double length_m_ = 0.0;
-  double latency_s_ = 0.0; ///< the model's tracking latency
+  double latency_s_ = 0.0;    ///< the model's tracking latency
+  double fluidMass_kg_ = 0.0; ///< ρ_b V (1 + C_a): what the blood's acceleration pushes
   double flowSign_ = 1.0;
   bool steady_ = true;
 

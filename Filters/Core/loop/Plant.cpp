@@ -1,5 +1,6 @@
 #include "Plant.h"
 
+#include "BloodRheology.h"
 #include "NavigationModel.h"
 #include "PhysicalConstants.h"
 
@@ -40,13 +41,39 @@ ModelParameters plantParameters(ModelParameters parameters, const PlantMismatch&
 
 } // namespace
 
+double lubricationFactor(double gapShare)
+{
+  return std::max(1.0, -(8.0 / 15.0) * std::log(gapShare) + 0.9588);
+}
+
+void Plant::slideOnWall(const Eigen::Vector3d& normal, double pressed_m_per_s)
+{
+  Eigen::Vector3d& v = state_.velocity_m_per_s;
+  // Coulomb: the wall's normal impulse of the step bounds the tangential one.
+  const Eigen::Vector3d sliding = v - v.dot(normal) * normal;
+  const double speed = sliding.norm();
+  if (speed > 0.0)
+    v -= (std::min(speed, *wallFriction_ * pressed_m_per_s) / speed) * sliding;
+  // Lubrication: the film adds (f − 1) times the drag to the slip along the
+  // wall, taken implicitly over the step (stable for any step; after the
+  // friction, so that a steady slide is F − μN = f k v exactly).
+  const double wall_m = dragRadius(geometry_.vesselRadius_m);
+  const LocalFlow flow = physicsFlow(geometry_, state_.time_s);
+  const Eigen::Vector3d slip = v - flowLagFactor(drag_, wall_m) * flow.bloodVelocity_m_per_s;
+  const Eigen::Vector3d slipAlong = slip - slip.dot(normal) * normal;
+  const double k = dragPerUnitSlip_N_s_per_m(drag_, slipAlong.norm(), wall_m);
+  const double film = (lubrication_ - 1.0) * k * dt_s_ / dynamics_.inertialMass_kg();
+  v -= (film / (1.0 + film)) * slipAlong;
+}
+
 Plant::Plant(const NavigationModel& model) : Plant(model, model.options().plantMismatch) {}
 
 Plant::Plant(const NavigationModel& model, const PlantMismatch& mismatch)
   : model_(model), path_(model.path()), p_(model.parameters()), o_(model.options()),
-    profile_(model.profile()), dynamics_(plantParameters(model.parameters(), mismatch)),
-    drag_(DragModel::fromParameters(plantParameters(model.parameters(), mismatch)))
+    profile_(model.profile()), plantParameters_(plantParameters(model.parameters(), mismatch)),
+    dynamics_(plantParameters_), drag_(DragModel::fromParameters(plantParameters_))
 {
+  viscosityScale_ = 1.0 + mismatch.drag;
   gradientScale_ = 1.0 + mismatch.gradient;
   flowScale_ = 1.0 + mismatch.flowAmplitude;
   flowPhase_s_ = mismatch.flowPhase_s;
@@ -58,6 +85,11 @@ Plant::Plant(const NavigationModel& model, const PlantMismatch& mismatch)
   margin_m_ = o_.safetyMargin_m;
   flowSign_ = o_.flow.direction == FlowDirection::WithTravel ? 1.0 : -1.0;
   customCorridor_ = static_cast<bool>(o_.corridorRadius_m);
+  convective_ = p_.convectiveAcceleration;
+  nonlinearity_ = p_.operation.gradientNonlinearity;
+  wallFriction_ = p_.drag.wallFriction;
+  lubrication_ = lubricationFactor(kContactGapShare);
+  isocentre_m_ = p_.operation.isocentre_m;
   steady_ = profile_.waveform().isSteady();
   // With steady flow the Womersley profile is Poiseuille's.
   womersley_ = !steady_ && profile_.kind() == RadialProfileKind::Womersley;
@@ -108,6 +140,26 @@ void Plant::anchorExact()
 void Plant::prepareFlow(double t_s)
 {
   buildFlowTable(t_s, t_s + samplePeriod_s_, geometry_);
+  if (p_.blood.model == BloodModel::Carreau)
+    followShearRate(t_s);
+}
+
+void Plant::followShearRate(double t_s)
+{
+  const LumenGeometry& g = geometry_;
+  const double rho = std::sqrt(g.squaredDeviation_m2);
+  const double radius = g.flowRadius_m;
+  const double flow =
+    flowScale_ * profile_.flowRate_m3_per_s(t_s + o_.flow.timeOffset_s + flowPhase_s_);
+  const double mean = flow / (kPi * radius * radius);
+  const Eigen::Vector3d blood = exactBloodVelocity(std::min(rho, radius), radius, g.tangent, t_s);
+  const double wall_m = dragRadius(g.vesselRadius_m);
+  const double slip = (state_.velocity_m_per_s - flowLagFactor(drag_, wall_m) * blood).norm();
+  const double shear = sphereShearRate_per_s(mean, rho, radius, sphereRadius_m_, slip);
+  plantParameters_.blood.viscosity_Pa_s = viscosityScale_ * carreauYasudaViscosity_Pa_s(shear);
+  dynamics_ = SphereDynamics(plantParameters_);
+  drag_ = DragModel::fromParameters(plantParameters_);
+  lastVesselRadius_m_ = std::numeric_limits<double>::quiet_NaN(); // the drag radius anew
 }
 
 double Plant::corridorRadius_m() const
@@ -160,6 +212,27 @@ void Plant::refreshFrameAt(double abscissa_m)
   frameFlowRadiusSlope_ = path_.flowRadiusSlope(abscissa_m);
   if (customCorridor_)
     frameCorridor_m_ = o_.corridorRadius_m(abscissa_m);
+  if (convective_) {
+    // Not pchip's r'': it jumps at the nodes (the path is C¹ only). Linear
+    // across the frame's reach, so that the force does not step with it.
+    const auto bendAt = [this](double s) -> Eigen::Vector3d {
+      const double k = model_.curvature().curvature_per_m(s);
+      return k > 0.0 ? Eigen::Vector3d(k * model_.curvature().frame(s).normal)
+                     : Eigen::Vector3d::Zero();
+    };
+    const double reach = o_.frameRefreshDistance_m;
+    const double ahead = std::min(abscissa_m + reach, length_m_);
+    frameBend_per_m_ = bendAt(abscissa_m);
+    frameBendSlope_per_m2_ =
+      ahead > abscissa_m
+        ? Eigen::Vector3d((bendAt(ahead) - frameBend_per_m_) / (ahead - abscissa_m))
+        : Eigen::Vector3d::Zero();
+  }
+}
+
+Eigen::Vector3d Plant::bendAt(const LumenGeometry& g) const
+{
+  return frameBend_per_m_ + (g.abscissa_m - frameAbscissa_m_) * frameBendSlope_per_m2_;
 }
 
 LumenGeometry Plant::geometryAt(const Eigen::Vector3d& position_m) const
@@ -322,6 +395,8 @@ LocalFlow Plant::steadyFlow(const LumenGeometry& g, double dragRadius_m) const
   }
   LocalFlow flow;
   flow.bloodVelocity_m_per_s = (flowSign_ * speed) * g.tangent;
+  if (convective_)
+    flow.bloodAcceleration_m_per_s2 = (speed * speed) * bendAt(g);
   flow.vesselRadius_m = dragRadius_m;
   return flow;
 }
@@ -349,6 +424,8 @@ Plant::PulsatileFlowAt Plant::pulsatileFlow(const LumenGeometry& g, double dragR
   f.shape *= flowScale_;
   f.wallRadius_m = dragRadius_m;
   f.acceleration = o_.fluidAcceleration;
+  f.convective = convective_;
+  f.bend = convective_ ? bendAt(g) : Eigen::Vector3d::Zero();
   return f;
 }
 
@@ -357,9 +434,12 @@ inline LocalFlow Plant::PulsatileFlowAt::operator()(double t_s) const
   double value = 0.0, rate = 0.0;
   plant->tableFlow(t_s, x, value, rate);
   LocalFlow flow;
-  flow.bloodVelocity_m_per_s = (shape * value) * direction;
+  const double speed = shape * value;
+  flow.bloodVelocity_m_per_s = speed * direction;
   if (acceleration)
     flow.bloodAcceleration_m_per_s2 = (shape * rate) * direction;
+  if (convective)
+    flow.bloodAcceleration_m_per_s2 += (speed * speed) * bend;
   flow.vesselRadius_m = wallRadius_m;
   return flow;
 }
@@ -393,8 +473,13 @@ MRNAV_NOINLINE void Plant::advancePulsatile(const LumenGeometry& mid,
 
 void Plant::step(long n, const Eigen::Vector3d& command)
 {
-  // What the coils make of the command (the mismatch's gradient error).
-  const Eigen::Vector3d gradient = gradientScale_ * command;
+  // What the coils make of the command: the mismatch's gradient error, and
+  // off isocentre the coils' non-linearity.
+  Eigen::Vector3d gradient = gradientScale_ * command;
+  if (nonlinearity_ != 0.0) {
+    const double r2 = (state_.position_m - isocentre_m_).squaredNorm();
+    gradient *= 1.0 + nonlinearity_ * r2 / (kNonlinearityRadius_m * kNonlinearityRadius_m);
+  }
   const double t0 = n * dt_s_;
   // The lumen (flow direction and radial position) at the step's predicted
   // midpoint: second order in dt, where the step's start would leave a
@@ -437,6 +522,8 @@ void Plant::step(long n, const Eigen::Vector3d& command)
       state_.velocity_m_per_s -= outward * normal;
     geometry_.offset_m = wallLimit * normal;
     geometry_.squaredDeviation_m2 = wallLimit * wallLimit;
+    if (wallFriction_)
+      slideOnWall(normal, std::max(outward, 0.0));
     if (!inContact_)
       ++wallContacts_;
     wallContactTime_s_ += dt_s_;

@@ -39,6 +39,18 @@ struct LumenGeometry
   double flowRadius_m = 1.0;
 };
 
+/// The distance from isocentre the gradient non-linearity K is quoted at [m].
+constexpr double kNonlinearityRadius_m = 0.2;
+
+/// The film under a sphere sliding on the wall, as a share of its radius
+/// (the roughness of the endothelium and the sphere, about 1 % of 0.3 mm).
+constexpr double kContactGapShare = 0.01;
+
+/// Goldman, Cox & Brenner (1967): a sphere translating parallel to a wall
+/// at a gap δ ≪ a is resisted by 6πμa v (−(8/15) ln(δ/a) + 0.9588): 3.41
+/// times Stokes at δ = a/100.
+double lubricationFactor(double gapShare);
+
 class Plant
 {
 public:
@@ -74,6 +86,8 @@ public:
   double dragRadius(double vesselRadius_m) const;
   /// The blood as the physics steps see it now (steady, or the flow table).
   LocalFlow physicsFlow(double t_s) const { return physicsFlow(geometry_, t_s); }
+  /// The drag the plant steps with (its viscosity follows the shear rate at
+  /// each sample for shear-thinning blood).
   const DragModel& drag() const { return drag_; }
   /// The blood's exact velocity as this plant has it (the model's radial
   /// profile with the mismatch's amplitude and phase), for the records.
@@ -88,6 +102,7 @@ private:
   LumenGeometry geometryAt(const Eigen::Vector3d& position_m) const;
   void updateGeometry(); // geometry_ of state_, refreshing the frame when needed
   double corridorRadiusAt(const LumenGeometry& g) const;
+  Eigen::Vector3d bendAt(const LumenGeometry& g) const; // κ n at g's abscissa
 
   // Flow table over [t0_s, end_s] (a sample period, or the rest of it when
   // the sphere has moved across the Womersley profile).
@@ -107,6 +122,8 @@ private:
     Eigen::Vector3d direction = Eigen::Vector3d::UnitX();
     double wallRadius_m = 1.0;
     bool acceleration = true;
+    bool convective = false;
+    Eigen::Vector3d bend = Eigen::Vector3d::Zero(); // κ n of the frame [1/m]
     LocalFlow operator()(double t_s) const;
   };
   PulsatileFlowAt pulsatileFlow(const LumenGeometry& g) const;
@@ -116,6 +133,12 @@ private:
   void advanceSteady(const LumenGeometry& mid,
                      double dragRadius_m,
                      const Eigen::Vector3d& gradient);
+  // A sphere on the wall: lubrication drag and Coulomb friction over the
+  // step, the wall's normal impulse of the step per unit mass `pressed`.
+  void slideOnWall(const Eigen::Vector3d& normal, double pressed_m_per_s);
+  // Shear-thinning blood: the drag's viscosity for the shear rate the
+  // sphere sees now (BloodRheology.h), held until the next sample.
+  void followShearRate(double t_s);
   void advancePulsatile(const LumenGeometry& mid,
                         double dragRadius_m,
                         const Eigen::Vector3d& gradient);
@@ -125,8 +148,10 @@ private:
   const ModelParameters& p_;
   const NavigationOptions& o_;
   const RadialVelocityProfile& profile_;
+  ModelParameters plantParameters_; // the model's with the mismatch
   SphereDynamics dynamics_;
   DragModel drag_;
+  double viscosityScale_ = 1.0; // the mismatch's drag on the blood's viscosity
 
   double dt_s_ = 0.0;
   double samplePeriod_s_ = 0.0;
@@ -170,6 +195,13 @@ private:
   double frameFlowRadius_m_ = 1.0;
   double frameFlowRadiusSlope_ = 0.0;
   double frameCorridor_m_ = 0.0;
+  double nonlinearity_ = 0.0;          // the coils' K (ScannerOperation::gradientNonlinearity)
+  std::optional<double> wallFriction_; // sliding contact (DragParameters::wallFriction)
+  double lubrication_ = 1.0;           // lubricationFactor(kContactGapShare)
+  Eigen::Vector3d isocentre_m_ = Eigen::Vector3d::Zero();
+  bool convective_ = false;                                   // the blood's u²κ n
+  Eigen::Vector3d frameBend_per_m_ = Eigen::Vector3d::Zero(); // κ n from the C² fit
+  Eigen::Vector3d frameBendSlope_per_m2_ = Eigen::Vector3d::Zero();
 
   // Flow table: nodes t0 + j h, j = 0..N; cubic Hermite in time.
   double tableStart_s_ = 0.0;
