@@ -118,6 +118,7 @@ std::string EnumerationTable()
   mrnav::appendEnumeration(table, "Gravity", kOffOn);
   mrnav::appendEnumeration(table, "PatientPosition", mrnav::kPatientPositionNames);
   mrnav::appendEnumeration(table, "TrackingFilter", mrnav::kTrackingFilterNames);
+  mrnav::appendEnumeration(table, "BloodModel", mrnav::kBloodModelNames);
   // A string property: the names are its values.
   return table;
 }
@@ -417,6 +418,8 @@ mrnav::ModelParameters vtkMRNavTrajectorySimulator::CoreParameters() const
     parameters.blood.density_kg_per_m3 = this->BloodDensity;
   }
   parameters.blood.viscosity_Pa_s = this->BloodViscosity * 1e-3;
+  parameters.blood.model =
+    this->BloodModel == 1 ? mrnav::BloodModel::Carreau : mrnav::BloodModel::Newtonian;
   parameters.timing.samplePeriod_s = this->SamplePeriod;
   parameters.timing.gradientUpdatePeriod_s = this->UpdatePeriod;
   parameters.timing.integrationStep_s = this->IntegrationStep;
@@ -995,6 +998,10 @@ void vtkMRNavTrajectorySimulator::AddParameterRecords(
     field, ParameterName("gradient_nonlinearity"), parameters.operation.gradientNonlinearity);
   mrnav::AddFieldVector(field, ParameterName("isocentre_mm"), this->Isocentre);
   mrnav::AddFieldValue(field, ParameterName("wall_friction"), this->WallFriction);
+  mrnav::AddFieldString(
+    field,
+    ParameterName("blood_model"),
+    mrnav::namedEntry(mrnav::kBloodModelNames, parameters.blood.model, "blood model").name);
   mrnav::AddFieldVector(field, ParameterName("start_offset_mm"), this->StartOffset);
   mrnav::AddFieldString(
     field, ParameterName("setpoint_form"), mrnav::setpointFormName(parameters.setpoint.form));

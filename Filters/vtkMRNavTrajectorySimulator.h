@@ -102,6 +102,11 @@ public:
   vtkGetMacro(BloodDensity, double);
   vtkSetMacro(BloodViscosity, double);
   vtkGetMacro(BloodViscosity, double);
+  /// The simulated blood: 0 Newtonian, 1 shear-thinning (Carreau–Yasuda,
+  /// the drag's viscosity following the shear rate at the sphere; the
+  /// controller plans with BloodViscosity).
+  vtkSetClampMacro(BloodModel, int, 0, 1);
+  vtkGetMacro(BloodModel, int);
 
   vtkSetClampMacro(FlowProfile, int, CONSTANT, TABLE);
   vtkGetMacro(FlowProfile, int);
@@ -363,6 +368,7 @@ private:
   double Magnetisation;
   double SphereDensity;
   double BloodViscosity;
+  int BloodModel = 0;
   double FlowRate;
   bool FlowWithTravel;
   int RadialProfile;

@@ -114,9 +114,13 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="BloodViscosity" command="SetBloodViscosity" number_of_elements="1" default_values="3.5" panel_visibility="advanced">
         
-        <Documentation>Blood dynamic viscosity, mPa·s.</Documentation>
+        <Documentation>Blood dynamic viscosity, mPa·s: the Newtonian blood's, and the controller's model of shear-thinning blood.</Documentation>
         
       </DoubleVectorProperty>
+      <IntVectorProperty name="BloodModel" command="SetBloodModel" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum"><Entry value="0" text="Newtonian" /><Entry value="1" text="Carreau-Yasuda" /></EnumerationDomain>
+        <Documentation>The simulated blood. Newtonian: the viscosity above throughout. Carreau-Yasuda: shear-thinning (Cho and Kensey: 56 mPa·s at rest, 6.0 at 33 1/s, 4.0 at 333 1/s, 3.45 at high shear), the drag's viscosity following the shear rate the sphere sees at each sample (the flow profile's across its diameter and its own slip's); the controller still plans with the viscosity above, so the difference is a model error the verdict judges.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="GainDesign" command="SetGainDesign" number_of_elements="1" default_values="-1" panel_visibility="advanced">
         <EnumerationDomain name="enum"><Entry value="-1" text="preset" /><Entry value="0" text="printed" /><Entry value="1" text="designed for the plant" /></EnumerationDomain>
         <Documentation>Where the PID gains come from: as the preset (paper: the printed gains; physical: designed for the plant), the Kp, Ki, Kd and Kr given here, or designed from the linearised plant (drag and mass at the operating point) so that a sideways error closes in about a second without overshoot.</Documentation>
@@ -320,7 +324,7 @@
         <Documentation>The enumerations' values, names and labels, a line "Property, value, name, label" (tab-separated) per entry: the names the command line uses.</Documentation>
       </StringVectorProperty>
       <PropertyGroup label="Blood flow">
-        <Property name="FlowProfile" /><Property name="FlowRate" /><Property name="HeartRate" /><Property name="FlowPeriod" /><Property name="FlowWithTravel" /><Property name="RadialProfile" /><Property name="BloodDensity" /><Property name="BloodViscosity" />
+        <Property name="FlowProfile" /><Property name="FlowRate" /><Property name="HeartRate" /><Property name="FlowPeriod" /><Property name="FlowWithTravel" /><Property name="RadialProfile" /><Property name="BloodDensity" /><Property name="BloodViscosity" /><Property name="BloodModel" />
       </PropertyGroup>
       <PropertyGroup label="Timing">
         <Property name="SamplePeriod" /><Property name="UpdatePeriod" /><Property name="IntegrationStep" /><Property name="TimeLimit" />

@@ -60,6 +60,7 @@ OPTION_PROPERTIES = {
     ("plan", "--magnetisation"): (SIMULATOR, "Magnetisation", "value"),
     ("plan", "--sphere-density"): (SIMULATOR, "SphereDensity", "value"),
     ("plan", "--blood-viscosity"): (SIMULATOR, "BloodViscosity", "value"),
+    ("plan", "--blood-model"): (SIMULATOR, "BloodModel", "name"),
     ("plan", "--gains"): (SIMULATOR, "GainDesign", "name"),
     ("plan", "--curvature-width"): (SIMULATOR, "CurvatureWidth", "value"),
     ("plan", "--rms-fraction"): (WAVEFORM, "MaximumRmsFraction", "value"),

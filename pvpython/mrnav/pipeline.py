@@ -155,6 +155,7 @@ class PlanPipeline:
         s.Magnetisation = plan.magnetisation
         s.SphereDensity = plan.sphere_density
         s.BloodViscosity = plan.blood_viscosity
+        s.BloodModel = label("BloodModel", plan.blood_model)
         s.GainDesign = label("GainDesign", plan.gains)
         s.CurvatureWidth = plan.curvature_width
         s.SuggestChanges = 1 if suggest else 0

@@ -30,6 +30,7 @@ def add_plan_arguments(sub):
     positions = defaults.names(SIMULATOR, "PatientPosition")
     gains = defaults.names(SIMULATOR, "GainDesign")
     trackers = defaults.names(SIMULATOR, "TrackingFilter")
+    bloods = defaults.names(SIMULATOR, "BloodModel")
     sub.add_argument("--image", metavar="PATH",
                      help="MR angiogram (.mha/.mhd, .nii/.nii.gz, .vti, .vtk or a DICOM folder), "
                           "with --source and --target")
@@ -135,7 +136,13 @@ def add_plan_arguments(sub):
     sub.add_argument("--sphere-density", type=float, metavar="KG_PER_M3",
                      help="density of the sphere (default %(default)g, permendur)")
     sub.add_argument("--blood-viscosity", type=float, metavar="MPA_S",
-                     help="dynamic viscosity of blood (default %(default)s)")
+                     help="dynamic viscosity of blood, mPa s: the Newtonian blood's, and the "
+                          "controller's model of shear-thinning blood (default %(default)s)")
+    sub.add_argument("--blood-model", metavar="|".join(bloods),
+                     help="the simulated blood: newtonian, or carreau (shear-thinning, "
+                          "Carreau-Yasuda with Cho and Kensey's parameters; the drag follows "
+                          "the shear rate at the sphere, the controller plans with "
+                          "--blood-viscosity) (default %(default)s)")
     sub.add_argument("--gains", metavar="|".join(gains),
                      help="PID gains: the preset's, the paper's printed ones, or designed "
                           "for the plant (default %(default)s)")
@@ -292,7 +299,7 @@ def check_plan_values(args):
         raise MRNavError("--curvature-width must be at most 100 mm (got %g)"
                          % args.curvature_width)
     for option, prop in (("patient_position", "PatientPosition"), ("gains", "GainDesign"),
-                         ("tracking_filter", "TrackingFilter")):
+                         ("tracking_filter", "TrackingFilter"), ("blood_model", "BloodModel")):
         choices = defaults.names(SIMULATOR, prop)
         if option == "patient_position":
             setattr(args, option, getattr(args, option).upper())

@@ -36,7 +36,7 @@ SWEEPABLE = ["preset", "flow", "flow-direction", "flow-rate", "heart-rate", "flo
              "slew", "drag", "wall-effect", "tracking-noise", "tracking-latency",
              "patient-position", "gravity-direction", "start-offset", "b0", "duty-cycle",
              "interleave-period", "min-imaging-fraction", "gradient-nonlinearity", "isocentre",
-             "wall-friction",
+             "wall-friction", "blood-model",
              "magnetisation", "sphere-density", "blood-viscosity", "gains", "curvature-width",
              "rms-fraction", "rms-window", "tracking-filter", "kalman-process-noise",
              "kalman-measurement-noise", "kalman-force-uncertainty"]
