@@ -5,6 +5,7 @@
 #include "NavigationModel.h"
 #include "NavigationSimulator.h"
 #include "Plant.h"
+#include "SteadyCommand.h"
 #include "StraightVessel.h"
 
 #include <gtest/gtest.h>
@@ -18,16 +19,7 @@ namespace {
 // The steady middle of a run's commands along y.
 double steadyHold(const NavigationResult& r)
 {
-  double sum = 0.0;
-  int count = 0;
-  for (const NavigationSample& s : r.samples) {
-    if (s.time_s > 1.0 && s.time_s < r.summary.simulatedTime_s - 0.5) {
-      sum += s.gradient_T_per_m.y();
-      ++count;
-    }
-  }
-  EXPECT_GT(count, 5);
-  return sum / count;
+  return mrnav_test::steadyCommand(r, 6).y();
 }
 
 } // namespace

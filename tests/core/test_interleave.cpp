@@ -6,6 +6,7 @@
 #include "NavigationSimulator.h"
 #include "ScannerSafety.h"
 #include "SphereDynamics.h"
+#include "SteadyCommand.h"
 #include "StraightVessel.h"
 
 #include <gtest/gtest.h>
@@ -244,18 +245,8 @@ TEST(Interleave, TheLoopPlaysTheWindowsAndTheSphereSinksInThoseForImaging)
   EXPECT_LT(interleaved.samples.back().deviation_m, 0.1e-3);
   // The controller divides by D (the amplitude's stretch for the ramps is
   // the gate's, not the command's).
-  const auto steadyY = [](const NavigationResult& r) {
-    double sum = 0.0;
-    int count = 0;
-    for (const NavigationSample& s : r.samples) {
-      if (s.time_s > 1.0 && s.time_s < r.summary.simulatedTime_s - 0.5) {
-        sum += s.gradient_T_per_m.y();
-        ++count;
-      }
-    }
-    return sum / count;
-  };
-  const double ratio = steadyY(interleaved) / steadyY(continuous);
+  const double ratio =
+    mrnav_test::steadyCommand(interleaved).y() / mrnav_test::steadyCommand(continuous).y();
   EXPECT_NEAR(ratio, 1.0 / 0.8, 0.03 / 0.8);
   std::printf("imaging windows: %d, sinking %.3f-%.3f mm each; max deviation %.3f mm "
               "(continuous %.3f mm); command x%.3f of the continuous one\n",

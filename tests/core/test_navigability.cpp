@@ -395,9 +395,16 @@ TEST(Navigability, UnreachableTargetGetsNoValueAnywhereInOneOrTwoThreads)
   ASSERT_EQ(two.suggestions.size(), 5u);
   for (const Suggestion& s : two.suggestions) {
     expectNoValue(s);
-    EXPECT_EQ(s.simulations, s.parameter == SuggestedParameter::SphereRadius ? 2 : 1)
-      << suggestedParameterName(s.parameter);
+    // The monotone ones try their far end; the radius (both ways) and T_p
+    // scan 8 values each, since their verdicts may turn more than once.
+    const int expected = s.parameter == SuggestedParameter::SphereRadius   ? 2 * 8
+                         : s.parameter == SuggestedParameter::SamplePeriod ? 8
+                                                                           : 1;
+    EXPECT_EQ(s.simulations, expected) << suggestedParameterName(s.parameter);
   }
+  EXPECT_NE(find(two.suggestions, "tp").note.find("not safe at any of 8 values scanned"),
+            std::string::npos)
+    << find(two.suggestions, "tp").note;
   EXPECT_NE(find(two.suggestions, "gmax").note.find("not safe even at 300 mT/m"),
             std::string::npos);
 

@@ -4,6 +4,7 @@
 #include "NavigationSimulator.h"
 #include "PatientFrame.h"
 #include "PhysicalConstants.h"
+#include "SteadyCommand.h"
 #include "StraightVessel.h"
 
 #include <gtest/gtest.h>
@@ -25,20 +26,9 @@ PathInterpolant straightPath(double length_m, double radius_m)
   return mrnav_test::straightVessel(length_m, radius_m);
 }
 
-// Mean command over the steady middle of a run (after the start, before the end).
 Eigen::Vector3d steadyCommand(const NavigationResult& result)
 {
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  int count = 0;
-  const double end = result.summary.simulatedTime_s;
-  for (const NavigationSample& s : result.samples) {
-    if (s.time_s > 1.0 && s.time_s < end - 0.5) {
-      sum += s.gradient_T_per_m;
-      ++count;
-    }
-  }
-  EXPECT_GT(count, 10);
-  return sum / count;
+  return mrnav_test::steadyCommand(result, 11);
 }
 
 } // namespace

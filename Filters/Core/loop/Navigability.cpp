@@ -58,7 +58,20 @@ struct Range
   std::function<PlanScenario(double)> apply;
   std::string grid;      ///< "0.5 mT/m steps up to 300 mT/m"
   std::string emptyNote; ///< why there is nothing to search (count == 0)
+  /// Safety may turn more than once along the range (the sphere radius: force
+  /// ∝ r³, drag ∝ r, less room; T_p: fresher positions, noisier
+  /// velocities): scan it on a coarse grid from the near end first.
+  bool scan = false;
 };
+
+/// Coarse points of a scanned range: at most this many, the far end last.
+constexpr int kScanPoints = 8;
+
+Range scanned(Range range)
+{
+  range.scan = true;
+  return range;
+}
 
 struct RangeResult
 {
@@ -85,18 +98,33 @@ RangeResult bisect(const Range& range)
       return false;
     }
   };
-  if (range.count > 0) {
-    if (!safe(range.count - 1)) {
-      result.farEndReason = lastReason;
-    } else {
-      // Invariant: lo is not safe (−1 is the current value), hi is safe.
-      int lo = -1, hi = range.count - 1;
-      while (hi - lo > 1) {
-        const int mid = lo + (hi - lo) / 2;
-        (safe(mid) ? hi : lo) = mid;
-      }
-      result.found = hi;
+  // Invariant of the refinement: lo is not safe (−1 is the current value),
+  // hi is safe.
+  int lo = -1, hi = -1;
+  if (range.count > 0 && range.scan) {
+    // The nearest safe point of the coarse grid, then the boundary before it.
+    const int points = std::min(range.count, kScanPoints);
+    for (int j = 0; j < points && hi < 0; ++j) {
+      const int index = static_cast<int>(std::lround(double(j + 1) * range.count / points)) - 1;
+      if (safe(index))
+        hi = index;
+      else
+        lo = index;
     }
+    if (hi < 0)
+      result.farEndReason = lastReason;
+  } else if (range.count > 0) {
+    if (safe(range.count - 1))
+      hi = range.count - 1;
+    else
+      result.farEndReason = lastReason;
+  }
+  if (hi >= 0) {
+    while (hi - lo > 1) {
+      const int mid = lo + (hi - lo) / 2;
+      (safe(mid) ? hi : lo) = mid;
+    }
+    result.found = hi;
   }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
@@ -115,9 +143,14 @@ std::string noneNote(const Range& range, const RangeResult& result)
   if (range.count == 0) {
     return range.emptyNote;
   }
+  const std::string why = result.farEndReason.empty() ? std::string() : ": " + result.farEndReason;
+  if (range.scan) {
+    return "not safe at any of " + std::to_string(std::min(range.count, kScanPoints)) +
+           " values scanned up to " + number(range.value(range.count - 1)) + inUnit(range.unit) +
+           " (" + range.grid + ")" + why;
+  }
   return "not safe even at " + number(range.value(range.count - 1)) + inUnit(range.unit) +
-         ", the far end of the search (" + range.grid + ")" +
-         (result.farEndReason.empty() ? std::string() : ": " + result.farEndReason);
+         ", the far end of the search (" + range.grid + ")" + why;
 }
 
 Suggestion fromRange(const Range& range, const RangeResult& result)
@@ -505,11 +538,12 @@ std::vector<Suggestion> suggestChanges(const PlanScenario& scenario,
   if (judgeScenario(scenario).safe) {
     return {};
   }
-  const std::vector<Range> ranges = {
-    gmaxRange(scenario, search),     radiusDownRange(scenario, search),
-    radiusUpRange(scenario, search), samplePeriodRange(scenario, search),
-    flowRange(scenario, search),     dutyCycleRange(scenario, search)
-  };
+  const std::vector<Range> ranges = { gmaxRange(scenario, search),
+                                      scanned(radiusDownRange(scenario, search)),
+                                      scanned(radiusUpRange(scenario, search)),
+                                      scanned(samplePeriodRange(scenario, search)),
+                                      flowRange(scenario, search),
+                                      dutyCycleRange(scenario, search) };
   // Ranges of each suggestion, in the order they are returned.
   const std::vector<std::vector<std::size_t>> parameters = { { 0 }, { 1, 2 }, { 3 }, { 4 }, { 5 } };
 

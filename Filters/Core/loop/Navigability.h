@@ -24,19 +24,23 @@
 //                  not a setting, and a plan safe only without it is not
 //                  navigable); the waveform keeps its shape
 //   duty-cycle     up, 0.01 steps, to 1
-// The far end of the range is simulated first: if even it is not safe, the
-// parameter gets no value and a note. Otherwise bisection between the
-// current value (not safe) and the nearest value known safe, which assumes
-// the verdict changes once along the range; what is reported is always a
-// value that was simulated and judged safe, and the grid value one step
-// closer to the current one was judged not safe (or is the current one).
-// Where the verdict is not monotonic the value found may not be the nearest
-// safe one on the grid.
+// G_max, the flow and the duty cycle make a plan safer the further they go:
+// the far end of the range is simulated first, and if even it is not safe
+// the parameter gets no value and a note. Safety is not monotone in the
+// sphere radius (force ∝ r³, drag ∝ r, less room) nor in T_p (fresher
+// positions, noisier velocities): their ranges are scanned first on a
+// coarse grid of up to 8 values from the near end, and the nearest safe one
+// found is refined. Either way the refinement is a bisection between the
+// last value known not safe (or the current value) and the nearest value
+// known safe; what is reported is always a value that was simulated and
+// judged safe, and the grid value one step closer to the current one was
+// judged not safe (or is the current one). Between two coarse points the
+// verdict is assumed to change once.
 //
 // Cost: about log2(grid size) + 1 simulations per parameter (10-11 for G_max
-// from 40 mT/m). The parameters are searched in parallel (NavigationSimulator
-// run() is const and thread-safe); options.corridorRadius_m must therefore be
-// callable from several threads at once.
+// from 40 mT/m); a scanned range adds up to 8 for the coarse grid. The parameters are searched in
+// parallel (NavigationSimulator run() is const and thread-safe); options.corridorRadius_m must
+// therefore be callable from several threads at once.
 
 #include "ModelParameters.h"
 #include "NamedValues.h"
