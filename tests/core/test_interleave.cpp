@@ -244,9 +244,9 @@ TEST(Interleave, TheLoopPlaysTheWindowsAndTheSphereSinksInThoseForImaging)
   EXPECT_LT(interleaved.summary.maxDeviation_m, 2e-3);
   EXPECT_LT(interleaved.samples.back().deviation_m, 0.1e-3);
   // The controller divides by D (the amplitude's stretch for the ramps is
-  // the gate's, not the command's).
+  // the gate's, not the command's); the 20 mm run has 4 steady samples.
   const double ratio =
-    mrnav_test::steadyCommand(interleaved).y() / mrnav_test::steadyCommand(continuous).y();
+    mrnav_test::steadyCommand(interleaved, 4).y() / mrnav_test::steadyCommand(continuous, 4).y();
   EXPECT_NEAR(ratio, 1.0 / 0.8, 0.03 / 0.8);
   std::printf("imaging windows: %d, sinking %.3f-%.3f mm each; max deviation %.3f mm "
               "(continuous %.3f mm); command x%.3f of the continuous one\n",
