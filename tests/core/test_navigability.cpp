@@ -250,7 +250,8 @@ TEST(Navigability, HalfDutyCycleNeedsTwiceTheHoldAndTheSearchKeepsTimeToImage)
 
   // On a 45 mT/m scanner a duty cycle below 0.9 does it.
   scenario.parameters.scanner.maxGradient_T_per_m = 45e-3;
-  const Suggestion& enough = find(suggest(scenario).suggestions, "duty-cycle");
+  const Timed stronger = suggest(scenario);
+  const Suggestion& enough = find(stronger.suggestions, "duty-cycle");
   ASSERT_TRUE(enough.safeThen) << enough.note;
   EXPECT_EQ(enough.unit, "1");
   EXPECT_GT(enough.value, 35.5 / 45.0);

@@ -37,8 +37,11 @@ Eigen::Vector3d InterleaveGate::amplitude(const Eigen::Vector3d& command_T_per_m
     return command_T_per_m;
   // A·(D S − t_r(A)) = D S·G: t_r grows with A, so a few fixed-point steps
   // from A = G settle it (t_r/(D S) is a few per cent).
+  // Within G_max as the scanner clamps: per axis, or the vector's norm.
   const double limit = limits_.maxGradient_T_per_m;
-  const double largest = command_T_per_m.cwiseAbs().maxCoeff();
+  const double largest = limits_.clampMode == GradientClampMode::Norm
+                           ? command_T_per_m.norm()
+                           : command_T_per_m.cwiseAbs().maxCoeff();
   double stretch = 1.0;
   for (int i = 0; i < 4; ++i) {
     const double ramp = switchTime_s(stretch * command_T_per_m);
