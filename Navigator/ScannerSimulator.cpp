@@ -78,6 +78,13 @@ void ScannerSimulator::run()
                                               o.initialSpeed_m_per_s * start.first.normalized());
   sensor.reset(initial);
   CoilRamp coils;
+  // What the sequence plays of the coils' command when interleaved: the
+  // gate's stretch and switching ramp, anew whenever a command arrives.
+  double stretch = 1.0, switchTime = 0.0;
+  const auto switching = [&] {
+    stretch = gate.stretch(coils.to);
+    switchTime = gate.switchTime_s(stretch * coils.to);
+  };
 
   std::shared_ptr<link::Connection> connection(server_->listener->accept(options_.acceptTimeout_s));
   const double releaseWait0 = link::wallClock_s();
@@ -101,6 +108,7 @@ void ScannerSimulator::run()
     if (message && message->kind == link::MessageKind::Gradient) {
       ++report_.commandsReceived;
       coils.from = coils.to = patientFromScanner * (message->gradient_mT_per_m * 1e-3);
+      switching();
       released = true;
     }
     if (link::wallClock_s() - releaseWait0 > options_.acceptTimeout_s)
@@ -128,7 +136,7 @@ void ScannerSimulator::run()
       const double t = n * dt;
       try {
         plant.step(
-          n, gate.meanFraction(t, t + dt, gate.switchTime_s(coils.to)) * coils.meanOver(t, t + dt));
+          n, (gate.meanFraction(t, t + dt, switchTime) * stretch) * coils.meanOver(t, t + dt));
       } catch (const std::exception& error) {
         report_.error = std::string("the plant failed: ") + error.what();
         finished = true;
@@ -197,6 +205,7 @@ void ScannerSimulator::run()
         connection.reset();
         // The scanner's own watchdog: no navigator, no gradient.
         coils.restart(Eigen::Vector3d::Zero(), now, p.scanner);
+        switching();
         std::this_thread::sleep_for(std::chrono::duration<double>(options_.downtime_s));
         connection.reset(server_->listener->accept(5.0).release());
         if (connection)
@@ -217,6 +226,7 @@ void ScannerSimulator::run()
       ++report_.commandsReceived;
       const double at = link::wallClock_s() - t0;
       coils.restart(patientFromScanner * (message->gradient_mT_per_m * 1e-3), at, p.scanner);
+      switching();
     } else if (message->kind == link::MessageKind::Status) {
       report_.statuses.push_back(message->text);
       if (message->text.rfind("stopped", 0) == 0)

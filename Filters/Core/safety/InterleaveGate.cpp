@@ -31,10 +31,10 @@ double InterleaveGate::switchTime_s(const Eigen::Vector3d& command_T_per_m) cons
   return std::min(coilRampTime_s(command_T_per_m, limits_), 0.5 * window_s_);
 }
 
-Eigen::Vector3d InterleaveGate::amplitude(const Eigen::Vector3d& command_T_per_m) const
+double InterleaveGate::stretch(const Eigen::Vector3d& command_T_per_m) const
 {
   if (!active_ || command_T_per_m.isZero(0.0))
-    return command_T_per_m;
+    return 1.0;
   // A·(D S − t_r(A)) = D S·G: t_r grows with A, so a few fixed-point steps
   // from A = G settle it (t_r/(D S) is a few per cent).
   // Within G_max as the scanner clamps: per axis, or the vector's norm.
@@ -48,7 +48,7 @@ Eigen::Vector3d InterleaveGate::amplitude(const Eigen::Vector3d& command_T_per_m
     stretch = window_s_ / std::max(window_s_ - ramp, 0.5 * window_s_);
     stretch = std::min(stretch, std::max(1.0, limit / largest));
   }
-  return stretch * command_T_per_m;
+  return stretch;
 }
 
 double InterleaveGate::fraction(double t_s, double rampTime_s) const

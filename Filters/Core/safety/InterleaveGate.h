@@ -46,7 +46,12 @@ public:
   /// The amplitude the coils play a command with in the propulsion windows:
   /// stretched so that the trapezoid's mean is D times the command, each
   /// axis within G_max (the command itself when the gate is open).
-  Eigen::Vector3d amplitude(const Eigen::Vector3d& command_T_per_m) const;
+  Eigen::Vector3d amplitude(const Eigen::Vector3d& command_T_per_m) const
+  {
+    return stretch(command_T_per_m) * command_T_per_m;
+  }
+  /// The factor amplitude() applies to a command (1 when the gate is open).
+  double stretch(const Eigen::Vector3d& command_T_per_m) const;
   /// w(t) for an amplitude whose switching ramp lasts rampTime_s.
   double fraction(double t_s, double rampTime_s) const;
   /// The mean of w over [t0_s, t1_s] (exact: w is piecewise linear).
