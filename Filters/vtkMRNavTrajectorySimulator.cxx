@@ -732,6 +732,7 @@ void WriteSummary(vtkFieldData* field,
   mrnav::AddFieldValue(field, "WallContacts", summary.wallContacts);
   mrnav::AddFieldValue(field, "RejectedPositions", summary.rejectedPositions);
   mrnav::AddFieldValue(field, "MeanInnovationSquared", summary.meanInnovationSquared);
+  mrnav::AddFieldValue(field, "LocalisationTime", summary.localisationTime_s);
   mrnav::AddFieldValue(
     field, "MaxGradientNorm", summary.maxGradientNorm_T_per_m * kMilliteslaPerTesla);
   mrnav::AddFieldValue(field, "SaturationFraction", summary.saturationFraction);

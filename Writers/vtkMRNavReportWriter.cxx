@@ -264,6 +264,12 @@ void vtkMRNavReportWriter::WriteData()
             field.number("MeanInnovationSquared") > 0.0
           ? Json(field.number("MeanInnovationSquared"))
           : Json() },
+      // How long the sphere was held to be localised before it was steered;
+      // absent in tables of other makers: none.
+      { "localisation_time_s",
+        table->GetFieldData()->GetAbstractArray("LocalisationTime")
+          ? field.number("LocalisationTime")
+          : 0.0 },
       { "saturation_fraction", field.number("SaturationFraction") },
       { "termination", field.text("Termination", 0) }
     };

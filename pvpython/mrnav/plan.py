@@ -826,6 +826,10 @@ def run_plan(args, phantom=None):
     if not report["feasible"] and suggest:
         for line in suggestion_lines(report.get("suggestions")):
             say("mrnav plan: " + line)
+    held = report.get("outcome", {}).get("localisation_time_s", 0.0)
+    if held:
+        say("mrnav plan: the sphere was held %.2f s to be localised before it was steered "
+            "(the Kalman filter's position spread above a fifth of the corridor radius)" % held)
     say("mrnav plan: gradients in the scanner frame (%s)" % scanner_frame(
         report.get("gradients", {}).get("patient_position", args.patient_position)))
     say("mrnav plan: wrote %s" % out)

@@ -202,14 +202,13 @@ TEST(Ensemble, AGravityHoldAtTheScannersLimitIsNotSafeAndWithMarginItIs)
   }
 }
 
-TEST(Ensemble, TodaysControllerDoesNotRejectAForceItDoesNotKnow)
+TEST(Ensemble, TheDesignedIntegratorAloneDoesNotRejectAForceItDoesNotKnow)
 {
   // PHYSICS.md: 3 % less magnetisation than the controller assumes is ~1 mT/m
   // of unknown force against gravity; the designed integrator (a pole at
   // 0.978) lets the sphere sag by millimetres before it recovers. This is the
-  // model error the ensemble exists to show (a controller that rejects the
-  // bias within a second is issue work still open); when it lands, this
-  // bound turns into the 0.3 mm the issue asks for.
+  // model error the ensemble exists to show, and the disturbance observer
+  // answers (below).
   const PathInterpolant path = straightVessel();
   const PlanScenario scenario = gravityHold(path, 40e-3);
   const NavigationSimulator simulator(path, scenario.parameters, scenario.options);
@@ -217,6 +216,44 @@ TEST(Ensemble, TodaysControllerDoesNotRejectAForceItDoesNotKnow)
   weaker.magnetisation = -0.03;
   const NavigationResult run = simulator.run(0, weaker);
   EXPECT_GT(run.summary.maxDeviation_m, 1e-3);
+}
+
+TEST(DisturbanceObserver, RejectsTheBiasWithinTheIssuesBoundsAtAFastLoop)
+{
+  // The issue's bias case: --mismatch magnetisation=-3% on the straight
+  // vessel at 40 mT/m, max deviation at most 0.3 mm and back under 0.05 mm
+  // within 1 s. The sphere sinks at the unknown force's drift (about 5 mm/s)
+  // until the first measurement shows it, so at T_p = 0.1 s it has sunk
+  // 0.5-0.7 mm before any feedback can act: measured 0.69 mm with the
+  // observer at 0.8, 2.57 mm without. At a 20 ms loop (positions and
+  // gradient updates) the observer holds it: 0.18 mm, under 0.05 mm after
+  // 0.16 s (10 ms: 0.10 mm, 0.08 s); without it 0.53 mm.
+  const PathInterpolant path = straightVessel();
+  const PlantMismatch weaker = parsePlantMismatch("magnetisation=-3%");
+  const auto run = [&](double period_s, double gain) {
+    PlanScenario scenario = gravityHold(path, 40e-3);
+    scenario.parameters.timing.samplePeriod_s = period_s;
+    scenario.parameters.timing.gradientUpdatePeriod_s = period_s;
+    scenario.options.disturbanceObserverGain = gain;
+    return NavigationSimulator(path, scenario.parameters, scenario.options).run(0, weaker);
+  };
+  const auto settled_s = [](const NavigationResult& result) {
+    double last = 0.0;
+    for (const NavigationSample& s : result.samples) {
+      if (s.deviation_m > 0.05e-3)
+        last = s.time_s;
+    }
+    return last;
+  };
+  for (double period : { 0.02, 0.01 }) {
+    const NavigationResult fast = run(period, 0.8);
+    EXPECT_TRUE(fast.summary.reachedTarget) << period;
+    EXPECT_LE(fast.summary.maxDeviation_m, 0.3e-3) << period;
+    EXPECT_LT(settled_s(fast), 1.0) << period;
+    EXPECT_GT(run(period, 0.0).summary.maxDeviation_m, 2.0 * fast.summary.maxDeviation_m) << period;
+  }
+  // At 0.1 s the first period's sag alone is above the bound.
+  EXPECT_GT(run(0.1, 0.8).summary.maxDeviation_m, 0.5e-3);
 }
 
 TEST(DisturbanceObserver, AnswersTheForceTheModelLacks)

@@ -3,11 +3,14 @@
 // preset keeps the printed gains.
 #include "GainDesign.h"
 #include "NavigationSimulator.h"
+#include "PlantMismatch.h"
 #include "StraightVessel.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <iostream>
 #include <utility>
 #include <vector>
@@ -214,4 +217,90 @@ TEST(GainDesign, TheLabsSemicircleIsFollowedAtBothUpdatePeriods)
   noTurn.setpointAcceleration_m_per_s2.setZero();
   EXPECT_EQ(PidController(paper).feedForwardForce_N(input),
             PidController(paper).feedForwardForce_N(noTurn));
+}
+
+namespace {
+
+struct NoisyLabRuns
+{
+  double meanRms_m = 0.0, largestMax_m = 0.0, meanNis = 0.0, longestLocalisation_s = 0.0;
+  int exits = 0, reached = 0;
+};
+
+// The lab's scenario with its 1 mm tracking noise, over `seeds` noise seeds.
+NoisyLabRuns noisyLabRuns(double update_s,
+                          TrackingFilter filter,
+                          const PlantMismatch& mismatch,
+                          int seeds)
+{
+  const PathInterpolant path = labSemicircle();
+  NoisyLabRuns runs;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    NavigationOptions options;
+    options.flow.waveform = FlowWaveform::constant(0.0503e-6);
+    options.safetyMargin_m = 0.1e-3;
+    options.timeLimit_s = 60.0;
+    options.trajectoryDecimation = 0;
+    options.tracking.noise_m = 1e-3;
+    options.tracking.filter = filter;
+    options.plantMismatch = mismatch;
+    const NavigationSimulator simulator(path, labSphere(update_s), options);
+    const NavigationSummary s = simulator.run(static_cast<std::uint64_t>(seed)).summary;
+    runs.meanRms_m += s.rmsDeviation_m / seeds;
+    runs.largestMax_m = std::max(runs.largestMax_m, s.maxDeviation_m);
+    runs.meanNis += s.meanInnovationSquared / seeds;
+    runs.longestLocalisation_s = std::max(runs.longestLocalisation_s, s.localisationTime_s);
+    runs.exits += s.corridorViolations;
+    runs.reached += s.reachedTarget;
+  }
+  std::cout << "update " << update_s << " s, filter " << trackingFilterName(filter) << ", plant "
+            << mismatch.text() << ": mean RMS deviation " << runs.meanRms_m * 1e3 << " mm, largest "
+            << runs.largestMax_m * 1e3 << " mm, corridor exits " << runs.exits << ", reached "
+            << runs.reached << " of " << seeds << ", mean NIS " << runs.meanNis
+            << ", localised within " << runs.longestLocalisation_s << " s\n";
+  return runs;
+}
+
+} // namespace
+
+TEST(GainDesign, TheLabsSemicircleWithOneMillimetreNoiseStaysInTheCorridor)
+{
+  // Issue: RMS deviation at most 0.3 mm and no corridor exit at 100 ms
+  // updates; better than the lab's own 0.215 mm at 10 ms. Measured over 8
+  // seeds: 0.171 mm (largest 0.47 mm) and 0.157 mm (largest 0.57 mm), the
+  // filter's innovations consistent (NIS 2.97 for χ²₃'s 3); the finite
+  // difference rides the wall (0.92 and 0.85 mm).
+  const int seeds = 8;
+  for (double update : { 0.1, 0.01 }) {
+    const NoisyLabRuns kalman = noisyLabRuns(update, TrackingFilter::Kalman, {}, seeds);
+    EXPECT_EQ(kalman.reached, seeds) << update;
+    EXPECT_EQ(kalman.exits, 0) << update;
+    EXPECT_LE(kalman.meanRms_m, update > 0.05 ? 0.3e-3 : 0.215e-3) << update;
+    EXPECT_LT(kalman.largestMax_m, 0.9e-3) << update; // the corridor
+    EXPECT_NEAR(kalman.meanNis, 3.0, 0.3) << update;
+    // It waited to be localised (1 mm noise against a 0.18 mm limit), not
+    // for ever.
+    EXPECT_GT(kalman.longestLocalisation_s, 0.0) << update;
+    EXPECT_LT(kalman.longestLocalisation_s, 2.0) << update;
+    const NoisyLabRuns difference =
+      noisyLabRuns(update, TrackingFilter::FiniteDifference, {}, seeds);
+    EXPECT_GT(difference.meanRms_m, 2.0 * kalman.meanRms_m) << update;
+  }
+}
+
+TEST(GainDesign, TheLabsNoisySemicircleHoldsOnPlantsTheModelGetsWrong)
+{
+  // The uncertainty set's extremes the controller does not know: the
+  // magnet 5 % weaker, the drag 20 % lower. Measured 0.18 and 0.25 mm at
+  // 100 ms (largest 0.48 and 0.60 mm).
+  PlantMismatch weaker;
+  weaker.magnetisation = -0.05;
+  PlantMismatch lessDrag;
+  lessDrag.drag = -0.2;
+  for (const PlantMismatch& mismatch : { weaker, lessDrag }) {
+    const NoisyLabRuns runs = noisyLabRuns(0.1, TrackingFilter::Kalman, mismatch, 4);
+    EXPECT_EQ(runs.reached, 4) << mismatch.text();
+    EXPECT_EQ(runs.exits, 0) << mismatch.text();
+    EXPECT_LE(runs.meanRms_m, 0.3e-3) << mismatch.text();
+  }
 }

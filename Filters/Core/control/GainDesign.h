@@ -57,9 +57,9 @@
 // With it the lab's semicircle without
 // noise: RMS 0.043 mm, max 0.11 mm at 100 ms updates; 0.001 mm at 10 ms
 // (test_gain_design.cpp). With the lab's 1 mm tracking noise the
-// finite-difference velocity is too noisy for that damping, and the Kalman
-// filter's input model is drag-dominated (Tracker.h): an estimator for the
-// inertial plant is still to come.
+// finite-difference velocity is too noisy for that damping (RMS 0.92 mm, on
+// the wall); the Kalman filter with the inertial model (Tracker.h) holds
+// 0.17 mm at 100 ms updates and 0.16 mm at 10 ms.
 
 #include "ModelParameters.h"
 

@@ -50,6 +50,22 @@
 // u + b, the mean velocity over the interval just ended (what the finite
 // difference measures, which the gains of GainDesign.h assume).
 //
+// Inertia. A heavy sphere (the controller's gains designed for its inertia,
+// GainDesign.h: a 3 mm steel sphere has m/k ≈ 2 s) is not drag-dominated
+// over a period: its velocity lags the command by seconds, and the steady
+// slips of a noisy command sequence average to another velocity than the
+// sphere's, which feels the mean force. With such an input (ExpectedMotion::
+// inertia) the filter carries the velocity as a state, (p, v, b), v relaxing
+// towards the steady velocity of the known force with the drag linearised
+// at the filter's own velocity, b that steady velocity's bias
+// (InertialMotion.h), and an acceleration noise σ_ai for what changes within
+// an interval. The estimate's velocity is then v at the measurement's time.
+// The lab's semicircle with 1 mm tracking noise: RMS deviation 0.17 mm at
+// 100 ms updates and 0.16 mm at 10 ms (with the finite difference 0.92 and
+// 0.85 mm, on the wall), NIS 2.97 (test_gain_design.cpp); σ_ai 1e-4, 3e-4,
+// 1e-3 m/s²: 0.169/0.152, 0.171/0.157, 0.183/0.186 mm, the larger ones
+// robust to what the model gets wrong (magnetisation −5 %: 0.18 mm).
+//
 // Start. The filter starts at the first measurement with the release
 // velocity as its bias (no input has acted yet), P₀ = diag(σ_m² I, σ_v² I).
 // The first update that carries an input restarts the bias at zero with
@@ -87,6 +103,8 @@
 // 0.48/0.76, 0.51/0.76 mm (straight 0.45 in all). Tracking noise σ_m as
 // given.
 
+#include "Drag.h"
+#include "InertialMotion.h"
 #include "ModelParameters.h"
 #include "NamedValues.h"
 
@@ -129,6 +147,21 @@ struct ExpectedMotion
   /// would differ had the sphere been elsewhere (the flow turning with the
   /// path).
   Eigen::Matrix3d velocityGradient_per_s = Eigen::Matrix3d::Zero();
+  /// An inertia-dominated sphere (the controller's gains designed for its
+  /// inertia, GainDesign.h): what the filter needs to carry the velocity as
+  /// a state of its own (InertialMotion.h); velocity_m_per_s is then not
+  /// used. None: drag-dominated.
+  struct Inertia
+  {
+    double mass_kg = 0.0; ///< the sphere's, with the added mass where that is on
+    /// The known force over the interval: the commands in force (their
+    /// magnetic force, averaged over it), the net weight and the fluid's [N].
+    Eigen::Vector3d force_N = Eigen::Vector3d::Zero();
+    DragModel drag;          ///< the drag law, linearised at the filter's own velocity
+    double wall_m = kNoWall; ///< the vessel radius for the wall factor [m]
+  };
+  std::optional<Inertia> inertia;
+  bool inertial() const { return inertia.has_value(); }
 };
 
 /// The period over which the process noises' RMS values are given: a white
@@ -164,6 +197,10 @@ struct TrackerConfig
   /// σ = 5 % · √(2/3) = 4.1 %) 2.4. It costs the exact plant a little: the
   /// lab scenario's RMS deviation 0.45 → 0.47 mm (straight).
   double forceUncertainty = 0.0;
+  /// σ_ai, the acceleration of an inertia-dominated sphere that the model
+  /// lacks within an interval [m/s², RMS over kProcessNoiseReferencePeriod_s]
+  /// (Kalman with an inertial input; the bias takes what persists).
+  double inertialAccelerationNoise_m_per_s2 = 3e-4;
   /// Innovation gate (Kalman): a measurement whose normalised innovation
   /// squared νᵀ S⁻¹ ν exceeds this is an outlier and is not used; the
   /// prediction stands. χ²₃ at 10⁻⁶: a consistent filter meets one in a
@@ -183,7 +220,20 @@ struct TrackedState
   double time_s = 0.0; ///< of the measurement the estimate refers to
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d velocity_m_per_s = Eigen::Vector3d::Zero();
+  /// The Kalman filter's RMS position error per axis as it sees it,
+  /// √(tr P_pp / 3) [m]; 0 for the finite difference (it keeps no spread).
+  double positionSpread_m = 0.0;
 };
+
+/// The Kalman filter's continuous noise densities: the drive of the
+/// velocity (without an input) or of its bias [m²/s³], and the white
+/// velocity error on the position [m²/s].
+struct KalmanNoiseDensities
+{
+  Eigen::Matrix3d drive = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3d white = Eigen::Matrix3d::Zero();
+};
+KalmanNoiseDensities kalmanNoiseDensities(const TrackerConfig& config, const ExpectedMotion* input);
 
 /// The Kalman filter's process noise over an interval of h seconds, on
 /// (position, velocity or bias): with the input `input` (the flow's terms),
@@ -228,6 +278,18 @@ public:
 private:
   using Matrix6 = Eigen::Matrix<double, 6, 6>;
 
+  /// The measurement update of a state whose first three entries are the
+  /// position, with the innovation gate: false when the measurement was
+  /// rejected (the prediction stands in state and covariance).
+  template<int N>
+  bool correct(Eigen::Matrix<double, N, 1>& state,
+               Eigen::Matrix<double, N, N>& covariance,
+               const Eigen::Vector3d& measured);
+  /// The first input of an inertia-dominated sphere: the constant-velocity
+  /// filter's (p, v) become the inertial filter's, the bias starts at zero.
+  void startInertial(const Matrix6& constantVelocity);
+  void predictInertial(double h);
+
   TrackerConfig config_;
   bool started_ = false;
   Eigen::Vector3d release_m_per_s_ = Eigen::Vector3d::Zero();
@@ -238,6 +300,10 @@ private:
   ExpectedMotion input_;
   bool inputSeen_ = false;
   Matrix6 covariance_ = Matrix6::Zero();
+  // Inertial (ExpectedMotion::inertial()): (p, v, b), b in bias_m_per_s_.
+  bool inertial_ = false;
+  Eigen::Vector3d velocity_m_per_s_ = Eigen::Vector3d::Zero();
+  InertialMatrix inertialCovariance_ = InertialMatrix::Zero();
   int rejected_ = 0;
   int rejectedInARow_ = 0;
   double lastInnovationSquared_ = 0.0;

@@ -53,7 +53,15 @@ void Controller::reset()
   setpointSpeed_ = model_.speedSetpointAt(0.0);
   waiting_s_ = 0.0;
   pid_.reset();
+  // Only an inertia-dominated sphere waits: what a wrong first command
+  // gives it, it keeps for seconds. (The drag-dominated sphere of the
+  // physical preset with 1 mm noise in the lab's 1 mm corridor: RMS
+  // deviation 0.45 → 0.20 mm straight but 0.48 → 0.57 mm in the gentle
+  // bend, where its filter's along-flow spread keeps it waiting.)
+  localising_ = o_.localisationSpreadFraction > 0.0 && pid_.config().inertialFeedForward;
+  localisedAt_s_ = 0.0;
   expectedMotion_.reset();
+  schedule_.clear();
   previousMeasured_m_.reset();
   drift_m_per_s_.setZero();
   steadyVelocity_m_per_s_.setZero();
@@ -100,12 +108,25 @@ ControllerCommand Controller::update(double t, const TrackedState& tracked, cons
   const double aheadRadius = path_.radius_m(aheadAbscissa);
   const double aheadFlowRadius = ahead_s > 0.0 ? path_.flowRadius_m(aheadAbscissa) : seenFlowRadius;
 
+  if (localising_) {
+    const double limit = o_.localisationSpreadFraction * model_.corridorRadius_m(0.0);
+    localising_ = tracked.positionSpread_m > limit && t < o_.maxLocalisation_s;
+    if (!localising_)
+      localisedAt_s_ = t;
+  }
+
   ControllerInput input;
   input.measuredPosition_m = measured;
   input.measuredVelocity_m_per_s = tracked.velocity_m_per_s;
   input.setpointPosition_m =
     atSeen.position + (setpointAbscissa_m_ - seen.abscissa_m) * seenTangent;
   input.setpointVelocity_m_per_s = setpointSpeed_.speed_m_per_s * aheadTangent;
+  if (localising_) {
+    // Held by the feed-forward alone: no error to answer, no speed asked.
+    input.setpointVelocity_m_per_s.setZero();
+    input.setpointPosition_m = measured;
+    input.measuredVelocity_m_per_s.setZero();
+  }
   // Where the path bends, κ n towards the centre (from the C² fit; pchip's
   // second derivative would be noise).
   Eigen::Vector3d bend = Eigen::Vector3d::Zero();
@@ -114,7 +135,7 @@ ControllerCommand Controller::update(double t, const TrackedState& tracked, cons
     if (k > 0.0)
       bend = k * model_.curvature().frame(aheadAbscissa).normal;
   }
-  if (pid_.config().inertialFeedForward) {
+  if (pid_.config().inertialFeedForward && !localising_) {
     // Along a bend the setpoint turns: V² K towards the centre.
     const double v = setpointSpeed_.speed_m_per_s;
     input.setpointAcceleration_m_per_s2 = v * v * bend;
@@ -217,14 +238,56 @@ ControllerCommand Controller::update(double t, const TrackedState& tracked, cons
     const Eigen::Vector3d turning = second - second.dot(aheadTangent) * aheadTangent;
     expected.velocityGradient_per_s = flow.dot(aheadTangent) * turning * seenTangent.transpose();
   }
+  if (config.inertialFeedForward) {
+    // An inertia-dominated sphere: the tracker carries its velocity under
+    // the forces of the commands in force (Controller.h).
+    ExpectedMotion::Inertia inertia;
+    inertia.mass_kg = mass;
+    inertia.force_N =
+      scheduleCommand(
+        start, config.moment_A_m2 * command.output.gradient_T_per_m, t - ageOf(hold), period) +
+      config.gravityForce_N + input.fluidForce_N;
+    inertia.drag = config.drag;
+    inertia.wall_m = wall;
+    expected.inertia = inertia;
+  }
   command.steadyVelocity_m_per_s = steady;
   steadyVelocity_m_per_s_ = steady;
   expectedMotion_ = expected;
   return command;
 }
 
+Eigen::Vector3d Controller::scheduleCommand(double start_s,
+                                            const Eigen::Vector3d& force_N,
+                                            double from_s,
+                                            double duration_s)
+{
+  // A command issued for the same tick as the last one replaces it (only
+  // the last before a tick is played).
+  if (!schedule_.empty() && schedule_.back().start_s >= start_s)
+    schedule_.back() = ScheduledCommand{ start_s, force_N };
+  else
+    schedule_.push_back(ScheduledCommand{ start_s, force_N });
+  // The one in force when the interval starts, and those after it.
+  while (schedule_.size() >= 2 && schedule_[1].start_s <= from_s)
+    schedule_.pop_front();
+  const double to_s = from_s + duration_s;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < schedule_.size(); ++i) {
+    // Before the first command the sphere is taken to move as under it (the
+    // coils are energised with the first command at the release).
+    const double begin = i == 0 ? from_s : std::max(from_s, schedule_[i].start_s);
+    const double end = i + 1 < schedule_.size() ? std::min(to_s, schedule_[i + 1].start_s) : to_s;
+    if (end > begin)
+      sum += (end - begin) * schedule_[i].force_N;
+  }
+  return sum / duration_s;
+}
+
 void Controller::advanceSetpoint(double seenAbscissa_m)
 {
+  if (localising_)
+    return; // the setpoint waits for the sphere to be found, not for it to move
   const double h = p_.timing.samplePeriod_s;
   const double start = setpointAbscissa_m_;
   const double end = targetAbscissa_m_;

@@ -29,6 +29,21 @@
 // left to the filter's flow-speed noise: the radial position is about as
 // uncertain as it is large, and a gradient linearised there made the
 // deviation worse (measured: curved lab vessel 0.56 against 0.47 mm, 8 seeds).
+//
+// An inertia-dominated sphere (the designed gains' inertial case) is not at
+// any command's steady velocity; its tracker carries the velocity itself
+// (Tracker.h) and is told the known force over the interval instead: the
+// magnetic force of the commands in force, each from the tick its hold
+// starts (only the last command issued before a tick is played, so one
+// issued for the same tick replaces the one before), plus the net weight
+// and the fluid's force. Such a sphere is also localised before it is
+// moved (NavigationOptions::localisationSpreadFraction): until the Kalman
+// filter's position spread is under a fifth of the corridor radius, the
+// controller holds it with the feed-forward alone (no error answered, no
+// speed or turn asked) and the setpoint waits. One noisy sample would
+// otherwise start it towards the wrong place, a motion it keeps for
+// seconds: the lab's semicircle with 1 mm noise left its 0.9 mm corridor
+// on 2 of 8 seeds so; localised (1.2 s), on none.
 
 #include "PathInterpolant.h"
 #include "PidController.h"
@@ -38,6 +53,7 @@
 
 #include <Eigen/Core>
 
+#include <deque>
 #include <optional>
 
 namespace mrnav {
@@ -80,6 +96,10 @@ public:
 
   double setpointAbscissa_m() const { return setpointAbscissa_m_; }
   const SpeedSetpoint& setpointSpeed() const { return setpointSpeed_; }
+  /// Localising before moving (NavigationOptions::localisationSpreadFraction),
+  /// and when that ended (the time of the first sample steered) [s].
+  bool localising() const { return localising_; }
+  double localisedAt_s() const { return localisedAt_s_; }
   /// How long the setpoint has waited for the sphere [s].
   double waiting_s() const { return waiting_s_; }
   /// The last command's expected motion, the tracker's input for the next
@@ -93,6 +113,14 @@ private:
     return hold.measurementAge_s >= 0.0 ? hold.measurementAge_s : latency_s_;
   }
 
+  /// Schedules the magnetic force of a command that holds from start_s and
+  /// returns the mean force of the commands in force over
+  /// [from_s, from_s + duration_s] (the inertial tracker's input).
+  Eigen::Vector3d scheduleCommand(double start_s,
+                                  const Eigen::Vector3d& force_N,
+                                  double from_s,
+                                  double duration_s);
+
   const NavigationModel& model_;
   const PathInterpolant& path_;
   const ModelParameters& p_;
@@ -105,12 +133,21 @@ private:
   double flowSign_ = 1.0;
   bool steady_ = true;
 
+  bool localising_ = false;
+  double localisedAt_s_ = 0.0;
   double measurementHint_m_ = 0.0;
   double targetAbscissa_m_ = 0.0;
   double setpointAbscissa_m_ = 0.0;
   SpeedSetpoint setpointSpeed_;
   double waiting_s_ = 0.0;
   std::optional<ExpectedMotion> expectedMotion_;
+  struct ScheduledCommand
+  {
+    double start_s = 0.0;
+    Eigen::Vector3d force_N = Eigen::Vector3d::Zero();
+  };
+  std::deque<ScheduledCommand> schedule_; ///< issued commands, from the one in force
+
   // The disturbance observer (NavigationOptions::disturbanceObserverGain).
   std::optional<Eigen::Vector3d> previousMeasured_m_;
   double previousTime_s_ = 0.0;

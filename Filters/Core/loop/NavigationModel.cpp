@@ -90,6 +90,8 @@ void NavigationOptions::validate() const
   requirePositive(maxSetpointLead_m, "maxSetpointLead_m");
   requirePositive(fallBehindDistance_m, "fallBehindDistance_m");
   requirePositive(stallTimeout_s, "stallTimeout_s");
+  requireNonNegative(localisationSpreadFraction, "localisationSpreadFraction");
+  requireNonNegative(maxLocalisation_s, "maxLocalisation_s");
   requireNonNegative(errorToForceMass_kg, "errorToForceMass_kg");
   if (!(disturbanceObserverGain >= 0.0 && disturbanceObserverGain <= 1.0)) {
     throw std::invalid_argument("NavigationOptions::disturbanceObserverGain must be in [0, 1]");

@@ -119,6 +119,15 @@ struct NavigationOptions
   double maxSetpointLead_m = 5e-3;     ///< the setpoint waits beyond this lead [m]
   double fallBehindDistance_m = 20e-3; ///< lag that ends the run [m]
   double stallTimeout_s = 5.0;         ///< setpoint waiting this long ends the run [s]
+  /// Localise before moving (Kalman, an inertia-dominated sphere: the
+  /// designed gains' inertial case, GainDesign.h): while the tracker's position spread
+  /// is above this fraction of the corridor radius at the start, the
+  /// controller holds the sphere with its feed-forward alone and the
+  /// setpoint waits, at most maxLocalisation_s. 0: off. A sphere tracked
+  /// with noise of the corridor's size would otherwise be steered at once
+  /// towards where one noisy sample put it.
+  double localisationSpreadFraction = 0.2;
+  double maxLocalisation_s = 5.0; ///< [s]
 
   /// Controller choices beyond the model parameters.
   BumplessStart bumplessStart = BumplessStart::SeedIntegrator;

@@ -133,6 +133,9 @@ struct NavigationSummary
   /// (Tracker::meanInnovationSquared; 3 when its noise model is right).
   long trackerInnovations = 0;
   double meanInnovationSquared = 0.0;
+  /// How long the sphere was held to be localised before it was steered
+  /// (NavigationOptions::localisationSpreadFraction) [s]; 0: at once.
+  double localisationTime_s = 0.0;
 };
 
 struct NavigationResult

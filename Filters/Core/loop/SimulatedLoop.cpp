@@ -304,6 +304,8 @@ NavigationResult SimulatedLoop::run()
   summary.rejectedPositions = tracker_.rejectedMeasurements();
   summary.trackerInnovations = tracker_.innovations();
   summary.meanInnovationSquared = tracker_.meanInnovationSquared();
+  summary.localisationTime_s =
+    controller_.localising() ? summary.simulatedTime_s : controller_.localisedAt_s();
   summary.simulatedTime_s = n * dt_s_;
   if (decimation > 0 && summary.termination != TerminationReason::NonFinite &&
       (result_.trajectory.empty() || result_.trajectory.back().time_s < summary.simulatedTime_s))
