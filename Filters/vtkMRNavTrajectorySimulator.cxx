@@ -902,18 +902,32 @@ void vtkMRNavTrajectorySimulator::SearchSuggestions(Run& run,
   scenario.parameters = run.parameters;
   scenario.options = options;
   run.suggestionsSearched = true;
-  if (mrnav::assessRun(run.result, scenario).verdict.safe) {
+  // With an ensemble the search judges every candidate over its members too,
+  // and runs for a plan that is safe nominally but not in every member.
+  mrnav::SuggestionSearch search;
+  search.ensemble = this->EnsembleOptionsOf();
+  if (search.ensemble.members == 0 && mrnav::assessRun(run.result, scenario).verdict.safe) {
     return;
   }
   this->SetProgressText("Searching what would make the plan safe");
   this->UpdateProgress(0.0);
   int found = 0;
-  run.suggestions = mrnav::suggestChanges(scenario, [&](const std::string& line) {
+  run.suggestions = mrnav::suggestChanges(scenario, search, [&](const std::string& line) {
     ++found;
     this->SetProgressText(line.c_str());
     this->UpdateProgress(found / 5.0);
   });
   this->SetProgressText(nullptr);
+}
+
+mrnav::EnsembleOptions vtkMRNavTrajectorySimulator::EnsembleOptionsOf() const
+{
+  mrnav::EnsembleOptions ensemble;
+  ensemble.members = this->EnsembleMembers;
+  ensemble.threads = std::max(1u, std::thread::hardware_concurrency());
+  ensemble.seed = static_cast<std::uint64_t>(this->Seed);
+  ensemble.uncertainty = mrnav::parseUncertaintySet(this->Uncertainty);
+  return ensemble;
 }
 
 void vtkMRNavTrajectorySimulator::JudgeEnsemble(Run& run,
@@ -928,11 +942,7 @@ void vtkMRNavTrajectorySimulator::JudgeEnsemble(Run& run,
   scenario.options = options;
   const bool nominalSafe =
     run.result.samples.size() >= 2 && mrnav::assessRun(run.result, scenario).verdict.safe;
-  mrnav::EnsembleOptions ensemble;
-  ensemble.members = this->EnsembleMembers;
-  ensemble.threads = std::max(1u, std::thread::hardware_concurrency());
-  ensemble.seed = static_cast<std::uint64_t>(this->Seed);
-  ensemble.uncertainty = mrnav::parseUncertaintySet(this->Uncertainty);
+  const mrnav::EnsembleOptions ensemble = this->EnsembleOptionsOf();
   run.uncertainty = ensemble.uncertainty;
   const std::string text =
     "Judging the plan over " + std::to_string(ensemble.members) + " plant members";

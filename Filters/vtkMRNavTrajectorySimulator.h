@@ -42,6 +42,7 @@
 class vtkFieldData;
 class vtkTable;
 namespace mrnav {
+struct EnsembleOptions;
 class FlowWaveform;
 struct ModelParameters;
 struct NavigationOptions;
@@ -353,6 +354,8 @@ private:
   void SearchSuggestions(Run& run,
                          const mrnav::PathInterpolant& path,
                          const mrnav::NavigationOptions& options);
+  /// The ensemble of EnsembleMembers, Seed and Uncertainty.
+  mrnav::EnsembleOptions EnsembleOptionsOf() const;
   /// The plan judged over EnsembleMembers plants (mrnav::judgeEnsemble),
   /// into run.robust.
   void JudgeEnsemble(Run& run,

@@ -133,12 +133,36 @@ Json suggestions(vtkFieldData* field)
   vtkAbstractArray* units = column("SuggestionUnit");
   vtkAbstractArray* feasible = column("SuggestionFeasible");
   vtkAbstractArray* notes = column("SuggestionNote");
+  // The proof of each value: absent in tables of other makers (and of
+  // earlier versions), null where no value was found.
+  const auto optional = [field, count](const char* name, vtkIdType n) {
+    vtkAbstractArray* array = field->GetAbstractArray(name);
+    return array && array->GetNumberOfValues() >= count ? array->GetVariantValue(n).ToDouble()
+                                                        : std::numeric_limits<double>::quiet_NaN();
+  };
   for (vtkIdType n = 0; n < count; ++n) {
-    list.push_back({ { "parameter", parameters->GetVariantValue(n).ToString() },
-                     { "value", numberOrNull(values->GetVariantValue(n).ToDouble()) },
-                     { "unit", units->GetVariantValue(n).ToString() },
-                     { "verdict_then", feasible->GetVariantValue(n).ToInt() ? "safe" : "unsafe" },
-                     { "note", notes->GetVariantValue(n).ToString() } });
+    Json item = { { "parameter", parameters->GetVariantValue(n).ToString() },
+                  { "value", numberOrNull(values->GetVariantValue(n).ToDouble()) },
+                  { "unit", units->GetVariantValue(n).ToString() },
+                  { "verdict_then", feasible->GetVariantValue(n).ToInt() ? "safe" : "unsafe" },
+                  { "note", notes->GetVariantValue(n).ToString() } };
+    const double gradientMargin = optional("SuggestionGradientMargin", n);
+    if (std::isfinite(gradientMargin)) {
+      item["margin"] = { { "gradient", gradientMargin },
+                         { "pns", numberOrNull(optional("SuggestionPnsMargin", n)) },
+                         { "corridor_mm", numberOrNull(optional("SuggestionCorridorMargin", n)) } };
+      const double members = optional("SuggestionMembers", n);
+      item["robust"] =
+        std::isfinite(members) && members > 0
+          ? Json({ { "members", static_cast<int>(members) },
+                   { "succeeded", static_cast<int>(optional("SuggestionSucceeded", n)) },
+                   { "success_probability", optional("SuggestionSuccessProbability", n) },
+                   { "ci95",
+                     Json::array(
+                       { optional("SuggestionCI95Low", n), optional("SuggestionCI95High", n) }) } })
+          : Json(nullptr);
+    }
+    list.push_back(item);
   }
   return list;
 }

@@ -354,6 +354,23 @@ def scanner_frame(position):
     return "%s: x, y, z = %s" % (position, ", ".join(_AXIS_NAMES[v] for v in (x, down, bore)))
 
 
+def proof_text(item):
+    """The re-planned value's proof as the CLI says it: the plant members it
+    passed in (with the Wilson interval) and the margins left."""
+    parts = []
+    robust = item.get("robust")
+    if robust:
+        low, high = robust["ci95"]
+        parts.append("in %d of %d plant members, %.0f-%.0f %%"
+                     % (robust["succeeded"], robust["members"], 100 * low, 100 * high))
+    margin = item.get("margin")
+    if margin:
+        parts.append("margins: G_max %.0f %%, PNS %.0f %%, corridor %.2f mm"
+                     % (100 * margin["gradient"], 100 * (margin["pns"] or 0.0),
+                        margin["corridor_mm"] or 0.0))
+    return "; " + "; ".join(parts) if parts else ""
+
+
 def suggestion_lines(suggestions):
     """What report.json's "suggestions" say would make an unsafe plan safe:
     one line per change found, or one line saying none was. None when the
@@ -366,15 +383,16 @@ def suggestion_lines(suggestions):
         tried.append(option)
         if item.get("value") is not None and item.get("verdict_then") == "safe":
             unit = item.get("unit") or "1"
+            proof = proof_text(item)
             if item["parameter"] == "flow-rate":
                 # The blood flow is the patient's, not a setting: say what it
                 # would take, not what to type.
                 found.append("would be safe if the mean blood flow were at most %g ml/s "
                              "(%s %g), e.g. timed to a low-flow phase or with the flow "
-                             "reduced" % (item["value"], option, item["value"]))
+                             "reduced%s" % (item["value"], option, item["value"], proof))
                 continue
-            found.append("would be safe with %s %g%s" % (option, item["value"],
-                                                         "" if unit == "1" else " (%s)" % unit))
+            found.append("would be safe with %s %g%s%s" % (
+                option, item["value"], "" if unit == "1" else " (%s)" % unit, proof))
     if found:
         return found
     return ["no single change was found that makes it safe (tried %s)" % ", ".join(tried)]
@@ -823,7 +841,7 @@ def run_plan(args, phantom=None):
     for cue in report["cues"]:
         if cue["severity"] != "info":
             say("mrnav plan: %s: %s" % (cue["severity"], cue["message"]))
-    if not report["feasible"] and suggest:
+    if report.get("verdict", "safe" if report["feasible"] else "unsafe") != "safe" and suggest:
         for line in suggestion_lines(report.get("suggestions")):
             say("mrnav plan: " + line)
     held = report.get("outcome", {}).get("localisation_time_s", 0.0)

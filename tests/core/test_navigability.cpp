@@ -425,3 +425,58 @@ TEST(Navigability, ScenarioWithoutAPathIsRefused)
   EXPECT_THROW(judgeScenario(scenario), std::invalid_argument);
   EXPECT_THROW(suggestChanges(scenario), std::invalid_argument);
 }
+
+TEST(Navigability, WithAnEnsembleEveryCandidateMustPassInEveryMember)
+{
+  // The straight gravity hold at G_max 37 mT/m: safe on its nominal run
+  // (the hold needs 35.5 mT/m), so the nominal search suggests nothing; but
+  // members with a weaker magnet cannot be held. Judged over the ensemble
+  // the search runs, and its G_max passes in every member; the value just
+  // below it does not. Its proof carries the success share and the
+  // margins left on the nominal run. The disturbance observer answers the
+  // members' unknown forces (without it a member with a 4 % weaker magnet
+  // sags out of the corridor at any G_max: the search says so, naming it).
+  const PathInterpolant path = straightPath(12e-3);
+  PlanScenario scenario = scenarioOn(path);
+  scenario.parameters.scanner.maxGradient_T_per_m = 37e-3;
+  scenario.options.disturbanceObserverGain = 0.8;
+  ASSERT_TRUE(judgeScenario(scenario).safe);
+  EXPECT_TRUE(suggestChanges(scenario).empty());
+
+  SuggestionSearch search;
+  search.ensemble.members = 8;
+  const Timed timed = suggest(scenario, search);
+  ASSERT_EQ(timed.suggestions.size(), 5u);
+  const Suggestion& gmax = find(timed.suggestions, "gmax");
+  ASSERT_TRUE(gmax.safeThen) << gmax.note;
+  EXPECT_GT(gmax.value, 37.0);
+  ASSERT_TRUE(gmax.proof.has_value());
+  const EnsembleVerdict& robust = gmax.proof->robust;
+  EXPECT_EQ(robust.members, 8);
+  EXPECT_EQ(robust.succeeded, 8);
+  EXPECT_EQ(robust.verdict, RobustVerdict::Safe);
+  EXPECT_DOUBLE_EQ(robust.successProbability, 1.0);
+  EXPECT_LT(robust.ci95Low, 1.0); // Wilson: 8 of 8 is not certainty
+  EXPECT_GT(gmax.proof->gradientMargin, 0.0);
+  EXPECT_LT(gmax.proof->gradientMargin, 1.0);
+  EXPECT_GT(gmax.proof->pnsMargin, 0.0);
+  EXPECT_GT(gmax.proof->corridorMargin_m, 0.0);
+  EXPECT_NE(timed.lines[0].find("in 8 of 8 plant members"), std::string::npos) << timed.lines[0];
+  // One step below, some member fails.
+  PlanScenario below = scenario;
+  below.parameters.scanner.maxGradient_T_per_m = (gmax.value - 0.5) * 1e-3;
+  EnsembleOptions ensemble = search.ensemble;
+  EXPECT_NE(judgeEnsemble(below, judgeScenario(below).safe, ensemble).verdict, RobustVerdict::Safe);
+  // A nominal search's proof has no members but the same margins' kind.
+  PlanScenario weak = scenario;
+  weak.parameters.scanner.maxGradient_T_per_m = 20e-3;
+  const Suggestion nominal = find(suggestChanges(weak), "gmax");
+  ASSERT_TRUE(nominal.proof.has_value());
+  EXPECT_EQ(nominal.proof->robust.members, 0);
+  EXPECT_GT(nominal.proof->corridorMargin_m, 0.0);
+  std::printf("G_max over 8 members: %.1f mT/m, margins G %.3f, PNS %.3f, corridor %.3f mm\n",
+              gmax.value,
+              gmax.proof->gradientMargin,
+              gmax.proof->pnsMargin,
+              gmax.proof->corridorMargin_m * 1e3);
+}

@@ -10,7 +10,9 @@ sphere against gravity (35.5 mT/m of the 40):
   held at 40 mT/m (0.7 x 40 < 35.5): "marginal", the worst member named, and
   no gradients.seq; the CLI says so in one line each;
 - at --gmax 37 the plan is marginal and at 45 safe (16 members, the
-  disturbance observer on);
+  disturbance observer on); the marginal plan's G_max suggestion is judged
+  over the same members (all pass, with its interval and margins), and
+  re-planned with it the plan is safe;
 - a plant with 30 % less magnetisation (--mismatch) fails its nominal run:
   "unsafe";
 - a bad --mismatch exits 2 with one line naming the term.
@@ -36,9 +38,10 @@ centerline = write_polydata(simple.OutputPort(phantom, 1), os.path.join(tmp, "st
 NOMINAL_SET = "magnetisation=0,drag=0,sphere-radius=0,flow-amplitude=0,flow-phase=0,gradient=0"
 
 
-def plan(name, *extra):
+def plan(name, *extra, suggest=False):
     out = os.path.join(tmp, name)
-    run = run_mrnav("plan", "--centerline", centerline, "--no-suggestions", "--out", out, *extra)
+    run = run_mrnav("plan", "--centerline", centerline, *([] if suggest else ["--no-suggestions"]),
+                    "--out", out, *extra)
     report = None
     if check(run.returncode == 0, "%s: plan exited %d: %s" % (name, run.returncode,
                                                              run.stderr[-600:])):
@@ -97,6 +100,32 @@ for gmax, verdict in (("37", "marginal"), ("45", "safe")):
               % (gmax, judged["verdict"], judged["robust"]))
         check(os.path.isfile(os.path.join(out, "gradients.seq")) == (verdict == "safe"),
               "--gmax %s: gradients.seq %s" % (gmax, "missing" if verdict == "safe" else "written"))
+
+# The marginal plan's suggestions are judged over the same ensemble: the
+# G_max found passes in every member, with its Wilson interval and the
+# margins left; the CLI says so; and re-planned with it the plan is safe.
+OBSERVED = ("--ensemble", "16", "--disturbance-observer", "0.8")
+run, judged, out = plan("gmax-37-suggested", "--gmax", "37", *OBSERVED, suggest=True)
+gmax = None
+if judged:
+    found = [s for s in judged["suggestions"] if s["parameter"] == "gmax"]
+    if check(found and found[0]["verdict_then"] == "safe" and found[0]["value"] > 37,
+             "the marginal plan's G_max suggestion: %r" % (found,)):
+        gmax = found[0]
+        robust, margin = gmax.get("robust"), gmax.get("margin")
+        check(robust and robust["members"] == 16 and robust["succeeded"] == 16
+              and robust["success_probability"] == 1.0 and robust["ci95"][0] < 1.0,
+              "the suggestion's robust record: %r" % (robust,))
+        check(margin and 0.0 < margin["gradient"] < 1.0 and margin["pns"] > 0.0
+              and margin["corridor_mm"] > 0.0, "the suggestion's margins: %r" % (margin,))
+        check("would be safe with --gmax %g (mT/m); in 16 of 16 plant members" % gmax["value"]
+              in run.stderr + run.stdout, "the CLI does not give the suggestion's proof: %s"
+              % (run.stderr + run.stdout)[-800:])
+if gmax:
+    run, again, out = plan("gmax-suggested", "--gmax", "%g" % gmax["value"], *OBSERVED)
+    if again:
+        check(again["verdict"] == "safe" and os.path.isfile(os.path.join(out, "gradients.seq")),
+              "re-planned with --gmax %g: verdict %r" % (gmax["value"], again["verdict"]))
 
 run, broken, out = plan("weak-plant", "--mismatch", "magnetisation=-30%")
 if broken:

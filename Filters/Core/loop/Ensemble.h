@@ -14,7 +14,7 @@
 // `threads` threads; the result does not depend on how many.
 
 #include "NamedValues.h"
-#include "Navigability.h"
+#include "PlanScenario.h"
 #include "PlantMismatch.h"
 
 #include <cstdint>

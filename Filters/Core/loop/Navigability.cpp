@@ -1,7 +1,5 @@
 #include "Navigability.h"
 
-#include "PatientFrame.h"
-
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -81,17 +79,40 @@ struct RangeResult
   double seconds = 0.0;
 };
 
-RangeResult bisect(const Range& range)
+/// A candidate's verdict: the nominal run's, then every ensemble member's
+/// (run in this thread); the first reason it is not safe.
+bool judgeCandidate(const PlanScenario& scenario,
+                    const EnsembleOptions& ensemble,
+                    std::string& reason,
+                    int& simulations)
+{
+  ++simulations;
+  const SafetyVerdict verdict = judgeScenario(scenario);
+  reason = verdict.reasons.empty() ? std::string() : verdict.reasons.front().message;
+  if (!verdict.safe || ensemble.members == 0)
+    return verdict.safe;
+  EnsembleOptions inThisThread = ensemble;
+  inThisThread.threads = 1;
+  const EnsembleVerdict robust = judgeEnsemble(scenario, true, inThisThread);
+  simulations += ensemble.members;
+  if (robust.verdict == RobustVerdict::Safe)
+    return true;
+  const EnsembleMemberOutcome& worst = robust.outcomes[static_cast<std::size_t>(robust.worst)];
+  reason = std::to_string(robust.members - robust.succeeded) + " of " +
+           std::to_string(robust.members) + " plant members fail (member " +
+           std::to_string(worst.member) + ", " + worst.mismatch.text() + ": " + worst.reason + ")";
+  return false;
+}
+
+RangeResult bisect(const Range& range, const EnsembleOptions& ensemble)
 {
   const auto start = std::chrono::steady_clock::now();
   RangeResult result;
   std::string lastReason;
   auto safe = [&](int index) {
-    ++result.simulations;
     try {
-      const SafetyVerdict verdict = judgeScenario(range.apply(range.value(index)));
-      lastReason = verdict.reasons.empty() ? std::string() : verdict.reasons.front().message;
-      return verdict.safe;
+      return judgeCandidate(
+        range.apply(range.value(index)), ensemble, lastReason, result.simulations);
     } catch (const std::exception& error) {
       // A value the simulator refuses cannot be played either.
       lastReason = error.what();
@@ -458,71 +479,42 @@ std::string progressLine(const Suggestion& s, double elapsed_s)
 {
   const std::string cost = std::to_string(s.simulations) + " simulations, " + seconds(elapsed_s);
   if (s.safeThen) {
+    std::string robust;
+    if (s.proof && s.proof->robust.members > 0) {
+      robust = ", in " + std::to_string(s.proof->robust.succeeded) + " of " +
+               std::to_string(s.proof->robust.members) + " plant members";
+    }
     return suggestedParameterName(s.parameter) + ": " + number(s.value) + inUnit(s.unit) +
-           " would be safe (" + cost + ")";
+           " would be safe" + robust + " (" + cost + ")";
   }
   return suggestedParameterName(s.parameter) + ": no value (" + cost + "): " + s.note;
 }
 
 } // namespace
 
-std::vector<CommandSample> commandSamples(const NavigationResult& result, PatientPosition position)
+Suggestion::Proof proveScenario(const PlanScenario& scenario, const EnsembleOptions& ensemble)
 {
-  const Eigen::Matrix3d toScanner = scannerFromPatient(position);
-  std::vector<CommandSample> samples;
-  samples.reserve(result.samples.size());
-  for (const NavigationSample& n : result.samples) {
-    CommandSample c;
-    c.time_s = n.time_s;
-    c.abscissa_m = n.abscissa_m;
-    c.gradient_T_per_m = toScanner * n.gradient_T_per_m;
-    c.saturated = n.saturated;
-    c.insideCorridor = n.insideCorridor;
-    samples.push_back(c);
-  }
-  return samples;
-}
-
-RunOutcome runOutcome(const NavigationSummary& summary)
-{
-  RunOutcome run;
-  run.reachedTarget = summary.reachedTarget;
-  run.corridorViolations = summary.corridorViolations;
-  // Counted from the samples by completeRunOutcome, as for the filter's table.
-  run.saturatedCommands = 0;
-  run.termination = summary.message;
-  return run;
-}
-
-WaveformAssessment assessRun(const NavigationResult& result, const PlanScenario& scenario)
-{
-  return assessCommands(commandSamples(result, scenario.parameters.operation.patientPosition),
-                        scenario.parameters.scanner,
-                        scenario.raster_s,
-                        scenario.controlMargin,
-                        runOutcome(result.summary),
-                        InterleaveGate(scenario.parameters.operation, scenario.parameters.scanner));
-}
-
-SafetyVerdict judgeScenario(const PlanScenario& scenario)
-{
-  if (!scenario.path) {
-    throw std::invalid_argument("judgeScenario: the scenario has no path");
-  }
   NavigationOptions options = scenario.options;
-  // The verdict reads the controller samples only: no dense trajectory.
   options.trajectoryDecimation = 0;
   const NavigationSimulator simulator(*scenario.path, scenario.parameters, options);
   const NavigationResult result = simulator.run();
-  if (result.samples.size() < 2) {
-    SafetyVerdict verdict;
-    verdict.safe = false;
-    verdict.reasons.push_back(
-      { "navigation",
-        "the run ended before its second controller sample (" + result.summary.message + ")" });
-    return verdict;
+  Suggestion::Proof proof;
+  bool nominalSafe = false;
+  if (result.samples.size() >= 2) {
+    const WaveformAssessment assessment = assessRun(result, scenario);
+    nominalSafe = assessment.verdict.safe;
+    const SafetyVerdict& v = assessment.verdict;
+    proof.gradientMargin = 1.0 - v.hardware.maxAbsGradient_T_per_m.maxCoeff() /
+                                   scenario.parameters.scanner.maxGradient_T_per_m;
+    proof.pnsMargin = 1.0 - 0.01 * std::max(v.hyperbolicPns.percentOfLimitTotal,
+                                            v.nerveResponsePns.percentOfLimitTotal);
+    proof.corridorMargin_m = std::numeric_limits<double>::infinity();
+    for (const NavigationSample& sample : result.samples)
+      proof.corridorMargin_m =
+        std::min(proof.corridorMargin_m, sample.corridorRadius_m - sample.deviation_m);
   }
-  return assessRun(result, scenario).verdict;
+  proof.robust = judgeEnsemble(scenario, nominalSafe, ensemble);
+  return proof;
 }
 
 std::vector<Suggestion> suggestChanges(const PlanScenario& scenario,
@@ -535,8 +527,11 @@ std::vector<Suggestion> suggestChanges(const PlanScenario& scenario,
                                        const SuggestionSearch& search,
                                        const std::function<void(const std::string&)>& progress)
 {
-  if (judgeScenario(scenario).safe) {
-    return {};
+  {
+    std::string reason;
+    int simulations = 0;
+    if (judgeCandidate(scenario, search.ensemble, reason, simulations))
+      return {};
   }
   const std::vector<Range> ranges = { gmaxRange(scenario, search),
                                       scanned(radiusDownRange(scenario, search)),
@@ -567,6 +562,11 @@ std::vector<Suggestion> suggestChanges(const PlanScenario& scenario,
         continue;
       }
       suggestions[p] = suggestionOf(p);
+      if (suggestions[p].safeThen) {
+        // Re-planned with the value (both radius ranges apply alike).
+        suggestions[p].proof =
+          proveScenario(ranges[own[0]].apply(suggestions[p].value), search.ensemble);
+      }
       double elapsed = 0.0;
       for (std::size_t r : own) {
         elapsed += results[r].seconds;
@@ -580,7 +580,7 @@ std::vector<Suggestion> suggestChanges(const PlanScenario& scenario,
   const int threads = std::min<int>(std::max(1, search.threads), static_cast<int>(ranges.size()));
   if (threads <= 1) {
     for (std::size_t r = 0; r < ranges.size(); ++r) {
-      results[r] = bisect(ranges[r]);
+      results[r] = bisect(ranges[r], search.ensemble);
       finish(r);
     }
     return suggestions;
@@ -592,7 +592,7 @@ std::vector<Suggestion> suggestChanges(const PlanScenario& scenario,
   auto work = [&] {
     for (std::size_t r = next++; r < ranges.size(); r = next++) {
       try {
-        results[r] = bisect(ranges[r]);
+        results[r] = bisect(ranges[r], search.ensemble);
       } catch (...) {
         failures[r] = std::current_exception();
       }

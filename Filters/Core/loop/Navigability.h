@@ -4,11 +4,9 @@
 // single change of one parameter that makes it safe, each found with the
 // simulator and the verdict themselves (no model of either is assumed).
 //
-// The verdict (judgeScenario) is the one the waveform filter gives the plan:
-// the run's controller samples, rotated into the scanner frame (the frame the
-// coils play and the nerve-stimulation weights apply in), go through
-// assessCommands with the run's outcome, with the scenario's scanner limits
-// as both the controller's clamp and the verdict's limits.
+// Each candidate is judged as the plan is (PlanScenario.h: judgeScenario),
+// and, with an ensemble (SuggestionSearch::ensemble), over its members too:
+// a candidate is safe only when the nominal run and every member pass.
 //
 // The search (suggestChanges). Each parameter is searched on a grid of
 // values a user would type, in one direction away from its current value:
@@ -42,29 +40,16 @@
 // parallel (NavigationSimulator run() is const and thread-safe); options.corridorRadius_m must
 // therefore be callable from several threads at once.
 
-#include "ModelParameters.h"
+#include "Ensemble.h"
 #include "NamedValues.h"
-#include "NavigationSimulator.h"
-#include "PathInterpolant.h"
-#include "SafetyVerdict.h"
-#include "WaveformCues.h"
+#include "PlanScenario.h"
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace mrnav {
-
-/// A plan as the simulator and the waveform filter see it.
-struct PlanScenario
-{
-  const PathInterpolant* path = nullptr; ///< not owned: must outlive the calls
-  ModelParameters parameters;
-  NavigationOptions options;
-  double raster_s = kDefaultGradientRaster_s; ///< the waveform filter's gradient raster [s]
-  double controlMargin =
-    kDefaultControlMargin; ///< the waveform filter's share of G_max kept for control [1]
-};
 
 /// The parameters the search changes, one at a time.
 enum class SuggestedParameter
@@ -100,6 +85,22 @@ struct Suggestion
   bool safeThen = false; ///< the plan with `value` was simulated and judged safe
   std::string note;      ///< how it was found, or why there is no value
   int simulations = 0;   ///< simulator runs the search took
+
+  /// The proof of a value (safeThen): the plan re-planned with it, its
+  /// nominal run judged and its ensemble run whole (members 0: none).
+  struct Proof
+  {
+    EnsembleVerdict robust;
+    /// What is left of each limit on the nominal run: 1 − the largest
+    /// per-axis |G| of the played waveform over G_max, 1 − the worse nerve-
+    /// stimulation model's share of its limit, and the smallest clearance of
+    /// the sphere's centre to the corridor's edge (corridor radius −
+    /// deviation, at the controller samples) [m].
+    double gradientMargin = 0.0;
+    double pnsMargin = 0.0;
+    double corridorMargin_m = 0.0;
+  };
+  std::optional<Proof> proof;
 };
 
 /// Grids and ranges of the search (see the top of this file), SI.
@@ -127,28 +128,19 @@ struct SuggestionSearch
   double flowRelativeStep = 0.02;
   double dutyCycleStep = 0.01;
   int threads = 2; ///< 1: all in the calling thread
+  /// Every candidate the nominal run finds safe is judged over this
+  /// ensemble too, and must pass in every member (members 0: the nominal
+  /// run alone). The search's threads run its members, one per parameter.
+  EnsembleOptions ensemble;
 };
 
-/// The run's controller samples as the waveform filter reads them: time,
-/// abscissa, the gradient command turned into the scanner frame of
-/// `position`, and the clamped and corridor flags.
-std::vector<CommandSample> commandSamples(const NavigationResult& result, PatientPosition position);
+/// What a plan's re-planning with a suggested value shows (the proof above),
+/// judged over `ensemble`. Throws what judgeScenario throws.
+Suggestion::Proof proveScenario(const PlanScenario& scenario, const EnsembleOptions& ensemble);
 
-/// What the verdict needs of the run, as the trajectory filter records it.
-RunOutcome runOutcome(const NavigationSummary& summary);
-
-/// The waveform filter's assessment of a simulated run. Throws
-/// std::invalid_argument when the run has fewer than two samples.
-WaveformAssessment assessRun(const NavigationResult& result, const PlanScenario& scenario);
-
-/// The plan's verdict: simulate, then assessRun. A run that ends before its
-/// second controller sample is not safe (reason "navigation"). Throws
-/// std::invalid_argument when the scenario cannot be simulated (no path,
-/// invalid parameters or options).
-SafetyVerdict judgeScenario(const PlanScenario& scenario);
-
-/// Nothing when the scenario is safe; otherwise one suggestion per parameter
-/// (in the order above), with a value where one was found. `progress` gets
+/// Nothing when the scenario is safe (with the ensemble, every member too);
+/// otherwise one suggestion per parameter (in the order above), with a value
+/// where one was found, each value proved (proveScenario). `progress` gets
 /// one line per parameter as its search ends, always from the calling
 /// thread. Throws what judgeScenario throws for the scenario itself.
 std::vector<Suggestion> suggestChanges(
