@@ -23,6 +23,7 @@
 namespace {
 const QColor kNavigableColor(30, 130, 50);
 const QColor kNotNavigableColor(200, 30, 30);
+const QColor kMarginalColor(190, 110, 0);
 const QColor kWarningColor(190, 110, 0);
 
 QLabel* wrappedLabel(const QString& text = QString())
@@ -84,6 +85,7 @@ class pqMRNavPlanPanel::pqInternals
 public:
   QStackedWidget* Pages = nullptr;
   QLabel* Verdict = nullptr;
+  QLabel* Robust = nullptr;
   QLabel* Suggestions = nullptr;
   QLabel* Notes = nullptr;
   QTreeWidget* Figures = nullptr;
@@ -116,6 +118,8 @@ pqMRNavPlanPanel::pqMRNavPlanPanel(QWidget* parent)
   large.setPointSizeF(large.pointSizeF() * 1.8);
   large.setBold(true);
   internals.Verdict->setFont(large);
+  internals.Robust = wrappedLabel();
+  internals.Robust->setObjectName(QStringLiteral("Robust"));
   internals.Suggestions = wrappedLabel();
   internals.Suggestions->setObjectName(QStringLiteral("Suggestions"));
   internals.Notes = wrappedLabel();
@@ -143,6 +147,7 @@ pqMRNavPlanPanel::pqMRNavPlanPanel(QWidget* parent)
   plan->setMinimumWidth(56 * plan->fontMetrics().averageCharWidth());
   auto* layout = new QVBoxLayout(plan);
   layout->addWidget(internals.Verdict);
+  layout->addWidget(internals.Robust);
   layout->addWidget(internals.Suggestions);
   layout->addWidget(internals.Notes);
   layout->addWidget(internals.Figures, 3);
@@ -258,6 +263,10 @@ void pqMRNavPlanPanel::display(const pqMRNavPlanResults& results)
       internals.Verdict->setText(tr("Navigable"));
       palette.setColor(QPalette::WindowText, kNavigableColor);
       break;
+    case pqMRNavPlanResults::Marginal:
+      internals.Verdict->setText(tr("Marginal: not safe in every plant member"));
+      palette.setColor(QPalette::WindowText, kMarginalColor);
+      break;
     case pqMRNavPlanResults::NotNavigable:
       internals.Verdict->setText(tr("Not safely navigable"));
       palette.setColor(QPalette::WindowText, kNotNavigableColor);
@@ -268,6 +277,9 @@ void pqMRNavPlanPanel::display(const pqMRNavPlanResults& results)
                        this->palette().color(QPalette::Disabled, QPalette::WindowText));
   }
   internals.Verdict->setPalette(palette);
+  const QString robust = pqMRNavRobustText(results);
+  internals.Robust->setText(robust);
+  internals.Robust->setVisible(!robust.isEmpty());
   const QString suggestions = pqMRNavSuggestionText(results);
   internals.Suggestions->setText(suggestions);
   internals.Suggestions->setToolTip(pqMRNavSuggestionDetails(results));

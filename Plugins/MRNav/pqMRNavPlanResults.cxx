@@ -218,6 +218,11 @@ bool readSuggestions(vtkDataObject* data, QList<pqMRNavSuggestion>& suggestions)
       feasible->GetNumberOfTuples() != count || note->GetNumberOfValues() != count) {
     return false;
   }
+  // The proof's members (absent in files of earlier versions).
+  auto* members = vtkDataArray::SafeDownCast(field->GetAbstractArray("SuggestionMembers"));
+  auto* succeeded = vtkDataArray::SafeDownCast(field->GetAbstractArray("SuggestionSucceeded"));
+  const bool proved = members && succeeded && members->GetNumberOfTuples() == count &&
+                      succeeded->GetNumberOfTuples() == count;
   for (vtkIdType n = 0; n < count; ++n) {
     pqMRNavSuggestion s;
     s.Parameter = QString::fromStdString(parameter->GetValue(n));
@@ -225,9 +230,44 @@ bool readSuggestions(vtkDataObject* data, QList<pqMRNavSuggestion>& suggestions)
     s.Unit = QString::fromStdString(unit->GetValue(n));
     s.Feasible = feasible->GetTuple1(n) > 0.5 && !std::isnan(s.Value);
     s.Note = QString::fromStdString(note->GetValue(n));
+    if (proved) {
+      s.Members = static_cast<int>(members->GetTuple1(n));
+      s.Succeeded = static_cast<int>(succeeded->GetTuple1(n));
+    }
     suggestions << s;
   }
   return true;
+}
+
+/// The Robust* arrays of `data`'s field data; Judged false without them.
+pqMRNavRobust readRobust(vtkDataObject* data)
+{
+  pqMRNavRobust robust;
+  const Summary summary(data);
+  vtkFieldData* field = data ? data->GetFieldData() : nullptr;
+  if (!field || !summary.has("RobustMembers") || summary.value("RobustMembers") <= 0.0) {
+    return robust;
+  }
+  const auto text = [field](const char* name) {
+    auto* array = vtkStringArray::SafeDownCast(field->GetAbstractArray(name));
+    return array && array->GetNumberOfValues() > 0 ? QString::fromStdString(array->GetValue(0))
+                                                   : QString();
+  };
+  robust.Judged = true;
+  robust.Members = static_cast<int>(summary.value("RobustMembers"));
+  robust.Succeeded = static_cast<int>(summary.value("RobustSucceeded"));
+  robust.Low = summary.value("RobustCI95Low");
+  robust.High = summary.value("RobustCI95High");
+  robust.Verdict = text("RobustVerdict");
+  robust.Worst =
+    summary.has("RobustWorstMember") ? static_cast<int>(summary.value("RobustWorstMember")) : -1;
+  if (robust.Worst >= 0) {
+    robust.WorstDeviationMillimetres = summary.value("RobustWorstMaxDeviation");
+    robust.WorstAbscissaMillimetres = summary.value("RobustWorstAbscissa");
+    robust.WorstReason = text("RobustWorstReason");
+    robust.WorstMismatch = text("RobustWorstMismatch");
+  }
+  return robust;
 }
 
 QString parameterLabel(const QString& parameter)
@@ -251,6 +291,31 @@ QString parameterLabel(const QString& parameter)
 }
 } // namespace
 
+QString pqMRNavRobustText(const pqMRNavPlanResults& results)
+{
+  const pqMRNavRobust& r = results.Robust;
+  if (!r.Judged) {
+    return QString();
+  }
+  QString text =
+    tr("Judged over %1 plant members the controller does not know: %2 pass (%3 %, 95 % "
+       "interval %4-%5 %).")
+      .arg(r.Members)
+      .arg(r.Succeeded)
+      .arg(QString::number(100.0 * r.Succeeded / r.Members, 'f', 0))
+      .arg(QString::number(100.0 * r.Low, 'f', 0))
+      .arg(QString::number(100.0 * r.High, 'f', 0));
+  if (r.Worst >= 0) {
+    text += QLatin1Char(' ') + tr("Worst: member %1 (%2), max deviation %3 mm at %4 mm")
+                                 .arg(r.Worst)
+                                 .arg(r.WorstMismatch)
+                                 .arg(QString::number(r.WorstDeviationMillimetres, 'f', 2))
+                                 .arg(QString::number(r.WorstAbscissaMillimetres, 'f', 1));
+    text += r.WorstReason.isEmpty() ? QStringLiteral(".") : QStringLiteral(": ") + r.WorstReason;
+  }
+  return text;
+}
+
 QString pqMRNavSuggestionText(const pqMRNavPlanResults& results)
 {
   if (results.Verdict == pqMRNavPlanResults::Navigable || results.Suggestions.isEmpty()) {
@@ -260,10 +325,13 @@ QString pqMRNavSuggestionText(const pqMRNavPlanResults& results)
   for (const pqMRNavSuggestion& s : results.Suggestions) {
     if (s.Feasible) {
       const bool ratio = s.Unit.isEmpty() || s.Unit == QLatin1String("1");
-      safe << QStringLiteral("%1 %2%3")
+      const QString members =
+        s.Members > 0 ? tr(" (in %1 of %2 members)").arg(s.Succeeded).arg(s.Members) : QString();
+      safe << QStringLiteral("%1 %2%3%4")
                 .arg(parameterLabel(s.Parameter))
                 .arg(QString::number(s.Value, 'g', 6))
-                .arg(ratio ? QString() : QStringLiteral(" ") + s.Unit);
+                .arg(ratio ? QString() : QStringLiteral(" ") + s.Unit)
+                .arg(members);
     } else {
       none << parameterLabel(s.Parameter);
     }
@@ -329,6 +397,16 @@ pqMRNavPlanResults pqMRNavReadResults(const pqMRNavPlan& plan)
       scanner.Passed ? pqMRNavPlanResults::Navigable : pqMRNavPlanResults::NotNavigable;
   } else if (navigation.Known && !navigation.Passed) {
     results.Verdict = pqMRNavPlanResults::NotNavigable;
+  }
+  // Judged over an ensemble (the waveform passes the simulator's records on):
+  // a plan safe nominally is navigable only when every member is.
+  results.Robust = readRobust(plan.Waveform ? clientSideOutput(plan.Waveform, 0) : nullptr);
+  if (!results.Robust.Judged && plan.Simulator) {
+    results.Robust = readRobust(clientSideOutput(plan.Simulator, 0));
+  }
+  if (results.Verdict == pqMRNavPlanResults::Navigable && results.Robust.Judged &&
+      results.Robust.Succeeded < results.Robust.Members) {
+    results.Verdict = pqMRNavPlanResults::Marginal;
   }
   return results;
 }

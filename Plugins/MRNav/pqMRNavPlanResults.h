@@ -34,6 +34,26 @@ struct pqMRNavSuggestion
   QString Unit;
   bool Feasible = false; // the plan with Value was simulated and judged safe
   QString Note;
+  int Members = 0; // the plant members its re-plan was judged over (0: none)
+  int Succeeded = 0;
+};
+
+/// The verdict under model error (the Robust* field arrays,
+/// Filters/MRNavRobustFields.h): absent when the plan was judged on its
+/// nominal run alone.
+struct pqMRNavRobust
+{
+  bool Judged = false;
+  int Members = 0;
+  int Succeeded = 0;
+  double Low = 0.0; // Wilson 95 % interval of the success share
+  double High = 1.0;
+  QString Verdict; // safe, marginal or unsafe
+  int Worst = -1;  // the worst member, -1: none
+  double WorstDeviationMillimetres = 0.0;
+  double WorstAbscissaMillimetres = 0.0;
+  QString WorstReason;
+  QString WorstMismatch;
 };
 
 /**
@@ -46,6 +66,7 @@ struct pqMRNavPlanResults
   {
     Unknown,
     Navigable,
+    Marginal, // safe nominally, not in every plant member of the ensemble
     NotNavigable
   };
   using Figures = QList<QPair<QString, QString>>;
@@ -56,6 +77,7 @@ struct pqMRNavPlanResults
   Figures Scanner;
   QList<pqMRNavCue> Cues;
   QList<pqMRNavSuggestion> Suggestions; // only when a search ran
+  pqMRNavRobust Robust;
 };
 
 pqMRNavPlanResults pqMRNavReadResults(const pqMRNavPlan& plan);
@@ -64,6 +86,11 @@ pqMRNavPlanResults pqMRNavReadResults(const pqMRNavPlan& plan);
 /// 37.5 mT/m; ..." and which parameters no single change helps; empty when
 /// there is nothing to say.
 QString pqMRNavSuggestionText(const pqMRNavPlanResults& results);
+/// Under the verdict of a plan judged over an ensemble: "Judged over 32 plant
+/// members: 20 pass (62 %, 95 % interval 45-77 %). Worst: member 9
+/// (magnetisation=-3.9%,...): max deviation 2.70 mm at 1.4 mm: ..."; empty
+/// without an ensemble.
+QString pqMRNavRobustText(const pqMRNavPlanResults& results);
 /// Each suggestion's note, one per line (how it was found, or why none).
 QString pqMRNavSuggestionDetails(const pqMRNavPlanResults& results);
 

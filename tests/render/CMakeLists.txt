@@ -26,7 +26,11 @@ add_test(NAME render_gui_state_aorta
   COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/gui_phantom.py"
           --state "${PROJECT_SOURCE_DIR}/states/plan-aorta.pvsm"
           --data "${PROJECT_SOURCE_DIR}/../shared/data/vmtk")
-set_tests_properties(render_gui_phantom render_gui_state_phantom render_gui_state_aorta PROPERTIES
+# A plan judged over an ensemble: the panel's marginal verdict.
+add_test(NAME render_gui_ensemble
+  COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/gui_phantom.py" --ensemble 16)
+set_tests_properties(render_gui_phantom render_gui_state_phantom render_gui_state_aorta
+  render_gui_ensemble PROPERTIES
   LABELS render
   SKIP_RETURN_CODE 77
   TIMEOUT 180

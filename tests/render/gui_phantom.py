@@ -5,7 +5,9 @@ state (gui_setup_state.py) —, chooses a cue in the MRNav Plan panel
 (gui_select_cue.xml), and the whole screen is captured with xwd and convert.
 The picture must show ParaView's UI, the red path in the render view with the
 chosen cue highlighted (ParaView's magenta selection), and the panel's verdict
-in the colour the run's results call for.
+in the colour the run's results call for (with --ensemble N, the straight
+phantom at G_max 37 mT/m judged over N plant members: the amber of a
+marginal plan).
 
 Run by /usr/bin/python3 (numpy). Exits 77 (skip) without Xvfb, xwd, convert,
 paraview or numpy. The picture is kept as $MRNAV_TEST_TMP/gui-phantom/gui-phantom.png;
@@ -28,6 +30,9 @@ CAPTURE_TIMEOUT_S = 30
 # glyphs' interior; the path's shading and the selection are never exact.
 NAVIGABLE = (30, 130, 50)
 NOT_NAVIGABLE = (200, 30, 30)
+MARGINAL = (190, 110, 0)
+COLOURS = {"navigable": ("green", NAVIGABLE), "marginal": ("amber", MARGINAL),
+           "not navigable": ("red", NOT_NAVIGABLE)}
 
 
 def skip(why):
@@ -57,7 +62,7 @@ def capture(display, xauthority, png):
     return read_ppm(ppm)
 
 
-def problems(image, navigable, need_highlight=True):
+def problems(image, verdict, need_highlight=True):
     """What the picture lacks; empty when it shows what it should."""
     import numpy
 
@@ -73,15 +78,16 @@ def problems(image, navigable, need_highlight=True):
     if grey < 0.2:
         found.append("only %.0f %% of ParaView's light grey UI" % (100 * grey))
 
-    expected, other = (NAVIGABLE, NOT_NAVIGABLE) if navigable else (NOT_NAVIGABLE, NAVIGABLE)
+    name, expected = COLOURS[verdict]
     label = (image == expected).all(axis=2)
     label[:, : int(0.6 * width)] = False  # the panel docks on the right
     if label.sum() < 300:
         found.append("no %s verdict in the panel (%d pixels of %s)"
-                     % ("green" if navigable else "red", label.sum(), expected))
+                     % (name, label.sum(), expected))
         return found
-    if (image == other).all(axis=2)[:, int(0.6 * width):].sum() > 20:
-        found.append("the panel shows the wrong verdict colour")
+    for other_name, other in COLOURS.values():
+        if other != expected and (image == other).all(axis=2)[:, int(0.6 * width):].sum() > 20:
+            found.append("the panel shows the wrong verdict colour (%s)" % other_name)
 
     # Left of the panel: the pipeline browser, the properties and the render view.
     view = image[:, : max(numpy.nonzero(label)[1].min() - 20, 0)]
@@ -117,10 +123,16 @@ def main(argv):
     parser = argparse.ArgumentParser()
     parser.add_argument("--state", help="a .pvsm to load instead of building the pipeline")
     parser.add_argument("--data", help="where the state's data files are")
+    parser.add_argument("--ensemble", type=int, default=0,
+                        help="the straight phantom at G_max 37 mT/m judged over this many "
+                             "plant members: a marginal plan")
     args = parser.parse_args(argv)
     name = "gui-phantom"
     setup = os.path.join(HERE, "gui_setup_phantom.py")
     extra_env = {}
+    if args.ensemble:
+        name = "gui-ensemble"
+        extra_env["MRNAV_GUI_ENSEMBLE"] = str(args.ensemble)
     if args.state:
         name = "gui-state-" + os.path.splitext(os.path.basename(args.state))[0]
         setup = os.path.join(HERE, "gui_setup_state.py")
@@ -179,8 +191,9 @@ def main(argv):
                 # A state's cue may cover a millimetre of a long path: there
                 # the highlight is not asked for (the phantom test checks it).
                 shot = capture(ready["display"], ready.get("xauthority"), png)
-                found = problems(shot, ready["navigable"],
-                                 need_highlight=not args.state)
+                verdict = ready.get("verdict") or (
+                    "navigable" if ready["navigable"] else "not navigable")
+                found = problems(shot, verdict, need_highlight=not (args.state or args.ensemble))
                 if not found or time.time() > deadline:
                     break
             failures += found

@@ -13,11 +13,21 @@ import os
 from paraview import servermanager
 from paraview import simple
 
-phantom = simple.MRNavVesselPhantom(Shape=2)
+# MRNAV_GUI_ENSEMBLE=N: the straight phantom at G_max 37 mT/m, which holds
+# its nominal sphere against gravity (35.5 mT/m) but not every one of N
+# plant members (the disturbance observer on): a marginal plan, with the
+# suggestions judged over the same members.
+members = int(os.environ.get("MRNAV_GUI_ENSEMBLE", "0"))
+phantom = simple.MRNavVesselPhantom(Shape=0 if members else 2)
 corridor = simple.MRNavCorridorTube(Input=simple.OutputPort(phantom, 1), SphereRadius=0.3)
 simulator = simple.MRNavTrajectorySimulator(Input=simple.OutputPort(corridor, 1), SphereRadius=0.3,
                                             GravityDirection=[0.0, 1.0, 0.0])
 waveform = simple.MRNavGradientWaveform(Input=simple.OutputPort(simulator, 1))
+if members:
+    simulator.MaximumGradient = waveform.MaximumGradient = 37.0
+    simulator.EnsembleMembers = members
+    simulator.DisturbanceObserverGain = 0.8
+    simulator.SuggestChanges = 1
 waveform.UpdatePipeline()
 
 view = simple.GetActiveViewOrCreate("RenderView")
@@ -40,12 +50,18 @@ simple.SetActiveSource(waveform)
 simple.Render(view)
 
 reached = servermanager.Fetch(simulator).GetFieldData().GetArray("ReachedTarget").GetValue(0)
-feasible = servermanager.Fetch(waveform).GetFieldData().GetArray("Feasible").GetValue(0)
+field = servermanager.Fetch(waveform).GetFieldData()
+feasible = field.GetArray("Feasible").GetValue(0)
+robust = field.GetAbstractArray("RobustVerdict")
+verdict = "navigable" if reached and feasible else "not navigable"
+if robust is not None and robust.GetNumberOfValues() and robust.GetValue(0) == "marginal":
+    verdict = "marginal"
 marker = os.environ.get("MRNAV_GUI_MARKER")
 if marker:
     with open(marker + ".partial", "w") as f:
         json.dump({"pid": os.getpid(), "display": os.environ.get("DISPLAY", ""),
                    "xauthority": os.environ.get("XAUTHORITY", ""),
                    "navigable": bool(reached and feasible),
+                   "verdict": verdict,
                    "missing_defaults": [name for name, ok in defaults.items() if not ok]}, f)
     os.replace(marker + ".partial", marker)
