@@ -915,7 +915,7 @@ void vtkMRNavTrajectorySimulator::SearchSuggestions(Run& run,
   run.suggestions = mrnav::suggestChanges(scenario, search, [&](const std::string& line) {
     ++found;
     this->SetProgressText(line.c_str());
-    this->UpdateProgress(found / 5.0);
+    this->UpdateProgress(found / 6.0);
   });
   this->SetProgressText(nullptr);
 }

@@ -218,7 +218,7 @@ public:
   vtkSetMacro(CurvatureWidth, double);
   vtkGetMacro(CurvatureWidth, double);
   /// When the plan is not safe, search for the smallest single change that
-  /// makes it safe (G_max, sphere radius, Tp, flow rate, duty cycle) by
+  /// makes it safe (G_max, sphere radius, Tp, flow rate, duty cycle, observer gain) by
   /// re-running the simulation, and record it as Suggestion* field data.
   vtkSetMacro(SuggestChanges, bool);
   vtkGetMacro(SuggestChanges, bool);

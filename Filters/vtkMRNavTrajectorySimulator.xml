@@ -247,7 +247,7 @@
       </StringVectorProperty>
       <IntVectorProperty name="SuggestChanges" command="SetSuggestChanges" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool" />
-        <Documentation>When the plan is not safe, find the smallest single change that makes it safe (G_max, sphere radius, Tp, flow rate, duty cycle), each by bisection with the simulation itself, and show it in the Plan panel and the report. Each suggestion costs several runs.</Documentation>
+        <Documentation>When the plan is not safe, find the smallest single change that makes it safe (G_max, sphere radius, Tp, flow rate, duty cycle, disturbance observer gain), each by bisection with the simulation itself (with Ensemble Members set, judged over every member), and show it in the Plan panel and the report. Each suggestion costs several runs.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="MaximumGradient" command="SetMaximumGradient" number_of_elements="1" default_values="40">
         <DoubleRangeDomain name="range" min="0.1" max="1000" />

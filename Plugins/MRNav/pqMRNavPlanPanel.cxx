@@ -23,7 +23,7 @@
 namespace {
 const QColor kNavigableColor(30, 130, 50);
 const QColor kNotNavigableColor(200, 30, 30);
-const QColor kMarginalColor(190, 110, 0);
+const QColor kMarginalColor(215, 125, 10); // not the warning cues' colour
 const QColor kWarningColor(190, 110, 0);
 
 QLabel* wrappedLabel(const QString& text = QString())

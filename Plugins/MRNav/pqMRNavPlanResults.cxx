@@ -287,6 +287,9 @@ QString parameterLabel(const QString& parameter)
   if (parameter == QLatin1String("duty-cycle")) {
     return tr("duty cycle");
   }
+  if (parameter == QLatin1String("disturbance-observer")) {
+    return tr("disturbance observer");
+  }
   return parameter;
 }
 } // namespace

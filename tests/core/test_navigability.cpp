@@ -192,8 +192,8 @@ TEST(Navigability, TooWeakForGravityNeedsTheGmaxJustAboveTheHoldingGradient)
   ASSERT_FALSE(judgeScenario(scenario).safe);
 
   const Timed timed = suggest(scenario);
-  ASSERT_EQ(timed.suggestions.size(), 5u);
-  EXPECT_EQ(timed.lines.size(), 5u); // one per parameter
+  ASSERT_EQ(timed.suggestions.size(), 6u);
+  EXPECT_EQ(timed.lines.size(), 6u); // one per parameter
   const Suggestion& gmax = find(timed.suggestions, "gmax");
   ASSERT_TRUE(gmax.safeThen) << gmax.note;
   EXPECT_EQ(gmax.unit, "mT/m");
@@ -209,8 +209,10 @@ TEST(Navigability, TooWeakForGravityNeedsTheGmaxJustAboveTheHoldingGradient)
   expectNotHeld(with, "parameters.scanner.maxGradient_T_per_m = (gmax.value - 0.5) * 1e-3");
 
   // Gravity's holding gradient does not depend on the radius, the sample
-  // period or the flow, and the duty cycle is already 1.
-  for (const char* name : { "sphere-radius", "tp", "flow-rate", "duty-cycle" }) {
+  // period or the flow, the duty cycle is already 1, and the observer has
+  // no force the model lacks to answer.
+  for (const char* name :
+       { "sphere-radius", "tp", "flow-rate", "duty-cycle", "disturbance-observer" }) {
     expectNoValue(find(timed.suggestions, name));
   }
   EXPECT_EQ(find(timed.suggestions, "duty-cycle").simulations, 0);
@@ -393,14 +395,17 @@ TEST(Navigability, UnreachableTargetGetsNoValueAnywhereInOneOrTwoThreads)
   scenario.parameters.operation.dutyCycle = 0.5;
   scenario.options.timeLimit_s = 0.5;
   const Timed two = suggest(scenario);
-  ASSERT_EQ(two.suggestions.size(), 5u);
+  ASSERT_EQ(two.suggestions.size(), 6u);
   for (const Suggestion& s : two.suggestions) {
     expectNoValue(s);
-    // The monotone ones try their far end; the radius (both ways) and T_p
-    // scan 8 values each, since their verdicts may turn more than once.
-    const int expected = s.parameter == SuggestedParameter::SphereRadius   ? 2 * 8
-                         : s.parameter == SuggestedParameter::SamplePeriod ? 8
-                                                                           : 1;
+    // The monotone ones try their far end; the radius (both ways), T_p and
+    // the observer's gain scan 8 values each, since their verdicts may turn
+    // more than once.
+    const int expected = s.parameter == SuggestedParameter::SphereRadius ? 2 * 8
+                         : s.parameter == SuggestedParameter::SamplePeriod ||
+                             s.parameter == SuggestedParameter::DisturbanceObserver
+                           ? 8
+                           : 1;
     EXPECT_EQ(s.simulations, expected) << suggestedParameterName(s.parameter);
   }
   EXPECT_NE(find(two.suggestions, "tp").note.find("not safe at any of 8 values scanned"),
@@ -446,7 +451,7 @@ TEST(Navigability, WithAnEnsembleEveryCandidateMustPassInEveryMember)
   SuggestionSearch search;
   search.ensemble.members = 8;
   const Timed timed = suggest(scenario, search);
-  ASSERT_EQ(timed.suggestions.size(), 5u);
+  ASSERT_EQ(timed.suggestions.size(), 6u);
   const Suggestion& gmax = find(timed.suggestions, "gmax");
   ASSERT_TRUE(gmax.safeThen) << gmax.note;
   EXPECT_GT(gmax.value, 37.0);
@@ -479,4 +484,32 @@ TEST(Navigability, WithAnEnsembleEveryCandidateMustPassInEveryMember)
               gmax.proof->gradientMargin,
               gmax.proof->pnsMargin,
               gmax.proof->corridorMargin_m * 1e3);
+}
+
+TEST(Navigability, AMarginalPlanIsToldTheObserverGainThatPassesInEveryMember)
+{
+  // The straight gravity hold at 40 mT/m without the observer: safe on its
+  // nominal run, but members with a weaker magnet sag out of the corridor
+  // under the designed integrator alone. More G_max does not help them; the
+  // observer does, and the search finds the gain, which passes in every
+  // member; the grid value below it does not.
+  const PathInterpolant path = straightPath(12e-3);
+  PlanScenario scenario = scenarioOn(path);
+  scenario.parameters.scanner.maxGradient_T_per_m = 40e-3;
+  ASSERT_TRUE(judgeScenario(scenario).safe);
+  SuggestionSearch search;
+  search.ensemble.members = 8;
+  ASSERT_NE(judgeEnsemble(scenario, true, search.ensemble).verdict, RobustVerdict::Safe);
+  const Timed timed = suggest(scenario, search);
+  const Suggestion& observer = find(timed.suggestions, "disturbance-observer");
+  ASSERT_TRUE(observer.safeThen) << observer.note;
+  EXPECT_GT(observer.value, 0.0);
+  EXPECT_LE(observer.value, 1.0);
+  ASSERT_TRUE(observer.proof.has_value());
+  EXPECT_EQ(observer.proof->robust.succeeded, 8);
+  PlanScenario below = scenario;
+  below.options.disturbanceObserverGain = observer.value - 0.05;
+  EXPECT_NE(judgeEnsemble(below, judgeScenario(below).safe, search.ensemble).verdict,
+            RobustVerdict::Safe);
+  std::printf("observer gain found: %.2f (%s)\n", observer.value, observer.note.c_str());
 }

@@ -30,7 +30,7 @@ CAPTURE_TIMEOUT_S = 30
 # glyphs' interior; the path's shading and the selection are never exact.
 NAVIGABLE = (30, 130, 50)
 NOT_NAVIGABLE = (200, 30, 30)
-MARGINAL = (190, 110, 0)
+MARGINAL = (215, 125, 10)
 COLOURS = {"navigable": ("green", NAVIGABLE), "marginal": ("amber", MARGINAL),
            "not navigable": ("red", NOT_NAVIGABLE)}
 

@@ -446,6 +446,28 @@ Range dutyCycleRange(const PlanScenario& scenario, const SuggestionSearch& searc
   return r;
 }
 
+Range observerRange(const PlanScenario& scenario, const SuggestionSearch& search)
+{
+  const double step = search.observerGainStep;
+  const double current = scenario.options.disturbanceObserverGain;
+  return gridRange(
+    SuggestedParameter::DisturbanceObserver,
+    "the disturbance observer's gain",
+    "1",
+    current,
+    { step, Toward::Up, 1.0 },
+    [scenario](double value) {
+      PlanScenario s = scenario;
+      s.options.disturbanceObserverGain = std::min(1.0, value);
+      return s;
+    },
+    [&](double) {
+      return Wording{ number(step) + " steps up to 1",
+                      "the disturbance observer's gain is already " + number(current) +
+                        ", the most it takes" };
+    });
+}
+
 /// The radius: the passing value nearer to the current one, of the two
 /// directions.
 Suggestion combineRadius(const Range& down,
@@ -538,9 +560,11 @@ std::vector<Suggestion> suggestChanges(const PlanScenario& scenario,
                                       scanned(radiusUpRange(scenario, search)),
                                       scanned(samplePeriodRange(scenario, search)),
                                       flowRange(scenario, search),
-                                      dutyCycleRange(scenario, search) };
+                                      dutyCycleRange(scenario, search),
+                                      scanned(observerRange(scenario, search)) };
   // Ranges of each suggestion, in the order they are returned.
-  const std::vector<std::vector<std::size_t>> parameters = { { 0 }, { 1, 2 }, { 3 }, { 4 }, { 5 } };
+  const std::vector<std::vector<std::size_t>> parameters = { { 0 }, { 1, 2 }, { 3 },
+                                                             { 4 }, { 5 },    { 6 } };
 
   std::vector<RangeResult> results(ranges.size());
   std::vector<std::exception_ptr> failures(ranges.size());

@@ -22,11 +22,17 @@
 //                  not a setting, and a plan safe only without it is not
 //                  navigable); the waveform keeps its shape
 //   duty-cycle     up, 0.01 steps, to 1
+//   disturbance-observer
+//                  up, 0.05 steps of its gain per sample, to 1 (a controller
+//                  setting: it answers a force the model lacks, which is
+//                  what fails a plan judged over an ensemble)
 // G_max, the flow and the duty cycle make a plan safer the further they go:
 // the far end of the range is simulated first, and if even it is not safe
 // the parameter gets no value and a note. Safety is not monotone in the
-// sphere radius (force ∝ r³, drag ∝ r, less room) nor in T_p (fresher
-// positions, noisier velocities): their ranges are scanned first on a
+// sphere radius (force ∝ r³, drag ∝ r, less room), in T_p (fresher
+// positions, noisier velocities) nor in the observer's gain (it answers an
+// unknown force faster, and lags one that changes within the cardiac
+// cycle more): their ranges are scanned first on a
 // coarse grid of up to 8 values from the near end, and the nearest safe one
 // found is refined. Either way the refinement is a bisection between the
 // last value known not safe (or the current value) and the nearest value
@@ -58,7 +64,8 @@ enum class SuggestedParameter
   SphereRadius,
   SamplePeriod,
   FlowRate,
-  DutyCycle
+  DutyCycle,
+  DisturbanceObserver
 };
 
 /// Names as every enumeration's (NamedValues.h): the reports, the plan panel
@@ -69,6 +76,7 @@ inline constexpr NamedValue<SuggestedParameter> kSuggestedParameterNames[] = {
   { SuggestedParameter::SamplePeriod, "tp", "sample period" },
   { SuggestedParameter::FlowRate, "flow-rate", "flow rate" },
   { SuggestedParameter::DutyCycle, "duty-cycle", "duty cycle" },
+  { SuggestedParameter::DisturbanceObserver, "disturbance-observer", "disturbance observer" },
 };
 
 inline std::string suggestedParameterName(SuggestedParameter parameter)
@@ -127,6 +135,7 @@ struct SuggestionSearch
   /// Relative flow step when the mean flow is below ten absolute steps.
   double flowRelativeStep = 0.02;
   double dutyCycleStep = 0.01;
+  double observerGainStep = 0.05;
   int threads = 2; ///< 1: all in the calling thread
   /// Every candidate the nominal run finds safe is judged over this
   /// ensemble too, and must pass in every member (members 0: the nominal
