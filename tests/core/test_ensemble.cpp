@@ -294,3 +294,36 @@ TEST(DisturbanceObserver, AnswersTheForceTheModelLacks)
 }
 
 } // namespace
+
+TEST(Ensemble, SharesOfTheMembersMergeIntoTheWholeVerdict)
+{
+  // What MPI ranks do (each a share, k mod ranks): merged, the outcomes and
+  // the verdict are the ensemble's on one process, member by member.
+  const PathInterpolant path = straightVessel();
+  const PlanScenario scenario = gravityHold(path, 37e-3);
+  EnsembleOptions options;
+  options.members = 7;
+  const EnsembleVerdict whole = judgeEnsemble(scenario, true, options);
+  std::vector<EnsembleMemberOutcome> merged(7);
+  for (int share = 0; share < 3; ++share) {
+    const std::vector<EnsembleMemberOutcome> part =
+      judgeEnsembleMembers(scenario, options, share, 3);
+    ASSERT_EQ(part.size(), 7u);
+    for (int k = share; k < 7; k += 3)
+      merged[static_cast<std::size_t>(k)] = part[static_cast<std::size_t>(k)];
+    // The other shares' members carry their plants only.
+    const int other = (share + 1) % 3;
+    EXPECT_FALSE(part[static_cast<std::size_t>(other)].succeeded);
+    EXPECT_EQ(part[static_cast<std::size_t>(other)].mismatch.text(),
+              whole.outcomes[static_cast<std::size_t>(other)].mismatch.text());
+  }
+  const EnsembleVerdict again = summariseEnsemble(merged, true);
+  EXPECT_EQ(again.succeeded, whole.succeeded);
+  EXPECT_EQ(again.worst, whole.worst);
+  EXPECT_EQ(again.verdict, whole.verdict);
+  for (int k = 0; k < 7; ++k) {
+    EXPECT_EQ(again.outcomes[k].maxDeviation_m, whole.outcomes[k].maxDeviation_m) << k;
+    EXPECT_EQ(again.outcomes[k].reason, whole.outcomes[k].reason) << k;
+  }
+  EXPECT_THROW(judgeEnsembleMembers(scenario, options, 3, 3), std::invalid_argument);
+}

@@ -111,44 +111,64 @@ EnsembleMemberOutcome judgeMember(const NavigationModel& model,
 
 } // namespace
 
-EnsembleVerdict judgeEnsemble(const PlanScenario& scenario,
-                              bool nominalSafe,
-                              const EnsembleOptions& options)
+std::vector<EnsembleMemberOutcome> judgeEnsembleMembers(const PlanScenario& scenario,
+                                                        const EnsembleOptions& options,
+                                                        int share,
+                                                        int shares)
 {
   if (!scenario.path)
     throw std::invalid_argument("judgeEnsemble: the scenario has no path");
   if (options.members < 0)
     throw std::invalid_argument("the ensemble's members must be 0 or more");
-  EnsembleVerdict verdict;
-  verdict.members = options.members;
-  verdict.outcomes.resize(static_cast<std::size_t>(options.members));
-  if (options.members > 0) {
-    NavigationOptions runOptions = scenario.options;
-    runOptions.trajectoryDecimation = 0; // the verdict reads the samples only
-    const NavigationModel model(*scenario.path, scenario.parameters, runOptions);
-    std::atomic<int> next{ 0 };
-    std::exception_ptr failure;
-    std::atomic<bool> failed{ false };
-    const auto work = [&] {
-      for (int k = next++; k < options.members && !failed.load(); k = next++) {
-        try {
-          verdict.outcomes[static_cast<std::size_t>(k)] = judgeMember(model, scenario, options, k);
-        } catch (...) {
-          if (!failed.exchange(true))
-            failure = std::current_exception();
-        }
-      }
-    };
-    const int threads = std::clamp(options.threads, 1, options.members);
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t)
-      pool.emplace_back(work);
-    work();
-    for (std::thread& thread : pool)
-      thread.join();
-    if (failure)
-      std::rethrow_exception(failure);
+  if (shares < 1 || share < 0 || share >= shares)
+    throw std::invalid_argument("judgeEnsembleMembers: share " + std::to_string(share) + " of " +
+                                std::to_string(shares));
+  std::vector<EnsembleMemberOutcome> outcomes(static_cast<std::size_t>(options.members));
+  // The members of the other shares: their plants, not their runs.
+  for (int k = 0; k < options.members; ++k) {
+    outcomes[static_cast<std::size_t>(k)].member = k;
+    outcomes[static_cast<std::size_t>(k)].mismatch =
+      ensembleMember(options.uncertainty, scenario.options.plantMismatch, options.seed, k);
   }
+  std::vector<int> mine;
+  for (int k = share; k < options.members; k += shares)
+    mine.push_back(k);
+  if (mine.empty())
+    return outcomes;
+  NavigationOptions runOptions = scenario.options;
+  runOptions.trajectoryDecimation = 0; // the verdict reads the samples only
+  const NavigationModel model(*scenario.path, scenario.parameters, runOptions);
+  std::atomic<std::size_t> next{ 0 };
+  std::exception_ptr failure;
+  std::atomic<bool> failed{ false };
+  const auto work = [&] {
+    for (std::size_t i = next++; i < mine.size() && !failed.load(); i = next++) {
+      const int k = mine[i];
+      try {
+        outcomes[static_cast<std::size_t>(k)] = judgeMember(model, scenario, options, k);
+      } catch (...) {
+        if (!failed.exchange(true))
+          failure = std::current_exception();
+      }
+    }
+  };
+  const int threads = std::clamp(options.threads, 1, static_cast<int>(mine.size()));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t)
+    pool.emplace_back(work);
+  work();
+  for (std::thread& thread : pool)
+    thread.join();
+  if (failure)
+    std::rethrow_exception(failure);
+  return outcomes;
+}
+
+EnsembleVerdict summariseEnsemble(std::vector<EnsembleMemberOutcome> outcomes, bool nominalSafe)
+{
+  EnsembleVerdict verdict;
+  verdict.members = static_cast<int>(outcomes.size());
+  verdict.outcomes = std::move(outcomes);
   for (const EnsembleMemberOutcome& outcome : verdict.outcomes) {
     verdict.succeeded += outcome.succeeded ? 1 : 0;
     const EnsembleMemberOutcome* worst =
@@ -160,12 +180,19 @@ EnsembleVerdict judgeEnsemble(const PlanScenario& scenario,
       verdict.worst = outcome.member;
   }
   verdict.successProbability =
-    options.members > 0 ? static_cast<double>(verdict.succeeded) / options.members : 1.0;
-  wilsonInterval(verdict.succeeded, options.members, verdict.ci95Low, verdict.ci95High);
+    verdict.members > 0 ? static_cast<double>(verdict.succeeded) / verdict.members : 1.0;
+  wilsonInterval(verdict.succeeded, verdict.members, verdict.ci95Low, verdict.ci95High);
   verdict.verdict = !nominalSafe                           ? RobustVerdict::Unsafe
-                    : verdict.succeeded == options.members ? RobustVerdict::Safe
+                    : verdict.succeeded == verdict.members ? RobustVerdict::Safe
                                                            : RobustVerdict::Marginal;
   return verdict;
+}
+
+EnsembleVerdict judgeEnsemble(const PlanScenario& scenario,
+                              bool nominalSafe,
+                              const EnsembleOptions& options)
+{
+  return summariseEnsemble(judgeEnsembleMembers(scenario, options, 0, 1), nominalSafe);
 }
 
 } // namespace mrnav

@@ -101,4 +101,14 @@ EnsembleVerdict judgeEnsemble(const PlanScenario& scenario,
                               bool nominalSafe,
                               const EnsembleOptions& options);
 
+/// The members k with k mod shares = share run (one share of several, e.g.
+/// an MPI rank's); every outcome carries its member and plant, the others
+/// nothing more (not succeeded). Throws what judgeEnsemble throws.
+std::vector<EnsembleMemberOutcome> judgeEnsembleMembers(const PlanScenario& scenario,
+                                                        const EnsembleOptions& options,
+                                                        int share,
+                                                        int shares);
+/// The verdict of all members' outcomes (by member) and the nominal run's.
+EnsembleVerdict summariseEnsemble(std::vector<EnsembleMemberOutcome> outcomes, bool nominalSafe);
+
 } // namespace mrnav
