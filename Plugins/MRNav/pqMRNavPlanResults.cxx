@@ -407,8 +407,8 @@ pqMRNavPlanResults pqMRNavReadResults(const pqMRNavPlan& plan)
   if (!results.Robust.Judged && plan.Simulator) {
     results.Robust = readRobust(clientSideOutput(plan.Simulator, 0));
   }
-  if (results.Verdict == pqMRNavPlanResults::Navigable && results.Robust.Judged &&
-      results.Robust.Succeeded < results.Robust.Members) {
+  if (results.Verdict == pqMRNavPlanResults::Navigable &&
+      results.Robust.Verdict == QLatin1String("marginal")) {
     results.Verdict = pqMRNavPlanResults::Marginal;
   }
   return results;

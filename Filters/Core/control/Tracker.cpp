@@ -164,7 +164,7 @@ void Tracker::predictInertial(double h)
 }
 
 template<int N>
-bool Tracker::correct(Eigen::Matrix<double, N, 1>& state,
+void Tracker::correct(Eigen::Matrix<double, N, 1>& state,
                       Eigen::Matrix<double, N, N>& predicted,
                       const Eigen::Vector3d& measured)
 {
@@ -180,7 +180,7 @@ bool Tracker::correct(Eigen::Matrix<double, N, 1>& state,
       // An outlier: the prediction stands, its spread grown by a period.
       ++rejected_;
       ++rejectedInARow_;
-      return false;
+      return;
     }
     // Too many in a row: the sphere has moved, or the model is wrong.
     // The prediction's spread widens to the jump, so the filter takes it.
@@ -201,7 +201,6 @@ bool Tracker::correct(Eigen::Matrix<double, N, 1>& state,
   i.template leftCols<3>() -= gain;
   predicted = (i * predicted).eval();
   predicted = 0.5 * (predicted + predicted.transpose()).eval(); // keep it symmetric
-  return true;
 }
 
 TrackedState Tracker::update(double time_s,

@@ -279,10 +279,10 @@ private:
   using Matrix6 = Eigen::Matrix<double, 6, 6>;
 
   /// The measurement update of a state whose first three entries are the
-  /// position, with the innovation gate: false when the measurement was
-  /// rejected (the prediction stands in state and covariance).
+  /// position, with the innovation gate (a rejected measurement leaves the
+  /// prediction in state and covariance).
   template<int N>
-  bool correct(Eigen::Matrix<double, N, 1>& state,
+  void correct(Eigen::Matrix<double, N, 1>& state,
                Eigen::Matrix<double, N, N>& covariance,
                const Eigen::Vector3d& measured);
   /// The first input of an inertia-dominated sphere: the constant-velocity

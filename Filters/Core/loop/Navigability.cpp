@@ -77,31 +77,54 @@ struct RangeResult
   int simulations = 0;
   std::string farEndReason; ///< the far end's first reason when it is not safe
   double seconds = 0.0;
+  Suggestion::Proof proof; ///< of the value found
 };
 
 /// A candidate's verdict: the nominal run's, then every ensemble member's
-/// (run in this thread); the first reason it is not safe.
-bool judgeCandidate(const PlanScenario& scenario,
-                    const EnsembleOptions& ensemble,
-                    std::string& reason,
-                    int& simulations)
+/// (run in this thread); the first reason it is not safe, and for a safe one
+/// its proof (Suggestion::Proof).
+struct Judgement
+{
+  bool safe = false;
+  std::string reason;
+  Suggestion::Proof proof;
+};
+
+Judgement judgeCandidate(const PlanScenario& scenario,
+                         const EnsembleOptions& ensemble,
+                         int& simulations)
 {
   ++simulations;
-  const SafetyVerdict verdict = judgeScenario(scenario);
-  reason = verdict.reasons.empty() ? std::string() : verdict.reasons.front().message;
-  if (!verdict.safe || ensemble.members == 0)
-    return verdict.safe;
+  Judgement j;
+  NavigationResult run;
+  const SafetyVerdict verdict = judgeScenario(scenario, &run);
+  j.reason = verdict.reasons.empty() ? std::string() : verdict.reasons.front().message;
+  if (!verdict.safe)
+    return j;
+  // The margins of the nominal run (safe: it has samples and an assessment).
+  Suggestion::Proof& proof = j.proof;
+  proof.gradientMargin = 1.0 - verdict.hardware.maxAbsGradient_T_per_m.maxCoeff() /
+                                 scenario.parameters.scanner.maxGradient_T_per_m;
+  proof.pnsMargin = 1.0 - 0.01 * std::max(verdict.hyperbolicPns.percentOfLimitTotal,
+                                          verdict.nerveResponsePns.percentOfLimitTotal);
+  proof.corridorMargin_m = std::numeric_limits<double>::infinity();
+  for (const NavigationSample& sample : run.samples)
+    proof.corridorMargin_m =
+      std::min(proof.corridorMargin_m, sample.corridorRadius_m - sample.deviation_m);
   EnsembleOptions inThisThread = ensemble;
-  inThisThread.threads = 1;
-  const EnsembleVerdict robust = judgeEnsemble(scenario, true, inThisThread);
+  inThisThread.threads = 1; // the search's threads run the parameters
+  proof.robust = judgeEnsemble(scenario, true, inThisThread);
   simulations += ensemble.members;
-  if (robust.verdict == RobustVerdict::Safe)
-    return true;
-  const EnsembleMemberOutcome& worst = robust.outcomes[static_cast<std::size_t>(robust.worst)];
-  reason = std::to_string(robust.members - robust.succeeded) + " of " +
-           std::to_string(robust.members) + " plant members fail (member " +
-           std::to_string(worst.member) + ", " + worst.mismatch.text() + ": " + worst.reason + ")";
-  return false;
+  j.safe = proof.robust.verdict == RobustVerdict::Safe;
+  if (!j.safe) {
+    const EnsembleVerdict& robust = proof.robust;
+    const EnsembleMemberOutcome& worst = robust.outcomes[static_cast<std::size_t>(robust.worst)];
+    j.reason = std::to_string(robust.members - robust.succeeded) + " of " +
+               std::to_string(robust.members) + " plant members fail (member " +
+               std::to_string(worst.member) + ", " + worst.mismatch.text() + ": " + worst.reason +
+               ")";
+  }
+  return j;
 }
 
 RangeResult bisect(const Range& range, const EnsembleOptions& ensemble)
@@ -111,8 +134,12 @@ RangeResult bisect(const Range& range, const EnsembleOptions& ensemble)
   std::string lastReason;
   auto safe = [&](int index) {
     try {
-      return judgeCandidate(
-        range.apply(range.value(index)), ensemble, lastReason, result.simulations);
+      Judgement j = judgeCandidate(range.apply(range.value(index)), ensemble, result.simulations);
+      lastReason = std::move(j.reason);
+      // hi moves only to a safe index: the last safe one judged is the found one.
+      if (j.safe)
+        result.proof = std::move(j.proof);
+      return j.safe;
     } catch (const std::exception& error) {
       // A value the simulator refuses cannot be played either.
       lastReason = error.what();
@@ -184,6 +211,7 @@ Suggestion fromRange(const Range& range, const RangeResult& result)
     s.value = range.value(result.found);
     s.safeThen = true;
     s.note = foundNote(range, result);
+    s.proof = result.proof;
   } else {
     s.value = std::numeric_limits<double>::quiet_NaN();
     s.note = noneNote(range, result);
@@ -514,31 +542,6 @@ std::string progressLine(const Suggestion& s, double elapsed_s)
 
 } // namespace
 
-Suggestion::Proof proveScenario(const PlanScenario& scenario, const EnsembleOptions& ensemble)
-{
-  NavigationOptions options = scenario.options;
-  options.trajectoryDecimation = 0;
-  const NavigationSimulator simulator(*scenario.path, scenario.parameters, options);
-  const NavigationResult result = simulator.run();
-  Suggestion::Proof proof;
-  bool nominalSafe = false;
-  if (result.samples.size() >= 2) {
-    const WaveformAssessment assessment = assessRun(result, scenario);
-    nominalSafe = assessment.verdict.safe;
-    const SafetyVerdict& v = assessment.verdict;
-    proof.gradientMargin = 1.0 - v.hardware.maxAbsGradient_T_per_m.maxCoeff() /
-                                   scenario.parameters.scanner.maxGradient_T_per_m;
-    proof.pnsMargin = 1.0 - 0.01 * std::max(v.hyperbolicPns.percentOfLimitTotal,
-                                            v.nerveResponsePns.percentOfLimitTotal);
-    proof.corridorMargin_m = std::numeric_limits<double>::infinity();
-    for (const NavigationSample& sample : result.samples)
-      proof.corridorMargin_m =
-        std::min(proof.corridorMargin_m, sample.corridorRadius_m - sample.deviation_m);
-  }
-  proof.robust = judgeEnsemble(scenario, nominalSafe, ensemble);
-  return proof;
-}
-
 std::vector<Suggestion> suggestChanges(const PlanScenario& scenario,
                                        const std::function<void(const std::string&)>& progress)
 {
@@ -550,9 +553,8 @@ std::vector<Suggestion> suggestChanges(const PlanScenario& scenario,
                                        const std::function<void(const std::string&)>& progress)
 {
   {
-    std::string reason;
     int simulations = 0;
-    if (judgeCandidate(scenario, search.ensemble, reason, simulations))
+    if (judgeCandidate(scenario, search.ensemble, simulations).safe)
       return {};
   }
   const std::vector<Range> ranges = { gmaxRange(scenario, search),
@@ -586,11 +588,6 @@ std::vector<Suggestion> suggestChanges(const PlanScenario& scenario,
         continue;
       }
       suggestions[p] = suggestionOf(p);
-      if (suggestions[p].safeThen) {
-        // Re-planned with the value (both radius ranges apply alike).
-        suggestions[p].proof =
-          proveScenario(ranges[own[0]].apply(suggestions[p].value), search.ensemble);
-      }
       double elapsed = 0.0;
       for (std::size_t r : own) {
         elapsed += results[r].seconds;

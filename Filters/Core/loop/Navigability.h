@@ -94,8 +94,9 @@ struct Suggestion
   std::string note;      ///< how it was found, or why there is no value
   int simulations = 0;   ///< simulator runs the search took
 
-  /// The proof of a value (safeThen): the plan re-planned with it, its
-  /// nominal run judged and its ensemble run whole (members 0: none).
+  /// The proof of a value (safeThen): the plan planned with it, as the
+  /// search judged it: its nominal run and its ensemble, run whole
+  /// (members 0: none).
   struct Proof
   {
     EnsembleVerdict robust;
@@ -143,13 +144,9 @@ struct SuggestionSearch
   EnsembleOptions ensemble;
 };
 
-/// What a plan's re-planning with a suggested value shows (the proof above),
-/// judged over `ensemble`. Throws what judgeScenario throws.
-Suggestion::Proof proveScenario(const PlanScenario& scenario, const EnsembleOptions& ensemble);
-
 /// Nothing when the scenario is safe (with the ensemble, every member too);
 /// otherwise one suggestion per parameter (in the order above), with a value
-/// where one was found, each value proved (proveScenario). `progress` gets
+/// where one was found, each with its proof. `progress` gets
 /// one line per parameter as its search ends, always from the calling
 /// thread. Throws what judgeScenario throws for the scenario itself.
 std::vector<Suggestion> suggestChanges(

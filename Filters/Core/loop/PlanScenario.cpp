@@ -44,7 +44,7 @@ WaveformAssessment assessRun(const NavigationResult& result, const PlanScenario&
                         InterleaveGate(scenario.parameters.operation, scenario.parameters.scanner));
 }
 
-SafetyVerdict judgeScenario(const PlanScenario& scenario)
+SafetyVerdict judgeScenario(const PlanScenario& scenario, NavigationResult* run)
 {
   if (!scenario.path) {
     throw std::invalid_argument("judgeScenario: the scenario has no path");
@@ -53,7 +53,9 @@ SafetyVerdict judgeScenario(const PlanScenario& scenario)
   // The verdict reads the controller samples only: no dense trajectory.
   options.trajectoryDecimation = 0;
   const NavigationSimulator simulator(*scenario.path, scenario.parameters, options);
-  const NavigationResult result = simulator.run();
+  NavigationResult own;
+  NavigationResult& result = run ? *run : own;
+  result = simulator.run();
   if (result.samples.size() < 2) {
     SafetyVerdict verdict;
     verdict.safe = false;

@@ -45,6 +45,7 @@ WaveformAssessment assessRun(const NavigationResult& result, const PlanScenario&
 /// second controller sample is not safe (reason "navigation"). Throws
 /// std::invalid_argument when the scenario cannot be simulated (no path,
 /// invalid parameters or options).
-SafetyVerdict judgeScenario(const PlanScenario& scenario);
+/// `run`, when given, gets the simulated run the verdict was made on.
+SafetyVerdict judgeScenario(const PlanScenario& scenario, NavigationResult* run = nullptr);
 
 } // namespace mrnav
