@@ -1,6 +1,7 @@
 #include "vtkMRNavTrajectorySimulator.h"
 #include "MRNavPieces.h"
 
+#include "MRNavEnsembleOutcomes.h"
 #include "MRNavFailure.h"
 #include "MRNavFieldData.h"
 #include "MRNavRobustFields.h"
@@ -64,6 +65,8 @@ struct vtkMRNavTrajectorySimulator::Run
   double safetyMargin_mm = 0.0;                 ///< the corridor's: the tube's when it made it
   double kalmanMeasurementNoise_mm = 0.0;       ///< sigma_m the Kalman filter is given
   std::optional<mrnav::EnsembleVerdict> robust; ///< when EnsembleMembers > 0
+  /// The members judged (all of them, or this share's), by member.
+  std::vector<mrnav::EnsembleMemberOutcome> judgedMembers;
   mrnav::UncertaintySet uncertainty;
   std::string mismatch = "none"; ///< the plan's --mismatch, as judged
   bool suggestionsSearched = false;
@@ -182,6 +185,8 @@ vtkMRNavTrajectorySimulator::vtkMRNavTrajectorySimulator()
   this->TimeLimit = options.timeLimit_s;
   this->DisturbanceObserverGain = options.disturbanceObserverGain;
   this->EnsembleMembers = mrnav::EnsembleOptions().members;
+  this->EnsembleShare = 0;
+  this->EnsembleShares = 1;
   this->SafetyMargin = corridor.safetyMargin_m * kMillimetresPerMetre;
 
   this->EnumerationTable = ::EnumerationTable();
@@ -854,6 +859,9 @@ void vtkMRNavTrajectorySimulator::WriteRunRecords(vtkFieldData* field, const Run
     mrnav::AddRobustVerdict(field, *run.robust, run.uncertainty);
     mrnav::AddFieldString(field, "RobustMismatch", run.mismatch);
   }
+  if (!run.judgedMembers.empty()) {
+    mrnav::AddEnsembleMembers(field, run.judgedMembers);
+  }
   if (run.suggestionsSearched) {
     mrnav::AddSuggestions(field, run.suggestions);
   }
@@ -944,12 +952,36 @@ void vtkMRNavTrajectorySimulator::JudgeEnsemble(Run& run,
     run.result.samples.size() >= 2 && mrnav::assessRun(run.result, scenario).verdict.safe;
   const mrnav::EnsembleOptions ensemble = this->EnsembleOptionsOf();
   run.uncertainty = ensemble.uncertainty;
+  if (!this->EnsembleOutcomes.empty()) {
+    run.robust =
+      mrnav::summariseEnsemble(mrnav::ParseEnsembleOutcomes(
+                                 this->EnsembleOutcomes, mrnav::ensemblePlants(scenario, ensemble)),
+                               nominalSafe);
+    run.judgedMembers = run.robust->outcomes;
+    return;
+  }
+  if (this->EnsembleShare >= this->EnsembleShares) {
+    throw std::invalid_argument("ensemble share " + std::to_string(this->EnsembleShare) + " of " +
+                                std::to_string(this->EnsembleShares) + ": shares count from 0");
+  }
   const std::string text =
     "Judging the plan over " + std::to_string(ensemble.members) + " plant members";
   this->SetProgressText(text.c_str());
   this->UpdateProgress(0.0);
-  run.robust = mrnav::judgeEnsemble(scenario, nominalSafe, ensemble);
+  std::vector<mrnav::EnsembleMemberOutcome> outcomes =
+    mrnav::judgeEnsembleMembers(scenario, ensemble, this->EnsembleShare, this->EnsembleShares);
   this->SetProgressText(nullptr);
+  if (this->EnsembleShares == 1) {
+    run.robust = mrnav::summariseEnsemble(std::move(outcomes), nominalSafe);
+    run.judgedMembers = run.robust->outcomes;
+    return;
+  }
+  // A share has no verdict of its own: the process that merges the shares
+  // gives it (EnsembleOutcomes).
+  for (mrnav::EnsembleMemberOutcome& outcome : outcomes) {
+    if (outcome.member % this->EnsembleShares == this->EnsembleShare)
+      run.judgedMembers.push_back(std::move(outcome));
+  }
 }
 
 void vtkMRNavTrajectorySimulator::AddParameterRecords(

@@ -242,6 +242,19 @@ public:
   /// "": that set.
   vtkSetStdStringFromCharMacro(Uncertainty);
   vtkGetCharFromStdStringMacro(Uncertainty);
+  /// One share of the members, those k with k mod EnsembleShares =
+  /// EnsembleShare (an MPI rank's: `mrnav plan --np N`): they are judged and
+  /// listed in the field data (EnsembleMember...), with no verdict; 1: all.
+  vtkSetClampMacro(EnsembleShare, int, 0, 100000);
+  vtkGetMacro(EnsembleShare, int);
+  vtkSetClampMacro(EnsembleShares, int, 1, 100000);
+  vtkGetMacro(EnsembleShares, int);
+  /// Every member's judgement made elsewhere (the ranks' shares merged), as
+  /// JSON [{"member", "succeeded", "max_deviation_mm", "at_mm", "reason"}]:
+  /// summarised into the verdict instead of running the members here.
+  /// "": the members run here.
+  vtkSetStdStringFromCharMacro(EnsembleOutcomes);
+  vtkGetCharFromStdStringMacro(EnsembleOutcomes);
 
   /// Scanner: G_max (mT/m) and slew limit (T/m/s).
   vtkSetMacro(MaximumGradient, double);
@@ -425,6 +438,9 @@ private:
   double DisturbanceObserverGain;
   int EnsembleMembers;
   std::string Uncertainty;
+  int EnsembleShare;
+  int EnsembleShares;
+  std::string EnsembleOutcomes;
   int PathIndex = 0;
   std::string RadiusArrayName = "MaximumInscribedSphereRadius";
   std::string CorridorRadiusArrayName = "CorridorRadius";

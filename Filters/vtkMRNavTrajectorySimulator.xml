@@ -245,6 +245,17 @@
       <StringVectorProperty name="Uncertainty" command="SetUncertainty" number_of_elements="1" default_values="" panel_visibility="advanced">
         <Documentation>The members' spreads, NAME=SPREAD terms over the default set (magnetisation 5%, drag 20%, sphere-radius 5%, flow-amplitude 20%, flow-phase 0.05 s, gradient 5%); empty: that set.</Documentation>
       </StringVectorProperty>
+      <IntVectorProperty name="EnsembleShare" command="SetEnsembleShare" number_of_elements="1" default_values="0" panel_visibility="never">
+        <IntRangeDomain name="range" min="0" />
+        <Documentation>With Ensemble Shares above 1, judge only the members k with k mod Ensemble Shares equal to this (one MPI rank's share, mrnav plan --np N): they are listed in the field data (EnsembleMember...), with no verdict.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="EnsembleShares" command="SetEnsembleShares" number_of_elements="1" default_values="1" panel_visibility="never">
+        <IntRangeDomain name="range" min="1" />
+        <Documentation>The number of shares the members are split into; 1: all members here.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="EnsembleOutcomes" command="SetEnsembleOutcomes" number_of_elements="1" default_values="" panel_visibility="never">
+        <Documentation>Every member's judgement made elsewhere (the ranks' shares merged), as a JSON array of {"member", "succeeded", "max_deviation_mm", "at_mm", "reason"}: the verdict is given from them instead of running the members here. Empty: the members run here.</Documentation>
+      </StringVectorProperty>
       <IntVectorProperty name="SuggestChanges" command="SetSuggestChanges" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool" />
         <Documentation>When the plan is not safe, find the smallest single change that makes it safe (G_max, sphere radius, Tp, flow rate, duty cycle, disturbance observer gain), each by bisection with the simulation itself (with Ensemble Members set, judged over every member), and show it in the Plan panel and the report. Each suggestion costs several runs.</Documentation>

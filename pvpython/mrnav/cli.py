@@ -59,9 +59,10 @@ def _parser():
             sub.add_argument("--out", required=True, metavar="FILE.vtp",
                              help="output polyline (required)")
         elif name == "plan":
-            from .plan import add_plan_arguments
+            from .plan import add_plan_arguments, add_plan_ranks_argument
 
             add_plan_arguments(sub)
+            add_plan_ranks_argument(sub)
         elif name == "bench":
             from .bench import add_bench_arguments
 

@@ -74,7 +74,6 @@ OPTION_PROPERTIES = {
     ("plan", "--kalman-force-uncertainty"): (SIMULATOR, "KalmanForceUncertainty", "value"),
     ("plan", "--disturbance-observer"): (SIMULATOR, "DisturbanceObserverGain", "value"),
     ("plan", "--mismatch"): (SIMULATOR, "Mismatch", "value"),
-    ("plan", "--ensemble"): (SIMULATOR, "EnsembleMembers", "value"),
     ("plan", "--uncertainty"): (SIMULATOR, "Uncertainty", "value"),
     ("paper-figures", "--flow-rate"): (SIMULATOR, "FlowRate", "value"),
     ("navigate", "--host"): (NAVIGATION, "ScannerHost", "value"),

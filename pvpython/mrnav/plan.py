@@ -19,6 +19,10 @@ from .pipeline import (FLOW_DIRECTIONS, RADIUS_ARRAY, PlanPipeline, check_center
 from .plugin import MRNavError, load_plugin, progress, quiet_vtk_errors, say
 from .scene import PlanMarks, render_scene, render_steps
 
+# Plant members a plan is judged over unless told (CLI.md). The GUI's
+# simulator has 0 (Ensemble Members): there every Apply would run them all.
+DEFAULT_ENSEMBLE = 32
+
 
 def add_plan_arguments(sub):
     """The plan options; those that set a filter property take its default
@@ -188,7 +192,7 @@ def add_plan_arguments(sub):
                      help="what the plant knows and the controller does not: magnetisation, "
                           "drag, sphere-radius, flow-amplitude, gradient as relative changes "
                           "(-3%% or -0.03), flow-phase in s (default: none)")
-    sub.add_argument("--ensemble", type=int, metavar="N",
+    sub.add_argument("--ensemble", type=int, default=DEFAULT_ENSEMBLE, metavar="N",
                      help="judge the plan over N plant members drawn from the uncertainty set "
                           "(the controller nominal), verdict safe|marginal|unsafe; 0: the "
                           "nominal run alone (default %(default)s)")
@@ -202,6 +206,14 @@ def add_plan_arguments(sub):
     sub.add_argument("--out", required=True, metavar="DIR",
                      help="output folder (required), made if missing")
     defaults.apply(sub, "plan")
+
+
+def add_plan_ranks_argument(sub):
+    """`plan --np N` (the sweep has its own: its members on the ranks)."""
+    sub.add_argument("--np", type=int, default=1, metavar="N",
+                     help="judge the --ensemble members on N MPI ranks (mpirun pvbatch); the "
+                          "plan and its suggestions run in this process (default 1: here, on "
+                          "every core)")
 
 
 def plan_parser(prog="mrnav plan"):
@@ -291,6 +303,8 @@ def check_plan_values(args):
     gain = getattr(args, "disturbance_observer", 0.0)
     if not (math.isfinite(gain) and 0.0 <= gain <= 1.0):
         raise MRNavError("--disturbance-observer must be in [0, 1] (got %s)" % gain)
+    if getattr(args, "np", 1) < 1:
+        raise MRNavError("--np must be at least 1 (got %d)" % args.np)
     if getattr(args, "ensemble", 0) < 0:
         raise MRNavError("--ensemble must be 0 or more (got %d)" % args.ensemble)
     # Upper bounds of the filters' own ranges (beyond them the filter would
@@ -649,7 +663,12 @@ def run_plan(args, phantom=None):
                  "to find what would make it safe) ...")
     else:
         progress("mrnav plan: simulating the navigation ...")
-    plan = PlanPipeline(centerline).configure(args, suggest=suggest).simulate(args)
+    plan = PlanPipeline(centerline).configure(args, suggest=suggest)
+    if getattr(args, "np", 1) > 1 and args.ensemble:
+        from .ensemble_ranks import judge_members_on_ranks
+
+        plan.simulator.EnsembleOutcomes = judge_members_on_ranks(args, centerline)
+    plan.simulate(args)
     timing["simulation"] = 1000.0 * (time.time() - stage)
     stage = time.time()
     plan.assess()

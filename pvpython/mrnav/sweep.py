@@ -16,14 +16,14 @@ import argparse
 import copy
 import csv
 import itertools
-import json
 import os
-import shutil
 import subprocess
 import tempfile
 import time
 
-from .pipeline import FlowFiles, PlanPipeline, check_centerline
+from .mpi_ranks import (gather_rows, global_controller, mpirun_command, rank_and_size,
+                        read_whole_centerline)
+from .pipeline import FlowFiles, PlanPipeline
 from .plan import add_plan_arguments, check_plan_values, open_centerline, plan_parser
 from .plugin import (MRNavError, child_environment, load_plugin, progress, quiet_vtk_errors,
                      say)
@@ -126,20 +126,6 @@ def _field_number(field, name):
     return array.GetValue(0)
 
 
-def _read_whole_centerline(path):
-    """This process's own copy of the whole path. Under MPI a ParaView reader
-    gives each rank only its piece of the file, and every member needs the
-    whole path."""
-    from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
-
-    reader = vtkXMLPolyDataReader()
-    reader.SetFileName(path)
-    reader.Update()
-    polydata = reader.GetOutput()
-    check_centerline(polydata, path)
-    return polydata
-
-
 class MemberRunner:
     """The plan's pipeline, built once and re-run for each member."""
 
@@ -151,7 +137,7 @@ class MemberRunner:
             if not args.centerline:
                 raise MRNavError("on MPI ranks the sweep reads a --centerline FILE.vtp; "
                                  "'./mrnav sweep --np N' extracts it from --image first")
-            self.path = _read_whole_centerline(args.centerline)
+            self.path = read_whole_centerline(args.centerline)
             centerline = simple.PVTrivialProducer()
             centerline.GetClientSideObject().SetOutput(self.path)
         else:
@@ -188,34 +174,6 @@ def _failed_member(message):
             "max_norm_mT_per_m": None, "pns_max_percent": None, "transit_time_s": None,
             "corridor_violations": None, "termination": "not-run", "verdict": "unsafe",
             "success_probability": None, "error": message}
-
-
-def _controller():
-    from vtkmodules.vtkParallelCore import vtkMultiProcessController
-
-    return vtkMultiProcessController.GetGlobalController()
-
-
-def _gather_rows(controller, rows):
-    """All ranks' {member index: row} on rank 0 (empty elsewhere), as JSON text
-    through one GatherV of bytes."""
-    from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
-    from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
-    import numpy
-
-    text = json.dumps({str(index): row for index, row in rows.items()}).encode()
-    send = numpy_to_vtk(numpy.frombuffer(text, dtype=numpy.uint8), deep=1,
-                        array_type=vtkUnsignedCharArray().GetDataType())
-    receive = vtkUnsignedCharArray()
-    controller.GatherV(send, receive, 0)
-    if controller.GetLocalProcessId() != 0:
-        return {}
-    # Each rank's object, one after another: '{...}{...}'.
-    gathered, decoder, data, at = {}, json.JSONDecoder(), vtk_to_numpy(receive).tobytes().decode(), 0
-    while at < len(data):
-        part, at = decoder.raw_decode(data, at)
-        gathered.update({int(index): row for index, row in part.items()})
-    return gathered
 
 
 def _format(value):
@@ -266,14 +224,7 @@ def _run_on_ranks(args, argv):
     reported before any rank starts."""
     from .files import write_polydata
 
-    mpirun = shutil.which("mpirun") or shutil.which("mpiexec")
-    if mpirun is None:
-        raise MRNavError("--np %d needs mpirun (apt-get install openmpi-bin)" % args.np)
-    launcher = [mpirun, "-np", str(args.np)]
-    version = subprocess.run([mpirun, "--version"], capture_output=True, text=True).stdout
-    if "Open MPI" in version or "OpenRTE" in version:
-        # More ranks than cores is allowed (a laptop, a CI machine).
-        launcher.append("--oversubscribe")
+    launcher = mpirun_command(args.np)
     centerline, _, _ = open_centerline(args)
     os.makedirs(args.out, exist_ok=True)
     handle, path_file = tempfile.mkstemp(prefix=".partial-path-", suffix=".vtp", dir=args.out)
@@ -299,9 +250,8 @@ def run_sweep(args, argv):
     if args.np < 1:
         raise MRNavError("--np must be at least 1")
     names, members = sweep_members(args, _without(argv, ("--param", "--members", "--np")))
-    controller = _controller()
-    rank = controller.GetLocalProcessId() if controller else 0
-    size = controller.GetNumberOfProcesses() if controller else 1
+    controller = global_controller()
+    rank, size = rank_and_size(controller)
     # This process is one of several ranks (started by mpirun), or alone.
     on_ranks = size > 1
     if args.np > 1 and not on_ranks:
@@ -334,7 +284,7 @@ def run_sweep(args, argv):
             progress("mrnav sweep: %d of %d members on this rank, about %.0f s left"
                 % (done, len(mine), left))
     if size > 1:
-        rows = _gather_rows(controller, rows)
+        rows = gather_rows(controller, rows)
     if rank != 0:
         return
     if sorted(rows) != list(range(len(members))):

@@ -111,6 +111,19 @@ EnsembleMemberOutcome judgeMember(const NavigationModel& model,
 
 } // namespace
 
+std::vector<EnsembleMemberOutcome> ensemblePlants(const PlanScenario& scenario,
+                                                  const EnsembleOptions& options)
+{
+  std::vector<EnsembleMemberOutcome> outcomes(
+    static_cast<std::size_t>(std::max(options.members, 0)));
+  for (int k = 0; k < options.members; ++k) {
+    outcomes[static_cast<std::size_t>(k)].member = k;
+    outcomes[static_cast<std::size_t>(k)].mismatch =
+      ensembleMember(options.uncertainty, scenario.options.plantMismatch, options.seed, k);
+  }
+  return outcomes;
+}
+
 std::vector<EnsembleMemberOutcome> judgeEnsembleMembers(const PlanScenario& scenario,
                                                         const EnsembleOptions& options,
                                                         int share,
@@ -123,13 +136,8 @@ std::vector<EnsembleMemberOutcome> judgeEnsembleMembers(const PlanScenario& scen
   if (shares < 1 || share < 0 || share >= shares)
     throw std::invalid_argument("judgeEnsembleMembers: share " + std::to_string(share) + " of " +
                                 std::to_string(shares));
-  std::vector<EnsembleMemberOutcome> outcomes(static_cast<std::size_t>(options.members));
   // The members of the other shares: their plants, not their runs.
-  for (int k = 0; k < options.members; ++k) {
-    outcomes[static_cast<std::size_t>(k)].member = k;
-    outcomes[static_cast<std::size_t>(k)].mismatch =
-      ensembleMember(options.uncertainty, scenario.options.plantMismatch, options.seed, k);
-  }
+  std::vector<EnsembleMemberOutcome> outcomes = ensemblePlants(scenario, options);
   std::vector<int> mine;
   for (int k = share; k < options.members; k += shares)
     mine.push_back(k);

@@ -38,11 +38,8 @@ UncertaintySet parseUncertaintySet(const std::string& text);
 
 struct EnsembleOptions
 {
-  /// 0: the nominal run alone. Not yet the 32 CLI.md names: with the
-  /// designed gains a force the controller does not know (3 % of the
-  /// magnetisation) sags the sphere by millimetres (PHYSICS.md), so half the
-  /// members of even a straight gravity hold leave its corridor today, and
-  /// every plan would read marginal until the controller rejects bias.
+  /// 0: the nominal run alone (the GUI's default, where every Apply would
+  /// run them all; the CLI judges 32 unless told, as CLI.md says).
   int members = 0;
   int threads = 2; ///< 1: all in the calling thread
   std::uint64_t seed = 0;
@@ -100,6 +97,11 @@ void wilsonInterval(int successes, int trials, double& low, double& high);
 EnsembleVerdict judgeEnsemble(const PlanScenario& scenario,
                               bool nominalSafe,
                               const EnsembleOptions& options);
+
+/// Every member with its plant and nothing judged (not succeeded): what
+/// judgeEnsembleMembers fills, or another process's judgements do.
+std::vector<EnsembleMemberOutcome> ensemblePlants(const PlanScenario& scenario,
+                                                  const EnsembleOptions& options);
 
 /// The members k with k mod shares = share run (one share of several, e.g.
 /// an MPI rank's); every outcome carries its member and plant, the others
