@@ -281,6 +281,9 @@ QString parameterLabel(const QString& parameter)
   if (parameter == QLatin1String("tp")) {
     return tr("Tp");
   }
+  if (parameter == QLatin1String("update-period")) {
+    return tr("gradient update period");
+  }
   if (parameter == QLatin1String("flow-rate")) {
     return tr("flow rate");
   }
@@ -330,10 +333,14 @@ QString pqMRNavSuggestionText(const pqMRNavPlanResults& results)
       const bool ratio = s.Unit.isEmpty() || s.Unit == QLatin1String("1");
       const QString members =
         s.Members > 0 ? tr(" (in %1 of %2 members)").arg(s.Succeeded).arg(s.Members) : QString();
-      safe << QStringLiteral("%1 %2%3%4")
+      // The loop runs at the slower of the two periods: Tp goes down with it.
+      const QString tp =
+        s.Parameter == QLatin1String("update-period") ? tr(", Tp no longer") : QString();
+      safe << QStringLiteral("%1 %2%3%4%5")
                 .arg(parameterLabel(s.Parameter))
                 .arg(QString::number(s.Value, 'g', 6))
                 .arg(ratio ? QString() : QStringLiteral(" ") + s.Unit)
+                .arg(tp)
                 .arg(members);
     } else {
       none << parameterLabel(s.Parameter);

@@ -29,7 +29,8 @@ struct pqMRNavCue
 /// arrays, mrnav::AddSuggestions), in the plan option's unit.
 struct pqMRNavSuggestion
 {
-  QString Parameter;  // gmax, sphere-radius, tp, flow-rate, duty-cycle, disturbance-observer
+  QString Parameter;  // gmax, sphere-radius, tp, update-period, flow-rate, duty-cycle,
+                      // disturbance-observer
   double Value = 0.0; // NaN when no value of the range is safe
   QString Unit;
   bool Feasible = false; // the plan with Value was simulated and judged safe

@@ -385,10 +385,11 @@ def proof_text(item):
     return "; " + "; ".join(parts) if parts else ""
 
 
-def suggestion_lines(suggestions):
+def suggestion_lines(suggestions, tp_s=None):
     """What report.json's "suggestions" say would make an unsafe plan safe:
     one line per change found, or one line saying none was. None when the
-    search did not run (no suggestions at all)."""
+    search did not run (no suggestions at all). `tp_s`, the plan's T_p: a
+    faster gradient update lowers it too when it is slower."""
     if not suggestions:
         return []
     found, tried = [], []
@@ -405,8 +406,11 @@ def suggestion_lines(suggestions):
                              "(%s %g), e.g. timed to a low-flow phase or with the flow "
                              "reduced%s" % (item["value"], option, item["value"], proof))
                 continue
-            found.append("would be safe with %s %g%s%s" % (
-                option, item["value"], "" if unit == "1" else " (%s)" % unit, proof))
+            also = ""
+            if item["parameter"] == "update-period" and tp_s and tp_s > item["value"] + 1e-12:
+                also = " --tp %g" % item["value"]
+            found.append("would be safe with %s %g%s%s%s" % (
+                option, item["value"], "" if unit == "1" else " (%s)" % unit, also, proof))
     if found:
         return found
     return ["no single change was found that makes it safe (tried %s)" % ", ".join(tried)]
@@ -861,7 +865,7 @@ def run_plan(args, phantom=None):
         if cue["severity"] != "info":
             say("mrnav plan: %s: %s" % (cue["severity"], cue["message"]))
     if report.get("verdict", "safe" if report["feasible"] else "unsafe") != "safe" and suggest:
-        for line in suggestion_lines(report.get("suggestions")):
+        for line in suggestion_lines(report.get("suggestions"), args.tp):
             say("mrnav plan: " + line)
     held = report.get("outcome", {}).get("localisation_time_s", 0.0)
     if held:

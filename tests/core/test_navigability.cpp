@@ -192,8 +192,8 @@ TEST(Navigability, TooWeakForGravityNeedsTheGmaxJustAboveTheHoldingGradient)
   ASSERT_FALSE(judgeScenario(scenario).safe);
 
   const Timed timed = suggest(scenario);
-  ASSERT_EQ(timed.suggestions.size(), 6u);
-  EXPECT_EQ(timed.lines.size(), 6u); // one per parameter
+  ASSERT_EQ(timed.suggestions.size(), 7u);
+  EXPECT_EQ(timed.lines.size(), 7u); // one per parameter
   const Suggestion& gmax = find(timed.suggestions, "gmax");
   ASSERT_TRUE(gmax.safeThen) << gmax.note;
   EXPECT_EQ(gmax.unit, "mT/m");
@@ -395,7 +395,7 @@ TEST(Navigability, UnreachableTargetGetsNoValueAnywhereInOneOrTwoThreads)
   scenario.parameters.operation.dutyCycle = 0.5;
   scenario.options.timeLimit_s = 0.5;
   const Timed two = suggest(scenario);
-  ASSERT_EQ(two.suggestions.size(), 6u);
+  ASSERT_EQ(two.suggestions.size(), 7u);
   for (const Suggestion& s : two.suggestions) {
     expectNoValue(s);
     // The monotone ones try their far end; the radius (both ways), T_p and
@@ -451,7 +451,7 @@ TEST(Navigability, WithAnEnsembleEveryCandidateMustPassInEveryMember)
   SuggestionSearch search;
   search.ensemble.members = 8;
   const Timed timed = suggest(scenario, search);
-  ASSERT_EQ(timed.suggestions.size(), 6u);
+  ASSERT_EQ(timed.suggestions.size(), 7u);
   const Suggestion& gmax = find(timed.suggestions, "gmax");
   ASSERT_TRUE(gmax.safeThen) << gmax.note;
   EXPECT_GT(gmax.value, 37.0);
@@ -512,4 +512,54 @@ TEST(Navigability, AMarginalPlanIsToldTheObserverGainThatPassesInEveryMember)
   EXPECT_NE(judgeEnsemble(below, judgeScenario(below).safe, search.ensemble).verdict,
             RobustVerdict::Safe);
   std::printf("observer gain found: %.2f (%s)\n", observer.value, observer.note.c_str());
+}
+
+TEST(Navigability, AMarginalPlanIsToldTheFasterLoopThatPassesInEveryMember)
+{
+  // The same marginal hold: a member's unknown force drifts the sphere at
+  // millimetres per second, more than a 0.1 s loop answers before it has
+  // sagged out. A faster gradient update (T_p lowered with it: the loop runs
+  // at the slower of the two) passes in every member; the grid value one
+  // step slower does not.
+  const PathInterpolant path = straightPath(12e-3);
+  PlanScenario scenario = scenarioOn(path);
+  scenario.parameters.scanner.maxGradient_T_per_m = 40e-3;
+  ASSERT_DOUBLE_EQ(scenario.parameters.timing.gradientUpdatePeriod_s, 0.1);
+  SuggestionSearch search;
+  search.ensemble.members = 8;
+  ASSERT_NE(judgeEnsemble(scenario, true, search.ensemble).verdict, RobustVerdict::Safe);
+  const Timed timed = suggest(scenario, search);
+  const Suggestion& faster = find(timed.suggestions, "update-period");
+  ASSERT_TRUE(faster.safeThen) << faster.note;
+  EXPECT_EQ(faster.unit, "s");
+  EXPECT_LT(faster.value, 0.1);
+  EXPECT_GE(faster.value, search.minSamplePeriod_s - 1e-12);
+  ASSERT_TRUE(faster.proof.has_value());
+  EXPECT_EQ(faster.proof->robust.succeeded, 8);
+  // The candidate as the search planned it, and the one step slower.
+  const auto atPeriod = [&](double period) {
+    PlanScenario s = scenario;
+    s.parameters.timing.gradientUpdatePeriod_s = period;
+    s.parameters.timing.samplePeriod_s = std::min(period, s.parameters.timing.samplePeriod_s);
+    return judgeEnsemble(s, judgeScenario(s).safe, search.ensemble).verdict;
+  };
+  EXPECT_EQ(atPeriod(faster.value), RobustVerdict::Safe);
+  if (faster.value + search.updatePeriodStep_s < 0.1 - 1e-9) {
+    EXPECT_NE(atPeriod(faster.value + search.updatePeriodStep_s), RobustVerdict::Safe);
+  }
+  std::printf("update period found: %.3f s (%s)\n", faster.value, faster.note.c_str());
+}
+
+TEST(Navigability, AnInterleavedLoopIsSpedUpByWholeInterleavePeriods)
+{
+  // Interleaved, the gradients change at the start of a propulsion window:
+  // every update period tried is a whole number of interleave periods.
+  const PathInterpolant path = straightPath(12e-3);
+  PlanScenario scenario = scenarioOn(path);
+  scenario.parameters.scanner.maxGradient_T_per_m = 20e-3; // too weak: searched
+  scenario.parameters.operation.dutyCycle = 0.8;
+  scenario.parameters.operation.interleavePeriod_s = 0.025;
+  const Suggestion faster = find(suggestChanges(scenario), "update-period");
+  EXPECT_NE(faster.note.find("0.025 s steps (interleave periods)"), std::string::npos)
+    << faster.note;
 }

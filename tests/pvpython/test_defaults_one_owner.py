@@ -46,6 +46,9 @@ COMMAND_OWNED = {
     ("bench", "--large-size"): "the bench's large synthetic volume",
     ("sweep", "--members"): "Monte Carlo members per grid point, the sweep's",
     ("sweep", "--np"): "MPI ranks, the sweep's",
+    ("plan", "--np"): "MPI ranks for the plan's ensemble",
+    ("plan", "--ensemble"): "CLI.md's 32 members; the GUI's simulator has 0 (every Apply runs them)",
+    ("sweep", "--ensemble"): "the plan's 32 members, per grid point",
 }
 # Choices that name a property's enumeration: (command, option) ->
 # (proxy, property, names left out: those the option's absence means).

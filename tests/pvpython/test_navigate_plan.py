@@ -29,8 +29,10 @@ check = failures.check
 phantom = simple.MRNavVesselPhantom(Shape=2)
 centerline = write_polydata(simple.OutputPort(phantom, 1), os.path.join(tmp, "s-curve.vtp"))
 plan_dir = os.path.join(tmp, "plan")
+# Judged nominally (--ensemble 0): the S-curve at 0.4 ml/s is safe on its own
+# plant, marginal over an ensemble, which navigate refuses (checked below).
 run = run_mrnav("plan", "--centerline", centerline, "--flow-rate", "0.4", "--no-suggestions",
-                "--out", plan_dir)
+                "--ensemble", "0", "--out", plan_dir)
 summary = "not run"
 if check(run.returncode == 0, "plan failed (%d): %s" % (run.returncode, run.stderr[-600:])):
     with open(os.path.join(plan_dir, "report.json")) as f:
@@ -113,5 +115,20 @@ if check(run.returncode == 0, "plan failed (%d): %s" % (run.returncode, run.stde
               and "Traceback" not in bad.stderr,
               "navigate %s: status %d, stderr %r (wanted exit 2 and one line naming %r)"
               % (" ".join(arguments), bad.returncode, bad.stderr.strip()[-400:], words))
+
+# The same plan judged over the default ensemble is marginal: not flown.
+marginal_dir = os.path.join(tmp, "marginal-plan")
+run = run_mrnav("plan", "--centerline", centerline, "--flow-rate", "0.4", "--no-suggestions",
+                "--out", marginal_dir)
+if check(run.returncode == 0, "the marginal plan failed (%d): %s"
+         % (run.returncode, run.stderr[-600:])):
+    with open(os.path.join(marginal_dir, "report.json")) as f:
+        verdict = json.load(f)["verdict"]
+    check(verdict == "marginal", "the S-curve at 0.4 ml/s over 32 members: %r" % verdict)
+    nav = run_mrnav("navigate", "--plan", marginal_dir, "--scanner-simulator", timeout=300)
+    said = [line for line in nav.stderr.splitlines() if line.startswith("mrnav: ")]
+    check(nav.returncode == 2 and len(said) == 1 and "marginal under model error" in said[0]
+          and "--override-safety" in said[0],
+          "navigate of a marginal plan: status %d, %r" % (nav.returncode, nav.stderr[-400:]))
 
 failures.finish("navigate --plan: " + summary)

@@ -3,7 +3,10 @@ and the verdict"): `plan --ensemble N [--uncertainty ...] [--mismatch ...]`
 on the straight phantom's exact centerline, where the coils must hold the
 sphere against gravity (35.5 mT/m of the 40):
 
-- without --ensemble the report says the nominal verdict and no "robust";
+- with --ensemble 0 the report says the nominal verdict and no "robust";
+- without --ensemble 32 members judge it: the straight hold at 0.1 s updates
+  is marginal, the search suggests a faster gradient update (with T_p) that
+  holds in every member, and planned with it the plan is safe;
 - members whose plants are the nominal one (every spread 0) all succeed:
   "safe", success probability 1, gradients.seq written;
 - members with up to 30 % less magnetisation include plants that cannot be
@@ -50,13 +53,39 @@ def plan(name, *extra, suggest=False):
     return run, report, out
 
 
-run, nominal, out = plan("nominal")
+run, nominal, out = plan("nominal", "--ensemble", "0")
 if nominal:
-    check(nominal["robust"] is None, "no ensemble, yet robust = %r" % nominal["robust"])
+    check(nominal["robust"] is None, "--ensemble 0, yet robust = %r" % nominal["robust"])
     check(nominal["verdict"] == ("safe" if nominal["feasible"] else "unsafe"),
           "the nominal verdict %r against feasible %r" % (nominal["verdict"], nominal["feasible"]))
     check(nominal["feasible"], "the straight phantom's nominal plan is not safe: %s"
           % nominal["unsafe_reasons"])
+
+# Unless told, the plan is judged over 32 members (CLI.md). At the paper's
+# 0.1 s gradient updates the straight gravity hold is marginal: a member's
+# 5 % force error sinks the sphere at millimetres per second, faster than
+# a 0.1 s loop answers it. The search finds the faster loop that holds in
+# every member, and planned with it the plan is safe.
+run, default, out = plan("default", suggest=True)
+faster = None
+if default:
+    check(default["robust"] and default["robust"]["members"] == 32,
+          "the default ensemble: %r" % default["robust"])
+    check(default["verdict"] == "marginal", "the straight hold at 0.1 s updates: verdict %r"
+          % default["verdict"])
+    found = [s for s in default["suggestions"] if s["parameter"] == "update-period"]
+    if check(found and found[0]["verdict_then"] == "safe" and found[0]["value"] < 0.1,
+             "no faster gradient update is suggested: %r" % default["suggestions"]):
+        faster = found[0]["value"]
+        check("would be safe with --update-period %g (s) --tp %g; in 32 of 32" % (faster, faster)
+              in run.stdout + run.stderr, "the CLI does not say the faster loop: %s"
+              % (run.stdout + run.stderr)[-800:])
+if faster:
+    run, again, out = plan("faster-loop", "--update-period", "%g" % faster, "--tp", "%g" % faster)
+    if again:
+        check(again["verdict"] == "safe" and again["robust"]["succeeded"] == 32,
+              "re-planned at %g s updates: verdict %r (%r)"
+              % (faster, again["verdict"], again["robust"]))
 
 run, same, out = plan("same-plant", "--ensemble", "4", "--uncertainty", NOMINAL_SET)
 if same:

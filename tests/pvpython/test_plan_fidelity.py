@@ -67,7 +67,9 @@ class Plan:
     def __init__(self, name, centerline, options):
         self.name, self.options = name, list(options)
         self.out = os.path.join(tmp, name)
-        run = run_mrnav("plan", "--centerline", centerline, *options, "--out", self.out)
+        # The files against the nominal run (--ensemble 0).
+        run = run_mrnav("plan", "--centerline", centerline, "--ensemble", "0", *options,
+                        "--out", self.out)
         self.said = run.stdout + run.stderr
         self.ok = check(run.returncode == 0, "plan %s (%s) failed (%d): %s"
                         % (name, " ".join(options), run.returncode, run.stderr[-800:]))

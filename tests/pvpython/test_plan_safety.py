@@ -33,7 +33,8 @@ out = os.path.join(tmp, "plan")
 
 
 def plan(*options):
-    run = run_mrnav("plan", "--centerline", centerline, "--out", out, *options)
+    # The nominal interlocks (--ensemble 0); under model error: test_plan_ensemble.
+    run = run_mrnav("plan", "--centerline", centerline, "--out", out, "--ensemble", "0", *options)
     check(run.returncode == 0, "plan %s failed (%d): %s" % (options, run.returncode, run.stderr))
     with open(os.path.join(out, "report.json")) as f:
         return json.load(f), run.stdout + run.stderr

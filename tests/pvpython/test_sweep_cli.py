@@ -61,8 +61,10 @@ phantom = simple.MRNavVesselPhantom(Shape=0)
 centerline = os.path.join(tmp, "straight.vtp")
 simple.SaveData(centerline, proxy=simple.OutputPort(phantom, 1), DataMode="Binary")
 
+# The nominal verdict (--ensemble 0): the members' verdicts under model
+# error are the robust sweep's below.
 grid = ["--param", "sphere-radius=0.2,0.3", "--param", "flow=constant,normal", "--members", "2",
-        "--tracking-noise", "0.05", "--seed", "5"]
+        "--tracking-noise", "0.05", "--seed", "5", "--ensemble", "0"]
 serial = os.path.join(tmp, "serial")
 status, out, err = mrnav_cli("sweep", "--centerline", centerline, *grid, "--out", serial)
 check(status == 0, "the serial sweep failed (%s): %s" % (status, err.strip()))
@@ -85,7 +87,7 @@ if rows:
                                                       row["reached_target"]))
         check(float(row["max_deviation_mm"]) > 0.0 and float(row["max_norm_mT_per_m"]) > 0.0,
               "member %s has no deviation or no gradient" % row["member"])
-        # No --ensemble: the verdict is the nominal one, with no probability.
+        # --ensemble 0: the verdict is the nominal one, with no probability.
         check(row["verdict"] == ("safe" if row["feasible"] == "1" else "unsafe") and
               row["success_probability"] == "",
               "member %s: verdict %r, probability %r against feasible %s"
@@ -118,7 +120,7 @@ if rows:
     plan_dir = os.path.join(tmp, "plan")
     status, out, err = mrnav_cli("plan", "--centerline", centerline, "--sphere-radius", "0.3",
                                  "--flow", "normal", "--tracking-noise", "0.05", "--seed", "6",
-                                 "--out", plan_dir)
+                                 "--ensemble", "0", "--out", plan_dir)
     check(status == 0, "the reference plan failed: %s" % err.strip())
     if status == 0:
         with open(os.path.join(plan_dir, "report.json")) as f:
@@ -174,7 +176,7 @@ with open(flow_file, "w") as f:
     f.write("time,flow\n")
     for k in range(21):  # one 1 s period, closed: the last sample repeats the first
         f.write("%.2f,%.6f\n" % (0.05 * k, 1.0 + 0.5 * math.sin(2.0 * math.pi * 0.05 * k)))
-flow_grid = ["--param", "flow=constant,%s" % flow_file, "--preset", "paper"]
+flow_grid = ["--param", "flow=constant,%s" % flow_file, "--preset", "paper", "--ensemble", "0"]
 outputs = []
 for ranks in ("1", "2") if shutil.which("mpirun") else ("1",):
     folder = os.path.join(tmp, "flow-file-np" + ranks)
@@ -190,14 +192,14 @@ if len(outputs) == 2:
     check(outputs[0] == outputs[1], "the flow-file sweep differs on 2 ranks")
 
 # Members without noise are the same run: said, not hidden.
-status, out, err = mrnav_cli("sweep", "--centerline", centerline, "--param", "gmax=40",
+status, out, err = mrnav_cli("sweep", "--centerline", centerline, "--ensemble", "0", "--param", "gmax=40",
                              "--members", "2", "--out", os.path.join(tmp, "no-noise"))
 check(status == 0 and "identical" in out, "no warning about noiseless members: %s" % out)
 
 # The fidelity options vary like the others; an X,Y,Z option's values are
 # separated by ';'. The patient position turns the scanner's axes, not the
 # run: the same deviation and |G| (a norm) either way.
-status, out, err = mrnav_cli("sweep", "--centerline", centerline, "--param",
+status, out, err = mrnav_cli("sweep", "--centerline", centerline, "--ensemble", "0", "--param",
                              "start-offset=0,0,0;1,0,0", "--param", "patient-position=HFS,FFS",
                              "--out", os.path.join(tmp, "fidelity"))
 check(status == 0, "the sweep of start-offset and patient-position failed: %s" % err.strip())

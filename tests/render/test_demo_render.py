@@ -94,26 +94,35 @@ elif not 25.0 < corridor_errors[0]["from_mm"] <= corridor_errors[0]["to_mm"] <= 
     failures.append("corridor exit at %s-%s mm, expected in the second bend"
                     % (corridor_errors[0]["from_mm"], corridor_errors[0]["to_mm"]))
 
-# What would make it navigable, checked by planning again with it.
+# Judged over CLI.md's default ensemble, the S-curve fails in every member
+# too; each parameter was searched, and a value found is proven by planning
+# again with it.
+robust = report.get("robust") or {}
+if report.get("verdict") != "unsafe" or robust.get("members") != 32 or robust.get("succeeded"):
+    failures.append("the demo's verdict under model error: %r, %r"
+                    % (report.get("verdict"), robust))
 OPTION_OF = {"gmax": "--gmax", "sphere-radius": "--sphere-radius", "tp": "--tp",
-             "flow-rate": "--flow-rate", "duty-cycle": "--duty-cycle"}
-working = [s for s in report.get("suggestions", []) if s["value"] is not None]
-if not working:
-    failures.append("no single change is suggested for the S-curve: %s"
-                    % report.get("suggestions"))
-else:
+             "update-period": "--update-period", "flow-rate": "--flow-rate",
+             "duty-cycle": "--duty-cycle", "disturbance-observer": "--disturbance-observer"}
+searched = [s["parameter"] for s in report.get("suggestions", [])]
+if sorted(searched) != sorted(OPTION_OF):
+    failures.append("the search did not try every parameter: %s" % searched)
+for change in report.get("suggestions", []):
+    if change["value"] is None:
+        if not change.get("note"):
+            failures.append("%s has neither a value nor a note" % change["parameter"])
+        continue
     from mrnav.plan import plan_parser, run_plan
 
-    change = working[0]
+    arguments = [OPTION_OF[change["parameter"]], repr(change["value"])]
+    if change["parameter"] == "update-period":
+        arguments += ["--tp", repr(min(change["value"], report["inputs"]["tp_s"]))]
     again = run_plan(plan_parser().parse_args(
-        ["--centerline", os.path.join(plan_out, "centerline.vtp"),
-         OPTION_OF[change["parameter"]], repr(change["value"]), "--out", plan_out + "-again"]))
-    print("suggested %s = %s %s: feasible %s, max deviation %.3f mm"
-          % (change["parameter"], change["value"], change["unit"], again["feasible"],
-             again["outcome"]["max_deviation_mm"]))
-    if not again["feasible"] or change["verdict_then"] != "safe":
-        failures.append("the plan with %s = %s is not safe: %s"
-                        % (change["parameter"], change["value"], again.get("unsafe_reasons")))
+        ["--centerline", os.path.join(plan_out, "centerline.vtp"), *arguments,
+         "--out", plan_out + "-again-" + change["parameter"]]))
+    if again.get("verdict") != "safe" or change["verdict_then"] != "safe":
+        failures.append("the plan with %s is not safe: %s"
+                        % (" ".join(arguments), again.get("unsafe_reasons")))
 
 for failure in failures:
     print("FAIL:", failure, file=sys.__stdout__)

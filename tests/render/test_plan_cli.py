@@ -31,7 +31,8 @@ write_polydata(simple.OutputPort(phantom, 1), centerline)
 
 out = os.path.join(tmp, "plan-out")
 shutil.rmtree(out, ignore_errors=True)
-status = main(["plan", "--centerline", centerline, "--preset", "paper", "--out", out])
+status = main(["plan", "--centerline", centerline, "--preset", "paper", "--ensemble", "0",
+               "--out", out])
 if status != 0:
     failures.append("plan on the straight phantom failed with status %s" % status)
 expected = ["report.json", "centerline.vtp", "corridor.vtp", "trajectory.vtp", "timeseries.csv",

@@ -412,6 +412,38 @@ Range samplePeriodRange(const PlanScenario& scenario, const SuggestionSearch& se
     });
 }
 
+Range updatePeriodRange(const PlanScenario& scenario, const SuggestionSearch& search)
+{
+  const TimingParameters& timing = scenario.parameters.timing;
+  const double dt = timing.integrationStep_s;
+  // Interleaved, the gradients change at the start of a propulsion window:
+  // a whole number of interleave periods; else whole physics steps.
+  const bool interleaved = scenario.parameters.operation.dutyCycle < 1.0;
+  const double wanted =
+    interleaved ? scenario.parameters.operation.interleavePeriod_s : search.updatePeriodStep_s;
+  const double step = static_cast<double>(std::max(1L, std::lround(wanted / dt))) * dt;
+  return gridRange(
+    SuggestedParameter::UpdatePeriod,
+    "the gradient update period",
+    "s",
+    timing.gradientUpdatePeriod_s,
+    { step, Toward::Down, search.minSamplePeriod_s },
+    [scenario](double value) {
+      PlanScenario s = scenario;
+      s.parameters.timing.gradientUpdatePeriod_s = value;
+      // The loop runs at the slower of the two periods (GainDesign.h).
+      s.parameters.timing.samplePeriod_s = std::min(value, s.parameters.timing.samplePeriod_s);
+      return s;
+    },
+    [&](double fewest) {
+      return Wording{ number(step) + " s steps" + (interleaved ? " (interleave periods)" : "") +
+                        " down to " + number(fewest) + " s, with Tp no longer",
+                      "the gradients are already updated every " +
+                        number(timing.gradientUpdatePeriod_s) + " s, at or below the " +
+                        number(fewest) + " s the search goes to" };
+    });
+}
+
 Range flowRange(const PlanScenario& scenario, const SuggestionSearch& search)
 {
   const FlowWaveform waveform = scenario.options.flow.waveform;
@@ -561,12 +593,13 @@ std::vector<Suggestion> suggestChanges(const PlanScenario& scenario,
                                       scanned(radiusDownRange(scenario, search)),
                                       scanned(radiusUpRange(scenario, search)),
                                       scanned(samplePeriodRange(scenario, search)),
+                                      scanned(updatePeriodRange(scenario, search)),
                                       flowRange(scenario, search),
                                       dutyCycleRange(scenario, search),
                                       scanned(observerRange(scenario, search)) };
   // Ranges of each suggestion, in the order they are returned.
-  const std::vector<std::vector<std::size_t>> parameters = { { 0 }, { 1, 2 }, { 3 },
-                                                             { 4 }, { 5 },    { 6 } };
+  const std::vector<std::vector<std::size_t>> parameters = { { 0 }, { 1, 2 }, { 3 }, { 4 },
+                                                             { 5 }, { 6 },    { 7 } };
 
   std::vector<RangeResult> results(ranges.size());
   std::vector<std::exception_ptr> failures(ranges.size());

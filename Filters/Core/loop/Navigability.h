@@ -17,6 +17,11 @@
 //   tp             down, multiples of the integration step, to 10 ms (the
 //                  fastest position tracking an MR scanner gives) or the
 //                  integration step when that is longer
+//   update-period  down, 10 ms steps (whole interleave periods when
+//                  interleaved), to 10 ms, Tp lowered with it: the loop
+//                  runs at the slower of the two, so a faster Tp alone does
+//                  not make the loop faster; what rejects a force the model
+//                  lacks before the sphere drifts far is a faster loop
 //   flow-rate      down, 0.05 ml/s steps of the mean flow (2 % of it below
 //                  0.5 ml/s), to half of it (never to no flow: blood flow is
 //                  not a setting, and a plan safe only without it is not
@@ -29,7 +34,7 @@
 // G_max, the flow and the duty cycle make a plan safer the further they go:
 // the far end of the range is simulated first, and if even it is not safe
 // the parameter gets no value and a note. Safety is not monotone in the
-// sphere radius (force ∝ r³, drag ∝ r, less room), in T_p (fresher
+// sphere radius (force ∝ r³, drag ∝ r, less room), in T_p and the update period (fresher
 // positions, noisier velocities) nor in the observer's gain (it answers an
 // unknown force faster, and lags one that changes within the cardiac
 // cycle more): their ranges are scanned first on a
@@ -63,6 +68,7 @@ enum class SuggestedParameter
   MaximumGradient,
   SphereRadius,
   SamplePeriod,
+  UpdatePeriod,
   FlowRate,
   DutyCycle,
   DisturbanceObserver
@@ -74,6 +80,7 @@ inline constexpr NamedValue<SuggestedParameter> kSuggestedParameterNames[] = {
   { SuggestedParameter::MaximumGradient, "gmax", "maximum gradient" },
   { SuggestedParameter::SphereRadius, "sphere-radius", "sphere radius" },
   { SuggestedParameter::SamplePeriod, "tp", "sample period" },
+  { SuggestedParameter::UpdatePeriod, "update-period", "gradient update period" },
   { SuggestedParameter::FlowRate, "flow-rate", "flow rate" },
   { SuggestedParameter::DutyCycle, "duty-cycle", "duty cycle" },
   { SuggestedParameter::DisturbanceObserver, "disturbance-observer", "disturbance observer" },
@@ -124,7 +131,8 @@ struct SuggestionSearch
   /// leaves in the narrowest corridor: closer to closing the corridor the
   /// setpoint speed (and with it the verdict) would turn again.
   double maxRadiusRoomShare = 0.5;
-  double minSamplePeriod_s = 10e-3;
+  double minSamplePeriod_s = 10e-3;  ///< and the fewest seconds between gradient updates
+  double updatePeriodStep_s = 10e-3; ///< interleaved: the interleave period
   /// Grid of T_p, rounded to whole integration steps; 0: the integration step.
   double samplePeriodStep_s = 0.0;
   double flowStep_m3_per_s = 0.05e-6;
