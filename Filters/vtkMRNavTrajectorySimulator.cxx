@@ -187,6 +187,7 @@ vtkMRNavTrajectorySimulator::vtkMRNavTrajectorySimulator()
   this->EnsembleMembers = mrnav::EnsembleOptions().members;
   this->EnsembleShare = 0;
   this->EnsembleShares = 1;
+  this->EnsembleThreads = 0;
   this->SafetyMargin = corridor.safetyMargin_m * kMillimetresPerMetre;
 
   this->EnumerationTable = ::EnumerationTable();
@@ -932,7 +933,9 @@ mrnav::EnsembleOptions vtkMRNavTrajectorySimulator::EnsembleOptionsOf() const
 {
   mrnav::EnsembleOptions ensemble;
   ensemble.members = this->EnsembleMembers;
-  ensemble.threads = std::max(1u, std::thread::hardware_concurrency());
+  ensemble.threads = this->EnsembleThreads > 0
+                       ? this->EnsembleThreads
+                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   ensemble.seed = static_cast<std::uint64_t>(this->Seed);
   ensemble.uncertainty = mrnav::parseUncertaintySet(this->Uncertainty);
   return ensemble;

@@ -249,6 +249,10 @@ public:
   vtkGetMacro(EnsembleShare, int);
   vtkSetClampMacro(EnsembleShares, int, 1, 100000);
   vtkGetMacro(EnsembleShares, int);
+  /// Threads the members run on; 0: every core (several MPI ranks on one
+  /// machine share its cores).
+  vtkSetClampMacro(EnsembleThreads, int, 0, 1024);
+  vtkGetMacro(EnsembleThreads, int);
   /// Every member's judgement made elsewhere (the ranks' shares merged), as
   /// JSON [{"member", "succeeded", "max_deviation_mm", "at_mm", "reason"}]:
   /// summarised into the verdict instead of running the members here.
@@ -440,6 +444,7 @@ private:
   std::string Uncertainty;
   int EnsembleShare;
   int EnsembleShares;
+  int EnsembleThreads;
   std::string EnsembleOutcomes;
   int PathIndex = 0;
   std::string RadiusArrayName = "MaximumInscribedSphereRadius";

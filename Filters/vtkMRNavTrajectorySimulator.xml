@@ -253,6 +253,10 @@
         <IntRangeDomain name="range" min="1" />
         <Documentation>The number of shares the members are split into; 1: all members here.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="EnsembleThreads" command="SetEnsembleThreads" number_of_elements="1" default_values="0" panel_visibility="never">
+        <IntRangeDomain name="range" min="0" />
+        <Documentation>Threads the members run on; 0: every core. Several MPI ranks on one machine share its cores.</Documentation>
+      </IntVectorProperty>
       <StringVectorProperty name="EnsembleOutcomes" command="SetEnsembleOutcomes" number_of_elements="1" default_values="" panel_visibility="never">
         <Documentation>Every member's judgement made elsewhere (the ranks' shares merged), as a JSON array of {"member", "succeeded", "max_deviation_mm", "at_mm", "reason"}: the verdict is given from them instead of running the members here. Empty: the members run here.</Documentation>
       </StringVectorProperty>

@@ -19,7 +19,7 @@ import tempfile
 
 from .files import write_polydata
 from .mpi_ranks import (gather_rows, global_controller, mpirun_command, rank_and_size,
-                        read_whole_centerline)
+                        read_whole_centerline, threads_per_rank)
 from .plugin import MRNavError, child_environment, say
 
 RANK_SCRIPT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "ensemble_rank.py")
@@ -83,6 +83,7 @@ def _judge_share(options, centerline, rank, size):
     pipeline = PlanPipeline(producer, FlowFiles(whole=True)).configure(options)
     pipeline.simulator.EnsembleShare = rank
     pipeline.simulator.EnsembleShares = size
+    pipeline.simulator.EnsembleThreads = threads_per_rank()
     pipeline.run_locally(options)
     simulated = pipeline.simulator.GetClientSideObject().GetOutputDataObject(0)
     return _member_rows(simulated.GetFieldData())

@@ -3,6 +3,7 @@
 collective that brings every rank's {index: row} to rank 0."""
 
 import json
+import os
 import shutil
 import subprocess
 
@@ -70,3 +71,10 @@ def read_whole_centerline(path):
     polydata = reader.GetOutput()
     check_centerline(polydata, path)
     return polydata
+
+
+def threads_per_rank():
+    """This rank's share of its machine's cores: the ranks mpirun put on one
+    machine share it (Open MPI and MPICH say how many they are)."""
+    local = os.environ.get("OMPI_COMM_WORLD_LOCAL_SIZE") or os.environ.get("MPI_LOCALNRANKS")
+    return max(1, (os.cpu_count() or 1) // max(1, int(local or 1)))

@@ -22,7 +22,7 @@ import tempfile
 import time
 
 from .mpi_ranks import (gather_rows, global_controller, mpirun_command, rank_and_size,
-                        read_whole_centerline)
+                        read_whole_centerline, threads_per_rank)
 from .pipeline import FlowFiles, PlanPipeline
 from .plan import add_plan_arguments, check_plan_values, open_centerline, plan_parser
 from .plugin import (MRNavError, child_environment, load_plugin, progress, quiet_vtk_errors,
@@ -144,9 +144,13 @@ class MemberRunner:
             centerline, _, _ = open_centerline(args)
         quiet_vtk_errors()
         self.pipeline = PlanPipeline(centerline, flow_files)
+        self.on_ranks = on_ranks
 
     def run(self, plan):
-        field = self.pipeline.configure(plan).run_locally(plan)
+        self.pipeline.configure(plan)
+        if self.on_ranks:
+            self.pipeline.simulator.EnsembleThreads = threads_per_rank()
+        field = self.pipeline.run_locally(plan)
         feasible = _field_number(field, "Feasible") > 0.5
         # Under model error (--ensemble N) the ensemble's verdict and share
         # of members that succeed; otherwise the nominal verdict alone.
