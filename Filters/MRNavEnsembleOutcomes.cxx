@@ -84,6 +84,14 @@ std::vector<EnsembleMemberOutcome> ParseEnsembleOutcomes(const std::string& json
                                   " has no boolean \"succeeded\"");
     }
     EnsembleMemberOutcome& outcome = plants[static_cast<std::size_t>(k)];
+    // Judgements of another ensemble (seed, spreads, mismatch) are refused.
+    const auto plant = row.find("mismatch");
+    if (plant != row.end() &&
+        (!plant->is_string() || plant->get<std::string>() != outcome.mismatch.text())) {
+      throw std::invalid_argument("ensemble outcomes: member " + std::to_string(k) +
+                                  " was judged on another plant (" + plant->dump() +
+                                  ") than this ensemble's (" + outcome.mismatch.text() + ")");
+    }
     outcome.succeeded = succeeded->get<bool>();
     outcome.maxDeviation_m = finiteNumber(row, "max_deviation_mm", k) * 1e-3;
     outcome.maxDeviationAbscissa_m = finiteNumber(row, "at_mm", k) * 1e-3;

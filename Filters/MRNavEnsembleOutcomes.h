@@ -25,7 +25,8 @@ constexpr const char* kEnsembleMemberMismatchArray = "EnsembleMemberMismatch";
 void AddEnsembleMembers(vtkFieldData* field, const std::vector<EnsembleMemberOutcome>& outcomes);
 
 /// `plants` (every member, by member: ensemblePlants) with the judgements of
-/// `json`, which must name each member exactly once. Throws
+/// `json`, which must name each member exactly once (and, where a row gives
+/// its "mismatch", on the plant `plants` has for it). Throws
 /// std::invalid_argument naming what is wrong.
 std::vector<EnsembleMemberOutcome> ParseEnsembleOutcomes(const std::string& json,
                                                          std::vector<EnsembleMemberOutcome> plants);

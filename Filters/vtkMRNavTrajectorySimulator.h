@@ -254,7 +254,8 @@ public:
   vtkSetClampMacro(EnsembleThreads, int, 0, 1024);
   vtkGetMacro(EnsembleThreads, int);
   /// Every member's judgement made elsewhere (the ranks' shares merged), as
-  /// JSON [{"member", "succeeded", "max_deviation_mm", "at_mm", "reason"}]:
+  /// JSON [{"member", "succeeded", "max_deviation_mm", "at_mm", "reason",
+  /// "mismatch" (optional: checked against this ensemble's plant)}]:
   /// summarised into the verdict instead of running the members here.
   /// "": the members run here.
   vtkSetStdStringFromCharMacro(EnsembleOutcomes);

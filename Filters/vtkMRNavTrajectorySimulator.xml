@@ -258,7 +258,7 @@
         <Documentation>Threads the members run on; 0: every core. Several MPI ranks on one machine share its cores.</Documentation>
       </IntVectorProperty>
       <StringVectorProperty name="EnsembleOutcomes" command="SetEnsembleOutcomes" number_of_elements="1" default_values="" panel_visibility="never">
-        <Documentation>Every member's judgement made elsewhere (the ranks' shares merged), as a JSON array of {"member", "succeeded", "max_deviation_mm", "at_mm", "reason"}: the verdict is given from them instead of running the members here. Empty: the members run here.</Documentation>
+        <Documentation>Every member's judgement made elsewhere (the ranks' shares merged), as a JSON array of {"member", "succeeded", "max_deviation_mm", "at_mm", "reason" and optionally "mismatch", checked against this ensemble's plant}: the verdict is given from them instead of running the members here. Empty: the members run here.</Documentation>
       </StringVectorProperty>
       <IntVectorProperty name="SuggestChanges" command="SetSuggestChanges" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool" />

@@ -6,10 +6,12 @@
 # position independent.
 #
 #   base      units, constants, named enumerations, the model parameters, pchip
-#   geometry  the path, its curvature and frames, corridors, surface topology
+#   geometry  the path, its curvature and frames, corridors, surface topology,
+#             vessel networks as graphs
 #   imaging   voxel grids, vesselness, the lumen, minimal paths, centre lines
 #   io        checks of the files users give (images, flow tables)
-#   physics   blood flow, drag, magnetic force, the sphere's dynamics
+#   physics   blood flow, drag, magnetic force, the sphere's dynamics, the flow
+#             split over a vessel network
 #   safety    the scanner's limits, nerve stimulation, the verdict, Pulseq
 #   control   PID, tracking filters, the velocity setpoint, gain design, coils
 #   loop      the navigation model, its components and the offline run

@@ -64,11 +64,13 @@ def _member_rows(field):
     deviation = field.GetArray("EnsembleMemberMaxDeviation")
     abscissa = field.GetArray("EnsembleMemberAbscissa")
     reason = field.GetAbstractArray("EnsembleMemberReason")
+    plant = field.GetAbstractArray("EnsembleMemberMismatch")
     return {int(members.GetValue(n)): {"member": int(members.GetValue(n)),
                                        "succeeded": bool(succeeded.GetValue(n)),
                                        "max_deviation_mm": deviation.GetValue(n),
                                        "at_mm": abscissa.GetValue(n),
-                                       "reason": reason.GetValue(n)}
+                                       "reason": reason.GetValue(n),
+                                       "mismatch": plant.GetValue(n)}
             for n in range(members.GetNumberOfTuples())}
 
 

@@ -7,8 +7,8 @@ members judged on MPI ranks give the verdict they give judged here.
   CLI says it used the ranks, and no scratch file is left;
 - the simulator summarises judgements handed to it (EnsembleOutcomes)
   instead of running the members: the verdict, count and worst member are
-  the given ones; a set that misses a member, names one twice or is not
-  JSON is refused in one line;
+  the given ones; a set that misses a member, names one twice, was judged
+  on another member's plant or is not JSON is refused in one line;
 - --np 0 exits 2 naming it, with nothing written."""
 
 import json
@@ -97,6 +97,8 @@ if check(not error, "the given judgements are refused: %s" % error):
 for outcomes, expected in ((json.dumps(GIVEN[:1]), "1 of 2 members judged"),
                            (json.dumps([GIVEN[1], GIVEN[1]]), "member 0 is judged twice"),
                            ("[{]", "not a JSON array"),
+                           (json.dumps([GIVEN[0], dict(GIVEN[1], mismatch="gradient=+1%")]),
+                            "member 0 was judged on another plant (\"gradient=+1%\")"),
                            (json.dumps([GIVEN[0], dict(GIVEN[1], max_deviation_mm="x")]),
                             "member 0 has no finite \"max_deviation_mm\"")):
     _, error = judged(outcomes)
