@@ -5,6 +5,7 @@ set(classes
   vtkMRNavLumenSurface
   vtkMRNavTrajectorySimulator
   vtkMRNavVesselCenterline
+  vtkMRNavVesselNetwork
   vtkMRNavVesselPhantom)
 
 vtk_module_add_module(MRNav::Filters
@@ -24,4 +25,5 @@ paraview_add_server_manager_xmls(
     vtkMRNavLumenSurface.xml
     vtkMRNavTrajectorySimulator.xml
     vtkMRNavVesselCenterline.xml
+    vtkMRNavVesselNetwork.xml
     vtkMRNavVesselPhantom.xml)

@@ -12,6 +12,7 @@ COMMANDS = [
     ("centerline", "vessel centerline between an injection site and targets"),
     ("plan", "corridor, closed-loop simulation and gradient waveforms for a path"),
     ("sweep", "a parameter sweep / Monte Carlo ensemble, optionally on MPI ranks"),
+    ("network", "the whole vessel network of a centerline file, with the flow in every branch"),
     ("paper-figures", "the analogues of the originating paper's figures"),
     ("bench", "timing of the standard scenarios"),
     ("navigate", "the real-time closed loop over OpenIGTLink (the launcher runs mrnav-navigator)"),
@@ -71,6 +72,10 @@ def _parser():
             from .sweep import add_sweep_arguments
 
             add_sweep_arguments(sub)
+        elif name == "network":
+            from .network import add_network_arguments
+
+            add_network_arguments(sub)
         elif name == "navigate":
             from .navigate import add_navigate_arguments
 
@@ -161,6 +166,11 @@ def main(argv):
             from .sweep import run_sweep
 
             run_sweep(args, argv[argv.index("sweep") + 1:])
+            return 0
+        if args.command == "network":
+            from .network import run_network
+
+            run_network(args)
             return 0
         if args.command == "paper-figures":
             from .paper_figures import run_paper_figures

@@ -24,10 +24,11 @@ CENTERLINE = "MRNavVesselCenterline"
 PHANTOM = "MRNavVesselPhantom"
 FLOW_READER = "MRNavFlowWaveformReader"
 NAVIGATION = "MRNavNavigation"
+NETWORK = "MRNavVesselNetwork"
 
 # The proxy group of each proxy used here.
 GROUPS = {SIMULATOR: "filters", WAVEFORM: "filters", CENTERLINE: "filters", PHANTOM: "sources",
-          FLOW_READER: "sources", NAVIGATION: "misc"}
+          FLOW_READER: "sources", NAVIGATION: "misc", NETWORK: "filters"}
 
 # (command, option) -> (proxy, property, kind). Kinds: "value" as the
 # property holds it; "name": the enumeration name of its value; "point":
@@ -76,6 +77,9 @@ OPTION_PROPERTIES = {
     ("plan", "--mismatch"): (SIMULATOR, "Mismatch", "value"),
     ("plan", "--uncertainty"): (SIMULATOR, "Uncertainty", "value"),
     ("paper-figures", "--flow-rate"): (SIMULATOR, "FlowRate", "value"),
+    ("network", "--flow-rate"): (NETWORK, "InletFlowRate", "value"),
+    ("network", "--flow-split"): (NETWORK, "FlowSplit", "name"),
+    ("network", "--merge-tolerance"): (NETWORK, "MergeTolerance", "value"),
     ("navigate", "--host"): (NAVIGATION, "ScannerHost", "value"),
     ("navigate", "--port"): (NAVIGATION, "ScannerPort", "value"),
     ("navigate", "--device"): (NAVIGATION, "PositionDevice", "value"),

@@ -219,3 +219,21 @@ TEST(NetworkFlow, BadNetworksAreRefusedNamingTheProblem)
   closed.branches = { { 0, 1, 0.01, 1e-3 }, { 1, 2, 0.01, 1e-3 }, { 2, 1, 0.01, 1e-3 } };
   EXPECT_NE(thrown(closed, 0, poiseuille()).find("no outlet besides its inlet"), std::string::npos);
 }
+
+TEST(VesselGraph, DistancesFollowTheShortestWayRoundALoop)
+{
+  // The collateral loop: node 2 is 0.02 + 0.005 away through the short
+  // vessel (branch 2), not 0.02 + 0.01 through the long one.
+  VesselGraph graph;
+  graph.nodes = 4;
+  graph.branches = {
+    { 0, 1, 0.02, 1.5e-3 }, { 1, 2, 0.01, 1e-3 }, { 2, 1, 0.005, 0.5e-3 }, { 2, 3, 0.02, 1.5e-3 }
+  };
+  std::vector<int> arriving;
+  const std::vector<double> distance = graph.distancesFrom(0, &arriving);
+  EXPECT_DOUBLE_EQ(distance[2], 0.025);
+  EXPECT_DOUBLE_EQ(distance[3], 0.045);
+  EXPECT_EQ(arriving[0], -1);
+  EXPECT_EQ(arriving[2], 2);
+  EXPECT_EQ(arriving[3], 3);
+}

@@ -1,8 +1,11 @@
 #include "VesselGraph.h"
 
 #include <cmath>
+#include <functional>
+#include <queue>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace mrnav {
 
@@ -59,6 +62,39 @@ int VesselGraph::loopsFrom(int start) const
   for (const VesselBranch& branch : branches)
     branchesReached += reached[static_cast<std::size_t>(branch.from)] ? 1 : 0;
   return nodesReached == 0 ? 0 : branchesReached - nodesReached + 1;
+}
+
+std::vector<double> VesselGraph::distancesFrom(int start, std::vector<int>* arrivingBranch) const
+{
+  std::vector<double> distance(static_cast<std::size_t>(nodes),
+                               std::numeric_limits<double>::infinity());
+  std::vector<int> arriving(static_cast<std::size_t>(nodes), -1);
+  if (start >= 0 && start < nodes) {
+    const std::vector<std::vector<int>> at = incidence();
+    using Entry = std::pair<double, int>;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+    distance[static_cast<std::size_t>(start)] = 0.0;
+    open.push({ 0.0, start });
+    while (!open.empty()) {
+      const auto [d, node] = open.top();
+      open.pop();
+      if (d > distance[static_cast<std::size_t>(node)])
+        continue;
+      for (const int b : at[static_cast<std::size_t>(node)]) {
+        const VesselBranch& branch = branches[static_cast<std::size_t>(b)];
+        const int other = branch.from == node ? branch.to : branch.from;
+        const double through = d + branch.length_m;
+        if (through < distance[static_cast<std::size_t>(other)]) {
+          distance[static_cast<std::size_t>(other)] = through;
+          arriving[static_cast<std::size_t>(other)] = b;
+          open.push({ through, other });
+        }
+      }
+    }
+  }
+  if (arrivingBranch)
+    *arrivingBranch = std::move(arriving);
+  return distance;
 }
 
 void checkVesselGraph(const VesselGraph& graph)

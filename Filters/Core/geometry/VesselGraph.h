@@ -4,6 +4,7 @@
 // the circle of Willis): nothing here assumes a tree.
 #pragma once
 
+#include <limits>
 #include <vector>
 
 namespace mrnav {
@@ -30,6 +31,10 @@ struct VesselGraph
   /// Independent loops of the graph reached from `start` (branches − nodes
   /// + 1 over that part): 0 for a tree.
   int loopsFrom(int start) const;
+  /// The distance along the branches from `start` to each node (infinite
+  /// where none leads), and the branch each node is reached through on its
+  /// shortest way (-1 for `start` and the unreached): a tree of the graph.
+  std::vector<double> distancesFrom(int start, std::vector<int>* arrivingBranch = nullptr) const;
 };
 
 /// Throws std::invalid_argument naming the first branch with a node out of

@@ -14,6 +14,7 @@
 // relative to the outlets' common pressure. SI throughout.
 #pragma once
 
+#include "NamedValues.h"
 #include "VesselGraph.h"
 
 #include <map>
@@ -25,6 +26,11 @@ enum class FlowSplitRule
 {
   Murray,
   Poiseuille
+};
+
+inline constexpr NamedValue<FlowSplitRule> kFlowSplitRuleNames[] = {
+  { FlowSplitRule::Murray, "murray", "Murray's law" },
+  { FlowSplitRule::Poiseuille, "poiseuille", "Poiseuille network" },
 };
 
 struct NetworkFlowOptions

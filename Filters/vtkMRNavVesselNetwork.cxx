@@ -1,0 +1,301 @@
+#include "vtkMRNavVesselNetwork.h"
+
+#include "MRNavFailure.h"
+#include "MRNavFieldData.h"
+#include "MRNavPieces.h"
+
+#include "FlowWaveform.h"
+#include "ModelParameters.h"
+#include "NetworkFlow.h"
+#include "VesselNetworkBuilder.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkIdList.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+#include <stdexcept>
+#include <vector>
+
+vtkStandardNewMacro(vtkMRNavVesselNetwork);
+
+namespace {
+
+constexpr double kMillimetresPerMetre = 1e3;
+constexpr double kMillilitresPerCubicMetre = 1e6;
+constexpr double kMillipascalsPerPascal = 1e3;
+
+vtkSmartPointer<vtkDoubleArray> DoubleArray(const char* name)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  return array;
+}
+
+vtkSmartPointer<vtkIntArray> IntArray(const char* name)
+{
+  auto array = vtkSmartPointer<vtkIntArray>::New();
+  array->SetName(name);
+  return array;
+}
+
+std::string Millimetres(double m)
+{
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f mm", m * kMillimetresPerMetre);
+  return text;
+}
+
+/// The network end nearest `source` (m); throws when it lies farther than
+/// `tolerance` lumen radii from it.
+int NearestEnd(const mrnav::VesselNetwork& network, const Eigen::Vector3d& source, double tolerance)
+{
+  const std::vector<int> ends = network.graph.ends();
+  if (ends.empty())
+    throw std::invalid_argument("the network has no ends: it is all loops");
+  int nearest = ends.front();
+  for (const int end : ends) {
+    if ((network.nodePositions[static_cast<std::size_t>(end)] - source).norm() <
+        (network.nodePositions[static_cast<std::size_t>(nearest)] - source).norm())
+      nearest = end;
+  }
+  // The lumen radius there: of the one branch that ends at it.
+  double radius = 0.0;
+  for (std::size_t b = 0; b < network.graph.branches.size(); ++b) {
+    const mrnav::VesselBranch& branch = network.graph.branches[b];
+    if (branch.from == nearest)
+      radius = network.branchRadii[b].front();
+    if (branch.to == nearest)
+      radius = network.branchRadii[b].back();
+  }
+  const double distance =
+    (network.nodePositions[static_cast<std::size_t>(nearest)] - source).norm();
+  if (tolerance > 0.0 && distance > tolerance * radius) {
+    throw std::invalid_argument("the source is " + Millimetres(distance) +
+                                " from the nearest end of the network (lumen radius " +
+                                Millimetres(radius) +
+                                " there): put it at an end, in the file's frame and unit");
+  }
+  return nearest;
+}
+
+} // namespace
+
+vtkMRNavVesselNetwork::vtkMRNavVesselNetwork()
+{
+  const mrnav::NetworkFlowOptions flow;
+  const mrnav::ModelParameters model;
+  // The plan's default mean flow.
+  this->InletFlowRate =
+    mrnav::FlowWaveform::kPaperConstantFlowRate_m3_per_s * kMillilitresPerCubicMetre;
+  this->FlowSplit = static_cast<int>(flow.rule);
+  this->BloodViscosity = model.blood.viscosity_Pa_s * kMillipascalsPerPascal;
+  mrnav::appendEnumeration(this->EnumerationTable, "FlowSplit", mrnav::kFlowSplitRuleNames);
+}
+
+int vtkMRNavVesselNetwork::RequestData(vtkInformation*,
+                                       vtkInformationVector** inputVector,
+                                       vtkInformationVector* outputVector)
+{
+  if (mrnav::IsLaterPiece(outputVector)) {
+    return 1; // rank 0 holds the whole result (MRNavPieces.h)
+  }
+  this->LastErrorMessage.clear();
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  if (!input || input->GetNumberOfLines() == 0) {
+    return mrnav::ReportFailure(
+      this, this->LastErrorMessage, "the input has no polylines: a centerline is needed");
+  }
+  vtkDataArray* radius = input->GetPointData()->GetArray("MaximumInscribedSphereRadius");
+  if (!radius) {
+    return mrnav::ReportFailure(this,
+                                this->LastErrorMessage,
+                                "the centerline has no 'MaximumInscribedSphereRadius' point "
+                                "array (the lumen radius)");
+  }
+  if (!(std::isfinite(this->UnitScale) && this->UnitScale > 0.0)) {
+    return mrnav::ReportFailure(
+      this, this->LastErrorMessage, "the unit scale must be a positive number");
+  }
+  if (!(std::isfinite(this->InletFlowRate) && this->InletFlowRate >= 0.0)) {
+    return mrnav::ReportFailure(
+      this, this->LastErrorMessage, "the inlet flow rate must be a number of ml/s, not negative");
+  }
+
+  const double toMetres = this->UnitScale / kMillimetresPerMetre;
+  const double flip = this->InputIsRAS ? -1.0 : 1.0;
+  std::vector<Eigen::Vector3d> points(static_cast<std::size_t>(input->GetNumberOfPoints()));
+  std::vector<double> radii(points.size());
+  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i) {
+    double p[3];
+    input->GetPoint(i, p);
+    points[static_cast<std::size_t>(i)] =
+      Eigen::Vector3d(flip * p[0], flip * p[1], p[2]) * toMetres;
+    radii[static_cast<std::size_t>(i)] = radius->GetTuple1(i) * toMetres;
+  }
+  std::vector<std::vector<std::size_t>> cells;
+  vtkNew<vtkIdList> ids;
+  input->GetLines()->InitTraversal();
+  while (input->GetLines()->GetNextCell(ids)) {
+    std::vector<std::size_t> cell;
+    for (vtkIdType n = 0; n < ids->GetNumberOfIds(); ++n)
+      cell.push_back(static_cast<std::size_t>(ids->GetId(n)));
+    cells.push_back(cell);
+  }
+
+  mrnav::VesselNetwork network;
+  mrnav::NetworkFlow flow;
+  int inlet = -1;
+  const auto rule = static_cast<mrnav::FlowSplitRule>(this->FlowSplit);
+  try {
+    network =
+      mrnav::buildVesselNetwork(points, cells, radii, this->MergeTolerance / kMillimetresPerMetre);
+    const Eigen::Vector3d source = Eigen::Vector3d(flip * this->SourcePoint[0],
+                                                   flip * this->SourcePoint[1],
+                                                   this->SourcePoint[2]) *
+                                   toMetres;
+    inlet = NearestEnd(network, source, this->SourceTolerance);
+    mrnav::NetworkFlowOptions options;
+    options.rule = rule;
+    options.viscosity_Pa_s = this->BloodViscosity / kMillipascalsPerPascal;
+    flow = mrnav::splitNetworkFlow(
+      network.graph, inlet, this->InletFlowRate / kMillilitresPerCubicMetre, options);
+  } catch (const std::exception& error) {
+    return mrnav::ReportFailure(this, this->LastErrorMessage, error.what());
+  }
+
+  // Every branch away from the inlet, numbered from it outwards.
+  std::vector<int> arriving;
+  const std::vector<double> distance = network.graph.distancesFrom(inlet, &arriving);
+  const std::size_t count = network.graph.branches.size();
+  for (std::size_t b = 0; b < count; ++b) {
+    mrnav::VesselBranch& branch = network.graph.branches[b];
+    if (distance[static_cast<std::size_t>(branch.from)] >
+        distance[static_cast<std::size_t>(branch.to)]) {
+      std::swap(branch.from, branch.to);
+      std::reverse(network.branchPoints[b].begin(), network.branchPoints[b].end());
+      std::reverse(network.branchRadii[b].begin(), network.branchRadii[b].end());
+      flow.branchFlow_m3_per_s[b] = -flow.branchFlow_m3_per_s[b];
+    }
+  }
+  std::vector<int> order(count);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    const auto& x = network.graph.branches[static_cast<std::size_t>(a)];
+    const auto& y = network.graph.branches[static_cast<std::size_t>(b)];
+    return std::make_pair(distance[static_cast<std::size_t>(x.from)],
+                          distance[static_cast<std::size_t>(x.to)]) <
+           std::make_pair(distance[static_cast<std::size_t>(y.from)],
+                          distance[static_cast<std::size_t>(y.to)]);
+  });
+  std::vector<int> idOf(count);
+  for (std::size_t k = 0; k < count; ++k)
+    idOf[static_cast<std::size_t>(order[k])] = static_cast<int>(k);
+
+  vtkNew<vtkPoints> out;
+  out->SetDataTypeToDouble();
+  auto radiusOut = DoubleArray("MaximumInscribedSphereRadius");
+  auto abscissa = DoubleArray("Abscissas");
+  auto pointBranch = IntArray("BranchId");
+  const int nodes = network.graph.nodes;
+  // The junctions and ends first, one point each.
+  std::vector<double> nodeRadius(static_cast<std::size_t>(nodes), 0.0);
+  std::vector<int> nodeBranch(static_cast<std::size_t>(nodes), -1);
+  for (std::size_t b = 0; b < count; ++b) {
+    const mrnav::VesselBranch& branch = network.graph.branches[b];
+    nodeRadius[static_cast<std::size_t>(branch.from)] = network.branchRadii[b].front();
+    if (nodeRadius[static_cast<std::size_t>(branch.to)] == 0.0 ||
+        arriving[static_cast<std::size_t>(branch.to)] == static_cast<int>(b))
+      nodeRadius[static_cast<std::size_t>(branch.to)] = network.branchRadii[b].back();
+    if (branch.from == inlet)
+      nodeBranch[static_cast<std::size_t>(inlet)] = idOf[b];
+  }
+  for (int n = 0; n < nodes; ++n) {
+    const Eigen::Vector3d p =
+      network.nodePositions[static_cast<std::size_t>(n)] * kMillimetresPerMetre;
+    out->InsertNextPoint(flip * p.x(), flip * p.y(), p.z());
+    radiusOut->InsertNextValue(nodeRadius[static_cast<std::size_t>(n)] * kMillimetresPerMetre);
+    abscissa->InsertNextValue(distance[static_cast<std::size_t>(n)] * kMillimetresPerMetre);
+    const int through = arriving[static_cast<std::size_t>(n)];
+    pointBranch->InsertNextValue(through >= 0 ? idOf[static_cast<std::size_t>(through)]
+                                              : nodeBranch[static_cast<std::size_t>(n)]);
+  }
+  vtkNew<vtkCellArray> lines;
+  auto branchId = IntArray("BranchId");
+  auto parentId = IntArray("ParentBranchId");
+  auto length = DoubleArray("Length");
+  auto meanRadius = DoubleArray("MeanRadius");
+  auto flowRate = DoubleArray("FlowRate");
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::size_t b = static_cast<std::size_t>(order[k]);
+    const mrnav::VesselBranch& branch = network.graph.branches[b];
+    const std::vector<Eigen::Vector3d>& chain = network.branchPoints[b];
+    std::vector<vtkIdType> cell{ branch.from };
+    double along = distance[static_cast<std::size_t>(branch.from)];
+    for (std::size_t i = 1; i + 1 < chain.size(); ++i) {
+      along += (chain[i] - chain[i - 1]).norm();
+      const Eigen::Vector3d p = chain[i] * kMillimetresPerMetre;
+      cell.push_back(out->InsertNextPoint(flip * p.x(), flip * p.y(), p.z()));
+      radiusOut->InsertNextValue(network.branchRadii[b][i] * kMillimetresPerMetre);
+      abscissa->InsertNextValue(along * kMillimetresPerMetre);
+      pointBranch->InsertNextValue(static_cast<int>(k));
+    }
+    cell.push_back(branch.to);
+    lines->InsertNextCell(static_cast<vtkIdType>(cell.size()), cell.data());
+    branchId->InsertNextValue(static_cast<int>(k));
+    const int parent = arriving[static_cast<std::size_t>(branch.from)];
+    parentId->InsertNextValue(parent >= 0 ? idOf[static_cast<std::size_t>(parent)] : -1);
+    length->InsertNextValue(branch.length_m * kMillimetresPerMetre);
+    meanRadius->InsertNextValue(branch.radius_m * kMillimetresPerMetre);
+    flowRate->InsertNextValue(flow.branchFlow_m3_per_s[b] * kMillilitresPerCubicMetre);
+  }
+  output->SetPoints(out);
+  output->SetLines(lines);
+  output->GetPointData()->AddArray(radiusOut);
+  output->GetPointData()->AddArray(abscissa);
+  output->GetPointData()->AddArray(pointBranch);
+  for (vtkDataArray* array :
+       std::initializer_list<vtkDataArray*>{ branchId, parentId, length, meanRadius, flowRate }) {
+    output->GetCellData()->AddArray(array);
+  }
+  vtkFieldData* field = output->GetFieldData();
+  mrnav::AddFieldString(
+    field, "FlowSplit", mrnav::namedEntry(mrnav::kFlowSplitRuleNames, rule, "flow split").name);
+  mrnav::AddFieldValue(field, "InletFlowRate", this->InletFlowRate);
+  const Eigen::Vector3d at =
+    network.nodePositions[static_cast<std::size_t>(inlet)] * kMillimetresPerMetre;
+  const double inletPoint[3] = { flip * at.x(), flip * at.y(), at.z() };
+  mrnav::AddFieldVector(field, "InletPoint", inletPoint);
+  const std::vector<std::vector<int>> incidence = network.graph.incidence();
+  int junctions = 0;
+  for (const auto& branches : incidence)
+    junctions += branches.size() > 2 ? 1 : 0;
+  mrnav::AddFieldValue(field, "NumberOfJunctions", junctions);
+  mrnav::AddFieldValue(field, "NumberOfEnds", static_cast<double>(network.graph.ends().size()));
+  mrnav::AddFieldValue(field, "Loops", network.graph.loopsFrom(inlet));
+  return 1;
+}
+
+void vtkMRNavVesselNetwork::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "UnitScale: " << this->UnitScale << "\n";
+  os << indent << "InputIsRAS: " << this->InputIsRAS << "\n";
+  os << indent << "MergeTolerance: " << this->MergeTolerance << "\n";
+  os << indent << "InletFlowRate: " << this->InletFlowRate << "\n";
+  os << indent << "FlowSplit: " << this->FlowSplit << "\n";
+  os << indent << "BloodViscosity: " << this->BloodViscosity << "\n";
+}

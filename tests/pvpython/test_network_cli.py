@@ -1,0 +1,191 @@
+"""`mrnav network` (CLI.md): the whole network of centerline files shaped as
+other tools write them, with the flow in every branch.
+
+- VMTK's network extraction (one cell per branch, the junction copied a
+  few tenths of a mm apart per branch, vmtk#324): three branches whose
+  junction is one shared point, ParentBranchId from the inlet, Length and
+  MeanRadius of each, and the inlet's 5 ml/s split as Murray's law says
+  (r^3: 27/91 and 64/91) and as a Poiseuille network says (daughters at a
+  common outlet pressure share by conductance r^4/L);
+- SimVascular's tree of two-point segments in cm: refused without
+  --unit-scale (naming the unit), joined into its three branches with it;
+- a collateral loop: refused by Murray's law (naming the loop and the
+  Poiseuille split), solved as a network with Loops = 1 and flow conserved
+  at the junctions;
+- bad input exits 2 with one line naming it and no output file."""
+
+import os
+import sys
+
+import mrnav  # noqa: F401  (the plugin's environment)
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIntArray, vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from cli_support import Failures, run_mrnav, scratch  # noqa: E402
+
+tmp = scratch("network-cli")
+failures = Failures()
+check = failures.check
+
+
+class Lines:
+    def __init__(self):
+        self.points, self.radius, self.lines = vtkPoints(), vtkDoubleArray(), vtkCellArray()
+        self.radius.SetName("MaximumInscribedSphereRadius")
+        self.extra = {}
+
+    def add(self, a, b, n, r):
+        ids = []
+        for i in range(n + 1):
+            t = i / n
+            ids.append(self.points.InsertNextPoint(*[a[k] * (1 - t) + b[k] * t for k in range(3)]))
+            self.radius.InsertNextValue(r)
+        self.lines.InsertNextCell(len(ids))
+        for i in ids:
+            self.lines.InsertCellPoint(i)
+
+    def write(self, name):
+        data = vtkPolyData()
+        data.SetPoints(self.points)
+        data.SetLines(self.lines)
+        data.GetPointData().AddArray(self.radius)
+        for array in self.extra.values():
+            data.GetPointData().AddArray(array)
+        path = os.path.join(tmp, name)
+        writer = vtkXMLPolyDataWriter()
+        writer.SetFileName(path)
+        writer.SetInputData(data)
+        writer.Write()
+        return path
+
+
+def read(path):
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(path)
+    reader.Update()
+    return reader.GetOutput()
+
+
+def cell_ids(data, n):
+    ids = data.GetCell(n).GetPointIds()
+    return [ids.GetId(k) for k in range(ids.GetNumberOfIds())]
+
+
+def network(name, *arguments):
+    out = os.path.join(tmp, name + ".vtp")
+    run = run_mrnav("network", *arguments, "--out", out)
+    return run, out
+
+
+# VMTK's network extraction: the junction copied per branch.
+vmtk = Lines()
+vmtk.add((0, 0, 0), (0, 0, 60), 60, 6.0)
+vmtk.add((0.4, 0, 60.3), (-20, 0, 100), 45, 4.0)
+vmtk.add((-0.3, 0.2, 60.2), (20, 0, 100), 45, 3.0)
+vmtk_file = vmtk.write("vmtk-network.vtp")
+for split in ("murray", "poiseuille"):
+    run, out = network("vmtk-" + split, "--centerline", vmtk_file, "--source", "0,0,1",
+                       "--flow-rate", "5", "--flow-split", split)
+    if not check(run.returncode == 0, "%s: exit %d: %s" % (split, run.returncode, run.stderr)):
+        continue
+    data = read(out)
+    cells = data.GetCellData()
+    check(data.GetNumberOfCells() == 3, "%s: %d branches" % (split, data.GetNumberOfCells()))
+    trunk, left, right = (cell_ids(data, n) for n in range(3))
+    check(trunk[-1] == left[0] == right[0], "%s: the junction is not one shared point: %s %s %s"
+          % (split, trunk[-1], left[0], right[0]))
+    check([cells.GetArray("ParentBranchId").GetValue(n) for n in range(3)] == [-1, 0, 0],
+          "%s: parents" % split)
+    radii = [cells.GetArray("MeanRadius").GetValue(n) for n in range(3)]
+    lengths = [cells.GetArray("Length").GetValue(n) for n in range(3)]
+    flows = [cells.GetArray("FlowRate").GetValue(n) for n in range(3)]
+    check(abs(radii[0] - 6.0) < 1e-9 and abs(min(radii[1:]) - 3.0) < 1e-9
+          and abs(max(radii[1:]) - 4.0) < 1e-9, "radii %s" % radii)
+    check(abs(lengths[0] - 60.2) < 0.2, "trunk length %s" % lengths[0])
+    small, large = (1, 2) if radii[1] < radii[2] else (2, 1)
+    if split == "murray":
+        expected = (5 * 27 / 91, 5 * 64 / 91)
+    else:
+        g_small, g_large = 3.0 ** 4 / lengths[small], 4.0 ** 4 / lengths[large]
+        expected = (5 * g_small / (g_small + g_large), 5 * g_large / (g_small + g_large))
+    check(abs(flows[0] - 5) < 1e-9 and abs(flows[small] - expected[0]) < 1e-6
+          and abs(flows[large] - expected[1]) < 1e-6,
+          "%s: flows %s, expected 5 then %s" % (split, flows, expected))
+    check(data.GetPointData().GetArray("Abscissas").GetRange()[0] == 0.0, "abscissas from 0")
+    check("3 branches, 1 junction, 3 ends, 0 loops" in run.stdout, "summary: %s" % run.stdout)
+
+# SimVascular: two-point segments, in cm, with its arrays.
+sv = Lines()
+segments = [((0, 0, 0), (0, 0, 6), 6), ((0, 0, 6), (-2, 0, 10), 4), ((0, 0, 6), (2, 0, 10), 4)]
+for a, b, n in segments:
+    for i in range(n):
+        t0, t1 = i / n, (i + 1) / n
+        sv.add([a[k] * (1 - t0) + b[k] * t0 for k in range(3)],
+               [a[k] * (1 - t1) + b[k] * t1 for k in range(3)], 1, 0.4)
+for name in ("CenterlineId", "BranchId"):
+    array = vtkIntArray()
+    array.SetName(name)
+    for _ in range(sv.points.GetNumberOfPoints()):
+        array.InsertNextValue(0)
+    sv.extra[name] = array
+sv_file = sv.write("simvascular.vtp")
+run, out = network("sv-no-unit", "--centerline", sv_file, "--source", "0,0,0")
+check(run.returncode == 2 and "--unit-scale 10" in run.stderr and not os.path.exists(out),
+      "SimVascular without --unit-scale: %d %s" % (run.returncode, run.stderr))
+run, out = network("sv", "--centerline", sv_file, "--source", "0,0,0", "--unit-scale", "10",
+                   "--merge-tolerance", "0.01")
+if check(run.returncode == 0, "SimVascular: %s" % run.stderr):
+    data = read(out)
+    lengths = sorted(data.GetCellData().GetArray("Length").GetValue(n)
+                     for n in range(data.GetNumberOfCells()))
+    check(data.GetNumberOfCells() == 3 and abs(lengths[2] - 60.0) < 1e-6
+          and abs(lengths[0] - 10 * 20 ** 0.5) < 1e-6,
+          "SimVascular's segments as branches: %s" % lengths)
+
+# A collateral loop: inlet, two arcs between the same junctions, outlet.
+loop = Lines()
+loop.add((0, 0, -20), (0, 0, 0), 20, 3.0)
+loop.add((0, 0, 0), (8, 0, 20), 20, 2.0)
+loop.add((8, 0, 20), (0, 0, 40), 20, 2.0)
+loop.add((0, 0, 0), (-8, 0, 20), 20, 1.0)
+loop.add((-8, 0, 20), (0, 0, 40), 20, 1.0)
+loop.add((0, 0, 40), (0, 0, 60), 20, 3.0)
+loop_file = loop.write("loop.vtp")
+run, out = network("loop-murray", "--centerline", loop_file, "--source", "0,0,-20")
+check(run.returncode == 2 and "1 loop" in run.stderr and "--flow-split poiseuille" in run.stderr
+      and not os.path.exists(out), "Murray on a loop: %d %s" % (run.returncode, run.stderr))
+run, out = network("loop", "--centerline", loop_file, "--source", "0,0,-20",
+                   "--flow-split", "poiseuille", "--flow-rate", "2")
+if check(run.returncode == 0, "the loop as a network: %s" % run.stderr):
+    data = read(out)
+    check(data.GetFieldData().GetArray("Loops").GetValue(0) == 1, "Loops")
+    flows = [data.GetCellData().GetArray("FlowRate").GetValue(n)
+             for n in range(data.GetNumberOfCells())]
+    arms = sorted(flows)[:2]
+    # The arms share by r^4 (equal lengths): 16 : 1 of 2 ml/s.
+    check(data.GetNumberOfCells() == 4 and abs(arms[0] - 2 / 17) < 1e-6
+          and abs(arms[1] - 32 / 17) < 1e-6, "the loop's flows %s" % flows)
+
+# Bad input: exit 2, one line naming it, nothing written.
+missing_radius = Lines()
+missing_radius.add((0, 0, 0), (0, 0, 10), 10, 1.0)
+missing_radius.radius.SetName("Radius")
+bare = missing_radius.write("no-radius.vtp")
+for arguments, words in (
+        (["--centerline", os.path.join(tmp, "none.vtp"), "--source", "0,0,0"], "does not exist"),
+        (["--centerline", vmtk_file, "--source", "50,0,0"], "from the nearest end"),
+        (["--centerline", bare, "--source", "0,0,0"], "MaximumInscribedSphereRadius"),
+        (["--centerline", vmtk_file, "--source", "0,0,0", "--flow-rate", "-1"], "--flow-rate"),
+        (["--centerline", vmtk_file, "--source", "0,0,0", "--merge-tolerance", "0"],
+         "--merge-tolerance")):
+    out = os.path.join(tmp, "bad.vtp")
+    bad = run_mrnav("network", *arguments, "--out", out)
+    said = [line for line in bad.stderr.splitlines() if line.startswith("mrnav")]
+    check(bad.returncode == 2 and len(said) == 1 and words in said[0]
+          and "Traceback" not in bad.stderr and not os.path.exists(out),
+          "network %s: status %d, %r (wanted exit 2, one line naming %r)"
+          % (" ".join(arguments), bad.returncode, bad.stderr.strip()[-300:], words))
+
+failures.finish("network: VMTK's, SimVascular's and a loop's networks with their flows")
