@@ -4,6 +4,7 @@
 #include "MRNavFieldData.h"
 #include "MRNavPieces.h"
 
+#include "CenterlineNetwork.h"
 #include "FlowWaveform.h"
 #include "ModelParameters.h"
 #include "NetworkFlow.h"
@@ -161,8 +162,17 @@ int vtkMRNavVesselNetwork::RequestData(vtkInformation*,
   int inlet = -1;
   const auto rule = static_cast<mrnav::FlowSplitRule>(this->FlowSplit);
   try {
-    network =
-      mrnav::buildVesselNetwork(points, cells, radii, this->MergeTolerance / kMillimetresPerMetre);
+    const double tolerance = this->MergeTolerance / kMillimetresPerMetre;
+    // vmtkcenterlines' cells (and MRNav's centerline to several targets)
+    // are whole source-target paths, the trunk repeated: laid once each.
+    // Their cells start at the very same point (the source seed).
+    constexpr double kSamePoint_m = 1e-6;
+    const mrnav::CenterlinePaths found =
+      mrnav::findCenterlinePaths(points, cells, {}, radii, kSamePoint_m);
+    if (found.layout == "paths sharing their start" && found.paths.size() > 1) {
+      cells = mrnav::sharedPathsAsBranches(points, found.paths, radii, tolerance);
+    }
+    network = mrnav::buildVesselNetwork(points, cells, radii, tolerance);
     const Eigen::Vector3d source = Eigen::Vector3d(flip * this->SourcePoint[0],
                                                    flip * this->SourcePoint[1],
                                                    this->SourcePoint[2]) *

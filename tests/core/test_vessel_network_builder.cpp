@@ -200,3 +200,59 @@ TEST(VesselNetworkBuilder, BadInputIsRefusedNamingIt)
   none.cells = { { 0, 0 } };
   EXPECT_NE(thrown(none, 1.0).find("no polyline of two distinct points"), std::string::npos);
 }
+
+TEST(VesselNetworkBuilder, PathsSharingTheirTrunkBecomeATree)
+{
+  // vmtkcenterlines: one cell per source-target path, the trunk repeated
+  // (0.1 apart, as two separate computations leave it), parting at z 10.
+  Lines lines;
+  auto path = [&](double side, double wobble) {
+    std::vector<std::size_t> cell;
+    for (int i = 0; i <= 20; ++i) {
+      cell.push_back(lines.points.size());
+      const double z = i;
+      const double x = z <= 10 ? wobble : side * (z - 10);
+      lines.points.emplace_back(x, 0.0, z);
+      lines.radii.push_back(1.0);
+    }
+    lines.cells.push_back(cell);
+  };
+  path(-1.0, 0.0);
+  path(+1.0, 0.1);
+  const std::vector<std::vector<std::size_t>> branches =
+    sharedPathsAsBranches(lines.points, lines.cells, lines.radii, 0.2);
+  ASSERT_EQ(branches.size(), 2u);
+  // The second starts on the first path's point at the parting.
+  EXPECT_EQ(lines.points[branches[1].front()], Vector3d(0.0, 0.0, 10.0));
+  const VesselNetwork network = buildVesselNetwork(lines.points, branches, lines.radii, 0.2);
+  EXPECT_EQ(network.graph.nodes, 4);
+  ASSERT_EQ(network.graph.branches.size(), 3u);
+  EXPECT_NEAR(totalLength(network), 10.0 + 2 * 10.0 * std::sqrt(2.0), 1e-9);
+}
+
+TEST(VesselNetworkBuilder, APathRoundALoopJoinsTheWayItLeft)
+{
+  // Two paths from one source to one target, round either side of a ring:
+  // the second parts at z 5 and joins again at z 15, a loop.
+  Lines lines;
+  auto path = [&](double side) {
+    std::vector<std::size_t> cell;
+    for (int i = 0; i <= 20; ++i) {
+      cell.push_back(lines.points.size());
+      const double z = i;
+      const double x = z <= 5 || z >= 15 ? 0.0 : side * (5.0 - std::abs(z - 10.0));
+      lines.points.emplace_back(x, 0.0, z);
+      lines.radii.push_back(0.6);
+    }
+    lines.cells.push_back(cell);
+  };
+  path(-1.0);
+  path(+1.0);
+  const auto branches = sharedPathsAsBranches(lines.points, lines.cells, lines.radii, 0.2);
+  ASSERT_EQ(branches.size(), 2u);
+  EXPECT_EQ(lines.points[branches[1].front()], Vector3d(0.0, 0.0, 5.0));
+  EXPECT_EQ(lines.points[branches[1].back()], Vector3d(0.0, 0.0, 15.0));
+  const VesselNetwork network = buildVesselNetwork(lines.points, branches, lines.radii, 0.2);
+  EXPECT_EQ(network.graph.loopsFrom(0), 1);
+  EXPECT_EQ(network.graph.branches.size(), 4u); // in, two arms, out
+}

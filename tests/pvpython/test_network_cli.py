@@ -7,6 +7,7 @@ other tools write them, with the flow in every branch.
   MeanRadius of each, and the inlet's 5 ml/s split as Murray's law says
   (r^3: 27/91 and 64/91) and as a Poiseuille network says (daughters at a
   common outlet pressure share by conductance r^4/L);
+- vmtkcenterlines' paths that repeat their shared trunk: the trunk once;
 - SimVascular's tree of two-point segments in cm: refused without
   --unit-scale (naming the unit), joined into its three branches with it;
 - a collateral loop: refused by Murray's law (naming the loop and the
@@ -115,6 +116,31 @@ for split in ("murray", "poiseuille"):
           "%s: flows %s, expected 5 then %s" % (split, flows, expected))
     check(data.GetPointData().GetArray("Abscissas").GetRange()[0] == 0.0, "abscissas from 0")
     check("3 branches, 1 junction, 3 ends, 0 loops" in run.stdout, "summary: %s" % run.stdout)
+
+# vmtkcenterlines: one cell per source-target path, the trunk repeated in
+# each (0.2 mm apart after the common seed: two computations), parting at
+# z = 30.
+paths = Lines()
+for side, offset in ((-1, 0.0), (1, 0.2)):
+    ids = []
+    for i in range(61):
+        z = float(i)
+        x = (offset if z <= 30 else side * (z - 30) * 0.5) if i else 0.0  # one source seed
+        ids.append(paths.points.InsertNextPoint(x, 0.0, z))
+        paths.radius.InsertNextValue(2.0)
+    paths.lines.InsertNextCell(len(ids))
+    for i in ids:
+        paths.lines.InsertCellPoint(i)
+paths_file = paths.write("vmtk-centerlines.vtp")
+run, out = network("vmtk-paths", "--centerline", paths_file, "--source", "0,0,0")
+if check(run.returncode == 0, "vmtkcenterlines' paths: %s" % run.stderr):
+    data = read(out)
+    lengths = sorted(data.GetCellData().GetArray("Length").GetValue(n)
+                     for n in range(data.GetNumberOfCells()))
+    # The trunk once (30 mm), and each daughter 30 * sqrt(1.25) from the parting.
+    check(data.GetNumberOfCells() == 3 and abs(lengths[0] - 30.0) < 0.5
+          and all(abs(n - 30 * 1.25 ** 0.5) < 0.5 for n in lengths[1:]),
+          "the shared trunk laid once: %s" % lengths)
 
 # SimVascular: two-point segments, in cm, with its arrays.
 sv = Lines()

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <stdexcept>
@@ -295,6 +296,74 @@ VesselNetwork buildVesselNetwork(const std::vector<Eigen::Vector3d>& points,
   network.nodePositions.resize(static_cast<std::size_t>(network.graph.nodes));
   checkVesselGraph(network.graph);
   return network;
+}
+
+} // namespace mrnav
+
+namespace mrnav {
+
+std::vector<std::vector<std::size_t>> sharedPathsAsBranches(
+  const std::vector<Eigen::Vector3d>& points,
+  const std::vector<std::vector<std::size_t>>& paths,
+  const std::vector<double>& radii,
+  double mergeTolerance)
+{
+  std::vector<std::vector<std::size_t>> branches;
+  std::vector<std::size_t> laid; // the points of the branches so far
+  for (const std::vector<std::size_t>& path : paths) {
+    if (path.size() < 2)
+      continue;
+    if (branches.empty()) {
+      branches.push_back(path);
+      laid = path;
+      continue;
+    }
+    // Each point's nearest laid point, and whether it lies on that way.
+    std::vector<std::size_t> nearest(path.size());
+    std::vector<bool> on(path.size());
+    std::vector<double> apart(path.size()), allowed(path.size());
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      double best = std::numeric_limits<double>::infinity();
+      for (const std::size_t id : laid) {
+        const double d = (points[id] - points[path[i]]).norm();
+        if (d < best) {
+          best = d;
+          nearest[i] = id;
+        }
+      }
+      apart[i] = best;
+      allowed[i] = std::max(mergeTolerance, 0.5 * radii[path[i]]);
+      on[i] = best <= allowed[i];
+    }
+    // It parts after its first run along the way laid, and may join it
+    // again (a loop): the branch runs between.
+    std::size_t parting = 0;
+    while (parting + 1 < path.size() && on[parting + 1])
+      ++parting;
+    if (!on[0] || parting + 1 >= path.size()) {
+      if (!on[0]) { // not from the same source: a network of its own
+        branches.push_back(path);
+        laid.insert(laid.end(), path.begin(), path.end());
+      }
+      continue; // else wholly on the paths before it
+    }
+    std::size_t rejoin = parting + 1;
+    while (rejoin < path.size() && !on[rejoin])
+      ++rejoin;
+    // Two ways that part drift apart over a stretch; the junction is where
+    // they are still within half the distance that counts as one way.
+    while (parting > 0 && apart[parting] > 0.5 * allowed[parting])
+      --parting;
+    std::vector<std::size_t> branch{ nearest[parting] };
+    branch.insert(branch.end(),
+                  path.begin() + static_cast<long>(parting) + 1,
+                  path.begin() + static_cast<long>(rejoin));
+    if (rejoin < path.size())
+      branch.push_back(nearest[rejoin]);
+    laid.insert(laid.end(), branch.begin() + 1, branch.end());
+    branches.push_back(std::move(branch));
+  }
+  return branches;
 }
 
 } // namespace mrnav

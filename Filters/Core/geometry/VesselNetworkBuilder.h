@@ -44,3 +44,23 @@ VesselNetwork buildVesselNetwork(const std::vector<Eigen::Vector3d>& points,
                                  double mergeTolerance);
 
 } // namespace mrnav
+
+namespace mrnav {
+
+/// Paths that start at one source and share their way until they part
+/// (vmtkcenterlines: one cell per source-target path, the trunk repeated in
+/// each; MRNav's centerline to several targets) as polylines with the
+/// shared stretches once, for buildVesselNetwork: the first path whole,
+/// then each other from where it parts from them (the last point of its
+/// first run within the larger of `mergeTolerance` and half the lumen
+/// radius there of a point laid before) to where it joins them again (a
+/// loop) or its end, starting and ending at the laid points nearest. A path
+/// that never parts adds nothing; one that does not start on them is laid
+/// whole. Point ids are into `points`.
+std::vector<std::vector<std::size_t>> sharedPathsAsBranches(
+  const std::vector<Eigen::Vector3d>& points,
+  const std::vector<std::vector<std::size_t>>& paths,
+  const std::vector<double>& radii,
+  double mergeTolerance);
+
+} // namespace mrnav
