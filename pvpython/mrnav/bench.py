@@ -3,13 +3,14 @@ written as JSON (keys of CLI.md). The timings cover:
 - the controller update and the physics step, from the Google Benchmark
   programs;
 - the paper's whole run, and its real-time factor;
-- the plan on the VMTK aorta, by stage (when ../shared/data is there), and
-  what 32 ensemble members add to its simulation (--ensemble 32);
+- the plan on the VMTK aorta, by stage (when ../shared/data is there; the
+  model alone, --ensemble 0), and what 32 ensemble members add to its
+  simulation (--ensemble 32);
 - the centerline on the aorta (1 and 2 threads), on the aorta up-sampled 2x
   per axis and on a 512 x 512 x 400 synthetic angiogram (time and peak
   memory above the image, bench_large.py), and on the SimVascular surface;
-- a 1000-member sweep on the straight phantom, on as many MPI ranks as there
-  are cores.
+- a 1000-member sweep on the straight phantom (each member its nominal
+  run, --ensemble 0), on as many MPI ranks as there are cores.
 
 Numbers, never pass/fail: the tests assert properties, this measures."""
 
@@ -155,10 +156,12 @@ def _aorta_plan(scratch):
     say("mrnav bench: plan on the VMTK aorta ...")
     from .plan import plan_parser, run_plan
 
-    # "--option=value": the coordinates start with a minus sign.
+    # "--option=value": the coordinates start with a minus sign. The plan's
+    # stages on the model alone (--ensemble 0): what the members add is
+    # timed on its own (_ensemble_numbers).
     report = run_plan(plan_parser().parse_args(
         ["--image=" + image, "--source=" + AORTA_SOURCE, "--target=" + AORTA_TARGET,
-         "--out=" + os.path.join(scratch, "aorta")]))
+         "--ensemble=0", "--out=" + os.path.join(scratch, "aorta")]))
     return report["timing_ms"]
 
 
@@ -334,7 +337,7 @@ def _sweep_seconds(scratch, members):
     env = child_environment(for_launcher=True)
     command = [os.path.join(os.environ.get("MRNAV_ROOT", "."), "mrnav"), "sweep",
                "--centerline", centerline, "--param", "gmax=40", "--members", str(members),
-               "--tracking-noise", "0.05", "--np", str(ranks),
+               "--tracking-noise", "0.05", "--np", str(ranks), "--ensemble", "0",
                "--out", os.path.join(scratch, "sweep")]
     started = time.time()
     run = subprocess.run(command, env=env, capture_output=True, text=True)

@@ -672,6 +672,9 @@ def run_plan(args, phantom=None):
         from .ensemble_ranks import judge_members_on_ranks
 
         plan.simulator.EnsembleOutcomes = judge_members_on_ranks(args, centerline)
+    elif getattr(args, "np", 1) > 1:
+        say("mrnav plan: warning: --np %d shares the ensemble's members, and --ensemble 0 has "
+            "none: the plan runs here alone" % args.np)
     plan.simulate(args)
     timing["simulation"] = 1000.0 * (time.time() - stage)
     stage = time.time()

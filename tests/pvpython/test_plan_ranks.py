@@ -9,6 +9,7 @@ members judged on MPI ranks give the verdict they give judged here.
   instead of running the members: the verdict, count and worst member are
   the given ones; a set that misses a member, names one twice, was judged
   on another member's plant or is not JSON is refused in one line;
+- --np 2 with --ensemble 0 says there is nothing to share and plans;
 - --np 0 exits 2 naming it, with nothing written."""
 
 import json
@@ -104,6 +105,11 @@ for outcomes, expected in ((json.dumps(GIVEN[:1]), "1 of 2 members judged"),
     _, error = judged(outcomes)
     check(expected in (error or "") and "\n" not in (error or ""),
           "outcomes %s: error %r, expected %r" % (outcomes[:60], error, expected))
+
+run = run_mrnav("plan", "--centerline", centerline, "--np", "2", "--ensemble", "0",
+                "--no-suggestions", "--out", os.path.join(tmp, "nothing-to-share"))
+check(run.returncode == 0 and "--ensemble 0 has none" in run.stdout + run.stderr,
+      "--np 2 --ensemble 0: exit %d, %s" % (run.returncode, (run.stdout + run.stderr)[-300:]))
 
 out = os.path.join(tmp, "no-ranks")
 run = run_mrnav("plan", "--centerline", centerline, "--np", "0", "--out", out)
