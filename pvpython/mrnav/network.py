@@ -37,6 +37,9 @@ def add_network_arguments(sub):
     sub.add_argument("--merge-tolerance", type=float, metavar="MM",
                      help="polyline ends closer than this are one junction (default "
                           "%(default)s mm)")
+    sub.add_argument("--picture", metavar="FILE.png",
+                     help="also draw the network: each branch the tube of its lumen radius, "
+                          "coloured by its share of the inlet's flow and labelled with it")
     sub.add_argument("--out", required=True, metavar="FILE.vtp",
                      help="(required) the network: one cell per branch, junction points "
                           "shared, BranchId, ParentBranchId, Length, MeanRadius, FlowRate")
@@ -49,6 +52,8 @@ def run_network(args):
 
     if not args.out.lower().endswith(".vtp"):
         raise MRNavError("--out '%s': the network is written as a .vtp file" % args.out)
+    if args.picture and not args.picture.lower().endswith(".png"):
+        raise MRNavError("--picture '%s': the picture is written as a .png file" % args.picture)
     if not (math.isfinite(args.flow_rate) and args.flow_rate >= 0):
         raise MRNavError("--flow-rate must be a number of ml/s, not negative (got %s)"
                          % args.flow_rate)
@@ -92,6 +97,12 @@ def run_network(args):
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
     write_polydata(network, args.out)
     _say_summary(result, args)
+    if args.picture:
+        from .network_picture import render_network
+
+        os.makedirs(os.path.dirname(os.path.abspath(args.picture)), exist_ok=True)
+        render_network(result, args.picture, args.flow_rate)
+        say("mrnav network: wrote %s" % args.picture)
 
 
 def _say_summary(result, args):

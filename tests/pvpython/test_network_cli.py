@@ -6,7 +6,7 @@ other tools write them, with the flow in every branch.
   junction is one shared point, ParentBranchId from the inlet, Length and
   MeanRadius of each, and the inlet's 5 ml/s split as Murray's law says
   (r^3: 27/91 and 64/91) and as a Poiseuille network says (daughters at a
-  common outlet pressure share by conductance r^4/L);
+  common outlet pressure share by conductance r^4/L); --picture draws it;
 - vmtkcenterlines' paths that repeat their shared trunk: the trunk once;
 - SimVascular's tree of two-point segments in cm: refused without
   --unit-scale (naming the unit), joined into its three branches with it;
@@ -62,6 +62,19 @@ class Lines:
         return path
 
 
+def blank(png):
+    """Whether the picture is missing or one colour throughout."""
+    from vtkmodules.vtkIOImage import vtkPNGReader
+
+    if not os.path.isfile(png):
+        return True
+    reader = vtkPNGReader()
+    reader.SetFileName(png)
+    reader.Update()
+    low, high = reader.GetOutput().GetPointData().GetScalars().GetRange(0)
+    return low == high
+
+
 def read(path):
     reader = vtkXMLPolyDataReader()
     reader.SetFileName(path)
@@ -87,8 +100,9 @@ vmtk.add((0.4, 0, 60.3), (-20, 0, 100), 45, 4.0)
 vmtk.add((-0.3, 0.2, 60.2), (20, 0, 100), 45, 3.0)
 vmtk_file = vmtk.write("vmtk-network.vtp")
 for split in ("murray", "poiseuille"):
+    picture = os.path.join(tmp, "vmtk-%s.png" % split)
     run, out = network("vmtk-" + split, "--centerline", vmtk_file, "--source", "0,0,1",
-                       "--flow-rate", "5", "--flow-split", split)
+                       "--flow-rate", "5", "--flow-split", split, "--picture", picture)
     if not check(run.returncode == 0, "%s: exit %d: %s" % (split, run.returncode, run.stderr)):
         continue
     data = read(out)
@@ -116,6 +130,7 @@ for split in ("murray", "poiseuille"):
           "%s: flows %s, expected 5 then %s" % (split, flows, expected))
     check(data.GetPointData().GetArray("Abscissas").GetRange()[0] == 0.0, "abscissas from 0")
     check("3 branches, 1 junction, 3 ends, 0 loops" in run.stdout, "summary: %s" % run.stdout)
+    check(not blank(picture), "%s: the picture is missing or blank" % split)
 
 # vmtkcenterlines: one cell per source-target path, the trunk repeated in
 # each (0.2 mm apart after the common seed: two computations), parting at
