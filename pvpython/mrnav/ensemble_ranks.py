@@ -13,6 +13,7 @@ never under mpirun."""
 import argparse
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -48,10 +49,8 @@ def judge_members_on_ranks(args, centerline):
         with open(members_file) as f:
             return f.read()
     finally:
-        for name in (path_file, options_file, members_file):
-            if os.path.exists(name):
-                os.remove(name)
-        os.rmdir(scratch)
+        # Whatever a failed rank left there too.
+        shutil.rmtree(scratch, ignore_errors=True)
 
 
 def _member_rows(field):
