@@ -335,7 +335,7 @@ QString pqMRNavSuggestionText(const pqMRNavPlanResults& results)
         s.Members > 0 ? tr(" (in %1 of %2 members)").arg(s.Succeeded).arg(s.Members) : QString();
       // The loop runs at the slower of the two periods: Tp goes down with it.
       const QString tp =
-        s.Parameter == QLatin1String("update-period") ? tr(", Tp no longer") : QString();
+        s.Parameter == QLatin1String("update-period") ? tr(", Tp at most that") : QString();
       safe << QStringLiteral("%1 %2%3%4%5")
                 .arg(parameterLabel(s.Parameter))
                 .arg(QString::number(s.Value, 'g', 6))

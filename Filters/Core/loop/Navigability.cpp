@@ -437,7 +437,7 @@ Range updatePeriodRange(const PlanScenario& scenario, const SuggestionSearch& se
     },
     [&](double fewest) {
       return Wording{ number(step) + " s steps" + (interleaved ? " (interleave periods)" : "") +
-                        " down to " + number(fewest) + " s, with Tp no longer",
+                        " down to " + number(fewest) + " s, Tp lowered to it where longer",
                       "the gradients are already updated every " +
                         number(timing.gradientUpdatePeriod_s) + " s, at or below the " +
                         number(fewest) + " s the search goes to" };
