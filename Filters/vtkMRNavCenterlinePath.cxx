@@ -1,5 +1,6 @@
 #include "vtkMRNavCenterlinePath.h"
 
+#include "MRNavCenterlineFile.h"
 #include "MRNavFailure.h"
 #include "MRNavFieldData.h"
 #include "MRNavPieces.h"
@@ -41,19 +42,6 @@ vtkSmartPointer<vtkDoubleArray> NamedArray(const char* name, int components)
   array->SetName(name);
   array->SetNumberOfComponents(components);
   return array;
-}
-
-/// An arc length from the inlet, when the file has one (its order is all
-/// that is used, so its unit does not matter).
-vtkDataArray* InletHintArray(vtkPolyData* input)
-{
-  for (const char* name : { "Path", "Abscissas" }) {
-    vtkDataArray* array = input->GetPointData()->GetArray(name);
-    if (array && array->GetNumberOfComponents() == 1) {
-      return array;
-    }
-  }
-  return nullptr;
 }
 
 std::string PointText(const Eigen::Vector3d& p)
@@ -103,63 +91,15 @@ void CheckTargetNearEnd(const std::vector<Eigen::Vector3d>& points,
     " mm): check its frame and unit, or choose the path by number");
 }
 
-/// Patient LPS: x and y negated from RAS. (Eigen::Vector3d, not an
-/// expression outliving its operand.)
-Eigen::Vector3d ToLPS(const double p[3], bool inputIsRAS)
-{
-  const double flip = inputIsRAS ? -1.0 : 1.0;
-  return Eigen::Vector3d(flip * p[0], flip * p[1], p[2]);
-}
-
-/// The input's centerline in patient LPS mm, as the core reads it.
-struct CenterlineFile
-{
-  std::vector<Eigen::Vector3d> points;
-  std::vector<double> radii;
-  /// The inlet's hint per point, empty when the file has none.
-  std::vector<double> hint;
-  std::vector<std::vector<std::size_t>> cells;
-};
-
-CenterlineFile ReadCenterlineFile(vtkPolyData* input,
-                                  vtkDataArray* radius,
-                                  double unitScale,
-                                  bool inputIsRAS)
-{
-  CenterlineFile file;
-  file.points.resize(input->GetNumberOfPoints());
-  file.radii.resize(file.points.size());
-  vtkDataArray* hintArray = InletHintArray(input);
-  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i) {
-    double p[3];
-    input->GetPoint(i, p);
-    file.points[i] = ToLPS(p, inputIsRAS) * unitScale;
-    file.radii[i] = radius->GetTuple1(i) * unitScale;
-    if (hintArray) {
-      file.hint.push_back(hintArray->GetTuple1(i));
-    }
-  }
-  vtkNew<vtkIdList> ids;
-  input->GetLines()->InitTraversal();
-  while (input->GetLines()->GetNextCell(ids)) {
-    std::vector<std::size_t> cell;
-    for (vtkIdType n = 0; n < ids->GetNumberOfIds(); ++n) {
-      cell.push_back(static_cast<std::size_t>(ids->GetId(n)));
-    }
-    file.cells.push_back(cell);
-  }
-  return file;
-}
-
 /// The path to follow: the one ending nearest the target point, else the
 /// one numbered, else the first. Throws std::invalid_argument for a target
 /// far from every end or a number the file does not have.
 std::size_t ChoosePath(vtkMRNavCenterlinePath* filter,
-                       const CenterlineFile& file,
+                       const mrnav::CenterlineFile& file,
                        const mrnav::CenterlinePaths& found)
 {
   if (filter->GetUseTargetPoint()) {
-    const Eigen::Vector3d target = ToLPS(filter->GetTargetPoint(), filter->GetInputIsRAS());
+    const Eigen::Vector3d target = mrnav::ToLPS(filter->GetTargetPoint(), filter->GetInputIsRAS());
     const std::size_t nearest = mrnav::pathEndingNearest(file.points, found, target);
     CheckTargetNearEnd(file.points,
                        file.radii,
@@ -199,7 +139,7 @@ struct PathGeometry
 
 /// Throws std::exception when the path has no geometry (too few points,
 /// or repeated ones).
-PathGeometry ComputeGeometry(const CenterlineFile& file,
+PathGeometry ComputeGeometry(const mrnav::CenterlineFile& file,
                              const std::vector<std::size_t>& path,
                              vtkDataArray* equivalent,
                              double unitScale,
@@ -285,7 +225,7 @@ void WritePath(vtkMRNavCenterlinePath* filter, const PathGeometry& path, vtkPoly
 /// records it), the file's layout, every path's end and length so that a
 /// user can see the others, and the curvature width used.
 void WritePathsReport(vtkMRNavCenterlinePath* filter,
-                      const CenterlineFile& file,
+                      const mrnav::CenterlineFile& file,
                       const mrnav::CenterlinePaths& found,
                       std::size_t chosen,
                       double curvatureWidth_m,
@@ -346,7 +286,8 @@ int vtkMRNavCenterlinePath::RequestData(vtkInformation*,
   // Input: the file in patient LPS mm, and the lumen's area-equivalent
   // radius (MRNav Vessel Centerline's), passed on for the flow where the
   // file has it.
-  const CenterlineFile file = ReadCenterlineFile(input, radius, this->UnitScale, this->InputIsRAS);
+  const mrnav::CenterlineFile file =
+    mrnav::ReadCenterlineFile(input, radius, this->UnitScale, this->InputIsRAS);
   vtkDataArray* equivalent =
     input->GetPointData()->GetArray(this->EquivalentRadiusArrayName.c_str());
 

@@ -1,5 +1,6 @@
 #include "vtkMRNavVesselNetwork.h"
 
+#include "MRNavCenterlineFile.h"
 #include "MRNavFailure.h"
 #include "MRNavFieldData.h"
 #include "MRNavPieces.h"
@@ -136,26 +137,17 @@ int vtkMRNavVesselNetwork::RequestData(vtkInformation*,
       this, this->LastErrorMessage, "the inlet flow rate must be a number of ml/s, not negative");
   }
 
-  const double toMetres = this->UnitScale / kMillimetresPerMetre;
+  // The file in patient LPS mm, into metres for the core.
+  mrnav::CenterlineFile file =
+    mrnav::ReadCenterlineFile(input, radius, this->UnitScale, this->InputIsRAS);
+  std::vector<Eigen::Vector3d>& points = file.points;
+  std::vector<double>& radii = file.radii;
+  std::vector<std::vector<std::size_t>>& cells = file.cells;
+  for (Eigen::Vector3d& p : points)
+    p /= kMillimetresPerMetre;
+  for (double& r : radii)
+    r /= kMillimetresPerMetre;
   const double flip = this->InputIsRAS ? -1.0 : 1.0;
-  std::vector<Eigen::Vector3d> points(static_cast<std::size_t>(input->GetNumberOfPoints()));
-  std::vector<double> radii(points.size());
-  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i) {
-    double p[3];
-    input->GetPoint(i, p);
-    points[static_cast<std::size_t>(i)] =
-      Eigen::Vector3d(flip * p[0], flip * p[1], p[2]) * toMetres;
-    radii[static_cast<std::size_t>(i)] = radius->GetTuple1(i) * toMetres;
-  }
-  std::vector<std::vector<std::size_t>> cells;
-  vtkNew<vtkIdList> ids;
-  input->GetLines()->InitTraversal();
-  while (input->GetLines()->GetNextCell(ids)) {
-    std::vector<std::size_t> cell;
-    for (vtkIdType n = 0; n < ids->GetNumberOfIds(); ++n)
-      cell.push_back(static_cast<std::size_t>(ids->GetId(n)));
-    cells.push_back(cell);
-  }
 
   mrnav::VesselNetwork network;
   mrnav::NetworkFlow flow;
@@ -173,10 +165,8 @@ int vtkMRNavVesselNetwork::RequestData(vtkInformation*,
       cells = mrnav::sharedPathsAsBranches(points, found.paths, radii, tolerance);
     }
     network = mrnav::buildVesselNetwork(points, cells, radii, tolerance);
-    const Eigen::Vector3d source = Eigen::Vector3d(flip * this->SourcePoint[0],
-                                                   flip * this->SourcePoint[1],
-                                                   this->SourcePoint[2]) *
-                                   toMetres;
+    const Eigen::Vector3d source =
+      mrnav::ToLPS(this->SourcePoint, this->InputIsRAS) * this->UnitScale / kMillimetresPerMetre;
     inlet = NearestEnd(network, source, this->SourceTolerance);
     mrnav::NetworkFlowOptions options;
     options.rule = rule;
