@@ -19,6 +19,12 @@
 
 namespace mrnav {
 
+/// The point array of a route through a vessel network (MRNav Vessel
+/// Routes): the share of the inlet's flow at each point, signed along the
+/// route. MRNav Centerline Path passes it on; the simulator scales the
+/// blood by it.
+inline constexpr const char* kFlowShareArrayName = "FlowShare";
+
 /// An arc length from the inlet, when the file has one (its order is all
 /// that is used, so its unit does not matter).
 inline vtkDataArray* InletHintArray(vtkPolyData* input)

@@ -132,6 +132,8 @@ struct PathGeometry
   /// The input's equivalent radius, never below the lumen radius.
   bool hasEquivalent = false;
   std::vector<double> equivalent_m;
+  /// The input's FlowShare (a route through a vessel network), passed on.
+  std::vector<double> flowShare;
   std::vector<double> knots_m;
   std::vector<mrnav::CurveGeometrySample> geometry;
   double curvatureWidth_m = 0.0;
@@ -142,6 +144,7 @@ struct PathGeometry
 PathGeometry ComputeGeometry(const mrnav::CenterlineFile& file,
                              const std::vector<std::size_t>& path,
                              vtkDataArray* equivalent,
+                             vtkDataArray* flowShare,
                              double unitScale,
                              double curvatureWidth_mm)
 {
@@ -154,6 +157,9 @@ PathGeometry ComputeGeometry(const mrnav::CenterlineFile& file,
       result.equivalent_m.push_back(std::max(equivalent->GetTuple1(static_cast<vtkIdType>(id)) *
                                                unitScale / kMillimetresPerMetre,
                                              result.radius_m.back()));
+    }
+    if (flowShare) {
+      result.flowShare.push_back(flowShare->GetTuple1(static_cast<vtkIdType>(id)));
     }
   }
   mrnav::PathInterpolant interpolant(result.path_m, result.radius_m);
@@ -217,6 +223,12 @@ void WritePath(vtkMRNavCenterlinePath* filter, const PathGeometry& path, vtkPoly
   }
   if (path.hasEquivalent) {
     output->GetPointData()->AddArray(equivalent);
+  }
+  if (!path.flowShare.empty()) {
+    auto share = NamedArray(mrnav::kFlowShareArrayName, 1);
+    for (double value : path.flowShare)
+      share->InsertNextValue(value);
+    output->GetPointData()->AddArray(share);
   }
   output->GetPointData()->SetActiveScalars(filter->GetRadiusArrayName());
 }
@@ -290,6 +302,7 @@ int vtkMRNavCenterlinePath::RequestData(vtkInformation*,
     mrnav::ReadCenterlineFile(input, radius, this->UnitScale, this->InputIsRAS);
   vtkDataArray* equivalent =
     input->GetPointData()->GetArray(this->EquivalentRadiusArrayName.c_str());
+  vtkDataArray* flowShare = input->GetPointData()->GetArray(mrnav::kFlowShareArrayName);
 
   // The file's paths (CenterlineNetwork.h), and the one to follow.
   mrnav::CenterlinePaths found;
@@ -306,8 +319,8 @@ int vtkMRNavCenterlinePath::RequestData(vtkInformation*,
   }
   PathGeometry path;
   try {
-    path =
-      ComputeGeometry(file, found.paths[chosen], equivalent, this->UnitScale, this->CurvatureWidth);
+    path = ComputeGeometry(
+      file, found.paths[chosen], equivalent, flowShare, this->UnitScale, this->CurvatureWidth);
   } catch (const std::exception& error) {
     return mrnav::ReportFailure(
       this, this->LastErrorMessage, "path " + std::to_string(chosen) + ": " + error.what());

@@ -1,6 +1,7 @@
 #include "vtkMRNavTrajectorySimulator.h"
 #include "MRNavPieces.h"
 
+#include "MRNavCenterlineFile.h"
 #include "MRNavEnsembleOutcomes.h"
 #include "MRNavFailure.h"
 #include "MRNavFieldData.h"
@@ -220,6 +221,7 @@ struct vtkMRNavTrajectorySimulator::PathSamples
   std::vector<double> radius_m;
   std::vector<double> corridor_m;   ///< filled when the input has the corridor
   std::vector<double> flowRadius_m; ///< filled when the input has the flow radius
+  std::vector<double> flowShare;    ///< filled when the input is a route (FlowShare)
   bool hasCorridor = false;
   bool hasFlowRadius = false;
 };
@@ -275,11 +277,15 @@ mrnav::FlowWaveform TableFlow(vtkTable* flowTable, double period_s)
 std::unique_ptr<const mrnav::PathInterpolant> MakeInterpolant(
   const std::vector<Eigen::Vector3d>& points_m,
   const std::vector<double>& radius_m,
-  const std::vector<double>* flowRadius_m)
+  const std::vector<double>* flowRadius_m,
+  const std::vector<double>* flowShare)
 {
   auto interpolant = std::make_unique<mrnav::PathInterpolant>(points_m, radius_m);
   if (flowRadius_m) {
     interpolant->setFlowRadii(*flowRadius_m);
+  }
+  if (flowShare) {
+    interpolant->setFlowShares(*flowShare);
   }
   return interpolant;
 }
@@ -383,6 +389,8 @@ vtkMRNavTrajectorySimulator::PathSamples vtkMRNavTrajectorySimulator::ReadPath(
   vtkDataArray* flowRadius = this->FlowRadiusArrayName.empty()
                                ? nullptr
                                : input->GetPointData()->GetArray(this->FlowRadiusArrayName.c_str());
+  // A route through a vessel network: each branch's share of the flow.
+  vtkDataArray* flowShare = input->GetPointData()->GetArray(mrnav::kFlowShareArrayName);
   vtkNew<vtkIdList> ids;
   input->GetLines()->InitTraversal();
   for (int n = 0; n <= this->PathIndex; ++n) {
@@ -408,6 +416,9 @@ vtkMRNavTrajectorySimulator::PathSamples vtkMRNavTrajectorySimulator::ReadPath(
     }
     if (corridor) {
       samples.corridor_m.push_back(corridor->GetTuple1(ids->GetId(n)) / kMillimetresPerMetre);
+    }
+    if (flowShare) {
+      samples.flowShare.push_back(flowShare->GetTuple1(ids->GetId(n)));
     }
   }
   return samples;
@@ -551,8 +562,10 @@ std::shared_ptr<const vtkMRNavTrajectorySimulator::Run> vtkMRNavTrajectorySimula
 
   try {
     const PathSamples samples = this->ReadPath(input, run->safetyMargin_mm);
-    run->path = MakeInterpolant(
-      samples.points_m, samples.radius_m, samples.hasFlowRadius ? &samples.flowRadius_m : nullptr);
+    run->path = MakeInterpolant(samples.points_m,
+                                samples.radius_m,
+                                samples.hasFlowRadius ? &samples.flowRadius_m : nullptr,
+                                samples.flowShare.empty() ? nullptr : &samples.flowShare);
     const mrnav::PathInterpolant& path = *run->path;
     mrnav::ModelParameters& parameters = run->parameters;
     parameters = this->CoreParameters();

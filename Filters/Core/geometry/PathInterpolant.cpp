@@ -375,6 +375,40 @@ double PathInterpolant::flowRadiusSlope(double abscissa_m) const
   return sigma > 0.0 ? flowRadius_.derivative(seg.u0 + at.t, 1) / sigma : 0.0;
 }
 
+void PathInterpolant::setFlowShares(const std::vector<double>& shares)
+{
+  if (shares.size() != chord_.size()) {
+    throw std::invalid_argument("PathInterpolant: " + std::to_string(shares.size()) +
+                                " flow shares for " + std::to_string(chord_.size()) + " points");
+  }
+  for (std::size_t k = 0; k < shares.size(); ++k) {
+    if (!std::isfinite(shares[k])) {
+      throw std::invalid_argument("PathInterpolant: flow share " + std::to_string(k) +
+                                  " is not finite");
+    }
+  }
+  // pchip keeps a step of the share at a junction monotone: no overshoot
+  // to a flow that no branch carries.
+  flowShare_ = Pchip(chord_, shares);
+  hasFlowShare_ = true;
+}
+
+double PathInterpolant::flowShare(double abscissa_m) const
+{
+  return hasFlowShare_ ? flowShare_.value(chordParameter(abscissa_m)) : 1.0;
+}
+
+double PathInterpolant::flowShareSlope(double abscissa_m) const
+{
+  if (!hasFlowShare_) {
+    return 0.0;
+  }
+  const Location at = locateAbscissa(abscissa_m);
+  const Segment& seg = segments_[at.segment];
+  const double sigma = speedAt(seg, at.t);
+  return sigma > 0.0 ? flowShare_.derivative(seg.u0 + at.t, 1) / sigma : 0.0;
+}
+
 PathSamples PathInterpolant::resample(double spacing_m) const
 {
   if (!(spacing_m > 0.0) || !std::isfinite(spacing_m)) {

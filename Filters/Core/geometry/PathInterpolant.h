@@ -83,6 +83,17 @@ public:
   double flowRadius_m(double abscissa_m) const;
   double flowRadiusSlope(double abscissa_m) const; // dR_flow/ds
 
+  // The share of the run's flow that passes each input point, signed along
+  // the path's direction (negative: the blood runs from the target towards
+  // the injection site there): a route through a vessel network crosses
+  // branches of different flow (route planning). Without it every point
+  // carries the whole flow, share 1. Throws on a wrong count or a value
+  // that is not finite.
+  void setFlowShares(const std::vector<double>& shares);
+  bool hasFlowShare() const { return hasFlowShare_; }
+  double flowShare(double abscissa_m) const;
+  double flowShareSlope(double abscissa_m) const; // d(share)/ds [1/m]
+
   // The chord-length parameterisation the splines are built on (the paper's).
   double chordParameter(double abscissa_m) const;
   double abscissaAtChordParameter(double chord_m) const;
@@ -144,6 +155,8 @@ private:
   bool hasRadius_ = false;
   Pchip flowRadius_{ { 0.0, 1.0 }, { 1.0, 1.0 } };
   bool hasFlowRadius_ = false;
+  Pchip flowShare_{ { 0.0, 1.0 }, { 1.0, 1.0 } };
+  bool hasFlowShare_ = false;
   // Arc length: pieces of segments on which one Gauss rule is accurate.
   std::vector<double> pieceT0_;           // start, local to its segment
   std::vector<double> pieceAbscissa_;     // arc length at piece start

@@ -107,6 +107,8 @@ ControllerCommand Controller::update(double t, const TrackedState& tracked, cons
   }
   const double aheadRadius = path_.radius_m(aheadAbscissa);
   const double aheadFlowRadius = ahead_s > 0.0 ? path_.flowRadius_m(aheadAbscissa) : seenFlowRadius;
+  // A route through a network crosses branches of different flow.
+  const double aheadShare = path_.flowShare(aheadAbscissa);
 
   if (localising_) {
     const double limit = o_.localisationSpreadFraction * model_.corridorRadius_m(0.0);
@@ -157,6 +159,7 @@ ControllerCommand Controller::update(double t, const TrackedState& tracked, cons
     input.bloodVelocity_m_per_s =
       exactBloodVelocity(profile_, o_.flow, aheadRho, aheadFlowRadius, aheadTangent, t);
   }
+  input.bloodVelocity_m_per_s *= aheadShare;
   input.vesselRadius_m = model_.dragRadius_m(aheadRadius);
   if (p_.convectiveAcceleration) {
     // The blood turning with the bend pushes the sphere towards its centre.

@@ -143,13 +143,25 @@ PlantOperatingPoint operatingPoint(const PathInterpolant& path,
   PlantOperatingPoint point;
   point.vesselRadius_m = radii[radii.size() / 2];
   const double flowRadius = flowRadii[flowRadii.size() / 2];
-  const double meanSpeed =
+  double meanSpeed =
     std::abs(options.flow.waveform.meanFlowRate_m3_per_s()) / (kPi * flowRadius * flowRadius);
+  double shareSign = 1.0;
+  if (path.hasFlowShare()) {
+    // A route through branches of different flow: the median share (signed:
+    // a route mostly against the flow is designed against it).
+    std::vector<double> shares;
+    for (double s : path.nodeAbscissas_m())
+      shares.push_back(path.flowShare(s));
+    std::nth_element(shares.begin(), shares.begin() + shares.size() / 2, shares.end());
+    const double share = shares[shares.size() / 2];
+    meanSpeed *= std::abs(share);
+    shareSign = share < 0.0 ? -1.0 : 1.0;
+  }
   const double centreSpeed =
     options.flow.profile == RadialProfileKind::Plug ? meanSpeed : 2.0 * meanSpeed;
   const DragModel drag = DragModel::fromParameters(parameters);
   const double blood =
-    (options.flow.direction == FlowDirection::WithTravel ? 1.0 : -1.0) * centreSpeed *
+    shareSign * (options.flow.direction == FlowDirection::WithTravel ? 1.0 : -1.0) * centreSpeed *
     flowLagFactor(drag, std::max(point.vesselRadius_m, parameters.sphere.radius_m / 0.9));
   point.slipSpeed_m_per_s = std::abs(parameters.setpoint.baseSpeed_m_per_s - blood);
   return point;

@@ -151,8 +151,9 @@ void Plant::followShearRate(double t_s)
   const double radius = g.flowRadius_m;
   const double flow =
     flowScale_ * profile_.flowRate_m3_per_s(t_s + o_.flow.timeOffset_s + flowPhase_s_);
-  const double mean = flow / (kPi * radius * radius);
-  const Eigen::Vector3d blood = exactBloodVelocity(std::min(rho, radius), radius, g.tangent, t_s);
+  const double mean = std::abs(g.flowShare) * flow / (kPi * radius * radius);
+  const Eigen::Vector3d blood =
+    g.flowShare * exactBloodVelocity(std::min(rho, radius), radius, g.tangent, t_s);
   const double wall_m = dragRadius(g.vesselRadius_m);
   const double slip = (state_.velocity_m_per_s - flowLagFactor(drag_, wall_m) * blood).norm();
   const double shear = sphereShearRate_per_s(mean, rho, radius, sphereRadius_m_, slip);
@@ -210,6 +211,8 @@ void Plant::refreshFrameAt(double abscissa_m)
   frameRadiusSlope_ = path_.radiusSlope(abscissa_m);
   frameFlowRadius_m_ = path_.flowRadius_m(abscissa_m);
   frameFlowRadiusSlope_ = path_.flowRadiusSlope(abscissa_m);
+  frameFlowShare_ = path_.flowShare(abscissa_m);
+  frameFlowShareSlope_ = path_.flowShareSlope(abscissa_m);
   if (customCorridor_)
     frameCorridor_m_ = o_.corridorRadius_m(abscissa_m);
   if (convective_) {
@@ -262,6 +265,8 @@ LumenGeometry Plant::geometryAt(const Eigen::Vector3d& position_m) const
   g.flowRadius_m = path_.hasFlowRadius()
                      ? std::max(frameFlowRadius_m_ + frameFlowRadiusSlope_ * curved, 1e-9)
                      : g.vesselRadius_m;
+  if (path_.hasFlowShare())
+    g.flowShare = frameFlowShare_ + frameFlowShareSlope_ * curved;
   return g;
 }
 
@@ -393,6 +398,7 @@ LocalFlow Plant::steadyFlow(const LumenGeometry& g, double dragRadius_m) const
     const double x2 = g.squaredDeviation_m2 / (radius * radius);
     speed = x2 < 1.0 ? 2.0 * mean * (1.0 - x2) : 0.0;
   }
+  speed *= g.flowShare; // exact for share 1: runs on one vessel are unchanged
   LocalFlow flow;
   flow.bloodVelocity_m_per_s = (flowSign_ * speed) * g.tangent;
   if (convective_)
@@ -422,6 +428,7 @@ Plant::PulsatileFlowAt Plant::pulsatileFlow(const LumenGeometry& g, double dragR
   }
   f.direction = flowSign_ * g.tangent;
   f.shape *= flowScale_;
+  f.shape *= g.flowShare;
   f.wallRadius_m = dragRadius_m;
   f.acceleration = o_.fluidAcceleration;
   f.convective = convective_;

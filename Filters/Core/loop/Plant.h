@@ -37,6 +37,9 @@ struct LumenGeometry
   double vesselRadius_m = 1.0;
   /// The lumen's area-equivalent radius: the mean flow and its profile.
   double flowRadius_m = 1.0;
+  /// The share of the run's flow through this lumen, signed along the path
+  /// (PathInterpolant::flowShare): 1 on a path of one vessel.
+  double flowShare = 1.0;
 };
 
 /// The distance from isocentre the gradient non-linearity K is quoted at [m].
@@ -194,6 +197,8 @@ private:
   double frameRadiusSlope_ = 0.0;
   double frameFlowRadius_m_ = 1.0;
   double frameFlowRadiusSlope_ = 0.0;
+  double frameFlowShare_ = 1.0;
+  double frameFlowShareSlope_ = 0.0;
   double frameCorridor_m_ = 0.0;
   double nonlinearity_ = 0.0;          // the coils' K (ScannerOperation::gradientNonlinearity)
   std::optional<double> wallFriction_; // sliding contact (DragParameters::wallFriction)

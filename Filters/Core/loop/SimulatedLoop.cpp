@@ -163,8 +163,10 @@ void SimulatedLoop::sample(long n)
   known.insideCorridor = !monitor_.outside();
   NavigationSample row = sampleRow(model_, known);
   // What only the plant knows: the blood at the sphere, the drag, the wall.
-  const Eigen::Vector3d blood = plant_.exactBloodVelocity(
-    std::min(trueRho, geometry.flowRadius_m), geometry.flowRadius_m, geometry.tangent, t);
+  const Eigen::Vector3d blood =
+    geometry.flowShare *
+    plant_.exactBloodVelocity(
+      std::min(trueRho, geometry.flowRadius_m), geometry.flowRadius_m, geometry.tangent, t);
   row.bloodSpeed_m_per_s = blood.dot(geometry.tangent);
   const DragModel& drag = plant_.drag();
   const double rowWall_m = plant_.dragRadius(geometry.vesselRadius_m);
