@@ -6,7 +6,8 @@ set(classes
   vtkMRNavTrajectorySimulator
   vtkMRNavVesselCenterline
   vtkMRNavVesselNetwork
-  vtkMRNavVesselPhantom)
+  vtkMRNavVesselPhantom
+  vtkMRNavVesselRoutes)
 
 vtk_module_add_module(MRNav::Filters
   CLASSES ${classes}
@@ -26,4 +27,5 @@ paraview_add_server_manager_xmls(
     vtkMRNavTrajectorySimulator.xml
     vtkMRNavVesselCenterline.xml
     vtkMRNavVesselNetwork.xml
-    vtkMRNavVesselPhantom.xml)
+    vtkMRNavVesselPhantom.xml
+    vtkMRNavVesselRoutes.xml)

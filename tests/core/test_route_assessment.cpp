@@ -72,13 +72,13 @@ const Eigen::Vector3d kS(0, 0, 0), kA(20, 0, 0);
 
 TEST(RouteAssessment, TheOnlyPassableWayThroughALoopIsTakenWhereTheShorterIsTooNarrow)
 {
-  // S → A, then A → B straight (40 mm) but 0.4 mm in radius, under the
-  // 0.3 mm sphere and its 0.2 mm margin; or round by a 2.5 mm detour (50 mm);
+  // S → A, then A → B straight (40 mm) but 0.35 mm in radius, under the
+  // 0.3 mm sphere and its 0.1 mm margin; or round by a 2.5 mm detour (50 mm);
   // then B → T.
   const Eigen::Vector3d b(60, 0, 0), t(80, 0, 0);
   NetworkSketch sketch;
   sketch.add({ kS, kA }, 3.0);
-  sketch.add({ kA, b }, 0.4);
+  sketch.add({ kA, b }, 0.35);
   sketch.add({ kA, Eigen::Vector3d(40, 0, 15), b }, 2.5);
   sketch.add({ b, t }, 2.5);
   const VesselNetwork network = sketch.build();
@@ -89,14 +89,14 @@ TEST(RouteAssessment, TheOnlyPassableWayThroughALoopIsTakenWhereTheShorterIsTooN
     rankedRoutes(network, flow.branchFlow_m3_per_s, source, target, 3, withGmax(100));
   ASSERT_EQ(routes.size(), 1u);
   EXPECT_NEAR(routes[0].length_m, 20e-3 + 50e-3 + 20e-3, 1e-6);
-  EXPECT_NEAR(routes[0].minClearance_m, 2.5e-3 - 0.3e-3 - 0.2e-3, 1e-9);
+  EXPECT_NEAR(routes[0].minClearance_m, 2.5e-3 - 0.3e-3 - 0.1e-3, 1e-9);
   // The narrow branch on its own: no room, an infinite cost.
   for (std::size_t n = 0; n < network.graph.branches.size(); ++n) {
     if (network.graph.branches[n].radius_m < 1e-3) {
       const BranchDemand narrow = assessBranch(
         network, static_cast<int>(n), true, flow.branchFlow_m3_per_s[n], withGmax(100));
       EXPECT_FALSE(narrow.passable());
-      EXPECT_TRUE(std::isinf(branchCost_m(narrow, 0.4e-3, 0.1)));
+      EXPECT_TRUE(std::isinf(branchCost_m(narrow, 0.35e-3, 0.1)));
     }
   }
 }

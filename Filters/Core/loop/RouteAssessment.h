@@ -32,7 +32,7 @@ struct RouteAssessmentOptions
   /// The sphere, its drag and gravity (the preset's), the scanner's G_max
   /// and the travel speed V0.
   ModelParameters parameters = makeModelParameters(Preset::Physical);
-  double safetyMargin_m = 0.2e-3; ///< kept from the wall beyond the sphere
+  double safetyMargin_m = 0.1e-3; ///< kept from the wall beyond the sphere (the corridor's)
 };
 
 /// One branch travelled in one direction.

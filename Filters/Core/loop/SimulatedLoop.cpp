@@ -43,7 +43,10 @@ NavigationSample sampleRow(const NavigationModel& model, const SampleState& stat
   row.vesselRadius_m = state.vesselRadius_m;
   row.corridorRadius_m = state.corridorRadius_m;
   row.curvature_per_m = model.curvature().curvature_per_m(state.lumenAbscissa_m);
+  // The flow through the lumen at the sphere: a route's branch carries its
+  // share of the run's.
   row.flowRate_m3_per_s =
+    model.path().flowShare(state.lumenAbscissa_m) *
     model.profile().flowRate_m3_per_s(state.time_s + model.options().flow.timeOffset_s);
   row.gradient_T_per_m = state.gradient_T_per_m;
   row.magneticForce_N = model.parameters().propulsionMoment_A_m2() * state.gradient_T_per_m;

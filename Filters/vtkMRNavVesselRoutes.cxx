@@ -1,0 +1,343 @@
+#include "vtkMRNavVesselRoutes.h"
+
+#include "MRNavCenterlineFile.h"
+#include "MRNavFailure.h"
+#include "MRNavFieldData.h"
+#include "MRNavPieces.h"
+
+#include "ModelParameters.h"
+#include "PatientFrame.h"
+#include "PhysicalConstants.h"
+#include "RouteAssessment.h"
+#include "VesselNetworkBuilder.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkIdList.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+
+#include "vtk_nlohmannjson.h"
+#include VTK_NLOHMANN_JSON(json.hpp)
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+vtkStandardNewMacro(vtkMRNavVesselRoutes);
+
+namespace {
+
+constexpr double kMillimetresPerMetre = 1e3;
+constexpr double kMillilitresPerCubicMetre = 1e6;
+constexpr double kMilliteslaPerTesla = 1e3;
+
+vtkSmartPointer<vtkDoubleArray> DoubleArray(const char* name)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  return array;
+}
+
+vtkSmartPointer<vtkIntArray> IntArray(const char* name)
+{
+  auto array = vtkSmartPointer<vtkIntArray>::New();
+  array->SetName(name);
+  return array;
+}
+
+std::string Millimetres(double m)
+{
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f mm", m * kMillimetresPerMetre);
+  return text;
+}
+
+/// MRNav Vessel Network's output as the core's network, in metres: the
+/// cells' end points are its nodes, each cell a branch. `flow` gets each
+/// branch's FlowRate (m³/s along its points).
+mrnav::VesselNetwork ReadNetwork(vtkPolyData* input,
+                                 vtkDataArray* radius,
+                                 vtkDataArray* flowRate,
+                                 std::vector<double>& flow)
+{
+  mrnav::VesselNetwork network;
+  std::map<vtkIdType, int> nodeOf;
+  const auto node = [&](vtkIdType id) {
+    const auto found = nodeOf.find(id);
+    if (found != nodeOf.end())
+      return found->second;
+    double p[3];
+    input->GetPoint(id, p);
+    network.nodePositions.push_back(Eigen::Vector3d(p) / kMillimetresPerMetre);
+    return nodeOf[id] = static_cast<int>(network.nodePositions.size()) - 1;
+  };
+  vtkCellArray* lines = input->GetLines();
+  vtkNew<vtkIdList> ids;
+  lines->InitTraversal();
+  for (vtkIdType cell = 0; lines->GetNextCell(ids); ++cell) {
+    if (ids->GetNumberOfIds() < 2 || ids->GetId(0) == ids->GetId(ids->GetNumberOfIds() - 1)) {
+      throw std::invalid_argument("branch " + std::to_string(cell) +
+                                  " has fewer than two points or closes on itself: the input "
+                                  "is not MRNav Vessel Network's output");
+    }
+    std::vector<Eigen::Vector3d> points;
+    std::vector<double> radii;
+    double length = 0.0, weighted = 0.0;
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k) {
+      double p[3];
+      input->GetPoint(ids->GetId(k), p);
+      points.push_back(Eigen::Vector3d(p) / kMillimetresPerMetre);
+      radii.push_back(radius->GetTuple1(ids->GetId(k)) / kMillimetresPerMetre);
+      if (!(std::isfinite(radii.back()) && radii.back() > 0.0)) {
+        throw std::invalid_argument("branch " + std::to_string(cell) +
+                                    " has a lumen radius that is not a positive number");
+      }
+      if (k > 0) {
+        const double step = (points[k] - points[k - 1]).norm();
+        length += step;
+        weighted += 0.5 * step * (radii[k] + radii[k - 1]);
+      }
+    }
+    if (!(length > 0.0)) {
+      throw std::invalid_argument("branch " + std::to_string(cell) + " has no length");
+    }
+    mrnav::VesselBranch branch;
+    branch.from = node(ids->GetId(0));
+    branch.to = node(ids->GetId(ids->GetNumberOfIds() - 1));
+    branch.length_m = length;
+    branch.radius_m = weighted / length;
+    network.graph.branches.push_back(branch);
+    network.branchPoints.push_back(points);
+    network.branchRadii.push_back(radii);
+    flow.push_back(flowRate->GetTuple1(cell) / kMillilitresPerCubicMetre);
+    if (!std::isfinite(flow.back())) {
+      throw std::invalid_argument("branch " + std::to_string(cell) +
+                                  " has a FlowRate that is "
+                                  "not a number");
+    }
+  }
+  network.graph.nodes = static_cast<int>(network.nodePositions.size());
+  mrnav::checkVesselGraph(network.graph);
+  return network;
+}
+
+/// The node nearest `point` (m); throws, naming `what`, when it is farther
+/// than `tolerance` (m).
+int NearestNode(const mrnav::VesselNetwork& network,
+                const Eigen::Vector3d& point,
+                double tolerance,
+                const char* what)
+{
+  int nearest = 0;
+  for (int n = 1; n < network.graph.nodes; ++n) {
+    if ((network.nodePositions[static_cast<std::size_t>(n)] - point).norm() <
+        (network.nodePositions[static_cast<std::size_t>(nearest)] - point).norm())
+      nearest = n;
+  }
+  const double distance = (network.nodePositions[static_cast<std::size_t>(nearest)] - point).norm();
+  if (distance > tolerance) {
+    throw std::invalid_argument(std::string("the ") + what + " is " + Millimetres(distance) +
+                                " from the nearest junction or end of the network (at most " +
+                                Millimetres(tolerance) + "): put it on the network, in LPS mm");
+  }
+  return nearest;
+}
+
+} // namespace
+
+vtkMRNavVesselRoutes::vtkMRNavVesselRoutes()
+{
+  const mrnav::ModelParameters model = mrnav::makeModelParameters(mrnav::Preset::Physical);
+  const mrnav::RouteAssessmentOptions route;
+  this->SphereRadius = model.sphere.radius_m * kMillimetresPerMetre;
+  this->Magnetisation = model.sphere.magnetisation_A_per_m;
+  this->SphereDensity = model.sphere.density_kg_per_m3;
+  this->BaseSpeed = model.setpoint.baseSpeed_m_per_s * kMillimetresPerMetre;
+  this->MaximumGradient = model.scanner.maxGradient_T_per_m * kMilliteslaPerTesla;
+  this->SafetyMargin = route.safetyMargin_m * kMillimetresPerMetre;
+}
+
+int vtkMRNavVesselRoutes::RequestData(vtkInformation*,
+                                      vtkInformationVector** inputVector,
+                                      vtkInformationVector* outputVector)
+{
+  if (mrnav::IsLaterPiece(outputVector)) {
+    return 1; // rank 0 holds the whole result (MRNavPieces.h)
+  }
+  this->LastErrorMessage.clear();
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  if (!input || input->GetNumberOfLines() == 0) {
+    return mrnav::ReportFailure(
+      this, this->LastErrorMessage, "the input has no polylines: a vessel network is needed");
+  }
+  vtkDataArray* radius = input->GetPointData()->GetArray("MaximumInscribedSphereRadius");
+  vtkDataArray* flowRate = input->GetCellData()->GetArray("FlowRate");
+  vtkDataArray* inletFlow = input->GetFieldData()->GetArray("InletFlowRate");
+  if (!radius || !flowRate || !inletFlow || inletFlow->GetNumberOfTuples() < 1) {
+    return mrnav::ReportFailure(this,
+                                this->LastErrorMessage,
+                                std::string("the network has no '") +
+                                  (!radius     ? "MaximumInscribedSphereRadius' point"
+                                   : !flowRate ? "FlowRate' cell"
+                                               : "InletFlowRate' field") +
+                                  " array: give MRNav Vessel Network's output");
+  }
+  const double inlet_m3_per_s = inletFlow->GetTuple1(0) / kMillilitresPerCubicMetre;
+
+  mrnav::RouteAssessmentOptions options;
+  mrnav::ModelParameters& p = options.parameters;
+  p = mrnav::makeModelParameters(this->Preset == PAPER ? mrnav::Preset::Paper
+                                                       : mrnav::Preset::Physical);
+  p.sphere.radius_m = this->SphereRadius / kMillimetresPerMetre;
+  p.sphere.magnetisation_A_per_m = this->Magnetisation;
+  p.sphere.density_kg_per_m3 = this->SphereDensity;
+  p.setpoint.baseSpeed_m_per_s = this->BaseSpeed / kMillimetresPerMetre;
+  p.scanner.maxGradient_T_per_m = this->MaximumGradient / kMilliteslaPerTesla;
+  if (this->Gravity != FROM_PRESET)
+    p.gravity.enabled = this->Gravity == 1;
+  Eigen::Vector3d down(this->GravityDirection);
+  if (down.isZero())
+    down =
+      mrnav::gravityDirectionInPatient(static_cast<mrnav::PatientPosition>(this->PatientPosition));
+  options.safetyMargin_m = this->SafetyMargin / kMillimetresPerMetre;
+
+  mrnav::VesselNetwork network;
+  std::vector<double> flow;
+  std::vector<mrnav::RouteAssessment> routes;
+  int source = -1, target = -1;
+  try {
+    if (!(down.allFinite() && down.norm() > 0.0))
+      throw std::invalid_argument("the gravity direction must be a finite vector");
+    p.gravity.acceleration_m_per_s2 =
+      mrnav::constants::standardGravity_m_per_s2 * down.normalized();
+    p.validate();
+    if (!(std::isfinite(this->SafetyMargin) && this->SafetyMargin >= 0.0))
+      throw std::invalid_argument("the safety margin must be a number of mm, not negative");
+    network = ReadNetwork(input, radius, flowRate, flow);
+    const double tolerance = this->SnapTolerance / kMillimetresPerMetre;
+    source = NearestNode(
+      network, Eigen::Vector3d(this->SourcePoint) / kMillimetresPerMetre, tolerance, "source");
+    target = NearestNode(
+      network, Eigen::Vector3d(this->TargetPoint) / kMillimetresPerMetre, tolerance, "target");
+    if (source == target)
+      throw std::invalid_argument("the source and the target are the same node of the network");
+    routes = mrnav::rankedRoutes(network, flow, source, target, this->NumberOfRoutes, options);
+    if (routes.empty()) {
+      throw std::invalid_argument(
+        "no route leads from the source to the target with room for the sphere (radius " +
+        Millimetres(p.sphere.radius_m) + ", margin " + Millimetres(options.safetyMargin_m) +
+        "): every way has a branch too narrow, or none joins them");
+    }
+  } catch (const std::exception& error) {
+    return mrnav::ReportFailure(this, this->LastErrorMessage, error.what());
+  }
+
+  // The network's branch ids: its cells in order.
+  vtkDataArray* branchIds = input->GetCellData()->GetArray("BranchId");
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  auto radiusOut = DoubleArray("MaximumInscribedSphereRadius");
+  auto abscissa = DoubleArray("Abscissas");
+  auto share = DoubleArray(mrnav::kFlowShareArrayName);
+  vtkNew<vtkCellArray> lines;
+  auto rank = IntArray("RouteRank");
+  auto cost = DoubleArray("Cost");
+  auto length = DoubleArray("Length");
+  auto clearance = DoubleArray("MinClearance");
+  auto curvature = DoubleArray("MaxCurvature");
+  auto against = DoubleArray("AgainstFlowLength");
+  auto required = DoubleArray("MaxRequiredGradient");
+  auto margin = DoubleArray("WorstJunctionMargin");
+  auto steerable = IntArray("Steerable");
+  vtkNew<vtkStringArray> branchesText, junctionsText;
+  branchesText->SetName("RouteBranches");
+  junctionsText->SetName("RouteJunctions");
+  for (std::size_t r = 0; r < routes.size(); ++r) {
+    const mrnav::RouteAssessment& route = routes[r];
+    const mrnav::RoutePath path = mrnav::routePath(network, flow, route.route, inlet_m3_per_s);
+    std::vector<vtkIdType> cell;
+    double along = 0.0;
+    for (std::size_t k = 0; k < path.points_m.size(); ++k) {
+      along += k > 0 ? (path.points_m[k] - path.points_m[k - 1]).norm() : 0.0;
+      const Eigen::Vector3d at = path.points_m[k] * kMillimetresPerMetre;
+      cell.push_back(points->InsertNextPoint(at.data()));
+      radiusOut->InsertNextValue(path.radii_m[k] * kMillimetresPerMetre);
+      abscissa->InsertNextValue(along * kMillimetresPerMetre);
+      share->InsertNextValue(path.flowShares[k]);
+    }
+    lines->InsertNextCell(static_cast<vtkIdType>(cell.size()), cell.data());
+    rank->InsertNextValue(static_cast<int>(r) + 1);
+    cost->InsertNextValue(route.cost_m * kMillimetresPerMetre);
+    length->InsertNextValue(route.length_m * kMillimetresPerMetre);
+    clearance->InsertNextValue(route.minClearance_m * kMillimetresPerMetre);
+    curvature->InsertNextValue(route.maxCurvature_per_m / kMillimetresPerMetre);
+    against->InsertNextValue(route.againstFlow_m * kMillimetresPerMetre);
+    required->InsertNextValue(route.maxRequiredGradient_T_per_m * kMilliteslaPerTesla);
+    margin->InsertNextValue(route.worstJunctionMargin_T_per_m * kMilliteslaPerTesla);
+    bool all = true;
+    nlohmann::json junctions = nlohmann::json::array();
+    for (const mrnav::JunctionDemand& j : route.junctions) {
+      all = all && j.steerable();
+      const Eigen::Vector3d at = j.position_m * kMillimetresPerMetre;
+      junctions.push_back({ { "point_mm", { at.x(), at.y(), at.z() } },
+                            { "angle_deg", j.angle_rad * 180.0 / mrnav::constants::pi },
+                            { "away_share", j.awayShare },
+                            { "lateral_mT_per_m", j.lateralGradient_T_per_m * kMilliteslaPerTesla },
+                            { "margin_mT_per_m", j.margin_T_per_m * kMilliteslaPerTesla },
+                            { "steerable", j.steerable() } });
+    }
+    steerable->InsertNextValue(all ? 1 : 0);
+    std::ostringstream ids;
+    for (std::size_t i = 0; i < route.route.branches.size(); ++i) {
+      const int b = route.route.branches[i];
+      ids << (i ? " " : "") << (branchIds ? static_cast<int>(branchIds->GetTuple1(b)) : b);
+    }
+    branchesText->InsertNextValue(ids.str());
+    junctionsText->InsertNextValue(junctions.dump());
+  }
+  output->SetPoints(points);
+  output->SetLines(lines);
+  for (vtkDataArray* array : std::initializer_list<vtkDataArray*>{ radiusOut, abscissa, share })
+    output->GetPointData()->AddArray(array);
+  output->GetPointData()->SetActiveScalars("MaximumInscribedSphereRadius");
+  for (vtkDataArray* array : std::initializer_list<vtkDataArray*>{
+         rank, cost, length, clearance, curvature, against, required, margin, steerable })
+    output->GetCellData()->AddArray(array);
+  vtkFieldData* field = output->GetFieldData();
+  field->AddArray(branchesText);
+  field->AddArray(junctionsText);
+  const Eigen::Vector3d from =
+    network.nodePositions[static_cast<std::size_t>(source)] * kMillimetresPerMetre;
+  const Eigen::Vector3d to =
+    network.nodePositions[static_cast<std::size_t>(target)] * kMillimetresPerMetre;
+  mrnav::AddFieldVector(field, "SourceNode", from.data());
+  mrnav::AddFieldVector(field, "TargetNode", to.data());
+  mrnav::AddFieldValue(field, "InletFlowRate", inlet_m3_per_s * kMillilitresPerCubicMetre);
+  return 1;
+}
+
+void vtkMRNavVesselRoutes::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SourcePoint: " << this->SourcePoint[0] << ", " << this->SourcePoint[1] << ", "
+     << this->SourcePoint[2] << "\n";
+  os << indent << "TargetPoint: " << this->TargetPoint[0] << ", " << this->TargetPoint[1] << ", "
+     << this->TargetPoint[2] << "\n";
+  os << indent << "NumberOfRoutes: " << this->NumberOfRoutes << "\n";
+  os << indent << "SphereRadius: " << this->SphereRadius << "\n";
+  os << indent << "MaximumGradient: " << this->MaximumGradient << "\n";
+  os << indent << "SafetyMargin: " << this->SafetyMargin << "\n";
+}
