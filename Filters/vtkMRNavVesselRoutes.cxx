@@ -6,6 +6,7 @@
 #include "MRNavPieces.h"
 
 #include "ModelParameters.h"
+#include "NamedValues.h"
 #include "PatientFrame.h"
 #include "PhysicalConstants.h"
 #include "RouteAssessment.h"
@@ -155,10 +156,19 @@ int NearestNode(const mrnav::VesselNetwork& network,
   return nearest;
 }
 
+const mrnav::NamedValue<int> kOffOn[] = {
+  { vtkMRNavVesselRoutes::FROM_PRESET, "preset", "preset" },
+  { 0, "off", "off" },
+  { 1, "on", "on" },
+};
+
 } // namespace
 
 vtkMRNavVesselRoutes::vtkMRNavVesselRoutes()
 {
+  mrnav::appendEnumeration(this->EnumerationTable, "Preset", mrnav::kPresetNames);
+  mrnav::appendEnumeration(this->EnumerationTable, "Gravity", kOffOn);
+  mrnav::appendEnumeration(this->EnumerationTable, "PatientPosition", mrnav::kPatientPositionNames);
   const mrnav::ModelParameters model = mrnav::makeModelParameters(mrnav::Preset::Physical);
   const mrnav::RouteAssessmentOptions route;
   this->SphereRadius = model.sphere.radius_m * kMillimetresPerMetre;
@@ -292,12 +302,14 @@ int vtkMRNavVesselRoutes::RequestData(vtkInformation*,
     for (const mrnav::JunctionDemand& j : route.junctions) {
       all = all && j.steerable();
       const Eigen::Vector3d at = j.position_m * kMillimetresPerMetre;
-      junctions.push_back({ { "point_mm", { at.x(), at.y(), at.z() } },
-                            { "angle_deg", j.angle_rad * 180.0 / mrnav::constants::pi },
-                            { "away_share", j.awayShare },
-                            { "lateral_mT_per_m", j.lateralGradient_T_per_m * kMilliteslaPerTesla },
-                            { "margin_mT_per_m", j.margin_T_per_m * kMilliteslaPerTesla },
-                            { "steerable", j.steerable() } });
+      junctions.push_back(
+        { { "point_mm", { at.x(), at.y(), at.z() } },
+          { "angle_deg", j.angle_rad * 180.0 / mrnav::constants::pi },
+          { "away_share", j.awayShare },
+          { "lateral_mT_per_m", j.lateralGradient_T_per_m * kMilliteslaPerTesla },
+          { "required_mT_per_m", j.requiredGradient_T_per_m * kMilliteslaPerTesla },
+          { "margin_mT_per_m", j.margin_T_per_m * kMilliteslaPerTesla },
+          { "steerable", j.steerable() } });
     }
     steerable->InsertNextValue(all ? 1 : 0);
     std::ostringstream ids;

@@ -88,6 +88,8 @@ public:
 
   /// Why the last run failed (empty after success).
   const char* GetLastErrorMessage() const { return this->LastErrorMessage.c_str(); }
+  /// The enumerations' names and labels (NamedValues.h).
+  const char* GetEnumerationTable() const { return this->EnumerationTable.c_str(); }
 
 protected:
   vtkMRNavVesselRoutes();
@@ -114,6 +116,7 @@ private:
   double GravityDirection[3] = { 0.0, 0.0, 0.0 };
   int PatientPosition = 0;
   std::string LastErrorMessage;
+  std::string EnumerationTable;
 };
 
 #endif

@@ -89,6 +89,9 @@
       <StringVectorProperty name="LastErrorMessage" command="GetLastErrorMessage" information_only="1" number_of_elements="1" panel_visibility="never">
         <Documentation>Why the last run failed (empty after success), for scripts.</Documentation>
       </StringVectorProperty>
+      <StringVectorProperty name="EnumerationTable" command="GetEnumerationTable" information_only="1" number_of_elements="1" panel_visibility="never">
+        <Documentation>The enumerations' names and labels, one line each.</Documentation>
+      </StringVectorProperty>
       <Hints>
         <ShowInMenu category="MRNav" icon=":/MRNav/Icons/centerline.svg" />
       </Hints>

@@ -13,6 +13,7 @@ COMMANDS = [
     ("plan", "corridor, closed-loop simulation and gradient waveforms for a path"),
     ("sweep", "a parameter sweep / Monte Carlo ensemble, optionally on MPI ranks"),
     ("network", "the whole vessel network of a centerline file, with the flow in every branch"),
+    ("routes", "the routes through the network from the source to a target, each planned"),
     ("paper-figures", "the analogues of the originating paper's figures"),
     ("bench", "timing of the standard scenarios"),
     ("navigate", "the real-time closed loop over OpenIGTLink (the launcher runs mrnav-navigator)"),
@@ -76,6 +77,10 @@ def _parser():
             from .network import add_network_arguments
 
             add_network_arguments(sub)
+        elif name == "routes":
+            from .routes import add_routes_arguments
+
+            add_routes_arguments(sub)
         elif name == "navigate":
             from .navigate import add_navigate_arguments
 
@@ -171,6 +176,11 @@ def main(argv):
             from .network import run_network
 
             run_network(args)
+            return 0
+        if args.command == "routes":
+            from .routes import run_routes
+
+            run_routes(args)
             return 0
         if args.command == "paper-figures":
             from .paper_figures import run_paper_figures

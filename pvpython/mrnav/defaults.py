@@ -25,10 +25,12 @@ PHANTOM = "MRNavVesselPhantom"
 FLOW_READER = "MRNavFlowWaveformReader"
 NAVIGATION = "MRNavNavigation"
 NETWORK = "MRNavVesselNetwork"
+ROUTES = "MRNavVesselRoutes"
 
 # The proxy group of each proxy used here.
 GROUPS = {SIMULATOR: "filters", WAVEFORM: "filters", CENTERLINE: "filters", PHANTOM: "sources",
-          FLOW_READER: "sources", NAVIGATION: "misc", NETWORK: "filters"}
+          FLOW_READER: "sources", NAVIGATION: "misc", NETWORK: "filters",
+          ROUTES: "filters"}
 
 # (command, option) -> (proxy, property, kind). Kinds: "value" as the
 # property holds it; "name": the enumeration name of its value; "point":
@@ -80,6 +82,9 @@ OPTION_PROPERTIES = {
     ("network", "--flow-rate"): (NETWORK, "InletFlowRate", "value"),
     ("network", "--flow-split"): (NETWORK, "FlowSplit", "name"),
     ("network", "--merge-tolerance"): (NETWORK, "MergeTolerance", "value"),
+    ("routes", "--k"): (ROUTES, "NumberOfRoutes", "value"),
+    ("routes", "--flow-split"): (NETWORK, "FlowSplit", "name"),
+    ("routes", "--merge-tolerance"): (NETWORK, "MergeTolerance", "value"),
     ("navigate", "--host"): (NAVIGATION, "ScannerHost", "value"),
     ("navigate", "--port"): (NAVIGATION, "ScannerPort", "value"),
     ("navigate", "--device"): (NAVIGATION, "PositionDevice", "value"),
@@ -88,9 +93,11 @@ OPTION_PROPERTIES = {
     ("navigate", "--fault-at"): (NAVIGATION, "FaultTime", "value"),
     ("navigate", "--monitor-port"): (NAVIGATION, "MonitorPort", "value"),
 }
-# A sweep takes every plan option (sweep.add_sweep_arguments).
-OPTION_PROPERTIES.update({("sweep", option): spec for (command, option), spec
-                          in list(OPTION_PROPERTIES.items()) if command == "plan"})
+# A sweep and the routes take every plan option (sweep.add_sweep_arguments,
+# routes.add_routes_arguments).
+for _command in ("sweep", "routes"):
+    OPTION_PROPERTIES.update({(_command, option): spec for (command, option), spec
+                              in list(OPTION_PROPERTIES.items()) if command == "plan"})
 
 _instances = {}
 _tables = {}

@@ -45,15 +45,8 @@ def add_network_arguments(sub):
                           "shared, BranchId, ParentBranchId, Length, MeanRadius, FlowRate")
 
 
-def run_network(args):
-    from paraview import servermanager
-
-    from .files import write_polydata
-
-    if not args.out.lower().endswith(".vtp"):
-        raise MRNavError("--out '%s': the network is written as a .vtp file" % args.out)
-    if args.picture and not args.picture.lower().endswith(".png"):
-        raise MRNavError("--picture '%s': the picture is written as a .png file" % args.picture)
+def check_network_values(args):
+    """The network's own options, checked before any work."""
     if not (math.isfinite(args.flow_rate) and args.flow_rate >= 0):
         raise MRNavError("--flow-rate must be a number of ml/s, not negative (got %s)"
                          % args.flow_rate)
@@ -63,6 +56,15 @@ def run_network(args):
     scale = 1.0 if args.unit_scale is None else args.unit_scale
     if not (math.isfinite(scale) and scale > 0):
         raise MRNavError("--unit-scale must be a positive number (got %s)" % scale)
+
+
+def open_network(args):
+    """MRNav Vessel Network on the centerline file args.centerline, its
+    inlet the end nearest args.source: (the proxy, its output). Sets
+    args.ras to the frame the file records."""
+    from paraview import servermanager
+
+    scale = 1.0 if args.unit_scale is None else args.unit_scale
     source = parse_point(args.source, "--source")
     path = args.centerline
     if not os.path.isfile(path):
@@ -77,12 +79,12 @@ def run_network(args):
     if data is None or data.GetNumberOfPoints() < 2:
         raise MRNavError("centerline '%s' could not be read, or has fewer than two points" % path)
     check_centerline(data, path)
-    ras = centerline_frame(data, path, args.ras)
+    args.ras = centerline_frame(data, path, args.ras)
     if args.unit_scale is None and centimetre_tool(data):
         raise MRNavError("centerline '%s' carries %s, whose unit is cm: give --unit-scale 10 "
                          "(or 1 if it is in mm)" % (path, centimetre_tool(data)))
     network = simple.MRNavVesselNetwork(
-        Input=reader, UnitScale=scale, InputIsRAS=1 if ras else 0,
+        Input=reader, UnitScale=scale, InputIsRAS=1 if args.ras else 0,
         MergeTolerance=args.merge_tolerance, SourcePoint=source, InletFlowRate=args.flow_rate,
         FlowSplit=defaults.label(defaults.NETWORK, "FlowSplit", args.flow_split))
     quiet_vtk_errors()  # the filter's refusal is said once, below
@@ -93,10 +95,22 @@ def run_network(args):
         if "loop" in message and args.flow_split == "murray":
             message += " (--flow-split poiseuille)"
         raise MRNavError("centerline '%s': %s" % (path, message))
-    result = servermanager.Fetch(network)
+    return network, servermanager.Fetch(network)
+
+
+def run_network(args):
+    from .files import write_polydata
+
+    if not args.out.lower().endswith(".vtp"):
+        raise MRNavError("--out '%s': the network is written as a .vtp file" % args.out)
+    if args.picture and not args.picture.lower().endswith(".png"):
+        raise MRNavError("--picture '%s': the picture is written as a .png file" % args.picture)
+    check_network_values(args)
+    network, result = open_network(args)
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
     write_polydata(network, args.out)
-    _say_summary(result, args)
+    say_network_summary(result, args, "mrnav network")
+    say("mrnav network: wrote %s" % args.out)
     if args.picture:
         from .network_picture import render_network
 
@@ -105,22 +119,23 @@ def run_network(args):
         say("mrnav network: wrote %s" % args.picture)
 
 
-def _say_summary(result, args):
+def say_network_summary(result, args, command):
+    """The network's branches, one line each, prefixed by `command`."""
     cells, field = result.GetCellData(), result.GetFieldData()
     count = result.GetNumberOfCells()
     length, radius = cells.GetArray("Length"), cells.GetArray("MeanRadius")
     flow, parent = cells.GetArray("FlowRate"), cells.GetArray("ParentBranchId")
     junctions = field.GetArray("NumberOfJunctions").GetValue(0)
-    say("mrnav network: %d branches, %d junction%s, %d ends, %d loop%s; %.1f mm of vessel"
-        % (count, junctions, "" if junctions == 1 else "s",
+    say("%s: %d branches, %d junction%s, %d ends, %d loop%s; %.1f mm of vessel"
+        % (command, count, junctions, "" if junctions == 1 else "s",
            field.GetArray("NumberOfEnds").GetValue(0), field.GetArray("Loops").GetValue(0),
            "" if field.GetArray("Loops").GetValue(0) == 1 else "s",
            sum(length.GetValue(n) for n in range(count))))
-    say("mrnav network: %g ml/s at the inlet split by %s" % (
-        args.flow_rate, "Murray's law" if args.flow_split == "murray"
+    say("%s: %g ml/s at the inlet split by %s" % (
+        command, args.flow_rate, "Murray's law" if args.flow_split == "murray"
         else "a Poiseuille network"))
-    say("mrnav network:   branch  parent  length mm  mean radius mm  flow ml/s")
+    say("%s:   branch  parent  length mm  mean radius mm  flow ml/s" % command)
     for n in range(count):
-        say("mrnav network:   %6d  %6d  %9.1f  %14.2f  %9.3f"
-            % (n, parent.GetValue(n), length.GetValue(n), radius.GetValue(n), flow.GetValue(n)))
-    say("mrnav network: wrote %s" % args.out)
+        say("%s:   %6d  %6d  %9.1f  %14.2f  %9.3f"
+            % (command, n, parent.GetValue(n), length.GetValue(n), radius.GetValue(n),
+               flow.GetValue(n)))

@@ -1,6 +1,8 @@
-"""The picture of a vessel network (``mrnav network --picture``): each
+"""The pictures of a vessel network: ``mrnav network --picture``, each
 branch as the tube of its lumen radius, coloured by its share of the inlet's
-flow (blue little, red all), labelled with its number and flow."""
+flow (blue little, red all), labelled with its number and flow; and
+``mrnav routes``' routes.png, the network pale and each route drawn through
+it in the colour of its rank, labelled with its verdict."""
 
 from .picture_window import picture_window
 from .scene import write_png
@@ -15,8 +17,14 @@ def share_colour(share):
     return tuple(a[k] + (b[k] - a[k]) * t for k in range(3))
 
 
-def _branch_tube(network, cell):
-    """Branch `cell` of `network` as a tube of its MaximumInscribedSphereRadius."""
+# Route 1, 2, 3, ... (then again): green, orange, purple, teal, brown.
+RANK_COLOURS = [(0.10, 0.62, 0.47), (0.85, 0.37, 0.01), (0.46, 0.44, 0.70),
+                (0.12, 0.47, 0.71), (0.55, 0.34, 0.16)]
+
+
+def _tube(network, cell, radius=None):
+    """Cell `cell` of `network` as a tube: of its MaximumInscribedSphereRadius,
+    or of `radius` (mm) all along."""
     from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints
     from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
     from vtkmodules.vtkFiltersCore import vtkTubeFilter
@@ -36,7 +44,10 @@ def _branch_tube(network, cell):
     data.GetPointData().SetScalars(radii)
     tube = vtkTubeFilter()
     tube.SetInputData(data)
-    tube.SetVaryRadiusToVaryRadiusByAbsoluteScalar()
+    if radius is None:
+        tube.SetVaryRadiusToVaryRadiusByAbsoluteScalar()
+    else:
+        tube.SetRadius(radius)
     tube.SetNumberOfSides(24)
     tube.CappingOn()
     tube.Update()
@@ -51,7 +62,7 @@ def render_network(network, path, inlet_flow, size=(1200, 900)):
     window.clear((1.0, 1.0, 1.0))
     flow = network.GetCellData().GetArray("FlowRate")
     for cell in range(network.GetNumberOfCells()):
-        tube, middle = _branch_tube(network, cell)
+        tube, middle = _tube(network, cell)
         q = flow.GetValue(cell)
         window.surface("branch %d" % cell, tube,
                        share_colour(abs(q) / inlet_flow if inlet_flow > 0 else 0.0))
@@ -60,18 +71,65 @@ def render_network(network, path, inlet_flow, size=(1200, 900)):
     window.words("title", "vessel network: %d branches, flow per branch (of %g ml/s at the "
                  "inlet; blue little, red all)" % (network.GetNumberOfCells(), inlet_flow),
                  "top", font_size=16, bold=True)
+    _look_across(window, network)
+    write_png(window.draw(size), path)
+    for cell in range(network.GetNumberOfCells()):
+        window.hide("label %d" % cell)
+    window.hide("title")
+    return path
+
+
+def _look_across(window, network):
+    """Looking along the network's thinnest extent, its longest upright."""
     window.show_axes(True)
-    # Looking along the network's thinnest extent, its longest upright.
     bounds = network.GetBounds()
     extents = [bounds[2 * k + 1] - bounds[2 * k] for k in range(3)]
     thinnest, longest = extents.index(min(extents)), extents.index(max(extents))
+    if thinnest == longest:
+        thinnest = (longest + 1) % 3
     position, up = [0.3, -0.3, 0.3], [0.0, 0.0, 0.0]
     position[thinnest] = 1.0 if thinnest != 1 else -1.0
     up[longest] = 1.0
     position[longest] = 0.0
     window.look(position, up, zoom=0.9)
-    write_png(window.draw(size), path)
+
+
+def render_routes(network, routes, rows, path, size=(1200, 900)):
+    """The network pale, and through it each route of `routes` (MRNav Vessel
+    Routes' output, RouteRank its final rank) as a tube in its rank's
+    colour, the best on top, each labelled with its rank and verdict
+    (`rows`: routes.csv's rows, with "search_rank")."""
+    window = picture_window()
+    window.clear((1.0, 1.0, 1.0))
     for cell in range(network.GetNumberOfCells()):
-        window.hide("label %d" % cell)
-    window.hide("title")
+        tube, _ = _tube(network, cell)
+        window.surface("branch %d" % cell, tube, (0.80, 0.80, 0.80), opacity=0.35)
+    radius = network.GetPointData().GetArray("MaximumInscribedSphereRadius")
+    thinnest = min(radius.GetValue(n) for n in range(radius.GetNumberOfTuples()))
+    labels = []
+    for row in sorted(rows, key=lambda r: -r["rank"]):
+        cell = row["search_rank"] - 1
+        # Later ranks a little wider, so that the better drawn over them in
+        # a shared trunk still shows theirs at its edges.
+        tube, middle = _tube(routes, cell, radius=thinnest * (0.35 + 0.12 * (row["rank"] - 1)))
+        colour = RANK_COLOURS[(row["rank"] - 1) % len(RANK_COLOURS)]
+        window.surface("route %d" % row["rank"], tube, colour)
+        name = "route label %d" % row["rank"]
+        window.words(name, "route %d: %s, %.0f mm" % (row["rank"], row["verdict"],
+                                                      row["length_mm"]),
+                     None, font_size=15, bold=True, rgb=colour, point=middle,
+                     offset=(16, 10 + 18 * (row["rank"] - 1)))
+        labels.append(name)
+    source = routes.GetFieldData().GetArray("SourceNode").GetTuple3(0)
+    target = routes.GetFieldData().GetArray("TargetNode").GetTuple3(0)
+    window.words("source", "source", None, font_size=15, bold=True, point=source,
+                 offset=(12, -14))
+    window.words("target", "target", None, font_size=15, bold=True, point=target,
+                 offset=(12, -14))
+    window.words("title", "routes from the source to the target, best first (%d planned)"
+                 % len(rows), "top", font_size=16, bold=True)
+    _look_across(window, network)
+    write_png(window.draw(size), path)
+    for name in labels + ["source", "target", "title"]:
+        window.hide(name)
     return path

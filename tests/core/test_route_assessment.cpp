@@ -145,10 +145,13 @@ TEST(RouteAssessment, AWayAgainstTheFlowRanksBelowALongerOneWithIt)
   EXPECT_LT(withIt.cost_m, routes[1].cost_m);
 }
 
-TEST(RouteAssessment, ASmallDaughterTakingLittleOfAFastFlowCannotBeSteeredInto)
+TEST(RouteAssessment, ASmallDaughterTakingLittleOfTheFlowAsksMoreThanTheLargeOne)
 {
-  // A 3 mm parent carrying 20 ml/s forks at ±30° into a 1.2 mm daughter
-  // (Murray: 1.2³/(1.2³ + 3³) = 6 % of the flow) and a 3 mm one.
+  // A 3 mm parent carrying 2 ml/s forks at ±30° into a 1.2 mm daughter
+  // (Murray: 1.2³/(1.2³ + 3³) = 6 % of the flow) and a 3 mm one. Into the
+  // small one the sphere must cross most of the parent against 94 % of the
+  // blood turning away; a G_max between the two demands steers into the
+  // large daughter and not into the small.
   const Eigen::Vector3d j(30, 0, 0);
   const Eigen::Vector3d small = j + 30.0 * Eigen::Vector3d(std::cos(0.5236), 0, std::sin(0.5236));
   const Eigen::Vector3d large = j + 30.0 * Eigen::Vector3d(std::cos(0.5236), 0, -std::sin(0.5236));
@@ -158,32 +161,41 @@ TEST(RouteAssessment, ASmallDaughterTakingLittleOfAFastFlowCannotBeSteeredInto)
   sketch.add({ j, large }, 3.0);
   const VesselNetwork network = sketch.build();
   const int source = nodeAt(network, kS);
-  const NetworkFlow flow = splitNetworkFlow(network.graph, source, 20e-6);
-  for (double gmax : { 40.0, 400.0 }) {
-    const auto into = [&](const Eigen::Vector3d& end) {
-      const auto routes = rankedRoutes(
-        network, flow.branchFlow_m3_per_s, source, nodeAt(network, end), 1, withGmax(gmax));
-      EXPECT_EQ(routes.size(), 1u);
-      EXPECT_EQ(routes.front().junctions.size(), 1u);
-      return routes.front().junctions.front();
-    };
-    const JunctionDemand toSmall = into(small), toLarge = into(large);
-    EXPECT_NEAR(toSmall.angle_rad, 0.5236, 0.01);
-    EXPECT_NEAR(toSmall.awayShare, 27.0 / (27.0 + 1.728), 1e-6);
-    EXPECT_NEAR(toLarge.awayShare, 1.728 / (27.0 + 1.728), 1e-6);
-    EXPECT_GT(toSmall.lateralGradient_T_per_m, 5.0 * toLarge.lateralGradient_T_per_m);
-    EXPECT_TRUE(toLarge.steerable()) << gmax;
-    // The small daughter: beyond 40 mT/m, within 400.
-    EXPECT_EQ(toSmall.steerable(), gmax > 100.0) << toSmall.lateralGradient_T_per_m;
-    EXPECT_NEAR(toSmall.margin_T_per_m, gmax * 1e-3 - toSmall.lateralGradient_T_per_m, 1e-15);
-  }
+  const NetworkFlow flow = splitNetworkFlow(network.graph, source, 2e-6);
+  // Without gravity: its 35.5 mT/m on the vertical axis would be the
+  // largest per-axis demand of both junctions (the push is horizontal).
+  const auto into = [&](const Eigen::Vector3d& end, double gmax) {
+    RouteAssessmentOptions options = withGmax(gmax);
+    options.parameters.gravity.enabled = false;
+    const auto routes = rankedRoutes(
+      network, flow.branchFlow_m3_per_s, source, nodeAt(network, end), 1, options);
+    EXPECT_EQ(routes.size(), 1u);
+    EXPECT_EQ(routes.front().junctions.size(), 1u);
+    return routes.front().junctions.front();
+  };
+  const JunctionDemand toSmall = into(small, 400), toLarge = into(large, 400);
+  EXPECT_NEAR(toSmall.angle_rad, 0.5236, 0.01);
+  EXPECT_NEAR(toSmall.awayShare, 27.0 / (27.0 + 1.728), 1e-6);
+  EXPECT_NEAR(toLarge.awayShare, 1.728 / (27.0 + 1.728), 1e-6);
+  EXPECT_GT(toSmall.lateralGradient_T_per_m, 5.0 * toLarge.lateralGradient_T_per_m);
+  EXPECT_GT(toSmall.requiredGradient_T_per_m, toLarge.requiredGradient_T_per_m);
+  EXPECT_TRUE(toSmall.steerable());
+  const double between_mT =
+    0.5e3 * (toSmall.requiredGradient_T_per_m + toLarge.requiredGradient_T_per_m);
+  const JunctionDemand small2 = into(small, between_mT), large2 = into(large, between_mT);
+  EXPECT_TRUE(large2.steerable());
+  EXPECT_FALSE(small2.steerable());
+  EXPECT_NEAR(small2.margin_T_per_m, between_mT * 1e-3 - small2.requiredGradient_T_per_m, 1e-15);
+  // The demand does not depend on G_max; the margin is against it.
+  EXPECT_DOUBLE_EQ(small2.requiredGradient_T_per_m, toSmall.requiredGradient_T_per_m);
 }
 
 TEST(RouteAssessment, ASymmetricSplitAsksTheDragOfCrossingTheAxisByTheSpheresRadius)
 {
-  // Equal daughters at ±30°: half the flow turns away, the dividing plane
-  // is on the axis; the sphere shifts by its radius r_s within one parent
-  // diameter at V0 while half the blood's mean speed turns by 30°.
+  // Equal daughters at ±30° (no gravity: the paper preset): half the flow
+  // turns away, the dividing plane is on the axis; the sphere shifts by its
+  // radius r_s within one parent diameter at V0 while half the blood's mean
+  // speed turns by 30°, and it is held at V0 against the centre-line flow.
   const Eigen::Vector3d j(30, 0, 0);
   const Eigen::Vector3d up = j + 30.0 * Eigen::Vector3d(std::cos(0.5236), 0, std::sin(0.5236));
   const Eigen::Vector3d down = j + 30.0 * Eigen::Vector3d(std::cos(0.5236), 0, -std::sin(0.5236));
@@ -193,9 +205,10 @@ TEST(RouteAssessment, ASymmetricSplitAsksTheDragOfCrossingTheAxisByTheSpheresRad
   sketch.add({ j, down }, 2.4);
   const VesselNetwork network = sketch.build();
   const int source = nodeAt(network, kS);
-  const double inlet = 5e-6;
+  const double inlet = 1e-6;
   const NetworkFlow flow = splitNetworkFlow(network.graph, source, inlet);
-  const RouteAssessmentOptions options = withGmax(40);
+  RouteAssessmentOptions options;
+  options.parameters = makeModelParameters(Preset::Paper);
   const auto routes =
     rankedRoutes(network, flow.branchFlow_m3_per_s, source, nodeAt(network, up), 1, options);
   ASSERT_EQ(routes.size(), 1u);
@@ -203,13 +216,20 @@ TEST(RouteAssessment, ASymmetricSplitAsksTheDragOfCrossingTheAxisByTheSpheresRad
   const JunctionDemand& demand = routes[0].junctions[0];
   EXPECT_NEAR(demand.awayShare, 0.5, 1e-12);
   const ModelParameters& p = options.parameters;
-  const double radius = 3e-3;
+  const DragModel drag = DragModel::fromParameters(p);
+  const double radius = 3e-3, v0 = p.setpoint.baseSpeed_m_per_s;
   const double mean = inlet / (constants::pi * radius * radius);
-  const double slip = p.sphere.radius_m * p.setpoint.baseSpeed_m_per_s / (2.0 * radius) +
-                      mean * 0.5 * std::sin(0.5236);
-  const double expected =
-    dragForceMagnitude_N(DragModel::fromParameters(p), slip, radius) / p.sphere.moment_A_m2();
-  EXPECT_NEAR(demand.lateralGradient_T_per_m, expected, 1e-3 * expected);
+  const double lateral = p.sphere.radius_m * v0 / (2.0 * radius) + mean * 0.5 * std::sin(0.5236);
+  EXPECT_NEAR(demand.lateralGradient_T_per_m,
+              dragForceMagnitude_N(drag, lateral, radius) / p.sphere.moment_A_m2(),
+              1e-3 * demand.lateralGradient_T_per_m);
+  // Along +x, across towards +z (the chosen daughter's side).
+  const Eigen::Vector3d slip(v0 - flowLagFactor(drag, radius) * 2.0 * mean, 0.0, lateral);
+  const Eigen::Vector3d hold =
+    forceToHoldRelativeVelocity_N(drag, slip, radius) / p.sphere.moment_A_m2();
+  EXPECT_NEAR(demand.requiredGradient_T_per_m,
+              hold.cwiseAbs().maxCoeff(),
+              2e-3 * demand.requiredGradient_T_per_m);
 }
 
 TEST(RouteAssessment, TheRoutesPathCarriesEachBranchsShareOfTheFlow)

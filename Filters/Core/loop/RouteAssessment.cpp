@@ -155,14 +155,31 @@ JunctionDemand assessJunction(const VesselNetwork& network,
   const double shift =
     std::clamp(parentRadius - height + sphere, 0.0, std::max(parentRadius - sphere, 0.0));
   const double speed = p.setpoint.baseSpeed_m_per_s;
-  const double lateral = shift * speed / reach;
   const double meanSpeed = reaching / (kPi * parentRadius * parentRadius);
-  const double sine = in.cross(awayDirection).norm();
-  const double slip = lateral + meanSpeed * j.awayShare * sine;
+  const double lateral =
+    shift * speed / reach + meanSpeed * j.awayShare * in.cross(awayDirection).norm();
+  // Across the parent towards the chosen branch (away from the blood
+  // turning off when the chosen branch runs straight on).
+  Eigen::Vector3d across = out - out.dot(in) * in;
+  if (across.norm() < 1e-6)
+    across = -(awayDirection - awayDirection.dot(in) * in);
+  if (across.norm() < 1e-6)
+    across = in.unitOrthogonal();
+  across.normalize();
   const DragModel drag = DragModel::fromParameters(p);
-  j.lateralGradient_T_per_m =
-    dragForceMagnitude_N(drag, slip, parentRadius) / p.sphere.moment_A_m2();
-  j.margin_T_per_m = p.scanner.maxGradient_T_per_m - j.lateralGradient_T_per_m;
+  const double moment = p.sphere.moment_A_m2();
+  j.lateralGradient_T_per_m = dragForceMagnitude_N(drag, lateral, parentRadius) / moment;
+  // Still held at V0 against the parent's own centre-line flow (with
+  // travel where its blood runs into the junction) and the weight.
+  const double parentInflow = parent.to == node ? flow[static_cast<std::size_t>(arriving)]
+                                                : -flow[static_cast<std::size_t>(arriving)];
+  const double centre = 2.0 * parentInflow / (kPi * parentRadius * parentRadius);
+  const double axial = speed - flowLagFactor(drag, parentRadius) * centre;
+  const Eigen::Vector3d force =
+    forceToHoldRelativeVelocity_N(drag, axial * in + lateral * across, parentRadius) -
+    netGravityForce_N(p);
+  j.requiredGradient_T_per_m = (force / moment).cwiseAbs().maxCoeff();
+  j.margin_T_per_m = p.scanner.maxGradient_T_per_m - j.requiredGradient_T_per_m;
   return j;
 }
 
@@ -269,7 +286,7 @@ RouteAssessment assessRoute(const VesselNetwork& network,
     // The carina's distance, weighted as a branch is by what it asks.
     const double reach =
       2.0 * graph.branches[static_cast<std::size_t>(route.branches[i - 1])].radius_m;
-    r.cost_m += reach * (1.0 + j.lateralGradient_T_per_m / gmax);
+    r.cost_m += reach * (1.0 + j.requiredGradient_T_per_m / gmax);
   }
   return r;
 }

@@ -9,12 +9,15 @@
 //
 // The junction's steering demand is an estimate, stated so that it can be
 // checked: the blood divides along a plane across the parent's lumen that
-// leaves the chosen daughter's share of the flow on its side (plug flow),
+// leaves the chosen daughter's share of the flow on its side (plug flow);
 // the sphere on the axis must cross it by its own radius within the
 // distance before the carina, taken as one parent diameter, at the travel
 // speed, while the blood turning away carries it the other way at the mean
-// speed times the turning share times the sine of the turn. The gradient is
-// the drag at that lateral slip (wall factor of the parent) over M·V.
+// speed times the turning share times the sine of the turn. That lateral
+// slip is pushed while the sphere is still held at V0 against the parent's
+// centre-line flow and against gravity: the gradient needed there is the
+// drag at the whole slip (axial and lateral, wall factor of the parent)
+// less the weight, over M·V, per axis, and its margin is G_max less that.
 #pragma once
 
 #include "ModelParameters.h"
@@ -56,8 +59,12 @@ struct JunctionDemand
   double angle_rad = 0.0; ///< the turn from the arriving to the leaving branch
   double awayShare =
     0.0; ///< of the blood reaching the junction, the share not into the chosen branch
-  double lateralGradient_T_per_m = 0.0; ///< to enter the chosen branch
-  double margin_T_per_m = 0.0;          ///< G_max − lateral gradient (< 0: cannot steer)
+  /// The lateral push alone: the drag at the lateral slip over M·V [T/m].
+  double lateralGradient_T_per_m = 0.0;
+  /// The largest per-axis gradient at the junction: the push, the hold
+  /// against the parent's flow and gravity together [T/m].
+  double requiredGradient_T_per_m = 0.0;
+  double margin_T_per_m = 0.0; ///< G_max − requiredGradient (< 0: cannot steer)
   bool steerable() const { return margin_T_per_m >= 0.0; }
 };
 
