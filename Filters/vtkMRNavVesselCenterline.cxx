@@ -662,6 +662,8 @@ mrnav::CenterlineOptions CoreOptions(vtkMRNavVesselCenterline* filter,
   options.smoothingLength = filter->GetSmoothingLength();
   options.smoothingRadiusFraction = filter->GetSmoothingRadiusFraction();
   options.restrictToVessel = filter->GetRestrictToVessel();
+  options.findEnds = filter->GetFindEnds();
+  options.ends.spurFactor = filter->GetEndSpurFactor();
   options.describePoint = [&frame](const Eigen::Vector3d& q) {
     const Eigen::Vector3d p = frame.ToPatient(q);
     return FormatPoint(p.data()) + " LPS";
@@ -830,7 +832,9 @@ PathsReport WritePaths(vtkMRNavVesselCenterline* filter,
       radius_m.push_back(centred.radius[n] * kMetresPerMillimetre);
     }
     if (patient_m.size() < 2) {
-      throw RunFailure(placedSeeds[t + 1].description + " is too close to the source for a path");
+      throw RunFailure(
+        (t + 1 < placedSeeds.size() ? placedSeeds[t + 1].description : "a lumen end") +
+        std::string(" is too close to the source for a path"));
     }
     const mrnav::PathInterpolant path(patient_m, radius_m);
     const mrnav::PathSamples samples =
@@ -937,6 +941,9 @@ void WriteReport(vtkFieldData* field,
                  bool useRAS)
 {
   AddFieldScalar(field, "Threshold", extraction.threshold);
+  AddFieldScalar(field, "FoundEnds", extraction.foundEnds);
+  AddFieldScalar(field, "EndsTruncated", extraction.endsTruncated ? 1.0 : 0.0);
+  AddFieldScalar(field, "EndsBehindSource", extraction.endsBehind);
   AddFieldScalar(field, "PointsOutsideLumen", paths.pointsOutside);
   AddFieldScalar(field, "LargestClearanceCentringShift", paths.largestCentringShift);
   // The share of the image the stages after the region worked on.
@@ -1028,6 +1035,8 @@ vtkMRNavVesselCenterline::vtkMRNavVesselCenterline()
   this->MaximumScale = options.maximumScale;
   this->NumberOfScales = options.numberOfScales;
   this->RestrictToVessel = options.restrictToVessel;
+  this->FindEnds = options.findEnds;
+  this->EndSpurFactor = options.ends.spurFactor;
   this->SmoothingLength = options.smoothingLength;
   this->SmoothingRadiusFraction = options.smoothingRadiusFraction;
   this->SeedTolerance = mrnav::CenterlineSeed().tolerance;
@@ -1117,9 +1126,13 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
   vtkPolyData* surfaceOutput = vtkPolyData::GetData(outputVector, 1);
   vtkImageData* labelOutput = vtkImageData::GetData(outputVector, 2);
 
-  if (this->GetNumberOfTargetPoints() == 0) {
+  if (this->GetNumberOfTargetPoints() == 0 && !this->FindEnds) {
     return mrnav::ReportFailure(
-      this, this->LastErrorMessage, "no target point: give at least one target");
+      this, this->LastErrorMessage, "no target point: give at least one target (or Find Ends)");
+  }
+  if (!(this->EndSpurFactor >= 0.0) || !std::isfinite(this->EndSpurFactor)) {
+    return mrnav::ReportFailure(
+      this, this->LastErrorMessage, "the end spur factor must be a number, not negative");
   }
   if (!(this->ResampleSpacing > 0.0) || !(this->SeedTolerance >= 0.0)) {
     return mrnav::ReportFailure(
@@ -1139,7 +1152,9 @@ int vtkMRNavVesselCenterline::RequestData(vtkInformation*,
     // (a surface's binary image, its seeds moved to the openings they mean).
     std::vector<std::array<double, 3>> seeds;
     seeds.push_back({ this->SourcePoint[0], this->SourcePoint[1], this->SourcePoint[2] });
-    for (int t = 0; t < this->GetNumberOfTargetPoints(); ++t) {
+    // With FindEnds the lumen's ends are the targets (the target points,
+    // whose defaults a GUI sets, are not asked for).
+    for (int t = 0; t < this->GetNumberOfTargetPoints() && !this->FindEnds; ++t) {
       const double* p = &this->TargetPoints[3 * t];
       seeds.push_back({ p[0], p[1], p[2] });
     }
@@ -1217,6 +1232,7 @@ void vtkMRNavVesselCenterline::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Scales (mm): " << this->MinimumScale << " .. " << this->MaximumScale << " in "
      << this->NumberOfScales << "\n";
   os << indent << "RestrictToVessel: " << this->RestrictToVessel << "\n";
+  os << indent << "FindEnds: " << this->FindEnds << "\n";
   os << indent << "ResampleSpacing (mm): " << this->ResampleSpacing << "\n";
   os << indent << "CurvatureWidth (mm, 0 automatic): " << this->CurvatureWidth << "\n";
 }

@@ -110,6 +110,15 @@ public:
   /// threshold (mrnav::RegionAroundSeeds), not over the whole image.
   vtkSetMacro(RestrictToVessel, bool);
   vtkGetMacro(RestrictToVessel, bool);
+  /// Trace a path to every end of the source's lumen instead of to the
+  /// target points: the whole vascular bed reachable from it, for MRNav
+  /// Vessel Network. The stages run over the whole image.
+  vtkSetMacro(FindEnds, bool);
+  vtkGetMacro(FindEnds, bool);
+  /// With FindEnds: a branch must leave the vessel it starts from by this
+  /// many lumen radii to count (shorter: a bump of the wall).
+  vtkSetMacro(EndSpurFactor, double);
+  vtkGetMacro(EndSpurFactor, double);
 
   /// A seed may lie at most this far (mm) outside the lumen; it is moved to
   /// the nearest lumen voxel.
@@ -202,6 +211,8 @@ private:
   double MaximumScale;
   int NumberOfScales;
   bool RestrictToVessel;
+  bool FindEnds;
+  double EndSpurFactor;
   double SeedTolerance;
   double SmoothingLength;
   double SmoothingRadiusFraction;

@@ -94,6 +94,15 @@
         <BooleanDomain name="bool" />
         <Documentation>Run the vesselness, the threshold, the distance map and the minimal path only in the box around the seeds' vessel (found first at the plain Otsu level: the source's lumen component, the shortest path through it to each target, widened by the lumen's section and the largest scale), not over the whole image. Off: every stage over the whole image; slower on large fields of view.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="FindEnds" command="SetFindEnds" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Trace a path from the injection site to every end of its lumen instead of to the targets (the farthest voxels of each branch, TEASAR's way; spurs shorter than End Spur Factor lumen radii are bumps of the wall): the whole vascular bed reachable from the source, for MRNav Vessel Network. Every stage runs over the whole image.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="EndSpurFactor" command="SetEndSpurFactor" number_of_elements="1" default_values="3" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100" />
+        <Documentation>With Find Ends: a branch must leave the vessel it starts from by this many lumen radii to count.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="FindEnds" value="1" /></Hints>
+      </DoubleVectorProperty>
       <IntVectorProperty name="NumberOfScales" command="SetNumberOfScales" number_of_elements="1" default_values="3" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="10" />
         <Documentation>Number of scales between the smallest and the largest (geometric spacing).</Documentation>
@@ -105,7 +114,7 @@
         <Property name="MinimumScale" />
         <Property name="MaximumScale" />
         <Property name="NumberOfScales" />
-        <Property name="RestrictToVessel" />
+        <Property name="RestrictToVessel" /><Property name="FindEnds" /><Property name="EndSpurFactor" />
       </PropertyGroup>
 
       <DoubleVectorProperty name="ResampleSpacing" command="SetResampleSpacing" number_of_elements="1" default_values="0.5">

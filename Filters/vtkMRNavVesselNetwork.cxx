@@ -145,8 +145,13 @@ int vtkMRNavVesselNetwork::RequestData(vtkInformation*,
   std::vector<std::vector<std::size_t>>& cells = file.cells;
   for (Eigen::Vector3d& p : points)
     p /= kMillimetresPerMetre;
-  for (double& r : radii)
+  for (double& r : radii) {
+    // A traced centerline's point that its wall does not enclose has no
+    // radius; it is given the floor (a file's zero radius stays an error).
+    if (this->MinimumRadius > 0.0 && std::isfinite(r))
+      r = std::max(r, this->MinimumRadius);
     r /= kMillimetresPerMetre;
+  }
   const double flip = this->InputIsRAS ? -1.0 : 1.0;
 
   mrnav::VesselNetwork network;
@@ -155,9 +160,21 @@ int vtkMRNavVesselNetwork::RequestData(vtkInformation*,
   const auto rule = static_cast<mrnav::FlowSplitRule>(this->FlowSplit);
   try {
     const double tolerance = this->MergeTolerance / kMillimetresPerMetre;
-    // vmtkcenterlines' cells (and MRNav's centerline to several targets)
-    // are whole source-target paths, the trunk repeated: laid once each.
-    // Their cells start at the very same point (the source seed).
+    // vmtkcenterlines' cells (and MRNav's centerline to several targets,
+    // or to every end) are whole source-target paths, the trunk repeated:
+    // laid once each. Their cells start at the source seed; MRNav's first
+    // points are each centred on its own way, apart by less than half the
+    // lumen's radius there (or the merge tolerance): one start.
+    const bool oneStart = cells.size() > 1 && !cells.front().empty() &&
+                          std::all_of(cells.begin(), cells.end(), [&](const auto& cell) {
+                            const std::size_t start = cells.front().front();
+                            return !cell.empty() && (points[cell.front()] - points[start]).norm() <=
+                                                      std::max(tolerance, 0.5 * radii[start]);
+                          });
+    if (oneStart) {
+      for (auto& cell : cells)
+        cell.front() = cells.front().front();
+    }
     constexpr double kSamePoint_m = 1e-6;
     const mrnav::CenterlinePaths found =
       mrnav::findCenterlinePaths(points, cells, {}, radii, kSamePoint_m);
@@ -298,4 +315,5 @@ void vtkMRNavVesselNetwork::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "InletFlowRate: " << this->InletFlowRate << "\n";
   os << indent << "FlowSplit: " << this->FlowSplit << "\n";
   os << indent << "BloodViscosity: " << this->BloodViscosity << "\n";
+  os << indent << "MinimumRadius: " << this->MinimumRadius << "\n";
 }

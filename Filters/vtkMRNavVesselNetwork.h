@@ -65,6 +65,11 @@ public:
   /// Poiseuille: the blood's viscosity, mPa·s.
   vtkSetMacro(BloodViscosity, double);
   vtkGetMacro(BloodViscosity, double);
+  /// Radii below this (mm, after UnitScale) are raised to it: a traced
+  /// centerline's points its wall does not enclose. 0: a radius that is
+  /// not positive is refused.
+  vtkSetMacro(MinimumRadius, double);
+  vtkGetMacro(MinimumRadius, double);
 
   /// Why the last run failed (empty after success).
   const char* GetLastErrorMessage() const { return this->LastErrorMessage.c_str(); }
@@ -89,6 +94,7 @@ private:
   double InletFlowRate;
   int FlowSplit;
   double BloodViscosity;
+  double MinimumRadius = 0.0;
   std::string LastErrorMessage;
   std::string EnumerationTable;
 };

@@ -51,6 +51,10 @@
         <Documentation>Poiseuille network: the blood's viscosity, mPa s.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="FlowSplit" value="1" /></Hints>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumRadius" command="SetMinimumRadius" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>Radii below this (mm) are raised to it, for a traced centerline whose points the wall does not enclose; 0: a radius that is not positive is refused.</Documentation>
+      </DoubleVectorProperty>
       <StringVectorProperty name="LastErrorMessage" command="GetLastErrorMessage" information_only="1" number_of_elements="1" panel_visibility="never">
         <Documentation>Why the last run failed (empty after success), for scripts.</Documentation>
       </StringVectorProperty>

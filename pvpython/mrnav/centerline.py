@@ -56,14 +56,16 @@ def open_surface(path):
 
 
 def extract_centerline(source_proxy, source, targets, spacing=0.5, ras=False, unit_scale=1.0,
-                       voxel_size=None, restrict_to_vessel=True):
+                       voxel_size=None, restrict_to_vessel=True, find_ends=False):
     """Runs MRNavVesselCenterline; returns the proxy, or raises MRNavError
-    with the filter's own message."""
+    with the filter's own message. With `find_ends` the paths go to every
+    end of the source's lumen (`targets` unused)."""
     simple = load_plugin()
-    options = dict(Input=source_proxy, SourcePoint=source, TargetPoint=targets[0],
+    options = dict(Input=source_proxy, SourcePoint=source,
+                   TargetPoint=targets[0] if targets else source,
                    ResampleSpacing=spacing, UseRAS=int(ras), UnitScale=unit_scale,
-                   RestrictToVessel=int(restrict_to_vessel))
-    if len(targets) > 1:
+                   RestrictToVessel=int(restrict_to_vessel), FindEnds=int(find_ends))
+    if len(targets) > 1 and not find_ends:
         options["AdditionalTargetPoints"] = [c for t in targets[1:] for c in t]
     if voxel_size:
         options["VoxelSize"] = voxel_size

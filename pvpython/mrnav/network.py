@@ -13,12 +13,24 @@ from .plan import (CENTERLINE_READERS, centerline_frame, centimetre_tool)
 from .plugin import MRNavError, load_plugin, quiet_vtk_errors, say
 
 
+# A traced path's point that its wall does not enclose (a vessel thinner than
+# the image resolves, at a slab's edge) has no radius: given this, far below
+# any sphere's room, so that the branch carries its share of the flow.
+TRACED_MINIMUM_RADIUS_MM = 0.1
+
+
 def add_network_arguments(sub):
-    sub.add_argument("--centerline", required=True, metavar="FILE",
-                     help="(required) centerline network (.vtp or legacy .vtk) with "
+    sub.add_argument("--centerline", metavar="FILE",
+                     help="centerline network (.vtp or legacy .vtk) with "
                           "MaximumInscribedSphereRadius: VMTK's network extraction (junctions "
                           "merged within --merge-tolerance), SimVascular's segment tree, or "
                           "polylines branching off one another")
+    sub.add_argument("--image", metavar="PATH",
+                     help="or an MR angiogram: the centerline is traced from --source to every "
+                          "end of its lumen (spurs shorter than three lumen radii pruned)")
+    sub.add_argument("--surface", metavar="FILE",
+                     help="or a lumen surface (.vtp, .stl, .vtk), open or closed, traced the "
+                          "same way (--unit-scale for one not in mm)")
     sub.add_argument("--source", required=True, metavar="X,Y,Z",
                      help="(required) injection site, patient LPS mm (RAS with --ras): the "
                           "network end nearest it is the inlet")
@@ -58,13 +70,50 @@ def check_network_values(args):
         raise MRNavError("--unit-scale must be a positive number (got %s)" % scale)
 
 
+def _traced_centerline(args):
+    """The centerline from --source to every end of the lumen of --image or
+    --surface (MRNav Vessel Centerline's Find Ends), in LPS mm."""
+    from paraview import servermanager
+
+    from .centerline import extract_centerline, open_image, open_surface
+    from .plugin import progress
+
+    x, y, z = parse_point(args.source, "--source")
+    source = [-x, -y, z] if args.ras else [x, y, z]
+    scale = 1.0 if args.unit_scale is None else args.unit_scale
+    data = open_image(args.image) if args.image else open_surface(args.surface)
+    progress("mrnav network: tracing the lumen from the source to every end ...")
+    centerline = extract_centerline(data, source, [], unit_scale=scale, find_ends=True)
+    field = servermanager.Fetch(centerline).GetFieldData()
+    ends = int(field.GetArray("FoundEnds").GetValue(0))
+    behind = int(field.GetArray("EndsBehindSource").GetValue(0))
+    say("mrnav network: %d lumen ends found from the source%s%s" % (
+        ends, " (the search stopped at its maximum)"
+        if field.GetArray("EndsTruncated").GetValue(0) else "",
+        "; %d behind it (the vessel's stub upstream of the seed) left out" % behind
+        if behind else ""))
+    return centerline, source
+
+
 def open_network(args):
-    """MRNav Vessel Network on the centerline file args.centerline, its
-    inlet the end nearest args.source: (the proxy, its output). Sets
+    """MRNav Vessel Network, its inlet the end nearest args.source: on the
+    centerline file args.centerline, or on the paths traced to every end of
+    args.image's or args.surface's lumen: (the proxy, its output). Sets
     args.ras to the frame the file records."""
     from paraview import servermanager
 
+    given = [o for o, v in (("--centerline", args.centerline), ("--image", args.image),
+                            ("--surface", getattr(args, "surface", None))) if v]
+    if len(given) != 1:
+        raise MRNavError("give one of --centerline, --image and --surface%s"
+                         % (", not " + " and ".join(given) if given else ""))
     scale = 1.0 if args.unit_scale is None else args.unit_scale
+    if args.image or args.surface:
+        centerline, source = _traced_centerline(args)
+        # The traced paths start at the source: its end is the inlet, however
+        # small the lumen's radius at the seed.
+        return _network_of(args, centerline, source, 1.0, False, "the traced centerline",
+                           minimum_radius=TRACED_MINIMUM_RADIUS_MM, source_tolerance=0.0)
     source = parse_point(args.source, "--source")
     path = args.centerline
     if not os.path.isfile(path):
@@ -83,10 +132,22 @@ def open_network(args):
     if args.unit_scale is None and centimetre_tool(data):
         raise MRNavError("centerline '%s' carries %s, whose unit is cm: give --unit-scale 10 "
                          "(or 1 if it is in mm)" % (path, centimetre_tool(data)))
+    return _network_of(args, reader, source, scale, args.ras, "centerline '%s'" % path)
+
+
+def _network_of(args, centerline, source, scale, ras, what, minimum_radius=0.0,
+                source_tolerance=None):
+    """MRNav Vessel Network on the proxy `centerline`: (proxy, output)."""
+    from paraview import servermanager
+
+    simple = load_plugin()
     network = simple.MRNavVesselNetwork(
-        Input=reader, UnitScale=scale, InputIsRAS=1 if args.ras else 0,
+        Input=centerline, UnitScale=scale, InputIsRAS=1 if ras else 0,
+        MinimumRadius=minimum_radius,
         MergeTolerance=args.merge_tolerance, SourcePoint=source, InletFlowRate=args.flow_rate,
         FlowSplit=defaults.label(defaults.NETWORK, "FlowSplit", args.flow_split))
+    if source_tolerance is not None:
+        network.SourceTolerance = source_tolerance
     quiet_vtk_errors()  # the filter's refusal is said once, below
     network.UpdatePipeline()
     network.UpdatePropertyInformation()
@@ -94,7 +155,7 @@ def open_network(args):
     if message:
         if "loop" in message and args.flow_split == "murray":
             message += " (--flow-split poiseuille)"
-        raise MRNavError("centerline '%s': %s" % (path, message))
+        raise MRNavError("%s: %s" % (what, message))
     return network, servermanager.Fetch(network)
 
 

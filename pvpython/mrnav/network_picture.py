@@ -22,9 +22,9 @@ RANK_COLOURS = [(0.10, 0.62, 0.47), (0.85, 0.37, 0.01), (0.46, 0.44, 0.70),
                 (0.12, 0.47, 0.71), (0.55, 0.34, 0.16)]
 
 
-def _tube(network, cell, radius=None):
+def _tube(network, cell, constant_radius=None):
     """Cell `cell` of `network` as a tube: of its MaximumInscribedSphereRadius,
-    or of `radius` (mm) all along."""
+    or of `constant_radius` (mm) all along."""
     from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints
     from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
     from vtkmodules.vtkFiltersCore import vtkTubeFilter
@@ -44,10 +44,10 @@ def _tube(network, cell, radius=None):
     data.GetPointData().SetScalars(radii)
     tube = vtkTubeFilter()
     tube.SetInputData(data)
-    if radius is None:
+    if constant_radius is None:
         tube.SetVaryRadiusToVaryRadiusByAbsoluteScalar()
     else:
-        tube.SetRadius(radius)
+        tube.SetRadius(constant_radius)
     tube.SetNumberOfSides(24)
     tube.CappingOn()
     tube.Update()
@@ -105,13 +105,14 @@ def render_routes(network, routes, rows, path, size=(1200, 900)):
         tube, _ = _tube(network, cell)
         window.surface("branch %d" % cell, tube, (0.80, 0.80, 0.80), opacity=0.35)
     radius = network.GetPointData().GetArray("MaximumInscribedSphereRadius")
-    thinnest = min(radius.GetValue(n) for n in range(radius.GetNumberOfTuples()))
+    radii = sorted(radius.GetValue(n) for n in range(radius.GetNumberOfTuples()))
+    typical = radii[len(radii) // 2]
     labels = []
     for row in sorted(rows, key=lambda r: -r["rank"]):
         cell = row["search_rank"] - 1
         # Later ranks a little wider, so that the better drawn over them in
         # a shared trunk still shows theirs at its edges.
-        tube, middle = _tube(routes, cell, radius=thinnest * (0.35 + 0.12 * (row["rank"] - 1)))
+        tube, middle = _tube(routes, cell, constant_radius=typical * (0.2 + 0.08 * (row["rank"] - 1)))
         colour = RANK_COLOURS[(row["rank"] - 1) % len(RANK_COLOURS)]
         window.surface("route %d" % row["rank"], tube, colour)
         name = "route label %d" % row["rank"]
@@ -122,14 +123,14 @@ def render_routes(network, routes, rows, path, size=(1200, 900)):
         labels.append(name)
     source = routes.GetFieldData().GetArray("SourceNode").GetTuple3(0)
     target = routes.GetFieldData().GetArray("TargetNode").GetTuple3(0)
-    window.words("source", "source", None, font_size=15, bold=True, point=source,
+    window.words("routes source", "source", None, font_size=15, bold=True, point=source,
                  offset=(12, -14))
-    window.words("target", "target", None, font_size=15, bold=True, point=target,
+    window.words("routes target", "target", None, font_size=15, bold=True, point=target,
                  offset=(12, -14))
-    window.words("title", "routes from the source to the target, best first (%d planned)"
+    window.words("routes title", "routes from the source to the target, best first (%d planned)"
                  % len(rows), "top", font_size=16, bold=True)
     _look_across(window, network)
     write_png(window.draw(size), path)
-    for name in labels + ["source", "target", "title"]:
+    for name in labels + ["routes source", "routes target", "routes title"]:
         window.hide(name)
     return path

@@ -3,7 +3,9 @@ site to a target, each planned and judged by the plan chain, ranked by
 verdict first and then by what the route asks of the scanner.
 
 The network is a file `mrnav network` wrote (--network) or is built here
-from a centerline file (--centerline). MRNav Vessel Routes searches the
+as `mrnav network` builds it: from a centerline file (--centerline), or
+traced to every end of an image's or a surface's lumen (--image,
+--surface). MRNav Vessel Routes searches the
 k cheapest loopless routes and measures each (clearance, bends, distance
 against the flow, the gradient it needs, each junction's steering margin);
 each route then runs through the same corridor, simulator and waveform as
@@ -47,14 +49,12 @@ def add_routes_arguments(sub):
 
 
 def _check_routes_values(args):
-    if args.network and args.centerline:
-        raise MRNavError("give --network or --centerline, not both")
-    if args.image or args.surface:
-        raise MRNavError("routes from an image or a surface are not built yet: extract the "
-                         "centerline to every end first ('mrnav centerline' with several "
-                         "targets), then give it with --centerline")
-    if not (args.network or args.centerline):
-        raise MRNavError("give --network FILE.vtp (from 'mrnav network') or --centerline FILE")
+    given = [o for o, v in (("--network", args.network), ("--centerline", args.centerline),
+                            ("--image", args.image), ("--surface", args.surface)) if v]
+    if len(given) != 1:
+        raise MRNavError("give one of --network FILE.vtp (from 'mrnav network'), --centerline, "
+                         "--image and --surface%s"
+                         % (", not " + " and ".join(given) if given else ""))
     if not (args.source and args.target):
         raise MRNavError("give --source X,Y,Z and --target X,Y,Z (patient LPS mm, RAS with "
                          "--ras)")
@@ -80,7 +80,7 @@ def _open_network(args):
     from paraview import servermanager
 
     simple = load_plugin()
-    if args.centerline:
+    if not args.network:
         from .network import check_network_values, open_network
 
         check_network_values(args)
@@ -114,7 +114,7 @@ def _search(network, args):
     source = _lps(parse_point(args.source, "--source"), args)
     target = _lps(parse_point(args.target, "--target"), args)
     routes = simple.MRNavVesselRoutes(
-        Input=network, SourcePoint=source, TargetPoint=target, NumberOfRoutes=args.k,
+        Input=network, NumberOfRoutes=args.k,
         Preset=defaults.label(defaults.ROUTES, "Preset", args.preset),
         SphereRadius=args.sphere_radius, Magnetisation=args.magnetisation,
         SphereDensity=args.sphere_density, MaximumGradient=args.gmax,
@@ -123,6 +123,8 @@ def _search(network, args):
         else parse_point(args.gravity_direction, "--gravity-direction"),
         PatientPosition=defaults.label(defaults.ROUTES, "PatientPosition",
                                        args.patient_position.upper()))
+    # After the proxy is made: its input's bounds give the points' defaults.
+    routes.SourcePoint, routes.TargetPoint = source, target
     quiet_vtk_errors()
     routes.UpdatePipeline()
     routes.UpdatePropertyInformation()
@@ -204,8 +206,8 @@ def _bifurcation_cues(junctions, gmax):
             "message": "the junction at %.1f,%.1f,%.1f mm cannot be steered: entering the "
                        "chosen branch (%.0f deg turn) against the %.0f %% of the blood turning "
                        "away needs a %.1f mT/m push across the lumen while the sphere is held "
-                       "against the flow and gravity, %.1f mT/m on one axis in all, over G_max "
-                       "%g mT/m by %.1f mT/m"
+                       "at its speed, %.1f mT/m on one axis in all, over G_max %g mT/m by "
+                       "%.1f mT/m"
                        % (x, y, z, j["angle_deg"], 100.0 * j["away_share"],
                           j["lateral_mT_per_m"], j["required_mT_per_m"], gmax,
                           -j["margin_mT_per_m"])})
@@ -252,7 +254,7 @@ def run_routes(args):
     check_plan_values(args)
     check_output_folder(args.out)
     network, data = _open_network(args)
-    if args.centerline:
+    if not args.network:
         from .network import say_network_summary
 
         say_network_summary(data, args, "mrnav routes")
@@ -292,22 +294,24 @@ def run_routes(args):
                              search_rank=cell + 1, candidate=folder, cues=cues,
                              unsafe_reasons=report.get("unsafe_reasons", [])))
         rows.sort(key=lambda r: (VERDICT_ORDER[r["verdict"]], r["cost_mm"]))
-        _clear_old_routes(out)
+        ranks = routes.GetCellData().GetArray("RouteRank")
         for rank, row in enumerate(rows, 1):
             row["rank"] = rank
             row["folder"] = "route-%d" % rank
-            final = os.path.join(out, row["folder"])
-            os.replace(row.pop("candidate"), final)
-            _relocate_report(final)
-        ranks = routes.GetCellData().GetArray("RouteRank")
-        for row in rows:
-            ranks.SetValue(row["search_rank"] - 1, row["rank"])
+            ranks.SetValue(row["search_rank"] - 1, rank)
+        # Everything is made in the scratch folder; only then does it replace
+        # what an earlier run left in DIR.
         _write_tables(rows, args, routes, os.path.join(scratch, "routes"))
         write_polydata(network, os.path.join(scratch, "network.vtp"))
         _write_vtp(routes, os.path.join(scratch, "routes.vtp"))
         from .network_picture import render_routes
 
         render_routes(data, routes, rows, os.path.join(scratch, "routes.png"))
+        _clear_old_routes(out)
+        for row in rows:
+            final = os.path.join(out, row["folder"])
+            os.replace(row.pop("candidate"), final)
+            _relocate_report(final)
         for name in ("routes.csv", "routes.json", "network.vtp", "routes.vtp", "routes.png"):
             os.replace(os.path.join(scratch, name), os.path.join(out, name))
     finally:
@@ -353,7 +357,8 @@ def _write_tables(rows, args, routes, stem):
         "network_inlet_flow_ml_per_s": field.GetArray("InletFlowRate").GetValue(0),
         "gmax_mT_per_m": args.gmax,
         "ensemble": args.ensemble,
-        "routes": [{key: r[key] for key in r if key != "search_rank"} for r in rows],
+        "routes": [{key: r[key] for key in r if key not in ("search_rank", "candidate")}
+                   for r in rows],
     }
     with open(stem + ".json", "w") as stream:
         json.dump(record, stream, indent=2)

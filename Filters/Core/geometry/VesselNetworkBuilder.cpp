@@ -335,6 +335,24 @@ std::vector<std::vector<std::size_t>> sharedPathsAsBranches(
       allowed[i] = std::max(mergeTolerance, 0.5 * radii[path[i]]);
       on[i] = best <= allowed[i];
     }
+    // An excursion that comes back within a few times the distance that
+    // counts as one way is the two ways' centring differing (MRNav's paths
+    // traced from one seed are each centred on their own), not a loop: a
+    // vessel of its own lies a lumen diameter away.
+    for (std::size_t i = 1; i < path.size(); ++i) {
+      if (on[i] || !on[i - 1])
+        continue;
+      std::size_t back = i;
+      double widest = 0.0, limit = 0.0;
+      while (back < path.size() && !on[back]) {
+        widest = std::max(widest, apart[back]);
+        limit = std::max(limit, allowed[back]);
+        ++back;
+      }
+      if (back < path.size() && widest < 3.0 * limit)
+        std::fill(on.begin() + static_cast<long>(i), on.begin() + static_cast<long>(back), true);
+      i = back;
+    }
     // It parts after its first run along the way laid, and may join it
     // again (a loop): the branch runs between.
     std::size_t parting = 0;

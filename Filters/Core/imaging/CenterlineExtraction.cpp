@@ -399,7 +399,7 @@ PlacedSeeds PlaceSeeds(const VoxelGrid& grid,
                        double threshold,
                        const CenterlineOptions& options)
 {
-  if (seeds.size() < 2) {
+  if (seeds.empty() || (seeds.size() < 2 && !options.findEnds)) {
     throw std::invalid_argument("centerline: a source and at least one target are needed");
   }
   const double reportRadius = options.reportSearchRadius;
@@ -545,8 +545,9 @@ CenterlineExtraction ExtractCenterlines(
 
   Clock::time_point stage = Clock::now();
   report("Finding the vessel", 0.0);
-  result.region = options.restrictToVessel ? RegionAroundSeeds(grid, values, seeds, options)
-                                           : VoxelBox::Whole(grid);
+  result.region = options.restrictToVessel && !options.findEnds
+                    ? RegionAroundSeeds(grid, values, seeds, options)
+                    : VoxelBox::Whole(grid);
   const bool cropped = !(result.region == VoxelBox::Whole(grid));
   const VoxelGrid region = result.region.Grid(grid);
   // The region's copy of the values is dropped while the distance map and
@@ -609,6 +610,22 @@ CenterlineExtraction ExtractCenterlines(
     report("Distance to the wall", 0.6);
     const WallCost wall = WallDistanceCost(region, placed.component, options, operations);
     result.timings.distance_ms = MillisecondsSince(stage);
+    std::vector<std::string> described;
+    for (std::size_t t = 1; t < seeds.size(); ++t)
+      described.push_back(seeds[t].description);
+    if (options.findEnds) {
+      report("Finding the lumen's ends", 0.65);
+      const LumenExtremities ends = FindLumenExtremities(
+        region, placed.component, wall.wallDistance, placed.source, options.ends);
+      result.foundEnds = static_cast<int>(ends.ends.size());
+      result.endsTruncated = ends.truncated;
+      result.endsBehind = ends.behind;
+      for (const std::int64_t end : ends.ends) {
+        placed.targets.push_back(end);
+        described.push_back("the lumen's end at " +
+                            PointText(region.Position(end) + offset, options));
+      }
+    }
 
     stage = Clock::now();
     report("Minimal paths", 0.7);
@@ -621,7 +638,7 @@ CenterlineExtraction ExtractCenterlines(
     regionValues = cropRegionValues();
     for (std::size_t t = 0; t < minimal.paths.size(); ++t) {
       if (minimal.paths[t].empty()) {
-        throw CenterlineError(seeds[t + 1].description + " could not be reached from the source");
+        throw CenterlineError(described[t] + " could not be reached from the source");
       }
       CenteredPath path = CentreVoxelPath(
         region, regionValues, result.threshold, minimal.paths[t], wall.wallDistance, options);

@@ -15,6 +15,7 @@
 #pragma once
 
 #include "LumenCentering.h"
+#include "LumenExtremities.h"
 #include "Vesselness.h"
 #include "VoxelGrid.h"
 
@@ -139,6 +140,12 @@ struct CenterlineOptions
   /// Run the expensive stages only in the box around the seeds' vessel
   /// (RegionAroundSeeds) rather than over the whole image.
   bool restrictToVessel = true;
+  /// Also trace a path to every end of the source's lumen
+  /// (FindLumenExtremities), after any targets': the whole vascular bed
+  /// reachable from it, for the vessel network; the seeds may then be the
+  /// source alone. The stages then run over the whole image.
+  bool findEnds = false;
+  LumenExtremityOptions ends;
 };
 
 /// A seed in the grid frame, how far from it a lumen voxel may be, and how
@@ -267,8 +274,14 @@ struct CenterlineExtraction
   /// The lumen component of the source at the final level (the vascular
   /// bed), over the whole grid whatever the region.
   std::vector<unsigned char> component;
-  /// One centred path per target, from the source, in the whole grid's frame.
+  /// One centred path per target, from the source, in the whole grid's
+  /// frame: the seeds' targets first, then the lumen's ends (findEnds).
   std::vector<CenteredPath> paths;
+  /// findEnds: how many ends were found, and whether the search stopped at
+  /// its maximum.
+  int foundEnds = 0;
+  bool endsTruncated = false;
+  int endsBehind = 0; ///< dropped behind the source (LumenExtremityOptions::aheadOnly)
   CenterlineTimings timings;
 };
 

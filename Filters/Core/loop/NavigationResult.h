@@ -33,7 +33,8 @@ struct NavigationSample
   double vesselRadius_m = 0.0;        ///< R at the sphere's abscissa
   double corridorRadius_m = 0.0;      ///< R_GC there
   double curvature_per_m = 0.0;       ///< K at the sphere's abscissa (of the C² fit)
-  double flowRate_m3_per_s = 0.0;     ///< Q(t) at the sphere: the waveform times the path's flow share there
+  double flowRate_m3_per_s =
+    0.0; ///< Q(t) at the sphere: the waveform times the path's flow share there
   Eigen::Vector3d gradient_T_per_m = Eigen::Vector3d::Zero(); ///< command of this update
   Eigen::Vector3d magneticForce_N = Eigen::Vector3d::Zero();  ///< M V G of the command
   Eigen::Vector3d dragForce_N = Eigen::Vector3d::Zero();      ///< on the sphere, now
