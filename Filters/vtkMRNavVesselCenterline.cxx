@@ -757,6 +757,29 @@ struct PathsReport
   double clearanceTime_ms = 0.0;
 };
 
+/// Where a path traced to a lumen's end stops: the points after its last
+/// one whose inscribed radius (mm) is at least half the median over the
+/// stretch 3 to 15 mm before the tip lie in the end's cap, where the
+/// radius falls towards 0. Two points at least are kept.
+std::size_t TracedPathEnd(const std::vector<double>& radius_mm, const mrnav::PathInterpolant& path)
+{
+  const std::vector<double>& along = path.nodeAbscissas_m();
+  const double length = along.back();
+  std::vector<double> before;
+  for (std::size_t n = 0; n < radius_mm.size(); ++n) {
+    if (along[n] >= length - 15e-3 && along[n] <= length - 3e-3)
+      before.push_back(radius_mm[n]);
+  }
+  if (before.empty())
+    return radius_mm.size();
+  std::nth_element(before.begin(), before.begin() + before.size() / 2, before.end());
+  const double reference = before[before.size() / 2];
+  std::size_t end = radius_mm.size();
+  while (end > 2 && radius_mm[end - 1] < 0.5 * reference)
+    --end;
+  return end;
+}
+
 /// Output 0: each centred path resampled in patient space, its radius the
 /// distance to `wall`, with its geometry as point data and its measures as
 /// field data.
@@ -857,13 +880,19 @@ PathsReport WritePaths(vtkMRNavVesselCenterline* filter,
       mrnav::ComputeInscribedRadii(centres_mm, equivalent_mm, nearestWall, insideLumen);
     report.clearanceTime_ms += MillisecondsSince(measuring);
     report.pointsOutside += inscribed.pointsOutside;
+    // A path traced to a lumen's end runs into the cap where the lumen
+    // closes (or leaves the image): that tail is not vessel to navigate.
+    std::vector<Eigen::Vector3d> kept_m = samples.position_m;
+    if (filter->GetFindEnds()) {
+      kept_m.resize(TracedPathEnd(inscribed.radius, mrnav::PathInterpolant(kept_m)));
+    }
     // Lengths along the points written, as every later stage (the corridor,
     // the simulator, the plan) measures them: one length for one path.
-    const mrnav::PathInterpolant written(samples.position_m);
+    const mrnav::PathInterpolant written(kept_m);
 
-    lines->InsertNextCell(static_cast<vtkIdType>(samples.position_m.size()));
+    lines->InsertNextCell(static_cast<vtkIdType>(kept_m.size()));
     double minRadius = std::numeric_limits<double>::infinity(), maxRadius = 0.0;
-    for (std::size_t n = 0; n < samples.position_m.size(); ++n) {
+    for (std::size_t n = 0; n < kept_m.size(); ++n) {
       const Eigen::Vector3d p = toOutput(centres_mm[n]);
       lines->InsertCellPoint(points->InsertNextPoint(p.data()));
       const double r = inscribed.radius[n];

@@ -81,6 +81,9 @@ TEST(RouteAssessment, TheOnlyPassableWayThroughALoopIsTakenWhereTheShorterIsTooN
   sketch.add({ kA, b }, 0.35);
   sketch.add({ kA, Eigen::Vector3d(40, 0, 15), b }, 2.5);
   sketch.add({ b, t }, 2.5);
+  // And a twig narrower than the sphere itself (a traced vessel the image
+  // barely resolves): impassable, its demand finite.
+  sketch.add({ kA, Eigen::Vector3d(20, 0, -10) }, 0.1);
   const VesselNetwork network = sketch.build();
   const int source = nodeAt(network, kS), target = nodeAt(network, t);
   ASSERT_EQ(network.graph.loopsFrom(source), 1);
@@ -96,7 +99,8 @@ TEST(RouteAssessment, TheOnlyPassableWayThroughALoopIsTakenWhereTheShorterIsTooN
       const BranchDemand narrow = assessBranch(
         network, static_cast<int>(n), true, flow.branchFlow_m3_per_s[n], withGmax(100));
       EXPECT_FALSE(narrow.passable());
-      EXPECT_TRUE(std::isinf(branchCost_m(narrow, 0.35e-3, 0.1)));
+      EXPECT_TRUE(std::isfinite(narrow.requiredGradient_T_per_m));
+      EXPECT_TRUE(std::isinf(branchCost_m(narrow, network.graph.branches[n].radius_m, 0.1)));
     }
   }
 }

@@ -225,8 +225,8 @@ for name, arguments, words in (
                         "--flow-split", "poiseuille"), "from the nearest junction"),
         ("murray-loop", ("--centerline", loop_file, "--source", "0,0,0", "--target", "0,0,100"),
          "--flow-split poiseuille"),
-        ("image", ("--image", loop_file, "--source", "0,0,0", "--target", "0,0,100"),
-         "--centerline"),
+        ("two-inputs", ("--network", loop_file, "--centerline", loop_file, "--source", "0,0,0",
+                        "--target", "0,0,100"), "not --network and --centerline"),
         ("no-network", ("--network", os.path.join(tmp, "missing.vtp"), "--source", "0,0,0",
                         "--target", "0,0,100"), "does not exist")):
     out = os.path.join(tmp, "bad-" + name)

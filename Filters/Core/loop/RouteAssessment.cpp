@@ -90,6 +90,14 @@ double segmentHeight(double share, double radius)
   return 0.5 * (low + high);
 }
 
+// The wall the drag law sees: the lumen, but never so close that the
+// sphere would not fit (a branch without room is impassable anyway; its
+// demand stays finite, as the gain design's operating point keeps it).
+double dragWall(double lumenRadius_m, const ModelParameters& p)
+{
+  return std::max(lumenRadius_m, p.sphere.radius_m / 0.9);
+}
+
 bool joins(const VesselBranch& branch, int a, int b)
 {
   return (branch.from == a && branch.to == b) || (branch.from == b && branch.to == a);
@@ -168,16 +176,16 @@ JunctionDemand assessJunction(const VesselNetwork& network,
   across.normalize();
   const DragModel drag = DragModel::fromParameters(p);
   const double moment = p.sphere.moment_A_m2();
-  j.lateralGradient_T_per_m = dragForceMagnitude_N(drag, lateral, parentRadius) / moment;
+  const double wall = dragWall(parentRadius, p);
+  j.lateralGradient_T_per_m = dragForceMagnitude_N(drag, lateral, wall) / moment;
   // Still held at V0 against the parent's own centre-line flow (with
   // travel where its blood runs into the junction) and the weight.
   const double parentInflow = parent.to == node ? flow[static_cast<std::size_t>(arriving)]
                                                 : -flow[static_cast<std::size_t>(arriving)];
   const double centre = 2.0 * parentInflow / (kPi * parentRadius * parentRadius);
-  const double axial = speed - flowLagFactor(drag, parentRadius) * centre;
+  const double axial = speed - flowLagFactor(drag, wall) * centre;
   const Eigen::Vector3d force =
-    forceToHoldRelativeVelocity_N(drag, axial * in + lateral * across, parentRadius) -
-    netGravityForce_N(p);
+    forceToHoldRelativeVelocity_N(drag, axial * in + lateral * across, wall) - netGravityForce_N(p);
   j.requiredGradient_T_per_m = (force / moment).cwiseAbs().maxCoeff();
   j.margin_T_per_m = p.scanner.maxGradient_T_per_m - j.requiredGradient_T_per_m;
   return j;
@@ -216,8 +224,10 @@ BranchDemand assessBranch(const VesselNetwork& network,
     const Eigen::Vector3d tangent = chord / chord.norm();
     const double r = radii[k];
     const double centre = 2.0 * d.flowAlong_m3_per_s / (kPi * r * r);
-    const double slip = p.setpoint.baseSpeed_m_per_s - flowLagFactor(drag, r) * centre;
-    const Eigen::Vector3d force = forceToHoldRelativeVelocity_N(drag, slip * tangent, r) - weight;
+    const double wall = dragWall(r, p);
+    const double slip = p.setpoint.baseSpeed_m_per_s - flowLagFactor(drag, wall) * centre;
+    const Eigen::Vector3d force =
+      forceToHoldRelativeVelocity_N(drag, slip * tangent, wall) - weight;
     d.requiredGradient_T_per_m =
       std::max(d.requiredGradient_T_per_m, (force / moment).cwiseAbs().maxCoeff());
   }
