@@ -110,14 +110,18 @@ def render_routes(network, routes, rows, path, size=(1200, 900)):
     labels = []
     for row in sorted(rows, key=lambda r: -r["rank"]):
         cell = row["search_rank"] - 1
-        # Later ranks a little wider, so that the better drawn over them in
-        # a shared trunk still shows theirs at its edges.
-        tube, middle = _tube(routes, cell, constant_radius=typical * (0.2 + 0.08 * (row["rank"] - 1)))
+        # Later ranks wider and see-through, so that where routes share a
+        # vessel the best shows inside the others.
+        tube, middle = _tube(routes, cell,
+                             constant_radius=typical * (0.2 + 0.1 * (row["rank"] - 1)))
         colour = RANK_COLOURS[(row["rank"] - 1) % len(RANK_COLOURS)]
-        window.surface("route %d" % row["rank"], tube, colour)
+        window.surface("route %d" % row["rank"], tube, colour,
+                       opacity=1.0 if row["rank"] == 1 else 0.45)
         name = "route label %d" % row["rank"]
-        window.words(name, "route %d: %s, %.0f mm" % (row["rank"], row["verdict"],
-                                                      row["length_mm"]),
+        against = row["against_flow_mm"]
+        window.words(name, "route %d: %s, %.0f mm%s"
+                     % (row["rank"], row["verdict"], row["length_mm"],
+                        ", %.0f mm against the flow" % against if against > 0 else ""),
                      None, font_size=15, bold=True, rgb=colour, point=middle,
                      offset=(16, 10 + 18 * (row["rank"] - 1)))
         labels.append(name)

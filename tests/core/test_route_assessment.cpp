@@ -171,8 +171,8 @@ TEST(RouteAssessment, ASmallDaughterTakingLittleOfTheFlowAsksMoreThanTheLargeOne
   const auto into = [&](const Eigen::Vector3d& end, double gmax) {
     RouteAssessmentOptions options = withGmax(gmax);
     options.parameters.gravity.enabled = false;
-    const auto routes = rankedRoutes(
-      network, flow.branchFlow_m3_per_s, source, nodeAt(network, end), 1, options);
+    const auto routes =
+      rankedRoutes(network, flow.branchFlow_m3_per_s, source, nodeAt(network, end), 1, options);
     EXPECT_EQ(routes.size(), 1u);
     EXPECT_EQ(routes.front().junctions.size(), 1u);
     return routes.front().junctions.front();
