@@ -251,6 +251,11 @@ int vtkMRNavVesselRoutes::RequestData(vtkInformation*,
         Millimetres(p.sphere.radius_m) + ", margin " + Millimetres(options.safetyMargin_m) +
         "): every way has a branch too narrow, or none joins them");
     }
+    if (this->ChosenRoute > static_cast<int>(routes.size())) {
+      throw std::invalid_argument("route " + std::to_string(this->ChosenRoute) + " was chosen; " +
+                                  std::to_string(routes.size()) + " route" +
+                                  (routes.size() == 1 ? "" : "s") + " lead there");
+    }
   } catch (const std::exception& error) {
     return mrnav::ReportFailure(this, this->LastErrorMessage, error.what());
   }
@@ -276,6 +281,8 @@ int vtkMRNavVesselRoutes::RequestData(vtkInformation*,
   branchesText->SetName("RouteBranches");
   junctionsText->SetName("RouteJunctions");
   for (std::size_t r = 0; r < routes.size(); ++r) {
+    if (this->ChosenRoute > 0 && static_cast<int>(r) + 1 != this->ChosenRoute)
+      continue;
     const mrnav::RouteAssessment& route = routes[r];
     const mrnav::RoutePath path = mrnav::routePath(network, flow, route.route, inlet_m3_per_s);
     std::vector<vtkIdType> cell;
@@ -349,6 +356,7 @@ void vtkMRNavVesselRoutes::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TargetPoint: " << this->TargetPoint[0] << ", " << this->TargetPoint[1] << ", "
      << this->TargetPoint[2] << "\n";
   os << indent << "NumberOfRoutes: " << this->NumberOfRoutes << "\n";
+  os << indent << "ChosenRoute: " << this->ChosenRoute << "\n";
   os << indent << "SphereRadius: " << this->SphereRadius << "\n";
   os << indent << "MaximumGradient: " << this->MaximumGradient << "\n";
   os << indent << "SafetyMargin: " << this->SafetyMargin << "\n";

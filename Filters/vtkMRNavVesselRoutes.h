@@ -23,7 +23,8 @@
  * (mm), MaxCurvature (1/mm), AgainstFlowLength (mm), MaxRequiredGradient
  * (mT/m per axis), WorstJunctionMargin (mT/m; G_max − the largest lateral
  * gradient of its junctions), Steerable (every junction within G_max).
- * Field data RouteBranches (per route, the network's BranchIds, spaces
+ * With ChosenRoute N, route N alone. Field data RouteBranches (per route,
+ * the network's BranchIds, spaces
  * between) and RouteJunctions (per route, a JSON list of its junctions:
  * point_mm, angle_deg, away_share, lateral_mT_per_m, margin_mT_per_m,
  * steerable), SourceNode and TargetNode points.
@@ -62,6 +63,10 @@ public:
   /// Routes at most.
   vtkSetClampMacro(NumberOfRoutes, int, 1, 100);
   vtkGetMacro(NumberOfRoutes, int);
+  /// 0: every route found; N: route N alone (1 the cheapest), the input
+  /// MRNav Centerline Path and the plan chain take (the GUI's choice).
+  vtkSetClampMacro(ChosenRoute, int, 0, 100);
+  vtkGetMacro(ChosenRoute, int);
 
   /// The model the demands are judged with, as the simulator's properties.
   vtkSetClampMacro(Preset, int, PAPER, PHYSICAL);
@@ -105,6 +110,7 @@ private:
   double TargetPoint[3] = { 0.0, 0.0, 0.0 };
   double SnapTolerance = 10.0;
   int NumberOfRoutes = 3;
+  int ChosenRoute = 0;
   int Preset = PHYSICAL;
   double SphereRadius;
   double Magnetisation;

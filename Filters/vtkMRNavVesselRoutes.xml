@@ -16,8 +16,8 @@
         flow, signed along the route; the simulator scales the flow by it); cell data RouteRank,
         Cost, Length, MinClearance, MaxCurvature, AgainstFlowLength, MaxRequiredGradient,
         WorstJunctionMargin and Steerable; field data RouteBranches and RouteJunctions (JSON).
-        Extract one route (Extract Cells By Type or Threshold on RouteRank) and feed it to MRNav
-        Centerline Path, the corridor and the simulator.
+        Set Chosen Route to one of them and feed it to MRNav Centerline Path, the corridor and
+        the simulator.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
@@ -49,6 +49,10 @@
       <IntVectorProperty name="NumberOfRoutes" command="SetNumberOfRoutes" number_of_elements="1" default_values="3">
         <IntRangeDomain name="range" min="1" max="100" />
         <Documentation>Routes at most, cheapest first.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ChosenRoute" command="SetChosenRoute" number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0" max="100" />
+        <Documentation>0: every route found (colour them by RouteRank, read their measures in a spreadsheet view); N: route N alone, to feed MRNav Centerline Path, the corridor and the simulator (its FlowShare gives each branch its own flow).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Preset" command="SetPreset" number_of_elements="1" default_values="1">
         <EnumerationDomain name="enum"><Entry value="0" text="paper" /><Entry value="1" text="physical" /></EnumerationDomain>

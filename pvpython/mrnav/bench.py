@@ -189,6 +189,29 @@ def _ensemble_numbers(scratch, members=32):
             "ensemble_threads": threads}
 
 
+def _route_numbers(scratch):
+    """The route search over 1000 branches (Google Benchmark: the k = 5
+    cheapest routes of a lattice, each assessed), and the aorta's network
+    traced from its image to every end (`mrnav network --image`)."""
+    say("mrnav bench: route search and the traced network ...")
+    search = _google_benchmark("bench_routes", "BM_RouteSearch")
+    numbers = {"route_search_1000_branches_ms": _in_unit(search["BM_RouteSearch/5"], "ms"),
+               "route_search_1000_branches_k1_ms": _in_unit(search["BM_RouteSearch/1"], "ms"),
+               "network_aorta_image_s": None}
+    image = _shared_data("vmtk", "aorta.mha")
+    if os.path.isfile(image):
+        from .cli import _parser
+        from .network import run_network
+
+        args = _parser().parse_args(["network", "--image=" + image, "--source=" + AORTA_SOURCE,
+                                     "--flow-rate=10",
+                                     "--out=" + os.path.join(scratch, "aorta-network.vtp")])
+        started = time.time()
+        run_network(args)
+        numbers["network_aorta_image_s"] = time.time() - started
+    return numbers
+
+
 def _shared_data(*parts):
     data = os.environ.get("MRNAV_SHARED_DATA_DIR") or os.path.join(
         os.environ.get("MRNAV_ROOT", "."), "..", "shared", "data")
@@ -363,6 +386,7 @@ def run_bench(args):
         results.update(_large_numbers(scratch, large_size))
         results["plan_aorta_ms"] = _aorta_plan(scratch)
         results.update(_ensemble_numbers(scratch))
+        results.update(_route_numbers(scratch))
         # The plan's six pictures (the same on any vessel).
         results["plan_pictures_ms"] = (results["plan_aorta_ms"] or {}).get("pictures")
         seconds, ranks = _sweep_seconds(scratch, args.members)
@@ -388,6 +412,11 @@ def run_bench(args):
         say("ensemble on the aorta    %8.3f s for 32 members on %d threads (%.0f ms a member)"
             % (results["ensemble_32_aorta_s"], results["ensemble_threads"],
                results["ensemble_member_ms"]))
+    say("route search, 1000 br.   %8.1f ms for 5 routes (%.1f ms for 1); the aorta's network "
+        "from its image %s" % (results["route_search_1000_branches_ms"],
+                               results["route_search_1000_branches_k1_ms"],
+                               "%.1f s" % results["network_aorta_image_s"]
+                               if results["network_aorta_image_s"] else "(no image)"))
     if results["centerline_aorta_s"]:
         say("centerline on the aorta  %8.3f s on 2 threads, %.3f s on 1 (%.2fx); whole image "
             "%.3f s (the region is %.0f %% of it)"

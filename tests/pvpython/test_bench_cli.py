@@ -75,6 +75,11 @@ if run.returncode == 0:
     check(bench.get("sweep_ranks") == expected_ranks,
           "sweep_ranks %r, expected %d" % (bench.get("sweep_ranks"), expected_ranks))
     check("plan_aorta_ms" in bench, "no plan_aorta_ms key")
+    # The route search over a 1000-branch lattice: five routes cost more than one.
+    search = [bench.get(k) for k in ("route_search_1000_branches_k1_ms",
+                                     "route_search_1000_branches_ms")]
+    check(all(isinstance(v, float) and v > 0.0 for v in search) and search[1] > search[0],
+          "route search timings %r" % search)
     # The large volume as asked (48 x 48 x 40 here), timed with its peak memory.
     check(bench.get("centerline_large_voxels") == 48 * 48 * 40,
           "centerline_large_voxels %r" % bench.get("centerline_large_voxels"))
@@ -91,7 +96,7 @@ if run.returncode == 0:
         for key in ("centerline_aorta_s", "centerline_aorta_threads_1_s",
                     "centerline_aorta_threads_2_s", "centerline_aorta_whole_image_s",
                     "plan_pictures_ms", "centerline_aorta_upsampled_s", "ensemble_32_aorta_s",
-                    "ensemble_member_ms",
+                    "ensemble_member_ms", "network_aorta_image_s",
                     "centerline_aorta_upsampled_peak_mb"):
             value = bench.get(key)
             check(isinstance(value, float) and value > 0.0, "%s = %r" % (key, value))

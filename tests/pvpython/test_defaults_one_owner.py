@@ -49,6 +49,7 @@ COMMAND_OWNED = {
     ("plan", "--np"): "MPI ranks for the plan's ensemble",
     ("plan", "--ensemble"): "CLI.md's 32 members; the GUI's simulator has 0 (every Apply runs them)",
     ("sweep", "--ensemble"): "the plan's 32 members, per grid point",
+    ("routes", "--ensemble"): "the plan's 32 members, per route",
 }
 # Choices that name a property's enumeration: (command, option) ->
 # (proxy, property, names left out: those the option's absence means).

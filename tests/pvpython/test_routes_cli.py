@@ -218,7 +218,43 @@ if check(len(demands) == 2 and demands["small"] > demands["large"],
         check(float(table(out)[0]["bifurcation_margins"]) >= 0,
               "fork: the large daughter is steerable at %s mT/m" % between)
 
-# 4. Bad input: one line, exit 2, nothing written.
+# 4. The GUI's way: the filters in a pipeline, Chosen Route picking the
+# second (the way against the flow) for the simulator, which sees its
+# branches' own flow (the bridge's runs against travel).
+simple = mrnav.load_plugin()
+reader = simple.XMLPolyDataReader(FileName=[against_file])
+network = simple.MRNavVesselNetwork(Input=reader, SourcePoint=[0, 0, 0],
+                                    FlowSplit="Poiseuille network")
+chosen = simple.MRNavVesselRoutes(Input=network, NumberOfRoutes=2, ChosenRoute=2,
+                                  MaximumGradient=80)
+chosen.SourcePoint, chosen.TargetPoint = [0, 0, 0], [0, 0, 60]
+chosen.UpdatePipeline()
+from paraview import servermanager  # noqa: E402
+
+picked = servermanager.Fetch(chosen)
+if check(picked.GetNumberOfCells() == 1, "Chosen Route 2: %d cells" % picked.GetNumberOfCells()):
+    check(picked.GetCellData().GetArray("RouteRank").GetValue(0) == 2
+          and picked.GetCellData().GetArray("AgainstFlowLength").GetValue(0) > 0,
+          "Chosen Route 2 is not the way against the flow")
+    path = simple.MRNavCenterlinePath(Input=chosen)
+    corridor = simple.MRNavCorridorTube(Input=path)
+    simulator = simple.MRNavTrajectorySimulator(Input=simple.OutputPort(corridor, 1),
+                                                MaximumGradient=80, FlowRate=3.0)
+    simulator.UpdatePipeline()
+    series = servermanager.Fetch(simulator, idx=1)
+    flow = series.GetColumnByName("flow_ml_per_s")
+    values = [flow.GetValue(n) for n in range(flow.GetNumberOfTuples())] if flow else []
+    check(values and min(values) < 0.0 < max(values),
+          "the simulator's flow along the chosen route %s..%s: the bridge's is not against "
+          "travel" % (min(values or [0]), max(values or [0])))
+chosen.ChosenRoute = 3
+chosen.UpdatePipeline()
+chosen.UpdatePropertyInformation()
+check("route 3 was chosen; 2 routes lead there" in (chosen.GetProperty("LastErrorMessage")
+                                                    .GetData() or ""),
+      "Chosen Route 3 of 2: %r" % chosen.GetProperty("LastErrorMessage").GetData())
+
+# 5. Bad input: one line, exit 2, nothing written.
 for name, arguments, words in (
         ("no-target", ("--centerline", loop_file, "--source", "0,0,0"), "--target"),
         ("far-target", ("--centerline", loop_file, "--source", "0,0,0", "--target", "80,0,100",
