@@ -27,7 +27,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <map>
 #include <numeric>
+#include <sstream>
 #include <stdexcept>
 #include <vector>
 
@@ -91,6 +94,53 @@ int NearestEnd(const mrnav::VesselNetwork& network, const Eigen::Vector3d& sourc
                                 " there): put it at an end, in the file's frame and unit");
   }
   return nearest;
+}
+
+/// "x y z R ..." (mm in the input's frame, Pa·s/m³) as resistances of the
+/// network ends nearest each point; throws naming a point farther than
+/// `reach` mm from every end, one at the inlet, a resistance that is not
+/// positive, or a count that is not a multiple of four.
+std::map<int, double> OutletResistanceOf(const mrnav::VesselNetwork& network,
+                                         const std::string& text,
+                                         bool inputIsRAS,
+                                         double unitScale,
+                                         int inlet,
+                                         double reach)
+{
+  std::istringstream in(text);
+  std::vector<double> numbers;
+  for (double v; in >> v;)
+    numbers.push_back(v);
+  if (!in.eof() || numbers.size() % 4 != 0) {
+    throw std::invalid_argument("the outlet resistances must be 'x y z R' per outlet, numbers");
+  }
+  std::map<int, double> resistances;
+  const std::vector<int> ends = network.graph.ends();
+  for (std::size_t k = 0; k < numbers.size(); k += 4) {
+    const double point[3] = { numbers[k], numbers[k + 1], numbers[k + 2] };
+    const Eigen::Vector3d at = mrnav::ToLPS(point, inputIsRAS) * unitScale / kMillimetresPerMetre;
+    int nearest = -1;
+    double best = std::numeric_limits<double>::infinity();
+    for (const int end : ends) {
+      const double d = (network.nodePositions[static_cast<std::size_t>(end)] - at).norm();
+      if (d < best) {
+        best = d;
+        nearest = end;
+      }
+    }
+    std::ostringstream where;
+    where << "the outlet resistance at " << point[0] << ", " << point[1] << ", " << point[2];
+    if (nearest < 0 || best * kMillimetresPerMetre > reach)
+      throw std::invalid_argument(where.str() + " is " + Millimetres(best) +
+                                  " from the nearest end of the network");
+    if (nearest == inlet)
+      throw std::invalid_argument(where.str() + " is at the inlet, not an outlet");
+    if (!(numbers[k + 3] > 0.0) || !std::isfinite(numbers[k + 3]))
+      throw std::invalid_argument(where.str() + " must be a positive number of Pa s/m^3");
+    if (!resistances.emplace(nearest, numbers[k + 3]).second)
+      throw std::invalid_argument(where.str() + " names an outlet named before");
+  }
+  return resistances;
 }
 
 } // namespace
@@ -188,6 +238,9 @@ int vtkMRNavVesselNetwork::RequestData(vtkInformation*,
     mrnav::NetworkFlowOptions options;
     options.rule = rule;
     options.viscosity_Pa_s = this->BloodViscosity / kMillipascalsPerPascal;
+    options.outletResistance_Pa_s_per_m3 =
+      OutletResistanceOf(network, this->OutletResistances, this->InputIsRAS, this->UnitScale,
+                         inlet, this->MergeTolerance * 10.0);
     flow = mrnav::splitNetworkFlow(
       network.graph, inlet, this->InletFlowRate / kMillilitresPerCubicMetre, options);
   } catch (const std::exception& error) {

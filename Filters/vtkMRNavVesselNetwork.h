@@ -65,6 +65,11 @@ public:
   /// Poiseuille: the blood's viscosity, mPa·s.
   vtkSetMacro(BloodViscosity, double);
   vtkGetMacro(BloodViscosity, double);
+  /// Poiseuille: outlet resistances, "x y z R" per outlet (mm in the
+  /// input's frame after UnitScale; R in Pa·s/m³), each the network end
+  /// nearest its point; the other outlets are at the common pressure.
+  vtkSetStdStringFromCharMacro(OutletResistances);
+  vtkGetCharFromStdStringMacro(OutletResistances);
   /// Radii below this (mm, after UnitScale) are raised to it: a traced
   /// centerline's points its wall does not enclose. 0: a radius that is
   /// not positive is refused.
@@ -95,6 +100,7 @@ private:
   int FlowSplit;
   double BloodViscosity;
   double MinimumRadius = 0.0;
+  std::string OutletResistances;
   std::string LastErrorMessage;
   std::string EnumerationTable;
 };

@@ -51,6 +51,10 @@
         <Documentation>Poiseuille network: the blood's viscosity, mPa s.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="FlowSplit" value="1" /></Hints>
       </DoubleVectorProperty>
+      <StringVectorProperty name="OutletResistances" command="SetOutletResistances" number_of_elements="1" default_values="" panel_visibility="advanced">
+        <Documentation>Poiseuille network: resistances from outlets to the common pressure, "x y z R" per outlet (mm in the file's frame; R in Pa s/m^3), each the network end nearest its point; other outlets are at the common pressure.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="FlowSplit" value="1" /></Hints>
+      </StringVectorProperty>
       <DoubleVectorProperty name="MinimumRadius" command="SetMinimumRadius" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" />
         <Documentation>Radii below this (mm) are raised to it, for a traced centerline whose points the wall does not enclose; 0: a radius that is not positive is refused.</Documentation>

@@ -46,6 +46,10 @@ def add_network_arguments(sub):
                      help="murray: daughters share a junction's flow as r^3 (trees); "
                           "poiseuille: a resistance network, outlets at one pressure, loops "
                           "included (default %(default)s)")
+    sub.add_argument("--resistances", metavar="FILE.csv",
+                     help="with --flow-split poiseuille: outlet resistances, a CSV with columns "
+                          "x_mm, y_mm, z_mm (the outlet, in the file's frame) and "
+                          "resistance_Pa_s_per_m3; other outlets at the common pressure")
     sub.add_argument("--merge-tolerance", type=float, metavar="MM",
                      help="polyline ends closer than this are one junction (default "
                           "%(default)s mm)")
@@ -68,6 +72,42 @@ def check_network_values(args):
     scale = 1.0 if args.unit_scale is None else args.unit_scale
     if not (math.isfinite(scale) and scale > 0):
         raise MRNavError("--unit-scale must be a positive number (got %s)" % scale)
+
+
+RESISTANCE_COLUMNS = ("x_mm", "y_mm", "z_mm", "resistance_Pa_s_per_m3")
+
+
+def read_resistances(args):
+    """--resistances as the filter's "x y z R ..." text ("" without)."""
+    path = getattr(args, "resistances", None)
+    if not path:
+        return ""
+    if args.flow_split != "poiseuille":
+        raise MRNavError("--resistances '%s': outlet resistances are for --flow-split "
+                         "poiseuille (Murray's law has no pressures)" % path)
+    import csv
+
+    try:
+        with open(path, newline="") as stream:
+            rows = list(csv.DictReader(stream))
+    except OSError as error:
+        raise MRNavError("--resistances '%s' cannot be read (%s)"
+                         % (path, error.strerror or error))
+    if not rows or any(c not in rows[0] for c in RESISTANCE_COLUMNS):
+        raise MRNavError("--resistances '%s': needs a header with %s and a row per outlet"
+                         % (path, ", ".join(RESISTANCE_COLUMNS)))
+    numbers = []
+    for n, row in enumerate(rows, 2):
+        try:
+            values = [float(row[c]) for c in RESISTANCE_COLUMNS]
+        except (TypeError, ValueError):
+            raise MRNavError("--resistances '%s', line %d: %s must be numbers"
+                             % (path, n, ", ".join(RESISTANCE_COLUMNS)))
+        if not all(math.isfinite(v) for v in values) or values[3] <= 0:
+            raise MRNavError("--resistances '%s', line %d: finite numbers and a positive "
+                             "resistance are needed" % (path, n))
+        numbers.extend(values)
+    return " ".join(repr(v) for v in numbers)
 
 
 def _traced_centerline(args):
@@ -145,7 +185,8 @@ def _network_of(args, centerline, source, scale, ras, what, minimum_radius=0.0,
         Input=centerline, UnitScale=scale, InputIsRAS=1 if ras else 0,
         MinimumRadius=minimum_radius,
         MergeTolerance=args.merge_tolerance, SourcePoint=source, InletFlowRate=args.flow_rate,
-        FlowSplit=defaults.label(defaults.NETWORK, "FlowSplit", args.flow_split))
+        FlowSplit=defaults.label(defaults.NETWORK, "FlowSplit", args.flow_split),
+        OutletResistances=read_resistances(args))
     if source_tolerance is not None:
         network.SourceTolerance = source_tolerance
     quiet_vtk_errors()  # the filter's refusal is said once, below

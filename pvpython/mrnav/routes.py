@@ -43,6 +43,9 @@ def add_routes_arguments(sub):
     sub.add_argument("--flow-split", choices=defaults.names(defaults.NETWORK, "FlowSplit"),
                      help="with --centerline: murray (trees) or poiseuille (loops included) "
                           "(default %(default)s)")
+    sub.add_argument("--resistances", metavar="FILE.csv",
+                     help="with --flow-split poiseuille: outlet resistances (x_mm, y_mm, z_mm, "
+                          "resistance_Pa_s_per_m3 per row), as 'network' takes them")
     sub.add_argument("--merge-tolerance", type=float, metavar="MM",
                      help="with --centerline: polyline ends closer than this are one junction "
                           "(default %(default)s mm)")
@@ -58,6 +61,9 @@ def _check_routes_values(args):
     if not (args.source and args.target):
         raise MRNavError("give --source X,Y,Z and --target X,Y,Z (patient LPS mm, RAS with "
                          "--ras)")
+    if args.network and args.resistances:
+        raise MRNavError("--resistances splits a network built here; the file from "
+                         "'mrnav network' has its flow already")
     if args.path is not None:
         raise MRNavError("--path chooses one path of a centerline for 'plan'; routes searches "
                          "the network for its own")

@@ -15,6 +15,7 @@ other tools write them, with the flow in every branch.
   at the junctions;
 - bad input exits 2 with one line naming it and no output file."""
 
+import math
 import os
 import sys
 
@@ -131,6 +132,46 @@ for split in ("murray", "poiseuille"):
     check(data.GetPointData().GetArray("Abscissas").GetRange()[0] == 0.0, "abscissas from 0")
     check("3 branches, 1 junction, 3 ends, 0 loops" in run.stdout, "summary: %s" % run.stdout)
     check(not blank(picture), "%s: the picture is missing or blank" % split)
+
+# Outlet resistances (--resistances, Poiseuille): the outlets' own
+# resistances in series with their branches', the outlets at one pressure
+# behind them: Q_i in proportion to 1 / (8 mu L_i / (pi r_i^4) + R_i).
+resistances = os.path.join(tmp, "resistances.csv")
+with open(resistances, "w") as stream:
+    stream.write("x_mm,y_mm,z_mm,resistance_Pa_s_per_m3\n-20,0,100,5e8\n20,0,100,1e8\n")
+run, out = network("vmtk-resistances", "--centerline", vmtk_file, "--source", "0,0,1",
+                   "--flow-rate", "5", "--flow-split", "poiseuille", "--resistances", resistances)
+if check(run.returncode == 0, "resistances: %s" % run.stderr):
+    data = read(out)
+    cells = data.GetCellData()
+    flows = [cells.GetArray("FlowRate").GetValue(n) for n in range(3)]
+    conductance = []
+    for n in (1, 2):
+        ids = cell_ids(data, n)
+        end = data.GetPoint(ids[-1])
+        r_m, length_m = 1e-3 * cells.GetArray("MeanRadius").GetValue(n), \
+            1e-3 * cells.GetArray("Length").GetValue(n)
+        own = 8 * 3.5e-3 * length_m / (math.pi * r_m ** 4)
+        conductance.append(1.0 / (own + (5e8 if end[0] < 0 else 1e8)))
+    expected = [5 * g / sum(conductance) for g in conductance]
+    check(all(abs(flows[n + 1] - expected[n]) < 1e-6 * 5 for n in range(2)),
+          "resistances: flows %s, expected %s" % (flows[1:], expected))
+for name, rows, words in (("murray", None, "poiseuille"),
+                          ("header", "x,y,z,R\n", "needs a header"),
+                          ("far", "x_mm,y_mm,z_mm,resistance_Pa_s_per_m3\n0,0,200,1e8\n",
+                           "from the nearest end"),
+                          ("inlet", "x_mm,y_mm,z_mm,resistance_Pa_s_per_m3\n0,0,0,1e8\n",
+                           "inlet")):
+    path = resistances
+    if rows is not None:
+        path = os.path.join(tmp, "resistances-%s.csv" % name)
+        with open(path, "w") as stream:
+            stream.write(rows)
+    run, out = network("bad-resistances-" + name, "--centerline", vmtk_file, "--source", "0,0,1",
+                       "--flow-split", "murray" if name == "murray" else "poiseuille",
+                       "--resistances", path)
+    check(run.returncode == 2 and words in run.stderr and not os.path.exists(out),
+          "resistances %s: %d %s" % (name, run.returncode, run.stderr))
 
 # vmtkcenterlines: one cell per source-target path, the trunk repeated in
 # each (0.2 mm apart after the common seed: two computations), parting at
