@@ -1,6 +1,7 @@
 set(classes
   vtkMRNavFlowWaveformReader
-  vtkMRNavImageReader)
+  vtkMRNavImageReader
+  vtkMRNavTubeTreeReader)
 
 vtk_module_add_module(MRNav::Readers
   CLASSES ${classes}

@@ -69,6 +69,28 @@
         <ReaderFactory extensions="dcm DCM" file_description="DICOM series folder with orientation (MRNav)" />
       </Hints>
     </SourceProxy>
+    <SourceProxy name="MRNavTubeTreeReader" class="vtkMRNavTubeTreeReader" label="MRNav Tube Tree Reader">
+      <Documentation
+        long_help="Reads a TubeTK vessel tree (.tre) as centerline polylines with their radii."
+        short_help="TubeTK vessel tree reader (.tre).">
+        Reads a TubeTK / ITK spatial-object vessel tree: one polyline per tube in world
+        (patient LPS) mm, each point's radius as MaximumInscribedSphereRadius, cell data
+        TubeId and ParentTubeId. The columns of a tube's points are named by its PointDim
+        (x, y, z and r are needed); ElementSpacing, TransformMatrix and Offset take object
+        space to the world. A child tube starts near its parent: MRNav Vessel Network joins
+        them into one network with the flow in every branch.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" animateable="0" number_of_elements="1" panel_visibility="never">
+        <FileListDomain name="files" />
+        <Documentation>The .tre file.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="LastErrorMessage" command="GetLastErrorMessage" information_only="1" number_of_elements="1" panel_visibility="never">
+        <Documentation>Why the last read failed, naming the line at fault (empty after success).</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="tre" file_description="TubeTK vessel tree" />
+      </Hints>
+    </SourceProxy>
     <SourceProxy name="MRNavFlowWaveformReader" class="vtkMRNavFlowWaveformReader" label="MRNav Flow Waveform Reader">
       <Documentation
         long_help="Reads a flow-rate waveform (time and flow columns) into a table with Time (s) and Flow (ml/s)."

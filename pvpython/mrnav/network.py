@@ -23,8 +23,8 @@ def add_network_arguments(sub):
     sub.add_argument("--centerline", metavar="FILE",
                      help="centerline network (.vtp or legacy .vtk) with "
                           "MaximumInscribedSphereRadius: VMTK's network extraction (junctions "
-                          "merged within --merge-tolerance), SimVascular's segment tree, or "
-                          "polylines branching off one another")
+                          "merged within --merge-tolerance), SimVascular's segment tree, "
+                          "polylines branching off one another, or a TubeTK vessel tree (.tre)")
     sub.add_argument("--image", metavar="PATH",
                      help="or an MR angiogram: the centerline is traced from --source to every "
                           "end of its lumen (spurs shorter than three lumen radii pruned)")
@@ -160,10 +160,16 @@ def open_network(args):
         raise MRNavError("centerline '%s' does not exist" % path)
     kind, file_property = CENTERLINE_READERS.get(os.path.splitext(path)[1].lower(), (None, None))
     if kind is None:
-        raise MRNavError("centerline '%s': not a .vtp or legacy .vtk file" % path)
+        raise MRNavError("centerline '%s': not a .vtp, legacy .vtk or TubeTK .tre file" % path)
     simple = load_plugin()
     reader = getattr(simple, kind)(**{file_property: [path]})
+    quiet_vtk_errors()  # a reader's own message is said once, below
     reader.UpdatePipeline()
+    if reader.GetProperty("LastErrorMessage") is not None:
+        reader.UpdatePropertyInformation()
+        message = reader.GetProperty("LastErrorMessage").GetData()
+        if message:
+            raise MRNavError("centerline %s" % message)
     data = servermanager.Fetch(reader)
     if data is None or data.GetNumberOfPoints() < 2:
         raise MRNavError("centerline '%s' could not be read, or has fewer than two points" % path)

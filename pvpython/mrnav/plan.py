@@ -441,7 +441,8 @@ def _patient(point, args):
 
 # Reader proxy and the name of its file property, by extension.
 CENTERLINE_READERS = {".vtp": ("XMLPolyDataReader", "FileName"),
-                      ".vtk": ("LegacyVTKReader", "FileNames")}
+                      ".vtk": ("LegacyVTKReader", "FileNames"),
+                      ".tre": ("MRNavTubeTreeReader", "FileName")}
 
 
 # Lumen radii of human vessels, mm: a path whose median radius lies outside

@@ -173,6 +173,42 @@ for name, rows, words in (("murray", None, "poiseuille"),
     check(run.returncode == 2 and words in run.stderr and not os.path.exists(out),
           "resistances %s: %d %s" % (name, run.returncode, run.stderr))
 
+# TubeTK's vessel tree (.tre): a parent tube and a child starting on its
+# interior, in TubeTK's own layout (a scene, PointDim naming the columns,
+# world transform per tube): three branches at the child's start.
+tre = os.path.join(tmp, "vessels.tre")
+with open(tre, "w") as stream:
+    stream.write("ObjectType = Scene\nNDims = 3\nNObjects = 2\n")
+    stream.write("ObjectType = Tube\nNDims = 3\nID = 1\nParentID = -1\n"
+                 "TransformMatrix = 1 0 0 0 1 0 0 0 1\nOffset = 0 0 0\n"
+                 "ElementSpacing = 1 1 1\nPointDim = x y z r red green blue alpha\n"
+                 "NPoints = 61\nPoints =\n")
+    for i in range(61):
+        stream.write("0 0 %d 3 1 0 0 1\n" % i)
+    stream.write("ObjectType = Tube\nNDims = 3\nID = 2\nParentID = 1\n"
+                 "TransformMatrix = 1 0 0 0 1 0 0 0 1\nOffset = 0 0 30\n"
+                 "ElementSpacing = 1 1 1\nPointDim = x y z r red green blue alpha\n"
+                 "NPoints = 31\nPoints =\n")
+    for i in range(31):
+        stream.write("%d 0 0 2 1 0 0 1\n" % i)
+run, out = network("tubetk", "--centerline", tre, "--source", "0,0,0", "--flow-rate", "5")
+if check(run.returncode == 0, "TubeTK: %s" % run.stderr):
+    data = read(out)
+    cells = data.GetCellData()
+    lengths = sorted(cells.GetArray("Length").GetValue(n) for n in range(data.GetNumberOfCells()))
+    check(data.GetNumberOfCells() == 3 and all(abs(a - b) < 1e-6 for a, b
+                                                 in zip(lengths, [30.0, 30.0, 30.0])),
+          "TubeTK: the child splits its parent at z = 30: %s" % lengths)
+    flows = sorted(cells.GetArray("FlowRate").GetValue(n) for n in range(3))
+    check(abs(flows[0] - 5 * 8 / 35) < 1e-6 and abs(flows[1] - 5 * 27 / 35) < 1e-6,
+          "TubeTK: Murray's split of the child (r 2) and the parent's rest (r 3): %s" % flows)
+bad_tre = os.path.join(tmp, "bad.tre")
+with open(bad_tre, "w") as stream:
+    stream.write("ObjectType = Tube\nNPoints = 2\nPoints =\n0 0 0 1\n0 0 x 1\n")
+run, out = network("tubetk-bad", "--centerline", bad_tre, "--source", "0,0,0")
+check(run.returncode == 2 and "line 5" in run.stderr and "\n" not in run.stderr.strip()
+      and not os.path.exists(out), "a bad .tre: %d %s" % (run.returncode, run.stderr))
+
 # vmtkcenterlines: one cell per source-target path, the trunk repeated in
 # each (0.2 mm apart after the common seed: two computations), parting at
 # z = 30.
