@@ -12,7 +12,8 @@ set(classes
 vtk_module_add_module(MRNav::Filters
   CLASSES ${classes}
   SOURCES MRNavEnsembleOutcomes.cxx MRNavSurfaceVoxels.cxx
-  PRIVATE_HEADERS MRNavCenterlineFile.h MRNavEnsembleOutcomes.h MRNavSurfaceVoxels.h MRNavFailure.h MRNavPieces.h)
+  PRIVATE_HEADERS MRNavCenterlineFile.h MRNavEnsembleOutcomes.h MRNavSurfaceVoxels.h MRNavFailure.h
+    MRNavNetworkArrays.h MRNavPieces.h)
 # The VTK-free core is a plain static library linked privately, as
 # ParaView's GeodesicMeasurement plugin does with its base code.
 vtk_module_link(MRNav::Filters PRIVATE MRNav::Core)

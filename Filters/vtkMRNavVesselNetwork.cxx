@@ -3,6 +3,7 @@
 #include "MRNavCenterlineFile.h"
 #include "MRNavFailure.h"
 #include "MRNavFieldData.h"
+#include "MRNavNetworkArrays.h"
 #include "MRNavPieces.h"
 
 #include "CenterlineNetwork.h"
@@ -26,7 +27,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <map>
 #include <numeric>
@@ -42,26 +42,9 @@ constexpr double kMillimetresPerMetre = 1e3;
 constexpr double kMillilitresPerCubicMetre = 1e6;
 constexpr double kMillipascalsPerPascal = 1e3;
 
-vtkSmartPointer<vtkDoubleArray> DoubleArray(const char* name)
-{
-  auto array = vtkSmartPointer<vtkDoubleArray>::New();
-  array->SetName(name);
-  return array;
-}
-
-vtkSmartPointer<vtkIntArray> IntArray(const char* name)
-{
-  auto array = vtkSmartPointer<vtkIntArray>::New();
-  array->SetName(name);
-  return array;
-}
-
-std::string Millimetres(double m)
-{
-  char text[32];
-  std::snprintf(text, sizeof text, "%.1f mm", m * kMillimetresPerMetre);
-  return text;
-}
+using mrnav::MillimetresText;
+using mrnav::NamedDoubleArray;
+using mrnav::NamedIntArray;
 
 /// The network end nearest `source` (m); throws when it lies farther than
 /// `tolerance` lumen radii from it.
@@ -88,9 +71,9 @@ int NearestEnd(const mrnav::VesselNetwork& network, const Eigen::Vector3d& sourc
   const double distance =
     (network.nodePositions[static_cast<std::size_t>(nearest)] - source).norm();
   if (tolerance > 0.0 && distance > tolerance * radius) {
-    throw std::invalid_argument("the source is " + Millimetres(distance) +
+    throw std::invalid_argument("the source is " + MillimetresText(distance) +
                                 " from the nearest end of the network (lumen radius " +
-                                Millimetres(radius) +
+                                MillimetresText(radius) +
                                 " there): put it at an end, in the file's frame and unit");
   }
   return nearest;
@@ -131,7 +114,7 @@ std::map<int, double> OutletResistanceOf(const mrnav::VesselNetwork& network,
     std::ostringstream where;
     where << "the outlet resistance at " << point[0] << ", " << point[1] << ", " << point[2];
     if (nearest < 0 || best * kMillimetresPerMetre > reach)
-      throw std::invalid_argument(where.str() + " is " + Millimetres(best) +
+      throw std::invalid_argument(where.str() + " is " + MillimetresText(best) +
                                   " from the nearest end of the network");
     if (nearest == inlet)
       throw std::invalid_argument(where.str() + " is at the inlet, not an outlet");
@@ -238,9 +221,12 @@ int vtkMRNavVesselNetwork::RequestData(vtkInformation*,
     mrnav::NetworkFlowOptions options;
     options.rule = rule;
     options.viscosity_Pa_s = this->BloodViscosity / kMillipascalsPerPascal;
-    options.outletResistance_Pa_s_per_m3 =
-      OutletResistanceOf(network, this->OutletResistances, this->InputIsRAS, this->UnitScale,
-                         inlet, this->MergeTolerance * 10.0);
+    options.outletResistance_Pa_s_per_m3 = OutletResistanceOf(network,
+                                                              this->OutletResistances,
+                                                              this->InputIsRAS,
+                                                              this->UnitScale,
+                                                              inlet,
+                                                              this->MergeTolerance * 10.0);
     flow = mrnav::splitNetworkFlow(
       network.graph, inlet, this->InletFlowRate / kMillilitresPerCubicMetre, options);
   } catch (const std::exception& error) {
@@ -277,9 +263,9 @@ int vtkMRNavVesselNetwork::RequestData(vtkInformation*,
 
   vtkNew<vtkPoints> out;
   out->SetDataTypeToDouble();
-  auto radiusOut = DoubleArray("MaximumInscribedSphereRadius");
-  auto abscissa = DoubleArray("Abscissas");
-  auto pointBranch = IntArray("BranchId");
+  auto radiusOut = NamedDoubleArray("MaximumInscribedSphereRadius");
+  auto abscissa = NamedDoubleArray("Abscissas");
+  auto pointBranch = NamedIntArray("BranchId");
   const int nodes = network.graph.nodes;
   // The junctions and ends first, one point each.
   std::vector<double> nodeRadius(static_cast<std::size_t>(nodes), 0.0);
@@ -304,11 +290,11 @@ int vtkMRNavVesselNetwork::RequestData(vtkInformation*,
                                               : nodeBranch[static_cast<std::size_t>(n)]);
   }
   vtkNew<vtkCellArray> lines;
-  auto branchId = IntArray("BranchId");
-  auto parentId = IntArray("ParentBranchId");
-  auto length = DoubleArray("Length");
-  auto meanRadius = DoubleArray("MeanRadius");
-  auto flowRate = DoubleArray("FlowRate");
+  auto branchId = NamedIntArray("BranchId");
+  auto parentId = NamedIntArray("ParentBranchId");
+  auto length = NamedDoubleArray("Length");
+  auto meanRadius = NamedDoubleArray("MeanRadius");
+  auto flowRate = NamedDoubleArray("FlowRate");
   for (std::size_t k = 0; k < count; ++k) {
     const std::size_t b = static_cast<std::size_t>(order[k]);
     const mrnav::VesselBranch& branch = network.graph.branches[b];

@@ -3,6 +3,7 @@
 #include "MRNavCenterlineFile.h"
 #include "MRNavFailure.h"
 #include "MRNavFieldData.h"
+#include "MRNavNetworkArrays.h"
 #include "MRNavPieces.h"
 
 #include "ModelParameters.h"
@@ -30,7 +31,8 @@
 #include VTK_NLOHMANN_JSON(json.hpp)
 
 #include <cmath>
-#include <cstdio>
+#include <iomanip>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -44,26 +46,9 @@ constexpr double kMillimetresPerMetre = 1e3;
 constexpr double kMillilitresPerCubicMetre = 1e6;
 constexpr double kMilliteslaPerTesla = 1e3;
 
-vtkSmartPointer<vtkDoubleArray> DoubleArray(const char* name)
-{
-  auto array = vtkSmartPointer<vtkDoubleArray>::New();
-  array->SetName(name);
-  return array;
-}
-
-vtkSmartPointer<vtkIntArray> IntArray(const char* name)
-{
-  auto array = vtkSmartPointer<vtkIntArray>::New();
-  array->SetName(name);
-  return array;
-}
-
-std::string Millimetres(double m)
-{
-  char text[32];
-  std::snprintf(text, sizeof text, "%.1f mm", m * kMillimetresPerMetre);
-  return text;
-}
+using mrnav::MillimetresText;
+using mrnav::NamedDoubleArray;
+using mrnav::NamedIntArray;
 
 /// MRNav Vessel Network's output as the core's network, in metres: the
 /// cells' end points are its nodes, each cell a branch. `flow` gets each
@@ -149,11 +134,50 @@ int NearestNode(const mrnav::VesselNetwork& network,
   }
   const double distance = (network.nodePositions[static_cast<std::size_t>(nearest)] - point).norm();
   if (distance > tolerance) {
-    throw std::invalid_argument(std::string("the ") + what + " is " + Millimetres(distance) +
+    throw std::invalid_argument(std::string("the ") + what + " is " + MillimetresText(distance) +
                                 " from the nearest junction or end of the network (at most " +
-                                Millimetres(tolerance) + "): put it on the network, in LPS mm");
+                                MillimetresText(tolerance) + "): put it on the network, in LPS mm");
   }
   return nearest;
+}
+
+/// Why no route was found: none joins the two, or the shortest way's
+/// narrowest point, so that the user sees how much room is missing where.
+std::string NoRoomMessage(const mrnav::VesselNetwork& network,
+                          const std::vector<double>& flow,
+                          int source,
+                          int target,
+                          const mrnav::RouteAssessmentOptions& options)
+{
+  const auto byLength = [&network](int b, bool) {
+    return network.graph.branches[static_cast<std::size_t>(b)].length_m;
+  };
+  const std::vector<mrnav::VesselRoute> shortest =
+    mrnav::cheapestRoutes(network.graph, source, target, 1, byLength);
+  if (shortest.empty())
+    return "no way through the network joins the source and the target";
+  // The narrowest point of the shortest way.
+  double narrowest = std::numeric_limits<double>::infinity();
+  Eigen::Vector3d where = Eigen::Vector3d::Zero();
+  for (const int b : shortest.front().branches) {
+    const auto& radii = network.branchRadii[static_cast<std::size_t>(b)];
+    for (std::size_t k = 0; k < radii.size(); ++k) {
+      if (radii[k] < narrowest) {
+        narrowest = radii[k];
+        where = network.branchPoints[static_cast<std::size_t>(b)][k];
+      }
+    }
+  }
+  const mrnav::ModelParameters& p = options.parameters;
+  std::ostringstream text;
+  text << "no route leads from the source to the target with room for the sphere (radius "
+       << MillimetresText(p.sphere.radius_m) << ", margin "
+       << MillimetresText(options.safetyMargin_m) << "): the shortest way ("
+       << MillimetresText(mrnav::assessRoute(network, flow, shortest.front(), options).length_m)
+       << ") narrows to a lumen radius of " << MillimetresText(narrowest) << " at " << std::fixed
+       << std::setprecision(1) << where.x() * 1e3 << ", " << where.y() * 1e3 << ", "
+       << where.z() * 1e3 << " mm";
+  return text.str();
 }
 
 const mrnav::NamedValue<int> kOffOn[] = {
@@ -246,10 +270,7 @@ int vtkMRNavVesselRoutes::RequestData(vtkInformation*,
       throw std::invalid_argument("the source and the target are the same node of the network");
     routes = mrnav::rankedRoutes(network, flow, source, target, this->NumberOfRoutes, options);
     if (routes.empty()) {
-      throw std::invalid_argument(
-        "no route leads from the source to the target with room for the sphere (radius " +
-        Millimetres(p.sphere.radius_m) + ", margin " + Millimetres(options.safetyMargin_m) +
-        "): every way has a branch too narrow, or none joins them");
+      throw std::invalid_argument(NoRoomMessage(network, flow, source, target, options));
     }
     if (this->ChosenRoute > static_cast<int>(routes.size())) {
       throw std::invalid_argument("route " + std::to_string(this->ChosenRoute) + " was chosen; " +
@@ -264,19 +285,19 @@ int vtkMRNavVesselRoutes::RequestData(vtkInformation*,
   vtkDataArray* branchIds = input->GetCellData()->GetArray("BranchId");
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
-  auto radiusOut = DoubleArray("MaximumInscribedSphereRadius");
-  auto abscissa = DoubleArray("Abscissas");
-  auto share = DoubleArray(mrnav::kFlowShareArrayName);
+  auto radiusOut = NamedDoubleArray("MaximumInscribedSphereRadius");
+  auto abscissa = NamedDoubleArray("Abscissas");
+  auto share = NamedDoubleArray(mrnav::kFlowShareArrayName);
   vtkNew<vtkCellArray> lines;
-  auto rank = IntArray("RouteRank");
-  auto cost = DoubleArray("Cost");
-  auto length = DoubleArray("Length");
-  auto clearance = DoubleArray("MinClearance");
-  auto curvature = DoubleArray("MaxCurvature");
-  auto against = DoubleArray("AgainstFlowLength");
-  auto required = DoubleArray("MaxRequiredGradient");
-  auto margin = DoubleArray("WorstJunctionMargin");
-  auto steerable = IntArray("Steerable");
+  auto rank = NamedIntArray("RouteRank");
+  auto cost = NamedDoubleArray("Cost");
+  auto length = NamedDoubleArray("Length");
+  auto clearance = NamedDoubleArray("MinClearance");
+  auto curvature = NamedDoubleArray("MaxCurvature");
+  auto against = NamedDoubleArray("AgainstFlowLength");
+  auto required = NamedDoubleArray("MaxRequiredGradient");
+  auto margin = NamedDoubleArray("WorstJunctionMargin");
+  auto steerable = NamedIntArray("Steerable");
   vtkNew<vtkStringArray> branchesText, junctionsText;
   branchesText->SetName("RouteBranches");
   junctionsText->SetName("RouteJunctions");

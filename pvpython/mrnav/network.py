@@ -19,6 +19,22 @@ from .plugin import MRNavError, load_plugin, quiet_vtk_errors, say
 TRACED_MINIMUM_RADIUS_MM = 0.1
 
 
+def add_flow_split_arguments(sub, when=""):
+    """--flow-split, --resistances and --merge-tolerance, as `network` and
+    `routes` take them (`when`: what they need, said in their help)."""
+    sub.add_argument("--flow-split", choices=defaults.names(defaults.NETWORK, "FlowSplit"),
+                     help=when + "murray: daughters share a junction's flow as r^3 (trees); "
+                          "poiseuille: a resistance network, outlets at one pressure, loops "
+                          "included (default %(default)s)")
+    sub.add_argument("--resistances", metavar="FILE.csv",
+                     help="with --flow-split poiseuille: outlet resistances, a CSV with columns "
+                          "x_mm, y_mm, z_mm (the outlet, in the file's frame) and "
+                          "resistance_Pa_s_per_m3; other outlets at the common pressure")
+    sub.add_argument("--merge-tolerance", type=float, metavar="MM",
+                     help=when + "polyline ends closer than this are one junction (default "
+                          "%(default)s mm)")
+
+
 def add_network_arguments(sub):
     sub.add_argument("--centerline", metavar="FILE",
                      help="centerline network (.vtp or legacy .vtk) with "
@@ -42,17 +58,7 @@ def add_network_arguments(sub):
                           "(default 1)")
     sub.add_argument("--flow-rate", type=float, metavar="ML_PER_S",
                      help="mean flow entering at the inlet (default %(default)s ml/s)")
-    sub.add_argument("--flow-split", choices=defaults.names(defaults.NETWORK, "FlowSplit"),
-                     help="murray: daughters share a junction's flow as r^3 (trees); "
-                          "poiseuille: a resistance network, outlets at one pressure, loops "
-                          "included (default %(default)s)")
-    sub.add_argument("--resistances", metavar="FILE.csv",
-                     help="with --flow-split poiseuille: outlet resistances, a CSV with columns "
-                          "x_mm, y_mm, z_mm (the outlet, in the file's frame) and "
-                          "resistance_Pa_s_per_m3; other outlets at the common pressure")
-    sub.add_argument("--merge-tolerance", type=float, metavar="MM",
-                     help="polyline ends closer than this are one junction (default "
-                          "%(default)s mm)")
+    add_flow_split_arguments(sub)
     sub.add_argument("--picture", metavar="FILE.png",
                      help="also draw the network: each branch the tube of its lumen radius, "
                           "coloured by its share of the inlet's flow and labelled with it")

@@ -24,6 +24,7 @@ import tempfile
 
 from . import defaults
 from .centerline import parse_point
+from .network import add_flow_split_arguments
 from .plan import add_plan_arguments, run_plan
 from .plugin import MRNavError, load_plugin, progress, quiet_vtk_errors, say
 
@@ -40,15 +41,7 @@ def add_routes_arguments(sub):
                           "or give --centerline to build it here")
     sub.add_argument("--k", type=int, metavar="N",
                      help="routes at most, each planned (default %(default)s)")
-    sub.add_argument("--flow-split", choices=defaults.names(defaults.NETWORK, "FlowSplit"),
-                     help="with --centerline: murray (trees) or poiseuille (loops included) "
-                          "(default %(default)s)")
-    sub.add_argument("--resistances", metavar="FILE.csv",
-                     help="with --flow-split poiseuille: outlet resistances (x_mm, y_mm, z_mm, "
-                          "resistance_Pa_s_per_m3 per row), as 'network' takes them")
-    sub.add_argument("--merge-tolerance", type=float, metavar="MM",
-                     help="with --centerline: polyline ends closer than this are one junction "
-                          "(default %(default)s mm)")
+    add_flow_split_arguments(sub, when="building the network here: ")
 
 
 def _check_routes_values(args):
@@ -220,10 +213,11 @@ def _bifurcation_cues(junctions, gmax):
     return cues
 
 
-def _judge(folder, report, measures, gmax):
+def _judge(folder, report, measures, gmax, override=False):
     """The route's verdict: the plan's, made unsafe by a junction the
     scanner cannot steer; report.json and gradients.seq in `folder` follow
-    it, so that 'mrnav navigate --plan' refuses such a route too."""
+    it, so that 'mrnav navigate --plan' refuses such a route too (unless
+    `override`: --override-safety keeps what the plan wrote)."""
     cues = _bifurcation_cues(measures["junctions"], gmax)
     verdict = report.get("verdict", "safe" if report.get("feasible") else "unsafe")
     report["route"] = {key: measures[key] for key in measures}
@@ -234,7 +228,7 @@ def _judge(folder, report, measures, gmax):
         report.setdefault("cues", []).extend(cues)
         report.setdefault("unsafe_reasons", []).extend(c["message"] for c in cues)
         stale = os.path.join(folder, "gradients.seq")
-        if os.path.exists(stale):
+        if os.path.exists(stale) and not override:
             os.remove(stale)
     with open(os.path.join(folder, "report.json"), "w") as stream:
         json.dump(report, stream, indent=2)
@@ -295,7 +289,8 @@ def run_routes(args):
                 # say) is an unsafe route, not the end of the search.
                 report = {"feasible": False, "verdict": "unsafe", "cues": [],
                           "unsafe_reasons": [str(error)]}
-            verdict, probability, cues = _judge(folder, report, measures, args.gmax)
+            verdict, probability, cues = _judge(folder, report, measures, args.gmax,
+                                                args.override_safety)
             rows.append(dict(measures, verdict=verdict, success_probability=probability,
                              search_rank=cell + 1, candidate=folder, cues=cues,
                              unsafe_reasons=report.get("unsafe_reasons", [])))
