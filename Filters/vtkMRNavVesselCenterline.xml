@@ -96,7 +96,7 @@
       </IntVectorProperty>
       <IntVectorProperty name="FindEnds" command="SetFindEnds" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool" />
-        <Documentation>Trace a path from the injection site to every end of its lumen instead of to the targets (the farthest voxels of each branch, TEASAR's way; spurs shorter than End Spur Factor lumen radii are bumps of the wall): the whole vascular bed reachable from the source, for MRNav Vessel Network. Every stage runs over the whole image.</Documentation>
+        <Documentation>Trace a path from the injection site to every end of its lumen instead of to the targets (the farthest voxels of each branch, TEASAR's way; spurs shorter than End Spur Factor lumen radii are bumps of the wall, and the vessel's stub behind the seed is left out): the whole vascular bed reachable from the source, for MRNav Vessel Network. Each path stops before the cap where its lumen closes (its radius under half that of its last stretch). Every stage runs over the whole image.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="EndSpurFactor" command="SetEndSpurFactor" number_of_elements="1" default_values="3" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="100" />
