@@ -144,7 +144,6 @@ int NearestNode(const mrnav::VesselNetwork& network,
 /// Why no route was found: none joins the two, or the shortest way's
 /// narrowest point, so that the user sees how much room is missing where.
 std::string NoRoomMessage(const mrnav::VesselNetwork& network,
-                          const std::vector<double>& flow,
                           int source,
                           int target,
                           const mrnav::RouteAssessmentOptions& options)
@@ -173,7 +172,7 @@ std::string NoRoomMessage(const mrnav::VesselNetwork& network,
   text << "no route leads from the source to the target with room for the sphere (radius "
        << MillimetresText(p.sphere.radius_m) << ", margin "
        << MillimetresText(options.safetyMargin_m) << "): the shortest way ("
-       << MillimetresText(mrnav::assessRoute(network, flow, shortest.front(), options).length_m)
+       << MillimetresText(shortest.front().cost) // by length: its cost is its length
        << ") narrows to a lumen radius of " << MillimetresText(narrowest) << " at " << std::fixed
        << std::setprecision(1) << where.x() * 1e3 << ", " << where.y() * 1e3 << ", "
        << where.z() * 1e3 << " mm";
@@ -270,7 +269,7 @@ int vtkMRNavVesselRoutes::RequestData(vtkInformation*,
       throw std::invalid_argument("the source and the target are the same node of the network");
     routes = mrnav::rankedRoutes(network, flow, source, target, this->NumberOfRoutes, options);
     if (routes.empty()) {
-      throw std::invalid_argument(NoRoomMessage(network, flow, source, target, options));
+      throw std::invalid_argument(NoRoomMessage(network, source, target, options));
     }
     if (this->ChosenRoute > static_cast<int>(routes.size())) {
       throw std::invalid_argument("route " + std::to_string(this->ChosenRoute) + " was chosen; " +

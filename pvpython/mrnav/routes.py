@@ -220,7 +220,7 @@ def _judge(folder, report, measures, gmax, override=False):
     `override`: --override-safety keeps what the plan wrote)."""
     cues = _bifurcation_cues(measures["junctions"], gmax)
     verdict = report.get("verdict", "safe" if report.get("feasible") else "unsafe")
-    report["route"] = {key: measures[key] for key in measures}
+    report["route"] = dict(measures)
     if cues:
         verdict = "unsafe"
         report["feasible"] = False

@@ -254,13 +254,20 @@ check("route 3 was chosen; 2 routes lead there" in (chosen.GetProperty("LastErro
                                                     .GetData() or ""),
       "Chosen Route 3 of 2: %r" % chosen.GetProperty("LastErrorMessage").GetData())
 
-# 5. Bad input: one line, exit 2, nothing written.
+# 5. Bad input: one line, exit 2, nothing written. A vessel narrower than
+# the sphere's room is said with its narrowest point.
+narrow = Network()
+narrow.add(straight((0, 0, 0), (0, 0, 30)), 0.3)
+narrow_file = narrow.write("narrow.vtp")
+
 for name, arguments, words in (
         ("no-target", ("--centerline", loop_file, "--source", "0,0,0"), "--target"),
         ("far-target", ("--centerline", loop_file, "--source", "0,0,0", "--target", "80,0,100",
                         "--flow-split", "poiseuille"), "from the nearest junction"),
         ("murray-loop", ("--centerline", loop_file, "--source", "0,0,0", "--target", "0,0,100"),
          "--flow-split poiseuille"),
+        ("no-room", ("--centerline", narrow_file, "--source", "0,0,0", "--target", "0,0,30"),
+         "the shortest way (30.0 mm) narrows to a lumen radius of 0.3 mm"),
         ("two-inputs", ("--network", loop_file, "--centerline", loop_file, "--source", "0,0,0",
                         "--target", "0,0,100"), "not --network and --centerline"),
         ("no-network", ("--network", os.path.join(tmp, "missing.vtp"), "--source", "0,0,0",
