@@ -141,6 +141,40 @@ int NearestNode(const mrnav::VesselNetwork& network,
   return nearest;
 }
 
+/// The route search's targets: the node nearest `point` (m), or with a
+/// radius every end within it, nearest first. Throws when there is none or
+/// the only one is the source.
+std::vector<int> Targets(const mrnav::VesselNetwork& network,
+                         const Eigen::Vector3d& point,
+                         double radius,
+                         double tolerance,
+                         int source)
+{
+  if (!(std::isfinite(radius) && radius >= 0.0))
+    throw std::invalid_argument("the target radius must be a number of mm, not negative");
+  if (radius == 0.0) {
+    const int target = NearestNode(network, point, tolerance, "target");
+    if (target == source)
+      throw std::invalid_argument("the source and the target are the same node of the network");
+    return { target };
+  }
+  std::vector<int> ends = mrnav::endsWithin(network, point, radius, source);
+  if (ends.empty()) {
+    const std::vector<int> all =
+      mrnav::endsWithin(network, point, std::numeric_limits<double>::infinity(), source);
+    std::string nearest = "the network has no end but the source";
+    if (!all.empty()) {
+      nearest = "the nearest is " +
+                MillimetresText(
+                  (network.nodePositions[static_cast<std::size_t>(all.front())] - point).norm()) +
+                " away";
+    }
+    throw std::invalid_argument("no end of the network lies within the target radius (" +
+                                MillimetresText(radius) + ") of the target: " + nearest);
+  }
+  return ends;
+}
+
 /// Why no route was found: none joins the two, or the shortest way's
 /// narrowest point, so that the user sees how much room is missing where.
 std::string NoRoomMessage(const mrnav::VesselNetwork& network,
@@ -177,6 +211,55 @@ std::string NoRoomMessage(const mrnav::VesselNetwork& network,
        << std::setprecision(1) << where.x() * 1e3 << ", " << where.y() * 1e3 << ", "
        << where.z() * 1e3 << " mm";
   return text.str();
+}
+
+/// The network's BranchIds along `route`, spaces between.
+std::string BranchIdsText(const mrnav::RouteAssessment& route, vtkDataArray* branchIds)
+{
+  std::ostringstream ids;
+  for (std::size_t i = 0; i < route.route.branches.size(); ++i) {
+    const int b = route.route.branches[i];
+    ids << (i ? " " : "") << (branchIds ? static_cast<int>(branchIds->GetTuple1(b)) : b);
+  }
+  return ids.str();
+}
+
+/// One route of RouteTable, in mm and mT/m: what the routes panel lists
+/// (rank, length, clearance, the worst junction) for every route found.
+nlohmann::json RouteRecord(const mrnav::RouteAssessment& route,
+                           int rank,
+                           const mrnav::VesselNetwork& network,
+                           vtkDataArray* branchIds)
+{
+  const Eigen::Vector3d end =
+    network.nodePositions[static_cast<std::size_t>(route.route.nodes.back())] *
+    kMillimetresPerMetre;
+  nlohmann::json record = {
+    { "rank", rank },
+    { "branches", BranchIdsText(route, branchIds) },
+    { "cost_mm", route.cost_m * kMillimetresPerMetre },
+    { "length_mm", route.length_m * kMillimetresPerMetre },
+    { "min_clearance_mm", route.minClearance_m * kMillimetresPerMetre },
+    { "max_curvature_per_mm", route.maxCurvature_per_m / kMillimetresPerMetre },
+    { "against_flow_mm", route.againstFlow_m * kMillimetresPerMetre },
+    { "max_required_mT_per_m", route.maxRequiredGradient_T_per_m * kMilliteslaPerTesla },
+    { "worst_junction_margin_mT_per_m", route.worstJunctionMargin_T_per_m * kMilliteslaPerTesla },
+    { "junctions", route.junctions.size() },
+    { "target_mm", { end.x(), end.y(), end.z() } },
+  };
+  bool steerable = true;
+  const mrnav::JunctionDemand* worst = nullptr;
+  for (const mrnav::JunctionDemand& j : route.junctions) {
+    steerable = steerable && j.steerable();
+    if (!worst || j.margin_T_per_m < worst->margin_T_per_m)
+      worst = &j;
+  }
+  record["steerable"] = steerable;
+  if (worst) {
+    const Eigen::Vector3d at = worst->position_m * kMillimetresPerMetre;
+    record["worst_junction_mm"] = { at.x(), at.y(), at.z() };
+  }
+  return record;
 }
 
 const mrnav::NamedValue<int> kOffOn[] = {
@@ -250,7 +333,8 @@ int vtkMRNavVesselRoutes::RequestData(vtkInformation*,
   mrnav::VesselNetwork network;
   std::vector<double> flow;
   std::vector<mrnav::RouteAssessment> routes;
-  int source = -1, target = -1;
+  int source = -1;
+  std::vector<int> targets;
   try {
     if (!(down.allFinite() && down.norm() > 0.0))
       throw std::invalid_argument("the gravity direction must be a finite vector");
@@ -263,13 +347,18 @@ int vtkMRNavVesselRoutes::RequestData(vtkInformation*,
     const double tolerance = this->SnapTolerance / kMillimetresPerMetre;
     source = NearestNode(
       network, Eigen::Vector3d(this->SourcePoint) / kMillimetresPerMetre, tolerance, "source");
-    target = NearestNode(
-      network, Eigen::Vector3d(this->TargetPoint) / kMillimetresPerMetre, tolerance, "target");
-    if (source == target)
-      throw std::invalid_argument("the source and the target are the same node of the network");
-    routes = mrnav::rankedRoutes(network, flow, source, target, this->NumberOfRoutes, options);
+    targets = Targets(network,
+                      Eigen::Vector3d(this->TargetPoint) / kMillimetresPerMetre,
+                      this->TargetRadius / kMillimetresPerMetre,
+                      tolerance,
+                      source);
+    routes = mrnav::rankedRoutes(network, flow, source, targets, this->NumberOfRoutes, options);
     if (routes.empty()) {
-      throw std::invalid_argument(NoRoomMessage(network, source, target, options));
+      throw std::invalid_argument(NoRoomMessage(network, source, targets.front(), options) +
+                                  (targets.size() > 1
+                                     ? " (the nearest of the " + std::to_string(targets.size()) +
+                                         " ends within the target radius)"
+                                     : std::string()));
     }
     if (this->ChosenRoute > static_cast<int>(routes.size())) {
       throw std::invalid_argument("route " + std::to_string(this->ChosenRoute) + " was chosen; " +
@@ -297,13 +386,17 @@ int vtkMRNavVesselRoutes::RequestData(vtkInformation*,
   auto required = NamedDoubleArray("MaxRequiredGradient");
   auto margin = NamedDoubleArray("WorstJunctionMargin");
   auto steerable = NamedIntArray("Steerable");
+  auto routeTarget = NamedDoubleArray("RouteTarget");
+  routeTarget->SetNumberOfComponents(3);
   vtkNew<vtkStringArray> branchesText, junctionsText;
   branchesText->SetName("RouteBranches");
   junctionsText->SetName("RouteJunctions");
+  nlohmann::json table = nlohmann::json::array();
   for (std::size_t r = 0; r < routes.size(); ++r) {
+    const mrnav::RouteAssessment& route = routes[r];
+    table.push_back(RouteRecord(route, static_cast<int>(r) + 1, network, branchIds));
     if (this->ChosenRoute > 0 && static_cast<int>(r) + 1 != this->ChosenRoute)
       continue;
-    const mrnav::RouteAssessment& route = routes[r];
     const mrnav::RoutePath path = mrnav::routePath(network, flow, route.route, inlet_m3_per_s);
     std::vector<vtkIdType> cell;
     double along = 0.0;
@@ -339,12 +432,11 @@ int vtkMRNavVesselRoutes::RequestData(vtkInformation*,
           { "steerable", j.steerable() } });
     }
     steerable->InsertNextValue(all ? 1 : 0);
-    std::ostringstream ids;
-    for (std::size_t i = 0; i < route.route.branches.size(); ++i) {
-      const int b = route.route.branches[i];
-      ids << (i ? " " : "") << (branchIds ? static_cast<int>(branchIds->GetTuple1(b)) : b);
-    }
-    branchesText->InsertNextValue(ids.str());
+    const Eigen::Vector3d end =
+      network.nodePositions[static_cast<std::size_t>(route.route.nodes.back())] *
+      kMillimetresPerMetre;
+    routeTarget->InsertNextTuple(end.data());
+    branchesText->InsertNextValue(BranchIdsText(route, branchIds));
     junctionsText->InsertNextValue(junctions.dump());
   }
   output->SetPoints(points);
@@ -352,16 +444,31 @@ int vtkMRNavVesselRoutes::RequestData(vtkInformation*,
   for (vtkDataArray* array : std::initializer_list<vtkDataArray*>{ radiusOut, abscissa, share })
     output->GetPointData()->AddArray(array);
   output->GetPointData()->SetActiveScalars("MaximumInscribedSphereRadius");
-  for (vtkDataArray* array : std::initializer_list<vtkDataArray*>{
-         rank, cost, length, clearance, curvature, against, required, margin, steerable })
+  for (vtkDataArray* array : std::initializer_list<vtkDataArray*>{ rank,
+                                                                   cost,
+                                                                   length,
+                                                                   clearance,
+                                                                   curvature,
+                                                                   against,
+                                                                   required,
+                                                                   margin,
+                                                                   steerable,
+                                                                   routeTarget })
     output->GetCellData()->AddArray(array);
   vtkFieldData* field = output->GetFieldData();
   field->AddArray(branchesText);
   field->AddArray(junctionsText);
+  vtkNew<vtkStringArray> tableText;
+  tableText->SetName("RouteTable");
+  tableText->InsertNextValue(table.dump());
+  field->AddArray(tableText);
   const Eigen::Vector3d from =
     network.nodePositions[static_cast<std::size_t>(source)] * kMillimetresPerMetre;
+  // The best route's end: the target, or the nearest end reached within
+  // the target radius.
   const Eigen::Vector3d to =
-    network.nodePositions[static_cast<std::size_t>(target)] * kMillimetresPerMetre;
+    network.nodePositions[static_cast<std::size_t>(routes.front().route.nodes.back())] *
+    kMillimetresPerMetre;
   mrnav::AddFieldVector(field, "SourceNode", from.data());
   mrnav::AddFieldVector(field, "TargetNode", to.data());
   mrnav::AddFieldValue(field, "InletFlowRate", inlet_m3_per_s * kMillilitresPerCubicMetre);
@@ -375,6 +482,7 @@ void vtkMRNavVesselRoutes::PrintSelf(ostream& os, vtkIndent indent)
      << this->SourcePoint[2] << "\n";
   os << indent << "TargetPoint: " << this->TargetPoint[0] << ", " << this->TargetPoint[1] << ", "
      << this->TargetPoint[2] << "\n";
+  os << indent << "TargetRadius: " << this->TargetRadius << "\n";
   os << indent << "NumberOfRoutes: " << this->NumberOfRoutes << "\n";
   os << indent << "ChosenRoute: " << this->ChosenRoute << "\n";
   os << indent << "SphereRadius: " << this->SphereRadius << "\n";

@@ -8,7 +8,9 @@
  *
  * The source and the target are the network's nodes (junctions and ends)
  * nearest SourcePoint and TargetPoint, each refused farther than
- * SnapTolerance. Up to NumberOfRoutes loopless routes between them, by the
+ * SnapTolerance; with a TargetRadius, the targets are every end of the
+ * network within it of TargetPoint. Up to NumberOfRoutes loopless routes
+ * from the source to the target (or to any of the targets), by the
  * cost of mrnav::rankedRoutes: length weighted by the gradient each branch
  * needs to hold the sphere at BaseSpeed against its flow and gravity, by
  * its bends, doubled against the flow, plus each junction's steering
@@ -22,8 +24,10 @@
  * it). Cell data RouteRank (1 first), Cost (mm), Length (mm), MinClearance
  * (mm), MaxCurvature (1/mm), AgainstFlowLength (mm), MaxRequiredGradient
  * (mT/m per axis), WorstJunctionMargin (mT/m; G_max − the largest lateral
- * gradient of its junctions), Steerable (every junction within G_max).
- * With ChosenRoute N, route N alone. Field data RouteBranches (per route,
+ * gradient of its junctions), Steerable (every junction within G_max) and
+ * RouteTarget (its end, mm). With ChosenRoute N, route N alone; the field
+ * array RouteTable (JSON, one object per route) lists them all whatever the
+ * choice, for the GUI's routes panel. Field data RouteBranches (per route,
  * the network's BranchIds, spaces
  * between) and RouteJunctions (per route, a JSON list of its junctions:
  * point_mm, angle_deg, away_share, lateral_mT_per_m, margin_mT_per_m,
@@ -60,6 +64,10 @@ public:
   /// is refused.
   vtkSetMacro(SnapTolerance, double);
   vtkGetMacro(SnapTolerance, double);
+  /// 0: the target is the node nearest TargetPoint; R > 0 (mm): every end
+  /// of the network within R of it (a territory to reach by any branch).
+  vtkSetMacro(TargetRadius, double);
+  vtkGetMacro(TargetRadius, double);
   /// Routes at most.
   vtkSetClampMacro(NumberOfRoutes, int, 1, 100);
   vtkGetMacro(NumberOfRoutes, int);
@@ -109,6 +117,7 @@ private:
   double SourcePoint[3] = { 0.0, 0.0, 0.0 };
   double TargetPoint[3] = { 0.0, 0.0, 0.0 };
   double SnapTolerance = 10.0;
+  double TargetRadius = 0.0;
   int NumberOfRoutes = 3;
   int ChosenRoute = 0;
   int Preset = PHYSICAL;

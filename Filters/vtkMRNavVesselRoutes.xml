@@ -15,7 +15,9 @@
         MaximumInscribedSphereRadius, Abscissas and FlowShare (the branch's share of the inlet's
         flow, signed along the route; the simulator scales the flow by it); cell data RouteRank,
         Cost, Length, MinClearance, MaxCurvature, AgainstFlowLength, MaxRequiredGradient,
-        WorstJunctionMargin and Steerable; field data RouteBranches and RouteJunctions (JSON).
+        WorstJunctionMargin, Steerable and RouteTarget; field data RouteBranches, RouteJunctions
+        (JSON) and RouteTable (JSON: every route found, whatever Chosen Route, as the MRNav Plan
+        panel's Routes page lists them).
         Set Chosen Route to one of them and feed it to MRNav Centerline Path, the corridor and
         the simulator.
       </Documentation>
@@ -45,6 +47,10 @@
       <DoubleVectorProperty name="SnapTolerance" command="SetSnapTolerance" number_of_elements="1" default_values="10" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" />
         <Documentation>A source or target farther than this (mm) from every junction and end is refused.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TargetRadius" command="SetTargetRadius" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>0: the target is the network's junction or end nearest Target Point. R &gt; 0 (mm): every end of the network within R of Target Point is a target (a territory reached by any of its branches); the routes are the cheapest to any of them, and each route's RouteTarget names its end.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="NumberOfRoutes" command="SetNumberOfRoutes" number_of_elements="1" default_values="3">
         <IntRangeDomain name="range" min="1" max="100" />

@@ -83,6 +83,7 @@ OPTION_PROPERTIES = {
     ("network", "--flow-split"): (NETWORK, "FlowSplit", "name"),
     ("network", "--merge-tolerance"): (NETWORK, "MergeTolerance", "value"),
     ("routes", "--k"): (ROUTES, "NumberOfRoutes", "value"),
+    ("routes", "--target-radius"): (ROUTES, "TargetRadius", "value"),
     ("routes", "--flow-split"): (NETWORK, "FlowSplit", "name"),
     ("routes", "--merge-tolerance"): (NETWORK, "MergeTolerance", "value"),
     ("navigate", "--host"): (NAVIGATION, "ScannerHost", "value"),

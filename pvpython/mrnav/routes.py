@@ -18,6 +18,7 @@ see the blood turning away.
 import copy
 import csv
 import json
+import math
 import os
 import shutil
 import tempfile
@@ -41,6 +42,10 @@ def add_routes_arguments(sub):
                           "or give --centerline to build it here")
     sub.add_argument("--k", type=int, metavar="N",
                      help="routes at most, each planned (default %(default)s)")
+    sub.add_argument("--target-radius", type=float, metavar="MM",
+                     help="every end of the network within MM of --target is a target; the "
+                          "routes are the cheapest to any of them (default %(default)s: the "
+                          "junction or end nearest --target)")
     add_flow_split_arguments(sub, when="building the network here: ")
 
 
@@ -63,6 +68,9 @@ def _check_routes_values(args):
     if args.flow_direction == "against":
         raise MRNavError("--flow-direction: the network's flow gives each branch its own "
                          "direction along a route; leave it out")
+    if not (math.isfinite(args.target_radius) and args.target_radius >= 0.0):
+        raise MRNavError("--target-radius must be a number of mm, not negative (got %s)"
+                         % args.target_radius)
     if not 1 <= args.k <= 100:
         raise MRNavError("--k must be a whole number from 1 to 100 (got %s)" % args.k)
     if getattr(args, "np", 1) > 1:
@@ -113,7 +121,7 @@ def _search(network, args):
     source = _lps(parse_point(args.source, "--source"), args)
     target = _lps(parse_point(args.target, "--target"), args)
     routes = simple.MRNavVesselRoutes(
-        Input=network, NumberOfRoutes=args.k,
+        Input=network, NumberOfRoutes=args.k, TargetRadius=args.target_radius,
         Preset=defaults.label(defaults.ROUTES, "Preset", args.preset),
         SphereRadius=args.sphere_radius, Magnetisation=args.magnetisation,
         SphereDensity=args.sphere_density, MaximumGradient=args.gmax,
@@ -186,6 +194,7 @@ def _measures(routes, cell):
         "max_required_mT_per_m": value("MaxRequiredGradient"),
         "worst_junction_margin_mT_per_m": value("WorstJunctionMargin"),
         "cost_mm": value("Cost"),
+        "target_mm": list(cells.GetArray("RouteTarget").GetTuple3(cell)),
         "junctions": junctions,
     }
 
@@ -260,8 +269,15 @@ def run_routes(args):
         say_network_summary(data, args, "mrnav routes")
     routes = _search(network, args)
     count = routes.GetNumberOfCells()
-    say("mrnav routes: %d route%s from the source to the target (at most --k %d)"
-        % (count, "" if count == 1 else "s", args.k))
+    if args.target_radius > 0.0:
+        ends = {tuple(routes.GetCellData().GetArray("RouteTarget").GetTuple3(c))
+                for c in range(count)}
+        say("mrnav routes: %d route%s from the source to %d end%s within %g mm of the target "
+            "(at most --k %d)" % (count, "" if count == 1 else "s", len(ends),
+                                  "" if len(ends) == 1 else "s", args.target_radius, args.k))
+    else:
+        say("mrnav routes: %d route%s from the source to the target (at most --k %d)"
+            % (count, "" if count == 1 else "s", args.k))
 
     out = args.out
     os.makedirs(out, exist_ok=True)
@@ -354,6 +370,7 @@ def _write_tables(rows, args, routes, stem):
     record = {
         "source_mm": list(field.GetArray("SourceNode").GetTuple3(0)),
         "target_mm": list(field.GetArray("TargetNode").GetTuple3(0)),
+        "target_radius_mm": args.target_radius,
         "inlet_flow_ml_per_s": args.flow_rate,
         "network_inlet_flow_ml_per_s": field.GetArray("InletFlowRate").GetValue(0),
         "gmax_mT_per_m": args.gmax,
@@ -376,6 +393,8 @@ def _say_table(rows, args):
                r["length_mm"], r["min_clearance_mm"], r["against_flow_mm"],
                r["max_required_mT_per_m"], "%.1f" % min(margins) if margins else "-",
                " ".join(map(str, r["branches"]))))
+        if args.target_radius > 0.0:
+            say("mrnav routes:         ends at %.1f,%.1f,%.1f mm" % tuple(r["target_mm"]))
         for cue in r["cues"]:
             say("mrnav routes:         %s" % cue["message"])
     best = rows[0]

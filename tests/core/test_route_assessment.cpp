@@ -268,3 +268,46 @@ TEST(RouteAssessment, TheRoutesPathCarriesEachBranchsShareOfTheFlow)
   EXPECT_NEAR(reverse.flowShares.front(), -daughter, 1e-12);
   EXPECT_DOUBLE_EQ(reverse.flowShares.back(), -1.0);
 }
+
+TEST(RouteAssessment, RoutesToSeveralEndsAreTheCheapestOverThemAll)
+{
+  // A parent forks into a large and a small daughter whose ends lie 5 and
+  // 7 mm from a target point between them, and a third daughter ends 40 mm
+  // away. The ends within 10 mm are the two daughters', nearest first; the
+  // routes to either are the union of each end's own, cheapest first, and
+  // the single-target search agrees with it end by end.
+  const Eigen::Vector3d j(30, 0, 0), near(60, 5, 0), nearer(60, -3, 0), far(30, 40, 0);
+  NetworkSketch sketch;
+  sketch.add({ kS, j }, 3.0);
+  sketch.add({ j, near }, 1.5);
+  sketch.add({ j, nearer }, 2.5);
+  sketch.add({ j, far }, 2.5);
+  const VesselNetwork network = sketch.build();
+  const int source = nodeAt(network, kS);
+  const NetworkFlow flow = splitNetworkFlow(network.graph, source, 2e-6);
+  const Eigen::Vector3d target_mm(60, 0, 0);
+  const std::vector<int> ends = endsWithin(network, target_mm * 1e-3, 10e-3, source);
+  ASSERT_EQ(ends.size(), 2u);
+  EXPECT_EQ(ends[0], nodeAt(network, nearer));
+  EXPECT_EQ(ends[1], nodeAt(network, near));
+  // The source is an end too, but never a target.
+  EXPECT_TRUE(endsWithin(network, kS * 1e-3, 1e-3, source).empty());
+  EXPECT_EQ(endsWithin(network, kS * 1e-3, 1e-3, -1).size(), 1u);
+
+  const RouteAssessmentOptions options = withGmax(400);
+  const auto both = rankedRoutes(network, flow.branchFlow_m3_per_s, source, ends, 3, options);
+  ASSERT_EQ(both.size(), 2u); // a tree: one route to each end
+  EXPECT_LE(both[0].cost_m, both[1].cost_m);
+  for (const RouteAssessment& route : both) {
+    const auto alone =
+      rankedRoutes(network, flow.branchFlow_m3_per_s, source, route.route.nodes.back(), 1, options);
+    ASSERT_EQ(alone.size(), 1u);
+    EXPECT_EQ(alone.front().route.branches, route.route.branches);
+    EXPECT_DOUBLE_EQ(alone.front().cost_m, route.cost_m);
+  }
+  EXPECT_NE(both[0].route.nodes.back(), both[1].route.nodes.back());
+  // --k 1 keeps the cheapest of them all.
+  const auto best = rankedRoutes(network, flow.branchFlow_m3_per_s, source, ends, 1, options);
+  ASSERT_EQ(best.size(), 1u);
+  EXPECT_EQ(best.front().route.nodes.back(), both[0].route.nodes.back());
+}

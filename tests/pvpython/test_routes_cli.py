@@ -12,6 +12,9 @@ junctions are what is tested, not the plans' robustness):
   G_max between its demand and the large daughter's the junction is cued
   (kind bifurcation) and the route unsafe, with no gradients.seq, while
   the large daughter's route is steerable;
+- with --target-radius, both daughters' ends are targets and a route goes
+  to each; the routes panel's RouteTable lists every route whatever the
+  chosen one;
 - the files CLI.md lists (routes.csv, routes.json, route-N/, and the
   network and the picture), and bad input exits 2 with one line."""
 
@@ -218,6 +221,34 @@ if check(len(demands) == 2 and demands["small"] > demands["large"],
         check(float(table(out)[0]["bifurcation_margins"]) >= 0,
               "fork: the large daughter is steerable at %s mT/m" % between)
 
+# 3b. Either daughter will do: with --target-radius every end within it of
+# the target is one, and the routes go to both, each ending at its own.
+between_ends = (0.0, 0.0, 40 + 30 * math.cos(angle))  # 23 mm from either end
+run, out = routes("fork-radius", fork_file, "--source", "0,0,0", "--target",
+                  ",".join("%g" % v for v in between_ends), "--target-radius", "25",
+                  "--flow-rate", "2", "--no-gravity", "--gmax", "400")
+if check(run.returncode == 0, "fork radius: %s" % run.stderr[-2000:]):
+    with open(os.path.join(out, "routes.json")) as stream:
+        record = json.load(stream)
+    ends = sorted(tuple(round(v, 3) for v in r["target_mm"]) for r in record["routes"])
+    check(ends == sorted(tuple(round(v, 3) for v in e) for e in (small_end, large_end)),
+          "fork radius: the routes end at %s" % ends)
+    check(record["target_radius_mm"] == 25.0, "fork radius: %s" % record.get("target_radius_mm"))
+    for r in record["routes"]:
+        path = read(os.path.join(out, r["folder"], "centerline.vtp"))
+        last = path.GetPoint(path.GetNumberOfPoints() - 1)
+        check(math.dist(last, r["target_mm"]) < 1e-3,
+              "fork radius: %s's path ends at %s, not %s" % (r["folder"], last, r["target_mm"]))
+    check("2 routes from the source to 2 ends within 25 mm" in run.stdout,
+          "fork radius: not said: %s" % run.stdout[-1500:])
+# Within a radius that holds one end only, that end alone.
+run, out = routes("fork-radius-one", fork_file, "--source", "0,0,0", "--target",
+                  ",".join("%g" % (v + 2.0) for v in small_end), "--target-radius", "5",
+                  "--flow-rate", "2", "--no-gravity", "--gmax", "400")
+if check(run.returncode == 0, "fork radius one: %s" % run.stderr[-2000:]):
+    rows = table(out)
+    check(len(rows) == 1, "fork radius one: %d routes" % len(rows))
+
 # 4. The GUI's way: the filters in a pipeline, Chosen Route picking the
 # second (the way against the flow) for the simulator, which sees its
 # branches' own flow (the bridge's runs against travel).
@@ -247,6 +278,13 @@ if check(picked.GetNumberOfCells() == 1, "Chosen Route 2: %d cells" % picked.Get
     check(values and min(values) < 0.0 < max(values),
           "the simulator's flow along the chosen route %s..%s: the bridge's is not against "
           "travel" % (min(values or [0]), max(values or [0])))
+    # The routes panel lists every route whatever the choice (RouteTable).
+    table_text = picked.GetFieldData().GetAbstractArray("RouteTable")
+    listed = json.loads(table_text.GetValue(0)) if table_text else []
+    check([r["rank"] for r in listed] == [1, 2]
+          and listed[1]["against_flow_mm"] > 0 == listed[0]["against_flow_mm"]
+          and abs(listed[1]["length_mm"] - picked.GetCellData().GetArray("Length").GetValue(0))
+          < 1e-9, "RouteTable with Chosen Route 2: %s" % listed)
 chosen.ChosenRoute = 3
 chosen.UpdatePipeline()
 chosen.UpdatePropertyInformation()
@@ -268,6 +306,13 @@ for name, arguments, words in (
          "--flow-split poiseuille"),
         ("no-room", ("--centerline", narrow_file, "--source", "0,0,0", "--target", "0,0,30"),
          "the shortest way (30.0 mm) narrows to a lumen radius of 0.3 mm"),
+        ("radius-no-end", ("--centerline", loop_file, "--source", "0,0,0", "--target",
+                           "0,0,50", "--target-radius", "10", "--flow-split", "poiseuille"),
+         "no end of the network lies within the target radius (10.0 mm) of the target: the "
+         "nearest is 50.0 mm away"),
+        ("radius-negative", ("--centerline", loop_file, "--source", "0,0,0", "--target",
+                             "0,0,100", "--target-radius", "-1"),
+         "--target-radius must be a number of mm"),
         ("two-inputs", ("--network", loop_file, "--centerline", loop_file, "--source", "0,0,0",
                         "--target", "0,0,100"), "not --network and --centerline"),
         ("no-network", ("--network", os.path.join(tmp, "missing.vtp"), "--source", "0,0,0",

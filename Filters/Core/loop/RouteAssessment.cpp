@@ -11,6 +11,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace mrnav {
 
@@ -308,6 +309,16 @@ std::vector<RouteAssessment> rankedRoutes(const VesselNetwork& network,
                                           int count,
                                           const RouteAssessmentOptions& options)
 {
+  return rankedRoutes(network, flow_m3_per_s, source, std::vector<int>{ target }, count, options);
+}
+
+std::vector<RouteAssessment> rankedRoutes(const VesselNetwork& network,
+                                          const std::vector<double>& flow_m3_per_s,
+                                          int source,
+                                          const std::vector<int>& targets,
+                                          int count,
+                                          const RouteAssessmentOptions& options)
+{
   const VesselGraph& graph = network.graph;
   if (flow_m3_per_s.size() != graph.branches.size()) {
     throw std::invalid_argument("route search: " + std::to_string(flow_m3_per_s.size()) +
@@ -315,7 +326,7 @@ std::vector<RouteAssessment> rankedRoutes(const VesselNetwork& network,
                                 " branches");
   }
   const double gmax = options.parameters.scanner.maxGradient_T_per_m;
-  // Each branch's cost both ways, once.
+  // Each branch's cost both ways, once for every target.
   std::vector<double> costAlong(graph.branches.size()), costAgainst(graph.branches.size());
   for (std::size_t b = 0; b < graph.branches.size(); ++b) {
     const int id = static_cast<int>(b);
@@ -330,8 +341,10 @@ std::vector<RouteAssessment> rankedRoutes(const VesselNetwork& network,
                  : costAgainst[static_cast<std::size_t>(b)];
   };
   std::vector<RouteAssessment> ranked;
-  for (const VesselRoute& route : cheapestRoutes(graph, source, target, 2 * count, cost))
-    ranked.push_back(assessRoute(network, flow_m3_per_s, route, options));
+  for (const int target : targets) {
+    for (const VesselRoute& route : cheapestRoutes(graph, source, target, 2 * count, cost))
+      ranked.push_back(assessRoute(network, flow_m3_per_s, route, options));
+  }
   std::stable_sort(
     ranked.begin(), ranked.end(), [](const RouteAssessment& a, const RouteAssessment& b) {
       return a.cost_m < b.cost_m;
@@ -339,6 +352,29 @@ std::vector<RouteAssessment> rankedRoutes(const VesselNetwork& network,
   if (ranked.size() > static_cast<std::size_t>(std::max(count, 0)))
     ranked.resize(static_cast<std::size_t>(std::max(count, 0)));
   return ranked;
+}
+
+std::vector<int> endsWithin(const VesselNetwork& network,
+                            const Eigen::Vector3d& point_m,
+                            double radius_m,
+                            int excluded)
+{
+  std::vector<int> degree(static_cast<std::size_t>(network.graph.nodes), 0);
+  for (const VesselBranch& branch : network.graph.branches) {
+    ++degree[static_cast<std::size_t>(branch.from)];
+    ++degree[static_cast<std::size_t>(branch.to)];
+  }
+  std::vector<std::pair<double, int>> found;
+  for (int n = 0; n < network.graph.nodes; ++n) {
+    const double distance = (network.nodePositions[static_cast<std::size_t>(n)] - point_m).norm();
+    if (n != excluded && degree[static_cast<std::size_t>(n)] == 1 && distance <= radius_m)
+      found.emplace_back(distance, n);
+  }
+  std::sort(found.begin(), found.end());
+  std::vector<int> ends;
+  for (const auto& end : found)
+    ends.push_back(end.second);
+  return ends;
 }
 
 RoutePath routePath(const VesselNetwork& network,

@@ -117,6 +117,23 @@ std::vector<RouteAssessment> rankedRoutes(const VesselNetwork& network,
                                           int count,
                                           const RouteAssessmentOptions& options);
 
+/// The same to whichever of `targets` each route reaches: the `count`
+/// cheapest over them all (each target's own best are searched, so none of
+/// the overall best is missed). Ties keep the targets' order.
+std::vector<RouteAssessment> rankedRoutes(const VesselNetwork& network,
+                                          const std::vector<double>& flow_m3_per_s,
+                                          int source,
+                                          const std::vector<int>& targets,
+                                          int count,
+                                          const RouteAssessmentOptions& options);
+
+/// The network's ends (nodes with one branch) within `radius_m` of
+/// `point_m`, nearest first, `excluded` (the source) left out.
+std::vector<int> endsWithin(const VesselNetwork& network,
+                            const Eigen::Vector3d& point_m,
+                            double radius_m,
+                            int excluded);
+
 /// The route as one path from source to target: its points (junctions
 /// once), radii, and the flow share at each point (the branch's flow along
 /// travel over `inletFlow`; at a junction the leaving branch's).
