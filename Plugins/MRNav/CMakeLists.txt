@@ -29,7 +29,9 @@ if(PARAVIEW_USE_QT)
     pqMRNavPlanPanel.cxx
     pqMRNavPlanPanel.h
     pqMRNavPlanResults.cxx
-    pqMRNavPlanResults.h)
+    pqMRNavPlanResults.h
+    pqMRNavRoutesPage.cxx
+    pqMRNavRoutesPage.h)
 endif()
 
 # The live monitor of a running navigation needs the navigator's link

@@ -3,6 +3,7 @@
 #include "pqMRNavCueHighlighter.h"
 #include "pqMRNavPlanLocator.h"
 #include "pqMRNavPlanResults.h"
+#include "pqMRNavRoutesPage.h"
 
 #include "pqActiveObjects.h"
 #include "pqApplicationCore.h"
@@ -13,6 +14,7 @@
 
 #include <QHeaderView>
 #include <QLabel>
+#include <QPointer>
 #include <QSignalBlocker>
 #include <QStackedWidget>
 #include <QStyle>
@@ -91,6 +93,10 @@ public:
   QTreeWidget* Figures = nullptr;
   QTreeWidget* Cues = nullptr;
   QLabel* CueMessage = nullptr;
+  pqMRNavRoutesPage* RoutesPage = nullptr;
+  // The routes filter shown and the simulator it feeds, whose updates
+  // refresh the routes page.
+  QList<QPointer<pqPipelineSource>> RoutesWatched;
 
   // Coalesces the bursts of signals of one Apply (active source, new
   // connections, each filter's data) into one update.
@@ -106,9 +112,9 @@ pqMRNavPlanPanel::pqMRNavPlanPanel(QWidget* parent)
 {
   pqInternals& internals = *this->Internals;
 
-  auto* hint =
-    wrappedLabel(tr("Select an MRNav Trajectory Simulator or Gradient Waveform in the Pipeline "
-                    "Browser"));
+  auto* hint = wrappedLabel(
+    tr("Select an MRNav Trajectory Simulator, Gradient Waveform or Vessel Routes in the "
+       "Pipeline Browser"));
   hint->setAlignment(Qt::AlignCenter);
   hint->setEnabled(false);
 
@@ -160,6 +166,8 @@ pqMRNavPlanPanel::pqMRNavPlanPanel(QWidget* parent)
   internals.Pages->setObjectName(QStringLiteral("Pages"));
   internals.Pages->addWidget(hint);
   internals.Pages->addWidget(plan);
+  internals.RoutesPage = new pqMRNavRoutesPage;
+  internals.Pages->addWidget(internals.RoutesPage);
   this->setWidget(internals.Pages);
 
   internals.UpdateTimer.setSingleShot(true);
@@ -212,6 +220,10 @@ void pqMRNavPlanPanel::scheduleReread()
 void pqMRNavPlanPanel::forgetSource(pqPipelineSource* source)
 {
   const pqMRNavPlan& plan = this->Internals->Plan;
+  if (source == this->Internals->RoutesPage->source()) {
+    this->Internals->RoutesPage->display(nullptr);
+    this->scheduleReread();
+  }
   if (source == plan.Simulator || source == plan.Waveform) {
     this->Internals->Highlighter.clear();
     this->scheduleReread();
@@ -221,8 +233,11 @@ void pqMRNavPlanPanel::forgetSource(pqPipelineSource* source)
 void pqMRNavPlanPanel::updatePanel()
 {
   pqInternals& internals = *this->Internals;
-  const pqMRNavPlan plan =
-    pqMRNavFindPlan(pqActiveObjects::instance().activeSource(), internals.Plan.Waveform);
+  pqPipelineSource* active = pqActiveObjects::instance().activeSource();
+  if (this->showRoutes(active)) {
+    return;
+  }
+  const pqMRNavPlan plan = pqMRNavFindPlan(active, internals.Plan.Waveform);
   if (plan == internals.Plan && !internals.Reread) {
     return;
   }
@@ -333,4 +348,50 @@ void pqMRNavPlanPanel::dropChoice()
   const QSignalBlocker blocker(internals.Cues);
   internals.Cues->clearSelection();
   internals.CueMessage->clear();
+}
+
+bool pqMRNavPlanPanel::showRoutes(pqPipelineSource* active)
+{
+  pqInternals& internals = *this->Internals;
+  const bool routes = pqMRNavRoutesPage::isRoutes(active);
+  const QList<QPointer<pqPipelineSource>> watched =
+    routes ? QList<QPointer<pqPipelineSource>>{ active, pqMRNavFindPlan(active).Simulator }
+           : QList<QPointer<pqPipelineSource>>{};
+  if (watched != internals.RoutesWatched) {
+    for (pqPipelineSource* source : internals.RoutesWatched) {
+      if (source) {
+        QObject::disconnect(source, nullptr, this, nullptr);
+      }
+    }
+    for (pqPipelineSource* source : watched) {
+      if (source) {
+        QObject::connect(source,
+                         QOverload<pqPipelineSource*>::of(&pqPipelineSource::dataUpdated),
+                         this,
+                         &pqMRNavPlanPanel::scheduleReread);
+      }
+    }
+    // Leaving the routes page shows the plan page again whatever it held.
+    if (!routes) {
+      internals.Reread = true;
+      internals.Plan = pqMRNavPlan();
+    }
+    internals.RoutesWatched = watched;
+  }
+  if (!routes) {
+    return false;
+  }
+  // The plan page's connections are dropped with it.
+  for (pqPipelineSource* source : { internals.Plan.Simulator, internals.Plan.Waveform }) {
+    if (source && !watched.contains(source)) {
+      QObject::disconnect(source, nullptr, this, nullptr);
+    }
+  }
+  internals.Plan = pqMRNavPlan();
+  internals.Highlighter.clear();
+  internals.ShownCues.clear();
+  internals.Reread = false;
+  internals.Pages->setCurrentIndex(2);
+  internals.RoutesPage->display(active);
+  return true;
 }

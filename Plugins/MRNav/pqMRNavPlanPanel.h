@@ -9,7 +9,8 @@ class pqPipelineSource;
 /**
  * Dock panel of the plan around the active source: the verdict, the key
  * figures of the simulated run and of its scanner waveform, and the cues.
- * Choosing a cue highlights its stretch of the path in the views.
+ * Choosing a cue highlights its stretch of the path in the views. With an
+ * MRNav Vessel Routes filter active, its routes instead (pqMRNavRoutesPage).
  */
 class pqMRNavPlanPanel : public QDockWidget
 {
@@ -30,6 +31,9 @@ private Q_SLOTS:
 
 private:
   void display(const struct pqMRNavPlanResults& results);
+  /// The routes page when `active` is an MRNav Vessel Routes filter (true),
+  /// else nothing (false).
+  bool showRoutes(pqPipelineSource* active);
 
   class pqInternals;
   QScopedPointer<pqInternals> Internals;

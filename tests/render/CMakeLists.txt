@@ -29,8 +29,11 @@ add_test(NAME render_gui_state_aorta
 # A plan judged over an ensemble: the panel's marginal verdict.
 add_test(NAME render_gui_ensemble
   COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/gui_phantom.py" --ensemble 16)
+# The panel's Routes page: a route chosen in its list, saved in a state.
+add_test(NAME render_gui_routes
+  COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/gui_routes.py")
 set_tests_properties(render_gui_phantom render_gui_state_phantom render_gui_state_aorta
-  render_gui_ensemble PROPERTIES
+  render_gui_ensemble render_gui_routes PROPERTIES
   LABELS render
   SKIP_RETURN_CODE 77
   TIMEOUT 180
