@@ -7,6 +7,7 @@
 #include "MRNavPieces.h"
 
 #include "CenterlineNetwork.h"
+#include "CenterlineTracts.h"
 #include "FlowWaveform.h"
 #include "ModelParameters.h"
 #include "NetworkFlow.h"
@@ -126,6 +127,48 @@ std::map<int, double> OutletResistanceOf(const mrnav::VesselNetwork& network,
   return resistances;
 }
 
+/// The tract order of VMTK's branch extraction: `centerlineIds` and
+/// `tractIds` get each polyline's CenterlineIds and TractIds (the cell
+/// arrays' values at the lines, which follow the vertices in a polydata's
+/// cell numbering). False when the input has neither array; throws naming
+/// the array when it has only one, or one that is not a single value per
+/// cell.
+bool ReadTractIds(vtkPolyData* input,
+                  std::vector<double>& centerlineIds,
+                  std::vector<double>& tractIds)
+{
+  vtkCellData* cellData = input->GetCellData();
+  vtkDataArray* centerline = cellData->GetArray(mrnav::kCenterlineIdsArrayName);
+  vtkDataArray* tract = cellData->GetArray(mrnav::kTractIdsArrayName);
+  if (!centerline && !tract) {
+    return false;
+  }
+  const auto quoted = [](const char* name) { return std::string("'") + name + "'"; };
+  if (!centerline || !tract) {
+    const char* has = centerline ? mrnav::kCenterlineIdsArrayName : mrnav::kTractIdsArrayName;
+    const char* lacks = centerline ? mrnav::kTractIdsArrayName : mrnav::kCenterlineIdsArrayName;
+    throw std::invalid_argument("the centerline has a " + quoted(has) + " cell array but no " +
+                                quoted(lacks) +
+                                " one: VMTK's branch extraction gives both (which centerline each "
+                                "tract belongs to, and its place along it)");
+  }
+  const vtkIdType first = input->GetNumberOfVerts();
+  const vtkIdType lines = input->GetNumberOfLines();
+  for (vtkDataArray* array : { centerline, tract }) {
+    if (array->GetNumberOfComponents() != 1 || array->GetNumberOfTuples() < first + lines) {
+      throw std::invalid_argument("the " + quoted(array->GetName()) +
+                                  " cell array must have one value per cell");
+    }
+  }
+  centerlineIds.clear();
+  tractIds.clear();
+  for (vtkIdType k = 0; k < lines; ++k) {
+    centerlineIds.push_back(centerline->GetTuple1(first + k));
+    tractIds.push_back(tract->GetTuple1(first + k));
+  }
+  return true;
+}
+
 } // namespace
 
 vtkMRNavVesselNetwork::vtkMRNavVesselNetwork()
@@ -193,6 +236,18 @@ int vtkMRNavVesselNetwork::RequestData(vtkInformation*,
   const auto rule = static_cast<mrnav::FlowSplitRule>(this->FlowSplit);
   try {
     const double tolerance = this->MergeTolerance / kMillimetresPerMetre;
+    // VMTK's branch extraction: each centerline cut into tracts at its
+    // bifurcations (the tracts inside a bifurcation blanked, and kept:
+    // they carry the centerline through it), each tract repeating the
+    // joint point. Laid end to end again they are the centerlines, paths
+    // sharing their start.
+    std::vector<double> centerlineIds, tractIds;
+    if (ReadTractIds(input, centerlineIds, tractIds)) {
+      // VMTK copies the joint (to within its float tolerance, far below
+      // a centerline's point spacing).
+      constexpr double kSameJoint_m = 1e-5;
+      cells = mrnav::centerlinesFromTracts(points, cells, centerlineIds, tractIds, kSameJoint_m);
+    }
     // vmtkcenterlines' cells (and MRNav's centerline to several targets,
     // or to every end) are whole source-target paths, the trunk repeated:
     // laid once each. Their cells start at the source seed; MRNav's first

@@ -4,7 +4,10 @@
  *
  * Input: centerline polylines as other tools write them, with the lumen
  * radius (MaximumInscribedSphereRadius) as point data: VMTK's network
- * extraction (one cell per branch, junction points not shared), SimVascular
+ * extraction (one cell per branch, junction points not shared), VMTK's
+ * centerlines (one cell per source-target path, the trunk repeated) or their
+ * branch extraction (the paths cut into tracts, cell data CenterlineIds and
+ * TractIds: laid end to end again, mrnav::centerlinesFromTracts), SimVascular
  * (a tree of two-point segments), or polylines with branches that start on
  * another's interior (mrnav::buildVesselNetwork). Coordinates and radii
  * times UnitScale are mm; with InputIsRAS the file is in RAS and is turned

@@ -6,8 +6,10 @@
         short_help="The vessel network of a centerline, with the flow in each branch.">
         Takes centerline polylines as other tools write them, with MaximumInscribedSphereRadius:
         VMTK's network extraction (one cell per branch, junction points not shared, merged
-        within Merge Tolerance), SimVascular's tree of segments, or polylines whose branches
-        start on another's interior. Loops (collaterals, the circle of Willis) are kept. The
+        within Merge Tolerance), vmtkcenterlines' source-target paths, their tracts from
+        vmtkbranchextractor (cell data CenterlineIds and TractIds: each path's tracts laid end to
+        end again, blanked ones included), SimVascular's tree of segments, or polylines whose
+        branches start on another's interior. Loops (collaterals, the circle of Willis) are kept. The
         inlet is the network end nearest Source Point; every branch runs away from it. Point
         data: MaximumInscribedSphereRadius, Abscissas (mm from the inlet along the shortest
         way) and BranchId; cell data: BranchId, ParentBranchId, Length, MeanRadius and FlowRate

@@ -1,7 +1,8 @@
 """``mrnav network``: the whole vessel network of a centerline file (VMTK's
-network extraction, SimVascular's segment trees, MRNav's own), one branch
-per vessel between junctions, with the mean flow in every branch (Murray's
-law or a Poiseuille network solve), as a .vtp ready for route planning."""
+network extraction, centerlines or branch extraction, SimVascular's segment
+trees, MRNav's own), one branch per vessel between junctions, with the mean
+flow in every branch (Murray's law or a Poiseuille network solve), as a .vtp
+ready for route planning."""
 
 import math
 import os
@@ -39,8 +40,10 @@ def add_network_arguments(sub):
     sub.add_argument("--centerline", metavar="FILE",
                      help="centerline network (.vtp or legacy .vtk) with "
                           "MaximumInscribedSphereRadius: VMTK's network extraction (junctions "
-                          "merged within --merge-tolerance), SimVascular's segment tree, "
-                          "polylines branching off one another, or a TubeTK vessel tree (.tre)")
+                          "merged within --merge-tolerance), vmtkcenterlines' paths, their "
+                          "tracts from vmtkbranchextractor (CenterlineIds, TractIds), "
+                          "SimVascular's segment tree, polylines branching off one another, or "
+                          "a TubeTK vessel tree (.tre)")
     sub.add_argument("--image", metavar="PATH",
                      help="or an MR angiogram: the centerline is traced from --source to every "
                           "end of its lumen (spurs shorter than three lumen radii pruned)")

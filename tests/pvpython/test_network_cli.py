@@ -13,10 +13,16 @@ other tools write them, with the flow in every branch.
 - a collateral loop: refused by Murray's law (naming the loop and the
   Poiseuille split), solved as a network with Loops = 1 and flow conserved
   at the junctions;
+- VMTK's branch extraction (each centerline cut into tracts at the
+  bifurcations, CenterlineIds/TractIds/GroupIds/Blanking, cells shuffled):
+  the same branches, junctions and lengths as the whole centerlines; no
+  TractIds, two tracts of a centerline numbered alike or ids that are not
+  whole numbers are refused naming TractIds;
 - bad input exits 2 with one line naming it and no output file."""
 
 import math
 import os
+import random
 import sys
 
 import mrnav  # noqa: F401  (the plugin's environment)
@@ -286,6 +292,158 @@ if check(run.returncode == 0, "the loop as a network: %s" % run.stderr):
     check(data.GetNumberOfCells() == 4 and abs(arms[0] - 2 / 17) < 1e-6
           and abs(arms[1] - 32 / 17) < 1e-6, "the loop's flows %s" % flows)
 
+# VMTK's branch extraction (vmtkbranchextractor): each source-outlet
+# centerline cut into tracts at the bifurcations, one cell per tract with
+# its own copy of the joint point, cell data CenterlineIds, TractIds (order
+# along the centerline), GroupIds and Blanking (1 inside a bifurcation),
+# cells in any order. Three centerlines of a tree with two bifurcations,
+# written once as whole paths and once as tracts, are one network.
+def sampled(waypoints, radii, offset):
+    """Points about 1 mm apart through `waypoints`, all but the first moved
+    `offset` mm in y (each centerline its own computation, VMTK's way: the
+    ones that run together a little apart), each leg's radius, and each
+    waypoint's index among them."""
+    points, radius, marks = [tuple(map(float, waypoints[0]))], [radii[0]], [0]
+    for (a, b), r in zip(zip(waypoints, waypoints[1:]), radii):
+        n = max(1, int(round(math.dist(a, b))))
+        for i in range(1, n + 1):
+            points.append(tuple(a[k] + (b[k] - a[k]) * i / n + (offset if k == 1 else 0.0)
+                                for k in range(3)))
+            radius.append(r)
+        marks.append(len(points) - 1)
+    return points, radius, marks
+
+
+TREE = [([(0, 0, 0), (0, 0, 40), (-20, 0, 80)], [4.0, 3.0], 0.0),
+        ([(0, 0, 0), (0, 0, 40), (15, 0, 60), (10, 0, 90)], [4.0, 3.0, 2.0], 0.2),
+        ([(0, 0, 0), (0, 0, 40), (15, 0, 60), (35, 0, 80)], [4.0, 3.0, 2.5], -0.3)]
+whole_paths = Lines()
+tract_rows = []  # (centerline, tract, group, blanking, points, radii)
+for c, (waypoints, radii, offset) in enumerate(TREE):
+    points, radius, marks = sampled(waypoints, radii, offset)
+    ids = [whole_paths.points.InsertNextPoint(*p) for p in points]
+    for r in radius:
+        whole_paths.radius.InsertNextValue(r)
+    whole_paths.lines.InsertNextCell(len(ids))
+    for i in ids:
+        whole_paths.lines.InsertCellPoint(i)
+    # Cut 4 points before and after each bifurcation (the waypoints between
+    # the first and the last), the stretch between them blanked.
+    cuts = [0]
+    for mark in marks[1:-1]:
+        cuts += [mark - 4, mark + 4]
+    cuts.append(len(points) - 1)
+    # The groups of the tree's tracts: the trunk, the first bifurcation,
+    # the left daughter, the right one to the second bifurcation, the
+    # second bifurcation, its two daughters.
+    groups = {0: [0, 1, 2], 1: [0, 1, 3, 4, 5], 2: [0, 1, 3, 4, 6]}[c]
+    for tract, (start, end) in enumerate(zip(cuts, cuts[1:])):
+        first = start
+        if c == 2 and tract == 4:
+            first = start + 1  # a tract that does not repeat its joint point
+        tract_rows.append((c, tract, groups[tract], tract % 2, points[first:end + 1],
+                           radius[first:end + 1]))
+whole_file = whole_paths.write("three-outlets-whole.vtp")
+
+random.Random(7).shuffle(tract_rows)
+
+
+def branch_extractor_file(name, leave_out=(), tract_ids=None, array_kind=vtkIntArray):
+    """The tracts as vmtkbranchextractor writes them, without the cell
+    arrays named in `leave_out`; `tract_ids` replaces the TractIds values,
+    `array_kind` the class of the id arrays."""
+    tracts = Lines()
+    for _, _, _, _, points, radii in tract_rows:
+        ids = [tracts.points.InsertNextPoint(*p) for p in points]
+        for r in radii:
+            tracts.radius.InsertNextValue(r)
+        tracts.lines.InsertNextCell(len(ids))
+        for i in ids:
+            tracts.lines.InsertCellPoint(i)
+    columns = {"CenterlineIds": [row[0] for row in tract_rows],
+               "TractIds": tract_ids or [row[1] for row in tract_rows],
+               "GroupIds": [row[2] for row in tract_rows],
+               "Blanking": [row[3] for row in tract_rows]}
+    data = vtkPolyData()
+    data.SetPoints(tracts.points)
+    data.SetLines(tracts.lines)
+    data.GetPointData().AddArray(tracts.radius)
+    for array_name, values in columns.items():
+        if array_name in leave_out:
+            continue
+        array = (array_kind if array_name in ("CenterlineIds", "TractIds") else vtkIntArray)()
+        array.SetName(array_name)
+        for v in values:
+            array.InsertNextValue(v)
+        data.GetCellData().AddArray(array)
+    path = os.path.join(tmp, name)
+    writer = vtkXMLPolyDataWriter()
+    writer.SetFileName(path)
+    writer.SetInputData(data)
+    writer.Write()
+    return path
+
+
+def junctions_and_lengths(data):
+    """The points where three or more branches meet, and the branches'
+    lengths, sorted."""
+    ends = {}
+    for n in range(data.GetNumberOfCells()):
+        ids = cell_ids(data, n)
+        for i in (ids[0], ids[-1]):
+            ends[i] = ends.get(i, 0) + 1
+    junctions = sorted(data.GetPoint(i) for i, count in ends.items() if count >= 3)
+    lengths = sorted(data.GetCellData().GetArray("Length").GetValue(n)
+                     for n in range(data.GetNumberOfCells()))
+    return junctions, lengths
+
+
+tracts_file = branch_extractor_file("three-outlets-tracts.vtp")
+built = {}
+for name, path in (("whole", whole_file), ("tracts", tracts_file)):
+    run, out = network("three-outlets-network-" + name, "--centerline", path,
+                       "--source", "0,0,0")
+    if check(run.returncode == 0, "three outlets, %s: exit %d: %s"
+             % (name, run.returncode, run.stderr)):
+        built[name] = read(out)
+if len(built) == 2:
+    whole, tracts = (junctions_and_lengths(built[k]) for k in ("whole", "tracts"))
+    counts = [built[k].GetNumberOfCells() for k in ("whole", "tracts")]
+    check(counts == [5, 5], "three outlets: %s branches from whole paths and tracts, wanted 5"
+          % counts)
+    check(len(whole[0]) == len(tracts[0]) == 2
+          and all(math.dist(a, b) < 0.5 for a, b in zip(whole[0], tracts[0])),
+          "three outlets: junctions %s from whole paths, %s from tracts" % (whole[0], tracts[0]))
+    check(len(whole[1]) == len(tracts[1])
+          and all(abs(a - b) <= 0.01 * a for a, b in zip(whole[1], tracts[1])),
+          "three outlets: branch lengths %s from whole paths, %s from tracts"
+          % (whole[1], tracts[1]))
+    check(abs(sum(tracts[1]) - sum(whole[1])) <= 0.01 * sum(whole[1]),
+          "three outlets: %.1f mm of vessel from tracts, %.1f from whole paths"
+          % (sum(tracts[1]), sum(whole[1])))
+
+# The tracts' ids must say their order: a file without TractIds, one with
+# two tracts of a centerline numbered alike, and one with ids that are not
+# whole numbers are refused, naming the array, and nothing is written.
+duplicated = [row[1] for row in tract_rows]
+duplicated[[row[:2] for row in tract_rows].index((1, 3))] = 2
+for name, path, words in (
+        ("no-tract-ids", branch_extractor_file("tracts-no-tract-ids.vtp", ("TractIds",)),
+         "'TractIds'"),
+        ("duplicated", branch_extractor_file("tracts-duplicated.vtp", tract_ids=duplicated),
+         "'TractIds'"),
+        ("fractional", branch_extractor_file(
+            "tracts-fractional.vtp", tract_ids=[row[1] + 0.5 for row in tract_rows],
+            array_kind=vtkDoubleArray), "'TractIds'")):
+    out = os.path.join(tmp, "bad-tracts-%s.vtp" % name)
+    bad = run_mrnav("network", "--centerline", path, "--source", "0,0,0", "--out", out)
+    said = [line for line in bad.stderr.splitlines() if line.startswith("mrnav")]
+    check(bad.returncode == 2 and len(said) == 1 and words in said[0]
+          and "Traceback" not in bad.stderr and not os.path.exists(out),
+          "tracts %s: status %d, %r (wanted exit 2, one line naming %s)"
+          % (name, bad.returncode, bad.stderr.strip()[-300:], words))
+
+
 # Bad input: exit 2, one line naming it, nothing written.
 missing_radius = Lines()
 missing_radius.add((0, 0, 0), (0, 0, 10), 10, 1.0)
@@ -306,4 +464,5 @@ for arguments, words in (
           "network %s: status %d, %r (wanted exit 2, one line naming %r)"
           % (" ".join(arguments), bad.returncode, bad.stderr.strip()[-300:], words))
 
-failures.finish("network: VMTK's, SimVascular's and a loop's networks with their flows")
+failures.finish("network: VMTK's (network and branch extraction), SimVascular's and a loop's "
+                "networks with their flows")
