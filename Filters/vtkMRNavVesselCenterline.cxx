@@ -973,6 +973,7 @@ void WriteReport(vtkFieldData* field,
   AddFieldScalar(field, "FoundEnds", extraction.foundEnds);
   AddFieldScalar(field, "EndsTruncated", extraction.endsTruncated ? 1.0 : 0.0);
   AddFieldScalar(field, "EndsBehindSource", extraction.endsBehind);
+  AddFieldScalar(field, "LoopsClosed", extraction.loopsClosed);
   AddFieldScalar(field, "PointsOutsideLumen", paths.pointsOutside);
   AddFieldScalar(field, "LargestClearanceCentringShift", paths.largestCentringShift);
   // The share of the image the stages after the region worked on.

@@ -136,9 +136,12 @@ def _traced_centerline(args):
     field = servermanager.Fetch(centerline).GetFieldData()
     ends = int(field.GetArray("FoundEnds").GetValue(0))
     behind = int(field.GetArray("EndsBehindSource").GetValue(0))
-    say("mrnav network: %d lumen ends found from the source%s%s" % (
-        ends, " (the search stopped at its maximum)"
+    loops = int(field.GetArray("LoopsClosed").GetValue(0))
+    say("mrnav network: %d lumen ends found from the source%s%s%s" % (
+        ends - loops, " (the search stopped at its maximum)"
         if field.GetArray("EndsTruncated").GetValue(0) else "",
+        "; %d loop%s closed where two traced ways meet" % (loops, "" if loops == 1 else "s")
+        if loops else "",
         "; %d behind it (the vessel's stub upstream of the seed) left out" % behind
         if behind else ""))
     return centerline, source

@@ -127,3 +127,76 @@ TEST(LumenExtremities, BadInputIsRefused)
   EXPECT_THROW(FindLumenExtremities(phantom.grid, phantom.mask, phantom.wall, 0),
                std::invalid_argument); // a corner, off the lumen
 }
+
+namespace {
+
+// A ring of capsules (radius `r`, centre `centre`, in the x-z plane) from
+// its bottom to its top, with a trunk into its bottom and one out of its
+// top: the lumen of a loop between an inlet and an outlet.
+std::vector<Tube> RingWithTrunks(const Eigen::Vector3d& centre, double ring, double r)
+{
+  std::vector<Tube> tubes;
+  const int sides = 32;
+  const auto on = [&](int n) {
+    const double a = 2.0 * 3.14159265358979 * n / sides;
+    return Eigen::Vector3d(centre + ring * Eigen::Vector3d(std::sin(a), 0.0, -std::cos(a)));
+  };
+  for (int n = 0; n < sides; ++n)
+    tubes.push_back({ on(n), on(n + 1), r });
+  tubes.push_back({ centre - Eigen::Vector3d(0, 0, ring + 20), on(0), r });
+  tubes.push_back({ on(sides / 2), centre + Eigen::Vector3d(0, 0, ring + 20), r });
+  return tubes;
+}
+
+} // namespace
+
+TEST(LumenExtremities, ALoopsTwoWaysMeetAndAreJoined)
+{
+  // The farthest voxel is the outlet's tip; the loop's other side is the
+  // second way, whose end lies against the first way's tube by the outlet
+  // and closes the loop there: joined to the first way, not an end.
+  const Eigen::Vector3d centre(25, 8, 45);
+  const Phantom phantom(
+    { 100, 32, 180 }, Eigen::Vector3d(0.5, 0.5, 0.5), RingWithTrunks(centre, 15.0, 2.5));
+  const std::int64_t source = phantom.grid.NearestVoxel(centre - Eigen::Vector3d(0, 0, 34));
+  const LumenExtremities found =
+    FindLumenExtremities(phantom.grid, phantom.mask, phantom.wall, source);
+  ASSERT_EQ(found.ends.size(), 2u);
+  ASSERT_EQ(found.closures.size(), 2u);
+  const Eigen::Vector3d outlet = centre + Eigen::Vector3d(0, 0, 35);
+  EXPECT_LT((phantom.grid.Position(found.ends[0]) - outlet).norm(), 3.5);
+  EXPECT_EQ(found.closures[0], -1); // the outlet's tip is an end of the lumen
+  ASSERT_GE(found.closures[1], 0);
+  // The loop's second way ends by the top of the ring, and joins the first
+  // way there, through the lumen.
+  const Eigen::Vector3d top = centre + Eigen::Vector3d(0, 0, 15);
+  EXPECT_LT((phantom.grid.Position(found.ends[1]) - top).norm(), 8.0);
+  EXPECT_LT((phantom.grid.Position(found.closures[1]) - top).norm(), 8.0);
+  for (const std::int64_t w : found.closureRuns[1])
+    EXPECT_TRUE(phantom.mask[static_cast<std::size_t>(w)]);
+
+  // Without closing, the loop's second way is a dead end.
+  LumenExtremityOptions open;
+  open.closeLoops = false;
+  const LumenExtremities dead =
+    FindLumenExtremities(phantom.grid, phantom.mask, phantom.wall, source, open);
+  ASSERT_EQ(dead.ends.size(), 2u);
+  EXPECT_EQ(dead.closures[1], -1);
+}
+
+TEST(LumenExtremities, TheTipsOfATreeCloseNoLoop)
+{
+  // A Y's tips narrow to nothing against no other tube: no closure.
+  const Eigen::Vector3d fork(30, 30, 40), left(10, 30, 75), right(52, 30, 70);
+  const Phantom phantom(
+    { 64, 64, 90 },
+    Eigen::Vector3d(1, 1, 1),
+    { { Eigen::Vector3d(30, 30, 3), fork, 5.0 }, { fork, left, 3.5 }, { fork, right, 3.0 } });
+  const LumenExtremities found =
+    FindLumenExtremities(phantom.grid,
+                         phantom.mask,
+                         phantom.wall,
+                         phantom.grid.NearestVoxel(Eigen::Vector3d(30, 30, 4)));
+  ASSERT_EQ(found.ends.size(), 2u);
+  EXPECT_EQ(found.closures, (std::vector<std::int64_t>{ -1, -1 }));
+}

@@ -613,6 +613,9 @@ CenterlineExtraction ExtractCenterlines(
     std::vector<std::string> described;
     for (std::size_t t = 1; t < seeds.size(); ++t)
       described.push_back(seeds[t].description);
+    // Per target: the voxels that take its path on to the way it closes a
+    // loop with (the lumen's ends that meet another way), else none.
+    std::vector<std::vector<std::int64_t>> closing(placed.targets.size());
     if (options.findEnds) {
       report("Finding the lumen's ends", 0.65);
       const LumenExtremities ends = FindLumenExtremities(
@@ -620,10 +623,18 @@ CenterlineExtraction ExtractCenterlines(
       result.foundEnds = static_cast<int>(ends.ends.size());
       result.endsTruncated = ends.truncated;
       result.endsBehind = ends.behind;
-      for (const std::int64_t end : ends.ends) {
+      for (std::size_t e = 0; e < ends.ends.size(); ++e) {
+        const std::int64_t end = ends.ends[e];
         placed.targets.push_back(end);
         described.push_back("the lumen's end at " +
                             PointText(region.Position(end) + offset, options));
+        std::vector<std::int64_t> on;
+        if (ends.closures[e] >= 0) {
+          on = ends.closureRuns[e];
+          on.push_back(ends.closures[e]);
+          ++result.loopsClosed;
+        }
+        closing.push_back(std::move(on));
       }
     }
 
@@ -640,8 +651,29 @@ CenterlineExtraction ExtractCenterlines(
       if (minimal.paths[t].empty()) {
         throw CenterlineError(described[t] + " could not be reached from the source");
       }
-      CenteredPath path = CentreVoxelPath(
-        region, regionValues, result.threshold, minimal.paths[t], wall.wallDistance, options);
+      std::vector<std::int64_t> voxels = minimal.paths[t];
+      if (!closing[t].empty()) {
+        // The end that closes a loop lies at the wall by the way it meets
+        // (the farthest voxel): the path leaves its way where it comes
+        // as near the joint as that end, and runs straight to the joint.
+        const std::int64_t joint = closing[t].back();
+        const Eigen::Vector3d at = region.Position(joint);
+        const double reach = (region.Position(voxels.back()) - at).norm();
+        std::vector<std::int64_t> run;
+        for (std::size_t n = 0; n < voxels.size(); ++n) {
+          if ((region.Position(voxels[n]) - at).norm() <= reach &&
+              StraightLumenRun(region, placed.component, voxels[n], joint, run)) {
+            voxels.resize(n + 1);
+            voxels.insert(voxels.end(), run.begin(), run.end());
+            voxels.push_back(joint);
+            break;
+          }
+        }
+        if (voxels.back() != joint)
+          voxels.insert(voxels.end(), closing[t].begin(), closing[t].end());
+      }
+      CenteredPath path =
+        CentreVoxelPath(region, regionValues, result.threshold, voxels, wall.wallDistance, options);
       for (Eigen::Vector3d& point : path.points) {
         point += offset;
       }

@@ -282,6 +282,9 @@ struct CenterlineExtraction
   int foundEnds = 0;
   bool endsTruncated = false;
   int endsBehind = 0; ///< dropped behind the source (LumenExtremityOptions::aheadOnly)
+  /// Of the ends found, those that close a loop: their paths go on to the
+  /// way they meet (LumenExtremities::closures).
+  int loopsClosed = 0;
   CenterlineTimings timings;
 };
 

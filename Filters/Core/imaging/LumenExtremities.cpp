@@ -32,6 +32,28 @@ std::vector<Step> neighbourSteps(const VoxelGrid& grid)
 
 } // namespace
 
+bool StraightLumenRun(const VoxelGrid& grid,
+                      const std::vector<unsigned char>& component,
+                      std::int64_t from,
+                      std::int64_t to,
+                      std::vector<std::int64_t>& run)
+{
+  run.clear();
+  // Half-voxel steps: consecutive nearest voxels are 26-neighbours.
+  const Eigen::Vector3d a = grid.Position(from), b = grid.Position(to);
+  const int samples = static_cast<int>(std::ceil((b - a).norm() / (0.5 * grid.spacing.minCoeff())));
+  for (int n = 1; n < samples; ++n) {
+    const std::int64_t w = grid.NearestVoxel(a + (b - a) * (double(n) / samples));
+    if (!component[static_cast<std::size_t>(w)]) {
+      run.clear();
+      return false;
+    }
+    if (w != from && w != to && (run.empty() || run.back() != w))
+      run.push_back(w);
+  }
+  return true;
+}
+
 LumenExtremities FindLumenExtremities(const VoxelGrid& grid,
                                       const std::vector<unsigned char>& component,
                                       const std::vector<double>& wallDistance,
@@ -153,6 +175,76 @@ LumenExtremities FindLumenExtremities(const VoxelGrid& grid,
     }
   };
 
+  // The deepest lumen voxel within `radius` of v: an end found at the wall
+  // (the farthest voxel of a way often is) sees the depth of its vessel.
+  const auto deepestWithin = [&](std::int64_t v, double radius) {
+    const auto c = grid.Ijk(v);
+    std::array<int, 3> reach;
+    for (int a = 0; a < 3; ++a)
+      reach[static_cast<std::size_t>(a)] = static_cast<int>(std::ceil(radius / grid.spacing[a]));
+    double found = 0.0;
+    for (int k = c[2] - reach[2]; k <= c[2] + reach[2]; ++k)
+      for (int j = c[1] - reach[1]; j <= c[1] + reach[1]; ++j)
+        for (int i = c[0] - reach[0]; i <= c[0] + reach[0]; ++i) {
+          if (!grid.Contains(i, j, k) ||
+              Eigen::Vector3d(i - c[0], j - c[1], k - c[2]).cwiseProduct(grid.spacing).norm() >
+                radius)
+            continue;
+          const auto u = static_cast<std::size_t>(grid.Index(i, j, k));
+          if (component[u])
+            found = std::max(found, wallDistance[u]);
+        }
+    return found;
+  };
+  // Whether the end `v` closes a loop: it lies against a tube claimed
+  // before (a lumen voxel beside it is claimed) and is at least half as
+  // deep as the vessel whose tube it meets (within that vessel's radius
+  // of it). Then the voxel of the earlier
+  // ends' ways it joins, nearest it (that way's own end when within its
+  // tube), with the voxels between in `run` (a straight run through the
+  // lumen; none there, no closure): else -1.
+  const auto closureOf = [&](std::int64_t v,
+                             const std::vector<std::vector<std::int64_t>>& ways,
+                             std::vector<std::int64_t>& run) -> std::int64_t {
+    run.clear();
+    const auto ijk = grid.Ijk(v);
+    double met = 0.0;
+    for (const Step& s : steps) {
+      const int i = ijk[0] + s.di, j = ijk[1] + s.dj, k = ijk[2] + s.dk;
+      if (!grid.Contains(i, j, k))
+        continue;
+      const auto u = static_cast<std::size_t>(grid.Index(i, j, k));
+      if (component[u])
+        met = std::max(met, static_cast<double>(claimed[u]));
+    }
+    if (ways.empty() || !(met > 0.0) || deepestWithin(v, met) < 0.5 * met)
+      return -1;
+    const Eigen::Vector3d at = grid.Position(v);
+    std::int64_t nearestTip = -1, nearest = -1;
+    double bestTip = infinity, best = infinity;
+    for (const std::vector<std::int64_t>& way : ways) {
+      const std::int64_t tip = way.front();
+      const double toTip = (grid.Position(tip) - at).norm();
+      if (toTip <= tubeRadius(tip) + 2.0 * smallest && toTip < bestTip) {
+        bestTip = toTip;
+        nearestTip = tip;
+      }
+      for (const std::int64_t w : way) {
+        const double d = (grid.Position(w) - at).norm();
+        if (d < best) {
+          best = d;
+          nearest = w;
+        }
+      }
+    }
+    // Two ways that meet at their ends are one vessel: no stub between.
+    if (nearestTip >= 0)
+      nearest = nearestTip;
+    if (nearest < 0)
+      return -1;
+    return StraightLumenRun(grid, component, v, nearest, run) ? nearest : -1;
+  };
+
   LumenExtremities result;
   // The seed may lie off the vessel's middle: its lumen radius is the
   // deepest point within its own depth of it, grown until it holds.
@@ -172,6 +264,9 @@ LumenExtremities FindLumenExtremities(const VoxelGrid& grid,
   std::stable_sort(order.begin(), order.end(), [&](std::int64_t a, std::int64_t b) {
     return along[static_cast<std::size_t>(a)] > along[static_cast<std::size_t>(b)];
   });
+  // The ways of the ends found so far (end first), which a later end that
+  // closes a loop joins.
+  std::vector<std::vector<std::int64_t>> endWays;
   for (const std::int64_t v : order) {
     if (claimed[static_cast<std::size_t>(v)] > 0.0f)
       continue;
@@ -197,6 +292,11 @@ LumenExtremities FindLumenExtremities(const VoxelGrid& grid,
       }
       result.ends.push_back(v);
       result.lengths.push_back(along[static_cast<std::size_t>(v)]);
+      std::vector<std::int64_t> run;
+      const std::int64_t closure = options.closeLoops ? closureOf(v, endWays, run) : -1;
+      result.closures.push_back(closure);
+      result.closureRuns.push_back(std::move(run));
+      endWays.push_back(way);
     }
     claimWay(way);
   }
@@ -222,6 +322,8 @@ LumenExtremities FindLumenExtremities(const VoxelGrid& grid,
       if (leaving(result.ends[n]).dot(ahead) >= 0.0) {
         kept.ends.push_back(result.ends[n]);
         kept.lengths.push_back(result.lengths[n]);
+        kept.closures.push_back(result.closures[n]);
+        kept.closureRuns.push_back(result.closureRuns[n]);
       } else {
         ++kept.behind;
       }
