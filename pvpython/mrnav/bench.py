@@ -2,7 +2,8 @@
 written as JSON (keys of CLI.md). The timings cover:
 - the controller update and the physics step, from the Google Benchmark
   programs;
-- the paper's whole run, and its real-time factor;
+- the paper's whole run, and its real-time factor; the same for the lab's
+  heavy-sphere semicircle (Kalman tracking of 1 mm noise, 22 s simulated);
 - the plan on the VMTK aorta, by stage (when ../shared/data is there; the
   model alone, --ensemble 0), and what 32 ensemble members add to its
   simulation (--ensemble 32);
@@ -135,8 +136,12 @@ def _navigator_numbers(runs, scratch):
 def _core_numbers():
     say("mrnav bench: controller and physics (Google Benchmark) ...")
     controller = _google_benchmark("bench_controller", "BM_ControllerUpdate|BM_PhysicsStep/")
-    navigation = _google_benchmark("bench_navigation", "BM_PaperScenarioRun")
+    navigation = _google_benchmark("bench_navigation",
+                                   "BM_PaperScenarioRun|BM_LabSemicircleRun/100$")
     paper = navigation["BM_PaperScenarioRun"]
+    # The lab's semicircle: a 3 mm steel sphere, positions every 10 ms through
+    # the inertial Kalman filter, gradients every 100 ms.
+    lab = navigation["BM_LabSemicircleRun/100"]
     return {
         # The physical preset's (the default): the slower of the two.
         "controller_update_ns": _in_unit(controller["BM_ControllerUpdate/1"], "ns"),
@@ -145,6 +150,9 @@ def _core_numbers():
         "physics_step_ns_paper_preset": _in_unit(controller["BM_PhysicsStep/0"], "ns"),
         "paper_run_ms": _in_unit(paper, "ms"),
         "paper_run_realtime_factor": paper["realtime_factor"],
+        "lab_semicircle_ms": _in_unit(lab, "ms"),
+        "lab_semicircle_realtime_factor": lab["realtime_factor"],
+        "lab_semicircle_step_ns": lab["time_per_step"] * 1e9,
     }
 
 
@@ -324,6 +332,8 @@ def _large_numbers(scratch, size):
         % tuple(size))
     _large_run(scratch, "phantom", path, ",".join(str(n) for n in size))
     large = _large_run(scratch, "measure", path)
+    say("mrnav bench: the network's trace of it (every end of the lumen) ...")
+    network = _large_run(scratch, "network", path)
     for suffix in (".seeds", ""):
         os.remove(path + suffix)
     numbers.update({
@@ -332,6 +342,8 @@ def _large_numbers(scratch, size):
         "centerline_large_image_mb": large["image_mb"],
         "centerline_large_voxels": large["voxels"],
         "centerline_large_region_fraction": large["region_fraction"],
+        "network_large_s": network["filter_s"],
+        "network_large_peak_mb": network["peak_above_image_mb"],
     })
     aorta = _shared_data("vmtk", "aorta.mha")
     numbers["centerline_aorta_upsampled_s"] = None
@@ -404,6 +416,9 @@ def run_bench(args):
         % (results["physics_step_ns"], results["physics_step_ns_paper_preset"]))
     say("paper run                %8.2f ms, %.0f x real time"
         % (results["paper_run_ms"], results["paper_run_realtime_factor"]))
+    say("lab semicircle run       %8.2f ms, %.0f x real time (%.0f ns a physics step)"
+        % (results["lab_semicircle_ms"], results["lab_semicircle_realtime_factor"],
+           results["lab_semicircle_step_ns"]))
     if results["plan_aorta_ms"]:
         say("plan on the aorta        %8.0f ms (%s)" % (results["plan_aorta_ms"]["total"], ", ".join(
             "%s %.0f" % item for item in results["plan_aorta_ms"].items()
@@ -430,6 +445,8 @@ def run_bench(args):
                                      100.0 * results["centerline_large_region_fraction"],
                                      results["centerline_large_peak_mb"] or float("nan"),
                                      results["centerline_large_image_mb"]))
+    say("network, large volume    %8.2f s traced to every end, peak %.0f MB above the image"
+        % (results["network_large_s"], results["network_large_peak_mb"] or float("nan")))
     if results["centerline_aorta_upsampled_s"]:
         say("centerline, aorta 2x     %8.2f s for %.1f M voxels, peak %.0f MB above the %.0f MB "
             "image" % (results["centerline_aorta_upsampled_s"],

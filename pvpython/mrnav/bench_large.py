@@ -9,6 +9,10 @@ earlier scenario left allocated does not hide this one's peak memory:
                                            one JSON line of numbers
     bench_large.py upsampled AORTA.mha     the aorta up-sampled 2x per axis
                                            (8x the voxels), then as measure
+    bench_large.py network IMAGE.mha       as measure, the centerline traced
+                                           from the source to every end of
+                                           the lumen (the network's, Find
+                                           Ends) instead of to the target
 
 Peak memory is the process's high-water mark (VmHWM) from just after the
 image is there: the kernel's mark is reset then (/proc/self/clear_refs), so
@@ -90,7 +94,7 @@ def _upsampled(image_proxy):
     return producer, finer.GetNumberOfPoints(), finer.GetPointData().GetScalars()
 
 
-def _measure(image_proxy, voxels, scalars, source, target, seconds_started):
+def _measure(image_proxy, voxels, scalars, source, target, seconds_started, find_ends=False):
     from paraview import servermanager
 
     from mrnav.centerline import extract_centerline
@@ -101,7 +105,8 @@ def _measure(image_proxy, voxels, scalars, source, target, seconds_started):
     reset = _reset_peak()
     baseline = _status_mb("VmRSS")
     started = time.time()
-    centerline = extract_centerline(image_proxy, source, [target])
+    centerline = extract_centerline(image_proxy, source, [] if find_ends else [target],
+                                    find_ends=find_ends)
     field = servermanager.Fetch(centerline).GetFieldData()
     wall = time.time() - started
     peak = _status_mb("VmHWM") if reset else None
@@ -114,13 +119,16 @@ def _measure(image_proxy, voxels, scalars, source, target, seconds_started):
         "peak_above_image_mb": None if peak is None else peak - baseline,
         "image_read_s": seconds_started,
     }
+    if find_ends:
+        numbers["ends"] = int(field.GetArray("FoundEnds").GetValue(0))
     print(json.dumps(numbers), file=sys.__stdout__, flush=True)
 
 
 def main(argv):
-    if len(argv) < 2 or argv[0] not in ("phantom", "measure", "upsampled") or \
+    if len(argv) < 2 or argv[0] not in ("phantom", "measure", "upsampled", "network") or \
             len(argv) > (3 if argv[0] == "phantom" else 2):
-        print("usage: bench_large.py phantom|measure|upsampled IMAGE [NX,NY,NZ]", file=sys.stderr)
+        print("usage: bench_large.py phantom|measure|upsampled|network IMAGE [NX,NY,NZ]",
+              file=sys.stderr)
         return 2
     mode, path = argv[:2]
     if mode == "phantom":
@@ -143,7 +151,8 @@ def main(argv):
         del data
         with open(path + ".seeds") as seeds:
             source, target = json.load(seeds)
-    _measure(image, voxels, scalars, source, target, time.time() - started)
+    _measure(image, voxels, scalars, source, target, time.time() - started,
+             find_ends=mode == "network")
     return 0
 
 

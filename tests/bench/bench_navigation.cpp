@@ -2,8 +2,10 @@
 // of 8380 physics steps of 1e-4 s (0.838 s simulated, PHYSICS.md "Anchors")
 // on a curved pchip path with constant flow, for the paper and the physical
 // presets, and longer runs on a 34 mm S-curve with constant and pulsatile
-// (Womersley) flow. Reported: time per run, physics steps, and the real-time
-// factor (simulated time / CPU time). Target: ≥ 1000× real time.
+// (Womersley) flow, and the lab's heavy-sphere semicircle (22 s simulated to
+// its target, Kalman tracking of 1 mm noise). Reported: time per run,
+// physics steps, and the real-time factor (simulated time / CPU time).
+// Target: ≥ 1000× real time.
 
 #include "NavigationSimulator.h"
 #include "PhysicalConstants.h"
@@ -142,5 +144,49 @@ BENCHMARK(BM_SCurveRun)
   ->ArgsProduct({ { 0, 1 }, { 0, 1 } })
   ->ArgNames({ "womersley", "physical" })
   ->Unit(benchmark::kMillisecond);
+
+// The lab's published heavy-sphere scenario (tests/core/test_gain_design.cpp,
+// tests/pvpython/test_heavy_sphere_cli.py): a 3 mm steel sphere (8000 kg/m³,
+// 1.27 MA/m) in a 4 mm lumen on a semicircle of radius 50 mm (157 mm of
+// path), G_max 10 T/m, no gravity, no wall factor, blood at 1 mm/s, positions
+// every 10 ms with 1 mm noise and the Kalman filter, 0.1 mm safety margin.
+PathInterpolant labSemicircle()
+{
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i <= 180; ++i) {
+    const double angle = constants::pi * i / 180;
+    points.emplace_back(0.05 * std::sin(angle), 0.0, 0.05 * (1.0 - std::cos(angle)));
+  }
+  return PathInterpolant(points, std::vector<double>(points.size(), 4e-3));
+}
+
+ModelParameters labSphere(double updatePeriod_s)
+{
+  ModelParameters p = makeModelParameters(Preset::Physical);
+  p.sphere.radius_m = 3e-3;
+  p.sphere.density_kg_per_m3 = 8000.0;
+  p.sphere.magnetisation_A_per_m = 1.27e6;
+  p.scanner.maxGradient_T_per_m = 10.0;
+  p.gravity.enabled = false;
+  p.drag.wallEffect = false;
+  p.timing.samplePeriod_s = 0.01;
+  p.timing.gradientUpdatePeriod_s = updatePeriod_s;
+  return p;
+}
+
+void BM_LabSemicircleRun(benchmark::State& state)
+{
+  // Arg: the gradient update period in ms (100: the lab's; 10).
+  static const PathInterpolant path = labSemicircle();
+  NavigationOptions options;
+  options.flow.waveform = FlowWaveform::constant(0.0503e-6);
+  options.safetyMargin_m = 0.1e-3;
+  options.timeLimit_s = 60.0;
+  options.tracking.noise_m = 1e-3;
+  options.tracking.filter = TrackingFilter::Kalman;
+  options.tracking.seed = 1;
+  runBenchmark(state, path, labSphere(1e-3 * static_cast<double>(state.range(0))), options);
+}
+BENCHMARK(BM_LabSemicircleRun)->Arg(100)->Arg(10)->Unit(benchmark::kMillisecond);
 
 } // namespace

@@ -40,7 +40,8 @@ if run.returncode == 0:
     with open(path) as f:
         bench = json.load(f)
     for key in ("controller_update_ns", "physics_step_ns", "paper_run_ms",
-                "paper_run_realtime_factor", "sweep_20_members_s"):
+                "paper_run_realtime_factor", "sweep_20_members_s", "lab_semicircle_ms",
+                "lab_semicircle_realtime_factor", "lab_semicircle_step_ns"):
         value = bench.get(key)
         check(isinstance(value, float) and value > 0.0, "%s = %r" % (key, value))
     for key in ("navigator_update_ns", "navigator_update_ns_kalman", "spsc_round_trip_ns",
@@ -85,7 +86,8 @@ if run.returncode == 0:
           "centerline_large_voxels %r" % bench.get("centerline_large_voxels"))
     check(abs(bench.get("centerline_large_image_mb", 0) - 48 * 48 * 40 * 4 / 2.0 ** 20) < 1e-9,
           "centerline_large_image_mb %r (float voxels)" % bench.get("centerline_large_image_mb"))
-    for key in ("centerline_large_s", "centerline_large_peak_mb"):
+    for key in ("centerline_large_s", "centerline_large_peak_mb", "network_large_s",
+                "network_large_peak_mb"):
         value = bench.get(key)
         check(isinstance(value, float) and value > 0.0, "%s = %r" % (key, value))
     check(0.0 < bench.get("centerline_large_region_fraction", 0) <= 1.0,

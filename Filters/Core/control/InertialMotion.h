@@ -52,6 +52,11 @@ InertialMatrix inertialTransition(const VelocityRelaxation& relaxation,
                                   const Eigen::Matrix3d& velocityGradient_per_s,
                                   double h_s);
 
+/// F P Fᵀ for a transition F of inertialTransition's form (its blocks below
+/// the diagonal zero): the product Eigen forms, bit for bit, without the
+/// zero blocks' terms.
+InertialMatrix propagateCovariance(const InertialMatrix& f, const InertialMatrix& covariance);
+
 /// The continuous noise densities of (p, v, b): W [m²/s], q_a [m²/s³], Q_b [m²/s³].
 struct InertialNoiseDensities
 {

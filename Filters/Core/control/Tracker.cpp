@@ -160,7 +160,7 @@ void Tracker::predictInertial(double h)
   densities.acceleration = (sa * sa * kProcessNoiseReferencePeriod_s) * Eigen::Matrix3d::Identity();
   const InertialMatrix f = inertialTransition(relaxation, input_.velocityGradient_per_s, h);
   inertialCovariance_ =
-    f * inertialCovariance_ * f.transpose() + inertialProcessNoise(relaxation, densities, h);
+    propagateCovariance(f, inertialCovariance_) + inertialProcessNoise(relaxation, densities, h);
 }
 
 template<int N>
@@ -199,7 +199,26 @@ void Tracker::correct(Eigen::Matrix<double, N, 1>& state,
   state += gain * innovation;
   Eigen::Matrix<double, N, N> i = Eigen::Matrix<double, N, N>::Identity();
   i.template leftCols<3>() -= gain;
-  predicted = (i * predicted).eval();
+  if constexpr (N == 9) {
+    // (I − K H) P with the zeros of I − K H left out: row r has the gain's
+    // three columns and, below them, its own diagonal 1. Eigen's 9 × 9
+    // product sums over k in ascending order from 0, and a left-out term is
+    // an exact ±0, so these are its bits (for a finite P).
+    Eigen::Matrix<double, N, N> updated;
+    for (int c = 0; c < N; ++c) {
+      for (int r = 0; r < N; ++r) {
+        double sum = 0.0;
+        for (int k = 0; k < 3; ++k)
+          sum += i(r, k) * predicted(k, c);
+        if (r >= 3)
+          sum += i(r, r) * predicted(r, c);
+        updated(r, c) = sum;
+      }
+    }
+    predicted = updated;
+  } else {
+    predicted = (i * predicted).eval();
+  }
   predicted = 0.5 * (predicted + predicted.transpose()).eval(); // keep it symmetric
 }
 
