@@ -200,3 +200,26 @@ TEST(LumenExtremities, TheTipsOfATreeCloseNoLoop)
   ASSERT_EQ(found.ends.size(), 2u);
   EXPECT_EQ(found.closures, (std::vector<std::int64_t>{ -1, -1 }));
 }
+
+TEST(LumenExtremities, TheStubBehindASeedInsideAVesselIsLeftOut)
+{
+  // A seed 37 mm up a 100 mm trunk: the vessel's far end is ahead; the
+  // 34 mm of vessel behind the seed (upstream of an injection site) is
+  // dropped and counted, unless asked for.
+  const Phantom phantom({ 40, 40, 100 },
+                        Eigen::Vector3d(1, 1, 1),
+                        { { Eigen::Vector3d(20, 20, 3), Eigen::Vector3d(20, 20, 96), 4.0 } });
+  const std::int64_t source = phantom.grid.NearestVoxel(Eigen::Vector3d(20, 20, 37));
+  const LumenExtremities ahead =
+    FindLumenExtremities(phantom.grid, phantom.mask, phantom.wall, source);
+  ASSERT_EQ(ahead.ends.size(), 1u);
+  EXPECT_EQ(ahead.behind, 1);
+  EXPECT_GT(phantom.grid.Position(ahead.ends[0]).z(), 90.0);
+  LumenExtremityOptions both;
+  both.aheadOnly = false;
+  const LumenExtremities all =
+    FindLumenExtremities(phantom.grid, phantom.mask, phantom.wall, source, both);
+  ASSERT_EQ(all.ends.size(), 2u);
+  EXPECT_EQ(all.behind, 0);
+  EXPECT_LT(phantom.grid.Position(all.ends[1]).z(), 10.0);
+}

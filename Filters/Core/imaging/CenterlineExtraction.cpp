@@ -144,8 +144,8 @@ VoxelBox RegionAroundSeeds(const VoxelGrid& grid,
                            const CenterlineOptions& options)
 {
   const VoxelBox whole = VoxelBox::Whole(grid);
-  if (seeds.size() < 2 || grid.dimensions[0] < 3 || grid.dimensions[1] < 3 ||
-      grid.dimensions[2] < 3) {
+  if (seeds.size() < (options.findEnds ? 1u : 2u) || grid.dimensions[0] < 3 ||
+      grid.dimensions[1] < 3 || grid.dimensions[2] < 3) {
     return whole;
   }
   // The first look's level: halfway from the background (the median: a
@@ -170,6 +170,28 @@ VoxelBox RegionAroundSeeds(const VoxelGrid& grid,
     NearestLumenVoxel(grid, lumen, seeds.front().point, seeds.front().tolerance).voxel;
   if (source < 0) {
     return whole;
+  }
+  // The margin: the largest smoothing's kernel (3 sigma), the Hessian's and
+  // the centring's stencils, and a lumen somewhat wider at the final level.
+  const double smoothingReach =
+    options.surfaceDistanceInput || !options.useVesselness ? 0.0 : 3.0 * options.maximumScale;
+  const Eigen::Vector3d margin = Eigen::Vector3d::Constant(smoothingReach) + 3.0 * grid.spacing;
+  if (options.findEnds) {
+    // Every end of the lumen is wanted: the box of the source's whole
+    // component (26-connected, as the final stages' component).
+    const std::vector<unsigned char> component = ConnectedComponent(grid, lumen, source);
+    VoxelBox region{ { grid.dimensions[0], grid.dimensions[1], grid.dimensions[2] },
+                     { -1, -1, -1 } };
+    for (std::int64_t v = 0; v < grid.VoxelCount(); ++v) {
+      if (!component[static_cast<std::size_t>(v)])
+        continue;
+      const auto ijk = grid.Ijk(v);
+      for (int axis = 0; axis < 3; ++axis) {
+        region.first[axis] = std::min(region.first[axis], ijk[axis]);
+        region.last[axis] = std::max(region.last[axis], ijk[axis]);
+      }
+    }
+    return Grown(region, grid, margin);
   }
   std::vector<std::int64_t> targets;
   for (std::size_t n = 1; n < seeds.size(); ++n) {
@@ -254,13 +276,7 @@ VoxelBox RegionAroundSeeds(const VoxelGrid& grid,
       v -= (code % 2 ? 1 : -1) * strides[code / 2];
     }
   }
-  // The largest smoothing's kernel (3 sigma), the Hessian's and the
-  // centring's stencils, and a lumen somewhat wider at the final level.
-  const double smoothingReach =
-    options.surfaceDistanceInput || !options.useVesselness ? 0.0 : 3.0 * options.maximumScale;
-  const Eigen::Vector3d margin = Eigen::Vector3d::Constant(smoothingReach) + 3.0 * grid.spacing;
-  region = Grown(region, grid, margin);
-  return region;
+  return Grown(region, grid, margin);
 }
 
 std::vector<float> MultiScaleVesselness(const VoxelGrid& grid,
@@ -524,6 +540,30 @@ CenteredPath CentreVoxelPath(const VoxelGrid& grid,
   return centred;
 }
 
+namespace {
+
+/// Whether `component` (over `box`'s own grid `region`) has a voxel on a
+/// side of the box that is not a side of the whole grid.
+bool ReachesInnerSide(const VoxelGrid& region,
+                      const VoxelBox& box,
+                      const VoxelGrid& grid,
+                      const std::vector<unsigned char>& component)
+{
+  for (std::int64_t v = 0; v < region.VoxelCount(); ++v) {
+    if (!component[static_cast<std::size_t>(v)])
+      continue;
+    const auto ijk = region.Ijk(v);
+    for (int axis = 0; axis < 3; ++axis) {
+      if ((ijk[axis] == 0 && box.first[axis] > 0) ||
+          (ijk[axis] == region.dimensions[axis] - 1 && box.last[axis] < grid.dimensions[axis] - 1))
+        return true;
+    }
+  }
+  return false;
+}
+
+} // namespace
+
 CenterlineExtraction ExtractCenterlines(
   const VoxelGrid& grid,
   VoxelValues values,
@@ -545,9 +585,8 @@ CenterlineExtraction ExtractCenterlines(
 
   Clock::time_point stage = Clock::now();
   report("Finding the vessel", 0.0);
-  result.region = options.restrictToVessel && !options.findEnds
-                    ? RegionAroundSeeds(grid, values, seeds, options)
-                    : VoxelBox::Whole(grid);
+  result.region = options.restrictToVessel ? RegionAroundSeeds(grid, values, seeds, options)
+                                           : VoxelBox::Whole(grid);
   const bool cropped = !(result.region == VoxelBox::Whole(grid));
   const VoxelGrid region = result.region.Grid(grid);
   // The region's copy of the values is dropped while the distance map and
@@ -599,6 +638,14 @@ CenterlineExtraction ExtractCenterlines(
                                   regionSeeds,
                                   result.threshold,
                                   regionOptions);
+  if (options.findEnds && cropped &&
+      ReachesInnerSide(region, result.region, grid, placed.component)) {
+    // The lumen at the final level runs on beyond the first look's box:
+    // its ends may lie outside it, so the whole image is searched.
+    CenterlineOptions whole = options;
+    whole.restrictToVessel = false;
+    return ExtractCenterlines(grid, values, seeds, whole, operations, progress);
+  }
   std::vector<float>().swap(croppedValues);
   regionValues = {};
   result.timings.threshold_ms = MillisecondsSince(stage);

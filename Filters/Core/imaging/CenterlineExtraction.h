@@ -143,7 +143,9 @@ struct CenterlineOptions
   /// Also trace a path to every end of the source's lumen
   /// (FindLumenExtremities), after any targets': the whole vascular bed
   /// reachable from it, for the vessel network; the seeds may then be the
-  /// source alone. The stages then run over the whole image.
+  /// source alone. The region is then the box of the source's whole lumen
+  /// at the first look's level, or the whole image where the lumen at the
+  /// final level runs on beyond that box.
   bool findEnds = false;
   LumenExtremityOptions ends;
 };
@@ -181,7 +183,10 @@ public:
 /// chord of the lumen through each of their voxels along each axis (the
 /// vessel around a path that hugs a wall at a bend), and the reach of the
 /// largest smoothing scale. Falls back to the whole grid when a seed is not
-/// on that first lumen, so that the full stages say what is wrong.
+/// on that first lumen, so that the full stages say what is wrong. With
+/// findEnds (every end of the source's lumen wanted), the box holds that
+/// first lumen's whole component of the source instead, with the same
+/// reach.
 VoxelBox RegionAroundSeeds(const VoxelGrid& grid,
                            VoxelValues values,
                            const std::vector<CenterlineSeed>& seeds,
