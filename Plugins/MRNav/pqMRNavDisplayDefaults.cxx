@@ -8,6 +8,7 @@
 #include "pqServerManagerModel.h"
 #include "pqView.h"
 
+#include "vtkDataObject.h"
 #include "vtkNew.h"
 #include "vtkPVArrayInformation.h"
 #include "vtkPVDataInformation.h"
@@ -51,6 +52,24 @@ const std::map<std::pair<std::string, int>, SurfaceLook>& SurfaceLooks()
     { { "MRNavTrajectorySimulator", 0 }, kPath }, { { "MRNavVesselCenterline", 0 }, kPath },
     { { "MRNavVesselCenterline", 1 }, kVessel },  { { "MRNavVesselPhantom", 1 }, kPath },
     { { "MRNavLumenSurface", 0 }, kVessel },
+  };
+  return looks;
+}
+
+/// A network's look: its branches as tubes coloured by a cell array, with
+/// the colour legend shown.
+struct ColouredLines
+{
+  const char* cellArray;
+};
+
+const std::map<std::pair<std::string, int>, ColouredLines>& ColouredLooks()
+{
+  // The network by each branch's flow (its share of the inlet's: where the
+  // blood goes), the routes by their rank.
+  static const std::map<std::pair<std::string, int>, ColouredLines> looks = {
+    { { "MRNavVesselNetwork", 0 }, { "FlowRate" } },
+    { { "MRNavVesselRoutes", 0 }, { "RouteRank" } },
   };
   return looks;
 }
@@ -131,6 +150,16 @@ void ApplySurface(vtkSMProxy* representation, const SurfaceLook& look)
   }
 }
 
+void ApplyColouredLines(vtkSMProxy* representation, vtkSMProxy* view, const ColouredLines& look)
+{
+  vtkSMPVRepresentationProxy::SetScalarColoring(
+    representation, look.cellArray, vtkDataObject::CELL);
+  vtkSMPVRepresentationProxy::RescaleTransferFunctionToDataRange(representation, false, false);
+  vtkSMPVRepresentationProxy::SetScalarBarVisibility(representation, view, true);
+  vtkSMPropertyHelper(representation, "LineWidth").Set(5.0);
+  vtkSMPropertyHelper(representation, "RenderLinesAsTubes").Set(1);
+}
+
 void ApplyChart(vtkSMProxy* representation,
                 vtkSMProxy* view,
                 const ChartLook& look,
@@ -203,6 +232,14 @@ void pqMRNavDisplayDefaults::apply(pqView* view, pqRepresentation* representatio
   vtkSMProxy* proxy = representation->getProxy();
   const std::string viewType = view->getProxy()->GetXMLName();
   if (viewType == "RenderView") {
+    const auto coloured = ColouredLooks().find(key);
+    if (coloured != ColouredLooks().end()) {
+      if (SurfaceUntouched(proxy)) {
+        ApplyColouredLines(proxy, view->getProxy(), coloured->second);
+        proxy->UpdateVTKObjects();
+      }
+      return;
+    }
     const auto look = SurfaceLooks().find(key);
     if (look == SurfaceLooks().end() || !SurfaceUntouched(proxy)) {
       return;

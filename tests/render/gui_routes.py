@@ -5,7 +5,8 @@ cannot be steered at the G_max chosen, the large one's can), with MRNav
 Vessel Routes active. A test script made here then chooses route 2 in the
 panel's list and saves the state through File > Save State, as a user
 would. The saved state must hold Chosen Route 2, the panel must show one
-route that cannot be steered in red, and under the list the chosen
+route that cannot be steered in red, the network coloured by its
+branches' flow (the plugin's display default), and under the list the chosen
 route's plan verdict in its colour; the saved state reloads in pvpython,
 plans route 2 (its path ends at that route's end) and gives the verdict
 the panel showed.
@@ -53,6 +54,26 @@ def chosen_route(state):
             for prop in proxy.iter("Property"):
                 if prop.get("name") == "ChosenRoute":
                     return int(prop.find("Element").get("value"))
+    return None
+
+
+def colouring(state, source_type):
+    """The array colouring the state's representation of the source of that
+    type (the last element of its ColorArrayName), or None."""
+    root = ElementTree.parse(state).getroot()
+    ids = {proxy.get("id") for proxy in root.iter("Proxy") if proxy.get("type") == source_type}
+    for proxy in root.iter("Proxy"):
+        if proxy.get("group") != "representations":
+            continue
+        properties = {prop.get("name"): prop for prop in proxy.iter("Property")}
+        source = properties.get("Input")
+        link = source.find("Proxy") if source is not None else None
+        if link is None or link.get("value") not in ids:
+            continue
+        colour = properties.get("ColorArrayName")
+        elements = colour.findall("Element") if colour is not None else []
+        if elements:
+            return elements[-1].get("value")
     return None
 
 
@@ -123,6 +144,11 @@ def main():
             if chosen != 2:
                 failures.append("the saved state's Chosen Route is %s, not the 2 chosen in the "
                                 "panel" % chosen)
+            # The network as the plugin shows it: each branch by its flow.
+            network_colour = colouring(state, "MRNavVesselNetwork")
+            if network_colour != "FlowRate":
+                failures.append("the network is coloured by %r, not by FlowRate"
+                                % network_colour)
             deadline = time.time() + 30
             while True:
                 time.sleep(2)
