@@ -5,7 +5,10 @@
 #ifndef MRNavCenterlineFile_h
 #define MRNavCenterlineFile_h
 
+#include "CenterlineTracts.h"
+
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkIdList.h"
 #include "vtkNew.h"
@@ -15,6 +18,8 @@
 #include <Eigen/Core>
 
 #include <cstddef>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace mrnav {
@@ -84,6 +89,60 @@ inline CenterlineFile ReadCenterlineFile(vtkPolyData* input,
     file.cells.push_back(cell);
   }
   return file;
+}
+
+/// The tract order of VMTK's branch extraction: `centerlineIds` and
+/// `tractIds` get each polyline's CenterlineIds and TractIds (the cell
+/// arrays' values at the lines, which follow the vertices in a polydata's
+/// cell numbering). False when the input has neither array; throws naming
+/// the array when it has only one, or one that is not a single value per
+/// cell.
+inline bool ReadTractIds(vtkPolyData* input,
+                         std::vector<double>& centerlineIds,
+                         std::vector<double>& tractIds)
+{
+  vtkCellData* cellData = input->GetCellData();
+  vtkDataArray* centerline = cellData->GetArray(kCenterlineIdsArrayName);
+  vtkDataArray* tract = cellData->GetArray(kTractIdsArrayName);
+  if (!centerline && !tract) {
+    return false;
+  }
+  const auto quoted = [](const char* name) { return std::string("'") + name + "'"; };
+  if (!centerline || !tract) {
+    const char* has = centerline ? kCenterlineIdsArrayName : kTractIdsArrayName;
+    const char* lacks = centerline ? kTractIdsArrayName : kCenterlineIdsArrayName;
+    throw std::invalid_argument("the centerline has a " + quoted(has) + " cell array but no " +
+                                quoted(lacks) +
+                                " one: VMTK's branch extraction gives both (which centerline each "
+                                "tract belongs to, and its place along it)");
+  }
+  const vtkIdType first = input->GetNumberOfVerts();
+  const vtkIdType lines = input->GetNumberOfLines();
+  for (vtkDataArray* array : { centerline, tract }) {
+    if (array->GetNumberOfComponents() != 1 || array->GetNumberOfTuples() < first + lines) {
+      throw std::invalid_argument("the " + quoted(array->GetName()) +
+                                  " cell array must have one value per cell");
+    }
+  }
+  centerlineIds.clear();
+  tractIds.clear();
+  for (vtkIdType k = 0; k < lines; ++k) {
+    centerlineIds.push_back(centerline->GetTuple1(first + k));
+    tractIds.push_back(tract->GetTuple1(first + k));
+  }
+  return true;
+}
+
+/// VMTK's branch extraction in `file`: each centerline's tracts laid end
+/// to end again (centerlinesFromTracts), its joint's copy within 0.01 mm
+/// (VMTK's float copy) dropped. Nothing without the two cell arrays;
+/// throws as ReadTractIds and centerlinesFromTracts.
+inline void JoinBranchExtractorTracts(vtkPolyData* input, CenterlineFile& file)
+{
+  std::vector<double> centerlineIds, tractIds;
+  if (ReadTractIds(input, centerlineIds, tractIds)) {
+    file.cells = centerlinesFromTracts(file.points, file.cells, centerlineIds, tractIds, 1e-2);
+  }
 }
 
 } // namespace mrnav

@@ -298,7 +298,7 @@ int vtkMRNavCenterlinePath::RequestData(vtkInformation*,
   // Input: the file in patient LPS mm, and the lumen's area-equivalent
   // radius (MRNav Vessel Centerline's), passed on for the flow where the
   // file has it.
-  const mrnav::CenterlineFile file =
+  mrnav::CenterlineFile file =
     mrnav::ReadCenterlineFile(input, radius, this->UnitScale, this->InputIsRAS);
   vtkDataArray* equivalent =
     input->GetPointData()->GetArray(this->EquivalentRadiusArrayName.c_str());
@@ -308,6 +308,8 @@ int vtkMRNavCenterlinePath::RequestData(vtkInformation*,
   mrnav::CenterlinePaths found;
   std::size_t chosen = 0;
   try {
+    // VMTK's branch extraction: its tracts are the centerlines cut apart.
+    mrnav::JoinBranchExtractorTracts(input, file);
     found = mrnav::findCenterlinePaths(
       file.points, file.cells, file.hint, file.radii, this->MergeTolerance);
     if (found.paths.empty()) {

@@ -127,48 +127,6 @@ std::map<int, double> OutletResistanceOf(const mrnav::VesselNetwork& network,
   return resistances;
 }
 
-/// The tract order of VMTK's branch extraction: `centerlineIds` and
-/// `tractIds` get each polyline's CenterlineIds and TractIds (the cell
-/// arrays' values at the lines, which follow the vertices in a polydata's
-/// cell numbering). False when the input has neither array; throws naming
-/// the array when it has only one, or one that is not a single value per
-/// cell.
-bool ReadTractIds(vtkPolyData* input,
-                  std::vector<double>& centerlineIds,
-                  std::vector<double>& tractIds)
-{
-  vtkCellData* cellData = input->GetCellData();
-  vtkDataArray* centerline = cellData->GetArray(mrnav::kCenterlineIdsArrayName);
-  vtkDataArray* tract = cellData->GetArray(mrnav::kTractIdsArrayName);
-  if (!centerline && !tract) {
-    return false;
-  }
-  const auto quoted = [](const char* name) { return std::string("'") + name + "'"; };
-  if (!centerline || !tract) {
-    const char* has = centerline ? mrnav::kCenterlineIdsArrayName : mrnav::kTractIdsArrayName;
-    const char* lacks = centerline ? mrnav::kTractIdsArrayName : mrnav::kCenterlineIdsArrayName;
-    throw std::invalid_argument("the centerline has a " + quoted(has) + " cell array but no " +
-                                quoted(lacks) +
-                                " one: VMTK's branch extraction gives both (which centerline each "
-                                "tract belongs to, and its place along it)");
-  }
-  const vtkIdType first = input->GetNumberOfVerts();
-  const vtkIdType lines = input->GetNumberOfLines();
-  for (vtkDataArray* array : { centerline, tract }) {
-    if (array->GetNumberOfComponents() != 1 || array->GetNumberOfTuples() < first + lines) {
-      throw std::invalid_argument("the " + quoted(array->GetName()) +
-                                  " cell array must have one value per cell");
-    }
-  }
-  centerlineIds.clear();
-  tractIds.clear();
-  for (vtkIdType k = 0; k < lines; ++k) {
-    centerlineIds.push_back(centerline->GetTuple1(first + k));
-    tractIds.push_back(tract->GetTuple1(first + k));
-  }
-  return true;
-}
-
 } // namespace
 
 vtkMRNavVesselNetwork::vtkMRNavVesselNetwork()
@@ -242,7 +200,7 @@ int vtkMRNavVesselNetwork::RequestData(vtkInformation*,
     // joint point. Laid end to end again they are the centerlines, paths
     // sharing their start.
     std::vector<double> centerlineIds, tractIds;
-    if (ReadTractIds(input, centerlineIds, tractIds)) {
+    if (mrnav::ReadTractIds(input, centerlineIds, tractIds)) {
       // VMTK copies the joint (to within its float tolerance, far below
       // a centerline's point spacing).
       constexpr double kSameJoint_m = 1e-5;

@@ -422,6 +422,27 @@ if len(built) == 2:
           "three outlets: %.1f mm of vessel from tracts, %.1f from whole paths"
           % (sum(tracts[1]), sum(whole[1])))
 
+# `plan --centerline` reads the same file (MRNav Centerline Path): its paths
+# are the three centerlines, the second as long as written whole.
+simple = mrnav.load_plugin()
+from paraview import servermanager  # noqa: E402
+
+paths = {}
+for name, path in (("whole", whole_file), ("tracts", tracts_file)):
+    follow = simple.MRNavCenterlinePath(Input=simple.XMLPolyDataReader(FileName=[path]),
+                                        PathIndex=1)
+    follow.UpdatePipeline()
+    data = servermanager.Fetch(follow)
+    field = data.GetFieldData()
+    ends = field.GetArray("PathEnds")
+    paths[name] = (ends.GetNumberOfTuples() if ends else 0,
+                   data.GetPointData().GetArray("Abscissas").GetRange()[1],
+                   data.GetPoint(data.GetNumberOfPoints() - 1))
+check(paths["tracts"][0] == 3 and abs(paths["tracts"][1] - paths["whole"][1])
+      <= 0.01 * paths["whole"][1] and math.dist(paths["tracts"][2], (10, 0.2, 90)) < 1.0,
+      "the tracts' path 1 as MRNav Centerline Path reads it: %s (whole: %s)"
+      % (paths["tracts"], paths["whole"]))
+
 # The tracts' ids must say their order: a file without TractIds, one with
 # two tracts of a centerline numbered alike, and one with ids that are not
 # whole numbers are refused, naming the array, and nothing is written.
