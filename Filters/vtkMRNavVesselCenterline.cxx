@@ -376,6 +376,14 @@ vtkSmartPointer<vtkPolyData> LumenContour(const ImageFrame& frame,
   return wall;
 }
 
+/// The core's point ranges on VTK's SMP threads.
+void PointRanges(std::size_t count, const std::function<void(std::size_t, std::size_t)>& body)
+{
+  vtkSMPTools::For(0, static_cast<vtkIdType>(count), [&](vtkIdType begin, vtkIdType end) {
+    body(static_cast<std::size_t>(begin), static_cast<std::size_t>(end));
+  });
+}
+
 /// The wall nearest a point (patient LPS mm) of a surface, by a static cell
 /// locator over its cells.
 class SurfaceWallQuery
@@ -392,14 +400,16 @@ public:
     vtkIdType cell = -1;
     int subId = 0;
     double query[3] = { point.x(), point.y(), point.z() };
+    // Queries with their own cell are thread-safe (the points are measured
+    // on the SMP threads).
+    vtkNew<vtkGenericCell> scratch;
     if (std::isfinite(within)) {
-      vtkNew<vtkGenericCell> scratch;
       int found = 0;
       this->Locator->FindClosestPointWithinRadius(
         query, within, closest, scratch, cell, subId, distance2, found);
     }
     if (cell < 0) {
-      this->Locator->FindClosestPoint(query, closest, cell, subId, distance2);
+      this->Locator->FindClosestPoint(query, closest, scratch, cell, subId, distance2);
     }
     mrnav::NearestWall wall;
     if (cell < 0) {
@@ -838,8 +848,10 @@ PathsReport WritePaths(vtkMRNavVesselCenterline* filter,
     const Clock::time_point centring = Clock::now();
     if (centres.size() >= 2) {
       double moved = 0.0;
-      centres =
-        mrnav::CentreForClearance(centres, centred.radius, nearestWall, insideLumen, {}, &moved);
+      mrnav::ClearanceCentringOptions centring;
+      centring.ranges = PointRanges;
+      centres = mrnav::CentreForClearance(
+        centres, centred.radius, nearestWall, insideLumen, centring, &moved);
       report.largestCentringShift = std::max(report.largestCentringShift, moved);
     }
     report.clearanceTime_ms += MillisecondsSince(centring);
@@ -876,8 +888,10 @@ PathsReport WritePaths(vtkMRNavVesselCenterline* filter,
       equivalent_mm.push_back(samples.radius_m[n] / kMetresPerMillimetre);
     }
     const Clock::time_point measuring = Clock::now();
+    mrnav::InscribedRadiusOptions clearance;
+    clearance.ranges = PointRanges;
     const mrnav::InscribedRadii inscribed =
-      mrnav::ComputeInscribedRadii(centres_mm, equivalent_mm, nearestWall, insideLumen);
+      mrnav::ComputeInscribedRadii(centres_mm, equivalent_mm, nearestWall, insideLumen, clearance);
     report.clearanceTime_ms += MillisecondsSince(measuring);
     report.pointsOutside += inscribed.pointsOutside;
     // A path traced to a lumen's end runs into the cap where the lumen

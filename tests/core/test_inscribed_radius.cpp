@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <thread>
+#include <vector>
 
 namespace {
 
@@ -193,6 +195,45 @@ TEST(ClearanceCentring, AMoveIsBoundedByTheEquivalentRadius)
   EXPECT_NEAR(centred[15].x(), 1.0, 0.02);
   EXPECT_THROW(mrnav::CentreForClearance(points, { 1.0 }, CappedCylinderWall, InCylinder),
                std::invalid_argument);
+}
+
+TEST(InscribedRadius, PointsSplitOverThreadsGiveTheSameRadiiAndCentres)
+{
+  // The queries of both stages on real threads, in ranges of 7 points
+  // (std::thread each, run in reverse order): every result is the serial
+  // one, bit for bit.
+  const auto points = AxisPoints(0.1, kLength - 0.1, 203, 0.7);
+  const std::vector<double> equivalent(points.size(), kRadius);
+  const auto counted = [&](const Eigen::Vector3d& p, double) { return CappedCylinderAt(p); };
+  const mrnav::PointRanges threads = [&](std::size_t count, const auto& body) {
+    std::vector<std::thread> running;
+    for (std::size_t end = count; end > 0;) {
+      const std::size_t begin = end > 7 ? end - 7 : 0;
+      running.emplace_back(body, begin, end);
+      end = begin;
+    }
+    for (std::thread& thread : running)
+      thread.join();
+  };
+  const auto inside = [&](const Eigen::Vector3d& p) { return InCylinder(p); };
+  mrnav::InscribedRadiusOptions split;
+  split.ranges = threads;
+  const auto serial = ComputeInscribedRadii(points, equivalent, counted, inside);
+  const auto parallel = ComputeInscribedRadii(points, equivalent, counted, inside, split);
+  EXPECT_EQ(parallel.radius, serial.radius);
+  EXPECT_EQ(parallel.pointsOutside, serial.pointsOutside);
+  EXPECT_EQ(parallel.pointsHeldAtEnds, serial.pointsHeldAtEnds);
+  EXPECT_GT(serial.pointsHeldAtEnds, 0);
+
+  mrnav::ClearanceCentringOptions centring;
+  centring.ranges = threads;
+  double movedSerial = 0.0, movedParallel = 0.0;
+  const auto one = mrnav::CentreForClearance(points, equivalent, counted, inside, {}, &movedSerial);
+  const auto many =
+    mrnav::CentreForClearance(points, equivalent, counted, inside, centring, &movedParallel);
+  EXPECT_EQ(many, one);
+  EXPECT_EQ(movedParallel, movedSerial);
+  EXPECT_GT(movedSerial, 0.5);
 }
 
 } // namespace

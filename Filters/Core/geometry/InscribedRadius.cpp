@@ -15,6 +15,17 @@ constexpr double kUnbounded = std::numeric_limits<double>::infinity();
 // looked for (a query that finds none there searches everywhere).
 constexpr double kHintReach = 1.5;
 
+void ForRanges(const PointRanges& ranges,
+               std::size_t count,
+               const std::function<void(std::size_t, std::size_t)>& body)
+{
+  if (ranges) {
+    ranges(count, body);
+  } else if (count > 0) {
+    body(0, count);
+  }
+}
+
 } // namespace
 
 InscribedRadii ComputeInscribedRadii(const std::vector<Eigen::Vector3d>& points,
@@ -39,12 +50,14 @@ InscribedRadii ComputeInscribedRadii(const std::vector<Eigen::Vector3d>& points,
 
   InscribedRadii result;
   result.radius.assign(count, 0.0);
-  // Whether the nearest wall of a point near an end lies ahead of it.
-  std::vector<bool> capAhead(count, false);
-  for (std::size_t n = 0; n < count; ++n) {
+  // Per point (bytes, not std::vector<bool>'s shared words: the points may
+  // be measured concurrently): outside the lumen, and whether the nearest
+  // wall of a point near an end lies ahead of it.
+  std::vector<char> outside(count, 0), capAhead(count, 0);
+  const auto measure = [&](std::size_t n) {
     if (!inside(points[n])) {
-      ++result.pointsOutside;
-      continue;
+      outside[n] = 1;
+      return;
     }
     // Some wall lies about an equivalent radius away (the fitted circle runs
     // through wall points): the query need not search much farther.
@@ -52,7 +65,7 @@ InscribedRadii ComputeInscribedRadii(const std::vector<Eigen::Vector3d>& points,
     result.radius[n] = wall.distance;
     const double reach = options.endReach * equivalentRadius[n];
     if (abscissa[n] >= reach && length - abscissa[n] >= reach) {
-      continue;
+      return;
     }
     // The path's direction over about a radius, not a point's step: the
     // first steps from a seed may turn.
@@ -66,9 +79,14 @@ InscribedRadii ComputeInscribedRadii(const std::vector<Eigen::Vector3d>& points,
     const double chordLength = chord.norm();
     if (chordLength > 0.0 &&
         std::abs(wall.direction.dot(chord) / chordLength) > options.aheadCosine) {
-      capAhead[n] = true;
+      capAhead[n] = 1;
     }
-  }
+  };
+  ForRanges(options.ranges, count, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t n = begin; n < end; ++n)
+      measure(n);
+  });
+  result.pointsOutside = static_cast<int>(std::count(outside.begin(), outside.end(), 1));
   // Each held point takes the radius of the nearest point inward, towards the
   // middle of the path, whose wall is beside it.
   for (std::size_t n = 0; n < count; ++n) {
@@ -116,10 +134,11 @@ std::vector<Eigen::Vector3d> CentreForClearance(
   }
   std::vector<Eigen::Vector3d> shift(count, Eigen::Vector3d::Zero());
   std::vector<double> start(count, -1.0); // each point's clearance, once known
-  for (std::size_t n = 1; n + 1 < count; ++n) {
+  // Each interior point's climb, on its own (concurrently with the others').
+  const auto climb = [&](std::size_t n) {
     const Eigen::Vector3d chord = points[n + 1] - points[n - 1];
     if (!(chord.norm() > 0.0)) {
-      continue;
+      return;
     }
     const Eigen::Vector3d tangent = chord.normalized();
     // Near the ends the reach tapers to zero at the seeds, so that the path
@@ -130,7 +149,7 @@ std::vector<Eigen::Vector3d> CentreForClearance(
     NearestWall wall = wallOf(best, kHintReach * equivalentRadius[n]);
     start[n] = wall.distance;
     if (!(wall.distance > 0.0) || wall.distance >= options.pinchedFraction * equivalentRadius[n]) {
-      continue; // outside the lumen, nothing to climb; or not pinched
+      return; // outside the lumen, nothing to climb; or not pinched
     }
     // Ascent along the wall distance's gradient (away from the nearest wall
     // point), in the plane across the path; a step that does not deepen is
@@ -160,6 +179,12 @@ std::vector<Eigen::Vector3d> CentreForClearance(
       }
     }
     shift[n] = best - points[n];
+  };
+  if (count > 2) {
+    ForRanges(options.ranges, count - 2, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t n = begin + 1; n < end + 1; ++n)
+        climb(n);
+    });
   }
   // Neighbours move together: a [1 2 1] / 4 pass over the interior shifts
   // (the end points keep theirs, zero).
@@ -171,10 +196,10 @@ std::vector<Eigen::Vector3d> CentreForClearance(
     shift.swap(smoothed);
   }
   std::vector<Eigen::Vector3d> centred = points;
-  double largest = 0.0;
-  for (std::size_t n = 1; n + 1 < count; ++n) {
+  std::vector<char> taken(count, 0);
+  const auto keep = [&](std::size_t n) {
     if (shift[n].isZero()) {
-      continue;
+      return;
     }
     // A smoothed shift that would leave less clearance than none is dropped.
     const Eigen::Vector3d candidate = points[n] + shift[n];
@@ -182,8 +207,19 @@ std::vector<Eigen::Vector3d> CentreForClearance(
       start[n] >= 0.0 ? start[n] : wallOf(points[n], kHintReach * equivalentRadius[n]).distance;
     if (wallOf(candidate, kHintReach * equivalentRadius[n]).distance >= before) {
       centred[n] = candidate;
-      largest = std::max(largest, shift[n].norm());
+      taken[n] = 1;
     }
+  };
+  if (count > 2) {
+    ForRanges(options.ranges, count - 2, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t n = begin + 1; n < end + 1; ++n)
+        keep(n);
+    });
+  }
+  double largest = 0.0;
+  for (std::size_t n = 1; n + 1 < count; ++n) {
+    if (taken[n])
+      largest = std::max(largest, shift[n].norm());
   }
   if (moved) {
     *moved = largest;

@@ -25,7 +25,15 @@ struct NearestWall
 /// The wall nearest a point. `within`: the wall is expected no farther
 /// (infinity when nothing is known), so a query may search that far first;
 /// it must still answer, searching everywhere, when there is none within.
+/// With a PointRanges, it (and the inside test) is called concurrently.
 using WallQuery = std::function<NearestWall(const Eigen::Vector3d& point, double within)>;
+
+/// Calls body(begin, end) on ranges that cover [0, count) once, possibly
+/// concurrently (the caller's thread pool). Empty: one call on the whole
+/// range. The points' results do not depend on how they are split.
+using PointRanges =
+  std::function<void(std::size_t count,
+                     const std::function<void(std::size_t begin, std::size_t end)>& body)>;
 
 struct InscribedRadiusOptions
 {
@@ -36,6 +44,8 @@ struct InscribedRadiusOptions
   double endReach = 2.0;
   /// |direction . tangent| above this puts the nearest wall ahead (45 deg).
   double aheadCosine = 0.7071;
+  /// The points' queries split over threads.
+  PointRanges ranges;
 };
 
 struct InscribedRadii
@@ -75,6 +85,8 @@ struct ClearanceCentringOptions
   /// clearance is largest, and the search would only trade its sub-voxel
   /// accuracy for the wall's facets.
   double pinchedFraction = 0.75;
+  /// The points' searches split over threads.
+  PointRanges ranges;
 };
 
 /// Moves each pinched interior point (clearance under pinchedFraction of its
