@@ -197,12 +197,12 @@ LumenExtremities FindLumenExtremities(const VoxelGrid& grid,
     return found;
   };
   // Whether the end `v` closes a loop: it lies against a tube claimed
-  // before (a lumen voxel beside it is claimed) and is at least half as
-  // deep as the vessel whose tube it meets (within that vessel's radius
-  // of it). Then the voxel of the earlier
-  // ends' ways it joins, nearest it (that way's own end when within its
-  // tube), with the voxels between in `run` (a straight run through the
-  // lumen; none there, no closure): else -1.
+  // before (a lumen voxel beside it is claimed), and the lumen within the
+  // radius of the vessel whose tube it meets is at least half as deep as
+  // that vessel. Then the voxel of the earlier ends' ways it joins, nearest
+  // it (that way's own end when within its tube), with the voxels between
+  // in `run` (a straight run through the lumen; none there, no closure):
+  // else -1.
   const auto closureOf = [&](std::int64_t v,
                              const std::vector<std::vector<std::int64_t>>& ways,
                              std::vector<std::int64_t>& run) -> std::int64_t {
