@@ -7,6 +7,7 @@
 // physics steps, and the real-time factor (simulated time / CPU time).
 // Target: ≥ 1000× real time.
 
+#include "LabSemicircle.h"
 #include "NavigationSimulator.h"
 #include "PhysicalConstants.h"
 
@@ -145,39 +146,13 @@ BENCHMARK(BM_SCurveRun)
   ->ArgNames({ "womersley", "physical" })
   ->Unit(benchmark::kMillisecond);
 
-// The lab's published heavy-sphere scenario (tests/core/test_gain_design.cpp,
-// tests/pvpython/test_heavy_sphere_cli.py): a 3 mm steel sphere (8000 kg/m³,
-// 1.27 MA/m) in a 4 mm lumen on a semicircle of radius 50 mm (157 mm of
-// path), G_max 10 T/m, no gravity, no wall factor, blood at 1 mm/s, positions
-// every 10 ms with 1 mm noise and the Kalman filter, 0.1 mm safety margin.
-PathInterpolant labSemicircle()
-{
-  std::vector<Eigen::Vector3d> points;
-  for (int i = 0; i <= 180; ++i) {
-    const double angle = constants::pi * i / 180;
-    points.emplace_back(0.05 * std::sin(angle), 0.0, 0.05 * (1.0 - std::cos(angle)));
-  }
-  return PathInterpolant(points, std::vector<double>(points.size(), 4e-3));
-}
-
-ModelParameters labSphere(double updatePeriod_s)
-{
-  ModelParameters p = makeModelParameters(Preset::Physical);
-  p.sphere.radius_m = 3e-3;
-  p.sphere.density_kg_per_m3 = 8000.0;
-  p.sphere.magnetisation_A_per_m = 1.27e6;
-  p.scanner.maxGradient_T_per_m = 10.0;
-  p.gravity.enabled = false;
-  p.drag.wallEffect = false;
-  p.timing.samplePeriod_s = 0.01;
-  p.timing.gradientUpdatePeriod_s = updatePeriod_s;
-  return p;
-}
-
+// The lab's published heavy-sphere scenario (tests/core/LabSemicircle.h,
+// tests/pvpython/test_heavy_sphere_cli.py), with 1 mm tracking noise through
+// the Kalman filter and a 0.1 mm safety margin.
 void BM_LabSemicircleRun(benchmark::State& state)
 {
   // Arg: the gradient update period in ms (100: the lab's; 10).
-  static const PathInterpolant path = labSemicircle();
+  static const PathInterpolant path = mrnav_test::labSemicircle();
   NavigationOptions options;
   options.flow.waveform = FlowWaveform::constant(0.0503e-6);
   options.safetyMargin_m = 0.1e-3;
@@ -185,7 +160,8 @@ void BM_LabSemicircleRun(benchmark::State& state)
   options.tracking.noise_m = 1e-3;
   options.tracking.filter = TrackingFilter::Kalman;
   options.tracking.seed = 1;
-  runBenchmark(state, path, labSphere(1e-3 * static_cast<double>(state.range(0))), options);
+  runBenchmark(
+    state, path, mrnav_test::labSphere(1e-3 * static_cast<double>(state.range(0))), options);
 }
 BENCHMARK(BM_LabSemicircleRun)->Arg(100)->Arg(10)->Unit(benchmark::kMillisecond);
 

@@ -2,6 +2,7 @@
 // 1 mm sideways start within 2 s and keeps tracking noise small; the paper
 // preset keeps the printed gains.
 #include "GainDesign.h"
+#include "LabSemicircle.h"
 #include "NavigationSimulator.h"
 #include "PlantMismatch.h"
 #include "StraightVessel.h"
@@ -16,6 +17,8 @@
 #include <vector>
 
 using namespace mrnav;
+using mrnav_test::labSemicircle;
+using mrnav_test::labSphere;
 
 namespace {
 
@@ -114,38 +117,6 @@ TEST(GainDesign, TrackingNoiseOfFiftyMicronsKeepsTheRmsDeviationBelowATenth)
     EXPECT_GT(result.summary.rmsDeviation_m, 0.0);
   }
 }
-
-namespace {
-
-// The lab's published scenario: a 3 mm steel sphere (8000 kg/m³, 1.27 MA/m)
-// in a 4 mm lumen, G_max 10 T/m, no gravity, no wall factor, blood at
-// 1 mm/s (0.0503 ml/s), positions every 10 ms; m/c ≈ 2 s.
-ModelParameters labSphere(double updatePeriod_s)
-{
-  ModelParameters p = makeModelParameters(Preset::Physical);
-  p.sphere.radius_m = 3e-3;
-  p.sphere.density_kg_per_m3 = 8000.0;
-  p.sphere.magnetisation_A_per_m = 1.27e6;
-  p.scanner.maxGradient_T_per_m = 10.0;
-  p.gravity.enabled = false;
-  p.drag.wallEffect = false;
-  p.timing.samplePeriod_s = 0.01;
-  p.timing.gradientUpdatePeriod_s = updatePeriod_s;
-  return p;
-}
-
-// A semicircle of radius 50 mm in the x-z plane, lumen radius 4 mm.
-PathInterpolant labSemicircle()
-{
-  std::vector<Eigen::Vector3d> points;
-  for (int i = 0; i <= 180; ++i) {
-    const double angle = 3.14159265358979323846 * i / 180;
-    points.emplace_back(0.05 * std::sin(angle), 0.0, 0.05 * (1.0 - std::cos(angle)));
-  }
-  return PathInterpolant(points, std::vector<double>(points.size(), 4e-3));
-}
-
-} // namespace
 
 TEST(GainDesign, AHeavySphereGetsTheStiffnessAndDampingOfTheBandwidth)
 {

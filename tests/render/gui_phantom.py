@@ -117,6 +117,28 @@ def stop(process):
             return
 
 
+def launch(out, setup, test_script, extra_env):
+    """./mrnav gui on its own virtual screen, running `setup` (--script)
+    and then `test_script` (--test-script, ParaView's recorded events),
+    its output in OUT/paraview.log: the process, the log's path, and a
+    test of whether the setup script raised."""
+    env = dict(os.environ, **extra_env)
+    # Always a private virtual screen of known size, never the user's desktop.
+    env.pop("DISPLAY", None)
+    command = [os.path.join(ROOT, "mrnav"), "gui", "--dr", "-geometry", "%dx%d+0+0" % SCREEN,
+               "--script=" + setup, "--test-script=" + test_script]
+    log_path = os.path.join(out, "paraview.log")
+    with open(log_path, "w") as log:
+        gui = subprocess.Popen(command, env=env, stdout=log, stderr=subprocess.STDOUT,
+                               start_new_session=True)
+
+    def script_failed():
+        with open(log_path) as log:
+            return "Traceback" in log.read()
+
+    return gui, log_path, script_failed
+
+
 def main(argv):
     import argparse
 
@@ -155,20 +177,9 @@ def main(argv):
     os.makedirs(out)
     marker = os.path.join(out, "ready.json")
     png = os.path.join(out, name + ".png")
-    env = dict(os.environ, MRNAV_GUI_MARKER=marker, **extra_env)
-    # Always a private virtual screen of known size, never the user's desktop.
-    env.pop("DISPLAY", None)
-    command = [os.path.join(ROOT, "mrnav"), "gui", "--dr", "-geometry", "%dx%d+0+0" % SCREEN,
-               "--script=" + setup,
-               "--test-script=" + os.path.join(HERE, "gui_select_cue.xml")]
-    log_path = os.path.join(out, "paraview.log")
-    with open(log_path, "w") as log:
-        gui = subprocess.Popen(command, env=env, stdout=log, stderr=subprocess.STDOUT,
-                               start_new_session=True)
-
-    def script_failed():
-        with open(log_path) as log:
-            return "Traceback" in log.read()
+    gui, log_path, script_failed = launch(
+        out, setup, os.path.join(HERE, "gui_select_cue.xml"),
+        dict(extra_env, MRNAV_GUI_MARKER=marker))
 
     failures = []
     try:

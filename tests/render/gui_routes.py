@@ -25,7 +25,7 @@ import xml.etree.ElementTree as ElementTree
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
-from gui_phantom import ROOT, SCREEN, START_TIMEOUT_S, capture, skip, stop  # noqa: E402
+from gui_phantom import ROOT, START_TIMEOUT_S, capture, launch, skip, stop  # noqa: E402
 
 STEERABLE = (30, 130, 50)  # pqMRNavRoutesPage.cxx
 NOT_STEERABLE = (200, 30, 30)
@@ -108,19 +108,8 @@ def main():
     script = os.path.join(out, "choose_route.xml")
     with open(script, "w") as stream:
         stream.write(events(state))
-    env = dict(os.environ, MRNAV_GUI_MARKER=marker)
-    env.pop("DISPLAY", None)
-    command = [os.path.join(ROOT, "mrnav"), "gui", "--dr", "-geometry", "%dx%d+0+0" % SCREEN,
-               "--script=" + os.path.join(HERE, "gui_setup_routes.py"),
-               "--test-script=" + script]
-    log_path = os.path.join(out, "paraview.log")
-    with open(log_path, "w") as log:
-        gui = subprocess.Popen(command, env=env, stdout=log, stderr=subprocess.STDOUT,
-                               start_new_session=True)
-
-    def script_failed():
-        with open(log_path) as log:
-            return "Traceback" in log.read()
+    gui, log_path, script_failed = launch(out, os.path.join(HERE, "gui_setup_routes.py"),
+                                          script, {"MRNAV_GUI_MARKER": marker})
 
     failures = []
     try:
