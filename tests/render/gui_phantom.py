@@ -117,6 +117,18 @@ def stop(process):
             return
 
 
+def require_tools():
+    """Skips (exit 77) without the virtual screen's tools, ParaView or numpy."""
+    for tool in ("Xvfb", "xdpyinfo", "xwd", "convert", "paraview"):
+        if shutil.which(tool) is None:
+            skip("%s is missing (apt-get install xvfb x11-utils x11-apps imagemagick paraview)"
+                 % tool)
+    try:
+        import numpy  # noqa: F401
+    except ImportError:
+        skip("numpy is missing (apt-get install python3-numpy)")
+
+
 def launch(out, setup, test_script, extra_env):
     """./mrnav gui on its own virtual screen, running `setup` (--script)
     and then `test_script` (--test-script, ParaView's recorded events),
@@ -163,14 +175,7 @@ def main(argv):
             if not os.path.isdir(args.data):
                 skip("the state's data folder %s is not available" % args.data)
             extra_env["MRNAV_GUI_DATA"] = os.path.abspath(args.data)
-    for tool in ("Xvfb", "xdpyinfo", "xwd", "convert", "paraview"):
-        if shutil.which(tool) is None:
-            skip("%s is missing (apt-get install xvfb x11-utils x11-apps imagemagick paraview)"
-                 % tool)
-    try:
-        import numpy  # noqa: F401
-    except ImportError:
-        skip("numpy is missing (apt-get install python3-numpy)")
+    require_tools()
 
     out = os.path.join(os.environ.get("MRNAV_TEST_TMP", "/tmp"), name)
     shutil.rmtree(out, ignore_errors=True)

@@ -25,7 +25,7 @@ import xml.etree.ElementTree as ElementTree
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
-from gui_phantom import ROOT, START_TIMEOUT_S, capture, launch, skip, stop  # noqa: E402
+from gui_phantom import ROOT, START_TIMEOUT_S, capture, launch, require_tools, stop  # noqa: E402
 
 STEERABLE = (30, 130, 50)  # pqMRNavRoutesPage.cxx
 NOT_STEERABLE = (200, 30, 30)
@@ -91,14 +91,7 @@ def colours(image):
 
 
 def main():
-    for tool in ("Xvfb", "xdpyinfo", "xwd", "convert", "paraview"):
-        if shutil.which(tool) is None:
-            skip("%s is missing (apt-get install xvfb x11-utils x11-apps imagemagick paraview)"
-                 % tool)
-    try:
-        import numpy  # noqa: F401
-    except ImportError:
-        skip("numpy is missing (apt-get install python3-numpy)")
+    require_tools()
     out = os.path.join(os.environ.get("MRNAV_TEST_TMP", "/tmp"), "gui-routes")
     shutil.rmtree(out, ignore_errors=True)
     os.makedirs(out)
