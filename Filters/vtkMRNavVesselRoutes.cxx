@@ -417,10 +417,8 @@ int vtkMRNavVesselRoutes::RequestData(vtkInformation*,
     against->InsertNextValue(route.againstFlow_m * kMillimetresPerMetre);
     required->InsertNextValue(route.maxRequiredGradient_T_per_m * kMilliteslaPerTesla);
     margin->InsertNextValue(route.worstJunctionMargin_T_per_m * kMilliteslaPerTesla);
-    bool all = true;
     nlohmann::json junctions = nlohmann::json::array();
     for (const mrnav::JunctionDemand& j : route.junctions) {
-      all = all && j.steerable();
       const Eigen::Vector3d at = j.position_m * kMillimetresPerMetre;
       junctions.push_back(
         { { "point_mm", { at.x(), at.y(), at.z() } },
@@ -431,7 +429,8 @@ int vtkMRNavVesselRoutes::RequestData(vtkInformation*,
           { "margin_mT_per_m", j.margin_T_per_m * kMilliteslaPerTesla },
           { "steerable", j.steerable() } });
     }
-    steerable->InsertNextValue(all ? 1 : 0);
+    // Every junction within G_max, as the route's record says.
+    steerable->InsertNextValue(table.back()["steerable"].get<bool>() ? 1 : 0);
     const Eigen::Vector3d end =
       network.nodePositions[static_cast<std::size_t>(route.route.nodes.back())] *
       kMillimetresPerMetre;

@@ -24,27 +24,6 @@ QString tr(const char* text)
   return QCoreApplication::translate("pqMRNavPlanResults", text);
 }
 
-// In a builtin session the client-side object of a source proxy is its VTK
-// algorithm, so the outputs are read in place, without a copy. In a remote
-// session the data stay on the server and there is no such object.
-vtkDataObject* clientSideOutput(pqPipelineSource* source, int port)
-{
-  auto* algorithm = vtkAlgorithm::SafeDownCast(source->getProxy()->GetClientSideObject());
-  return algorithm ? algorithm->GetOutputDataObject(port) : nullptr;
-}
-
-// The filters leave their output empty on bad input and say why here.
-QString lastError(pqPipelineSource* source)
-{
-  vtkSMProxy* proxy = source->getProxy();
-  vtkSMProperty* property = proxy->GetProperty("LastErrorMessage");
-  if (!property) {
-    return QString();
-  }
-  proxy->UpdatePropertyInformation(property);
-  return QString::fromUtf8(vtkSMPropertyHelper(property).GetAsString());
-}
-
 /// Single-tuple field arrays of a summary, missing ones as NaN.
 class Summary
 {
@@ -101,7 +80,7 @@ private:
 
 QString unavailable(pqPipelineSource* source)
 {
-  const QString error = lastError(source);
+  const QString error = pqMRNavLastError(source);
   return error.isEmpty() ? tr("%1 has no results yet: press Apply.").arg(source->getSMName())
                          : tr("%1 failed: %2").arg(source->getSMName(), error);
 }
@@ -115,7 +94,7 @@ struct Outcome
 
 Outcome readNavigation(pqPipelineSource* simulator, pqMRNavPlanResults& results)
 {
-  const Summary s(clientSideOutput(simulator, 0));
+  const Summary s(pqMRNavClientSideOutput(simulator, 0));
   if (!s.has("ReachedTarget")) {
     results.Notes << unavailable(simulator);
     return {};
@@ -144,13 +123,13 @@ Outcome readNavigation(pqPipelineSource* simulator, pqMRNavPlanResults& results)
 
 Outcome readScanner(pqPipelineSource* waveform, pqMRNavPlanResults& results)
 {
-  const Summary s(clientSideOutput(waveform, 0));
+  const Summary s(pqMRNavClientSideOutput(waveform, 0));
   if (!s.has("Feasible")) {
     results.Notes << unavailable(waveform);
     return {};
   }
   const Outcome outcome{ true, s.value("Feasible") == 1.0 };
-  vtkDataObject* data = clientSideOutput(waveform, 0);
+  vtkDataObject* data = pqMRNavClientSideOutput(waveform, 0);
   if (auto* reasons = vtkStringArray::SafeDownCast(
         data ? data->GetFieldData()->GetAbstractArray("VerdictReasons") : nullptr)) {
     for (vtkIdType n = 0; n < reasons->GetNumberOfValues(); ++n) {
@@ -168,7 +147,7 @@ Outcome readScanner(pqPipelineSource* waveform, pqMRNavPlanResults& results)
     { tr("PNS (nerve response)"), s.number("NerveResponsePnsPercent", 0, QStringLiteral("%")) },
   };
 
-  vtkTable* cues = vtkTable::SafeDownCast(clientSideOutput(waveform, 1));
+  vtkTable* cues = vtkTable::SafeDownCast(pqMRNavClientSideOutput(waveform, 1));
   const char* columns[] = { "severity", "kind", "from_mm", "to_mm", "message" };
   for (const char* column : columns) {
     if (!cues || !cues->GetColumnByName(column)) {
@@ -395,9 +374,9 @@ pqMRNavPlanResults pqMRNavReadResults(const pqMRNavPlan& plan)
   // What would make it navigable: with the waveform's verdict where both
   // carry them (it passes the simulator's field data on).
   if (!(plan.Waveform &&
-        readSuggestions(clientSideOutput(plan.Waveform, 0), results.Suggestions)) &&
+        readSuggestions(pqMRNavClientSideOutput(plan.Waveform, 0), results.Suggestions)) &&
       plan.Simulator) {
-    readSuggestions(clientSideOutput(plan.Simulator, 0), results.Suggestions);
+    readSuggestions(pqMRNavClientSideOutput(plan.Simulator, 0), results.Suggestions);
   }
   // The verdict is the waveform filter's (mrnav::judgeSafety, which also
   // judges the run); a run that stops short of the target can only be
@@ -410,13 +389,30 @@ pqMRNavPlanResults pqMRNavReadResults(const pqMRNavPlan& plan)
   }
   // Judged over an ensemble (the waveform passes the simulator's records on):
   // a plan safe nominally is navigable only when every member is.
-  results.Robust = readRobust(plan.Waveform ? clientSideOutput(plan.Waveform, 0) : nullptr);
+  results.Robust = readRobust(plan.Waveform ? pqMRNavClientSideOutput(plan.Waveform, 0) : nullptr);
   if (!results.Robust.Judged && plan.Simulator) {
-    results.Robust = readRobust(clientSideOutput(plan.Simulator, 0));
+    results.Robust = readRobust(pqMRNavClientSideOutput(plan.Simulator, 0));
   }
   if (results.Verdict == pqMRNavPlanResults::Navigable &&
       results.Robust.Verdict == QLatin1String("marginal")) {
     results.Verdict = pqMRNavPlanResults::Marginal;
   }
   return results;
+}
+
+vtkDataObject* pqMRNavClientSideOutput(pqPipelineSource* source, int port)
+{
+  auto* algorithm = vtkAlgorithm::SafeDownCast(source->getProxy()->GetClientSideObject());
+  return algorithm ? algorithm->GetOutputDataObject(port) : nullptr;
+}
+
+QString pqMRNavLastError(pqPipelineSource* source)
+{
+  vtkSMProxy* proxy = source->getProxy();
+  vtkSMProperty* property = proxy->GetProperty("LastErrorMessage");
+  if (!property) {
+    return QString();
+  }
+  proxy->UpdatePropertyInformation(property);
+  return QString::fromUtf8(vtkSMPropertyHelper(property).GetAsString());
 }

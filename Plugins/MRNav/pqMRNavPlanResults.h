@@ -7,6 +7,17 @@
 #include <QStringList>
 
 struct pqMRNavPlan;
+class pqPipelineSource;
+class vtkDataObject;
+
+/// A source's output `port` as the client holds it: in a builtin session
+/// the client-side object of a source proxy is its VTK algorithm, so the
+/// output is read in place; in a remote session it stays on the server
+/// (null).
+vtkDataObject* pqMRNavClientSideOutput(pqPipelineSource* source, int port);
+/// Why the source's last run failed (its LastErrorMessage; empty after
+/// success or for a proxy without one).
+QString pqMRNavLastError(pqPipelineSource* source);
 
 /// One cue of the waveform check (or the navigation failure), as report.json has it.
 struct pqMRNavCue

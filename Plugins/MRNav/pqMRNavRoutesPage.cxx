@@ -6,7 +6,6 @@
 #include "pqApplicationCore.h"
 #include "pqPipelineSource.h"
 
-#include "vtkAlgorithm.h"
 #include "vtkDataObject.h"
 #include "vtkFieldData.h"
 #include "vtkSMPropertyHelper.h"
@@ -40,28 +39,9 @@ enum Column
   BranchesColumn
 };
 
-// In a builtin session the client-side object of a source proxy is its
-// VTK algorithm (as pqMRNavPlanResults reads the plan); a remote session
-// keeps the data on the server.
-vtkDataObject* clientSideOutput(pqPipelineSource* source, int port)
-{
-  auto* algorithm = vtkAlgorithm::SafeDownCast(source->getProxy()->GetClientSideObject());
-  return algorithm ? algorithm->GetOutputDataObject(port) : nullptr;
-}
-
-QString lastError(vtkSMProxy* proxy)
-{
-  vtkSMProperty* property = proxy->GetProperty("LastErrorMessage");
-  if (!property) {
-    return QString();
-  }
-  proxy->UpdatePropertyInformation(property);
-  return QString::fromUtf8(vtkSMPropertyHelper(property).GetAsString());
-}
-
 QJsonArray routeTable(pqPipelineSource* routes)
 {
-  vtkDataObject* data = clientSideOutput(routes, 0);
+  vtkDataObject* data = pqMRNavClientSideOutput(routes, 0);
   auto* text =
     data ? vtkStringArray::SafeDownCast(data->GetFieldData()->GetAbstractArray("RouteTable"))
          : nullptr;
@@ -85,9 +65,9 @@ QPair<QString, QColor> planVerdict(pqPipelineSource* routes)
   if (!plan.Simulator) {
     return { QObject::tr("no simulator"), QColor() };
   }
-  vtkDataObject* route = clientSideOutput(routes, 0);
+  vtkDataObject* route = pqMRNavClientSideOutput(routes, 0);
   for (pqPipelineSource* stage : { plan.Simulator, plan.Waveform }) {
-    vtkDataObject* run = stage ? clientSideOutput(stage, 0) : nullptr;
+    vtkDataObject* run = stage ? pqMRNavClientSideOutput(stage, 0) : nullptr;
     if (stage && (!route || !run || run->GetMTime() < route->GetMTime())) {
       return { QObject::tr("not run yet"), QColor() };
     }
@@ -160,7 +140,7 @@ void pqMRNavRoutesPage::display(pqPipelineSource* routes)
     return;
   }
   vtkSMProxy* proxy = routes->getProxy();
-  const QString error = lastError(proxy);
+  const QString error = pqMRNavLastError(routes);
   const QJsonArray table = routeTable(routes);
   if (!error.isEmpty() || table.isEmpty()) {
     this->Summary->setText(error.isEmpty() ? tr("Apply MRNav Vessel Routes to search its routes.")
@@ -177,6 +157,9 @@ void pqMRNavRoutesPage::display(pqPipelineSource* routes)
        "downstream.")
       .arg(gmax, 0, 'f', 1));
 
+  // The chosen route's plan, read once for its row and the line under the list.
+  const QPair<QString, QColor> verdict =
+    chosen > 0 ? planVerdict(routes) : QPair<QString, QColor>();
   auto* all = new QTreeWidgetItem(this->List, { tr("all") });
   all->setToolTip(RankColumn, tr("Every route found (Chosen Route 0)"));
   QTreeWidgetItem* current = chosen == 0 ? all : nullptr;
@@ -212,7 +195,6 @@ void pqMRNavRoutesPage::display(pqPipelineSource* routes)
     }
     if (rank == chosen) {
       current = item;
-      const QPair<QString, QColor> verdict = planVerdict(routes);
       item->setText(PlanColumn, verdict.first);
       if (verdict.second.isValid()) {
         item->setForeground(PlanColumn, verdict.second);
@@ -228,7 +210,6 @@ void pqMRNavRoutesPage::display(pqPipelineSource* routes)
   QPalette palette = this->Chosen->palette();
   palette.setColor(QPalette::WindowText, this->palette().color(QPalette::WindowText));
   if (chosen > 0) {
-    const QPair<QString, QColor> verdict = planVerdict(routes);
     this->Chosen->setText(tr("Route %1 feeds the filters downstream. Its plan: %2. Select the "
                              "trajectory simulator or the gradient waveform to see it whole.")
                             .arg(chosen)
